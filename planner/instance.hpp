@@ -1,0 +1,68 @@
+// The continuous-space MAPF problem: workspace, obstacles, agents and their parameters.
+// Implements the problem definition of "LF: Online Multi-Robot Path Planning Meets Optimal
+// Trajectory Control" (Shankar, Okumura, Prorok), section "Problem Definition".
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace octomap {
+class OcTree;
+}
+
+namespace lf::planner {
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+using Path = std::vector<Vec3>;
+
+// An axis-aligned box; planar when min.z() == max.z(), then agents move in that plane and the
+// "sphere inside W" constraint applies to x and y only.
+struct Workspace {
+  Vec3 min = Vec3::Zero();
+  Vec3 max = Vec3::Zero();
+  bool planar() const { return min.z() == max.z(); }
+};
+
+struct SphereObstacle {
+  Vec3 center;
+  double radius = 0;
+};
+
+// A vertical cylinder (axis along z) from z_min to z_max.
+struct CylinderObstacle {
+  Vec2 center;
+  double radius = 0;
+  double z_min = 0;
+  double z_max = 0;
+};
+
+struct BoxObstacle {
+  Vec3 min;
+  Vec3 max;
+};
+
+using Obstacle = std::variant<SphereObstacle, CylinderObstacle, BoxObstacle>;
+
+struct AgentTask {
+  std::string id;
+  Vec3 start;
+  Vec3 goal;
+};
+
+struct Instance {
+  Workspace workspace;
+  std::vector<Obstacle> obstacles;
+  // Optional static map; its occupied leaves are obstacles. Shared because maps are large and
+  // read-only: many planners may use one map at once.
+  std::shared_ptr<const octomap::OcTree> octomap;
+  double agent_radius = 0;
+  double target_radius = 0;
+  double travel_distance = 0;
+  std::vector<AgentTask> agents;
+};
+
+}  // namespace lf::planner

@@ -1,0 +1,35 @@
+#include "planner/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lf::planner {
+
+int path_cost(const Path& path) {
+  int last = static_cast<int>(path.size()) - 1;
+  while (last > 0 && path[last - 1] == path.back()) --last;
+  return std::max(last, 0);
+}
+
+int sum_of_costs(const std::vector<Path>& paths) {
+  int total = 0;
+  for (const auto& path : paths) total += path_cost(path);
+  return total;
+}
+
+int makespan(const std::vector<Path>& paths) {
+  int longest = 0;
+  for (const auto& path : paths) longest = std::max(longest, static_cast<int>(path.size()) - 1);
+  return longest;
+}
+
+int sum_of_costs_lower_bound(const Instance& instance) {
+  int total = 0;
+  for (const auto& agent : instance.agents) {
+    const double gap = (agent.goal - agent.start).norm() - instance.target_radius;
+    if (gap > 0) total += static_cast<int>(std::ceil(gap / instance.travel_distance - 1e-9));
+  }
+  return total;
+}
+
+}  // namespace lf::planner

@@ -1,0 +1,18 @@
+// Solution metrics: sum of costs, makespan and the sum-of-costs lower bound used by benchmarks.
+// Costs count steps of length at most travel_distance, as in LF's problem definition.
+#pragma once
+
+#include <vector>
+
+#include "planner/instance.hpp"
+
+namespace lf::planner {
+
+// Steps until the agent last moves: the path's length less its trailing repeats of the final point.
+int path_cost(const Path& path);
+int sum_of_costs(const std::vector<Path>& paths);
+int makespan(const std::vector<Path>& paths);
+// Sum over agents of ceil((|start - goal| - r_t) / d), never negative.
+int sum_of_costs_lower_bound(const Instance& instance);
+
+}  // namespace lf::planner

@@ -1,0 +1,42 @@
+// The planner's entry point: continuous-space LaCAM with PIBT as the configuration generator.
+// Implements LF's section "LaCAM in Continuous Spaces" (Shankar, Okumura, Prorok).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/instance.hpp"
+
+namespace lf::planner {
+
+enum class PlanStatus {
+  solved,    // paths satisfy every constraint of the problem definition
+  timeout,   // no solution before the deadline
+  invalid,   // the instance cannot be solved as given (message says why, naming the agent)
+};
+
+struct PlannerOptions {
+  std::uint64_t seed = 0;
+  std::chrono::milliseconds time_limit{1000};
+  // Lattice spacing of the coarse roadmap in metres; 0 picks one from the instance.
+  double roadmap_spacing = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::timeout;
+  std::string message;              // why it is invalid, or empty
+  std::vector<Path> paths;          // one per agent, in instance order, all of one length
+  double time_to_first_ms = 0;      // from the call to the first solution (preprocessing included)
+  double elapsed_ms = 0;            // the whole call
+  double preprocess_ms = 0;         // clearance field, roadmap and cost-to-go
+  std::size_t high_level_nodes = 0;
+  std::size_t low_level_nodes = 0;
+};
+
+// Re-entrant: each call owns all of its state, so calls may run concurrently; deterministic for
+// a given seed (up to where the deadline cuts the search).
+PlanResult plan(const Instance& instance, const PlannerOptions& options);
+
+}  // namespace lf::planner

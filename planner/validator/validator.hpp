@@ -1,0 +1,53 @@
+// An independent checker of instances and solutions against LF's problem definition.
+// Shares no geometry code with the planner: primitives analytically, OctoMap through FCL.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/instance.hpp"
+
+namespace lf::planner {
+
+struct Violation {
+  std::string agent;   // agent id ("" for instance-wide problems)
+  int step = -1;       // path index where it happens, -1 when not tied to a step
+  std::string what;    // one human-readable sentence naming field/agent
+};
+
+struct ValidationReport {
+  std::vector<Violation> violations;
+  bool ok() const { return violations.empty(); }
+  std::string summary() const;  // first few violations, one per line
+};
+
+// Static obstacles (primitives and the optional OctoMap) of one instance, for exact queries.
+class StaticGeometry {
+ public:
+  explicit StaticGeometry(const Instance& instance);
+  ~StaticGeometry();
+  StaticGeometry(StaticGeometry&&) noexcept;
+  StaticGeometry& operator=(StaticGeometry&&) noexcept;
+
+  // True when a sphere of `radius` swept along segment a-b touches no obstacle (distance >= radius).
+  bool segment_clear(const Vec3& a, const Vec3& b, double radius) const;
+  bool point_clear(const Vec3& p, double radius) const { return segment_clear(p, p, radius); }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Instance problems that make it unsolvable as given: non-finite or non-positive parameters,
+// starts/goals outside the workspace or within r of an obstacle, two starts or two goals closer
+// than 2r, duplicate ids. Each violation names the agent or field.
+ValidationReport validate_instance(const Instance& instance);
+
+// Checks paths exactly: one per agent in order, equal lengths, p^0 = start, |p^T - goal| <= r_t,
+// steps <= d, swept clearance >= r from obstacles, sphere inside W (x, y only when planar, where z
+// must equal the plane), and the continuous pairwise distance >= 2r over every synchronous step.
+ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths);
+
+}  // namespace lf::planner
