@@ -1,5 +1,127 @@
 #include "planner/planner.hpp"
-// placeholder until the search lands
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "planner/clearance_field.hpp"
+#include "planner/cost_to_go.hpp"
+#include "planner/lacam.hpp"
+#include "planner/motion_primitives.hpp"
+#include "planner/roadmap.hpp"
+
 namespace lf::planner {
-PlanResult plan(const Instance&, const PlannerOptions&) { return {}; }
+
+namespace {
+
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string describe(const Vec3& p) {
+  std::ostringstream out;
+  out << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";
+  return out.str();
+}
+
+bool finite_positive(double value) { return std::isfinite(value) && value > 0; }
+
+// Problems the search cannot get past, named by agent; the validator checks the same rules
+// independently for files, but library callers (the server) rely on these.
+std::optional<std::string> check_parameters(const Instance& instance) {
+  if (!finite_positive(instance.agent_radius)) return "agent_radius must be positive and finite";
+  if (!finite_positive(instance.target_radius)) return "target_radius must be positive and finite";
+  if (!finite_positive(instance.travel_distance))
+    return "travel_distance must be positive and finite";
+  if (!instance.workspace.min.allFinite() || !instance.workspace.max.allFinite() ||
+      (instance.workspace.min.array() > instance.workspace.max.array()).any())
+    return "workspace: min must not exceed max";
+  return std::nullopt;
+}
+
+std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field) {
+  const double separation = 2 * instance.agent_radius;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const auto& agent = instance.agents[i];
+    if (!field.position_valid(agent.start))
+      return "agent " + agent.id + ": start " + describe(agent.start) +
+             " is outside the workspace or within agent_radius of an obstacle";
+    if (!field.position_valid(agent.goal))
+      return "agent " + agent.id + ": goal " + describe(agent.goal) +
+             " is outside the workspace or within agent_radius of an obstacle";
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& other = instance.agents[j];
+      if ((agent.start - other.start).norm() < separation)
+        return "agents " + other.id + " and " + agent.id + ": starts closer than 2 * agent_radius";
+      if ((agent.goal - other.goal).norm() < separation)
+        return "agents " + other.id + " and " + agent.id + ": goals closer than 2 * agent_radius";
+    }
+  }
+  return std::nullopt;
+}
+
+PlanResult invalid(std::string message, Clock::time_point start) {
+  PlanResult result;
+  result.status = PlanStatus::invalid;
+  result.message = std::move(message);
+  result.elapsed_ms = milliseconds_since(start);
+  return result;
+}
+
+std::vector<Path> to_paths(const std::vector<std::vector<Vec3>>& configs, std::size_t agents) {
+  std::vector<Path> paths(agents);
+  for (std::size_t i = 0; i < agents; ++i) {
+    paths[i].reserve(configs.size());
+    for (const auto& config : configs) paths[i].push_back(config[i]);
+  }
+  return paths;
+}
+
+}  // namespace
+
+PlanResult plan(const Instance& instance, const PlannerOptions& options) {
+  const auto start = Clock::now();
+  const auto deadline = start + options.time_limit;
+  if (auto problem = check_parameters(instance)) return invalid(*problem, start);
+  if (instance.agents.empty()) {
+    PlanResult result;
+    result.status = PlanStatus::solved;
+    return result;
+  }
+
+  const ClearanceField field(instance);
+  if (auto problem = check_positions(instance, field)) return invalid(*problem, start);
+  const double spacing =
+      options.roadmap_spacing > 0 ? options.roadmap_spacing : default_roadmap_spacing(instance);
+  const Roadmap roadmap(field, instance.workspace, spacing);
+  const MotionPrimitives primitives(roadmap, field, instance.travel_distance);
+  std::vector<CostToGo> costs_to_go;
+  costs_to_go.reserve(instance.agents.size());
+  for (const auto& agent : instance.agents) {
+    costs_to_go.emplace_back(roadmap, field, agent.goal);
+    const double estimate = primitives.estimate(costs_to_go.back(), agent.start);
+    if (!std::isfinite(estimate))
+      return invalid("agent " + agent.id + ": goal " + describe(agent.goal) +
+                         " cannot be reached from its start through free space",
+                     start);
+    if (Clock::now() >= deadline) break;
+  }
+  PlanResult result;
+  result.preprocess_ms = milliseconds_since(start);
+
+  const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
+  Lacam search(instance, primitives, costs_to_go, options.seed, duplicate_cell);
+  if (costs_to_go.size() == instance.agents.size()) {
+    if (auto configs = search.solve(deadline)) {
+      result.status = PlanStatus::solved;
+      result.paths = to_paths(*configs, instance.agents.size());
+      result.time_to_first_ms = milliseconds_since(start);
+    }
+  }
+  result.high_level_nodes = search.stats().high_level_nodes;
+  result.low_level_nodes = search.stats().low_level_nodes;
+  result.elapsed_ms = milliseconds_since(start);
+  return result;
+}
+
 }  // namespace lf::planner

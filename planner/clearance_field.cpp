@@ -1,0 +1,110 @@
+#include "planner/clearance_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lf::planner {
+
+namespace {
+
+// Fine enough that most motions are settled by one lookup, coarse enough to build in about a
+// millisecond: half the smaller of r and d, and never more than about 4 million nodes.
+double field_spacing(const Instance& instance) {
+  const Vec3 extent = instance.workspace.max - instance.workspace.min;
+  double spacing = std::max(0.02, std::min(instance.agent_radius, instance.travel_distance) / 2);
+  const double volume = extent.x() * extent.y() * std::max(extent.z(), spacing);
+  constexpr double max_nodes = 4e6;
+  return std::max(spacing, std::cbrt(volume / max_nodes));
+}
+
+double clearance_cap(const Instance& instance) {
+  // The largest clearance any check asks about: r plus half a step, plus the field's rounding.
+  return instance.agent_radius + instance.travel_distance + 2 * field_spacing(instance);
+}
+
+int node_count(double extent, double spacing) {
+  return std::max(1, static_cast<int>(std::ceil(extent / spacing)) + 1);
+}
+
+}  // namespace
+
+ClearanceField::ClearanceField(const Instance& instance)
+    : radius_(instance.agent_radius),
+      planar_(instance.workspace.planar()),
+      lower_(instance.workspace.min.array() + instance.agent_radius),
+      upper_(instance.workspace.max.array() - instance.agent_radius),
+      origin_(instance.workspace.min),
+      spacing_(field_spacing(instance)),
+      exact_(instance, clearance_cap(instance)) {
+  const Vec3 extent = instance.workspace.max - instance.workspace.min;
+  nx_ = node_count(extent.x(), spacing_);
+  ny_ = node_count(extent.y(), spacing_);
+  nz_ = planar_ ? 1 : node_count(extent.z(), spacing_);
+  lower_bounds_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_,
+                       static_cast<float>(exact_.cap()));
+  for (std::size_t i = 0; i < exact_.bounds().size(); ++i) fill_near(exact_.bounds()[i], instance, i);
+}
+
+void ClearanceField::fill_near(const ObstacleDistance::Bounds& bounds, const Instance& instance,
+                               std::size_t obstacle) {
+  const double reach = exact_.cap() + spacing_;
+  auto first = [&](double v, int axis) {
+    return std::max(0, static_cast<int>(std::floor((v - reach - origin_[axis]) / spacing_)));
+  };
+  auto last = [&](double v, int axis, int count) {
+    return std::min(count - 1, static_cast<int>(std::ceil((v + reach - origin_[axis]) / spacing_)));
+  };
+  const int z0 = planar_ ? 0 : first(bounds.min.z(), 2);
+  const int z1 = planar_ ? 0 : last(bounds.max.z(), 2, nz_);
+  // Obstacles are numbered primitives first, then map leaves, matching ObstacleDistance::bounds().
+  const bool primitive = obstacle < instance.obstacles.size();
+  const BoxObstacle leaf{bounds.min, bounds.max};
+  for (int iz = z0; iz <= z1; ++iz) {
+    for (int iy = first(bounds.min.y(), 1); iy <= last(bounds.max.y(), 1, ny_); ++iy) {
+      for (int ix = first(bounds.min.x(), 0); ix <= last(bounds.max.x(), 0, nx_); ++ix) {
+        const Vec3 node = origin_ + spacing_ * Vec3(ix, iy, iz);
+        const double distance =
+            primitive ? std::visit([&](const auto& s) { return distance_to(s, node); },
+                                   instance.obstacles[obstacle])
+                      : distance_to(leaf, node);
+        float& stored = lower_bounds_[node_index(ix, iy, iz)];
+        // Rounded down to float so the stored value never exceeds the true distance.
+        stored = std::min(stored, std::nextafter(static_cast<float>(distance), 0.0f));
+      }
+    }
+  }
+}
+
+bool ClearanceField::inside_workspace(const Vec3& p) const {
+  if (planar_) {
+    return p.x() >= lower_.x() && p.x() <= upper_.x() && p.y() >= lower_.y() &&
+           p.y() <= upper_.y() && p.z() == origin_.z();
+  }
+  return (p.array() >= lower_.array()).all() && (p.array() <= upper_.array()).all();
+}
+
+double ClearanceField::clearance_lower_bound(const Vec3& p) const {
+  const Vec3 scaled = (p - origin_) / spacing_;
+  const int ix = std::clamp(static_cast<int>(std::lround(scaled.x())), 0, nx_ - 1);
+  const int iy = std::clamp(static_cast<int>(std::lround(scaled.y())), 0, ny_ - 1);
+  const int iz = std::clamp(static_cast<int>(std::lround(scaled.z())), 0, nz_ - 1);
+  const Vec3 node = origin_ + spacing_ * Vec3(ix, iy, iz);
+  // The distance function is 1-Lipschitz: moving from the node to p loses at most |p - node|.
+  return lower_bounds_[node_index(ix, iy, iz)] - (p - node).norm();
+}
+
+bool ClearanceField::segment_clear(const Vec3& a, const Vec3& b, int depth) const {
+  const Vec3 middle = (a + b) / 2;
+  const double half = (b - a).norm() / 2;
+  // Every point of the segment lies within `half` of its middle.
+  if (clearance_lower_bound(middle) - half >= radius_) return true;
+  const double clearance = exact_clearance(middle);
+  if (clearance < radius_) return false;
+  if (clearance - half >= radius_) return true;
+  constexpr double kGrazing = 1e-4;
+  constexpr int kMaxDepth = 24;
+  if (half < kGrazing || depth >= kMaxDepth) return false;  // too close to call: reject
+  return segment_clear(a, middle, depth + 1) && segment_clear(middle, b, depth + 1);
+}
+
+}  // namespace lf::planner

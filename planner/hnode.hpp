@@ -1,0 +1,36 @@
+// A high-level search node of LaCAM: one configuration, its PIBT priorities, and the queue of
+// low-level constraint nodes still to try from it. Okumura, "LaCAM", AAAI 2023.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "planner/lnode.hpp"
+
+namespace lf::planner {
+
+// Positions rounded to a cell of a given size: configurations whose agents share cells count as
+// duplicates, since continuous configurations never repeat exactly.
+struct ConfigKey {
+  std::vector<std::int32_t> cells;
+  std::size_t hash = 0;
+  bool operator==(const ConfigKey& other) const { return cells == other.cells; }
+};
+
+struct ConfigKeyHash {
+  std::size_t operator()(const ConfigKey& key) const { return key.hash; }
+};
+
+ConfigKey make_config_key(const std::vector<Vec3>& config, double cell_size);
+
+struct HNode {
+  std::vector<Vec3> config;
+  const HNode* parent = nullptr;
+  int depth = 0;                   // steps from the root
+  std::vector<double> priorities;  // PIBT's: grows while an agent is away from its goal
+  std::vector<int> order;          // agents by decreasing priority
+  std::deque<LNode> search_tree;   // low-level nodes, breadth first
+};
+
+}  // namespace lf::planner

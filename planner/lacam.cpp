@@ -1,0 +1,131 @@
+#include "planner/lacam.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <numeric>
+
+namespace lf::planner {
+
+std::size_t Lacam::PositionHash::operator()(const Vec3& p) const {
+  std::size_t hash = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    hash = (hash ^ std::bit_cast<std::uint64_t>(p[axis])) * 0x9e3779b97f4a7c15ull;
+  }
+  return hash;
+}
+
+Lacam::Lacam(const Instance& instance, const MotionPrimitives& primitives,
+             std::vector<CostToGo>& costs_to_go, std::uint64_t seed, double duplicate_cell)
+    : instance_(instance),
+      primitives_(primitives),
+      costs_to_go_(costs_to_go),
+      rng_(seed),
+      duplicate_cell_(duplicate_cell),
+      agents_(static_cast<int>(instance.agents.size())),
+      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_),
+      candidate_cache_(instance.agents.size()) {}
+
+const std::vector<Candidate>& Lacam::candidates(int agent, const Vec3& position) {
+  auto& cache = candidate_cache_[agent];
+  auto found = cache.find(position);
+  if (found != cache.end()) return found->second;
+  return cache.emplace(position, primitives_.successors(costs_to_go_[agent], position))
+      .first->second;
+}
+
+bool Lacam::at_goal(int agent, const Vec3& position) const {
+  return (position - instance_.agents[agent].goal).norm() <= instance_.target_radius;
+}
+
+bool Lacam::all_at_goals(const std::vector<Vec3>& config) const {
+  for (int i = 0; i < agents_; ++i) {
+    if (!at_goal(i, config[i])) return false;
+  }
+  return true;
+}
+
+HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
+  auto node = std::make_unique<HNode>();
+  node->parent = parent;
+  node->depth = parent ? parent->depth + 1 : 0;
+  node->priorities.resize(agents_);
+  for (int i = 0; i < agents_; ++i) {
+    if (!parent) {
+      // Initial ties broken by distance to go, scaled into [0, 1).
+      const double remaining = (instance_.agents[i].goal - config[i]).norm();
+      node->priorities[i] = remaining / (1.0 + remaining);
+    } else if (at_goal(i, config[i])) {
+      node->priorities[i] = parent->priorities[i] - std::floor(parent->priorities[i]);
+    } else {
+      node->priorities[i] = parent->priorities[i] + 1;
+    }
+  }
+  node->order.resize(agents_);
+  std::iota(node->order.begin(), node->order.end(), 0);
+  std::stable_sort(node->order.begin(), node->order.end(), [&](int a, int b) {
+    return node->priorities[a] > node->priorities[b];
+  });
+  node->config = std::move(config);
+  node->search_tree.emplace_back();
+  nodes_.push_back(std::move(node));
+  ++stats_.high_level_nodes;
+  return nodes_.back().get();
+}
+
+void Lacam::expand_search_tree(HNode& node, const LNode& low) {
+  if (low.depth() >= static_cast<std::size_t>(agents_)) return;
+  const int agent = node.order[low.depth()];
+  std::vector<Vec3> options;
+  for (const auto& candidate : candidates(agent, node.config[agent])) {
+    options.push_back(candidate.position);
+  }
+  std::shuffle(options.begin(), options.end(), rng_);
+  for (const auto& position : options) {
+    node.search_tree.push_back(low.child(agent, position));
+    ++stats_.low_level_nodes;
+  }
+}
+
+std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point deadline) {
+  std::vector<Vec3> starts;
+  for (const auto& agent : instance_.agents) starts.push_back(agent.start);
+  HNode* root = make_node(starts, nullptr);
+  explored_.emplace(make_config_key(root->config, duplicate_cell_), root);
+  std::vector<HNode*> open{root};
+  std::vector<Vec3> next;
+  const Pibt::CandidateSource source = [&](int agent) -> const std::vector<Candidate>& {
+    return candidates(agent, open.back()->config[agent]);
+  };
+
+  while (!open.empty()) {
+    if (Clock::now() >= deadline) return std::nullopt;
+    HNode& node = *open.back();
+    if (all_at_goals(node.config)) {
+      std::vector<std::vector<Vec3>> configs;
+      for (const HNode* n = &node; n; n = n->parent) configs.push_back(n->config);
+      std::reverse(configs.begin(), configs.end());
+      return configs;
+    }
+    if (node.search_tree.empty()) {
+      open.pop_back();
+      continue;
+    }
+    const LNode low = std::move(node.search_tree.front());
+    node.search_tree.pop_front();
+    expand_search_tree(node, low);
+    if (!pibt_.generate(node.config, source, node.order, low.constraints, next)) continue;
+    ConfigKey key = make_config_key(next, duplicate_cell_);
+    auto found = explored_.find(key);
+    if (found != explored_.end()) {
+      open.push_back(found->second);  // revisit, as LaCAM does, to keep the search complete
+      continue;
+    }
+    HNode* child = make_node(next, &node);
+    explored_.emplace(std::move(key), child);
+    open.push_back(child);
+  }
+  return std::nullopt;
+}
+
+}  // namespace lf::planner

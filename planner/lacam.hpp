@@ -1,0 +1,62 @@
+// LaCAM's high-level search: depth-first over configurations, generating one successor at a time
+// with PIBT under lazily expanded constraints. Okumura, "LaCAM", AAAI 2023; in continuous space as
+// in LF's section "Search with Rotational Motion Primitives".
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+#include "planner/hnode.hpp"
+#include "planner/motion_primitives.hpp"
+#include "planner/pibt.hpp"
+
+namespace lf::planner {
+
+using Clock = std::chrono::steady_clock;
+
+struct LacamStats {
+  std::size_t high_level_nodes = 0;
+  std::size_t low_level_nodes = 0;
+};
+
+class Lacam {
+ public:
+  Lacam(const Instance& instance, const MotionPrimitives& primitives,
+        std::vector<CostToGo>& costs_to_go, std::uint64_t seed, double duplicate_cell);
+
+  // Configurations from the starts to one where every agent is within r_t of its goal, or nothing
+  // when the deadline passes first (or the reachable space is exhausted).
+  std::optional<std::vector<std::vector<Vec3>>> solve(Clock::time_point deadline);
+  const LacamStats& stats() const { return stats_; }
+
+ private:
+  struct PositionHash {
+    std::size_t operator()(const Vec3& p) const;
+  };
+  using CandidateCache = std::unordered_map<Vec3, std::vector<Candidate>, PositionHash>;
+
+  const std::vector<Candidate>& candidates(int agent, const Vec3& position);
+  HNode* make_node(std::vector<Vec3> config, const HNode* parent);
+  bool at_goal(int agent, const Vec3& position) const;
+  bool all_at_goals(const std::vector<Vec3>& config) const;
+  void expand_search_tree(HNode& node, const LNode& low);
+
+  const Instance& instance_;
+  const MotionPrimitives& primitives_;
+  std::vector<CostToGo>& costs_to_go_;
+  std::mt19937_64 rng_;
+  double duplicate_cell_;
+  int agents_;
+  Pibt pibt_;
+  std::vector<CandidateCache> candidate_cache_;  // per agent, by exact position
+  std::vector<std::unique_ptr<HNode>> nodes_;
+  std::unordered_map<ConfigKey, HNode*, ConfigKeyHash> explored_;
+  LacamStats stats_;
+};
+
+}  // namespace lf::planner

@@ -1,0 +1,107 @@
+#include "planner/motion_primitives.hpp"
+
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace lf::planner {
+
+MotionPrimitives::MotionPrimitives(const Roadmap& roadmap, const ClearanceField& field,
+                                   double travel_distance)
+    : roadmap_(roadmap), field_(field), step_(travel_distance) {}
+
+void MotionPrimitives::gather(CostToGo& cost_to_go, const Vec3& p, double radius,
+                              std::vector<Nearby>& out) const {
+  out.clear();
+  roadmap_.index().for_each_within(p, radius, [&](std::uint32_t v, double) {
+    const float cost = cost_to_go.at(v);
+    if (cost != CostToGo::kUnreachable) out.push_back({roadmap_.vertex(v), cost});
+  });
+  // The goal is a vertex of the agent's own roadmap, at cost zero.
+  if ((cost_to_go.goal() - p).norm() < radius) out.push_back({cost_to_go.goal(), 0.0f});
+}
+
+Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec3& p,
+                                    double radius, const Vec3& goal, bool planar) {
+  // The paper's formula: norm(sum (phi(v) - mean phi) (v - p)) points uphill; we step downhill.
+  double mean = 0;
+  int count = 0;
+  for (const auto& n : nearby) {
+    if ((n.position - p).norm() < radius) mean += n.cost, ++count;
+  }
+  Vec3 uphill = Vec3::Zero();
+  if (count > 0) {
+    mean /= count;
+    for (const auto& n : nearby) {
+      if ((n.position - p).norm() < radius) uphill += (n.cost - mean) * (n.position - p);
+    }
+  }
+  if (planar) uphill.z() = 0;
+  if (uphill.norm() > 1e-9) return -uphill.normalized();
+  Vec3 toward_goal = goal - p;
+  if (planar) toward_goal.z() = 0;
+  if (toward_goal.norm() > 1e-9) return toward_goal.normalized();
+  return Vec3::UnitX();
+}
+
+double MotionPrimitives::estimate_from(const std::vector<Nearby>& nearby, const Vec3& q,
+                                       double radius) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& n : nearby) {
+    const double distance = (n.position - q).norm();
+    if (distance < radius) best = std::min(best, n.cost + distance);
+  }
+  return best;
+}
+
+double MotionPrimitives::estimate(CostToGo& cost_to_go, const Vec3& p) const {
+  std::vector<Nearby> nearby;
+  gather(cost_to_go, p, cost_to_go.neighbourhood_radius(), nearby);
+  return estimate_from(nearby, p, cost_to_go.neighbourhood_radius());
+}
+
+Vec3 MotionPrimitives::descent(CostToGo& cost_to_go, const Vec3& p) const {
+  std::vector<Nearby> nearby;
+  gather(cost_to_go, p, cost_to_go.neighbourhood_radius(), nearby);
+  return descent_from(nearby, p, cost_to_go.neighbourhood_radius(), cost_to_go.goal(),
+                      field_.planar());
+}
+
+std::vector<Candidate> MotionPrimitives::successors(CostToGo& cost_to_go, const Vec3& p) const {
+  const double radius = cost_to_go.neighbourhood_radius();
+  std::vector<Nearby> nearby;
+  // One search covers N(q) for every candidate q, which lies within d of p.
+  gather(cost_to_go, p, radius + step_, nearby);
+  const bool planar = field_.planar();
+  const Vec3 forward = descent_from(nearby, p, radius, cost_to_go.goal(), planar);
+  // R maps e_x onto the descent; e_y stays horizontal so +-z keeps meaning up and down.
+  Vec3 side = Vec3::UnitZ().cross(forward);
+  if (side.norm() < 1e-6) side = Vec3::UnitY();
+  side.normalize();
+  const Vec3 up = forward.cross(side);
+
+  std::vector<Vec3> positions{p};
+  const std::array<Vec3, 3> axes{forward, side, up};
+  for (int axis = 0; axis < (planar ? 2 : 3); ++axis) {
+    positions.push_back(p + step_ * axes[axis]);
+    positions.push_back(p - step_ * axes[axis]);
+  }
+  const double to_goal = (cost_to_go.goal() - p).norm();
+  if (to_goal > 0 && to_goal <= step_) positions.push_back(cost_to_go.goal());
+
+  std::vector<Candidate> result;
+  result.reserve(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec3& q = positions[i];
+    if (i > 0 && !field_.motion_valid(p, q)) continue;  // staying is always valid
+    result.push_back({q, estimate_from(nearby, q, radius)});
+  }
+  std::stable_sort(result.begin(), result.end(), [](const Candidate& a, const Candidate& b) {
+    return a.cost_to_go < b.cost_to_go;
+  });
+  return result;
+}
+
+}  // namespace lf::planner

@@ -1,0 +1,44 @@
+// Rotational motion primitives: successors p + d * R(descent) * e, e in {+-x, +-y, +-z, stay},
+// plus the goal itself when within d; LF's section "Search with Rotational Motion Primitives".
+#pragma once
+
+#include <vector>
+
+#include "planner/clearance_field.hpp"
+#include "planner/cost_to_go.hpp"
+#include "planner/roadmap.hpp"
+
+namespace lf::planner {
+
+struct Candidate {
+  Vec3 position;
+  double cost_to_go;  // estimated remaining distance, used to rank candidates
+};
+
+class MotionPrimitives {
+ public:
+  MotionPrimitives(const Roadmap& roadmap, const ClearanceField& field, double travel_distance);
+
+  // Valid successors of p (stay included), best first. Deterministic.
+  std::vector<Candidate> successors(CostToGo& cost_to_go, const Vec3& p) const;
+  // The estimated cost-to-go at p: min over nearby vertices of phi(v) + |p - v|.
+  double estimate(CostToGo& cost_to_go, const Vec3& p) const;
+  // Unit direction of steepest descent of phi at p (toward the goal when the roadmap is silent).
+  Vec3 descent(CostToGo& cost_to_go, const Vec3& p) const;
+
+ private:
+  struct Nearby {
+    Vec3 position;
+    float cost;
+  };
+  void gather(CostToGo& cost_to_go, const Vec3& p, double radius, std::vector<Nearby>& out) const;
+  static Vec3 descent_from(const std::vector<Nearby>& nearby, const Vec3& p, double radius,
+                           const Vec3& goal, bool planar);
+  static double estimate_from(const std::vector<Nearby>& nearby, const Vec3& q, double radius);
+
+  const Roadmap& roadmap_;
+  const ClearanceField& field_;
+  double step_;
+};
+
+}  // namespace lf::planner

@@ -1,0 +1,79 @@
+#include "planner/obstacle_distance.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lf::planner {
+
+double distance_to(const SphereObstacle& sphere, const Vec3& p) {
+  return std::max(0.0, (p - sphere.center).norm() - sphere.radius);
+}
+
+double distance_to(const CylinderObstacle& cylinder, const Vec3& p) {
+  const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
+  const double axial = std::max({0.0, cylinder.z_min - p.z(), p.z() - cylinder.z_max});
+  return std::hypot(radial, axial);
+}
+
+double distance_to(const BoxObstacle& box, const Vec3& p) {
+  return (box.min - p).cwiseMax(p - box.max).cwiseMax(0.0).norm();
+}
+
+namespace {
+
+ObstacleDistance::Bounds bounds_of(const Obstacle& obstacle) {
+  struct Visitor {
+    ObstacleDistance::Bounds operator()(const SphereObstacle& s) const {
+      return {s.center.array() - s.radius, s.center.array() + s.radius};
+    }
+    ObstacleDistance::Bounds operator()(const CylinderObstacle& c) const {
+      return {Vec3(c.center.x() - c.radius, c.center.y() - c.radius, c.z_min),
+              Vec3(c.center.x() + c.radius, c.center.y() + c.radius, c.z_max)};
+    }
+    ObstacleDistance::Bounds operator()(const BoxObstacle& b) const { return {b.min, b.max}; }
+  };
+  return std::visit(Visitor{}, obstacle);
+}
+
+}  // namespace
+
+ObstacleDistance::ObstacleDistance(const Instance& instance, double cap)
+    : primitives_(instance.obstacles), cap_(cap) {
+  for (const auto& obstacle : primitives_) bounds_.push_back(bounds_of(obstacle));
+  if (!instance.octomap) return;
+  std::vector<Vec3> centres;
+  const auto& tree = *instance.octomap;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double half = it.getSize() / 2;
+    const Vec3 centre(it.getX(), it.getY(), it.getZ());
+    leaves_.push_back({centre.array() - half, centre.array() + half});
+    bounds_.push_back({leaves_.back().min, leaves_.back().max});
+    centres.push_back(centre);
+    leaf_half_diagonal_ = std::max(leaf_half_diagonal_, half * std::sqrt(3.0));
+  }
+  if (!centres.empty()) leaf_centres_ = std::make_unique<PointIndex>(std::move(centres));
+}
+
+double ObstacleDistance::operator()(const Vec3& p) const {
+  double best = cap_;
+  for (const auto& obstacle : primitives_) {
+    best = std::min(best, std::visit([&](const auto& shape) { return distance_to(shape, p); },
+                                     obstacle));
+  }
+  if (leaf_centres_) best = std::min(best, map_distance(p));
+  return best;
+}
+
+double ObstacleDistance::map_distance(const Vec3& p) const {
+  // Any leaf closer than cap has its centre within cap plus its half diagonal.
+  double best = cap_;
+  leaf_centres_->for_each_within(p, cap_ + leaf_half_diagonal_, [&](std::uint32_t i, double) {
+    best = std::min(best, distance_to(leaves_[i], p));
+  });
+  return best;
+}
+
+}  // namespace lf::planner

@@ -1,0 +1,44 @@
+// Exact distance from a point to the static obstacles: analytic primitives plus OctoMap leaves.
+// The planner's ground truth for clearance; the field in clearance_field.hpp bounds it cheaply.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "planner/instance.hpp"
+#include "planner/point_index.hpp"
+
+namespace lf::planner {
+
+double distance_to(const SphereObstacle& sphere, const Vec3& p);
+double distance_to(const CylinderObstacle& cylinder, const Vec3& p);
+double distance_to(const BoxObstacle& box, const Vec3& p);
+
+class ObstacleDistance {
+ public:
+  // `cap` bounds every answer: distances beyond it are reported as `cap`, which keeps map queries
+  // local. Choose it above the largest clearance any check needs.
+  ObstacleDistance(const Instance& instance, double cap);
+
+  double cap() const { return cap_; }
+  // Distance from p to the nearest obstacle solid (0 inside one), at most cap().
+  double operator()(const Vec3& p) const;
+  // Axis-aligned bounds of every obstacle, so a field updates only the cells near each one.
+  struct Bounds {
+    Vec3 min;
+    Vec3 max;
+  };
+  const std::vector<Bounds>& bounds() const { return bounds_; }
+
+ private:
+  double map_distance(const Vec3& p) const;
+
+  std::vector<Obstacle> primitives_;
+  std::vector<BoxObstacle> leaves_;       // occupied OctoMap leaves as cubes
+  std::unique_ptr<PointIndex> leaf_centres_;
+  double leaf_half_diagonal_ = 0;         // of the largest leaf, to widen radius queries
+  double cap_;
+  std::vector<Bounds> bounds_;
+};
+
+}  // namespace lf::planner

@@ -1,0 +1,61 @@
+// PIBT (Okumura et al., "Priority Inheritance with Backtracking", AIJ 2022) in continuous space:
+// the configuration generator of LaCAM. Agent-agent checks are exact swept-sphere distances,
+// found through a spatial hash of the current positions.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "planner/motion_primitives.hpp"
+
+namespace lf::planner {
+
+class Pibt {
+ public:
+  // candidates(i) are agent i's valid successors from its current position, best first.
+  using CandidateSource = std::function<const std::vector<Candidate>&(int)>;
+  struct Constraint {
+    int agent;
+    Vec3 position;
+  };
+
+  Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents);
+
+  // Fills `to` with a configuration reachable from `from` in one synchronous step without
+  // agent-agent collisions, honouring the constraints. Agents are served in `order`.
+  // Returns false when the constraints cannot be met.
+  bool generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
+                const std::vector<int>& order, const std::vector<Constraint>& constraints,
+                std::vector<Vec3>& to);
+
+ private:
+  bool plan_agent(int agent);
+  bool make_room_for(int agent);
+  bool conflicts_with_decided(int agent, const Vec3& target) const;
+  void decide(int agent, const Vec3& target);
+  void undo_to(std::size_t mark);
+  void index_positions();
+  template <class Visit>
+  void for_each_near(int agent, Visit&& visit) const;
+
+  const Workspace workspace_;
+  const double min_distance2_;  // (2r)^2, slightly widened against rounding
+  const double cell_size_;
+  std::array<int, 3> cells_{};
+  int agents_;
+
+  // Per-call state; reused across calls to avoid allocations.
+  const std::vector<Vec3>* from_ = nullptr;
+  const CandidateSource* candidates_ = nullptr;
+  std::vector<Vec3>* to_ = nullptr;
+  std::vector<bool> decided_;
+  std::vector<int> decision_log_;
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<int> cell_agents_;
+  std::vector<std::uint32_t> cell_of_;
+  std::size_t budget_ = 0;
+};
+
+}  // namespace lf::planner
