@@ -30,6 +30,7 @@ int node_count(double extent, double spacing) {
 
 ClearanceField::ClearanceField(const Instance& instance)
     : radius_(instance.agent_radius),
+      endpoint_margin_(std::min(0.01, 0.05 * instance.agent_radius)),
       planar_(instance.workspace.planar()),
       lower_(instance.workspace.min.array() + instance.agent_radius),
       upper_(instance.workspace.max.array() - instance.agent_radius),
@@ -91,6 +92,17 @@ double ClearanceField::clearance_lower_bound(const Vec3& p) const {
   const Vec3 node = origin_ + spacing_ * Vec3(ix, iy, iz);
   // The distance function is 1-Lipschitz: moving from the node to p loses at most |p - node|.
   return lower_bounds_[node_index(ix, iy, iz)] - (p - node).norm();
+}
+
+Vec3 ClearanceField::clearance_gradient(const Vec3& p) const {
+  const double eps = spacing_ / 8;
+  Vec3 gradient = Vec3::Zero();
+  for (int axis = 0; axis < (planar_ ? 2 : 3); ++axis) {
+    const Vec3 offset = eps * Vec3::Unit(axis);
+    gradient[axis] = exact_clearance(p + offset) - exact_clearance(p - offset);
+  }
+  const double norm = gradient.norm();
+  return norm > 1e-12 ? Vec3(gradient / norm) : Vec3::Zero();
 }
 
 bool ClearanceField::segment_clear(const Vec3& a, const Vec3& b, int depth) const {

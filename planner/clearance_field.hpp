@@ -17,6 +17,15 @@ class ClearanceField {
   bool planar() const { return planar_; }
   // The agent's sphere at p lies inside the workspace (x, y only when planar, where z is fixed).
   bool inside_workspace(const Vec3& p) const;
+  // The nearest point whose sphere lies inside the workspace (a projection, so never farther
+  // from any valid point than p was).
+  Vec3 clamp_to_workspace(const Vec3& p) const {
+    Vec3 q = p.cwiseMax(lower_).cwiseMin(upper_);
+    if (planar_) q.z() = origin_.z();
+    return q;
+  }
+  // Unit direction in which the clearance grows fastest at p (zero inside an obstacle).
+  Vec3 clearance_gradient(const Vec3& p) const;
   // Exact distance from p to the nearest obstacle, capped above the largest needed clearance.
   double exact_clearance(const Vec3& p) const { return exact_(p); }
   // Lower bound of the clearance at p from the grid alone.
@@ -25,13 +34,21 @@ class ClearanceField {
     return inside_workspace(p) && exact_clearance(p) >= radius_;
   }
   // The sphere swept from a to b keeps clearance >= r (a is assumed valid; b is checked fully).
-  // Conservative only where the segment grazes an obstacle to within 1e-4 m.
-  bool motion_valid(const Vec3& a, const Vec3& b) const {
-    return inside_workspace(b) && segment_clear(a, b, 0);
+  // Conservative only where the segment grazes an obstacle to within 1e-4 m. Unless b is a fixed
+  // target (a goal), b must also clear by a small margin: from a point at exactly r almost every
+  // motion grazes, so such points would trap an agent.
+  bool motion_valid(const Vec3& a, const Vec3& b, bool fixed_target = false) const {
+    return inside_workspace(b) && (fixed_target || clears_with_margin(b)) &&
+           segment_clear(a, b, 0);
   }
+  double endpoint_margin() const { return endpoint_margin_; }
 
  private:
   bool segment_clear(const Vec3& a, const Vec3& b, int depth) const;
+  bool clears_with_margin(const Vec3& p) const {
+    const double needed = radius_ + endpoint_margin_;
+    return clearance_lower_bound(p) >= needed || exact_clearance(p) >= needed;
+  }
   void fill_near(const ObstacleDistance::Bounds& bounds, const Instance& instance,
                  std::size_t obstacle);
   std::size_t node_index(int ix, int iy, int iz) const {
@@ -39,6 +56,7 @@ class ClearanceField {
   }
 
   double radius_;
+  double endpoint_margin_;
   bool planar_;
   Vec3 lower_;  // workspace shrunk by the agent radius
   Vec3 upper_;

@@ -11,7 +11,7 @@ CostToGo::CostToGo(const Roadmap& roadmap, const ClearanceField& field, const Ve
   // The goal joins the roadmap through every vertex it sees nearby; widen the look if none.
   for (double reach = radius_; reach <= 4 * radius_ && !anchored_; reach *= 2) {
     roadmap.index().for_each_within(goal, reach, [&](std::uint32_t v, double dist2) {
-      if (!field.motion_valid(goal, roadmap.vertex(v))) return;
+      if (!field.motion_valid(goal, roadmap.vertex(v), true)) return;
       const auto cost = static_cast<float>(std::sqrt(dist2));
       if (cost < cost_[v]) {
         cost_[v] = cost;
@@ -20,6 +20,20 @@ CostToGo::CostToGo(const Roadmap& roadmap, const ClearanceField& field, const Ve
       }
     });
   }
+}
+
+bool CostToGo::reachable_from(const Vec3& p, const ClearanceField& field) {
+  // Through a vertex in sight of p: one seen only through an obstacle proves nothing.
+  for (double reach = radius_; reach <= 4 * radius_; reach *= 2) {
+    bool found = false;
+    roadmap_.index().for_each_within(p, reach, [&](std::uint32_t v, double) {
+      if (!found && at(v) != kUnreachable && field.motion_valid(p, roadmap_.vertex(v), true)) {
+        found = true;
+      }
+    });
+    if (found) return true;
+  }
+  return (p - goal_).norm() <= radius_ && field.motion_valid(p, goal_, true);
 }
 
 float CostToGo::at(std::uint32_t vertex) {

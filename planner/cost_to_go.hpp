@@ -24,8 +24,8 @@ class CostToGo {
   float at(std::uint32_t vertex);
   // Radius of the neighbourhood N(p, V) used for gradients and point estimates.
   double neighbourhood_radius() const { return radius_; }
-  // True when the goal has at least one roadmap vertex in sight.
-  bool anchored() const { return anchored_; }
+  // True when some vertex in sight of p leads to the goal (or the goal itself is in sight).
+  bool reachable_from(const Vec3& p, const ClearanceField& field);
 
  private:
   struct Entry {

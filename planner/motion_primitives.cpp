@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace lf::planner {
 
@@ -69,6 +70,22 @@ Vec3 MotionPrimitives::descent(CostToGo& cost_to_go, const Vec3& p) const {
                       field_.planar());
 }
 
+std::optional<Vec3> MotionPrimitives::slide(const Vec3& p, const Vec3& q) const {
+  // Agents against a wall or an obstacle slide along it instead of stopping dead: project onto the
+  // workspace, then push out of an obstacle's clearance, and keep the step within d.
+  Vec3 target = field_.clamp_to_workspace(q);
+  const double needed = field_.agent_radius() + 2 * field_.endpoint_margin();
+  const double clearance = field_.exact_clearance(target);
+  if (clearance < needed && clearance > 0) {
+    target = field_.clamp_to_workspace(target +
+                                       (needed - clearance) * field_.clearance_gradient(target));
+    const Vec3 step = target - p;
+    if (step.norm() > step_) target = p + step * (step_ / step.norm());
+  }
+  if ((target - p).norm() < 1e-9) return std::nullopt;
+  return target;
+}
+
 std::vector<Candidate> MotionPrimitives::successors(CostToGo& cost_to_go, const Vec3& p) const {
   const double radius = cost_to_go.neighbourhood_radius();
   std::vector<Nearby> nearby;
@@ -93,10 +110,19 @@ std::vector<Candidate> MotionPrimitives::successors(CostToGo& cost_to_go, const 
 
   std::vector<Candidate> result;
   result.reserve(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec3& q = positions[i];
-    if (i > 0 && !field_.motion_valid(p, q)) continue;  // staying is always valid
-    result.push_back({q, estimate_from(nearby, q, radius)});
+  const double here = estimate_from(nearby, p, radius);
+  result.push_back({p, here});  // staying is always valid
+  for (std::size_t i = 1; i < positions.size(); ++i) {
+    const bool is_goal = i + 1 == positions.size() && positions[i] == cost_to_go.goal();
+    const auto q = is_goal ? std::optional<Vec3>(positions[i]) : slide(p, positions[i]);
+    if (!q || !field_.motion_valid(p, *q, is_goal)) continue;
+    const double estimate = estimate_from(nearby, *q, radius);
+    // Never step into a pocket the roadmap cannot lead out of (unless already in one).
+    if (std::isinf(estimate) && !std::isinf(here)) continue;
+    const bool repeated = std::any_of(result.begin(), result.end(), [&](const Candidate& c) {
+      return (c.position - *q).squaredNorm() < 1e-12;
+    });
+    if (!repeated) result.push_back({*q, estimate});
   }
   std::stable_sort(result.begin(), result.end(), [](const Candidate& a, const Candidate& b) {
     return a.cost_to_go < b.cost_to_go;

@@ -2,6 +2,7 @@
 // plus the goal itself when within d; LF's section "Search with Rotational Motion Primitives".
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "planner/clearance_field.hpp"
@@ -27,6 +28,7 @@ class MotionPrimitives {
   Vec3 descent(CostToGo& cost_to_go, const Vec3& p) const;
 
  private:
+  std::optional<Vec3> slide(const Vec3& p, const Vec3& q) const;
   struct Nearby {
     Vec3 position;
     float cost;

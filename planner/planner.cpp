@@ -99,8 +99,7 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
   costs_to_go.reserve(instance.agents.size());
   for (const auto& agent : instance.agents) {
     costs_to_go.emplace_back(roadmap, field, agent.goal);
-    const double estimate = primitives.estimate(costs_to_go.back(), agent.start);
-    if (!std::isfinite(estimate))
+    if (!costs_to_go.back().reachable_from(agent.start, field))
       return invalid("agent " + agent.id + ": goal " + describe(agent.goal) +
                          " cannot be reached from its start through free space",
                      start);

@@ -120,7 +120,7 @@ Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double
                 continue;
               const std::uint32_t to = vertex_of[lattice.id(nx, ny, nz)];
               if (to == kNone || to <= from) continue;
-              if (!field.motion_valid(vertices[from], vertices[to])) continue;
+              if (!field.motion_valid(vertices[from], vertices[to], true)) continue;
               const auto length = static_cast<float>((vertices[to] - vertices[from]).norm());
               adjacency[from].push_back({to, length});
               adjacency[to].push_back({from, length});
