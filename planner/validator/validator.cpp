@@ -1,0 +1,412 @@
+// validate_instance and validate_solution: LF's problem definition checked constraint by
+// constraint, each violation worded to name the agent (or field) and the step it concerns.
+#include "planner/validator/validator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <unordered_map>
+#include <utility>
+
+#include "planner/validator/obstacle_distance.hpp"
+#include "planner/validator/tolerances.hpp"
+
+namespace lf::planner {
+namespace {
+
+using validation::kClearanceTolerance;
+using validation::kExactTolerance;
+using Violations = std::vector<Violation>;
+
+constexpr const char* kAxisNames[] = {"x", "y", "z"};
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string format(const Vec3& p) {
+  std::ostringstream out;
+  out << '(' << p.x() << ", " << p.y() << ", " << p.z() << ')';
+  return out.str();
+}
+
+// How messages refer to an agent: its id, or its index when the id is empty.
+std::string agent_name(const Instance& instance, std::size_t index) {
+  const std::string& id = instance.agents[index].id;
+  return id.empty() ? "agents[" + std::to_string(index) + "]" : "agent " + id;
+}
+
+void add(Violations& out, std::string agent, int step, std::string what) {
+  out.push_back({std::move(agent), step, std::move(what)});
+}
+
+// ---- Parameters and shapes -------------------------------------------------------------------
+
+void check_positive_finite(const char* field, double value, Violations& out) {
+  if (!(std::isfinite(value) && value > 0))
+    add(out, "", -1,
+        std::string(field) + " must be a positive finite number (got " + format(value) + ")");
+}
+
+void check_workspace(const Workspace& workspace, Violations& out) {
+  if (!workspace.min.allFinite() || !workspace.max.allFinite()) {
+    add(out, "", -1, "workspace min and max must be finite");
+    return;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    if (workspace.min[axis] > workspace.max[axis])
+      add(out, "", -1,
+          std::string("workspace.min.") + kAxisNames[axis] + " " + format(workspace.min[axis]) +
+              " is greater than workspace.max." + kAxisNames[axis] + " " +
+              format(workspace.max[axis]));
+  }
+}
+
+// The numbers every other check depends on.
+Violations parameter_violations(const Instance& instance) {
+  Violations out;
+  check_positive_finite("agent_radius", instance.agent_radius, out);
+  check_positive_finite("target_radius", instance.target_radius, out);
+  check_positive_finite("travel_distance", instance.travel_distance, out);
+  check_workspace(instance.workspace, out);
+  return out;
+}
+
+// Empty when the obstacle is a well-formed solid, else what is wrong with it.
+std::string shape_problem(const SphereObstacle& sphere) {
+  if (!sphere.center.allFinite() || !std::isfinite(sphere.radius)) return "has non-finite numbers";
+  return sphere.radius < 0 ? "radius is negative" : "";
+}
+
+std::string shape_problem(const CylinderObstacle& cylinder) {
+  if (!cylinder.center.allFinite() || !std::isfinite(cylinder.radius) ||
+      !std::isfinite(cylinder.z_min) || !std::isfinite(cylinder.z_max))
+    return "has non-finite numbers";
+  if (cylinder.radius < 0) return "radius is negative";
+  return cylinder.z_min > cylinder.z_max ? "z_min is greater than z_max" : "";
+}
+
+std::string shape_problem(const BoxObstacle& box) {
+  if (!box.min.allFinite() || !box.max.allFinite()) return "has non-finite numbers";
+  for (int axis = 0; axis < 3; ++axis) {
+    if (box.min[axis] > box.max[axis])
+      return std::string("min.") + kAxisNames[axis] + " is greater than max." + kAxisNames[axis];
+  }
+  return "";
+}
+
+std::string obstacle_name(const Instance& instance, std::size_t index) {
+  return "obstacles[" + std::to_string(index) + "] (" +
+         validation::kind_name(instance.obstacles[index]) + ")";
+}
+
+void check_obstacle_shapes(const Instance& instance, Violations& out) {
+  for (std::size_t i = 0; i < instance.obstacles.size(); ++i) {
+    const std::string problem =
+        std::visit([](const auto& shape) { return shape_problem(shape); }, instance.obstacles[i]);
+    if (!problem.empty()) add(out, "", -1, obstacle_name(instance, i) + ": " + problem);
+  }
+}
+
+void check_agent_ids(const Instance& instance, Violations& out) {
+  std::unordered_map<std::string, std::size_t> first_use;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const std::string& id = instance.agents[i].id;
+    if (id.empty()) {
+      add(out, "", -1, "agents[" + std::to_string(i) + "]: id is empty");
+      continue;
+    }
+    const auto [it, inserted] = first_use.emplace(id, i);
+    if (!inserted)
+      add(out, id, -1,
+          "agent " + id + ": id is used by both agents[" + std::to_string(it->second) +
+              "] and agents[" + std::to_string(i) + "]");
+  }
+}
+
+// ---- Positions -------------------------------------------------------------------------------
+
+// Why the agent's sphere at p is not inside the workspace, or nothing when it is.
+std::optional<std::string> workspace_problem(const Workspace& workspace, double radius,
+                                             const Vec3& p) {
+  if (workspace.planar() && std::abs(p.z() - workspace.min.z()) > kExactTolerance)
+    return "z = " + format(p.z()) + " is off the workspace plane z = " + format(workspace.min.z());
+  const int axes = workspace.planar() ? 2 : 3;  // a planar workspace bounds x and y only
+  for (int axis = 0; axis < axes; ++axis) {
+    const double low = workspace.min[axis] + radius;
+    const double high = workspace.max[axis] - radius;
+    if (!(p[axis] >= low - kExactTolerance && p[axis] <= high + kExactTolerance))
+      return std::string(kAxisNames[axis]) + " = " + format(p[axis]) + " is outside [" +
+             format(low) + ", " + format(high) + "], the workspace shrunk by agent_radius";
+  }
+  return std::nullopt;
+}
+
+// Completes "<something> ..." for a point or segment that StaticGeometry found too close to an
+// obstacle: names the nearest primitive when it is the culprit, else the OctoMap.
+std::string obstacle_contact(const Instance& instance, const Vec3& a, const Vec3& b) {
+  const double radius = instance.agent_radius;
+  std::optional<std::size_t> nearest;
+  double nearest_distance = 0;
+  for (std::size_t i = 0; i < instance.obstacles.size(); ++i) {
+    const double distance = validation::segment_distance(instance.obstacles[i], a, b);
+    if (!nearest || distance < nearest_distance) {
+      nearest = i;
+      nearest_distance = distance;
+    }
+  }
+  if (nearest && nearest_distance < radius - kClearanceTolerance)
+    return "is " + format(nearest_distance) + " m from " + obstacle_name(instance, *nearest) +
+           ", closer than agent_radius " + format(radius);
+  return "is closer than agent_radius " + format(radius) + " to an occupied OctoMap voxel";
+}
+
+// ---- Instance --------------------------------------------------------------------------------
+
+void check_endpoint(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
+                    const char* which, const Vec3& p, Violations& out) {
+  const std::string& id = instance.agents[agent].id;
+  const std::string subject = agent_name(instance, agent) + ": " + which + " " + format(p);
+  if (!p.allFinite()) {
+    add(out, id, -1, subject + " is not finite");
+    return;
+  }
+  if (const auto problem = workspace_problem(instance.workspace, instance.agent_radius, p))
+    add(out, id, -1, subject + " is outside the workspace: " + *problem);
+  if (!geometry.point_clear(p, instance.agent_radius))
+    add(out, id, -1, subject + " " + obstacle_contact(instance, p, p));
+}
+
+// Two starts (or two goals) closer than 2r: the agents would overlap there.
+void check_spacing(const Instance& instance, const char* which, Vec3 AgentTask::*position,
+                   Violations& out) {
+  const double min_gap = 2 * instance.agent_radius;
+  const auto& agents = instance.agents;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    for (std::size_t j = i + 1; j < agents.size(); ++j) {
+      const Vec3& p = agents[i].*position;
+      const Vec3& q = agents[j].*position;
+      if (!p.allFinite() || !q.allFinite()) continue;  // reported on its own
+      const double distance = (p - q).norm();
+      if (distance < min_gap - kExactTolerance)
+        add(out, agents[i].id, -1,
+            agent_name(instance, i) + " and " + agent_name(instance, j) + ": " + which + " are " +
+                format(distance) + " m apart, closer than 2 * agent_radius = " + format(min_gap));
+    }
+  }
+}
+
+// ---- Solution --------------------------------------------------------------------------------
+
+std::string step_name(std::size_t k) {
+  return "step " + std::to_string(k) + " -> " + std::to_string(k + 1);
+}
+
+void check_path_ends(const Instance& instance, std::size_t agent, const Path& path,
+                     Violations& out) {
+  const AgentTask& task = instance.agents[agent];
+  const std::string name = agent_name(instance, agent);
+  if ((path.front() - task.start).norm() > kExactTolerance)
+    add(out, task.id, 0,
+        name + ": path starts at " + format(path.front()) + " instead of its start " +
+            format(task.start));
+  const double miss = (path.back() - task.goal).norm();
+  if (miss > instance.target_radius + kExactTolerance)
+    add(out, task.id, static_cast<int>(path.size() - 1),
+        name + ": path ends " + format(miss) + " m from its goal " + format(task.goal) +
+            ", farther than target_radius " + format(instance.target_radius));
+}
+
+void check_path_points(const Instance& instance, std::size_t agent, const Path& path,
+                       Violations& out) {
+  const std::string& id = instance.agents[agent].id;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    // The workspace is convex: endpoints inside keep the whole segment inside.
+    if (const auto problem = workspace_problem(instance.workspace, instance.agent_radius, path[k]))
+      add(out, id, static_cast<int>(k),
+          agent_name(instance, agent) + ": point " + std::to_string(k) + " " + format(path[k]) +
+              " leaves the workspace: " + *problem);
+  }
+}
+
+void check_path_segments(const Instance& instance, const StaticGeometry& geometry,
+                         std::size_t agent, const Path& path, Violations& out) {
+  const std::string& id = instance.agents[agent].id;
+  const std::string name = agent_name(instance, agent);
+  if (path.size() == 1 && !geometry.point_clear(path[0], instance.agent_radius))
+    add(out, id, 0, name + ": point 0 " + obstacle_contact(instance, path[0], path[0]));
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Vec3& a = path[k];
+    const Vec3& b = path[k + 1];
+    const double length = (b - a).norm();
+    if (length > instance.travel_distance + kExactTolerance)
+      add(out, id, static_cast<int>(k),
+          name + ": " + step_name(k) + " is " + format(length) +
+              " m long, longer than travel_distance " + format(instance.travel_distance));
+    if (!geometry.segment_clear(a, b, instance.agent_radius))
+      add(out, id, static_cast<int>(k),
+          name + ": segment of " + step_name(k) + " " + obstacle_contact(instance, a, b));
+  }
+}
+
+// Checks one agent's path on its own; false when it is unusable for the pairwise check.
+bool check_path(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
+                const std::vector<Path>& paths, Violations& out) {
+  const Path& path = paths[agent];
+  const std::string& id = instance.agents[agent].id;
+  const std::string name = agent_name(instance, agent);
+  if (path.empty()) {
+    add(out, id, -1, name + ": path is empty");
+    return false;
+  }
+  const auto bad =
+      std::find_if(path.begin(), path.end(), [](const Vec3& p) { return !p.allFinite(); });
+  if (bad != path.end()) {
+    const auto k = bad - path.begin();
+    add(out, id, static_cast<int>(k),
+        name + ": path point " + std::to_string(k) + " is not finite " + format(*bad));
+    return false;
+  }
+  if (path.size() != paths.front().size())
+    add(out, id, -1,
+        name + ": path has " + std::to_string(path.size()) + " points but " +
+            agent_name(instance, 0) + "'s has " + std::to_string(paths.front().size()) +
+            "; all paths must have equal length");
+  check_path_ends(instance, agent, path, out);
+  check_path_points(instance, agent, path, out);
+  check_path_segments(instance, geometry, agent, path, out);
+  return true;
+}
+
+// Closest approach of two agents moving synchronously from p0, q0 to p1, q1: their offset is
+// linear in the shared parameter, so its squared length is a quadratic minimised in closed form.
+double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
+  const Vec3 offset = p0 - q0;
+  const Vec3 drift = (p1 - q1) - offset;
+  const double drift_squared = drift.squaredNorm();
+  const double alpha =
+      drift_squared > 0 ? std::clamp(-offset.dot(drift) / drift_squared, 0.0, 1.0) : 0.0;
+  return (offset + alpha * drift).norm();
+}
+
+struct PairContact {
+  std::size_t first_step = 0;
+  double first_distance = 0;
+  std::size_t steps = 0;
+};
+using PairContacts = std::map<std::pair<std::size_t, std::size_t>, PairContact>;
+
+// One synchronous step for all usable agents: a sweep over x-extents skips far-apart pairs.
+void find_step_contacts(const std::vector<Path>& paths, const std::vector<std::size_t>& agents,
+                        std::size_t from, std::size_t to, double min_gap, PairContacts& contacts) {
+  struct Extent {
+    double low_x;
+    double high_x;
+    std::size_t agent;
+  };
+  std::vector<Extent> extents;
+  extents.reserve(agents.size());
+  for (const std::size_t agent : agents) {
+    const double x0 = paths[agent][from].x();
+    const double x1 = paths[agent][to].x();
+    extents.push_back({std::min(x0, x1), std::max(x0, x1), agent});
+  }
+  std::sort(extents.begin(), extents.end(),
+            [](const Extent& l, const Extent& r) { return l.low_x < r.low_x; });
+  for (std::size_t i = 0; i < extents.size(); ++i) {
+    for (std::size_t j = i + 1;
+         j < extents.size() && extents[j].low_x < extents[i].high_x + min_gap; ++j) {
+      const Path& p = paths[extents[i].agent];
+      const Path& q = paths[extents[j].agent];
+      const double distance = synchronous_distance(p[from], p[to], q[from], q[to]);
+      if (distance >= min_gap - kExactTolerance) continue;
+      const auto key = std::minmax(extents[i].agent, extents[j].agent);
+      PairContact& contact = contacts[key];
+      if (contact.steps++ == 0) {
+        contact.first_step = from;
+        contact.first_distance = distance;
+      }
+    }
+  }
+}
+
+void check_agent_pairs(const Instance& instance, const std::vector<Path>& paths,
+                       const std::vector<std::size_t>& usable, Violations& out) {
+  if (usable.size() < 2) return;
+  // Unequal lengths are reported per path; pairs are judged over the steps all paths share.
+  std::size_t length = paths[usable.front()].size();
+  for (const std::size_t agent : usable) length = std::min(length, paths[agent].size());
+  const double min_gap = 2 * instance.agent_radius;
+  PairContacts contacts;
+  const std::size_t steps = std::max<std::size_t>(length - 1, 1);  // one point: a static check
+  for (std::size_t k = 0; k < steps; ++k)
+    find_step_contacts(paths, usable, k, std::min(k + 1, length - 1), min_gap, contacts);
+  for (const auto& [pair, contact] : contacts) {
+    std::string what =
+        agent_name(instance, pair.first) + " and " + agent_name(instance, pair.second) + " come " +
+        format(contact.first_distance) + " m apart during " + step_name(contact.first_step) +
+        ", closer than 2 * agent_radius = " + format(min_gap);
+    if (contact.steps > 1)
+      what += " (and during " + std::to_string(contact.steps - 1) + " more steps)";
+    add(out, instance.agents[pair.first].id, static_cast<int>(contact.first_step), std::move(what));
+  }
+}
+
+}  // namespace
+
+std::string ValidationReport::summary() const {
+  constexpr std::size_t kShown = 5;
+  if (violations.empty()) return "valid";
+  std::string text;
+  for (std::size_t i = 0; i < std::min(kShown, violations.size()); ++i) {
+    if (i > 0) text += '\n';
+    text += violations[i].what;
+  }
+  if (violations.size() > kShown)
+    text += "\n... and " + std::to_string(violations.size() - kShown) + " more";
+  return text;
+}
+
+ValidationReport validate_instance(const Instance& instance) {
+  ValidationReport report;
+  Violations& out = report.violations;
+  out = parameter_violations(instance);
+  check_obstacle_shapes(instance, out);
+  const bool geometry_checkable = out.empty();  // distances mean nothing with bad numbers
+  check_agent_ids(instance, out);
+  if (!geometry_checkable) return report;
+  const StaticGeometry geometry(instance);
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    check_endpoint(instance, geometry, i, "start", instance.agents[i].start, out);
+    check_endpoint(instance, geometry, i, "goal", instance.agents[i].goal, out);
+  }
+  check_spacing(instance, "starts", &AgentTask::start, out);
+  check_spacing(instance, "goals", &AgentTask::goal, out);
+  return report;
+}
+
+ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths) {
+  ValidationReport report;
+  Violations& out = report.violations;
+  out = parameter_violations(instance);
+  if (!out.empty()) return report;  // no constraint can be judged without these
+  if (paths.size() != instance.agents.size()) {
+    add(out, "", -1,
+        "solution has " + std::to_string(paths.size()) + " paths for " +
+            std::to_string(instance.agents.size()) + " agents");
+    return report;
+  }
+  const StaticGeometry geometry(instance);
+  std::vector<std::size_t> usable;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (check_path(instance, geometry, i, paths, out)) usable.push_back(i);
+  }
+  check_agent_pairs(instance, paths, usable, out);
+  return report;
+}
+
+}  // namespace lf::planner
