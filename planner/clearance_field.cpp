@@ -94,6 +94,26 @@ double ClearanceField::clearance_lower_bound(const Vec3& p) const {
   return lower_bounds_[node_index(ix, iy, iz)] - (p - node).norm();
 }
 
+std::optional<Vec3> ClearanceField::clearest_node_in(const Vec3& lo, const Vec3& hi) const {
+  const Vec3 from = ((lo.cwiseMax(lower_) - origin_) / spacing_).array().ceil();
+  const Vec3 to = ((hi.cwiseMin(upper_) - origin_) / spacing_).array().floor();
+  std::optional<Vec3> best;
+  float best_value = -1;
+  const int z0 = planar_ ? 0 : static_cast<int>(from.z()), z1 = planar_ ? 0 : static_cast<int>(to.z());
+  for (int iz = std::max(z0, 0); iz <= std::min(z1, nz_ - 1); ++iz) {
+    for (int iy = std::max(static_cast<int>(from.y()), 0); iy <= std::min(static_cast<int>(to.y()), ny_ - 1); ++iy) {
+      for (int ix = std::max(static_cast<int>(from.x()), 0); ix <= std::min(static_cast<int>(to.x()), nx_ - 1); ++ix) {
+        const float value = lower_bounds_[node_index(ix, iy, iz)];
+        if (value > best_value) {
+          best_value = value;
+          best = origin_ + spacing_ * Vec3(ix, iy, iz);
+        }
+      }
+    }
+  }
+  return best;
+}
+
 Vec3 ClearanceField::clearance_gradient(const Vec3& p) const {
   const double eps = spacing_ / 8;
   Vec3 gradient = Vec3::Zero();
@@ -105,18 +125,18 @@ Vec3 ClearanceField::clearance_gradient(const Vec3& p) const {
   return norm > 1e-12 ? Vec3(gradient / norm) : Vec3::Zero();
 }
 
-bool ClearanceField::segment_clear(const Vec3& a, const Vec3& b, int depth) const {
+bool ClearanceField::segment_clear(const Vec3& a, const Vec3& b, double radius, int depth) const {
   const Vec3 middle = (a + b) / 2;
   const double half = (b - a).norm() / 2;
   // Every point of the segment lies within `half` of its middle.
-  if (clearance_lower_bound(middle) - half >= radius_) return true;
+  if (clearance_lower_bound(middle) - half >= radius) return true;
   const double clearance = exact_clearance(middle);
-  if (clearance < radius_) return false;
-  if (clearance - half >= radius_) return true;
+  if (clearance < radius) return false;
+  if (clearance - half >= radius) return true;
   constexpr double kGrazing = 1e-4;
   constexpr int kMaxDepth = 24;
   if (half < kGrazing || depth >= kMaxDepth) return false;  // too close to call: reject
-  return segment_clear(a, middle, depth + 1) && segment_clear(middle, b, depth + 1);
+  return segment_clear(a, middle, radius, depth + 1) && segment_clear(middle, b, radius, depth + 1);
 }
 
 }  // namespace lf::planner

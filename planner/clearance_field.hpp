@@ -2,6 +2,7 @@
 // A precomputed distance grid answers most checks in nanoseconds; exact distances settle the rest.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "planner/instance.hpp"
@@ -24,6 +25,10 @@ class ClearanceField {
     if (planar_) q.z() = origin_.z();
     return q;
   }
+  // The grid node of largest stored clearance in the box [lo, hi] and inside the workspace, or
+  // nullopt when the box holds none. Passable gaps are wider than 2r >= 4 grid steps, so a gap
+  // through the box always shows up here, and climbing the clearance from it finds the middle.
+  std::optional<Vec3> clearest_node_in(const Vec3& lo, const Vec3& hi) const;
   // Unit direction in which the clearance grows fastest at p (zero inside an obstacle).
   Vec3 clearance_gradient(const Vec3& p) const;
   // Exact distance from p to the nearest obstacle, capped above the largest needed clearance.
@@ -39,12 +44,17 @@ class ClearanceField {
   // motion grazes, so such points would trap an agent.
   bool motion_valid(const Vec3& a, const Vec3& b, bool fixed_target = false) const {
     return inside_workspace(b) && (fixed_target || clears_with_margin(b)) &&
-           segment_clear(a, b, 0);
+           segment_clear(a, b, radius_, 0);
   }
   double endpoint_margin() const { return endpoint_margin_; }
+  // A roadmap link: like a motion but for a sphere `slack` smaller. Links only guide the search
+  // (every motion is checked in full), so a link grazing a gap's edge should still count.
+  bool link_valid(const Vec3& a, const Vec3& b, double slack) const {
+    return inside_workspace(b) && segment_clear(a, b, radius_ - slack, 0);
+  }
 
  private:
-  bool segment_clear(const Vec3& a, const Vec3& b, int depth) const;
+  bool segment_clear(const Vec3& a, const Vec3& b, double radius, int depth) const;
   bool clears_with_margin(const Vec3& p) const {
     const double needed = radius_ + endpoint_margin_;
     return clearance_lower_bound(p) >= needed || exact_clearance(p) >= needed;

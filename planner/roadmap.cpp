@@ -38,40 +38,34 @@ Lattice make_lattice(const Workspace& workspace, double radius, bool planar, dou
 
 // Moves a blocked lattice node to a free point of its own cell, preferring the point of largest
 // clearance so that vertices in narrow passages settle near the passage's middle.
+// Gradient ascent on the clearance, within the cell around `node`, toward the middle of a gap.
+std::optional<Vec3> climb_clearance(const ClearanceField& field, Vec3 p, const Vec3& node,
+                                    const Vec3& half) {
+  double clearance = field.exact_clearance(p);
+  const double eps = std::max(1e-3, half.maxCoeff() / 20);
+  for (int iteration = 0; iteration < 12 && clearance > 0; ++iteration) {
+    if (clearance >= field.agent_radius() + field.endpoint_margin()) break;
+    const Vec3 gradient = field.clearance_gradient(p);
+    if (gradient.isZero()) break;
+    const double stride = std::max(field.agent_radius() - clearance, eps);
+    p = field.clamp_to_workspace(p + stride * gradient).cwiseMax(node - half).cwiseMin(node + half);
+    clearance = field.exact_clearance(p);
+  }
+  if (field.position_valid(p)) return p;
+  return std::nullopt;
+}
+
 std::optional<Vec3> retract(const ClearanceField& field, const Vec3& node, const Vec3& step) {
   if (field.position_valid(node)) return node;
   const Vec3 half = step / 2;
-  const int z_samples = step.z() > 0 ? 1 : 0;
-  Vec3 best = node;
-  double best_clearance = -1;
-  for (int dz = -z_samples; dz <= z_samples; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const Vec3 p = node + (2.0 / 3.0) * half.cwiseProduct(Vec3(dx, dy, dz));
-        if (!field.inside_workspace(p)) continue;
-        const double clearance = field.exact_clearance(p);
-        if (clearance > best_clearance) best_clearance = clearance, best = p;
-      }
-    }
+  // First from the node itself, which finds the gap the node sits in; else from the cell's
+  // clearest point, for nodes buried inside an obstacle.
+  if (auto climbed = climb_clearance(field, field.clamp_to_workspace(node), node, half)) {
+    return climbed;
   }
-  // Climb the clearance from the best sample while it stays in the cell.
-  const double eps = std::max(1e-3, half.maxCoeff() / 20);
-  for (int iteration = 0; iteration < 8 && best_clearance > 0; ++iteration) {
-    if (best_clearance >= field.agent_radius() && field.inside_workspace(best)) return best;
-    Vec3 gradient = Vec3::Zero();
-    for (int axis = 0; axis < 3; ++axis) {
-      if (step[axis] == 0) continue;
-      const Vec3 offset = eps * Vec3::Unit(axis);
-      gradient[axis] = field.exact_clearance(best + offset) - field.exact_clearance(best - offset);
-    }
-    if (gradient.norm() < 1e-12) break;
-    const double stride = std::max(field.agent_radius() - best_clearance + 1e-3, eps);
-    const Vec3 moved = best + stride * gradient.normalized();
-    best = moved.cwiseMax(node - half).cwiseMin(node + half);
-    best_clearance = field.exact_clearance(best);
-  }
-  if (field.position_valid(best)) return best;
-  return std::nullopt;
+  const auto clearest = field.clearest_node_in(node - half, node + half);
+  if (!clearest) return std::nullopt;
+  return climb_clearance(field, *clearest, node, half);
 }
 
 }  // namespace
@@ -87,6 +81,9 @@ double default_roadmap_spacing(const Instance& instance) {
   const double by_size = 2 * std::max(instance.agent_radius, instance.travel_distance);
   return std::max(by_size, by_count);
 }
+
+// How much a roadmap link may graze, as a fraction of the agent radius.
+constexpr double kLinkSlack = 0.05;
 
 Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double spacing)
     : spacing_(spacing) {
@@ -120,7 +117,7 @@ Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double
                 continue;
               const std::uint32_t to = vertex_of[lattice.id(nx, ny, nz)];
               if (to == kNone || to <= from) continue;
-              if (!field.motion_valid(vertices[from], vertices[to], true)) continue;
+              if (!field.link_valid(vertices[from], vertices[to], kLinkSlack * field.agent_radius())) continue;
               const auto length = static_cast<float>((vertices[to] - vertices[from]).norm());
               adjacency[from].push_back({to, length});
               adjacency[to].push_back({from, length});
