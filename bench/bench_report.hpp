@@ -1,0 +1,72 @@
+// Per-instance benchmark records, their per-(suite, n) summaries and the Markdown table.
+// Pure functions of the records, so the numbers in the table can be recomputed from the JSON.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lf::bench {
+
+// One planner call on one generated instance.
+struct InstanceRecord {
+  std::string suite;
+  int agents = 0;
+  int index = 0;                    // 0..instances-1; also the planner seed
+  std::uint64_t instance_seed = 0;  // generator seed, instance_seed(suite, agents, index)
+  double limit_ms = 0;              // the planner's time limit, T of "success within T"
+  std::string status;               // solved | timeout | invalid | generation_failed
+  std::string message;              // planner message or generator error
+  std::optional<bool> valid;        // validate_solution verdict; set only when solved
+  std::string violations;           // validator summary when not valid
+  double time_to_first_ms = 0;      // meaningful only when solved
+  double elapsed_ms = 0;
+  double preprocess_ms = 0;
+  int sum_of_costs = 0;  // 0 unless solved
+  int lower_bound = 0;   // sum_of_costs_lower_bound of the instance
+  int makespan = 0;
+  std::size_t high_level_nodes = 0;
+  std::size_t low_level_nodes = 0;
+
+  bool solved() const { return status == "solved"; }
+  bool invalid_solution() const { return solved() && valid == false; }
+  // A success is a valid solution found within the limit; a planner that overruns its deadline
+  // and then reports a solution does not count.
+  bool success() const { return solved() && valid == true && time_to_first_ms <= limit_ms; }
+};
+
+// Aggregates of all records sharing (suite, agents).
+struct SuiteSummary {
+  std::string suite;
+  int agents = 0;
+  double limit_ms = 0;
+  int instances = 0;
+  int successes = 0;
+  int solved = 0;
+  int invalid = 0;   // solved but rejected by validate_solution: a planner bug
+  int rejected = 0;  // planner said "invalid" on an instance validate_instance accepts
+  int generation_failures = 0;
+  std::optional<double> median_time_to_first_ms;  // over solved records
+  std::optional<double> p95_time_to_first_ms;     // over solved records (nearest rank)
+  std::optional<double> median_cost_ratio;        // sum of costs / lower bound, over valid ones
+  std::optional<double> median_preprocess_ms;     // over every planner call
+
+  double success_rate() const { return instances > 0 ? double(successes) / instances : 0; }
+};
+
+// Median (mean of the middle two for even sizes); empty for no values.
+std::optional<double> median(std::vector<double> values);
+// Nearest-rank percentile, q in (0, 1]: the ceil(q * N)-th smallest value; empty for no values.
+std::optional<double> percentile(std::vector<double> values, double q);
+
+// One summary per distinct (suite, agents), in order of first appearance.
+std::vector<SuiteSummary> summarize(const std::vector<InstanceRecord>& records);
+
+std::string markdown_table(const std::vector<SuiteSummary>& summaries);
+// Loud lines for anything that indicates a bug (invalid solutions, rejected or ungenerated
+// instances), naming the instances; empty when all is well.
+std::string problem_report(const std::vector<InstanceRecord>& records);
+
+}  // namespace lf::bench

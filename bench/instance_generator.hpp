@@ -1,0 +1,50 @@
+// Seeded random "arena" instances for the planner benchmark: a box with full-height poles and
+// agents whose starts and goals are sampled uniformly, clear of poles and of each other.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "planner/instance.hpp"
+
+namespace lf::bench {
+
+// Everything that defines one family of arena instances except the seed.
+struct ArenaSpec {
+  planner::Vec3 size{6, 6, 2};  // workspace is [0,0,0]-[size]
+  int poles = 5;
+  double pole_radius = 0.2;
+  double agent_radius = 0.2;
+  double target_radius = 0.1;
+  double travel_distance = 0.2;
+  int agents = 8;
+  // Rejection-sampling budget per start, goal or pole before giving up on the instance.
+  int max_tries_per_point = 100000;
+  // Keep starts and goals in the main connected region of free space. Random poles can wall off
+  // pockets against the walls or each other; an agent sampled in one has no solution at all,
+  // which would make a success target meaningless. The check is conservative (it may reject a
+  // point behind a passage barely wider than 2r), never lenient.
+  bool require_connected = true;
+};
+
+// Either an instance that passed validate_instance or the reason there is none.
+struct GeneratedInstance {
+  std::optional<planner::Instance> instance;
+  std::string error;
+  bool ok() const { return instance.has_value(); }
+};
+
+// Deterministic for a given (spec, seed) on one platform (std::uniform_real_distribution is not
+// specified bit-for-bit across standard libraries).
+GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed);
+
+// A portable 64-bit hash of (suite, n, index), so every benchmark instance has its own seed and
+// changing one suite's parameters never reshuffles another's instances.
+std::uint64_t instance_seed(std::string_view suite, int agents, int index);
+
+// "a000", "a001", ...: zero-padded so ids sort in instance order up to 1000 agents.
+std::string agent_id(int index);
+
+}  // namespace lf::bench

@@ -1,0 +1,426 @@
+// lf-bench-planner: the paper's stress test. Plans seeded random arena instances single-threaded
+// and reports success within the time limit, time to first solution, cost ratio and validity.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/bench_env.hpp"
+#include "bench/bench_plot.hpp"
+#include "bench/bench_report.hpp"
+#include "bench/instance_generator.hpp"
+#include "planner/metrics.hpp"
+#include "planner/planner.hpp"
+#include "planner/validator/validator.hpp"
+
+namespace lf::bench {
+namespace {
+
+// One family of instances: a generator spec swept over agent counts, all under one time limit.
+struct SuiteConfig {
+  std::string name;
+  ArenaSpec arena;
+  std::vector<int> agent_counts;
+  int instances = 0;
+  int limit_ms = 0;
+};
+
+struct CommandLine {
+  std::string suite = "all";
+  std::optional<int> instances;
+  std::optional<std::vector<int>> agent_counts;
+  std::optional<int> limit_ms;
+  std::optional<int> large_limit_ms;
+  std::string out_md, out_svg, out_json;
+  bool help = false;
+};
+
+constexpr const char* kUsage =
+    "usage: lf-bench-planner [--suite arena|small|large|all] [--instances K] [--n N1,N2,...]\n"
+    "                        [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
+    "                        [--out-svg FILE] [--out-json FILE]\n"
+    "  --instances, --n and --limit-ms override every selected suite; --large-limit-ms overrides\n"
+    "  the large suite only (and wins over --limit-ms there). Exit status 2 means a bug\n"
+    "  (invalid solution, valid instance rejected, generation failure), 1 a usage or I/O error.\n";
+
+// The paper's suites: the 6x6x2 m arena with 5 poles at two agent sizes, and a 14x14x2 m one.
+std::vector<SuiteConfig> default_suites() {
+  ArenaSpec arena;  // defaults: 6x6x2, 5 poles of radius 0.2, r=0.2, r_t=0.1, d=0.2
+  ArenaSpec small = arena;
+  small.agent_radius = 0.1;
+  small.target_radius = 0.05;
+  small.travel_distance = 0.1;
+  small.agents = 100;
+  ArenaSpec large = small;
+  large.size = planner::Vec3(14, 14, 2);
+  large.poles = 27;
+  large.agents = 500;
+  return {{"arena", arena, {8, 16, 32, 48, 64}, 100, 200},
+          {"small", small, {100}, 100, 250},
+          {"large", large, {500}, 5, 1000}};
+}
+
+std::optional<int> parse_positive_int(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const int value = std::stoi(text, &used);
+    if (used == text.size() && value > 0) return value;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<int>> parse_int_list(const std::string& text) {
+  std::vector<int> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    const auto value = parse_positive_int(item);
+    if (!value) return std::nullopt;
+    values.push_back(*value);
+  }
+  if (values.empty()) return std::nullopt;
+  return values;
+}
+
+// Applies one "--flag value" pair; returns an error message, empty on success.
+std::string apply_flag(CommandLine& command, const std::string& flag, const std::string& value) {
+  const auto set_int = [&](std::optional<int>& target) -> std::string {
+    target = parse_positive_int(value);
+    return target ? "" : flag + " needs a positive integer, got '" + value + "'";
+  };
+  if (flag == "--suite") {
+    command.suite = value;
+    const bool known = value == "arena" || value == "small" || value == "large" || value == "all";
+    return known ? "" : "unknown suite '" + value + "'";
+  }
+  if (flag == "--instances") return set_int(command.instances);
+  if (flag == "--limit-ms") return set_int(command.limit_ms);
+  if (flag == "--large-limit-ms") return set_int(command.large_limit_ms);
+  if (flag == "--n") {
+    command.agent_counts = parse_int_list(value);
+    return command.agent_counts ? "" : "--n needs a comma-separated list of positive integers";
+  }
+  if (flag == "--out-md") return command.out_md = value, "";
+  if (flag == "--out-svg") return command.out_svg = value, "";
+  if (flag == "--out-json") return command.out_json = value, "";
+  return "unknown flag '" + flag + "'";
+}
+
+// Accepts "--flag value" and "--flag=value".
+std::string parse_command_line(int argc, char** argv, CommandLine& command) {
+  for (int i = 1; i < argc; ++i) {
+    std::string flag = argv[i];
+    if (flag == "-h" || flag == "--help") {
+      command.help = true;
+      continue;
+    }
+    std::string value;
+    if (const auto equals = flag.find('='); equals != std::string::npos) {
+      value = flag.substr(equals + 1);
+      flag.resize(equals);
+    } else if (i + 1 < argc) {
+      value = argv[++i];
+    } else {
+      return flag + " needs a value";
+    }
+    if (std::string error = apply_flag(command, flag, value); !error.empty()) return error;
+  }
+  return {};
+}
+
+std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
+  std::vector<SuiteConfig> suites;
+  for (SuiteConfig suite : default_suites()) {
+    if (command.suite != "all" && command.suite != suite.name) continue;
+    if (command.instances) suite.instances = *command.instances;
+    if (command.agent_counts) suite.agent_counts = *command.agent_counts;
+    if (command.limit_ms) suite.limit_ms = *command.limit_ms;
+    if (suite.name == "large" && command.large_limit_ms) suite.limit_ms = *command.large_limit_ms;
+    suites.push_back(suite);
+  }
+  return suites;
+}
+
+// Problems with the requested outputs that would otherwise surface only after a long run.
+std::string output_problem(const CommandLine& command) {
+  if (!command.out_svg.empty() && command.suite != "all" && command.suite != "arena")
+    return "--out-svg plots the arena suite, which --suite " + command.suite + " does not run";
+  for (const std::string& path : {command.out_md, command.out_svg, command.out_json}) {
+    if (path.empty()) continue;
+    const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+    if (access(directory.empty() ? "." : directory.c_str(), W_OK) != 0)
+      return "cannot write " + path + " (directory missing or not writable)";
+  }
+  return {};
+}
+
+const char* status_name(planner::PlanStatus status) {
+  switch (status) {
+    case planner::PlanStatus::solved:
+      return "solved";
+    case planner::PlanStatus::timeout:
+      return "timeout";
+    case planner::PlanStatus::invalid:
+      return "invalid";
+  }
+  return "unknown";
+}
+
+void record_plan_result(InstanceRecord& record, const planner::Instance& instance,
+                        const planner::PlanResult& result) {
+  record.status = status_name(result.status);
+  record.message = result.message;
+  record.time_to_first_ms = result.time_to_first_ms;
+  record.elapsed_ms = result.elapsed_ms;
+  record.preprocess_ms = result.preprocess_ms;
+  record.high_level_nodes = result.high_level_nodes;
+  record.low_level_nodes = result.low_level_nodes;
+  if (result.status != planner::PlanStatus::solved) return;
+  // Every solution is checked: the success rate means nothing if solutions can be wrong.
+  const planner::ValidationReport report = planner::validate_solution(instance, result.paths);
+  record.valid = report.ok();
+  if (!report.ok()) record.violations = report.summary();
+  record.sum_of_costs = planner::sum_of_costs(result.paths);
+  record.makespan = planner::makespan(result.paths);
+}
+
+InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
+  InstanceRecord record;
+  record.suite = suite.name;
+  record.agents = agents;
+  record.index = index;
+  record.instance_seed = instance_seed(suite.name, agents, index);
+  record.limit_ms = suite.limit_ms;
+
+  ArenaSpec spec = suite.arena;
+  spec.agents = agents;
+  GeneratedInstance generated = generate_arena(spec, record.instance_seed);
+  if (!generated.ok()) {
+    record.status = "generation_failed";
+    record.message = generated.error;
+    return record;
+  }
+  const planner::Instance& instance = *generated.instance;
+  record.lower_bound = planner::sum_of_costs_lower_bound(instance);
+
+  planner::PlannerOptions options;
+  options.seed = static_cast<std::uint64_t>(index);
+  options.time_limit = std::chrono::milliseconds(suite.limit_ms);
+  record_plan_result(record, instance, planner::plan(instance, options));
+  return record;
+}
+
+// Progress on stderr: rewritten in place on a terminal, every tenth of the way in a log file.
+class Progress {
+ public:
+  Progress() : interactive_(isatty(STDERR_FILENO) != 0) {}
+
+  void update(const std::string& label, int done, int total, int successes) const {
+    const bool milestone = done == total || (done * 10 / total) != ((done - 1) * 10 / total);
+    if (!interactive_ && !milestone) return;
+    std::cerr << (interactive_ ? "\r" : "") << label << ": " << done << "/" << total << " ("
+              << successes << " ok)" << (interactive_ && done < total ? "" : "\n") << std::flush;
+  }
+
+ private:
+  bool interactive_;
+};
+
+std::vector<InstanceRecord> run_suites(const std::vector<SuiteConfig>& suites) {
+  const Progress progress;
+  std::vector<InstanceRecord> records;
+  for (const SuiteConfig& suite : suites) {
+    for (const int agents : suite.agent_counts) {
+      const std::string label = suite.name + " n=" + std::to_string(agents);
+      int successes = 0;
+      for (int index = 0; index < suite.instances; ++index) {
+        records.push_back(run_instance(suite, agents, index));
+        successes += records.back().success();
+        progress.update(label, index + 1, suite.instances, successes);
+      }
+    }
+  }
+  return records;
+}
+
+struct Provenance {
+  std::string machine, date, commit, command;
+};
+
+Provenance collect_provenance(int argc, char** argv) {
+  return {machine_description(), utc_timestamp(), git_commit(LF_BENCH_SOURCE_DIR),
+          shell_command(argc, argv)};
+}
+
+nlohmann::json optional_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json record_json(const InstanceRecord& record) {
+  return {{"suite", record.suite},
+          {"n", record.agents},
+          {"index", record.index},
+          {"planner_seed", record.index},
+          {"instance_seed", record.instance_seed},
+          {"limit_ms", record.limit_ms},
+          {"status", record.status},
+          {"message", record.message},
+          {"success", record.success()},
+          {"valid", record.valid ? nlohmann::json(*record.valid) : nlohmann::json(nullptr)},
+          {"violations", record.violations},
+          {"time_to_first_ms",
+           record.solved() ? nlohmann::json(record.time_to_first_ms) : nlohmann::json(nullptr)},
+          {"elapsed_ms", record.elapsed_ms},
+          {"preprocess_ms", record.preprocess_ms},
+          {"sum_of_costs",
+           record.solved() ? nlohmann::json(record.sum_of_costs) : nlohmann::json(nullptr)},
+          {"lower_bound", record.lower_bound},
+          {"makespan", record.solved() ? nlohmann::json(record.makespan) : nlohmann::json(nullptr)},
+          {"high_level_nodes", record.high_level_nodes},
+          {"low_level_nodes", record.low_level_nodes}};
+}
+
+nlohmann::json summary_json(const SuiteSummary& summary) {
+  return {{"suite", summary.suite},
+          {"n", summary.agents},
+          {"limit_ms", summary.limit_ms},
+          {"instances", summary.instances},
+          {"successes", summary.successes},
+          {"success_rate", summary.success_rate()},
+          {"solved", summary.solved},
+          {"invalid", summary.invalid},
+          {"rejected", summary.rejected},
+          {"generation_failures", summary.generation_failures},
+          {"median_time_to_first_ms", optional_json(summary.median_time_to_first_ms)},
+          {"p95_time_to_first_ms", optional_json(summary.p95_time_to_first_ms)},
+          {"median_cost_ratio", optional_json(summary.median_cost_ratio)},
+          {"median_preprocess_ms", optional_json(summary.median_preprocess_ms)}};
+}
+
+std::string results_json(const Provenance& provenance, const std::vector<SuiteSummary>& summaries,
+                         const std::vector<InstanceRecord>& records) {
+  nlohmann::json document;
+  document["machine"] = provenance.machine;
+  document["date_utc"] = provenance.date;
+  document["commit"] = provenance.commit;
+  document["command"] = provenance.command;
+  document["summaries"] = nlohmann::json::array();
+  for (const SuiteSummary& summary : summaries)
+    document["summaries"].push_back(summary_json(summary));
+  document["records"] = nlohmann::json::array();
+  for (const InstanceRecord& record : records) document["records"].push_back(record_json(record));
+  return document.dump(1) + "\n";
+}
+
+// The table as printed, plus what a reader needs to interpret it without the README.
+std::string markdown_report(const std::string& table, const std::string& problems) {
+  std::string report = table;
+  if (!problems.empty()) report += "\n**BUGS FOUND:**\n\n" + problems;
+  return report;
+}
+
+std::string markdown_document(const Provenance& provenance, const std::string& report) {
+  return "# LF planner benchmark\n\nMachine: " + provenance.machine +
+         " | Date (UTC): " + provenance.date + " | Commit: " + provenance.commit + " | Command: `" +
+         provenance.command + "`\n\n" + report +
+         "\nSuccess = a solution that passes validate_solution with time to first <= the limit. "
+         "Times in ms over solved instances; p95 is nearest-rank. See bench/README.md.\n";
+}
+
+std::string arena_title(const std::vector<SuiteConfig>& suites) {
+  for (const SuiteConfig& suite : suites) {
+    if (suite.name != "arena") continue;
+    const ArenaSpec& a = suite.arena;
+    std::ostringstream title;
+    title << "LF planner, arena suite: " << a.size.x() << "x" << a.size.y() << "x" << a.size.z()
+          << " m, " << a.poles << " poles, r=" << a.agent_radius << " m, d=" << a.travel_distance
+          << " m, " << suite.instances << " instances per n";
+    return title.str();
+  }
+  return "LF planner, arena suite";
+}
+
+PlotTargets paper_targets() {
+  return {{{32, 99}, {64, 95}}, {{32, 20}}};
+}
+
+bool write_file(const std::string& path, const std::string& contents) {
+  std::ofstream file(path);
+  file << contents;
+  file.close();
+  if (file) return true;
+  std::cerr << "lf-bench-planner: cannot write " << path << "\n";
+  return false;
+}
+
+// Writes the requested output files; false when any of them failed.
+bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& suites,
+                   const Provenance& provenance, const std::vector<SuiteSummary>& summaries,
+                   const std::vector<InstanceRecord>& records, const std::string& report) {
+  bool ok = true;
+  if (!command.out_md.empty())
+    ok &= write_file(command.out_md, markdown_document(provenance, report));
+  if (!command.out_json.empty())
+    ok &= write_file(command.out_json, results_json(provenance, summaries, records));
+  if (!command.out_svg.empty()) {
+    std::vector<SuiteSummary> arena;
+    for (const SuiteSummary& summary : summaries)
+      if (summary.suite == "arena") arena.push_back(summary);
+    if (arena.empty()) {
+      std::cerr << "lf-bench-planner: --out-svg plots the arena suite, which did not run\n";
+      ok = false;
+    } else {
+      const std::string caption =
+          provenance.machine + " | " + provenance.date + " | commit " + provenance.commit;
+      ok &= write_file(command.out_svg,
+                       arena_plot_svg(arena, paper_targets(), arena_title(suites), caption));
+    }
+  }
+  return ok;
+}
+
+int run(int argc, char** argv) {
+  CommandLine command;
+  if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
+    std::cerr << "lf-bench-planner: " << error << "\n" << kUsage;
+    return 1;
+  }
+  if (command.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (const std::string problem = output_problem(command); !problem.empty()) {
+    std::cerr << "lf-bench-planner: " << problem << "\n";
+    return 1;
+  }
+  const Provenance provenance = collect_provenance(argc, argv);
+  const std::vector<SuiteConfig> suites = selected_suites(command);
+  const std::vector<InstanceRecord> records = run_suites(suites);
+  const std::vector<SuiteSummary> summaries = summarize(records);
+  const std::string problems = problem_report(records);
+  const std::string report = markdown_report(markdown_table(summaries), problems);
+  std::cout << report << std::flush;
+  const bool wrote = write_outputs(command, suites, provenance, summaries, records, report);
+  if (!problems.empty()) {
+    std::cerr << "lf-bench-planner: BUGS FOUND (see the report above)\n";
+    return 2;
+  }
+  return wrote ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace lf::bench
+
+int main(int argc, char** argv) {
+  return lf::bench::run(argc, argv);
+}
