@@ -28,7 +28,7 @@ int node_count(double extent, double spacing) {
 
 }  // namespace
 
-ClearanceField::ClearanceField(const Instance& instance)
+ClearanceField::ClearanceField(const Instance& instance, double sight_range)
     : radius_(instance.agent_radius),
       endpoint_margin_(std::min(0.01, 0.05 * instance.agent_radius)),
       planar_(instance.workspace.planar()),
@@ -36,19 +36,19 @@ ClearanceField::ClearanceField(const Instance& instance)
       upper_(instance.workspace.max.array() - instance.agent_radius),
       origin_(instance.workspace.min),
       spacing_(field_spacing(instance)),
+      field_cap_(std::max(clearance_cap(instance), instance.agent_radius + sight_range + spacing_)),
       exact_(instance, clearance_cap(instance)) {
   const Vec3 extent = instance.workspace.max - instance.workspace.min;
   nx_ = node_count(extent.x(), spacing_);
   ny_ = node_count(extent.y(), spacing_);
   nz_ = planar_ ? 1 : node_count(extent.z(), spacing_);
-  lower_bounds_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_,
-                       static_cast<float>(exact_.cap()));
+  lower_bounds_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, static_cast<float>(field_cap_));
   for (std::size_t i = 0; i < exact_.bounds().size(); ++i) fill_near(exact_.bounds()[i], instance, i);
 }
 
 void ClearanceField::fill_near(const ObstacleDistance::Bounds& bounds, const Instance& instance,
                                std::size_t obstacle) {
-  const double reach = exact_.cap() + spacing_;
+  const double reach = field_cap_ + spacing_;
   auto first = [&](double v, int axis) {
     return std::max(0, static_cast<int>(std::floor((v - reach - origin_[axis]) / spacing_)));
   };

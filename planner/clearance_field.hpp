@@ -12,7 +12,9 @@ namespace lf::planner {
 
 class ClearanceField {
  public:
-  explicit ClearanceField(const Instance& instance);
+  // `sight_range`: the longest line of sight that callers test through open_within(); the grid
+  // keeps distances up to it, so that open space is recognised without exact checks.
+  explicit ClearanceField(const Instance& instance, double sight_range = 0);
 
   double agent_radius() const { return radius_; }
   bool planar() const { return planar_; }
@@ -35,6 +37,11 @@ class ClearanceField {
   double exact_clearance(const Vec3& p) const { return exact_(p); }
   // Lower bound of the clearance at p from the grid alone.
   double clearance_lower_bound(const Vec3& p) const;
+  // True when every segment from p of length at most `range` trivially keeps the (slightly
+  // reduced) clearance of link_valid(): no obstacle lies within range + r of p.
+  bool open_within(const Vec3& p, double range) const {
+    return clearance_lower_bound(p) >= range + radius_;
+  }
   bool position_valid(const Vec3& p) const {
     return inside_workspace(p) && exact_clearance(p) >= radius_;
   }
@@ -47,10 +54,10 @@ class ClearanceField {
            segment_clear(a, b, radius_, 0);
   }
   double endpoint_margin() const { return endpoint_margin_; }
-  // A roadmap link: like a motion but for a sphere `slack` smaller. Links only guide the search
-  // (every motion is checked in full), so a link grazing a gap's edge should still count.
-  bool link_valid(const Vec3& a, const Vec3& b, double slack) const {
-    return inside_workspace(b) && segment_clear(a, b, radius_ - slack, 0);
+  // A roadmap link or line of sight: like a motion, for a sphere 5% smaller. Links only guide the
+  // search (every motion is checked in full), so one grazing a gap's edge should still count.
+  bool link_valid(const Vec3& a, const Vec3& b) const {
+    return inside_workspace(b) && segment_clear(a, b, 0.95 * radius_, 0);
   }
 
  private:
@@ -72,6 +79,7 @@ class ClearanceField {
   Vec3 upper_;
   Vec3 origin_;
   double spacing_;
+  double field_cap_;  // stored distances saturate here
   int nx_, ny_, nz_;
   ObstacleDistance exact_;
   std::vector<float> lower_bounds_;  // at grid nodes: the exact distance, rounded down

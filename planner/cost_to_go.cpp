@@ -5,7 +5,7 @@ namespace lf::planner {
 CostToGo::CostToGo(const Roadmap& roadmap, const ClearanceField& field, const Vec3& goal)
     : roadmap_(roadmap),
       goal_(goal),
-      radius_(1.5 * roadmap.spacing()),
+      radius_(kNeighbourhoodSteps * roadmap.spacing()),
       cost_(roadmap.size(), kUnreachable),
       settled_(roadmap.size(), false) {
   // The goal joins the roadmap through every vertex it sees nearby; widen the look if none.

@@ -18,27 +18,31 @@ void MotionPrimitives::gather(CostToGo& cost_to_go, const Vec3& p, double radius
   out.clear();
   roadmap_.index().for_each_within(p, radius, [&](std::uint32_t v, double) {
     const float cost = cost_to_go.at(v);
-    if (cost != CostToGo::kUnreachable) out.push_back({roadmap_.vertex(v), cost});
+    if (cost != CostToGo::kUnreachable) out.push_back({roadmap_.vertex(v), cost, 0});
   });
   // The goal is a vertex of the agent's own roadmap, at cost zero.
-  if ((cost_to_go.goal() - p).norm() < radius) out.push_back({cost_to_go.goal(), 0.0f});
+  if ((cost_to_go.goal() - p).norm() < radius) out.push_back({cost_to_go.goal(), 0.0f, 0});
 }
 
 Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec3& p,
-                                    double radius, const Vec3& goal, bool planar) {
+                                    double radius, const Vec3& goal) const {
   // The paper's formula: norm(sum (phi(v) - mean phi) (v - p)) points uphill; we step downhill.
+  const bool open = open_around(p, radius);
   double mean = 0;
   int count = 0;
+  std::vector<const Nearby*> seen;
   for (const auto& n : nearby) {
-    if ((n.position - p).norm() < radius) mean += n.cost, ++count;
+    if ((n.position - p).norm() < radius && in_sight(p, n.position, open)) {
+      mean += n.cost, ++count;
+      seen.push_back(&n);
+    }
   }
   Vec3 uphill = Vec3::Zero();
   if (count > 0) {
     mean /= count;
-    for (const auto& n : nearby) {
-      if ((n.position - p).norm() < radius) uphill += (n.cost - mean) * (n.position - p);
-    }
+    for (const Nearby* n : seen) uphill += (n->cost - mean) * (n->position - p);
   }
+  const bool planar = field_.planar();
   if (planar) uphill.z() = 0;
   if (uphill.norm() > 1e-9) return -uphill.normalized();
   Vec3 toward_goal = goal - p;
@@ -47,12 +51,22 @@ Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec
   return Vec3::UnitX();
 }
 
-double MotionPrimitives::estimate_from(const std::vector<Nearby>& nearby, const Vec3& q,
-                                       double radius) {
+double MotionPrimitives::estimate_from(std::vector<Nearby>& nearby, const Vec3& q,
+                                       double radius) const {
+  // The cheapest route through a vertex in sight: check sight in order of cost, first wins.
+  const bool open = open_around(q, radius);
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& n : nearby) {
+  for (auto& n : nearby) {
     const double distance = (n.position - q).norm();
-    if (distance < radius) best = std::min(best, n.cost + distance);
+    n.through = distance < radius ? n.cost + distance : std::numeric_limits<double>::infinity();
+    if (open) best = std::min(best, n.through);
+  }
+  if (open) return best;
+  std::sort(nearby.begin(), nearby.end(),
+            [](const Nearby& a, const Nearby& b) { return a.through < b.through; });
+  for (const auto& n : nearby) {
+    if (std::isinf(n.through)) break;
+    if (in_sight(q, n.position, false)) return n.through;
   }
   return best;
 }
@@ -66,8 +80,7 @@ double MotionPrimitives::estimate(CostToGo& cost_to_go, const Vec3& p) const {
 Vec3 MotionPrimitives::descent(CostToGo& cost_to_go, const Vec3& p) const {
   std::vector<Nearby> nearby;
   gather(cost_to_go, p, cost_to_go.neighbourhood_radius(), nearby);
-  return descent_from(nearby, p, cost_to_go.neighbourhood_radius(), cost_to_go.goal(),
-                      field_.planar());
+  return descent_from(nearby, p, cost_to_go.neighbourhood_radius(), cost_to_go.goal());
 }
 
 std::optional<Vec3> MotionPrimitives::slide(const Vec3& p, const Vec3& q) const {
@@ -92,7 +105,7 @@ std::vector<Candidate> MotionPrimitives::successors(CostToGo& cost_to_go, const 
   // One search covers N(q) for every candidate q, which lies within d of p.
   gather(cost_to_go, p, radius + step_, nearby);
   const bool planar = field_.planar();
-  const Vec3 forward = descent_from(nearby, p, radius, cost_to_go.goal(), planar);
+  const Vec3 forward = descent_from(nearby, p, radius, cost_to_go.goal());
   // R maps e_x onto the descent; e_y stays horizontal so +-z keeps meaning up and down.
   Vec3 side = Vec3::UnitZ().cross(forward);
   if (side.norm() < 1e-6) side = Vec3::UnitY();

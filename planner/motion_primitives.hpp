@@ -32,11 +32,18 @@ class MotionPrimitives {
   struct Nearby {
     Vec3 position;
     float cost;
+    double through;  // scratch: cost of the route through this vertex from a query point
   };
   void gather(CostToGo& cost_to_go, const Vec3& p, double radius, std::vector<Nearby>& out) const;
-  static Vec3 descent_from(const std::vector<Nearby>& nearby, const Vec3& p, double radius,
-                           const Vec3& goal, bool planar);
-  static double estimate_from(const std::vector<Nearby>& nearby, const Vec3& q, double radius);
+  // Vertices count only when in sight of the query point: phi seen through an obstacle would
+  // make a false local minimum behind it.
+  bool in_sight(const Vec3& q, const Vec3& v, bool open_around_q) const {
+    return open_around_q || field_.link_valid(q, v);
+  }
+  bool open_around(const Vec3& q, double radius) const { return field_.open_within(q, radius); }
+  Vec3 descent_from(const std::vector<Nearby>& nearby, const Vec3& p, double radius,
+                    const Vec3& goal) const;
+  double estimate_from(std::vector<Nearby>& nearby, const Vec3& q, double radius) const;
 
   const Roadmap& roadmap_;
   const ClearanceField& field_;

@@ -14,7 +14,7 @@ double distance_to(const SphereObstacle& sphere, const Vec3& p) {
 double distance_to(const CylinderObstacle& cylinder, const Vec3& p) {
   const double radial = std::max(0.0, (p.head<2>() - cylinder.center).norm() - cylinder.radius);
   const double axial = std::max({0.0, cylinder.z_min - p.z(), p.z() - cylinder.z_max});
-  return std::hypot(radial, axial);
+  return std::sqrt(radial * radial + axial * axial);  // not hypot: no overflow here, 5x faster
 }
 
 double distance_to(const BoxObstacle& box, const Vec3& p) {
@@ -42,6 +42,7 @@ ObstacleDistance::Bounds bounds_of(const Obstacle& obstacle) {
 ObstacleDistance::ObstacleDistance(const Instance& instance, double cap)
     : primitives_(instance.obstacles), cap_(cap) {
   for (const auto& obstacle : primitives_) bounds_.push_back(bounds_of(obstacle));
+  bucket_primitives(instance.workspace);
   if (!instance.octomap) return;
   std::vector<Vec3> centres;
   const auto& tree = *instance.octomap;
@@ -57,11 +58,55 @@ ObstacleDistance::ObstacleDistance(const Instance& instance, double cap)
   if (!centres.empty()) leaf_centres_ = std::make_unique<PointIndex>(std::move(centres));
 }
 
+void ObstacleDistance::bucket_primitives(const Workspace& workspace) {
+  bucket_size_ = std::max(0.25, 2 * cap_);
+  bucket_origin_ = workspace.min;
+  const Vec3 extent = workspace.max - workspace.min;
+  for (int axis = 0; axis < 3; ++axis) {
+    bucket_count_[axis] = std::max(1, static_cast<int>(std::ceil(extent[axis] / bucket_size_)));
+  }
+  buckets_.assign(static_cast<std::size_t>(bucket_count_[0]) * bucket_count_[1] * bucket_count_[2],
+                  {});
+  for (std::uint32_t i = 0; i < primitives_.size(); ++i) {
+    std::array<int, 3> lo{}, hi{};
+    for (int axis = 0; axis < 3; ++axis) {
+      auto cell = [&](double v) {
+        return std::clamp(static_cast<int>(std::floor((v - bucket_origin_[axis]) / bucket_size_)),
+                          0, bucket_count_[axis] - 1);
+      };
+      lo[axis] = cell(bounds_[i].min[axis] - cap_);
+      hi[axis] = cell(bounds_[i].max[axis] + cap_);
+    }
+    for (int z = lo[2]; z <= hi[2]; ++z)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        for (int x = lo[0]; x <= hi[0]; ++x)
+          buckets_[(static_cast<std::size_t>(z) * bucket_count_[1] + y) * bucket_count_[0] + x]
+              .push_back(i);
+  }
+}
+
+const std::vector<std::uint32_t>* ObstacleDistance::primitives_near(const Vec3& p) const {
+  std::array<int, 3> cell{};
+  for (int axis = 0; axis < 3; ++axis) {
+    cell[axis] = static_cast<int>(std::floor((p[axis] - bucket_origin_[axis]) / bucket_size_));
+    // Points beyond the workspace have no bucket; the caller then checks every primitive.
+    if (cell[axis] < 0 || cell[axis] >= bucket_count_[axis]) return nullptr;
+  }
+  return &buckets_[(static_cast<std::size_t>(cell[2]) * bucket_count_[1] + cell[1]) *
+                       bucket_count_[0] +
+                   cell[0]];
+}
+
 double ObstacleDistance::operator()(const Vec3& p) const {
   double best = cap_;
-  for (const auto& obstacle : primitives_) {
+  auto consider = [&](const Obstacle& obstacle) {
     best = std::min(best, std::visit([&](const auto& shape) { return distance_to(shape, p); },
                                      obstacle));
+  };
+  if (const auto* near = primitives_near(p)) {
+    for (std::uint32_t i : *near) consider(primitives_[i]);
+  } else {
+    for (const auto& obstacle : primitives_) consider(obstacle);
   }
   if (leaf_centres_) best = std::min(best, map_distance(p));
   return best;

@@ -2,6 +2,8 @@
 // The planner's ground truth for clearance; the field in clearance_field.hpp bounds it cheaply.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -33,7 +35,16 @@ class ObstacleDistance {
  private:
   double map_distance(const Vec3& p) const;
 
+  void bucket_primitives(const Workspace& workspace);
+  const std::vector<std::uint32_t>* primitives_near(const Vec3& p) const;
+
   std::vector<Obstacle> primitives_;
+  // A coarse grid over the workspace listing, per cell, the primitives within cap of it, so a
+  // query evaluates only those (a few, instead of every pole in a large arena).
+  Vec3 bucket_origin_;
+  double bucket_size_ = 1;
+  std::array<int, 3> bucket_count_{1, 1, 1};
+  std::vector<std::vector<std::uint32_t>> buckets_;
   std::vector<BoxObstacle> leaves_;       // occupied OctoMap leaves as cubes
   std::unique_ptr<PointIndex> leaf_centres_;
   double leaf_half_diagonal_ = 0;         // of the largest leaf, to widen radius queries

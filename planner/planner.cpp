@@ -89,10 +89,11 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
     return result;
   }
 
-  const ClearanceField field(instance);
-  if (auto problem = check_positions(instance, field)) return invalid(*problem, start);
   const double spacing =
       options.roadmap_spacing > 0 ? options.roadmap_spacing : default_roadmap_spacing(instance);
+  // Lines of sight from candidates to roadmap vertices span the neighbourhood radius.
+  const ClearanceField field(instance, kNeighbourhoodSteps * spacing);
+  if (auto problem = check_positions(instance, field)) return invalid(*problem, start);
   const Roadmap roadmap(field, instance.workspace, spacing);
   const MotionPrimitives primitives(roadmap, field, instance.travel_distance);
   std::vector<CostToGo> costs_to_go;

@@ -82,9 +82,6 @@ double default_roadmap_spacing(const Instance& instance) {
   return std::max(by_size, by_count);
 }
 
-// How much a roadmap link may graze, as a fraction of the agent radius.
-constexpr double kLinkSlack = 0.05;
-
 Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double spacing)
     : spacing_(spacing) {
   const Lattice lattice = make_lattice(workspace, field.agent_radius(), field.planar(), spacing);
@@ -117,7 +114,7 @@ Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double
                 continue;
               const std::uint32_t to = vertex_of[lattice.id(nx, ny, nz)];
               if (to == kNone || to <= from) continue;
-              if (!field.link_valid(vertices[from], vertices[to], kLinkSlack * field.agent_radius())) continue;
+              if (!field.link_valid(vertices[from], vertices[to])) continue;
               const auto length = static_cast<float>((vertices[to] - vertices[from]).norm());
               adjacency[from].push_back({to, length});
               adjacency[to].push_back({from, length});

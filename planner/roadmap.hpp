@@ -36,6 +36,10 @@ class Roadmap {
   std::vector<Edge> edges_;
 };
 
+// Radius of the neighbourhood N(p, V) for gradients and cost estimates, in lattice steps: enough
+// to hold a few vertices around any free point.
+constexpr double kNeighbourhoodSteps = 1.5;
+
 // Lattice spacing when the caller sets none: wide enough to stay cheap for large workspaces,
 // fine enough to resolve gaps a little wider than one agent.
 double default_roadmap_spacing(const Instance& instance);
