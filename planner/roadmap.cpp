@@ -38,18 +38,24 @@ Lattice make_lattice(const Workspace& workspace, double radius, bool planar, dou
 
 // Moves a blocked lattice node to a free point of its own cell, preferring the point of largest
 // clearance so that vertices in narrow passages settle near the passage's middle.
-// Gradient ascent on the clearance, within the cell around `node`, toward the middle of a gap.
+// Gradient ascent on the clearance, within the cell around `node`, to the middle of a gap: the
+// vertex with the most room makes the links through the gap least likely to graze.
 std::optional<Vec3> climb_clearance(const ClearanceField& field, Vec3 p, const Vec3& node,
                                     const Vec3& half) {
   double clearance = field.exact_clearance(p);
-  const double eps = std::max(1e-3, half.maxCoeff() / 20);
-  for (int iteration = 0; iteration < 12 && clearance > 0; ++iteration) {
-    if (clearance >= field.agent_radius() + field.endpoint_margin()) break;
+  double stride = std::max(field.agent_radius() - clearance, half.maxCoeff() / 4);
+  const double finest = std::max(1e-3, half.maxCoeff() / 64);
+  for (int iteration = 0; iteration < 24 && clearance > 0 && stride >= finest; ++iteration) {
     const Vec3 gradient = field.clearance_gradient(p);
     if (gradient.isZero()) break;
-    const double stride = std::max(field.agent_radius() - clearance, eps);
-    p = field.clamp_to_workspace(p + stride * gradient).cwiseMax(node - half).cwiseMin(node + half);
-    clearance = field.exact_clearance(p);
+    const Vec3 next =
+        field.clamp_to_workspace(p + stride * gradient).cwiseMax(node - half).cwiseMin(node + half);
+    const double next_clearance = field.exact_clearance(next);
+    if (next_clearance > clearance) {
+      p = next, clearance = next_clearance;
+    } else {
+      stride /= 2;  // stepped over the ridge (or into the cell wall)
+    }
   }
   if (field.position_valid(p)) return p;
   return std::nullopt;
@@ -82,55 +88,104 @@ double default_roadmap_spacing(const Instance& instance) {
   return std::max(by_size, by_count);
 }
 
+namespace {
+
+// Places the lattice's vertices and links them; a blocked link next to a moved vertex (one that
+// sits in a gap) gets one via point, so that gaps off the lattice's rows are still threaded.
+class RoadmapBuilder {
+ public:
+  static constexpr std::uint32_t kNone = UINT32_MAX;
+
+  RoadmapBuilder(const ClearanceField& field, const Lattice& lattice)
+      : field_(field), lattice_(lattice), vertex_of_(lattice.nodes(), kNone) {}
+
+  void place_vertices() {
+    for_each_node([&](int x, int y, int z) {
+      const Vec3 node = lattice_.position(x, y, z);
+      if (auto p = retract(field_, node, lattice_.step)) {
+        vertex_of_[lattice_.id(x, y, z)] = add_vertex(*p, *p != node);
+      }
+    });
+  }
+
+  // Undirected links to the 26 (planar: 8) lattice neighbours, each pair once.
+  void connect_neighbours() {
+    for_each_node([&](int x, int y, int z) {
+      const std::uint32_t from = vertex_of_[lattice_.id(x, y, z)];
+      if (from == kNone) return;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::uint32_t to = vertex_at(x + dx, y + dy, z + dz);
+            if (to != kNone && to > from) connect(from, to);
+          }
+    });
+  }
+
+  std::vector<Vec3> vertices;
+  std::vector<std::vector<Roadmap::Edge>> adjacency;
+
+ private:
+  template <class Visit>
+  void for_each_node(Visit&& visit) const {
+    for (int z = 0; z < lattice_.count[2]; ++z)
+      for (int y = 0; y < lattice_.count[1]; ++y)
+        for (int x = 0; x < lattice_.count[0]; ++x) visit(x, y, z);
+  }
+
+  std::uint32_t vertex_at(int x, int y, int z) const {
+    if (x < 0 || y < 0 || z < 0 || x >= lattice_.count[0] || y >= lattice_.count[1] ||
+        z >= lattice_.count[2])
+      return kNone;
+    return vertex_of_[lattice_.id(x, y, z)];
+  }
+
+  std::uint32_t add_vertex(const Vec3& p, bool moved) {
+    vertices.push_back(p);
+    moved_.push_back(moved);
+    adjacency.emplace_back();
+    return static_cast<std::uint32_t>(vertices.size() - 1);
+  }
+
+  void link(std::uint32_t a, std::uint32_t b) {
+    const auto length = static_cast<float>((vertices[a] - vertices[b]).norm());
+    adjacency[a].push_back({b, length});
+    adjacency[b].push_back({a, length});
+  }
+
+  void connect(std::uint32_t from, std::uint32_t to) {
+    if (field_.link_valid(vertices[from], vertices[to])) return link(from, to);
+    if (!moved_[from] && !moved_[to]) return;
+    const Vec3 middle = (vertices[from] + vertices[to]) / 2;
+    const auto via = climb_clearance(field_, middle, middle, lattice_.step / 4);
+    if (!via || !field_.link_valid(vertices[from], *via) || !field_.link_valid(*via, vertices[to]))
+      return;
+    const std::uint32_t v = add_vertex(*via, true);
+    link(from, v);
+    link(v, to);
+  }
+
+  const ClearanceField& field_;
+  const Lattice& lattice_;
+  std::vector<std::uint32_t> vertex_of_;
+  std::vector<char> moved_;
+};
+
+}  // namespace
+
 Roadmap::Roadmap(const ClearanceField& field, const Workspace& workspace, double spacing)
     : spacing_(spacing) {
   const Lattice lattice = make_lattice(workspace, field.agent_radius(), field.planar(), spacing);
-  constexpr std::uint32_t kNone = UINT32_MAX;
-  std::vector<std::uint32_t> vertex_of(lattice.nodes(), kNone);
-  std::vector<Vec3> vertices;
-  for (int z = 0; z < lattice.count[2]; ++z) {
-    for (int y = 0; y < lattice.count[1]; ++y) {
-      for (int x = 0; x < lattice.count[0]; ++x) {
-        if (auto p = retract(field, lattice.position(x, y, z), lattice.step)) {
-          vertex_of[lattice.id(x, y, z)] = static_cast<std::uint32_t>(vertices.size());
-          vertices.push_back(*p);
-        }
-      }
-    }
-  }
-  // Undirected edges to the 26 (planar: 8) lattice neighbours, built from each end's half.
-  std::vector<std::vector<Edge>> adjacency(vertices.size());
-  for (int z = 0; z < lattice.count[2]; ++z) {
-    for (int y = 0; y < lattice.count[1]; ++y) {
-      for (int x = 0; x < lattice.count[0]; ++x) {
-        const std::uint32_t from = vertex_of[lattice.id(x, y, z)];
-        if (from == kNone) continue;
-        for (int dz = -1; dz <= 1; ++dz) {
-          for (int dy = -1; dy <= 1; ++dy) {
-            for (int dx = -1; dx <= 1; ++dx) {
-              const int nx = x + dx, ny = y + dy, nz = z + dz;
-              if (nx < 0 || ny < 0 || nz < 0 || nx >= lattice.count[0] ||
-                  ny >= lattice.count[1] || nz >= lattice.count[2])
-                continue;
-              const std::uint32_t to = vertex_of[lattice.id(nx, ny, nz)];
-              if (to == kNone || to <= from) continue;
-              if (!field.link_valid(vertices[from], vertices[to])) continue;
-              const auto length = static_cast<float>((vertices[to] - vertices[from]).norm());
-              adjacency[from].push_back({to, length});
-              adjacency[to].push_back({from, length});
-            }
-          }
-        }
-      }
-    }
-  }
-  offsets_.reserve(vertices.size() + 1);
+  RoadmapBuilder builder(field, lattice);
+  builder.place_vertices();
+  builder.connect_neighbours();
+  offsets_.reserve(builder.vertices.size() + 1);
   offsets_.push_back(0);
-  for (const auto& list : adjacency) {
+  for (const auto& list : builder.adjacency) {
     edges_.insert(edges_.end(), list.begin(), list.end());
     offsets_.push_back(static_cast<std::uint32_t>(edges_.size()));
   }
-  index_ = std::make_unique<PointIndex>(std::move(vertices));
+  index_ = std::make_unique<PointIndex>(std::move(builder.vertices));
 }
 
 }  // namespace lf::planner
