@@ -54,11 +54,10 @@ class ClearanceField {
            segment_clear(a, b, radius_, 0);
   }
   double endpoint_margin() const { return endpoint_margin_; }
-  // A roadmap link or line of sight: like a motion, for a sphere 0.1% smaller. Links only guide
-  // the search (every motion is checked in full), so one exactly grazing a gap's edge should
-  // count; a larger slack would open gaps narrower than 2r that no agent can pass.
+  // A roadmap link or line of sight: clear by the endpoint margin all along, as an agent must be
+  // wherever it stops; a gap the roadmap threads is then one that agents can pass in steps.
   bool link_valid(const Vec3& a, const Vec3& b) const {
-    return inside_workspace(b) && segment_clear(a, b, 0.999 * radius_, 0);
+    return inside_workspace(b) && segment_clear(a, b, radius_ + endpoint_margin_, 0);
   }
 
  private:
