@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "planner/distance_transform.hpp"
 
 namespace lf::planner {
 
@@ -43,12 +46,26 @@ ClearanceField::ClearanceField(const Instance& instance, double sight_range)
   ny_ = node_count(extent.y(), spacing_);
   nz_ = planar_ ? 1 : node_count(extent.z(), spacing_);
   lower_bounds_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, static_cast<float>(field_cap_));
-  for (std::size_t i = 0; i < exact_.bounds().size(); ++i) fill_near(exact_.bounds()[i], instance, i);
+  const double reach = field_cap_ + spacing_;
+  for (std::size_t i = 0; i < exact_.primitive_count(); ++i) {
+    fill_near(exact_.bounds()[i], reach, [&](const Vec3& node) {
+      return std::visit([&](const auto& shape) { return distance_to(shape, node); },
+                        instance.obstacles[i]);
+    });
+  }
+  fill_from_map_leaves();
 }
 
-void ClearanceField::fill_near(const ObstacleDistance::Bounds& bounds, const Instance& instance,
-                               std::size_t obstacle) {
-  const double reach = field_cap_ + spacing_;
+void ClearanceField::store_lower_bound(std::size_t node, double distance) {
+  // Rounded down to float so the stored value never exceeds the true distance.
+  float& stored = lower_bounds_[node];
+  stored = std::min(stored, std::nextafter(static_cast<float>(std::max(distance, 0.0)), 0.0f));
+}
+
+// Calls visit(index, position) for every grid node within `reach` of the box's sides.
+template <class Visit>
+void ClearanceField::for_each_node_near(const ObstacleDistance::Bounds& bounds, double reach,
+                                        Visit&& visit) const {
   auto first = [&](double v, int axis) {
     return std::max(0, static_cast<int>(std::floor((v - reach - origin_[axis]) / spacing_)));
   };
@@ -57,21 +74,50 @@ void ClearanceField::fill_near(const ObstacleDistance::Bounds& bounds, const Ins
   };
   const int z0 = planar_ ? 0 : first(bounds.min.z(), 2);
   const int z1 = planar_ ? 0 : last(bounds.max.z(), 2, nz_);
-  // Obstacles are numbered primitives first, then map leaves, matching ObstacleDistance::bounds().
-  const bool primitive = obstacle < instance.obstacles.size();
-  const BoxObstacle leaf{bounds.min, bounds.max};
   for (int iz = z0; iz <= z1; ++iz) {
     for (int iy = first(bounds.min.y(), 1); iy <= last(bounds.max.y(), 1, ny_); ++iy) {
       for (int ix = first(bounds.min.x(), 0); ix <= last(bounds.max.x(), 0, nx_); ++ix) {
-        const Vec3 node = origin_ + spacing_ * Vec3(ix, iy, iz);
-        const double distance =
-            primitive ? std::visit([&](const auto& s) { return distance_to(s, node); },
-                                   instance.obstacles[obstacle])
-                      : distance_to(leaf, node);
-        float& stored = lower_bounds_[node_index(ix, iy, iz)];
-        // Rounded down to float so the stored value never exceeds the true distance.
-        stored = std::min(stored, std::nextafter(static_cast<float>(distance), 0.0f));
+        visit(node_index(ix, iy, iz), origin_ + spacing_ * Vec3(ix, iy, iz));
       }
+    }
+  }
+}
+
+template <class Distance>
+void ClearanceField::fill_near(const ObstacleDistance::Bounds& bounds, double reach,
+                               Distance&& distance) {
+  for_each_node_near(bounds, reach, [&](std::size_t index, const Vec3& node) {
+    store_lower_bound(index, distance(node));
+  });
+}
+
+// Maps have thousands of leaves, too many to stamp one by one out to the sight range. Instead,
+// every node within half a cell diagonal of a leaf becomes a source of a distance transform;
+// since every solid point has such a node, the transform overestimates by at most that much.
+void ClearanceField::fill_from_map_leaves() {
+  const auto& bounds = exact_.bounds();
+  const std::size_t first_leaf = exact_.primitive_count();
+  if (bounds.size() == first_leaf) return;
+  const double reach = field_cap_ + spacing_;
+  if (planar_) {  // one layer: stamping is cheap, and the transform would miss leaves off-plane
+    for (std::size_t i = first_leaf; i < bounds.size(); ++i) {
+      const BoxObstacle leaf{bounds[i].min, bounds[i].max};
+      fill_near(bounds[i], reach, [&](const Vec3& node) { return distance_to(leaf, node); });
+    }
+    return;
+  }
+  const double half_diagonal = spacing_ * std::sqrt(3.0) / 2;
+  std::vector<float> grid(lower_bounds_.size(), std::numeric_limits<float>::infinity());
+  for (std::size_t i = first_leaf; i < bounds.size(); ++i) {
+    const BoxObstacle leaf{bounds[i].min, bounds[i].max};
+    for_each_node_near(bounds[i], half_diagonal, [&](std::size_t index, const Vec3& node) {
+      if (distance_to(leaf, node) <= half_diagonal) grid[index] = 0;
+    });
+  }
+  squared_distance_transform(grid, {nx_, ny_, nz_});
+  for (std::size_t node = 0; node < grid.size(); ++node) {
+    if (std::isfinite(grid[node])) {
+      store_lower_bound(node, std::sqrt(static_cast<double>(grid[node])) * spacing_ - half_diagonal);
     }
   }
 }
@@ -116,10 +162,13 @@ std::optional<Vec3> ClearanceField::clearest_node_in(const Vec3& lo, const Vec3&
 
 Vec3 ClearanceField::clearance_gradient(const Vec3& p) const {
   const double eps = spacing_ / 8;
+  // Within eps of p the clearance changes by at most eps (it is 1-Lipschitz), so the exact
+  // queries can stop looking beyond that.
+  const double enough = exact_clearance(p) + 2 * eps;
   Vec3 gradient = Vec3::Zero();
   for (int axis = 0; axis < (planar_ ? 2 : 3); ++axis) {
     const Vec3 offset = eps * Vec3::Unit(axis);
-    gradient[axis] = exact_clearance(p + offset) - exact_clearance(p - offset);
+    gradient[axis] = exact_clearance(p + offset, enough) - exact_clearance(p - offset, enough);
   }
   const double norm = gradient.norm();
   return norm > 1e-12 ? Vec3(gradient / norm) : Vec3::Zero();
@@ -130,7 +179,7 @@ bool ClearanceField::segment_clear(const Vec3& a, const Vec3& b, double radius, 
   const double half = (b - a).norm() / 2;
   // Every point of the segment lies within `half` of its middle.
   if (clearance_lower_bound(middle) - half >= radius) return true;
-  const double clearance = exact_clearance(middle);
+  const double clearance = exact_clearance(middle, radius + half);
   if (clearance < radius) return false;
   if (clearance - half >= radius) return true;
   constexpr double kGrazing = 1e-4;

@@ -35,6 +35,8 @@ class ClearanceField {
   Vec3 clearance_gradient(const Vec3& p) const;
   // Exact distance from p to the nearest obstacle, capped above the largest needed clearance.
   double exact_clearance(const Vec3& p) const { return exact_(p); }
+  // The same, but saturating at `enough`: cheaper where only "at least enough?" matters.
+  double exact_clearance(const Vec3& p, double enough) const { return exact_(p, enough); }
   // Lower bound of the clearance at p from the grid alone.
   double clearance_lower_bound(const Vec3& p) const;
   // True when every segment from p of length at most `range` trivially keeps the (slightly
@@ -45,6 +47,8 @@ class ClearanceField {
   bool position_valid(const Vec3& p) const {
     return inside_workspace(p) && exact_clearance(p) >= radius_;
   }
+  // Valid with the endpoint margin to spare: where an agent may stop or a roadmap vertex sit.
+  bool position_roomy(const Vec3& p) const { return inside_workspace(p) && clears_with_margin(p); }
   // The sphere swept from a to b keeps clearance >= r (a is assumed valid; b is checked fully).
   // Conservative only where the segment grazes an obstacle to within 1e-4 m. Unless b is a fixed
   // target (a goal), b must also clear by a small margin: from a point at exactly r almost every
@@ -66,8 +70,13 @@ class ClearanceField {
     const double needed = radius_ + endpoint_margin_;
     return clearance_lower_bound(p) >= needed || exact_clearance(p) >= needed;
   }
-  void fill_near(const ObstacleDistance::Bounds& bounds, const Instance& instance,
-                 std::size_t obstacle);
+  template <class Visit>
+  void for_each_node_near(const ObstacleDistance::Bounds& bounds, double reach,
+                          Visit&& visit) const;
+  template <class Distance>
+  void fill_near(const ObstacleDistance::Bounds& bounds, double reach, Distance&& distance);
+  void store_lower_bound(std::size_t node, double distance);
+  void fill_from_map_leaves();
   std::size_t node_index(int ix, int iy, int iz) const {
     return (static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix;
   }

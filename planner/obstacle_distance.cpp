@@ -97,8 +97,8 @@ const std::vector<std::uint32_t>* ObstacleDistance::primitives_near(const Vec3& 
                    cell[0]];
 }
 
-double ObstacleDistance::operator()(const Vec3& p) const {
-  double best = cap_;
+double ObstacleDistance::operator()(const Vec3& p, double enough) const {
+  double best = std::min(cap_, enough);
   auto consider = [&](const Obstacle& obstacle) {
     best = std::min(best, std::visit([&](const auto& shape) { return distance_to(shape, p); },
                                      obstacle));
@@ -108,14 +108,14 @@ double ObstacleDistance::operator()(const Vec3& p) const {
   } else {
     for (const auto& obstacle : primitives_) consider(obstacle);
   }
-  if (leaf_centres_) best = std::min(best, map_distance(p));
+  if (leaf_centres_) best = std::min(best, map_distance(p, best));
   return best;
 }
 
-double ObstacleDistance::map_distance(const Vec3& p) const {
+double ObstacleDistance::map_distance(const Vec3& p, double cap) const {
   // Any leaf closer than cap has its centre within cap plus its half diagonal.
-  double best = cap_;
-  leaf_centres_->for_each_within(p, cap_ + leaf_half_diagonal_, [&](std::uint32_t i, double) {
+  double best = cap;
+  leaf_centres_->for_each_within(p, cap + leaf_half_diagonal_, [&](std::uint32_t i, double) {
     best = std::min(best, distance_to(leaves_[i], p));
   });
   return best;

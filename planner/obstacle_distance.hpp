@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -23,8 +24,10 @@ class ObstacleDistance {
   ObstacleDistance(const Instance& instance, double cap);
 
   double cap() const { return cap_; }
-  // Distance from p to the nearest obstacle solid (0 inside one), at most cap().
-  double operator()(const Vec3& p) const;
+  // Distance from p to the nearest obstacle solid (0 inside one), at most min(cap(), enough):
+  // callers that only compare against `enough` save the map search beyond it.
+  double operator()(const Vec3& p, double enough = std::numeric_limits<double>::infinity()) const;
+  std::size_t primitive_count() const { return primitives_.size(); }
   // Axis-aligned bounds of every obstacle, so a field updates only the cells near each one.
   struct Bounds {
     Vec3 min;
@@ -33,7 +36,7 @@ class ObstacleDistance {
   const std::vector<Bounds>& bounds() const { return bounds_; }
 
  private:
-  double map_distance(const Vec3& p) const;
+  double map_distance(const Vec3& p, double cap) const;
 
   void bucket_primitives(const Workspace& workspace);
   const std::vector<std::uint32_t>* primitives_near(const Vec3& p) const;

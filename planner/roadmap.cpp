@@ -50,19 +50,19 @@ std::optional<Vec3> climb_clearance(const ClearanceField& field, Vec3 p, const V
     if (gradient.isZero()) break;
     const Vec3 next =
         field.clamp_to_workspace(p + stride * gradient).cwiseMax(node - half).cwiseMin(node + half);
-    const double next_clearance = field.exact_clearance(next);
+    const double next_clearance = field.exact_clearance(next, clearance + 2 * stride);
     if (next_clearance > clearance) {
       p = next, clearance = next_clearance;
     } else {
       stride /= 2;  // stepped over the ridge (or into the cell wall)
     }
   }
-  if (field.position_valid(p)) return p;
+  if (field.position_roomy(p)) return p;
   return std::nullopt;
 }
 
 std::optional<Vec3> retract(const ClearanceField& field, const Vec3& node, const Vec3& step) {
-  if (field.position_valid(node)) return node;
+  if (field.position_roomy(node)) return node;
   const Vec3 half = step / 2;
   // First from the node itself, which finds the gap the node sits in; else from the cell's
   // clearest point, for nodes buried inside an obstacle.
@@ -90,8 +90,8 @@ double default_roadmap_spacing(const Instance& instance) {
 
 namespace {
 
-// Places the lattice's vertices and links them; a blocked link next to a moved vertex (one that
-// sits in a gap) gets one via point, so that gaps off the lattice's rows are still threaded.
+// Places the lattice's vertices and links them; a blocked link of a stranded moved vertex (one
+// that sits in a gap) gets one via point, so that gaps off the lattice's rows are still threaded.
 class RoadmapBuilder {
  public:
   static constexpr std::uint32_t kNone = UINT32_MAX;
@@ -108,8 +108,10 @@ class RoadmapBuilder {
     });
   }
 
-  // Undirected links to the 26 (planar: 8) lattice neighbours, each pair once.
+  // Undirected links to the 26 (planar: 8) lattice neighbours, each pair once; then via points
+  // for the blocked links of moved vertices left with almost no links (those in gaps).
   void connect_neighbours() {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> blocked;
     for_each_node([&](int x, int y, int z) {
       const std::uint32_t from = vertex_of_[lattice_.id(x, y, z)];
       if (from == kNone) return;
@@ -117,9 +119,22 @@ class RoadmapBuilder {
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             const std::uint32_t to = vertex_at(x + dx, y + dy, z + dz);
-            if (to != kNone && to > from) connect(from, to);
+            if (to == kNone || to <= from) continue;
+            if (field_.link_valid(vertices[from], vertices[to])) {
+              link(from, to);
+            } else if (moved_[from] || moved_[to]) {
+              blocked.emplace_back(from, to);
+            }
           }
     });
+    constexpr std::size_t kFewLinks = 3;
+    std::vector<std::size_t> direct_links(vertices.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v) direct_links[v] = adjacency[v].size();
+    for (const auto& [from, to] : blocked) {
+      const bool stranded = (moved_[from] && direct_links[from] < kFewLinks) ||
+                            (moved_[to] && direct_links[to] < kFewLinks);
+      if (stranded) link_through_via(from, to);
+    }
   }
 
   std::vector<Vec3> vertices;
@@ -153,9 +168,7 @@ class RoadmapBuilder {
     adjacency[b].push_back({a, length});
   }
 
-  void connect(std::uint32_t from, std::uint32_t to) {
-    if (field_.link_valid(vertices[from], vertices[to])) return link(from, to);
-    if (!moved_[from] && !moved_[to]) return;
+  void link_through_via(std::uint32_t from, std::uint32_t to) {
     const Vec3 middle = (vertices[from] + vertices[to]) / 2;
     const auto via = climb_clearance(field_, middle, middle, lattice_.step / 4);
     if (!via || !field_.link_valid(vertices[from], *via) || !field_.link_valid(*via, vertices[to]))
