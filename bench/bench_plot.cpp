@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include "planner/io/svg.hpp"
+
 namespace lf::bench {
 namespace {
 
@@ -34,29 +36,6 @@ std::string tick_label(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
   return buffer;
-}
-
-std::string escape_xml(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        escaped += "&amp;";
-        break;
-      case '<':
-        escaped += "&lt;";
-        break;
-      case '>':
-        escaped += "&gt;";
-        break;
-      case '"':
-        escaped += "&quot;";
-        break;
-      default:
-        escaped += c;
-    }
-  }
-  return escaped;
 }
 
 // 1, 2 or 5 times a power of ten, giving about `ticks` intervals over `range`.
@@ -89,7 +68,8 @@ struct Series {
 void draw_text(std::ostringstream& svg, double x, double y, const std::string& text,
                const char* anchor = "middle", int size = 13, const char* extra = "") {
   svg << "<text x=\"" << number(x) << "\" y=\"" << number(y) << "\" font-size=\"" << size
-      << "\" text-anchor=\"" << anchor << "\" " << extra << ">" << escape_xml(text) << "</text>\n";
+      << "\" text-anchor=\"" << anchor << "\" " << extra << ">" << planner::escape_xml(text)
+      << "</text>\n";
 }
 
 void draw_axes(std::ostringstream& svg, const Panel& panel, const std::string& x_label,

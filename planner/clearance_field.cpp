@@ -117,7 +117,8 @@ void ClearanceField::fill_from_map_leaves() {
   squared_distance_transform(grid, {nx_, ny_, nz_});
   for (std::size_t node = 0; node < grid.size(); ++node) {
     if (std::isfinite(grid[node])) {
-      store_lower_bound(node, std::sqrt(static_cast<double>(grid[node])) * spacing_ - half_diagonal);
+      store_lower_bound(node,
+                        std::sqrt(static_cast<double>(grid[node])) * spacing_ - half_diagonal);
     }
   }
 }
@@ -145,10 +146,13 @@ std::optional<Vec3> ClearanceField::clearest_node_in(const Vec3& lo, const Vec3&
   const Vec3 to = ((hi.cwiseMin(upper_) - origin_) / spacing_).array().floor();
   std::optional<Vec3> best;
   float best_value = -1;
-  const int z0 = planar_ ? 0 : static_cast<int>(from.z()), z1 = planar_ ? 0 : static_cast<int>(to.z());
+  const int z0 = planar_ ? 0 : static_cast<int>(from.z()),
+            z1 = planar_ ? 0 : static_cast<int>(to.z());
   for (int iz = std::max(z0, 0); iz <= std::min(z1, nz_ - 1); ++iz) {
-    for (int iy = std::max(static_cast<int>(from.y()), 0); iy <= std::min(static_cast<int>(to.y()), ny_ - 1); ++iy) {
-      for (int ix = std::max(static_cast<int>(from.x()), 0); ix <= std::min(static_cast<int>(to.x()), nx_ - 1); ++ix) {
+    for (int iy = std::max(static_cast<int>(from.y()), 0);
+         iy <= std::min(static_cast<int>(to.y()), ny_ - 1); ++iy) {
+      for (int ix = std::max(static_cast<int>(from.x()), 0);
+           ix <= std::min(static_cast<int>(to.x()), nx_ - 1); ++ix) {
         const float value = lower_bounds_[node_index(ix, iy, iz)];
         if (value > best_value) {
           best_value = value;

@@ -63,9 +63,8 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   }
   node->order.resize(agents_);
   std::iota(node->order.begin(), node->order.end(), 0);
-  std::stable_sort(node->order.begin(), node->order.end(), [&](int a, int b) {
-    return node->priorities[a] > node->priorities[b];
-  });
+  std::stable_sort(node->order.begin(), node->order.end(),
+                   [&](int a, int b) { return node->priorities[a] > node->priorities[b]; });
   node->config = std::move(config);
   node->search_tree.emplace_back();
   nodes_.push_back(std::move(node));

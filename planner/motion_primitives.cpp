@@ -1,6 +1,5 @@
 #include "planner/motion_primitives.hpp"
 
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -24,8 +23,8 @@ void MotionPrimitives::gather(CostToGo& cost_to_go, const Vec3& p, double radius
   if ((cost_to_go.goal() - p).norm() < radius) out.push_back({cost_to_go.goal(), 0.0f, 0});
 }
 
-Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec3& p,
-                                    double radius, const Vec3& goal) const {
+Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec3& p, double radius,
+                                    const Vec3& goal) const {
   // The paper's formula: norm(sum (phi(v) - mean phi) (v - p)) points uphill; we step downhill.
   const bool open = open_around(p, radius);
   double mean = 0;

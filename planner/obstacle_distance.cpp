@@ -100,8 +100,8 @@ const std::vector<std::uint32_t>* ObstacleDistance::primitives_near(const Vec3& 
 double ObstacleDistance::operator()(const Vec3& p, double enough) const {
   double best = std::min(cap_, enough);
   auto consider = [&](const Obstacle& obstacle) {
-    best = std::min(best, std::visit([&](const auto& shape) { return distance_to(shape, p); },
-                                     obstacle));
+    best = std::min(best,
+                    std::visit([&](const auto& shape) { return distance_to(shape, p); }, obstacle));
   };
   if (const auto* near = primitives_near(p)) {
     for (std::uint32_t i : *near) consider(primitives_[i]);

@@ -48,9 +48,9 @@ class ObstacleDistance {
   double bucket_size_ = 1;
   std::array<int, 3> bucket_count_{1, 1, 1};
   std::vector<std::vector<std::uint32_t>> buckets_;
-  std::vector<BoxObstacle> leaves_;       // occupied OctoMap leaves as cubes
+  std::vector<BoxObstacle> leaves_;  // occupied OctoMap leaves as cubes
   std::unique_ptr<PointIndex> leaf_centres_;
-  double leaf_half_diagonal_ = 0;         // of the largest leaf, to widen radius queries
+  double leaf_half_diagonal_ = 0;  // of the largest leaf, to widen radius queries
   double cap_;
   std::vector<Bounds> bounds_;
 };

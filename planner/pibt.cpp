@@ -67,8 +67,8 @@ bool Pibt::conflicts_with_decided(int agent, const Vec3& target) const {
   bool conflict = false;
   for_each_near(agent, [&](int other) {
     if (conflict || !decided_[other]) return;
-    conflict = swept_squared_distance(start, target, (*from_)[other], (*to_)[other]) <
-               min_distance2_;
+    conflict =
+        swept_squared_distance(start, target, (*from_)[other], (*to_)[other]) < min_distance2_;
   });
   return conflict;
 }

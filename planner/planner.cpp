@@ -24,7 +24,9 @@ std::string describe(const Vec3& p) {
   return out.str();
 }
 
-bool finite_positive(double value) { return std::isfinite(value) && value > 0; }
+bool finite_positive(double value) {
+  return std::isfinite(value) && value > 0;
+}
 
 // Problems the search cannot get past, named by agent; the validator checks the same rules
 // independently for files, but library callers (the server) rely on these.

@@ -12,9 +12,9 @@
 namespace lf::planner {
 
 enum class PlanStatus {
-  solved,    // paths satisfy every constraint of the problem definition
-  timeout,   // no solution before the deadline
-  invalid,   // the instance cannot be solved as given (message says why, naming the agent)
+  solved,   // paths satisfy every constraint of the problem definition
+  timeout,  // no solution before the deadline
+  invalid,  // the instance cannot be solved as given (message says why, naming the agent)
 };
 
 struct PlannerOptions {
@@ -26,11 +26,11 @@ struct PlannerOptions {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::timeout;
-  std::string message;              // why it is invalid, or empty
-  std::vector<Path> paths;          // one per agent, in instance order, all of one length
-  double time_to_first_ms = 0;      // from the call to the first solution (preprocessing included)
-  double elapsed_ms = 0;            // the whole call
-  double preprocess_ms = 0;         // clearance field, roadmap and cost-to-go
+  std::string message;          // why it is invalid, or empty
+  std::vector<Path> paths;      // one per agent, in instance order, all of one length
+  double time_to_first_ms = 0;  // from the call to the first solution (preprocessing included)
+  double elapsed_ms = 0;        // the whole call
+  double preprocess_ms = 0;     // clearance field, roadmap and cost-to-go
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
 };

@@ -17,9 +17,7 @@ struct Lattice {
   std::size_t id(int x, int y, int z) const {
     return (static_cast<std::size_t>(z) * count[1] + y) * count[0] + x;
   }
-  Vec3 position(int x, int y, int z) const {
-    return origin + step.cwiseProduct(Vec3(x, y, z));
-  }
+  Vec3 position(int x, int y, int z) const { return origin + step.cwiseProduct(Vec3(x, y, z)); }
 };
 
 Lattice make_lattice(const Workspace& workspace, double radius, bool planar, double spacing) {
@@ -82,8 +80,8 @@ double default_roadmap_spacing(const Instance& instance) {
   // Cap the vertex count (cost-to-go runs once per agent) at about 2000.
   constexpr double kTargetVertices = 2000;
   const double volume = extent.x() * extent.y() * (planar ? 1.0 : std::max(extent.z(), 1e-3));
-  const double by_count = planar ? std::sqrt(volume / kTargetVertices)
-                                 : std::cbrt(volume / kTargetVertices);
+  const double by_count =
+      planar ? std::sqrt(volume / kTargetVertices) : std::cbrt(volume / kTargetVertices);
   const double by_size = 2 * std::max(instance.agent_radius, instance.travel_distance);
   return std::max(by_size, by_count);
 }

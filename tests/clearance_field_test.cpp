@@ -1,10 +1,11 @@
 // The planner's fast geometry against ground truth: the distance transform against brute force,
 // the field's lower bounds against exact distances, and accepted motions against the validator.
+#include "planner/clearance_field.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "planner/clearance_field.hpp"
 #include "planner/distance_transform.hpp"
 #include "planner/geometry.hpp"
 #include "planner/validator/validator.hpp"
@@ -109,9 +110,9 @@ TEST(ClearanceField, PlanarFieldIgnoresHeightAndKeepsAgentsInThePlane) {
 
 TEST(SweptDistance, CatchesAHeadOnSwapBetweenSamples) {
   // Endpoints 1 m apart, but the agents pass through each other halfway.
-  EXPECT_NEAR(planner::swept_squared_distance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0),
-                                              Vec3(0, 0, 0)),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      planner::swept_squared_distance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0)),
+      0.0, 1e-12);
   // Parallel motion keeps its offset.
   EXPECT_NEAR(planner::swept_squared_distance(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0.5, 0),
                                               Vec3(1, 0.5, 0)),

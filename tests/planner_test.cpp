@@ -1,12 +1,13 @@
 // The planner against the independent validator on random and adversarial instance families,
 // plus its library guarantees: determinism, re-entrancy, deadlines and clear refusals.
+#include "planner/planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <future>
 #include <thread>
 
 #include "planner/metrics.hpp"
-#include "planner/planner.hpp"
 #include "planner/validator/validator.hpp"
 #include "tests/support/instances.hpp"
 
@@ -77,8 +78,10 @@ TEST(Planner, NarrowPassageIsTakenOneAgentAtATime) {
   instance.obstacles.push_back(BoxObstacle{Vec3(2.9, 0, -1), Vec3(3.1, 1.75, 1)});
   instance.obstacles.push_back(BoxObstacle{Vec3(2.9, 2.25, -1), Vec3(3.1, 4, 1)});
   for (int i = 0; i < 3; ++i) {
-    instance.agents.push_back({"l" + std::to_string(i), Vec3(1.0, 1.0 + i, 0), Vec3(5.0, 1.0 + i, 0)});
-    instance.agents.push_back({"r" + std::to_string(i), Vec3(5.6, 1.0 + i, 0), Vec3(0.6, 1.0 + i, 0)});
+    instance.agents.push_back(
+        {"l" + std::to_string(i), Vec3(1.0, 1.0 + i, 0), Vec3(5.0, 1.0 + i, 0)});
+    instance.agents.push_back(
+        {"r" + std::to_string(i), Vec3(5.6, 1.0 + i, 0), Vec3(0.6, 1.0 + i, 0)});
   }
   const PlanResult result = plan_with(instance, 1, 10000);
   expect_valid_solution(instance, result);

@@ -32,13 +32,18 @@ void require_ordered(const Vec3& min, const Vec3& max, const std::string& where)
   }
 }
 
+// An axis-aligned box given by "min" and "max" corners.
+std::pair<Vec3, Vec3> parse_corners(const json& value, const std::string& where) {
+  const Vec3 min = fixed_vector<3>(required(value, "min", where), member(where, "min"));
+  const Vec3 max = fixed_vector<3>(required(value, "max", where), member(where, "max"));
+  require_ordered(min, max, where);
+  return {min, max};
+}
+
 Workspace parse_workspace(const json& value, const std::string& where) {
   io_detail::require_object(value, where);
-  Workspace workspace;
-  workspace.min = fixed_vector<3>(required(value, "min", where), member(where, "min"));
-  workspace.max = fixed_vector<3>(required(value, "max", where), member(where, "max"));
-  require_ordered(workspace.min, workspace.max, where);
-  return workspace;
+  const auto [min, max] = parse_corners(value, where);
+  return Workspace{min, max};
 }
 
 SphereObstacle parse_sphere(const json& value, const std::string& where) {
@@ -60,11 +65,8 @@ CylinderObstacle parse_cylinder(const json& value, const std::string& where) {
 }
 
 BoxObstacle parse_box(const json& value, const std::string& where) {
-  BoxObstacle box;
-  box.min = fixed_vector<3>(required(value, "min", where), member(where, "min"));
-  box.max = fixed_vector<3>(required(value, "max", where), member(where, "max"));
-  require_ordered(box.min, box.max, where);
-  return box;
+  const auto [min, max] = parse_corners(value, where);
+  return BoxObstacle{min, max};
 }
 
 Obstacle parse_obstacle(const json& value, const std::string& where) {

@@ -41,32 +41,6 @@ std::string number(double value) {
   return text;
 }
 
-std::string escape_xml(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // Well-separated hues (golden angle), fixed saturation and value: readable on white.
 std::string agent_colour(std::size_t index) {
   const double hue = std::fmod(static_cast<double>(index) * 137.508, 360.0) / 60.0;
@@ -199,6 +173,32 @@ constexpr const char* kStyle =
     "</style>\n";
 
 }  // namespace
+
+std::string escape_xml(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 std::string render_svg(const Instance& instance, const std::vector<Path>& paths,
                        const SvgOptions& options) {

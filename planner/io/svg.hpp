@@ -16,6 +16,9 @@ struct SvgOptions {
 
 // Workspace, obstacles (OctoMap occupied leaves as grey squares), starts as hollow circles of
 // radius r, goals as crosses inside r_t circles, and `paths` (may be empty) one colour per agent.
+// Text safe inside SVG/XML elements and attributes.
+std::string escape_xml(const std::string& text);
+
 std::string render_svg(const Instance& instance, const std::vector<Path>& paths = {},
                        const SvgOptions& options = {});
 

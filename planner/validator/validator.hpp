@@ -12,9 +12,9 @@
 namespace lf::planner {
 
 struct Violation {
-  std::string agent;   // agent id ("" for instance-wide problems)
-  int step = -1;       // path index where it happens, -1 when not tied to a step
-  std::string what;    // one human-readable sentence naming field/agent
+  std::string agent;  // agent id ("" for instance-wide problems)
+  int step = -1;      // path index where it happens, -1 when not tied to a step
+  std::string what;   // one human-readable sentence naming field/agent
 };
 
 struct ValidationReport {
@@ -31,7 +31,8 @@ class StaticGeometry {
   StaticGeometry(StaticGeometry&&) noexcept;
   StaticGeometry& operator=(StaticGeometry&&) noexcept;
 
-  // True when a sphere of `radius` swept along segment a-b touches no obstacle (distance >= radius).
+  // True when a sphere of `radius` swept along segment a-b touches no obstacle (distance >=
+  // radius).
   bool segment_clear(const Vec3& a, const Vec3& b, double radius) const;
   bool point_clear(const Vec3& p, double radius) const { return segment_clear(p, p, radius); }
 

@@ -19,7 +19,9 @@ using planner::Instance;
 using planner::Vec2;
 using planner::Vec3;
 
-inline std::string agent_name(int i) { return "a" + std::to_string(100 + i).substr(1); }
+inline std::string agent_name(int i) {
+  return "a" + std::to_string(100 + i).substr(1);
+}
 
 inline Instance empty_instance(Vec3 min, Vec3 max, double r = 0.2, double d = 0.2,
                                double target = 0.1) {
@@ -88,7 +90,8 @@ inline Instance random_arena(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed * 7919 + 1);
   std::uniform_real_distribution<double> coordinate(0.5, 5.5);
   for (int i = 0; i < 5; ++i) {
-    instance.obstacles.push_back(CylinderObstacle{Vec2(coordinate(rng), coordinate(rng)), 0.2, 0, 2});
+    instance.obstacles.push_back(
+        CylinderObstacle{Vec2(coordinate(rng), coordinate(rng)), 0.2, 0, 2});
   }
   add_random_agents(instance, n, seed);
   return instance;
