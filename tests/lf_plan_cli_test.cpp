@@ -82,10 +82,11 @@ class LfPlanCli : public ::testing::Test {
 
   CliRun run_lf_plan(const std::vector<std::string>& arguments) const {
     std::string command = shell_quoted(LF_PLAN_BINARY);
-    for (const auto& argument : arguments) command += " " + shell_quoted(argument);
+    // append, not " " + ...: GCC 12 warns falsely (-Wrestrict) on that operator+.
+    for (const auto& argument : arguments) command.append(" ").append(shell_quoted(argument));
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    command +=
-        " >" + shell_quoted(out.string()) + " 2>" + shell_quoted(err.string()) + " </dev/null";
+    command.append(" >").append(shell_quoted(out.string()));
+    command.append(" 2>").append(shell_quoted(err.string())).append(" </dev/null");
     const int status = std::system(command.c_str());
     CliRun result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

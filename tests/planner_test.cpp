@@ -79,9 +79,9 @@ TEST(Planner, NarrowPassageIsTakenOneAgentAtATime) {
   instance.obstacles.push_back(BoxObstacle{Vec3(2.9, 2.25, -1), Vec3(3.1, 4, 1)});
   for (int i = 0; i < 3; ++i) {
     instance.agents.push_back(
-        {"l" + std::to_string(i), Vec3(1.0, 1.0 + i, 0), Vec3(5.0, 1.0 + i, 0)});
+        {std::string("l").append(std::to_string(i)), Vec3(1.0, 1.0 + i, 0), Vec3(5.0, 1.0 + i, 0)});
     instance.agents.push_back(
-        {"r" + std::to_string(i), Vec3(5.6, 1.0 + i, 0), Vec3(0.6, 1.0 + i, 0)});
+        {std::string("r").append(std::to_string(i)), Vec3(5.6, 1.0 + i, 0), Vec3(0.6, 1.0 + i, 0)});
   }
   const PlanResult result = plan_with(instance, 1, 10000);
   expect_valid_solution(instance, result);

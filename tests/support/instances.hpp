@@ -19,8 +19,9 @@ using planner::Instance;
 using planner::Vec2;
 using planner::Vec3;
 
+// Not "a" + ...: GCC 12 warns falsely (-Wrestrict) on that operator+.
 inline std::string agent_name(int i) {
-  return "a" + std::to_string(100 + i).substr(1);
+  return std::string("a").append(std::to_string(100 + i).substr(1));
 }
 
 inline Instance empty_instance(Vec3 min, Vec3 max, double r = 0.2, double d = 0.2,
