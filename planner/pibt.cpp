@@ -7,59 +7,18 @@
 
 namespace lf::planner {
 
-namespace {
-int cell_count(double extent, double size) {
-  return std::max(1, static_cast<int>(std::floor(extent / size)) + 1);
-}
-}  // namespace
-
 Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents)
-    : workspace_(workspace),
-      min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
+    : min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
       // Two agents can only collide during a step if they start within 2r + 2d.
-      cell_size_(2 * agent_radius + 2 * travel_distance),
+      grid_(workspace, 2 * agent_radius + 2 * travel_distance),
       agents_(agents),
-      decided_(agents, false),
-      cell_of_(agents, 0) {
-  const Vec3 extent = workspace.max - workspace.min;
-  for (int axis = 0; axis < 3; ++axis) cells_[axis] = cell_count(extent[axis], cell_size_);
-  cell_start_.assign(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2] + 1, 0);
-  cell_agents_.resize(agents);
-}
-
-void Pibt::index_positions() {
-  // Counting sort of agents by cell: O(n + cells), no hashing.
-  std::fill(cell_start_.begin(), cell_start_.end(), 0);
-  for (int i = 0; i < agents_; ++i) {
-    const Vec3 scaled = ((*from_)[i] - workspace_.min) / cell_size_;
-    std::array<int, 3> c{};
-    for (int axis = 0; axis < 3; ++axis) {
-      c[axis] = std::clamp(static_cast<int>(std::floor(scaled[axis])), 0, cells_[axis] - 1);
-    }
-    cell_of_[i] = static_cast<std::uint32_t>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
-    ++cell_start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < agents_; ++i) cell_agents_[fill[cell_of_[i]]++] = i;
-}
+      decided_(agents, false) {}
 
 template <class Visit>
 void Pibt::for_each_near(int agent, Visit&& visit) const {
-  const std::uint32_t cell = cell_of_[agent];
-  const int cx = static_cast<int>(cell % cells_[0]);
-  const int cy = static_cast<int>(cell / cells_[0] % cells_[1]);
-  const int cz = static_cast<int>(cell / cells_[0] / cells_[1]);
-  for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, cells_[2] - 1); ++z) {
-    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, cells_[1] - 1); ++y) {
-      for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, cells_[0] - 1); ++x) {
-        const std::size_t c = (static_cast<std::size_t>(z) * cells_[1] + y) * cells_[0] + x;
-        for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          if (cell_agents_[k] != agent) visit(cell_agents_[k]);
-        }
-      }
-    }
-  }
+  grid_.for_each_near((*from_)[agent], [&](std::uint32_t other) {
+    if (static_cast<int>(other) != agent) visit(static_cast<int>(other));
+  });
 }
 
 bool Pibt::conflicts_with_decided(int agent, const Vec3& target) const {
@@ -128,7 +87,7 @@ bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candid
   std::fill(decided_.begin(), decided_.end(), false);
   decision_log_.clear();
   budget_ = 16 * static_cast<std::size_t>(agents_) + 64;
-  index_positions();
+  grid_.build(from);
 
   for (const auto& constraint : constraints) {
     if (conflicts_with_decided(constraint.agent, constraint.position)) return false;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/motion_primitives.hpp"
+#include "planner/spatial_grid.hpp"
 
 namespace lf::planner {
 
@@ -36,14 +37,11 @@ class Pibt {
   bool conflicts_with_decided(int agent, const Vec3& target) const;
   void decide(int agent, const Vec3& target);
   void undo_to(std::size_t mark);
-  void index_positions();
   template <class Visit>
   void for_each_near(int agent, Visit&& visit) const;
 
-  const Workspace workspace_;
   const double min_distance2_;  // (2r)^2, slightly widened against rounding
-  const double cell_size_;
-  std::array<int, 3> cells_{};
+  SpatialGrid grid_;            // of the current positions
   int agents_;
 
   // Per-call state; reused across calls to avoid allocations.
@@ -52,9 +50,6 @@ class Pibt {
   std::vector<Vec3>* to_ = nullptr;
   std::vector<bool> decided_;
   std::vector<int> decision_log_;
-  std::vector<std::uint32_t> cell_start_;
-  std::vector<int> cell_agents_;
-  std::vector<std::uint32_t> cell_of_;
   std::size_t budget_ = 0;
 };
 
