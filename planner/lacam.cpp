@@ -1,38 +1,19 @@
 #include "planner/lacam.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <numeric>
 
 namespace lf::planner {
 
-std::size_t Lacam::PositionHash::operator()(const Vec3& p) const {
-  std::size_t hash = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    hash = (hash ^ std::bit_cast<std::uint64_t>(p[axis])) * 0x9e3779b97f4a7c15ull;
-  }
-  return hash;
-}
-
-Lacam::Lacam(const Instance& instance, const MotionPrimitives& primitives,
-             std::vector<CostToGo>& costs_to_go, std::uint64_t seed, double duplicate_cell)
+Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t seed,
+             double duplicate_cell)
     : instance_(instance),
-      primitives_(primitives),
-      costs_to_go_(costs_to_go),
+      successors_(successors),
       rng_(seed),
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
-      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_),
-      candidate_cache_(instance.agents.size()) {}
-
-const std::vector<Candidate>& Lacam::candidates(int agent, const Vec3& position) {
-  auto& cache = candidate_cache_[agent];
-  auto found = cache.find(position);
-  if (found != cache.end()) return found->second;
-  return cache.emplace(position, primitives_.successors(costs_to_go_[agent], position))
-      .first->second;
-}
+      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_) {}
 
 bool Lacam::at_goal(int agent, const Vec3& position) const {
   return (position - instance_.agents[agent].goal).norm() <= instance_.target_radius;

@@ -14,6 +14,7 @@
 #include "planner/hnode.hpp"
 #include "planner/motion_primitives.hpp"
 #include "planner/pibt.hpp"
+#include "planner/successor_cache.hpp"
 
 namespace lf::planner {
 
@@ -26,8 +27,8 @@ struct LacamStats {
 
 class Lacam {
  public:
-  Lacam(const Instance& instance, const MotionPrimitives& primitives,
-        std::vector<CostToGo>& costs_to_go, std::uint64_t seed, double duplicate_cell);
+  Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t seed,
+        double duplicate_cell);
 
   // Configurations from the starts to one where every agent is within r_t of its goal, or nothing
   // when the deadline passes first (or the reachable space is exhausted).
@@ -35,25 +36,20 @@ class Lacam {
   const LacamStats& stats() const { return stats_; }
 
  private:
-  struct PositionHash {
-    std::size_t operator()(const Vec3& p) const;
-  };
-  using CandidateCache = std::unordered_map<Vec3, std::vector<Candidate>, PositionHash>;
-
-  const std::vector<Candidate>& candidates(int agent, const Vec3& position);
+  const std::vector<Candidate>& candidates(int agent, const Vec3& position) {
+    return successors_.successors(agent, position);
+  }
   HNode* make_node(std::vector<Vec3> config, const HNode* parent);
   bool at_goal(int agent, const Vec3& position) const;
   bool all_at_goals(const std::vector<Vec3>& config) const;
   void expand_search_tree(HNode& node, const LNode& low);
 
   const Instance& instance_;
-  const MotionPrimitives& primitives_;
-  std::vector<CostToGo>& costs_to_go_;
+  SuccessorCache& successors_;
   std::mt19937_64 rng_;
   double duplicate_cell_;
   int agents_;
   Pibt pibt_;
-  std::vector<CandidateCache> candidate_cache_;  // per agent, by exact position
   std::vector<std::unique_ptr<HNode>> nodes_;
   std::unordered_map<ConfigKey, HNode*, ConfigKeyHash> explored_;
   LacamStats stats_;

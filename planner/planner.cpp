@@ -112,7 +112,8 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
   result.preprocess_ms = milliseconds_since(start);
 
   const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
-  Lacam search(instance, primitives, costs_to_go, options.seed, duplicate_cell);
+  SuccessorCache successors(primitives, costs_to_go);
+  Lacam search(instance, successors, options.seed, duplicate_cell);
   if (costs_to_go.size() == instance.agents.size()) {
     if (auto configs = search.solve(deadline)) {
       result.status = PlanStatus::solved;
