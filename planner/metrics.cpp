@@ -23,12 +23,14 @@ int makespan(const std::vector<Path>& paths) {
   return longest;
 }
 
+int cost_lower_bound(const AgentTask& agent, const Instance& instance) {
+  const double gap = (agent.goal - agent.start).norm() - instance.target_radius;
+  return gap > 0 ? static_cast<int>(std::ceil(gap / instance.travel_distance - 1e-9)) : 0;
+}
+
 int sum_of_costs_lower_bound(const Instance& instance) {
   int total = 0;
-  for (const auto& agent : instance.agents) {
-    const double gap = (agent.goal - agent.start).norm() - instance.target_radius;
-    if (gap > 0) total += static_cast<int>(std::ceil(gap / instance.travel_distance - 1e-9));
-  }
+  for (const auto& agent : instance.agents) total += cost_lower_bound(agent, instance);
   return total;
 }
 

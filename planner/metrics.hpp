@@ -12,7 +12,9 @@ namespace lf::planner {
 int path_cost(const Path& path);
 int sum_of_costs(const std::vector<Path>& paths);
 int makespan(const std::vector<Path>& paths);
-// Sum over agents of ceil((|start - goal| - r_t) / d), never negative.
+// ceil((|start - goal| - r_t) / d), never negative: no path of steps <= d arrives sooner.
+int cost_lower_bound(const AgentTask& agent, const Instance& instance);
+// Its sum over agents.
 int sum_of_costs_lower_bound(const Instance& instance);
 
 }  // namespace lf::planner

@@ -52,22 +52,26 @@ Vec3 MotionPrimitives::descent_from(const std::vector<Nearby>& nearby, const Vec
 
 double MotionPrimitives::estimate_from(std::vector<Nearby>& nearby, const Vec3& q,
                                        double radius) const {
-  // The cheapest route through a vertex in sight: check sight in order of cost, first wins.
+  // The cheapest route through a vertex in sight. Sight is checked cheapest first, and the first
+  // vertex in sight nearly always is the cheapest, so select rather than sort.
   const bool open = open_around(q, radius);
-  double best = std::numeric_limits<double>::infinity();
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double best = kNone;
   for (auto& n : nearby) {
     const double distance = (n.position - q).norm();
-    n.through = distance < radius ? n.cost + distance : std::numeric_limits<double>::infinity();
-    if (open) best = std::min(best, n.through);
+    n.through = distance < radius ? n.cost + distance : kNone;
+    best = std::min(best, n.through);
   }
   if (open) return best;
-  std::sort(nearby.begin(), nearby.end(),
-            [](const Nearby& a, const Nearby& b) { return a.through < b.through; });
-  for (const auto& n : nearby) {
-    if (std::isinf(n.through)) break;
-    if (in_sight(q, n.position, false)) return n.through;
+  for (std::size_t tries = 0; tries < nearby.size(); ++tries) {
+    auto cheapest = std::min_element(nearby.begin(), nearby.end(), [](const auto& a, const auto& b) {
+      return a.through < b.through;
+    });
+    if (std::isinf(cheapest->through)) break;
+    if (in_sight(q, cheapest->position, false)) return cheapest->through;
+    cheapest->through = kNone;
   }
-  return best;
+  return kNone;
 }
 
 double MotionPrimitives::estimate(CostToGo& cost_to_go, const Vec3& p) const {

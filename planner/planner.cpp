@@ -7,7 +7,9 @@
 #include "planner/clearance_field.hpp"
 #include "planner/cost_to_go.hpp"
 #include "planner/lacam.hpp"
+#include "planner/metrics.hpp"
 #include "planner/motion_primitives.hpp"
+#include "planner/refiner.hpp"
 #include "planner/roadmap.hpp"
 
 namespace lf::planner {
@@ -119,6 +121,15 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
       result.status = PlanStatus::solved;
       result.paths = to_paths(*configs, instance.agents.size());
       result.time_to_first_ms = milliseconds_since(start);
+      result.initial_sum_of_costs = sum_of_costs(result.paths);
+      result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
+      if (options.anytime) {
+        Refiner refiner(instance, field, successors, options.seed);
+        result.paths = refiner.refine(std::move(result.paths), deadline, [&](int cost) {
+          result.cost_trace.push_back({milliseconds_since(start), cost});
+        });
+        result.refine_iterations = refiner.stats().iterations;
+      }
     }
   }
   result.high_level_nodes = search.stats().high_level_nodes;

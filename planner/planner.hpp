@@ -22,6 +22,14 @@ struct PlannerOptions {
   std::chrono::milliseconds time_limit{1000};
   // Lattice spacing of the coarse roadmap in metres; 0 picks one from the instance.
   double roadmap_spacing = 0;
+  // Keep improving the first solution until the time limit (large neighbourhood search and
+  // smoothing) instead of returning it at once.
+  bool anytime = false;
+};
+
+struct CostSample {
+  double elapsed_ms;
+  int sum_of_costs;
 };
 
 struct PlanResult {
@@ -33,6 +41,9 @@ struct PlanResult {
   double preprocess_ms = 0;     // clearance field, roadmap and cost-to-go
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
+  int initial_sum_of_costs = 0;      // of the first solution
+  int refine_iterations = 0;
+  std::vector<CostSample> cost_trace;  // the first solution, then every improvement
 };
 
 // Re-entrant: each call owns all of its state, so calls may run concurrently; deterministic for

@@ -1,0 +1,95 @@
+#include "planner/space_time_search.hpp"
+
+#include <cmath>
+#include <queue>
+#include <unordered_set>
+
+namespace lf::planner {
+
+namespace {
+
+struct Node {
+  Vec3 position;
+  int step;
+  int parent;
+};
+
+struct Entry {
+  double priority;  // steps so far plus the estimated steps to go
+  int step;
+  int node;
+  bool operator>(const Entry& other) const {
+    if (priority != other.priority) return priority > other.priority;
+    return step < other.step;  // deeper first among equals: reaches goals sooner
+  }
+};
+
+// Positions rounded to cells, with the step: the key of a visited state.
+struct StateKey {
+  std::int64_t x, y, z;
+  int step;
+  bool operator==(const StateKey&) const = default;
+};
+
+struct StateKeyHash {
+  std::size_t operator()(const StateKey& key) const {
+    std::size_t hash = static_cast<std::size_t>(key.step) * 0x9e3779b97f4a7c15ull;
+    for (std::int64_t v : {key.x, key.y, key.z}) hash = (hash ^ static_cast<std::size_t>(v)) * 0x100000001b3ull;
+    return hash;
+  }
+};
+
+Path trace(const std::vector<Node>& nodes, int last) {
+  Path path;
+  for (int n = last; n >= 0; n = nodes[n].parent) path.push_back(nodes[n].position);
+  return Path(path.rbegin(), path.rend());
+}
+
+}  // namespace
+
+std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Instance& instance,
+                                         SuccessorCache& successors, TrajectoryTable& others,
+                                         const SpaceTimeLimits& limits) {
+  const Vec3& goal = instance.agents[agent].goal;
+  const double step_length = instance.travel_distance;
+  const double cell = std::min(instance.travel_distance, instance.target_radius) / 2;
+  // From a distance estimate (a candidate carries its own: no successors computed for it yet).
+  auto steps_to_go = [&](double estimate) {
+    const double remaining = estimate - instance.target_radius;
+    return remaining > 0 ? std::ceil(remaining / step_length) : 0.0;
+  };
+  auto key_of = [&](const Vec3& p, int step) {
+    return StateKey{std::llround(p.x() / cell), std::llround(p.y() / cell),
+                    std::llround(p.z() / cell), step};
+  };
+
+  std::vector<Node> nodes{{start, 0, -1}};
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::unordered_set<StateKey, StateKeyHash> visited{key_of(start, 0)};
+  const double start_estimate = steps_to_go(successors.estimate(agent, start));
+  if (std::isinf(start_estimate)) return std::nullopt;
+  open.push({start_estimate, 0, 0});
+
+  for (int expansions = 0; !open.empty() && expansions < limits.max_expansions; ++expansions) {
+    if ((expansions & 255) == 0 && std::chrono::steady_clock::now() >= limits.deadline) break;
+    const Entry top = open.top();
+    open.pop();
+    const Node node = nodes[top.node];
+    if ((node.position - goal).norm() <= instance.target_radius &&
+        others.rest_free(node.position, node.step)) {
+      return trace(nodes, top.node);
+    }
+    if (node.step >= limits.max_steps) continue;
+    for (const Candidate& candidate : successors.successors(agent, node.position)) {
+      if (std::isinf(candidate.cost_to_go)) continue;
+      const int step = node.step + 1;
+      if (!visited.insert(key_of(candidate.position, step)).second) continue;
+      if (!others.move_free(node.position, candidate.position, node.step)) continue;
+      nodes.push_back({candidate.position, step, top.node});
+      open.push({step + steps_to_go(candidate.cost_to_go), step, static_cast<int>(nodes.size()) - 1});
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace lf::planner

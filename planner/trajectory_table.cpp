@@ -1,0 +1,78 @@
+#include "planner/trajectory_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/geometry.hpp"
+
+namespace lf::planner {
+
+TrajectoryTable::TrajectoryTable(const Instance& instance, std::vector<Path> paths)
+    : instance_(instance),
+      min_distance2_(std::pow(2 * instance.agent_radius + 1e-7, 2)),
+      // A step of either agent is at most d, so colliding pairs start within 2r + 2d.
+      cell_size_(2 * instance.agent_radius + 2 * instance.travel_distance),
+      paths_(std::move(paths)),
+      present_(paths_.size(), 1) {
+  update_horizon();
+}
+
+void TrajectoryTable::remove(int agent) {
+  present_[agent] = 0;
+  stale_ = true;
+  update_horizon();
+}
+
+void TrajectoryTable::insert(int agent, Path path) {
+  paths_[agent] = std::move(path);
+  present_[agent] = 1;
+  stale_ = true;
+  update_horizon();
+}
+
+void TrajectoryTable::update_horizon() {
+  horizon_ = 0;
+  for (std::size_t i = 0; i < paths_.size(); ++i) {
+    if (present_[i]) horizon_ = std::max(horizon_, static_cast<int>(paths_[i].size()) - 1);
+  }
+}
+
+const Vec3& TrajectoryTable::position(int agent, int t) const {
+  const Path& path = paths_[agent];
+  return path[std::min<std::size_t>(t, path.size() - 1)];
+}
+
+void TrajectoryTable::rebuild() {
+  const int steps = horizon() + 1;
+  while (static_cast<int>(grids_.size()) < steps) grids_.emplace_back(instance_.workspace, cell_size_);
+  scratch_.resize(paths_.size());
+  for (int t = 0; t < steps; ++t) {
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      if (present_[i]) scratch_[i] = position(static_cast<int>(i), t);
+    }
+    grids_[t].build(scratch_, [&](std::size_t i) { return present_[i] != 0; });
+  }
+  stale_ = false;
+}
+
+bool TrajectoryTable::move_free(const Vec3& from, const Vec3& to, int t) {
+  if (stale_) rebuild();
+  const int step = std::min(t, horizon_);  // beyond the horizon everyone rests
+  bool free = true;
+  grids_[step].for_each_near(from, [&](std::uint32_t other) {
+    if (!free) return;
+    const int j = static_cast<int>(other);
+    free = swept_squared_distance(from, to, position(j, t), position(j, t + 1)) >= min_distance2_;
+  });
+  return free;
+}
+
+bool TrajectoryTable::rest_free(const Vec3& p, int t) {
+  // At least one check: past the horizon everyone rests, and resting must still keep apart.
+  for (int step = t;; ++step) {
+    if (!move_free(p, p, step)) return false;
+    if (step >= horizon_) return true;
+  }
+}
+
+}  // namespace lf::planner

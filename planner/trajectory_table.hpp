@@ -1,0 +1,45 @@
+// The other agents' trajectories, indexed by time step for collision queries from a single-agent
+// space-time search (large neighbourhood search: Li et al., "Anytime Multi-Agent Path Finding via
+// Large Neighborhood Search", IJCAI 2021). Agents rest at their last point after their path ends.
+#pragma once
+
+#include <vector>
+
+#include "planner/instance.hpp"
+#include "planner/spatial_grid.hpp"
+
+namespace lf::planner {
+
+class TrajectoryTable {
+ public:
+  TrajectoryTable(const Instance& instance, std::vector<Path> paths);
+
+  // Take an agent's trajectory out of (or back into) the table.
+  void remove(int agent);
+  void insert(int agent, Path path);
+  const Path& path(int agent) const { return paths_[agent]; }
+  // Steps after which every agent in the table rests.
+  int horizon() const { return horizon_; }
+
+  // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table.
+  bool move_free(const Vec3& from, const Vec3& to, int t);
+  // Resting at p from step t on never comes within 2r of an agent in the table.
+  bool rest_free(const Vec3& p, int t);
+
+ private:
+  const Vec3& position(int agent, int t) const;
+  void rebuild();
+  void update_horizon();
+
+  const Instance& instance_;
+  double min_distance2_;
+  double cell_size_;
+  std::vector<Path> paths_;
+  std::vector<char> present_;
+  std::vector<SpatialGrid> grids_;  // one per step, of positions at that step
+  std::vector<Vec3> scratch_;
+  int horizon_ = 0;
+  bool stale_ = true;
+};
+
+}  // namespace lf::planner
