@@ -34,8 +34,8 @@ std::vector<Path> padded(const TrajectoryTable& table, std::size_t agents) {
   return paths;
 }
 
-constexpr std::size_t kNeighbourhood = 8;
-constexpr double kSmoothingShare = 0.3;  // of iterations spent smoothing one path
+constexpr std::size_t kNeighbourhood = 4;
+constexpr double kSmoothingShare = 0.5;  // of iterations spent smoothing one path
 constexpr double kSkipProbability = 0.3;
 
 }  // namespace
