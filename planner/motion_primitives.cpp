@@ -64,9 +64,9 @@ double MotionPrimitives::estimate_from(std::vector<Nearby>& nearby, const Vec3& 
   }
   if (open) return best;
   for (std::size_t tries = 0; tries < nearby.size(); ++tries) {
-    auto cheapest = std::min_element(nearby.begin(), nearby.end(), [](const auto& a, const auto& b) {
-      return a.through < b.through;
-    });
+    auto cheapest =
+        std::min_element(nearby.begin(), nearby.end(),
+                         [](const auto& a, const auto& b) { return a.through < b.through; });
     if (std::isinf(cheapest->through)) break;
     if (in_sight(q, cheapest->position, false)) return cheapest->through;
     cheapest->through = kNone;

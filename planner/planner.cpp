@@ -125,9 +125,10 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
       result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
       if (options.anytime) {
         Refiner refiner(instance, field, successors, options.seed);
-        result.paths = refiner.refine(std::move(result.paths), deadline, [&](int cost) {
-          result.cost_trace.push_back({milliseconds_since(start), cost});
-        });
+        result.paths = refiner.refine(
+            std::move(result.paths), deadline, options.max_refine_iterations, [&](int cost) {
+              result.cost_trace.push_back({milliseconds_since(start), cost});
+            });
         result.refine_iterations = refiner.stats().iterations;
       }
     }

@@ -25,6 +25,9 @@ struct PlannerOptions {
   // Keep improving the first solution until the time limit (large neighbourhood search and
   // smoothing) instead of returning it at once.
   bool anytime = false;
+  // With anytime: stop refining after this many iterations (0: only the deadline stops it). A
+  // fixed count makes anytime runs reproducible for a seed whatever the machine's speed.
+  int max_refine_iterations = 0;
 };
 
 struct CostSample {
@@ -41,7 +44,7 @@ struct PlanResult {
   double preprocess_ms = 0;     // clearance field, roadmap and cost-to-go
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
-  int initial_sum_of_costs = 0;      // of the first solution
+  int initial_sum_of_costs = 0;  // of the first solution
   int refine_iterations = 0;
   std::vector<CostSample> cost_trace;  // the first solution, then every improvement
 };

@@ -15,7 +15,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Paths without their trailing rest: the table lets agents rest after their path ends.
-Path trimmed(const Path& path) { return Path(path.begin(), path.begin() + path_cost(path) + 1); }
+Path trimmed(const Path& path) {
+  return Path(path.begin(), path.begin() + path_cost(path) + 1);
+}
 
 int cost_of(const TrajectoryTable& table, const std::vector<int>& agents) {
   int total = 0;
@@ -43,10 +45,12 @@ constexpr double kSkipProbability = 0.3;
 Refiner::Refiner(const Instance& instance, const ClearanceField& field, SuccessorCache& successors,
                  std::uint64_t seed)
     : instance_(instance), field_(field), successors_(successors), rng_(seed) {
-  for (const auto& agent : instance.agents) lower_bounds_.push_back(cost_lower_bound(agent, instance));
+  for (const auto& agent : instance.agents)
+    lower_bounds_.push_back(cost_lower_bound(agent, instance));
 }
 
 std::vector<Path> Refiner::refine(std::vector<Path> paths, Clock::time_point deadline,
+                                  int max_iterations,
                                   const std::function<void(int)>& on_improvement) {
   const std::size_t n = paths.size();
   if (n == 0) return paths;
@@ -55,7 +59,8 @@ std::vector<Path> Refiner::refine(std::vector<Path> paths, Clock::time_point dea
   std::vector<int> everyone(n);
   std::iota(everyone.begin(), everyone.end(), 0);
   int best = cost_of(table, everyone);
-  while (Clock::now() < deadline && best > 0) {
+  while (Clock::now() < deadline && best > 0 &&
+         (max_iterations <= 0 || stats_.iterations < max_iterations)) {
     ++stats_.iterations;
     std::uniform_real_distribution<double> coin(0, 1);
     bool improved = false;

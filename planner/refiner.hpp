@@ -24,10 +24,10 @@ class Refiner {
   Refiner(const Instance& instance, const ClearanceField& field, SuccessorCache& successors,
           std::uint64_t seed);
 
-  // Returns paths at least as good (sum of costs) as the given ones, all of one length; calls
-  // on_improvement(sum_of_costs) after each improvement.
+  // Returns paths at least as good (sum of costs) as the given ones, all of one length, after the
+  // deadline or max_iterations (if positive); calls on_improvement(sum_of_costs) on each gain.
   std::vector<Path> refine(std::vector<Path> paths, std::chrono::steady_clock::time_point deadline,
-                           const std::function<void(int)>& on_improvement);
+                           int max_iterations, const std::function<void(int)>& on_improvement);
   const RefineStats& stats() const { return stats_; }
 
  private:

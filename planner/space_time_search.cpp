@@ -34,7 +34,8 @@ struct StateKey {
 struct StateKeyHash {
   std::size_t operator()(const StateKey& key) const {
     std::size_t hash = static_cast<std::size_t>(key.step) * 0x9e3779b97f4a7c15ull;
-    for (std::int64_t v : {key.x, key.y, key.z}) hash = (hash ^ static_cast<std::size_t>(v)) * 0x100000001b3ull;
+    for (std::int64_t v : {key.x, key.y, key.z})
+      hash = (hash ^ static_cast<std::size_t>(v)) * 0x100000001b3ull;
     return hash;
   }
 };
@@ -86,7 +87,8 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
       if (!visited.insert(key_of(candidate.position, step)).second) continue;
       if (!others.move_free(node.position, candidate.position, node.step)) continue;
       nodes.push_back({candidate.position, step, top.node});
-      open.push({step + steps_to_go(candidate.cost_to_go), step, static_cast<int>(nodes.size()) - 1});
+      open.push(
+          {step + steps_to_go(candidate.cost_to_go), step, static_cast<int>(nodes.size()) - 1});
     }
   }
   return std::nullopt;

@@ -12,8 +12,8 @@
 namespace lf::planner {
 
 struct SpaceTimeLimits {
-  int max_steps = 0;          // the path may not be longer than this
-  int max_expansions = 0;     // search effort cap
+  int max_steps = 0;       // the path may not be longer than this
+  int max_expansions = 0;  // search effort cap
   std::chrono::steady_clock::time_point deadline;
 };
 

@@ -44,7 +44,8 @@ const Vec3& TrajectoryTable::position(int agent, int t) const {
 
 void TrajectoryTable::rebuild() {
   const int steps = horizon() + 1;
-  while (static_cast<int>(grids_.size()) < steps) grids_.emplace_back(instance_.workspace, cell_size_);
+  while (static_cast<int>(grids_.size()) < steps)
+    grids_.emplace_back(instance_.workspace, cell_size_);
   scratch_.resize(paths_.size());
   for (int t = 0; t < steps; ++t) {
     for (std::size_t i = 0; i < paths_.size(); ++i) {

@@ -133,6 +133,65 @@ TEST(Planner, ConcurrentCallsMatchSequentialOnes) {
   EXPECT_EQ(together_b.get().paths, alone_b.paths);
 }
 
+PlanResult plan_anytime(const Instance& instance, std::uint64_t seed, int limit_ms,
+                        int iterations = 0) {
+  PlannerOptions options;
+  options.seed = seed;
+  options.time_limit = std::chrono::milliseconds(limit_ms);
+  options.anytime = true;
+  options.max_refine_iterations = iterations;
+  return planner::plan(instance, options);
+}
+
+TEST(Anytime, RefinementOnlyImprovesAndStaysValid) {
+  for (int seed = 0; seed < 3; ++seed) {
+    const Instance instance = random_arena(24, 40 + seed);
+    const PlanResult result = plan_anytime(instance, seed, 150);
+    expect_valid_solution(instance, result);
+    ASSERT_FALSE(result.cost_trace.empty());
+    EXPECT_EQ(result.cost_trace.front().sum_of_costs, result.initial_sum_of_costs);
+    for (std::size_t k = 1; k < result.cost_trace.size(); ++k) {
+      EXPECT_LT(result.cost_trace[k].sum_of_costs, result.cost_trace[k - 1].sum_of_costs);
+    }
+    EXPECT_EQ(result.cost_trace.back().sum_of_costs, planner::sum_of_costs(result.paths));
+    EXPECT_GT(result.refine_iterations, 0);
+  }
+}
+
+TEST(Anytime, RefinesPlanarFleetsAndMapsToo) {
+  const Instance planar = random_planar(12, 8);
+  expect_valid_solution(planar, plan_anytime(planar, 1, 100));
+  Instance mapped = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  mapped.octomap = wall_with_door_map(2.5, 3.5);
+  for (int i = 0; i < 6; ++i) {
+    mapped.agents.push_back(
+        {agent_name(i), Vec3(1.0, 1.0 + 0.8 * i, 1), Vec3(5.0, 5.0 - 0.8 * i, 1)});
+  }
+  expect_valid_solution(mapped, plan_anytime(mapped, 2, 150));
+}
+
+TEST(Anytime, GainsOnCongestedArenas) {
+  // Averaged over instances so that one lucky or unlucky run cannot decide it.
+  int first = 0, refined = 0;
+  for (int seed = 0; seed < 4; ++seed) {
+    const Instance instance = random_arena(32, 60 + seed);
+    const PlanResult result = plan_anytime(instance, seed, 5000, 150);
+    ASSERT_EQ(result.status, PlanStatus::solved);
+    first += result.initial_sum_of_costs;
+    refined += planner::sum_of_costs(result.paths);
+  }
+  EXPECT_LT(refined, first * 0.97);
+}
+
+TEST(Anytime, FixedIterationCountIsDeterministicForASeed) {
+  const Instance instance = random_arena(20, 77);
+  const PlanResult a = plan_anytime(instance, 5, 10000, 60);
+  const PlanResult b = plan_anytime(instance, 5, 10000, 60);
+  ASSERT_EQ(a.status, PlanStatus::solved);
+  EXPECT_EQ(a.refine_iterations, 60);
+  EXPECT_EQ(a.paths, b.paths);
+}
+
 TEST(Planner, GivesUpAtItsDeadline) {
   // 400 agents in a small arena cannot be solved in 30 ms (preprocessing alone takes longer).
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(8, 8, 2), 0.1, 0.1, 0.05);

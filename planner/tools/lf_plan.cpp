@@ -26,7 +26,7 @@ enum ExitCode : int { kSolved = 0, kUnsolved = 1, kBadInput = 2, kInternalError 
 
 constexpr std::string_view kUsage =
     "usage: lf-plan INSTANCE.json [--time-limit-ms N] [--seed S] [-o SOLUTION.json] "
-    "[--svg FILE] [--summary]";
+    "[--svg FILE] [--summary] [--anytime]";
 // About 31 years: large enough for any use, small enough that now + limit cannot overflow.
 constexpr std::uint64_t kMaxTimeLimitMs = 1'000'000'000'000;
 
@@ -109,6 +109,9 @@ CliOptions parse_arguments(int argc, char** argv) {
     } else if (flag == "--summary") {
       if (inline_value) throw UsageError("--summary takes no value");
       options.summary = true;
+    } else if (flag == "--anytime") {
+      if (inline_value) throw UsageError("--anytime takes no value");
+      options.planner.anytime = true;
     } else if (flag.starts_with("-") && flag != "-") {
       throw UsageError("unknown option '" + flag + "'");
     } else if (options.instance_file.empty()) {
@@ -163,11 +166,13 @@ std::string summary_table(const Instance& instance, const PlanResult& result) {
       {"time to first ms", when_solved(fixed(result.time_to_first_ms, 1))},
       {"elapsed ms", fixed(result.elapsed_ms, 1)},
       {"preprocess ms", fixed(result.preprocess_ms, 1)},
+      {"first soc", when_solved(std::to_string(result.initial_sum_of_costs))},
       {"soc", when_solved(std::to_string(soc))},
       {"lower bound", std::to_string(lower_bound)},
       {"soc/lb", when_solved(lower_bound > 0 ? fixed(double(soc) / lower_bound, 3) : "-")},
       {"makespan", when_solved(std::to_string(solved ? makespan(result.paths) : 0))},
       {"HL nodes", std::to_string(result.high_level_nodes)},
+      {"refine iterations", std::to_string(result.refine_iterations)},
   };
   std::ostringstream table;
   for (const auto& [name, value] : rows) {
