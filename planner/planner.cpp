@@ -9,6 +9,7 @@
 #include "planner/lacam.hpp"
 #include "planner/metrics.hpp"
 #include "planner/motion_primitives.hpp"
+#include "planner/planning_context.hpp"
 #include "planner/refiner.hpp"
 #include "planner/roadmap.hpp"
 
@@ -83,6 +84,58 @@ std::vector<Path> to_paths(const std::vector<std::vector<Vec3>>& configs, std::s
 
 }  // namespace
 
+PlanningContext::PlanningContext(const Instance& instance, const PlannerOptions& options)
+    : instance(instance),
+      spacing(options.roadmap_spacing > 0 ? options.roadmap_spacing
+                                          : default_roadmap_spacing(instance)),
+      // Lines of sight from candidates to roadmap vertices span the neighbourhood radius.
+      field(instance, kNeighbourhoodSteps * spacing),
+      roadmap(field, instance.workspace, spacing),
+      primitives(roadmap, field, instance.travel_distance) {}
+
+std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point deadline) {
+  costs_to_go.clear();
+  costs_to_go.reserve(instance.agents.size());
+  for (const auto& agent : instance.agents) {
+    if (Clock::now() >= deadline) return "deadline passed while preparing cost-to-go tables";
+    costs_to_go.emplace_back(roadmap, field, agent.goal);
+    if (!costs_to_go.back().reachable_from(agent.start, field))
+      return "agent " + agent.id + ": goal " + describe(agent.goal) +
+             " cannot be reached from its start through free space";
+  }
+  successors.emplace(primitives, costs_to_go);
+  return std::nullopt;
+}
+
+void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
+                           Clock::time_point start, Clock::time_point deadline,
+                           PlanResult& result) {
+  result.initial_sum_of_costs = sum_of_costs(result.paths);
+  result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
+  if (!options.anytime) return;
+  Refiner refiner(context.instance, context.field, *context.successors, options.seed);
+  result.paths = refiner.refine(std::move(result.paths), deadline, options.max_refine_iterations,
+                                [&](int cost) {
+                                  result.cost_trace.push_back({milliseconds_since(start), cost});
+                                });
+  result.refine_iterations = refiner.stats().iterations;
+}
+
+void search_and_refine(PlanningContext& context, const PlannerOptions& options,
+                       Clock::time_point start, Clock::time_point deadline, PlanResult& result) {
+  const Instance& instance = context.instance;
+  const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
+  Lacam search(instance, *context.successors, options.seed, duplicate_cell);
+  if (auto configs = search.solve(deadline)) {
+    result.status = PlanStatus::solved;
+    result.paths = to_paths(*configs, instance.agents.size());
+    result.time_to_first_ms = milliseconds_since(start);
+    refine_until_deadline(context, options, start, deadline, result);
+  }
+  result.high_level_nodes = search.stats().high_level_nodes;
+  result.low_level_nodes = search.stats().low_level_nodes;
+}
+
 PlanResult plan(const Instance& instance, const PlannerOptions& options) {
   const auto start = Clock::now();
   const auto deadline = start + options.time_limit;
@@ -92,49 +145,15 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
     result.status = PlanStatus::solved;
     return result;
   }
-
-  const double spacing =
-      options.roadmap_spacing > 0 ? options.roadmap_spacing : default_roadmap_spacing(instance);
-  // Lines of sight from candidates to roadmap vertices span the neighbourhood radius.
-  const ClearanceField field(instance, kNeighbourhoodSteps * spacing);
-  if (auto problem = check_positions(instance, field)) return invalid(*problem, start);
-  const Roadmap roadmap(field, instance.workspace, spacing);
-  const MotionPrimitives primitives(roadmap, field, instance.travel_distance);
-  std::vector<CostToGo> costs_to_go;
-  costs_to_go.reserve(instance.agents.size());
-  for (const auto& agent : instance.agents) {
-    costs_to_go.emplace_back(roadmap, field, agent.goal);
-    if (!costs_to_go.back().reachable_from(agent.start, field))
-      return invalid("agent " + agent.id + ": goal " + describe(agent.goal) +
-                         " cannot be reached from its start through free space",
-                     start);
-    if (Clock::now() >= deadline) break;
-  }
+  PlanningContext context(instance, options);
+  if (auto problem = check_positions(instance, context.field)) return invalid(*problem, start);
   PlanResult result;
-  result.preprocess_ms = milliseconds_since(start);
-
-  const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
-  SuccessorCache successors(primitives, costs_to_go);
-  Lacam search(instance, successors, options.seed, duplicate_cell);
-  if (costs_to_go.size() == instance.agents.size()) {
-    if (auto configs = search.solve(deadline)) {
-      result.status = PlanStatus::solved;
-      result.paths = to_paths(*configs, instance.agents.size());
-      result.time_to_first_ms = milliseconds_since(start);
-      result.initial_sum_of_costs = sum_of_costs(result.paths);
-      result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
-      if (options.anytime) {
-        Refiner refiner(instance, field, successors, options.seed);
-        result.paths = refiner.refine(
-            std::move(result.paths), deadline, options.max_refine_iterations, [&](int cost) {
-              result.cost_trace.push_back({milliseconds_since(start), cost});
-            });
-        result.refine_iterations = refiner.stats().iterations;
-      }
-    }
+  if (auto problem = context.prepare_agents(deadline)) {
+    if (Clock::now() < deadline) return invalid(*problem, start);
+  } else {
+    result.preprocess_ms = milliseconds_since(start);
+    search_and_refine(context, options, start, deadline, result);
   }
-  result.high_level_nodes = search.stats().high_level_nodes;
-  result.low_level_nodes = search.stats().low_level_nodes;
   result.elapsed_ms = milliseconds_since(start);
   return result;
 }

@@ -1,0 +1,48 @@
+// What one planner run builds before it searches: the clearance field, the roadmap, the motion
+// primitives and each agent's cost-to-go. Shared by plan() and replan().
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/clearance_field.hpp"
+#include "planner/cost_to_go.hpp"
+#include "planner/motion_primitives.hpp"
+#include "planner/planner.hpp"
+#include "planner/roadmap.hpp"
+#include "planner/successor_cache.hpp"
+
+namespace lf::planner {
+
+using Clock = std::chrono::steady_clock;
+
+struct PlanningContext {
+  // Builds what depends on the workspace and obstacles only; the instance must outlive this, and
+  // its starts may still change (repair, reuse) until prepare_agents().
+  PlanningContext(const Instance& instance, const PlannerOptions& options);
+  PlanningContext(const PlanningContext&) = delete;
+  PlanningContext& operator=(const PlanningContext&) = delete;
+
+  // Cost-to-go for every agent's goal; the reason, naming the agent, when one cannot reach it.
+  std::optional<std::string> prepare_agents(Clock::time_point deadline);
+
+  const Instance& instance;
+  double spacing;
+  ClearanceField field;
+  Roadmap roadmap;
+  MotionPrimitives primitives;
+  std::vector<CostToGo> costs_to_go;
+  std::optional<SuccessorCache> successors;  // once the agents are prepared
+};
+
+// LaCAM from the instance's starts, then refinement when options.anytime; fills `result`.
+void search_and_refine(PlanningContext& context, const PlannerOptions& options,
+                       Clock::time_point start, Clock::time_point deadline, PlanResult& result);
+// Refinement of result.paths (already a solution) when options.anytime; records the cost trace.
+void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
+                           Clock::time_point start, Clock::time_point deadline,
+                           PlanResult& result);
+
+}  // namespace lf::planner
