@@ -27,9 +27,28 @@ std::string describe(const Vec3& p) {
   return out.str();
 }
 
+PlanResult invalid(std::string message, Clock::time_point start) {
+  PlanResult result;
+  result.status = PlanStatus::invalid;
+  result.message = std::move(message);
+  result.elapsed_ms = milliseconds_since(start);
+  return result;
+}
+
+std::vector<Path> to_paths(const std::vector<std::vector<Vec3>>& configs, std::size_t agents) {
+  std::vector<Path> paths(agents);
+  for (std::size_t i = 0; i < agents; ++i) {
+    paths[i].reserve(configs.size());
+    for (const auto& config : configs) paths[i].push_back(config[i]);
+  }
+  return paths;
+}
+
 bool finite_positive(double value) {
   return std::isfinite(value) && value > 0;
 }
+
+}  // namespace
 
 // Problems the search cannot get past, named by agent; the validator checks the same rules
 // independently for files, but library callers (the server) rely on these.
@@ -65,33 +84,15 @@ std::optional<std::string> check_positions(const Instance& instance, const Clear
   return std::nullopt;
 }
 
-PlanResult invalid(std::string message, Clock::time_point start) {
-  PlanResult result;
-  result.status = PlanStatus::invalid;
-  result.message = std::move(message);
-  result.elapsed_ms = milliseconds_since(start);
-  return result;
-}
 
-std::vector<Path> to_paths(const std::vector<std::vector<Vec3>>& configs, std::size_t agents) {
-  std::vector<Path> paths(agents);
-  for (std::size_t i = 0; i < agents; ++i) {
-    paths[i].reserve(configs.size());
-    for (const auto& config : configs) paths[i].push_back(config[i]);
-  }
-  return paths;
-}
-
-}  // namespace
-
-PlanningContext::PlanningContext(const Instance& instance, const PlannerOptions& options)
-    : instance(instance),
+PlanningContext::PlanningContext(const Instance& problem, const PlannerOptions& options)
+    : instance(problem),
       spacing(options.roadmap_spacing > 0 ? options.roadmap_spacing
-                                          : default_roadmap_spacing(instance)),
+                                          : default_roadmap_spacing(problem)),
       // Lines of sight from candidates to roadmap vertices span the neighbourhood radius.
-      field(instance, kNeighbourhoodSteps * spacing),
-      roadmap(field, instance.workspace, spacing),
-      primitives(roadmap, field, instance.travel_distance) {}
+      field(problem, kNeighbourhoodSteps * spacing),
+      roadmap(field, problem.workspace, spacing),
+      primitives(roadmap, field, problem.travel_distance) {}
 
 std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point deadline) {
   costs_to_go.clear();

@@ -37,6 +37,11 @@ struct PlanningContext {
   std::optional<SuccessorCache> successors;  // once the agents are prepared
 };
 
+// Problems the search cannot get past, named by field or agent (the validator checks files the
+// same way, independently; library callers such as the server rely on these).
+std::optional<std::string> check_parameters(const Instance& instance);
+std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field);
+
 // LaCAM from the instance's starts, then refinement when options.anytime; fills `result`.
 void search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result);

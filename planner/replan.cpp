@@ -1,0 +1,195 @@
+#include "planner/replan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/metrics.hpp"
+#include "planner/planning_context.hpp"
+#include "planner/space_time_search.hpp"
+#include "planner/trajectory_table.hpp"
+
+namespace lf::planner {
+
+namespace {
+
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+const Vec3& at_step(const Path& path, std::size_t k) { return path[std::min(k, path.size() - 1)]; }
+
+struct ReuseChoice {
+  std::size_t step = 0;
+  double deviation = std::numeric_limits<double>::infinity();
+};
+
+// The step of the previous plan closest to where the robots are (max over robots), latest on ties.
+ReuseChoice closest_step(const std::vector<Path>& previous, const Instance& instance) {
+  ReuseChoice best;
+  std::size_t length = 0;
+  for (const auto& path : previous) length = std::max(length, path.size());
+  for (std::size_t k = 0; k < length; ++k) {
+    double deviation = 0;
+    for (std::size_t i = 0; i < previous.size(); ++i) {
+      deviation = std::max(deviation, (at_step(previous[i], k) - instance.agents[i].start).norm());
+    }
+    if (deviation <= best.deviation) best = {k, deviation};
+  }
+  return best;
+}
+
+bool usable_previous(const std::vector<Path>& previous, const Instance& instance) {
+  if (previous.size() != instance.agents.size() || previous.empty()) return false;
+  return std::all_of(previous.begin(), previous.end(), [](const Path& p) { return !p.empty(); });
+}
+
+Path suffix(const Path& path, std::size_t k) {
+  if (k >= path.size()) return {path.back()};
+  return Path(path.begin() + static_cast<std::ptrdiff_t>(k), path.end());
+}
+
+// The kept path still ends at the goal and clears today's obstacles.
+bool still_fits(const Path& path, const AgentTask& agent, const Instance& instance,
+                const ClearanceField& field) {
+  if ((path.back() - agent.goal).norm() > instance.target_radius) return false;
+  if (!field.position_valid(path.front())) return false;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    if (path[k] != path[k + 1] && !field.motion_valid(path[k], path[k + 1], true)) return false;
+  }
+  return true;
+}
+
+// Kept paths of agents that do not fit, or that conflict with another kept path (a previous plan
+// from a caller is not trusted blindly), are marked for replanning.
+std::vector<int> agents_to_replan(const std::vector<Path>& seed, const Instance& instance,
+                                  const ClearanceField& field) {
+  const int n = static_cast<int>(seed.size());
+  std::vector<char> replan(n, 0);
+  for (int i = 0; i < n; ++i) replan[i] = !still_fits(seed[i], instance.agents[i], instance, field);
+  TrajectoryTable table(instance, seed);
+  for (int i = 0; i < n; ++i) {
+    if (replan[i]) table.remove(i);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (replan[i]) continue;
+    table.remove(i);
+    const Path& path = seed[i];
+    bool free = table.rest_free(path.back(), static_cast<int>(path.size()) - 1);
+    for (std::size_t k = 0; free && k + 1 < path.size(); ++k) {
+      free = table.move_free(path[k], path[k + 1], static_cast<int>(k));
+    }
+    if (free) {
+      table.insert(i, path);
+    } else {
+      replan[i] = 1;
+    }
+  }
+  std::vector<int> agents;
+  for (int i = 0; i < n; ++i) {
+    if (replan[i]) agents.push_back(i);
+  }
+  return agents;
+}
+
+std::vector<Path> padded(std::vector<Path> paths) {
+  std::size_t length = 0;
+  for (const auto& path : paths) length = std::max(length, path.size());
+  for (auto& path : paths) path.resize(length, path.back());
+  return paths;
+}
+
+// Keeps the previous plan from step k, and plans the agents that need it among the kept paths
+// with the space-time search. Nothing when one of them finds no path.
+std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Path> seed,
+                                       const std::vector<int>& replanned,
+                                       Clock::time_point deadline) {
+  const Instance& instance = context.instance;
+  TrajectoryTable table(instance, seed);
+  for (int agent : replanned) table.remove(agent);
+  for (int agent : replanned) {
+    SpaceTimeLimits limits;
+    limits.max_steps = table.horizon() + 2 * cost_lower_bound(instance.agents[agent], instance) + 32;
+    limits.max_expansions = 8000;
+    limits.deadline = deadline;
+    auto path = find_space_time_path(agent, instance.agents[agent].start, instance,
+                                     *context.successors, table, limits);
+    if (!path) return std::nullopt;
+    seed[agent] = *path;
+    table.insert(agent, std::move(*path));
+  }
+  return padded(std::move(seed));
+}
+
+}  // namespace
+
+ReplanResult replan(const ReplanRequest& request) {
+  const auto start = Clock::now();
+  const auto deadline = start + request.options.time_limit;
+  ReplanResult result;
+  Instance instance = request.instance;
+  auto refuse = [&](std::string message, PlanStatus status = PlanStatus::invalid) {
+    result.plan.status = status;
+    result.plan.message = std::move(message);
+    result.plan.elapsed_ms = milliseconds_since(start);
+    return result;
+  };
+  if (auto problem = check_parameters(instance)) return refuse(*problem);
+  if (instance.agents.empty()) {
+    result.plan = plan(instance, request.options);
+    return result;
+  }
+  PlanningContext context(instance, request.options);
+  std::vector<Path> seed;
+  if (usable_previous(request.previous, instance)) {
+    const ReuseChoice choice = closest_step(request.previous, instance);
+    if (choice.deviation <= request.reuse_threshold) {
+      result.reused = true;
+      result.reused_from_step = static_cast<int>(choice.step);
+      result.reuse_deviation = choice.deviation;
+      for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+        seed.push_back(suffix(request.previous[i], choice.step));
+        instance.agents[i].start = seed.back().front();
+      }
+    }
+  }
+  if (!result.reused) {
+    const RepairOutcome repair =
+        repair_starts(instance, context.field, request.max_repair, request.options.seed);
+    result.repairs = repair.moved;
+    if (!repair.feasible) return refuse(repair.message);
+  }
+  if (auto problem = check_positions(instance, context.field)) return refuse(*problem);
+  if (auto problem = context.prepare_agents(deadline)) {
+    return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
+  }
+  result.plan.preprocess_ms = milliseconds_since(start);
+  if (result.reused) {
+    result.replanned = agents_to_replan(seed, instance, context.field);
+    if (auto paths = reuse(context, std::move(seed), result.replanned, deadline)) {
+      result.plan.status = PlanStatus::solved;
+      result.plan.paths = std::move(*paths);
+      result.plan.time_to_first_ms = milliseconds_since(start);
+      refine_until_deadline(context, request.options, start, deadline, result.plan);
+    } else {
+      result.reused = false;  // fall back to a full search from the robots' own positions
+      result.replanned.clear();
+      for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+        instance.agents[i].start = request.instance.agents[i].start;
+      }
+      const RepairOutcome repair =
+          repair_starts(instance, context.field, request.max_repair, request.options.seed);
+      result.repairs = repair.moved;
+      if (!repair.feasible) return refuse(repair.message);
+      if (auto problem = context.prepare_agents(deadline)) {
+        return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
+      }
+    }
+  }
+  if (result.plan.status != PlanStatus::solved) {
+    search_and_refine(context, request.options, start, deadline, result.plan);
+  }
+  result.plan.elapsed_ms = milliseconds_since(start);
+  return result;
+}
+
+}  // namespace lf::planner
