@@ -84,7 +84,6 @@ std::optional<std::string> check_positions(const Instance& instance, const Clear
   return std::nullopt;
 }
 
-
 PlanningContext::PlanningContext(const Instance& problem, const PlannerOptions& options)
     : instance(problem),
       spacing(options.roadmap_spacing > 0 ? options.roadmap_spacing

@@ -47,7 +47,6 @@ void search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result);
 // Refinement of result.paths (already a solution) when options.anytime; records the cost trace.
 void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
-                           Clock::time_point start, Clock::time_point deadline,
-                           PlanResult& result);
+                           Clock::time_point start, Clock::time_point deadline, PlanResult& result);
 
 }  // namespace lf::planner

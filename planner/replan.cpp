@@ -16,7 +16,9 @@ double milliseconds_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-const Vec3& at_step(const Path& path, std::size_t k) { return path[std::min(k, path.size() - 1)]; }
+const Vec3& at_step(const Path& path, std::size_t k) {
+  return path[std::min(k, path.size() - 1)];
+}
 
 struct ReuseChoice {
   std::size_t step = 0;
@@ -108,7 +110,8 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
   for (int agent : replanned) table.remove(agent);
   for (int agent : replanned) {
     SpaceTimeLimits limits;
-    limits.max_steps = table.horizon() + 2 * cost_lower_bound(instance.agents[agent], instance) + 32;
+    limits.max_steps =
+        table.horizon() + 2 * cost_lower_bound(instance.agents[agent], instance) + 32;
     limits.max_expansions = 8000;
     limits.deadline = deadline;
     auto path = find_space_time_path(agent, instance.agents[agent].start, instance,
@@ -181,7 +184,8 @@ ReplanResult replan(const ReplanRequest& request) {
       result.repairs = repair.moved;
       if (!repair.feasible) return refuse(repair.message);
       if (auto problem = context.prepare_agents(deadline)) {
-        return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
+        return refuse(*problem,
+                      Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
       }
     }
   }

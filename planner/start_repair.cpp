@@ -39,7 +39,8 @@ std::optional<Vec3> nearest_room(const Instance& instance, const ClearanceField&
   for (double radius = std::min(0.005, max_displacement);;
        radius = std::min(radius * 1.5, max_displacement)) {
     for (int k = 0; k < kDirectionsPerRing; ++k) {
-      const Vec3 q = field.clamp_to_workspace(origin + radius * random_direction(rng, field.planar()));
+      const Vec3 q =
+          field.clamp_to_workspace(origin + radius * random_direction(rng, field.planar()));
       if ((q - origin).norm() > max_displacement) continue;
       if (field.position_roomy(q) && apart_from_others(instance, agent, q)) return q;
     }
@@ -65,9 +66,8 @@ RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
       auto room = nearest_room(instance, field, agent, original[agent], max_displacement, rng);
       if (!room) {
         std::ostringstream message;
-        message << "agent " << instance.agents[agent].id
-                << ": no feasible start within " << max_displacement
-                << " m of its position (obstacle clearance or other robots)";
+        message << "agent " << instance.agents[agent].id << ": no feasible start within "
+                << max_displacement << " m of its position (obstacle clearance or other robots)";
         outcome.message = message.str();
         return outcome;
       }
