@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -13,6 +15,13 @@ namespace {
 std::string format_fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+// Shortest form, so checkpoints read "50 ms" but a short limit's quarter "0.25 ms".
+std::string format_ms(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g ms", value);
   return buffer;
 }
 
@@ -57,10 +66,49 @@ std::string problem_line(const InstanceRecord& record) {
   } else if (record.status == "generation_failed") {
     kind = "GENERATION FAILED";
     detail = record.message;
+  } else if (record.trace_mismatch()) {
+    kind = "COST TRACE DISAGREES WITH THE PATHS (planner bug)";
+    detail = "trace ends at " +
+             (record.cost_trace.empty() ? "nothing"
+                                        : std::to_string(record.cost_trace.back().sum_of_costs)) +
+             ", the paths cost " + std::to_string(record.sum_of_costs);
   } else {
     return {};
   }
   return "- **" + kind + "**: " + instance_name(record) + ": " + first_line(detail) + "\n";
+}
+
+constexpr double kUnsolved = std::numeric_limits<double>::infinity();
+
+// SoC/LB of an anytime record at_ms after the call, or at its first solution when at_ms is
+// empty; +inf while it has no solution, and always when it has no valid one within the limit.
+double ratio_at(const InstanceRecord& record, std::optional<double> at_ms) {
+  if (!record.success() || record.cost_trace.empty()) return kUnsolved;
+  const std::optional<int> cost =
+      at_ms ? cost_at(record.cost_trace, *at_ms) : record.cost_trace.front().sum_of_costs;
+  return cost ? double(*cost) / record.lower_bound : kUnsolved;
+}
+
+AnytimeSummary summarize_anytime(const std::vector<const InstanceRecord*>& group, double limit_ms) {
+  // A zero lower bound has no meaningful ratio (as in the returned-solution column).
+  std::vector<const InstanceRecord*> rated;
+  for (const InstanceRecord* record : group)
+    if (record->status != "generation_failed" && record->lower_bound > 0) rated.push_back(record);
+  const auto ratios = [&](std::optional<double> at_ms) {
+    std::vector<double> values;
+    for (const InstanceRecord* record : rated) values.push_back(ratio_at(*record, at_ms));
+    return values;
+  };
+  AnytimeSummary summary;
+  summary.median_ratio_first = median(ratios(std::nullopt));
+  for (const double at_ms : anytime_checkpoints(limit_ms))
+    summary.checkpoints.push_back({at_ms, median(ratios(at_ms))});
+  summary.p95_ratio_at_limit = percentile(ratios(limit_ms), 0.95);
+  std::vector<double> iterations;
+  for (const InstanceRecord* record : group)
+    if (record->success()) iterations.push_back(record->refine_iterations);
+  summary.median_refine_iterations = median(std::move(iterations));
+  return summary;
 }
 
 SuiteSummary summarize_group(const std::vector<const InstanceRecord*>& group) {
@@ -86,7 +134,74 @@ SuiteSummary summarize_group(const std::vector<const InstanceRecord*>& group) {
   summary.p95_time_to_first_ms = percentile(std::move(times_to_first), 0.95);
   summary.median_cost_ratio = median(std::move(cost_ratios));
   summary.median_preprocess_ms = median(std::move(preprocess_times));
+  if (group.front()->anytime) summary.anytime = summarize_anytime(group, summary.limit_ms);
   return summary;
+}
+
+// A table column: its header and how a summary fills its cell; numbers are right-aligned.
+struct Column {
+  std::string header;
+  std::function<std::string(const SuiteSummary&)> cell;
+  bool left_aligned = false;
+};
+
+std::string render_table(const std::vector<Column>& columns,
+                         const std::vector<SuiteSummary>& rows) {
+  std::ostringstream out;
+  for (const Column& column : columns) out << "| " << column.header << " ";
+  out << "|\n";
+  for (const Column& column : columns) out << (column.left_aligned ? "|---" : "|---:");
+  out << "|\n";
+  for (const SuiteSummary& row : rows) {
+    for (const Column& column : columns) out << "| " << column.cell(row) << " ";
+    out << "|\n";
+  }
+  return out.str();
+}
+
+std::vector<Column> summary_columns() {
+  return {
+      {"suite", [](const SuiteSummary& s) { return s.suite; }, true},
+      {"n", [](const SuiteSummary& s) { return std::to_string(s.agents); }},
+      {"instances", [](const SuiteSummary& s) { return std::to_string(s.instances); }},
+      {"limit ms", [](const SuiteSummary& s) { return format_fixed(s.limit_ms, 0); }},
+      {"success within limit", format_success},
+      {"median t_first ms",
+       [](const SuiteSummary& s) { return format_optional(s.median_time_to_first_ms, 1); }},
+      {"p95 t_first ms",
+       [](const SuiteSummary& s) { return format_optional(s.p95_time_to_first_ms, 1); }},
+      {"median SoC/LB",
+       [](const SuiteSummary& s) { return format_optional(s.median_cost_ratio, 3); }},
+      {"invalid", [](const SuiteSummary& s) { return format_invalid(s.invalid); }},
+      {"rejected", [](const SuiteSummary& s) { return format_rejected(s.rejected); }},
+      {"median preprocess ms",
+       [](const SuiteSummary& s) { return format_optional(s.median_preprocess_ms, 1); }},
+  };
+}
+
+// Checkpoint headers come from the first row: the rows of one anytime suite share its limit.
+std::vector<Column> anytime_columns(const AnytimeSummary& first_row) {
+  std::vector<Column> columns = {
+      {"n", [](const SuiteSummary& s) { return std::to_string(s.agents); }},
+      {"instances", [](const SuiteSummary& s) { return std::to_string(s.instances); }},
+      {"solved", [](const SuiteSummary& s) { return std::to_string(s.successes); }},
+      {"median SoC/LB at first",
+       [](const SuiteSummary& s) { return format_optional(s.anytime->median_ratio_first, 3); }},
+  };
+  for (std::size_t i = 0; i < first_row.checkpoints.size(); ++i)
+    columns.push_back(
+        {"median at " + format_ms(first_row.checkpoints[i].at_ms), [i](const SuiteSummary& s) {
+           return format_optional(s.anytime->checkpoints[i].median, 3);
+         }});
+  const double limit_ms = first_row.checkpoints.empty() ? 0 : first_row.checkpoints.back().at_ms;
+  columns.push_back({"p95 at " + format_ms(limit_ms), [](const SuiteSummary& s) {
+                       return format_optional(s.anytime->p95_ratio_at_limit, 3);
+                     }});
+  columns.push_back({"median refine iterations", [](const SuiteSummary& s) {
+                       return format_optional(s.anytime->median_refine_iterations, 0);
+                     }});
+  columns.push_back({"invalid", [](const SuiteSummary& s) { return format_invalid(s.invalid); }});
+  return columns;
 }
 
 }  // namespace
@@ -124,21 +239,29 @@ std::vector<SuiteSummary> summarize(const std::vector<InstanceRecord>& records) 
   return summaries;
 }
 
-std::string markdown_table(const std::vector<SuiteSummary>& summaries) {
-  std::ostringstream out;
-  out << "| suite | n | instances | limit ms | success within limit | median t_first ms "
-         "| p95 t_first ms | median SoC/LB | invalid | rejected | median preprocess ms |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const SuiteSummary& s : summaries) {
-    out << "| " << s.suite << " | " << s.agents << " | " << s.instances << " | "
-        << format_fixed(s.limit_ms, 0) << " | " << format_success(s) << " | "
-        << format_optional(s.median_time_to_first_ms, 1) << " | "
-        << format_optional(s.p95_time_to_first_ms, 1) << " | "
-        << format_optional(s.median_cost_ratio, 3) << " | " << format_invalid(s.invalid) << " | "
-        << format_rejected(s.rejected) << " | " << format_optional(s.median_preprocess_ms, 1)
-        << " |\n";
+std::vector<double> anytime_checkpoints(double limit_ms) {
+  return {limit_ms / 4, limit_ms / 2, limit_ms};
+}
+
+std::optional<int> cost_at(const std::vector<planner::CostSample>& trace, double at_ms) {
+  std::optional<int> cost;
+  for (const planner::CostSample& sample : trace) {
+    if (sample.elapsed_ms > at_ms) break;
+    cost = sample.sum_of_costs;
   }
-  return out.str();
+  return cost;
+}
+
+std::string markdown_table(const std::vector<SuiteSummary>& summaries) {
+  return render_table(summary_columns(), summaries);
+}
+
+std::string anytime_markdown_table(const std::vector<SuiteSummary>& summaries) {
+  std::vector<SuiteSummary> rows;
+  std::copy_if(summaries.begin(), summaries.end(), std::back_inserter(rows),
+               [](const SuiteSummary& s) { return s.anytime.has_value(); });
+  if (rows.empty()) return {};
+  return render_table(anytime_columns(*rows.front().anytime), rows);
 }
 
 std::string problem_report(const std::vector<InstanceRecord>& records) {

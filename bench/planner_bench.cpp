@@ -1,12 +1,15 @@
 // lf-bench-planner: the paper's stress test. Plans seeded random arena instances single-threaded
-// and reports success within the time limit, time to first solution, cost ratio and validity.
+// and reports success within the time limit, time to first solution, cost ratio and validity; the
+// anytime suite also reports how the cost ratio falls while the planner refines until the limit.
 
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -32,6 +35,11 @@ struct SuiteConfig {
   std::vector<int> agent_counts;
   int instances = 0;
   int limit_ms = 0;
+  // Seeds instances as this suite would (empty: its own name), so two suites can share instances.
+  std::string seeds_of{};
+  bool anytime = false;  // PlannerOptions::anytime: refine until the limit
+
+  const std::string& seed_name() const { return seeds_of.empty() ? name : seeds_of; }
 };
 
 struct CommandLine {
@@ -40,19 +48,23 @@ struct CommandLine {
   std::optional<std::vector<int>> agent_counts;
   std::optional<int> limit_ms;
   std::optional<int> large_limit_ms;
-  std::string out_md, out_svg, out_json;
+  std::string out_md, out_svg, out_anytime_svg, out_json;
   bool help = false;
 };
 
 constexpr const char* kUsage =
-    "usage: lf-bench-planner [--suite arena|small|large|all] [--instances K] [--n N1,N2,...]\n"
-    "                        [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
-    "                        [--out-svg FILE] [--out-json FILE]\n"
+    "usage: lf-bench-planner [--suite arena|small|large|anytime|all] [--instances K]\n"
+    "                        [--n N1,N2,...] [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
+    "                        [--out-svg FILE] [--out-anytime-svg FILE] [--out-json FILE]\n"
     "  --instances, --n and --limit-ms override every selected suite; --large-limit-ms overrides\n"
     "  the large suite only (and wins over --limit-ms there). Exit status 2 means a bug\n"
     "  (invalid solution, valid instance rejected, generation failure), 1 a usage or I/O error.\n";
 
-// The paper's suites: the 6x6x2 m arena with 5 poles at two agent sizes, and a 14x14x2 m one.
+// The paper's target for anytime refinement, shown in the table heading and on the plot.
+constexpr AnytimeTarget kAnytimeTarget{32, 200, 1.15};
+
+// The paper's suites: the 6x6x2 m arena with 5 poles at two agent sizes, a 14x14x2 m one, and the
+// arena's instances again with anytime refinement.
 std::vector<SuiteConfig> default_suites() {
   ArenaSpec arena;  // defaults: 6x6x2, 5 poles of radius 0.2, r=0.2, r_t=0.1, d=0.2
   ArenaSpec small = arena;
@@ -66,7 +78,21 @@ std::vector<SuiteConfig> default_suites() {
   large.agents = 500;
   return {{"arena", arena, {8, 16, 32, 48, 64}, 100, 200},
           {"small", small, {100}, 100, 250},
-          {"large", large, {500}, 5, 1000}};
+          {"large", large, {500}, 5, 1000},
+          {.name = "anytime",
+           .arena = arena,
+           .agent_counts = {16, 32, 64},
+           .instances = 100,
+           .limit_ms = 200,
+           .seeds_of = "arena",
+           .anytime = true}};
+}
+
+bool known_suite(const std::string& name) {
+  if (name == "all") return true;
+  for (const SuiteConfig& suite : default_suites())
+    if (suite.name == name) return true;
+  return false;
 }
 
 std::optional<int> parse_positive_int(const std::string& text) {
@@ -100,8 +126,7 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   };
   if (flag == "--suite") {
     command.suite = value;
-    const bool known = value == "arena" || value == "small" || value == "large" || value == "all";
-    return known ? "" : "unknown suite '" + value + "'";
+    return known_suite(value) ? "" : "unknown suite '" + value + "'";
   }
   if (flag == "--instances") return set_int(command.instances);
   if (flag == "--limit-ms") return set_int(command.limit_ms);
@@ -112,6 +137,7 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   }
   if (flag == "--out-md") return command.out_md = value, "";
   if (flag == "--out-svg") return command.out_svg = value, "";
+  if (flag == "--out-anytime-svg") return command.out_anytime_svg = value, "";
   if (flag == "--out-json") return command.out_json = value, "";
   return "unknown flag '" + flag + "'";
 }
@@ -151,11 +177,39 @@ std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
   return suites;
 }
 
+PlotTargets paper_targets() {
+  return {{{32, 99}, {64, 95}}, {{32, 20}}};
+}
+
+// render(rows, title, caption): the SVG document.
+using PlotRenderer = std::function<std::string(const std::vector<SuiteSummary>&, const std::string&,
+                                               const std::string&)>;
+
+// A plot of one suite's summaries, requested with `flag`.
+struct PlotRequest {
+  std::string flag, path, suite;
+  PlotRenderer render;
+};
+
+std::vector<PlotRequest> plot_requests(const CommandLine& command) {
+  return {{"--out-svg", command.out_svg, "arena",
+           [](const auto& rows, const auto& title, const auto& caption) {
+             return arena_plot_svg(rows, paper_targets(), title, caption);
+           }},
+          {"--out-anytime-svg", command.out_anytime_svg, "anytime",
+           [](const auto& rows, const auto& title, const auto& caption) {
+             return anytime_plot_svg(rows, kAnytimeTarget, title, caption);
+           }}};
+}
+
 // Problems with the requested outputs that would otherwise surface only after a long run.
 std::string output_problem(const CommandLine& command) {
-  if (!command.out_svg.empty() && command.suite != "all" && command.suite != "arena")
-    return "--out-svg plots the arena suite, which --suite " + command.suite + " does not run";
-  for (const std::string& path : {command.out_md, command.out_svg, command.out_json}) {
+  for (const PlotRequest& plot : plot_requests(command))
+    if (!plot.path.empty() && command.suite != "all" && command.suite != plot.suite)
+      return plot.flag + " plots the " + plot.suite + " suite, which --suite " + command.suite +
+             " does not run";
+  for (const std::string& path :
+       {command.out_md, command.out_svg, command.out_anytime_svg, command.out_json}) {
     if (path.empty()) continue;
     const std::filesystem::path directory = std::filesystem::path(path).parent_path();
     if (access(directory.empty() ? "." : directory.c_str(), W_OK) != 0)
@@ -192,6 +246,8 @@ void record_plan_result(InstanceRecord& record, const planner::Instance& instanc
   if (!report.ok()) record.violations = report.summary();
   record.sum_of_costs = planner::sum_of_costs(result.paths);
   record.makespan = planner::makespan(result.paths);
+  record.cost_trace = result.cost_trace;
+  record.refine_iterations = result.refine_iterations;
 }
 
 InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
@@ -199,8 +255,9 @@ InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
   record.suite = suite.name;
   record.agents = agents;
   record.index = index;
-  record.instance_seed = instance_seed(suite.name, agents, index);
+  record.instance_seed = instance_seed(suite.seed_name(), agents, index);
   record.limit_ms = suite.limit_ms;
+  record.anytime = suite.anytime;
 
   ArenaSpec spec = suite.arena;
   spec.agents = agents;
@@ -216,6 +273,7 @@ InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
   planner::PlannerOptions options;
   options.seed = static_cast<std::uint64_t>(index);
   options.time_limit = std::chrono::milliseconds(suite.limit_ms);
+  options.anytime = suite.anytime;
   record_plan_result(record, instance, planner::plan(instance, options));
   return record;
 }
@@ -266,45 +324,81 @@ nlohmann::json optional_json(const std::optional<double>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
 }
 
+// The trace as [elapsed ms, sum of costs] pairs and the cost in effect at each checkpoint.
+void add_anytime_json(nlohmann::json& json, const InstanceRecord& record) {
+  json["refine_iterations"] = record.refine_iterations;
+  json["cost_trace"] = nlohmann::json::array();
+  for (const planner::CostSample& sample : record.cost_trace)
+    json["cost_trace"].push_back({sample.elapsed_ms, sample.sum_of_costs});
+  json["cost_at_checkpoints"] = nlohmann::json::array();
+  for (const double at_ms : anytime_checkpoints(record.limit_ms)) {
+    const std::optional<int> cost = cost_at(record.cost_trace, at_ms);
+    json["cost_at_checkpoints"].push_back(
+        {{"at_ms", at_ms}, {"sum_of_costs", cost ? nlohmann::json(*cost) : nlohmann::json()}});
+  }
+}
+
 nlohmann::json record_json(const InstanceRecord& record) {
-  return {{"suite", record.suite},
-          {"n", record.agents},
-          {"index", record.index},
-          {"planner_seed", record.index},
-          {"instance_seed", record.instance_seed},
-          {"limit_ms", record.limit_ms},
-          {"status", record.status},
-          {"message", record.message},
-          {"success", record.success()},
-          {"valid", record.valid ? nlohmann::json(*record.valid) : nlohmann::json(nullptr)},
-          {"violations", record.violations},
-          {"time_to_first_ms",
-           record.solved() ? nlohmann::json(record.time_to_first_ms) : nlohmann::json(nullptr)},
-          {"elapsed_ms", record.elapsed_ms},
-          {"preprocess_ms", record.preprocess_ms},
-          {"sum_of_costs",
-           record.solved() ? nlohmann::json(record.sum_of_costs) : nlohmann::json(nullptr)},
-          {"lower_bound", record.lower_bound},
-          {"makespan", record.solved() ? nlohmann::json(record.makespan) : nlohmann::json(nullptr)},
-          {"high_level_nodes", record.high_level_nodes},
-          {"low_level_nodes", record.low_level_nodes}};
+  nlohmann::json json = {
+      {"suite", record.suite},
+      {"n", record.agents},
+      {"index", record.index},
+      {"planner_seed", record.index},
+      {"instance_seed", record.instance_seed},
+      {"limit_ms", record.limit_ms},
+      {"status", record.status},
+      {"message", record.message},
+      {"success", record.success()},
+      {"valid", record.valid ? nlohmann::json(*record.valid) : nlohmann::json(nullptr)},
+      {"violations", record.violations},
+      {"time_to_first_ms",
+       record.solved() ? nlohmann::json(record.time_to_first_ms) : nlohmann::json(nullptr)},
+      {"elapsed_ms", record.elapsed_ms},
+      {"preprocess_ms", record.preprocess_ms},
+      {"sum_of_costs",
+       record.solved() ? nlohmann::json(record.sum_of_costs) : nlohmann::json(nullptr)},
+      {"lower_bound", record.lower_bound},
+      {"makespan", record.solved() ? nlohmann::json(record.makespan) : nlohmann::json(nullptr)},
+      {"high_level_nodes", record.high_level_nodes},
+      {"low_level_nodes", record.low_level_nodes},
+      {"anytime", record.anytime}};
+  if (record.anytime) add_anytime_json(json, record);
+  return json;
+}
+
+// Infinite medians (half or more unsolved) are null, as JSON has no infinity.
+nlohmann::json anytime_summary_json(const AnytimeSummary& anytime) {
+  const auto finite = [](const std::optional<double>& value) {
+    return value && std::isfinite(*value) ? optional_json(value) : nlohmann::json(nullptr);
+  };
+  nlohmann::json checkpoints = nlohmann::json::array();
+  for (const CheckpointRatio& checkpoint : anytime.checkpoints)
+    checkpoints.push_back(
+        {{"at_ms", checkpoint.at_ms}, {"median_cost_ratio", finite(checkpoint.median)}});
+  return {{"median_cost_ratio_first", finite(anytime.median_ratio_first)},
+          {"checkpoints", checkpoints},
+          {"p95_cost_ratio_at_limit", finite(anytime.p95_ratio_at_limit)},
+          {"median_refine_iterations", optional_json(anytime.median_refine_iterations)}};
 }
 
 nlohmann::json summary_json(const SuiteSummary& summary) {
-  return {{"suite", summary.suite},
-          {"n", summary.agents},
-          {"limit_ms", summary.limit_ms},
-          {"instances", summary.instances},
-          {"successes", summary.successes},
-          {"success_rate", summary.success_rate()},
-          {"solved", summary.solved},
-          {"invalid", summary.invalid},
-          {"rejected", summary.rejected},
-          {"generation_failures", summary.generation_failures},
-          {"median_time_to_first_ms", optional_json(summary.median_time_to_first_ms)},
-          {"p95_time_to_first_ms", optional_json(summary.p95_time_to_first_ms)},
-          {"median_cost_ratio", optional_json(summary.median_cost_ratio)},
-          {"median_preprocess_ms", optional_json(summary.median_preprocess_ms)}};
+  nlohmann::json json = {
+      {"suite", summary.suite},
+      {"n", summary.agents},
+      {"limit_ms", summary.limit_ms},
+      {"instances", summary.instances},
+      {"successes", summary.successes},
+      {"success_rate", summary.success_rate()},
+      {"solved", summary.solved},
+      {"invalid", summary.invalid},
+      {"rejected", summary.rejected},
+      {"generation_failures", summary.generation_failures},
+      {"median_time_to_first_ms", optional_json(summary.median_time_to_first_ms)},
+      {"p95_time_to_first_ms", optional_json(summary.p95_time_to_first_ms)},
+      {"median_cost_ratio", optional_json(summary.median_cost_ratio)},
+      {"median_preprocess_ms", optional_json(summary.median_preprocess_ms)}};
+  if (summary.anytime) json["anytime"] = anytime_summary_json(*summary.anytime);
+  return json;
 }
 
 std::string results_json(const Provenance& provenance, const std::vector<SuiteSummary>& summaries,
@@ -322,9 +416,22 @@ std::string results_json(const Provenance& provenance, const std::vector<SuiteSu
   return document.dump(1) + "\n";
 }
 
-// The table as printed, plus what a reader needs to interpret it without the README.
-std::string markdown_report(const std::string& table, const std::string& problems) {
-  std::string report = table;
+// The line above the anytime table: how to read "inf", and the target.
+std::string anytime_heading(const AnytimeTarget& target) {
+  std::ostringstream heading;
+  heading << "Anytime suite: SoC/LB while the planner refines until the limit (inf: half or more "
+             "unsolved by then). Target: n = "
+          << target.agents << " within " << target.max_ratio << " of the lower bound at "
+          << target.at_ms << " ms.\n\n";
+  return heading.str();
+}
+
+// The tables as printed, then any bugs, loudly.
+std::string markdown_report(const std::vector<SuiteSummary>& summaries,
+                            const std::string& problems) {
+  std::string report = markdown_table(summaries);
+  if (const std::string anytime = anytime_markdown_table(summaries); !anytime.empty())
+    report += "\n" + anytime_heading(kAnytimeTarget) + anytime;
   if (!problems.empty()) report += "\n**BUGS FOUND:**\n\n" + problems;
   return report;
 }
@@ -334,24 +441,22 @@ std::string markdown_document(const Provenance& provenance, const std::string& r
          " | Date (UTC): " + provenance.date + " | Commit: " + provenance.commit + " | Command: `" +
          provenance.command + "`\n\n" + report +
          "\nSuccess = a solution that passes validate_solution with time to first <= the limit. "
-         "Times in ms over solved instances; p95 is nearest-rank. See bench/README.md.\n";
+         "Times in ms over solved instances; p95 is nearest-rank. Anytime SoC/LB at a time is "
+         "the cost in effect then, over all instances. See bench/README.md.\n";
 }
 
-std::string arena_title(const std::vector<SuiteConfig>& suites) {
+// "LF planner, arena suite: 6x6x2 m, 5 poles, r=0.2 m, d=0.2 m, 100 instances per n".
+std::string plot_title(const std::vector<SuiteConfig>& suites, const std::string& name) {
   for (const SuiteConfig& suite : suites) {
-    if (suite.name != "arena") continue;
+    if (suite.name != name) continue;
     const ArenaSpec& a = suite.arena;
     std::ostringstream title;
-    title << "LF planner, arena suite: " << a.size.x() << "x" << a.size.y() << "x" << a.size.z()
-          << " m, " << a.poles << " poles, r=" << a.agent_radius << " m, d=" << a.travel_distance
-          << " m, " << suite.instances << " instances per n";
+    title << "LF planner, " << name << " suite: " << a.size.x() << "x" << a.size.y() << "x"
+          << a.size.z() << " m, " << a.poles << " poles, r=" << a.agent_radius
+          << " m, d=" << a.travel_distance << " m, " << suite.instances << " instances per n";
     return title.str();
   }
-  return "LF planner, arena suite";
-}
-
-PlotTargets paper_targets() {
-  return {{{32, 99}, {64, 95}}, {{32, 20}}};
+  return "LF planner, " + name + " suite";
 }
 
 bool write_file(const std::string& path, const std::string& contents) {
@@ -363,6 +468,22 @@ bool write_file(const std::string& path, const std::string& contents) {
   return false;
 }
 
+// Writes the requested plot of its suite; false when the suite did not run or writing failed.
+bool write_plot(const PlotRequest& plot, const std::vector<SuiteConfig>& suites,
+                const Provenance& provenance, const std::vector<SuiteSummary>& summaries) {
+  std::vector<SuiteSummary> rows;
+  for (const SuiteSummary& summary : summaries)
+    if (summary.suite == plot.suite) rows.push_back(summary);
+  if (rows.empty()) {
+    std::cerr << "lf-bench-planner: " << plot.flag << " plots the " << plot.suite
+              << " suite, which did not run\n";
+    return false;
+  }
+  const std::string caption =
+      provenance.machine + " | " + provenance.date + " | commit " + provenance.commit;
+  return write_file(plot.path, plot.render(rows, plot_title(suites, plot.suite), caption));
+}
+
 // Writes the requested output files; false when any of them failed.
 bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& suites,
                    const Provenance& provenance, const std::vector<SuiteSummary>& summaries,
@@ -372,20 +493,8 @@ bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& s
     ok &= write_file(command.out_md, markdown_document(provenance, report));
   if (!command.out_json.empty())
     ok &= write_file(command.out_json, results_json(provenance, summaries, records));
-  if (!command.out_svg.empty()) {
-    std::vector<SuiteSummary> arena;
-    for (const SuiteSummary& summary : summaries)
-      if (summary.suite == "arena") arena.push_back(summary);
-    if (arena.empty()) {
-      std::cerr << "lf-bench-planner: --out-svg plots the arena suite, which did not run\n";
-      ok = false;
-    } else {
-      const std::string caption =
-          provenance.machine + " | " + provenance.date + " | commit " + provenance.commit;
-      ok &= write_file(command.out_svg,
-                       arena_plot_svg(arena, paper_targets(), arena_title(suites), caption));
-    }
-  }
+  for (const PlotRequest& plot : plot_requests(command))
+    if (!plot.path.empty()) ok &= write_plot(plot, suites, provenance, summaries);
   return ok;
 }
 
@@ -408,7 +517,7 @@ int run(int argc, char** argv) {
   const std::vector<InstanceRecord> records = run_suites(suites);
   const std::vector<SuiteSummary> summaries = summarize(records);
   const std::string problems = problem_report(records);
-  const std::string report = markdown_report(markdown_table(summaries), problems);
+  const std::string report = markdown_report(summaries, problems);
   std::cout << report << std::flush;
   const bool wrote = write_outputs(command, suites, provenance, summaries, records, report);
   if (!problems.empty()) {

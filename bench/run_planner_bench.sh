@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds lf-bench-planner and runs the full stress test, writing the table, plot and raw records
+# Builds lf-bench-planner and runs the full stress test, writing the tables, plots and raw records
 # into bench/results/. Extra arguments go to the benchmark, e.g. --large-limit-ms 10000.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,4 +13,5 @@ mkdir -p bench/results
 ./build/bench/lf-bench-planner --suite all \
   --out-md bench/results/planner.md \
   --out-svg bench/results/planner.svg \
+  --out-anytime-svg bench/results/planner_anytime.svg \
   --out-json bench/results/planner.json "$@"

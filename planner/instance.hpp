@@ -47,6 +47,15 @@ struct BoxObstacle {
 
 using Obstacle = std::variant<SphereObstacle, CylinderObstacle, BoxObstacle>;
 
+// An obstacle that moves (a person, another vehicle): its shape now, a constant velocity, and an
+// uncertainty that inflates its radius as the prediction reaches further ahead.
+struct MovingObstacle {
+  std::string id;
+  std::variant<SphereObstacle, CylinderObstacle> shape;  // where it is at the plan's step 0
+  Vec3 velocity = Vec3::Zero();                          // m/s (z ignored for cylinders)
+  double radius_growth = 0;                              // m/s of prediction
+};
+
 struct AgentTask {
   std::string id;
   Vec3 start;
@@ -63,6 +72,11 @@ struct Instance {
   double target_radius = 0;
   double travel_distance = 0;
   std::vector<AgentTask> agents;
+  std::vector<MovingObstacle> moving_obstacles;
+  // Time per plan step, for predicting moving obstacles along the plan (seconds).
+  double step_duration = 0.2;
+  // Moving obstacles are predicted this far ahead (seconds); later steps ignore them.
+  double prediction_horizon = 5.0;
 };
 
 }  // namespace lf::planner

@@ -13,7 +13,9 @@ Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t
       rng_(seed),
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
-      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_) {}
+      moving_(instance),
+      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_) {
+}
 
 bool Lacam::at_goal(int agent, const Vec3& position) const {
   return (position - instance_.agents[agent].goal).norm() <= instance_.target_radius;
@@ -24,6 +26,13 @@ bool Lacam::all_at_goals(const std::vector<Vec3>& config) const {
     if (!at_goal(i, config[i])) return false;
   }
   return true;
+}
+
+bool Lacam::finished(const HNode& node) const {
+  if (!all_at_goals(node.config)) return false;
+  if (moving_.empty()) return true;
+  return std::all_of(node.config.begin(), node.config.end(),
+                     [&](const Vec3& p) { return moving_.rest_clear(p, node.depth); });
 }
 
 HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
@@ -81,7 +90,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
   while (!open.empty()) {
     if (Clock::now() >= deadline) return std::nullopt;
     HNode& node = *open.back();
-    if (all_at_goals(node.config)) {
+    if (finished(node)) {
       std::vector<std::vector<Vec3>> configs;
       for (const HNode* n = &node; n; n = n->parent) configs.push_back(n->config);
       std::reverse(configs.begin(), configs.end());
@@ -94,7 +103,9 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
     const LNode low = std::move(node.search_tree.front());
     node.search_tree.pop_front();
     expand_search_tree(node, low);
-    if (!pibt_.generate(node.config, source, node.order, low.constraints, next)) continue;
+    if (!pibt_.generate(node.config, source, node.order, low.constraints, node.depth, next)) {
+      continue;
+    }
     ConfigKey key = make_config_key(next, duplicate_cell_);
     auto found = explored_.find(key);
     if (found != explored_.end()) {

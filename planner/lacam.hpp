@@ -42,6 +42,8 @@ class Lacam {
   HNode* make_node(std::vector<Vec3> config, const HNode* parent);
   bool at_goal(int agent, const Vec3& position) const;
   bool all_at_goals(const std::vector<Vec3>& config) const;
+  // At goals, and none of the moving obstacles will come for an agent resting there.
+  bool finished(const HNode& node) const;
   void expand_search_tree(HNode& node, const LNode& low);
 
   const Instance& instance_;
@@ -49,6 +51,7 @@ class Lacam {
   std::mt19937_64 rng_;
   double duplicate_cell_;
   int agents_;
+  MovingObstacles moving_;
   Pibt pibt_;
   std::vector<std::unique_ptr<HNode>> nodes_;
   std::unordered_map<ConfigKey, HNode*, ConfigKeyHash> explored_;

@@ -7,11 +7,13 @@
 
 namespace lf::planner {
 
-Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents)
+Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
+           const MovingObstacles& moving)
     : min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
       // Two agents can only collide during a step if they start within 2r + 2d.
       grid_(workspace, 2 * agent_radius + 2 * travel_distance),
       agents_(agents),
+      moving_(moving),
       decided_(agents, false) {}
 
 template <class Visit>
@@ -64,23 +66,48 @@ bool Pibt::make_room_for(int agent) {
   return true;
 }
 
+bool Pibt::try_candidate(int agent, const Vec3& target) {
+  if (conflicts_with_decided(agent, target)) return false;
+  if (!moving_.empty() && !moving_.move_clear((*from_)[agent], target, step_)) return false;
+  const std::size_t mark = decision_log_.size();
+  decide(agent, target);
+  if (make_room_for(agent)) return true;
+  undo_to(mark);
+  return false;
+}
+
 bool Pibt::plan_agent(int agent) {
   if (budget_ == 0) return false;  // bounds the backtracking in dense crowds
   --budget_;
-  for (const Candidate& candidate : (*candidates_)(agent)) {
-    if (conflicts_with_decided(agent, candidate.position)) continue;
-    const std::size_t mark = decision_log_.size();
-    decide(agent, candidate.position);
-    if (make_room_for(agent)) return true;
-    undo_to(mark);
+  const auto& candidates = (*candidates_)(agent);
+  if (moving_.empty()) {
+    for (const Candidate& candidate : candidates) {
+      if (try_candidate(agent, candidate.position)) return true;
+    }
+    return false;
+  }
+  // Positions a moving obstacle reaches within the look-ahead go last: an agent that waits for
+  // the obstacle to arrive before stepping aside may find no step left.
+  constexpr int kLookAhead = 5;
+  std::vector<const Candidate*> later;
+  for (const Candidate& candidate : candidates) {
+    if (!moving_.rest_clear(candidate.position, step_ + 1, step_ + 1 + kLookAhead)) {
+      later.push_back(&candidate);
+    } else if (try_candidate(agent, candidate.position)) {
+      return true;
+    }
+  }
+  for (const Candidate* candidate : later) {
+    if (try_candidate(agent, candidate->position)) return true;
   }
   return false;
 }
 
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                     const std::vector<int>& order, const std::vector<Constraint>& constraints,
-                    std::vector<Vec3>& to) {
+                    int step, std::vector<Vec3>& to) {
   from_ = &from;
+  step_ = step;
   candidates_ = &candidates;
   to_ = &to;
   to.resize(agents_);
@@ -91,6 +118,10 @@ bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candid
 
   for (const auto& constraint : constraints) {
     if (conflicts_with_decided(constraint.agent, constraint.position)) return false;
+    if (!moving_.empty() &&
+        !moving_.move_clear(from[constraint.agent], constraint.position, step)) {
+      return false;
+    }
     decide(constraint.agent, constraint.position);
   }
   for (const auto& constraint : constraints) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "planner/motion_primitives.hpp"
+#include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
 
 namespace lf::planner {
@@ -22,17 +23,20 @@ class Pibt {
     Vec3 position;
   };
 
-  Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents);
+  // `moving` (may be empty) is checked for every move at the step given to generate().
+  Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
+       const MovingObstacles& moving);
 
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
   // agent-agent collisions, honouring the constraints. Agents are served in `order`.
   // Returns false when the constraints cannot be met.
   bool generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
-                const std::vector<int>& order, const std::vector<Constraint>& constraints,
+                const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
                 std::vector<Vec3>& to);
 
  private:
   bool plan_agent(int agent);
+  bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
   void decide(int agent, const Vec3& target);
@@ -43,6 +47,8 @@ class Pibt {
   const double min_distance2_;  // (2r)^2, slightly widened against rounding
   SpatialGrid grid_;            // of the current positions
   int agents_;
+  const MovingObstacles& moving_;
+  int step_ = 0;
 
   // Per-call state; reused across calls to avoid allocations.
   const std::vector<Vec3>* from_ = nullptr;

@@ -9,6 +9,7 @@
 #include "planner/lacam.hpp"
 #include "planner/metrics.hpp"
 #include "planner/motion_primitives.hpp"
+#include "planner/moving_obstacles.hpp"
 #include "planner/planning_context.hpp"
 #include "planner/refiner.hpp"
 #include "planner/roadmap.hpp"
@@ -65,11 +66,15 @@ std::optional<std::string> check_parameters(const Instance& instance) {
 
 std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field) {
   const double separation = 2 * instance.agent_radius;
+  const MovingObstacles moving(instance);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const auto& agent = instance.agents[i];
     if (!field.position_valid(agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
              " is outside the workspace or within agent_radius of an obstacle";
+    if (!moving.move_clear(agent.start, agent.start, 0))
+      return "agent " + agent.id + ": start " + describe(agent.start) +
+             " is within agent_radius of a moving obstacle";
     if (!field.position_valid(agent.goal))
       return "agent " + agent.id + ": goal " + describe(agent.goal) +
              " is outside the workspace or within agent_radius of an obstacle";

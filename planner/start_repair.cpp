@@ -3,6 +3,8 @@
 #include <random>
 #include <sstream>
 
+#include "planner/moving_obstacles.hpp"
+
 namespace lf::planner {
 
 namespace {
@@ -19,9 +21,11 @@ bool apart_from_others(const Instance& instance, int agent, const Vec3& p) {
   return true;
 }
 
-bool feasible_start(const Instance& instance, const ClearanceField& field, int agent) {
+bool feasible_start(const Instance& instance, const ClearanceField& field,
+                    const MovingObstacles& moving, int agent) {
   const Vec3& p = instance.agents[agent].start;
-  return field.position_valid(p) && apart_from_others(instance, agent, p);
+  return field.position_valid(p) && moving.move_clear(p, p, 0) &&
+         apart_from_others(instance, agent, p);
 }
 
 Vec3 random_direction(std::mt19937_64& rng, bool planar) {
@@ -33,16 +37,18 @@ Vec3 random_direction(std::mt19937_64& rng, bool planar) {
 }
 
 // The smallest seeded displacement from `origin` (rings of growing radius) to a start with room.
-std::optional<Vec3> nearest_room(const Instance& instance, const ClearanceField& field, int agent,
-                                 const Vec3& origin, double max_displacement,
-                                 std::mt19937_64& rng) {
+std::optional<Vec3> nearest_room(const Instance& instance, const ClearanceField& field,
+                                 const MovingObstacles& moving, int agent, const Vec3& origin,
+                                 double max_displacement, std::mt19937_64& rng) {
   for (double radius = std::min(0.005, max_displacement);;
        radius = std::min(radius * 1.5, max_displacement)) {
     for (int k = 0; k < kDirectionsPerRing; ++k) {
       const Vec3 q =
           field.clamp_to_workspace(origin + radius * random_direction(rng, field.planar()));
       if ((q - origin).norm() > max_displacement) continue;
-      if (field.position_roomy(q) && apart_from_others(instance, agent, q)) return q;
+      if (field.position_roomy(q) && moving.move_clear(q, q, 0) &&
+          apart_from_others(instance, agent, q))
+        return q;
     }
     if (radius >= max_displacement) break;
   }
@@ -55,15 +61,17 @@ RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
                             double max_displacement, std::uint64_t seed) {
   RepairOutcome outcome;
   std::mt19937_64 rng(seed);
+  const MovingObstacles moving(instance);
   const int n = static_cast<int>(instance.agents.size());
   std::vector<Vec3> original;
   for (const auto& agent : instance.agents) original.push_back(agent.start);
   for (int pass = 0; pass < kPasses; ++pass) {
     bool all_feasible = true;
     for (int agent = 0; agent < n; ++agent) {
-      if (feasible_start(instance, field, agent)) continue;
+      if (feasible_start(instance, field, moving, agent)) continue;
       all_feasible = false;
-      auto room = nearest_room(instance, field, agent, original[agent], max_displacement, rng);
+      auto room =
+          nearest_room(instance, field, moving, agent, original[agent], max_displacement, rng);
       if (!room) {
         std::ostringstream message;
         message << "agent " << instance.agents[agent].id << ": no feasible start within "
@@ -76,7 +84,7 @@ RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
     if (all_feasible) break;
   }
   for (int agent = 0; agent < n; ++agent) {
-    if (!feasible_start(instance, field, agent)) {
+    if (!feasible_start(instance, field, moving, agent)) {
       outcome.message = "agent " + instance.agents[agent].id + ": start could not be repaired";
       return outcome;
     }

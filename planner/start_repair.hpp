@@ -25,8 +25,8 @@ struct RepairOutcome {
   std::string message;  // names the agent that could not be repaired
 };
 
-// Moves infeasible starts (modifying `instance`) until every start is valid and 2r from the others,
-// moving no agent farther than `max_displacement`.
+// Moves infeasible starts (modifying `instance`) until every start is valid, 2r from the others and
+// clear of the moving obstacles, moving no agent farther than `max_displacement`.
 RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
                             double max_displacement, std::uint64_t seed);
 

@@ -9,6 +9,7 @@ namespace lf::planner {
 
 TrajectoryTable::TrajectoryTable(const Instance& instance, std::vector<Path> paths)
     : instance_(instance),
+      moving_(instance),
       min_distance2_(std::pow(2 * instance.agent_radius + 1e-7, 2)),
       // A step of either agent is at most d, so colliding pairs start within 2r + 2d.
       cell_size_(2 * instance.agent_radius + 2 * instance.travel_distance),
@@ -57,6 +58,7 @@ void TrajectoryTable::rebuild() {
 }
 
 bool TrajectoryTable::move_free(const Vec3& from, const Vec3& to, int t) {
+  if (!moving_.empty() && !moving_.move_clear(from, to, t)) return false;
   if (stale_) rebuild();
   const int step = std::min(t, horizon_);  // beyond the horizon everyone rests
   bool free = true;
@@ -69,6 +71,7 @@ bool TrajectoryTable::move_free(const Vec3& from, const Vec3& to, int t) {
 }
 
 bool TrajectoryTable::rest_free(const Vec3& p, int t) {
+  if (!moving_.empty() && !moving_.rest_clear(p, t)) return false;
   // At least one check: past the horizon everyone rests, and resting must still keep apart.
   for (int step = t;; ++step) {
     if (!move_free(p, p, step)) return false;

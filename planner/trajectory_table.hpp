@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/instance.hpp"
+#include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
 
 namespace lf::planner {
@@ -21,9 +22,11 @@ class TrajectoryTable {
   // Steps after which every agent in the table rests.
   int horizon() const { return horizon_; }
 
-  // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table.
+  // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table
+  // and clear of the moving obstacles.
   bool move_free(const Vec3& from, const Vec3& to, int t);
-  // Resting at p from step t on never comes within 2r of an agent in the table.
+  // Resting at p from step t on never comes within 2r of an agent in the table, nor meets a
+  // moving obstacle.
   bool rest_free(const Vec3& p, int t);
 
  private:
@@ -32,6 +35,7 @@ class TrajectoryTable {
   void update_horizon();
 
   const Instance& instance_;
+  MovingObstacles moving_;
   double min_distance2_;
   double cell_size_;
   std::vector<Path> paths_;

@@ -93,6 +93,44 @@ std::vector<Obstacle> parse_obstacles(const json* value) {
   return obstacles;
 }
 
+double non_negative_number(const json& value, const std::string& where) {
+  const double number = finite_number(value, where);
+  if (number < 0) fail(where, "must not be negative, got " + io_detail::describe(value));
+  return number;
+}
+
+MovingObstacle parse_moving_obstacle(const json& value, const std::string& where) {
+  MovingObstacle moving;
+  moving.id = io_detail::non_empty_string(required(value, "id", where), member(where, "id"));
+  const std::string labelled = where + " (" + moving.id + ")";
+  const Obstacle shape = parse_obstacle(value, labelled);
+  if (const auto* sphere = std::get_if<SphereObstacle>(&shape)) {
+    moving.shape = *sphere;
+  } else if (const auto* cylinder = std::get_if<CylinderObstacle>(&shape)) {
+    moving.shape = *cylinder;
+  } else {
+    fail(member(labelled, "type"), "a moving obstacle is a sphere or a cylinder");
+  }
+  if (const json* velocity = io_detail::optional(value, "velocity")) {
+    moving.velocity = fixed_vector<3>(*velocity, member(labelled, "velocity"));
+  }
+  if (const json* growth = io_detail::optional(value, "radius_growth")) {
+    moving.radius_growth = non_negative_number(*growth, member(labelled, "radius_growth"));
+  }
+  return moving;
+}
+
+std::vector<MovingObstacle> parse_moving_obstacles(const json* value) {
+  std::vector<MovingObstacle> obstacles;
+  if (value == nullptr) return obstacles;
+  const json& array = io_detail::require_array(*value, "moving_obstacles");
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    io_detail::require_object(array[i], element("moving_obstacles", i));
+    obstacles.push_back(parse_moving_obstacle(array[i], element("moving_obstacles", i)));
+  }
+  return obstacles;
+}
+
 AgentTask parse_agent(const json& value, const std::string& where) {
   io_detail::require_object(value, where);
   AgentTask agent;
@@ -136,6 +174,14 @@ Instance parse_instance_document(const json& document, const std::filesystem::pa
   instance.travel_distance =
       positive_number(required(document, "travel_distance", ""), "travel_distance");
   instance.agents = parse_agents(required(document, "agents", ""));
+  instance.moving_obstacles =
+      parse_moving_obstacles(io_detail::optional(document, "moving_obstacles"));
+  if (const json* step = io_detail::optional(document, "step_duration")) {
+    instance.step_duration = positive_number(*step, "step_duration");
+  }
+  if (const json* horizon = io_detail::optional(document, "prediction_horizon")) {
+    instance.prediction_horizon = non_negative_number(*horizon, "prediction_horizon");
+  }
   // Last: the map is the expensive part, so cheap mistakes are reported first.
   if (const json* octomap = io_detail::optional(document, "octomap")) {
     instance.octomap = load_octomap(*octomap, base_dir);
@@ -168,6 +214,16 @@ ordered_json obstacle_to_json(const Obstacle& obstacle) {
     }
   };
   return std::visit(Writer{}, obstacle);
+}
+
+ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
+  ordered_json entry{{"id", moving.id}};
+  const ordered_json shape =
+      std::visit([](const auto& s) { return obstacle_to_json(Obstacle(s)); }, moving.shape);
+  entry.update(shape);
+  entry["velocity"] = to_json(moving.velocity);
+  entry["radius_growth"] = moving.radius_growth;
+  return entry;
 }
 
 ordered_json agent_to_json(const AgentTask& agent) {
@@ -297,6 +353,14 @@ std::string instance_to_json(const Instance& instance, const InstanceWriteOption
   document["travel_distance"] = instance.travel_distance;
   document["agents"] = ordered_json::array();
   for (const AgentTask& agent : instance.agents) document["agents"].push_back(agent_to_json(agent));
+  if (!instance.moving_obstacles.empty()) {
+    document["moving_obstacles"] = ordered_json::array();
+    for (const auto& moving : instance.moving_obstacles) {
+      document["moving_obstacles"].push_back(moving_obstacle_to_json(moving));
+    }
+    document["step_duration"] = instance.step_duration;
+    document["prediction_horizon"] = instance.prediction_horizon;
+  }
   return io_detail::format_json(document);
 }
 

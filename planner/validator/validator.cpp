@@ -293,6 +293,69 @@ double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, cons
   return (offset + alpha * drift).norm();
 }
 
+// A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds,
+// not predicted after; during step k its centre moves linearly and it is taken at the radius it
+// has at the step's end (radius + radius_growth * time).
+struct MovingState {
+  Vec3 from, to;
+  double radius;
+};
+
+MovingState moving_state(const Instance& instance, const MovingObstacle& moving, std::size_t k) {
+  const double horizon = std::max(0.0, instance.prediction_horizon);
+  const double t0 = std::min(k * instance.step_duration, horizon);
+  const double t1 = std::min((k + 1) * instance.step_duration, horizon);
+  Vec3 centre, velocity = moving.velocity;
+  double radius;
+  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
+    centre = sphere->center, radius = sphere->radius;
+  } else {
+    const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
+    centre = Vec3(cylinder.center.x(), cylinder.center.y(), 0), radius = cylinder.radius;
+    velocity.z() = 0;
+  }
+  return {centre + velocity * t0, centre + velocity * t1,
+          radius + std::max(0.0, moving.radius_growth) * t1};
+}
+
+// True when the agent's step p0 -> p1 (step k) keeps clear of the moving obstacle.
+bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std::size_t k,
+                     const Vec3& p0, const Vec3& p1) {
+  const MovingState state = moving_state(instance, moving, k);
+  const double needed = instance.agent_radius + state.radius - kClearanceTolerance;
+  if (const auto* cylinder = std::get_if<CylinderObstacle>(&moving.shape)) {
+    const double r = instance.agent_radius;
+    if (std::max(p0.z(), p1.z()) < cylinder->z_min - r ||
+        std::min(p0.z(), p1.z()) > cylinder->z_max + r)
+      return true;
+    auto flat = [](const Vec3& v) { return Vec3(v.x(), v.y(), 0); };
+    return synchronous_distance(flat(p0), flat(p1), flat(state.from), flat(state.to)) >= needed;
+  }
+  return synchronous_distance(p0, p1, state.from, state.to) >= needed;
+}
+
+// Every step that starts within the prediction horizon, resting at the end included.
+void check_moving_obstacles(const Instance& instance, const std::vector<Path>& paths,
+                            const std::vector<std::size_t>& agents, Violations& out) {
+  if (instance.moving_obstacles.empty() || instance.step_duration <= 0) return;
+  const auto horizon_steps = static_cast<std::size_t>(
+      std::ceil(std::max(0.0, instance.prediction_horizon) / instance.step_duration));
+  for (std::size_t agent : agents) {
+    const Path& path = paths[agent];
+    const std::size_t steps = horizon_steps;
+    for (const auto& moving : instance.moving_obstacles) {
+      for (std::size_t k = 0; k < steps; ++k) {
+        const Vec3& p0 = path[std::min(k, path.size() - 1)];
+        const Vec3& p1 = path[std::min(k + 1, path.size() - 1)];
+        if (clear_of_moving(instance, moving, k, p0, p1)) continue;
+        add(out, agent_name(instance, agent), static_cast<int>(k),
+            step_name(k) + " comes within agent_radius of moving obstacle '" + moving.id + "'");
+        break;
+      }
+    }
+  }
+}
+
 struct PairContact {
   std::size_t first_step = 0;
   double first_distance = 0;
@@ -406,6 +469,7 @@ ValidationReport validate_solution(const Instance& instance, const std::vector<P
     if (check_path(instance, geometry, i, paths, out)) usable.push_back(i);
   }
   check_agent_pairs(instance, paths, usable, out);
+  check_moving_obstacles(instance, paths, usable, out);
   return report;
 }
 
