@@ -72,7 +72,7 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
   open.push({start_estimate, 0, 0});
 
   for (int expansions = 0; !open.empty() && expansions < limits.max_expansions; ++expansions) {
-    if ((expansions & 255) == 0 && std::chrono::steady_clock::now() >= limits.deadline) break;
+    if ((expansions & 31) == 0 && std::chrono::steady_clock::now() >= limits.deadline) break;
     const Entry top = open.top();
     open.pop();
     const Node node = nodes[top.node];
