@@ -13,6 +13,7 @@
 #include "planner/planning_context.hpp"
 #include "planner/refiner.hpp"
 #include "planner/roadmap.hpp"
+#include "planner/worker_pool.hpp"
 
 namespace lf::planner {
 
@@ -112,12 +113,55 @@ std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point dea
   return std::nullopt;
 }
 
+namespace {
+
+// Refiners on every thread of the pool, in epochs: each starts from the best solution so far with
+// its own seed and its own lazily filled tables (they are not shared across threads), and the best
+// result seeds the next epoch.
+void refine_in_parallel(PlanningContext& context, const PlannerOptions& options,
+                        Clock::time_point start, Clock::time_point deadline, PlanResult& result) {
+  const int workers = options.pool->size() + 1;
+  std::vector<std::vector<CostToGo>> tables(workers, context.costs_to_go);
+  std::vector<SuccessorCache> caches;
+  for (auto& table : tables) caches.emplace_back(context.primitives, table);
+  for (int epoch = 0; Clock::now() < deadline; ++epoch) {
+    const auto remaining = deadline - Clock::now();
+    const auto epoch_end =
+        Clock::now() + std::max<Clock::duration>(remaining / 4, std::chrono::milliseconds(5));
+    std::vector<std::vector<Path>> outcomes(workers);
+    std::vector<int> iterations(workers, 0);
+    std::vector<std::function<void()>> tasks;
+    for (int w = 0; w < workers; ++w) {
+      tasks.emplace_back([&, w] {
+        Refiner refiner(context.instance, context.field, caches[w],
+                        options.seed + 7919 * (epoch * workers + w + 1));
+        outcomes[w] = refiner.refine(result.paths, std::min(epoch_end, deadline), 0, [](int) {});
+        iterations[w] = refiner.stats().iterations;
+      });
+    }
+    options.pool->run(std::move(tasks));
+    for (int w = 0; w < workers; ++w) {
+      result.refine_iterations += iterations[w];
+      const int cost = sum_of_costs(outcomes[w]);
+      if (cost < sum_of_costs(result.paths)) {
+        result.paths = std::move(outcomes[w]);
+        result.cost_trace.push_back({milliseconds_since(start), cost});
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
                            Clock::time_point start, Clock::time_point deadline,
                            PlanResult& result) {
   result.initial_sum_of_costs = sum_of_costs(result.paths);
   result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
   if (!options.anytime) return;
+  if (options.pool != nullptr && options.pool->size() > 0) {
+    return refine_in_parallel(context, options, start, deadline, result);
+  }
   Refiner refiner(context.instance, context.field, *context.successors, options.seed);
   result.paths = refiner.refine(std::move(result.paths), deadline, options.max_refine_iterations,
                                 [&](int cost) {

@@ -11,6 +11,8 @@
 
 namespace lf::planner {
 
+class WorkerPool;
+
 enum class PlanStatus {
   solved,   // paths satisfy every constraint of the problem definition
   timeout,  // no solution before the deadline
@@ -28,6 +30,9 @@ struct PlannerOptions {
   // With anytime: stop refining after this many iterations (0: only the deadline stops it). A
   // fixed count makes anytime runs reproducible for a seed whatever the machine's speed.
   int max_refine_iterations = 0;
+  // With anytime: refine on these threads too (created once by the caller, shared by calls; each
+  // call uses it one batch at a time). Null: single-threaded and deterministic.
+  WorkerPool* pool = nullptr;
 };
 
 struct CostSample {
