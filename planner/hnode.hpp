@@ -22,7 +22,9 @@ struct ConfigKeyHash {
   std::size_t operator()(const ConfigKey& key) const { return key.hash; }
 };
 
-ConfigKey make_config_key(const std::vector<Vec3>& config, double cell_size);
+// `step` joins the key where time matters (moving obstacles): waiting for one to pass would
+// otherwise count as a duplicate of the configuration before.
+ConfigKey make_config_key(const std::vector<Vec3>& config, double cell_size, int step = 0);
 
 struct HNode {
   std::vector<Vec3> config;

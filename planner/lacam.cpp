@@ -80,7 +80,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
   std::vector<Vec3> starts;
   for (const auto& agent : instance_.agents) starts.push_back(agent.start);
   HNode* root = make_node(starts, nullptr);
-  explored_.emplace(make_config_key(root->config, duplicate_cell_), root);
+  explored_.emplace(make_config_key(root->config, duplicate_cell_, time_key(0)), root);
   std::vector<HNode*> open{root};
   std::vector<Vec3> next;
   const Pibt::CandidateSource source = [&](int agent) -> const std::vector<Candidate>& {
@@ -106,7 +106,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
     if (!pibt_.generate(node.config, source, node.order, low.constraints, node.depth, next)) {
       continue;
     }
-    ConfigKey key = make_config_key(next, duplicate_cell_);
+    ConfigKey key = make_config_key(next, duplicate_cell_, time_key(node.depth + 1));
     auto found = explored_.find(key);
     if (found != explored_.end()) {
       open.push_back(found->second);  // revisit, as LaCAM does, to keep the search complete

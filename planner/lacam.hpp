@@ -44,6 +44,10 @@ class Lacam {
   bool all_at_goals(const std::vector<Vec3>& config) const;
   // At goals, and none of the moving obstacles will come for an agent resting there.
   bool finished(const HNode& node) const;
+  // Time is part of a configuration only while moving obstacles are predicted.
+  int time_key(int depth) const {
+    return moving_.empty() ? 0 : std::min(depth, moving_.horizon_steps());
+  }
   void expand_search_tree(HNode& node, const LNode& low);
 
   const Instance& instance_;

@@ -16,6 +16,8 @@ class MovingObstacles {
   explicit MovingObstacles(const Instance& instance);
 
   bool empty() const { return obstacles_.empty(); }
+  // Steps within the prediction horizon; from this step on nothing is predicted.
+  int horizon_steps() const { return horizon_steps_; }
   // The agent's sphere moving from p to q during step k (from k to k + 1) keeps clear of every
   // moving obstacle, taking each at its largest radius of the step.
   bool move_clear(const Vec3& p, const Vec3& q, int step) const;
