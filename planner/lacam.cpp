@@ -56,22 +56,26 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   std::stable_sort(node->order.begin(), node->order.end(),
                    [&](int a, int b) { return node->priorities[a] > node->priorities[b]; });
   node->config = std::move(config);
-  node->search_tree.emplace_back();
+  node->search_tree.push_back(LNodeArena::kRoot);
   nodes_.push_back(std::move(node));
   ++stats_.high_level_nodes;
   return nodes_.back().get();
 }
 
-void Lacam::expand_search_tree(HNode& node, const LNode& low) {
-  if (low.depth() >= static_cast<std::size_t>(agents_)) return;
-  const int agent = node.order[low.depth()];
+void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
+  const int depth = low_nodes_.depth(low);
+  if (depth >= agents_) return;
+  // A search stuck on an infeasible prefix would grow the arena without bound: past the cap it
+  // only revisits what it has.
+  if (low_nodes_.size() >= kMaxLowLevelNodes) return;
+  const int agent = node.order[depth];
   std::vector<Vec3> options;
   for (const auto& candidate : candidates(agent, node.config[agent])) {
     options.push_back(candidate.position);
   }
   std::shuffle(options.begin(), options.end(), rng_);
   for (const auto& position : options) {
-    node.search_tree.push_back(low.child(agent, position));
+    node.search_tree.push_back(low_nodes_.add(low, agent, position));
     ++stats_.low_level_nodes;
   }
 }
@@ -83,6 +87,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
   explored_.emplace(make_config_key(root->config, duplicate_cell_, time_key(0)), root);
   std::vector<HNode*> open{root};
   std::vector<Vec3> next;
+  std::vector<Pibt::Constraint> constraints;
   const Pibt::CandidateSource source = [&](int agent) -> const std::vector<Candidate>& {
     return candidates(agent, open.back()->config[agent]);
   };
@@ -100,10 +105,11 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
       open.pop_back();
       continue;
     }
-    const LNode low = std::move(node.search_tree.front());
+    const std::int32_t low = node.search_tree.front();
     node.search_tree.pop_front();
     expand_search_tree(node, low);
-    if (!pibt_.generate(node.config, source, node.order, low.constraints, node.depth, next)) {
+    low_nodes_.constraints(low, constraints);
+    if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, next)) {
       continue;
     }
     ConfigKey key = make_config_key(next, duplicate_cell_, time_key(node.depth + 1));

@@ -48,7 +48,7 @@ class Lacam {
   int time_key(int depth) const {
     return moving_.empty() ? 0 : std::min(depth, moving_.horizon_steps());
   }
-  void expand_search_tree(HNode& node, const LNode& low);
+  void expand_search_tree(HNode& node, std::int32_t low);
 
   const Instance& instance_;
   SuccessorCache& successors_;
@@ -57,7 +57,9 @@ class Lacam {
   int agents_;
   MovingObstacles moving_;
   Pibt pibt_;
+  static constexpr std::size_t kMaxLowLevelNodes = 4'000'000;  // about 160 MB
   std::vector<std::unique_ptr<HNode>> nodes_;
+  LNodeArena low_nodes_;
   std::unordered_map<ConfigKey, HNode*, ConfigKeyHash> explored_;
   LacamStats stats_;
 };
