@@ -1,9 +1,36 @@
-# Planner benchmark (see bench/README.md). The instance generator is a library of its own so that
+# Planner benchmarks (see bench/README.md). The instance generator is a library of its own so that
 # tests can build the same seeded arenas.
 add_library(lf_bench_gen STATIC instance_generator.cpp)
 target_link_libraries(lf_bench_gen PUBLIC lf_planner lf_validator)
 
-add_executable(lf-bench-planner planner_bench.cpp bench_report.cpp bench_plot.cpp bench_env.cpp)
-target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_planner_io)
+# Provenance, statistics and plotting shared by the benchmarks.
+add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp flag_parser.cpp
+                                    svg_chart.cpp)
+target_link_libraries(lf_bench_support PUBLIC lf_planner_io)
+
+add_executable(lf-bench-planner planner_bench.cpp)
+target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
+
+# The closed loop: replanning at a fixed rate with a kinematic executor, lifelong goals and
+# pedestrians.
+add_executable(
+  lf-bench-loop
+  closed_loop_bench.cpp
+  closed_loop.cpp
+  loop_run.cpp
+  loop_summary.cpp
+  loop_report.cpp
+  loop_plot.cpp
+  loop_recording.cpp
+  loop_failure_dump.cpp
+  pedestrian_crowd.cpp
+  goal_sampler.cpp
+  lifelong_goals.cpp
+  tracking_executor.cpp
+  collision_monitor.cpp)
+target_link_libraries(lf-bench-loop PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
+
 # git rev-parse runs here, so the commit is the source tree's even when run from elsewhere.
-target_compile_definitions(lf-bench-planner PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(bench lf-bench-planner lf-bench-loop)
+  target_compile_definitions(${bench} PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

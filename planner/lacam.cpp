@@ -109,7 +109,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
     node.search_tree.pop_front();
     expand_search_tree(node, low);
     low_nodes_.constraints(low, constraints);
-    if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, next)) {
+    if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, next, deadline)) {
       continue;
     }
     ConfigKey key = make_config_key(next, duplicate_cell_, time_key(node.depth + 1));

@@ -79,6 +79,11 @@ bool Pibt::try_candidate(int agent, const Vec3& target) {
 bool Pibt::plan_agent(int agent) {
   if (budget_ == 0) return false;  // bounds the backtracking in dense crowds
   --budget_;
+  // A generation in a crowd near moving obstacles can take milliseconds: keep to the deadline.
+  if (++calls_ % 64 == 0 && std::chrono::steady_clock::now() >= deadline_) {
+    budget_ = 0;
+    return false;
+  }
   const auto& candidates = (*candidates_)(agent);
   if (moving_.empty()) {
     for (const Candidate& candidate : candidates) {
@@ -105,9 +110,11 @@ bool Pibt::plan_agent(int agent) {
 
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                     const std::vector<int>& order, const std::vector<Constraint>& constraints,
-                    int step, std::vector<Vec3>& to) {
+                    int step, std::vector<Vec3>& to,
+                    std::chrono::steady_clock::time_point deadline) {
   from_ = &from;
   step_ = step;
+  deadline_ = deadline;
   candidates_ = &candidates;
   to_ = &to;
   to.resize(agents_);

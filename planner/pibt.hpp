@@ -3,6 +3,7 @@
 // found through a spatial hash of the current positions.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <utility>
@@ -32,7 +33,9 @@ class Pibt {
   // Returns false when the constraints cannot be met.
   bool generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                 const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
-                std::vector<Vec3>& to);
+                std::vector<Vec3>& to,
+                std::chrono::steady_clock::time_point deadline =
+                    std::chrono::steady_clock::time_point::max());
 
  private:
   bool plan_agent(int agent);
@@ -57,6 +60,8 @@ class Pibt {
   std::vector<bool> decided_;
   std::vector<int> decision_log_;
   std::size_t budget_ = 0;
+  std::size_t calls_ = 0;
+  std::chrono::steady_clock::time_point deadline_;
 };
 
 }  // namespace lf::planner

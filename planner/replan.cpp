@@ -161,7 +161,16 @@ ReplanResult replan(const ReplanRequest& request) {
     result.repairs = repair.moved;
     if (!repair.feasible) return refuse(repair.message);
   }
-  if (auto problem = check_positions(instance, context.field)) return refuse(*problem);
+  if (auto problem = check_positions(instance, context.field)) {
+    if (!result.reused) return refuse(*problem);
+    // The reused configuration no longer fits (a moving obstacle came close): plan afresh.
+    result = ReplanResult{};
+    ReplanRequest fresh = request;
+    fresh.previous.clear();
+    fresh.options.time_limit = std::chrono::duration_cast<std::chrono::milliseconds>(
+        std::max<Clock::duration>(deadline - Clock::now(), Clock::duration::zero()));
+    return replan(fresh);
+  }
   if (auto problem = context.prepare_agents(deadline)) {
     return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
   }

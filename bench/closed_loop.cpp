@@ -1,0 +1,239 @@
+#include "bench/closed_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "bench/collision_monitor.hpp"
+#include "bench/lifelong_goals.hpp"
+#include "bench/tracking_executor.hpp"
+#include "planner/replan.hpp"
+#include "planner/validator/validator.hpp"
+
+namespace lf::bench {
+
+using planner::Instance;
+using planner::Path;
+using planner::Vec3;
+
+namespace {
+
+constexpr int kFailuresKeptPerStatus = 10;
+
+// A seed of its own for each random stream, so that e.g. more pedestrians leave the noise alone.
+std::uint64_t stream_seed(const LoopConfig& config, const std::string& stream, int index = 0) {
+  return instance_seed("loop-" + stream + ":" + std::to_string(config.seed), config.robots, index);
+}
+
+std::uint64_t arena_seed(const LoopConfig& config) {
+  return instance_seed("loop-arena:" + std::to_string(config.seed), 0, 0);
+}
+
+std::vector<Vec3> starts_of(const Instance& instance) {
+  std::vector<Vec3> starts;
+  for (const auto& agent : instance.agents) starts.push_back(agent.start);
+  return starts;
+}
+
+std::vector<Vec3> goals_of(const Instance& instance) {
+  std::vector<Vec3> goals;
+  for (const auto& agent : instance.agents) goals.push_back(agent.goal);
+  return goals;
+}
+
+std::vector<std::string> ids_of(const Instance& instance) {
+  std::vector<std::string> ids;
+  for (const auto& agent : instance.agents) ids.push_back(agent.id);
+  return ids;
+}
+
+// The request's instance as the plan was made for it: each agent starts where its path does
+// (the planner may have repaired a start or picked up the previous plan at a step near it).
+Instance as_dispatched(Instance instance, const std::vector<Path>& paths) {
+  for (std::size_t i = 0; i < instance.agents.size() && i < paths.size(); ++i)
+    if (!paths[i].empty()) instance.agents[i].start = paths[i].front();
+  return instance;
+}
+
+class ClosedLoop {
+ public:
+  ClosedLoop(const LoopConfig& config, Instance arena, std::vector<LoopObserver*> observers)
+      : config_(config),
+        arena_(std::move(arena)),
+        observers_(std::move(observers)),
+        positions_(starts_of(arena_)),
+        goals_(goals_of(arena_), config.goal_tolerance_factor * arena_.target_radius, arena_,
+               positions_.front(), stream_seed(config, "goals")),
+        crowd_(arena_.workspace, config.pedestrian, config.pedestrians,
+               stream_seed(config, "pedestrians"), positions_, arena_.agent_radius),
+        executor_(noise_for(config, arena_), stream_seed(config, "noise")),
+        monitor_(arena_, ids_of(arena_), config.collision) {}
+
+  LoopRun run(std::uint64_t seed_of_arena) {
+    run_.config = config_;
+    run_.arena_seed = seed_of_arena;
+    for (LoopObserver* observer : observers_) observer->started(arena_, crowd_);
+    notify_tick(0, goals_.update(positions_, 0));
+    for (int cycle = 0; cycle < config_.cycles; ++cycle) {
+      CycleSample sample = replan_and_dispatch(cycle);
+      move(cycle + 1);
+      sample.goals_reached = goals_.reached();
+      run_.cycles.push_back(sample);
+      for (LoopObserver* observer : observers_) observer->cycled(run_);
+    }
+    finish();
+    return std::move(run_);
+  }
+
+ private:
+  static TrackingNoise noise_for(const LoopConfig& config, const Instance& arena) {
+    TrackingNoise noise = config.noise;
+    noise.vertical = !arena.workspace.planar();
+    return noise;
+  }
+
+  planner::ReplanRequest request(int cycle) const {
+    planner::ReplanRequest request;
+    request.instance = arena_;
+    for (std::size_t i = 0; i < positions_.size(); ++i) {
+      request.instance.agents[i].start = positions_[i];
+      request.instance.agents[i].goal = goals_.goals()[i];
+    }
+    request.instance.moving_obstacles = crowd_.moving_obstacles();
+    if (!plan_.empty()) request.previous = plan_.remaining();
+    request.options.seed = stream_seed(config_, "replan", cycle);
+    request.options.time_limit =
+        std::chrono::milliseconds(static_cast<long>(std::floor(config_.period_ms() + 1e-9)));
+    request.options.anytime = config_.mode != LoopMode::no_refine;
+    request.reuse_threshold = config_.mode == LoopMode::no_reuse ? -1 : config_.reuse_threshold;
+    return request;
+  }
+
+  CycleSample replan_and_dispatch(int cycle) {
+    const planner::ReplanRequest replan_request = request(cycle);
+    const auto started = std::chrono::steady_clock::now();
+    planner::ReplanResult result = planner::replan(replan_request);
+    const std::chrono::duration<double, std::milli> wall =
+        std::chrono::steady_clock::now() - started;
+
+    CycleSample sample = sample_of(result, wall.count(), replan_request.options);
+    if (result.plan.status == planner::PlanStatus::solved) {
+      sample.dispatched = valid_plan(cycle, replan_request.instance, result.plan.paths);
+    } else {
+      record_failure(cycle, result.plan);
+    }
+    for (LoopObserver* observer : observers_)
+      observer->replanned(cycle, replan_request, result, sample);
+    if (sample.dispatched) dispatch(std::move(result.plan.paths));
+    return sample;
+  }
+
+  static CycleSample sample_of(const planner::ReplanResult& result, double wall_ms,
+                               const planner::PlannerOptions& options) {
+    CycleSample sample;
+    sample.replan_ms = wall_ms;
+    sample.planner_ms = result.plan.elapsed_ms;
+    sample.limit_ms = static_cast<double>(options.time_limit.count());
+    sample.status = result.plan.status;
+    sample.reused = result.reused;
+    sample.repaired = static_cast<int>(result.repairs.size());
+    sample.refine_iterations = result.plan.refine_iterations;
+    return sample;
+  }
+
+  // An invalid plan is a planner bug: it is recorded and not dispatched (the robots keep
+  // following the previous plan, as after a failed replan).
+  bool valid_plan(int cycle, const Instance& requested, const std::vector<Path>& paths) {
+    const planner::ValidationReport report =
+        planner::validate_solution(as_dispatched(requested, paths), paths);
+    if (!report.ok()) run_.invalid_plans.push_back({cycle, report.summary()});
+    return report.ok();
+  }
+
+  void dispatch(std::vector<Path> paths) {
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      run_.max_start_shift =
+          std::max(run_.max_start_shift, (paths[i].front() - positions_[i]).norm());
+    plan_.dispatch(std::move(paths));
+  }
+
+  void record_failure(int cycle, const planner::PlanResult& plan) {
+    const bool timeout = plan.status == planner::PlanStatus::timeout;
+    run_.failures_timeout += timeout;
+    run_.failures_invalid += !timeout;
+    const int of_this_status = timeout ? run_.failures_timeout : run_.failures_invalid;
+    if (of_this_status <= kFailuresKeptPerStatus)
+      run_.failures.push_back({cycle, std::string(plan_status_name(plan.status)) +
+                                          (plan.message.empty() ? "" : ": " + plan.message)});
+  }
+
+  void move(int tick) {
+    ExecutedStep step = executor_.execute(plan_, positions_);
+    crowd_.advance(config_.period_s(), tick, step.executed);
+    monitor_.check_move(tick, positions_, step, crowd_);
+    positions_ = std::move(step.executed);
+    notify_tick(tick, goals_.update(positions_, tick));
+  }
+
+  void notify_tick(int tick, const std::vector<int>& new_goals) {
+    for (LoopObserver* observer : observers_)
+      observer->ticked(tick, positions_, crowd_, goals_.goals(), new_goals);
+  }
+
+  void finish() {
+    run_.collisions = monitor_.tally();
+    run_.goals_reached = goals_.reached();
+    run_.max_goal_wait = goals_.max_wait(config_.cycles);
+    run_.starved_robots =
+        goals_.robots_waiting_longer_than(config_.starvation_bound, config_.cycles);
+    run_.goal_sampling_failures = goals_.sampling_failures();
+    for (std::size_t i = 0; i < positions_.size(); ++i)
+      run_.longest_wait_per_robot.push_back(goals_.longest_wait(i, config_.cycles));
+    run_.unreachable_goal_candidates = goals_.unreachable_candidates();
+  }
+
+  const LoopConfig& config_;
+  Instance arena_;  // static obstacles, parameters, step duration; agents: starts, first goals
+  std::vector<LoopObserver*> observers_;
+  std::vector<Vec3> positions_;  // executed, at the current tick
+  LifelongGoals goals_;
+  PedestrianCrowd crowd_;
+  TrackingExecutor executor_;
+  CollisionMonitor monitor_;
+  DispatchedPlan plan_;
+  LoopRun run_;
+};
+
+}  // namespace
+
+const char* plan_status_name(planner::PlanStatus status) {
+  switch (status) {
+    case planner::PlanStatus::solved:
+      return "solved";
+    case planner::PlanStatus::timeout:
+      return "timeout";
+    case planner::PlanStatus::invalid:
+      return "invalid";
+  }
+  return "unknown";
+}
+
+LoopRun run_closed_loop(const LoopConfig& config, const std::vector<LoopObserver*>& observers) {
+  ArenaSpec spec = config.arena;
+  spec.agents = config.robots;
+  const std::uint64_t seed = arena_seed(config);
+  GeneratedInstance generated = generate_arena(spec, seed);
+  if (!generated.ok()) {
+    LoopRun failed;
+    failed.config = config;
+    failed.arena_seed = seed;
+    failed.setup_error = generated.error;
+    return failed;
+  }
+  Instance arena = std::move(*generated.instance);
+  arena.step_duration = config.period_s();
+  arena.prediction_horizon = config.prediction_horizon_s;
+  return ClosedLoop(config, std::move(arena), observers).run(seed);
+}
+
+}  // namespace lf::bench

@@ -1,0 +1,313 @@
+// lf-bench-loop: the planner in a closed loop with a kinematic executor. Robots replan 5-20 times
+// a second from their noisy executed positions, with lifelong goals and pedestrians to dodge.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/bench_env.hpp"
+#include "bench/closed_loop.hpp"
+#include "bench/flag_parser.hpp"
+#include "bench/loop_failure_dump.hpp"
+#include "bench/loop_plot.hpp"
+#include "bench/loop_recording.hpp"
+#include "bench/loop_report.hpp"
+#include "bench/loop_summary.hpp"
+#include "planner/io/instance_json.hpp"
+
+namespace lf::bench {
+namespace {
+
+constexpr const char* kUsage =
+    "usage: lf-bench-loop [--n N1,N2,...] [--rate-hz R1,R2,...] [--cycles C] [--pedestrians P]\n"
+    "                     [--seed S] [--mode full|no-reuse|no-refine|all] [--out-md FILE]\n"
+    "                     [--out-json FILE] [--out-svg FILE] [--record FILE]\n"
+    "                     [--horizon-s T] [--dump-failures DIR] [--dump-max K]\n"
+    "  --n and --rate-hz pair up element by element (a single value goes with every one of the\n"
+    "  other list): --n 32,64 --rate-hz 20,10 runs 32 robots at 20 Hz and 64 at 10 Hz. Each\n"
+    "  (n, rate) runs in every selected mode. --record writes the first run's executed\n"
+    "  trajectories. --horizon-s: how far ahead pedestrians are predicted (default 5 s).\n"
+    "  --dump-failures writes the first K (--dump-max, default 10) replans of each run that\n"
+    "  timed out, returned invalid, or returned an invalid plan, as files.\n"
+    "  Exit status 2: a bug (invalid plan, arena not generated); 3: a target\n"
+    "  configuration missed its target; 1: a usage or file error.\n";
+
+constexpr int kProgressEvery = 100;
+
+// The 1-minute load average, or "unknown".
+std::string load_average() {
+  std::ifstream file("/proc/loadavg");
+  std::string one_minute;
+  return file >> one_minute ? one_minute : "unknown";
+}
+
+struct CommandLine {
+  std::vector<int> robots{32};
+  std::vector<double> rates_hz{20};
+  int cycles = 2000;
+  int pedestrians = 2;
+  std::uint64_t seed = 1;
+  double horizon_s = LoopConfig{}.prediction_horizon_s;
+  std::vector<LoopMode> modes{LoopMode::full};
+  std::string out_md, out_json, out_svg, record, dump_failures;
+  int dump_max = 10;
+  bool help = false;
+};
+
+std::string set_modes(CommandLine& command, const std::string& name) {
+  if (name == "all") {
+    command.modes = {LoopMode::full, LoopMode::no_reuse, LoopMode::no_refine};
+    return {};
+  }
+  const auto mode = parse_mode(name);
+  if (!mode) return "unknown mode '" + name + "' (full, no-reuse, no-refine or all)";
+  command.modes = {*mode};
+  return {};
+}
+
+std::map<std::string, FlagHandler> flag_handlers(CommandLine& command) {
+  const auto set = [](auto& target, auto parsed, const std::string& problem) {
+    if (!parsed) return problem;
+    target = *parsed;
+    return std::string();
+  };
+  const auto set_path = [](std::string& target) {
+    return [&target](const std::string& value) { return target = value, std::string(); };
+  };
+  return {
+      {"--n",
+       [&, set](const std::string& v) {
+         return set(command.robots, parse_positive_int_list(v),
+                    "--n needs a comma-separated list of positive integers");
+       }},
+      {"--rate-hz",
+       [&, set](const std::string& v) {
+         return set(command.rates_hz, parse_positive_double_list(v),
+                    "--rate-hz needs a comma-separated list of positive numbers");
+       }},
+      {"--cycles",
+       [&, set](const std::string& v) {
+         return set(command.cycles, parse_positive_int(v), "--cycles needs a positive integer");
+       }},
+      {"--pedestrians",
+       [&, set](const std::string& v) {
+         return set(command.pedestrians, parse_non_negative_int(v),
+                    "--pedestrians needs a non-negative integer");
+       }},
+      {"--horizon-s",
+       [&, set](const std::string& v) {
+         return set(command.horizon_s, parse_positive_double(v),
+                    "--horizon-s needs a positive number of seconds");
+       }},
+      {"--seed",
+       [&, set](const std::string& v) {
+         return set(command.seed, parse_uint64(v), "--seed needs a non-negative integer");
+       }},
+      {"--mode", [&](const std::string& v) { return set_modes(command, v); }},
+      {"--out-md", set_path(command.out_md)},
+      {"--out-json", set_path(command.out_json)},
+      {"--out-svg", set_path(command.out_svg)},
+      {"--record", set_path(command.record)},
+      {"--dump-failures", set_path(command.dump_failures)},
+      {"--dump-max",
+       [&, set](const std::string& v) {
+         return set(command.dump_max, parse_positive_int(v), "--dump-max needs a positive integer");
+       }},
+  };
+}
+
+// (n, rate) pairs: lists of equal length pair up, a single value goes with every other one.
+std::optional<std::vector<std::pair<int, double>>> configurations(const CommandLine& command) {
+  const std::size_t n = command.robots.size(), r = command.rates_hz.size();
+  if (n != r && n != 1 && r != 1) return std::nullopt;
+  std::vector<std::pair<int, double>> pairs;
+  for (std::size_t i = 0; i < std::max(n, r); ++i)
+    pairs.push_back({command.robots[n == 1 ? 0 : i], command.rates_hz[r == 1 ? 0 : i]});
+  return pairs;
+}
+
+std::vector<LoopConfig> loop_configs(const CommandLine& command,
+                                     const std::vector<std::pair<int, double>>& pairs) {
+  std::vector<LoopConfig> configs;
+  for (const auto& [robots, rate_hz] : pairs) {
+    for (const LoopMode mode : command.modes) {
+      LoopConfig config;
+      config.robots = robots;
+      config.rate_hz = rate_hz;
+      config.cycles = command.cycles;
+      config.pedestrians = command.pedestrians;
+      config.seed = command.seed;
+      config.prediction_horizon_s = command.horizon_s;
+      config.mode = mode;
+      configs.push_back(config);
+    }
+  }
+  return configs;
+}
+
+// Problems with the requested outputs that would otherwise surface only after a long run.
+std::string output_problem(const CommandLine& command) {
+  if (!command.dump_failures.empty() && !std::filesystem::is_directory(command.dump_failures))
+    return "--dump-failures: " + command.dump_failures + " is not a directory";
+  for (const std::string& path :
+       {command.out_md, command.out_json, command.out_svg, command.record}) {
+    if (path.empty()) continue;
+    const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+    if (access(directory.empty() ? "." : directory.c_str(), W_OK) != 0)
+      return "cannot write " + path + " (directory missing or not writable)";
+  }
+  return {};
+}
+
+// A line on stderr every kProgressEvery cycles.
+class ProgressLine : public LoopObserver {
+ public:
+  explicit ProgressLine(std::string label) : label_(std::move(label)) {}
+
+  void cycled(const LoopRun& run) override {
+    const CycleSample& last = run.cycles.back();
+    solved_ += last.status == planner::PlanStatus::solved;
+    misses_ += last.replan_ms > run.config.period_ms() + run.config.deadline_slack_ms;
+    const int done = static_cast<int>(run.cycles.size());
+    if (done % kProgressEvery != 0 && done != run.config.cycles) return;
+    std::cerr << label_ << ": cycle " << done << "/" << run.config.cycles << ", solved " << solved_
+              << ", invalid " << run.invalid_plans.size() << ", misses " << misses_ << ", goals "
+              << last.goals_reached << "\n";
+  }
+
+ private:
+  std::string label_;
+  int solved_ = 0;
+  int misses_ = 0;
+};
+
+bool write_output(const std::string& path, const std::string& text) {
+  try {
+    planner::write_text_file(path, text);
+    return true;
+  } catch (const std::exception& error) {
+    std::cerr << "lf-bench-loop: " << error.what() << "\n";
+    return false;
+  }
+}
+
+// "full_n32_20hz": a file-name prefix for the run.
+std::string run_file_stem(const LoopConfig& config) {
+  std::ostringstream stem;
+  stem << mode_name(config.mode) << "_n" << config.robots << "_" << config.rate_hz << "hz";
+  return stem.str();
+}
+
+// The runs in order; the first one is recorded when `recorder` is given, failures dumped into
+// `dump_directory` unless it is empty.
+std::vector<LoopRun> run_all(const std::vector<LoopConfig>& configs, LoopRecorder* recorder,
+                             const std::string& dump_directory, int dump_max) {
+  std::vector<LoopRun> runs;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    ProgressLine progress(run_label(configs[i]));
+    std::vector<LoopObserver*> observers{&progress};
+    if (i == 0 && recorder != nullptr) observers.push_back(recorder);
+    std::optional<FailureDump> dump;
+    if (!dump_directory.empty()) {
+      dump.emplace(dump_directory, run_file_stem(configs[i]), dump_max);
+      observers.push_back(&*dump);
+    }
+    runs.push_back(run_closed_loop(configs[i], observers));
+    if (!runs.back().setup_error.empty())
+      std::cerr << "lf-bench-loop: " << run_label(configs[i])
+                << ": arena not generated: " << runs.back().setup_error << "\n";
+  }
+  return runs;
+}
+
+std::string plot_title(const LoopConfig& c) {
+  std::ostringstream title;
+  title << "LF closed loop: " << c.arena.size.x() << "x" << c.arena.size.y() << "x"
+        << c.arena.size.z() << " m arena, " << c.arena.poles << " poles, r=" << c.arena.agent_radius
+        << " m, d=" << c.arena.travel_distance << " m, tracking noise " << 100 * c.noise.sigma
+        << " cm";
+  return title.str();
+}
+
+bool write_outputs(const CommandLine& command, const Provenance& provenance,
+                   const std::vector<LoopRun>& runs, const std::vector<LoopSummary>& summaries,
+                   const std::string& report, const LoopRecorder* recorder) {
+  bool ok = true;
+  if (!command.out_md.empty())
+    ok &= write_output(command.out_md, loop_markdown_document(provenance, report, runs));
+  if (!command.out_json.empty())
+    ok &= write_output(command.out_json, loop_results_json(provenance, runs, summaries));
+  if (!command.out_svg.empty()) {
+    const std::string caption =
+        provenance.machine + " | " + provenance.date + " | commit " + provenance.commit;
+    ok &= write_output(command.out_svg,
+                       loop_plot_svg(runs, plot_title(runs.front().config), caption));
+  }
+  if (recorder != nullptr) ok &= write_output(command.record, recorder->to_json());
+  return ok;
+}
+
+int exit_status(const std::vector<LoopRun>& runs, const std::vector<LoopSummary>& summaries,
+                bool wrote) {
+  bool bug = false, missed = false;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    bug |= !runs[i].invalid_plans.empty() || !runs[i].setup_error.empty();
+    if (const auto target = target_for(summaries[i]))
+      missed |= !target_shortfalls(summaries[i], *target).empty();
+  }
+  if (bug) std::cerr << "lf-bench-loop: BUGS FOUND (see PROBLEMS FOUND in the report)\n";
+  if (bug) return 2;
+  if (!wrote) return 1;
+  return missed ? 3 : 0;
+}
+
+int run(int argc, char** argv) {
+  CommandLine command;
+  const FlagParse parse = parse_flags(argc, argv, flag_handlers(command));
+  if (!parse.error.empty()) {
+    std::cerr << "lf-bench-loop: " << parse.error << "\n" << kUsage;
+    return 1;
+  }
+  if (parse.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const auto pairs = configurations(command);
+  if (!pairs) {
+    std::cerr << "lf-bench-loop: --n and --rate-hz lists differ in length\n" << kUsage;
+    return 1;
+  }
+  if (const std::string problem = output_problem(command); !problem.empty()) {
+    std::cerr << "lf-bench-loop: " << problem << "\n";
+    return 1;
+  }
+  Provenance provenance{machine_description(),     utc_timestamp(), git_commit(LF_BENCH_SOURCE_DIR),
+                        shell_command(argc, argv), load_average(),  ""};
+  const std::vector<LoopConfig> configs = loop_configs(command, *pairs);
+  std::optional<LoopRecorder> recorder;
+  if (!command.record.empty()) recorder.emplace(configs.front());
+  const std::vector<LoopRun> runs =
+      run_all(configs, recorder ? &*recorder : nullptr, command.dump_failures, command.dump_max);
+  provenance.load_after = load_average();
+  std::vector<LoopSummary> summaries;
+  for (const LoopRun& loop_run : runs) summaries.push_back(summarize_loop_run(loop_run));
+  const std::string report = loop_markdown_report(runs, summaries);
+  std::cout << report << std::flush;
+  const bool wrote =
+      write_outputs(command, provenance, runs, summaries, report, recorder ? &*recorder : nullptr);
+  return exit_status(runs, summaries, wrote);
+}
+
+}  // namespace
+}  // namespace lf::bench
+
+int main(int argc, char** argv) {
+  return lf::bench::run(argc, argv);
+}

@@ -1,0 +1,75 @@
+// Ground truth of the closed-loop benchmark: collisions in what the robots actually executed,
+// judged on the executed tick positions and, for robot pairs, on the straight moves between them.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bench/pedestrian_crowd.hpp"
+#include "bench/tracking_executor.hpp"
+#include "planner/instance.hpp"
+#include "planner/validator/validator.hpp"
+
+namespace lf::bench {
+
+// Contact closer than these counts as a collision; the slack below the plan's own clearances
+// (2r and r) absorbs the tracking noise the plans cannot know about.
+struct CollisionCriterion {
+  double robot_robot_slack = 0.1;  // centres closer than 2r - this
+  double obstacle_slack = 0.05;    // centre closer than r - this to a static obstacle's surface
+  double pedestrian_slack = 0.05;  // or to a pedestrian's surface
+};
+
+struct CollisionEvent {
+  int tick = 0;      // the move from tick - 1 to tick (robot pairs), or the position at tick
+  std::string kind;  // robot-robot | robot-obstacle | robot-pedestrian
+  std::string robot;
+  std::string other;    // the other robot or the pedestrian; empty for static obstacles
+  double distance = 0;  // centre distance (robot pairs) or centre-to-surface (pedestrians)
+  // The same for the commanded, noise-free move (NaN for static obstacles), and whether that
+  // move kept the plan's own clearance (2r, r): if so, tracking noise alone made the contact.
+  double commanded_distance = 0;
+  bool commanded_clear = false;
+};
+
+struct CollisionTally {
+  int robot_robot = 0;       // (pair, move) with a closest approach below the criterion
+  int robot_obstacle = 0;    // (robot, move) whose swept sphere touches a static obstacle
+  int robot_pedestrian = 0;  // (robot, pedestrian, tick)
+  double min_robot_distance = std::numeric_limits<double>::infinity();        // centres
+  double min_pedestrian_clearance = std::numeric_limits<double>::infinity();  // to surfaces
+  std::vector<CollisionEvent> first_events;  // the first few of each kind, for reproduction
+  int total() const { return robot_robot + robot_obstacle + robot_pedestrian; }
+};
+
+class CollisionMonitor {
+ public:
+  CollisionMonitor(const planner::Instance& arena, std::vector<std::string> robot_ids,
+                   const CollisionCriterion& criterion = {});
+
+  // The robots moved from `before` as `step` says, arriving at `tick`, where the crowd now is.
+  void check_move(int tick, const std::vector<planner::Vec3>& before, const ExecutedStep& step,
+                  const PedestrianCrowd& crowd);
+  const CollisionTally& tally() const { return tally_; }
+  const CollisionCriterion& criterion() const { return criterion_; }
+
+ private:
+  void check_robot_pairs(int tick, const std::vector<planner::Vec3>& before,
+                         const ExecutedStep& step);
+  void check_static(int tick, const std::vector<planner::Vec3>& before, const ExecutedStep& step);
+  void check_pedestrians(int tick, const ExecutedStep& step, const PedestrianCrowd& crowd);
+  void report(CollisionEvent event);
+
+  double agent_radius_;
+  std::vector<std::string> ids_;
+  CollisionCriterion criterion_;
+  planner::StaticGeometry geometry_;
+  CollisionTally tally_;
+};
+
+// Closest approach of two points moving synchronously and linearly from p0, q0 to p1, q1.
+double synchronous_distance(const planner::Vec3& p0, const planner::Vec3& p1,
+                            const planner::Vec3& q0, const planner::Vec3& q1);
+
+}  // namespace lf::bench
