@@ -163,7 +163,7 @@ class ClosedLoop {
     run_.failures_invalid += !timeout;
     const int of_this_status = timeout ? run_.failures_timeout : run_.failures_invalid;
     if (of_this_status <= kFailuresKeptPerStatus)
-      run_.failures.push_back({cycle, std::string(plan_status_name(plan.status)) +
+      run_.failures.push_back({cycle, std::string(planner::to_string(plan.status)) +
                                           (plan.message.empty() ? "" : ": " + plan.message)});
   }
 
@@ -205,18 +205,6 @@ class ClosedLoop {
 };
 
 }  // namespace
-
-const char* plan_status_name(planner::PlanStatus status) {
-  switch (status) {
-    case planner::PlanStatus::solved:
-      return "solved";
-    case planner::PlanStatus::timeout:
-      return "timeout";
-    case planner::PlanStatus::invalid:
-      return "invalid";
-  }
-  return "unknown";
-}
 
 LoopRun run_closed_loop(const LoopConfig& config, const std::vector<LoopObserver*>& observers) {
   ArenaSpec spec = config.arena;

@@ -32,6 +32,4 @@ class LoopObserver {
 // else on (seed, n) and a stream name; the planner's seed also on the cycle.
 LoopRun run_closed_loop(const LoopConfig& config, const std::vector<LoopObserver*>& observers = {});
 
-const char* plan_status_name(planner::PlanStatus status);
-
 }  // namespace lf::bench

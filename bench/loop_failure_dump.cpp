@@ -49,7 +49,7 @@ void FailureDump::replanned(int cycle, const planner::ReplanRequest& request,
                             const planner::ReplanResult& result, const CycleSample& sample) {
   const bool solved = result.plan.status == planner::PlanStatus::solved;
   if ((solved && sample.dispatched) || failed_) return;
-  const std::string kind = solved ? "invalid-plan" : plan_status_name(result.plan.status);
+  const std::string kind = solved ? "invalid-plan" : planner::to_string(result.plan.status);
   if (written_[kind] >= max_replans_) return;
   const std::string stem = run_name_ + "_cycle" + std::to_string(cycle);
   const nlohmann::json replan = {{"cycle", cycle},
@@ -58,7 +58,7 @@ void FailureDump::replanned(int cycle, const planner::ReplanRequest& request,
                                  {"anytime", request.options.anytime},
                                  {"reuse_threshold", request.reuse_threshold},
                                  {"max_repair", request.max_repair},
-                                 {"status", plan_status_name(result.plan.status)},
+                                 {"status", planner::to_string(result.plan.status)},
                                  {"message", result.plan.message},
                                  {"elapsed_ms", result.plan.elapsed_ms},
                                  {"replan_wall_ms", sample.replan_ms},

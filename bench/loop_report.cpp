@@ -285,7 +285,7 @@ nlohmann::json cycles_json(const std::vector<CycleSample>& cycles) {
   for (const CycleSample& c : cycles) {
     replan.push_back(rounded(c.replan_ms));
     planner.push_back(rounded(c.planner_ms));
-    status.push_back(plan_status_name(c.status));
+    status.push_back(planner::to_string(c.status));
     dispatched.push_back(c.dispatched);
     reused.push_back(c.reused);
     repaired.push_back(c.repaired);

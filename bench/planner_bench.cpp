@@ -218,21 +218,9 @@ std::string output_problem(const CommandLine& command) {
   return {};
 }
 
-const char* status_name(planner::PlanStatus status) {
-  switch (status) {
-    case planner::PlanStatus::solved:
-      return "solved";
-    case planner::PlanStatus::timeout:
-      return "timeout";
-    case planner::PlanStatus::invalid:
-      return "invalid";
-  }
-  return "unknown";
-}
-
 void record_plan_result(InstanceRecord& record, const planner::Instance& instance,
                         const planner::PlanResult& result) {
-  record.status = status_name(result.status);
+  record.status = planner::to_string(result.status);
   record.message = result.message;
   record.time_to_first_ms = result.time_to_first_ms;
   record.elapsed_ms = result.elapsed_ms;

@@ -19,6 +19,19 @@ enum class PlanStatus {
   invalid,  // the instance cannot be solved as given (message says why, naming the agent)
 };
 
+// "solved", "timeout" or "invalid": the status as reports and files spell it.
+constexpr const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::solved:
+      return "solved";
+    case PlanStatus::timeout:
+      return "timeout";
+    case PlanStatus::invalid:
+      return "invalid";
+  }
+  return "unknown";
+}
+
 struct PlannerOptions {
   std::uint64_t seed = 0;
   std::chrono::milliseconds time_limit{1000};
