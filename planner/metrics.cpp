@@ -17,6 +17,13 @@ int sum_of_costs(const std::vector<Path>& paths) {
   return total;
 }
 
+std::vector<Path> padded_to_common_length(std::vector<Path> paths) {
+  std::size_t length = 0;
+  for (const auto& path : paths) length = std::max(length, path.size());
+  for (auto& path : paths) path.resize(length, path.back());
+  return paths;
+}
+
 int makespan(const std::vector<Path>& paths) {
   int longest = 0;
   for (const auto& path : paths) longest = std::max(longest, static_cast<int>(path.size()) - 1);

@@ -11,6 +11,8 @@ namespace lf::planner {
 // Steps until the agent last moves: the path's length less its trailing repeats of the final point.
 int path_cost(const Path& path);
 int sum_of_costs(const std::vector<Path>& paths);
+// Pads every path to the longest by repeating its last point (agents rest once arrived).
+std::vector<Path> padded_to_common_length(std::vector<Path> paths);
 int makespan(const std::vector<Path>& paths);
 // ceil((|start - goal| - r_t) / d), never negative: no path of steps <= d arrives sooner.
 int cost_lower_bound(const AgentTask& agent, const Instance& instance);

@@ -19,10 +19,6 @@ namespace lf::planner {
 
 namespace {
 
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 std::string describe(const Vec3& p) {
   std::ostringstream out;
   out << "[" << p.x() << ", " << p.y() << ", " << p.z() << "]";

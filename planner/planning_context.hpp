@@ -18,6 +18,10 @@ namespace lf::planner {
 
 using Clock = std::chrono::steady_clock;
 
+inline double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
 struct PlanningContext {
   // Builds what depends on the workspace and obstacles only; the instance must outlive this, and
   // its starts may still change (repair, reuse) until prepare_agents().

@@ -25,15 +25,10 @@ int cost_of(const TrajectoryTable& table, const std::vector<int>& agents) {
   return total;
 }
 
-std::vector<Path> padded(const TrajectoryTable& table, std::size_t agents) {
+std::vector<Path> paths_of(const TrajectoryTable& table, std::size_t agents) {
   std::vector<Path> paths;
-  std::size_t length = 0;
-  for (std::size_t i = 0; i < agents; ++i) {
-    paths.push_back(table.path(static_cast<int>(i)));
-    length = std::max(length, paths.back().size());
-  }
-  for (auto& path : paths) path.resize(length, path.back());
-  return paths;
+  for (std::size_t i = 0; i < agents; ++i) paths.push_back(table.path(static_cast<int>(i)));
+  return padded_to_common_length(std::move(paths));
 }
 
 constexpr std::size_t kNeighbourhood = 4;
@@ -78,7 +73,7 @@ std::vector<Path> Refiner::refine(std::vector<Path> paths, Clock::time_point dea
       on_improvement(best);
     }
   }
-  return padded(table, n);
+  return paths_of(table, n);
 }
 
 // Half the time the most delayed agent (drawn in proportion to delay) with the agents whose paths

@@ -12,10 +12,6 @@ namespace lf::planner {
 
 namespace {
 
-double milliseconds_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 const Vec3& at_step(const Path& path, std::size_t k) {
   return path[std::min(k, path.size() - 1)];
 }
@@ -93,13 +89,6 @@ std::vector<int> agents_to_replan(const std::vector<Path>& seed, const Instance&
   return agents;
 }
 
-std::vector<Path> padded(std::vector<Path> paths) {
-  std::size_t length = 0;
-  for (const auto& path : paths) length = std::max(length, path.size());
-  for (auto& path : paths) path.resize(length, path.back());
-  return paths;
-}
-
 // Keeps the previous plan from step k, and plans the agents that need it among the kept paths
 // with the space-time search. Nothing when one of them finds no path.
 std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Path> seed,
@@ -120,7 +109,7 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
     seed[agent] = *path;
     table.insert(agent, std::move(*path));
   }
-  return padded(std::move(seed));
+  return padded_to_common_length(std::move(seed));
 }
 
 }  // namespace

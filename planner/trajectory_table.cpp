@@ -59,6 +59,10 @@ void TrajectoryTable::rebuild() {
 
 bool TrajectoryTable::move_free(const Vec3& from, const Vec3& to, int t) {
   if (!moving_.empty() && !moving_.move_clear(from, to, t)) return false;
+  return clear_of_agents(from, to, t);
+}
+
+bool TrajectoryTable::clear_of_agents(const Vec3& from, const Vec3& to, int t) {
   if (stale_) rebuild();
   const int step = std::min(t, horizon_);  // beyond the horizon everyone rests
   bool free = true;
@@ -74,7 +78,7 @@ bool TrajectoryTable::rest_free(const Vec3& p, int t) {
   if (!moving_.empty() && !moving_.rest_clear(p, t)) return false;
   // At least one check: past the horizon everyone rests, and resting must still keep apart.
   for (int step = t;; ++step) {
-    if (!move_free(p, p, step)) return false;
+    if (!clear_of_agents(p, p, step)) return false;
     if (step >= horizon_) return true;
   }
 }

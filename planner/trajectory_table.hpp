@@ -31,6 +31,7 @@ class TrajectoryTable {
 
  private:
   const Vec3& position(int agent, int t) const;
+  bool clear_of_agents(const Vec3& from, const Vec3& to, int t);
   void rebuild();
   void update_horizon();
 
