@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "bench/bench_env.hpp"
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
+#include "bench/flag_parser.hpp"
 #include "bench/instance_generator.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
@@ -95,29 +97,6 @@ bool known_suite(const std::string& name) {
   return false;
 }
 
-std::optional<int> parse_positive_int(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const int value = std::stoi(text, &used);
-    if (used == text.size() && value > 0) return value;
-  } catch (const std::exception&) {
-  }
-  return std::nullopt;
-}
-
-std::optional<std::vector<int>> parse_int_list(const std::string& text) {
-  std::vector<int> values;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    const auto value = parse_positive_int(item);
-    if (!value) return std::nullopt;
-    values.push_back(*value);
-  }
-  if (values.empty()) return std::nullopt;
-  return values;
-}
-
 // Applies one "--flag value" pair; returns an error message, empty on success.
 std::string apply_flag(CommandLine& command, const std::string& flag, const std::string& value) {
   const auto set_int = [&](std::optional<int>& target) -> std::string {
@@ -132,7 +111,7 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   if (flag == "--limit-ms") return set_int(command.limit_ms);
   if (flag == "--large-limit-ms") return set_int(command.large_limit_ms);
   if (flag == "--n") {
-    command.agent_counts = parse_int_list(value);
+    command.agent_counts = parse_positive_int_list(value);
     return command.agent_counts ? "" : "--n needs a comma-separated list of positive integers";
   }
   if (flag == "--out-md") return command.out_md = value, "";
@@ -142,26 +121,18 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   return "unknown flag '" + flag + "'";
 }
 
-// Accepts "--flag value" and "--flag=value".
+// Accepts "--flag value" and "--flag=value" (bench/flag_parser).
 std::string parse_command_line(int argc, char** argv, CommandLine& command) {
-  for (int i = 1; i < argc; ++i) {
-    std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help") {
-      command.help = true;
-      continue;
-    }
-    std::string value;
-    if (const auto equals = flag.find('='); equals != std::string::npos) {
-      value = flag.substr(equals + 1);
-      flag.resize(equals);
-    } else if (i + 1 < argc) {
-      value = argv[++i];
-    } else {
-      return flag + " needs a value";
-    }
-    if (std::string error = apply_flag(command, flag, value); !error.empty()) return error;
+  std::map<std::string, FlagHandler> handlers;
+  for (const char* flag : {"--suite", "--instances", "--limit-ms", "--large-limit-ms", "--n",
+                           "--out-md", "--out-svg", "--out-anytime-svg", "--out-json"}) {
+    handlers[flag] = [&command, name = std::string(flag)](const std::string& value) {
+      return apply_flag(command, name, value);
+    };
   }
-  return {};
+  const FlagParse parse = parse_flags(argc, argv, handlers);
+  command.help = parse.help;
+  return parse.error;
 }
 
 std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
