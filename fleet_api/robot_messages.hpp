@@ -1,0 +1,88 @@
+// In-process forms of the messages between the server, the control agents and the robots (or the
+// simulated fleet). The DDS IDL in this folder mirrors them field for field; see README.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lf::fleet {
+
+// One time base across processes: nanoseconds on the fleet clock. In real time that is the unix
+// epoch (CLOCK_REALTIME); in the simulator's lock-step mode it is simulated time, carried by the
+// pose stamps, and agents run off the newest pose stamp instead of their own clock.
+using TimeNs = std::int64_t;
+
+inline constexpr double seconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
+inline constexpr TimeNs nanoseconds(double s) { return static_cast<TimeNs>(s * 1e9); }
+
+enum class RobotKind : std::uint8_t { multirotor = 0, ground = 1 };
+
+// World frame: ENU, z up, metres; gravity is -9.81 m/s^2 along z.
+inline constexpr double kGravity = 9.81;
+
+// Motion-capture pose of one robot (its measurement, noise and latency included).
+struct Pose {
+  std::string robot;
+  TimeNs stamp = 0;  // when the measurement was taken
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+// Multirotor inputs: roll and pitch of the ZYX Euler angles (yaw, pitch, roll), so that body z in
+// the yaw-rotated frame is [cos(roll) sin(pitch), -sin(roll), cos(roll) cos(pitch)]; collective
+// thrust in newtons along body z.
+struct AttitudeCommand {
+  double roll = 0;      // rad
+  double pitch = 0;     // rad
+  double yaw_rate = 0;  // rad/s
+  double thrust = 0;    // N
+};
+
+// Holonomic ground robot inputs (e.g. Robomaster): world-frame planar velocity and yaw rate.
+struct VelocityCommand {
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
+  double yaw_rate = 0;                                 // rad/s
+};
+
+struct Command {
+  std::string robot;
+  TimeNs stamp = 0;
+  RobotKind kind = RobotKind::multirotor;
+  AttitudeCommand attitude;  // when kind == multirotor
+  VelocityCommand velocity;  // when kind == ground
+};
+
+// A robot's part of the team plan: waypoint k is due at t0 + k * dt.
+struct PlanMessage {
+  std::string robot;
+  std::uint64_t plan_id = 0;
+  TimeNs t0 = 0;
+  double dt = 0.2;  // seconds per step
+  std::vector<Eigen::Vector3d> waypoints;
+};
+
+enum class AgentStatus : std::uint8_t {
+  idle = 0,       // no plan yet: holding where it is
+  tracking = 1,   // following a plan
+  holding = 2,    // plan finished or stale: holding its last point
+  failsafe = 3,   // pose lost: level attitude and slow descent (multirotor) or stop (ground)
+};
+
+// What a control agent reports about its robot (estimated, not ground truth).
+struct RobotState {
+  std::string robot;
+  TimeNs stamp = 0;
+  RobotKind kind = RobotKind::multirotor;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  double yaw = 0;
+  AgentStatus status = AgentStatus::idle;
+  double tracking_error = 0;  // |reference position - estimated position|, metres
+  std::uint64_t plan_id = 0;  // the plan being followed, 0 for none
+};
+
+}  // namespace lf::fleet
