@@ -117,8 +117,15 @@ class ClosedLoop {
         std::chrono::steady_clock::now() - started;
 
     CycleSample sample = sample_of(result, wall.count(), replan_request.options);
+    // Judged against the predictions the planner was given, less the shrinks it reported.
+    Instance planned = replan_request.instance;
+    planned.moving_obstacles = result.moving_obstacles;
     if (result.plan.status == planner::PlanStatus::solved) {
-      sample.dispatched = valid_plan(cycle, replan_request.instance, result.plan.paths);
+      sample.dispatched =
+          valid_plan(cycle, planned, result.plan.paths, planner::SolutionScope::complete);
+    } else if (result.plan.status == planner::PlanStatus::partial) {
+      sample.dispatched =
+          valid_plan(cycle, planned, result.plan.paths, planner::SolutionScope::prefix);
     } else {
       record_failure(cycle, result.plan);
     }
@@ -137,15 +144,17 @@ class ClosedLoop {
     sample.status = result.plan.status;
     sample.reused = result.reused;
     sample.repaired = static_cast<int>(result.repairs.size());
+    sample.shrunk_obstacles = static_cast<int>(result.shrunk_obstacles.size());
     sample.refine_iterations = result.plan.refine_iterations;
     return sample;
   }
 
-  // An invalid plan is a planner bug: it is recorded and not dispatched (the robots keep
-  // following the previous plan, as after a failed replan).
-  bool valid_plan(int cycle, const Instance& requested, const std::vector<Path>& paths) {
+  // An invalid plan (or prefix) is a planner bug: it is recorded and not dispatched (the robots
+  // keep following the previous plan, as after a failed replan).
+  bool valid_plan(int cycle, const Instance& requested, const std::vector<Path>& paths,
+                  planner::SolutionScope scope) {
     const planner::ValidationReport report =
-        planner::validate_solution(as_dispatched(requested, paths), paths);
+        planner::validate_solution(as_dispatched(requested, paths), paths, scope);
     if (!report.ok()) run_.invalid_plans.push_back({cycle, report.summary()});
     return report.ok();
   }

@@ -48,6 +48,7 @@ Columns timing_columns() {
   const Columns more = {
       {"cycles", [](const LoopSummary& s) { return std::to_string(s.cycles); }},
       {"solved", [](const LoopSummary& s) { return std::to_string(s.solved); }},
+      {"partial", [](const LoopSummary& s) { return std::to_string(s.partial); }},
       {"failed", [](const LoopSummary& s) { return std::to_string(s.failed); }},
       {"deadline misses",
        [](const LoopSummary& s) {
@@ -69,6 +70,8 @@ Columns timing_columns() {
          return std::to_string(s.repaired_robots) + " (" + std::to_string(s.replans_with_repair) +
                 ")";
        }},
+      {"pedestrian shrinks (replans)",
+       [](const LoopSummary& s) { return std::to_string(s.shrunk_obstacles); }},
       {"invalid plans", [](const LoopSummary& s) { return bug_cell(s.invalid); }},
   };
   columns.insert(columns.end(), more.begin(), more.end());
@@ -226,6 +229,8 @@ nlohmann::json summary_json(const LoopSummary& s) {
       {"pedestrians", s.pedestrians},
       {"cycles", s.cycles},
       {"solved", s.solved},
+      {"partial", s.partial},
+      {"replans_shrinking_pedestrians", s.shrunk_obstacles},
       {"failed", s.failed},
       {"invalid_plans", s.invalid},
       {"deadline_misses", s.deadline_misses},

@@ -56,9 +56,10 @@ struct CycleSample {
   double planner_ms = 0;  // PlanResult::elapsed_ms
   double limit_ms = 0;    // PlannerOptions::time_limit
   planner::PlanStatus status = planner::PlanStatus::timeout;
-  bool dispatched = false;  // solved and valid: the robots follow it from this cycle
-  bool reused = false;      // ReplanResult::reused
-  int repaired = 0;         // robots moved by start repair (ReplanResult::repairs)
+  bool dispatched = false;   // solved and valid: the robots follow it from this cycle
+  bool reused = false;       // ReplanResult::reused
+  int repaired = 0;          // robots moved by start repair (ReplanResult::repairs)
+  int shrunk_obstacles = 0;  // pedestrians shrunk to fit a robot they came too close to
   int refine_iterations = 0;
   int goals_reached = 0;  // cumulative, after this cycle's move
 };

@@ -12,11 +12,14 @@ void summarize_cycles(const LoopRun& run, LoopSummary& summary) {
   int reused = 0;
   for (const CycleSample& cycle : run.cycles) {
     const bool solved = cycle.status == planner::PlanStatus::solved;
+    const bool partial = cycle.status == planner::PlanStatus::partial;
     summary.solved += solved;
-    summary.failed += !solved;
+    summary.partial += partial;
+    summary.failed += !solved && !partial;
     reused += cycle.reused;
     summary.deadline_misses += cycle.replan_ms > summary.period_ms + run.config.deadline_slack_ms;
     summary.repaired_robots += cycle.repaired;
+    summary.shrunk_obstacles += cycle.shrunk_obstacles > 0;
     summary.replans_with_repair += cycle.repaired > 0;
     replan_ms.push_back(cycle.replan_ms);
     overrun_ms.push_back(cycle.replan_ms - cycle.limit_ms);

@@ -20,6 +20,8 @@ struct LoopSummary {
   int pedestrians = 0;
   int cycles = 0;
   int solved = 0;
+  int shrunk_obstacles = 0;  // replans that shrank a pedestrian to fit a robot
+  int partial = 0;  // timed out with a collision-free prefix: the robots followed the prefix
   int failed = 0;   // timeout or invalid status: the robots kept the previous plan
   int invalid = 0;  // solved but rejected by validate_solution: a planner bug
   int deadline_misses = 0;

@@ -79,9 +79,12 @@ std::vector<planner::MovingObstacle> PedestrianCrowd::moving_obstacles() const {
   for (const Pedestrian& pedestrian : pedestrians_) {
     const planner::CylinderObstacle shape{pedestrian.position, spec_.radius, spec_.z_min,
                                           spec_.z_max};
-    obstacles.push_back({pedestrian.id, shape,
-                         Vec3(pedestrian.velocity.x(), pedestrian.velocity.y(), 0),
-                         spec_.radius_growth});
+    planner::MovingObstacle obstacle;
+    obstacle.id = pedestrian.id;
+    obstacle.shape = shape;
+    obstacle.velocity = Vec3(pedestrian.velocity.x(), pedestrian.velocity.y(), 0);
+    obstacle.radius_growth = spec_.radius_growth;
+    obstacles.push_back(std::move(obstacle));
   }
   return obstacles;
 }

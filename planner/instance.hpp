@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <variant>
@@ -54,6 +55,26 @@ struct MovingObstacle {
   std::variant<SphereObstacle, CylinderObstacle> shape;  // where it is at the plan's step 0
   Vec3 velocity = Vec3::Zero();                          // m/s (z ignored for cylinders)
   double radius_growth = 0;                              // m/s of prediction
+  // Set by replan() for robots that were already inside the clearance (a pedestrian walked up to
+  // them): for each, the radius starts `metres` smaller and recovers at deficit_recovery m/s, so
+  // that robot's plan must win the clearance back. Other robots see the whole radius.
+  struct Deficit {
+    std::string agent;
+    double metres = 0;
+  };
+  std::vector<Deficit> deficits;
+  double deficit_recovery = 0;  // m/s of prediction
+
+  // The radius predicted t seconds ahead, given the radius of its shape and the robot's deficit.
+  double predicted_radius(double shape_radius, double t, double deficit = 0) const {
+    return shape_radius + std::max(0.0, radius_growth) * t -
+           std::max(0.0, deficit - deficit_recovery * t);
+  }
+  double deficit_of(const std::string& agent) const {
+    for (const Deficit& d : deficits)
+      if (d.agent == agent) return d.metres;
+    return 0;
+  }
 };
 
 struct AgentTask {

@@ -6,6 +6,13 @@
 
 namespace lf::planner {
 
+namespace {
+
+// A fallback prefix should cover several replanning periods.
+constexpr int kMinPrefixSteps = 10;
+
+}  // namespace
+
 Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t seed,
              double duplicate_cell)
     : instance_(instance),
@@ -14,8 +21,8 @@ Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
       moving_(instance),
-      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_) {
-}
+      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_),
+      prefix_depth_cap_(std::max(kMinPrefixSteps, moving_.horizon_steps())) {}
 
 bool Lacam::at_goal(int agent, const Vec3& position) const {
   return (position - instance_.agents[agent].goal).norm() <= instance_.target_radius;
@@ -31,8 +38,7 @@ bool Lacam::all_at_goals(const std::vector<Vec3>& config) const {
 bool Lacam::finished(const HNode& node) const {
   if (!all_at_goals(node.config)) return false;
   if (moving_.empty()) return true;
-  return std::all_of(node.config.begin(), node.config.end(),
-                     [&](const Vec3& p) { return moving_.rest_clear(p, node.depth); });
+  return resting_clear(node);
 }
 
 HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
@@ -59,7 +65,50 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   node->search_tree.push_back(LNodeArena::kRoot);
   nodes_.push_back(std::move(node));
   ++stats_.high_level_nodes;
+  consider_for_prefix(*nodes_.back());
   return nodes_.back().get();
+}
+
+bool Lacam::safe_to_rest(const HNode& node) const {
+  if (moving_.empty() || node.depth >= moving_.horizon_steps()) return true;
+  return resting_clear(node);
+}
+
+bool Lacam::resting_clear(const HNode& node) const {
+  for (int i = 0; i < agents_; ++i) {
+    if (!moving_.rest_clear(i, node.config[i], node.depth)) return false;
+  }
+  return true;
+}
+
+// Best first: an end where the robots may wait for the next plan without a moving obstacle
+// reaching them, then depth (up to the cap), then the distance still to go.
+void Lacam::consider_for_prefix(const HNode& node) {
+  double remaining = 0;
+  for (int i = 0; i < agents_; ++i) remaining += successors_.estimate(i, node.config[i]);
+  const int depth = std::min(node.depth, prefix_depth_cap_);
+  bool further = true;
+  if (best_prefix_ != nullptr) {
+    const int best_depth = std::min(best_prefix_->depth, prefix_depth_cap_);
+    further = depth > best_depth || (depth == best_depth && remaining < best_prefix_remaining_);
+    // Safety is checked only where it could change the choice: it costs a look along the horizon.
+    if (!further && best_prefix_safe_) return;
+  }
+  const bool safe = safe_to_rest(node);
+  if (best_prefix_ != nullptr) {
+    if (best_prefix_safe_ && !safe) return;
+    if (!best_prefix_safe_ && !safe && !further) return;
+  }
+  best_prefix_ = &node;
+  best_prefix_remaining_ = remaining;
+  best_prefix_safe_ = safe;
+}
+
+std::vector<std::vector<Vec3>> Lacam::best_prefix() const {
+  std::vector<std::vector<Vec3>> configs;
+  for (const HNode* n = best_prefix_; n; n = n->parent) configs.push_back(n->config);
+  std::reverse(configs.begin(), configs.end());
+  return configs;
 }
 
 void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
@@ -80,7 +129,9 @@ void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
   }
 }
 
-std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point deadline) {
+std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point deadline,
+                                                           Clock::time_point stalled) {
+  stalled_ = false;
   std::vector<Vec3> starts;
   for (const auto& agent : instance_.agents) starts.push_back(agent.start);
   HNode* root = make_node(starts, nullptr);
@@ -93,7 +144,12 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
   };
 
   while (!open.empty()) {
-    if (Clock::now() >= deadline) return std::nullopt;
+    const auto now = Clock::now();
+    if (now >= deadline) return std::nullopt;
+    if (nodes_.size() == 1 && now >= stalled) {
+      stalled_ = true;
+      return std::nullopt;
+    }
     HNode& node = *open.back();
     if (finished(node)) {
       std::vector<std::vector<Vec3>> configs;

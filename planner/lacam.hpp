@@ -32,7 +32,15 @@ class Lacam {
 
   // Configurations from the starts to one where every agent is within r_t of its goal, or nothing
   // when the deadline passes first (or the reachable space is exhausted).
-  std::optional<std::vector<std::vector<Vec3>>> solve(Clock::time_point deadline);
+  // It also gives up at `stalled` when no configuration beyond the starts has been found by then.
+  std::optional<std::vector<std::vector<Vec3>>> solve(
+      Clock::time_point deadline, Clock::time_point stalled = Clock::time_point::max());
+  // The last solve() gave up at its stall deadline.
+  bool stalled() const { return stalled_; }
+  // After solve() failed: the configurations from the starts to the most promising one reached
+  // (deepest up to the look-ahead, then closest to the goals). Every step is collision-free, so a
+  // robot can follow this prefix while the next replan runs. Only the start when nothing else.
+  std::vector<std::vector<Vec3>> best_prefix() const;
   const LacamStats& stats() const { return stats_; }
 
  private:
@@ -49,6 +57,10 @@ class Lacam {
     return moving_.empty() ? 0 : std::min(depth, moving_.horizon_steps());
   }
   void expand_search_tree(HNode& node, std::int32_t low);
+  void consider_for_prefix(const HNode& node);
+  // No moving obstacle reaches the agents while they rest at the node until the horizon.
+  bool safe_to_rest(const HNode& node) const;
+  bool resting_clear(const HNode& node) const;
 
   const Instance& instance_;
   SuccessorCache& successors_;
@@ -62,6 +74,12 @@ class Lacam {
   LNodeArena low_nodes_;
   std::unordered_map<ConfigKey, HNode*, ConfigKeyHash> explored_;
   LacamStats stats_;
+  // Prefixes deeper than this count as equally deep (then the distance to go decides).
+  int prefix_depth_cap_;
+  const HNode* best_prefix_ = nullptr;
+  double best_prefix_remaining_ = 0;
+  bool best_prefix_safe_ = false;
+  bool stalled_ = false;
 };
 
 }  // namespace lf::planner

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/geometry.hpp"
 
@@ -17,7 +18,11 @@ MovingObstacles::MovingObstacles(const Instance& instance)
   for (const auto& moving : instance.moving_obstacles) {
     Predicted predicted{};
     predicted.velocity = moving.velocity;
-    predicted.growth = std::max(0.0, moving.radius_growth);
+    predicted.model = moving;
+    if (!moving.deficits.empty()) {
+      for (const AgentTask& agent : instance.agents)
+        predicted.deficit.push_back(moving.deficit_of(agent.id));
+    }
     if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
       predicted.start = sphere->center;
       predicted.radius = sphere->radius;
@@ -38,14 +43,16 @@ double MovingObstacles::seconds(int step) const {
   return std::min(step * step_duration_, horizon_);
 }
 
-bool MovingObstacles::clear_of(const Predicted& obstacle, const Vec3& p, const Vec3& q,
+bool MovingObstacles::clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q,
                                int step) const {
   // The obstacle's centre moves linearly during the step, as the agent does, so their closest
   // approach is the same quadratic as between two agents.
   const double t0 = seconds(step), t1 = seconds(step + 1);
   const Vec3 c0 = obstacle.start + obstacle.velocity * t0;
   const Vec3 c1 = obstacle.start + obstacle.velocity * t1;
-  const double reach = agent_radius_ + obstacle.radius + obstacle.growth * t1;
+  const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
+  const double reach =
+      agent_radius_ + obstacle.model.predicted_radius(obstacle.radius, t1, deficit);
   if (!obstacle.vertical_cylinder) return swept_squared_distance(p, q, c0, c1) >= reach * reach;
   // Cylinders: horizontal closest approach, unless the agent stays above or below it.
   const double low = std::min(p.z(), q.z()), high = std::max(p.z(), q.z());
@@ -54,17 +61,34 @@ bool MovingObstacles::clear_of(const Predicted& obstacle, const Vec3& p, const V
   return swept_squared_distance(flat(p), flat(q), flat(c0), flat(c1)) >= reach * reach;
 }
 
-bool MovingObstacles::move_clear(const Vec3& p, const Vec3& q, int step) const {
+bool MovingObstacles::move_clear(int agent, const Vec3& p, const Vec3& q, int step) const {
   if (step >= horizon_steps_) return true;  // beyond the prediction
   for (const auto& obstacle : obstacles_) {
-    if (!clear_of(obstacle, p, q, step)) return false;
+    if (!clear_of(obstacle, agent, p, q, step)) return false;
   }
   return true;
 }
 
-bool MovingObstacles::rest_clear(const Vec3& p, int step, int until) const {
+bool MovingObstacles::position_clear(int agent, const Vec3& p) const {
+  if (horizon_steps_ == 0) return true;
+  for (const auto& obstacle : obstacles_) {
+    const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
+    const double reach =
+        agent_radius_ + obstacle.model.predicted_radius(obstacle.radius, 0, deficit);
+    if (obstacle.vertical_cylinder) {
+      if (p.z() < obstacle.z_min - agent_radius_ || p.z() > obstacle.z_max + agent_radius_)
+        continue;
+      if ((p - obstacle.start).head<2>().norm() < reach) return false;
+    } else if ((p - obstacle.start).norm() < reach) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool MovingObstacles::rest_clear(int agent, const Vec3& p, int step, int until) const {
   for (int k = step; k < std::min(horizon_steps_, until); ++k) {
-    if (!move_clear(p, p, k)) return false;
+    if (!move_clear(agent, p, p, k)) return false;
   }
   return true;
 }

@@ -68,7 +68,7 @@ bool Pibt::make_room_for(int agent) {
 
 bool Pibt::try_candidate(int agent, const Vec3& target) {
   if (conflicts_with_decided(agent, target)) return false;
-  if (!moving_.empty() && !moving_.move_clear((*from_)[agent], target, step_)) return false;
+  if (!moving_.empty() && !moving_.move_clear(agent, (*from_)[agent], target, step_)) return false;
   const std::size_t mark = decision_log_.size();
   decide(agent, target);
   if (make_room_for(agent)) return true;
@@ -96,7 +96,7 @@ bool Pibt::plan_agent(int agent) {
   constexpr int kLookAhead = 5;
   std::vector<const Candidate*> later;
   for (const Candidate& candidate : candidates) {
-    if (!moving_.rest_clear(candidate.position, step_ + 1, step_ + 1 + kLookAhead)) {
+    if (!moving_.rest_clear(agent, candidate.position, step_ + 1, step_ + 1 + kLookAhead)) {
       later.push_back(&candidate);
     } else if (try_candidate(agent, candidate.position)) {
       return true;
@@ -126,7 +126,7 @@ bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candid
   for (const auto& constraint : constraints) {
     if (conflicts_with_decided(constraint.agent, constraint.position)) return false;
     if (!moving_.empty() &&
-        !moving_.move_clear(from[constraint.agent], constraint.position, step)) {
+        !moving_.move_clear(constraint.agent, from[constraint.agent], constraint.position, step)) {
       return false;
     }
     decide(constraint.agent, constraint.position);

@@ -69,7 +69,7 @@ std::optional<std::string> check_positions(const Instance& instance, const Clear
     if (!field.position_valid(agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
              " is outside the workspace or within agent_radius of an obstacle";
-    if (!moving.move_clear(agent.start, agent.start, 0))
+    if (!moving.position_clear(static_cast<int>(i), agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
              " is within agent_radius of a moving obstacle";
     if (!field.position_valid(agent.goal))
@@ -166,19 +166,29 @@ void refine_until_deadline(PlanningContext& context, const PlannerOptions& optio
   result.refine_iterations = refiner.stats().iterations;
 }
 
-void search_and_refine(PlanningContext& context, const PlannerOptions& options,
-                       Clock::time_point start, Clock::time_point deadline, PlanResult& result) {
+bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
+                       Clock::time_point start, Clock::time_point deadline, PlanResult& result,
+                       Clock::time_point stalled) {
   const Instance& instance = context.instance;
   const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
   Lacam search(instance, *context.successors, options.seed, duplicate_cell);
-  if (auto configs = search.solve(deadline)) {
+  if (auto configs = search.solve(deadline, stalled)) {
     result.status = PlanStatus::solved;
     result.paths = to_paths(*configs, instance.agents.size());
     result.time_to_first_ms = milliseconds_since(start);
     refine_until_deadline(context, options, start, deadline, result);
+  } else if (options.partial_on_timeout) {
+    const auto prefix = search.best_prefix();
+    if (prefix.size() > 1) {
+      result.status = PlanStatus::partial;
+      result.message = "no solution before the deadline: a prefix of " +
+                       std::to_string(prefix.size() - 1) + " steps towards the goals";
+      result.paths = to_paths(prefix, instance.agents.size());
+    }
   }
-  result.high_level_nodes = search.stats().high_level_nodes;
-  result.low_level_nodes = search.stats().low_level_nodes;
+  result.high_level_nodes += search.stats().high_level_nodes;
+  result.low_level_nodes += search.stats().low_level_nodes;
+  return search.stalled();
 }
 
 PlanResult plan(const Instance& instance, const PlannerOptions& options) {

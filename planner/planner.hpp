@@ -16,6 +16,9 @@ class WorkerPool;
 enum class PlanStatus {
   solved,   // paths satisfy every constraint of the problem definition
   timeout,  // no solution before the deadline
+  // No solution before the deadline, but paths hold a collision-free prefix towards the goals
+  // (with PlannerOptions::partial_on_timeout): something safe to follow until the next replan.
+  partial,
   invalid,  // the instance cannot be solved as given (message says why, naming the agent)
 };
 
@@ -26,6 +29,8 @@ constexpr const char* to_string(PlanStatus status) {
       return "solved";
     case PlanStatus::timeout:
       return "timeout";
+    case PlanStatus::partial:
+      return "partial";
     case PlanStatus::invalid:
       return "invalid";
   }
@@ -46,6 +51,9 @@ struct PlannerOptions {
   // With anytime: refine on these threads too (created once by the caller, shared by calls; each
   // call uses it one batch at a time). Null: single-threaded and deterministic.
   WorkerPool* pool = nullptr;
+  // When the search times out, return the most promising collision-free prefix it reached as
+  // PlanStatus::partial instead of nothing (a feedback loop would rather move than freeze).
+  bool partial_on_timeout = false;
 };
 
 struct CostSample {

@@ -46,9 +46,12 @@ struct PlanningContext {
 std::optional<std::string> check_parameters(const Instance& instance);
 std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field);
 
-// LaCAM from the instance's starts, then refinement when options.anytime; fills `result`.
-void search_and_refine(PlanningContext& context, const PlannerOptions& options,
-                       Clock::time_point start, Clock::time_point deadline, PlanResult& result);
+// LaCAM from the instance's starts, then refinement when options.anytime; fills `result`. Gives
+// up at `stalled` if the search has found no configuration beyond the starts by then (returns
+// true then).
+bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
+                       Clock::time_point start, Clock::time_point deadline, PlanResult& result,
+                       Clock::time_point stalled = Clock::time_point::max());
 // Refinement of result.paths (already a solution) when options.anytime; records the cost trace.
 void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
                            Clock::time_point start, Clock::time_point deadline, PlanResult& result);

@@ -196,9 +196,9 @@ bool Refiner::smooth_agent(TrajectoryTable& table, int agent) {
   table.remove(agent);
   bool free = true;
   for (std::size_t k = 0; free && k + 1 < candidate->size(); ++k) {
-    free = table.move_free((*candidate)[k], (*candidate)[k + 1], static_cast<int>(k));
+    free = table.move_free(agent, (*candidate)[k], (*candidate)[k + 1], static_cast<int>(k));
   }
-  free = free && table.rest_free(candidate->back(), static_cast<int>(candidate->size()) - 1);
+  free = free && table.rest_free(agent, candidate->back(), static_cast<int>(candidate->size()) - 1);
   table.insert(agent, free ? *candidate : before);
   return free && path_cost(*candidate) < path_cost(before);
 }

@@ -72,9 +72,9 @@ std::vector<int> agents_to_replan(const std::vector<Path>& seed, const Instance&
     if (replan[i]) continue;
     table.remove(i);
     const Path& path = seed[i];
-    bool free = table.rest_free(path.back(), static_cast<int>(path.size()) - 1);
+    bool free = table.rest_free(i, path.back(), static_cast<int>(path.size()) - 1);
     for (std::size_t k = 0; free && k + 1 < path.size(); ++k) {
-      free = table.move_free(path[k], path[k + 1], static_cast<int>(k));
+      free = table.move_free(i, path[k], path[k + 1], static_cast<int>(k));
     }
     if (free) {
       table.insert(i, path);
@@ -131,6 +131,20 @@ ReplanResult replan(const ReplanRequest& request) {
     return result;
   }
   PlanningContext context(instance, request.options);
+  const auto fit_moving_obstacles = [&](Backing backing) {
+    instance.moving_obstacles = request.instance.moving_obstacles;
+    if (instance.step_duration > 0) {
+      const double top_speed = instance.travel_distance / instance.step_duration;
+      result.shrunk_obstacles = fit_moving_obstacles_to_starts(
+          instance, request.deficit_recovery_fraction * top_speed,
+          [&](const Vec3& p, const Vec3& q) {
+            return context.field.position_valid(q) && context.field.motion_valid(p, q);
+          },
+          backing);
+    }
+    result.moving_obstacles = instance.moving_obstacles;
+  };
+  fit_moving_obstacles(Backing::where_possible);
   std::vector<Path> seed;
   if (usable_previous(request.previous, instance)) {
     const ReuseChoice choice = closest_step(request.previous, instance);
@@ -188,7 +202,14 @@ ReplanResult replan(const ReplanRequest& request) {
     }
   }
   if (result.plan.status != PlanStatus::solved) {
-    search_and_refine(context, request.options, start, deadline, result.plan);
+    const auto stalled = instance.moving_obstacles.empty() ? Clock::time_point::max()
+                                                           : start + (deadline - start) * 2 / 5;
+    if (search_and_refine(context, request.options, start, deadline, result.plan, stalled)) {
+      // Not one configuration beyond the starts: robots backing away from a pedestrian may have
+      // no way out but through the others. Let them hold still through step 0 instead.
+      fit_moving_obstacles(Backing::never);
+      search_and_refine(context, request.options, start, deadline, result.plan);
+    }
   }
   result.plan.elapsed_ms = milliseconds_since(start);
   return result;

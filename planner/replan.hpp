@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "planner/clearance_deficit.hpp"
 #include "planner/planner.hpp"
 #include "planner/start_repair.hpp"
 
@@ -15,12 +16,16 @@ struct ReplanRequest {
   Instance instance;
   // The last plan, one path per agent in the same order, or empty.
   std::vector<Path> previous;
-  // seed, time limit (the deadline is the call plus this), roadmap; anytime refines to the end.
-  PlannerOptions options{.anytime = true};
+  // seed, time limit (the deadline is the call plus this), roadmap; anytime refines to the end;
+  // on a timeout the best collision-free prefix comes back as PlanStatus::partial.
+  PlannerOptions options{.anytime = true, .partial_on_timeout = true};
   // Reuse the previous plan from its step k when every robot is within this of Q^k (metres).
   double reuse_threshold = 0.05;
   // Repair moves no robot farther than this (metres).
   double max_repair = 0.25;
+  // A moving obstacle that came closer to a robot than its clearance is cut down to fit, and the
+  // cut recovers at this fraction of the robots' top speed (d per step).
+  double deficit_recovery_fraction = 0.2;
 };
 
 struct ReplanResult {
@@ -30,6 +35,10 @@ struct ReplanResult {
   int reused_from_step = -1;          // its step k
   double reuse_deviation = 0;         // max over robots of |Q^k - position|
   std::vector<int> replanned;         // with reuse: agents whose paths were made anew
+  // Moving obstacles that had come closer to a robot than its clearance, and were shrunk to fit.
+  std::vector<ShrunkObstacle> shrunk_obstacles;
+  // The moving obstacles the plan keeps clear of: the request's, with those shrinks applied.
+  std::vector<MovingObstacle> moving_obstacles;
 };
 
 ReplanResult replan(const ReplanRequest& request);

@@ -77,7 +77,7 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
     open.pop();
     const Node node = nodes[top.node];
     if ((node.position - goal).norm() <= instance.target_radius &&
-        others.rest_free(node.position, node.step)) {
+        others.rest_free(agent, node.position, node.step)) {
       return trace(nodes, top.node);
     }
     if (node.step >= limits.max_steps) continue;
@@ -85,7 +85,7 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
       if (std::isinf(candidate.cost_to_go)) continue;
       const int step = node.step + 1;
       if (!visited.insert(key_of(candidate.position, step)).second) continue;
-      if (!others.move_free(node.position, candidate.position, node.step)) continue;
+      if (!others.move_free(agent, node.position, candidate.position, node.step)) continue;
       nodes.push_back({candidate.position, step, top.node});
       open.push(
           {step + steps_to_go(candidate.cost_to_go), step, static_cast<int>(nodes.size()) - 1});

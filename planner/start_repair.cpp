@@ -24,7 +24,7 @@ bool apart_from_others(const Instance& instance, int agent, const Vec3& p) {
 bool feasible_start(const Instance& instance, const ClearanceField& field,
                     const MovingObstacles& moving, int agent) {
   const Vec3& p = instance.agents[agent].start;
-  return field.position_valid(p) && moving.move_clear(p, p, 0) &&
+  return field.position_valid(p) && moving.position_clear(agent, p) &&
          apart_from_others(instance, agent, p);
 }
 
@@ -46,7 +46,7 @@ std::optional<Vec3> nearest_room(const Instance& instance, const ClearanceField&
       const Vec3 q =
           field.clamp_to_workspace(origin + radius * random_direction(rng, field.planar()));
       if ((q - origin).norm() > max_displacement) continue;
-      if (field.position_roomy(q) && moving.move_clear(q, q, 0) &&
+      if (field.position_roomy(q) && moving.position_clear(agent, q) &&
           apart_from_others(instance, agent, q))
         return q;
     }

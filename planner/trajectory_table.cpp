@@ -57,8 +57,8 @@ void TrajectoryTable::rebuild() {
   stale_ = false;
 }
 
-bool TrajectoryTable::move_free(const Vec3& from, const Vec3& to, int t) {
-  if (!moving_.empty() && !moving_.move_clear(from, to, t)) return false;
+bool TrajectoryTable::move_free(int agent, const Vec3& from, const Vec3& to, int t) {
+  if (!moving_.empty() && !moving_.move_clear(agent, from, to, t)) return false;
   return clear_of_agents(from, to, t);
 }
 
@@ -74,8 +74,8 @@ bool TrajectoryTable::clear_of_agents(const Vec3& from, const Vec3& to, int t) {
   return free;
 }
 
-bool TrajectoryTable::rest_free(const Vec3& p, int t) {
-  if (!moving_.empty() && !moving_.rest_clear(p, t)) return false;
+bool TrajectoryTable::rest_free(int agent, const Vec3& p, int t) {
+  if (!moving_.empty() && !moving_.rest_clear(agent, p, t)) return false;
   // At least one check: past the horizon everyone rests, and resting must still keep apart.
   for (int step = t;; ++step) {
     if (!clear_of_agents(p, p, step)) return false;

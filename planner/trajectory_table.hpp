@@ -24,10 +24,10 @@ class TrajectoryTable {
 
   // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table
   // and clear of the moving obstacles.
-  bool move_free(const Vec3& from, const Vec3& to, int t);
+  bool move_free(int agent, const Vec3& from, const Vec3& to, int t);
   // Resting at p from step t on never comes within 2r of an agent in the table, nor meets a
   // moving obstacle.
-  bool rest_free(const Vec3& p, int t);
+  bool rest_free(int agent, const Vec3& p, int t);
 
  private:
   const Vec3& position(int agent, int t) const;

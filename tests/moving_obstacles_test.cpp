@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/clearance_deficit.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
@@ -19,7 +20,19 @@ using planner::PlanStatus;
 using planner::SphereObstacle;
 
 MovingObstacle walker(Vec2 at, Vec3 velocity, double growth = 0) {
-  return {"walker", CylinderObstacle{at, 0.25, 0, 2}, velocity, growth};
+  MovingObstacle moving;
+  moving.id = "walker";
+  moving.shape = CylinderObstacle{at, 0.25, 0, 2};
+  moving.velocity = velocity;
+  moving.radius_growth = growth;
+  return moving;
+}
+
+double distance_to_walker(const Instance& instance, const Vec3& p, int step) {
+  const auto& cylinder = std::get<CylinderObstacle>(instance.moving_obstacles[0].shape);
+  const Vec2 centre = cylinder.center + instance.moving_obstacles[0].velocity.head<2>() * step *
+                                            instance.step_duration;
+  return (p.head<2>() - centre).norm();
 }
 
 planner::PlanResult plan_for(const Instance& instance, bool anytime = false) {
@@ -34,17 +47,20 @@ TEST(MovingObstacles, PredictsAtConstantVelocityUpToTheHorizon) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
   instance.step_duration = 0.5;
   instance.prediction_horizon = 2.0;
-  instance.moving_obstacles.push_back(
-      {"ball", SphereObstacle{Vec3(1, 5, 1), 0.3}, Vec3(1, 0, 0), 0.0});
+  MovingObstacle ball;
+  ball.id = "ball";
+  ball.shape = SphereObstacle{Vec3(1, 5, 1), 0.3};
+  ball.velocity = Vec3(1, 0, 0);
+  instance.moving_obstacles.push_back(ball);
   const planner::MovingObstacles moving(instance);
   // At step 2 (1 s) the ball is at x = 2: a robot resting at x = 2 is hit, one at x = 4 is not yet.
-  EXPECT_FALSE(moving.move_clear(Vec3(2, 5, 1), Vec3(2, 5, 1), 2));
-  EXPECT_TRUE(moving.move_clear(Vec3(4, 5, 1), Vec3(4, 5, 1), 2));
+  EXPECT_FALSE(moving.move_clear(0, Vec3(2, 5, 1), Vec3(2, 5, 1), 2));
+  EXPECT_TRUE(moving.move_clear(0, Vec3(4, 5, 1), Vec3(4, 5, 1), 2));
   // Within the 2 s horizon it reaches x = 3: resting there is unsafe, at x = 4 safe; beyond the
   // horizon nothing is predicted.
-  EXPECT_FALSE(moving.rest_clear(Vec3(3, 5, 1), 0));
-  EXPECT_TRUE(moving.rest_clear(Vec3(4, 5, 1), 0));
-  EXPECT_TRUE(moving.move_clear(Vec3(3, 5, 1), Vec3(3, 5, 1), 4));
+  EXPECT_FALSE(moving.rest_clear(0, Vec3(3, 5, 1), 0));
+  EXPECT_TRUE(moving.rest_clear(0, Vec3(4, 5, 1), 0));
+  EXPECT_TRUE(moving.move_clear(0, Vec3(3, 5, 1), Vec3(3, 5, 1), 4));
 }
 
 TEST(MovingObstacles, UncertaintyInflatesTheRadiusAlongThePlan) {
@@ -52,9 +68,9 @@ TEST(MovingObstacles, UncertaintyInflatesTheRadiusAlongThePlan) {
   instance.step_duration = 1.0;
   instance.moving_obstacles.push_back(walker(Vec2(5, 5), Vec3::Zero(), 0.1));
   const planner::MovingObstacles moving(instance);
-  const Vec3 near(5.75, 5, 1);                     // 0.5 from the walker's surface at first
-  EXPECT_TRUE(moving.move_clear(near, near, 0));   // radius 0.35 by the end of step 0
-  EXPECT_FALSE(moving.move_clear(near, near, 4));  // 0.75 by the end of step 4
+  const Vec3 near(5.75, 5, 1);                        // 0.5 from the walker's surface at first
+  EXPECT_TRUE(moving.move_clear(0, near, near, 0));   // radius 0.35 by the end of step 0
+  EXPECT_FALSE(moving.move_clear(0, near, near, 4));  // 0.75 by the end of step 4
 }
 
 TEST(MovingObstacles, PlansDodgeAWalkerCrossingTheirWay) {
@@ -84,22 +100,84 @@ TEST(MovingObstacles, RobotsStepOffAGoalSomeoneWillWalkOver) {
   EXPECT_GT(planner::sum_of_costs(result.paths), 0);  // it had to move away and come back
 }
 
-TEST(MovingObstacles, AStartInsideAWalkersClearanceIsRefusedByPlanAndRepairedByReplan) {
+TEST(MovingObstacles, ARobotAWalkerCameUpToIsRefusedByPlanAndBacksAwayWithReplan) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   instance.agents.push_back({"bumped", Vec3(3, 3.3, 1), Vec3(5, 5, 1)});
-  instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, -0.5, 0)));
+  instance.agents.push_back({"bystander", Vec3(3.9, 3.3, 1), Vec3(1, 5, 1)});
+  instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, 0.5, 0)));  // towards it
   const auto refused = plan_for(instance);
   EXPECT_EQ(refused.status, PlanStatus::invalid);
   EXPECT_NE(refused.message.find("agent bumped"), std::string::npos) << refused.message;
+
   planner::ReplanRequest request;
   request.instance = instance;
-  request.max_repair = 0.3;
-  const auto repaired = planner::replan(request);
-  ASSERT_EQ(repaired.plan.status, PlanStatus::solved) << repaired.plan.message;
-  ASSERT_EQ(repaired.repairs.size(), 1u);
+  request.options.time_limit = std::chrono::milliseconds(200);
+  const auto replanned = planner::replan(request);
+  ASSERT_EQ(replanned.plan.status, PlanStatus::solved) << replanned.plan.message;
+  ASSERT_EQ(replanned.shrunk_obstacles.size(), 1u);
+  EXPECT_EQ(replanned.shrunk_obstacles[0].agent, "bumped");
+  EXPECT_FALSE(replanned.shrunk_obstacles[0].may_rest);  // open space all round: it backs away
+  EXPECT_TRUE(replanned.repairs.empty());
+  const auto& path = replanned.plan.paths[0];
+  EXPECT_EQ(path.front(), instance.agents[0].start);
+  // It wins the clearance back: never closer than now, and clear of the whole walker soon.
+  const double now = distance_to_walker(instance, path.front(), 0);
+  for (int k = 1; k < 6; ++k) EXPECT_GE(distance_to_walker(instance, path[k], k), now - 1e-9);
+  EXPECT_GE(distance_to_walker(instance, path[4], 4), 0.45);
+  // Valid against the cut it reported; against the whole walker only the bumped robot fails.
   Instance planned = instance;
-  planned.agents[0].start = repaired.plan.paths[0].front();
-  EXPECT_TRUE(planner::validate_solution(planned, repaired.plan.paths).ok());
+  planned.moving_obstacles = replanned.moving_obstacles;
+  EXPECT_TRUE(planner::validate_solution(planned, replanned.plan.paths).ok());
+  const auto uncut = planner::validate_solution(instance, replanned.plan.paths);
+  ASSERT_FALSE(uncut.ok());
+  for (const auto& violation : uncut.violations) EXPECT_EQ(violation.agent, "bumped");
+}
+
+TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeRadius) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  instance.agents.push_back({"bumped", Vec3(3, 3.3, 1), Vec3(5, 5, 1)});
+  instance.agents.push_back({"clear", Vec3(4.5, 3, 1), Vec3(1, 5, 1)});
+  instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, 0.5, 0)));
+  Instance walled = instance;
+  const auto nowhere = [](const Vec3&, const Vec3&) { return false; };
+  const auto cornered = planner::fit_moving_obstacles_to_starts(walled, 1.0, nowhere);
+  ASSERT_EQ(cornered.size(), 1u);
+  EXPECT_TRUE(cornered[0].may_rest);
+  const planner::MovingObstacles holding(walled);
+  EXPECT_TRUE(holding.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 0));   // may hold still
+  EXPECT_FALSE(holding.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 3));  // but not for long
+  EXPECT_FALSE(holding.move_clear(1, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 0));  // not another robot
+
+  Instance open = instance;
+  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const auto backing = planner::fit_moving_obstacles_to_starts(open, 1.0, anywhere);
+  ASSERT_EQ(backing.size(), 1u);
+  EXPECT_FALSE(backing[0].may_rest);
+  const planner::MovingObstacles backs(open);
+  EXPECT_TRUE(backs.position_clear(0, Vec3(3, 3.3, 1)));
+  EXPECT_FALSE(backs.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 0));  // must not hold
+  EXPECT_TRUE(backs.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.5, 1), 0));   // backs away
+  EXPECT_FALSE(backs.position_clear(1, Vec3(3, 3.3, 1)));
+}
+
+TEST(PartialPlans, ATimeoutReturnsACollisionFreePrefixWhenAskedTo) {
+  // Two robots swapping ends of a dead-end corridor too narrow to pass: no solution exists.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(4, 0.5, 0));
+  instance.agents.push_back({"west", Vec3(0.3, 0.25, 0), Vec3(3.7, 0.25, 0)});
+  instance.agents.push_back({"east", Vec3(3.7, 0.25, 0), Vec3(0.3, 0.25, 0)});
+  planner::PlannerOptions options;
+  options.time_limit = std::chrono::milliseconds(100);
+  const auto nothing = planner::plan(instance, options);
+  EXPECT_EQ(nothing.status, PlanStatus::timeout);
+  EXPECT_TRUE(nothing.paths.empty());
+  options.partial_on_timeout = true;
+  const auto prefix = planner::plan(instance, options);
+  ASSERT_EQ(prefix.status, PlanStatus::partial) << prefix.message;
+  ASSERT_EQ(prefix.paths.size(), 2u);
+  EXPECT_GT(prefix.paths[0].size(), 1u);
+  EXPECT_TRUE(
+      planner::validate_solution(instance, prefix.paths, planner::SolutionScope::prefix).ok());
+  EXPECT_FALSE(planner::validate_solution(instance, prefix.paths).ok());  // not at the goals
 }
 
 TEST(MovingObstacles, RefinementAndReplanningKeepClear) {

@@ -99,6 +99,19 @@ double non_negative_number(const json& value, const std::string& where) {
   return number;
 }
 
+// [{"agent": id, "metres": m}, ...]: robots already inside the clearance (see MovingObstacle).
+std::vector<MovingObstacle::Deficit> parse_deficits(const json& value, const std::string& where) {
+  std::vector<MovingObstacle::Deficit> deficits;
+  const json& array = io_detail::require_array(value, where);
+  for (std::size_t i = 0; i < array.size(); ++i) {
+    const std::string at = element(where, i);
+    deficits.push_back(
+        {io_detail::non_empty_string(required(array[i], "agent", at), member(at, "agent")),
+         non_negative_number(required(array[i], "metres", at), member(at, "metres"))});
+  }
+  return deficits;
+}
+
 MovingObstacle parse_moving_obstacle(const json& value, const std::string& where) {
   MovingObstacle moving;
   moving.id = io_detail::non_empty_string(required(value, "id", where), member(where, "id"));
@@ -116,6 +129,12 @@ MovingObstacle parse_moving_obstacle(const json& value, const std::string& where
   }
   if (const json* growth = io_detail::optional(value, "radius_growth")) {
     moving.radius_growth = non_negative_number(*growth, member(labelled, "radius_growth"));
+  }
+  if (const json* deficits = io_detail::optional(value, "deficits")) {
+    moving.deficits = parse_deficits(*deficits, member(labelled, "deficits"));
+  }
+  if (const json* recovery = io_detail::optional(value, "deficit_recovery")) {
+    moving.deficit_recovery = non_negative_number(*recovery, member(labelled, "deficit_recovery"));
   }
   return moving;
 }
@@ -223,6 +242,13 @@ ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
   entry.update(shape);
   entry["velocity"] = to_json(moving.velocity);
   entry["radius_growth"] = moving.radius_growth;
+  if (!moving.deficits.empty()) {
+    ordered_json deficits = ordered_json::array();
+    for (const auto& d : moving.deficits)
+      deficits.push_back({{"agent", d.agent}, {"metres", d.metres}});
+    entry["deficits"] = std::move(deficits);
+    entry["deficit_recovery"] = moving.deficit_recovery;
+  }
   return entry;
 }
 

@@ -199,6 +199,7 @@ Outcome plan_instance(const Instance& instance, const CliOptions& options) {
       return {kBadInput, result.message.empty() ? "the instance cannot be solved" : result.message,
               std::move(result)};
     case PlanStatus::timeout:
+    case PlanStatus::partial:
       return {kUnsolved,
               "no solution within " + std::to_string(options.planner.time_limit.count()) + " ms",
               std::move(result)};

@@ -207,7 +207,7 @@ std::string step_name(std::size_t k) {
 }
 
 void check_path_ends(const Instance& instance, std::size_t agent, const Path& path,
-                     Violations& out) {
+                     SolutionScope scope, Violations& out) {
   const AgentTask& task = instance.agents[agent];
   const std::string name = agent_name(instance, agent);
   if ((path.front() - task.start).norm() > kExactTolerance)
@@ -215,7 +215,7 @@ void check_path_ends(const Instance& instance, std::size_t agent, const Path& pa
         name + ": path starts at " + format(path.front()) + " instead of its start " +
             format(task.start));
   const double miss = (path.back() - task.goal).norm();
-  if (miss > instance.target_radius + kExactTolerance)
+  if (scope == SolutionScope::complete && miss > instance.target_radius + kExactTolerance)
     add(out, task.id, static_cast<int>(path.size() - 1),
         name + ": path ends " + format(miss) + " m from its goal " + format(task.goal) +
             ", farther than target_radius " + format(instance.target_radius));
@@ -255,7 +255,7 @@ void check_path_segments(const Instance& instance, const StaticGeometry& geometr
 
 // Checks one agent's path on its own; false when it is unusable for the pairwise check.
 bool check_path(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
-                const std::vector<Path>& paths, Violations& out) {
+                const std::vector<Path>& paths, SolutionScope scope, Violations& out) {
   const Path& path = paths[agent];
   const std::string& id = instance.agents[agent].id;
   const std::string name = agent_name(instance, agent);
@@ -276,7 +276,7 @@ bool check_path(const Instance& instance, const StaticGeometry& geometry, std::s
         name + ": path has " + std::to_string(path.size()) + " points but " +
             agent_name(instance, 0) + "'s has " + std::to_string(paths.front().size()) +
             "; all paths must have equal length");
-  check_path_ends(instance, agent, path, out);
+  check_path_ends(instance, agent, path, scope, out);
   check_path_points(instance, agent, path, out);
   check_path_segments(instance, geometry, agent, path, out);
   return true;
@@ -295,13 +295,14 @@ double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, cons
 
 // A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds,
 // not predicted after; during step k its centre moves linearly and it is taken at the radius it
-// has at the step's end (radius + radius_growth * time).
+// has at the step's end (MovingObstacle::predicted_radius).
 struct MovingState {
   Vec3 from, to;
   double radius;
 };
 
-MovingState moving_state(const Instance& instance, const MovingObstacle& moving, std::size_t k) {
+MovingState moving_state(const Instance& instance, const MovingObstacle& moving, std::size_t k,
+                         double deficit) {
   const double horizon = std::max(0.0, instance.prediction_horizon);
   const double t0 = std::min(k * instance.step_duration, horizon);
   const double t1 = std::min((k + 1) * instance.step_duration, horizon);
@@ -315,13 +316,13 @@ MovingState moving_state(const Instance& instance, const MovingObstacle& moving,
     velocity.z() = 0;
   }
   return {centre + velocity * t0, centre + velocity * t1,
-          radius + std::max(0.0, moving.radius_growth) * t1};
+          moving.predicted_radius(radius, t1, deficit)};
 }
 
 // True when the agent's step p0 -> p1 (step k) keeps clear of the moving obstacle.
 bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std::size_t k,
-                     const Vec3& p0, const Vec3& p1) {
-  const MovingState state = moving_state(instance, moving, k);
+                     double deficit, const Vec3& p0, const Vec3& p1) {
+  const MovingState state = moving_state(instance, moving, k, deficit);
   const double needed = instance.agent_radius + state.radius - kClearanceTolerance;
   if (const auto* cylinder = std::get_if<CylinderObstacle>(&moving.shape)) {
     const double r = instance.agent_radius;
@@ -334,22 +335,27 @@ bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std
   return synchronous_distance(p0, p1, state.from, state.to) >= needed;
 }
 
-// Every step that starts within the prediction horizon, resting at the end included.
+// Every step that starts within the prediction horizon, resting at the end included (a prefix
+// promises nothing after its end: the next plan takes over).
 void check_moving_obstacles(const Instance& instance, const std::vector<Path>& paths,
-                            const std::vector<std::size_t>& agents, Violations& out) {
+                            const std::vector<std::size_t>& agents, SolutionScope scope,
+                            Violations& out) {
   if (instance.moving_obstacles.empty() || instance.step_duration <= 0) return;
   const auto horizon_steps = static_cast<std::size_t>(
       std::ceil(std::max(0.0, instance.prediction_horizon) / instance.step_duration));
   for (std::size_t agent : agents) {
     const Path& path = paths[agent];
-    const std::size_t steps = horizon_steps;
+    const std::size_t steps =
+        scope == SolutionScope::complete ? horizon_steps : std::min(horizon_steps, path.size() - 1);
     for (const auto& moving : instance.moving_obstacles) {
+      const double deficit = moving.deficit_of(instance.agents[agent].id);
       for (std::size_t k = 0; k < steps; ++k) {
         const Vec3& p0 = path[std::min(k, path.size() - 1)];
         const Vec3& p1 = path[std::min(k + 1, path.size() - 1)];
-        if (clear_of_moving(instance, moving, k, p0, p1)) continue;
-        add(out, agent_name(instance, agent), static_cast<int>(k),
-            step_name(k) + " comes within agent_radius of moving obstacle '" + moving.id + "'");
+        if (clear_of_moving(instance, moving, k, deficit, p0, p1)) continue;
+        add(out, instance.agents[agent].id, static_cast<int>(k),
+            agent_name(instance, agent) + ": " + step_name(k) +
+                " comes within agent_radius of moving obstacle '" + moving.id + "'");
         break;
       }
     }
@@ -452,7 +458,8 @@ ValidationReport validate_instance(const Instance& instance) {
   return report;
 }
 
-ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths) {
+ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths,
+                                   SolutionScope scope) {
   ValidationReport report;
   Violations& out = report.violations;
   out = parameter_violations(instance);
@@ -466,10 +473,10 @@ ValidationReport validate_solution(const Instance& instance, const std::vector<P
   const StaticGeometry geometry(instance);
   std::vector<std::size_t> usable;
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    if (check_path(instance, geometry, i, paths, out)) usable.push_back(i);
+    if (check_path(instance, geometry, i, paths, scope, out)) usable.push_back(i);
   }
   check_agent_pairs(instance, paths, usable, out);
-  check_moving_obstacles(instance, paths, usable, out);
+  check_moving_obstacles(instance, paths, usable, scope, out);
   return report;
 }
 

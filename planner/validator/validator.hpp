@@ -49,6 +49,10 @@ ValidationReport validate_instance(const Instance& instance);
 // Checks paths exactly: one per agent in order, equal lengths, p^0 = start, |p^T - goal| <= r_t,
 // steps <= d, swept clearance >= r from obstacles, sphere inside W (x, y only when planar, where z
 // must equal the plane), and the continuous pairwise distance >= 2r over every synchronous step.
-ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths);
+// A prefix (PlanStatus::partial) is judged by the same rules except that its paths need not end
+// at the goals.
+enum class SolutionScope { complete, prefix };
+ValidationReport validate_solution(const Instance& instance, const std::vector<Path>& paths,
+                                   SolutionScope scope = SolutionScope::complete);
 
 }  // namespace lf::planner

@@ -1,0 +1,120 @@
+#include "planner/clearance_deficit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "planner/geometry.hpp"
+
+namespace lf::planner {
+
+namespace {
+
+// Keeps the checks against rounding on the safe side of a fitted radius.
+constexpr double kMargin = 1e-4;
+
+struct Sweep {
+  Vec3 from, to;  // the obstacle's centre during step 0 (z = 0 for cylinders)
+  double radius;
+  const CylinderObstacle* cylinder;  // null for spheres
+};
+
+Sweep step_zero_sweep(const MovingObstacle& moving, double t1) {
+  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape))
+    return {sphere->center, sphere->center + moving.velocity * t1, sphere->radius, nullptr};
+  const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
+  const Vec3 c0(cylinder.center.x(), cylinder.center.y(), 0);
+  return {c0, c0 + Vec3(moving.velocity.x(), moving.velocity.y(), 0) * t1, cylinder.radius,
+          &cylinder};
+}
+
+Vec3 flat(const Vec3& v) {
+  return {v.x(), v.y(), 0};
+}
+
+// Closest approach of the agent's centre moving p -> q to the obstacle's axis or centre during
+// step 0; infinite when the agent passes wholly above or below a cylinder.
+double closest_approach(const Sweep& sweep, const Vec3& p, const Vec3& q, double agent_radius) {
+  if (sweep.cylinder == nullptr)
+    return std::sqrt(swept_squared_distance(p, q, sweep.from, sweep.to));
+  if (std::max(p.z(), q.z()) < sweep.cylinder->z_min - agent_radius ||
+      std::min(p.z(), q.z()) > sweep.cylinder->z_max + agent_radius)
+    return std::numeric_limits<double>::infinity();
+  return std::sqrt(swept_squared_distance(flat(p), flat(q), sweep.from, sweep.to));
+}
+
+double distance_now(const Sweep& sweep, const Vec3& p, double agent_radius) {
+  return closest_approach({sweep.from, sweep.from, sweep.radius, sweep.cylinder}, p, p,
+                          agent_radius);
+}
+
+// Steps of length d (and d/2) away from the obstacle, fanned out in the plane (and up and down
+// in 3-D workspaces).
+std::vector<Vec3> escape_steps(const Sweep& sweep, const Vec3& p, double d, bool planar) {
+  Vec3 away = flat(p) - flat(sweep.from);
+  if (away.norm() < 1e-9) away = Vec3::UnitX();
+  away.normalize();
+  std::vector<Vec3> steps;
+  for (const double length : {d, d / 2}) {
+    for (int k = 0; k < 12; ++k) {
+      const double angle = (k % 2 == 0 ? 1 : -1) * ((k + 1) / 2) * std::numbers::pi / 6;
+      const Vec3 along(std::cos(angle) * away.x() - std::sin(angle) * away.y(),
+                       std::sin(angle) * away.x() + std::cos(angle) * away.y(), 0);
+      steps.push_back(p + length * along);
+      if (!planar) {
+        steps.push_back(p + length * (along + Vec3::UnitZ()).normalized());
+        steps.push_back(p + length * (along - Vec3::UnitZ()).normalized());
+      }
+    }
+  }
+  return steps;
+}
+
+}  // namespace
+
+std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
+    Instance& instance, double recovery_speed,
+    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing) {
+  std::vector<ShrunkObstacle> shrunk;
+  const double t1 =
+      std::min(std::max(0.0, instance.step_duration), std::max(0.0, instance.prediction_horizon));
+  if (t1 <= 0) return shrunk;  // nothing is predicted
+  const double r = instance.agent_radius;
+  for (MovingObstacle& moving : instance.moving_obstacles) {
+    const Sweep sweep = step_zero_sweep(moving, t1);
+    const double reach = moving.predicted_radius(sweep.radius, t1);  // at step 0's end, uncut
+    std::vector<MovingObstacle::Deficit> deficits;
+    moving.deficits.clear();
+    for (const AgentTask& agent : instance.agents) {
+      const Vec3& p = agent.start;
+      const double resting_room = closest_approach(sweep, p, p, r) - r - kMargin;
+      if (reach <= resting_room) continue;  // clear even holding still
+      // Backing away: the cut keeps today's distance as the clearance through step 0.
+      const double excess = std::max(0.0, reach - (distance_now(sweep, p, r) - r - kMargin));
+      const double backing_cut = excess > 0 ? excess + recovery_speed * t1 : 0;
+      const auto backs_away = [&](const Vec3& q) {
+        const double needed = r + moving.predicted_radius(sweep.radius, t1, backing_cut);
+        return static_motion_valid(p, q) && closest_approach(sweep, p, q, r) >= needed;
+      };
+      const auto steps =
+          escape_steps(sweep, p, instance.travel_distance, instance.workspace.planar());
+      if (backing == Backing::where_possible &&
+          std::any_of(steps.begin(), steps.end(), backs_away)) {
+        if (excess == 0) continue;  // outside the clearance and free to leave: no cut needed
+        deficits.push_back({agent.id, backing_cut});
+        shrunk.push_back({moving.id, agent.id, excess, false});
+      } else {
+        const double holding = reach - resting_room;
+        deficits.push_back({agent.id, holding + recovery_speed * t1});
+        shrunk.push_back({moving.id, agent.id, holding, true});
+      }
+    }
+    if (deficits.empty()) continue;
+    moving.deficits = std::move(deficits);
+    moving.deficit_recovery = recovery_speed;
+  }
+  return shrunk;
+}
+
+}  // namespace lf::planner

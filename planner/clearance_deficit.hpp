@@ -1,0 +1,35 @@
+// Robots already inside a moving obstacle's clearance (a pedestrian walked up to them, tracking
+// error): a per-robot cut of the predicted radius that recovers over time. LF's feedback loop.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/instance.hpp"
+
+namespace lf::planner {
+
+// One robot's cut of one moving obstacle's radius.
+struct ShrunkObstacle {
+  std::string id;         // the moving obstacle
+  std::string agent;      // the robot inside its clearance
+  double deficit = 0;     // metres cut from the radius at the end of step 0
+  bool may_rest = false;  // cornered: it may hold still in step 0 instead of backing away
+};
+
+// Refusing to plan would leave such a robot on a stale plan, and cutting the radius to today's
+// clearance every replan would let a pedestrian push it in a little each time. So the cut lets
+// the robot keep the distance it has now through step 0 only if it also backs away; it then
+// recovers at recovery_speed (m/s), and the plan must win the clearance back. A robot that cannot
+// back away (no step of length d that `static_motion_valid` accepts and that keeps its distance)
+// may hold still through step 0 instead (every robot may, with `backing` false: for when the
+// others' robots leave no way out). Other robots see the whole radius. Writes the cuts into
+// `instance` (MovingObstacle::deficits, replacing those there) and returns them.
+enum class Backing { where_possible, never };
+std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
+    Instance& instance, double recovery_speed,
+    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid,
+    Backing backing = Backing::where_possible);
+
+}  // namespace lf::planner
