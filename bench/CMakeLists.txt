@@ -34,3 +34,8 @@ target_link_libraries(lf-bench-loop PRIVATE lf_bench_gen lf_bench_support lf_pla
 foreach(bench lf-bench-planner lf-bench-loop)
   target_compile_definitions(${bench} PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The per-robot controller: one estimator-plus-control step per robot.
+add_executable(lf-bench-controller controller_bench.cpp)
+target_link_libraries(lf-bench-controller PRIVATE lf_control lf_bench_support)
+target_compile_definitions(lf-bench-controller PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

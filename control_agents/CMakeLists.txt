@@ -1,3 +1,6 @@
-# Per-robot control: estimation, LQR, flatness map, failsafes (filled in by the control issue).
-add_library(lf_control INTERFACE)
-target_link_libraries(lf_control INTERFACE lf_fleet_messages)
+# Per-robot control: estimation, LQR, flatness map, failsafes. Pure C++/Eigen; the DDS wrapper
+# (lf-agent) links this library.
+file(GLOB lf_control_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(lf_control STATIC ${lf_control_sources})
+target_include_directories(lf_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lf_control PUBLIC lf_fleet_messages Eigen3::Eigen)

@@ -1,0 +1,307 @@
+// lf-bench-controller: the cost of one control-agent step per robot (pose update plus
+// ControlAgent::step) for a fleet of point-mass robots following plans, as median and p99
+// nanoseconds over several repetitions; the target is at most 2 us per robot.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench/bench_env.hpp"
+#include "bench/flag_parser.hpp"
+#include "bench/markdown_table.hpp"
+#include "control_agents/control_agent.hpp"
+#include "control_agents/flatness_map.hpp"
+
+namespace lf::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using fleet::TimeNs;
+
+constexpr double kTargetNs = 2000;
+constexpr double kReplanPeriod = 2.0;  // s between new plans for each robot (not timed)
+constexpr int kWarmupIterations = 100;
+
+struct CommandLine {
+  int robots = 64;
+  int iterations = 3000;  // control steps per repetition
+  int repetitions = 5;
+  double rate_hz = 100;
+  std::string kind = "both";  // multirotor, ground or both
+  std::string out_md;
+  bool help = false;
+};
+
+constexpr const char* kUsage =
+    "usage: lf-bench-controller [--robots N] [--iterations I] [--repetitions R] [--rate HZ]\n"
+    "                           [--kind multirotor|ground|both] [--out-md FILE]\n"
+    "  Times on_pose + step of every robot's ControlAgent, I steps per repetition after a\n"
+    "  warm-up, and prints median and p99 ns per robot and step; exit status 1 on usage errors.\n";
+
+std::string parse_command_line(int argc, char** argv, CommandLine& command) {
+  const auto positive_int = [](int& target, const char* flag) -> FlagHandler {
+    return [&target, flag](const std::string& value) {
+      const auto parsed = parse_positive_int(value);
+      if (parsed) target = *parsed;
+      return parsed ? std::string() : std::string(flag).append(" needs a positive integer");
+    };
+  };
+  const std::map<std::string, FlagHandler> handlers{
+      {"--robots", positive_int(command.robots, "--robots")},
+      {"--iterations", positive_int(command.iterations, "--iterations")},
+      {"--repetitions", positive_int(command.repetitions, "--repetitions")},
+      {"--rate",
+       [&command](const std::string& value) {
+         const auto parsed = parse_positive_double(value);
+         if (parsed) command.rate_hz = *parsed;
+         return parsed && *parsed <= 1000 ? std::string() : std::string("--rate needs (0, 1000]");
+       }},
+      {"--kind",
+       [&command](const std::string& value) {
+         command.kind = value;
+         return value == "multirotor" || value == "ground" || value == "both"
+                    ? std::string()
+                    : std::string("--kind must be multirotor, ground or both");
+       }},
+      {"--out-md", [&command](const std::string& value) { return command.out_md = value, ""; }},
+  };
+  const FlagParse parse = parse_flags(argc, argv, handlers);
+  command.help = parse.help;
+  return parse.error;
+}
+
+// The robot under control: multirotor a = (T/m) R e_z - g e_z, or an ideal ground robot.
+struct PointMass {
+  fleet::RobotKind kind;
+  double mass;
+  Eigen::Vector3d position;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double yaw = 0;
+
+  void apply(const fleet::Command& command, double dt) {
+    if (kind == fleet::RobotKind::ground) {
+      velocity << command.velocity.velocity, 0;
+      yaw += command.velocity.yaw_rate * dt;
+    } else {
+      velocity += control::acceleration_from_attitude(command.attitude, yaw, mass) * dt;
+      yaw += command.attitude.yaw_rate * dt;
+    }
+    position += velocity * dt;
+  }
+};
+
+struct FleetUnderTest {
+  std::vector<std::string> names;
+  std::vector<control::ControlAgent> agents;
+  std::vector<PointMass> robots;
+  std::vector<std::uint64_t> plan_ids;
+};
+
+FleetUnderTest make_fleet(fleet::RobotKind kind, int count, double rate_hz) {
+  control::AgentParameters parameters;
+  parameters.kind = kind;
+  parameters.loop_rate_hz = rate_hz;
+  FleetUnderTest fleet_under_test;
+  for (int i = 0; i < count; ++i) {
+    const std::string name = std::string("r").append(std::to_string(i));
+    fleet_under_test.names.push_back(name);
+    fleet_under_test.agents.emplace_back(name, parameters);
+    const double height = kind == fleet::RobotKind::ground ? 0 : 1;
+    fleet_under_test.robots.push_back(
+        {kind, parameters.mass, Eigen::Vector3d(0.5 * (i % 8), 0.5 * (i / 8), height)});
+    fleet_under_test.plan_ids.push_back(0);
+  }
+  return fleet_under_test;
+}
+
+// A straight plan from where the robot is to a random point within 1 m, 0.2 s per step.
+fleet::PlanMessage random_plan(const std::string& robot, std::uint64_t id, TimeNs t0,
+                               const PointMass& from, std::mt19937& random) {
+  std::uniform_real_distribution<double> offset(-1, 1);
+  Eigen::Vector3d goal = from.position + Eigen::Vector3d(offset(random), offset(random), 0);
+  if (from.kind == fleet::RobotKind::multirotor) goal.z() = 1 + 0.3 * offset(random);
+  fleet::PlanMessage plan{robot, id, t0, 0.2, {}};
+  for (int k = 0; k <= 8; ++k)
+    plan.waypoints.push_back(from.position + (goal - from.position) * k / 8.0);
+  return plan;
+}
+
+fleet::Pose measure(const std::string& robot, const PointMass& plant, TimeNs stamp,
+                    std::mt19937& random) {
+  std::normal_distribution<double> noise(0, 0.001);
+  return {robot, stamp,
+          plant.position + Eigen::Vector3d(noise(random), noise(random), noise(random)),
+          Eigen::Quaterniond(Eigen::AngleAxisd(plant.yaw, Eigen::Vector3d::UnitZ()))};
+}
+
+// Nearest-rank percentile of sorted values.
+double percentile(const std::vector<double>& sorted, double fraction) {
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
+struct Row {
+  std::string kind;
+  std::string repetition;  // "1".."R" or "all"
+  int robots = 0;
+  std::size_t samples = 0;
+  double median_ns = 0;
+  double p99_ns = 0;
+};
+
+Row summarise(const std::string& kind, const std::string& repetition, int robots,
+              std::vector<double> durations_ns) {
+  std::sort(durations_ns.begin(), durations_ns.end());
+  return {kind,
+          repetition,
+          robots,
+          durations_ns.size(),
+          percentile(durations_ns, 0.5),
+          percentile(durations_ns, 0.99)};
+}
+
+// One repetition: iterations lock-step control periods; only on_pose + step are timed.
+std::vector<double> run_repetition(fleet::RobotKind kind, const CommandLine& command,
+                                   unsigned seed) {
+  FleetUnderTest fleet_under_test = make_fleet(kind, command.robots, command.rate_hz);
+  std::mt19937 random(seed);
+  const TimeNs period = fleet::nanoseconds(1 / command.rate_hz);
+  const int replan_every =
+      std::max(1, static_cast<int>(std::lround(kReplanPeriod * command.rate_hz)));
+  std::vector<double> durations_ns;
+  durations_ns.reserve(static_cast<std::size_t>(command.iterations) * command.robots);
+  TimeNs now = 1'000'000'000;
+  for (int iteration = -kWarmupIterations; iteration < command.iterations; ++iteration) {
+    for (std::size_t i = 0; i < fleet_under_test.agents.size(); ++i) {
+      control::ControlAgent& agent = fleet_under_test.agents[i];
+      PointMass& plant = fleet_under_test.robots[i];
+      if ((iteration + kWarmupIterations) % replan_every == static_cast<int>(i) % replan_every)
+        agent.on_plan(random_plan(fleet_under_test.names[i], ++fleet_under_test.plan_ids[i], now,
+                                  plant, random));
+      const fleet::Pose pose = measure(fleet_under_test.names[i], plant, now, random);
+      const Clock::time_point start = Clock::now();
+      agent.on_pose(pose);
+      const fleet::Command output = agent.step(now);
+      const Clock::time_point stop = Clock::now();
+      if (iteration >= 0)
+        durations_ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
+      plant.apply(output, fleet::seconds(period));
+    }
+    now += period;
+  }
+  return durations_ns;
+}
+
+// The cost of the two clock reads alone, to read the table against.
+double clock_overhead_ns() {
+  std::vector<double> durations(100000);
+  for (double& duration : durations) {
+    const Clock::time_point start = Clock::now();
+    const Clock::time_point stop = Clock::now();
+    duration = std::chrono::duration<double, std::nano>(stop - start).count();
+  }
+  std::sort(durations.begin(), durations.end());
+  return percentile(durations, 0.5);
+}
+
+std::vector<fleet::RobotKind> selected_kinds(const std::string& kind) {
+  if (kind == "multirotor") return {fleet::RobotKind::multirotor};
+  if (kind == "ground") return {fleet::RobotKind::ground};
+  return {fleet::RobotKind::multirotor, fleet::RobotKind::ground};
+}
+
+std::string kind_name(fleet::RobotKind kind) {
+  return kind == fleet::RobotKind::ground ? "ground" : "multirotor";
+}
+
+std::string render_table(const std::vector<Row>& rows) {
+  const std::vector<TableColumn<Row>> columns{
+      {"kind", [](const Row& r) { return r.kind; }, true},
+      {"repetition", [](const Row& r) { return r.repetition; }},
+      {"robots", [](const Row& r) { return std::to_string(r.robots); }},
+      {"steps timed", [](const Row& r) { return std::to_string(r.samples); }},
+      {"median ns/robot", [](const Row& r) { return fixed_decimals(r.median_ns, 0); }},
+      {"p99 ns/robot", [](const Row& r) { return fixed_decimals(r.p99_ns, 0); }},
+      {"p99 <= 2 us",
+       [](const Row& r) { return std::string(r.p99_ns <= kTargetNs ? "yes" : "no"); }},
+  };
+  return render_markdown_table(columns, rows);
+}
+
+std::string report(const CommandLine& command, const std::vector<Row>& rows, double overhead_ns,
+                   int argc, char** argv) {
+  std::string text = "# LF controller benchmark\n\n";
+  text.append("Machine: ").append(machine_description());
+  text.append(" | Date (UTC): ").append(utc_timestamp());
+  text.append(" | Commit: ").append(git_commit(LF_BENCH_SOURCE_DIR));
+  text.append(" | Command: `").append(shell_command(argc, argv)).append("`\n\n");
+  text.append(
+          "One step per robot = `ControlAgent::on_pose` (Kalman update) + `ControlAgent::step` ")
+      .append("(prediction, reference, disturbance observer, LQR, flatness map or velocity ")
+      .append("command), single-threaded, ")
+      .append(std::to_string(command.robots))
+      .append(" robots in lock step at ")
+      .append(shortest_number(command.rate_hz))
+      .append(" Hz, ")
+      .append(std::to_string(command.iterations))
+      .append(" steps per repetition after ")
+      .append(std::to_string(kWarmupIterations))
+      .append(" warm-up steps; a new plan every ")
+      .append(shortest_number(kReplanPeriod))
+      .append(" s per robot (not timed). Target: at most 2 us per robot.\n\n");
+  text.append(render_table(rows));
+  text.append(
+          "\nPercentiles are nearest-rank over every timed step; \"all\" pools the repetitions. ")
+      .append("Times include two steady_clock reads (median ")
+      .append(fixed_decimals(overhead_ns, 0))
+      .append(" ns together).\n");
+  return text;
+}
+
+}  // namespace
+}  // namespace lf::bench
+
+int main(int argc, char** argv) {
+  using namespace lf::bench;
+  CommandLine command;
+  if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
+    std::cerr << error << "\n" << kUsage;
+    return 1;
+  }
+  if (command.help) {
+    std::cout << kUsage;
+    return 0;
+  }
+  std::vector<Row> rows;
+  for (const lf::fleet::RobotKind kind : selected_kinds(command.kind)) {
+    std::vector<double> pooled;
+    for (int repetition = 1; repetition <= command.repetitions; ++repetition) {
+      const std::vector<double> durations =
+          run_repetition(kind, command, static_cast<unsigned>(repetition));
+      rows.push_back(
+          summarise(kind_name(kind), std::to_string(repetition), command.robots, durations));
+      pooled.insert(pooled.end(), durations.begin(), durations.end());
+      std::cerr << kind_name(kind) << " repetition " << repetition << "/" << command.repetitions
+                << " done\n";
+    }
+    rows.push_back(summarise(kind_name(kind), "all", command.robots, std::move(pooled)));
+  }
+  const std::string text = report(command, rows, clock_overhead_ns(), argc, argv);
+  std::cout << text;
+  if (!command.out_md.empty()) {
+    std::ofstream out(command.out_md);
+    out << text;
+    if (!out) {
+      std::cerr << "cannot write " << command.out_md << "\n";
+      return 1;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,77 @@
+#include "control_agents/agent_parameters.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <numbers>
+#include <utility>
+
+namespace lf::control {
+namespace {
+
+bool positive(double value) {
+  return std::isfinite(value) && value > 0;
+}
+bool non_negative(double value) {
+  return std::isfinite(value) && value >= 0;
+}
+
+using Check = std::pair<bool, const char*>;  // (valid, what it requires)
+
+std::string first_failure(std::initializer_list<Check> checks) {
+  for (const Check& check : checks)
+    if (!check.first) return check.second;
+  return {};
+}
+
+std::string estimator_problem(const EstimatorOptions& e) {
+  return first_failure({
+      {positive(e.position.jerk_density) && positive(e.position.measurement_std) &&
+           positive(e.position.initial_velocity_std) &&
+           positive(e.position.initial_acceleration_std),
+       "estimator.position noise must be positive"},
+      {positive(e.yaw.jerk_density) && positive(e.yaw.measurement_std) &&
+           positive(e.yaw.initial_velocity_std) && positive(e.yaw.initial_acceleration_std),
+       "estimator.yaw noise must be positive"},
+      {non_negative(e.max_measurement_lag), "estimator.max_measurement_lag must be >= 0"},
+      {positive(e.restart_gap), "estimator.restart_gap must be positive"},
+      {non_negative(e.max_extrapolation), "estimator.max_extrapolation must be >= 0"},
+  });
+}
+
+}  // namespace
+
+std::string parameter_problem(const AgentParameters& p) {
+  const FlatnessLimits& f = p.flatness;
+  const GroundLimits& g = p.ground;
+  const DisturbanceOptions& d = p.disturbance;
+  const FailsafeOptions& s = p.failsafe;
+  std::string problem = first_failure({
+      {p.kind == fleet::RobotKind::multirotor || p.kind == fleet::RobotKind::ground,
+       "kind must be multirotor or ground"},
+      {positive(p.mass), "mass must be positive"},
+      {positive(p.loop_rate_hz) && p.loop_rate_hz <= 1000, "loop_rate_hz must be in (0, 1000]"},
+      {std::isfinite(p.feedforward_gain), "feedforward_gain must be finite"},
+      {std::isfinite(p.reference_yaw), "reference_yaw must be finite"},
+      {positive(p.max_acceleration), "max_acceleration must be positive"},
+      {positive(p.max_yaw_rate), "max_yaw_rate must be positive"},
+      {positive(f.max_tilt) && f.max_tilt < std::numbers::pi / 2,
+       "flatness.max_tilt must be in (0, pi/2)"},
+      {std::isfinite(f.max_thrust_to_weight) && f.max_thrust_to_weight > 1,
+       "flatness.max_thrust_to_weight must be above 1"},
+      {non_negative(f.max_downward_acceleration) && f.max_downward_acceleration < fleet::kGravity,
+       "flatness.max_downward_acceleration must be in [0, g)"},
+      {positive(g.max_speed) && positive(g.max_acceleration) && non_negative(g.max_velocity_lead),
+       "ground limits must be positive"},
+      {!d.enabled ||
+           (positive(d.bandwidth) && non_negative(d.max_magnitude) && non_negative(d.ramp_time)),
+       "disturbance options must be positive"},
+      {positive(p.reference.bandwidth) && positive(p.reference.max_substep),
+       "reference.bandwidth and reference.max_substep must be positive"},
+      {positive(s.pose_timeout) && non_negative(s.descent_speed) &&
+           positive(s.descent_acceleration) && non_negative(s.stale_plan_age),
+       "failsafe options must be positive"},
+  });
+  return problem.empty() ? estimator_problem(p.estimator) : problem;
+}
+
+}  // namespace lf::control

@@ -1,0 +1,40 @@
+// Everything that configures one control agent: robot kind and mass, loop rate, LQR weights,
+// limits, and the options of each component. Maths: none; defaults follow the LF paper.
+#pragma once
+
+#include <string>
+
+#include "control_agents/disturbance_observer.hpp"
+#include "control_agents/error_model.hpp"
+#include "control_agents/failsafe.hpp"
+#include "control_agents/flatness_map.hpp"
+#include "control_agents/lqr_regulator.hpp"
+#include "control_agents/reference_trajectory.hpp"
+#include "control_agents/state_estimator.hpp"
+#include "control_agents/velocity_integrator.hpp"
+#include "fleet_api/robot_messages.hpp"
+
+namespace lf::control {
+
+struct AgentParameters {
+  fleet::RobotKind kind = fleet::RobotKind::multirotor;
+  double mass = 1.0;          // kg, multirotor
+  double loop_rate_hz = 100;  // the gain is designed for this step; 50-100 Hz is typical
+  StateWeights q = default_state_weights();
+  InputWeights r = default_input_weights();
+  double feedforward_gain = 1.0;  // k_ff on the reference acceleration
+  double reference_yaw = 0;       // rad; the paper sets yaw to 0
+  double max_acceleration = 6.0;  // m/s^2, norm of the regulator's acceleration
+  double max_yaw_rate = 1.5;      // rad/s
+  FlatnessLimits flatness{};      // multirotor
+  GroundLimits ground{};          // ground robot
+  EstimatorOptions estimator{};
+  DisturbanceOptions disturbance{};  // multirotor only
+  ReferenceOptions reference{};
+  FailsafeOptions failsafe{};
+};
+
+// The first invalid parameter and why, or empty. (Q and R are checked by the LQR design.)
+std::string parameter_problem(const AgentParameters& parameters);
+
+}  // namespace lf::control

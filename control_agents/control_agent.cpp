@@ -1,0 +1,215 @@
+#include "control_agents/control_agent.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include "control_agents/angles.hpp"
+#include "control_agents/plan_path.hpp"
+#include "control_agents/plan_validation.hpp"
+
+namespace lf::control {
+namespace {
+
+const AgentParameters& checked(const AgentParameters& parameters) {
+  if (const std::string problem = parameter_problem(parameters); !problem.empty())
+    throw std::invalid_argument(std::string("control agent parameters: ").append(problem));
+  return parameters;
+}
+
+LqrRegulator designed_regulator(const AgentParameters& parameters) {
+  const LqrDesign design = design_lqr(1 / parameters.loop_rate_hz, parameters.q, parameters.r);
+  if (!design.ok)
+    throw std::invalid_argument(std::string("control agent LQR design: ").append(design.message));
+  return LqrRegulator(design.gain, parameters.feedforward_gain);
+}
+
+Eigen::Vector3d limit_norm(const Eigen::Vector3d& v, double max_norm) {
+  const double norm = v.norm();
+  return norm > max_norm ? Eigen::Vector3d(v * (max_norm / norm)) : v;
+}
+
+bool finite_pose(const fleet::Pose& pose) {
+  return pose.position.allFinite() && pose.orientation.coeffs().allFinite() &&
+         pose.orientation.coeffs().norm() > 1e-6;
+}
+
+}  // namespace
+
+ControlAgent::ControlAgent(std::string robot, const AgentParameters& parameters)
+    : robot_(std::move(robot)),
+      parameters_(checked(parameters)),
+      regulator_(designed_regulator(parameters)),
+      flatness_(parameters.mass, parameters.flatness),
+      integrator_(parameters.ground),
+      estimator_(parameters.estimator),
+      observer_(parameters.disturbance),
+      reference_(parameters.reference),
+      descent_(parameters.failsafe) {}
+
+void ControlAgent::note_time(fleet::TimeNs t) {
+  latest_time_ = latest_time_ ? std::max(*latest_time_, t) : t;
+}
+
+bool ControlAgent::on_pose(const fleet::Pose& pose) {
+  if (pose.robot != robot_ || !finite_pose(pose)) return false;
+  const PoseUse use =
+      estimator_.add_pose(pose.stamp, pose.position, yaw_from_quaternion(pose.orientation));
+  if (use == PoseUse::dropped_too_late) return false;
+  note_time(pose.stamp);
+  return true;
+}
+
+PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
+  const std::optional<std::uint64_t> current =
+      plan_ ? std::optional<std::uint64_t>(plan_->id) : std::nullopt;
+  if (std::string rejection = plan_rejection(plan, robot_, current); !rejection.empty()) {
+    last_plan_rejection_ = rejection;
+    return {false, std::move(rejection)};
+  }
+  const fleet::TimeNs end = plan_end_time(plan);
+  const bool stale = latest_time_ && plan_is_stale(end, *latest_time_, parameters_.failsafe);
+  plan_ = ActivePlan{plan.plan_id, end, stale};
+  if (!stale) {
+    reference_.follow(plan);
+    return {true, {}};
+  }
+  // Chasing the end of a plan the fleet has long moved past could cross others' paths.
+  reference_.hold_here();
+  return {true, std::string("plan ")
+                    .append(std::to_string(plan.plan_id))
+                    .append(" is stale (ended ")
+                    .append(std::to_string(fleet::seconds(*latest_time_ - end)))
+                    .append(" s before it arrived): holding")};
+}
+
+fleet::AgentStatus ControlAgent::status_at(fleet::TimeNs now) const {
+  return select_status(
+      {.pose_fresh = !pose_is_stale(estimator_.newest_stamp(), now, parameters_.failsafe),
+       .has_plan = plan_.has_value(),
+       .plan_stale = plan_ && plan_->stale,
+       .plan_finished = plan_ && now > plan_->end});
+}
+
+double ControlAgent::step_interval(fleet::TimeNs now) const {
+  if (!last_step_) return 1 / parameters_.loop_rate_hz;
+  return std::max(0.0, fleet::seconds(now - *last_step_));
+}
+
+fleet::Command ControlAgent::step(fleet::TimeNs now) {
+  const double dt = step_interval(now);
+  last_step_ = now;
+  note_time(now);
+  fleet::Command command;
+  command.robot = robot_;
+  command.stamp = now;
+  command.kind = parameters_.kind;
+  if (pose_is_stale(estimator_.newest_stamp(), now, parameters_.failsafe)) {
+    failsafe_step(now, dt, command);
+    return command;
+  }
+  const EstimatedState estimate = estimator_.estimate_at(now);
+  const bool resuming = std::exchange(in_failsafe_, false);
+  prepare_reference(now, estimate, resuming);
+  const ReferenceState& reference = reference_.advance(now);
+  update_observer(now, estimate, dt, resuming);
+  const ControlInput u = regulate(estimate, reference);
+  if (parameters_.kind == fleet::RobotKind::multirotor)
+    multirotor_command(now, estimate, u, command);
+  else
+    ground_command(estimate, u, dt, command);
+  tracking_error_ = tracking_error(estimate, reference);
+  return command;
+}
+
+void ControlAgent::failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command) {
+  if (!in_failsafe_) descent_.begin(now, estimator_.estimate_at(now).velocity.z());
+  in_failsafe_ = true;
+  if (parameters_.kind == fleet::RobotKind::ground) {
+    command.velocity.velocity = integrator_.brake(dt);
+    command.velocity.yaw_rate = 0;
+    return;
+  }
+  // Level attitude; only the vertical part of the disturbance estimate still applies.
+  const Eigen::Vector3d vertical_bias(0, 0, observer_.bias(now).z());
+  const FlatnessOutput level = flatness_.attitude_for(
+      Eigen::Vector3d(0, 0, descent_.vertical_acceleration(now)), vertical_bias, 0, 0);
+  command.attitude = level.attitude;
+  last_model_acceleration_ = level.model_acceleration;
+}
+
+void ControlAgent::prepare_reference(fleet::TimeNs now, const EstimatedState& estimate,
+                                     bool resuming) {
+  if (!reference_.started()) {
+    reference_.start(now, estimate.position);
+  } else if (resuming) {
+    // Resume from where the robot is rather than where the reference went without it.
+    reference_.restart(now, {estimate.position, estimate.velocity, Eigen::Vector3d::Zero()});
+  }
+}
+
+void ControlAgent::update_observer(fleet::TimeNs now, const EstimatedState& estimate, double dt,
+                                   bool resuming) {
+  if (parameters_.kind != fleet::RobotKind::multirotor) return;
+  if (!observer_.started()) {
+    observer_.start(now, estimate.velocity);
+  } else if (resuming) {
+    observer_.resynchronise(estimate.velocity);  // the open-loop descent taught it nothing
+  } else {
+    observer_.update(estimate.velocity, last_model_acceleration_, dt);
+  }
+}
+
+ControlInput ControlAgent::regulate(const EstimatedState& estimate,
+                                    const ReferenceState& reference) const {
+  ErrorState error;
+  error << estimate.position - reference.position, estimate.velocity - reference.velocity,
+      wrap_angle(estimate.yaw - parameters_.reference_yaw);
+  Eigen::Vector3d feedforward = reference.acceleration;
+  if (parameters_.kind == fleet::RobotKind::ground) {  // planar: height is not controlled
+    error(2) = error(5) = 0;
+    feedforward.z() = 0;
+  }
+  ControlInput u = regulator_.control(error, feedforward);
+  u.head<3>() = limit_norm(u.head<3>(), parameters_.max_acceleration);
+  u(3) = std::clamp(u(3), -parameters_.max_yaw_rate, parameters_.max_yaw_rate);
+  return u;
+}
+
+void ControlAgent::multirotor_command(fleet::TimeNs now, const EstimatedState& estimate,
+                                      const ControlInput& u, fleet::Command& command) {
+  const FlatnessOutput output =
+      flatness_.attitude_for(u.head<3>(), observer_.bias(now), estimate.yaw, u(3));
+  command.attitude = output.attitude;
+  last_model_acceleration_ = output.model_acceleration;
+}
+
+void ControlAgent::ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,
+                                  fleet::Command& command) {
+  command.velocity.velocity = integrator_.step(u.head<2>(), estimate.velocity.head<2>(), dt);
+  command.velocity.yaw_rate = u(3);
+}
+
+double ControlAgent::tracking_error(const EstimatedState& estimate,
+                                    const ReferenceState& reference) const {
+  const Eigen::Vector3d error = reference.position - estimate.position;
+  return parameters_.kind == fleet::RobotKind::ground ? error.head<2>().norm() : error.norm();
+}
+
+fleet::RobotState ControlAgent::state(fleet::TimeNs now) const {
+  fleet::RobotState state;
+  state.robot = robot_;
+  state.stamp = now;
+  state.kind = parameters_.kind;
+  const EstimatedState estimate = estimator_.estimate_at(now);
+  state.position = estimate.position;
+  state.velocity = estimate.velocity;
+  state.acceleration = estimate.acceleration;
+  state.yaw = estimate.yaw;
+  state.status = status_at(now);
+  state.tracking_error = tracking_error_;
+  state.plan_id = plan_ ? plan_->id : 0;
+  return state;
+}
+
+}  // namespace lf::control

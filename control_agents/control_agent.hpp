@@ -1,0 +1,89 @@
+// One robot's controller: estimator, reference, LQR, flatness map or velocity command, failsafes.
+// Maths: Freyja's LQG loop of the LF paper: u = -K x + k_ff a_ref, mapped to the robot's inputs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "control_agents/agent_parameters.hpp"
+#include "control_agents/disturbance_observer.hpp"
+#include "control_agents/failsafe.hpp"
+#include "control_agents/flatness_map.hpp"
+#include "control_agents/lqr_regulator.hpp"
+#include "control_agents/reference_trajectory.hpp"
+#include "control_agents/state_estimator.hpp"
+#include "control_agents/velocity_integrator.hpp"
+#include "fleet_api/robot_messages.hpp"
+
+namespace lf::control {
+
+struct PlanDecision {
+  bool accepted = false;
+  std::string reason;  // why it was ignored, or a note on an accepted one (e.g. stale: holding)
+};
+
+// Not thread-safe: the wrapper calls on_pose, on_plan and step from one thread (or serialises).
+// Times are the fleet clock; in lock-step simulation `now` is the newest pose stamp.
+class ControlAgent {
+ public:
+  // Throws std::invalid_argument when parameter_problem() or the LQR design reports a problem.
+  ControlAgent(std::string robot, const AgentParameters& parameters);
+
+  // False when ignored: another robot's pose, a non-finite one, or one too far out of order.
+  bool on_pose(const fleet::Pose& pose);
+  // Ignores another robot's plan, one without waypoints, with non-finite numbers, or not newer
+  // than the current one. A stale plan (ended long before it arrived) is taken but held.
+  PlanDecision on_plan(const fleet::PlanMessage& plan);
+  // The command for now; call at the loop rate.
+  fleet::Command step(fleet::TimeNs now);
+  // The estimate at now, the status at now and the tracking error of the last step.
+  fleet::RobotState state(fleet::TimeNs now) const;
+
+  const std::string& robot() const { return robot_; }
+  const AgentParameters& parameters() const { return parameters_; }
+  const GainMatrix& gain() const { return regulator_.gain(); }
+  const ReferenceState& reference() const { return reference_.current(); }
+  const std::string& last_plan_rejection() const { return last_plan_rejection_; }
+  Eigen::Vector3d disturbance_estimate(fleet::TimeNs now) const { return observer_.bias(now); }
+
+ private:
+  struct ActivePlan {
+    std::uint64_t id = 0;
+    fleet::TimeNs end = 0;
+    bool stale = false;
+  };
+
+  fleet::AgentStatus status_at(fleet::TimeNs now) const;
+  double step_interval(fleet::TimeNs now) const;
+  void note_time(fleet::TimeNs t);
+  void failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command);
+  void prepare_reference(fleet::TimeNs now, const EstimatedState& estimate, bool resuming);
+  void update_observer(fleet::TimeNs now, const EstimatedState& estimate, double dt, bool resuming);
+  ControlInput regulate(const EstimatedState& estimate, const ReferenceState& reference) const;
+  void multirotor_command(fleet::TimeNs now, const EstimatedState& estimate, const ControlInput& u,
+                          fleet::Command& command);
+  void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,
+                      fleet::Command& command);
+  double tracking_error(const EstimatedState& estimate, const ReferenceState& reference) const;
+
+  std::string robot_;
+  AgentParameters parameters_;
+  LqrRegulator regulator_;
+  FlatnessMap flatness_;
+  VelocityIntegrator integrator_;
+  PoseEstimator estimator_;
+  DisturbanceObserver observer_;
+  ReferenceTrajectory reference_;
+  DescentProfile descent_;
+
+  std::optional<ActivePlan> plan_;
+  std::string last_plan_rejection_;
+  std::optional<fleet::TimeNs> last_step_;
+  std::optional<fleet::TimeNs> latest_time_;  // newest of step times and pose stamps
+  bool in_failsafe_ = false;
+  Eigen::Vector3d last_model_acceleration_ = Eigen::Vector3d::Zero();
+  double tracking_error_ = 0;
+};
+
+}  // namespace lf::control
