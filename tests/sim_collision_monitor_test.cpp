@@ -1,0 +1,227 @@
+// The ground-truth monitor: point-to-primitive distances, one event per contact onset with the
+// right distances, closest approaches; and the scripted moving obstacles it watches.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim_fleet/collision_monitor.hpp"
+#include "sim_fleet/primitive_distance.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
+
+namespace lf::sim {
+namespace {
+
+using planner::BoxObstacle;
+using planner::CylinderObstacle;
+using planner::SphereObstacle;
+using V3 = Eigen::Vector3d;
+
+constexpr fleet::TimeNs kTick = 1'000'000;
+
+TEST(PrimitiveDistance, Sphere) {
+  const SphereObstacle sphere{{1, 2, 3}, 0.5};
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1, 2, 5), sphere), 1.5);
+  EXPECT_NEAR(signed_distance(V3(2, 3, 4), sphere), std::sqrt(3.0) - 0.5, 1e-15);
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1, 2.2, 3), sphere), -0.3);
+}
+
+TEST(PrimitiveDistance, VerticalCylinder) {
+  const CylinderObstacle cylinder{{1, 1}, 0.5, 0.0, 2.0};
+  EXPECT_DOUBLE_EQ(signed_distance(V3(3, 1, 1), cylinder), 1.5);       // beside
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1.2, 1, 2.7), cylinder), 0.7);   // above the cap
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1, 1, -0.25), cylinder), 0.25);  // below
+  EXPECT_NEAR(signed_distance(V3(1, 4.5, 6), cylinder), 5.0, 1e-12);   // past the rim: 3-4-5
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1.1, 1, 1), cylinder), -0.4);    // inside, nearest side
+  EXPECT_NEAR(signed_distance(V3(1, 1, 1.9), cylinder), -0.1, 1e-12);  // inside, nearest cap
+}
+
+TEST(PrimitiveDistance, AxisAlignedBox) {
+  const BoxObstacle box{{0, 0, 0}, {2, 1, 1}};
+  EXPECT_DOUBLE_EQ(signed_distance(V3(3, 0.5, 0.5), box), 1.0);             // a face
+  EXPECT_NEAR(signed_distance(V3(3, 2, 0.5), box), std::sqrt(2.0), 1e-15);  // an edge
+  EXPECT_NEAR(signed_distance(V3(-1, -2, 3), box), std::sqrt(9.0), 1e-15);  // a corner (1,2,2)
+  EXPECT_DOUBLE_EQ(signed_distance(V3(1.5, 0.5, 0.5), box), -0.5);          // inside
+  EXPECT_NEAR(signed_distance(V3(1.9, 0.5, 0.5), box), -0.1, 1e-12);        // near a face
+}
+
+// Feeds the monitor robot positions along x at 1 mm per tick.
+class Walk {
+ public:
+  explicit Walk(CollisionMonitor& monitor) : monitor_(monitor) {}
+  void to(std::vector<V3>& robots, std::size_t moving_robot, double x_end,
+          const std::vector<MovingShape>& moving = {}) {
+    const double direction = x_end > robots[moving_robot].x() ? 1.0 : -1.0;
+    const int steps =
+        static_cast<int>(std::lround(std::abs(x_end - robots[moving_robot].x()) / 1e-3));
+    const double start = robots[moving_robot].x();
+    for (int i = 1; i <= steps; ++i) {
+      robots[moving_robot].x() = start + direction * 1e-3 * i;
+      monitor_.observe(now_ += kTick, robots, moving);
+    }
+  }
+  fleet::TimeNs now() const { return now_; }
+
+ private:
+  CollisionMonitor& monitor_;
+  fleet::TimeNs now_ = 0;
+};
+
+TEST(CollisionMonitor, RobotPairApproachIsOneEventPerOnset) {
+  CollisionMonitor monitor({{"a", 0.2}, {"b", 0.2}}, {}, {});
+  std::vector<V3> robots{{0, 0, 1}, {1.0, 0, 1}};
+  Walk walk(monitor);
+  walk.to(robots, 1, 0.2);  // centres 0.2 apart, below 2r - 0.1 = 0.3
+  ASSERT_EQ(monitor.events().size(), 1u);
+  const CollisionEvent& first = monitor.events()[0];
+  EXPECT_EQ(first.kind, CollisionKind::robot_robot);
+  EXPECT_EQ(first.robot, "a");
+  EXPECT_EQ(first.other, "b");
+  EXPECT_DOUBLE_EQ(first.threshold, 0.3);
+  EXPECT_LT(first.distance_at_onset, 0.3);
+  EXPECT_GT(first.distance_at_onset, 0.3 - 1.5e-3);
+  EXPECT_NEAR(first.min_distance, 0.2, 1e-9);
+  EXPECT_FALSE(first.end.has_value());
+
+  walk.to(robots, 1, 0.305);  // back above the threshold but inside the release margin
+  EXPECT_EQ(monitor.events().size(), 1u);
+  EXPECT_FALSE(monitor.events()[0].end.has_value());
+  walk.to(robots, 1, 1.0);
+  EXPECT_TRUE(monitor.events()[0].end.has_value());
+  walk.to(robots, 1, 0.25);  // a second contact
+  ASSERT_EQ(monitor.events().size(), 2u);
+  EXPECT_NEAR(monitor.events()[1].min_distance, 0.25, 1e-9);
+
+  const MonitorSummary& summary = monitor.summary();
+  EXPECT_EQ(summary.robot_robot_collisions, 2);
+  EXPECT_EQ(summary.collisions(), 2);
+  EXPECT_NEAR(summary.min_robot_distance, 0.2, 1e-9);
+  EXPECT_NEAR(summary.min_robot_gap, 0.2 - 0.4, 1e-9);
+}
+
+TEST(CollisionMonitor, RobotPairsUseEachRobotsRadius) {
+  CollisionMonitor monitor({{"small", 0.1}, {"large", 0.3}}, {}, {});
+  std::vector<V3> robots{{0, 0, 0}, {0.35, 0, 0}};  // above 0.4 - 0.1
+  monitor.observe(0, robots, {});
+  EXPECT_TRUE(monitor.events().empty());
+  robots[1].x() = 0.29;
+  monitor.observe(kTick, robots, {});
+  ASSERT_EQ(monitor.events().size(), 1u);
+  EXPECT_DOUBLE_EQ(monitor.events()[0].threshold, 0.3);
+  EXPECT_EQ(monitor.events()[0].onset, kTick);
+}
+
+struct ObstacleCase {
+  const char* name;
+  const char* event_name;  // how events name it
+  planner::Obstacle obstacle;
+  double closest;  // centre-to-surface when passing at y = 0 along x
+};
+
+TEST(CollisionMonitor, RobotObstacleContactIsOneEventWithTheClosestDistance) {
+  // The robot (r = 0.2, threshold 0.15) flies along x at y = 0, z = 1 past each obstacle once,
+  // back, and past again: two events per obstacle it touches, none for the one it clears.
+  const std::vector<ObstacleCase> cases{
+      {"cylinder", "obstacles[0] (cylinder)", CylinderObstacle{{2.0, 0.4}, 0.3, 0.0, 2.0}, 0.1},
+      {"box", "obstacles[0] (box)", BoxObstacle{{1.8, -1.0, 1.12}, {2.2, 1.0, 2.0}}, 0.12},
+      {"sphere", "obstacles[0] (sphere)", SphereObstacle{{2.0, -0.5, 1.0}, 0.45}, 0.05},
+      {"clear sphere", "obstacles[0] (sphere)", SphereObstacle{{2.0, 0.0, 1.6}, 0.4}, 0.2}};
+  for (const ObstacleCase& c : cases) {
+    CollisionMonitor monitor({{"cf01", 0.2}}, {c.obstacle}, {});
+    std::vector<V3> robots{{0, 0, 1}};
+    Walk walk(monitor);
+    walk.to(robots, 0, 4.0);
+    const bool touches = c.closest < 0.15;
+    ASSERT_EQ(monitor.events().size(), touches ? 1u : 0u) << c.name;
+    EXPECT_NEAR(monitor.summary().min_obstacle_distance, c.closest, 1e-9) << c.name;
+    EXPECT_NEAR(monitor.summary().min_obstacle_gap, c.closest - 0.2, 1e-9) << c.name;
+    walk.to(robots, 0, 0.0);
+    EXPECT_EQ(monitor.summary().robot_obstacle_collisions, touches ? 2 : 0) << c.name;
+    if (!touches) continue;
+    const CollisionEvent& event = monitor.events()[0];
+    EXPECT_EQ(event.kind, CollisionKind::robot_obstacle) << c.name;
+    EXPECT_EQ(event.robot, "cf01");
+    EXPECT_EQ(event.other, c.event_name);
+    EXPECT_DOUBLE_EQ(event.threshold, 0.15);
+    EXPECT_NEAR(event.min_distance, c.closest, 1e-9) << c.name;
+    EXPECT_LT(event.distance_at_onset, 0.15) << c.name;
+    EXPECT_TRUE(event.end.has_value()) << c.name;
+  }
+}
+
+TEST(CollisionMonitor, MovingObstacleContact) {
+  CollisionMonitor monitor({{"rm01", 0.2}, {"rm02", 0.2}}, {}, {"person"});
+  const std::vector<V3> robots{{2, 0, 0}, {10, 10, 0}};
+  ScriptedObstacleSpec spec;
+  spec.id = "person";
+  spec.radius = 0.25;
+  spec.waypoints = {{0, 0.3, 0}, {4, 0.3, 0}};
+  spec.speed = 1.0;
+  const ScriptedObstacle person(spec);
+  for (int ms = 0; ms <= 4000; ++ms) {
+    const std::vector<MovingShape> shapes{person.shape_at(ms * 1e-3)};
+    monitor.observe(ms * kTick, robots, shapes);
+  }
+  // It walks past rm01 once in these 4 s, 0.3 - 0.25 from its centre at the closest.
+  ASSERT_EQ(monitor.events().size(), 1u);
+  EXPECT_EQ(monitor.events()[0].kind, CollisionKind::robot_moving_obstacle);
+  EXPECT_EQ(monitor.events()[0].other, "person");
+  EXPECT_EQ(monitor.events()[0].robot, "rm01");
+  EXPECT_NEAR(monitor.events()[0].min_distance, 0.05, 1e-9);
+  EXPECT_NEAR(monitor.summary().min_moving_distance, 0.05, 1e-9);
+  EXPECT_EQ(monitor.summary().robot_moving_collisions, 1);
+}
+
+TEST(CollisionMonitor, MismatchedCountsAreRejected) {
+  CollisionMonitor monitor({{"a", 0.2}}, {}, {});
+  const std::vector<V3> two{{0, 0, 0}, {1, 0, 0}};
+  EXPECT_THROW(monitor.observe(0, two, {}), std::invalid_argument);
+}
+
+// --- scripted obstacles -------------------------------------------------------------------------
+
+TEST(ScriptedObstacle, WalksTheLoopAtConstantSpeed) {
+  ScriptedObstacleSpec spec;
+  spec.id = "p";
+  spec.kind = MovingShapeKind::cylinder;
+  spec.waypoints = {{0, 0, 5}, {2, 0, 0}, {2, 2, 0}};  // z ignored for a cylinder
+  spec.speed = 0.5;
+  const ScriptedObstacle walker(spec);
+  const double loop = 4.0 + std::sqrt(8.0);
+  EXPECT_NEAR((walker.centre_at(0.0) - V3(0, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((walker.centre_at(2.0) - V3(1, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((walker.centre_at(6.0) - V3(2, 1, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((walker.velocity_at(6.0) - V3(0, 0.5, 0)).norm(), 0.0, 1e-12);
+  // Back from the last waypoint to the first, then around again.
+  EXPECT_NEAR((walker.centre_at((4.0 + std::sqrt(2.0)) / 0.5) - V3(1, 1, 0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((walker.centre_at(loop / 0.5 + 2.0) - V3(1, 0, 0)).norm(), 0.0, 1e-9);
+
+  const auto shape = std::get<CylinderObstacle>(walker.shape_at(2.0));
+  EXPECT_DOUBLE_EQ(shape.radius, 0.25);
+  EXPECT_DOUBLE_EQ(shape.z_max, 1.8);
+  const planner::MovingObstacle published = walker.as_planner_obstacle(2.0);
+  EXPECT_EQ(published.id, "p");
+  EXPECT_NEAR((published.velocity - V3(0.5, 0, 0)).norm(), 0.0, 1e-12);
+}
+
+TEST(ScriptedObstacle, SpheresKeepTheirHeightAndOneWaypointStands) {
+  ScriptedObstacleSpec spec;
+  spec.id = "ball";
+  spec.kind = MovingShapeKind::sphere;
+  spec.radius = 0.1;
+  spec.waypoints = {{0, 0, 1}, {0, 0, 2}};
+  const ScriptedObstacle ball(spec);
+  EXPECT_NEAR(std::get<SphereObstacle>(ball.shape_at(0.5)).center.z(), 1.5, 1e-12);
+  EXPECT_NEAR(std::get<SphereObstacle>(ball.shape_at(1.5)).center.z(), 1.5, 1e-12);
+
+  spec.waypoints = {{3, 3, 1}};
+  const ScriptedObstacle standing(spec);
+  EXPECT_EQ(standing.centre_at(10.0), V3(3, 3, 1));
+  EXPECT_EQ(standing.velocity_at(10.0), V3::Zero());
+
+  spec.waypoints.clear();
+  EXPECT_THROW(ScriptedObstacle{spec}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lf::sim
