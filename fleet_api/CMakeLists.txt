@@ -2,3 +2,35 @@
 add_library(lf_fleet_messages INTERFACE)
 target_include_directories(lf_fleet_messages INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(lf_fleet_messages INTERFACE Eigen3::Eigen)
+
+# lf_dds: the DDS wire types generated from lf_fleet.idl (C, by idlc) and the lf::dds C++ wrapper.
+find_package(CycloneDDS REQUIRED)
+
+# The root's -Wnon-virtual-dtor is C++ only; GCC warns about it on the generated C sources.
+get_directory_property(lf_dds_compile_options COMPILE_OPTIONS)
+list(TRANSFORM lf_dds_compile_options
+     REPLACE "^-Wnon-virtual-dtor$" "$<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>")
+set_directory_properties(PROPERTIES COMPILE_OPTIONS "${lf_dds_compile_options}")
+
+# Generates fleet_api/lf_fleet.{c,h} under this binary dir: include as "fleet_api/lf_fleet.h".
+idlc_generate(TARGET lf_fleet_idl FILES lf_fleet.idl BASE_DIR ${PROJECT_SOURCE_DIR})
+
+add_library(lf_dds STATIC
+  dds_error.cpp
+  domain_config.cpp
+  domain.cpp
+  endpoints.cpp
+  entity.cpp
+  loaned_samples.cpp
+  matching.cpp
+  participant.cpp
+  qos.cpp
+  topic_qos.cpp
+  wait_set.cpp
+  wire_conversions.cpp
+  wire_plan.cpp
+  wire_validation.cpp)
+target_link_libraries(lf_dds
+  PUBLIC lf_fleet_messages CycloneDDS::ddsc
+  PRIVATE lf_fleet_idl)
+target_include_directories(lf_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
