@@ -40,6 +40,9 @@ struct SuiteConfig {
   // Seeds instances as this suite would (empty: its own name), so two suites can share instances.
   std::string seeds_of{};
   bool anytime = false;  // PlannerOptions::anytime: refine until the limit
+  // PlannerOptions::search_share and monte_carlo_samples (anytime suites).
+  double search_share = planner::PlannerOptions{}.search_share;
+  int monte_carlo_samples = planner::PlannerOptions{}.monte_carlo_samples;
 
   const std::string& seed_name() const { return seeds_of.empty() ? name : seeds_of; }
 };
@@ -50,6 +53,8 @@ struct CommandLine {
   std::optional<std::vector<int>> agent_counts;
   std::optional<int> limit_ms;
   std::optional<int> large_limit_ms;
+  std::optional<double> search_share;
+  std::optional<int> monte_carlo_samples;
   std::string out_md, out_svg, out_anytime_svg, out_json;
   bool help = false;
 };
@@ -58,6 +63,7 @@ constexpr const char* kUsage =
     "usage: lf-bench-planner [--suite arena|small|large|anytime|all] [--instances K]\n"
     "                        [--n N1,N2,...] [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
     "                        [--out-svg FILE] [--out-anytime-svg FILE] [--out-json FILE]\n"
+    "                        [--search-share F] [--mc-samples K]\n"
     "  --instances, --n and --limit-ms override every selected suite; --large-limit-ms overrides\n"
     "  the large suite only (and wins over --limit-ms there). Exit status 2 means a bug\n"
     "  (invalid solution, valid instance rejected, generation failure), 1 a usage or I/O error.\n";
@@ -110,6 +116,15 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   if (flag == "--instances") return set_int(command.instances);
   if (flag == "--limit-ms") return set_int(command.limit_ms);
   if (flag == "--large-limit-ms") return set_int(command.large_limit_ms);
+  if (flag == "--mc-samples") return set_int(command.monte_carlo_samples);
+  if (flag == "--search-share") {
+    char* end = nullptr;
+    const double share = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || *end != '\0' || !(share >= 0 && share <= 1))
+      return "--search-share needs a number from 0 to 1";
+    command.search_share = share;
+    return "";
+  }
   if (flag == "--n") {
     command.agent_counts = parse_positive_int_list(value);
     return command.agent_counts ? "" : "--n needs a comma-separated list of positive integers";
@@ -124,8 +139,9 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
 // Accepts "--flag value" and "--flag=value" (bench/flag_parser).
 std::string parse_command_line(int argc, char** argv, CommandLine& command) {
   std::map<std::string, FlagHandler> handlers;
-  for (const char* flag : {"--suite", "--instances", "--limit-ms", "--large-limit-ms", "--n",
-                           "--out-md", "--out-svg", "--out-anytime-svg", "--out-json"}) {
+  for (const char* flag :
+       {"--suite", "--instances", "--limit-ms", "--large-limit-ms", "--n", "--search-share",
+        "--mc-samples", "--out-md", "--out-svg", "--out-anytime-svg", "--out-json"}) {
     handlers[flag] = [&command, name = std::string(flag)](const std::string& value) {
       return apply_flag(command, name, value);
     };
@@ -143,6 +159,8 @@ std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
     if (command.agent_counts) suite.agent_counts = *command.agent_counts;
     if (command.limit_ms) suite.limit_ms = *command.limit_ms;
     if (suite.name == "large" && command.large_limit_ms) suite.limit_ms = *command.large_limit_ms;
+    if (command.search_share) suite.search_share = *command.search_share;
+    if (command.monte_carlo_samples) suite.monte_carlo_samples = *command.monte_carlo_samples;
     suites.push_back(suite);
   }
   return suites;
@@ -233,6 +251,8 @@ InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
   options.seed = static_cast<std::uint64_t>(index);
   options.time_limit = std::chrono::milliseconds(suite.limit_ms);
   options.anytime = suite.anytime;
+  options.search_share = suite.search_share;
+  options.monte_carlo_samples = suite.monte_carlo_samples;
   record_plan_result(record, instance, planner::plan(instance, options));
   return record;
 }

@@ -29,9 +29,10 @@ ConfigKey make_config_key(const std::vector<Vec3>& config, double cell_size, int
 struct HNode {
   std::vector<Vec3> config;
   const HNode* parent = nullptr;
-  int depth = 0;                         // steps from the root
-  std::vector<double> priorities;        // PIBT's: grows while an agent is away from its goal
-  std::vector<int> order;                // agents by decreasing priority
+  int depth = 0;                   // steps from the root
+  int cost = 0;                    // agent-steps so far, not counting agents resting at their goals
+  std::vector<double> priorities;  // PIBT's: grows while an agent is away from its goal
+  std::vector<int> order;          // agents by decreasing priority
   std::deque<std::int32_t> search_tree;  // low-level nodes (arena indices), breadth first
 };
 

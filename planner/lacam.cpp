@@ -14,10 +14,12 @@ constexpr int kMinPrefixSteps = 10;
 }  // namespace
 
 Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t seed,
-             double duplicate_cell)
+             double duplicate_cell, LacamOptions options)
     : instance_(instance),
       successors_(successors),
       rng_(seed),
+      options_(options),
+      perturbation_rng_(seed ^ 0x5851f42d4c957f2dull),
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
       moving_(instance),
@@ -45,6 +47,7 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   auto node = std::make_unique<HNode>();
   node->parent = parent;
   node->depth = parent ? parent->depth + 1 : 0;
+  node->cost = parent ? parent->cost + step_cost(parent->config, config) : 0;
   node->priorities.resize(agents_);
   for (int i = 0; i < agents_; ++i) {
     if (!parent) {
@@ -102,6 +105,50 @@ void Lacam::consider_for_prefix(const HNode& node) {
   best_prefix_ = &node;
   best_prefix_remaining_ = remaining;
   best_prefix_safe_ = safe;
+}
+
+// An agent resting at its goal costs nothing, as in the sum of costs of the finished paths.
+int Lacam::step_cost(const std::vector<Vec3>& from, const std::vector<Vec3>& to) const {
+  int cost = 0;
+  for (int i = 0; i < agents_; ++i) cost += !(to[i] == from[i] && at_goal(i, from[i]));
+  return cost;
+}
+
+// Straight-line steps of length d to within r_t of each goal: no path arrives sooner.
+int Lacam::cost_lower_bound(const std::vector<Vec3>& config) const {
+  int bound = 0;
+  for (int i = 0; i < agents_; ++i) {
+    const double gap = (config[i] - instance_.agents[i].goal).norm() - instance_.target_radius;
+    if (gap > 0) bound += static_cast<int>(std::ceil(gap / instance_.travel_distance - 1e-9));
+  }
+  return bound;
+}
+
+double Lacam::estimated_cost_to_go(const std::vector<Vec3>& config) {
+  double total = 0;
+  for (int i = 0; i < agents_; ++i) total += successors_.estimate(i, config[i]);
+  return total;
+}
+
+bool Lacam::generate_successor(const HNode& node, const Pibt::CandidateSource& source,
+                               const std::vector<Pibt::Constraint>& constraints,
+                               Clock::time_point deadline, std::vector<Vec3>& next) {
+  bool found =
+      pibt_.generate(node.config, source, node.order, constraints, node.depth, next, deadline);
+  if (options_.monte_carlo_samples <= 1) return found;
+  double best = found ? estimated_cost_to_go(next) : std::numeric_limits<double>::infinity();
+  for (int sample = 1; sample < options_.monte_carlo_samples; ++sample) {
+    if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, sample_, deadline,
+                        &perturbation_rng_))
+      continue;
+    const double estimate = estimated_cost_to_go(sample_);
+    if (estimate < best) {
+      best = estimate;
+      std::swap(next, sample_);
+      found = true;
+    }
+  }
+  return found;
 }
 
 std::vector<std::vector<Vec3>> Lacam::best_prefix() const {
@@ -165,7 +212,10 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
     node.search_tree.pop_front();
     expand_search_tree(node, low);
     low_nodes_.constraints(low, constraints);
-    if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, next, deadline)) {
+    if (!generate_successor(node, source, constraints, deadline, next)) continue;
+    if (options_.cost_bound != std::numeric_limits<int>::max() &&
+        node.cost + step_cost(node.config, next) + cost_lower_bound(next) >= options_.cost_bound) {
+      ++stats_.pruned;
       continue;
     }
     ConfigKey key = make_config_key(next, duplicate_cell_, time_key(node.depth + 1));

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
@@ -23,12 +24,22 @@ using Clock = std::chrono::steady_clock;
 struct LacamStats {
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
+  std::size_t pruned = 0;  // children cut by the cost bound
+};
+
+struct LacamOptions {
+  // Monte-Carlo successor generation: PIBT runs per expansion, the first best-first and the rest
+  // with perturbed candidate orders; the configuration with the least estimated cost to go is kept.
+  int monte_carlo_samples = 1;
+  // Branch and bound: configurations whose cost so far plus a lower bound of the cost to go
+  // reaches this (a known solution's sum of costs) are not searched.
+  int cost_bound = std::numeric_limits<int>::max();
 };
 
 class Lacam {
  public:
   Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t seed,
-        double duplicate_cell);
+        double duplicate_cell, LacamOptions options = {});
 
   // Configurations from the starts to one where every agent is within r_t of its goal, or nothing
   // when the deadline passes first (or the reachable space is exhausted).
@@ -58,6 +69,13 @@ class Lacam {
   }
   void expand_search_tree(HNode& node, std::int32_t low);
   void consider_for_prefix(const HNode& node);
+  int step_cost(const std::vector<Vec3>& from, const std::vector<Vec3>& to) const;
+  int cost_lower_bound(const std::vector<Vec3>& config) const;
+  double estimated_cost_to_go(const std::vector<Vec3>& config);
+  // PIBT from the node, then (Monte-Carlo) more perturbed runs keeping the most promising.
+  bool generate_successor(const HNode& node, const Pibt::CandidateSource& source,
+                          const std::vector<Pibt::Constraint>& constraints,
+                          Clock::time_point deadline, std::vector<Vec3>& next);
   // No moving obstacle reaches the agents while they rest at the node until the horizon.
   bool safe_to_rest(const HNode& node) const;
   bool resting_clear(const HNode& node) const;
@@ -65,6 +83,9 @@ class Lacam {
   const Instance& instance_;
   SuccessorCache& successors_;
   std::mt19937_64 rng_;
+  LacamOptions options_;
+  std::mt19937_64 perturbation_rng_;
+  std::vector<Vec3> sample_;  // scratch for Monte-Carlo samples
   double duplicate_cell_;
   int agents_;
   MovingObstacles moving_;

@@ -85,15 +85,15 @@ bool Pibt::plan_agent(int agent) {
     return false;
   }
   const auto& candidates = (*candidates_)(agent);
+  if (perturbation_ != nullptr) return try_in_order(agent, candidates);
   if (moving_.empty()) {
     for (const Candidate& candidate : candidates) {
       if (try_candidate(agent, candidate.position)) return true;
     }
     return false;
   }
-  // Positions a moving obstacle reaches within the look-ahead go last: an agent that waits for
-  // the obstacle to arrive before stepping aside may find no step left.
-  constexpr int kLookAhead = 5;
+  // Positions a moving obstacle reaches within kLookAhead go last: an agent that waits for the
+  // obstacle to arrive before stepping aside may find no step left.
   std::vector<const Candidate*> later;
   for (const Candidate& candidate : candidates) {
     if (!moving_.rest_clear(agent, candidate.position, step_ + 1, step_ + 1 + kLookAhead)) {
@@ -108,10 +108,36 @@ bool Pibt::plan_agent(int agent) {
   return false;
 }
 
+// Best first, but each candidate swaps places with the next one with probability 1/3: runs differ
+// where the choice matters little (near-ties), and stay close to PIBT's greedy order.
+bool Pibt::try_in_order(int agent, const std::vector<Candidate>& candidates) {
+  std::vector<const Candidate*> order;
+  order.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) order.push_back(&candidate);
+  std::uniform_int_distribution<int> third(0, 2);
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
+    if (third(*perturbation_) == 0) std::swap(order[i], order[i + 1]);
+  }
+  std::vector<const Candidate*> later;
+  for (const Candidate* candidate : order) {
+    if (!moving_.empty() &&
+        !moving_.rest_clear(agent, candidate->position, step_ + 1, step_ + 1 + kLookAhead)) {
+      later.push_back(candidate);
+    } else if (try_candidate(agent, candidate->position)) {
+      return true;
+    }
+  }
+  for (const Candidate* candidate : later) {
+    if (try_candidate(agent, candidate->position)) return true;
+  }
+  return false;
+}
+
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                     const std::vector<int>& order, const std::vector<Constraint>& constraints,
-                    int step, std::vector<Vec3>& to,
-                    std::chrono::steady_clock::time_point deadline) {
+                    int step, std::vector<Vec3>& to, std::chrono::steady_clock::time_point deadline,
+                    std::mt19937_64* perturbation) {
+  perturbation_ = perturbation;
   from_ = &from;
   step_ = step;
   deadline_ = deadline;

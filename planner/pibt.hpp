@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -31,14 +32,16 @@ class Pibt {
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
   // agent-agent collisions, honouring the constraints. Agents are served in `order`.
   // Returns false when the constraints cannot be met.
-  bool generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
-                const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
-                std::vector<Vec3>& to,
-                std::chrono::steady_clock::time_point deadline =
-                    std::chrono::steady_clock::time_point::max());
+  bool generate(
+      const std::vector<Vec3>& from, const CandidateSource& candidates,
+      const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
+      std::vector<Vec3>& to,
+      std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
+      std::mt19937_64* perturbation = nullptr);
 
  private:
   bool plan_agent(int agent);
+  bool try_in_order(int agent, const std::vector<Candidate>& candidates);
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
@@ -47,8 +50,9 @@ class Pibt {
   template <class Visit>
   void for_each_near(int agent, Visit&& visit) const;
 
-  const double min_distance2_;  // (2r)^2, slightly widened against rounding
-  SpatialGrid grid_;            // of the current positions
+  static constexpr int kLookAhead = 5;  // steps a candidate must stay clear of moving obstacles
+  const double min_distance2_;          // (2r)^2, slightly widened against rounding
+  SpatialGrid grid_;                    // of the current positions
   int agents_;
   const MovingObstacles& moving_;
   int step_ = 0;
@@ -62,6 +66,8 @@ class Pibt {
   std::size_t budget_ = 0;
   std::size_t calls_ = 0;
   std::chrono::steady_clock::time_point deadline_;
+  // Monte-Carlo generation: candidates tried in a randomly perturbed order (null: best first).
+  std::mt19937_64* perturbation_ = nullptr;
 };
 
 }  // namespace lf::planner

@@ -147,6 +147,34 @@ void refine_in_parallel(PlanningContext& context, const PlannerOptions& options,
   }
 }
 
+double duplicate_cell_of(const Instance& instance) {
+  return std::min(instance.travel_distance, instance.target_radius) / 2;
+}
+
+// Branch and bound over LaCAM: searches again from the starts with Monte-Carlo successors, each
+// search pruned by the best sum of costs so far, until `until`.
+void improve_by_search(PlanningContext& context, const PlannerOptions& options,
+                       Clock::time_point start, Clock::time_point until, PlanResult& result) {
+  const Instance& instance = context.instance;
+  for (std::uint64_t restart = 1; Clock::now() < until; ++restart) {
+    const int incumbent = sum_of_costs(result.paths);
+    const LacamOptions bounded{.monte_carlo_samples = options.monte_carlo_samples,
+                               .cost_bound = incumbent};
+    Lacam search(instance, *context.successors, options.seed + 7919 * restart,
+                 duplicate_cell_of(instance), bounded);
+    const auto configs = search.solve(until);
+    result.high_level_nodes += search.stats().high_level_nodes;
+    result.low_level_nodes += search.stats().low_level_nodes;
+    ++result.search_restarts;
+    if (!configs) continue;
+    std::vector<Path> paths = to_paths(*configs, instance.agents.size());
+    const int cost = sum_of_costs(paths);
+    if (cost >= incumbent) continue;
+    result.paths = std::move(paths);
+    result.cost_trace.push_back({milliseconds_since(start), cost});
+  }
+}
+
 }  // namespace
 
 void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
@@ -155,6 +183,14 @@ void refine_until_deadline(PlanningContext& context, const PlannerOptions& optio
   result.initial_sum_of_costs = sum_of_costs(result.paths);
   result.cost_trace.push_back({result.time_to_first_ms, result.initial_sum_of_costs});
   if (!options.anytime) return;
+  if (options.max_refine_iterations <= 0 && options.search_share > 0) {
+    const auto now = Clock::now();
+    if (now < deadline) {
+      const auto share = std::chrono::duration_cast<Clock::duration>(
+          (deadline - now) * std::min(1.0, options.search_share));
+      improve_by_search(context, options, start, now + share, result);
+    }
+  }
   if (options.pool != nullptr && options.pool->size() > 0) {
     return refine_in_parallel(context, options, start, deadline, result);
   }
@@ -170,8 +206,7 @@ bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result,
                        Clock::time_point stalled) {
   const Instance& instance = context.instance;
-  const double duplicate_cell = std::min(instance.travel_distance, instance.target_radius) / 2;
-  Lacam search(instance, *context.successors, options.seed, duplicate_cell);
+  Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance));
   if (auto configs = search.solve(deadline, stalled)) {
     result.status = PlanStatus::solved;
     result.paths = to_paths(*configs, instance.agents.size());

@@ -48,6 +48,12 @@ struct PlannerOptions {
   // With anytime: stop refining after this many iterations (0: only the deadline stops it). A
   // fixed count makes anytime runs reproducible for a seed whatever the machine's speed.
   int max_refine_iterations = 0;
+  // With anytime: the share of the refinement time spent searching again (branch and bound over
+  // LaCAM with Monte-Carlo successors, pruned by the best cost so far) before large neighbourhood
+  // search and smoothing take the rest. Not used when max_refine_iterations is set (it would make
+  // runs depend on the machine's speed).
+  double search_share = 0;
+  int monte_carlo_samples = 4;  // PIBT runs per expansion in those searches
   // With anytime: refine on these threads too (created once by the caller, shared by calls; each
   // call uses it one batch at a time). Null: single-threaded and deterministic.
   WorkerPool* pool = nullptr;
@@ -72,6 +78,7 @@ struct PlanResult {
   std::size_t low_level_nodes = 0;
   int initial_sum_of_costs = 0;  // of the first solution
   int refine_iterations = 0;
+  int search_restarts = 0;             // branch-and-bound searches run while refining
   std::vector<CostSample> cost_trace;  // the first solution, then every improvement
 };
 

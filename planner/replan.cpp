@@ -116,7 +116,9 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
 
 ReplanResult replan(const ReplanRequest& request) {
   const auto start = Clock::now();
-  const auto deadline = start + request.options.time_limit;
+  const auto deadline =
+      start + std::max<Clock::duration>(request.options.time_limit - request.teardown_reserve,
+                                        Clock::duration::zero());
   ReplanResult result;
   Instance instance = request.instance;
   auto refuse = [&](std::string message, PlanStatus status = PlanStatus::invalid) {
@@ -170,8 +172,9 @@ ReplanResult replan(const ReplanRequest& request) {
     result = ReplanResult{};
     ReplanRequest fresh = request;
     fresh.previous.clear();
-    fresh.options.time_limit = std::chrono::duration_cast<std::chrono::milliseconds>(
-        std::max<Clock::duration>(deadline - Clock::now(), Clock::duration::zero()));
+    fresh.options.time_limit =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
+            deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
     return replan(fresh);
   }
   if (auto problem = context.prepare_agents(deadline)) {
