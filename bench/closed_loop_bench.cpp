@@ -29,7 +29,8 @@ constexpr const char* kUsage =
     "usage: lf-bench-loop [--n N1,N2,...] [--rate-hz R1,R2,...] [--cycles C] [--pedestrians P]\n"
     "                     [--seed S] [--mode full|no-reuse|no-refine|all] [--out-md FILE]\n"
     "                     [--out-json FILE] [--out-svg FILE] [--record FILE]\n"
-    "                     [--horizon-s T] [--dump-failures DIR] [--dump-max K]\n"
+    "                     [--horizon-s T] [--reuse-threshold M] [--dump-failures DIR]\n"
+    "                     [--dump-max K]\n"
     "  --n and --rate-hz pair up element by element (a single value goes with every one of the\n"
     "  other list): --n 32,64 --rate-hz 20,10 runs 32 robots at 20 Hz and 64 at 10 Hz. Each\n"
     "  (n, rate) runs in every selected mode. --record writes the first run's executed\n"
@@ -55,6 +56,7 @@ struct CommandLine {
   int pedestrians = 2;
   std::uint64_t seed = 1;
   double horizon_s = LoopConfig{}.prediction_horizon_s;
+  double reuse_threshold = LoopConfig{}.reuse_threshold;
   std::vector<LoopMode> modes{LoopMode::full};
   std::string out_md, out_json, out_svg, record, dump_failures;
   int dump_max = 10;
@@ -106,6 +108,11 @@ std::map<std::string, FlagHandler> flag_handlers(CommandLine& command) {
          return set(command.horizon_s, parse_positive_double(v),
                     "--horizon-s needs a positive number of seconds");
        }},
+      {"--reuse-threshold",
+       [&, set](const std::string& v) {
+         return set(command.reuse_threshold, parse_positive_double(v),
+                    "--reuse-threshold needs a positive number of metres");
+       }},
       {"--seed",
        [&, set](const std::string& v) {
          return set(command.seed, parse_uint64(v), "--seed needs a non-negative integer");
@@ -145,6 +152,7 @@ std::vector<LoopConfig> loop_configs(const CommandLine& command,
       config.pedestrians = command.pedestrians;
       config.seed = command.seed;
       config.prediction_horizon_s = command.horizon_s;
+      config.reuse_threshold = command.reuse_threshold;
       config.mode = mode;
       configs.push_back(config);
     }

@@ -1,5 +1,6 @@
 #include "planner/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -96,16 +97,26 @@ PlanningContext::PlanningContext(const Instance& problem, const PlannerOptions& 
       primitives(roadmap, field, problem.travel_distance) {}
 
 std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point deadline) {
-  costs_to_go.clear();
-  costs_to_go.reserve(instance.agents.size());
-  for (const auto& agent : instance.agents) {
+  // A second call (the starts changed, the goals did not) keeps the tables and their cache.
+  const bool same_goals =
+      successors.has_value() && costs_to_go.size() == instance.agents.size() &&
+      std::equal(
+          costs_to_go.begin(), costs_to_go.end(), instance.agents.begin(),
+          [](const CostToGo& table, const AgentTask& agent) { return table.goal() == agent.goal; });
+  if (!same_goals) {
+    successors.reset();
+    costs_to_go.clear();
+    costs_to_go.reserve(instance.agents.size());
+  }
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const AgentTask& agent = instance.agents[i];
     if (Clock::now() >= deadline) return "deadline passed while preparing cost-to-go tables";
-    costs_to_go.emplace_back(roadmap, field, agent.goal);
-    if (!costs_to_go.back().reachable_from(agent.start, field))
+    if (!same_goals) costs_to_go.emplace_back(roadmap, field, agent.goal);
+    if (!costs_to_go[i].reachable_from(agent.start, field))
       return "agent " + agent.id + ": goal " + describe(agent.goal) +
              " cannot be reached from its start through free space";
   }
-  successors.emplace(primitives, costs_to_go);
+  if (!same_goals) successors.emplace(primitives, costs_to_go);
   return std::nullopt;
 }
 

@@ -183,7 +183,14 @@ ReplanResult replan(const ReplanRequest& request) {
   result.plan.preprocess_ms = milliseconds_since(start);
   if (result.reused) {
     result.replanned = agents_to_replan(seed, instance, context.field);
-    if (auto paths = reuse(context, std::move(seed), result.replanned, deadline)) {
+    // Single-agent searches one after another pay off for a few agents; for many, or when they
+    // take long, the full search from the robots' positions is the better use of the time.
+    const std::size_t most = std::max<std::size_t>(4, instance.agents.size() / 4);
+    const auto reuse_deadline = start + (deadline - start) * 2 / 5;
+    std::optional<std::vector<Path>> paths;
+    if (result.replanned.size() <= most)
+      paths = reuse(context, std::move(seed), result.replanned, reuse_deadline);
+    if (paths) {
       result.plan.status = PlanStatus::solved;
       result.plan.paths = std::move(*paths);
       result.plan.time_to_first_ms = milliseconds_since(start);
