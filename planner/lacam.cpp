@@ -10,6 +10,8 @@ namespace {
 
 // A fallback prefix should cover several replanning periods.
 constexpr int kMinPrefixSteps = 10;
+// How far ahead an agent resting where it is must be hit to be served first.
+constexpr int kDangerSteps = 5;
 
 }  // namespace
 
@@ -62,8 +64,17 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   }
   node->order.resize(agents_);
   std::iota(node->order.begin(), node->order.end(), 0);
-  std::stable_sort(node->order.begin(), node->order.end(),
-                   [&](int a, int b) { return node->priorities[a] > node->priorities[b]; });
+  // Agents a moving obstacle will reach if they stay go first, so that the others make room for
+  // their escape (priority inheritance) instead of boxing them in.
+  std::vector<char> endangered(agents_, 0);
+  if (!moving_.empty() && node->depth < moving_.horizon_steps()) {
+    for (int i = 0; i < agents_; ++i)
+      endangered[i] = !moving_.rest_clear(i, config[i], node->depth, node->depth + kDangerSteps);
+  }
+  std::stable_sort(node->order.begin(), node->order.end(), [&](int a, int b) {
+    if (endangered[a] != endangered[b]) return endangered[a] > endangered[b];
+    return node->priorities[a] > node->priorities[b];
+  });
   node->config = std::move(config);
   node->search_tree.push_back(LNodeArena::kRoot);
   nodes_.push_back(std::move(node));
