@@ -34,3 +34,10 @@ target_link_libraries(lf_dds
   PUBLIC lf_fleet_messages CycloneDDS::ddsc
   PRIVATE lf_fleet_idl)
 target_include_directories(lf_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+
+# lf_api_messages: the TCP API's JSON messages (parsing, validation, replies, roles, framing);
+# no sockets, no DDS. See docs/api.md.
+file(GLOB lf_api_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api_*.cpp)
+add_library(lf_api_messages STATIC ${lf_api_sources})
+target_include_directories(lf_api_messages PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lf_api_messages PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)

@@ -1,0 +1,53 @@
+// Parsers of set_planner, pause, resume and emergency_stop.
+#include "fleet_api/api_limits.hpp"
+#include "fleet_api/api_request_parsers.hpp"
+
+namespace lf::api::detail {
+
+SetPlannerRequest parse_set_planner(const json& request) {
+  const ObjectFields fields =
+      request_fields(request, {"rate_hz", "trigger", "goal_mode", "time_limit_ms"});
+  SetPlannerRequest planner;
+  if (const json* rate = fields.optional("rate_hz")) {
+    planner.rate_hz = number_in_range(*rate, "rate_hz", kMinPlannerRateHz, kMaxPlannerRateHz);
+  }
+  if (const json* trigger = fields.optional("trigger")) {
+    planner.trigger = enum_value<PlannerTrigger>(*trigger, "trigger", parse_planner_trigger,
+                                                 planner_trigger_names());
+  }
+  if (const json* mode = fields.optional("goal_mode")) {
+    planner.goal_mode =
+        enum_value<GoalMode>(*mode, "goal_mode", parse_goal_mode, goal_mode_names());
+  }
+  if (const json* limit = fields.optional("time_limit_ms")) {
+    planner.time_limit_ms =
+        integer_in_range(*limit, "time_limit_ms", kMinPlannerTimeLimitMs, kMaxPlannerTimeLimitMs);
+  }
+  if (!planner.rate_hz && !planner.trigger && !planner.goal_mode && !planner.time_limit_ms) {
+    fail(
+        "rate_hz",
+        "missing required field (give at least one of rate_hz, trigger, goal_mode, time_limit_ms)");
+  }
+  return planner;
+}
+
+PauseRequest parse_pause(const json& request) {
+  request_fields(request, {});
+  return PauseRequest{};
+}
+
+ResumeRequest parse_resume(const json& request) {
+  request_fields(request, {});
+  return ResumeRequest{};
+}
+
+EmergencyStopRequest parse_emergency_stop(const json& request) {
+  const ObjectFields fields = request_fields(request, {"mode"});
+  EmergencyStopRequest stop;
+  if (const json* mode = fields.optional("mode")) {
+    stop.mode = enum_value<StopMode>(*mode, "mode", parse_stop_mode, stop_mode_names());
+  }
+  return stop;
+}
+
+}  // namespace lf::api::detail

@@ -1,0 +1,61 @@
+#include "server/dds_bridge.hpp"
+
+#include <chrono>
+#include <iostream>
+
+namespace lf::server {
+
+namespace {
+
+TimeMs unix_ms_now() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+DdsBridge::DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
+                     std::function<void(const fleet::RobotState&)> on_state)
+    : fleet_(fleet),
+      on_state_(std::move(on_state)),
+      participant_(domain),
+      plans_(participant_),
+      states_(participant_),
+      listener_([this](std::stop_token stop) { listen(stop); }) {}
+
+DdsBridge::~DdsBridge() {
+  listener_.request_stop();
+  if (listener_.joinable()) listener_.join();
+}
+
+void DdsBridge::dispatch(const FleetPlan& plan) {
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    fleet::PlanMessage message;
+    message.robot = plan.robots[i];
+    message.plan_id = plan.plan_id;
+    message.t0 = plan.t0_ms * 1'000'000;
+    message.dt = plan.dt;
+    message.waypoints.assign(plan.paths[i].begin(), plan.paths[i].end());
+    try {
+      plans_.write(message);
+    } catch (const std::exception& error) {
+      std::cerr << "lf-server: plan for robot " << message.robot << " not sent: " << error.what()
+                << "\n";
+    }
+  }
+}
+
+void DdsBridge::listen(std::stop_token stop) {
+  while (!stop.stop_requested()) {
+    if (!states_.wait_for_data(std::chrono::milliseconds(100))) continue;
+    for (const fleet::RobotState& state : states_.take()) {
+      fleet_.on_robot_state(state, unix_ms_now());
+      if (on_state_) on_state_(state);
+    }
+    for (const std::string& rejected : states_.take_rejections())
+      std::cerr << "lf-server: robot state rejected: " << rejected << "\n";
+  }
+}
+
+}  // namespace lf::server

@@ -1,0 +1,39 @@
+// The server's side of the DDS loop: plans out to the control agents (one PlanMessage per robot),
+// robot states in from them into the fleet model. One participant for both.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <thread>
+
+#include "fleet_api/fleet_dds.hpp"
+#include "server/fleet_model.hpp"
+#include "server/planning_loop.hpp"
+
+namespace lf::server {
+
+class DdsBridge {
+ public:
+  // `on_state` runs on the bridge's thread after the model took each state (for telemetry and
+  // subscribers); it must not block.
+  DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
+            std::function<void(const fleet::RobotState&)> on_state);
+  ~DdsBridge();
+  DdsBridge(const DdsBridge&) = delete;
+  DdsBridge& operator=(const DdsBridge&) = delete;
+
+  // Writes each robot's path with the plan's id and t0 (unix ms on the wire as ns).
+  void dispatch(const FleetPlan& plan);
+
+ private:
+  void listen(std::stop_token stop);
+
+  FleetModel& fleet_;
+  std::function<void(const fleet::RobotState&)> on_state_;
+  dds::Participant participant_;
+  dds::PlanWriter plans_;
+  dds::Reader<fleet::RobotState> states_;
+  std::jthread listener_;
+};
+
+}  // namespace lf::server

@@ -1,0 +1,307 @@
+#include "server/fleet_model.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace lf::server {
+
+const char* to_string(GoalState state) {
+  switch (state) {
+    case GoalState::queued:
+      return "queued";
+    case GoalState::active:
+      return "active";
+    case GoalState::reached:
+      return "reached";
+    case GoalState::cancelled:
+      return "cancelled";
+    case GoalState::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+FleetModel::FleetModel(std::vector<RobotRecord> robots, FleetModelOptions options)
+    : options_(options), robots_(std::move(robots)) {}
+
+RobotRecord* FleetModel::find_robot(const std::string& id) {
+  const auto found = std::find_if(robots_.begin(), robots_.end(),
+                                  [&](const RobotRecord& robot) { return robot.id == id; });
+  return found == robots_.end() ? nullptr : &*found;
+}
+
+bool FleetModel::knows(const std::string& robot) const {
+  std::lock_guard lock(mutex_);
+  return std::any_of(robots_.begin(), robots_.end(),
+                     [&](const RobotRecord& record) { return record.id == robot; });
+}
+
+std::vector<std::string> FleetModel::robot_ids() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> ids;
+  for (const auto& robot : robots_) ids.push_back(robot.id);
+  return ids;
+}
+
+bool FleetModel::on_robot_state(const fleet::RobotState& state, TimeMs now) {
+  std::lock_guard lock(mutex_);
+  RobotRecord* robot = find_robot(state.robot);
+  if (robot == nullptr) return false;
+  const bool appeared = !robot->state.has_value() || robot->lost;
+  robot->state = state;
+  robot->last_heard_ms = now;
+  robot->lost = false;
+  if (appeared) ++version_;
+  return appeared;
+}
+
+std::vector<std::string> FleetModel::mark_lost(TimeMs now) {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> lost;
+  for (auto& robot : robots_) {
+    if (!robot.state || robot.lost || now - robot.last_heard_ms <= options_.lost_after_ms) continue;
+    robot.lost = true;
+    lost.push_back(robot.id);
+    ++version_;
+  }
+  return lost;
+}
+
+void FleetModel::transition(Goal& goal, GoalState to, TimeMs now, const std::string& reason) {
+  const GoalState from = goal.state;
+  goal.state = to;
+  goal.updated_ms = now;
+  goal.reason = reason;
+  transitions_.push_back({goal, from});
+  ++version_;
+}
+
+void FleetModel::activate(Goal goal, TimeMs now) {
+  if (auto previous = active_.find(goal.robot); previous != active_.end()) {
+    transition(previous->second, GoalState::cancelled, now,
+               "superseded by goal " + std::to_string(goal.id));
+  }
+  transition(goal, GoalState::active, now);
+  within_since_.erase(goal.robot);
+  active_[goal.robot] = std::move(goal);
+}
+
+std::vector<Goal> FleetModel::set_goals(const std::vector<GoalRequest>& requests, TimeMs now) {
+  std::lock_guard lock(mutex_);
+  std::vector<Goal> created;
+  for (const auto& request : requests) {
+    Goal goal;
+    goal.id = next_goal_id_++;
+    goal.robot = request.robot;
+    goal.position = request.position;
+    goal.created_ms = goal.updated_ms = now;
+    transitions_.push_back({goal, GoalState::queued});
+    if (options_.goal_mode == GoalMode::synchronous) {
+      if (auto replaced = queued_.find(goal.robot); replaced != queued_.end())
+        transition(replaced->second, GoalState::cancelled, now,
+                   "superseded by goal " + std::to_string(goal.id));
+      queued_[goal.robot] = goal;
+    } else {
+      activate(goal, now);
+    }
+    created.push_back(goal);
+  }
+  if (options_.goal_mode == GoalMode::synchronous) release_queued_if_all_reached(now);
+  ++version_;
+  return created;
+}
+
+std::vector<Goal> FleetModel::cancel_goals_of(const std::vector<std::string>& robots, TimeMs now,
+                                              const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  std::vector<Goal> cancelled;
+  for (const auto& robot : robots) {
+    for (auto* goals : {&active_, &queued_}) {
+      auto found = goals->find(robot);
+      if (found == goals->end()) continue;
+      transition(found->second, GoalState::cancelled, now, reason);
+      cancelled.push_back(found->second);
+      goals->erase(found);
+    }
+  }
+  return cancelled;
+}
+
+std::vector<Goal> FleetModel::cancel_goal_ids(const std::vector<std::int64_t>& ids, TimeMs now,
+                                              const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  std::vector<Goal> cancelled;
+  for (auto* goals : {&active_, &queued_}) {
+    for (auto it = goals->begin(); it != goals->end();) {
+      if (std::find(ids.begin(), ids.end(), it->second.id) == ids.end()) {
+        ++it;
+        continue;
+      }
+      transition(it->second, GoalState::cancelled, now, reason);
+      cancelled.push_back(it->second);
+      it = goals->erase(it);
+    }
+  }
+  return cancelled;
+}
+
+std::optional<Goal> FleetModel::fail_goal(const std::string& robot, TimeMs now,
+                                          const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  auto found = active_.find(robot);
+  if (found == active_.end()) return std::nullopt;
+  transition(found->second, GoalState::failed, now, reason);
+  Goal failed = found->second;
+  active_.erase(found);
+  return failed;
+}
+
+void FleetModel::update_goals(TimeMs now) {
+  std::lock_guard lock(mutex_);
+  for (auto it = active_.begin(); it != active_.end();) {
+    const RobotRecord* robot = find_robot(it->first);
+    const bool inside =
+        robot && robot->state && !robot->lost &&
+        (robot->state->position - it->second.position).norm() <= options_.target_radius;
+    if (!inside) {
+      within_since_.erase(it->first);
+      ++it;
+      continue;
+    }
+    const TimeMs since = within_since_.try_emplace(it->first, now).first->second;
+    if (now - since < options_.settle_ms) {
+      ++it;
+      continue;
+    }
+    transition(it->second, GoalState::reached, now);
+    within_since_.erase(it->first);
+    it = active_.erase(it);
+  }
+  if (options_.goal_mode == GoalMode::synchronous) release_queued_if_all_reached(now);
+}
+
+void FleetModel::release_queued_if_all_reached(TimeMs now) {
+  if (!active_.empty() || queued_.empty()) return;
+  auto batch = std::move(queued_);
+  queued_.clear();
+  for (auto& [robot, goal] : batch) activate(std::move(goal), now);
+}
+
+std::vector<GoalTransition> FleetModel::take_transitions() {
+  std::lock_guard lock(mutex_);
+  return std::exchange(transitions_, {});
+}
+
+void FleetModel::upsert_obstacles(const std::vector<ReportedObstacle>& obstacles, TimeMs now) {
+  std::lock_guard lock(mutex_);
+  for (ReportedObstacle obstacle : obstacles) {
+    obstacle.updated_ms = now;
+    obstacles_[obstacle.id] = std::move(obstacle);
+  }
+  ++version_;
+}
+
+std::vector<std::string> FleetModel::remove_obstacles(const std::vector<std::string>& ids) {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> unknown;
+  for (const auto& id : ids) {
+    if (obstacles_.erase(id) == 0) unknown.push_back(id);
+  }
+  ++version_;
+  return unknown;
+}
+
+std::vector<std::string> FleetModel::expire_obstacles(TimeMs now) {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> expired;
+  for (auto it = obstacles_.begin(); it != obstacles_.end();) {
+    if (it->second.expires_ms && *it->second.expires_ms <= now) {
+      expired.push_back(it->first);
+      it = obstacles_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  if (!expired.empty()) ++version_;
+  return expired;
+}
+
+void FleetModel::set_goal_mode(GoalMode mode) {
+  std::lock_guard lock(mutex_);
+  options_.goal_mode = mode;
+  ++version_;
+}
+
+GoalMode FleetModel::goal_mode() const {
+  std::lock_guard lock(mutex_);
+  return options_.goal_mode;
+}
+
+void FleetModel::restore(const std::vector<Goal>& goals,
+                         const std::vector<ReportedObstacle>& obstacles, std::int64_t next_id) {
+  std::lock_guard lock(mutex_);
+  for (const Goal& goal : goals) {
+    if (find_robot(goal.robot) == nullptr) continue;
+    (goal.state == GoalState::queued ? queued_ : active_)[goal.robot] = goal;
+  }
+  for (const auto& obstacle : obstacles) obstacles_[obstacle.id] = obstacle;
+  next_goal_id_ = std::max(next_goal_id_, next_id);
+  ++version_;
+}
+
+void FleetModel::note_plan_dispatched(const std::vector<std::string>& robots, TimeMs now) {
+  std::lock_guard lock(mutex_);
+  for (const auto& id : robots) {
+    if (RobotRecord* robot = find_robot(id)) robot->plan_dispatched_ms = now;
+  }
+}
+
+PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
+  std::lock_guard lock(mutex_);
+  PlanningSnapshot snapshot;
+  snapshot.taken_ms = now;
+  for (const auto& robot : robots_) {
+    if (!robot.state) continue;
+    if (robot.lost) {
+      snapshot.lost_robots.push_back(robot.state->position);
+      continue;
+    }
+    PlanningSnapshot::Robot planned{robot.id, robot.state->position, robot.state->position, {}};
+    if (auto goal = active_.find(robot.id); goal != active_.end()) {
+      planned.goal = goal->second.position;
+      planned.goal_id = goal->second.id;
+    }
+    snapshot.robots.push_back(std::move(planned));
+  }
+  for (const auto& [id, obstacle] : obstacles_) {
+    if (!obstacle.expires_ms || *obstacle.expires_ms > now) snapshot.obstacles.push_back(obstacle);
+  }
+  return snapshot;
+}
+
+std::vector<RobotRecord> FleetModel::robots() const {
+  std::lock_guard lock(mutex_);
+  return robots_;
+}
+
+std::vector<Goal> FleetModel::goals() const {
+  std::lock_guard lock(mutex_);
+  std::vector<Goal> goals;
+  for (const auto& [robot, goal] : active_) goals.push_back(goal);
+  for (const auto& [robot, goal] : queued_) goals.push_back(goal);
+  return goals;
+}
+
+std::vector<ReportedObstacle> FleetModel::obstacles() const {
+  std::lock_guard lock(mutex_);
+  std::vector<ReportedObstacle> obstacles;
+  for (const auto& [id, obstacle] : obstacles_) obstacles.push_back(obstacle);
+  return obstacles;
+}
+
+std::uint64_t FleetModel::version() const {
+  std::lock_guard lock(mutex_);
+  return version_;
+}
+
+}  // namespace lf::server

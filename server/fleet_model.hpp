@@ -1,0 +1,153 @@
+// What the server knows of its fleet: robots (from their agents' states), goals with their
+// lifecycle, and reported obstacles with their lifetimes. Thread-safe; no I/O of its own.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fleet_api/robot_messages.hpp"
+#include "planner/instance.hpp"
+
+namespace lf::server {
+
+using TimeMs = std::int64_t;  // unix milliseconds, as everywhere in the API
+using planner::Vec3;
+
+enum class GoalState { queued, active, reached, cancelled, failed };
+const char* to_string(GoalState state);
+
+struct Goal {
+  std::int64_t id = 0;
+  std::string robot;
+  Vec3 position = Vec3::Zero();
+  GoalState state = GoalState::queued;
+  TimeMs created_ms = 0;
+  TimeMs updated_ms = 0;
+  std::string reason;  // why it was cancelled or failed
+};
+
+// A goal that changed state, for history and subscribers.
+struct GoalTransition {
+  Goal goal;  // after the change
+  GoalState from = GoalState::queued;
+};
+
+struct ReportedObstacle {
+  std::string id;
+  planner::Obstacle shape;           // sphere, cylinder or box
+  Vec3 velocity = Vec3::Zero();      // moving when non-zero (spheres and cylinders only)
+  std::optional<TimeMs> expires_ms;  // time to live, if given
+  TimeMs updated_ms = 0;
+  bool moving() const { return velocity.squaredNorm() > 0; }
+};
+
+struct RobotRecord {
+  std::string id;
+  fleet::RobotKind kind = fleet::RobotKind::multirotor;
+  std::optional<fleet::RobotState> state;  // the newest from its agent, none before it appears
+  TimeMs last_heard_ms = 0;
+  bool lost = false;
+  TimeMs plan_dispatched_ms = 0;
+};
+
+enum class GoalMode { asynchronous, synchronous };
+
+// What the planning loop plans from: robots that have appeared, their goals (their position when
+// they have none) and the obstacles now.
+struct PlanningSnapshot {
+  struct Robot {
+    std::string id;
+    Vec3 position;
+    Vec3 goal;
+    std::optional<std::int64_t> goal_id;  // the active goal, if any
+  };
+  std::vector<Robot> robots;                // in configuration order, live ones only
+  std::vector<Vec3> lost_robots;            // last positions of lost robots: static obstacles
+  std::vector<ReportedObstacle> obstacles;  // live ones
+  TimeMs taken_ms = 0;
+};
+
+struct FleetModelOptions {
+  TimeMs lost_after_ms = 1000;  // a robot whose agent is silent this long is lost
+  TimeMs settle_ms = 300;       // a goal is reached after this long within the target radius
+  double target_radius = 0.1;
+  GoalMode goal_mode = GoalMode::asynchronous;
+};
+
+class FleetModel {
+ public:
+  FleetModel(std::vector<RobotRecord> robots, FleetModelOptions options);
+
+  bool knows(const std::string& robot) const;
+  std::vector<std::string> robot_ids() const;
+
+  // A robot's agent reported; true when the robot (re)appeared with it.
+  bool on_robot_state(const fleet::RobotState& state, TimeMs now);
+  // Robots silent past lost_after_ms, now marked lost (each once).
+  std::vector<std::string> mark_lost(TimeMs now);
+
+  struct GoalRequest {
+    std::string robot;
+    Vec3 position;
+  };
+  // New goals; robots not named keep theirs. Asynchronous: each becomes active at once and
+  // replaces the robot's previous goal (cancelled, "superseded"). Synchronous: queued until every
+  // active goal is reached, then all start together. Unknown robots must be rejected before.
+  std::vector<Goal> set_goals(const std::vector<GoalRequest>& requests, TimeMs now);
+  // Cancels the robots' active and queued goals; returns the cancelled goals.
+  std::vector<Goal> cancel_goals_of(const std::vector<std::string>& robots, TimeMs now,
+                                    const std::string& reason);
+  std::vector<Goal> cancel_goal_ids(const std::vector<std::int64_t>& ids, TimeMs now,
+                                    const std::string& reason);
+  // The planner found the robot's goal unreachable.
+  std::optional<Goal> fail_goal(const std::string& robot, TimeMs now, const std::string& reason);
+  // Goals whose robot has stayed within target_radius for settle_ms; synchronous mode then
+  // releases the queued batch when none is left active.
+  void update_goals(TimeMs now);
+  // Transitions since the last call, oldest first.
+  std::vector<GoalTransition> take_transitions();
+
+  void upsert_obstacles(const std::vector<ReportedObstacle>& obstacles, TimeMs now);
+  // Ids that were not known are returned (the rest are removed).
+  std::vector<std::string> remove_obstacles(const std::vector<std::string>& ids);
+  // Obstacles past their time to live, removed now.
+  std::vector<std::string> expire_obstacles(TimeMs now);
+
+  void set_goal_mode(GoalMode mode);
+  GoalMode goal_mode() const;
+  // Restores goals and obstacles read back after a restart; goal ids continue after `next_id`.
+  void restore(const std::vector<Goal>& goals, const std::vector<ReportedObstacle>& obstacles,
+               std::int64_t next_id);
+  void note_plan_dispatched(const std::vector<std::string>& robots, TimeMs now);
+
+  PlanningSnapshot snapshot(TimeMs now) const;
+  std::vector<RobotRecord> robots() const;
+  std::vector<Goal> goals() const;  // active and queued
+  std::vector<ReportedObstacle> obstacles() const;
+  // Bumped by every change the planner should react to (goals, obstacles, robots appearing).
+  std::uint64_t version() const;
+
+ private:
+  RobotRecord* find_robot(const std::string& id);
+  void transition(Goal& goal, GoalState to, TimeMs now, const std::string& reason = {});
+  void activate(Goal goal, TimeMs now);
+  void release_queued_if_all_reached(TimeMs now);
+
+  mutable std::mutex mutex_;
+  FleetModelOptions options_;
+  std::vector<RobotRecord> robots_;             // configuration order
+  std::map<std::string, Goal> active_;          // by robot
+  std::map<std::string, Goal> queued_;          // by robot (synchronous mode)
+  std::map<std::string, TimeMs> within_since_;  // by robot: inside the target radius since
+  std::map<std::string, ReportedObstacle> obstacles_;
+  std::vector<GoalTransition> transitions_;
+  std::int64_t next_goal_id_ = 1;
+  std::uint64_t version_ = 0;
+};
+
+}  // namespace lf::server

@@ -1,0 +1,173 @@
+#include "server/fleet_server.hpp"
+
+#include <iostream>
+
+#include "server/record_conversions.hpp"
+#include "server/request_handler.hpp"
+
+namespace lf::server {
+
+namespace {
+
+std::vector<RobotRecord> robots_of(const planner::Instance& fleet) {
+  std::vector<RobotRecord> robots;
+  const auto kind =
+      fleet.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
+  for (const auto& agent : fleet.agents) {
+    RobotRecord robot;
+    robot.id = agent.id;
+    robot.kind = kind;
+    robots.push_back(std::move(robot));
+  }
+  return robots;
+}
+
+FleetModelOptions model_options(const ServerOptions& options) {
+  FleetModelOptions model = options.model;
+  model.target_radius = options.fleet.target_radius;
+  return model;
+}
+
+}  // namespace
+
+FleetServer::FleetServer(ServerOptions options)
+    : options_(std::move(options)),
+      access_(options_.access ? *options_.access : api::AccessControl::open_access()),
+      fleet_(robots_of(options_.fleet), model_options(options_)),
+      store_(storage::MissionStoreOptions{.path = options_.database,
+                                          .telemetry_period = options_.telemetry_period}) {
+  restore();
+  listener_ = std::make_unique<ApiListener>(
+      io_, options_.listen_address, options_.port,
+      [this](const api::ParsedRequest& request, ClientConnection& connection) {
+        return handle_request(*this, request, connection);
+      });
+  loop_ = std::make_unique<PlanningLoop>(
+      options_.fleet, fleet_, [this](const FleetPlan& plan) { on_plan(plan); }, options_.planner);
+  if (auto last = store_.restore(storage::unix_ms_now()).last_plan_id)
+    loop_->continue_plan_ids_after(*last);
+  dds_ = std::make_unique<DdsBridge>(
+      dds::DomainConfig{.domain_id = static_cast<dds_domainid_t>(options_.dds_domain)}, fleet_,
+      [this](const fleet::RobotState& state) { on_robot_state(state); });
+  store_.save_event({0, storage::unix_ms_now(), storage::EventKind::server_started, "", "",
+                     "lf-server listening on " + options_.listen_address + ":" +
+                         std::to_string(listener_->port()),
+                     nullptr});
+}
+
+FleetServer::~FleetServer() {
+  stop();
+  loop_->stop();
+  dds_.reset();
+  store_.flush();
+}
+
+void FleetServer::restore() {
+  const storage::RestoredState restored = store_.restore(storage::unix_ms_now());
+  std::vector<Goal> goals;
+  std::int64_t next_id = 1;
+  for (const auto& record : restored.pending_goals) {
+    if (auto goal = from_record(record)) {
+      next_id = std::max(next_id, goal->id + 1);
+      goals.push_back(*goal);
+    }
+  }
+  storage::HistoryFilter newest;
+  newest.limit = 1;
+  newest.newest_first = true;
+  for (const auto& record : store_.goals(newest).items) {
+    if (auto goal = from_record(record)) next_id = std::max(next_id, goal->id + 1);
+  }
+  std::vector<ReportedObstacle> obstacles;
+  for (const auto& record : restored.live_obstacles) obstacles.push_back(from_record(record));
+  fleet_.restore(goals, obstacles, next_id);
+  if (!goals.empty() || !obstacles.empty())
+    std::cerr << "lf-server: restored " << goals.size() << " pending goals and " << obstacles.size()
+              << " obstacles from " << options_.database << "\n";
+}
+
+void FleetServer::run() {
+  loop_->start();
+  housekeeper_ = std::jthread([this](std::stop_token stop) { housekeeping(stop); });
+  auto guard = boost::asio::make_work_guard(io_);
+  io_.run();
+}
+
+void FleetServer::stop() {
+  if (housekeeper_.joinable()) {
+    housekeeper_.request_stop();
+    housekeeper_.join();
+  }
+  if (listener_) listener_->stop();
+  io_.stop();
+}
+
+void FleetServer::on_plan(const FleetPlan& plan) {
+  if (dds_) dds_->dispatch(plan);
+  if (!store_.save_plan(to_record(plan, storage::unix_ms_now())))
+    std::cerr << "lf-server: mission store queue full: plan " << plan.plan_id << " not recorded\n";
+  listener_->broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
+  pump_goal_transitions();
+}
+
+void FleetServer::on_robot_state(const fleet::RobotState& state) {
+  store_.save_telemetry(storage::TelemetryRecord::from_state(state));
+  listener_->broadcast(api::Stream::robot_states, state.robot, robot_state_json(state));
+}
+
+void FleetServer::pump_goal_transitions() {
+  for (const GoalTransition& transition : fleet_.take_transitions()) {
+    store_.save_goal(to_record(transition.goal));
+    nlohmann::ordered_json data = goal_json(transition.goal);
+    data["from"] = to_string(transition.from);
+    listener_->broadcast(api::Stream::goal_events, transition.goal.robot, data);
+  }
+}
+
+void FleetServer::server_event(const std::string& kind, const std::string& message,
+                               const std::string& robot) {
+  const auto now = storage::unix_ms_now();
+  const storage::EventKind stored = kind == "robot_lost"    ? storage::EventKind::robot_lost
+                                    : kind == "robot_found" ? storage::EventKind::robot_found
+                                                            : storage::EventKind::failure;
+  if (kind == "robot_lost" || kind == "robot_found" || kind == "failure")
+    store_.save_event({0, now, stored, robot, "", message, nullptr});
+  listener_->broadcast(api::Stream::server_events, std::nullopt,
+                       {{"time_ms", now}, {"kind", kind}, {"robot", robot}, {"message", message}});
+}
+
+void FleetServer::obstacle_event(const std::string& change, const ReportedObstacle* obstacle,
+                                 const std::string& id) {
+  const auto now = storage::unix_ms_now();
+  if (obstacle != nullptr) {
+    store_.save_obstacle(to_record(*obstacle));
+    store_.save_event(
+        {0, now, storage::EventKind::obstacle_changed, "", id, "obstacle " + change, nullptr});
+  } else {
+    store_.remove_obstacle({id, now});
+    store_.save_event(
+        {0, now, storage::EventKind::obstacle_removed, "", id, "obstacle " + change, nullptr});
+  }
+  nlohmann::ordered_json data = {{"time_ms", now}, {"change", change}, {"id", id}};
+  data["obstacle"] = obstacle ? obstacle_json(*obstacle) : nlohmann::ordered_json();
+  listener_->broadcast(api::Stream::obstacle_changes, std::nullopt, data);
+}
+
+// Lost robots and expired obstacles are noticed here as well as by the planning loop, so that
+// they are reported even while the planner is paused.
+void FleetServer::housekeeping(std::stop_token stop) {
+  while (!stop.stop_requested()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const auto now = storage::unix_ms_now();
+    for (const auto& robot : fleet_.mark_lost(now))
+      server_event("robot_lost",
+                   "no state for " + std::to_string(options_.model.lost_after_ms) +
+                       " ms: it is an obstacle where it was last seen",
+                   robot);
+    for (const auto& id : fleet_.expire_obstacles(now)) obstacle_event("expired", nullptr, id);
+    fleet_.update_goals(now);
+    pump_goal_transitions();
+  }
+}
+
+}  // namespace lf::server

@@ -1,0 +1,78 @@
+// lf-server's parts wired together: fleet model, mission store, replanning loop, DDS bridge and
+// the TCP API, with the event pump that records history and feeds the subscribers' streams.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "fleet_api/api_access.hpp"
+#include "planner/instance.hpp"
+#include "server/api_listener.hpp"
+#include "server/asio.hpp"
+#include "server/dds_bridge.hpp"
+#include "server/fleet_model.hpp"
+#include "server/planning_loop.hpp"
+#include "storage/mission_store.hpp"
+
+namespace lf::server {
+
+struct ServerOptions {
+  planner::Instance fleet;  // workspace, static obstacles, map, r, r_t, d; agents are the robots
+  std::string listen_address = "127.0.0.1";
+  unsigned short port = 7700;
+  int dds_domain = 0;
+  std::filesystem::path database = "lf-missions.db";
+  LoopSettings planner;
+  FleetModelOptions model;
+  std::chrono::milliseconds telemetry_period{500};
+  std::optional<api::AccessControl> access;  // none: open access (loopback setups)
+};
+
+class FleetServer {
+ public:
+  explicit FleetServer(ServerOptions options);
+  ~FleetServer();
+  FleetServer(const FleetServer&) = delete;
+  FleetServer& operator=(const FleetServer&) = delete;
+
+  unsigned short port() const { return listener_->port(); }
+  // Runs until stop() (from any thread, e.g. a signal watcher).
+  void run();
+  void stop();
+
+  // For the request handler.
+  FleetModel& fleet() { return fleet_; }
+  PlanningLoop& loop() { return *loop_; }
+  storage::MissionStore& store() { return store_; }
+  const ServerOptions& options() const { return options_; }
+  const api::AccessControl& access() const { return access_; }
+  bool emergency_stopped() const { return emergency_stopped_; }
+  void set_emergency_stopped(bool stopped) { emergency_stopped_ = stopped; }
+  void server_event(const std::string& kind, const std::string& message,
+                    const std::string& robot = {});
+  void obstacle_event(const std::string& change, const ReportedObstacle* obstacle,
+                      const std::string& id);
+  void pump_goal_transitions();
+
+ private:
+  void on_plan(const FleetPlan& plan);
+  void on_robot_state(const fleet::RobotState& state);
+  void restore();
+  void housekeeping(std::stop_token stop);
+
+  ServerOptions options_;
+  api::AccessControl access_;
+  FleetModel fleet_;
+  storage::MissionStore store_;
+  boost::asio::io_context io_;
+  std::unique_ptr<ApiListener> listener_;
+  std::unique_ptr<DdsBridge> dds_;
+  std::unique_ptr<PlanningLoop> loop_;
+  std::atomic<bool> emergency_stopped_{false};
+  std::jthread housekeeper_;
+};
+
+}  // namespace lf::server

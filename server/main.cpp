@@ -1,0 +1,142 @@
+// lf-server: the fleet server. Reads the fleet (an instance file: workspace, obstacles, map and
+// the robots as agents), then plans, dispatches over DDS and serves the TCP/JSON API until SIGINT.
+#include <signal.h>
+
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "planner/io/instance_json.hpp"
+#include "server/fleet_server.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
+    "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
+    "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
+    "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
+    "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
+    "  --domain   DDS domain id of the fleet, default 0\n"
+    "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
+    "access\n";
+
+struct Arguments {
+  std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode;
+  int domain = 0;
+  double rate_hz = 10;
+};
+
+std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") return "";
+    if (i + 1 >= argc) return flag + ": needs a value";
+    const std::string value = argv[++i];
+    if (flag == "--fleet") {
+      args.fleet = value;
+    } else if (flag == "--listen") {
+      args.listen = value;
+    } else if (flag == "--db") {
+      args.db = value;
+    } else if (flag == "--tokens") {
+      args.tokens = value;
+    } else if (flag == "--goal-mode") {
+      if (value != "asynchronous" && value != "synchronous")
+        return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
+      args.goal_mode = value;
+    } else if (flag == "--domain") {
+      const auto [end, error] =
+          std::from_chars(value.data(), value.data() + value.size(), args.domain);
+      if (error != std::errc() || end != value.data() + value.size() || args.domain < 0 ||
+          args.domain > 232)
+        return "--domain: expected an integer from 0 to 232, got '" + value + "'";
+    } else if (flag == "--rate-hz") {
+      char* end = nullptr;
+      args.rate_hz = std::strtod(value.c_str(), &end);
+      if (*end != '\0' || !(args.rate_hz >= 0.1 && args.rate_hz <= 100))
+        return "--rate-hz: expected a number from 0.1 to 100, got '" + value + "'";
+    } else {
+      return "unknown flag '" + flag + "'";
+    }
+  }
+  if (args.fleet.empty()) return "--fleet: required";
+  return std::nullopt;
+}
+
+std::optional<std::pair<std::string, unsigned short>> split_listen(const std::string& listen) {
+  const auto colon = listen.rfind(':');
+  if (colon == std::string::npos) return std::nullopt;
+  unsigned short port = 0;
+  const char* begin = listen.data() + colon + 1;
+  const char* end = listen.data() + listen.size();
+  const auto [at, error] = std::from_chars(begin, end, port);
+  if (error != std::errc() || at != end) return std::nullopt;
+  return std::make_pair(listen.substr(0, colon), port);
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Arguments args;
+  if (const auto problem = parse(argc, argv, args)) {
+    if (problem->empty()) {
+      std::cout << kUsage;
+      return 0;
+    }
+    std::cerr << "lf-server: " << *problem << "\n" << kUsage;
+    return 1;
+  }
+  const auto listen = split_listen(args.listen);
+  if (!listen) {
+    std::cerr << "lf-server: --listen: expected ADDRESS:PORT, got '" << args.listen << "'\n";
+    return 1;
+  }
+  // Signals are taken by a watcher thread with sigwait, not by a handler.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  try {
+    lf::server::ServerOptions options;
+    options.fleet = lf::planner::read_instance_file(args.fleet);
+    options.listen_address = listen->first;
+    options.port = listen->second;
+    options.database = args.db;
+    options.dds_domain = args.domain;
+    options.planner.rate_hz = args.rate_hz;
+    if (args.goal_mode == "synchronous")
+      options.model.goal_mode = lf::server::GoalMode::synchronous;
+    if (!args.tokens.empty())
+      options.access = lf::api::AccessControl(lf::api::parse_token_config(read_file(args.tokens)));
+    lf::server::FleetServer server(std::move(options));
+    std::cerr << "lf-server: " << args.fleet << ", listening on " << listen->first << ":"
+              << server.port() << ", DDS domain " << args.domain << ", history in " << args.db
+              << "\n";
+    std::thread watcher([&] {
+      int signal = 0;
+      sigwait(&signals, &signal);
+      std::cerr << "lf-server: stopping (signal " << signal << ")\n";
+      server.stop();
+    });
+    server.run();
+    pthread_kill(watcher.native_handle(), SIGTERM);  // wakes the watcher if no signal came
+    watcher.join();
+  } catch (const std::exception& error) {
+    std::cerr << "lf-server: " << error.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,296 @@
+#include "server/planning_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "planner/metrics.hpp"
+#include "planner/validator/validator.hpp"
+#include "server/planning_problem.hpp"
+
+namespace lf::server {
+
+namespace {
+
+using planner::Path;
+using planner::PlanStatus;
+
+constexpr std::chrono::seconds kEventKeepAlive{1};  // event-triggered loops still replan this often
+
+// "agent cf03: goal [...] cannot be reached ..." and "agents cf01 and cf03: goals closer ...":
+// the robot whose goal the planner refused (the later one of a pair), if the message names one.
+std::optional<std::string> robot_with_bad_goal(const std::string& message) {
+  if (message.rfind("agent ", 0) == 0) {
+    const auto colon = message.find(": goal ");
+    if (colon != std::string::npos) return message.substr(6, colon - 6);
+  }
+  if (message.rfind("agents ", 0) == 0 && message.find(": goals ") != std::string::npos) {
+    const auto and_at = message.find(" and ");
+    const auto colon = message.find(':');
+    if (and_at != std::string::npos && colon > and_at)
+      return message.substr(and_at + 5, colon - and_at - 5);
+  }
+  return std::nullopt;
+}
+
+Path suffix_from(const Path& path, std::size_t k) {
+  if (k >= path.size()) return {path.back()};
+  return Path(path.begin() + static_cast<std::ptrdiff_t>(k), path.end());
+}
+
+}  // namespace
+
+std::chrono::milliseconds LoopSettings::deadline() const {
+  if (time_limit.count() > 0) return time_limit;
+  return std::chrono::milliseconds(static_cast<long>(std::floor(900.0 / rate_hz)));
+}
+
+PlanningLoop::PlanningLoop(planner::Instance base, FleetModel& fleet, PlanSink sink,
+                           LoopSettings settings)
+    : base_(std::move(base)), fleet_(fleet), sink_(std::move(sink)), settings_(settings) {
+  plan_.dt = base_.step_duration;
+}
+
+PlanningLoop::~PlanningLoop() {
+  stop();
+}
+
+void PlanningLoop::start() {
+  if (thread_.joinable()) return;
+  thread_ = std::jthread([this](std::stop_token stop) { run(stop); });
+}
+
+void PlanningLoop::stop() {
+  if (!thread_.joinable()) return;
+  thread_.request_stop();
+  wake_.notify_all();
+  thread_.join();
+}
+
+void PlanningLoop::notify() {
+  {
+    std::lock_guard lock(mutex_);
+    woken_ = true;
+  }
+  wake_.notify_all();
+}
+
+void PlanningLoop::set_settings(const LoopSettings& settings) {
+  {
+    std::lock_guard lock(mutex_);
+    settings_ = settings;
+    woken_ = true;
+  }
+  wake_.notify_all();
+}
+
+LoopSettings PlanningLoop::settings() const {
+  std::lock_guard lock(mutex_);
+  return settings_;
+}
+
+void PlanningLoop::pause() {
+  std::lock_guard lock(mutex_);
+  paused_ = true;
+}
+
+void PlanningLoop::resume() {
+  {
+    std::lock_guard lock(mutex_);
+    paused_ = false;
+    woken_ = true;
+  }
+  wake_.notify_all();
+}
+
+bool PlanningLoop::paused() const {
+  std::lock_guard lock(mutex_);
+  return paused_;
+}
+
+void PlanningLoop::emergency_stop(bool land) {
+  pause();
+  publish(hold_plan(fleet_.snapshot(now_ms()), land));
+}
+
+LoopStatistics PlanningLoop::statistics() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+void PlanningLoop::continue_plan_ids_after(std::uint64_t last) {
+  std::lock_guard lock(mutex_);
+  next_plan_id_ = std::max(next_plan_id_, last + 1);
+}
+
+FleetPlan PlanningLoop::current_plan() const {
+  std::lock_guard lock(mutex_);
+  return plan_;
+}
+
+TimeMs PlanningLoop::now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch())
+      .count();
+}
+
+void PlanningLoop::run(std::stop_token stop) {
+  auto next = Clock::now();
+  std::unique_lock lock(mutex_);
+  while (!stop.stop_requested()) {
+    wake_.wait_until(lock, stop, next, [&] { return woken_; });
+    if (stop.stop_requested()) break;
+    const bool event = std::exchange(woken_, false);
+    const LoopSettings settings = settings_;
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / settings.rate_hz));
+    const auto now = Clock::now();
+    // Events replan at once but never more often than the rate; periodic ticks keep time.
+    if (event && now < next && settings.trigger == PlanTrigger::periodic) continue;
+    if (paused_) {
+      next = now + period;
+      continue;
+    }
+    lock.unlock();
+    replan_once();
+    lock.lock();
+    next = now + (settings.trigger == PlanTrigger::periodic
+                      ? period
+                      : std::chrono::duration_cast<Clock::duration>(kEventKeepAlive));
+    if (settings.trigger == PlanTrigger::event) next = std::max(next, now + period);
+  }
+}
+
+std::vector<Path> PlanningLoop::previous_remainder(const PlanningSnapshot& snapshot) const {
+  std::lock_guard lock(mutex_);
+  if (plan_.paths.empty() || plan_.robots.size() != snapshot.robots.size()) return {};
+  for (std::size_t i = 0; i < snapshot.robots.size(); ++i)
+    if (plan_.robots[i] != snapshot.robots[i].id) return {};
+  const double elapsed_s = static_cast<double>(snapshot.taken_ms - plan_.t0_ms) / 1000.0;
+  const auto k = static_cast<std::size_t>(std::max(0.0, std::floor(elapsed_s / plan_.dt)));
+  std::vector<Path> remainder;
+  for (const Path& path : plan_.paths) remainder.push_back(suffix_from(path, k));
+  return remainder;
+}
+
+FleetPlan PlanningLoop::hold_plan(const PlanningSnapshot& snapshot, bool land) const {
+  FleetPlan plan;
+  plan.t0_ms = snapshot.taken_ms;
+  plan.dt = base_.step_duration;
+  plan.origin = land ? "land" : "hold";
+  plan.status = PlanStatus::timeout;
+  const double floor_z = base_.workspace.min.z() + base_.agent_radius;
+  for (const auto& robot : snapshot.robots) {
+    plan.robots.push_back(robot.id);
+    Path path{robot.position};
+    while (land && !base_.workspace.planar() && path.back().z() > floor_z + 1e-9) {
+      Vec3 next = path.back();
+      next.z() = std::max(floor_z, next.z() - base_.travel_distance);
+      path.push_back(next);
+    }
+    plan.paths.push_back(std::move(path));
+  }
+  return plan;
+}
+
+// The last plan stays while it is still collision-free against the obstacles now (from where the
+// robots should be on it); otherwise everyone holds.
+FleetPlan PlanningLoop::fallback(const planner::Instance& instance,
+                                 const PlanningSnapshot& snapshot,
+                                 const planner::ReplanResult& result) {
+  std::vector<Path> remainder = previous_remainder(snapshot);
+  FleetPlan plan;
+  if (!remainder.empty()) {
+    planner::Instance kept = instance;
+    kept.moving_obstacles =
+        result.moving_obstacles.empty() ? instance.moving_obstacles : result.moving_obstacles;
+    for (std::size_t i = 0; i < kept.agents.size(); ++i)
+      kept.agents[i].start = remainder[i].front();
+    const auto padded = planner::padded_to_common_length(remainder);
+    if (planner::validate_solution(kept, padded, planner::SolutionScope::prefix).ok()) {
+      plan.paths = padded;
+      plan.origin = "kept";
+      plan.t0_ms = snapshot.taken_ms;
+      plan.dt = base_.step_duration;
+      for (const auto& robot : snapshot.robots) plan.robots.push_back(robot.id);
+    }
+  }
+  if (plan.paths.empty()) plan = hold_plan(snapshot, false);
+  plan.status = result.plan.status;
+  plan.message = result.plan.message;
+  return plan;
+}
+
+FleetPlan PlanningLoop::replan_once() {
+  const auto started = std::chrono::steady_clock::now();
+  const TimeMs now = now_ms();
+  // Lost robots and expired obstacles are the owner's to notice and report (the snapshot leaves
+  // expired obstacles out anyway).
+  fleet_.update_goals(now);
+  const PlanningSnapshot snapshot = fleet_.snapshot(now);
+  if (snapshot.robots.empty()) return {};
+  const LoopSettings settings = this->settings();
+
+  planner::ReplanRequest request;
+  request.instance = planning_problem(base_, snapshot, settings.moving_radius_growth);
+  request.previous = previous_remainder(snapshot);
+  request.options.time_limit = settings.deadline();
+  {
+    std::lock_guard lock(mutex_);
+    request.options.seed = next_plan_id_;
+  }
+  const planner::ReplanResult result = planner::replan(request);
+
+  FleetPlan plan;
+  const PlanStatus status = result.plan.status;
+  if (status == PlanStatus::solved || status == PlanStatus::partial) {
+    plan.paths = result.plan.paths;
+    plan.origin = planner::to_string(status);
+    plan.t0_ms = snapshot.taken_ms;
+    plan.dt = base_.step_duration;
+    plan.status = status;
+    plan.message = result.plan.message;
+    for (const auto& robot : snapshot.robots) plan.robots.push_back(robot.id);
+  } else {
+    if (status == PlanStatus::invalid) {
+      if (auto robot = robot_with_bad_goal(result.plan.message))
+        fleet_.fail_goal(*robot, now, result.plan.message);
+    }
+    plan = fallback(request.instance, snapshot, result);
+  }
+  plan.solve_ms = result.plan.elapsed_ms;
+  plan.reused = result.reused;
+  plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
+  publish(plan);
+  record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                   .count());
+  return plan;
+}
+
+void PlanningLoop::publish(FleetPlan plan) {
+  {
+    std::lock_guard lock(mutex_);
+    plan.plan_id = next_plan_id_++;
+    plan_ = plan;
+  }
+  fleet_.note_plan_dispatched(plan.robots, plan.t0_ms);
+  sink_(plan);
+}
+
+void PlanningLoop::record(const FleetPlan& plan, double elapsed_ms) {
+  std::lock_guard lock(mutex_);
+  ++stats_.replans;
+  if (plan.origin == "solved") ++stats_.solved;
+  if (plan.origin == "partial") ++stats_.partial;
+  if (plan.origin == "kept") ++stats_.kept, ++stats_.failed;
+  if (plan.origin == "hold") ++stats_.held, ++stats_.failed;
+  if (elapsed_ms > 1000.0 / settings_.rate_hz) ++stats_.deadline_misses;
+  stats_.last_solve_ms = plan.solve_ms;
+  stats_.last_status = plan.origin;
+  stats_.last_message = plan.message;
+  const TimeMs now = now_ms();
+  recent_starts_.push_back(now);
+  std::erase_if(recent_starts_, [&](TimeMs t) { return now - t > 2000; });
+  stats_.achieved_rate_hz = recent_starts_.size() / 2.0;
+}
+
+}  // namespace lf::server

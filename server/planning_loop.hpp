@@ -1,0 +1,108 @@
+// The server's replanning loop: at the configured rate (or on events) it plans the whole fleet
+// from the newest states with replan(), keeps or holds on failure, and hands plans to a sink.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "planner/replan.hpp"
+#include "server/fleet_model.hpp"
+
+namespace lf::server {
+
+enum class PlanTrigger { periodic, event };
+
+struct LoopSettings {
+  double rate_hz = 10;
+  PlanTrigger trigger = PlanTrigger::periodic;
+  // 0: the period less a tenth (the loop must also dispatch within the period).
+  std::chrono::milliseconds time_limit{0};
+  double moving_radius_growth = 0.05;  // m/s, for reported moving obstacles
+  std::chrono::milliseconds deadline() const;
+};
+
+// One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
+struct FleetPlan {
+  std::uint64_t plan_id = 0;
+  TimeMs t0_ms = 0;
+  double dt = 0.2;
+  std::vector<std::string> robots;
+  std::vector<planner::Path> paths;
+  // How it came about: "solved", "partial", "kept" (the last plan, still clear), "hold".
+  std::string origin;
+  planner::PlanStatus status = planner::PlanStatus::solved;
+  double solve_ms = 0;
+  int sum_of_costs = 0;
+  bool reused = false;
+  std::string message;  // the planner's, on failure
+};
+
+struct LoopStatistics {
+  std::uint64_t replans = 0, solved = 0, partial = 0, failed = 0, kept = 0, held = 0;
+  std::uint64_t deadline_misses = 0;  // replans that took longer than the period
+  double last_solve_ms = 0;
+  double achieved_rate_hz = 0;  // over the last ~2 s
+  std::string last_status;
+  std::string last_message;
+};
+
+class PlanningLoop {
+ public:
+  using PlanSink = std::function<void(const FleetPlan&)>;
+  using Clock = std::chrono::system_clock;  // the fleet clock: plans carry unix times
+
+  PlanningLoop(planner::Instance base, FleetModel& fleet, PlanSink sink, LoopSettings settings);
+  ~PlanningLoop();
+  PlanningLoop(const PlanningLoop&) = delete;
+  PlanningLoop& operator=(const PlanningLoop&) = delete;
+
+  void start();
+  void stop();
+  void notify();  // something changed: an event-triggered loop replans now
+  void set_settings(const LoopSettings& settings);
+  LoopSettings settings() const;
+  void pause();  // no more replans; robots keep their last plans
+  void resume();
+  // Pauses and commands every robot to hold where it is (or to land, descending straight down).
+  void emergency_stop(bool land);
+  bool paused() const;
+  LoopStatistics statistics() const;
+  // Plan ids continue after a restart from what the mission history last recorded.
+  void continue_plan_ids_after(std::uint64_t last);
+  FleetPlan current_plan() const;
+
+  // One replan now, on the caller's thread (the loop's body; public for tests).
+  FleetPlan replan_once();
+
+ private:
+  void run(std::stop_token stop);
+  FleetPlan fallback(const planner::Instance& instance, const PlanningSnapshot& snapshot,
+                     const planner::ReplanResult& result);
+  std::vector<planner::Path> previous_remainder(const PlanningSnapshot& snapshot) const;
+  FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;
+  void publish(FleetPlan plan);
+  void record(const FleetPlan& plan, double elapsed_ms);
+  static TimeMs now_ms();
+
+  planner::Instance base_;
+  FleetModel& fleet_;
+  PlanSink sink_;
+  mutable std::mutex mutex_;  // settings_, paused_, plan_, stats_
+  std::condition_variable_any wake_;
+  LoopSettings settings_;
+  bool paused_ = false;
+  bool woken_ = false;
+  FleetPlan plan_;
+  std::uint64_t next_plan_id_ = 1;
+  LoopStatistics stats_;
+  std::vector<TimeMs> recent_starts_;
+  std::jthread thread_;
+};
+
+}  // namespace lf::server

@@ -1,0 +1,386 @@
+#include "server/request_handler.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "fleet_api/api_reply.hpp"
+#include "fleet_api/api_roles.hpp"
+#include "server/fleet_server.hpp"
+#include "server/record_conversions.hpp"
+
+namespace lf::server {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+constexpr int kProtocol = 1;
+
+TimeMs now_ms() {
+  return storage::unix_ms_now();
+}
+
+struct Reply {
+  std::variant<ordered_json, api::ApiError> value;
+  static Reply ok(ordered_json result) { return {std::move(result)}; }
+  static Reply error(api::ErrorCode code, std::string message, std::string field = {}) {
+    return {api::ApiError{code, std::move(message), std::nullopt, std::move(field)}};
+  }
+};
+
+// The first robot of the list the fleet does not have, as an unknown_robot error.
+std::optional<Reply> unknown_robot(FleetServer& server, const std::vector<std::string>& robots,
+                                   const std::string& field, const std::string& suffix = {}) {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (server.fleet().knows(robots[i])) continue;
+    const std::string at = field + "[" + std::to_string(i) + "]" + suffix;
+    return Reply::error(api::ErrorCode::unknown_robot,
+                        at + ": no robot \"" + robots[i] + "\" in the fleet", at);
+  }
+  return std::nullopt;
+}
+
+std::string planner_state(FleetServer& server) {
+  if (server.emergency_stopped()) return "emergency_stop";
+  return server.loop().paused() ? "paused" : "running";
+}
+
+ordered_json fleet_summary(FleetServer& server) {
+  const auto robots = server.fleet().robots();
+  const auto goals = server.fleet().goals();
+  const auto active = std::count_if(goals.begin(), goals.end(),
+                                    [](const Goal& g) { return g.state == GoalState::active; });
+  return {
+      {"robots", robots.size()},
+      {"lost", std::count_if(robots.begin(), robots.end(), [](const auto& r) { return r.lost; })},
+      {"active_goals", active},
+      {"queued_goals", static_cast<long>(goals.size()) - active},
+      {"obstacles", server.fleet().obstacles().size()},
+      {"planner", planner_state(server)}};
+}
+
+ordered_json planner_json(FleetServer& server) {
+  const LoopSettings settings = server.loop().settings();
+  const LoopStatistics stats = server.loop().statistics();
+  return {{"state", planner_state(server)},
+          {"rate_hz", settings.rate_hz},
+          {"trigger", settings.trigger == PlanTrigger::periodic ? "periodic" : "event"},
+          {"goal_mode",
+           server.fleet().goal_mode() == GoalMode::synchronous ? "synchronous" : "asynchronous"},
+          {"time_limit_ms", settings.time_limit.count()},
+          {"statistics",
+           {{"replans", stats.replans},
+            {"solved", stats.solved},
+            {"partial", stats.partial},
+            {"failed", stats.failed},
+            {"kept", stats.kept},
+            {"held", stats.held},
+            {"deadline_misses", stats.deadline_misses},
+            {"last_solve_ms", stats.last_solve_ms},
+            {"achieved_rate_hz", stats.achieved_rate_hz},
+            {"last_status", stats.last_status},
+            {"last_message", stats.last_message}}}};
+}
+
+class Handler {
+ public:
+  Handler(FleetServer& server, ClientConnection& connection, const api::ParsedRequest& request,
+          const api::Authorization& authorization)
+      : server_(server), connection_(connection), request_(request), auth_(authorization) {}
+
+  Reply operator()(const api::HelloRequest& hello) {
+    if (hello.protocol != kProtocol)
+      return Reply::error(api::ErrorCode::invalid_argument,
+                          "protocol: unsupported version " + std::to_string(hello.protocol) +
+                              " (this server speaks " + std::to_string(kProtocol) + ")",
+                          "protocol");
+    if (request_.token) connection_.set_session_token(request_.token);
+    return Reply::ok({{"server", "lf-server"},
+                      {"version", "0.1.0"},
+                      {"protocol", kProtocol},
+                      {"role", std::string(api::to_string(auth_.role))},
+                      {"time_ms", now_ms()},
+                      {"fleet", fleet_summary(server_)}});
+  }
+
+  Reply operator()(const api::SetGoalsRequest& request) {
+    std::vector<std::string> robots;
+    for (const auto& entry : request.goals) robots.push_back(entry.robot);
+    if (auto error = unknown_robot(server_, robots, "goals", ".robot")) return *error;
+    if (server_.emergency_stopped())
+      return Reply::error(api::ErrorCode::conflict,
+                          "set_goals: the fleet is in emergency stop; resume first");
+    std::vector<FleetModel::GoalRequest> goals;
+    for (const auto& entry : request.goals) goals.push_back({entry.robot, entry.position});
+    const auto created = server_.fleet().set_goals(goals, now_ms());
+    server_.pump_goal_transitions();
+    server_.loop().notify();
+    ordered_json entries = ordered_json::array();
+    for (const Goal& goal : created) {
+      const auto current = server_.fleet().goals();
+      const auto now = std::find_if(current.begin(), current.end(),
+                                    [&](const Goal& g) { return g.id == goal.id; });
+      entries.push_back({{"robot", goal.robot},
+                         {"goal_id", goal.id},
+                         {"state", to_string(now == current.end() ? goal.state : now->state)}});
+    }
+    return Reply::ok({{"goals", std::move(entries)}});
+  }
+
+  Reply operator()(const api::CancelGoalsRequest& request) {
+    if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
+    const std::string reason =
+        "cancelled by " + (auth_.name.empty() ? std::string("operator") : auth_.name);
+    const auto cancelled = request.robots.empty()
+                               ? server_.fleet().cancel_goal_ids(request.goal_ids, now_ms(), reason)
+                               : server_.fleet().cancel_goals_of(request.robots, now_ms(), reason);
+    if (!request.goal_ids.empty() && cancelled.empty())
+      return Reply::error(api::ErrorCode::not_found, "goal_ids: no pending goal with these ids",
+                          "goal_ids");
+    server_.pump_goal_transitions();
+    server_.loop().notify();
+    ordered_json entries = ordered_json::array();
+    for (const Goal& goal : cancelled)
+      entries.push_back({{"robot", goal.robot}, {"goal_id", goal.id}});
+    return Reply::ok({{"cancelled", std::move(entries)}});
+  }
+
+  Reply operator()(const api::ReportObstaclesRequest& request) {
+    const TimeMs now = now_ms();
+    std::set<std::string> known;
+    for (const auto& obstacle : server_.fleet().obstacles()) known.insert(obstacle.id);
+    std::vector<ReportedObstacle> obstacles;
+    ordered_json entries = ordered_json::array();
+    for (const auto& report : request.obstacles) {
+      obstacles.push_back(from_report(report, now));
+      const auto& obstacle = obstacles.back();
+      entries.push_back({{"id", obstacle.id},
+                         {"created", !known.contains(obstacle.id)},
+                         {"expires_ms", obstacle.expires_ms ? ordered_json(*obstacle.expires_ms)
+                                                            : ordered_json()}});
+    }
+    server_.fleet().upsert_obstacles(obstacles, now);
+    for (const auto& obstacle : obstacles)
+      server_.obstacle_event("upserted", &obstacle, obstacle.id);
+    server_.loop().notify();
+    return Reply::ok({{"obstacles", std::move(entries)}});
+  }
+
+  Reply operator()(const api::RemoveObstaclesRequest& request) {
+    const auto unknown = server_.fleet().remove_obstacles(request.ids);
+    ordered_json removed = ordered_json::array();
+    for (const auto& id : request.ids) {
+      if (std::find(unknown.begin(), unknown.end(), id) != unknown.end()) continue;
+      removed.push_back(id);
+      server_.obstacle_event("removed", nullptr, id);
+    }
+    server_.loop().notify();
+    return Reply::ok({{"removed", std::move(removed)}, {"unknown", unknown}});
+  }
+
+  Reply operator()(const api::GetStateRequest& request) {
+    if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
+    const TimeMs now = now_ms();
+    const auto goals = server_.fleet().goals();
+    ordered_json robots = ordered_json::array();
+    for (const RobotRecord& robot : server_.fleet().robots()) {
+      if (!request.robots.empty() &&
+          std::find(request.robots.begin(), request.robots.end(), robot.id) == request.robots.end())
+        continue;
+      ordered_json entry = {
+          {"robot", robot.id},
+          {"kind", robot.kind == fleet::RobotKind::ground ? "ground" : "multirotor"},
+          {"status", robot.state ? status_name(robot.state->status) : "unseen"},
+          {"lost", robot.lost}};
+      entry["position"] = robot.state ? vector_json(robot.state->position) : ordered_json();
+      entry["velocity"] = robot.state ? vector_json(robot.state->velocity) : ordered_json();
+      entry["yaw"] = robot.state ? ordered_json(robot.state->yaw) : ordered_json();
+      const auto goal = std::find_if(goals.begin(), goals.end(), [&](const Goal& g) {
+        return g.robot == robot.id && g.state == GoalState::active;
+      });
+      entry["goal"] = goal == goals.end() ? ordered_json() : goal_json(*goal);
+      entry["tracking_error"] =
+          robot.state ? ordered_json(robot.state->tracking_error) : ordered_json();
+      entry["plan_id"] = robot.state ? ordered_json(robot.state->plan_id) : ordered_json();
+      entry["plan_age_ms"] = robot.plan_dispatched_ms > 0
+                                 ? ordered_json(now - robot.plan_dispatched_ms)
+                                 : ordered_json();
+      entry["last_seen_ms"] = robot.state ? ordered_json(robot.last_heard_ms) : ordered_json();
+      robots.push_back(std::move(entry));
+    }
+    ordered_json obstacles = ordered_json::array();
+    for (const auto& obstacle : server_.fleet().obstacles())
+      obstacles.push_back(obstacle_json(obstacle));
+    return Reply::ok({{"time_ms", now},
+                      {"robots", std::move(robots)},
+                      {"obstacles", std::move(obstacles)},
+                      {"planner", planner_json(server_)}});
+  }
+
+  Reply operator()(const api::GetPlanRequest& request) {
+    if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
+    return Reply::ok(plan_json(server_.loop().current_plan(), request.robots));
+  }
+
+  Reply operator()(const api::SubscribeRequest& request) {
+    for (std::size_t i = 0; i < request.streams.size(); ++i) {
+      if (auto error = unknown_robot(server_, request.streams[i].robots,
+                                     "streams[" + std::to_string(i) + "].robots"))
+        return *error;
+    }
+    ordered_json streams = ordered_json::array();
+    for (const auto& subscription : request.streams) {
+      connection_.subscribe(subscription);
+      streams.push_back({{"stream", std::string(api::to_string(subscription.stream))}, {"seq", 0}});
+    }
+    return Reply::ok({{"streams", std::move(streams)}});
+  }
+
+  Reply operator()(const api::UnsubscribeRequest& request) {
+    ordered_json streams = ordered_json::array();
+    for (const api::Stream stream : request.streams) {
+      connection_.unsubscribe(stream);
+      streams.push_back(std::string(api::to_string(stream)));
+    }
+    return Reply::ok({{"streams", std::move(streams)}});
+  }
+
+  Reply operator()(const api::GetHistoryRequest& request);
+
+  Reply operator()(const api::SetPlannerRequest& request) {
+    LoopSettings settings = server_.loop().settings();
+    if (request.rate_hz) settings.rate_hz = *request.rate_hz;
+    if (request.trigger)
+      settings.trigger = *request.trigger == api::PlannerTrigger::periodic ? PlanTrigger::periodic
+                                                                           : PlanTrigger::event;
+    if (request.time_limit_ms)
+      settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
+    if (request.goal_mode)
+      server_.fleet().set_goal_mode(*request.goal_mode == api::GoalMode::synchronous
+                                        ? GoalMode::synchronous
+                                        : GoalMode::asynchronous);
+    server_.loop().set_settings(settings);
+    server_.server_event("planner_changed",
+                         "planner settings changed by " +
+                             (auth_.name.empty() ? std::string("operator") : auth_.name));
+    const ordered_json planner = planner_json(server_);
+    return Reply::ok({{"rate_hz", planner["rate_hz"]},
+                      {"trigger", planner["trigger"]},
+                      {"goal_mode", planner["goal_mode"]},
+                      {"time_limit_ms", planner["time_limit_ms"]}});
+  }
+
+  Reply operator()(const api::PauseRequest&) {
+    server_.loop().pause();
+    server_.server_event("paused", "planner paused");
+    return Reply::ok({{"planner", planner_state(server_)}});
+  }
+
+  Reply operator()(const api::ResumeRequest&) {
+    server_.set_emergency_stopped(false);
+    server_.loop().resume();
+    server_.server_event("resumed", "planner resumed");
+    return Reply::ok({{"planner", planner_state(server_)}});
+  }
+
+  Reply operator()(const api::EmergencyStopRequest& request) {
+    const bool land = request.mode == api::StopMode::land;
+    server_.set_emergency_stopped(true);
+    server_.loop().emergency_stop(land);
+    server_.server_event("emergency_stop",
+                         land ? "emergency stop: landing" : "emergency stop: holding");
+    return Reply::ok({{"planner", planner_state(server_)}, {"mode", land ? "land" : "hold"}});
+  }
+
+ private:
+  FleetServer& server_;
+  ClientConnection& connection_;
+  const api::ParsedRequest& request_;
+  const api::Authorization& auth_;
+};
+
+template <class Record, class ToJson>
+ordered_json page_json(const char* kind, const storage::Page<Record>& page, ToJson&& to_json) {
+  ordered_json items = ordered_json::array();
+  for (const auto& item : page.items) items.push_back(to_json(item));
+  return {
+      {"kind", kind},
+      {"items", std::move(items)},
+      {"next_cursor", page.next_cursor.empty() ? ordered_json() : ordered_json(page.next_cursor)}};
+}
+
+Reply Handler::operator()(const api::GetHistoryRequest& request) {
+  if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
+  storage::HistoryFilter filter;
+  if (request.robots.size() == 1) filter.robot = request.robots.front();
+  filter.from_ms = request.from_ms;
+  filter.to_ms = request.to_ms;
+  if (request.limit > 0) filter.limit = static_cast<int>(request.limit);
+  filter.cursor = request.cursor.value_or("");
+  auto& store = server_.store();
+  try {
+    switch (request.kind) {
+      case api::HistoryKind::goals:
+        return Reply::ok(page_json("goals", store.goals(filter), [](const storage::GoalRecord& g) {
+          return ordered_json{{"goal_id", std::stoll(g.goal_id)},
+                              {"robot", g.robot},
+                              {"position", vector_json(g.position)},
+                              {"state", storage::to_string(g.state)},
+                              {"created_ms", g.created_ms},
+                              {"updated_ms", g.updated_ms},
+                              {"reason", g.reason}};
+        }));
+      case api::HistoryKind::plans:
+        return Reply::ok(page_json("plans", store.plans(filter), [](const storage::PlanRecord& p) {
+          return ordered_json{{"plan_id", p.plan_id},
+                              {"time_ms", p.time_ms},
+                              {"status", storage::to_string(p.status)},
+                              {"solve_ms", p.solve_time_ms},
+                              {"cost", p.cost ? ordered_json(*p.cost) : ordered_json()},
+                              {"robots", p.robots},
+                              {"reused", p.reused},
+                              {"message", p.message}};
+        }));
+      case api::HistoryKind::events:
+        return Reply::ok(
+            page_json("events", store.events(filter), [](const storage::EventRecord& e) {
+              return ordered_json{
+                  {"time_ms", e.time_ms}, {"kind", storage::to_string(e.kind)},
+                  {"robot", e.robot},     {"subject", e.subject},
+                  {"message", e.message}, {"detail", ordered_json::parse(e.detail.dump())}};
+            }));
+      case api::HistoryKind::telemetry:
+        return Reply::ok(
+            page_json("telemetry", store.telemetry(filter), [](const storage::TelemetryRecord& t) {
+              return ordered_json{{"robot", t.robot},
+                                  {"time_ms", t.time_ms},
+                                  {"position", vector_json(t.position)},
+                                  {"velocity", vector_json(t.velocity)},
+                                  {"status", storage::status_name(t.status)},
+                                  {"tracking_error", t.tracking_error},
+                                  {"plan_id", t.plan_id}};
+            }));
+    }
+  } catch (const std::invalid_argument& error) {  // a cursor that is not one of ours
+    return Reply::error(api::ErrorCode::not_found, std::string("cursor: ") + error.what(),
+                        "cursor");
+  }
+  return Reply::error(api::ErrorCode::internal, "get_history: unknown kind");
+}
+
+}  // namespace
+
+std::string handle_request(FleetServer& server, const api::ParsedRequest& request,
+                           ClientConnection& connection) {
+  const auto authorized = server.access().authorize(request, connection.session_token());
+  if (const auto* error = std::get_if<api::ApiError>(&authorized)) return api::error_reply(*error);
+  Handler handler(server, connection, request, std::get<api::Authorization>(authorized));
+  Reply reply = std::visit(handler, request.request);
+  if (auto* error = std::get_if<api::ApiError>(&reply.value)) {
+    error->id = request.id;
+    return api::error_reply(*error);
+  }
+  return api::ok_reply(request.id, std::get<ordered_json>(reply.value));
+}
+
+}  // namespace lf::server

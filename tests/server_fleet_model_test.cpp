@@ -1,0 +1,177 @@
+// The server's fleet model and replanning loop without the network: goal lifecycle (asynchronous
+// and synchronous), lost robots, obstacle lifetimes, and plans, holds and kept plans.
+#include <gtest/gtest.h>
+
+#include "planner/validator/validator.hpp"
+#include "server/fleet_model.hpp"
+#include "server/planning_loop.hpp"
+#include "tests/support/instances.hpp"
+
+namespace lf::test {
+namespace {
+
+using server::FleetModel;
+using server::GoalState;
+
+std::vector<server::RobotRecord> robots(int n) {
+  std::vector<server::RobotRecord> records;
+  for (int i = 0; i < n; ++i) {
+    server::RobotRecord record;
+    record.id = agent_name(i);
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+fleet::RobotState state_at(const std::string& robot, Vec3 position) {
+  fleet::RobotState state;
+  state.robot = robot;
+  state.position = position;
+  return state;
+}
+
+TEST(FleetModel, AGoalIsActiveAtOnceAndReachedAfterSettling) {
+  FleetModel fleet(robots(2), {.settle_ms = 300, .target_radius = 0.1});
+  fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 0);
+  const auto goals = fleet.set_goals({{"a00", Vec3(2, 1, 1)}}, 10);
+  ASSERT_EQ(goals.size(), 1u);
+  ASSERT_EQ(fleet.goals().size(), 1u);
+  EXPECT_EQ(fleet.goals()[0].state, GoalState::active);
+  fleet.on_robot_state(state_at("a00", Vec3(1.95, 1, 1)), 100);
+  fleet.update_goals(100);
+  fleet.update_goals(350);  // inside for 250 ms only
+  EXPECT_EQ(fleet.goals().size(), 1u);
+  fleet.update_goals(400);
+  EXPECT_TRUE(fleet.goals().empty());
+  const auto transitions = fleet.take_transitions();
+  ASSERT_FALSE(transitions.empty());
+  EXPECT_EQ(transitions.back().goal.state, GoalState::reached);
+  EXPECT_EQ(transitions.back().goal.id, goals[0].id);
+}
+
+TEST(FleetModel, ANewGoalSupersedesTheOldOneAndCancelling) {
+  FleetModel fleet(robots(1), {});
+  const auto first = fleet.set_goals({{"a00", Vec3(2, 1, 1)}}, 0);
+  const auto second = fleet.set_goals({{"a00", Vec3(3, 1, 1)}}, 5);
+  EXPECT_GT(second[0].id, first[0].id);
+  auto transitions = fleet.take_transitions();
+  const auto superseded = std::find_if(transitions.begin(), transitions.end(), [&](const auto& t) {
+    return t.goal.id == first[0].id && t.goal.state == GoalState::cancelled;
+  });
+  ASSERT_NE(superseded, transitions.end());
+  EXPECT_NE(superseded->goal.reason.find("superseded"), std::string::npos);
+  const auto cancelled = fleet.cancel_goal_ids({second[0].id}, 9, "operator");
+  ASSERT_EQ(cancelled.size(), 1u);
+  EXPECT_TRUE(fleet.goals().empty());
+}
+
+TEST(FleetModel, SynchronousGoalsStartTogetherOnceAllAreReached) {
+  FleetModel fleet(robots(2), {.settle_ms = 0, .goal_mode = server::GoalMode::synchronous});
+  fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 0);
+  fleet.on_robot_state(state_at("a01", Vec3(1, 2, 1)), 0);
+  fleet.set_goals({{"a00", Vec3(1, 1, 1)}, {"a01", Vec3(3, 2, 1)}}, 0);  // first batch: at once
+  EXPECT_EQ(fleet.goals().size(), 2u);
+  fleet.set_goals({{"a00", Vec3(2, 1, 1)}}, 1);  // queued behind the batch
+  fleet.update_goals(2);                         // a00 arrives; a01 has not
+  auto goals = fleet.goals();
+  EXPECT_EQ(std::count_if(goals.begin(), goals.end(),
+                          [](const auto& g) { return g.state == GoalState::queued; }),
+            1);
+  fleet.on_robot_state(state_at("a01", Vec3(3, 2, 1)), 3);
+  fleet.update_goals(4);  // a01 arrives: the queued goal starts
+  goals = fleet.goals();
+  ASSERT_EQ(goals.size(), 1u);
+  EXPECT_EQ(goals[0].state, GoalState::active);
+  EXPECT_EQ(goals[0].robot, "a00");
+}
+
+TEST(FleetModel, SilentRobotsAreLostAndBecomeObstacles) {
+  FleetModel fleet(robots(2), {.lost_after_ms = 1000});
+  fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 0);
+  fleet.on_robot_state(state_at("a01", Vec3(2, 2, 1)), 0);
+  fleet.on_robot_state(state_at("a01", Vec3(2, 2, 1)), 900);
+  EXPECT_EQ(fleet.mark_lost(1500), std::vector<std::string>{"a00"});
+  EXPECT_TRUE(fleet.mark_lost(1600).empty());  // reported once
+  const auto snapshot = fleet.snapshot(1600);
+  ASSERT_EQ(snapshot.robots.size(), 1u);
+  EXPECT_EQ(snapshot.robots[0].id, "a01");
+  ASSERT_EQ(snapshot.lost_robots.size(), 1u);
+  EXPECT_TRUE(fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 1700));  // found again
+}
+
+TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {
+  FleetModel fleet(robots(1), {});
+  server::ReportedObstacle box;
+  box.id = "crate";
+  box.shape = planner::BoxObstacle{Vec3(1, 1, 0), Vec3(2, 2, 1)};
+  box.expires_ms = 500;
+  fleet.upsert_obstacles({box}, 0);
+  EXPECT_EQ(fleet.snapshot(100).obstacles.size(), 1u);
+  EXPECT_TRUE(fleet.snapshot(600).obstacles.empty());
+  EXPECT_EQ(fleet.expire_obstacles(600), std::vector<std::string>{"crate"});
+  EXPECT_EQ(fleet.remove_obstacles({"crate"}), std::vector<std::string>{"crate"});  // unknown now
+}
+
+struct LoopFixture {
+  planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  FleetModel fleet{robots(3), {}};
+  std::vector<server::FleetPlan> sent;
+  server::PlanningLoop loop{base,
+                            fleet,
+                            [this](const server::FleetPlan& plan) { sent.push_back(plan); },
+                            {.rate_hz = 10}};
+};
+
+TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
+  LoopFixture f;
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
+  f.fleet.on_robot_state(state_at("a01", Vec3(1, 2, 1)), now);
+  f.fleet.set_goals({{"a00", Vec3(5, 5, 1)}}, now);
+  const server::FleetPlan plan = f.loop.replan_once();
+  ASSERT_EQ(plan.origin, "solved") << plan.message;
+  ASSERT_EQ(f.sent.size(), 1u);
+  EXPECT_EQ(plan.robots, (std::vector<std::string>{"a00", "a01"}));  // a02 never appeared
+  EXPECT_LE((plan.paths[0].back() - Vec3(5, 5, 1)).norm(), f.base.target_radius);
+  EXPECT_LE((plan.paths[1].back() - Vec3(1, 2, 1)).norm(), f.base.target_radius);  // holds
+  planner::Instance check = f.base;
+  check.agents = {{"a00", Vec3(1, 1, 1), Vec3(5, 5, 1)}, {"a01", Vec3(1, 2, 1), Vec3(1, 2, 1)}};
+  EXPECT_TRUE(planner::validate_solution(check, plan.paths).ok());
+  EXPECT_GT(f.loop.current_plan().plan_id, 0u);
+}
+
+TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
+  LoopFixture f;
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
+  f.fleet.set_goals({{"a00", Vec3(9, 9, 1)}}, now);  // outside the workspace
+  const server::FleetPlan plan = f.loop.replan_once();
+  EXPECT_EQ(plan.origin, "hold");
+  ASSERT_EQ(plan.paths.size(), 1u);
+  EXPECT_EQ(plan.paths[0].front(), Vec3(1, 1, 1));
+  EXPECT_TRUE(f.fleet.goals().empty());
+  const auto transitions = f.fleet.take_transitions();
+  EXPECT_EQ(transitions.back().goal.state, GoalState::failed);
+  EXPECT_NE(transitions.back().goal.reason.find("a00"), std::string::npos);
+  EXPECT_EQ(f.loop.replan_once().origin, "solved");  // without the goal it holds by plan
+}
+
+TEST(PlanningLoop, EmergencyStopHoldsOrLandsAndPauses) {
+  LoopFixture f;
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1.5)), 0);
+  f.loop.emergency_stop(true);
+  EXPECT_TRUE(f.loop.paused());
+  ASSERT_EQ(f.sent.size(), 1u);
+  EXPECT_EQ(f.sent[0].origin, "land");
+  EXPECT_NEAR(f.sent[0].paths[0].back().z(), f.base.agent_radius, 1e-9);
+  for (std::size_t k = 1; k < f.sent[0].paths[0].size(); ++k)
+    EXPECT_LE((f.sent[0].paths[0][k] - f.sent[0].paths[0][k - 1]).norm(),
+              f.base.travel_distance + 1e-9);
+}
+
+}  // namespace
+}  // namespace lf::test
