@@ -49,9 +49,13 @@ void ApiListener::accept() {
 
 void ApiListener::broadcast(api::Stream stream, const std::optional<std::string>& robot,
                             const nlohmann::ordered_json& data) {
+  std::shared_ptr<const nlohmann::ordered_json> shared;  // one copy for every subscriber
   std::lock_guard lock(mutex_);
   for (const auto& weak : connections_) {
-    if (auto connection = weak.lock()) connection->deliver(stream, robot, data);
+    auto connection = weak.lock();
+    if (!connection || !connection->wants(stream)) continue;
+    if (!shared) shared = std::make_shared<const nlohmann::ordered_json>(data);
+    connection->deliver(stream, robot, shared);
   }
 }
 

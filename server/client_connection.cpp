@@ -129,16 +129,19 @@ void ClientConnection::subscribe(const api::StreamSubscription& subscription) {
   Subscription& entry = subscriptions_[subscription.stream];
   entry.options = subscription;
   entry.last_sent.clear();
+  subscribed_.fetch_or(1u << static_cast<int>(subscription.stream));
 }
 
 void ClientConnection::unsubscribe(api::Stream stream) {
   subscriptions_.erase(stream);
+  subscribed_.fetch_and(~(1u << static_cast<int>(stream)));
 }
 
 void ClientConnection::deliver(api::Stream stream, const std::optional<std::string>& robot,
-                               const nlohmann::ordered_json& data) {
-  asio::post(strand_, [self = shared_from_this(), stream, robot, data] {
-    self->queue_event(stream, robot, data);
+                               std::shared_ptr<const nlohmann::ordered_json> data) {
+  if (!wants(stream)) return;
+  asio::post(strand_, [self = shared_from_this(), stream, robot, data = std::move(data)] {
+    self->queue_event(stream, robot, *data);
   });
 }
 

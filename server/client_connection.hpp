@@ -2,6 +2,7 @@
 // subscribed to without ever letting a slow reader stall the server (bounded, coalesced queue).
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <deque>
@@ -38,10 +39,15 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   void start();
   // Thread-safe: queues the event for this client if it subscribed to the stream (and robot).
   void deliver(api::Stream stream, const std::optional<std::string>& robot,
-               const nlohmann::ordered_json& data);
+               std::shared_ptr<const nlohmann::ordered_json> data);
   void close();
 
   // For request handlers (on the connection's thread).
+  // Thread-safe: whether any event of the stream could go to this client (the broadcaster skips
+  // the others without posting anything).
+  bool wants(api::Stream stream) const {
+    return (subscribed_.load(std::memory_order_relaxed) >> static_cast<int>(stream)) & 1u;
+  }
   void subscribe(const api::StreamSubscription& subscription);
   void unsubscribe(api::Stream stream);
   void set_session_token(std::optional<std::string> token) { session_token_ = std::move(token); }
@@ -78,6 +84,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   double tokens_;
   std::chrono::steady_clock::time_point refilled_;
   std::map<api::Stream, Subscription> subscriptions_;
+  std::atomic<unsigned> subscribed_{0};  // bit per stream, mirrors subscriptions_
   std::optional<std::string> session_token_;
   std::string peer_;
 };

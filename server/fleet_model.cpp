@@ -70,7 +70,9 @@ std::vector<std::string> FleetModel::mark_lost(TimeMs now) {
 void FleetModel::transition(Goal& goal, GoalState to, TimeMs now, const std::string& reason) {
   const GoalState from = goal.state;
   goal.state = to;
-  goal.updated_ms = now;
+  // Callers' clocks are read at slightly different moments (the loop's snapshot may predate a
+  // goal set meanwhile): a goal never changes before it was made.
+  goal.updated_ms = std::max(now, goal.created_ms);
   goal.reason = reason;
   transitions_.push_back({goal, from});
   ++version_;

@@ -102,22 +102,37 @@ void FleetServer::stop() {
   io_.stop();
 }
 
+// History must never take the server down: a record the store refuses (its queue full, or a
+// value it rejects) is reported, counted by the store, and the server goes on.
+bool FleetServer::record(const char* what, const std::function<bool()>& save) {
+  try {
+    if (save()) return true;
+    std::cerr << "lf-server: mission store queue full: a " << what << " record was dropped\n";
+  } catch (const std::exception& error) {
+    std::cerr << "lf-server: mission store refused a " << what << " record: " << error.what()
+              << "\n";
+  }
+  return false;
+}
+
 void FleetServer::on_plan(const FleetPlan& plan) {
   if (dds_) dds_->dispatch(plan);
-  if (!store_.save_plan(to_record(plan, storage::unix_ms_now())))
-    std::cerr << "lf-server: mission store queue full: plan " << plan.plan_id << " not recorded\n";
+  record("plan", [&] { return store_.save_plan(to_record(plan, storage::unix_ms_now())); });
   listener_->broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
   pump_goal_transitions();
 }
 
 void FleetServer::on_robot_state(const fleet::RobotState& state) {
-  store_.save_telemetry(storage::TelemetryRecord::from_state(state));
+  record("telemetry", [&] {
+    return store_.save_telemetry(storage::TelemetryRecord::from_state(state)) !=
+           storage::TelemetryOutcome::dropped;
+  });
   listener_->broadcast(api::Stream::robot_states, state.robot, robot_state_json(state));
 }
 
 void FleetServer::pump_goal_transitions() {
   for (const GoalTransition& transition : fleet_.take_transitions()) {
-    store_.save_goal(to_record(transition.goal));
+    record("goal", [&] { return store_.save_goal(to_record(transition.goal)); });
     nlohmann::ordered_json data = goal_json(transition.goal);
     data["from"] = to_string(transition.from);
     listener_->broadcast(api::Stream::goal_events, transition.goal.robot, data);
@@ -131,7 +146,9 @@ void FleetServer::server_event(const std::string& kind, const std::string& messa
                                     : kind == "robot_found" ? storage::EventKind::robot_found
                                                             : storage::EventKind::failure;
   if (kind == "robot_lost" || kind == "robot_found" || kind == "failure")
-    store_.save_event({0, now, stored, robot, "", message, nullptr});
+    record("event", [&] {
+      return store_.save_event({0, now, stored, robot, "", message, nullptr});
+    });
   listener_->broadcast(api::Stream::server_events, std::nullopt,
                        {{"time_ms", now}, {"kind", kind}, {"robot", robot}, {"message", message}});
 }
@@ -140,14 +157,15 @@ void FleetServer::obstacle_event(const std::string& change, const ReportedObstac
                                  const std::string& id) {
   const auto now = storage::unix_ms_now();
   if (obstacle != nullptr) {
-    store_.save_obstacle(to_record(*obstacle));
-    store_.save_event(
-        {0, now, storage::EventKind::obstacle_changed, "", id, "obstacle " + change, nullptr});
+    record("obstacle", [&] { return store_.save_obstacle(to_record(*obstacle)); });
   } else {
-    store_.remove_obstacle({id, now});
-    store_.save_event(
-        {0, now, storage::EventKind::obstacle_removed, "", id, "obstacle " + change, nullptr});
+    record("obstacle", [&] { return store_.remove_obstacle({id, now}); });
   }
+  const auto kind =
+      obstacle ? storage::EventKind::obstacle_changed : storage::EventKind::obstacle_removed;
+  record("event", [&] {
+    return store_.save_event({0, now, kind, "", id, "obstacle " + change, nullptr});
+  });
   nlohmann::ordered_json data = {{"time_ms", now}, {"change", change}, {"id", id}};
   data["obstacle"] = obstacle ? obstacle_json(*obstacle) : nlohmann::ordered_json();
   listener_->broadcast(api::Stream::obstacle_changes, std::nullopt, data);

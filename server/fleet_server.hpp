@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,6 +59,7 @@ class FleetServer {
   void pump_goal_transitions();
 
  private:
+  bool record(const char* what, const std::function<bool()>& save);
   void on_plan(const FleetPlan& plan);
   void on_robot_state(const fleet::RobotState& state);
   void restore();

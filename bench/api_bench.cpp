@@ -1,0 +1,334 @@
+// lf-bench-api: the TCP/JSON API under load. The real server (in this process) replans a fleet
+// that follows its plans over DDS (a child process), while clients hammer get_state and set_goals.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <thread>
+
+#include "bench/bench_env.hpp"
+#include "bench/bench_report.hpp"
+#include "bench/goal_sampler.hpp"
+#include "bench/instance_generator.hpp"
+#include "bench/kinematic_fleet.hpp"
+#include "server/fleet_server.hpp"
+
+namespace lf::bench {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+struct Settings {
+  int robots = 32;
+  int clients = 50;
+  double duration_s = 20;
+  double requests_per_client_hz = 40;
+  double planner_hz = 10;
+  int domain = 151;
+  std::string out_md;
+};
+
+constexpr const char* kUsage =
+    "usage: lf-bench-api [--robots N] [--clients C] [--duration-s T] [--client-rate-hz R]\n"
+    "                    [--planner-hz H] [--domain D] [--out-md FILE]\n"
+    "  Half the clients send get_state, half set_goals (lifelong random goals), each paced at\n"
+    "  R requests per second, for T seconds, while the server replans N robots at H Hz.\n";
+
+std::optional<std::string> parse(int argc, char** argv, Settings& s) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help") return "";
+    if (i + 1 >= argc) return flag + ": needs a value";
+    const std::string value = argv[++i];
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    if (flag == "--out-md") {
+      s.out_md = value;
+      continue;
+    }
+    if (*end != '\0' || !(number > 0))
+      return flag + ": expected a positive number, got '" + value + "'";
+    if (flag == "--robots")
+      s.robots = static_cast<int>(number);
+    else if (flag == "--clients")
+      s.clients = static_cast<int>(number);
+    else if (flag == "--duration-s")
+      s.duration_s = number;
+    else if (flag == "--client-rate-hz")
+      s.requests_per_client_hz = number;
+    else if (flag == "--planner-hz")
+      s.planner_hz = number;
+    else if (flag == "--domain")
+      s.domain = static_cast<int>(number);
+    else
+      return "unknown flag '" + flag + "'";
+  }
+  return std::nullopt;
+}
+
+class LineClient {
+ public:
+  explicit LineClient(unsigned short port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(port);
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    timeval timeout{5, 0};
+    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    ok_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  }
+  ~LineClient() { ::close(fd_); }
+  bool ok() const { return ok_; }
+  std::string request(const std::string& line) {
+    const std::string framed = line + "\n";
+    if (::send(fd_, framed.data(), framed.size(), MSG_NOSIGNAL) !=
+        static_cast<ssize_t>(framed.size()))
+      return {};
+    for (;;) {
+      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
+        std::string reply = buffer_.substr(0, end);
+        buffer_.erase(0, end + 1);
+        return reply;
+      }
+      char chunk[16384];
+      const auto n = ::recv(fd_, chunk, sizeof chunk, 0);
+      if (n <= 0) return {};
+      buffer_.append(chunk, static_cast<std::size_t>(n));
+    }
+  }
+
+ private:
+  int fd_;
+  bool ok_ = false;
+  std::string buffer_;
+};
+
+struct ClientResult {
+  std::vector<double> latencies_ms;
+  int errors = 0;
+  std::map<std::string, int> error_codes;
+  std::string first_error;
+};
+
+// Goals per robot, drawn round by round so that one round's goals keep apart.
+std::vector<std::vector<planner::Vec3>> goal_pool(const planner::Instance& instance, int rounds) {
+  GoalSampler sampler(instance, instance.agents.front().start, GoalRules{}, 7);
+  std::vector<planner::Vec3> goals;
+  for (const auto& agent : instance.agents) goals.push_back(agent.start);
+  std::vector<std::vector<planner::Vec3>> pool(instance.agents.size());
+  for (int round = 0; round < rounds; ++round) {
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+      if (auto goal = sampler.sample(goals, i)) goals[i] = *goal;
+      pool[i].push_back(goals[i]);
+    }
+  }
+  return pool;
+}
+
+std::string goal_request(int id, const std::string& robot, const planner::Vec3& p) {
+  return json{{"type", "set_goals"},
+              {"id", id},
+              {"goals", {{{"robot", robot}, {"position", {p.x(), p.y(), p.z()}}}}}}
+      .dump();
+}
+
+ClientResult run_client(unsigned short port, bool setter, int index, const Settings& settings,
+                        const planner::Instance& instance,
+                        const std::vector<std::vector<planner::Vec3>>& pool,
+                        Clock::time_point end) {
+  ClientResult result;
+  LineClient client(port);
+  if (!client.ok()) {
+    ++result.errors;
+    return result;
+  }
+  const auto period = std::chrono::duration<double>(1.0 / settings.requests_per_client_hz);
+  auto next = Clock::now();
+  std::mt19937_64 rng(static_cast<std::uint64_t>(index));
+  std::vector<std::size_t> round(instance.agents.size(), 0);
+  for (int id = 1; Clock::now() < end; ++id) {
+    std::string line;
+    if (setter) {
+      const auto robot = static_cast<std::size_t>(rng() % instance.agents.size());
+      const auto& goals = pool[robot];
+      line = goal_request(id, instance.agents[robot].id, goals[round[robot]++ % goals.size()]);
+    } else {
+      line = json{{"type", "get_state"}, {"id", id}}.dump();
+    }
+    const auto sent = Clock::now();
+    const std::string reply = client.request(line);
+    result.latencies_ms.push_back(
+        std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
+    if (reply.empty()) {
+      ++result.errors;
+      ++result.error_codes["no reply"];
+      break;
+    }
+    const json parsed = json::parse(reply, nullptr, false);
+    if (!parsed.is_object() || parsed.value("ok", false) != true) {
+      ++result.errors;
+      if (result.first_error.empty()) result.first_error = reply.substr(0, 300);
+      ++result.error_codes[parsed.is_object() && parsed.contains("error")
+                               ? parsed["error"]["code"].get<std::string>()
+                               : "bad reply"];
+    }
+    next += std::chrono::duration_cast<Clock::duration>(period);
+    std::this_thread::sleep_until(next);
+  }
+  return result;
+}
+
+std::string fixed(double value, int decimals = 1) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+int run(const Settings& settings, int argc, char** argv) {
+  ArenaSpec spec;
+  spec.agents = settings.robots;
+  const GeneratedInstance generated = generate_arena(spec, 11);
+  if (!generated.instance) {
+    std::cerr << "lf-bench-api: " << generated.error << "\n";
+    return 2;
+  }
+  const planner::Instance& instance = *generated.instance;
+  const auto pool = goal_pool(instance, 40);
+
+  // The fleet runs in a child started before this process has any thread.
+  const pid_t fleet = ::fork();
+  if (fleet == 0) {
+    std::atomic<bool> stop{false};
+    std::thread timer([&] {
+      std::this_thread::sleep_for(std::chrono::duration<double>(settings.duration_s + 10));
+      stop = true;
+    });
+    KinematicFleet robots(
+        dds::DomainConfig{.domain_id = static_cast<dds_domainid_t>(settings.domain)}, instance);
+    robots.run(50, stop);
+    timer.join();
+    std::_Exit(0);
+  }
+
+  const auto directory =
+      std::filesystem::temp_directory_path() / ("lf_bench_api_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(directory);
+  server::ServerOptions options;
+  options.fleet = instance;
+  options.port = 0;
+  options.database = directory / "missions.db";
+  options.dds_domain = settings.domain;
+  options.planner.rate_hz = settings.planner_hz;
+  auto server = std::make_unique<server::FleetServer>(std::move(options));
+  std::thread server_thread([&] { server->run(); });
+  const unsigned short port = server->port();
+
+  // Until every robot has reported.
+  LineClient probe(port);
+  for (int tries = 0; tries < 100; ++tries) {
+    const json state = json::parse(probe.request(json{{"type", "get_state"}, {"id", 0}}.dump()));
+    int seen = 0;
+    for (const auto& robot : state["result"]["robots"]) seen += !robot["position"].is_null();
+    if (seen == settings.robots) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  const json before = json::parse(probe.request(json{{"type", "get_state"}, {"id", 1}}.dump()));
+
+  std::cerr << "lf-bench-api: " << settings.clients << " clients for " << settings.duration_s
+            << " s against " << settings.robots << " robots at " << settings.planner_hz << " Hz\n";
+  const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(settings.duration_s));
+  std::vector<ClientResult> results(settings.clients);
+  std::vector<std::thread> clients;
+  for (int c = 0; c < settings.clients; ++c) {
+    clients.emplace_back(
+        [&, c] { results[c] = run_client(port, c % 2 == 1, c, settings, instance, pool, end); });
+  }
+  for (auto& client : clients) client.join();
+  const json after = json::parse(probe.request(json{{"type", "get_state"}, {"id", 2}}.dump()));
+
+  server->stop();
+  server_thread.join();
+  server.reset();
+  ::kill(fleet, SIGKILL);
+  ::waitpid(fleet, nullptr, 0);
+  std::filesystem::remove_all(directory);
+
+  std::vector<double> get_state, set_goals;
+  int errors = 0;
+  std::map<std::string, int> codes;
+  for (int c = 0; c < settings.clients; ++c) {
+    auto& into = c % 2 == 1 ? set_goals : get_state;
+    into.insert(into.end(), results[c].latencies_ms.begin(), results[c].latencies_ms.end());
+    errors += results[c].errors;
+    for (const auto& [code, count] : results[c].error_codes) codes[code] += count;
+    if (!results[c].first_error.empty())
+      std::cerr << "lf-bench-api: error: " << results[c].first_error << "\n";
+  }
+  const auto& stats_before = before["result"]["planner"]["statistics"];
+  const auto& stats_after = after["result"]["planner"]["statistics"];
+  const double replans =
+      stats_after["replans"].get<double>() - stats_before["replans"].get<double>();
+  const double misses =
+      stats_after["deadline_misses"].get<double>() - stats_before["deadline_misses"].get<double>();
+  std::ostringstream table;
+  table << "# LF API benchmark\n\nMachine: " << machine_description()
+        << " | Date (UTC): " << utc_timestamp() << " | Commit: " << git_commit(LF_BENCH_SOURCE_DIR)
+        << " | Command: `" << shell_command(argc, argv) << "`\n\n"
+        << settings.clients
+        << " clients (half get_state, half set_goals with lifelong random goals), each paced at "
+        << settings.requests_per_client_hz << " requests/s, for " << settings.duration_s
+        << " s; the server replans " << settings.robots << " robots (the arena, 5 poles) at "
+        << settings.planner_hz
+        << " Hz, the robots follow their plans exactly over DDS (a child process) and report at 50 "
+           "Hz.\n\n"
+        << "| request | requests | requests/s | p50 ms | p99 ms | max ms "
+           "|\n|---|---:|---:|---:|---:|---:|\n";
+  for (const auto& [name, samples] :
+       {std::pair{"get_state", get_state}, std::pair{"set_goals", set_goals}}) {
+    table << "| " << name << " | " << samples.size() << " | "
+          << fixed(samples.size() / settings.duration_s) << " | "
+          << fixed(percentile(samples, 0.5).value_or(0), 2) << " | "
+          << fixed(percentile(samples, 0.99).value_or(0), 2) << " | "
+          << fixed(percentile(samples, 1).value_or(0), 2) << " |\n";
+  }
+  table << "\nPlanner meanwhile: " << replans << " replans in " << settings.duration_s
+        << " s = " << fixed(replans / settings.duration_s, 2) << " Hz achieved of "
+        << settings.planner_hz << " Hz requested; " << misses
+        << " replans longer than the period; last status "
+        << stats_after["last_status"].get<std::string>() << ".\n\nErrors: " << errors;
+  for (const auto& [code, count] : codes) table << " (" << code << ": " << count << ")";
+  table << "\n";
+  std::cout << table.str();
+  if (!settings.out_md.empty()) std::ofstream(settings.out_md) << table.str();
+  return errors > 0 ? 3 : 0;
+}
+
+}  // namespace
+}  // namespace lf::bench
+
+int main(int argc, char** argv) {
+  lf::bench::Settings settings;
+  if (const auto problem = lf::bench::parse(argc, argv, settings)) {
+    if (problem->empty()) {
+      std::cout << lf::bench::kUsage;
+      return 0;
+    }
+    std::cerr << "lf-bench-api: " << *problem << "\n" << lf::bench::kUsage;
+    return 1;
+  }
+  return lf::bench::run(settings, argc, argv);
+}
