@@ -151,13 +151,25 @@ void ControlAgent::prepare_reference(fleet::TimeNs now, const EstimatedState& es
 void ControlAgent::update_observer(fleet::TimeNs now, const EstimatedState& estimate, double dt,
                                    bool resuming) {
   if (parameters_.kind != fleet::RobotKind::multirotor) return;
-  if (!observer_.started()) {
-    observer_.start(now, estimate.velocity);
-  } else if (resuming) {
+  if (!observer_.started() || resuming) {
+    if (!observer_.started()) observer_.start(now, estimate.velocity);
     observer_.resynchronise(estimate.velocity);  // the open-loop descent taught it nothing
-  } else {
-    observer_.update(estimate.velocity, last_model_acceleration_, dt);
+    observed_pose_ = estimator_.newest_stamp();
+    unobserved_dv_.setZero();
+    unobserved_dt_ = 0;
+    return;
   }
+  // Without a new pose the estimate is a prediction that knows nothing of the commands: updating
+  // on it would read the commands' effect as a disturbance (while poses are lost, that winds the
+  // bias up, and the failsafe's open-loop thrust inherits it). The model's part of the motion is
+  // summed until the next pose and the update covers the whole interval.
+  unobserved_dv_ += last_model_acceleration_ * dt;
+  unobserved_dt_ += dt;
+  if (estimator_.newest_stamp() == observed_pose_ || !(unobserved_dt_ > 0)) return;
+  observer_.update(estimate.velocity, unobserved_dv_ / unobserved_dt_, unobserved_dt_);
+  observed_pose_ = estimator_.newest_stamp();
+  unobserved_dv_.setZero();
+  unobserved_dt_ = 0;
 }
 
 ControlInput ControlAgent::regulate(const EstimatedState& estimate,

@@ -83,6 +83,11 @@ class ControlAgent {
   std::optional<fleet::TimeNs> latest_time_;  // newest of step times and pose stamps
   bool in_failsafe_ = false;
   Eigen::Vector3d last_model_acceleration_ = Eigen::Vector3d::Zero();
+  // The disturbance observer updates only on new poses: the newest it has seen, and the model's
+  // velocity change and time since then.
+  std::optional<fleet::TimeNs> observed_pose_;
+  Eigen::Vector3d unobserved_dv_ = Eigen::Vector3d::Zero();
+  double unobserved_dt_ = 0;
   double tracking_error_ = 0;
 };
 

@@ -11,3 +11,16 @@ foreach(source ${test_sources})
   add_dependencies(${name} lf-plan)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
+
+# The fleet tools' tests start the real lf-sim, lf-agent and lf-play-plan processes.
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^agent_|integration")
+    target_compile_definitions(${name} PRIVATE
+      LF_AGENT_BINARY="$<TARGET_FILE:lf-agent>"
+      LF_SIM_BINARY="$<TARGET_FILE:lf-sim>"
+      LF_PLAY_PLAN_BINARY="$<TARGET_FILE:lf-play-plan>")
+    add_dependencies(${name} lf-agent lf-sim lf-play-plan)
+    target_link_libraries(${name} PRIVATE lf_agent_node)
+  endif()
+endforeach()

@@ -1,0 +1,145 @@
+#include "control_agents/tools/agent_options.hpp"
+
+#include <exception>
+
+#include "control_agents/tools/command_line.hpp"
+#include "planner/io/instance_json.hpp"
+
+namespace lf::control {
+namespace {
+
+constexpr double kCrazyflieMass = 0.034;  // kg, sim_fleet's default nominal mass
+
+fleet::RobotKind kind_named(const FlagValue& value) {
+  if (value.text == "multirotor") return fleet::RobotKind::multirotor;
+  if (value.text == "ground") return fleet::RobotKind::ground;
+  value.fail(std::string("expected multirotor or ground, got '").append(value.text).append("'"));
+}
+
+// The instance's agents: ground robots when its workspace is planar, else multirotors.
+std::vector<TeamRobot> robots_of_instance(const FlagValue& value) {
+  planner::Instance instance;
+  try {
+    instance = planner::read_instance_file(value.text);
+  } catch (const std::exception& error) {
+    value.fail(error.what());
+  }
+  if (instance.agents.empty()) value.fail("the instance has no agents");
+  const fleet::RobotKind kind =
+      instance.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
+  std::vector<TeamRobot> robots;
+  for (const planner::AgentTask& agent : instance.agents) robots.push_back({agent.id, kind});
+  return robots;
+}
+
+// Every setting given on the command line, before it is applied to the parameters.
+struct Settings {
+  std::vector<std::string> ids;
+  std::optional<fleet::RobotKind> kind;
+  std::optional<std::vector<TeamRobot>> fleet;
+  std::optional<double> mass;
+  std::optional<double> bandwidth;
+  std::optional<double> position_weight;
+  std::optional<double> height_weight;
+  std::optional<double> observer_bandwidth;
+};
+
+void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) {
+  cli.value("--domain", [&](const FlagValue& v) {
+    options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
+  });
+  cli.value("--max-participant-index", [&](const FlagValue& v) {
+    options.domain.max_participant_index =
+        static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
+  });
+  cli.value("--robots", [&](const FlagValue& v) { settings.ids = v.list(); });
+  cli.value("--kind", [&](const FlagValue& v) { settings.kind = kind_named(v); });
+  cli.value("--fleet", [&](const FlagValue& v) { settings.fleet = robots_of_instance(v); });
+  cli.value("--rate-hz", [&](const FlagValue& v) {
+    options.rate_hz = v.positive();
+    if (options.rate_hz > 1000) v.fail("at most 1000 Hz");
+  });
+  cli.on_switch("--lockstep", [&] { options.lockstep = true; });
+  cli.value("--duration-s", [&](const FlagValue& v) { options.duration_s = v.positive(); });
+  cli.value("--mass", [&](const FlagValue& v) { settings.mass = v.positive(); });
+  cli.value("--reference-bandwidth",
+            [&](const FlagValue& v) { settings.bandwidth = v.positive(); });
+  cli.value("--position-weight",
+            [&](const FlagValue& v) { settings.position_weight = v.positive(); });
+  cli.value("--height-weight", [&](const FlagValue& v) { settings.height_weight = v.positive(); });
+  cli.value("--observer-bandwidth",
+            [&](const FlagValue& v) { settings.observer_bandwidth = v.positive(); });
+  cli.value("--state-rate-hz",
+            [&](const FlagValue& v) { options.team.state_rate_hz = v.positive(); });
+  cli.on_switch("--quiet", [&] { options.quiet = true; });
+}
+
+std::vector<TeamRobot> chosen_robots(const Settings& settings) {
+  if (settings.fleet && !settings.ids.empty()) {
+    throw UsageError("--robots and --fleet: give one of them, not both");
+  }
+  if (settings.fleet) {
+    if (settings.kind) throw UsageError("--kind: the kinds come from --fleet's instance");
+    return *settings.fleet;
+  }
+  if (settings.ids.empty()) throw UsageError("--robots or --fleet: one of them is required");
+  std::vector<TeamRobot> robots;
+  for (const std::string& id : settings.ids) {
+    if (id.size() > 32)
+      throw UsageError(
+          std::string("--robots: id '").append(id).append("' is longer than 32 characters"));
+    robots.push_back({id, settings.kind.value_or(fleet::RobotKind::multirotor)});
+  }
+  return robots;
+}
+
+void apply(const Settings& settings, AgentParameters& parameters, double rate_hz) {
+  parameters.loop_rate_hz = rate_hz;
+  if (settings.mass) parameters.mass = *settings.mass;
+  if (settings.bandwidth) parameters.reference.bandwidth = *settings.bandwidth;
+  if (settings.position_weight) parameters.q(0, 0) = parameters.q(1, 1) = *settings.position_weight;
+  if (settings.height_weight) parameters.q(2, 2) = *settings.height_weight;
+  if (settings.observer_bandwidth) parameters.disturbance.bandwidth = *settings.observer_bandwidth;
+}
+
+}  // namespace
+
+// Tuned on examples/arena16.json and examples/planar8.json in lf-sim (docs/fleet-sim.md): the
+// library's defaults are soft for the simulated Crazyflie, whose drag (0.3 m/s^2 at 1 m/s) the
+// agent does not model, and for the ground robots' 2 m/s^2 acceleration limit.
+AgentParameters default_tool_parameters(fleet::RobotKind kind) {
+  AgentParameters parameters;
+  parameters.kind = kind;
+  parameters.mass = kCrazyflieMass;
+  if (kind == fleet::RobotKind::multirotor) {
+    parameters.reference.bandwidth = 12;
+    parameters.q(0, 0) = parameters.q(1, 1) = 20;
+    parameters.q(2, 2) = 20;
+    parameters.disturbance.bandwidth = 3;
+  } else {
+    parameters.reference.bandwidth = 6;
+    parameters.q(0, 0) = parameters.q(1, 1) = 5;
+  }
+  return parameters;
+}
+
+std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const* argv) {
+  AgentNodeOptions options;
+  options.multirotor = default_tool_parameters(fleet::RobotKind::multirotor);
+  options.ground = default_tool_parameters(fleet::RobotKind::ground);
+  Settings settings;
+  CommandLine cli(kAgentUsage);
+  add_flags(cli, options, settings);
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  options.robots = chosen_robots(settings);
+  apply(settings, options.multirotor, options.rate_hz);
+  apply(settings, options.ground, options.rate_hz);
+  for (const AgentParameters* parameters : {&options.multirotor, &options.ground}) {
+    if (const std::string problem = parameter_problem(*parameters); !problem.empty()) {
+      throw UsageError(std::string("controller parameters: ").append(problem));
+    }
+  }
+  return options;
+}
+
+}  // namespace lf::control

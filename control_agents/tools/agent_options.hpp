@@ -1,0 +1,42 @@
+// What lf-agent is asked to do: domain, robots, loop rate, clock mode, duration and controller
+// settings, parsed from its command line with one clear error naming the flag.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control_agents/agent_parameters.hpp"
+#include "control_agents/tools/agent_team.hpp"
+#include "fleet_api/domain_config.hpp"
+
+namespace lf::control {
+
+struct AgentNodeOptions {
+  dds::DomainConfig domain;
+  std::vector<TeamRobot> robots;
+  double rate_hz = 100;  // the control loop: 50-100 Hz is typical
+  bool lockstep = false;
+  std::optional<double> duration_s;  // wall-clock seconds; empty: until SIGINT or SIGTERM
+  AgentParameters multirotor;        // loop rate, mass and tuning applied by parse
+  AgentParameters ground;
+  TeamOptions team;
+  bool quiet = false;  // no progress lines on stderr
+};
+
+inline constexpr const char* kAgentUsage =
+    "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json) "
+    "[--domain N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
+    "[--reference-bandwidth W] [--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
+    "[--state-rate-hz HZ] [--max-participant-index N] [--quiet]";
+
+// Empty when --help was asked for; throws UsageError naming the flag (also for an unreadable or
+// invalid --fleet instance).
+std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const* argv);
+
+// The controller settings lf-agent uses by default: AgentParameters for `kind` with the
+// simulated fleet's Crazyflie mass (0.034 kg) and the tuning of docs/fleet-sim.md (reference
+// bandwidth, xy and z position weights of Q, disturbance observer bandwidth).
+AgentParameters default_tool_parameters(fleet::RobotKind kind);
+
+}  // namespace lf::control

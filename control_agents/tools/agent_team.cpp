@@ -1,0 +1,161 @@
+#include "control_agents/tools/agent_team.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lf::control {
+namespace {
+
+// A step is due once the loop period has (nearly) passed: pose stamps are quantised to the
+// simulator's physics step, so an exact comparison would skip steps by a nanosecond.
+bool step_due(std::optional<fleet::TimeNs> last_step, fleet::TimeNs now, fleet::TimeNs period) {
+  return !last_step || now - *last_step >= period - period / 10;
+}
+
+fleet::TimeNs period_of(double rate_hz) {
+  return fleet::nanoseconds(1.0 / rate_hz);
+}
+
+}  // namespace
+
+void TeamOutput::clear() {
+  commands.clear();
+  states.clear();
+  notes.clear();
+}
+
+AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multirotor,
+                     AgentParameters ground, const TeamOptions& options)
+    : options_(options) {
+  if (!(options.state_rate_hz > 0)) throw std::invalid_argument("state rate must be positive");
+  if (!(options.lost_after > 0)) throw std::invalid_argument("lost_after must be positive");
+  state_period_ = period_of(options.state_rate_hz);
+  multirotor.kind = fleet::RobotKind::multirotor;
+  ground.kind = fleet::RobotKind::ground;
+  members_.reserve(robots.size());
+  for (const TeamRobot& robot : robots) {
+    if (!index_.emplace(robot.id, members_.size()).second) {
+      throw std::invalid_argument(std::string("robot id '").append(robot.id).append("' repeats"));
+    }
+    const AgentParameters& parameters =
+        robot.kind == fleet::RobotKind::multirotor ? multirotor : ground;
+    members_.emplace_back(ControlAgent(robot.id, parameters), period_of(parameters.loop_rate_hz));
+  }
+}
+
+AgentTeam::Member* AgentTeam::find(const std::string& robot) {
+  const auto found = index_.find(robot);
+  return found == index_.end() ? nullptr : &members_[found->second];
+}
+
+void AgentTeam::on_plans(const std::vector<fleet::PlanMessage>& plans, fleet::TimeNs now,
+                         TeamOutput& out) {
+  for (const fleet::PlanMessage& plan : plans) {
+    Member* member = find(plan.robot);
+    if (member == nullptr) continue;
+    const PlanDecision decision = member->agent.on_plan(plan);
+    const std::string what =
+        std::string(plan.robot).append(": plan ").append(std::to_string(plan.plan_id));
+    if (!decision.accepted) {
+      out.notes.push_back(std::string(what).append(" ignored: ").append(decision.reason));
+    } else if (!decision.reason.empty()) {
+      out.notes.push_back(std::string(plan.robot).append(": ").append(decision.reason));
+    }
+    report_if_due(*member, member->last_step.value_or(now), out);
+  }
+}
+
+void AgentTeam::on_poses(const std::vector<fleet::Pose>& poses) {
+  for (const fleet::Pose& pose : poses) {
+    Member* member = find(pose.robot);
+    if (member == nullptr || !member->agent.on_pose(pose)) continue;
+    member->newest_pose = std::max(member->newest_pose.value_or(pose.stamp), pose.stamp);
+  }
+}
+
+void AgentTeam::step_all(fleet::TimeNs now, TeamOutput& out) {
+  for (Member& member : members_) {
+    if (member.newest_pose) {
+      step(member, now, out);
+    } else if (!member.next_state || now >= *member.next_state) {
+      report(member, now, out);
+    }
+  }
+}
+
+void AgentTeam::on_poses_lockstep(const std::vector<fleet::Pose>& poses, TeamOutput& out) {
+  for (const fleet::Pose& pose : poses) {
+    Member* member = find(pose.robot);
+    if (member == nullptr) continue;
+    clock_ = std::max(clock_.value_or(pose.stamp), pose.stamp);
+    if (member->newest_pose && pose.stamp <= *member->newest_pose) {
+      // A retransmission: the simulator missed the command, or waits to hear the state.
+      if (member->last_sent) out.commands.push_back(*member->last_sent);
+      report(*member, member->last_step.value_or(pose.stamp), out);
+      continue;
+    }
+    if (!member->agent.on_pose(pose)) continue;
+    member->newest_pose = pose.stamp;
+    answer_pose(*member, pose.stamp, out);
+  }
+  step_lost_robots(out);
+}
+
+void AgentTeam::answer_pose(Member& member, fleet::TimeNs stamp, TeamOutput& out) {
+  if (step_due(member.last_step, stamp, member.period)) {
+    step(member, stamp, out);
+    return;
+  }
+  fleet::Command held = *member.last_sent;  // set by every step
+  held.stamp = stamp;
+  send(member, std::move(held), out);
+  report_if_due(member, stamp, out);
+}
+
+void AgentTeam::step_lost_robots(TeamOutput& out) {
+  if (!clock_) return;
+  const fleet::TimeNs lost_after = fleet::nanoseconds(options_.lost_after);
+  for (Member& member : members_) {
+    if (!member.newest_pose) {
+      if (!member.next_state || *clock_ >= *member.next_state) report(member, *clock_, out);
+    } else if (*clock_ - *member.newest_pose > lost_after &&
+               step_due(member.last_step, *clock_, member.period)) {
+      step(member, *clock_, out);
+    }
+  }
+}
+
+void AgentTeam::step(Member& member, fleet::TimeNs now, TeamOutput& out) {
+  member.last_step = now;
+  send(member, member.agent.step(now), out);
+  report_if_due(member, now, out);
+}
+
+void AgentTeam::send(Member& member, fleet::Command command, TeamOutput& out) {
+  member.last_sent = command;
+  out.commands.push_back(std::move(command));
+}
+
+void AgentTeam::report_if_due(Member& member, fleet::TimeNs now, TeamOutput& out) {
+  const fleet::RobotState state = member.agent.state(now);
+  const bool changed = !member.reported || state.status != member.reported_status ||
+                       state.plan_id != member.reported_plan;
+  if (!changed && member.next_state && now < *member.next_state) return;
+  member.reported = true;
+  member.reported_status = state.status;
+  member.reported_plan = state.plan_id;
+  member.next_state = now + state_period_;
+  out.states.push_back(state);
+}
+
+void AgentTeam::report(Member& member, fleet::TimeNs now, TeamOutput& out) {
+  member.next_state.reset();
+  member.reported = false;
+  report_if_due(member, now, out);
+}
+
+void AgentTeam::report_all(fleet::TimeNs now, TeamOutput& out) {
+  for (Member& member : members_) report(member, member.last_step.value_or(now), out);
+}
+
+}  // namespace lf::control

@@ -1,0 +1,102 @@
+// The control agents of many robots in one process: routes poses and plans by robot id and decides
+// when each controller steps, on the fleet clock (real time) or on pose stamps (lock-step).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "control_agents/agent_parameters.hpp"
+#include "control_agents/control_agent.hpp"
+#include "fleet_api/robot_messages.hpp"
+
+namespace lf::control {
+
+struct TeamRobot {
+  std::string id;
+  fleet::RobotKind kind = fleet::RobotKind::multirotor;
+};
+
+struct TeamOptions {
+  // Every robot's state goes out at this rate on the fleet clock, and at once whenever its status
+  // or plan id changes.
+  double state_rate_hz = 10;
+  // Lock-step: a robot whose newest pose is this much older than the newest pose of any robot of
+  // the team has lost motion capture; it is stepped on the team's clock instead of its own poses.
+  double lost_after = 0.1;  // s
+};
+
+// What the team has to send after an event: commands, robot states and one-line notes (plans
+// ignored or held, for the log).
+struct TeamOutput {
+  std::vector<fleet::Command> commands;
+  std::vector<fleet::RobotState> states;
+  std::vector<std::string> notes;
+  void clear();
+};
+
+// Not thread-safe. A robot is only commanded once it has had a pose: before that there is nothing
+// to control (a real robot without pose is in its own failsafe), but its state is reported.
+class AgentTeam {
+ public:
+  // One ControlAgent per robot, with `multirotor` or `ground` parameters by its kind (their kind
+  // field is overwritten). Throws std::invalid_argument for bad parameters or repeated ids.
+  AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multirotor,
+            AgentParameters ground, const TeamOptions& options);
+
+  // Hands each plan for one of the team's robots to its agent; others are not for this team.
+  void on_plans(const std::vector<fleet::PlanMessage>& plans, fleet::TimeNs now, TeamOutput& out);
+
+  // Real time: every pose goes to its agent; step_all(now) commands every robot that has had one.
+  void on_poses(const std::vector<fleet::Pose>& poses);
+  void step_all(fleet::TimeNs now, TeamOutput& out);
+
+  // Lock-step: each new pose steps its robot at the pose's stamp (or, between two steps of the
+  // loop period, repeats the held command with that stamp), so a command stamped t answers the
+  // pose of time t. A pose not newer than the robot's newest (a retransmission) is answered by the
+  // last command sent and the robot's state. Robots that lost motion capture are then stepped at
+  // the team's clock.
+  void on_poses_lockstep(const std::vector<fleet::Pose>& poses, TeamOutput& out);
+
+  // States of every robot at now (e.g. before the first pose, or at shutdown).
+  void report_all(fleet::TimeNs now, TeamOutput& out);
+
+  std::size_t size() const { return members_.size(); }
+  // The newest pose stamp of any robot of the team (lock-step time), empty before the first.
+  std::optional<fleet::TimeNs> clock() const { return clock_; }
+
+ private:
+  struct Member {
+    Member(ControlAgent controller, fleet::TimeNs loop_period)
+        : agent(std::move(controller)), period(loop_period) {}
+
+    ControlAgent agent;
+    fleet::TimeNs period = 0;  // the loop period
+    std::optional<fleet::TimeNs> newest_pose;
+    std::optional<fleet::TimeNs> last_step;
+    std::optional<fleet::Command> last_sent;
+    std::optional<fleet::TimeNs> next_state;
+    fleet::AgentStatus reported_status = fleet::AgentStatus::idle;
+    std::uint64_t reported_plan = 0;
+    bool reported = false;
+  };
+
+  Member* find(const std::string& robot);
+  void answer_pose(Member& member, fleet::TimeNs stamp, TeamOutput& out);
+  void step(Member& member, fleet::TimeNs now, TeamOutput& out);
+  void send(Member& member, fleet::Command command, TeamOutput& out);
+  void report_if_due(Member& member, fleet::TimeNs now, TeamOutput& out);
+  void report(Member& member, fleet::TimeNs now, TeamOutput& out);
+  void step_lost_robots(TeamOutput& out);
+
+  std::vector<Member> members_;
+  std::unordered_map<std::string, std::size_t> index_;  // robot id -> member
+  TeamOptions options_;
+  fleet::TimeNs state_period_;
+  std::optional<fleet::TimeNs> clock_;
+};
+
+}  // namespace lf::control

@@ -1,0 +1,20 @@
+# lf-sim: the simulated fleet behind one DDS participant, and its report.
+add_library(lf_sim_node STATIC
+  agent_status_board.cpp
+  command_barrier.cpp
+  sim_node.cpp
+  sim_options.cpp
+  sim_summary.cpp
+  tracking_monitor.cpp
+  tracking_outage.cpp)
+target_link_libraries(lf_sim_node PUBLIC lf_sim lf_control lf_dds lf_fleet_cli lf_planner_io)
+
+add_executable(lf-sim lf_sim.cpp)
+target_link_libraries(lf-sim PRIVATE lf_sim_node)
+
+# lf-play-plan: stands in for the server, publishing an lf-plan solution as plans.
+add_library(lf_plan_player STATIC solution_plans.cpp player_options.cpp)
+target_link_libraries(lf_plan_player PUBLIC lf_planner_io lf_dds lf_fleet_cli)
+
+add_executable(lf-play-plan lf_play_plan.cpp)
+target_link_libraries(lf-play-plan PRIVATE lf_plan_player)

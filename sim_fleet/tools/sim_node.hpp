@@ -1,0 +1,72 @@
+// lf-sim's DDS side: flies the simulated fleet, publishes lf/pose, applies lf/command, and listens
+// to lf/plan and lf/robot_state for its report; in real time or in lock-step with the agents.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "control_agents/tools/stop_signals.hpp"
+#include "fleet_api/fleet_dds.hpp"
+#include "sim_fleet/fleet_simulator.hpp"
+#include "sim_fleet/tools/agent_status_board.hpp"
+#include "sim_fleet/tools/command_barrier.hpp"
+#include "sim_fleet/tools/sim_options.hpp"
+#include "sim_fleet/tools/sim_summary.hpp"
+#include "sim_fleet/tools/tracking_monitor.hpp"
+#include "sim_fleet/tools/tracking_outage.hpp"
+
+namespace lf::sim {
+
+// Lock-step protocol (docs/fleet-sim.md): advance to the next motion-capture delivery, publish
+// the batch of poses (stamp t), wait until every robot in it has a command stamped >= t (sending
+// the poses again every 20 ms of wall time, giving up after the step timeout), apply, repeat.
+class SimNode {
+ public:
+  // Real time starts the simulation at the fleet clock's now, lock-step at 0. Throws
+  // std::invalid_argument for a bad fleet or outage, std::runtime_error when DDS fails.
+  explicit SimNode(const SimNodeOptions& options);
+
+  // Until --duration-s of simulated time or a stop signal. Throws std::runtime_error when the
+  // first lock-step tick is not answered within the startup timeout.
+  void run(control::StopSignals& stop);
+
+  nlohmann::json summary() const;
+  const FleetSimulator& simulator() const { return simulator_; }
+
+ private:
+  void run_realtime(control::StopSignals& stop);
+  void run_lockstep(control::StopSignals& stop);
+  std::vector<fleet::Pose> next_batch();
+  bool await_commands(const std::vector<fleet::Pose>& batch, control::StopSignals& stop,
+                      bool startup);
+  std::vector<fleet::Pose> owed_poses(const std::vector<fleet::Pose>& batch) const;
+  bool await_plans(control::StopSignals& stop);
+  [[noreturn]] void startup_failed() const;
+  bool plans_followed() const;
+  void take_inputs();
+  void apply(const fleet::Command& command);
+  void publish(const std::vector<fleet::Pose>& poses);
+  void observe_if_due();
+  bool finished() const;
+  void log(const std::string& line) const;
+
+  SimNodeOptions options_;
+  FleetSimulator simulator_;
+  OutageSchedule outages_;
+  TrackingMonitor tracking_;
+  AgentStatusBoard agents_;
+  CommandBarrier barrier_;
+  std::unordered_map<std::string, fleet::TimeNs> applied_;  // newest command stamp applied
+  fleet::TimeNs next_observation_;
+  fleet::TimeNs end_;
+  dds::Participant participant_;
+  dds::PoseWriter poses_;
+  dds::CommandReader commands_;
+  dds::PlanReader plans_;
+  dds::RobotStateReader states_;
+  SimRunStats stats_;
+};
+
+}  // namespace lf::sim

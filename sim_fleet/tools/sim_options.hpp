@@ -1,0 +1,61 @@
+// What lf-sim is asked to do: the instance, domain, clock mode, duration, motion capture, wind,
+// mass mismatch, outages, lock-step timeouts and outputs, parsed from its command line.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fleet_api/domain_config.hpp"
+#include "planner/instance.hpp"
+#include "sim_fleet/fleet_config.hpp"
+#include "sim_fleet/tools/tracking_outage.hpp"
+
+namespace lf::sim {
+
+enum class SummaryFormat { json, markdown };
+
+struct SimNodeOptions {
+  std::string instance_file;
+  planner::Instance instance;
+  dds::DomainConfig domain;
+  bool lockstep = false;
+  std::optional<double> duration_s;  // simulated seconds; empty: until SIGINT or SIGTERM
+  // Ends this long (simulated) after the last waypoint of the last plan of every robot is due.
+  std::optional<double> end_after_plans_s;
+  MotionCaptureParams motion_capture;  // 100 Hz, 1 mm, 3 mrad, 10 ms
+  WindParams wind;
+  double mass_mismatch = 0;
+  std::uint64_t seed = 0;
+  fleet::TimeNs record_period = 100'000'000;
+  std::optional<std::string> record_file;
+  std::vector<TrackingOutage> outages;
+  double step_timeout_s = 0.2;    // lock-step: wall-clock wait for one tick's commands
+  double startup_timeout_s = 30;  // lock-step: wall-clock wait for the first tick
+  bool wait_for_plans = false;    // lock-step: hold the first tick until every agent has a plan
+  double settle_s = 1.0;          // tracking window after a plan's last waypoint
+  SummaryFormat summary_format = SummaryFormat::json;
+  std::optional<std::string> summary_file;  // the JSON summary, whatever the format on stdout
+  bool quiet = false;
+};
+
+inline constexpr const char* kSimUsage =
+    "usage: lf-sim INSTANCE.json [--domain N] [--lockstep] [--duration-s S] [--end-after-plans-s "
+    "S] "
+    "[--pose-rate-hz HZ] "
+    "[--pose-noise-m M] [--orientation-noise-rad R] [--latency-ms MS] [--wind X,Y,Z] "
+    "[--gust-std M/S] [--mass-mismatch F] [--seed S] [--record FILE] [--record-period-ms MS] "
+    "[--lose-tracking ROBOT:FROM_S[:UNTIL_S]]... [--wait-for-plans] [--step-timeout-ms MS] "
+    "[--startup-timeout-s S] [--settle-s S] [--summary-format json|markdown] "
+    "[--summary-out FILE] [--max-participant-index N] [--quiet]";
+
+// Empty when --help was asked for; throws control::UsageError naming the flag, or the instance
+// file for an unreadable or malformed instance.
+std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* argv);
+
+// The fleet of the instance (fleet_config_for) with the options' motion capture, wind, mass
+// mismatch, seed and record period, starting at `start_time` on the fleet clock.
+FleetConfig make_fleet_config(const SimNodeOptions& options, fleet::TimeNs start_time);
+
+}  // namespace lf::sim

@@ -1,0 +1,365 @@
+// The fleet end to end over Cyclone DDS on loopback: the real lf-sim, lf-agent and lf-play-plan
+// processes in lock-step fly an lf-plan solution (multirotors, ground robots) and lose a robot's
+// motion capture (failsafe over lf/robot_state); lock-step replays exactly; a short real-time
+// run. Domain ids 180..184, one per test.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fleet_api/fleet_dds.hpp"
+
+extern char** environ;
+
+namespace lf::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr auto kRunTimeout = 45s;  // a lock-step run takes about a second
+
+std::string read_file(const fs::path& file) {
+  std::ifstream stream(file, std::ios::binary);
+  std::ostringstream contents;
+  contents << stream.rdbuf();
+  return contents.str();
+}
+
+// A child process (posix_spawn) with stdin from /dev/null and stdout and stderr to a log file.
+// The destructor stops it if it still runs (SIGTERM, then SIGKILL after a grace period) and
+// always reaps it, so a failing test leaves no orphan behind.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& arguments, const fs::path& log) : log_(log) {
+    std::vector<char*> argv;
+    for (const std::string& argument : arguments)
+      argv.push_back(const_cast<char*>(argument.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (error != 0) pid_ = -1;
+  }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  ~ChildProcess() { stop(); }
+
+  bool started() const { return pid_ > 0; }
+
+  // The exit code once it has exited (-1 when a signal ended it), or empty after `timeout`.
+  std::optional<int> wait_exit(Clock::duration timeout) {
+    const Clock::time_point deadline = Clock::now() + timeout;
+    while (!exit_code_ && pid_ > 0) {
+      int status = 0;
+      const pid_t done = waitpid(pid_, &status, WNOHANG);
+      if (done == pid_) {
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      } else if (Clock::now() >= deadline) {
+        break;
+      } else {
+        std::this_thread::sleep_for(10ms);
+      }
+    }
+    return exit_code_;
+  }
+
+  // SIGTERM, and SIGKILL if it has not exited 3 s later; returns the exit code.
+  std::optional<int> stop() {
+    if (pid_ <= 0 || exit_code_) return exit_code_;
+    kill(pid_, SIGTERM);
+    if (!wait_exit(3s)) {
+      kill(pid_, SIGKILL);
+      wait_exit(3s);
+    }
+    return exit_code_;
+  }
+
+  std::string log() const { return read_file(log_); }
+
+ private:
+  fs::path log_;
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+};
+
+// Four robots at the corners of a 4 x 4 m square, each crossing to the opposite corner past a
+// pole in the middle; at z = 1 for multirotors, or on the plane z = 0 for ground robots.
+json crossing_instance(bool planar) {
+  const double z = planar ? 0.0 : 1.0;
+  json agents = json::array();
+  const double corners[4][2] = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 3.5}, {0.5, 3.5}};
+  for (int i = 0; i < 4; ++i) {
+    const auto& start = corners[i];
+    const auto& goal = corners[(i + 2) % 4];
+    agents.push_back({{"id", std::string(planar ? "rm0" : "cf0").append(std::to_string(i + 1))},
+                      {"start", {start[0], start[1], z}},
+                      {"goal", {goal[0], goal[1], z}}});
+  }
+  return {{"workspace", {{"min", {0, 0, 0}}, {"max", {4, 4, planar ? 0 : 2}}}},
+          {"obstacles",
+           {{{"type", "cylinder"}, {"center", {2.0, 2.0}}, {"radius", 0.2}, {"z", {0, 2}}}}},
+          {"agent_radius", 0.2},
+          {"target_radius", 0.1},
+          {"travel_distance", 0.2},
+          {"agents", agents}};
+}
+
+class FleetOverDds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / std::string("lf_fleet_test_")
+                                           .append(std::to_string(getpid()))
+                                           .append("_")
+                                           .append(test->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
+  }
+
+  fs::path path(const std::string& name) const { return dir_ / name; }
+
+  // Writes the instance and plans it with the real lf-plan.
+  void plan(const json& instance) {
+    std::ofstream(path("instance.json")) << instance.dump(2);
+    ChildProcess planner(
+        {LF_PLAN_BINARY, path("instance.json").string(), "-o", path("solution.json").string()},
+        path("lf-plan.log"));
+    ASSERT_TRUE(planner.started());
+    ASSERT_EQ(planner.wait_exit(30s), std::optional<int>(0)) << planner.log();
+  }
+
+  ChildProcess start_sim(int domain, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> arguments = {LF_SIM_BINARY,
+                                          path("instance.json").string(),
+                                          "--domain",
+                                          std::to_string(domain),
+                                          "--lockstep",
+                                          "--wait-for-plans",
+                                          "--end-after-plans-s",
+                                          "2",
+                                          "--duration-s",
+                                          "60",
+                                          "--startup-timeout-s",
+                                          "20",
+                                          "--summary-out",
+                                          path("summary.json").string()};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return ChildProcess(arguments, path("lf-sim.log"));
+  }
+
+  ChildProcess start_agent(int domain, const std::vector<std::string>& robots_flags,
+                           const std::string& log) {
+    std::vector<std::string> arguments = {LF_AGENT_BINARY, "--domain", std::to_string(domain),
+                                          "--lockstep"};
+    arguments.insert(arguments.end(), robots_flags.begin(), robots_flags.end());
+    return ChildProcess(arguments, path(log));
+  }
+
+  ChildProcess start_agent_realtime(int domain, const std::vector<std::string>& robots_flags) {
+    std::vector<std::string> arguments = {LF_AGENT_BINARY, "--domain", std::to_string(domain)};
+    arguments.insert(arguments.end(), robots_flags.begin(), robots_flags.end());
+    return ChildProcess(arguments, path("lf-agent.log"));
+  }
+
+  ChildProcess start_player(int domain) {
+    return ChildProcess(
+        {LF_PLAY_PLAN_BINARY, path("instance.json").string(), path("solution.json").string(),
+         "--domain", std::to_string(domain), "--lockstep"},
+        path("lf-play-plan.log"));
+  }
+
+  // Waits for lf-sim to finish its run and returns its summary.
+  json finish(ChildProcess& sim) {
+    const std::optional<int> exit_code = sim.wait_exit(kRunTimeout);
+    EXPECT_EQ(exit_code, std::optional<int>(0)) << sim.log();
+    if (exit_code != 0) return json::object();
+    return json::parse(read_file(path("summary.json")));
+  }
+
+ private:
+  fs::path dir_;
+};
+
+// Tracking, separation and arrival of a run that went as planned.
+void expect_flown_as_planned(const json& summary) {
+  ASSERT_TRUE(summary.contains("tracking")) << summary.dump();
+  const double rms = summary["tracking"]["rms_m"];
+  const double max = summary["tracking"]["max_m"];
+  const double radius = summary["agent_radius_m"];
+  testing::Test::RecordProperty("rms_tracking_error_mm", std::to_string(1000 * rms));
+  EXPECT_GT(summary["tracking"]["samples"].get<int>(), 1000);
+  EXPECT_LT(rms, 0.05);
+  EXPECT_EQ(summary["collision_events"], 0) << summary["collisions"].dump();
+  EXPECT_GE(summary["min_robot_distance_m"].get<double>(), 2 * radius - 2 * max);
+  EXPECT_EQ(summary["goals"]["reached"], 4) << summary["goals"].dump();
+  EXPECT_EQ(summary["run"]["command_timeouts"], 0);
+  for (const json& robot : summary["tracking"]["robots"]) {
+    EXPECT_LT(robot["final_error_m"].get<double>(), 0.03) << robot.dump();  // at rest on the plan
+  }
+  for (const json& agent : summary["agents"]) {
+    EXPECT_EQ(agent["status"], "holding") << agent.dump();
+    EXPECT_EQ(agent["plan_id"], 1) << agent.dump();
+  }
+}
+
+// Two lf-agent processes of two robots each (--robots), so the simulator waits on both.
+TEST_F(FleetOverDds, FourMultirotorsFollowTheirPlanInLockStep) {
+  constexpr int kDomain = 180;
+  plan(crossing_instance(false));
+  ChildProcess sim = start_sim(kDomain);
+  ChildProcess first = start_agent(kDomain, {"--robots", "cf01,cf02"}, "lf-agent-1.log");
+  ChildProcess second = start_agent(kDomain, {"--robots", "cf03,cf04"}, "lf-agent-2.log");
+  ChildProcess player = start_player(kDomain);
+  ASSERT_TRUE(sim.started() && first.started() && second.started() && player.started());
+  const json summary = finish(sim);
+  EXPECT_EQ(first.stop(), std::optional<int>(0)) << first.log();
+  EXPECT_EQ(second.stop(), std::optional<int>(0)) << second.log();
+  EXPECT_EQ(player.stop(), std::optional<int>(0)) << player.log();
+  expect_flown_as_planned(summary);
+}
+
+TEST_F(FleetOverDds, FourGroundRobotsFollowTheirPlanInLockStep) {
+  constexpr int kDomain = 181;
+  plan(crossing_instance(true));
+  ChildProcess sim = start_sim(kDomain);
+  ChildProcess agent =
+      start_agent(kDomain, {"--fleet", path("instance.json").string()}, "lf-agent.log");
+  ChildProcess player = start_player(kDomain);
+  ASSERT_TRUE(sim.started() && agent.started() && player.started());
+  const json summary = finish(sim);
+  EXPECT_EQ(agent.stop(), std::optional<int>(0)) << agent.log();
+  EXPECT_EQ(player.stop(), std::optional<int>(0)) << player.log();
+  expect_flown_as_planned(summary);
+  for (const json& robot : summary["goals"]["robots"]) {
+    EXPECT_DOUBLE_EQ(robot["final_position"][2].get<double>(), 0.0);  // ground robots stay down
+  }
+}
+
+struct StateLog {
+  std::vector<fleet::RobotState> states;
+  std::optional<fleet::TimeNs> first_failsafe_after_tracking(const std::string& robot) const {
+    bool tracked = false;
+    for (const fleet::RobotState& state : states) {
+      if (state.robot != robot) continue;
+      tracked |= state.status == fleet::AgentStatus::tracking;
+      if (tracked && state.status == fleet::AgentStatus::failsafe) return state.stamp;
+    }
+    return std::nullopt;
+  }
+};
+
+// Motion capture loses cf02 at 2 s: its agent, stepping it on the team's clock, reports failsafe
+// on lf/robot_state once its newest pose is 0.5 s old, and it descends; the others carry on.
+TEST_F(FleetOverDds, AgentReportsFailsafeWhenPosesStop) {
+  constexpr int kDomain = 182;
+  plan(crossing_instance(false));
+  dds::Participant participant({.domain_id = kDomain});
+  dds::RobotStateReader states(participant);
+  ChildProcess agent =
+      start_agent(kDomain, {"--fleet", path("instance.json").string()}, "lf-agent.log");
+  // Volatile: only states written after this reader matched the agent's writer reach it, and a
+  // lock-step run is over in a fraction of a second.
+  ASSERT_TRUE(states.wait_for_writers(1, 20s)) << agent.log();
+  ChildProcess sim = start_sim(kDomain, {"--lose-tracking", "cf02:2"});
+  ChildProcess player = start_player(kDomain);
+  ASSERT_TRUE(sim.started() && agent.started() && player.started());
+  StateLog log;
+  const Clock::time_point deadline = Clock::now() + kRunTimeout;
+  while (!sim.wait_exit(0s) && Clock::now() < deadline) {
+    if (!states.wait_for_data(50ms)) continue;
+    for (fleet::RobotState& state : states.take()) log.states.push_back(std::move(state));
+  }
+  const json summary = finish(sim);
+  EXPECT_EQ(agent.stop(), std::optional<int>(0)) << agent.log();
+  EXPECT_EQ(player.stop(), std::optional<int>(0)) << player.log();
+
+  const std::optional<fleet::TimeNs> onset = log.first_failsafe_after_tracking("cf02");
+  ASSERT_TRUE(onset.has_value()) << "no failsafe state of cf02 heard among " << log.states.size();
+  EXPECT_GE(fleet::seconds(*onset), 2.5);  // pose timeout 0.5 s after the last pose
+  EXPECT_LE(fleet::seconds(*onset), 2.7);
+  EXPECT_FALSE(log.first_failsafe_after_tracking("cf01").has_value());
+
+  ASSERT_TRUE(summary.contains("agents")) << summary.dump();
+  EXPECT_EQ(summary["agents"][1]["id"], "cf02");
+  EXPECT_EQ(summary["agents"][1]["status"], "failsafe");
+  EXPECT_EQ(summary["agents"][1]["failsafe_onsets_s"].size(), 1u);
+  EXPECT_LT(summary["goals"]["robots"][1]["final_position"][2].get<double>(), 0.97);  // descends
+  EXPECT_EQ(summary["goals"]["reached"], 3);
+  EXPECT_EQ(summary["run"]["command_timeouts"], 0);  // a lost robot is not waited for
+}
+
+// Lock-step is deterministic: a second run of the same instance, plan and seed records the same
+// ground-truth trajectories, whatever the timing of the processes and the wire.
+TEST_F(FleetOverDds, LockStepRunsReplayExactly) {
+  constexpr int kDomain = 184;
+  plan(crossing_instance(false));
+  std::vector<std::string> recordings;
+  for (int run = 0; run < 2; ++run) {
+    const std::string record =
+        path(std::string("record").append(std::to_string(run)).append(".json"));
+    ChildProcess sim = start_sim(kDomain, {"--record", record});
+    ChildProcess agent =
+        start_agent(kDomain, {"--fleet", path("instance.json").string()}, "lf-agent.log");
+    ChildProcess player = start_player(kDomain);
+    ASSERT_TRUE(sim.started() && agent.started() && player.started());
+    finish(sim);
+    EXPECT_EQ(agent.stop(), std::optional<int>(0)) << agent.log();
+    EXPECT_EQ(player.stop(), std::optional<int>(0)) << player.log();
+    recordings.push_back(read_file(record));
+  }
+  ASSERT_FALSE(recordings[0].empty());
+  EXPECT_TRUE(recordings[0] == recordings[1]);
+}
+
+// Real time: the fleet clock drives both sides; a short run checks that the loops serve poses
+// and commands and that every process stops cleanly on SIGTERM.
+TEST_F(FleetOverDds, RealTimeRunServesCommandsAndStopsCleanly) {
+  constexpr int kDomain = 183;
+  plan(crossing_instance(false));
+  ChildProcess agent = start_agent_realtime(kDomain, {"--fleet", path("instance.json").string()});
+  ChildProcess player(
+      {LF_PLAY_PLAN_BINARY, path("instance.json").string(), path("solution.json").string(),
+       "--domain", std::to_string(kDomain), "--start-delay-s", "0.5"},
+      path("lf-play-plan.log"));
+  ChildProcess sim(
+      {LF_SIM_BINARY, path("instance.json").string(), "--domain", std::to_string(kDomain),
+       "--duration-s", "2.5", "--summary-out", path("summary.json").string()},
+      path("lf-sim.log"));
+  ASSERT_TRUE(sim.started() && agent.started() && player.started());
+  const json summary = finish(sim);
+  EXPECT_EQ(agent.stop(), std::optional<int>(0)) << agent.log();
+  EXPECT_EQ(player.stop(), std::optional<int>(0)) << player.log();
+  ASSERT_TRUE(summary.contains("run")) << summary.dump();
+  EXPECT_EQ(summary["mode"], "realtime");
+  EXPECT_GT(summary["run"]["commands_applied"].get<int>(), 4 * 100);  // > 1 s of 100 Hz
+  for (const json& agent_report : summary["agents"]) {
+    EXPECT_EQ(agent_report["plan_id"], 1) << agent_report.dump();
+    EXPECT_EQ(agent_report["status"], "tracking") << agent_report.dump();
+  }
+  EXPECT_EQ(summary["collision_events"], 0);
+}
+
+}  // namespace
+}  // namespace lf::test

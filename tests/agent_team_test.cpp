@@ -1,0 +1,112 @@
+// lf-agent's AgentTeam without DDS: lock-step stepping on pose stamps (commands answer poses,
+// retransmissions, a loop slower than the poses) and robots that lost motion capture stepped on
+// the team's clock into failsafe.
+#include "control_agents/tools/agent_team.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+
+#include "control_agents/tools/agent_options.hpp"
+
+namespace lf::control {
+namespace {
+
+constexpr fleet::TimeNs kMs = 1'000'000;
+
+fleet::Pose pose_of(const std::string& robot, fleet::TimeNs stamp) {
+  return {robot, stamp, Eigen::Vector3d(1, 1, 1), Eigen::Quaterniond::Identity()};
+}
+
+AgentTeam team_of(const std::vector<std::string>& ids, double rate_hz = 100) {
+  AgentParameters multirotor = default_tool_parameters(fleet::RobotKind::multirotor);
+  multirotor.loop_rate_hz = rate_hz;
+  std::vector<TeamRobot> robots;
+  for (const std::string& id : ids) robots.push_back({id, fleet::RobotKind::multirotor});
+  return AgentTeam(robots, multirotor, default_tool_parameters(fleet::RobotKind::ground), {});
+}
+
+std::optional<fleet::Command> command_for(const TeamOutput& out, const std::string& robot) {
+  for (const fleet::Command& command : out.commands) {
+    if (command.robot == robot) return command;
+  }
+  return std::nullopt;
+}
+
+std::optional<fleet::RobotState> state_for(const TeamOutput& out, const std::string& robot) {
+  for (const fleet::RobotState& state : out.states) {
+    if (state.robot == robot) return state;
+  }
+  return std::nullopt;
+}
+
+TEST(AgentTeam, EachPoseIsAnsweredByACommandWithItsStamp) {
+  AgentTeam team = team_of({"cf01", "cf02"});
+  TeamOutput out;
+  team.on_poses_lockstep({pose_of("cf01", 10 * kMs), pose_of("other", 10 * kMs)}, out);
+  ASSERT_EQ(out.commands.size(), 1u);  // cf02 has had no pose: nothing to command yet
+  EXPECT_EQ(out.commands[0].robot, "cf01");
+  EXPECT_EQ(out.commands[0].stamp, 10 * kMs);
+  EXPECT_TRUE(state_for(out, "cf02").has_value());  // but its state is reported
+  EXPECT_EQ(team.clock(), std::optional<fleet::TimeNs>(10 * kMs));
+}
+
+TEST(AgentTeam, ARetransmittedPoseRepeatsTheCommandAndTheState) {
+  AgentTeam team = team_of({"cf01"});
+  TeamOutput first, again;
+  team.on_poses_lockstep({pose_of("cf01", 10 * kMs)}, first);
+  team.on_poses_lockstep({pose_of("cf01", 10 * kMs)}, again);
+  ASSERT_EQ(again.commands.size(), 1u);
+  EXPECT_EQ(again.commands[0].stamp, first.commands[0].stamp);
+  EXPECT_EQ(again.commands[0].attitude.thrust, first.commands[0].attitude.thrust);
+  EXPECT_EQ(again.states.size(), 1u);
+}
+
+TEST(AgentTeam, ASlowerLoopHoldsItsCommandBetweenSteps) {
+  AgentTeam team = team_of({"cf01"}, 50);
+  TeamOutput out;
+  std::vector<fleet::Command> sent;
+  for (int k = 0; k < 5; ++k) {
+    out.clear();
+    team.on_poses_lockstep({pose_of("cf01", k * 10 * kMs)}, out);
+    ASSERT_EQ(out.commands.size(), 1u);
+    EXPECT_EQ(out.commands[0].stamp, k * 10 * kMs);  // every pose is answered
+    sent.push_back(out.commands[0]);
+  }
+  // Steps at 0, 20 and 40 ms; at 10 and 30 ms the command of the step before, restamped.
+  EXPECT_EQ(sent[1].attitude.thrust, sent[0].attitude.thrust);
+  EXPECT_EQ(sent[3].attitude.thrust, sent[2].attitude.thrust);
+}
+
+TEST(AgentTeam, ARobotWithoutPosesIsSteppedOnTheClockIntoFailsafe) {
+  AgentTeam team = team_of({"cf01", "cf02"});
+  TeamOutput out;
+  std::optional<fleet::TimeNs> failsafe_at;
+  std::optional<fleet::TimeNs> first_clock_step;
+  for (fleet::TimeNs t = 0; t <= 1000 * kMs; t += 10 * kMs) {
+    out.clear();
+    std::vector<fleet::Pose> batch = {pose_of("cf01", t)};
+    if (t <= 200 * kMs) batch.push_back(pose_of("cf02", t));  // cf02 lost after 200 ms
+    team.on_poses_lockstep(batch, out);
+    const std::optional<fleet::Command> command = command_for(out, "cf02");
+    if (t > 200 * kMs && command && !first_clock_step) first_clock_step = command->stamp;
+    const std::optional<fleet::RobotState> state = state_for(out, "cf02");
+    if (state && state->status == fleet::AgentStatus::failsafe && !failsafe_at) {
+      failsafe_at = state->stamp;
+    }
+  }
+  ASSERT_TRUE(first_clock_step.has_value());
+  EXPECT_GT(*first_clock_step, 300 * kMs);  // lost only once 0.1 s behind the clock
+  EXPECT_LE(*first_clock_step, 320 * kMs);
+  ASSERT_TRUE(failsafe_at.has_value());
+  EXPECT_GT(*failsafe_at, 700 * kMs);  // the pose timeout (0.5 s) after its last pose
+  EXPECT_LE(*failsafe_at, 720 * kMs);
+}
+
+TEST(AgentTeam, RepeatedIdsAreRejected) {
+  EXPECT_THROW(team_of({"cf01", "cf01"}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lf::control
