@@ -24,3 +24,12 @@ foreach(source ${test_sources})
     target_link_libraries(${name} PRIVATE lf_agent_node)
   endif()
 endforeach()
+
+# The server's end-to-end test also starts the real lf-server.
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^server_.*integration")
+    target_compile_definitions(${name} PRIVATE LF_SERVER_BINARY="$<TARGET_FILE:lf-server>")
+    add_dependencies(${name} lf-server)
+  endif()
+endforeach()

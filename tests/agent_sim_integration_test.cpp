@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "fleet_api/fleet_dds.hpp"
+#include "tests/support/child_process.hpp"
 
 extern char** environ;
 
@@ -32,74 +33,6 @@ using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 constexpr auto kRunTimeout = 45s;  // a lock-step run takes about a second
-
-std::string read_file(const fs::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream contents;
-  contents << stream.rdbuf();
-  return contents.str();
-}
-
-// A child process (posix_spawn) with stdin from /dev/null and stdout and stderr to a log file.
-// The destructor stops it if it still runs (SIGTERM, then SIGKILL after a grace period) and
-// always reaps it, so a failing test leaves no orphan behind.
-class ChildProcess {
- public:
-  ChildProcess(const std::vector<std::string>& arguments, const fs::path& log) : log_(log) {
-    std::vector<char*> argv;
-    for (const std::string& argument : arguments)
-      argv.push_back(const_cast<char*>(argument.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    const int error = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (error != 0) pid_ = -1;
-  }
-  ChildProcess(const ChildProcess&) = delete;
-  ChildProcess& operator=(const ChildProcess&) = delete;
-  ~ChildProcess() { stop(); }
-
-  bool started() const { return pid_ > 0; }
-
-  // The exit code once it has exited (-1 when a signal ended it), or empty after `timeout`.
-  std::optional<int> wait_exit(Clock::duration timeout) {
-    const Clock::time_point deadline = Clock::now() + timeout;
-    while (!exit_code_ && pid_ > 0) {
-      int status = 0;
-      const pid_t done = waitpid(pid_, &status, WNOHANG);
-      if (done == pid_) {
-        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      } else if (Clock::now() >= deadline) {
-        break;
-      } else {
-        std::this_thread::sleep_for(10ms);
-      }
-    }
-    return exit_code_;
-  }
-
-  // SIGTERM, and SIGKILL if it has not exited 3 s later; returns the exit code.
-  std::optional<int> stop() {
-    if (pid_ <= 0 || exit_code_) return exit_code_;
-    kill(pid_, SIGTERM);
-    if (!wait_exit(3s)) {
-      kill(pid_, SIGKILL);
-      wait_exit(3s);
-    }
-    return exit_code_;
-  }
-
-  std::string log() const { return read_file(log_); }
-
- private:
-  fs::path log_;
-  pid_t pid_ = -1;
-  std::optional<int> exit_code_;
-};
 
 // Four robots at the corners of a 4 x 4 m square, each crossing to the opposite corner past a
 // pole in the middle; at z = 1 for multirotors, or on the plane z = 0 for ground robots.
