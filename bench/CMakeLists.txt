@@ -42,7 +42,8 @@ target_compile_definitions(lf-bench-controller PRIVATE LF_BENCH_SOURCE_DIR="${PR
 
 # The TCP/JSON API under load, with the server replanning a fleet that follows its plans.
 add_executable(lf-bench-api api_bench.cpp kinematic_fleet.cpp goal_sampler.cpp)
-target_link_libraries(lf-bench-api PRIVATE lf_server lf_bench_gen lf_bench_support lf_planner_io)
+target_link_libraries(lf-bench-api PRIVATE lf_server lf_clients lf_bench_gen lf_bench_support
+                                           lf_planner_io)
 target_compile_definitions(lf-bench-api PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Tracking over DDS: the report of bench/run_tracking_bench.sh (lf-sim, lf-agent, lf-play-plan).

@@ -1,8 +1,5 @@
 // lf-bench-api: the TCP/JSON API under load. The real server (in this process) replans a fleet
 // that follows its plans over DDS (a child process), while clients hammer get_state and set_goals.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +20,7 @@
 #include "bench/goal_sampler.hpp"
 #include "bench/instance_generator.hpp"
 #include "bench/kinematic_fleet.hpp"
+#include "clients/line_client.hpp"
 #include "server/fleet_server.hpp"
 
 namespace lf::bench {
@@ -79,42 +77,7 @@ std::optional<std::string> parse(int argc, char** argv, Settings& s) {
   return std::nullopt;
 }
 
-class LineClient {
- public:
-  explicit LineClient(unsigned short port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(port);
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    timeval timeout{5, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-    ok_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  }
-  ~LineClient() { ::close(fd_); }
-  bool ok() const { return ok_; }
-  std::string request(const std::string& line) {
-    const std::string framed = line + "\n";
-    if (::send(fd_, framed.data(), framed.size(), MSG_NOSIGNAL) !=
-        static_cast<ssize_t>(framed.size()))
-      return {};
-    for (;;) {
-      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
-        std::string reply = buffer_.substr(0, end);
-        buffer_.erase(0, end + 1);
-        return reply;
-      }
-      char chunk[16384];
-      const auto n = ::recv(fd_, chunk, sizeof chunk, 0);
-      if (n <= 0) return {};
-      buffer_.append(chunk, static_cast<std::size_t>(n));
-    }
-  }
-
- private:
-  int fd_;
-  bool ok_ = false;
-  std::string buffer_;
-};
+using clients::LineClient;
 
 struct ClientResult {
   std::vector<double> latencies_ms;
@@ -138,11 +101,9 @@ std::vector<std::vector<planner::Vec3>> goal_pool(const planner::Instance& insta
   return pool;
 }
 
-std::string goal_request(int id, const std::string& robot, const planner::Vec3& p) {
-  return json{{"type", "set_goals"},
-              {"id", id},
-              {"goals", {{{"robot", robot}, {"position", {p.x(), p.y(), p.z()}}}}}}
-      .dump();
+json goal_request(const std::string& robot, const planner::Vec3& p) {
+  return {{"type", "set_goals"},
+          {"goals", {{{"robot", robot}, {"position", {p.x(), p.y(), p.z()}}}}}};
 }
 
 ClientResult run_client(unsigned short port, bool setter, int index, const Settings& settings,
@@ -150,8 +111,8 @@ ClientResult run_client(unsigned short port, bool setter, int index, const Setti
                         const std::vector<std::vector<planner::Vec3>>& pool,
                         Clock::time_point end) {
   ClientResult result;
-  LineClient client(port);
-  if (!client.ok()) {
+  LineClient client("127.0.0.1", port);
+  if (!client.connected()) {
     ++result.errors;
     return result;
   }
@@ -159,28 +120,25 @@ ClientResult run_client(unsigned short port, bool setter, int index, const Setti
   auto next = Clock::now();
   std::mt19937_64 rng(static_cast<std::uint64_t>(index));
   std::vector<std::size_t> round(instance.agents.size(), 0);
-  for (int id = 1; Clock::now() < end; ++id) {
-    std::string line;
+  while (Clock::now() < end) {
+    json message = {{"type", "get_state"}};
     if (setter) {
       const auto robot = static_cast<std::size_t>(rng() % instance.agents.size());
       const auto& goals = pool[robot];
-      line = goal_request(id, instance.agents[robot].id, goals[round[robot]++ % goals.size()]);
-    } else {
-      line = json{{"type", "get_state"}, {"id", id}}.dump();
+      message = goal_request(instance.agents[robot].id, goals[round[robot]++ % goals.size()]);
     }
     const auto sent = Clock::now();
-    const std::string reply = client.request(line);
+    const json parsed = client.request(std::move(message));
     result.latencies_ms.push_back(
         std::chrono::duration<double, std::milli>(Clock::now() - sent).count());
-    if (reply.empty()) {
+    if (parsed.is_null()) {
       ++result.errors;
       ++result.error_codes["no reply"];
       break;
     }
-    const json parsed = json::parse(reply, nullptr, false);
     if (!parsed.is_object() || parsed.value("ok", false) != true) {
       ++result.errors;
-      if (result.first_error.empty()) result.first_error = reply.substr(0, 300);
+      if (result.first_error.empty()) result.first_error = parsed.dump().substr(0, 300);
       ++result.error_codes[parsed.is_object() && parsed.contains("error")
                                ? parsed["error"]["code"].get<std::string>()
                                : "bad reply"];
@@ -237,15 +195,15 @@ int run(const Settings& settings, int argc, char** argv) {
   const unsigned short port = server->port();
 
   // Until every robot has reported.
-  LineClient probe(port);
+  LineClient probe("127.0.0.1", port);
   for (int tries = 0; tries < 100; ++tries) {
-    const json state = json::parse(probe.request(json{{"type", "get_state"}, {"id", 0}}.dump()));
+    const json state = probe.request({{"type", "get_state"}});
     int seen = 0;
     for (const auto& robot : state["result"]["robots"]) seen += !robot["position"].is_null();
     if (seen == settings.robots) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  const json before = json::parse(probe.request(json{{"type", "get_state"}, {"id", 1}}.dump()));
+  const json before = probe.request({{"type", "get_state"}});
 
   std::cerr << "lf-bench-api: " << settings.clients << " clients for " << settings.duration_s
             << " s against " << settings.robots << " robots at " << settings.planner_hz << " Hz\n";
@@ -258,7 +216,7 @@ int run(const Settings& settings, int argc, char** argv) {
         [&, c] { results[c] = run_client(port, c % 2 == 1, c, settings, instance, pool, end); });
   }
   for (auto& client : clients) client.join();
-  const json after = json::parse(probe.request(json{{"type", "get_state"}, {"id", 2}}.dump()));
+  const json after = probe.request({{"type", "get_state"}});
 
   server->stop();
   server_thread.join();

@@ -123,6 +123,7 @@ void FleetServer::on_plan(const FleetPlan& plan) {
 }
 
 void FleetServer::on_robot_state(const fleet::RobotState& state) {
+  if (state.tracking_error > options_.replan_tracking_error) loop_->notify();
   record("telemetry", [&] {
     return store_.save_telemetry(storage::TelemetryRecord::from_state(state)) !=
            storage::TelemetryOutcome::dropped;

@@ -1,15 +1,13 @@
 // The fleet server's TCP/JSON API end to end in one process: the real FleetServer (TCP on
 // loopback, a real SQLite file, a DDS participant on its own domain) and raw TCP clients.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "clients/line_client.hpp"
 #include "server/fleet_server.hpp"
 #include "tests/support/instances.hpp"
 
@@ -56,53 +54,14 @@ class RunningServer {
   std::thread thread_;
 };
 
-// A blocking line client over a raw socket, with a receive timeout so that a test never hangs.
-class Client {
- public:
-  explicit Client(unsigned short port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(port);
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    timeval timeout{5, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
-  }
-  ~Client() { ::close(fd_); }
-  bool connected() const { return connected_; }
-  void send_raw(const std::string& bytes) {
-    std::size_t sent = 0;
-    while (sent < bytes.size()) {
-      const auto n = ::send(fd_, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-      if (n <= 0) return;
-      sent += static_cast<std::size_t>(n);
-    }
-  }
-  std::string line() {
-    for (;;) {
-      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
-        std::string line = buffer_.substr(0, end);
-        buffer_.erase(0, end + 1);
-        return line;
-      }
-      char chunk[4096];
-      const auto n = ::recv(fd_, chunk, sizeof chunk, 0);
-      if (n <= 0) return {};
-      buffer_.append(chunk, static_cast<std::size_t>(n));
-    }
-  }
-  json request(const std::string& raw) {
-    send_raw(raw + "\n");
-    const std::string reply = line();
-    return reply.empty() ? json() : json::parse(reply);
-  }
-  json request(const json& message) { return request(message.dump()); }
+using clients::LineClient;
 
- private:
-  int fd_;
-  bool connected_ = false;
-  std::string buffer_;
-};
+// A raw line (possibly malformed) and the reply line it gets.
+json raw_request(LineClient& client, const std::string& line) {
+  client.send_raw(line + "\n");
+  const auto reply = client.read_line();
+  return reply ? json::parse(*reply) : json();
+}
 
 std::string error_code(const json& reply) {
   return reply.is_object() && reply.contains("error") ? reply["error"]["code"].get<std::string>()
@@ -111,9 +70,9 @@ std::string error_code(const json& reply) {
 
 TEST(ServerApi, MalformedRequestsGetTheirErrorAndTheServerGoesOn) {
   RunningServer running(options_for(fresh_database("malformed"), kFirstDomain));
-  Client bad(running.port()), good(running.port());
+  LineClient bad("127.0.0.1", running.port()), good("127.0.0.1", running.port());
   ASSERT_TRUE(bad.connected() && good.connected());
-  EXPECT_EQ(error_code(bad.request(std::string("{\"type\": \"hello\", \"id\": 1"))), "invalid_argument");
+  EXPECT_EQ(error_code(raw_request(bad, "{\"type\": \"hello\", \"id\": 1")), "invalid_argument");
   EXPECT_EQ(error_code(bad.request(json{{"type", "fly"}, {"id", 2}})), "invalid_argument");
   const json wrong_type = bad.request(
       json{{"type", "set_goals"}, {"id", 3}, {"goals", {{{"robot", "a00"}, {"position", "up"}}}}});
@@ -125,7 +84,7 @@ TEST(ServerApi, MalformedRequestsGetTheirErrorAndTheServerGoesOn) {
       {"type", "set_goals"}, {"id", 4}, {"goals", {{{"robot", "zz9"}, {"position", {1, 1, 1}}}}}});
   EXPECT_EQ(error_code(unknown), "unknown_robot");
   bad.send_raw(std::string(1024 * 1024 + 10, 'x') + "\n");
-  EXPECT_EQ(error_code(json::parse(bad.line())), "too_large");
+  EXPECT_EQ(error_code(json::parse(bad.read_line().value_or("null"))), "too_large");
   // The same connection and another one are still served.
   EXPECT_EQ(bad.request(json{{"type", "hello"}, {"id", 5}, {"protocol", 1}})["ok"], true);
   EXPECT_EQ(good.request(json{{"type", "get_state"}, {"id", 6}})["ok"], true);
@@ -137,7 +96,7 @@ TEST(ServerApi, TokensAndRolesAreCheckedOnEveryRequest) {
       api::AccessControl({{"viewer", "viewer-token-0123456789", api::Role::viewer},
                           {"allocator", "allocator-token-0123456789", api::Role::allocator}});
   RunningServer running(std::move(options));
-  Client client(running.port());
+  LineClient client("127.0.0.1", running.port());
   const json goal = {{"robot", "a00"}, {"position", {1, 1, 1}}};
   EXPECT_EQ(error_code(client.request(json{{"type", "get_state"}, {"id", 1}})), "unauthorized");
   EXPECT_EQ(client.request(json{{"type", "hello"},
@@ -163,7 +122,7 @@ TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
   std::int64_t goal_id = 0;
   {
     RunningServer running(options_for(database, kFirstDomain + 2));
-    Client client(running.port());
+    LineClient client("127.0.0.1", running.port());
     const json reply =
         client.request(json{{"type", "set_goals"},
                             {"id", 1},
@@ -177,7 +136,7 @@ TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
               true);
   }  // the server stops and its writer drains to disk
   RunningServer restarted(options_for(database, kFirstDomain + 3));
-  Client client(restarted.port());
+  LineClient client("127.0.0.1", restarted.port());
   const json state = client.request(json{{"type", "get_state"}, {"id", 3}, {"robots", {"a01"}}});
   ASSERT_EQ(state["ok"], true) << state.dump();
   EXPECT_EQ(state["result"]["robots"][0]["goal"]["goal_id"], goal_id);

@@ -2,13 +2,11 @@
 // time and a TCP client. Goals posted over the API are reached by the simulated robots, an
 // obstacle reported mid-flight is kept clear of, the SQLite history matches, and a server killed
 // with SIGKILL mid-mission resumes the same goals after a restart. Domain 190.
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 
 #include <nlohmann/json.hpp>
 
+#include "clients/line_client.hpp"
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
 
@@ -40,53 +38,7 @@ json square_fleet() {
           {"agents", agents}};
 }
 
-class Client {
- public:
-  Client() : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
-    timeval timeout{5, 0};
-    ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-  }
-  ~Client() { ::close(fd_); }
-  bool connect_within(Clock::duration patience) {
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(kPort);
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    const auto deadline = Clock::now() + patience;
-    while (Clock::now() < deadline) {
-      if (::connect(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0) return true;
-      ::close(fd_);
-      fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-      timeval timeout{5, 0};
-      ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-      std::this_thread::sleep_for(50ms);
-    }
-    return false;
-  }
-  json request(json message) {
-    message["id"] = ++id_;
-    const std::string line = message.dump() + "\n";
-    if (::send(fd_, line.data(), line.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(line.size()))
-      return {};
-    for (;;) {
-      if (const auto end = buffer_.find('\n'); end != std::string::npos) {
-        const json reply = json::parse(buffer_.substr(0, end), nullptr, false);
-        buffer_.erase(0, end + 1);
-        if (reply.is_object() && reply.contains("id") && reply["id"] == id_) return reply;
-        continue;  // a stream event
-      }
-      char chunk[8192];
-      const auto n = ::recv(fd_, chunk, sizeof chunk, 0);
-      if (n <= 0) return {};
-      buffer_.append(chunk, static_cast<std::size_t>(n));
-    }
-  }
-
- private:
-  int fd_;
-  int id_ = 0;
-  std::string buffer_;
-};
+using clients::LineClient;
 
 class ServerFleet : public ::testing::Test {
  protected:
@@ -128,7 +80,7 @@ bool all_seen(const json& state) {
 }
 
 // Polls get_state until no goal is active or `patience` runs out; checks `each` on every state.
-bool wait_until_goals_done(Client& client, Clock::duration patience,
+bool wait_until_goals_done(LineClient& client, Clock::duration patience,
                            const std::function<void(const json&)>& each = {}) {
   const auto deadline = Clock::now() + patience;
   while (Clock::now() < deadline) {
@@ -159,8 +111,8 @@ TEST_F(ServerFleet, GoalsAreReachedObstaclesAvoidedAndMissionsSurviveSigkill) {
                     "--duration-s", "90", "--summary-out", path("summary.json").string()},
                    path("lf-sim.log"));
   ASSERT_TRUE(server->started() && agent.started() && sim.started());
-  Client client;
-  ASSERT_TRUE(client.connect_within(10s)) << server->log();
+  LineClient client("127.0.0.1", kPort, 10s);
+  ASSERT_TRUE(client.connected()) << server->log();
   const auto appear_by = Clock::now() + 15s;
   while (!all_seen(client.request({{"type", "get_state"}})) && Clock::now() < appear_by)
     std::this_thread::sleep_for(100ms);
@@ -207,8 +159,8 @@ TEST_F(ServerFleet, GoalsAreReachedObstaclesAvoidedAndMissionsSurviveSigkill) {
   std::this_thread::sleep_for(600ms);  // the writer commits within its flush interval
   server->kill_now();
   server = start_server("lf-server-2.log");
-  Client again;
-  ASSERT_TRUE(again.connect_within(10s)) << server->log();
+  LineClient again("127.0.0.1", kPort, 10s);
+  ASSERT_TRUE(again.connected()) << server->log();
   std::set<std::int64_t> restored;
   for (const auto& [id, robot] : robots_of(again.request({{"type", "get_state"}})))
     if (!robot["goal"].is_null()) restored.insert(robot["goal"]["goal_id"].get<std::int64_t>());

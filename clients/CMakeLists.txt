@@ -1,0 +1,4 @@
+# Clients of lf-server's TCP API: the client library (lf_clients); lfctl and lf-missiond follow.
+add_library(lf_clients STATIC line_client.cpp)
+target_include_directories(lf_clients PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lf_clients PUBLIC nlohmann_json::nlohmann_json)
