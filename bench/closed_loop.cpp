@@ -100,6 +100,8 @@ class ClosedLoop {
       request.instance.agents[i].goal = goals_.goals()[i];
     }
     request.instance.moving_obstacles = crowd_.moving_obstacles();
+    for (auto& pedestrian : request.instance.moving_obstacles)
+      std::visit([&](auto& shape) { shape.radius += config_.pedestrian_margin; }, pedestrian.shape);
     if (!plan_.empty()) request.previous = plan_.remaining();
     request.options.seed = stream_seed(config_, "replan", cycle);
     request.options.time_limit =

@@ -29,7 +29,8 @@ constexpr const char* kUsage =
     "usage: lf-bench-loop [--n N1,N2,...] [--rate-hz R1,R2,...] [--cycles C] [--pedestrians P]\n"
     "                     [--seed S] [--mode full|no-reuse|no-refine|all] [--out-md FILE]\n"
     "                     [--out-json FILE] [--out-svg FILE] [--record FILE]\n"
-    "                     [--horizon-s T] [--reuse-threshold M] [--dump-failures DIR]\n"
+    "                     [--horizon-s T] [--reuse-threshold M] [--pedestrian-margin M]\n"
+    "                     [--dump-failures DIR]\n"
     "                     [--dump-max K]\n"
     "  --n and --rate-hz pair up element by element (a single value goes with every one of the\n"
     "  other list): --n 32,64 --rate-hz 20,10 runs 32 robots at 20 Hz and 64 at 10 Hz. Each\n"
@@ -57,6 +58,7 @@ struct CommandLine {
   std::uint64_t seed = 1;
   double horizon_s = LoopConfig{}.prediction_horizon_s;
   double reuse_threshold = LoopConfig{}.reuse_threshold;
+  double pedestrian_margin = LoopConfig{}.pedestrian_margin;
   std::vector<LoopMode> modes{LoopMode::full};
   std::string out_md, out_json, out_svg, record, dump_failures;
   int dump_max = 10;
@@ -108,6 +110,11 @@ std::map<std::string, FlagHandler> flag_handlers(CommandLine& command) {
          return set(command.horizon_s, parse_positive_double(v),
                     "--horizon-s needs a positive number of seconds");
        }},
+      {"--pedestrian-margin",
+       [&, set](const std::string& v) {
+         return set(command.pedestrian_margin, parse_non_negative_double(v),
+                    "--pedestrian-margin needs a non-negative number of metres");
+       }},
       {"--reuse-threshold",
        [&, set](const std::string& v) {
          return set(command.reuse_threshold, parse_positive_double(v),
@@ -153,6 +160,7 @@ std::vector<LoopConfig> loop_configs(const CommandLine& command,
       config.seed = command.seed;
       config.prediction_horizon_s = command.horizon_s;
       config.reuse_threshold = command.reuse_threshold;
+      config.pedestrian_margin = command.pedestrian_margin;
       config.mode = mode;
       configs.push_back(config);
     }

@@ -78,6 +78,12 @@ std::optional<double> parse_positive_double(const std::string& text) {
   return value && std::isfinite(*value) && *value > 0 ? value : std::nullopt;
 }
 
+std::optional<double> parse_non_negative_double(const std::string& text) {
+  const auto value = parse_whole<double>(
+      text, [](const std::string& s, std::size_t* used) { return std::stod(s, used); });
+  return value && std::isfinite(*value) && *value >= 0 ? value : std::nullopt;
+}
+
 std::optional<std::uint64_t> parse_uint64(const std::string& text) {
   if (text.empty() || text.front() == '-') return std::nullopt;  // stoull wraps negatives
   return parse_whole<std::uint64_t>(

@@ -27,6 +27,7 @@ FlagParse parse_flags(int argc, const char* const* argv,
 std::optional<int> parse_positive_int(const std::string& text);
 std::optional<int> parse_non_negative_int(const std::string& text);
 std::optional<double> parse_positive_double(const std::string& text);
+std::optional<double> parse_non_negative_double(const std::string& text);
 std::optional<std::uint64_t> parse_uint64(const std::string& text);
 
 // A comma-separated list of positive numbers; empty when any item is not one.

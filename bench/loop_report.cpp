@@ -386,7 +386,8 @@ std::string loop_markdown_document(const Provenance& provenance, const std::stri
              << c.pedestrians << " pedestrians (r=" << c.pedestrian.radius << " m, "
              << c.pedestrian.min_speed << "-" << c.pedestrian.max_speed << " m/s, radius_growth "
              << c.pedestrian.radius_growth << " m/s, predicted " << c.prediction_horizon_s
-             << " s ahead); tracking noise sigma " << 100 * c.noise.sigma
+             << " s ahead, told to the planner " << 100 * c.pedestrian_margin
+             << " cm larger as room for tracking noise); tracking noise sigma " << 100 * c.noise.sigma
              << " cm per axis, clipped at " << c.noise.clip_sigmas
              << " sigma; a goal is reached within " << c.goal_tolerance_factor
              << " r_t; a replan misses its deadline when it takes "

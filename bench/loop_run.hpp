@@ -43,6 +43,9 @@ struct LoopConfig {
   double reuse_threshold = planner::ReplanRequest{}.reuse_threshold;  // unless no-reuse
   // Instance::prediction_horizon: how far ahead the planner predicts the pedestrians.
   double prediction_horizon_s = planner::Instance{}.prediction_horizon;
+  // Added to each pedestrian's radius as the planner is told it (not to the ground truth): plans
+  // keep room for the tracking noise, which otherwise takes robots past the collision margin.
+  double pedestrian_margin = 0.05;
 
   double period_s() const { return 1 / rate_hz; }
   double period_ms() const { return 1000 / rate_hz; }
