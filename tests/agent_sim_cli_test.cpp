@@ -13,31 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cli_run.hpp"
+
 namespace lf::test {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-  std::string first_error_line;
-};
-
-std::string read_file(const fs::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream contents;
-  contents << stream.rdbuf();
-  return contents.str();
-}
-
-std::string shell_quoted(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
 
 const char* const kInstance = R"({
   "workspace": {"min": [0, 0, 0], "max": [4, 4, 2]},
@@ -70,20 +52,8 @@ class FleetToolsCli : public ::testing::Test {
   }
   std::string file(const std::string& name) const { return (dir_ / name).string(); }
 
-  // Runs the binary under `timeout`, so that a hang fails the test instead of blocking it.
   CliRun run(const std::string& binary, const std::vector<std::string>& arguments) const {
-    std::string command = std::string("timeout -k 5 30 ").append(shell_quoted(binary));
-    for (const auto& argument : arguments) command.append(" ").append(shell_quoted(argument));
-    command.append(" >").append(shell_quoted(file("stdout.txt")));
-    command.append(" 2>").append(shell_quoted(file("stderr.txt"))).append(" </dev/null");
-    const int status = std::system(command.c_str());
-    CliRun result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_file(file("stdout.txt"));
-    result.err = read_file(file("stderr.txt"));
-    std::istringstream err(result.err);
-    std::getline(err, result.first_error_line);
-    return result;
+    return run_cli(binary, arguments, dir_, 30);
   }
 
   // Exit 2 and a first stderr line "TOOL: ..." containing every one of `expected`.

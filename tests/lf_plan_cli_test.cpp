@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planner/io/instance_json.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace lf::planner {
 namespace {
@@ -20,24 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& file) {
-  std::ifstream stream(file, std::ios::binary);
-  std::ostringstream contents;
-  contents << stream.rdbuf();
-  return contents.str();
-}
-
-std::string shell_quoted(const std::string& text) {
-  std::string quoted = "'";
-  for (const char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
+using test::CliRun;
+using test::read_file;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -81,18 +66,7 @@ class LfPlanCli : public ::testing::Test {
   }
 
   CliRun run_lf_plan(const std::vector<std::string>& arguments) const {
-    std::string command = shell_quoted(LF_PLAN_BINARY);
-    // append, not " " + ...: GCC 12 warns falsely (-Wrestrict) on that operator+.
-    for (const auto& argument : arguments) command.append(" ").append(shell_quoted(argument));
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    command.append(" >").append(shell_quoted(out.string()));
-    command.append(" 2>").append(shell_quoted(err.string())).append(" </dev/null");
-    const int status = std::system(command.c_str());
-    CliRun result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = read_file(out);
-    result.err = read_file(err);
-    return result;
+    return test::run_cli(LF_PLAN_BINARY, arguments, dir_);
   }
 
   // Runs lf-plan on `instance` and expects the bad-input contract: exit 2, nothing on stdout,

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -136,6 +137,14 @@ void CommandLine::parse_flag(const std::vector<std::string>& arguments, std::siz
     throw UsageError(std::string(flag).append(": needs a value"));
   }
   found->second({flag, inline_value ? *inline_value : arguments[++i]});
+}
+
+void report_line(const std::string& tool, const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::cerr << tool << ": " << line << '\n';
 }
 
 }  // namespace lf::control

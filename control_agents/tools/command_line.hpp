@@ -19,6 +19,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// "TOOL: message" on stderr as one line: newlines from deeper layers are folded.
+void report_line(const std::string& tool, const std::string& message);
+
 // One flag's value and the checked conversions of it; each throws UsageError naming the flag.
 struct FlagValue {
   std::string flag;

@@ -13,13 +13,8 @@ namespace {
 
 enum ExitCode : int { kStopped = 0, kBadUsage = 2, kFailure = 3 };
 
-// One stderr line per message: newlines from deeper layers are folded.
 void report(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "lf-agent: " << line << '\n';
+  lf::control::report_line("lf-agent", message);
 }
 
 int run(int argc, char** argv) {

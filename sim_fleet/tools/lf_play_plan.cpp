@@ -17,13 +17,8 @@ namespace {
 
 enum ExitCode : int { kDone = 0, kBadUsage = 2, kFailure = 3 };
 
-// One stderr line per message: newlines from deeper layers are folded.
 void report(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "lf-play-plan: " << line << '\n';
+  lf::control::report_line("lf-play-plan", message);
 }
 
 std::vector<lf::fleet::PlanMessage> plans_or_usage_error(const lf::sim::PlayerOptions& options) {

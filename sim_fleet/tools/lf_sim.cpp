@@ -15,13 +15,8 @@ namespace {
 
 enum ExitCode : int { kDone = 0, kBadUsage = 2, kFailure = 3 };
 
-// One stderr line per message: newlines from deeper layers are folded.
 void report(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "lf-sim: " << line << '\n';
+  lf::control::report_line("lf-sim", message);
 }
 
 void write_outputs(const lf::sim::SimNode& node, const lf::sim::SimNodeOptions& options) {
