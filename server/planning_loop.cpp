@@ -108,9 +108,12 @@ bool PlanningLoop::paused() const {
   return paused_;
 }
 
-void PlanningLoop::emergency_stop(bool land) {
+std::size_t PlanningLoop::emergency_stop(bool land) {
   pause();
-  publish(hold_plan(fleet_.snapshot(now_ms()), land));
+  FleetPlan plan = hold_plan(fleet_.snapshot(now_ms()), land);
+  const std::size_t robots = plan.robots.size();
+  publish(std::move(plan));
+  return robots;
 }
 
 LoopStatistics PlanningLoop::statistics() const {

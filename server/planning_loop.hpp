@@ -69,8 +69,9 @@ class PlanningLoop {
   LoopSettings settings() const;
   void pause();  // no more replans; robots keep their last plans
   void resume();
-  // Pauses and commands every robot to hold where it is (or to land, descending straight down).
-  void emergency_stop(bool land);
+  // Pauses and commands every robot to hold where it is (or to land, descending straight down);
+  // returns how many robots were told.
+  std::size_t emergency_stop(bool land);
   bool paused() const;
   LoopStatistics statistics() const;
   // Plan ids continue after a restart from what the mission history last recorded.

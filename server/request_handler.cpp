@@ -271,12 +271,16 @@ class Handler {
   }
 
   Reply operator()(const api::PauseRequest&) {
+    if (server_.loop().paused())
+      return Reply::error(api::ErrorCode::conflict, "the planner is " + planner_state(server_));
     server_.loop().pause();
     server_.server_event("paused", "planner paused");
     return Reply::ok({{"planner", planner_state(server_)}});
   }
 
   Reply operator()(const api::ResumeRequest&) {
+    if (!server_.loop().paused())
+      return Reply::error(api::ErrorCode::conflict, "the planner is running");
     server_.set_emergency_stopped(false);
     server_.loop().resume();
     server_.server_event("resumed", "planner resumed");
@@ -286,10 +290,12 @@ class Handler {
   Reply operator()(const api::EmergencyStopRequest& request) {
     const bool land = request.mode == api::StopMode::land;
     server_.set_emergency_stopped(true);
-    server_.loop().emergency_stop(land);
+    const std::size_t robots = server_.loop().emergency_stop(land);
     server_.server_event("emergency_stop",
                          land ? "emergency stop: landing" : "emergency stop: holding");
-    return Reply::ok({{"planner", planner_state(server_)}, {"mode", land ? "land" : "hold"}});
+    return Reply::ok({{"planner", planner_state(server_)},
+                      {"mode", land ? "land" : "hold"},
+                      {"robots", robots}});
   }
 
  private:

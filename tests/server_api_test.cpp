@@ -117,6 +117,23 @@ TEST(ServerApi, TokensAndRolesAreCheckedOnEveryRequest) {
             "forbidden");
 }
 
+TEST(ServerApi, PauseResumeAndEmergencyStopFollowTheContract) {
+  RunningServer running(options_for(fresh_database("pause"), kFirstDomain + 4));
+  LineClient client("127.0.0.1", running.port());
+  EXPECT_EQ(error_code(client.request(json{{"type", "resume"}, {"id", 1}})), "conflict");
+  EXPECT_EQ(client.request(json{{"type", "pause"}, {"id", 2}})["result"]["planner"], "paused");
+  EXPECT_EQ(error_code(client.request(json{{"type", "pause"}, {"id", 3}})), "conflict");
+  EXPECT_EQ(client.request(json{{"type", "resume"}, {"id", 4}})["result"]["planner"], "running");
+  const json stop = client.request(json{{"type", "emergency_stop"}, {"id", 5}, {"mode", "land"}});
+  EXPECT_EQ(stop["result"]["planner"], "emergency_stop");
+  EXPECT_EQ(stop["result"]["robots"], 0);  // none has reported yet
+  const json goal = {{"robot", "a00"}, {"position", {1, 1, 1}}};
+  EXPECT_EQ(error_code(client.request(json{{"type", "set_goals"}, {"id", 6}, {"goals", {goal}}})),
+            "conflict");
+  EXPECT_EQ(client.request(json{{"type", "resume"}, {"id", 7}})["ok"], true);
+  EXPECT_EQ(client.request(json{{"type", "set_goals"}, {"id", 8}, {"goals", {goal}}})["ok"], true);
+}
+
 TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
   const auto database = fresh_database("restart");
   std::int64_t goal_id = 0;
