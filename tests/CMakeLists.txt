@@ -33,3 +33,14 @@ foreach(source ${test_sources})
     add_dependencies(${name} lf-server)
   endif()
 endforeach()
+
+# The clients' tests run the real client binaries against the real lf-server.
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^clients_")
+    target_compile_definitions(${name} PRIVATE
+      LFCTL_BINARY="$<TARGET_FILE:lfctl>"
+      LF_SERVER_BINARY="$<TARGET_FILE:lf-server>")
+    add_dependencies(${name} lfctl lf-server)
+  endif()
+endforeach()

@@ -1,0 +1,50 @@
+// lfctl's command line: global options and one command, turned into the API request to send.
+// Parsing never talks to the server; a bad command line throws UsageError.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace lf::lfctl {
+
+// A command line lfctl cannot run: what() says what to do.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// How a command's result is shown as text.
+enum class View {
+  status,
+  goals_set,
+  cancelled,
+  obstacles_added,
+  obstacles_removed,
+  obstacle_list,
+  history,
+  planner,
+  planner_set,
+  planner_state,
+  estop
+};
+
+struct Command {
+  std::string host = "127.0.0.1";
+  unsigned short port = 7700;
+  std::string token;
+  bool json = false;
+  bool help = false;   // print usage and exit 0
+  std::string topic;   // the command the help is for (empty: all)
+  bool watch = false;  // repeat get_state every interval_s, count times (0: forever)
+  double interval_s = 1.0;
+  long count = 0;
+  nlohmann::json request;  // without id and token
+  View view = View::status;
+};
+
+Command parse_command(const std::vector<std::string>& args);
+// Usage of every command, or of `topic` only when it names one.
+std::string usage(const std::string& topic = "");
+
+}  // namespace lf::lfctl

@@ -1,0 +1,82 @@
+// lfctl, the operator's command line for lf-server: status, goals, obstacles, history, planner.
+// Exit codes: 0 success, 1 server error reply, 2 bad command line, 3 server unreachable.
+#include <chrono>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "clients/lfctl/lfctl_command.hpp"
+#include "clients/lfctl/lfctl_format.hpp"
+#include "clients/line_client.hpp"
+
+namespace {
+
+using lf::lfctl::Command;
+using nlohmann::json;
+
+constexpr int kServerError = 1;
+constexpr int kUsageError = 2;
+constexpr int kUnreachable = 3;
+
+int unreachable(const Command& command) {
+  std::cerr << "lfctl: cannot reach lf-server at " << command.host << ":" << command.port
+            << " (is it running? start it with lf-server --fleet FILE)\n";
+  return kUnreachable;
+}
+
+// Sends the command's request; prints the result (0), the server's error (1) or that it is
+// unreachable (3).
+int run_once(const Command& command, lf::clients::LineClient& client, bool clear_screen) {
+  json request = command.request;
+  if (!command.token.empty()) request["token"] = command.token;
+  const json reply = client.request(request);
+  if (!reply.is_object()) return unreachable(command);
+  if (!reply.value("ok", false)) {
+    const json error = reply.value("error", json::object());
+    std::cerr << "lfctl: " << error.value("code", "error") << ": " << error.value("message", "")
+              << "\n";
+    return kServerError;
+  }
+  const json result = reply.value("result", json::object());
+  if (clear_screen) std::cout << "\x1b[2J\x1b[H";
+  if (command.json)
+    std::cout << result.dump(2) << "\n";
+  else
+    std::cout << lf::lfctl::format_result(command.view, result);
+  std::cout.flush();
+  return 0;
+}
+
+int run_watch(const Command& command, lf::clients::LineClient& client) {
+  const auto interval = std::chrono::duration<double>(command.interval_s);
+  for (long i = 0; command.count == 0 || i < command.count; ++i) {
+    if (i > 0) std::this_thread::sleep_for(interval);
+    const int code = run_once(command, client, true);
+    if (code != 0) return code;
+  }
+  return 0;
+}
+
+int run(const Command& command) {
+  if (command.help) {
+    std::cout << lf::lfctl::usage(command.topic);
+    return 0;
+  }
+  lf::clients::LineClient client(command.host, command.port, std::chrono::milliseconds(0),
+                                 std::chrono::seconds(10));
+  if (!client.connected()) return unreachable(command);
+  return command.watch ? run_watch(command, client) : run_once(command, client, false);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return run(lf::lfctl::parse_command(args));
+  } catch (const lf::lfctl::UsageError& error) {
+    std::cerr << "lfctl: " << error.what() << " (see lfctl --help)\n" << lf::lfctl::usage();
+    return kUsageError;
+  }
+}
