@@ -136,8 +136,12 @@ TimeMs PlanningLoop::now_ms() {
       .count();
 }
 
+// Periodic: a replan every period; events wait for the next tick. Event-triggered: a replan on
+// each event, but never sooner than a period after the last one (a burst of events is one
+// replan), and at least every kEventKeepAlive.
 void PlanningLoop::run(std::stop_token stop) {
   auto next = Clock::now();
+  auto last_start = Clock::time_point::min();
   std::unique_lock lock(mutex_);
   while (!stop.stop_requested()) {
     wake_.wait_until(lock, stop, next, [&] { return woken_; });
@@ -147,19 +151,24 @@ void PlanningLoop::run(std::stop_token stop) {
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / settings.rate_hz));
     const auto now = Clock::now();
-    // Events replan at once but never more often than the rate; periodic ticks keep time.
-    if (event && now < next && settings.trigger == PlanTrigger::periodic) continue;
+    if (event && now < next) {
+      if (settings.trigger == PlanTrigger::periodic) continue;
+      if (last_start != Clock::time_point::min() && now < last_start + period) {
+        next = std::min(next, last_start + period);
+        continue;
+      }
+    }
     if (paused_) {
       next = now + period;
       continue;
     }
+    last_start = now;
     lock.unlock();
     replan_once();
     lock.lock();
     next = now + (settings.trigger == PlanTrigger::periodic
                       ? period
                       : std::chrono::duration_cast<Clock::duration>(kEventKeepAlive));
-    if (settings.trigger == PlanTrigger::event) next = std::max(next, now + period);
   }
 }
 

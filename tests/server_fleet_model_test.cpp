@@ -2,6 +2,8 @@
 // and synchronous), lost robots, obstacle lifetimes, and plans, holds and kept plans.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "planner/validator/validator.hpp"
 #include "server/fleet_model.hpp"
 #include "server/planning_loop.hpp"
@@ -158,6 +160,27 @@ TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
   EXPECT_EQ(transitions.back().goal.state, GoalState::failed);
   EXPECT_NE(transitions.back().goal.reason.find("a00"), std::string::npos);
   EXPECT_EQ(f.loop.replan_once().origin, "solved");  // without the goal it holds by plan
+}
+
+TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
+  LoopFixture f;
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
+  f.loop.set_settings({.rate_hz = 4, .trigger = server::PlanTrigger::event});
+  f.loop.start();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the first replan
+  const auto before = f.loop.statistics().replans;
+  for (int i = 0; i < 20; ++i) {  // a burst of events within 0.2 s
+    f.loop.notify();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  f.loop.stop();
+  const auto during = f.loop.statistics().replans - before;
+  EXPECT_GE(during, 1u);  // the events were acted on
+  EXPECT_LE(during, 2u);  // at 4 Hz, 0.4 s holds at most two replans
 }
 
 TEST(PlanningLoop, EmergencyStopHoldsOrLandsAndPauses) {
