@@ -116,8 +116,8 @@ class Handler {
     server_.pump_goal_transitions();
     server_.loop().notify();
     ordered_json entries = ordered_json::array();
+    const auto current = server_.fleet().goals();  // synchronous mode may still queue them
     for (const Goal& goal : created) {
-      const auto current = server_.fleet().goals();
       const auto now = std::find_if(current.begin(), current.end(),
                                     [&](const Goal& g) { return g.id == goal.id; });
       entries.push_back({{"robot", goal.robot},

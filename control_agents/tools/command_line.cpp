@@ -147,4 +147,13 @@ void report_line(const std::string& tool, const std::string& message) {
   std::cerr << tool << ": " << line << '\n';
 }
 
+int tool_main(const std::string& tool, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& error) {
+    report_line(tool, error.what());
+    return kToolFailure;
+  }
+}
+
 }  // namespace lf::control

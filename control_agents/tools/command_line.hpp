@@ -5,9 +5,12 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace lf::control {
@@ -21,6 +24,31 @@ class UsageError : public std::runtime_error {
 
 // "TOOL: message" on stderr as one line: newlines from deeper layers are folded.
 void report_line(const std::string& tool, const std::string& message);
+
+// The fleet tools' exit codes.
+enum ToolExit : int { kToolDone = 0, kToolBadUsage = 2, kToolFailure = 3 };
+
+// A fleet tool's main: runs `body`; an exception becomes one "TOOL: ..." line and kToolFailure.
+int tool_main(const std::string& tool, const std::function<int()>& body);
+
+// What `parse` read, or the exit code when there is nothing to run: --help (parse gives nothing)
+// prints `usage` and exits 0; a UsageError prints its line and `usage` and exits 2.
+template <class Options, class Parse>
+std::variant<Options, int> options_or_exit(const std::string& tool, const char* usage,
+                                           Parse&& parse) {
+  try {
+    std::optional<Options> options = parse();
+    if (!options) {
+      std::cout << usage << '\n';
+      return kToolDone;
+    }
+    return std::move(*options);
+  } catch (const UsageError& error) {
+    report_line(tool, error.what());
+    std::cerr << usage << '\n';
+    return kToolBadUsage;
+  }
+}
 
 // One flag's value and the checked conversions of it; each throws UsageError naming the flag.
 struct FlagValue {

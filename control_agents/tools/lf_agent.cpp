@@ -11,43 +11,25 @@
 
 namespace {
 
-enum ExitCode : int { kStopped = 0, kBadUsage = 2, kFailure = 3 };
-
-void report(const std::string& message) {
-  lf::control::report_line("lf-agent", message);
-}
-
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
   lf::control::StopSignals stop;
-  std::optional<lf::control::AgentNodeOptions> options;
-  try {
-    options = lf::control::parse_agent_options(argc, argv);
-  } catch (const lf::control::UsageError& error) {
-    report(error.what());
-    std::cerr << lf::control::kAgentUsage << '\n';
-    return kBadUsage;
-  }
-  if (!options) {
-    std::cout << lf::control::kAgentUsage << '\n';
-    return kStopped;
-  }
-  lf::control::AgentNode node(*options);
+  auto parsed = lf::control::options_or_exit<lf::control::AgentNodeOptions>(
+      "lf-agent", lf::control::kAgentUsage,
+      [&] { return lf::control::parse_agent_options(argc, argv); });
+  if (const int* exit = std::get_if<int>(&parsed)) return *exit;
+  const auto& options = std::get<lf::control::AgentNodeOptions>(parsed);
+  lf::control::AgentNode node(options);
   const lf::control::AgentRunStats stats = node.run(stop);
-  if (!options->quiet) {
+  if (!options.quiet) {
     std::cerr << "lf-agent: stopped after " << stats.wall_s << " s: " << stats.poses << " poses, "
               << stats.steps << " commands, " << stats.rejected << " samples rejected\n";
   }
-  return kStopped;
+  return lf::control::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& error) {
-    report(error.what());
-    return kFailure;
-  }
+  return lf::control::tool_main("lf-agent", [&] { return run(argc, argv); });
 }

@@ -15,12 +15,6 @@
 
 namespace {
 
-enum ExitCode : int { kDone = 0, kBadUsage = 2, kFailure = 3 };
-
-void report(const std::string& message) {
-  lf::control::report_line("lf-play-plan", message);
-}
-
 std::vector<lf::fleet::PlanMessage> plans_or_usage_error(const lf::sim::PlayerOptions& options) {
   try {
     return lf::sim::plans_from_solution(options.instance, options.solution, options.timing);
@@ -43,45 +37,43 @@ void serve(lf::control::StopSignals& stop, const std::optional<double>& duration
   }
 }
 
+// The options and the plans they name: a solution that does not fit the instance is bad usage.
+struct Loaded {
+  lf::sim::PlayerOptions options;
+  std::vector<lf::fleet::PlanMessage> plans;
+};
+
+std::optional<Loaded> load(int argc, char** argv) {
+  std::optional<lf::sim::PlayerOptions> options = lf::sim::parse_player_options(argc, argv);
+  if (!options) return std::nullopt;
+  std::vector<lf::fleet::PlanMessage> plans = plans_or_usage_error(*options);
+  return Loaded{std::move(*options), std::move(plans)};
+}
+
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
   lf::control::StopSignals stop;
-  std::optional<lf::sim::PlayerOptions> options;
-  std::vector<lf::fleet::PlanMessage> plans;
-  try {
-    options = lf::sim::parse_player_options(argc, argv);
-    if (options) plans = plans_or_usage_error(*options);
-  } catch (const lf::control::UsageError& error) {
-    report(error.what());
-    std::cerr << lf::sim::kPlayerUsage << '\n';
-    return kBadUsage;
-  }
-  if (!options) {
-    std::cout << lf::sim::kPlayerUsage << '\n';
-    return kDone;
-  }
-  lf::dds::Participant participant(options->domain);
+  auto parsed = lf::control::options_or_exit<Loaded>("lf-play-plan", lf::sim::kPlayerUsage,
+                                                     [&] { return load(argc, argv); });
+  if (const int* exit = std::get_if<int>(&parsed)) return *exit;
+  const auto& [player, plans] = std::get<Loaded>(parsed);
+  lf::dds::Participant participant(player.domain);
   lf::dds::PlanWriter writer(participant);
   for (const lf::fleet::PlanMessage& plan : plans) writer.write(plan);
-  if (!options->quiet) {
+  if (!player.quiet) {
     std::ostringstream line;
     line << std::fixed << std::setprecision(3) << "published " << plans.size() << " plans (plan_id "
-         << options->timing.plan_id << ", t0 " << lf::fleet::seconds(options->timing.t0)
-         << " s, dt " << options->timing.dt << " s) on domain " << options->domain.domain_id
+         << player.timing.plan_id << ", t0 " << lf::fleet::seconds(player.timing.t0) << " s, dt "
+         << player.timing.dt << " s) on domain " << player.domain.domain_id
          << "; serving until stopped";
-    report(line.str());
+    lf::control::report_line("lf-play-plan", line.str());
   }
-  serve(stop, options->duration_s);
-  return kDone;
+  serve(stop, player.duration_s);
+  return lf::control::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& error) {
-    report(error.what());
-    return kFailure;
-  }
+  return lf::control::tool_main("lf-play-plan", [&] { return run(argc, argv); });
 }

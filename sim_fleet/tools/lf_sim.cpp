@@ -13,12 +13,6 @@
 
 namespace {
 
-enum ExitCode : int { kDone = 0, kBadUsage = 2, kFailure = 3 };
-
-void report(const std::string& message) {
-  lf::control::report_line("lf-sim", message);
-}
-
 void write_outputs(const lf::sim::SimNode& node, const lf::sim::SimNodeOptions& options) {
   const nlohmann::json summary = node.summary();
   if (options.record_file) {
@@ -35,31 +29,18 @@ void write_outputs(const lf::sim::SimNode& node, const lf::sim::SimNodeOptions& 
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
   lf::control::StopSignals stop;
-  std::optional<lf::sim::SimNodeOptions> options;
-  try {
-    options = lf::sim::parse_sim_options(argc, argv);
-  } catch (const lf::control::UsageError& error) {
-    report(error.what());
-    std::cerr << lf::sim::kSimUsage << '\n';
-    return kBadUsage;
-  }
-  if (!options) {
-    std::cout << lf::sim::kSimUsage << '\n';
-    return kDone;
-  }
-  lf::sim::SimNode node(*options);
+  auto parsed = lf::control::options_or_exit<lf::sim::SimNodeOptions>(
+      "lf-sim", lf::sim::kSimUsage, [&] { return lf::sim::parse_sim_options(argc, argv); });
+  if (const int* exit = std::get_if<int>(&parsed)) return *exit;
+  const auto& options = std::get<lf::sim::SimNodeOptions>(parsed);
+  lf::sim::SimNode node(options);
   node.run(stop);
-  write_outputs(node, *options);
-  return kDone;
+  write_outputs(node, options);
+  return lf::control::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& error) {
-    report(error.what());
-    return kFailure;
-  }
+  return lf::control::tool_main("lf-sim", [&] { return run(argc, argv); });
 }
