@@ -7,3 +7,6 @@ target_link_libraries(lf_clients PUBLIC nlohmann_json::nlohmann_json)
 add_executable(lfctl lfctl/lfctl_main.cpp lfctl/lfctl_command.cpp lfctl/lfctl_format.cpp
                lfctl/lfctl_table.cpp)
 target_link_libraries(lfctl PRIVATE lf_clients nlohmann_json::nlohmann_json)
+
+# lf-missiond, the lifelong mission daemon (clients/missiond/).
+add_subdirectory(missiond)

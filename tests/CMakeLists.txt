@@ -9,6 +9,9 @@ foreach(source ${test_sources})
     LF_PLAN_BINARY="$<TARGET_FILE:lf-plan>"
     LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} lf-plan)
+  if(TARGET lf_missions)  # the mission policies of lf-missiond (clients/missiond/)
+    target_link_libraries(${name} PRIVATE lf_missions)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
@@ -25,22 +28,20 @@ foreach(source ${test_sources})
   endif()
 endforeach()
 
-# The server's end-to-end test also starts the real lf-server.
+# End-to-end tests (integration, clients, bench) run the real server and client binaries. Tools
+# that other folders add later (lf-missiond, lf-bench-fleet, the client example) join when present.
+set(lf_e2e_tools lf-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-bench-fleet
+                 lf-allocator-example)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
-  if(name MATCHES "^server_.*integration")
-    target_compile_definitions(${name} PRIVATE LF_SERVER_BINARY="$<TARGET_FILE:lf-server>")
-    add_dependencies(${name} lf-server)
-  endif()
-endforeach()
-
-# The clients' tests run the real client binaries against the real lf-server.
-foreach(source ${test_sources})
-  get_filename_component(name ${source} NAME_WE)
-  if(name MATCHES "^clients_")
-    target_compile_definitions(${name} PRIVATE
-      LFCTL_BINARY="$<TARGET_FILE:lfctl>"
-      LF_SERVER_BINARY="$<TARGET_FILE:lf-server>")
-    add_dependencies(${name} lfctl lf-server)
+  if(name MATCHES "integration|^clients_|^bench_")
+    foreach(tool ${lf_e2e_tools})
+      if(TARGET ${tool})
+        string(TOUPPER ${tool} macro)
+        string(REPLACE "-" "_" macro ${macro})
+        target_compile_definitions(${name} PRIVATE ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+        add_dependencies(${name} ${tool})
+      endif()
+    endforeach()
   endif()
 endforeach()

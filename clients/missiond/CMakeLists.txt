@@ -1,0 +1,1 @@
+# lf-missiond, the lifelong mission daemon (built in the clients issue).
