@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "planner/geometry.hpp"
+#include "planner/moving_obstacles.hpp"
 
 namespace lf::planner {
 
@@ -86,24 +87,28 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     const double reach = moving.predicted_radius(sweep.radius, t1);  // at step 0's end, uncut
     std::vector<MovingObstacle::Deficit> deficits;
     moving.deficits.clear();
+    // The cut recovers from time 0, so a robot that backs away must win clearance back within
+    // step 0 (checked exactly: the radius changes during the step).
+    MovingObstacle recovering = moving;
+    recovering.deficits.clear();
+    recovering.deficit_recovery = recovery_speed;
+    const PredictedMotion motion = predicted_motion(moving);
     for (const AgentTask& agent : instance.agents) {
       const Vec3& p = agent.start;
       const double resting_room = closest_approach(sweep, p, p, r) - r - kMargin;
       if (reach <= resting_room) continue;  // clear even holding still
-      // Backing away: the cut keeps today's distance as the clearance through step 0.
-      const double excess = std::max(0.0, reach - (distance_now(sweep, p, r) - r - kMargin));
-      const double backing_cut = excess > 0 ? excess + recovery_speed * t1 : 0;
+      // Backing away: the cut makes today's distance the clearance at time 0.
+      const double cut = std::max(0.0, sweep.radius - (distance_now(sweep, p, r) - r - kMargin));
       const auto backs_away = [&](const Vec3& q) {
-        const double needed = r + moving.predicted_radius(sweep.radius, t1, backing_cut);
-        return static_motion_valid(p, q) && closest_approach(sweep, p, q, r) >= needed;
+        return static_motion_valid(p, q) && clear_during(recovering, motion, r, cut, p, q, 0, t1);
       };
       const auto steps =
           escape_steps(sweep, p, instance.travel_distance, instance.workspace.planar());
       if (backing == Backing::where_possible &&
           std::any_of(steps.begin(), steps.end(), backs_away)) {
-        if (excess == 0) continue;  // outside the clearance and free to leave: no cut needed
-        deficits.push_back({agent.id, backing_cut});
-        shrunk.push_back({moving.id, agent.id, excess, false});
+        if (cut == 0) continue;  // outside the clearance and free to leave: no cut needed
+        deficits.push_back({agent.id, cut});
+        shrunk.push_back({moving.id, agent.id, cut, false});
       } else {
         const double holding = reach - resting_room;
         deficits.push_back({agent.id, holding + recovery_speed * t1});

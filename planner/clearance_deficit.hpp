@@ -12,17 +12,18 @@ namespace lf::planner {
 
 // One robot's cut of one moving obstacle's radius.
 struct ShrunkObstacle {
-  std::string id;         // the moving obstacle
-  std::string agent;      // the robot inside its clearance
-  double deficit = 0;     // metres cut from the radius at the end of step 0
+  std::string id;      // the moving obstacle
+  std::string agent;   // the robot inside its clearance
+  double deficit = 0;  // metres cut from the radius (at time 0 when backing, else at step 0's end)
   bool may_rest = false;  // cornered: it may hold still in step 0 instead of backing away
 };
 
 // Refusing to plan would leave such a robot on a stale plan, and cutting the radius to today's
-// clearance every replan would let a pedestrian push it in a little each time. So the cut lets
-// the robot keep the distance it has now through step 0 only if it also backs away; it then
-// recovers at recovery_speed (m/s), and the plan must win the clearance back. A robot that cannot
-// back away (no step of length d that `static_motion_valid` accepts and that keeps its distance)
+// clearance every replan would let a pedestrian (or tracking noise) push it in a little each
+// time. So the cut makes the distance it has now its clearance at time 0 and recovers at
+// recovery_speed (m/s) from then on: the robot must back away at once and win clearance back
+// during step 0 itself, the only part of a plan sure to be flown before the next replan. A robot
+// that cannot (no step of length d or d/2 that `static_motion_valid` accepts and that does)
 // may hold still through step 0 instead (every robot may, with `backing` false: for when the
 // others' robots leave no way out). Other robots see the whole radius. Writes the cuts into
 // `instance` (MovingObstacle::deficits, replacing those there) and returns them.

@@ -11,7 +11,10 @@ namespace {
 // A fallback prefix should cover several replanning periods.
 constexpr int kMinPrefixSteps = 10;
 // How far ahead an agent resting where it is must be hit to be served first.
+// An agent is endangered when a moving obstacle would reach it resting within this many steps
+// (and at least this much plan time).
 constexpr int kDangerSteps = 5;
+constexpr double kDangerSeconds = 1.0;
 
 }  // namespace
 
@@ -68,8 +71,9 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   // their escape (priority inheritance) instead of boxing them in.
   std::vector<char> endangered(agents_, 0);
   if (!moving_.empty() && node->depth < moving_.horizon_steps()) {
+    const int danger_steps = moving_.look_ahead_steps(kDangerSteps, kDangerSeconds);
     for (int i = 0; i < agents_; ++i)
-      endangered[i] = !moving_.rest_clear(i, config[i], node->depth, node->depth + kDangerSteps);
+      endangered[i] = !moving_.rest_clear(i, config[i], node->depth, node->depth + danger_steps);
   }
   std::stable_sort(node->order.begin(), node->order.end(), [&](int a, int b) {
     if (endangered[a] != endangered[b]) return endangered[a] > endangered[b];
@@ -144,13 +148,18 @@ double Lacam::estimated_cost_to_go(const std::vector<Vec3>& config) {
 bool Lacam::generate_successor(const HNode& node, const Pibt::CandidateSource& source,
                                const std::vector<Pibt::Constraint>& constraints,
                                Clock::time_point deadline, std::vector<Vec3>& next) {
-  bool found =
-      pibt_.generate(node.config, source, node.order, constraints, node.depth, next, deadline);
+  // More ways out for agents a moving obstacle is coming for (PIBT asks only for those).
+  const Pibt::CandidateSource escapes = [&](int agent) -> const std::vector<Candidate>& {
+    return successors_.escapes(agent, node.config[agent]);
+  };
+  const Pibt::CandidateSource* escape_source = moving_.empty() ? nullptr : &escapes;
+  bool found = pibt_.generate(node.config, source, node.order, constraints, node.depth, next,
+                              deadline, nullptr, escape_source);
   if (options_.monte_carlo_samples <= 1) return found;
   double best = found ? estimated_cost_to_go(next) : std::numeric_limits<double>::infinity();
   for (int sample = 1; sample < options_.monte_carlo_samples; ++sample) {
     if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, sample_, deadline,
-                        &perturbation_rng_))
+                        &perturbation_rng_, escape_source))
       continue;
     const double estimate = estimated_cost_to_go(sample_);
     if (estimate < best) {

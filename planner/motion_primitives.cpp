@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 namespace lf::planner {
@@ -139,6 +140,42 @@ std::vector<Candidate> MotionPrimitives::successors(CostToGo& cost_to_go, const 
       return (c.position - *q).squaredNorm() < 1e-12;
     });
     if (!repeated) result.push_back({*q, estimate});
+  }
+  std::stable_sort(result.begin(), result.end(), [](const Candidate& a, const Candidate& b) {
+    return a.cost_to_go < b.cost_to_go;
+  });
+  return result;
+}
+
+std::vector<Candidate> MotionPrimitives::escapes(CostToGo& cost_to_go, const Vec3& p) const {
+  const double radius = cost_to_go.neighbourhood_radius();
+  std::vector<Nearby> nearby;
+  gather(cost_to_go, p, radius + step_, nearby);
+  std::vector<Vec3> directions;
+  constexpr int kFan = 12;
+  for (int k = 0; k < kFan; ++k) {
+    const double angle = 2 * std::numbers::pi * k / kFan;
+    directions.emplace_back(std::cos(angle), std::sin(angle), 0);
+  }
+  if (!field_.planar()) {
+    for (int k = 0; k < kFan; k += 2) {
+      for (const double vertical : {1.0, -1.0})
+        directions.push_back((directions[k] + vertical * Vec3::UnitZ()).normalized());
+    }
+  }
+  const bool stuck_here = std::isinf(estimate_from(nearby, p, radius));
+  std::vector<Candidate> result;
+  for (const double length : {step_, step_ / 2}) {
+    for (const Vec3& direction : directions) {
+      const auto q = slide(p, p + length * direction);
+      if (!q || !field_.motion_valid(p, *q, false)) continue;
+      const double estimate = estimate_from(nearby, *q, radius);
+      if (std::isinf(estimate) && !stuck_here) continue;
+      const bool repeated = std::any_of(result.begin(), result.end(), [&](const Candidate& c) {
+        return (c.position - *q).squaredNorm() < 1e-12;
+      });
+      if (!repeated) result.push_back({*q, estimate});
+    }
   }
   std::stable_sort(result.begin(), result.end(), [](const Candidate& a, const Candidate& b) {
     return a.cost_to_go < b.cost_to_go;

@@ -22,6 +22,11 @@ class MotionPrimitives {
 
   // Valid successors of p (stay included), best first. Deterministic.
   std::vector<Candidate> successors(CostToGo& cost_to_go, const Vec3& p) const;
+  // More ways out of p for an agent a moving obstacle is coming for, when the primitives (aligned
+  // with the descent) all lead into its path: a fan of horizontal steps every 30 degrees of
+  // length d and d/2 (and, in 3-D, steps 45 degrees up and down every 60 degrees), valid and
+  // best first. Not primitives of the search: PIBT tries them only as a last resort.
+  std::vector<Candidate> escapes(CostToGo& cost_to_go, const Vec3& p) const;
   // The estimated cost-to-go at p: min over nearby vertices of phi(v) + |p - v|.
   double estimate(CostToGo& cost_to_go, const Vec3& p) const;
   // Unit direction of steepest descent of phi at p (toward the goal when the roadmap is silent).

@@ -8,6 +8,61 @@
 
 namespace lf::planner {
 
+PredictedMotion predicted_motion(const MovingObstacle& moving) {
+  PredictedMotion motion;
+  motion.velocity = moving.velocity;
+  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
+    motion.start = sphere->center;
+    motion.radius = sphere->radius;
+    return motion;
+  }
+  const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
+  motion.start = Vec3(cylinder.center.x(), cylinder.center.y(), 0);
+  motion.velocity.z() = 0;
+  motion.radius = cylinder.radius;
+  motion.vertical_cylinder = true;
+  motion.z_min = cylinder.z_min;
+  motion.z_max = cylinder.z_max;
+  return motion;
+}
+
+namespace {
+
+Vec3 flat(const Vec3& v) {
+  return {v.x(), v.y(), 0};
+}
+
+// One piece of the interval on which the reach is linear in time.
+bool clear_on_piece(const MovingObstacle& moving, const PredictedMotion& motion,
+                    double agent_radius, double deficit, const Vec3& p, const Vec3& q, double t0,
+                    double t1) {
+  const Vec3 c0 = motion.start + motion.velocity * t0;
+  const Vec3 c1 = motion.start + motion.velocity * t1;
+  const double reach0 = agent_radius + moving.predicted_radius(motion.radius, t0, deficit);
+  const double reach1 = agent_radius + moving.predicted_radius(motion.radius, t1, deficit);
+  if (!motion.vertical_cylinder) return swept_clear_of_changing_reach(p, q, c0, c1, reach0, reach1);
+  return swept_clear_of_changing_reach(flat(p), flat(q), c0, c1, reach0, reach1);
+}
+
+}  // namespace
+
+bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, double agent_radius,
+                  double deficit, const Vec3& p, const Vec3& q, double t0, double t1) {
+  if (motion.vertical_cylinder) {
+    // Clear while the agent stays wholly above or below it.
+    const double low = std::min(p.z(), q.z()), high = std::max(p.z(), q.z());
+    if (high < motion.z_min - agent_radius || low > motion.z_max + agent_radius) return true;
+  }
+  // The cut stops recovering (the radius's kink) at deficit / recovery seconds.
+  const double recovery = std::max(0.0, moving.deficit_recovery);
+  const double kink = deficit > 0 && recovery > 0 ? deficit / recovery : t0;
+  if (kink <= t0 || kink >= t1 || t1 <= t0)
+    return clear_on_piece(moving, motion, agent_radius, deficit, p, q, t0, t1);
+  const Vec3 at_kink = p + (q - p) * ((kink - t0) / (t1 - t0));
+  return clear_on_piece(moving, motion, agent_radius, deficit, p, at_kink, t0, kink) &&
+         clear_on_piece(moving, motion, agent_radius, deficit, at_kink, q, kink, t1);
+}
+
 MovingObstacles::MovingObstacles(const Instance& instance)
     : agent_radius_(instance.agent_radius),
       step_duration_(instance.step_duration),
@@ -16,26 +71,12 @@ MovingObstacles::MovingObstacles(const Instance& instance)
                          ? static_cast<int>(std::ceil(horizon_ / instance.step_duration))
                          : 0) {
   for (const auto& moving : instance.moving_obstacles) {
-    Predicted predicted{};
-    predicted.velocity = moving.velocity;
-    predicted.model = moving;
+    Predicted predicted{predicted_motion(moving), moving, {}};
     if (!moving.deficits.empty()) {
       for (const AgentTask& agent : instance.agents)
         predicted.deficit.push_back(moving.deficit_of(agent.id));
     }
-    if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
-      predicted.start = sphere->center;
-      predicted.radius = sphere->radius;
-    } else {
-      const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
-      predicted.start = Vec3(cylinder.center.x(), cylinder.center.y(), 0);
-      predicted.velocity.z() = 0;
-      predicted.radius = cylinder.radius;
-      predicted.vertical_cylinder = true;
-      predicted.z_min = cylinder.z_min;
-      predicted.z_max = cylinder.z_max;
-    }
-    obstacles_.push_back(predicted);
+    obstacles_.push_back(std::move(predicted));
   }
 }
 
@@ -45,20 +86,9 @@ double MovingObstacles::seconds(int step) const {
 
 bool MovingObstacles::clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q,
                                int step) const {
-  // The obstacle's centre moves linearly during the step, as the agent does, so their closest
-  // approach is the same quadratic as between two agents.
-  const double t0 = seconds(step), t1 = seconds(step + 1);
-  const Vec3 c0 = obstacle.start + obstacle.velocity * t0;
-  const Vec3 c1 = obstacle.start + obstacle.velocity * t1;
   const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
-  const double reach =
-      agent_radius_ + obstacle.model.predicted_radius(obstacle.radius, t1, deficit);
-  if (!obstacle.vertical_cylinder) return swept_squared_distance(p, q, c0, c1) >= reach * reach;
-  // Cylinders: horizontal closest approach, unless the agent stays above or below it.
-  const double low = std::min(p.z(), q.z()), high = std::max(p.z(), q.z());
-  if (high < obstacle.z_min - agent_radius_ || low > obstacle.z_max + agent_radius_) return true;
-  auto flat = [](const Vec3& v) { return Vec3(v.x(), v.y(), 0); };
-  return swept_squared_distance(flat(p), flat(q), flat(c0), flat(c1)) >= reach * reach;
+  return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, q, seconds(step),
+                      seconds(step + 1));
 }
 
 bool MovingObstacles::move_clear(int agent, const Vec3& p, const Vec3& q, int step) const {
@@ -73,13 +103,12 @@ bool MovingObstacles::position_clear(int agent, const Vec3& p) const {
   if (horizon_steps_ == 0) return true;
   for (const auto& obstacle : obstacles_) {
     const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
-    const double reach =
-        agent_radius_ + obstacle.model.predicted_radius(obstacle.radius, 0, deficit);
-    if (obstacle.vertical_cylinder) {
-      if (p.z() < obstacle.z_min - agent_radius_ || p.z() > obstacle.z_max + agent_radius_)
-        continue;
-      if ((p - obstacle.start).head<2>().norm() < reach) return false;
-    } else if ((p - obstacle.start).norm() < reach) {
+    const PredictedMotion& motion = obstacle.motion;
+    const double reach = agent_radius_ + obstacle.model.predicted_radius(motion.radius, 0, deficit);
+    if (motion.vertical_cylinder) {
+      if (p.z() < motion.z_min - agent_radius_ || p.z() > motion.z_max + agent_radius_) continue;
+      if ((p - motion.start).head<2>().norm() < reach) return false;
+    } else if ((p - motion.start).norm() < reach) {
       return false;
     }
   }
@@ -87,8 +116,14 @@ bool MovingObstacles::position_clear(int agent, const Vec3& p) const {
 }
 
 bool MovingObstacles::rest_clear(int agent, const Vec3& p, int step, int until) const {
-  for (int k = step; k < std::min(horizon_steps_, until); ++k) {
-    if (!move_clear(agent, p, p, k)) return false;
+  // Resting is one motion (p to p) over the whole interval: a single exact check per obstacle.
+  const int last = std::min(horizon_steps_, until);
+  if (step >= last) return true;
+  for (const auto& obstacle : obstacles_) {
+    const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
+    if (!clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, p, seconds(step),
+                      seconds(last)))
+      return false;
   }
   return true;
 }

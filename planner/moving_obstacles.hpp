@@ -4,12 +4,32 @@
 // instead would wall off any goal where a prediction happens to end.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "planner/instance.hpp"
 
 namespace lf::planner {
+
+// Where a moving obstacle is predicted: centre at time 0 and velocity (z dropped for cylinders).
+struct PredictedMotion {
+  Vec3 start = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+  double radius = 0;  // of its shape, before growth and cuts
+  bool vertical_cylinder = false;
+  double z_min = 0, z_max = 0;
+};
+PredictedMotion predicted_motion(const MovingObstacle& moving);
+
+// An agent of radius `agent_radius` moving linearly from p to q during [t0, t1] (seconds ahead)
+// keeps clear of `moving` with the agent's `deficit` applied. Exact while both the distance and
+// the predicted radius change during the interval (the radius is piecewise linear in time: it
+// grows with uncertainty and a deficit recovers), so a plan may be asked to win clearance back
+// within one step.
+bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, double agent_radius,
+                  double deficit, const Vec3& p, const Vec3& q, double t0, double t1);
 
 class MovingObstacles {
  public:
@@ -18,8 +38,15 @@ class MovingObstacles {
   bool empty() const { return obstacles_.empty(); }
   // Steps within the prediction horizon; from this step on nothing is predicted.
   int horizon_steps() const { return horizon_steps_; }
+  // How many steps a look-ahead needs to cover: at least `min_steps`, and at least `seconds` of
+  // plan time (with short steps a fixed count of steps would look only a moment ahead).
+  int look_ahead_steps(int min_steps, double seconds) const {
+    if (step_duration_ <= 0) return min_steps;
+    return std::max(min_steps, static_cast<int>(std::ceil(seconds / step_duration_)));
+  }
   // The agent's sphere moving from p to q during step k (from k to k + 1) keeps clear of every
-  // moving obstacle, taking each at its largest radius of the step (less the agent's deficit).
+  // moving obstacle (its radius as predicted at each instant of the step, less the agent's
+  // deficit).
   bool move_clear(int agent, const Vec3& p, const Vec3& q, int step) const;
   // The agent at p now (time 0, no motion) is clear of every moving obstacle.
   bool position_clear(int agent, const Vec3& p) const;
@@ -28,13 +55,9 @@ class MovingObstacles {
 
  private:
   struct Predicted {
-    Vec3 start;     // centre at step 0
-    Vec3 velocity;  // per second
-    double radius;
+    PredictedMotion motion;
     MovingObstacle model;         // for its growth and deficit recovery
     std::vector<double> deficit;  // by agent index; empty when there is none
-    bool vertical_cylinder;
-    double z_min, z_max;
   };
   double seconds(int step) const;
   bool clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q, int step) const;

@@ -14,6 +14,7 @@ Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distan
       grid_(workspace, 2 * agent_radius + 2 * travel_distance),
       agents_(agents),
       moving_(moving),
+      look_ahead_(moving.look_ahead_steps(kLookAheadSteps, kLookAheadSeconds)),
       decided_(agents, false) {}
 
 template <class Visit>
@@ -85,22 +86,27 @@ bool Pibt::plan_agent(int agent) {
     return false;
   }
   const auto& candidates = (*candidates_)(agent);
-  if (perturbation_ != nullptr) return try_in_order(agent, candidates);
   if (moving_.empty()) {
-    for (const Candidate& candidate : candidates) {
-      if (try_candidate(agent, candidate.position)) return true;
+    if (perturbation_ == nullptr) {
+      for (const Candidate& candidate : candidates) {
+        if (try_candidate(agent, candidate.position)) return true;
+      }
+      return false;
+    }
+    for (const Candidate* candidate : ordered(candidates)) {
+      if (try_candidate(agent, candidate->position)) return true;
     }
     return false;
   }
-  // Positions a moving obstacle reaches within kLookAhead go last: an agent that waits for the
-  // obstacle to arrive before stepping aside may find no step left.
+  // Positions a moving obstacle reaches within the look-ahead go last: an agent that waits for the
+  // obstacle to arrive before stepping aside may find no step left. An agent the obstacle is
+  // coming for gets more ways out (the primitives follow the descent to its goal and may all
+  // lead into the obstacle's path) before the deferred ones.
   std::vector<const Candidate*> later;
-  for (const Candidate& candidate : candidates) {
-    if (!moving_.rest_clear(agent, candidate.position, step_ + 1, step_ + 1 + kLookAhead)) {
-      later.push_back(&candidate);
-    } else if (try_candidate(agent, candidate.position)) {
-      return true;
-    }
+  if (try_clear_first(agent, ordered(candidates), later)) return true;
+  if (escapes_ != nullptr &&
+      !moving_.rest_clear(agent, (*from_)[agent], step_, step_ + 1 + look_ahead_)) {
+    if (try_clear_first(agent, ordered((*escapes_)(agent)), later)) return true;
   }
   for (const Candidate* candidate : later) {
     if (try_candidate(agent, candidate->position)) return true;
@@ -108,27 +114,29 @@ bool Pibt::plan_agent(int agent) {
   return false;
 }
 
-// Best first, but each candidate swaps places with the next one with probability 1/3: runs differ
-// where the choice matters little (near-ties), and stay close to PIBT's greedy order.
-bool Pibt::try_in_order(int agent, const std::vector<Candidate>& candidates) {
+// Best first; in Monte-Carlo generation each candidate swaps places with the next one with
+// probability 1/3: runs differ where the choice matters little (near-ties), and stay close to
+// PIBT's greedy order.
+std::vector<const Candidate*> Pibt::ordered(const std::vector<Candidate>& candidates) {
   std::vector<const Candidate*> order;
   order.reserve(candidates.size());
   for (const Candidate& candidate : candidates) order.push_back(&candidate);
+  if (perturbation_ == nullptr) return order;
   std::uniform_int_distribution<int> third(0, 2);
   for (std::size_t i = 0; i + 1 < order.size(); ++i) {
     if (third(*perturbation_) == 0) std::swap(order[i], order[i + 1]);
   }
-  std::vector<const Candidate*> later;
+  return order;
+}
+
+bool Pibt::try_clear_first(int agent, const std::vector<const Candidate*>& order,
+                           std::vector<const Candidate*>& later) {
   for (const Candidate* candidate : order) {
-    if (!moving_.empty() &&
-        !moving_.rest_clear(agent, candidate->position, step_ + 1, step_ + 1 + kLookAhead)) {
+    if (!moving_.rest_clear(agent, candidate->position, step_ + 1, step_ + 1 + look_ahead_)) {
       later.push_back(candidate);
     } else if (try_candidate(agent, candidate->position)) {
       return true;
     }
-  }
-  for (const Candidate* candidate : later) {
-    if (try_candidate(agent, candidate->position)) return true;
   }
   return false;
 }
@@ -136,8 +144,9 @@ bool Pibt::try_in_order(int agent, const std::vector<Candidate>& candidates) {
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                     const std::vector<int>& order, const std::vector<Constraint>& constraints,
                     int step, std::vector<Vec3>& to, std::chrono::steady_clock::time_point deadline,
-                    std::mt19937_64* perturbation) {
+                    std::mt19937_64* perturbation, const CandidateSource* escapes) {
   perturbation_ = perturbation;
+  escapes_ = escapes;
   from_ = &from;
   step_ = step;
   deadline_ = deadline;

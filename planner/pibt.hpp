@@ -31,17 +31,23 @@ class Pibt {
 
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
   // agent-agent collisions, honouring the constraints. Agents are served in `order`.
-  // Returns false when the constraints cannot be met.
+  // Returns false when the constraints cannot be met. `escapes` (may be null) gives more ways out
+  // for an agent a moving obstacle is coming for, tried when its own candidates all lead into
+  // danger or conflict.
   bool generate(
       const std::vector<Vec3>& from, const CandidateSource& candidates,
       const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
       std::vector<Vec3>& to,
       std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
-      std::mt19937_64* perturbation = nullptr);
+      std::mt19937_64* perturbation = nullptr, const CandidateSource* escapes = nullptr);
 
  private:
   bool plan_agent(int agent);
-  bool try_in_order(int agent, const std::vector<Candidate>& candidates);
+  // The candidates in the order to try them: best first, or perturbed (Monte-Carlo).
+  std::vector<const Candidate*> ordered(const std::vector<Candidate>& candidates);
+  // Tries the candidates that stay clear of moving obstacles for look_ahead_; defers the others.
+  bool try_clear_first(int agent, const std::vector<const Candidate*>& order,
+                       std::vector<const Candidate*>& later);
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
@@ -50,16 +56,20 @@ class Pibt {
   template <class Visit>
   void for_each_near(int agent, Visit&& visit) const;
 
-  static constexpr int kLookAhead = 5;  // steps a candidate must stay clear of moving obstacles
-  const double min_distance2_;          // (2r)^2, slightly widened against rounding
-  SpatialGrid grid_;                    // of the current positions
+  // A candidate should stay clear of moving obstacles this far ahead (steps, and seconds).
+  static constexpr int kLookAheadSteps = 5;
+  static constexpr double kLookAheadSeconds = 3.0;
+  const double min_distance2_;  // (2r)^2, slightly widened against rounding
+  SpatialGrid grid_;            // of the current positions
   int agents_;
   const MovingObstacles& moving_;
+  const int look_ahead_;  // steps
   int step_ = 0;
 
   // Per-call state; reused across calls to avoid allocations.
   const std::vector<Vec3>* from_ = nullptr;
   const CandidateSource* candidates_ = nullptr;
+  const CandidateSource* escapes_ = nullptr;
   std::vector<Vec3>* to_ = nullptr;
   std::vector<bool> decided_;
   std::vector<int> decision_log_;

@@ -20,6 +20,13 @@ const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& 
   return cache.emplace(p, primitives_.successors(costs_to_go_[agent], p)).first->second;
 }
 
+const std::vector<Candidate>& SuccessorCache::escapes(int agent, const Vec3& p) {
+  auto& cache = escapes_[agent];
+  auto found = cache.find(p);
+  if (found != cache.end()) return found->second;
+  return cache.emplace(p, primitives_.escapes(costs_to_go_[agent], p)).first->second;
+}
+
 double SuccessorCache::estimate(int agent, const Vec3& p) {
   // Staying is always a successor, and it carries the estimate at p itself.
   for (const auto& candidate : successors(agent, p)) {

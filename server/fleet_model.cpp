@@ -97,7 +97,7 @@ std::vector<Goal> FleetModel::set_goals(const std::vector<GoalRequest>& requests
     goal.robot = request.robot;
     goal.position = request.position;
     goal.created_ms = goal.updated_ms = now;
-    transitions_.push_back({goal, GoalState::queued});
+    transitions_.push_back({goal, GoalState::queued, true});
     if (options_.goal_mode == GoalMode::synchronous) {
       if (auto replaced = queued_.find(goal.robot); replaced != queued_.end())
         transition(replaced->second, GoalState::cancelled, now,
@@ -258,6 +258,31 @@ void FleetModel::note_plan_dispatched(const std::vector<std::string>& robots, Ti
   }
 }
 
+namespace {
+
+// States and reports are up to a period old when the loop plans (agents report at 10 Hz, a robot
+// flies 1 m/s): each is carried forward at its own velocity to the snapshot's time, so that the
+// plan starts where the robot and the pedestrian are, not where they were. Ages outside
+// [0, kMaxExtrapolationMs] (clock trouble, a stale report) are not extrapolated.
+constexpr TimeMs kMaxExtrapolationMs = 500;
+
+Vec3 carried_forward(const Vec3& position, const Vec3& velocity, TimeMs age_ms) {
+  if (age_ms <= 0 || age_ms > kMaxExtrapolationMs || !velocity.allFinite()) return position;
+  return position + velocity * (static_cast<double>(age_ms) / 1000.0);
+}
+
+void carry_forward(ReportedObstacle& obstacle, TimeMs age_ms) {
+  if (!obstacle.moving()) return;
+  Vec3 shift = carried_forward(Vec3::Zero(), obstacle.velocity, age_ms);
+  if (auto* sphere = std::get_if<planner::SphereObstacle>(&obstacle.shape)) {
+    sphere->center += shift;
+  } else if (auto* cylinder = std::get_if<planner::CylinderObstacle>(&obstacle.shape)) {
+    cylinder->center += shift.head<2>();
+  }
+}
+
+}  // namespace
+
 PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
   std::lock_guard lock(mutex_);
   PlanningSnapshot snapshot;
@@ -268,7 +293,9 @@ PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
       snapshot.lost_robots.push_back(robot.state->position);
       continue;
     }
-    PlanningSnapshot::Robot planned{robot.id, robot.state->position, robot.state->position, {}};
+    const TimeMs age = now - static_cast<TimeMs>(robot.state->stamp / 1'000'000);
+    const Vec3 position = carried_forward(robot.state->position, robot.state->velocity, age);
+    PlanningSnapshot::Robot planned{robot.id, position, position, {}};
     if (auto goal = active_.find(robot.id); goal != active_.end()) {
       planned.goal = goal->second.position;
       planned.goal_id = goal->second.id;
@@ -276,7 +303,9 @@ PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
     snapshot.robots.push_back(std::move(planned));
   }
   for (const auto& [id, obstacle] : obstacles_) {
-    if (!obstacle.expires_ms || *obstacle.expires_ms > now) snapshot.obstacles.push_back(obstacle);
+    if (obstacle.expires_ms && *obstacle.expires_ms <= now) continue;
+    snapshot.obstacles.push_back(obstacle);
+    carry_forward(snapshot.obstacles.back(), now - obstacle.updated_ms);
   }
   return snapshot;
 }

@@ -35,6 +35,7 @@ struct Goal {
 struct GoalTransition {
   Goal goal;  // after the change
   GoalState from = GoalState::queued;
+  bool created = false;  // the goal was just made (from means nothing)
 };
 
 struct ReportedObstacle {

@@ -134,14 +134,13 @@ void FleetServer::on_robot_state(const fleet::RobotState& state) {
 void FleetServer::pump_goal_transitions() {
   for (const GoalTransition& transition : fleet_.take_transitions()) {
     record("goal", [&] { return store_.save_goal(to_record(transition.goal)); });
-    nlohmann::ordered_json data = goal_json(transition.goal);
-    data["from"] = to_string(transition.from);
-    listener_->broadcast(api::Stream::goal_events, transition.goal.robot, data);
+    listener_->broadcast(api::Stream::goal_events, transition.goal.robot,
+                         goal_event_json(transition));
   }
 }
 
 void FleetServer::server_event(const std::string& kind, const std::string& message,
-                               const std::string& robot) {
+                               const std::string& robot, nlohmann::ordered_json detail) {
   const auto now = storage::unix_ms_now();
   const storage::EventKind stored = kind == "robot_lost"    ? storage::EventKind::robot_lost
                                     : kind == "robot_found" ? storage::EventKind::robot_found
@@ -151,7 +150,12 @@ void FleetServer::server_event(const std::string& kind, const std::string& messa
       return store_.save_event({0, now, stored, robot, "", message, nullptr});
     });
   listener_->broadcast(api::Stream::server_events, std::nullopt,
-                       {{"time_ms", now}, {"kind", kind}, {"robot", robot}, {"message", message}});
+                       {{"time_ms", now},
+                        {"kind", kind},
+                        {"robot", robot},
+                        {"subject", ""},
+                        {"message", message},
+                        {"detail", std::move(detail)}});
 }
 
 void FleetServer::obstacle_event(const std::string& change, const ReportedObstacle* obstacle,

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <thread>
@@ -55,7 +56,7 @@ class FleetServer {
   bool emergency_stopped() const { return emergency_stopped_; }
   void set_emergency_stopped(bool stopped) { emergency_stopped_ = stopped; }
   void server_event(const std::string& kind, const std::string& message,
-                    const std::string& robot = {});
+                    const std::string& robot = {}, nlohmann::ordered_json detail = nullptr);
   void obstacle_event(const std::string& change, const ReportedObstacle* obstacle,
                       const std::string& id);
   void pump_goal_transitions();

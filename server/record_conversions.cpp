@@ -160,6 +160,17 @@ nlohmann::ordered_json goal_json(const Goal& goal) {
           {"reason", goal.reason}};
 }
 
+nlohmann::ordered_json goal_event_json(const GoalTransition& transition) {
+  const Goal& goal = transition.goal;
+  return {{"time_ms", goal.updated_ms},
+          {"goal_id", goal.id},
+          {"robot", goal.robot},
+          {"position", vector_json(goal.position)},
+          {"from", transition.created ? nlohmann::ordered_json() : to_string(transition.from)},
+          {"to", to_string(goal.state)},
+          {"reason", goal.reason}};
+}
+
 nlohmann::ordered_json obstacle_json(const ReportedObstacle& obstacle) {
   nlohmann::ordered_json json = {{"id", obstacle.id}, {"shape", shape_json(obstacle.shape)}};
   json["velocity"] = obstacle.moving() ? vector_json(obstacle.velocity) : nlohmann::ordered_json();

@@ -21,6 +21,8 @@ ReportedObstacle from_report(const api::ObstacleReport& report, TimeMs now);
 nlohmann::ordered_json vector_json(const Vec3& v);
 nlohmann::ordered_json shape_json(const planner::Obstacle& shape);
 nlohmann::ordered_json goal_json(const Goal& goal);
+// One line of the goal_events stream (docs/api.md): `from` is null when the goal was created.
+nlohmann::ordered_json goal_event_json(const GoalTransition& transition);
 nlohmann::ordered_json obstacle_json(const ReportedObstacle& obstacle);
 nlohmann::ordered_json robot_state_json(const fleet::RobotState& state);
 nlohmann::ordered_json plan_json(const FleetPlan& plan, const std::vector<std::string>& robots);

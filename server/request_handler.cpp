@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "fleet_api/api_reply.hpp"
 #include "fleet_api/api_roles.hpp"
@@ -103,6 +104,29 @@ class Handler {
                       {"fleet", fleet_summary(server_)}});
   }
 
+  // A goal the robot's sphere cannot reach without leaving the workspace (docs/api.md: the
+  // workspace shrunk by the robot radius; a planar workspace fixes z).
+  std::optional<Reply> goal_outside_workspace(const api::SetGoalsRequest& request) const {
+    const planner::Instance& fleet = server_.options().fleet;
+    const planner::Workspace& box = fleet.workspace;
+    const double r = fleet.agent_radius;
+    for (std::size_t i = 0; i < request.goals.size(); ++i) {
+      const Vec3& p = request.goals[i].position;
+      for (int axis = 0; axis < 3; ++axis) {
+        const bool flat = box.min[axis] == box.max[axis];
+        const double low = flat ? box.min[axis] : box.min[axis] + r;
+        const double high = flat ? box.max[axis] : box.max[axis] - r;
+        if (p[axis] >= low - 1e-9 && p[axis] <= high + 1e-9) continue;
+        const std::string field = "goals[" + std::to_string(i) + "].position";
+        std::ostringstream message;
+        message << field << "[" << axis << "]: " << p[axis] << " is outside the workspace [" << low
+                << ", " << high << "] (its bounds shrunk by the robot radius " << r << ")";
+        return Reply::error(api::ErrorCode::invalid_argument, message.str(), field);
+      }
+    }
+    return std::nullopt;
+  }
+
   Reply operator()(const api::SetGoalsRequest& request) {
     std::vector<std::string> robots;
     for (const auto& entry : request.goals) robots.push_back(entry.robot);
@@ -110,6 +134,7 @@ class Handler {
     if (server_.emergency_stopped())
       return Reply::error(api::ErrorCode::conflict,
                           "set_goals: the fleet is in emergency stop; resume first");
+    if (auto error = goal_outside_workspace(request)) return *error;
     std::vector<FleetModel::GoalRequest> goals;
     for (const auto& entry : request.goals) goals.push_back({entry.robot, entry.position});
     const auto created = server_.fleet().set_goals(goals, now_ms());
@@ -195,9 +220,13 @@ class Handler {
       entry["position"] = robot.state ? vector_json(robot.state->position) : ordered_json();
       entry["velocity"] = robot.state ? vector_json(robot.state->velocity) : ordered_json();
       entry["yaw"] = robot.state ? ordered_json(robot.state->yaw) : ordered_json();
-      const auto goal = std::find_if(goals.begin(), goals.end(), [&](const Goal& g) {
+      // The active goal, else the queued one (synchronous missions queue them).
+      auto goal = std::find_if(goals.begin(), goals.end(), [&](const Goal& g) {
         return g.robot == robot.id && g.state == GoalState::active;
       });
+      if (goal == goals.end())
+        goal = std::find_if(goals.begin(), goals.end(),
+                            [&](const Goal& g) { return g.robot == robot.id; });
       entry["goal"] = goal == goals.end() ? ordered_json() : goal_json(*goal);
       entry["tracking_error"] =
           robot.state ? ordered_json(robot.state->tracking_error) : ordered_json();
@@ -260,7 +289,7 @@ class Handler {
                                         ? GoalMode::synchronous
                                         : GoalMode::asynchronous);
     server_.loop().set_settings(settings);
-    server_.server_event("planner_changed",
+    server_.server_event("planner_settings",
                          "planner settings changed by " +
                              (auth_.name.empty() ? std::string("operator") : auth_.name));
     const ordered_json planner = planner_json(server_);
@@ -274,7 +303,7 @@ class Handler {
     if (server_.loop().paused())
       return Reply::error(api::ErrorCode::conflict, "the planner is " + planner_state(server_));
     server_.loop().pause();
-    server_.server_event("paused", "planner paused");
+    server_.server_event("planner_paused", "planner paused");
     return Reply::ok({{"planner", planner_state(server_)}});
   }
 
@@ -283,7 +312,7 @@ class Handler {
       return Reply::error(api::ErrorCode::conflict, "the planner is running");
     server_.set_emergency_stopped(false);
     server_.loop().resume();
-    server_.server_event("resumed", "planner resumed");
+    server_.server_event("planner_resumed", "planner resumed");
     return Reply::ok({{"planner", planner_state(server_)}});
   }
 
@@ -291,8 +320,11 @@ class Handler {
     const bool land = request.mode == api::StopMode::land;
     server_.set_emergency_stopped(true);
     const std::size_t robots = server_.loop().emergency_stop(land);
-    server_.server_event("emergency_stop",
-                         land ? "emergency stop: landing" : "emergency stop: holding");
+    const std::string by = auth_.name.empty() ? std::string("operator") : auth_.name;
+    server_.server_event(
+        "emergency_stop",
+        std::string("emergency stop (").append(land ? "land" : "hold").append(") by ").append(by),
+        {}, {{"mode", land ? "land" : "hold"}, {"robots", robots}});
     return Reply::ok({{"planner", planner_state(server_)},
                       {"mode", land ? "land" : "hold"},
                       {"robots", robots}});

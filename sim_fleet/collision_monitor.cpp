@@ -60,6 +60,7 @@ CollisionMonitor::CollisionMonitor(std::vector<MonitoredRobot> robots,
   open_pairs_.assign(n * n, kNoEvent);
   open_obstacles_.assign(n * obstacles_.size(), kNoEvent);
   open_moving_.assign(n * moving_ids_.size(), kNoEvent);
+  moving_approaches_.resize(moving_ids_.size());
 }
 
 void CollisionMonitor::observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
@@ -113,6 +114,10 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
       const double distance = signed_distance_to(positions[robot], moving[k]);
       summary_.min_moving_distance = std::min(summary_.min_moving_distance, distance);
       summary_.min_moving_gap = std::min(summary_.min_moving_gap, distance - radius);
+      MovingApproach& approach = moving_approaches_[k];
+      if (distance - radius < approach.min_gap) {
+        approach = {distance - radius, robots_[robot].id, now};
+      }
       track(open_moving_, robot * m + k, now,
             {CollisionKind::robot_moving_obstacle, robot, &moving_ids_[k], distance,
              radius - thresholds_.moving_obstacle_slack});

@@ -57,6 +57,13 @@ struct MonitorSummary {
   }
 };
 
+// One moving obstacle's closest approach to any robot over the run.
+struct MovingApproach {
+  double min_gap = MonitorSummary::kNone;  // obstacle surface to robot surface (negative: overlap)
+  std::string robot;                       // the robot it came closest to; empty: no robot
+  fleet::TimeNs at = 0;                    // when
+};
+
 struct MonitoredRobot {
   std::string id;
   double radius = 0;
@@ -75,6 +82,8 @@ class CollisionMonitor {
 
   const std::vector<CollisionEvent>& events() const { return events_; }
   const MonitorSummary& summary() const { return summary_; }
+  // One per moving obstacle, in the constructor's order.
+  const std::vector<MovingApproach>& moving_approaches() const { return moving_approaches_; }
   const CollisionThresholds& thresholds() const { return thresholds_; }
 
  private:
@@ -105,6 +114,7 @@ class CollisionMonitor {
   std::vector<int> open_moving_;     // robot * moving obstacles + moving obstacle
   std::vector<CollisionEvent> events_;
   MonitorSummary summary_;
+  std::vector<MovingApproach> moving_approaches_;
 };
 
 }  // namespace lf::sim

@@ -8,7 +8,13 @@
 
 namespace lf::sim {
 
-enum class SeedStream : std::uint64_t { motion_capture = 1, shared_wind = 2, robot_wind = 1000 };
+enum class SeedStream : std::uint64_t {
+  motion_capture = 1,
+  shared_wind = 2,
+  obstacle_reports = 3,  // the position noise of lf-sim's report_obstacles
+  robot_wind = 1000,
+  random_pedestrians = 1000000,  // + i for pedestrian i (robot_wind + i stays below it)
+};
 
 inline std::uint64_t stream_seed(std::uint64_t seed, SeedStream stream, std::uint64_t index = 0) {
   const std::uint64_t id = static_cast<std::uint64_t>(stream) + index;

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "planner/clearance_deficit.hpp"
+#include "planner/geometry.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
@@ -150,7 +153,7 @@ TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeR
 
   Instance open = instance;
   const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
-  const auto backing = planner::fit_moving_obstacles_to_starts(open, 1.0, anywhere);
+  const auto backing = planner::fit_moving_obstacles_to_starts(open, 0.2, anywhere);
   ASSERT_EQ(backing.size(), 1u);
   EXPECT_FALSE(backing[0].may_rest);
   const planner::MovingObstacles backs(open);
@@ -158,6 +161,60 @@ TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeR
   EXPECT_FALSE(backs.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 0));  // must not hold
   EXPECT_TRUE(backs.move_clear(0, Vec3(3, 3.3, 1), Vec3(3, 3.5, 1), 0));   // backs away
   EXPECT_FALSE(backs.position_clear(1, Vec3(3, 3.3, 1)));
+}
+
+TEST(MovingObstacles, AChangingReachIsCheckedExactlyWithinTheStep) {
+  // Against dense sampling: random motions, reaches that grow or shrink during the step.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-1, 1), reach(0, 0.8);
+  int clear = 0, blocked = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Vec3 a0(coordinate(rng), coordinate(rng), 0), a1(coordinate(rng), coordinate(rng), 0);
+    const Vec3 b0(coordinate(rng), coordinate(rng), 0), b1(coordinate(rng), coordinate(rng), 0);
+    const double r0 = reach(rng), r1 = reach(rng);
+    double least = 1e9;
+    for (int i = 0; i <= 4000; ++i) {
+      const double s = i / 4000.0;
+      least = std::min(least,
+                       ((a0 + s * (a1 - a0)) - (b0 + s * (b1 - b0))).norm() - (r0 + s * (r1 - r0)));
+    }
+    if (std::abs(least) < 1e-3) continue;  // too close to call by sampling
+    EXPECT_EQ(planner::swept_clear_of_changing_reach(a0, a1, b0, b1, r0, r1), least > 0)
+        << "trial " << trial << " least " << least;
+    (least > 0 ? clear : blocked)++;
+  }
+  EXPECT_GT(clear, 500);
+  EXPECT_GT(blocked, 500);
+}
+
+TEST(ClearanceDeficit, ACutRecoversFromTimeZeroSoKeepingTodaysDistanceIsNotEnough) {
+  // The walker stands still 0.4 m from the robot (inside 0.2 + 0.25): the robot may keep 0.4 m
+  // only at time 0, and must gain recovery * t during step 0, so sliding round it is refused.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  instance.agents.push_back({"bumped", Vec3(3, 3.4, 1), Vec3(5, 5, 1)});
+  instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3::Zero()));
+  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const auto cuts = planner::fit_moving_obstacles_to_starts(instance, 0.2, anywhere);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_FALSE(cuts[0].may_rest);
+  EXPECT_NEAR(cuts[0].deficit, 0.45 - 0.4, 1e-3);
+  const planner::MovingObstacles moving(instance);
+  const Vec3 start(3, 3.4, 1);
+  EXPECT_TRUE(moving.position_clear(0, start));
+  const double angle = 0.2 / 0.4;  // an arc of 0.2 m round the walker, same distance
+  const Vec3 round(3 + 0.4 * std::sin(angle), 3 + 0.4 * std::cos(angle), 1);
+  EXPECT_FALSE(moving.move_clear(0, start, round, 0));
+  EXPECT_FALSE(moving.move_clear(0, start, Vec3(3, 3.43, 1), 0));  // gains too little
+  EXPECT_TRUE(moving.move_clear(0, start, Vec3(3, 3.6, 1), 0));    // backs away
+  // The cut is gone after deficit / recovery = 0.25 s: from then on the whole radius.
+  EXPECT_FALSE(moving.move_clear(0, Vec3(3, 3.44, 1), Vec3(3, 3.44, 1), 1));
+  EXPECT_TRUE(moving.move_clear(0, Vec3(3, 3.46, 1), Vec3(3, 3.46, 1), 1));
+  // The validator, by another method, agrees.
+  Instance mover = instance;
+  mover.agents[0].goal = Vec3(3, 3.6, 1);
+  EXPECT_TRUE(planner::validate_solution(mover, {{start, Vec3(3, 3.6, 1)}}).ok());
+  mover.agents[0].goal = round;
+  EXPECT_FALSE(planner::validate_solution(mover, {{start, round}}).ok());
 }
 
 TEST(PartialPlans, ATimeoutReturnsACollisionFreePrefixWhenAskedTo) {

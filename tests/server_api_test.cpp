@@ -83,6 +83,20 @@ TEST(ServerApi, MalformedRequestsGetTheirErrorAndTheServerGoesOn) {
   const json unknown = bad.request(json{
       {"type", "set_goals"}, {"id", 4}, {"goals", {{{"robot", "zz9"}, {"position", {1, 1, 1}}}}}});
   EXPECT_EQ(error_code(unknown), "unknown_robot");
+  // Outside the 6 x 6 x 2 m arena shrunk by the robot radius: refused, naming the axis.
+  const json outside = bad.request(json{{"type", "set_goals"},
+                                        {"id", 7},
+                                        {"goals",
+                                         {{{"robot", "a00"}, {"position", {1, 1, 1}}},
+                                          {{"robot", "a01"}, {"position", {1, 5.9, 1}}}}}});
+  EXPECT_EQ(error_code(outside), "invalid_argument");
+  EXPECT_EQ(outside["error"]["field"], "goals[1].position");
+  EXPECT_NE(outside["error"]["message"].get<std::string>().find("goals[1].position[1]: 5.9"),
+            std::string::npos)
+      << outside;
+  // Nothing of a refused request takes effect: a00 has no goal.
+  const json state = good.request(json{{"type", "get_state"}, {"id", 8}, {"robots", {"a00"}}});
+  EXPECT_TRUE(state["result"]["robots"][0]["goal"].is_null()) << state;
   bad.send_raw(std::string(1024 * 1024 + 10, 'x') + "\n");
   EXPECT_EQ(error_code(json::parse(bad.read_line().value_or("null"))), "too_large");
   // The same connection and another one are still served.

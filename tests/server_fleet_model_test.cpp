@@ -114,6 +114,35 @@ TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {
   EXPECT_EQ(fleet.remove_obstacles({"crate"}), std::vector<std::string>{"crate"});  // unknown now
 }
 
+TEST(FleetModel, SnapshotsCarryStatesAndMovingReportsForwardToTheirTime) {
+  FleetModel fleet(robots(2), {});
+  fleet::RobotState moving = state_at("a00", Vec3(1, 1, 1));
+  moving.velocity = Vec3(1, 0, 0);
+  moving.stamp = 1'000 * 1'000'000;  // ns: 1000 ms
+  fleet.on_robot_state(moving, 1'000);
+  fleet::RobotState still = state_at("a01", Vec3(3, 3, 1));
+  still.stamp = 1'000 * 1'000'000;
+  fleet.on_robot_state(still, 1'000);
+  server::ReportedObstacle person;
+  person.id = "person";
+  person.shape = planner::CylinderObstacle{planner::Vec2(4, 4), 0.25, 0, 2};
+  person.velocity = Vec3(0, -0.5, 0);
+  fleet.upsert_obstacles({person}, 1'000);
+
+  const auto snapshot = fleet.snapshot(1'100);  // 100 ms later
+  ASSERT_EQ(snapshot.robots.size(), 2u);
+  EXPECT_TRUE(snapshot.robots[0].position.isApprox(Vec3(1.1, 1, 1)));
+  EXPECT_TRUE(snapshot.robots[0].goal.isApprox(Vec3(1.1, 1, 1)));  // no goal: hold there
+  EXPECT_TRUE(snapshot.robots[1].position.isApprox(Vec3(3, 3, 1)));
+  ASSERT_EQ(snapshot.obstacles.size(), 1u);
+  const auto& cylinder = std::get<planner::CylinderObstacle>(snapshot.obstacles[0].shape);
+  EXPECT_TRUE(cylinder.center.isApprox(planner::Vec2(4, 3.95)));
+  // A state older than half a second (or from another clock) is taken as it is.
+  const auto late = fleet.snapshot(1'600);
+  ASSERT_EQ(late.robots.size(), 2u);
+  EXPECT_TRUE(late.robots[0].position.isApprox(Vec3(1, 1, 1)));
+}
+
 struct LoopFixture {
   planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   FleetModel fleet{robots(3), {}};

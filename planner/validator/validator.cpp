@@ -294,45 +294,67 @@ double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, cons
 }
 
 // A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds,
-// not predicted after; during step k its centre moves linearly and it is taken at the radius it
-// has at the step's end (MovingObstacle::predicted_radius).
-struct MovingState {
-  Vec3 from, to;
+// not predicted after; its centre moves linearly and its radius is MovingObstacle::
+// predicted_radius at each instant (growing with uncertainty, a robot's cut recovering).
+struct MovingCentre {
+  Vec3 centre, velocity;
   double radius;
+  bool cylinder;
 };
 
-MovingState moving_state(const Instance& instance, const MovingObstacle& moving, std::size_t k,
-                         double deficit) {
-  const double horizon = std::max(0.0, instance.prediction_horizon);
-  const double t0 = std::min(k * instance.step_duration, horizon);
-  const double t1 = std::min((k + 1) * instance.step_duration, horizon);
-  Vec3 centre, velocity = moving.velocity;
-  double radius;
-  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
-    centre = sphere->center, radius = sphere->radius;
-  } else {
-    const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
-    centre = Vec3(cylinder.center.x(), cylinder.center.y(), 0), radius = cylinder.radius;
-    velocity.z() = 0;
-  }
-  return {centre + velocity * t0, centre + velocity * t1,
-          moving.predicted_radius(radius, t1, deficit)};
+MovingCentre moving_centre(const MovingObstacle& moving) {
+  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape))
+    return {sphere->center, moving.velocity, sphere->radius, false};
+  const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
+  return {Vec3(cylinder.center.x(), cylinder.center.y(), 0),
+          Vec3(moving.velocity.x(), moving.velocity.y(), 0), cylinder.radius, true};
+}
+
+// The least of distance - (agent radius + obstacle radius) over [t0, t1], agent p0 -> p1. The
+// distance is convex in time (the norm of an affine offset) and the radius piecewise linear with
+// at most one kink (where the cut has recovered), so each piece is convex: golden-section search
+// finds its minimum (an independent method from the planner's closed form).
+double least_gap(const MovingObstacle& moving, const MovingCentre& obstacle, double agent_radius,
+                 double deficit, const Vec3& p0, const Vec3& p1, double t0, double t1) {
+  const auto gap = [&](double t) {
+    const double alpha = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+    Vec3 offset = p0 + alpha * (p1 - p0) - (obstacle.centre + obstacle.velocity * t);
+    if (obstacle.cylinder) offset.z() = 0;
+    return offset.norm() - agent_radius - moving.predicted_radius(obstacle.radius, t, deficit);
+  };
+  const auto piece_minimum = [&](double a, double b) {
+    constexpr double kInvPhi = 0.6180339887498949;
+    for (int i = 0; i < 60 && b - a > 1e-12; ++i) {
+      const double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
+      if (gap(c) < gap(d))
+        b = d;
+      else
+        a = c;
+    }
+    return std::min({gap(a), gap(b), gap(0.5 * (a + b))});
+  };
+  double least = std::min(gap(t0), gap(t1));
+  const double recovery = std::max(0.0, moving.deficit_recovery);
+  const double kink = deficit > 0 && recovery > 0 ? deficit / recovery : t0;
+  if (kink > t0 && kink < t1)
+    return std::min({least, piece_minimum(t0, kink), piece_minimum(kink, t1)});
+  return std::min(least, piece_minimum(t0, t1));
 }
 
 // True when the agent's step p0 -> p1 (step k) keeps clear of the moving obstacle.
 bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std::size_t k,
                      double deficit, const Vec3& p0, const Vec3& p1) {
-  const MovingState state = moving_state(instance, moving, k, deficit);
-  const double needed = instance.agent_radius + state.radius - kClearanceTolerance;
+  const double r = instance.agent_radius;
   if (const auto* cylinder = std::get_if<CylinderObstacle>(&moving.shape)) {
-    const double r = instance.agent_radius;
     if (std::max(p0.z(), p1.z()) < cylinder->z_min - r ||
         std::min(p0.z(), p1.z()) > cylinder->z_max + r)
       return true;
-    auto flat = [](const Vec3& v) { return Vec3(v.x(), v.y(), 0); };
-    return synchronous_distance(flat(p0), flat(p1), flat(state.from), flat(state.to)) >= needed;
   }
-  return synchronous_distance(p0, p1, state.from, state.to) >= needed;
+  const double horizon = std::max(0.0, instance.prediction_horizon);
+  const double t0 = std::min(k * instance.step_duration, horizon);
+  const double t1 = std::min((k + 1) * instance.step_duration, horizon);
+  return least_gap(moving, moving_centre(moving), r, deficit, p0, p1, t0, t1) >=
+         -kClearanceTolerance;
 }
 
 // Every step that starts within the prediction horizon, resting at the end included (a prefix

@@ -1,13 +1,16 @@
-# lf-sim: the simulated fleet behind one DDS participant, and its report.
+# lf-sim: the simulated fleet behind one DDS participant, its report, and its obstacle reports to
+# lf-server (TCP, lf_clients).
 add_library(lf_sim_node STATIC
   agent_status_board.cpp
   command_barrier.cpp
+  obstacle_reporter.cpp
   sim_node.cpp
   sim_options.cpp
   sim_summary.cpp
   tracking_monitor.cpp
   tracking_outage.cpp)
-target_link_libraries(lf_sim_node PUBLIC lf_sim lf_control lf_dds lf_fleet_cli lf_planner_io)
+target_link_libraries(lf_sim_node PUBLIC lf_sim lf_control lf_dds lf_fleet_cli lf_planner_io
+                      lf_clients lf_api_messages)
 
 add_executable(lf-sim lf_sim.cpp)
 target_link_libraries(lf-sim PRIVATE lf_sim_node)

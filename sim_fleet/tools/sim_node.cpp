@@ -41,16 +41,24 @@ SimNode::SimNode(const SimNodeOptions& options)
       tracking_(simulator_.config(), options.settle_s, kSeriesPeriod),
       agents_(simulator_.config()),
       next_observation_(simulator_.now()),
+      perception_(options.perception),
+      next_report_(simulator_.now()),
       end_(options.duration_s ? simulator_.now() + fleet::nanoseconds(*options.duration_s)
                               : std::numeric_limits<fleet::TimeNs>::max()),
       participant_(options.domain),
       poses_(participant_),
       commands_(participant_),
       plans_(participant_),
-      states_(participant_) {}
+      states_(participant_) {
+  if (options_.report) {
+    reporter_ = std::make_unique<ObstacleReporter>(*options_.report,
+                                                   [this](const std::string& line) { log(line); });
+  }
+}
 
+// One write per line: the reporter's thread logs too.
 void SimNode::log(const std::string& line) const {
-  if (!options_.quiet) std::cerr << "lf-sim: " << line << '\n';
+  if (!options_.quiet) std::cerr << std::string("lf-sim: ").append(line).append("\n");
 }
 
 void SimNode::run(control::StopSignals& stop) {
@@ -59,7 +67,16 @@ void SimNode::run(control::StopSignals& stop) {
         << " on domain " << options_.domain.domain_id << ", "
         << (options_.lockstep ? "lock-step" : "real time") << ", poses at "
         << options_.motion_capture.rate_hz << " Hz";
+  if (!options_.pedestrians.empty()) start << ", " << options_.pedestrians.size() << " pedestrians";
+  if (options_.report) {
+    start << " reported to " << options_.report->name() << " at " << options_.report->rate_hz
+          << " Hz";
+  }
   log(start.str());
+  if (options_.report && options_.lockstep) {
+    log("--report-obstacles in lock-step: the reports carry simulated positions at simulated "
+        "time, and lf-server runs in real time (meant for real-time runs)");
+  }
   const Clock::time_point began = Clock::now();
   if (options_.lockstep) {
     run_lockstep(stop);
@@ -68,6 +85,10 @@ void SimNode::run(control::StopSignals& stop) {
   }
   stats_.wall_s = seconds_since(began);
   stats_.stopped_by_signal = stop.requested();
+  if (reporter_) {
+    reporter_->stop();
+    stats_.obstacle_reports = reporter_->counts();
+  }
 }
 
 bool SimNode::finished() const {
@@ -89,6 +110,7 @@ void SimNode::run_realtime(control::StopSignals& stop) {
       stats_.poses += poses.size();
     }
     observe_if_due();
+    report_if_due();
     take_inputs();
   }
 }
@@ -100,6 +122,7 @@ void SimNode::run_lockstep(control::StopSignals& stop) {
   while (!finished() && !stop.requested()) {
     const std::vector<fleet::Pose> batch = next_batch();
     observe_if_due();
+    report_if_due();
     publish(batch);
     ++stats_.ticks;
     stats_.poses += batch.size();
@@ -261,6 +284,13 @@ void SimNode::observe_if_due() {
   tracking_.observe(simulator_.now(), simulator_.true_states());
   const fleet::TimeNs period = fleet::nanoseconds(1.0 / options_.motion_capture.rate_hz);
   next_observation_ = std::max(next_observation_ + period, simulator_.now() - period / 2);
+}
+
+void SimNode::report_if_due() {
+  if (!reporter_ || simulator_.now() < next_report_) return;
+  reporter_->offer(perception_.report(simulator_.moving_obstacles()));
+  const fleet::TimeNs period = fleet::nanoseconds(1.0 / options_.report->rate_hz);
+  next_report_ = std::max(next_report_ + period, simulator_.now() - period / 2);
 }
 
 nlohmann::json SimNode::summary() const {

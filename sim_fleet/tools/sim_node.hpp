@@ -1,7 +1,8 @@
-// lf-sim's DDS side: flies the simulated fleet, publishes lf/pose, applies lf/command, and listens
-// to lf/plan and lf/robot_state for its report; in real time or in lock-step with the agents.
+// lf-sim's DDS side: flies the simulated fleet, publishes lf/pose, applies lf/command, listens to
+// lf/plan and lf/robot_state for its report, and reports its pedestrians to lf-server over TCP.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
@@ -10,8 +11,10 @@
 #include "control_agents/tools/stop_signals.hpp"
 #include "fleet_api/fleet_dds.hpp"
 #include "sim_fleet/fleet_simulator.hpp"
+#include "sim_fleet/obstacle_perception.hpp"
 #include "sim_fleet/tools/agent_status_board.hpp"
 #include "sim_fleet/tools/command_barrier.hpp"
+#include "sim_fleet/tools/obstacle_reporter.hpp"
 #include "sim_fleet/tools/sim_options.hpp"
 #include "sim_fleet/tools/sim_summary.hpp"
 #include "sim_fleet/tools/tracking_monitor.hpp"
@@ -22,6 +25,8 @@ namespace lf::sim {
 // Lock-step protocol (docs/fleet-sim.md): advance to the next motion-capture delivery, publish
 // the batch of poses (stamp t), wait until every robot in it has a command stamped >= t (sending
 // the poses again every 20 ms of wall time, giving up after the step timeout), apply, repeat.
+// With --report-obstacles, every 1 / rate of simulated time the pedestrians' shapes and
+// velocities at the simulated time go to the reporter's thread (ObstacleReporter).
 class SimNode {
  public:
   // Real time starts the simulation at the fleet clock's now, lock-step at 0. Throws
@@ -49,6 +54,7 @@ class SimNode {
   void apply(const fleet::Command& command);
   void publish(const std::vector<fleet::Pose>& poses);
   void observe_if_due();
+  void report_if_due();
   bool finished() const;
   void log(const std::string& line) const;
 
@@ -60,6 +66,9 @@ class SimNode {
   CommandBarrier barrier_;
   std::unordered_map<std::string, fleet::TimeNs> applied_;  // newest command stamp applied
   fleet::TimeNs next_observation_;
+  ObstaclePerception perception_;
+  std::unique_ptr<ObstacleReporter> reporter_;  // with --report-obstacles
+  fleet::TimeNs next_report_;
   fleet::TimeNs end_;
   dds::Participant participant_;
   dds::PoseWriter poses_;

@@ -1,11 +1,16 @@
 #include "sim_fleet/tools/sim_options.hpp"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <exception>
 #include <fstream>
+#include <set>
 
 #include "control_agents/tools/command_line.hpp"
+#include "fleet_api/api_limits.hpp"
 #include "planner/io/instance_json.hpp"
+#include "sim_fleet/pedestrian_file.hpp"
 
 namespace lf::sim {
 namespace {
@@ -81,6 +86,139 @@ void add_run_flags(control::CommandLine& cli, SimNodeOptions& options) {
   cli.value("--settle-s", [&](const FlagValue& v) { options.settle_s = v.non_negative(); });
 }
 
+constexpr std::int64_t kMaxRandomPedestrians = 1000;
+constexpr double kMaxReportRateHz = 100;  // lf-server lets a connection send 200 requests a second
+
+// The pedestrian and report flags as given, checked together once the instance is read.
+struct PedestrianFlags {
+  bool random = false;                   // --random-pedestrians given (0 is allowed: none)
+  std::vector<std::string> random_only;  // flags that need --random-pedestrians
+  std::vector<std::string> report_only;  // flags that need --report-obstacles
+  std::optional<std::string> token;
+  double rate_hz = 10;
+};
+
+ReportTarget parse_report_target(const FlagValue& v) {
+  const std::size_t colon = v.text.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    v.fail(std::string("expected HOST:PORT, got '").append(v.text).append("'"));
+  }
+  ReportTarget target;
+  target.host = v.text.substr(0, colon);
+  if (target.host == "localhost") target.host = "127.0.0.1";
+  in_addr address{};
+  if (::inet_pton(AF_INET, target.host.c_str(), &address) != 1) {
+    v.fail(std::string("expected an IPv4 address or localhost as HOST, got '")
+               .append(target.host)
+               .append("'"));
+  }
+  target.port =
+      static_cast<unsigned short>(FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
+  return target;
+}
+
+void add_pedestrian_flags(control::CommandLine& cli, SimNodeOptions& options,
+                          PedestrianFlags& given) {
+  cli.value("--pedestrians", [&](const FlagValue& v) { options.pedestrians_file = v.text; });
+  cli.value("--random-pedestrians", [&](const FlagValue& v) {
+    options.random_pedestrians.count =
+        static_cast<std::size_t>(v.integer(0, kMaxRandomPedestrians));
+    given.random = true;
+  });
+  cli.value("--pedestrian-speed", [&](const FlagValue& v) {
+    options.random_pedestrians.speed = v.non_negative();
+    if (options.random_pedestrians.speed > kMaxPedestrianSpeed) v.fail("at most 10 m/s");
+    given.random_only.push_back(v.flag);
+  });
+  cli.value("--pedestrian-radius", [&](const FlagValue& v) {
+    options.random_pedestrians.radius = v.positive();
+    if (options.random_pedestrians.radius > kMaxPedestrianRadius) v.fail("at most 10 m");
+    given.random_only.push_back(v.flag);
+  });
+}
+
+void add_report_flags(control::CommandLine& cli, SimNodeOptions& options, PedestrianFlags& given) {
+  cli.value("--report-obstacles",
+            [&](const FlagValue& v) { options.report = parse_report_target(v); });
+  cli.value("--report-token", [&](const FlagValue& v) {
+    if (v.text.empty() || v.text.size() > api::kMaxTokenLength) v.fail("expected 1 to 256 bytes");
+    given.token = v.text;
+    given.report_only.push_back(v.flag);
+  });
+  cli.value("--report-rate-hz", [&](const FlagValue& v) {
+    given.rate_hz = v.positive();
+    if (given.rate_hz > kMaxReportRateHz) v.fail("at most 100 Hz");
+    given.report_only.push_back(v.flag);
+  });
+  cli.value("--report-ttl-ms", [&](const FlagValue& v) {
+    options.perception.ttl_ms = v.integer(1, api::kMaxObstacleTtlMs);
+    given.report_only.push_back(v.flag);
+  });
+  cli.value("--report-position-noise-m", [&](const FlagValue& v) {
+    options.perception.position_noise_m = v.non_negative();
+    if (options.perception.position_noise_m > 10) v.fail("at most 10 m");
+    given.report_only.push_back(v.flag);
+  });
+}
+
+void read_pedestrians(SimNodeOptions& options) {
+  if (options.pedestrians_file) {
+    try {
+      options.pedestrians =
+          read_pedestrians_file(*options.pedestrians_file, options.instance.workspace);
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(std::string("--pedestrians ").append(error.what()));
+    }
+  }
+  if (options.random_pedestrians.count == 0) return;
+  options.random_pedestrians.seed = options.seed;
+  std::vector<ScriptedObstacleSpec> drawn;
+  try {
+    drawn = random_pedestrians(options.instance, options.random_pedestrians);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(std::string("--random-pedestrians: ").append(error.what()));
+  }
+  std::set<std::string> taken;
+  for (const ScriptedObstacleSpec& spec : options.pedestrians) taken.insert(spec.id);
+  for (ScriptedObstacleSpec& spec : drawn) {
+    if (taken.contains(spec.id)) {
+      throw UsageError(std::string("--random-pedestrians: id '")
+                           .append(spec.id)
+                           .append("' is taken by a pedestrian of --pedestrians ")
+                           .append(*options.pedestrians_file));
+    }
+    options.pedestrians.push_back(std::move(spec));
+  }
+}
+
+void check_pedestrian_flags(SimNodeOptions& options, const PedestrianFlags& given) {
+  if (!given.random && !given.random_only.empty()) {
+    throw UsageError(
+        std::string(given.random_only.front()).append(": only with --random-pedestrians"));
+  }
+  if (!options.report) {
+    if (!given.report_only.empty()) {
+      throw UsageError(
+          std::string(given.report_only.front()).append(": only with --report-obstacles"));
+    }
+    return;
+  }
+  if (options.pedestrians.empty()) {
+    throw UsageError(
+        "--report-obstacles: no pedestrians to report (give --pedestrians FILE or "
+        "--random-pedestrians N)");
+  }
+  options.report->token = given.token;
+  options.report->rate_hz = given.rate_hz;
+  options.perception.seed = options.seed;
+  if (static_cast<double>(options.perception.ttl_ms) < 1e3 / given.rate_hz) {
+    throw UsageError(std::string("--report-ttl-ms: ")
+                         .append(std::to_string(options.perception.ttl_ms))
+                         .append(" ms is shorter than the report period: the obstacles would "
+                                 "expire between reports"));
+  }
+}
+
 void add_output_flags(control::CommandLine& cli, SimNodeOptions& options) {
   cli.value("--record", [&](const FlagValue& v) { options.record_file = v.text; });
   cli.value("--record-period-ms", [&](const FlagValue& v) {
@@ -122,10 +260,13 @@ void read_instance(SimNodeOptions& options) {
 
 std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* argv) {
   SimNodeOptions options;
+  PedestrianFlags pedestrian_flags;
   control::CommandLine cli(kSimUsage);
   add_motion_capture_flags(cli, options);
   add_disturbance_flags(cli, options);
   add_run_flags(cli, options);
+  add_pedestrian_flags(cli, options, pedestrian_flags);
+  add_report_flags(cli, options, pedestrian_flags);
   add_output_flags(cli, options);
   cli.value("--instance", [&](const FlagValue& v) { options.instance_file = v.text; });
   cli.positional([&](const FlagValue& v) {
@@ -134,6 +275,8 @@ std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* arg
   });
   if (!cli.parse(argc, argv)) return std::nullopt;
   read_instance(options);
+  read_pedestrians(options);
+  check_pedestrian_flags(options, pedestrian_flags);
   check_writable(options.record_file, "--record");
   check_writable(options.summary_file, "--summary-out");
   for (const TrackingOutage& outage : options.outages) {
@@ -159,6 +302,7 @@ FleetConfig make_fleet_config(const SimNodeOptions& options, fleet::TimeNs start
   config.seed = options.seed;
   config.record_period = options.record_period;
   config.start_time = start_time;
+  config.scripted_obstacles = options.pedestrians;
   return config;
 }
 

@@ -1,5 +1,5 @@
 // What lf-sim is asked to do: the instance, domain, clock mode, duration, motion capture, wind,
-// mass mismatch, outages, lock-step timeouts and outputs, parsed from its command line.
+// mass mismatch, outages, pedestrians, obstacle reports, lock-step timeouts and outputs.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,10 @@
 #include "fleet_api/domain_config.hpp"
 #include "planner/instance.hpp"
 #include "sim_fleet/fleet_config.hpp"
+#include "sim_fleet/obstacle_perception.hpp"
+#include "sim_fleet/random_pedestrians.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
+#include "sim_fleet/tools/obstacle_reporter.hpp"
 #include "sim_fleet/tools/tracking_outage.hpp"
 
 namespace lf::sim {
@@ -31,6 +35,13 @@ struct SimNodeOptions {
   fleet::TimeNs record_period = 100'000'000;
   std::optional<std::string> record_file;
   std::vector<TrackingOutage> outages;
+  // --pedestrians FILE's, then --random-pedestrians' (drawn with --seed).
+  std::optional<std::string> pedestrians_file;
+  RandomPedestrianParams random_pedestrians;  // count 0: none
+  std::vector<ScriptedObstacleSpec> pedestrians;
+  // --report-obstacles: report the pedestrians to lf-server as a perception system would.
+  std::optional<ReportTarget> report;
+  PerceptionParams perception;    // ttl, position noise; its seed is --seed
   double step_timeout_s = 0.2;    // lock-step: wall-clock wait for one tick's commands
   double startup_timeout_s = 30;  // lock-step: wall-clock wait for the first tick
   bool wait_for_plans = false;    // lock-step: hold the first tick until every agent has a plan
@@ -46,16 +57,20 @@ inline constexpr const char* kSimUsage =
     "[--pose-rate-hz HZ] "
     "[--pose-noise-m M] [--orientation-noise-rad R] [--latency-ms MS] [--wind X,Y,Z] "
     "[--gust-std M/S] [--mass-mismatch F] [--seed S] [--record FILE] [--record-period-ms MS] "
-    "[--lose-tracking ROBOT:FROM_S[:UNTIL_S]]... [--wait-for-plans] [--step-timeout-ms MS] "
+    "[--lose-tracking ROBOT:FROM_S[:UNTIL_S]]... [--pedestrians FILE] [--random-pedestrians N] "
+    "[--pedestrian-speed M/S] [--pedestrian-radius M] [--report-obstacles HOST:PORT] "
+    "[--report-token T] [--report-rate-hz HZ] [--report-ttl-ms MS] [--report-position-noise-m M] "
+    "[--wait-for-plans] [--step-timeout-ms MS] "
     "[--startup-timeout-s S] [--settle-s S] [--summary-format json|markdown] "
     "[--summary-out FILE] [--max-participant-index N] [--quiet]";
 
 // Empty when --help was asked for; throws control::UsageError naming the flag, or the instance
-// file for an unreadable or malformed instance.
+// file for an unreadable or malformed instance, or the flag, file and field for a bad pedestrian
+// file ("--pedestrians p.json: pedestrians[1].speed: ...").
 std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* argv);
 
 // The fleet of the instance (fleet_config_for) with the options' motion capture, wind, mass
-// mismatch, seed and record period, starting at `start_time` on the fleet clock.
+// mismatch, seed, record period and pedestrians, starting at `start_time` on the fleet clock.
 FleetConfig make_fleet_config(const SimNodeOptions& options, fleet::TimeNs start_time);
 
 }  // namespace lf::sim

@@ -70,6 +70,43 @@ json run_json(const SimRunStats& stats, double simulated_s, bool lockstep) {
           {"stopped_by_signal", stats.stopped_by_signal}};
 }
 
+const char* shape_name(MovingShapeKind kind) {
+  return kind == MovingShapeKind::sphere ? "sphere" : "cylinder";
+}
+
+// Each pedestrian and how close it came to a robot (surface to surface).
+json pedestrians_json(const FleetSimulator& simulator) {
+  const std::vector<ScriptedObstacleSpec>& specs = simulator.config().scripted_obstacles;
+  const std::vector<MovingApproach>& approaches = simulator.monitor().moving_approaches();
+  json pedestrians = json::array();
+  for (std::size_t i = 0; i < specs.size() && i < approaches.size(); ++i) {
+    const MovingApproach& approach = approaches[i];
+    const bool met = !approach.robot.empty();
+    pedestrians.push_back({{"id", specs[i].id},
+                           {"shape", shape_name(specs[i].kind)},
+                           {"radius_m", specs[i].radius},
+                           {"speed_mps", specs[i].speed},
+                           {"waypoints", specs[i].waypoints.size()},
+                           {"min_robot_gap_m", rounded_or_null(approach.min_gap)},
+                           {"closest_robot", met ? json(approach.robot) : json(nullptr)},
+                           {"closest_at_s", met ? rounded_or_null(fleet::seconds(
+                                                      approach.at - simulator.config().start_time))
+                                                : json(nullptr)}});
+  }
+  return pedestrians;
+}
+
+json obstacle_reports_json(const ReportCounts& counts, const SimNodeOptions& options) {
+  return {{"target", options.report->name()},
+          {"rate_hz", options.report->rate_hz},
+          {"ttl_ms", options.perception.ttl_ms},
+          {"position_noise_m", options.perception.position_noise_m},
+          {"sent", counts.sent},
+          {"failed", counts.failed},
+          {"superseded", counts.superseded},
+          {"last_error", counts.last_error.empty() ? json(nullptr) : json(counts.last_error)}};
+}
+
 }  // namespace
 
 json summary_json(const FleetSimulator& simulator, const TrackingMonitor& tracking,
@@ -77,22 +114,28 @@ json summary_json(const FleetSimulator& simulator, const TrackingMonitor& tracki
                   const SimNodeOptions& options) {
   const MonitorSummary& monitor = simulator.summary();
   const double simulated_s = fleet::seconds(simulator.now() - simulator.config().start_time);
-  return {{"mode", options.lockstep ? "lockstep" : "realtime"},
-          {"instance", options.instance_file},
-          {"robots", simulator.config().robots.size()},
-          {"agent_radius_m", options.instance.agent_radius},
-          {"simulated_s", rounded_or_null(simulated_s)},
-          {"settings", settings_json(options)},
-          {"run", run_json(stats, simulated_s, options.lockstep)},
-          {"min_robot_distance_m", rounded_or_null(monitor.min_robot_distance)},
-          {"min_robot_gap_m", rounded_or_null(monitor.min_robot_gap)},
-          {"min_obstacle_distance_m", rounded_or_null(monitor.min_obstacle_distance)},
-          {"min_obstacle_clearance_m", rounded_or_null(monitor.min_obstacle_gap)},
-          {"collision_events", monitor.collisions()},
-          {"collisions", collision_report_json(simulator.monitor())},
-          {"tracking", tracking.to_json()},
-          {"goals", goals_json(simulator)},
-          {"agents", agents.to_json()}};
+  json summary = {{"mode", options.lockstep ? "lockstep" : "realtime"},
+                  {"instance", options.instance_file},
+                  {"robots", simulator.config().robots.size()},
+                  {"agent_radius_m", options.instance.agent_radius},
+                  {"simulated_s", rounded_or_null(simulated_s)},
+                  {"settings", settings_json(options)},
+                  {"run", run_json(stats, simulated_s, options.lockstep)},
+                  {"min_robot_distance_m", rounded_or_null(monitor.min_robot_distance)},
+                  {"min_robot_gap_m", rounded_or_null(monitor.min_robot_gap)},
+                  {"min_obstacle_distance_m", rounded_or_null(monitor.min_obstacle_distance)},
+                  {"min_obstacle_clearance_m", rounded_or_null(monitor.min_obstacle_gap)},
+                  {"min_pedestrian_gap_m", rounded_or_null(monitor.min_moving_gap)},
+                  {"pedestrians", pedestrians_json(simulator)},
+                  {"collision_events", monitor.collisions()},
+                  {"collisions", collision_report_json(simulator.monitor())},
+                  {"tracking", tracking.to_json()},
+                  {"goals", goals_json(simulator)},
+                  {"agents", agents.to_json()}};
+  if (stats.obstacle_reports && options.report) {
+    summary["obstacle_reports"] = obstacle_reports_json(*stats.obstacle_reports, options);
+  }
+  return summary;
 }
 
 std::string summary_markdown(const json& summary) {
@@ -114,8 +157,19 @@ std::string summary_markdown(const json& summary) {
       << "| collision events | " << summary["collision_events"] << " |\n"
       << "| RMS tracking error m | " << cell(tracking["rms_m"]) << " |\n"
       << "| max tracking error m | " << cell(tracking["max_m"]) << " |\n"
+      << "| p50 / p95 tracking error m | " << cell(tracking["p50_m"]) << " / "
+      << cell(tracking["p95_m"]) << " |\n"
       << "| goals reached | " << summary["goals"]["reached"] << " / " << summary["robots"]
       << " |\n";
+  if (summary.contains("pedestrians") && !summary["pedestrians"].empty()) {
+    out << "| pedestrians | " << summary["pedestrians"].size() << " |\n"
+        << "| min pedestrian-robot gap m | " << cell(summary["min_pedestrian_gap_m"]) << " |\n";
+  }
+  if (summary.contains("obstacle_reports")) {
+    const json& reports = summary["obstacle_reports"];
+    out << "| obstacle reports sent / failed | " << reports["sent"] << " / " << reports["failed"]
+        << " |\n";
+  }
   return out.str();
 }
 

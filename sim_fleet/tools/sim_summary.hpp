@@ -1,14 +1,17 @@
 // lf-sim's end-of-run report: closest approaches, collisions, tracking error against the plans,
-// goals reached, what the agents reported and the lock-step bookkeeping, as JSON or Markdown.
+// goals reached, pedestrians, obstacle reports, what the agents reported and the lock-step
+// bookkeeping, as JSON or Markdown.
 #pragma once
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 
 #include "sim_fleet/fleet_simulator.hpp"
 #include "sim_fleet/tools/agent_status_board.hpp"
+#include "sim_fleet/tools/obstacle_reporter.hpp"
 #include "sim_fleet/tools/sim_options.hpp"
 #include "sim_fleet/tools/tracking_monitor.hpp"
 
@@ -25,6 +28,7 @@ struct SimRunStats {
   double startup_wall_s = 0;  // lock-step: wall time until the first tick was answered
   double wall_s = 0;
   bool stopped_by_signal = false;
+  std::optional<ReportCounts> obstacle_reports;  // with --report-obstacles
 };
 
 // See docs/fleet-sim.md for the fields.

@@ -10,7 +10,8 @@ namespace {
 constexpr const char* kDefinition =
     "e(t) = |p_true(t) - p_plan(t)| (x, y for ground robots), p_plan the piecewise-linear path "
     "through waypoint k at t0 + k dt, sampled at every motion-capture tick from t0 to the last "
-    "waypoint's time + settle_s; rms = sqrt(mean of e^2 over robots and samples)";
+    "waypoint's time + settle_s; rms = sqrt(mean of e^2 over robots and samples); p50, p95: "
+    "nearest-rank percentiles of all samples of all robots (log histogram, within 0.5%)";
 
 double rounded(double value) {
   return std::round(value * 1e6) / 1e6;
@@ -69,6 +70,7 @@ void TrackingMonitor::observe(fleet::TimeNs now, const std::vector<TrueState>& s
     if (!in_window(robot, now)) continue;
     robot.stats.add(error.norm());
     tick.add(error.norm());
+    quantiles_.add(error.norm());
   }
   if (tick.samples == 0 || (next_series_ && now < *next_series_)) return;
   next_series_ = now + series_period_;
@@ -120,6 +122,8 @@ nlohmann::json TrackingMonitor::to_json() const {
           {"samples", total.samples},
           {"rms_m", rounded(total.rms())},
           {"max_m", rounded(total.max)},
+          {"p50_m", rounded(quantiles_.quantile(0.5))},
+          {"p95_m", rounded(quantiles_.quantile(0.95))},
           {"robots", robots},
           {"series",
            {{"period_ms", fleet::seconds(series_period_) * 1e3},

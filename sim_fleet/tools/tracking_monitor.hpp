@@ -11,6 +11,7 @@
 
 #include "control_agents/plan_path.hpp"
 #include "fleet_api/robot_messages.hpp"
+#include "sim_fleet/error_quantiles.hpp"
 #include "sim_fleet/fleet_config.hpp"
 #include "sim_fleet/simulated_robot.hpp"
 
@@ -59,10 +60,13 @@ class TrackingMonitor {
   std::optional<fleet::TimeNs> plans_end() const;
   const std::vector<RobotTracking>& robots() const { return robots_; }
   TrackingStats overall() const;
+  // Every sample of every robot, for the fleet's percentiles.
+  const ErrorQuantiles& quantiles() const { return quantiles_; }
   const std::vector<TrackingSample>& series() const { return series_; }
   double settle_s() const { return fleet::seconds(settle_); }
 
-  // {"definition", "settle_s", "samples", "rms_m", "max_m", "robots": [{"id", "plan_id",
+  // {"definition", "settle_s", "samples", "rms_m", "max_m", "p50_m", "p95_m" (fleet-wide
+  // percentiles of the samples, within 0.5%), "robots": [{"id", "plan_id",
   // "samples", "rms_m", "max_m", "final_error_m"}], "series": {"period_ms", "t_s" (since the
   // start of the run), "rms_m", "max_m"}}.
   nlohmann::json to_json() const;
@@ -76,6 +80,7 @@ class TrackingMonitor {
   fleet::TimeNs series_period_;
   std::optional<fleet::TimeNs> next_series_;
   std::vector<TrackingSample> series_;
+  ErrorQuantiles quantiles_;
 };
 
 }  // namespace lf::sim

@@ -1,0 +1,43 @@
+// Target following, as in the LF paper's ground-robot demonstration: robots hold slots evenly
+// spaced on a circle around a moving target, re-sent when it has moved, each on its nearest slot.
+#pragma once
+
+#include <optional>
+
+#include "clients/missiond/mission.hpp"
+#include "clients/missiond/target_path.hpp"
+
+namespace lf::missions {
+
+struct FollowSettings {
+  double radius = 1.0;            // of the formation circle, m
+  double speed = 0.3;             // of the target, m/s
+  double resend_distance = 0.25;  // re-send the slots once the target moved this far, m
+};
+
+class FollowMission : public Mission {
+ public:
+  FollowMission(const std::vector<std::string>& robots, GoalBookSettings settings,
+                GoalSampler sampler, FollowSettings follow);
+  const char* name() const override { return "follow"; }
+
+  // Where the target is `elapsed` seconds after the start.
+  Vec3 target_at(Seconds elapsed) const { return path_.at(elapsed); }
+  const TargetPath& path() const { return path_; }
+  // The formation's slots around `target`, one per mission robot.
+  std::vector<Vec3> slots_around(const Vec3& target) const;
+  // Where the target was when the slots were last sent.
+  std::optional<Vec3> last_target() const { return last_target_; }
+
+ protected:
+  std::vector<GoalOrder> choose(Seconds now, std::vector<GoalOrder> chosen) override;
+
+ private:
+  bool due(const Vec3& target, Seconds now) const;
+
+  FollowSettings follow_;
+  TargetPath path_;
+  std::optional<Vec3> last_target_;
+};
+
+}  // namespace lf::missions

@@ -1,0 +1,53 @@
+// What lf-missiond is asked to do: server, fleet file, mission mode and its parameters, when to
+// stop and what to report, parsed and checked from its command line (clients/README.md).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clients/missiond/mission_region.hpp"
+#include "planner/instance.hpp"
+
+namespace lf::missions {
+
+enum class MissionMode { async, sync, follow };
+const char* to_string(MissionMode mode);
+
+struct MissiondOptions {
+  std::string host;
+  unsigned short port = 0;
+  std::string fleet_file;
+  planner::Instance fleet;
+  std::string token;
+  MissionMode mode = MissionMode::async;
+  std::vector<std::string> robots;  // default: every agent of the fleet file, in its order
+  Region region;                    // default: the workspace shrunk by the robot radius
+  std::uint64_t seed = 1;
+  std::optional<double> duration_s;   // default: until SIGINT or SIGTERM
+  std::optional<std::int64_t> goals;  // stop after this many goals reached
+  double report_every_s = 5;
+  std::optional<std::string> summary_file;
+  double target_speed = 0.3;   // follow: m/s
+  double follow_radius = 1.0;  // follow: m
+  double patience_s = 30;      // the server may be unreachable this long before exit 3
+  bool quiet = false;
+};
+
+inline constexpr const char* kMissiondUsage =
+    "usage: lf-missiond --server HOST:PORT --fleet FLEET.json [--token T] [--mode "
+    "async|sync|follow]\n"
+    "                   [--robots id,id,...] [--region xmin,ymin,zmin,xmax,ymax,zmax] [--seed N]\n"
+    "                   [--duration-s S] [--goals N] [--report-every-s 5] [--summary-out "
+    "FILE.json]\n"
+    "                   [--target-speed 0.3] [--follow-radius 1.0] [--patience-s 30] [--quiet]\n"
+    "  Keeps the fleet busy with random goals (async: a robot's next goal when it arrives; sync:\n"
+    "  the team's next goals when all have arrived; follow: a formation circling a moving target)\n"
+    "  until SIGINT/SIGTERM, --duration-s or --goals reached, then prints a summary.\n"
+    "  Exit: 0 done, 2 bad usage, 3 server unreachable longer than --patience-s or refusing.";
+
+// Empty when --help was asked for; throws control::UsageError naming the flag (or the fleet file).
+std::optional<MissiondOptions> parse_missiond_options(int argc, const char* const* argv);
+
+}  // namespace lf::missions
