@@ -51,3 +51,27 @@ add_executable(lf-bench-tracking tracking_bench.cpp tracking_case.cpp tracking_r
                                  tracking_plot.cpp)
 target_link_libraries(lf-bench-tracking PRIVATE lf_bench_support lf_planner_io)
 target_compile_definitions(lf-bench-tracking PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The whole loop under load: lf-server, lf-agent, lf-sim and lf-missiond as real processes, with
+# CPU and memory per process, the server's planner statistics and history, and the simulator's
+# ground truth (bench/README.md, "Fleet load test").
+add_executable(
+  lf-bench-fleet
+  fleet_bench.cpp
+  fleet_options.cpp
+  fleet_binaries.cpp
+  fleet_process.cpp
+  fleet_process_set.cpp
+  fleet_proc_sampler.cpp
+  fleet_monitor.cpp
+  fleet_status_board.cpp
+  fleet_run.cpp
+  fleet_history.cpp
+  fleet_report.cpp
+  fleet_plot.cpp
+  fleet_combine.cpp)
+target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_clients lf_storage
+                                             lf_fleet_cli lf_planner_io)
+target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# It runs these from its build tree, so they are built with it.
+add_dependencies(lf-bench-fleet lf-server lf-agent lf-sim lf-missiond lfctl)

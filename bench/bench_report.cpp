@@ -12,12 +12,6 @@
 namespace lf::bench {
 namespace {
 
-std::string format_fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 // Shortest form, so checkpoints read "50 ms" but a short limit's quarter "0.25 ms".
 std::string format_ms(double value) {
   char buffer[64];
@@ -205,6 +199,12 @@ std::vector<Column> anytime_columns(const AnytimeSummary& first_row) {
 }
 
 }  // namespace
+
+std::string format_fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
 
 std::optional<double> median(std::vector<double> values) {
   if (values.empty()) return std::nullopt;

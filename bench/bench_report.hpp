@@ -12,6 +12,9 @@
 
 namespace lf::bench {
 
+// `value` with `decimals` digits after the point, as printf("%.*f") writes it.
+std::string format_fixed(double value, int decimals);
+
 // One planner call on one generated instance.
 struct InstanceRecord {
   std::string suite;

@@ -16,6 +16,7 @@
 
 #include "clients/fleet_client.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_files.hpp"
 
 namespace lf::test {
 namespace {
@@ -31,15 +32,7 @@ using clients::FleetClient;
 constexpr int kDomain = 211;
 constexpr unsigned short kRestartPort = 17291;
 
-const char* kFleet = R"({
-  "workspace": {"min": [0, 0, 0], "max": [4, 4, 2]},
-  "obstacles": [],
-  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2,
-  "agents": [
-    {"id": "cf01", "start": [0.5, 0.5, 1.0], "goal": [3.5, 3.5, 1.0]},
-    {"id": "cf02", "start": [3.5, 0.5, 1.0], "goal": [0.5, 3.5, 1.0]}
-  ]
-})";
+const char* const kFleet = lf::test::kTwoMultirotorFleet;
 
 const char* kTokens = R"({"tokens": [
   {"name": "dashboard", "token": "viewer-token-0123456789", "role": "viewer"},

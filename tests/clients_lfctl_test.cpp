@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_files.hpp"
 
 namespace {
 
@@ -61,15 +62,7 @@ Outcome lfctl(const fs::path& dir, std::vector<std::string> args) {
   return run_lfctl(dir, args);
 }
 
-const char* kFleet = R"({
-  "workspace": {"min": [0, 0, 0], "max": [4, 4, 2]},
-  "obstacles": [],
-  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2,
-  "agents": [
-    {"id": "cf01", "start": [0.5, 0.5, 1.0], "goal": [3.5, 3.5, 1.0]},
-    {"id": "cf02", "start": [3.5, 0.5, 1.0], "goal": [0.5, 3.5, 1.0]}
-  ]
-})";
+const char* const kFleet = lf::test::kTwoMultirotorFleet;
 
 // A temporary directory, removed at the end of the test.
 class LfctlTest : public ::testing::Test {

@@ -26,7 +26,8 @@ const std::map<std::string, std::string>& command_usages() {
        "  obstacle list\n"},
       {"history",
        "  history goals|plans|events|telemetry [--robot R] [--from-ms T] [--to-ms T]\n"
-       "          [--limit N] [--cursor C]\n"},
+       "          [--limit N] [--cursor C] [--db FILE]\n"
+       "          (--db FILE: read a mission database offline, read-only, no server)\n"},
       {"planner",
        "  planner [show]\n"
        "  planner set [--rate-hz R] [--trigger periodic|event]\n"
@@ -179,14 +180,24 @@ std::string field_name(const std::string& option) {
 }
 
 void parse_history(Words& words, Command& command) {
+  // --db may come before the kind too: `lfctl history --db FILE goals`.
+  if (!words.done() && words.peek() == "--db") {
+    words.take("--db");
+    command.db = words.take("--db value");
+    if (command.db.empty()) throw UsageError("--db: expected a file, got ''");
+  }
   command.request = {
       {"type", "get_history"},
       {"kind", take_choice(words, "history kind", {"goals", "plans", "events", "telemetry"})}};
   while (!words.done()) {
-    const std::string option =
-        take_choice(words, "option", {"--robot", "--from-ms", "--to-ms", "--limit", "--cursor"});
+    const std::string option = take_choice(
+        words, "option", {"--robot", "--from-ms", "--to-ms", "--limit", "--cursor", "--db"});
+    if (option == "--db" && !words.done() && words.peek().empty())
+      throw UsageError("--db: expected a file, got ''");
     const std::string value = words.take(option + " value");
-    if (option == "--robot")
+    if (option == "--db")
+      command.db = value;
+    else if (option == "--robot")
       command.request["robots"].push_back(value);
     else if (option == "--cursor")
       command.request["cursor"] = value;

@@ -39,6 +39,7 @@ struct Command {
   bool watch = false;  // repeat get_state every interval_s, count times (0: forever)
   double interval_s = 1.0;
   long count = 0;
+  std::string db;          // history only: read this mission database instead of the server
   nlohmann::json request;  // without id and token
   View view = View::status;
 };

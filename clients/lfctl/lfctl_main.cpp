@@ -1,5 +1,5 @@
 // lfctl, the operator's command line for lf-server: status, goals, obstacles, history, planner.
-// Exit codes: 0 success, 1 server error reply, 2 bad command line, 3 server unreachable.
+// Exit codes: 0 success, 1 server error reply, 2 bad command line, 3 server (or --db) unreachable.
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "clients/lfctl/lfctl_command.hpp"
 #include "clients/lfctl/lfctl_format.hpp"
+#include "clients/lfctl/lfctl_history_store.hpp"
 #include "clients/line_client.hpp"
 
 namespace {
@@ -25,6 +26,14 @@ int unreachable(const Command& command) {
   return kUnreachable;
 }
 
+void print_result(const Command& command, const json& result) {
+  if (command.json)
+    std::cout << result.dump(2) << "\n";
+  else
+    std::cout << lf::lfctl::format_result(command.view, result);
+  std::cout.flush();
+}
+
 // Sends the command's request; prints the result (0), the server's error (1) or that it is
 // unreachable (3).
 int run_once(const Command& command, lf::clients::LineClient& client, bool clear_screen) {
@@ -40,11 +49,7 @@ int run_once(const Command& command, lf::clients::LineClient& client, bool clear
   }
   const json result = reply.value("result", json::object());
   if (clear_screen) std::cout << "\x1b[2J\x1b[H";
-  if (command.json)
-    std::cout << result.dump(2) << "\n";
-  else
-    std::cout << lf::lfctl::format_result(command.view, result);
-  std::cout.flush();
+  print_result(command, result);
   return 0;
 }
 
@@ -58,11 +63,26 @@ int run_watch(const Command& command, lf::clients::LineClient& client) {
   return 0;
 }
 
+// `history --db FILE`: the page from the database file, as the server would give it.
+int run_offline_history(const Command& command) {
+  try {
+    print_result(command, lf::lfctl::read_history_page(command.db, command.request));
+    return 0;
+  } catch (const lf::lfctl::HistoryRequestError& error) {
+    std::cerr << "lfctl: " << error.code << ": " << error.what() << "\n";
+    return kServerError;
+  } catch (const lf::lfctl::HistoryFileError& error) {
+    std::cerr << "lfctl: " << error.what() << "\n";
+    return kUnreachable;
+  }
+}
+
 int run(const Command& command) {
   if (command.help) {
     std::cout << lf::lfctl::usage(command.topic);
     return 0;
   }
+  if (!command.db.empty()) return run_offline_history(command);
   lf::clients::LineClient client(command.host, command.port, std::chrono::milliseconds(0),
                                  std::chrono::seconds(10));
   if (!client.connected()) return unreachable(command);

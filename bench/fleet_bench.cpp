@@ -1,0 +1,96 @@
+// lf-bench-fleet: the whole LF loop under load (lf-server, lf-agent, lf-sim and lf-missiond as
+// real processes) for a set time, with its report; or --combine finished runs into one table.
+// Exit: 0 the run completed (targets held or not), 2 bad usage, 3 a process or file failed.
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include "bench/bench_env.hpp"
+#include "bench/fleet_combine.hpp"
+#include "bench/fleet_history.hpp"
+#include "bench/fleet_options.hpp"
+#include "bench/fleet_plot.hpp"
+#include "bench/fleet_report.hpp"
+#include "bench/fleet_run.hpp"
+#include "bench/markdown_table.hpp"
+#include "control_agents/tools/command_line.hpp"
+#include "control_agents/tools/stop_signals.hpp"
+#include "planner/io/instance_json.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace lf::bench;
+
+constexpr const char* kTool = "lf-bench-fleet";
+
+// `path` relative to the working directory when it lies under it, for commands to paste.
+std::string shown(const fs::path& path) {
+  const fs::path relative = fs::proximate(path);
+  return relative.empty() || relative.string().rfind("..", 0) == 0 ? path.string()
+                                                                   : relative.string();
+}
+
+void write_outputs(const FleetRunSetup& setup, const FleetRunResult& result,
+                   const FleetProvenance& provenance) {
+  std::optional<FleetHistory> history;
+  std::string history_error;
+  if (result.window_start_ms > 0) {
+    try {
+      history = read_fleet_history(setup.db_file, result.window_start_ms, result.window_end_ms);
+    } catch (const std::exception& error) {
+      history_error = error.what();
+    }
+  }
+  const nlohmann::ordered_json report =
+      fleet_report_json(setup, result, history, history_error, provenance);
+  lf::planner::write_text_file(setup.out_dir / "report.json", report.dump(2));
+  lf::planner::write_text_file(setup.out_dir / "report.md", fleet_report_markdown(report));
+  lf::planner::write_text_file(
+      setup.out_dir / "plot.svg",
+      fleet_plot_svg(result.sim_summary, result.sim_started_before_window_s,
+                     history ? history->plans : std::vector<PlanTiming>{}, result.window_start_ms,
+                     result.measured_s, setup.options.rate_hz,
+                     std::string("lf-bench-fleet: ")
+                         .append(std::to_string(setup.fleet.agents.size()))
+                         .append(" robots, ")
+                         .append(setup.options.mode_name())
+                         .append(", ")
+                         .append(shortest_number(setup.options.rate_hz))
+                         .append(" Hz")));
+  std::cout << fleet_summary_text(report) << "report: " << shown(setup.out_dir / "report.md")
+            << " (and report.json, plot.svg, recording.json, logs)\n";
+  const std::string lfctl =
+      setup.binaries.lfctl ? shown(*setup.binaries.lfctl) : std::string("lfctl");
+  std::cout << "mission history: " << lfctl << " history goals --db " << shown(setup.db_file)
+            << " --limit 20\n";
+}
+
+int run(int argc, char** argv) {
+  // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
+  lf::control::StopSignals stop;
+  auto parsed = lf::control::options_or_exit<FleetBenchOptions>(
+      kTool, kFleetBenchUsage, [&] { return parse_fleet_bench_options(argc, argv); });
+  if (const int* exit = std::get_if<int>(&parsed)) return *exit;
+  const FleetBenchOptions& options = std::get<FleetBenchOptions>(parsed);
+  const FleetProvenance provenance{machine_description(), utc_timestamp(),
+                                   git_commit(LF_BENCH_SOURCE_DIR), shell_command(argc, argv)};
+  if (!options.combine.empty()) {
+    combine_fleet_reports(options, provenance);
+    return lf::control::kToolDone;
+  }
+  const FleetRunSetup setup = prepare_fleet_run(options);
+  const FleetRunResult result = run_fleet(setup, stop, options.live ? std::cout : std::cerr);
+  write_outputs(setup, result, provenance);
+  if (!result.completed()) {
+    lf::control::report_line(kTool, result.failure);
+    return lf::control::kToolFailure;
+  }
+  return lf::control::kToolDone;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return lf::control::tool_main(kTool, [&] { return run(argc, argv); });
+}

@@ -1,0 +1,100 @@
+// lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
+// outputs, live board) or the combination of finished runs into one results table and plot.
+#include "bench/fleet_options.hpp"
+
+#include <filesystem>
+
+#include "control_agents/tools/command_line.hpp"
+
+namespace lf::bench {
+namespace {
+
+using control::FlagValue;
+using control::UsageError;
+
+void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--fleet", [&](const FlagValue& v) { options.fleet_file = v.text; });
+  cli.value("--robots",
+            [&](const FlagValue& v) { options.robots = static_cast<int>(v.integer(1, 200)); });
+  cli.value("--pedestrians",
+            [&](const FlagValue& v) { options.pedestrians = static_cast<int>(v.integer(0, 50)); });
+  cli.value("--mode", [&](const FlagValue& v) {
+    if (v.text != "async" && v.text != "sync")
+      v.fail(std::string("expected async or sync, got '").append(v.text).append("'"));
+    options.synchronous = v.text == "sync";
+  });
+  cli.value("--rate-hz", [&](const FlagValue& v) {
+    options.rate_hz = v.positive();
+    if (options.rate_hz < 0.1 || options.rate_hz > 50) v.fail("expected 0.1 to 50 Hz");
+  });
+  cli.value("--duration-s", [&](const FlagValue& v) {
+    options.duration_s = v.non_negative();
+    if (options.duration_s > 1e6) v.fail("at most 1e6 s");
+  });
+  cli.value("--seed", [&](const FlagValue& v) {
+    options.seed = static_cast<std::uint64_t>(v.integer(0, INT64_MAX));
+  });
+  cli.value("--domain",
+            [&](const FlagValue& v) { options.domain = static_cast<int>(v.integer(0, 232)); });
+  cli.value("--port",
+            [&](const FlagValue& v) { options.port = static_cast<int>(v.integer(1, 65535)); });
+  cli.value("--out", [&](const FlagValue& v) { options.out_dir = v.text; });
+  cli.value("--db", [&](const FlagValue& v) { options.db_file = v.text; });
+  cli.on_switch("--live", [&] { options.live = true; });
+  cli.on_switch("--quiet", [&] { options.quiet = true; });
+}
+
+void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--combine", [&](const FlagValue& v) {
+    const auto equals = v.text.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == v.text.size())
+      v.fail(std::string("expected NAME=DIR, got '").append(v.text).append("'"));
+    options.combine.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
+  });
+  cli.value("--out-md", [&](const FlagValue& v) { options.out_md = v.text; });
+  cli.value("--out-json", [&](const FlagValue& v) { options.out_json = v.text; });
+  cli.value("--out-svg", [&](const FlagValue& v) { options.out_svg = v.text; });
+}
+
+void check_run(FleetBenchOptions& options) {
+  if (!options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty())
+    throw UsageError("--out-md, --out-json, --out-svg: only with --combine");
+  if (options.robots && !options.fleet_file.empty())
+    throw UsageError("--robots: give --fleet or --robots, not both");
+  if (!options.robots && options.fleet_file.empty()) {
+    // The shipped arena, from the working directory or else from the source tree.
+    options.fleet_file = "examples/arena16.json";
+    const std::filesystem::path shipped =
+        std::filesystem::path(LF_BENCH_SOURCE_DIR) / options.fleet_file;
+    if (!std::filesystem::exists(options.fleet_file)) options.fleet_file = shipped.string();
+  }
+  if (!options.fleet_file.empty() && !std::filesystem::is_regular_file(options.fleet_file))
+    throw UsageError(std::string("--fleet: no file '").append(options.fleet_file).append("'"));
+  if (options.live && options.quiet) throw UsageError("--live: not with --quiet");
+}
+
+void check_combine(const FleetBenchOptions& options) {
+  if (options.out_md.empty() && options.out_json.empty() && options.out_svg.empty())
+    throw UsageError("--combine: give at least one of --out-md, --out-json, --out-svg");
+  for (const auto& [name, dir] : options.combine)
+    if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / "report.json"))
+      throw UsageError(std::string("--combine: no report.json in '").append(dir).append("'"));
+}
+
+}  // namespace
+
+std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char* const* argv) {
+  FleetBenchOptions options;
+  options.arguments.assign(argv, argv + argc);
+  control::CommandLine cli(kFleetBenchUsage);
+  add_run_flags(cli, options);
+  add_combine_flags(cli, options);
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (options.combine.empty())
+    check_run(options);
+  else
+    check_combine(options);
+  return options;
+}
+
+}  // namespace lf::bench

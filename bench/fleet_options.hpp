@@ -1,0 +1,66 @@
+// lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
+// outputs, live board) or the combination of finished runs into one results table and plot.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lf::bench {
+
+inline constexpr const char* kFleetBenchUsage =
+    "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--mode async|sync]\n"
+    "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
+    "                      [--out DIR] [--db FILE] [--live] [--quiet]\n"
+    "       lf-bench-fleet --combine NAME=DIR [--combine NAME=DIR ...] [--out-md FILE]\n"
+    "                      [--out-json FILE] [--out-svg FILE]\n"
+    "  runs lf-server, lf-agent, lf-sim (real time) and lf-missiond together and measures the "
+    "loop\n"
+    "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
+    "  --robots       instead: a generated arena (6 x 6 x 2 m, 5 poles) with N multirotors\n"
+    "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 4)\n"
+    "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds); default "
+    "async\n"
+    "  --rate-hz      the server's replanning rate (default 10)\n"
+    "  --duration-s   measured run time after the robots appear (default 600; 0: until Ctrl-C)\n"
+    "  --seed         seeds lf-missiond, lf-sim and a generated arena (default 1)\n"
+    "  --domain       DDS domain id (default 42); --port: the server's TCP port (default 7742)\n"
+    "  --out          output directory (default out/bench-fleet): report.json, report.md,\n"
+    "                 plot.svg, recording.json, the processes' logs\n"
+    "  --db           the server's SQLite history (default DIR/missions.db, replaced each run)\n"
+    "  --live         a status board refreshed in place; default a progress line every 10 s\n"
+    "  --quiet        no progress, only errors and the final summary\n"
+    "  --combine      a finished run's DIR/report.json under NAME: one row each in --out-md\n"
+    "                 and --out-json, and the sync/async scatter of time waited against distance\n"
+    "                 of every run with per-goal records in --out-svg\n"
+    "exit: 0 run completed (targets missed or not), 2 bad usage, 3 a process failed";
+
+struct FleetBenchOptions {
+  std::string fleet_file;     // empty with robots
+  std::optional<int> robots;  // generate an arena of this many multirotors
+  int pedestrians = 4;
+  bool synchronous = false;
+  double rate_hz = 10;
+  double duration_s = 600;  // 0: until SIGINT/SIGTERM
+  std::uint64_t seed = 1;
+  int domain = 42;
+  int port = 7742;
+  std::string out_dir = "out/bench-fleet";
+  std::string db_file;  // empty: out_dir/missions.db
+  bool live = false;
+  bool quiet = false;
+  std::vector<std::string> arguments;  // the command line, for the report
+
+  // Combine mode: (name, run directory) pairs and the outputs.
+  std::vector<std::pair<std::string, std::string>> combine;
+  std::string out_md, out_json, out_svg;
+
+  const char* mode_name() const { return synchronous ? "sync" : "async"; }
+};
+
+// Nothing for --help; throws control::UsageError naming the flag for bad input.
+std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char* const* argv);
+
+}  // namespace lf::bench

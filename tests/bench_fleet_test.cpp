@@ -1,0 +1,214 @@
+// lf-bench-fleet, the whole loop under load: a short real run (4 multirotors, a pedestrian,
+// lf-missiond's lifelong goals) whose report has every field, reached goals, counted collisions
+// and sampled CPU, and leaves no process behind; a stop by SIGTERM; bad flags; and the /proc
+// parsing of its sampler. Domain 217/218, ports 17297/17298.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench/fleet_proc_stat.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/cli_run.hpp"
+
+namespace lf::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+const char* kFleet = R"({
+  "workspace": {"min": [0, 0, 0], "max": [5, 5, 2]},
+  "obstacles": [{"type": "cylinder", "center": [2.5, 2.5], "radius": 0.2, "z": [0, 2]}],
+  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2,
+  "agents": [
+    {"id": "cf01", "start": [0.6, 0.6, 1.0], "goal": [0.6, 0.6, 1.0]},
+    {"id": "cf02", "start": [4.4, 0.6, 1.0], "goal": [4.4, 0.6, 1.0]},
+    {"id": "cf03", "start": [4.4, 4.4, 1.0], "goal": [4.4, 4.4, 1.0]},
+    {"id": "cf04", "start": [0.6, 4.4, 1.0], "goal": [0.6, 4.4, 1.0]}
+  ]
+})";
+
+class BenchFleet : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           std::string("lf_bench_fleet_test_").append(std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "fleet.json") << kFleet;
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
+  }
+  std::vector<std::string> run_flags(const std::string& out, int domain, int port) const {
+    return {"--fleet", (dir_ / "fleet.json").string(), "--domain", std::to_string(domain),
+            "--port",  std::to_string(port),           "--out",    (dir_ / out).string()};
+  }
+  static json read_json(const fs::path& file) {
+    std::ifstream stream(file);
+    return json::parse(stream, nullptr, false);
+  }
+  // No process the report names is alive (a reused pid would run another program).
+  static void expect_no_survivor(const json& report) {
+    ASSERT_TRUE(report["processes"].is_array());
+    for (const json& process : report["processes"]) {
+      const fs::path proc = fs::path("/proc") / std::to_string(process["pid"].get<int>());
+      const std::string cmdline = read_file(proc / "cmdline");
+      EXPECT_EQ(cmdline.find(process["name"].get<std::string>()), std::string::npos)
+          << process["name"] << " (pid " << process["pid"] << ") survived";
+    }
+  }
+
+  fs::path dir_;
+};
+
+double number(const json& report, const std::string& path) {
+  const json::json_pointer pointer(path);
+  EXPECT_TRUE(report.contains(pointer) && report.at(pointer).is_number()) << path;
+  return report.contains(pointer) && report.at(pointer).is_number()
+             ? report.at(pointer).get<double>()
+             : -1;
+}
+
+TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
+  std::vector<std::string> flags = run_flags("run", 217, 17297);
+  flags.insert(flags.end(), {"--duration-s", "15", "--pedestrians", "1", "--rate-hz", "10"});
+  const CliRun run = run_cli(LF_BENCH_FLEET_BINARY, flags, dir_, 120);
+  ASSERT_EQ(run.exit_code, 0) << run.err << run.out;
+  const json report = read_json(dir_ / "run" / "report.json");
+  ASSERT_TRUE(report.is_object()) << run.err;
+  EXPECT_EQ(report["completed"], true);
+  EXPECT_EQ(report["stopped_by"], "duration");
+  EXPECT_GE(number(report, "/measured_s"), 15);
+  EXPECT_EQ(report["config"]["goal_source"], "lf-missiond");
+  EXPECT_EQ(report["config"]["robots"], 4);
+
+  EXPECT_GT(number(report, "/goals/reached"), 0) << "no goal reached in 15 s";
+  EXPECT_GT(number(report, "/goals/per_minute"), 0);
+  // At 10 Hz for 15 s: about 150 replans (fewer on a loaded machine), each with its solve time
+  // in the database.
+  EXPECT_GT(number(report, "/planner/replans"), 50);
+  EXPECT_GT(number(report, "/planner/achieved_hz"), 3);
+  EXPECT_GE(number(report, "/planner/deadline_misses"), 0);
+  EXPECT_GE(number(report, "/planner/deadline_miss_percent"), 0);
+  EXPECT_GT(number(report, "/replan_time/plans"), 50);
+  EXPECT_GT(number(report, "/replan_time/p50_ms"), 0);
+  EXPECT_GE(number(report, "/replan_time/p99_ms"), number(report, "/replan_time/p50_ms"));
+  // Ground truth from lf-sim: collisions are counted (zero or not), the distance measured.
+  EXPECT_GE(number(report, "/safety/collision_events"), 0);
+  EXPECT_GT(number(report, "/safety/min_robot_distance_m"), 0);
+  EXPECT_GE(number(report, "/tracking/p95_m"), number(report, "/tracking/p50_m"));
+  EXPECT_TRUE(report["targets"]["zero_collisions"].is_boolean());
+  EXPECT_TRUE(report["targets"]["replans_on_time_99_percent"].is_boolean());
+  EXPECT_GE(number(report, "/pedestrians/seen_on_server_max"), 1) << "lf-sim reported no person";
+
+  // Every process sampled about once a second; the server plans, so it uses CPU.
+  ASSERT_EQ(report["processes"].size(), 4u);
+  std::vector<std::string> names;
+  for (const json& process : report["processes"]) {
+    names.push_back(process["name"]);
+    EXPECT_EQ(process["exit_code"], 0) << process["name"] << ": see " << process["log"];
+    EXPECT_EQ(process["killed"], false) << process["name"];
+    EXPECT_GE(process.value("cpu_samples", 0), 10) << process["name"];
+    EXPECT_GT(process.value("rss_max_mb", 0.0), 1.0) << process["name"];
+    EXPECT_GE(process.value("cpu_max_percent", -1.0), process.value("cpu_mean_percent", 0.0));
+    if (process["name"] == "lf-server") {
+      EXPECT_GT(process.value("cpu_mean_percent", 0.0), 5.0);
+    }
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"lf-server", "lf-agent", "lf-sim", "lf-missiond"}));
+  expect_no_survivor(report);
+
+  for (const char* file : {"report.md", "plot.svg", "recording.json", "missions.db"})
+    EXPECT_TRUE(fs::exists(dir_ / "run" / file)) << file;
+  const std::string markdown = read_file(dir_ / "run" / "report.md");
+  EXPECT_NE(markdown.find("| run | robots |"), std::string::npos);
+  EXPECT_NE(markdown.find("lf-missiond"), std::string::npos);
+  EXPECT_NE(read_file(dir_ / "run" / "plot.svg").find("</svg>"), std::string::npos);
+  EXPECT_TRUE(read_json(dir_ / "run" / "recording.json").contains("paths"));
+  EXPECT_NE(run.out.find("history goals --db"), std::string::npos) << run.out;
+}
+
+TEST_F(BenchFleet, SigtermStopsTheRunCleanlyWithAReport) {
+  std::vector<std::string> arguments = {LF_BENCH_FLEET_BINARY};
+  for (const std::string& flag : run_flags("stopped", 218, 17298)) arguments.push_back(flag);
+  arguments.insert(arguments.end(), {"--duration-s", "0", "--pedestrians", "0"});
+  ChildProcess bench(arguments, dir_ / "bench.log");
+  ASSERT_TRUE(bench.started());
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (bench.log().find("measuring") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline && !bench.wait_exit(100ms))
+    std::this_thread::sleep_for(100ms);
+  ASSERT_NE(bench.log().find("measuring until Ctrl-C"), std::string::npos) << bench.log();
+  std::this_thread::sleep_for(3s);
+  EXPECT_EQ(bench.stop(), 0) << bench.log();  // SIGTERM, like Ctrl-C
+  const json report = read_json(dir_ / "stopped" / "report.json");
+  ASSERT_TRUE(report.is_object()) << bench.log();
+  EXPECT_EQ(report["stopped_by"], "signal");
+  EXPECT_EQ(report["completed"], true);
+  EXPECT_GT(number(report, "/planner/replans"), 10);
+  expect_no_survivor(report);
+}
+
+TEST_F(BenchFleet, BadFlagsExitTwoNamingTheFlag) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--mode", "fast"}, "--mode"},
+      {{"--robots", "0"}, "--robots"},
+      {{"--rate-hz", "0"}, "--rate-hz"},
+      {{"--duration-s", "-1"}, "--duration-s"},
+      {{"--fleet", (dir_ / "missing.json").string()}, "--fleet"},
+      {{"--fleet", (dir_ / "fleet.json").string(), "--robots", "4"}, "--robots"},
+      {{"--port", "70000"}, "--port"},
+      {{"--live", "--quiet"}, "--live"},
+      {{"--combine", "nodir"}, "--combine"},
+      {{"--frobnicate"}, "--frobnicate"}};
+  for (const auto& [flags, named] : cases) {
+    const CliRun run = run_cli(LF_BENCH_FLEET_BINARY, flags, dir_, 30);
+    EXPECT_EQ(run.exit_code, 2) << flags.front() << ": " << run.err;
+    EXPECT_NE(run.first_error_line.find(named), std::string::npos)
+        << flags.front() << ": " << run.first_error_line;
+  }
+  const CliRun help = run_cli(LF_BENCH_FLEET_BINARY, {"--help"}, dir_, 30);
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("usage: lf-bench-fleet"), std::string::npos);
+}
+
+TEST(FleetProcStat, ReadsCpuTicksPastACommandWithSpacesAndParentheses) {
+  // proc(5): pid (comm) state ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt
+  // utime stime ...
+  const std::string stat =
+      "4242 (lf (x) sim) S 1 4242 4242 0 -1 4194560 1200 0 3 0 250 75 0 0 20 0 9 0 123 456\n";
+  EXPECT_EQ(bench::parse_cpu_ticks(stat), 325u);
+  EXPECT_EQ(bench::parse_cpu_ticks("4242 (short) S 1 2"), std::nullopt);
+  EXPECT_EQ(bench::parse_cpu_ticks("no parenthesis at all"), std::nullopt);
+  EXPECT_EQ(bench::parse_cpu_ticks("1 (a) S 1 1 1 0 -1 0 0 0 0 0 x 5 0"), std::nullopt);
+  // Our own process: a real line parses.
+  EXPECT_TRUE(bench::parse_cpu_ticks(read_file("/proc/self/stat")).has_value());
+}
+
+TEST(FleetProcStat, ReadsVmRss) {
+  EXPECT_EQ(bench::parse_vm_rss_kb("Name:\tlf-sim\nVmPeak:\t  9000 kB\nVmRSS:\t   8192 kB\n"),
+            8192u);
+  EXPECT_EQ(bench::parse_vm_rss_kb("Name:\tzombie\nState:\tZ (zombie)\n"), std::nullopt);
+  EXPECT_EQ(bench::parse_vm_rss_kb("VmRSS:\tlots kB\n"), std::nullopt);
+  EXPECT_GT(bench::parse_vm_rss_kb(read_file("/proc/self/status")).value_or(0), 0u);
+}
+
+TEST(FleetProcStat, CpuPercentIsShareOfOneCore) {
+  EXPECT_DOUBLE_EQ(bench::cpu_percent(100, 150, 100, 1.0), 50.0);  // 0.5 s of CPU in 1 s
+  EXPECT_DOUBLE_EQ(bench::cpu_percent(0, 400, 100, 2.0), 200.0);   // two cores busy
+  EXPECT_DOUBLE_EQ(bench::cpu_percent(10, 10, 100, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(bench::cpu_percent(10, 20, 100, 0.0), 0.0);  // no interval: no share
+  EXPECT_DOUBLE_EQ(bench::cpu_percent(20, 10, 100, 1.0), 0.0);  // a counter never runs back
+}
+
+}  // namespace
+}  // namespace lf::test
