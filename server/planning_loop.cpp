@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <type_traits>
 #include <utility>
 
 #include "planner/metrics.hpp"
@@ -31,6 +33,43 @@ std::optional<std::string> robot_with_bad_goal(const std::string& message) {
       return message.substr(and_at + 5, colon - and_at - 5);
   }
   return std::nullopt;
+}
+
+// A robot farther than this from where the current plan has it is not committed to the plan.
+constexpr double kCommitTolerance = 0.15;  // m
+// Dispatch and delivery after the planner's deadline, before the new plan may take over.
+constexpr TimeMs kDispatchMarginMs = 15;
+
+Vec3 position_on(const Path& path, double step) {
+  if (step <= 0) return path.front();
+  const auto k = static_cast<std::size_t>(std::floor(step));
+  if (k + 1 >= path.size()) return path.back();
+  return path[k] + (step - static_cast<double>(k)) * (path[k + 1] - path[k]);
+}
+
+Path steps_between(const Path& path, std::size_t from, std::size_t until) {
+  Path steps;
+  for (std::size_t k = from; k <= until; ++k) steps.push_back(path[std::min(k, path.size() - 1)]);
+  return steps;
+}
+
+// Moving obstacles as predicted `lead_s` after the snapshot: moved on, their uncertainty grown.
+void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
+  for (auto& moving : instance.moving_obstacles) {
+    const Vec3 shift = moving.velocity * lead_s;
+    const double growth = std::max(0.0, moving.radius_growth) * lead_s;
+    std::visit(
+        [&](auto& shape) {
+          using Shape = std::decay_t<decltype(shape)>;
+          if constexpr (std::is_same_v<Shape, planner::SphereObstacle>) {
+            shape.center += shift;
+          } else {
+            shape.center += shift.head<2>();
+          }
+          shape.radius += growth;
+        },
+        moving.shape);
+  }
 }
 
 Path suffix_from(const Path& path, std::size_t k) {
@@ -184,6 +223,32 @@ std::vector<Path> PlanningLoop::previous_remainder(const PlanningSnapshot& snaps
   return remainder;
 }
 
+std::optional<PlanningLoop::Commitment> PlanningLoop::commitment(const PlanningSnapshot& snapshot,
+                                                                 TimeMs takeover_ms) const {
+  std::lock_guard lock(mutex_);
+  if (plan_.paths.empty() || plan_.robots.size() != snapshot.robots.size() || plan_.dt <= 0)
+    return std::nullopt;
+  const double dt_ms = plan_.dt * 1000.0;
+  const double now_step = static_cast<double>(snapshot.taken_ms - plan_.t0_ms) / dt_ms;
+  if (now_step < 0) return std::nullopt;
+  Commitment commitment;
+  commitment.from = static_cast<std::size_t>(std::floor(now_step));
+  commitment.until =
+      static_cast<std::size_t>(std::ceil(static_cast<double>(takeover_ms - plan_.t0_ms) / dt_ms));
+  commitment.until = std::max(commitment.until, commitment.from + 1);
+  commitment.t0_ms =
+      plan_.t0_ms + static_cast<TimeMs>(std::llround(static_cast<double>(commitment.from) * dt_ms));
+  for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
+    if (plan_.robots[i] != snapshot.robots[i].id) return std::nullopt;
+    const Path& path = plan_.paths[i];
+    if ((position_on(path, now_step) - snapshot.robots[i].position).norm() > kCommitTolerance)
+      return std::nullopt;
+    commitment.flown.push_back(steps_between(path, commitment.from, commitment.until));
+    commitment.remainder.push_back(suffix_from(path, commitment.until));
+  }
+  return commitment;
+}
+
 FleetPlan PlanningLoop::hold_plan(const PlanningSnapshot& snapshot, bool land) const {
   FleetPlan plan;
   plan.t0_ms = snapshot.taken_ms;
@@ -243,9 +308,25 @@ FleetPlan PlanningLoop::replan_once() {
   const LoopSettings settings = this->settings();
 
   planner::ReplanRequest request;
-  request.instance = planning_problem(base_, snapshot, settings.moving_radius_growth);
-  request.previous = previous_remainder(snapshot);
+  request.instance =
+      planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin);
   request.options.time_limit = settings.deadline();
+  const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs;
+  const std::optional<Commitment> committed = commitment(snapshot, takeover_ms);
+  if (committed) {
+    // Planned from where the robots will be at the takeover, with the rest of the current plan.
+    const TimeMs takeover =
+        committed->t0_ms +
+        static_cast<TimeMs>(std::llround(static_cast<double>(committed->until - committed->from) *
+                                         base_.step_duration * 1000.0));
+    for (std::size_t i = 0; i < request.instance.agents.size(); ++i)
+      request.instance.agents[i].start = committed->remainder[i].front();
+    advance_moving_obstacles(request.instance,
+                             static_cast<double>(takeover - snapshot.taken_ms) / 1000.0);
+    request.previous = committed->remainder;
+  } else {
+    request.previous = previous_remainder(snapshot);
+  }
   {
     std::lock_guard lock(mutex_);
     request.options.seed = next_plan_id_;
@@ -256,8 +337,17 @@ FleetPlan PlanningLoop::replan_once() {
   const PlanStatus status = result.plan.status;
   if (status == PlanStatus::solved || status == PlanStatus::partial) {
     plan.paths = result.plan.paths;
-    plan.origin = planner::to_string(status);
     plan.t0_ms = snapshot.taken_ms;
+    if (committed) {
+      // The committed steps first: waypoint k of the dispatched plan stays due at t0 + k dt.
+      for (std::size_t i = 0; i < plan.paths.size(); ++i) {
+        Path flown = committed->flown[i];
+        flown.pop_back();  // the new path starts there (or at its repair)
+        plan.paths[i].insert(plan.paths[i].begin(), flown.begin(), flown.end());
+      }
+      plan.t0_ms = committed->t0_ms;
+    }
+    plan.origin = planner::to_string(status);
     plan.dt = base_.step_duration;
     plan.status = status;
     plan.message = result.plan.message;
@@ -267,7 +357,9 @@ FleetPlan PlanningLoop::replan_once() {
       if (auto robot = robot_with_bad_goal(result.plan.message))
         fleet_.fail_goal(*robot, now, result.plan.message);
     }
-    plan = fallback(request.instance, snapshot, result);
+    plan = fallback(
+        planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin),
+        snapshot, result);
   }
   plan.solve_ms = result.plan.elapsed_ms;
   plan.reused = result.reused;

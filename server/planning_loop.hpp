@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,6 +25,9 @@ struct LoopSettings {
   // 0: the period less a tenth (the loop must also dispatch within the period).
   std::chrono::milliseconds time_limit{0};
   double moving_radius_growth = 0.05;  // m/s, for reported moving obstacles
+  // m added to reported moving obstacles' radius: room for the robots' tracking error around
+  // people, who do not keep a margin of their own (the fleet's radius has one for robots).
+  double moving_margin = 0.05;
   std::chrono::milliseconds deadline() const;
 };
 
@@ -86,6 +90,18 @@ class PlanningLoop {
   FleetPlan fallback(const planner::Instance& instance, const PlanningSnapshot& snapshot,
                      const planner::ReplanResult& result);
   std::vector<planner::Path> previous_remainder(const PlanningSnapshot& snapshot) const;
+  // The robots fly the current plan while the next one is solved, so the next one starts where
+  // they will be on it when it can take over: at the first of its waypoints due after the
+  // deadline (MPC with a committed prefix). None when the plan does not cover the snapshot's
+  // robots or a robot is off it by more than kCommitTolerance.
+  struct Commitment {
+    TimeMs t0_ms = 0;                  // when the current plan's step `from` was due
+    std::size_t from = 0;              // the step the robots are on now
+    std::size_t until = 0;             // the step the new plan starts at (due after the deadline)
+    std::vector<planner::Path> flown;  // each robot's waypoints from..until
+    std::vector<planner::Path> remainder;  // each robot's waypoints from until on
+  };
+  std::optional<Commitment> commitment(const PlanningSnapshot& snapshot, TimeMs takeover_ms) const;
   FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;
   void publish(FleetPlan plan);
   void record(const FleetPlan& plan, double elapsed_ms);

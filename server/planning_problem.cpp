@@ -1,5 +1,8 @@
 #include "server/planning_problem.hpp"
 
+#include <algorithm>
+#include <variant>
+
 namespace lf::server {
 
 namespace {
@@ -22,7 +25,7 @@ std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reporte
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   double radius_growth) {
+                                   double radius_growth, double margin) {
   planner::Instance instance = base;
   instance.agents.clear();
   for (const auto& robot : snapshot.robots)
@@ -34,6 +37,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
     if (reported.moving()) {
       if (auto moving = as_moving(reported)) {
         moving->radius_growth = radius_growth;
+        std::visit([&](auto& shape) { shape.radius += std::max(0.0, margin); }, moving->shape);
         instance.moving_obstacles.push_back(std::move(*moving));
       }
     } else {

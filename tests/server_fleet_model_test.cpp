@@ -2,6 +2,7 @@
 // and synchronous), lost robots, obstacle lifetimes, and plans, holds and kept plans.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "planner/validator/validator.hpp"
@@ -152,6 +153,54 @@ struct LoopFixture {
                             [this](const server::FleetPlan& plan) { sent.push_back(plan); },
                             {.rate_hz = 10}};
 };
+
+// The robots fly the current plan while the next is solved: the next one keeps the current one's
+// waypoints until it can take over (after the solve's deadline), then goes on from there.
+TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
+  LoopFixture f;
+  const auto now_ms = [] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  const auto start = now_ms();
+  fleet::RobotState a00 = state_at("a00", Vec3(1, 1, 1));
+  a00.stamp = start * 1'000'000;
+  f.fleet.on_robot_state(a00, start);
+  f.fleet.set_goals({{"a00", Vec3(5, 1, 1)}}, start);
+  const server::FleetPlan first = f.loop.replan_once();
+  ASSERT_EQ(first.origin, "solved") << first.message;
+  ASSERT_GE(first.paths[0].size(), 6u);
+
+  // The robot is where the first plan has it now: the second keeps the first's grid and steps.
+  const auto later = now_ms();
+  const double step = static_cast<double>(later - first.t0_ms) / (first.dt * 1000.0);
+  const auto k = static_cast<std::size_t>(std::floor(step));
+  ASSERT_LT(k + 2, first.paths[0].size());
+  const Vec3 here = first.paths[0][k] +
+                    (step - static_cast<double>(k)) * (first.paths[0][k + 1] - first.paths[0][k]);
+  fleet::RobotState on_plan = state_at("a00", here);
+  on_plan.stamp = later * 1'000'000;
+  f.fleet.on_robot_state(on_plan, later);
+  const server::FleetPlan second = f.loop.replan_once();
+  ASSERT_EQ(second.origin, "solved") << second.message;
+  EXPECT_EQ(second.t0_ms, first.t0_ms + static_cast<server::TimeMs>(k * 200));
+  // Kept until the takeover, due at least the deadline (90 ms at 10 Hz) after the snapshot.
+  const auto kept =
+      static_cast<std::size_t>(std::ceil(static_cast<double>(later + 90 - second.t0_ms) / 200.0));
+  ASSERT_GE(kept, 1u);
+  for (std::size_t j = 0; j <= kept && k + j < first.paths[0].size(); ++j)
+    EXPECT_TRUE(second.paths[0][j].isApprox(first.paths[0][k + j])) << "waypoint " << j;
+  EXPECT_LE((second.paths[0].back() - Vec3(5, 1, 1)).norm(), f.base.target_radius);
+
+  // A robot far off its plan is planned from where it is, now.
+  fleet::RobotState off = state_at("a00", here + Vec3(0, 0.5, 0));
+  off.stamp = now_ms() * 1'000'000;
+  f.fleet.on_robot_state(off, now_ms());
+  const server::FleetPlan third = f.loop.replan_once();
+  ASSERT_EQ(third.origin, "solved") << third.message;
+  EXPECT_LE((third.paths[0].front() - off.position).norm(), 0.05);
+}
 
 TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
   LoopFixture f;

@@ -106,18 +106,24 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
 
 // Tuned on examples/arena16.json and examples/planar8.json in lf-sim (docs/fleet-sim.md): the
 // library's defaults are soft for the simulated Crazyflie, whose drag (0.3 m/s^2 at 1 m/s) the
-// agent does not model, and for the ground robots' 2 m/s^2 acceleration limit.
+// agent does not model, and for the ground robots' 2 m/s^2 acceleration limit. No blending of
+// plan switches: lf-server commits each new plan to the current one until it takes over, so
+// consecutive plans agree where the robots are, and a blend (0.5 s) only delayed the new plan's
+// turns (a robot flew through a pole the plans went round; 72 collisions in 90 s of the 16-robot
+// fleet with blending, 27 without).
 AgentParameters default_tool_parameters(fleet::RobotKind kind) {
   AgentParameters parameters;
   parameters.kind = kind;
   parameters.mass = kCrazyflieMass;
   if (kind == fleet::RobotKind::multirotor) {
     parameters.reference.bandwidth = 12;
+    parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 20;
     parameters.q(2, 2) = 20;
     parameters.disturbance.bandwidth = 3;
   } else {
     parameters.reference.bandwidth = 6;
+    parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 5;
   }
   return parameters;
