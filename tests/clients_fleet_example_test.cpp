@@ -21,7 +21,7 @@ using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kRobotDomain = 221;  // lf-agent and lf-sim publish here
-constexpr int kQuietDomain = 211;  // nothing publishes here: robots never appear
+constexpr int kQuietDomain = 223;  // nothing publishes here: robots never appear
 constexpr unsigned short kRobotPort = 17391;
 
 const char* kFleet = R"({
