@@ -37,6 +37,10 @@ std::optional<std::string> robot_with_bad_goal(const std::string& message) {
 
 // A robot farther than this from where the current plan has it is not committed to the plan.
 constexpr double kCommitTolerance = 0.15;  // m
+// A robot pushed into an obstacle (tracking error, a person) must still be planned out of it: a
+// refused start holds the whole fleet, replan after replan. The repair moves robots the least
+// distance it can, so a wide bound costs nothing when a small move does.
+constexpr double kMaxRepair = 0.75;  // m
 // Dispatch and delivery after the planner's deadline, before the new plan may take over.
 constexpr TimeMs kDispatchMarginMs = 15;
 
@@ -311,6 +315,7 @@ FleetPlan PlanningLoop::replan_once() {
   request.instance =
       planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin);
   request.options.time_limit = settings.deadline();
+  request.max_repair = kMaxRepair;
   const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs;
   const std::optional<Commitment> committed = commitment(snapshot, takeover_ms);
   if (committed) {

@@ -350,7 +350,7 @@ ordered_json page_json(const char* kind, const storage::Page<Record>& page, ToJs
 Reply Handler::operator()(const api::GetHistoryRequest& request) {
   if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
   storage::HistoryFilter filter;
-  if (request.robots.size() == 1) filter.robot = request.robots.front();
+  filter.robots = request.robots;
   filter.from_ms = request.from_ms;
   filter.to_ms = request.to_ms;
   if (request.limit > 0) filter.limit = static_cast<int>(request.limit);

@@ -128,6 +128,12 @@ Query build(const Table& table, const HistoryFilter& filter,
   if (filter.robot && table.robot_column != nullptr) {
     query.where(std::string(table.robot_column).append(" = ?"));
     query.add(*filter.robot);
+  } else if (!filter.robots.empty() && table.robot_column != nullptr) {
+    query.where(std::string(table.robot_column)
+                    .append(" IN (")
+                    .append(placeholders(filter.robots.size()))
+                    .append(")"));
+    for (const std::string& robot : filter.robots) query.add(robot);
   }
   if (filter.from_ms) {
     query.where(std::string(time).append(" >= ?"));

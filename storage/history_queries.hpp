@@ -17,6 +17,7 @@ inline constexpr int kMaxPageSize = 1000;
 
 struct HistoryFilter {
   std::optional<std::string> robot{};  // only this robot's rows (plans are team-wide: ignored)
+  std::vector<std::string> robots{};   // or only rows of any of these robots (empty: all)
   std::optional<TimeMs> from_ms{};     // time >= from_ms
   std::optional<TimeMs> to_ms{};       // time < to_ms
   int limit = kDefaultPageSize;        // rows per page: 1 and up, above kMaxPageSize is capped

@@ -108,6 +108,11 @@ TEST_F(StorageHistory, FiltersByRobotAndTimeRange) {
     EXPECT_EQ(rows[i].plan_id, 3u);
   }
   EXPECT_TRUE(telemetry_pages({.robot = "nobody"}).empty());
+  // Several robots: any of them, in pages that still join up.
+  const std::vector<TelemetryRecord> two =
+      telemetry_pages({.robots = {"cf01", "gr01"}, .from_ms = 1100, .to_ms = 1200, .limit = 4});
+  ASSERT_EQ(two.size(), 20u);
+  for (const TelemetryRecord& row : two) EXPECT_NE(row.robot, "cf02");
 }
 
 TEST_F(StorageHistory, NewestFirstPagesGoBackInTime) {

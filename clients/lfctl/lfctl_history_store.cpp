@@ -59,19 +59,11 @@ json telemetry_item(const storage::TelemetryRecord& t) {
           {"plan_id", t.plan_id}};
 }
 
-// One page as the server builds it; with several robots, rows of the others are left out (the
-// server filters by one robot only).
+// One page as the server builds it.
 template <class Record, class ToJson>
-json page_json(const char* kind, const storage::Page<Record>& page,
-               const std::vector<std::string>& robots, ToJson&& to_json) {
+json page_json(const char* kind, const storage::Page<Record>& page, ToJson&& to_json) {
   json items = json::array();
-  for (const Record& record : page.items) {
-    json item = to_json(record);
-    if (robots.size() > 1 && item.contains("robot") &&
-        std::find(robots.begin(), robots.end(), item["robot"].get<std::string>()) == robots.end())
-      continue;
-    items.push_back(std::move(item));
-  }
+  for (const Record& record : page.items) items.push_back(to_json(record));
   return {{"kind", kind},
           {"items", std::move(items)},
           {"next_cursor", page.next_cursor.empty() ? json() : json(page.next_cursor)}};
@@ -111,23 +103,21 @@ json read_history_page(const std::string& db_file, const json& request) {
   const api::GetHistoryRequest history = parsed_request(request);
   storage::Database database = open_read_only(db_file);
   storage::HistoryFilter filter;
-  if (history.robots.size() == 1) filter.robot = history.robots.front();
+  filter.robots = history.robots;
   filter.from_ms = history.from_ms;
   filter.to_ms = history.to_ms;
   if (history.limit > 0) filter.limit = static_cast<int>(history.limit);
   filter.cursor = history.cursor.value_or("");
-  const auto& robots = history.robots;
   try {
     switch (history.kind) {
       case api::HistoryKind::goals:
-        return page_json("goals", storage::query_goals(database, filter), robots, goal_item);
+        return page_json("goals", storage::query_goals(database, filter), goal_item);
       case api::HistoryKind::plans:
-        return page_json("plans", storage::query_plans(database, filter), {}, plan_item);
+        return page_json("plans", storage::query_plans(database, filter), plan_item);
       case api::HistoryKind::events:
-        return page_json("events", storage::query_events(database, filter), robots, event_item);
+        return page_json("events", storage::query_events(database, filter), event_item);
       case api::HistoryKind::telemetry:
-        return page_json("telemetry", storage::query_telemetry(database, filter), robots,
-                         telemetry_item);
+        return page_json("telemetry", storage::query_telemetry(database, filter), telemetry_item);
     }
   } catch (const std::invalid_argument& error) {  // a cursor that is not one of this query's
     throw HistoryRequestError("not_found", std::string("cursor: ").append(error.what()));
