@@ -9,6 +9,7 @@
 #include "clients/line_client.hpp"
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_files.hpp"
 
 namespace lf::test {
 namespace {
@@ -20,23 +21,6 @@ using namespace std::chrono_literals;
 
 constexpr int kDomain = 190;
 constexpr int kPort = 17190;
-
-// Four multirotors at the corners of a 4 x 4 m square with a pole in the middle.
-json square_fleet() {
-  const double corners[4][2] = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 3.5}, {0.5, 3.5}};
-  json agents = json::array();
-  for (int i = 0; i < 4; ++i)
-    agents.push_back({{"id", std::string("cf0").append(std::to_string(i + 1))},
-                      {"start", {corners[i][0], corners[i][1], 1.0}},
-                      {"goal", {corners[i][0], corners[i][1], 1.0}}});
-  return {{"workspace", {{"min", {0, 0, 0}}, {"max", {4, 4, 2}}}},
-          {"obstacles",
-           {{{"type", "cylinder"}, {"center", {2.0, 2.0}}, {"radius", 0.2}, {"z", {0, 2}}}}},
-          {"agent_radius", 0.2},
-          {"target_radius", 0.1},
-          {"travel_distance", 0.2},
-          {"agents", agents}};
-}
 
 using clients::LineClient;
 
