@@ -77,6 +77,30 @@ bool Pibt::try_candidate(int agent, const Vec3& target) {
   return false;
 }
 
+// Best first; in Monte-Carlo generation each candidate swaps places with the next one with
+// probability 1/3: runs differ where the choice matters little (near-ties), and stay close to
+// PIBT's greedy order.
+template <class Attempt>
+bool Pibt::first_in_order(const std::vector<Candidate>& candidates, Attempt&& attempt) {
+  if (perturbation_ == nullptr) {
+    for (const Candidate& candidate : candidates) {
+      if (attempt(candidate)) return true;
+    }
+    return false;
+  }
+  std::vector<const Candidate*> order;
+  order.reserve(candidates.size());
+  for (const Candidate& candidate : candidates) order.push_back(&candidate);
+  std::uniform_int_distribution<int> third(0, 2);
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
+    if (third(*perturbation_) == 0) std::swap(order[i], order[i + 1]);
+  }
+  for (const Candidate* candidate : order) {
+    if (attempt(*candidate)) return true;
+  }
+  return false;
+}
+
 bool Pibt::plan_agent(int agent) {
   if (budget_ == 0) return false;  // bounds the backtracking in dense crowds
   --budget_;
@@ -86,57 +110,28 @@ bool Pibt::plan_agent(int agent) {
     return false;
   }
   const auto& candidates = (*candidates_)(agent);
-  if (moving_.empty()) {
-    if (perturbation_ == nullptr) {
-      for (const Candidate& candidate : candidates) {
-        if (try_candidate(agent, candidate.position)) return true;
-      }
-      return false;
-    }
-    for (const Candidate* candidate : ordered(candidates)) {
-      if (try_candidate(agent, candidate->position)) return true;
-    }
-    return false;
-  }
+  const auto move = [&](const Candidate& candidate) {
+    return try_candidate(agent, candidate.position);
+  };
+  if (moving_.empty()) return first_in_order(candidates, move);
   // Positions a moving obstacle reaches within the look-ahead go last: an agent that waits for the
   // obstacle to arrive before stepping aside may find no step left. An agent the obstacle is
   // coming for gets more ways out (the primitives follow the descent to its goal and may all
   // lead into the obstacle's path) before the deferred ones.
   std::vector<const Candidate*> later;
-  if (try_clear_first(agent, ordered(candidates), later)) return true;
+  const auto clear_first = [&](const Candidate& candidate) {
+    if (moving_.rest_clear(agent, candidate.position, step_ + 1, step_ + 1 + look_ahead_))
+      return move(candidate);
+    later.push_back(&candidate);
+    return false;
+  };
+  if (first_in_order(candidates, clear_first)) return true;
   if (escapes_ != nullptr &&
-      !moving_.rest_clear(agent, (*from_)[agent], step_, step_ + 1 + look_ahead_)) {
-    if (try_clear_first(agent, ordered((*escapes_)(agent)), later)) return true;
-  }
+      !moving_.rest_clear(agent, (*from_)[agent], step_, step_ + 1 + look_ahead_) &&
+      first_in_order((*escapes_)(agent), clear_first))
+    return true;
   for (const Candidate* candidate : later) {
-    if (try_candidate(agent, candidate->position)) return true;
-  }
-  return false;
-}
-
-// Best first; in Monte-Carlo generation each candidate swaps places with the next one with
-// probability 1/3: runs differ where the choice matters little (near-ties), and stay close to
-// PIBT's greedy order.
-std::vector<const Candidate*> Pibt::ordered(const std::vector<Candidate>& candidates) {
-  std::vector<const Candidate*> order;
-  order.reserve(candidates.size());
-  for (const Candidate& candidate : candidates) order.push_back(&candidate);
-  if (perturbation_ == nullptr) return order;
-  std::uniform_int_distribution<int> third(0, 2);
-  for (std::size_t i = 0; i + 1 < order.size(); ++i) {
-    if (third(*perturbation_) == 0) std::swap(order[i], order[i + 1]);
-  }
-  return order;
-}
-
-bool Pibt::try_clear_first(int agent, const std::vector<const Candidate*>& order,
-                           std::vector<const Candidate*>& later) {
-  for (const Candidate* candidate : order) {
-    if (!moving_.rest_clear(agent, candidate->position, step_ + 1, step_ + 1 + look_ahead_)) {
-      later.push_back(candidate);
-    } else if (try_candidate(agent, candidate->position)) {
-      return true;
-    }
+    if (move(*candidate)) return true;
   }
   return false;
 }

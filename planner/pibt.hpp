@@ -43,11 +43,9 @@ class Pibt {
 
  private:
   bool plan_agent(int agent);
-  // The candidates in the order to try them: best first, or perturbed (Monte-Carlo).
-  std::vector<const Candidate*> ordered(const std::vector<Candidate>& candidates);
-  // Tries the candidates that stay clear of moving obstacles for look_ahead_; defers the others.
-  bool try_clear_first(int agent, const std::vector<const Candidate*>& order,
-                       std::vector<const Candidate*>& later);
+  // Calls attempt(candidate) best first (perturbed in Monte-Carlo generation) until one says yes.
+  template <class Attempt>
+  bool first_in_order(const std::vector<Candidate>& candidates, Attempt&& attempt);
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;

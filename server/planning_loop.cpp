@@ -311,9 +311,11 @@ FleetPlan PlanningLoop::replan_once() {
   if (snapshot.robots.empty()) return {};
   const LoopSettings settings = this->settings();
 
-  planner::ReplanRequest request;
-  request.instance =
+  // The problem as it is now; with a commitment the request plans from the takeover instead.
+  const planner::Instance problem =
       planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin);
+  planner::ReplanRequest request;
+  request.instance = problem;
   request.options.time_limit = settings.deadline();
   request.max_repair = kMaxRepair;
   const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs;
@@ -362,9 +364,7 @@ FleetPlan PlanningLoop::replan_once() {
       if (auto robot = robot_with_bad_goal(result.plan.message))
         fleet_.fail_goal(*robot, now, result.plan.message);
     }
-    plan = fallback(
-        planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin),
-        snapshot, result);
+    plan = fallback(problem, snapshot, result);
   }
   plan.solve_ms = result.plan.elapsed_ms;
   plan.reused = result.reused;
