@@ -42,6 +42,7 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--db", [&](const FlagValue& v) { options.db_file = v.text; });
   cli.on_switch("--live", [&] { options.live = true; });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
+  cli.on_switch("--record-problems", [&] { options.record_problems = true; });
 }
 
 void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {

@@ -130,12 +130,22 @@ class FleetRunner {
 };
 
 void FleetRunner::start_server() {
-  start("lf-server",
-        {setup_.binaries.server.string(), "--fleet", setup_.fleet_file.string(), "--listen",
-         address(), "--db", setup_.db_file.string(), "--domain", std::to_string(options_.domain),
-         "--rate-hz", std::to_string(options_.rate_hz), "--goal-mode",
-         options_.synchronous ? "synchronous" : "asynchronous"},
-        15s);
+  std::vector<std::string> server{setup_.binaries.server.string(),
+                                  "--fleet",
+                                  setup_.fleet_file.string(),
+                                  "--listen",
+                                  address(),
+                                  "--db",
+                                  setup_.db_file.string(),
+                                  "--domain",
+                                  std::to_string(options_.domain),
+                                  "--rate-hz",
+                                  std::to_string(options_.rate_hz),
+                                  "--goal-mode",
+                                  options_.synchronous ? "synchronous" : "asynchronous"};
+  if (options_.record_problems)
+    server.insert(server.end(), {"--record-problems", out("problems").string()});
+  start("lf-server", server, 15s);
 }
 
 void FleetRunner::start_fleet() {

@@ -78,11 +78,13 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
     const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing) {
   std::vector<ShrunkObstacle> shrunk;
-  const double t1 =
+  const double step_end =
       std::min(std::max(0.0, instance.step_duration), std::max(0.0, instance.prediction_horizon));
-  if (t1 <= 0) return shrunk;  // nothing is predicted
+  if (step_end <= 0) return shrunk;  // nothing is predicted
   const double r = instance.agent_radius;
   for (MovingObstacle& moving : instance.moving_obstacles) {
+    if (!(moving.horizon > 0)) continue;  // predicted for no time at all
+    const double t1 = std::min(step_end, moving.horizon);
     const Sweep sweep = step_zero_sweep(moving, t1);
     const double reach = moving.predicted_radius(sweep.radius, t1);  // at step 0's end, uncut
     std::vector<MovingObstacle::Deficit> deficits;

@@ -34,6 +34,7 @@ struct HNode {
   std::vector<double> priorities;  // PIBT's: grows while an agent is away from its goal
   std::vector<int> order;          // agents by decreasing priority
   std::deque<std::int32_t> search_tree;  // low-level nodes (arena indices), breadth first
+  bool checked_for_traps = false;        // after its first failed generation
 };
 
 }  // namespace lf::planner

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <string>
 #include <variant>
@@ -64,6 +65,9 @@ struct MovingObstacle {
   };
   std::vector<Deficit> deficits;
   double deficit_recovery = 0;  // m/s of prediction
+  // Seconds it is predicted for (the instance's prediction_horizon caps it): a short-lived copy,
+  // such as where a person is now held still for a moment in case they stop or turn back.
+  double horizon = std::numeric_limits<double>::infinity();
 
   // The radius predicted t seconds ahead, given the radius of its shape and the robot's deficit.
   double predicted_radius(double shape_radius, double t, double deficit = 0) const {

@@ -87,11 +87,6 @@ HNode* Lacam::make_node(std::vector<Vec3> config, const HNode* parent) {
   return nodes_.back().get();
 }
 
-bool Lacam::safe_to_rest(const HNode& node) const {
-  if (moving_.empty() || node.depth >= moving_.horizon_steps()) return true;
-  return resting_clear(node);
-}
-
 bool Lacam::resting_clear(const HNode& node) const {
   for (int i = 0; i < agents_; ++i) {
     if (!moving_.rest_clear(i, node.config[i], node.depth)) return false;
@@ -99,8 +94,38 @@ bool Lacam::resting_clear(const HNode& node) const {
   return true;
 }
 
+bool Lacam::has_trapped_agent(const HNode& node) {
+  if (moving_.empty() || node.depth >= moving_.horizon_steps()) return false;
+  const auto clear_step = [&](int agent) {
+    const Vec3& from = node.config[agent];
+    const auto clear = [&](const Candidate& c) {
+      return moving_.move_clear(agent, from, c.position, node.depth);
+    };
+    const auto& own = candidates(agent, from);
+    if (std::any_of(own.begin(), own.end(), clear)) return true;
+    const auto& escapes = successors_.escapes(agent, from);
+    return std::any_of(escapes.begin(), escapes.end(), clear);
+  };
+  for (int i = 0; i < agents_; ++i) {
+    if (!clear_step(i)) return true;
+  }
+  return false;
+}
+
+// Steps from the root until a moving obstacle would reach an agent resting at the node's end
+// (the horizon when none would).
+int Lacam::clear_until(const HNode& node) const {
+  const int horizon = moving_.horizon_steps();
+  if (moving_.empty() || node.depth >= horizon) return std::max(horizon, node.depth);
+  int until = horizon;
+  for (int i = 0; i < agents_ && until > node.depth; ++i)
+    until = node.depth + moving_.steps_clear_resting(i, node.config[i], node.depth, until);
+  return until;
+}
+
 // Best first: an end where the robots may wait for the next plan without a moving obstacle
-// reaching them, then depth (up to the cap), then the distance still to go.
+// reaching them, then depth (up to the cap), then the distance still to go. Among ends where
+// they may not, the one where an obstacle arrives latest: the next plan has the most time.
 void Lacam::consider_for_prefix(const HNode& node) {
   double remaining = 0;
   for (int i = 0; i < agents_; ++i) remaining += successors_.estimate(i, node.config[i]);
@@ -112,14 +137,18 @@ void Lacam::consider_for_prefix(const HNode& node) {
     // Safety is checked only where it could change the choice: it costs a look along the horizon.
     if (!further && best_prefix_safe_) return;
   }
-  const bool safe = safe_to_rest(node);
+  const int clear = clear_until(node);
+  const bool safe = clear >= moving_.horizon_steps();
   if (best_prefix_ != nullptr) {
     if (best_prefix_safe_ && !safe) return;
-    if (!best_prefix_safe_ && !safe && !further) return;
+    if (!best_prefix_safe_ && !safe &&
+        (clear < best_prefix_clear_ || (clear == best_prefix_clear_ && !further)))
+      return;
   }
   best_prefix_ = &node;
   best_prefix_remaining_ = remaining;
   best_prefix_safe_ = safe;
+  best_prefix_clear_ = clear;
 }
 
 // An agent resting at its goal costs nothing, as in the sum of costs of the finished paths.
@@ -232,7 +261,16 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
     node.search_tree.pop_front();
     expand_search_tree(node, low);
     low_nodes_.constraints(low, constraints);
-    if (!generate_successor(node, source, constraints, deadline, next)) continue;
+    if (!generate_successor(node, source, constraints, deadline, next)) {
+      if (!node.checked_for_traps) {
+        node.checked_for_traps = true;
+        if (has_trapped_agent(node)) {
+          node.search_tree.clear();
+          ++stats_.trapped;
+        }
+      }
+      continue;
+    }
     if (options_.cost_bound != std::numeric_limits<int>::max() &&
         node.cost + step_cost(node.config, next) + cost_lower_bound(next) >= options_.cost_bound) {
       ++stats_.pruned;

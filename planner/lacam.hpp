@@ -24,7 +24,8 @@ using Clock = std::chrono::steady_clock;
 struct LacamStats {
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
-  std::size_t pruned = 0;  // children cut by the cost bound
+  std::size_t pruned = 0;   // children cut by the cost bound
+  std::size_t trapped = 0;  // dead ends: an agent with no step clear of the moving obstacles
 };
 
 struct LacamOptions {
@@ -76,8 +77,11 @@ class Lacam {
   bool generate_successor(const HNode& node, const Pibt::CandidateSource& source,
                           const std::vector<Pibt::Constraint>& constraints,
                           Clock::time_point deadline, std::vector<Vec3>& next);
-  // No moving obstacle reaches the agents while they rest at the node until the horizon.
-  bool safe_to_rest(const HNode& node) const;
+  // Steps from the root until a moving obstacle reaches an agent resting at the node's end.
+  int clear_until(const HNode& node) const;
+  // Some agent has no step (its candidates, escapes, staying) clear of the moving obstacles: no
+  // constraint can help, so the node's search tree is not worth exploring.
+  bool has_trapped_agent(const HNode& node);
   bool resting_clear(const HNode& node) const;
 
   const Instance& instance_;
@@ -100,6 +104,7 @@ class Lacam {
   const HNode* best_prefix_ = nullptr;
   double best_prefix_remaining_ = 0;
   bool best_prefix_safe_ = false;
+  int best_prefix_clear_ = 0;  // its clear_until
   bool stalled_ = false;
 };
 

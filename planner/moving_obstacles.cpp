@@ -8,6 +8,10 @@
 
 namespace lf::planner {
 
+double prediction_end(const Instance& instance, const MovingObstacle& moving) {
+  return std::max(0.0, std::min(instance.prediction_horizon, moving.horizon));
+}
+
 PredictedMotion predicted_motion(const MovingObstacle& moving) {
   PredictedMotion motion;
   motion.velocity = moving.velocity;
@@ -71,7 +75,7 @@ MovingObstacles::MovingObstacles(const Instance& instance)
                          ? static_cast<int>(std::ceil(horizon_ / instance.step_duration))
                          : 0) {
   for (const auto& moving : instance.moving_obstacles) {
-    Predicted predicted{predicted_motion(moving), moving, {}};
+    Predicted predicted{predicted_motion(moving), moving, {}, prediction_end(instance, moving)};
     if (!moving.deficits.empty()) {
       for (const AgentTask& agent : instance.agents)
         predicted.deficit.push_back(moving.deficit_of(agent.id));
@@ -80,21 +84,22 @@ MovingObstacles::MovingObstacles(const Instance& instance)
   }
 }
 
-double MovingObstacles::seconds(int step) const {
-  return std::min(step * step_duration_, horizon_);
-}
-
 bool MovingObstacles::clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q,
-                               int step) const {
+                               double t0, double t1) const {
+  if (t0 >= obstacle.until) return true;
   const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
-  return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, q, seconds(step),
-                      seconds(step + 1));
+  if (t1 <= obstacle.until)
+    return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, q, t0, t1);
+  // Only the part of the motion before the prediction ends.
+  const Vec3 at_end = p + (q - p) * ((obstacle.until - t0) / (t1 - t0));
+  return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, at_end, t0,
+                      obstacle.until);
 }
 
 bool MovingObstacles::move_clear(int agent, const Vec3& p, const Vec3& q, int step) const {
   if (step >= horizon_steps_) return true;  // beyond the prediction
   for (const auto& obstacle : obstacles_) {
-    if (!clear_of(obstacle, agent, p, q, step)) return false;
+    if (!clear_of(obstacle, agent, p, q, seconds(step), seconds(step + 1))) return false;
   }
   return true;
 }
@@ -102,6 +107,7 @@ bool MovingObstacles::move_clear(int agent, const Vec3& p, const Vec3& q, int st
 bool MovingObstacles::position_clear(int agent, const Vec3& p) const {
   if (horizon_steps_ == 0) return true;
   for (const auto& obstacle : obstacles_) {
+    if (obstacle.until <= 0) continue;
     const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
     const PredictedMotion& motion = obstacle.motion;
     const double reach = agent_radius_ + obstacle.model.predicted_radius(motion.radius, 0, deficit);
@@ -120,12 +126,25 @@ bool MovingObstacles::rest_clear(int agent, const Vec3& p, int step, int until) 
   const int last = std::min(horizon_steps_, until);
   if (step >= last) return true;
   for (const auto& obstacle : obstacles_) {
-    const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
-    if (!clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, p, seconds(step),
-                      seconds(last)))
-      return false;
+    if (!clear_of(obstacle, agent, p, p, seconds(step), seconds(last))) return false;
   }
   return true;
+}
+
+int MovingObstacles::steps_clear_resting(int agent, const Vec3& p, int step, int until) const {
+  const int last = std::min(horizon_steps_, until);
+  if (step >= last || rest_clear(agent, p, step, last)) return std::max(0, until - step);
+  // Clear for [step, low), hit within [step, high): resting longer only meets more.
+  int low = step, high = last;
+  while (high - low > 1) {
+    const int middle = low + (high - low) / 2;
+    if (rest_clear(agent, p, step, middle)) {
+      low = middle;
+    } else {
+      high = middle;
+    }
+  }
+  return low - step;
 }
 
 }  // namespace lf::planner

@@ -22,6 +22,8 @@ struct PredictedMotion {
   double z_min = 0, z_max = 0;
 };
 PredictedMotion predicted_motion(const MovingObstacle& moving);
+// Seconds ahead at which its prediction ends: its own horizon within the instance's.
+double prediction_end(const Instance& instance, const MovingObstacle& moving);
 
 // An agent of radius `agent_radius` moving linearly from p to q during [t0, t1] (seconds ahead)
 // keeps clear of `moving` with the agent's `deficit` applied. Exact while both the distance and
@@ -52,15 +54,21 @@ class MovingObstacles {
   bool position_clear(int agent, const Vec3& p) const;
   // Resting at p from step k on stays clear until the horizon (or until step `until`).
   bool rest_clear(int agent, const Vec3& p, int step, int until = INT32_MAX) const;
+  // How many steps from step k on resting at p stays clear (at most until - k): where a moving
+  // obstacle arrives later is the better place to wait when none is safe.
+  int steps_clear_resting(int agent, const Vec3& p, int step, int until) const;
 
  private:
   struct Predicted {
     PredictedMotion motion;
     MovingObstacle model;         // for its growth and deficit recovery
     std::vector<double> deficit;  // by agent index; empty when there is none
+    double until = 0;             // s: its own horizon within the instance's
   };
-  double seconds(int step) const;
-  bool clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q, int step) const;
+  double seconds(int step) const { return step * step_duration_; }
+  // Moving from p to q during [t0, t1], clipped to the obstacle's horizon.
+  bool clear_of(const Predicted& obstacle, int agent, const Vec3& p, const Vec3& q, double t0,
+                double t1) const;
 
   std::vector<Predicted> obstacles_;
   double agent_radius_;

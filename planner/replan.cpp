@@ -165,6 +165,12 @@ ReplanResult replan(const ReplanRequest& request) {
         repair_starts(instance, context.field, request.max_repair, request.options.seed);
     result.repairs = repair.moved;
     if (!repair.feasible) return refuse(repair.message);
+    // An agent told to stay where it is (goal = start: an idle robot) stays where its start is
+    // repaired to; its drifted position would otherwise be an invalid goal for the whole fleet.
+    for (const Displacement& moved : repair.moved) {
+      AgentTask& agent = instance.agents[moved.agent];
+      if (agent.goal == moved.from) agent.goal = agent.start;
+    }
   }
   if (auto problem = check_positions(instance, context.field)) {
     if (!result.reused) return refuse(*problem);

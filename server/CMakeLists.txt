@@ -3,7 +3,7 @@ file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER server_sources EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(lf_server STATIC ${server_sources})
 target_include_directories(lf_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_server PUBLIC lf_planner lf_validator lf_fleet_messages lf_dds lf_api_messages lf_storage)
+target_link_libraries(lf_server PUBLIC lf_planner lf_planner_io lf_validator lf_fleet_messages lf_dds lf_api_messages lf_storage)
 
 add_executable(lf-server main.cpp)
 target_link_libraries(lf-server PRIVATE lf_server lf_planner_io)

@@ -9,6 +9,9 @@ namespace lf::server {
 
 namespace {
 
+// Enough for a long run's failures; bounded so that a stuck fleet cannot fill the disk.
+constexpr std::size_t kRecordedProblems = 10000;
+
 std::vector<RobotRecord> robots_of(const planner::Instance& fleet) {
   std::vector<RobotRecord> robots;
   const auto kind =
@@ -44,6 +47,8 @@ FleetServer::FleetServer(ServerOptions options)
       });
   loop_ = std::make_unique<PlanningLoop>(
       options_.fleet, fleet_, [this](const FleetPlan& plan) { on_plan(plan); }, options_.planner);
+  if (!options_.record_problems_dir.empty())
+    loop_->record_problems(options_.record_problems_dir, kRecordedProblems);
   if (auto last = store_.restore(storage::unix_ms_now()).last_plan_id)
     loop_->continue_plan_ids_after(*last);
   dds_ = std::make_unique<DdsBridge>(

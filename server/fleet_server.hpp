@@ -33,6 +33,8 @@ struct ServerOptions {
   // A robot this far off its reference (metres) is an event: the loop replans for it.
   double replan_tracking_error = 0.3;
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)
+  // Not empty: problems of replans that do not end solved are written there (post-mortems).
+  std::filesystem::path record_problems_dir;
 };
 
 class FleetServer {

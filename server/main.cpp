@@ -17,15 +17,19 @@ namespace {
 constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
+    "                 [--record-problems DIR]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
-    "access\n";
+    "access\n"
+    "  --record-problems  write the problem of every replan that does not end solved to\n"
+    "             DIR/problem-<plan id>.json (the first 10000), for post-mortems with lf-plan\n";
 
 struct Arguments {
-  std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode;
+  std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
+                     record_problems;
   int domain = 0;
   double rate_hz = 10;
 };
@@ -42,6 +46,8 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       args.listen = value;
     } else if (flag == "--db") {
       args.db = value;
+    } else if (flag == "--record-problems") {
+      args.record_problems = value;
     } else if (flag == "--tokens") {
       args.tokens = value;
     } else if (flag == "--goal-mode") {
@@ -117,6 +123,7 @@ int main(int argc, char** argv) {
     options.database = args.db;
     options.dds_domain = args.domain;
     options.planner.rate_hz = args.rate_hz;
+    options.record_problems_dir = args.record_problems;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

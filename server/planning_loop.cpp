@@ -6,6 +6,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "planner/io/instance_json.hpp"
 #include "planner/metrics.hpp"
 #include "planner/validator/validator.hpp"
 #include "server/planning_problem.hpp"
@@ -57,7 +58,8 @@ Path steps_between(const Path& path, std::size_t from, std::size_t until) {
   return steps;
 }
 
-// Moving obstacles as predicted `lead_s` after the snapshot: moved on, their uncertainty grown.
+// Moving obstacles as predicted `lead_s` after the snapshot: moved on, their uncertainty grown,
+// short-lived ones nearer their end.
 void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
   for (auto& moving : instance.moving_obstacles) {
     const Vec3 shift = moving.velocity * lead_s;
@@ -73,6 +75,8 @@ void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
           shape.radius += growth;
         },
         moving.shape);
+    // A short-lived prediction runs out from the snapshot on.
+    moving.horizon = std::max(0.0, moving.horizon - lead_s);
   }
 }
 
@@ -155,7 +159,7 @@ std::size_t PlanningLoop::emergency_stop(bool land) {
   pause();
   FleetPlan plan = hold_plan(fleet_.snapshot(now_ms()), land);
   const std::size_t robots = plan.robots.size();
-  publish(std::move(plan));
+  publish(plan);
   return robots;
 }
 
@@ -312,8 +316,7 @@ FleetPlan PlanningLoop::replan_once() {
   const LoopSettings settings = this->settings();
 
   // The problem as it is now; with a commitment the request plans from the takeover instead.
-  const planner::Instance problem =
-      planning_problem(base_, snapshot, settings.moving_radius_growth, settings.moving_margin);
+  const planner::Instance problem = planning_problem(base_, snapshot, settings.moving);
   planner::ReplanRequest request;
   request.instance = problem;
   request.options.time_limit = settings.deadline();
@@ -366,6 +369,7 @@ FleetPlan PlanningLoop::replan_once() {
     }
     plan = fallback(problem, snapshot, result);
   }
+  if (status != PlanStatus::solved) write_problem(request.instance, request.options.seed);
   plan.solve_ms = result.plan.elapsed_ms;
   plan.reused = result.reused;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
@@ -375,7 +379,29 @@ FleetPlan PlanningLoop::replan_once() {
   return plan;
 }
 
-void PlanningLoop::publish(FleetPlan plan) {
+void PlanningLoop::record_problems(std::filesystem::path dir, std::size_t limit) {
+  std::filesystem::create_directories(dir);
+  std::lock_guard lock(mutex_);
+  problems_dir_ = std::move(dir);
+  problems_left_ = limit;
+}
+
+void PlanningLoop::write_problem(const planner::Instance& problem, std::uint64_t plan_id) {
+  std::filesystem::path file;
+  {
+    std::lock_guard lock(mutex_);
+    if (problems_dir_.empty() || problems_left_ == 0) return;
+    --problems_left_;
+    file = problems_dir_ / ("problem-" + std::to_string(plan_id) + ".json");
+  }
+  try {
+    planner::write_instance_file(problem, file);
+  } catch (const std::exception&) {
+    // A post-mortem aid must never stop the loop (a full disk, a map without a file name).
+  }
+}
+
+void PlanningLoop::publish(FleetPlan& plan) {
   {
     std::lock_guard lock(mutex_);
     plan.plan_id = next_plan_id_++;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -14,6 +15,7 @@
 
 #include "planner/replan.hpp"
 #include "server/fleet_model.hpp"
+#include "server/planning_problem.hpp"
 
 namespace lf::server {
 
@@ -24,10 +26,7 @@ struct LoopSettings {
   PlanTrigger trigger = PlanTrigger::periodic;
   // 0: the period less a tenth (the loop must also dispatch within the period).
   std::chrono::milliseconds time_limit{0};
-  double moving_radius_growth = 0.05;  // m/s, for reported moving obstacles
-  // m added to reported moving obstacles' radius: room for the robots' tracking error around
-  // people, who do not keep a margin of their own (the fleet's radius has one for robots).
-  double moving_margin = 0.05;
+  MovingPrediction moving;  // how reported moving obstacles are predicted
   std::chrono::milliseconds deadline() const;
 };
 
@@ -85,6 +84,11 @@ class PlanningLoop {
   // One replan now, on the caller's thread (the loop's body; public for tests).
   FleetPlan replan_once();
 
+  // For post-mortems: every replan that does not end solved writes the problem it was given
+  // (instance JSON, starts and moving obstacles as planned from) to DIR/problem-<plan id>.json,
+  // up to `limit` files. Call before start().
+  void record_problems(std::filesystem::path dir, std::size_t limit);
+
  private:
   void run(std::stop_token stop);
   FleetPlan fallback(const planner::Instance& instance, const PlanningSnapshot& snapshot,
@@ -103,8 +107,9 @@ class PlanningLoop {
   };
   std::optional<Commitment> commitment(const PlanningSnapshot& snapshot, TimeMs takeover_ms) const;
   FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;
-  void publish(FleetPlan plan);
+  void publish(FleetPlan& plan);  // gives it its plan id
   void record(const FleetPlan& plan, double elapsed_ms);
+  void write_problem(const planner::Instance& problem, std::uint64_t plan_id);
   static TimeMs now_ms();
 
   planner::Instance base_;
@@ -119,6 +124,8 @@ class PlanningLoop {
   std::uint64_t next_plan_id_ = 1;
   LoopStatistics stats_;
   std::vector<TimeMs> recent_starts_;
+  std::filesystem::path problems_dir_;  // empty: none recorded
+  std::size_t problems_left_ = 0;
   std::jthread thread_;
 };
 

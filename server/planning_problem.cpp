@@ -25,7 +25,7 @@ std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reporte
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   double radius_growth, double margin) {
+                                   const MovingPrediction& prediction) {
   planner::Instance instance = base;
   instance.agents.clear();
   for (const auto& robot : snapshot.robots)
@@ -34,15 +34,23 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   for (const Vec3& position : snapshot.lost_robots)
     instance.obstacles.push_back(planner::SphereObstacle{position, base.agent_radius});
   for (const auto& reported : snapshot.obstacles) {
-    if (reported.moving()) {
-      if (auto moving = as_moving(reported)) {
-        moving->radius_growth = radius_growth;
-        std::visit([&](auto& shape) { shape.radius += std::max(0.0, margin); }, moving->shape);
-        instance.moving_obstacles.push_back(std::move(*moving));
-      }
-    } else {
+    if (!reported.moving()) {
       instance.obstacles.push_back(reported.shape);
+      continue;
     }
+    auto moving = as_moving(reported);
+    if (!moving) continue;
+    moving->radius_growth = std::max(0.0, prediction.radius_growth);
+    std::visit([&](auto& shape) { shape.radius += std::max(0.0, prediction.margin); },
+               moving->shape);
+    if (prediction.hold_seconds > 0 && moving->velocity.squaredNorm() > 0) {
+      planner::MovingObstacle held = *moving;
+      held.id += " (held)";
+      held.velocity = Vec3::Zero();
+      held.horizon = prediction.hold_seconds;
+      instance.moving_obstacles.push_back(std::move(held));
+    }
+    instance.moving_obstacles.push_back(std::move(*moving));
   }
   return instance;
 }

@@ -7,11 +7,21 @@
 
 namespace lf::server {
 
+// How reported moving obstacles are told to the planner.
+struct MovingPrediction {
+  // m/s: the radius grows by this along the plan, the uncertainty of a constant-velocity guess.
+  double radius_growth = 0.05;
+  // m added to the radius from the start: room for the robots' tracking error around people,
+  // who do not keep a margin of their own (the fleet's radius has one for robots).
+  double margin = 0.05;
+  // s: a still copy of each one stays where it is now for this long, in case it stops or turns
+  // back (people do; a constant-velocity guess would let robots close in behind them). 0: none.
+  double hold_seconds = 1.0;
+};
+
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
-// are ignored. Agents follow snapshot.robots in order. Moving obstacles are predicted with their
-// radius growing by `radius_growth` (m/s): the uncertainty of a constant-velocity guess, and
-// `margin` (m) larger from the start.
+// are ignored. Agents follow snapshot.robots in order.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   double radius_growth, double margin = 0);
+                                   const MovingPrediction& prediction);
 
 }  // namespace lf::server

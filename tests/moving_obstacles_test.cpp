@@ -66,6 +66,52 @@ TEST(MovingObstacles, PredictsAtConstantVelocityUpToTheHorizon) {
   EXPECT_TRUE(moving.move_clear(0, Vec3(3, 5, 1), Vec3(3, 5, 1), 4));
 }
 
+// A short-lived prediction (a person held still where they are for a moment) binds only until
+// its own horizon, a step that crosses it only for the part before; the validator agrees.
+TEST(MovingObstacles, AShortLivedPredictionEndsAtItsOwnHorizon) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2), 0.2, 1.5);
+  instance.step_duration = 0.5;
+  instance.agents.push_back({"a", Vec3(1, 5, 1), Vec3(9, 5, 1)});
+  MovingObstacle held = walker(Vec2(5, 5), Vec3::Zero());
+  held.horizon = 1.25;  // steps 0 and 1, and half of step 2
+  instance.moving_obstacles.push_back(held);
+  const planner::MovingObstacles moving(instance);
+  const Vec3 on(5, 5, 1), beside(5.6, 5, 1), far(6.5, 5, 1);
+  EXPECT_FALSE(moving.move_clear(0, on, on, 1));
+  EXPECT_TRUE(moving.move_clear(0, on, on, 3));
+  // Step 2 runs 1.0 to 1.5 s: leaving the obstacle is hit, arriving after 1.25 s is not.
+  EXPECT_FALSE(moving.move_clear(0, on, far, 2));
+  EXPECT_TRUE(moving.move_clear(0, far, beside, 2));  // 0.45 from its centre only after 1.25 s
+  EXPECT_FALSE(moving.rest_clear(0, on, 0));
+  EXPECT_TRUE(moving.rest_clear(0, on, 3));
+  EXPECT_FALSE(moving.position_clear(0, on));
+
+  const Vec3 near(5.3, 5, 1);                                        // within reach of its centre
+  std::vector<planner::Path> paths = {{far, far, far, near, near}};  // arrives at 1.5 s
+  instance.agents[0] = {"a", far, near};
+  const auto report = planner::validate_solution(instance, paths, planner::SolutionScope::prefix);
+  EXPECT_TRUE(report.ok()) << report.summary();
+  paths = {{far, far, near, near, near}};  // arrives at 1.0 s, still within its horizon
+  EXPECT_FALSE(planner::validate_solution(instance, paths, planner::SolutionScope::prefix).ok());
+  const Instance back = planner::parse_instance(planner::instance_to_json(instance));
+  EXPECT_DOUBLE_EQ(back.moving_obstacles[0].horizon, 1.25);
+}
+
+// How long resting somewhere stays clear: the rank of places to wait when none is safe.
+TEST(MovingObstacles, StepsClearRestingCountUntilTheObstacleArrives) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
+  instance.step_duration = 0.5;
+  instance.prediction_horizon = 5.0;
+  instance.moving_obstacles.push_back(walker(Vec2(1, 5), Vec3(1, 0, 0)));
+  const planner::MovingObstacles moving(instance);
+  // r + R = 0.45: the walker's reach touches x = 3 when its centre is at 2.55 (1.55 s, step 3).
+  EXPECT_EQ(moving.steps_clear_resting(0, Vec3(3, 5, 1), 0, 10), 3);
+  EXPECT_EQ(moving.steps_clear_resting(0, Vec3(4, 5, 1), 0, 10), 5);  // 2.55 s
+  EXPECT_EQ(moving.steps_clear_resting(0, Vec3(4, 5, 1), 2, 10), 3);
+  EXPECT_EQ(moving.steps_clear_resting(0, Vec3(4, 8, 1), 0, 10), 10);  // never reached
+  EXPECT_EQ(moving.steps_clear_resting(0, Vec3(1.2, 5, 1), 0, 10), 0);
+}
+
 TEST(MovingObstacles, UncertaintyInflatesTheRadiusAlongThePlan) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
   instance.step_duration = 1.0;

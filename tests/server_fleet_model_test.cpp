@@ -1,13 +1,17 @@
 // The server's fleet model and replanning loop without the network: goal lifecycle (asynchronous
 // and synchronous), lost robots, obstacle lifetimes, and plans, holds and kept plans.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
+#include "planner/io/instance_json.hpp"
 #include "planner/validator/validator.hpp"
 #include "server/fleet_model.hpp"
 #include "server/planning_loop.hpp"
+#include "server/planning_problem.hpp"
 #include "tests/support/instances.hpp"
 
 namespace lf::test {
@@ -238,6 +242,66 @@ TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
   EXPECT_EQ(transitions.back().goal.state, GoalState::failed);
   EXPECT_NE(transitions.back().goal.reason.find("a00"), std::string::npos);
   EXPECT_EQ(f.loop.replan_once().origin, "solved");  // without the goal it holds by plan
+}
+
+// Post-mortems: the problem of a replan that did not end solved is written as an instance file
+// that reads back (lf-plan can run it); solved replans write nothing.
+TEST(PlanningLoop, RecordsTheProblemsOfReplansThatDoNotEndSolved) {
+  LoopFixture f;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("lf_record_problems_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  f.loop.record_problems(dir, 1);
+  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                       std::chrono::system_clock::now().time_since_epoch())
+                       .count();
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
+  EXPECT_EQ(f.loop.replan_once().origin, "solved");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  f.fleet.set_goals({{"a00", Vec3(9, 9, 1)}}, now);  // outside the workspace
+  const server::FleetPlan failed = f.loop.replan_once();
+  ASSERT_NE(failed.origin, "solved");
+  const std::filesystem::path file = dir / ("problem-" + std::to_string(failed.plan_id) + ".json");
+  ASSERT_TRUE(std::filesystem::exists(file));
+  const planner::Instance problem = planner::read_instance_file(file);
+  ASSERT_EQ(problem.agents.size(), 1u);
+  EXPECT_EQ(problem.agents[0].goal, Vec3(9, 9, 1));
+  f.fleet.set_goals({{"a00", Vec3(9, 8, 1)}}, now);  // the limit of one file is reached
+  f.loop.replan_once();
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+// Reported people are inflated by the margin, grow along the plan, and leave a still copy where
+// they are for a moment, in case they stop or turn back; a still report is a static obstacle.
+TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
+  const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  server::PlanningSnapshot snapshot;
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
+  server::ReportedObstacle person;
+  person.id = "person";
+  person.shape = planner::CylinderObstacle{planner::Vec2(3, 3), 0.25, 0, 1.8};
+  person.velocity = Vec3(0.8, 0, 0);
+  server::ReportedObstacle parked = person;
+  parked.id = "parked";
+  parked.velocity = Vec3::Zero();
+  snapshot.obstacles = {person, parked};
+  const planner::Instance problem = server::planning_problem(
+      base, snapshot, {.radius_growth = 0.1, .margin = 0.05, .hold_seconds = 0.7});
+  ASSERT_EQ(problem.moving_obstacles.size(), 2u);
+  ASSERT_EQ(problem.obstacles.size(), 1u);  // parked: a still obstacle
+  const auto& held = problem.moving_obstacles[0];
+  const auto& walking = problem.moving_obstacles[1];
+  EXPECT_EQ(held.id, "person (held)");
+  EXPECT_EQ(held.velocity, Vec3::Zero());
+  EXPECT_DOUBLE_EQ(held.horizon, 0.7);
+  EXPECT_EQ(walking.id, "person");
+  EXPECT_TRUE(std::isinf(walking.horizon));
+  EXPECT_DOUBLE_EQ(walking.radius_growth, 0.1);
+  EXPECT_DOUBLE_EQ(std::get<planner::CylinderObstacle>(walking.shape).radius, 0.30);
+  EXPECT_DOUBLE_EQ(std::get<planner::CylinderObstacle>(held.shape).radius, 0.30);
+  ASSERT_EQ(problem.agents.size(), 1u);
+  EXPECT_EQ(problem.agents[0].goal, Vec3(5, 5, 1));
 }
 
 TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {

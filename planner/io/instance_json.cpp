@@ -1,5 +1,6 @@
 #include "planner/io/instance_json.hpp"
 
+#include <cmath>
 #include <fstream>
 
 #include "planner/io/json_fields.hpp"
@@ -133,6 +134,9 @@ MovingObstacle parse_moving_obstacle(const json& value, const std::string& where
   if (const json* deficits = io_detail::optional(value, "deficits")) {
     moving.deficits = parse_deficits(*deficits, member(labelled, "deficits"));
   }
+  if (const json* horizon = io_detail::optional(value, "horizon")) {
+    moving.horizon = non_negative_number(*horizon, member(labelled, "horizon"));
+  }
   if (const json* recovery = io_detail::optional(value, "deficit_recovery")) {
     moving.deficit_recovery = non_negative_number(*recovery, member(labelled, "deficit_recovery"));
   }
@@ -242,6 +246,7 @@ ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
   entry.update(shape);
   entry["velocity"] = to_json(moving.velocity);
   entry["radius_growth"] = moving.radius_growth;
+  if (std::isfinite(moving.horizon)) entry["horizon"] = moving.horizon;
   if (!moving.deficits.empty()) {
     ordered_json deficits = ordered_json::array();
     for (const auto& d : moving.deficits)

@@ -350,10 +350,13 @@ bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std
         std::min(p0.z(), p1.z()) > cylinder->z_max + r)
       return true;
   }
-  const double horizon = std::max(0.0, instance.prediction_horizon);
-  const double t0 = std::min(k * instance.step_duration, horizon);
+  const double horizon = std::max(0.0, std::min(instance.prediction_horizon, moving.horizon));
+  const double t0 = k * instance.step_duration;
+  if (t0 >= horizon) return true;
   const double t1 = std::min((k + 1) * instance.step_duration, horizon);
-  return least_gap(moving, moving_centre(moving), r, deficit, p0, p1, t0, t1) >=
+  // Where the step is when the prediction ends (the step's end when it ends later).
+  const Vec3 end = p0 + (p1 - p0) * ((t1 - t0) / instance.step_duration);
+  return least_gap(moving, moving_centre(moving), r, deficit, p0, end, t0, t1) >=
          -kClearanceTolerance;
 }
 
