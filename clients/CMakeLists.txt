@@ -7,7 +7,8 @@ add_library(lf_clients STATIC
   fleet_client.cpp
   fleet_connection.cpp
   fleet_types.cpp
-  reconnect_backoff.cpp)
+  reconnect_backoff.cpp
+  tcp_connect.cpp)
 target_include_directories(lf_clients PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lf_clients
   PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen lf_api_messages Threads::Threads)
@@ -18,8 +19,8 @@ target_link_libraries(lf-allocator-example PRIVATE lf_clients lf_fleet_cli)
 
 # lfctl, the operator's command line (clients/lfctl/).
 # `lfctl history KIND --db FILE` reads a mission database offline with lf_storage.
-add_executable(lfctl lfctl/lfctl_main.cpp lfctl/lfctl_command.cpp lfctl/lfctl_format.cpp
-               lfctl/lfctl_table.cpp lfctl/lfctl_history_store.cpp)
+add_executable(lfctl lfctl/lfctl_main.cpp lfctl/lfctl_command.cpp lfctl/lfctl_help.cpp
+               lfctl/lfctl_format.cpp lfctl/lfctl_table.cpp lfctl/lfctl_history_store.cpp)
 target_link_libraries(lfctl PRIVATE lf_clients lf_storage nlohmann_json::nlohmann_json)
 
 # lf-missiond, the lifelong mission daemon (clients/missiond/).

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <string>
 
+#include "clients/tcp_connect.hpp"
 #include "fleet_api/api_line_splitter.hpp"
 
 namespace lf::clients {
@@ -33,7 +34,6 @@ class FleetConnection {
   // Throws ConnectionLost saying what failed and what to check.
   FleetConnection(const std::string& host, unsigned short port, std::chrono::milliseconds timeout,
                   const WakeupSignal& wakeup);
-  ~FleetConnection();
   FleetConnection(const FleetConnection&) = delete;
   FleetConnection& operator=(const FleetConnection&) = delete;
 
@@ -44,7 +44,7 @@ class FleetConnection {
   ReadStatus read_line(std::string& line, std::chrono::steady_clock::time_point deadline);
 
  private:
-  int fd_ = -1;
+  UniqueFd socket_;
   int wakeup_fd_ = -1;
   std::mutex send_mutex_;
   api::LineSplitter splitter_;

@@ -1,9 +1,7 @@
 #include "clients/line_client.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <sys/socket.h>
-#include <unistd.h>
+#include <sys/time.h>
 
 #include <thread>
 
@@ -11,50 +9,41 @@ namespace lf::clients {
 
 namespace {
 
-int connect_once(const std::string& host, unsigned short port,
-                 std::chrono::milliseconds reply_timeout) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) return -1;
-  timeval timeout{};
-  timeout.tv_sec = reply_timeout.count() / 1000;
-  timeout.tv_usec = (reply_timeout.count() % 1000) * 1000;
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(port);
-  if (::inet_pton(AF_INET, host.c_str(), &address.sin_addr) != 1 ||
-      ::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
+void set_receive_timeout(int fd, std::chrono::milliseconds timeout) {
+  timeval value{};
+  value.tv_sec = timeout.count() / 1000;
+  value.tv_usec = (timeout.count() % 1000) * 1000;
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &value, sizeof value);
 }
 
 }  // namespace
 
 LineClient::LineClient(const std::string& host, unsigned short port,
-                       std::chrono::milliseconds patience,
-                       std::chrono::milliseconds reply_timeout) {
+                       std::chrono::milliseconds patience, std::chrono::milliseconds reply_timeout,
+                       std::chrono::milliseconds connect_timeout) {
   const auto deadline = std::chrono::steady_clock::now() + patience;
   for (;;) {
-    fd_ = connect_once(host, port, reply_timeout);
-    if (fd_ >= 0 || std::chrono::steady_clock::now() >= deadline) return;
+    TcpConnection attempt = connect_tcp(host, port, connect_timeout);
+    if (attempt.socket.valid()) {
+      socket_ = std::move(attempt.socket);
+      set_receive_timeout(socket_.get(), reply_timeout);
+      connect_error_.clear();
+      return;
+    }
+    connect_error_ = "cannot reach lf-server at " + endpoint(host, port) + ": " + attempt.error;
+    if (std::chrono::steady_clock::now() >= deadline) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }
 
-LineClient::~LineClient() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 bool LineClient::send_raw(const std::string& bytes) {
   std::size_t sent = 0;
-  while (fd_ >= 0 && sent < bytes.size()) {
-    const auto n = ::send(fd_, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+  while (socket_.valid() && sent < bytes.size()) {
+    const auto n = ::send(socket_.get(), bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
     if (n <= 0) return false;
     sent += static_cast<std::size_t>(n);
   }
-  return fd_ >= 0;
+  return socket_.valid();
 }
 
 std::optional<std::string> LineClient::read_line() {
@@ -65,7 +54,7 @@ std::optional<std::string> LineClient::read_line() {
       return line;
     }
     char chunk[16384];
-    const auto n = fd_ >= 0 ? ::recv(fd_, chunk, sizeof chunk, 0) : -1;
+    const auto n = socket_.valid() ? ::recv(socket_.get(), chunk, sizeof chunk, 0) : -1;
     if (n <= 0) return std::nullopt;
     buffer_.append(chunk, static_cast<std::size_t>(n));
   }

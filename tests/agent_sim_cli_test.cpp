@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -31,19 +32,8 @@ const char* const kInstance = R"({
 class FleetToolsCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_fleet_cli_test_")
-                                           .append(std::to_string(getpid()))
-                                           .append("_")
-                                           .append(test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     write("instance.json", kInstance);
     write("malformed.json", R"({"workspace": {"min": [0, 0, 0], "max": [4, 4, 2]},)");
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
   }
 
   std::string write(const std::string& name, const std::string& text) const {
@@ -70,7 +60,8 @@ class FleetToolsCli : public ::testing::Test {
   }
 
  private:
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(FleetToolsCli, AgentNamesTheBadFlag) {

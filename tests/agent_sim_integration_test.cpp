@@ -21,6 +21,7 @@
 
 #include "fleet_api/fleet_dds.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 extern char** environ;
 
@@ -58,19 +59,6 @@ json crossing_instance(bool planar) {
 
 class FleetOverDds : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_fleet_test_")
-                                           .append(std::to_string(getpid()))
-                                           .append("_")
-                                           .append(test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
-
   fs::path path(const std::string& name) const { return dir_ / name; }
 
   // Writes the instance and plans it with the real lf-plan.
@@ -132,7 +120,8 @@ class FleetOverDds : public ::testing::Test {
   }
 
  private:
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 // Tracking, separation and arrival of a run that went as planned.

@@ -16,6 +16,7 @@
 #include "bench/fleet_proc_stat.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -38,16 +39,7 @@ const char* kFleet = R"({
 
 class BenchFleet : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           std::string("lf_bench_fleet_test_").append(std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "fleet.json") << kFleet;
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
+  void SetUp() override { std::ofstream(dir_ / "fleet.json") << kFleet; }
   std::vector<std::string> run_flags(const std::string& out, int domain, int port) const {
     return {"--fleet", (dir_ / "fleet.json").string(), "--domain", std::to_string(domain),
             "--port",  std::to_string(port),           "--out",    (dir_ / out).string()};
@@ -67,7 +59,8 @@ class BenchFleet : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 double number(const json& report, const std::string& path) {

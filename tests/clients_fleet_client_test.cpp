@@ -17,6 +17,7 @@
 #include "clients/fleet_client.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -78,20 +79,10 @@ class Inbox {
 class FleetClientTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_fleet_client_")
-                                           .append(info->name())
-                                           .append("_")
-                                           .append(std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(dir_ / "fleet.json") << kFleet;
     std::ofstream(dir_ / "tokens.json") << kTokens;
   }
-  void TearDown() override {
-    server_.reset();
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
+  void TearDown() override { server_.reset(); }
 
   // Starts lf-server on `port` (0: any free one) and returns the port once it listens.
   unsigned short start_server(unsigned short port = 0, bool tokens = false) {
@@ -135,7 +126,8 @@ class FleetClientTest : public ::testing::Test {
     return options;
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;  // first: removed after the processes that write into it
+  const fs::path dir_ = scratch_.path();
   std::unique_ptr<ChildProcess> server_;
   int starts_ = 0;
 };

@@ -12,6 +12,7 @@
 #include "clients/fleet_client.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -37,20 +38,8 @@ const char* kFleet = R"({
 
 class AllocatorExample : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_allocator_example_")
-                                           .append(info->name())
-                                           .append("_")
-                                           .append(std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(path("fleet.json")) << kFleet;
-  }
-  void TearDown() override {
-    processes_.clear();
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the logs are there
-  }
+  void SetUp() override { std::ofstream(path("fleet.json")) << kFleet; }
+  void TearDown() override { processes_.clear(); }
   fs::path path(const std::string& name) const { return dir_ / name; }
 
   ChildProcess& start(const std::vector<std::string>& args, const std::string& log) {
@@ -82,7 +71,8 @@ class AllocatorExample : public ::testing::Test {
     return run_cli(LF_ALLOCATOR_EXAMPLE_BINARY, args, dir_, 90);
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;  // first: removed after the processes that write into it
+  const fs::path dir_ = scratch_.path();
   std::vector<std::unique_ptr<ChildProcess>> processes_;
 };
 

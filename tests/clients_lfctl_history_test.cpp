@@ -15,6 +15,7 @@
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -30,16 +31,7 @@ const char* const kFleet = lf::test::kTwoMultirotorFleet;
 
 class LfctlHistory : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           std::string("lfctl_history_test_").append(std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "fleet.json") << kFleet;
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
+  void SetUp() override { std::ofstream(dir_ / "fleet.json") << kFleet; }
 
   std::unique_ptr<ChildProcess> start_server() {
     return std::make_unique<ChildProcess>(
@@ -58,7 +50,8 @@ class LfctlHistory : public ::testing::Test {
     return run_cli(LFCTL_BINARY, args, dir_, 30);
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 // Goals superseded and cancelled, so the history has several states and two robots.

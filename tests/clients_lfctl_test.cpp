@@ -16,6 +16,8 @@
 
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/scratch_dir.hpp"
+#include "tests/support/stalled_listener.hpp"
 
 namespace {
 
@@ -64,19 +66,9 @@ Outcome lfctl(const fs::path& dir, std::vector<std::string> args) {
 
 const char* const kFleet = lf::test::kTwoMultirotorFleet;
 
-// A temporary directory, removed at the end of the test.
 class LfctlTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           (std::string("lfctl_test_").append(info->name()) + "_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    server_.reset();
-    fs::remove_all(dir_);
-  }
+  void TearDown() override { server_.reset(); }
 
   // Starts lf-server and waits (at most 10 s) until lfctl status succeeds.
   void start_server() {
@@ -94,7 +86,8 @@ class LfctlTest : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  lf::test::ScratchDir scratch_;  // first: removed after the processes that write into it
+  const fs::path dir_ = scratch_.path();
   std::unique_ptr<lf::test::ChildProcess> server_;
 };
 
@@ -181,6 +174,29 @@ TEST_F(LfctlTest, UnreachableServerExitsThree) {
   EXPECT_EQ(run.code, 3);
   EXPECT_NE(run.err.find("lfctl: cannot reach lf-server at 127.0.0.1:17299"), std::string::npos)
       << run.err;
+  EXPECT_NE(run.err.find("is lf-server running? check --server"), std::string::npos) << run.err;
+}
+
+// A server address that never answers (a listener whose accept queue is full, as a blackholed
+// address behaves) fails after --timeout instead of the kernel's minutes of SYN retries.
+TEST_F(LfctlTest, ServerThatNeverAnswersTimesOut) {
+  const lf::test::StalledListener listener;
+  ASSERT_TRUE(listener.full()) << "could not fill the listener's accept queue";
+  const std::string where = "127.0.0.1:" + std::to_string(listener.port());
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome run = run_lfctl(dir_, {"--server", where, "--timeout", "0.5", "status"});
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(2000));
+  EXPECT_EQ(run.code, 3) << run.err;
+  EXPECT_EQ(run.err, "lfctl: cannot reach lf-server at " + where +
+                         ": no answer within 500 ms (is lf-server running? check --server)\n");
+}
+
+TEST_F(LfctlTest, TimeoutMustBeAPositiveNumberOfSeconds) {
+  for (const char* value : {"0", "-1", "soon", "7200"}) {
+    const Outcome run = run_lfctl(dir_, {"--timeout", value, "status"});
+    EXPECT_EQ(run.code, 2) << value;
+    EXPECT_EQ(run.err.rfind("lfctl: --timeout: ", 0), 0u) << run.err;
+  }
 }
 
 }  // namespace

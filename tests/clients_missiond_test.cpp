@@ -21,6 +21,7 @@
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -40,19 +41,7 @@ json read_json(const fs::path& file) {
 
 class MissiondTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_missiond_")
-                                           .append(info->name())
-                                           .append("_")
-                                           .append(std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(path("fleet.json")) << square_fleet().dump(2);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
+  void SetUp() override { std::ofstream(path("fleet.json")) << square_fleet().dump(2); }
   fs::path path(const std::string& name) const { return dir_ / name; }
   std::string server_address() const {
     return std::string("127.0.0.1:").append(std::to_string(port_));
@@ -101,7 +90,8 @@ class MissiondTest : public ::testing::Test {
         .append(agent_ ? agent_->log() : "");
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;  // first: removed after the processes that write into it
+  const fs::path dir_ = scratch_.path();
   int domain_ = 0;
   int port_ = 0;
   std::unique_ptr<ChildProcess> server_, agent_, sim_;

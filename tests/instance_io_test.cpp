@@ -12,6 +12,7 @@
 #include "planner/io/instance_json.hpp"
 #include "planner/io/octomap_file.hpp"
 #include "planner/io/svg.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::planner {
 namespace {
@@ -30,30 +31,19 @@ constexpr const char* kInstanceText = R"({
              {"id": "cf02", "start": [0.5, 1.5, 1.0], "goal": [5.5, 4.5, 1.0]}]
 })";
 
-// A fresh directory per test, removed afterwards (tests may run in parallel processes).
+// A fresh directory per test (test::ScratchDir) and the files written into it.
 class TempDir {
  public:
-  TempDir() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("lf_io_test_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
+  const fs::path& path() const { return scratch_.path(); }
   fs::path write(const std::string& name, const std::string& text) const {
-    const fs::path file = path_ / name;
+    const fs::path file = path() / name;
     fs::create_directories(file.parent_path());
     std::ofstream(file, std::ios::binary) << text;
     return file;
   }
 
  private:
-  fs::path path_;
+  test::ScratchDir scratch_;
 };
 
 // The message of the InstanceError that parsing `text` throws, or a test failure.

@@ -14,6 +14,7 @@
 
 #include "planner/io/instance_json.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::planner {
 namespace {
@@ -44,18 +45,6 @@ json base_instance() {
 
 class LfPlanCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("lf_plan_cli_test_" + std::to_string(::getpid()) + "_" + test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-
   fs::path write(const std::string& name, const std::string& text) const {
     const fs::path file = dir_ / name;
     std::ofstream(file, std::ios::binary) << text;
@@ -87,7 +76,8 @@ class LfPlanCli : public ::testing::Test {
   const fs::path& dir() const { return dir_; }
 
  private:
-  fs::path dir_;
+  test::ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 json box(std::vector<double> min, std::vector<double> max) {

@@ -10,6 +10,7 @@
 #include "clients/line_client.hpp"
 #include "server/fleet_server.hpp"
 #include "tests/support/instances.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -18,14 +19,6 @@ using nlohmann::json;
 
 // Domains 200-209 belong to this file (each test its own: ctest runs them in parallel).
 constexpr int kFirstDomain = 200;
-
-std::filesystem::path fresh_database(const std::string& name) {
-  const auto directory = std::filesystem::temp_directory_path() /
-                         ("lf_server_api_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(directory);
-  std::filesystem::create_directories(directory);
-  return directory / "missions.db";
-}
 
 server::ServerOptions options_for(const std::filesystem::path& database, int domain) {
   server::ServerOptions options;
@@ -69,7 +62,8 @@ std::string error_code(const json& reply) {
 }
 
 TEST(ServerApi, MalformedRequestsGetTheirErrorAndTheServerGoesOn) {
-  RunningServer running(options_for(fresh_database("malformed"), kFirstDomain));
+  const ScratchDir scratch;  // outlives the server, which writes its database there
+  RunningServer running(options_for(scratch.file("missions.db"), kFirstDomain));
   LineClient bad("127.0.0.1", running.port()), good("127.0.0.1", running.port());
   ASSERT_TRUE(bad.connected() && good.connected());
   EXPECT_EQ(error_code(raw_request(bad, "{\"type\": \"hello\", \"id\": 1")), "invalid_argument");
@@ -105,7 +99,8 @@ TEST(ServerApi, MalformedRequestsGetTheirErrorAndTheServerGoesOn) {
 }
 
 TEST(ServerApi, TokensAndRolesAreCheckedOnEveryRequest) {
-  auto options = options_for(fresh_database("tokens"), kFirstDomain + 1);
+  const ScratchDir scratch;
+  auto options = options_for(scratch.file("missions.db"), kFirstDomain + 1);
   options.access =
       api::AccessControl({{"viewer", "viewer-token-0123456789", api::Role::viewer},
                           {"allocator", "allocator-token-0123456789", api::Role::allocator}});
@@ -132,7 +127,8 @@ TEST(ServerApi, TokensAndRolesAreCheckedOnEveryRequest) {
 }
 
 TEST(ServerApi, PauseResumeAndEmergencyStopFollowTheContract) {
-  RunningServer running(options_for(fresh_database("pause"), kFirstDomain + 4));
+  const ScratchDir scratch;
+  RunningServer running(options_for(scratch.file("missions.db"), kFirstDomain + 4));
   LineClient client("127.0.0.1", running.port());
   EXPECT_EQ(error_code(client.request(json{{"type", "resume"}, {"id", 1}})), "conflict");
   EXPECT_EQ(client.request(json{{"type", "pause"}, {"id", 2}})["result"]["planner"], "paused");
@@ -149,7 +145,8 @@ TEST(ServerApi, PauseResumeAndEmergencyStopFollowTheContract) {
 }
 
 TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
-  const auto database = fresh_database("restart");
+  const ScratchDir scratch;
+  const auto database = scratch.file("missions.db");
   std::int64_t goal_id = 0;
   {
     RunningServer running(options_for(database, kFirstDomain + 2));

@@ -10,6 +10,7 @@
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -26,16 +27,7 @@ using clients::LineClient;
 
 class ServerFleet : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           std::string("lf_server_fleet_").append(std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    std::ofstream(path("fleet.json")) << square_fleet().dump(2);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
+  void SetUp() override { std::ofstream(path("fleet.json")) << square_fleet().dump(2); }
   fs::path path(const std::string& name) const { return dir_ / name; }
 
   std::unique_ptr<ChildProcess> start_server(const std::string& log) {
@@ -47,7 +39,8 @@ class ServerFleet : public ::testing::Test {
         path(log));
   }
 
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 std::map<std::string, json> robots_of(const json& state) {

@@ -21,6 +21,7 @@
 #include "clients/line_client.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -76,13 +77,6 @@ std::size_t count_of(const std::string& text, const std::string& part) {
 class ObstacleReports : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / std::string("lf_sim_reports_")
-                                           .append(std::to_string(getpid()))
-                                           .append("_")
-                                           .append(test->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     std::ofstream(path("fleet.json")) << corner_fleet().dump(2);
     std::ofstream(path("pedestrians.json")) << pedestrians().dump(2);
     std::ofstream(path("tokens.json"))
@@ -91,12 +85,10 @@ class ObstacleReports : public ::testing::Test {
                    {{"name", "test"}, {"token", kViewerToken}, {"role", "viewer"}}}}})
                .dump();
   }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 // The obstacles of a get_state, by id; empty when the reply is not ok.

@@ -18,6 +18,7 @@
 #include "sim_fleet/obstacle_perception.hpp"
 #include "sim_fleet/pedestrian_file.hpp"
 #include "sim_fleet/random_pedestrians.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::sim {
 namespace {
@@ -152,9 +153,8 @@ TEST(PedestrianFile, ASphereInAPlanarWorkspaceIsCheckedInXYOnly) {
 }
 
 TEST(PedestrianFile, FileErrorsStartWithTheFileName) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    std::string("lf_pedestrians_").append(std::to_string(getpid()));
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir scratch;
+  const std::filesystem::path& dir = scratch.path();
   const std::string good = (dir / "good.json").string(), broken = (dir / "broken.json").string(),
                     bad = (dir / "bad.json").string();
   std::ofstream(good) << two_pedestrians().dump();
@@ -175,7 +175,6 @@ TEST(PedestrianFile, FileErrorsStartWithTheFileName) {
   EXPECT_EQ(message_of(broken).rfind(broken + ": not valid JSON: ", 0), 0u) << message_of(broken);
   const std::string missing = (dir / "missing.json").string();
   EXPECT_EQ(message_of(missing), missing + ": cannot read");
-  std::filesystem::remove_all(dir);
 }
 
 // --- footprints ---

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tests/support/child_process.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -81,18 +82,10 @@ double cylinder_distance(const Eigen::Vector3d& p, const Eigen::Vector2d& axis, 
 
 class SummaryAgainstRecording : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() / std::string("lf_sim_summary_").append(std::to_string(getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept on failure: the processes' logs are there
-  }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-  fs::path dir_;
+  ScratchDir scratch_;
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(SummaryAgainstRecording, PercentilesAndPedestrianApproachesMatchTheGroundTruth) {

@@ -10,7 +10,7 @@
 #include "storage/batch_writer.hpp"
 #include "storage/mission_store.hpp"
 #include "storage/schema_migrations.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -49,7 +49,7 @@ TelemetryRecord telemetry(int i) {
 }
 
 TEST(StorageBatchWriter, AFullQueueRefusesAndCountsInsteadOfBlocking) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   // The thread only wakes on flush(): the queue fills up deterministically.
   BatchWriter writer(migrated(path),
@@ -75,7 +75,7 @@ TEST(StorageBatchWriter, AFullQueueRefusesAndCountsInsteadOfBlocking) {
 }
 
 TEST(StorageBatchWriter, ABurstThroughTheStoreReportsDropsAndKeepsWhatItAccepted) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   std::uint64_t accepted = 0;
   bool refused_once = false;
@@ -103,7 +103,7 @@ TEST(StorageBatchWriter, ABurstThroughTheStoreReportsDropsAndKeepsWhatItAccepted
 }
 
 TEST(StorageBatchWriter, ShutdownDrainsTheQueue) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   {
     BatchWriter writer(migrated(path),
@@ -114,7 +114,7 @@ TEST(StorageBatchWriter, ShutdownDrainsTheQueue) {
 }
 
 TEST(StorageBatchWriter, TheIntervalCommitsWithoutAFlush) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   BatchWriter writer(migrated(path), {.flush_interval = 10ms});
   ASSERT_TRUE(writer.enqueue(event(1)));
@@ -127,7 +127,7 @@ TEST(StorageBatchWriter, TheIntervalCommitsWithoutAFlush) {
 }
 
 TEST(StorageBatchWriter, AWriteSqliteRefusesDoesNotTakeItsBatchDown) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   BatchWriter writer(migrated(path), {.flush_interval = 1h});
   // Unvalidated on purpose (MissionStore would refuse it): NaN is stored as NULL, which the NOT
@@ -147,7 +147,7 @@ TEST(StorageBatchWriter, AWriteSqliteRefusesDoesNotTakeItsBatchDown) {
 }
 
 TEST(StorageBatchWriter, MeasuresTheSustainedInsertRate) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   constexpr int kRows = 200'000;
   BatchWriter writer(migrated(path), {.queue_capacity = kRows, .max_batch = 512});

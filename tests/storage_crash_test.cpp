@@ -14,7 +14,7 @@
 
 #include "storage/database.hpp"
 #include "storage/mission_store.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -129,7 +129,7 @@ std::string single_text(Database& db, const std::string& sql) {
 }
 
 TEST(StorageCrash, AfterKillNineTheFlushedFleetStateIsRestored) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   ASSERT_TRUE(run_and_kill_writer(path, false, 0ms));
 
@@ -151,7 +151,7 @@ TEST(StorageCrash, AfterKillNineTheFlushedFleetStateIsRestored) {
 }
 
 TEST(StorageCrash, AKillDuringContinuousWritesLeavesAConsistentDatabase) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   ASSERT_TRUE(run_and_kill_writer(path, true, 150ms));
 

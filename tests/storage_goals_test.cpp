@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "storage/mission_store.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -33,7 +33,7 @@ std::vector<GoalTransition> transitions_of(MissionStore& store, const std::strin
 
 class StorageGoals : public ::testing::Test {
  protected:
-  test_support::ScratchDirectory dir_;
+  test::ScratchDir dir_;
   MissionStore store_{{.path = dir_.file("fleet.db")}};
 };
 

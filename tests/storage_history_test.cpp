@@ -9,7 +9,7 @@
 
 #include "storage/mission_store.hpp"
 #include "storage/storage_error.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -71,7 +71,7 @@ class StorageHistory : public ::testing::Test {
         filter, [&](const HistoryFilter& f) { return store_.telemetry(f); }, pages);
   }
 
-  test_support::ScratchDirectory dir_;
+  test::ScratchDir dir_;
   MissionStore store_{
       {.path = dir_.file("fleet.db"), .telemetry_period = std::chrono::milliseconds(0)}};
 };
@@ -210,7 +210,7 @@ TEST_F(StorageHistory, PageSizeIsCappedAndCursorsAreChecked) {
 }
 
 TEST(StorageHistoryLimits, TheMaximumPageSizeHolds) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store(
       {.path = dir.file("fleet.db"), .telemetry_period = std::chrono::milliseconds(0)});
   for (int i = 0; i < kMaxPageSize + 10; ++i) store.save_telemetry(sample("cf01", i));

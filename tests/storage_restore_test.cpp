@@ -5,7 +5,7 @@
 #include <string>
 
 #include "storage/mission_store.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -19,7 +19,7 @@ ObstacleRecord sphere(const std::string& id, TimeMs updated, std::optional<TimeM
 }
 
 TEST(StorageRestore, PendingGoalsComeBackOldestFirst) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const MissionStoreOptions options{.path = dir.file("fleet.db")};
   {
     MissionStore store(options);
@@ -51,7 +51,7 @@ TEST(StorageRestore, PendingGoalsComeBackOldestFirst) {
 }
 
 TEST(StorageRestore, LiveObstaclesExcludeRemovedAndExpiredOnes) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db")});
   store.save_obstacle(sphere("static", 100));
   store.save_obstacle(sphere("ttl-future", 100, 5000));
@@ -71,7 +71,7 @@ TEST(StorageRestore, LiveObstaclesExcludeRemovedAndExpiredOnes) {
 }
 
 TEST(StorageRestore, ObstacleShapesAndVelocitiesRoundTrip) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db")});
   store.save_obstacle(
       {.obstacle_id = "person",
@@ -115,7 +115,7 @@ TEST(StorageRestore, ObstacleShapesAndVelocitiesRoundTrip) {
 }
 
 TEST(StorageRestore, AnEmptyDatabaseRestoresNothing) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db")});
   const RestoredState restored = store.restore(unix_ms_now());
   EXPECT_TRUE(restored.pending_goals.empty());

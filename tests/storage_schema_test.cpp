@@ -10,8 +10,8 @@
 #include "storage/mission_store.hpp"
 #include "storage/schema_migrations.hpp"
 #include "storage/storage_error.hpp"
-#include "storage/testing/scratch_directory.hpp"
 #include "storage/transaction.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -33,7 +33,7 @@ std::string pragma_text(Database& db, const std::string& pragma) {
 }
 
 TEST(StorageSchema, MigratesAnEmptyFileToTheLatestVersion) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   EXPECT_EQ(schema_version(db), 0);
   EXPECT_EQ(apply_migrations(db), latest_schema_version());
@@ -46,7 +46,7 @@ TEST(StorageSchema, MigratesAnEmptyFileToTheLatestVersion) {
 }
 
 TEST(StorageSchema, ConnectionsUseWalNormalSyncAndForeignKeys) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   EXPECT_EQ(pragma_text(db, "journal_mode"), "wal");
   EXPECT_EQ(db.pragma_int("synchronous"), 1);  // NORMAL
@@ -55,7 +55,7 @@ TEST(StorageSchema, ConnectionsUseWalNormalSyncAndForeignKeys) {
 }
 
 TEST(StorageSchema, ReopeningIsIdempotentAndKeepsTheData) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const MissionStoreOptions options{.path = dir.file("fleet.db")};
   {
     MissionStore store(options);
@@ -73,7 +73,7 @@ TEST(StorageSchema, ReopeningIsIdempotentAndKeepsTheData) {
 }
 
 TEST(StorageSchema, RefusesADatabaseWithANewerSchema) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   const int newer = latest_schema_version() + 3;
   {
@@ -98,7 +98,7 @@ TEST(StorageSchema, RefusesADatabaseWithANewerSchema) {
 }
 
 TEST(StorageSchema, AFileThatIsNotADatabaseIsAClearError) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   {
     std::ofstream garbage(path);
@@ -115,7 +115,7 @@ TEST(StorageSchema, AFileThatIsNotADatabaseIsAClearError) {
 }
 
 TEST(StorageSchema, ACorruptDatabaseIsAClearError) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   const auto path = dir.file("fleet.db");
   {
     MissionStore store({.path = path});
@@ -138,7 +138,7 @@ TEST(StorageSchema, ACorruptDatabaseIsAClearError) {
 }
 
 TEST(StorageSchema, AFailedMigrationLeavesTheFileAsItWas) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   const std::array<Migration, 2> migrations{{
       {1, "a table", "CREATE TABLE first (x INTEGER)"},
@@ -151,7 +151,7 @@ TEST(StorageSchema, AFailedMigrationLeavesTheFileAsItWas) {
 }
 
 TEST(StorageSchema, MigrationsApplyInOrderFromTheStoredVersion) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   const std::array<Migration, 3> migrations{{
       {1, "first", "CREATE TABLE first (x INTEGER); INSERT INTO first VALUES (1)"},
@@ -168,7 +168,7 @@ TEST(StorageSchema, MigrationsApplyInOrderFromTheStoredVersion) {
 }
 
 TEST(StorageSchema, MigrationListsMustBeNumberedInOrder) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   const std::array<Migration, 2> gap{{{1, "a", "SELECT 1"}, {3, "c", "SELECT 1"}}};
   EXPECT_THROW(apply_migrations(db, gap), std::logic_error);
@@ -176,7 +176,7 @@ TEST(StorageSchema, MigrationListsMustBeNumberedInOrder) {
 }
 
 TEST(StorageSchema, TransactionsRollBackWhenLeftUncommitted) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   Database db(dir.file("fleet.db"));
   db.execute("CREATE TABLE t (x INTEGER)");
   {

@@ -7,7 +7,7 @@
 
 #include "storage/mission_store.hpp"
 #include "storage/telemetry_downsampler.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -49,7 +49,7 @@ TEST(StorageTelemetryDownsampler, AZeroPeriodKeepsEverything) {
 }
 
 TEST(StorageTelemetry, TheStoreKeepsOneSamplePerPeriodPerRobot) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db"), .telemetry_period = 200ms});
   const std::array<std::string, 3> robots{"cf01", "cf02", "gr01"};
   int queued = 0;
@@ -71,7 +71,7 @@ TEST(StorageTelemetry, TheStoreKeepsOneSamplePerPeriodPerRobot) {
 }
 
 TEST(StorageTelemetry, ASampleDroppedByAFullQueueLeavesTheNextOneDue) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db"),
                       .writer = {.queue_capacity = 1, .max_batch = 100, .flush_interval = 1h},
                       .telemetry_period = 100ms});
@@ -101,7 +101,7 @@ TEST(StorageTelemetry, RobotStatesConvertToUnixMilliseconds) {
 }
 
 TEST(StorageTelemetry, PruningDeletesOlderSamples) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db"), .telemetry_period = 0ms});
   for (TimeMs t = 0; t < 100; ++t) store.save_telemetry(sample("a", t));
   ASSERT_TRUE(store.prune_telemetry(60));

@@ -10,7 +10,7 @@
 #include "storage/obstacle_shape_json.hpp"
 #include "storage/record_validation.hpp"
 #include "storage/storage_error.hpp"
-#include "storage/testing/scratch_directory.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::storage {
 namespace {
@@ -133,7 +133,7 @@ TEST(StorageValidation, ShapeParametersFromJsonNameTheBadMember) {
 }
 
 TEST(StorageValidation, TheStoreRefusesBeforeQueueing) {
-  test_support::ScratchDirectory dir;
+  test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db")});
   GoalRecord goal = valid_goal();
   goal.position.x() = kInf;

@@ -2,43 +2,17 @@
 // Parsing never talks to the server; a bad command line throws UsageError.
 #include "clients/lfctl/lfctl_command.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <map>
+
+#include "clients/lfctl/lfctl_help.hpp"
 
 namespace lf::lfctl {
 namespace {
 
 using nlohmann::json;
-
-const std::map<std::string, std::string>& command_usages() {
-  static const std::map<std::string, std::string> usages = {
-      {"status", "  status                                   robots, goals, planner, obstacles\n"},
-      {"goal",
-       "  goal set ROBOT X Y Z [ROBOT X Y Z ...]   give robots goals\n"
-       "  goal cancel ROBOT... | --id N...         cancel goals by robot or by goal id\n"},
-      {"obstacle",
-       "  obstacle add ID sphere X Y Z R [--velocity VX VY VZ] [--ttl-ms T]\n"
-       "  obstacle add ID cylinder X Y R ZMIN ZMAX [--velocity VX VY VZ] [--ttl-ms T]\n"
-       "  obstacle add ID box X0 Y0 Z0 X1 Y1 Z1 [--ttl-ms T]\n"
-       "  obstacle remove ID...\n"
-       "  obstacle list\n"},
-      {"history",
-       "  history goals|plans|events|telemetry [--robot R] [--from-ms T] [--to-ms T]\n"
-       "          [--limit N] [--cursor C] [--db FILE]\n"
-       "          (--db FILE: read a mission database offline, read-only, no server)\n"},
-      {"planner",
-       "  planner [show]\n"
-       "  planner set [--rate-hz R] [--trigger periodic|event]\n"
-       "          [--goal-mode synchronous|asynchronous] [--time-limit-ms T]\n"},
-      {"pause", "  pause                                    stop replanning\n"},
-      {"resume", "  resume                                   restart replanning\n"},
-      {"estop", "  estop [--land]                           emergency stop: hold (or land)\n"},
-      {"watch", "  watch [--interval-s S] [--count N]       refreshing status\n"},
-  };
-  return usages;
-}
 
 // The words of the command after the global options, read front to back.
 class Words {
@@ -275,7 +249,7 @@ void parse_action(const std::string& name, Words& words, Command& command) {
     parse_planner(words, command);
   else if (name == "watch")
     parse_watch(words, command);
-  else if (command_usages().count(name) != 0)
+  else if (is_command(name))
     parse_simple(name, words, command);
   else
     throw UsageError(std::string("unknown command '").append(name) + "'");
@@ -291,58 +265,77 @@ void set_server(const std::string& value, Command& command) {
   command.port = static_cast<unsigned short>(port);
 }
 
+void set_timeout(const std::string& value, Command& command) {
+  const double seconds = to_number(value, "--timeout");
+  if (seconds <= 0 || seconds > 3600) throw UsageError("--timeout: seconds must be in (0, 3600]");
+  command.connect_timeout = std::max(std::chrono::milliseconds(1),
+                                     std::chrono::milliseconds(std::llround(seconds * 1000)));
+}
+
+bool is_help_flag(const std::string& word) {
+  return word == "--help" || word == "-h";
+}
+
 bool wants_help(const std::vector<std::string>& args, std::size_t from) {
   for (std::size_t i = from; i < args.size(); ++i)
-    if (args[i] == "--help" || args[i] == "-h") return true;
+    if (is_help_flag(args[i])) return true;
   return false;
+}
+
+// The options before the command; returns the index of the command word.
+std::size_t parse_global_options(const std::vector<std::string>& args, Command& command) {
+  std::size_t i = 0;
+  for (; i < args.size() && args[i].rfind('-', 0) == 0; ++i) {
+    const std::string& flag = args[i];
+    if (is_help_flag(flag)) {
+      command.help = true;
+      return i;
+    }
+    if (flag == "--json") {
+      command.json = true;
+      continue;
+    }
+    if (flag != "--server" && flag != "--token" && flag != "--timeout")
+      throw UsageError(std::string("unknown option '").append(flag) + "'");
+    if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
+    const std::string& value = args[++i];
+    if (flag == "--server")
+      set_server(value, command);
+    else if (flag == "--timeout")
+      set_timeout(value, command);
+    else
+      command.token = value;
+  }
+  return i;
+}
+
+// Help for `topic` (empty: the overview); an unknown command is an error, not the overview.
+Command& help_for(const std::string& topic, Command& command) {
+  if (!topic.empty() && !is_command(topic))
+    throw UsageError(std::string("unknown command '").append(topic) + "'");
+  command.help = true;
+  command.topic = topic;
+  return command;
 }
 
 }  // namespace
 
 Command parse_command(const std::vector<std::string>& args) {
   Command command;
-  std::size_t i = 0;
-  for (; i < args.size() && args[i].rfind("--", 0) == 0; ++i) {
-    const std::string& flag = args[i];
-    if (flag == "--help") {
-      command.help = true;
-      return command;
-    }
-    if (flag == "--json") {
-      command.json = true;
-      continue;
-    }
-    if (flag != "--server" && flag != "--token")
-      throw UsageError(std::string("unknown option '").append(flag) + "'");
-    if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
-    if (flag == "--server")
-      set_server(args[++i], command);
-    else
-      command.token = args[++i];
-  }
+  const std::size_t i = parse_global_options(args, command);
+  if (command.help) return command;
   if (i >= args.size()) throw UsageError("missing COMMAND");
-  if (wants_help(args, i)) {
-    command.help = true;
-    command.topic = args[i];
-    return command;
-  }
+  const std::string& name = args[i];
+  if (name == "help") return help_for(i + 1 < args.size() ? args[i + 1] : "", command);
+  if (wants_help(args, i + 1)) return help_for(name, command);
   Words words(args, i + 1);
-  parse_action(args[i], words, command);
+  try {
+    parse_action(name, words, command);
+  } catch (UsageError& error) {
+    if (is_command(name)) error.command = name;  // show that command's usage, not all of them
+    throw;
+  }
   return command;
-}
-
-std::string usage(const std::string& topic) {
-  std::string text =
-      "usage: lfctl [--server HOST:PORT] [--token T] [--json] COMMAND ...\n"
-      "  --server   lf-server's API address, default 127.0.0.1:7700\n"
-      "  --token    the token to send (servers with a token file)\n"
-      "  --json     print the server's result JSON instead of tables\n"
-      "commands:\n";
-  const auto& usages = command_usages();
-  const auto found = usages.find(topic);
-  if (found != usages.end()) return text.append(found->second);
-  for (const auto& [name, lines] : usages) text.append(lines);
-  return text;
 }
 
 }  // namespace lf::lfctl

@@ -2,6 +2,7 @@
 // Parsing never talks to the server; a bad command line throws UsageError.
 #pragma once
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@ namespace lf::lfctl {
 // A command line lfctl cannot run: what() says what to do.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  std::string command;  // the command whose usage to show; empty: lfctl's overview
 };
 
 // How a command's result is shown as text.
@@ -34,18 +36,18 @@ struct Command {
   unsigned short port = 7700;
   std::string token;
   bool json = false;
-  bool help = false;   // print usage and exit 0
-  std::string topic;   // the command the help is for (empty: all)
+  bool help = false;   // print help and exit 0
+  std::string topic;   // the command the help is for (empty: the overview)
   bool watch = false;  // repeat get_state every interval_s, count times (0: forever)
   double interval_s = 1.0;
   long count = 0;
   std::string db;          // history only: read this mission database instead of the server
   nlohmann::json request;  // without id and token
   View view = View::status;
+  // --timeout: how long a connect may wait, so that a blackholed address fails in seconds.
+  std::chrono::milliseconds connect_timeout{5000};
 };
 
 Command parse_command(const std::vector<std::string>& args);
-// Usage of every command, or of `topic` only when it names one.
-std::string usage(const std::string& topic = "");
 
 }  // namespace lf::lfctl

@@ -1,5 +1,6 @@
 // lfctl, the operator's command line for lf-server: status, goals, obstacles, history, planner.
-// Exit codes: 0 success, 1 server error reply, 2 bad command line, 3 server (or --db) unreachable.
+// Exit codes: 0 success (or help), 1 server error reply, 2 bad command line, 3 server (or --db)
+// unreachable.
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "clients/lfctl/lfctl_command.hpp"
 #include "clients/lfctl/lfctl_format.hpp"
+#include "clients/lfctl/lfctl_help.hpp"
 #include "clients/lfctl/lfctl_history_store.hpp"
 #include "clients/line_client.hpp"
 
@@ -20,9 +22,19 @@ constexpr int kServerError = 1;
 constexpr int kUsageError = 2;
 constexpr int kUnreachable = 3;
 
-int unreachable(const Command& command) {
-  std::cerr << "lfctl: cannot reach lf-server at " << command.host << ":" << command.port
-            << " (is it running? start it with lf-server --fleet FILE)\n";
+constexpr auto kReplyTimeout = std::chrono::seconds(10);
+
+// `why` names the address and what failed (LineClient::connect_error()).
+int unreachable(const std::string& why) {
+  std::cerr << "lfctl: " << why << " (is lf-server running? check --server)\n";
+  return kUnreachable;
+}
+
+int connection_lost(const Command& command) {
+  std::cerr << "lfctl: no reply from lf-server at "
+            << lf::clients::endpoint(command.host, command.port)
+            << ": the connection dropped or no reply came within " << kReplyTimeout.count()
+            << " s (is lf-server still running?)\n";
   return kUnreachable;
 }
 
@@ -40,7 +52,7 @@ int run_once(const Command& command, lf::clients::LineClient& client, bool clear
   json request = command.request;
   if (!command.token.empty()) request["token"] = command.token;
   const json reply = client.request(request);
-  if (!reply.is_object()) return unreachable(command);
+  if (!reply.is_object()) return connection_lost(command);
   if (!reply.value("ok", false)) {
     const json error = reply.value("error", json::object());
     std::cerr << "lfctl: " << error.value("code", "error") << ": " << error.value("message", "")
@@ -79,13 +91,13 @@ int run_offline_history(const Command& command) {
 
 int run(const Command& command) {
   if (command.help) {
-    std::cout << lf::lfctl::usage(command.topic);
+    std::cout << lf::lfctl::command_help(command.topic);
     return 0;
   }
   if (!command.db.empty()) return run_offline_history(command);
   lf::clients::LineClient client(command.host, command.port, std::chrono::milliseconds(0),
-                                 std::chrono::seconds(10));
-  if (!client.connected()) return unreachable(command);
+                                 kReplyTimeout, command.connect_timeout);
+  if (!client.connected()) return unreachable(client.connect_error());
   return command.watch ? run_watch(command, client) : run_once(command, client, false);
 }
 
@@ -96,7 +108,9 @@ int main(int argc, char** argv) {
   try {
     return run(lf::lfctl::parse_command(args));
   } catch (const lf::lfctl::UsageError& error) {
-    std::cerr << "lfctl: " << error.what() << " (see lfctl --help)\n" << lf::lfctl::usage();
+    const std::string help = error.command.empty() ? "--help" : error.command + " --help";
+    std::cerr << "lfctl: " << error.what() << " (see lfctl " << help << ")\n"
+              << lf::lfctl::command_help(error.command);
     return kUsageError;
   }
 }
