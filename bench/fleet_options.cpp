@@ -43,6 +43,10 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
   cli.on_switch("--live", [&] { options.live = true; });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
   cli.on_switch("--record-problems", [&] { options.record_problems = true; });
+  cli.value("--robot-margin", [&](const FlagValue& v) {
+    options.robot_margin = v.number();
+    if (!(*options.robot_margin >= 0 && *options.robot_margin <= 1)) v.fail("expected 0 to 1 m");
+  });
 }
 
 void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {

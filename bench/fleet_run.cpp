@@ -143,6 +143,8 @@ void FleetRunner::start_server() {
                                   std::to_string(options_.rate_hz),
                                   "--goal-mode",
                                   options_.synchronous ? "synchronous" : "asynchronous"};
+  if (options_.robot_margin)
+    server.insert(server.end(), {"--robot-margin", std::to_string(*options_.robot_margin)});
   if (options_.record_problems)
     server.insert(server.end(), {"--record-problems", out("problems").string()});
   start("lf-server", server, 15s);

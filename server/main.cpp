@@ -17,13 +17,15 @@ namespace {
 constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
-    "                 [--record-problems DIR]\n"
+    "                 [--record-problems DIR] [--robot-margin M]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
     "access\n"
+    "  --robot-margin  metres added to the fleet's radius for planning: room for tracking\n"
+    "             error (default 0.05; less when a goal would not fit)\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems with lf-plan\n";
 
@@ -32,6 +34,7 @@ struct Arguments {
                      record_problems;
   int domain = 0;
   double rate_hz = 10;
+  double robot_margin = 0.05;
 };
 
 std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
@@ -46,6 +49,11 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       args.listen = value;
     } else if (flag == "--db") {
       args.db = value;
+    } else if (flag == "--robot-margin") {
+      char* end = nullptr;
+      args.robot_margin = std::strtod(value.c_str(), &end);
+      if (*end != '\0' || !(args.robot_margin >= 0 && args.robot_margin <= 1))
+        return "--robot-margin: expected metres from 0 to 1, got '" + value + "'";
     } else if (flag == "--record-problems") {
       args.record_problems = value;
     } else if (flag == "--tokens") {
@@ -124,6 +132,7 @@ int main(int argc, char** argv) {
     options.dds_domain = args.domain;
     options.planner.rate_hz = args.rate_hz;
     options.record_problems_dir = args.record_problems;
+    options.planner.robot_margin = args.robot_margin;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

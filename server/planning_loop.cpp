@@ -316,7 +316,8 @@ FleetPlan PlanningLoop::replan_once() {
   const LoopSettings settings = this->settings();
 
   // The problem as it is now; with a commitment the request plans from the takeover instead.
-  const planner::Instance problem = planning_problem(base_, snapshot, settings.moving);
+  const planner::Instance problem =
+      planning_problem(base_, snapshot, settings.moving, settings.robot_margin);
   planner::ReplanRequest request;
   request.instance = problem;
   request.options.time_limit = settings.deadline();
@@ -329,8 +330,12 @@ FleetPlan PlanningLoop::replan_once() {
         committed->t0_ms +
         static_cast<TimeMs>(std::llround(static_cast<double>(committed->until - committed->from) *
                                          base_.step_duration * 1000.0));
-    for (std::size_t i = 0; i < request.instance.agents.size(); ++i)
-      request.instance.agents[i].start = committed->remainder[i].front();
+    for (std::size_t i = 0; i < request.instance.agents.size(); ++i) {
+      planner::AgentTask& agent = request.instance.agents[i];
+      agent.start = committed->remainder[i].front();
+      // A robot without a goal holds where it will be, not where it drifted to.
+      if (!snapshot.robots[i].goal_id) agent.goal = agent.start;
+    }
     advance_moving_obstacles(request.instance,
                              static_cast<double>(takeover - snapshot.taken_ms) / 1000.0);
     request.previous = committed->remainder;

@@ -27,6 +27,10 @@ struct LoopSettings {
   // 0: the period less a tenth (the loop must also dispatch within the period).
   std::chrono::milliseconds time_limit{0};
   MovingPrediction moving;  // how reported moving obstacles are predicted
+  // m added to the fleet's radius for planning: room for tracking error (planning_problem).
+  // Measured with 16 robots and 4 people over 120 s: 0.05 halved collisions (39 to 19) for 16 %
+  // fewer goals per minute; 0.1 left too little room in a 6 x 6 m arena.
+  double robot_margin = 0.05;
   std::chrono::milliseconds deadline() const;
 };
 

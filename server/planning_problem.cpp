@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <variant>
 
+#include "planner/obstacle_distance.hpp"
+
 namespace lf::server {
 
 namespace {
@@ -22,10 +24,37 @@ std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reporte
   return moving;
 }
 
+// The margin every goal allows: goals the API accepted (r from obstacles and 2r from each other)
+// stay valid, so a goal near a pole shrinks this replan's margin rather than failing.
+double usable_margin(const planner::Instance& instance, double margin) {
+  if (!(margin > 0) || instance.agents.empty()) return 0;
+  constexpr double kSlack = 1e-6;
+  const double r = instance.agent_radius;
+  const planner::ObstacleDistance distance(instance, r + margin + 0.01);
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const Vec3& goal = instance.agents[i].goal;
+    margin = std::min(margin, distance(goal, r + margin + 2 * kSlack) - r - kSlack);
+    for (std::size_t j = 0; j < i; ++j)
+      margin = std::min(margin, (goal - instance.agents[j].goal).norm() / 2 - r - kSlack);
+  }
+  return std::max(0.0, margin);
+}
+
+// Robots planned `margin` larger; the workspace grows by as much, so walls bind where they did.
+void add_robot_margin(planner::Instance& instance, double margin) {
+  if (!(margin > 0)) return;
+  instance.agent_radius += margin;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (instance.workspace.min[axis] == instance.workspace.max[axis]) continue;  // planar
+    instance.workspace.min[axis] -= margin;
+    instance.workspace.max[axis] += margin;
+  }
+}
+
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   const MovingPrediction& prediction) {
+                                   const MovingPrediction& prediction, double robot_margin) {
   planner::Instance instance = base;
   instance.agents.clear();
   for (const auto& robot : snapshot.robots)
@@ -52,6 +81,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
     }
     instance.moving_obstacles.push_back(std::move(*moving));
   }
+  add_robot_margin(instance, usable_margin(instance, robot_margin));
   return instance;
 }
 

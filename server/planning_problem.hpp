@@ -20,8 +20,11 @@ struct MovingPrediction {
 };
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
-// are ignored. Agents follow snapshot.robots in order.
+// are ignored. Agents follow snapshot.robots in order. `robot_margin` (m) is added to the robots'
+// radius, room for tracking error around obstacles and each other; the workspace grows by as much,
+// so walls bind where they did. Less is added when a goal would not fit (a goal closer than
+// r + margin to an obstacle, or two closer than 2 (r + margin)): goals are valid at radius r.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   const MovingPrediction& prediction);
+                                   const MovingPrediction& prediction, double robot_margin = 0);
 
 }  // namespace lf::server

@@ -13,6 +13,7 @@
 #include "server/planning_loop.hpp"
 #include "server/planning_problem.hpp"
 #include "tests/support/instances.hpp"
+#include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
 namespace {
@@ -247,10 +248,9 @@ TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
 // Post-mortems: the problem of a replan that did not end solved is written as an instance file
 // that reads back (lf-plan can run it); solved replans write nothing.
 TEST(PlanningLoop, RecordsTheProblemsOfReplansThatDoNotEndSolved) {
+  const ScratchDir scratch;
   LoopFixture f;
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("lf_record_problems_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const std::filesystem::path dir = scratch.file("problems");  // record_problems creates it
   f.loop.record_problems(dir, 1);
   const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
                        std::chrono::system_clock::now().time_since_epoch())
@@ -269,7 +269,6 @@ TEST(PlanningLoop, RecordsTheProblemsOfReplansThatDoNotEndSolved) {
   f.fleet.set_goals({{"a00", Vec3(9, 8, 1)}}, now);  // the limit of one file is reached
   f.loop.replan_once();
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
-  std::filesystem::remove_all(dir);
 }
 
 // Reported people are inflated by the margin, grow along the plan, and leave a still copy where
@@ -302,6 +301,30 @@ TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
   EXPECT_DOUBLE_EQ(std::get<planner::CylinderObstacle>(held.shape).radius, 0.30);
   ASSERT_EQ(problem.agents.size(), 1u);
   EXPECT_EQ(problem.agents[0].goal, Vec3(5, 5, 1));
+}
+
+// The robots are planned larger by the margin, the walls staying where they bind; a goal that
+// the API accepted but the margin would not fit shrinks this replan's margin instead of failing.
+TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
+  planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  base.obstacles.push_back(planner::CylinderObstacle{planner::Vec2(3, 3), 0.2, 0, 2});
+  server::PlanningSnapshot snapshot;
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
+  snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), {}});
+  const auto margin_of = [&](const server::PlanningSnapshot& s) {
+    const planner::Instance problem = server::planning_problem(base, s, {}, 0.05);
+    EXPECT_NEAR(problem.workspace.min.x() + problem.agent_radius, 0.2, 1e-12);  // walls unmoved
+    EXPECT_NEAR(problem.workspace.max.z() - problem.agent_radius, 1.8, 1e-12);
+    return problem.agent_radius - base.agent_radius;
+  };
+  EXPECT_NEAR(margin_of(snapshot), 0.05, 1e-9);
+  server::PlanningSnapshot close_goals = snapshot;
+  close_goals.robots[1].goal = Vec3(5, 4.55, 1);  // 2r + 0.05 from a00's goal
+  EXPECT_NEAR(margin_of(close_goals), 0.025, 1e-5);
+  server::PlanningSnapshot by_the_pole = snapshot;
+  by_the_pole.robots[1].goal = Vec3(3.42, 3, 1);  // r + 0.02 from the pole's surface
+  EXPECT_NEAR(margin_of(by_the_pole), 0.02, 1e-5);
+  EXPECT_DOUBLE_EQ(server::planning_problem(base, snapshot, {}, 0).agent_radius, 0.2);
 }
 
 TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
