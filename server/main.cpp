@@ -27,7 +27,7 @@ constexpr const char* kUsage =
     "  --robot-margin  metres added to the fleet's radius for planning: room for tracking\n"
     "             error (default 0.05; less when a goal would not fit)\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
-    "             DIR/problem-<plan id>.json (the first 10000), for post-mortems with lf-plan\n";
+    "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
 struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,

@@ -316,8 +316,7 @@ FleetPlan PlanningLoop::replan_once() {
   const LoopSettings settings = this->settings();
 
   // The problem as it is now; with a commitment the request plans from the takeover instead.
-  const planner::Instance problem =
-      planning_problem(base_, snapshot, settings.moving, settings.robot_margin);
+  planner::Instance problem = planning_problem(base_, snapshot, settings.moving);
   planner::ReplanRequest request;
   request.instance = problem;
   request.options.time_limit = settings.deadline();
@@ -342,6 +341,8 @@ FleetPlan PlanningLoop::replan_once() {
   } else {
     request.previous = previous_remainder(snapshot);
   }
+  // The margin the final goals allow (idle robots hold at the takeover), for the fallback too.
+  add_robot_margin(problem, add_usable_margin(request.instance, settings.robot_margin));
   {
     std::lock_guard lock(mutex_);
     request.options.seed = next_plan_id_;

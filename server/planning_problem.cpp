@@ -40,21 +40,10 @@ double usable_margin(const planner::Instance& instance, double margin) {
   return std::max(0.0, margin);
 }
 
-// Robots planned `margin` larger; the workspace grows by as much, so walls bind where they did.
-void add_robot_margin(planner::Instance& instance, double margin) {
-  if (!(margin > 0)) return;
-  instance.agent_radius += margin;
-  for (int axis = 0; axis < 3; ++axis) {
-    if (instance.workspace.min[axis] == instance.workspace.max[axis]) continue;  // planar
-    instance.workspace.min[axis] -= margin;
-    instance.workspace.max[axis] += margin;
-  }
-}
-
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   const MovingPrediction& prediction, double robot_margin) {
+                                   const MovingPrediction& prediction) {
   planner::Instance instance = base;
   instance.agents.clear();
   for (const auto& robot : snapshot.robots)
@@ -81,8 +70,23 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
     }
     instance.moving_obstacles.push_back(std::move(*moving));
   }
-  add_robot_margin(instance, usable_margin(instance, robot_margin));
   return instance;
+}
+
+double add_usable_margin(planner::Instance& instance, double margin) {
+  const double usable = usable_margin(instance, margin);
+  add_robot_margin(instance, usable);
+  return usable;
+}
+
+void add_robot_margin(planner::Instance& instance, double margin) {
+  if (!(margin > 0)) return;
+  instance.agent_radius += margin;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (instance.workspace.min[axis] == instance.workspace.max[axis]) continue;  // planar
+    instance.workspace.min[axis] -= margin;
+    instance.workspace.max[axis] += margin;
+  }
 }
 
 }  // namespace lf::server

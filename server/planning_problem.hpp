@@ -20,11 +20,16 @@ struct MovingPrediction {
 };
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
-// are ignored. Agents follow snapshot.robots in order. `robot_margin` (m) is added to the robots'
-// radius, room for tracking error around obstacles and each other; the workspace grows by as much,
-// so walls bind where they did. Less is added when a goal would not fit (a goal closer than
-// r + margin to an obstacle, or two closer than 2 (r + margin)): goals are valid at radius r.
+// are ignored. Agents follow snapshot.robots in order.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
-                                   const MovingPrediction& prediction, double robot_margin = 0);
+                                   const MovingPrediction& prediction);
+
+// Robots planned `margin` (m) larger: room for tracking error around obstacles and each other.
+// The workspace grows by as much, so walls bind where they did.
+void add_robot_margin(planner::Instance& instance, double margin);
+// As add_robot_margin with the margin the instance's goals allow (goals are valid at radius r:
+// one closer than r + margin to an obstacle, or two closer than 2 (r + margin), shrink it), once
+// the goals are final. Returns the margin added.
+double add_usable_margin(planner::Instance& instance, double margin);
 
 }  // namespace lf::server

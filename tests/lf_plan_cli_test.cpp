@@ -222,6 +222,32 @@ TEST_F(LfPlanCli, SolvesASmallInstanceToStdout) {
   expect_solution_of(read_instance_file(file), parse_solution(result.out));
 }
 
+// A problem as lf-server records it: a robot drifted to 0.3 m of another (2r = 0.4) and a
+// person walked up to 0.1 m of a robot's clearance. Plain planning refuses it; --replan repairs
+// the start, cuts the person for that robot and solves, as the server's loop does.
+TEST_F(LfPlanCli, ReplanPlansARecordedProblemAsTheServerDoes) {
+  json instance = base_instance();
+  instance["agents"][1]["start"] = {0.8, 0.5, 1.0};
+  instance["moving_obstacles"] = json::parse(R"([{"id": "person", "type": "cylinder",
+    "center": [2.0, 2.0], "radius": 0.25, "z": [0, 1.8], "velocity": [0.0, -0.5, 0.0]}])");
+  instance["agents"].push_back(
+      {{"id", "cf03"}, {"start", {2.0, 2.55, 1.0}}, {"goal", {2.0, 3.5, 1.0}}});
+  const fs::path file = write_instance(instance);
+  const CliRun plain = run_lf_plan({file.string()});
+  EXPECT_EQ(plain.exit_code, 2) << plain.err;
+  const CliRun replanned =
+      run_lf_plan({file.string(), "--replan", "--time-limit-ms", "2000", "--seed", "3"});
+  ASSERT_EQ(replanned.exit_code, 0) << replanned.err;
+  const Solution solution = parse_solution(replanned.out);
+  ASSERT_TRUE(solution.solved);
+  ASSERT_EQ(solution.paths.size(), 3u);
+  EXPECT_GE((solution.paths[0].front() - solution.paths[1].front()).norm(), 0.4 - 1e-9);
+  EXPECT_LE((solution.paths[1].back() - Vec3(0.5, 3.5, 1.0)).norm(), 0.1);
+  const CliRun flag_value = run_lf_plan({file.string(), "--replan=yes"});
+  EXPECT_EQ(flag_value.exit_code, 2);
+  EXPECT_NE(flag_value.err.find("--replan takes no value"), std::string::npos) << flag_value.err;
+}
+
 TEST_F(LfPlanCli, WritesFilesAndSummary) {
   const fs::path file = write_instance(base_instance());
   const fs::path out = dir() / "solution.json", svg = dir() / "plan.svg";

@@ -312,7 +312,9 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
   snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
   snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), {}});
   const auto margin_of = [&](const server::PlanningSnapshot& s) {
-    const planner::Instance problem = server::planning_problem(base, s, {}, 0.05);
+    planner::Instance problem = server::planning_problem(base, s, {});
+    const double added = server::add_usable_margin(problem, 0.05);
+    EXPECT_DOUBLE_EQ(problem.agent_radius - base.agent_radius, added);
     EXPECT_NEAR(problem.workspace.min.x() + problem.agent_radius, 0.2, 1e-12);  // walls unmoved
     EXPECT_NEAR(problem.workspace.max.z() - problem.agent_radius, 1.8, 1e-12);
     return problem.agent_radius - base.agent_radius;
@@ -324,7 +326,9 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
   server::PlanningSnapshot by_the_pole = snapshot;
   by_the_pole.robots[1].goal = Vec3(3.42, 3, 1);  // r + 0.02 from the pole's surface
   EXPECT_NEAR(margin_of(by_the_pole), 0.02, 1e-5);
-  EXPECT_DOUBLE_EQ(server::planning_problem(base, snapshot, {}, 0).agent_radius, 0.2);
+  planner::Instance unchanged = server::planning_problem(base, snapshot, {});
+  EXPECT_DOUBLE_EQ(server::add_usable_margin(unchanged, 0), 0);
+  EXPECT_DOUBLE_EQ(unchanged.agent_radius, 0.2);
 }
 
 TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {

@@ -16,6 +16,7 @@
 #include "planner/io/svg.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
+#include "planner/replan.hpp"
 #include "planner/validator/validator.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ enum ExitCode : int { kSolved = 0, kUnsolved = 1, kBadInput = 2, kInternalError 
 
 constexpr std::string_view kUsage =
     "usage: lf-plan INSTANCE.json [--time-limit-ms N] [--seed S] [-o SOLUTION.json] "
-    "[--svg FILE] [--summary] [--anytime]";
+    "[--svg FILE] [--summary] [--anytime] [--replan]";
 // About 31 years: large enough for any use, small enough that now + limit cannot overflow.
 constexpr std::uint64_t kMaxTimeLimitMs = 1'000'000'000'000;
 
@@ -36,7 +37,13 @@ struct CliOptions {
   std::optional<std::string> output_file;
   std::optional<std::string> svg_file;
   bool summary = false;
+  // As lf-server plans (a problem it recorded with --record-problems): replan() repairs starts,
+  // cuts moving obstacles that came too close, refines to the limit and keeps a prefix on timeout.
+  bool replan = false;
 };
+
+// lf-server's bound on start repair (server/planning_loop.cpp).
+constexpr double kServerMaxRepair = 0.75;
 
 class UsageError : public std::runtime_error {
  public:
@@ -109,6 +116,9 @@ CliOptions parse_arguments(int argc, char** argv) {
     } else if (flag == "--summary") {
       if (inline_value) throw UsageError("--summary takes no value");
       options.summary = true;
+    } else if (flag == "--replan") {
+      if (inline_value) throw UsageError("--replan takes no value");
+      options.replan = true;
     } else if (flag == "--anytime") {
       if (inline_value) throw UsageError("--anytime takes no value");
       options.planner.anytime = true;
@@ -189,7 +199,44 @@ struct Outcome {
   std::optional<PlanResult> result;  // set once plan() has run
 };
 
+// What replan() planned against: its repaired starts and the moving obstacles as it cut them.
+Instance as_replanned(const Instance& instance, const ReplanResult& replanned) {
+  Instance planned = instance;
+  planned.moving_obstacles = replanned.moving_obstacles;
+  for (std::size_t i = 0; i < planned.agents.size() && i < replanned.plan.paths.size(); ++i)
+    planned.agents[i].start = replanned.plan.paths[i].front();
+  return planned;
+}
+
+Outcome replan_instance(const Instance& instance, const CliOptions& options) {
+  ReplanRequest request;
+  request.instance = instance;
+  request.options = options.planner;
+  request.options.anytime = true;
+  request.options.partial_on_timeout = true;
+  request.max_repair = kServerMaxRepair;
+  const ReplanResult replanned = replan(request);
+  PlanResult result = replanned.plan;
+  if (result.status == PlanStatus::invalid)
+    return {kBadInput, result.message.empty() ? "the instance cannot be solved" : result.message,
+            std::move(result)};
+  if (result.status != PlanStatus::solved && result.status != PlanStatus::partial)
+    return {kUnsolved, result.message, std::move(result)};
+  const SolutionScope scope =
+      result.status == PlanStatus::solved ? SolutionScope::complete : SolutionScope::prefix;
+  if (const ValidationReport check =
+          validate_solution(as_replanned(instance, replanned), result.paths, scope);
+      !check.ok()) {
+    return {kInternalError,
+            "internal error: replan produced an invalid plan: " + first_violation(check),
+            std::nullopt};
+  }
+  if (result.status == PlanStatus::partial) return {kUnsolved, result.message, std::move(result)};
+  return {kSolved, "", std::move(result)};
+}
+
 Outcome plan_instance(const Instance& instance, const CliOptions& options) {
+  if (options.replan) return replan_instance(instance, options);
   if (const ValidationReport report = validate_instance(instance); !report.ok()) {
     return {kBadInput, first_violation(report), std::nullopt};
   }
