@@ -101,25 +101,6 @@ bool Pibt::first_in_order(const std::vector<Candidate>& candidates, Attempt&& at
   return false;
 }
 
-// Where a moving obstacle arrives latest first (ties keep their order): the next step then has
-// the most time to get out of the way, and an agent fleeing ahead of an obstacle keeps ahead.
-template <class Attempt>
-bool Pibt::first_to_survive(int agent, const std::vector<const Candidate*>& candidates,
-                            Attempt&& attempt) {
-  const int until = step_ + 1 + look_ahead_;
-  std::vector<std::pair<int, const Candidate*>> ranked;
-  ranked.reserve(candidates.size());
-  for (const Candidate* candidate : candidates)
-    ranked.emplace_back(moving_.steps_clear_resting(agent, candidate->position, step_ + 1, until),
-                        candidate);
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (const auto& [steps, candidate] : ranked) {
-    if (attempt(*candidate)) return true;
-  }
-  return false;
-}
-
 bool Pibt::plan_agent(int agent) {
   if (budget_ == 0) return false;  // bounds the backtracking in dense crowds
   --budget_;
@@ -148,7 +129,10 @@ bool Pibt::plan_agent(int agent) {
   if (escapes_ != nullptr && !moving_.rest_clear(agent, (*from_)[agent], step_, until) &&
       first_in_order((*escapes_)(agent), clear_first))
     return true;
-  return first_to_survive(agent, later, move);
+  for (const Candidate* candidate : later) {
+    if (move(*candidate)) return true;
+  }
+  return false;
 }
 
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,

@@ -46,10 +46,6 @@ class Pibt {
   // Calls attempt(candidate) best first (perturbed in Monte-Carlo generation) until one says yes.
   template <class Attempt>
   bool first_in_order(const std::vector<Candidate>& candidates, Attempt&& attempt);
-  // Candidates none of which stays clear of moving obstacles: tried by how long they do.
-  template <class Attempt>
-  bool first_to_survive(int agent, const std::vector<const Candidate*>& candidates,
-                        Attempt&& attempt);
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
