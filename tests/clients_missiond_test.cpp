@@ -122,6 +122,8 @@ TEST_F(MissiondTest, AsyncMissionReachesGoalsAndSurvivesAServerRestart) {
   server_ = start_server("lf-server-2.log");
   ASSERT_TRUE(server_->started());
   ASSERT_NO_FATAL_FAILURE(expect_listening());
+  // A robot that arrived while the server was down gets its next goal once missiond is back.
+  const double outage_s = seconds_since(started) - killed_at;
 
   ASSERT_EQ(missiond->wait_exit(25s), 0) << missiond->log() << logs();
   const std::string output = missiond->log();
@@ -151,7 +153,8 @@ TEST_F(MissiondTest, AsyncMissionReachesGoalsAndSurvivesAServerRestart) {
   for (const auto& goal : summary["goals"]) {
     EXPECT_GT(goal["distance_m"].get<double>(), 0) << goal.dump();
     EXPECT_GT(goal["duration_s"].get<double>(), 0) << goal.dump();
-    EXPECT_LT(goal["waited_s"].get<double>(), 1.5) << goal.dump();  // async: next goal at once
+    // Async: the next goal at once, but for the restart's outage.
+    EXPECT_LT(goal["waited_s"].get<double>(), 1.5 + outage_s) << goal.dump();
     last_reached = std::max(last_reached, goal["reached_s"].get<double>());
     robots.insert(goal["robot"].get<std::string>());
   }
