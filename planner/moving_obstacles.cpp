@@ -70,9 +70,9 @@ bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, d
 MovingObstacles::MovingObstacles(const Instance& instance)
     : agent_radius_(instance.agent_radius),
       step_duration_(instance.step_duration),
-      horizon_(std::max(0.0, instance.prediction_horizon)),
       horizon_steps_(instance.step_duration > 0
-                         ? static_cast<int>(std::ceil(horizon_ / instance.step_duration))
+                         ? static_cast<int>(std::ceil(std::max(0.0, instance.prediction_horizon) /
+                                                      instance.step_duration))
                          : 0) {
   for (const auto& moving : instance.moving_obstacles) {
     Predicted predicted{predicted_motion(moving), moving, {}, prediction_end(instance, moving)};

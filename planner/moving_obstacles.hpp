@@ -73,7 +73,6 @@ class MovingObstacles {
   std::vector<Predicted> obstacles_;
   double agent_radius_;
   double step_duration_;
-  double horizon_;
   int horizon_steps_;
 };
 

@@ -21,6 +21,7 @@
 
 #include "fleet_api/fleet_dds.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 extern char** environ;
@@ -38,23 +39,7 @@ constexpr auto kRunTimeout = 45s;  // a lock-step run takes about a second
 // Four robots at the corners of a 4 x 4 m square, each crossing to the opposite corner past a
 // pole in the middle; at z = 1 for multirotors, or on the plane z = 0 for ground robots.
 json crossing_instance(bool planar) {
-  const double z = planar ? 0.0 : 1.0;
-  json agents = json::array();
-  const double corners[4][2] = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 3.5}, {0.5, 3.5}};
-  for (int i = 0; i < 4; ++i) {
-    const auto& start = corners[i];
-    const auto& goal = corners[(i + 2) % 4];
-    agents.push_back({{"id", std::string(planar ? "rm0" : "cf0").append(std::to_string(i + 1))},
-                      {"start", {start[0], start[1], z}},
-                      {"goal", {goal[0], goal[1], z}}});
-  }
-  return {{"workspace", {{"min", {0, 0, 0}}, {"max", {4, 4, planar ? 0 : 2}}}},
-          {"obstacles",
-           {{{"type", "cylinder"}, {"center", {2.0, 2.0}}, {"radius", 0.2}, {"z", {0, 2}}}}},
-          {"agent_radius", 0.2},
-          {"target_radius", 0.1},
-          {"travel_distance", 0.2},
-          {"agents", agents}};
+  return square_fleet(2, planar);
 }
 
 class FleetOverDds : public ::testing::Test {

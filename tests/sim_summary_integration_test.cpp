@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
@@ -35,20 +36,7 @@ constexpr double kRadius = 0.2;  // m, agent radius
 
 // Four multirotors at the corners of a 4 x 4 m square, each crossing to the opposite corner.
 json crossing_instance() {
-  const double corners[4][2] = {{0.5, 0.5}, {3.5, 0.5}, {3.5, 3.5}, {0.5, 3.5}};
-  json agents = json::array();
-  for (int i = 0; i < 4; ++i) {
-    agents.push_back({{"id", std::string("cf0").append(std::to_string(i + 1))},
-                      {"start", {corners[i][0], corners[i][1], 1.0}},
-                      {"goal", {corners[(i + 2) % 4][0], corners[(i + 2) % 4][1], 1.0}}});
-  }
-  return {{"workspace", {{"min", {0, 0, 0}}, {"max", {4, 4, 2}}}},
-          {"obstacles",
-           {{{"type", "cylinder"}, {"center", {2.0, 2.0}}, {"radius", 0.2}, {"z", {0, 2}}}}},
-          {"agent_radius", kRadius},
-          {"target_radius", 0.1},
-          {"travel_distance", 0.2},
-          {"agents", agents}};
+  return square_fleet(2);
 }
 
 Eigen::Vector3d point_of(const json& value) {
