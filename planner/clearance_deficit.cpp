@@ -72,14 +72,25 @@ std::vector<Vec3> escape_steps(const Sweep& sweep, const Vec3& p, double d, bool
   return steps;
 }
 
+// When step 0 ends: at the step's length, or the prediction's if shorter (0: nothing predicted).
+double step_zero_end(const Instance& instance) {
+  return std::min(std::max(0.0, instance.step_duration),
+                  std::max(0.0, instance.prediction_horizon));
+}
+
+// The cut that lets a robot rest through step 0 `holding` metres inside an obstacle's clearance
+// as it will be at t1: the cut recovers during the step, so it starts that much larger.
+double holding_cut(double holding, double recovery_speed, double t1) {
+  return holding + recovery_speed * t1;
+}
+
 }  // namespace
 
 std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
     const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing) {
   std::vector<ShrunkObstacle> shrunk;
-  const double step_end =
-      std::min(std::max(0.0, instance.step_duration), std::max(0.0, instance.prediction_horizon));
+  const double step_end = step_zero_end(instance);
   if (step_end <= 0) return shrunk;  // nothing is predicted
   const double r = instance.agent_radius;
   for (MovingObstacle& moving : instance.moving_obstacles) {
@@ -113,13 +124,48 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
         shrunk.push_back({moving.id, agent.id, cut, false});
       } else {
         const double holding = reach - resting_room;
-        deficits.push_back({agent.id, holding + recovery_speed * t1});
+        deficits.push_back({agent.id, holding_cut(holding, recovery_speed, t1)});
         shrunk.push_back({moving.id, agent.id, holding, true});
       }
     }
     if (deficits.empty()) continue;
     moving.deficits = std::move(deficits);
     moving.deficit_recovery = recovery_speed;
+  }
+  return shrunk;
+}
+
+std::vector<ShrunkObstacle> let_agents_hold(Instance& instance, double recovery_speed,
+                                            const std::vector<int>& agents) {
+  std::vector<ShrunkObstacle> shrunk;
+  const double step_end = step_zero_end(instance);
+  if (step_end <= 0 || agents.empty()) return shrunk;
+  const double r = instance.agent_radius;
+  for (MovingObstacle& moving : instance.moving_obstacles) {
+    if (!(moving.horizon > 0)) continue;
+    const double t1 = std::min(step_end, moving.horizon);
+    const Sweep sweep = step_zero_sweep(moving, t1);
+    const double reach = moving.predicted_radius(sweep.radius, t1);
+    for (const int index : agents) {
+      const AgentTask& agent = instance.agents.at(static_cast<std::size_t>(index));
+      const double resting_room =
+          closest_approach(sweep, agent.start, agent.start, r) - r - kMargin;
+      if (reach <= resting_room) continue;
+      const double holding = reach - resting_room;
+      const double cut = holding_cut(holding, recovery_speed, t1);
+      const auto existing =
+          std::find_if(moving.deficits.begin(), moving.deficits.end(),
+                       [&](const MovingObstacle::Deficit& d) { return d.agent == agent.id; });
+      if (existing == moving.deficits.end()) {
+        moving.deficits.push_back({agent.id, cut});
+      } else if (existing->metres < cut) {
+        existing->metres = cut;
+      } else {
+        continue;
+      }
+      moving.deficit_recovery = recovery_speed;
+      shrunk.push_back({moving.id, agent.id, holding, true});
+    }
   }
   return shrunk;
 }

@@ -33,4 +33,13 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid,
     Backing backing = Backing::where_possible);
 
+// Lets each of `agents` (indices into instance.agents) hold still through step 0 against every
+// moving obstacle, keeping any larger cut already there. For robots that the search would find
+// trapped: each obstacle's own cut assumed a way back, but no step the search may take is clear
+// of all of them at once (the way back left the search's steps, or led into another obstacle).
+// Without this the search has no configuration beyond the starts, and the whole fleet no plan.
+// Returns the cuts made (may_rest true).
+std::vector<ShrunkObstacle> let_agents_hold(Instance& instance, double recovery_speed,
+                                            const std::vector<int>& agents);
+
 }  // namespace lf::planner

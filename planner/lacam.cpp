@@ -98,13 +98,9 @@ bool Lacam::has_trapped_agent(const HNode& node) {
   if (moving_.empty() || node.depth >= moving_.horizon_steps()) return false;
   const auto clear_step = [&](int agent) {
     const Vec3& from = node.config[agent];
-    const auto clear = [&](const Candidate& c) {
+    return successors_.any_step(agent, from, [&](const Candidate& c) {
       return moving_.move_clear(agent, from, c.position, node.depth);
-    };
-    const auto& own = candidates(agent, from);
-    if (std::any_of(own.begin(), own.end(), clear)) return true;
-    const auto& escapes = successors_.escapes(agent, from);
-    return std::any_of(escapes.begin(), escapes.end(), clear);
+    });
   };
   for (int i = 0; i < agents_; ++i) {
     if (!clear_step(i)) return true;

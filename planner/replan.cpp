@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/metrics.hpp"
+#include "planner/moving_obstacles.hpp"
 #include "planner/planning_context.hpp"
 #include "planner/space_time_search.hpp"
 #include "planner/trajectory_table.hpp"
@@ -147,6 +148,26 @@ ReplanResult replan(const ReplanRequest& request) {
     result.moving_obstacles = instance.moving_obstacles;
   };
   fit_moving_obstacles(Backing::where_possible);
+  // Once the starts are final and the agents prepared: robots the search would find trapped at
+  // its root (no step of theirs clear of every moving obstacle) hold still through step 0.
+  const auto release_trapped_agents = [&] {
+    if (instance.step_duration <= 0) return;
+    const MovingObstacles moving(instance);
+    if (moving.empty() || moving.horizon_steps() == 0) return;
+    std::vector<int> trapped;
+    for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
+      const Vec3& from = instance.agents[i].start;
+      if (!context.successors->any_step(i, from, [&](const Candidate& c) {
+            return moving.move_clear(i, from, c.position, 0);
+          }))
+        trapped.push_back(i);
+    }
+    const double top_speed = instance.travel_distance / instance.step_duration;
+    for (ShrunkObstacle& cut :
+         let_agents_hold(instance, request.deficit_recovery_fraction * top_speed, trapped))
+      result.shrunk_obstacles.push_back(std::move(cut));
+    result.moving_obstacles = instance.moving_obstacles;
+  };
   std::vector<Path> seed;
   if (usable_previous(request.previous, instance)) {
     const ReuseChoice choice = closest_step(request.previous, instance);
@@ -187,6 +208,7 @@ ReplanResult replan(const ReplanRequest& request) {
     return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
   }
   result.plan.preprocess_ms = milliseconds_since(start);
+  release_trapped_agents();
   if (result.reused) {
     result.replanned = agents_to_replan(seed, instance, context.field);
     // Single-agent searches one after another pay off for a few agents; for many, or when they
@@ -215,6 +237,7 @@ ReplanResult replan(const ReplanRequest& request) {
         return refuse(*problem,
                       Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
       }
+      release_trapped_agents();
     }
   }
   if (result.plan.status != PlanStatus::solved) {

@@ -2,6 +2,7 @@
 // run: LaCAM, PIBT and the refiners revisit the same positions many times.
 #pragma once
 
+#include <algorithm>
 #include <unordered_map>
 #include <vector>
 
@@ -22,6 +23,14 @@ class SuccessorCache {
   const std::vector<Candidate>& successors(int agent, const Vec3& p);
   // Last-resort ways out of p (MotionPrimitives::escapes), computed on first use.
   const std::vector<Candidate>& escapes(int agent, const Vec3& p);
+  // Some step out of p (a successor, staying included, or an escape) satisfies `ok`.
+  template <typename Predicate>
+  bool any_step(int agent, const Vec3& p, const Predicate& ok) {
+    const auto& own = successors(agent, p);
+    if (std::any_of(own.begin(), own.end(), ok)) return true;
+    const auto& ways_out = escapes(agent, p);
+    return std::any_of(ways_out.begin(), ways_out.end(), ok);
+  }
   // The agent's estimated remaining distance from p (infinite where the roadmap sees no way).
   double estimate(int agent, const Vec3& p);
   const Vec3& goal(int agent) const { return costs_to_go_[agent].goal(); }

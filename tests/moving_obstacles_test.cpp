@@ -209,6 +209,45 @@ TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeR
   EXPECT_FALSE(backs.position_clear(1, Vec3(3, 3.3, 1)));
 }
 
+TEST(ClearanceDeficit, ARobotSqueezedBetweenTwoWalkersHoldsAndTheFleetStillGetsAPlan) {
+  // Inside both walkers' clearances: backing away from either one alone is possible, so each
+  // cut alone assumes a way back, but every step leads into one or the other. The search would
+  // find the robot trapped at its root; it must hold still instead, and the bystander move on.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  instance.step_duration = 0.2;
+  instance.prediction_horizon = 3;
+  instance.agents.push_back({"squeezed", Vec3(3, 3, 1), Vec3(5, 5, 1)});
+  instance.agents.push_back({"bystander", Vec3(1, 1, 1), Vec3(1, 4, 1)});
+  MovingObstacle below = walker(Vec2(3, 2.6), Vec3(0, 0.5, 0));
+  MovingObstacle above = walker(Vec2(3, 3.4), Vec3(0, -0.5, 0));
+  below.id = "below";
+  above.id = "above";
+  instance.moving_obstacles = {below, above};
+
+  planner::ReplanRequest request;
+  request.instance = instance;
+  request.options.time_limit = std::chrono::milliseconds(200);
+  const auto replanned = planner::replan(request);
+  ASSERT_TRUE(replanned.plan.status == PlanStatus::solved ||
+              replanned.plan.status == PlanStatus::partial)
+      << planner::to_string(replanned.plan.status) << ": " << replanned.plan.message;
+  ASSERT_EQ(replanned.plan.paths.size(), 2u);
+  const auto& squeezed = replanned.plan.paths[0];
+  ASSERT_GE(squeezed.size(), 2u);
+  EXPECT_EQ(squeezed[1], instance.agents[0].start);  // holds through step 0
+  int holds = 0;
+  for (const auto& cut : replanned.shrunk_obstacles)
+    holds += cut.agent == "squeezed" && cut.may_rest;
+  EXPECT_EQ(holds, 2);
+  const auto& bystander = replanned.plan.paths[1];
+  EXPECT_GT((bystander.back() - bystander.front()).norm(), 0.15);  // the others go on
+  Instance planned = instance;
+  planned.moving_obstacles = replanned.moving_obstacles;
+  EXPECT_TRUE(
+      planner::validate_solution(planned, replanned.plan.paths, planner::SolutionScope::prefix)
+          .ok());
+}
+
 TEST(MovingObstacles, AChangingReachIsCheckedExactlyWithinTheStep) {
   // Against dense sampling: random motions, reaches that grow or shrink during the step.
   std::mt19937_64 rng(5);
