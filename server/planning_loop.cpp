@@ -249,10 +249,17 @@ std::optional<PlanningLoop::Commitment> PlanningLoop::commitment(const PlanningS
   for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
     if (plan_.robots[i] != snapshot.robots[i].id) return std::nullopt;
     const Path& path = plan_.paths[i];
-    if ((position_on(path, now_step) - snapshot.robots[i].position).norm() > kCommitTolerance)
-      return std::nullopt;
-    commitment.flown.push_back(steps_between(path, commitment.from, commitment.until));
-    commitment.remainder.push_back(suffix_from(path, commitment.until));
+    const Vec3& at = snapshot.robots[i].position;
+    if ((position_on(path, now_step) - at).norm() <= kCommitTolerance) {
+      commitment.flown.push_back(steps_between(path, commitment.from, commitment.until));
+      commitment.remainder.push_back(suffix_from(path, commitment.until));
+    } else {
+      // Off its plan: planned from where it is, held there until the takeover. The others keep
+      // theirs: restarting every robot's plan from its position now would move each reference
+      // back by the replan's latency, and one robot dodging a person would unsettle the fleet.
+      commitment.flown.push_back(Path(commitment.until - commitment.from + 1, at));
+      commitment.remainder.push_back({at});
+    }
   }
   return commitment;
 }

@@ -100,8 +100,8 @@ class PlanningLoop {
   std::vector<planner::Path> previous_remainder(const PlanningSnapshot& snapshot) const;
   // The robots fly the current plan while the next one is solved, so the next one starts where
   // they will be on it when it can take over: at the first of its waypoints due after the
-  // deadline (MPC with a committed prefix). None when the plan does not cover the snapshot's
-  // robots or a robot is off it by more than kCommitTolerance.
+  // deadline (MPC with a committed prefix). A robot off it by more than kCommitTolerance holds
+  // where it is instead. None when the plan does not cover the snapshot's robots.
   struct Commitment {
     TimeMs t0_ms = 0;                  // when the current plan's step `from` was due
     std::size_t from = 0;              // the step the robots are on now

@@ -207,6 +207,55 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
   EXPECT_LE((third.paths[0].front() - off.position).norm(), 0.05);
 }
 
+// One robot off its plan (dodging someone, say) does not restart the others' plans: they keep
+// their committed waypoints, and it is planned from where it is, held there until the takeover.
+TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs) {
+  LoopFixture f;
+  const auto now_ms = [] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  const auto start = now_ms();
+  for (const auto& [robot, at] : {std::pair{"a00", Vec3(1, 1, 1)}, {"a01", Vec3(1, 3, 1)}}) {
+    fleet::RobotState state = state_at(robot, at);
+    state.stamp = start * 1'000'000;
+    f.fleet.on_robot_state(state, start);
+  }
+  f.fleet.set_goals({{"a00", Vec3(5, 1, 1)}, {"a01", Vec3(5, 3, 1)}}, start);
+  const server::FleetPlan first = f.loop.replan_once();
+  ASSERT_EQ(first.origin, "solved") << first.message;
+
+  const auto later = now_ms();
+  const double step = static_cast<double>(later - first.t0_ms) / (first.dt * 1000.0);
+  const auto k = static_cast<std::size_t>(std::floor(step));
+  std::vector<Vec3> here;
+  for (const auto& path : first.paths) {
+    ASSERT_LT(k + 2, path.size());
+    here.push_back(path[k] + (step - static_cast<double>(k)) * (path[k + 1] - path[k]));
+  }
+  const Vec3 off = here[0] + Vec3(0, 0.5, 0);
+  for (const auto& [robot, at] : {std::pair{"a00", off}, {"a01", here[1]}}) {
+    fleet::RobotState state = state_at(robot, at);
+    state.stamp = later * 1'000'000;
+    f.fleet.on_robot_state(state, later);
+  }
+  const server::FleetPlan second = f.loop.replan_once();
+  ASSERT_EQ(second.origin, "solved") << second.message;
+  ASSERT_EQ(second.robots, (std::vector<std::string>{"a00", "a01"}));
+  EXPECT_EQ(second.t0_ms, first.t0_ms + static_cast<server::TimeMs>(k * 200));
+  const auto kept =
+      static_cast<std::size_t>(std::ceil(static_cast<double>(later + 90 - second.t0_ms) / 200.0));
+  ASSERT_GE(kept, 1u);
+  for (std::size_t j = 0; j <= kept; ++j) {
+    EXPECT_TRUE(second.paths[1][j].isApprox(first.paths[1][k + j])) << "a01 waypoint " << j;
+    if (j < kept) EXPECT_TRUE(second.paths[0][j].isApprox(off)) << "a00 waypoint " << j;
+  }
+  EXPECT_LE((second.paths[0][kept] - off).norm(), 0.05);
+  EXPECT_LE((second.paths[0].back() - Vec3(5, 1, 1)).norm(), f.base.target_radius);
+  EXPECT_LE((second.paths[1].back() - Vec3(5, 3, 1)).norm(), f.base.target_radius);
+}
+
 TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
   LoopFixture f;
   const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
