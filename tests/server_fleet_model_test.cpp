@@ -149,6 +149,13 @@ TEST(FleetModel, SnapshotsCarryStatesAndMovingReportsForwardToTheirTime) {
   EXPECT_TRUE(late.robots[0].position.isApprox(Vec3(1, 1, 1)));
 }
 
+// The loop's clock: plans are timed in wall-clock milliseconds.
+server::TimeMs wall_now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 struct LoopFixture {
   planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   FleetModel fleet{robots(3), {}};
@@ -163,12 +170,7 @@ struct LoopFixture {
 // waypoints until it can take over (after the solve's deadline), then goes on from there.
 TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
   LoopFixture f;
-  const auto now_ms = [] {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
-  };
-  const auto start = now_ms();
+  const auto start = wall_now_ms();
   fleet::RobotState a00 = state_at("a00", Vec3(1, 1, 1));
   a00.stamp = start * 1'000'000;
   f.fleet.on_robot_state(a00, start);
@@ -178,7 +180,7 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
   ASSERT_GE(first.paths[0].size(), 6u);
 
   // The robot is where the first plan has it now: the second keeps the first's grid and steps.
-  const auto later = now_ms();
+  const auto later = wall_now_ms();
   const double step = static_cast<double>(later - first.t0_ms) / (first.dt * 1000.0);
   const auto k = static_cast<std::size_t>(std::floor(step));
   ASSERT_LT(k + 2, first.paths[0].size());
@@ -200,8 +202,8 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
 
   // A robot far off its plan is planned from where it is, now.
   fleet::RobotState off = state_at("a00", here + Vec3(0, 0.5, 0));
-  off.stamp = now_ms() * 1'000'000;
-  f.fleet.on_robot_state(off, now_ms());
+  off.stamp = wall_now_ms() * 1'000'000;
+  f.fleet.on_robot_state(off, wall_now_ms());
   const server::FleetPlan third = f.loop.replan_once();
   ASSERT_EQ(third.origin, "solved") << third.message;
   EXPECT_LE((third.paths[0].front() - off.position).norm(), 0.05);
@@ -211,12 +213,7 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
 // their committed waypoints, and it is planned from where it is, held there until the takeover.
 TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs) {
   LoopFixture f;
-  const auto now_ms = [] {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::system_clock::now().time_since_epoch())
-        .count();
-  };
-  const auto start = now_ms();
+  const auto start = wall_now_ms();
   for (const auto& [robot, at] : {std::pair{"a00", Vec3(1, 1, 1)}, {"a01", Vec3(1, 3, 1)}}) {
     fleet::RobotState state = state_at(robot, at);
     state.stamp = start * 1'000'000;
@@ -226,7 +223,7 @@ TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs)
   const server::FleetPlan first = f.loop.replan_once();
   ASSERT_EQ(first.origin, "solved") << first.message;
 
-  const auto later = now_ms();
+  const auto later = wall_now_ms();
   const double step = static_cast<double>(later - first.t0_ms) / (first.dt * 1000.0);
   const auto k = static_cast<std::size_t>(std::floor(step));
   std::vector<Vec3> here;
@@ -258,9 +255,7 @@ TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs)
 
 TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
   LoopFixture f;
-  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
+  const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
   f.fleet.on_robot_state(state_at("a01", Vec3(1, 2, 1)), now);
   f.fleet.set_goals({{"a00", Vec3(5, 5, 1)}}, now);
@@ -278,9 +273,7 @@ TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
 
 TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
   LoopFixture f;
-  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
+  const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
   f.fleet.set_goals({{"a00", Vec3(9, 9, 1)}}, now);  // outside the workspace
   const server::FleetPlan plan = f.loop.replan_once();
@@ -301,9 +294,7 @@ TEST(PlanningLoop, RecordsTheProblemsOfReplansThatDoNotEndSolved) {
   LoopFixture f;
   const std::filesystem::path dir = scratch.file("problems");  // record_problems creates it
   f.loop.record_problems(dir, 1);
-  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
+  const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
   EXPECT_EQ(f.loop.replan_once().origin, "solved");
   EXPECT_TRUE(std::filesystem::is_empty(dir));
@@ -382,9 +373,7 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
 
 TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
   LoopFixture f;
-  const auto now = std::chrono::duration_cast<std::chrono::milliseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count();
+  const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
   f.loop.set_settings({.rate_hz = 4, .trigger = server::PlanTrigger::event});
   f.loop.start();
