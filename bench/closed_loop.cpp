@@ -119,9 +119,9 @@ class ClosedLoop {
         std::chrono::steady_clock::now() - started;
 
     CycleSample sample = sample_of(result, wall.count(), replan_request.options);
-    // Judged against the predictions the planner was given, less the shrinks it reported.
-    Instance planned = replan_request.instance;
-    planned.moving_obstacles = result.moving_obstacles;
+    // Judged against the predictions the planner was given, less the shrinks it reported, and
+    // the refuges it took instead of goals.
+    const Instance planned = planner::planned_instance(replan_request, result);
     if (result.plan.status == planner::PlanStatus::solved) {
       sample.dispatched =
           valid_plan(cycle, planned, result.plan.paths, planner::SolutionScope::complete);

@@ -25,12 +25,8 @@ std::string violations_of(const planner::ReplanRequest& request,
                           const planner::ReplanResult& result) {
   const bool partial = result.plan.status == planner::PlanStatus::partial;
   if (result.plan.status != planner::PlanStatus::solved && !partial) return {};
-  planner::Instance dispatched = request.instance;
-  dispatched.moving_obstacles = result.moving_obstacles;
-  for (std::size_t i = 0; i < dispatched.agents.size() && i < result.plan.paths.size(); ++i)
-    if (!result.plan.paths[i].empty()) dispatched.agents[i].start = result.plan.paths[i].front();
   return planner::validate_solution(
-             dispatched, result.plan.paths,
+             planner::planned_instance(request, result), result.plan.paths,
              partial ? planner::SolutionScope::prefix : planner::SolutionScope::complete)
       .summary();
 }

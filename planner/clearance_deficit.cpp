@@ -88,7 +88,8 @@ double holding_cut(double holding, double recovery_speed, double t1) {
 
 std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
-    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing) {
+    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing,
+    Dip dip) {
   std::vector<ShrunkObstacle> shrunk;
   const double step_end = step_zero_end(instance);
   if (step_end <= 0) return shrunk;  // nothing is predicted
@@ -110,8 +111,10 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
       const Vec3& p = agent.start;
       const double resting_room = closest_approach(sweep, p, p, r) - r - kMargin;
       if (reach <= resting_room) continue;  // clear even holding still
-      // Backing away: the cut makes today's distance the clearance at time 0.
-      const double cut = std::max(0.0, sweep.radius - (distance_now(sweep, p, r) - r - kMargin));
+      // Backing away: the cut makes today's distance (less the dip) the clearance at time 0.
+      const double inside = std::max(0.0, sweep.radius - (distance_now(sweep, p, r) - r - kMargin));
+      const double cut =
+          inside < dip.max_cut ? std::min(inside + std::max(0.0, dip.metres), dip.max_cut) : inside;
       const auto backs_away = [&](const Vec3& q) {
         return static_motion_valid(p, q) && clear_during(recovering, motion, r, cut, p, q, 0, t1);
       };

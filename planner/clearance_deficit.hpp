@@ -28,10 +28,18 @@ struct ShrunkObstacle {
 // others' robots leave no way out). Other robots see the whole radius. Writes the cuts into
 // `instance` (MovingObstacle::deficits, replacing those there) and returns them.
 enum class Backing { where_possible, never };
+// Backing straight away is the only way to win clearance at once from a person walking at a
+// robot, and it leads along their line into the next wall. A robot may instead give up `metres`
+// of its distance to step aside (recovering from then on as above), but no dip takes its cut
+// beyond `max_cut`: repeated every replan it is a ratchet, and this bounds it.
+struct Dip {
+  double metres = 0;
+  double max_cut = 0;
+};
 std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
     const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid,
-    Backing backing = Backing::where_possible);
+    Backing backing = Backing::where_possible, Dip dip = {});
 
 // Lets each of `agents` (indices into instance.agents) hold still through step 0 against every
 // moving obstacle, keeping any larger cut already there. For robots that the search would find

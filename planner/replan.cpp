@@ -113,6 +113,15 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
   return padded_to_common_length(std::move(seed));
 }
 
+void restore_goals(Instance& instance, std::vector<GoalRefuge>& refuges) {
+  for (const GoalRefuge& refuge : refuges) {
+    for (AgentTask& agent : instance.agents) {
+      if (agent.id == refuge.agent) agent.goal = refuge.goal;
+    }
+  }
+  refuges.clear();
+}
+
 }  // namespace
 
 ReplanResult replan(const ReplanRequest& request) {
@@ -143,7 +152,7 @@ ReplanResult replan(const ReplanRequest& request) {
           [&](const Vec3& p, const Vec3& q) {
             return context.field.position_valid(q) && context.field.motion_valid(p, q);
           },
-          backing);
+          backing, Dip{request.deficit_dip, request.deficit_dip_max_cut});
     }
     result.moving_obstacles = instance.moving_obstacles;
   };
@@ -204,8 +213,15 @@ ReplanResult replan(const ReplanRequest& request) {
             deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
     return replan(fresh);
   }
-  if (auto problem = context.prepare_agents(deadline)) {
-    return refuse(*problem, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
+  result.refuges = move_goals_out_of_the_way(instance, context.field);
+  auto unprepared = context.prepare_agents(deadline);
+  if (unprepared && !result.refuges.empty() && Clock::now() < deadline) {
+    // A refuge the roadmap does not reach: plan to the goals themselves.
+    restore_goals(instance, result.refuges);
+    unprepared = context.prepare_agents(deadline);
+  }
+  if (unprepared) {
+    return refuse(*unprepared, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
   }
   result.plan.preprocess_ms = milliseconds_since(start);
   release_trapped_agents();
@@ -252,6 +268,19 @@ ReplanResult replan(const ReplanRequest& request) {
   }
   result.plan.elapsed_ms = milliseconds_since(start);
   return result;
+}
+
+Instance planned_instance(const ReplanRequest& request, const ReplanResult& result) {
+  Instance planned = request.instance;
+  planned.moving_obstacles = result.moving_obstacles;
+  for (std::size_t i = 0; i < planned.agents.size() && i < result.plan.paths.size(); ++i)
+    if (!result.plan.paths[i].empty()) planned.agents[i].start = result.plan.paths[i].front();
+  for (const GoalRefuge& refuge : result.refuges) {
+    for (AgentTask& agent : planned.agents) {
+      if (agent.id == refuge.agent) agent.goal = refuge.refuge;
+    }
+  }
+  return planned;
 }
 
 }  // namespace lf::planner

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "planner/clearance_deficit.hpp"
+#include "planner/goal_refuge.hpp"
 #include "planner/planner.hpp"
 #include "planner/start_repair.hpp"
 
@@ -30,6 +31,11 @@ struct ReplanRequest {
   // A moving obstacle that came closer to a robot than its clearance is cut down to fit, and the
   // cut recovers at this fraction of the robots' top speed (d per step).
   double deficit_recovery_fraction = 0.2;
+  // A robot inside (or at) that clearance may give up this much more to step aside rather than
+  // flee along the obstacle's line (metres; clearance_deficit.hpp), unless its cut would then
+  // exceed deficit_dip_max_cut.
+  double deficit_dip = 0.05;
+  double deficit_dip_max_cut = 0.1;
 };
 
 struct ReplanResult {
@@ -43,7 +49,13 @@ struct ReplanResult {
   std::vector<ShrunkObstacle> shrunk_obstacles;
   // The moving obstacles the plan keeps clear of: the request's, with those shrinks applied.
   std::vector<MovingObstacle> moving_obstacles;
+  // Goals a moving obstacle will pass over: this plan ends at the refuge instead.
+  std::vector<GoalRefuge> refuges;
 };
+
+// The problem a replan's paths solve (what a validator must judge them against): the request's,
+// from the paths' first points (repaired or reused starts), with its shrinks and refuges.
+Instance planned_instance(const ReplanRequest& request, const ReplanResult& result);
 
 ReplanResult replan(const ReplanRequest& request);
 

@@ -248,6 +248,42 @@ TEST(ClearanceDeficit, ARobotSqueezedBetweenTwoWalkersHoldsAndTheFleetStillGetsA
           .ok());
 }
 
+TEST(ClearanceDeficit, ADipLetsARobotStepAsideFromAPersonWalkingAtItButNotTowardsThem) {
+  // The walker comes straight at the robot, 1 cm inside its clearance (0.25 + 0.2). Winning
+  // clearance at once allows only fleeing along the walker's line; a dip of 5 cm lets it step
+  // aside at 45 degrees, and still never towards the walker nor past the dip's bound.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  const Vec3 start(3, 3.44, 1);
+  instance.agents.push_back({"ahead", start, Vec3(5, 5, 1)});
+  instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, 0.8, 0)));
+  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const Vec3 aside = start + 0.2 * Vec3(1, 1, 0).normalized();
+  const Vec3 towards(3, 3.34, 1);
+
+  Instance strict = instance;
+  planner::fit_moving_obstacles_to_starts(strict, 0.2, anywhere);
+  const planner::MovingObstacles fleeing(strict);
+  EXPECT_FALSE(fleeing.move_clear(0, start, aside, 0));
+
+  Instance dipping = instance;
+  const auto cuts = planner::fit_moving_obstacles_to_starts(
+      dipping, 0.2, anywhere, planner::Backing::where_possible, planner::Dip{0.05, 0.1});
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_FALSE(cuts[0].may_rest);
+  EXPECT_NEAR(cuts[0].deficit, 0.01 + 0.05, 1e-3);
+  const planner::MovingObstacles stepping(dipping);
+  EXPECT_TRUE(stepping.move_clear(0, start, aside, 0));
+  EXPECT_FALSE(stepping.move_clear(0, start, towards, 0));
+
+  // Deeper than the bound allows a dip for: the cut is what the robot is inside by, as without.
+  Instance deep = instance;
+  deep.agents[0].start = Vec3(3, 3.32, 1);
+  const auto deep_cuts = planner::fit_moving_obstacles_to_starts(
+      deep, 0.2, anywhere, planner::Backing::where_possible, planner::Dip{0.05, 0.1});
+  ASSERT_EQ(deep_cuts.size(), 1u);
+  EXPECT_NEAR(deep_cuts[0].deficit, 0.45 - 0.32, 1e-3);
+}
+
 TEST(MovingObstacles, AChangingReachIsCheckedExactlyWithinTheStep) {
   // Against dense sampling: random motions, reaches that grow or shrink during the step.
   std::mt19937_64 rng(5);
@@ -336,7 +372,11 @@ TEST(MovingObstacles, RefinementAndReplanningKeepClear) {
   request.options.time_limit = std::chrono::milliseconds(200);
   const auto replanned = planner::replan(request);
   ASSERT_EQ(replanned.plan.status, PlanStatus::solved) << replanned.plan.message;
-  EXPECT_TRUE(planner::validate_solution(instance, replanned.plan.paths).ok());
+  // Clear of the whole walker (nobody was cut), ending at the goals or at refuges off its line.
+  const Instance planned = planner::planned_instance(request, replanned);
+  EXPECT_EQ(planned.moving_obstacles.size(), 1u);
+  EXPECT_TRUE(replanned.shrunk_obstacles.empty());
+  EXPECT_TRUE(planner::validate_solution(planned, replanned.plan.paths).ok());
 }
 
 TEST(MovingObstacles, FilesCarryThemAndRejectMovingBoxes) {

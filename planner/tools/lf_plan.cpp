@@ -199,15 +199,6 @@ struct Outcome {
   std::optional<PlanResult> result;  // set once plan() has run
 };
 
-// What replan() planned against: its repaired starts and the moving obstacles as it cut them.
-Instance as_replanned(const Instance& instance, const ReplanResult& replanned) {
-  Instance planned = instance;
-  planned.moving_obstacles = replanned.moving_obstacles;
-  for (std::size_t i = 0; i < planned.agents.size() && i < replanned.plan.paths.size(); ++i)
-    planned.agents[i].start = replanned.plan.paths[i].front();
-  return planned;
-}
-
 Outcome replan_instance(const Instance& instance, const CliOptions& options) {
   ReplanRequest request;
   request.instance = instance;
@@ -225,7 +216,7 @@ Outcome replan_instance(const Instance& instance, const CliOptions& options) {
   const SolutionScope scope =
       result.status == PlanStatus::solved ? SolutionScope::complete : SolutionScope::prefix;
   if (const ValidationReport check =
-          validate_solution(as_replanned(instance, replanned), result.paths, scope);
+          validate_solution(planned_instance(request, replanned), result.paths, scope);
       !check.ok()) {
     return {kInternalError,
             "internal error: replan produced an invalid plan: " + first_violation(check),

@@ -1,0 +1,30 @@
+// Goals a moving obstacle will pass over before the prediction ends: for this plan, the nearest
+// clear spot in sight of the goal instead. LF's feedback loop (section "Feedback Loop
+// Integration").
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/clearance_field.hpp"
+#include "planner/instance.hpp"
+
+namespace lf::planner {
+
+struct GoalRefuge {
+  std::string agent;
+  Vec3 goal;    // the robot's own goal
+  Vec3 refuge;  // where this plan takes it instead
+};
+
+// A plan may end only where resting stays clear of every moving obstacle until the horizon, so a
+// goal that a person will cross in four seconds leaves the search nothing to finish at: it runs
+// out of time and the robot waits on the person's line, or flees along it. Each such goal (not
+// clear from the earliest step its robot could reach it) is replaced in `instance` by the point
+// of rings around it (steps of d/2, out to 10 d) that is clear from the earliest step its robot
+// could reach that point, valid for the field, in sight of the goal and 2 r from every other
+// goal; the ring nearest the goal wins, then the point nearest the robot. A goal with no such
+// point is kept. Returns the replacements; later replans restore the goal once it is clear.
+std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field);
+
+}  // namespace lf::planner

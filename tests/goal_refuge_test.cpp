@@ -1,0 +1,103 @@
+// Goals a moving obstacle will pass over are replaced, for one plan, by a clear spot nearby.
+#include "planner/goal_refuge.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planner/clearance_field.hpp"
+#include "planner/moving_obstacles.hpp"
+#include "planner/replan.hpp"
+#include "planner/validator/validator.hpp"
+#include "tests/support/instances.hpp"
+
+namespace lf::test {
+namespace {
+
+using planner::MovingObstacle;
+
+// A person walking along y = 3 towards +x at 0.8 m/s, from x = 1.
+MovingObstacle walker_along_y3() {
+  MovingObstacle moving;
+  moving.id = "walker";
+  moving.shape = CylinderObstacle{Vec2(1, 3), 0.3, 0, 1.8};
+  moving.velocity = Vec3(0.8, 0, 0);
+  return moving;
+}
+
+Instance crossing_instance() {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  instance.agents.push_back({"waiting", Vec3(3, 3, 1), Vec3(3, 3, 1)});  // on the line, at goal
+  instance.agents.push_back({"aside", Vec3(3, 5, 1), Vec3(4, 5, 1)});    // far off the line
+  instance.moving_obstacles.push_back(walker_along_y3());
+  return instance;
+}
+
+double distance_to_line(const Vec3& p) {
+  return std::abs(p.y() - 3);
+}
+
+TEST(GoalRefuge, AGoalOnAPersonsLineMovesToTheNearestClearSpotAndOthersKeepTheirs) {
+  Instance instance = crossing_instance();
+  const planner::ClearanceField field(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  ASSERT_EQ(refuges.size(), 1u);
+  EXPECT_EQ(refuges[0].agent, "waiting");
+  EXPECT_EQ(refuges[0].goal, Vec3(3, 3, 1));
+  const Vec3& refuge = refuges[0].refuge;
+  EXPECT_EQ(instance.agents[0].goal, refuge);
+  EXPECT_EQ(instance.agents[1].goal, Vec3(4, 5, 1));
+  // Off the line by the walker's reach (0.3 + 0.2), but not much further: the nearest ring.
+  EXPECT_GE(distance_to_line(refuge), 0.5);
+  EXPECT_LE((refuge - Vec3(3, 3, 1)).norm(), 0.5 + 0.1 + 1e-9);
+  EXPECT_NEAR(refuge.z(), 1, 1e-12);
+  const planner::MovingObstacles moving(instance);
+  EXPECT_TRUE(moving.rest_clear(0, refuge, 0));
+  EXPECT_FALSE(moving.rest_clear(0, Vec3(3, 3, 1), 0));
+}
+
+TEST(GoalRefuge, AGoalThePersonHasPassedBeforeTheRobotCanArriveIsKept) {
+  // The walker is past x = 2 within 2 s; the robot 5 m away cannot be there before 5 s.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(8, 6, 2));
+  instance.agents.push_back({"far", Vec3(7, 0.5, 1), Vec3(2, 3, 1)});
+  MovingObstacle moving = walker_along_y3();
+  moving.shape = CylinderObstacle{Vec2(0.5, 3), 0.3, 0, 1.8};
+  instance.moving_obstacles.push_back(moving);
+  const planner::ClearanceField field(instance);
+  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field).empty());
+  EXPECT_EQ(instance.agents[0].goal, Vec3(2, 3, 1));
+}
+
+TEST(GoalRefuge, ARefugeKeepsTwoRadiiFromEveryOtherGoal) {
+  Instance instance = crossing_instance();
+  // Another robot's goal where the nearest refuge on the robot's side would be.
+  instance.agents.push_back({"neighbour", Vec3(1, 5.5, 1), Vec3(3, 3.6, 1)});
+  instance.agents[0].start = Vec3(3, 3.05, 1);
+  const planner::ClearanceField field(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  ASSERT_FALSE(refuges.empty());
+  for (const auto& refuge : refuges) {
+    for (const auto& agent : instance.agents) {
+      if (agent.id != refuge.agent) EXPECT_GE((agent.goal - refuge.refuge).norm(), 0.4);
+    }
+  }
+}
+
+TEST(GoalRefuge, ReplanEndsAtTheRefugeClearOfThePersonAndSaysSo) {
+  planner::ReplanRequest request;
+  request.instance = crossing_instance();
+  request.options.time_limit = std::chrono::milliseconds(300);
+  const auto replanned = planner::replan(request);
+  ASSERT_EQ(replanned.plan.status, planner::PlanStatus::solved) << replanned.plan.message;
+  ASSERT_EQ(replanned.refuges.size(), 1u);
+  const Vec3 refuge = replanned.refuges[0].refuge;
+  const auto& path = replanned.plan.paths[0];
+  EXPECT_LE((path.back() - refuge).norm(), request.instance.target_radius);
+  // Against the whole walker and the refuge as goal the plan is valid; against the robot's own
+  // goal it is not complete, which is what a caller must know.
+  const Instance planned = planner::planned_instance(request, replanned);
+  EXPECT_EQ(planned.agents[0].goal, refuge);
+  EXPECT_TRUE(planner::validate_solution(planned, replanned.plan.paths).ok());
+  EXPECT_FALSE(planner::validate_solution(request.instance, replanned.plan.paths).ok());
+}
+
+}  // namespace
+}  // namespace lf::test
