@@ -70,11 +70,13 @@ class RefugeSearch {
 
 }  // namespace
 
-std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field) {
+std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field,
+                                                  std::chrono::steady_clock::time_point deadline) {
   std::vector<GoalRefuge> moved;
   const RefugeSearch search(instance, field);  // reads instance's goals as they are replaced
   if (search.empty()) return moved;
   for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
+    if (std::chrono::steady_clock::now() >= deadline) break;
     AgentTask& agent = instance.agents[i];
     if (search.clear_to_rest(i, agent.goal)) continue;
     const std::optional<Vec3> refuge = search.refuge(i);

@@ -3,6 +3,7 @@
 // Integration").
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,10 @@ struct GoalRefuge {
 // of rings around it (steps of d/2, out to 10 d) that is clear from the earliest step its robot
 // could reach that point, valid for the field, in sight of the goal and 2 r from every other
 // goal; the ring nearest the goal wins, then the point nearest the robot. A goal with no such
-// point is kept. Returns the replacements; later replans restore the goal once it is clear.
-std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field);
+// point is kept, and so is every goal not yet looked at when `deadline` passes. Returns the
+// replacements; later replans restore the goal once it is clear.
+std::vector<GoalRefuge> move_goals_out_of_the_way(
+    Instance& instance, const ClearanceField& field,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 }  // namespace lf::planner

@@ -213,7 +213,7 @@ ReplanResult replan(const ReplanRequest& request) {
             deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
     return replan(fresh);
   }
-  result.refuges = move_goals_out_of_the_way(instance, context.field);
+  result.refuges = move_goals_out_of_the_way(instance, context.field, deadline);
   auto unprepared = context.prepare_agents(deadline);
   if (unprepared && !result.refuges.empty() && Clock::now() < deadline) {
     // A refuge the roadmap does not reach: plan to the goals themselves.

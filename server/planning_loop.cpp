@@ -375,6 +375,7 @@ FleetPlan PlanningLoop::replan_once() {
     plan.status = status;
     plan.message = result.plan.message;
     for (const auto& robot : snapshot.robots) plan.robots.push_back(robot.id);
+    for (const auto& refuge : result.refuges) plan.refuges.push_back(refuge.agent);
   } else {
     if (status == PlanStatus::invalid) {
       if (auto robot = robot_with_bad_goal(result.plan.message))
@@ -435,6 +436,7 @@ void PlanningLoop::record(const FleetPlan& plan, double elapsed_ms) {
   stats_.last_solve_ms = plan.solve_ms;
   stats_.last_status = plan.origin;
   stats_.last_message = plan.message;
+  stats_.last_refuges = plan.refuges;
   const TimeMs now = now_ms();
   recent_starts_.push_back(now);
   std::erase_if(recent_starts_, [&](TimeMs t) { return now - t > 2000; });

@@ -48,6 +48,9 @@ struct FleetPlan {
   int sum_of_costs = 0;
   bool reused = false;
   std::string message;  // the planner's, on failure
+  // Robots this plan takes to a refuge near their goal instead: a person will cross the goal
+  // within the prediction (planner goal_refuge.hpp). They go on once it is clear.
+  std::vector<std::string> refuges;
 };
 
 struct LoopStatistics {
@@ -57,6 +60,7 @@ struct LoopStatistics {
   double achieved_rate_hz = 0;  // over the last ~2 s
   std::string last_status;
   std::string last_message;
+  std::vector<std::string> last_refuges;  // FleetPlan::refuges of the last plan
 };
 
 class PlanningLoop {

@@ -80,7 +80,8 @@ ordered_json planner_json(FleetServer& server) {
             {"last_solve_ms", stats.last_solve_ms},
             {"achieved_rate_hz", stats.achieved_rate_hz},
             {"last_status", stats.last_status},
-            {"last_message", stats.last_message}}}};
+            {"last_message", stats.last_message},
+            {"refuges", stats.last_refuges}}}};
 }
 
 class Handler {

@@ -54,6 +54,14 @@ TEST(GoalRefuge, AGoalOnAPersonsLineMovesToTheNearestClearSpotAndOthersKeepTheir
   EXPECT_FALSE(moving.rest_clear(0, Vec3(3, 3, 1), 0));
 }
 
+TEST(GoalRefuge, APassedDeadlineKeepsEveryGoal) {
+  Instance instance = crossing_instance();
+  const planner::ClearanceField field(instance);
+  const auto passed = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
+  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field, passed).empty());
+  EXPECT_EQ(instance.agents[0].goal, Vec3(3, 3, 1));
+}
+
 TEST(GoalRefuge, AGoalThePersonHasPassedBeforeTheRobotCanArriveIsKept) {
   // The walker is past x = 2 within 2 s; the robot 5 m away cannot be there before 5 s.
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(8, 6, 2));

@@ -271,6 +271,26 @@ TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
   EXPECT_GT(f.loop.current_plan().plan_id, 0u);
 }
 
+TEST(PlanningLoop, ARobotWhoseGoalAPersonWillCrossWaitsClearOfThemAndTheStatusSaysSo) {
+  LoopFixture f;
+  const auto now = wall_now_ms();
+  f.fleet.on_robot_state(state_at("a00", Vec3(3, 3, 1)), now);
+  f.fleet.on_robot_state(state_at("a01", Vec3(1, 5, 1)), now);
+  f.fleet.set_goals({{"a00", Vec3(3, 3, 1)}, {"a01", Vec3(2, 5, 1)}}, now);
+  server::ReportedObstacle person;  // along y = 3 towards a00, 2 m away
+  person.id = "person";
+  person.shape = planner::CylinderObstacle{planner::Vec2(1, 3), 0.25, 0, 1.8};
+  person.velocity = Vec3(0.8, 0, 0);
+  f.fleet.upsert_obstacles({person}, now);
+  const server::FleetPlan plan = f.loop.replan_once();
+  ASSERT_EQ(plan.origin, "solved") << plan.message;
+  EXPECT_EQ(plan.refuges, (std::vector<std::string>{"a00"}));
+  // It ends off the person's line by their radius, margin and its own (0.25 + 0.05 + 0.25).
+  EXPECT_GE(std::abs(plan.paths[0].back().y() - 3), 0.55 - f.base.target_radius);
+  EXPECT_LE((plan.paths[1].back() - Vec3(2, 5, 1)).norm(), f.base.target_radius);
+  EXPECT_EQ(f.loop.statistics().last_refuges, plan.refuges);
+}
+
 TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
   LoopFixture f;
   const auto now = wall_now_ms();

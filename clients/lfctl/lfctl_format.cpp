@@ -49,12 +49,21 @@ std::string goal_cell(const json& goal) {
          cell(field(goal, "position")) + " " + cell(field(goal, "state"));
 }
 
+// Robots the last plan keeps off their goals because a person will cross them.
+std::string waiting_line(const json& refuges) {
+  if (!refuges.is_array() || refuges.empty()) return "";
+  std::string robots;
+  for (const json& robot : refuges) robots.append(robots.empty() ? "" : ", ").append(cell(robot));
+  return "\nwaiting off their goals for a person to pass: " + robots;
+}
+
 std::string planner_line(const json& planner) {
   const json& stats = field(planner, "statistics");
   return std::string("planner: ").append(cell(field(planner, "state"))) + ", rate " +
          with_unit(field(planner, "rate_hz"), " Hz") + " (achieved " +
          with_unit(field(stats, "achieved_rate_hz"), " Hz") + "), replans " +
-         cell(field(stats, "replans")) + ", last " + cell(field(stats, "last_status")) + "\n";
+         cell(field(stats, "replans")) + ", last " + cell(field(stats, "last_status")) +
+         waiting_line(field(stats, "refuges")) + "\n";
 }
 
 std::string format_status(const json& state) {
