@@ -45,6 +45,7 @@ double usable_margin(const planner::Instance& instance, double margin) {
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
                                    const MovingPrediction& prediction) {
   planner::Instance instance = base;
+  if (prediction.horizon_s > 0) instance.prediction_horizon = prediction.horizon_s;
   instance.agents.clear();
   for (const auto& robot : snapshot.robots)
     instance.agents.push_back({robot.id, robot.position, robot.goal});

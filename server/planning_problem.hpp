@@ -17,6 +17,11 @@ struct MovingPrediction {
   // s: a still copy of each one stays where it is now for this long, in case it stops or turns
   // back (people do; a constant-velocity guess would let robots close in behind them). 0: none.
   double hold_seconds = 1.0;
+  // s: how far ahead they are predicted (the planner's prediction_horizon, which this replaces).
+  // A plan ends only where resting stays clear that long, so a robot leaves its goal as soon as a
+  // crossing is predicted. Over 120 s with 16 robots and 4 people (seeds 1-3), 3 s against 5 s:
+  // 54 against 56 collisions, 136 against 123 goals per minute. 0: the instance's own.
+  double horizon_s = 3.0;
 };
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents

@@ -346,7 +346,9 @@ TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
   parked.velocity = Vec3::Zero();
   snapshot.obstacles = {person, parked};
   const planner::Instance problem = server::planning_problem(
-      base, snapshot, {.radius_growth = 0.1, .margin = 0.05, .hold_seconds = 0.7});
+      base, snapshot,
+      {.radius_growth = 0.1, .margin = 0.05, .hold_seconds = 0.7, .horizon_s = 2.5});
+  EXPECT_DOUBLE_EQ(problem.prediction_horizon, 2.5);  // the server's, not the fleet file's
   ASSERT_EQ(problem.moving_obstacles.size(), 2u);
   ASSERT_EQ(problem.obstacles.size(), 1u);  // parked: a still obstacle
   const auto& held = problem.moving_obstacles[0];
