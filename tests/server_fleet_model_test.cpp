@@ -156,14 +156,23 @@ server::TimeMs wall_now_ms() {
       .count();
 }
 
+// Loop settings with everything else at its default (designated initializers would leave the
+// nested prediction settings to -Wmissing-field-initializers).
+server::LoopSettings settings_at(double rate_hz,
+                                 server::PlanTrigger trigger = server::PlanTrigger::periodic) {
+  server::LoopSettings settings;
+  settings.rate_hz = rate_hz;
+  settings.trigger = trigger;
+  return settings;
+}
+
 struct LoopFixture {
   planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   FleetModel fleet{robots(3), {}};
   std::vector<server::FleetPlan> sent;
-  server::PlanningLoop loop{base,
-                            fleet,
+  server::PlanningLoop loop{base, fleet,
                             [this](const server::FleetPlan& plan) { sent.push_back(plan); },
-                            {.rate_hz = 10}};
+                            settings_at(10)};
 };
 
 // The robots fly the current plan while the next is solved: the next one keeps the current one's
@@ -246,7 +255,9 @@ TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs)
   ASSERT_GE(kept, 1u);
   for (std::size_t j = 0; j <= kept; ++j) {
     EXPECT_TRUE(second.paths[1][j].isApprox(first.paths[1][k + j])) << "a01 waypoint " << j;
-    if (j < kept) EXPECT_TRUE(second.paths[0][j].isApprox(off)) << "a00 waypoint " << j;
+    if (j < kept) {
+      EXPECT_TRUE(second.paths[0][j].isApprox(off)) << "a00 waypoint " << j;
+    }
   }
   EXPECT_LE((second.paths[0][kept] - off).norm(), 0.05);
   EXPECT_LE((second.paths[0].back() - Vec3(5, 1, 1)).norm(), f.base.target_radius);
@@ -397,7 +408,7 @@ TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
   LoopFixture f;
   const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), now);
-  f.loop.set_settings({.rate_hz = 4, .trigger = server::PlanTrigger::event});
+  f.loop.set_settings(settings_at(4, server::PlanTrigger::event));
   f.loop.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the first replan
   const auto before = f.loop.statistics().replans;
