@@ -84,7 +84,9 @@ TEST(GoalRefuge, ARefugeKeepsTwoRadiiFromEveryOtherGoal) {
   ASSERT_FALSE(refuges.empty());
   for (const auto& refuge : refuges) {
     for (const auto& agent : instance.agents) {
-      if (agent.id != refuge.agent) EXPECT_GE((agent.goal - refuge.refuge).norm(), 0.4);
+      if (agent.id != refuge.agent) {
+        EXPECT_GE((agent.goal - refuge.refuge).norm(), 0.4);
+      }
     }
   }
 }
