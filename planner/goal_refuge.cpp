@@ -87,4 +87,13 @@ std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const Clea
   return moved;
 }
 
+void set_goals(Instance& instance, const std::vector<GoalRefuge>& refuges,
+               Vec3 GoalRefuge::*target) {
+  for (const GoalRefuge& refuge : refuges) {
+    for (AgentTask& agent : instance.agents) {
+      if (agent.id == refuge.agent) agent.goal = refuge.*target;
+    }
+  }
+}
+
 }  // namespace lf::planner

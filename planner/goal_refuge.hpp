@@ -31,4 +31,9 @@ std::vector<GoalRefuge> move_goals_out_of_the_way(
     Instance& instance, const ClearanceField& field,
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
+// Sets the goal of each agent in `refuges` to its refuge (`&GoalRefuge::refuge`) or back to its
+// own goal (`&GoalRefuge::goal`).
+void set_goals(Instance& instance, const std::vector<GoalRefuge>& refuges,
+               Vec3 GoalRefuge::*target);
+
 }  // namespace lf::planner

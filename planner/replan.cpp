@@ -113,15 +113,6 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
   return padded_to_common_length(std::move(seed));
 }
 
-void restore_goals(Instance& instance, std::vector<GoalRefuge>& refuges) {
-  for (const GoalRefuge& refuge : refuges) {
-    for (AgentTask& agent : instance.agents) {
-      if (agent.id == refuge.agent) agent.goal = refuge.goal;
-    }
-  }
-  refuges.clear();
-}
-
 }  // namespace
 
 ReplanResult replan(const ReplanRequest& request) {
@@ -217,7 +208,8 @@ ReplanResult replan(const ReplanRequest& request) {
   auto unprepared = context.prepare_agents(deadline);
   if (unprepared && !result.refuges.empty() && Clock::now() < deadline) {
     // A refuge the roadmap does not reach: plan to the goals themselves.
-    restore_goals(instance, result.refuges);
+    set_goals(instance, result.refuges, &GoalRefuge::goal);
+    result.refuges.clear();
     unprepared = context.prepare_agents(deadline);
   }
   if (unprepared) {
@@ -275,11 +267,7 @@ Instance planned_instance(const ReplanRequest& request, const ReplanResult& resu
   planned.moving_obstacles = result.moving_obstacles;
   for (std::size_t i = 0; i < planned.agents.size() && i < result.plan.paths.size(); ++i)
     if (!result.plan.paths[i].empty()) planned.agents[i].start = result.plan.paths[i].front();
-  for (const GoalRefuge& refuge : result.refuges) {
-    for (AgentTask& agent : planned.agents) {
-      if (agent.id == refuge.agent) agent.goal = refuge.refuge;
-    }
-  }
+  set_goals(planned, result.refuges, &GoalRefuge::refuge);
   return planned;
 }
 
