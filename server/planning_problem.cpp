@@ -1,6 +1,7 @@
 #include "server/planning_problem.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <variant>
 
 #include "planner/obstacle_distance.hpp"
@@ -40,6 +41,33 @@ double usable_margin(const planner::Instance& instance, double margin) {
   return std::max(0.0, margin);
 }
 
+// Seconds until `moving`, at its velocity, touches a side of `workspace` (x and y; z too for a
+// sphere in a workspace that is not planar); infinity when it is still or moves along them.
+double seconds_to_a_side(const planner::MovingObstacle& moving,
+                         const planner::Workspace& workspace) {
+  Vec3 centre;
+  double radius = 0;
+  int axes = 2;
+  if (const auto* sphere = std::get_if<planner::SphereObstacle>(&moving.shape)) {
+    centre = sphere->center;
+    radius = sphere->radius;
+    if (!workspace.planar()) axes = 3;
+  } else {
+    const auto& cylinder = std::get<planner::CylinderObstacle>(moving.shape);
+    centre << cylinder.center, 0;
+    radius = cylinder.radius;
+  }
+  double seconds = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < axes; ++axis) {
+    const double speed = moving.velocity[axis];
+    if (speed > 0)
+      seconds = std::min(seconds, (workspace.max[axis] - radius - centre[axis]) / speed);
+    if (speed < 0)
+      seconds = std::min(seconds, (workspace.min[axis] + radius - centre[axis]) / speed);
+  }
+  return std::max(0.0, seconds);
+}
+
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
@@ -68,6 +96,14 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       held.velocity = Vec3::Zero();
       held.horizon = prediction.hold_seconds;
       instance.moving_obstacles.push_back(std::move(held));
+    }
+    if (prediction.turn_back_seconds > 0 && moving->velocity.squaredNorm() > 0 &&
+        seconds_to_a_side(*moving, instance.workspace) < instance.prediction_horizon) {
+      planner::MovingObstacle turning = *moving;
+      turning.id += " (turning back)";
+      turning.velocity = -moving->velocity;
+      turning.horizon = prediction.turn_back_seconds;
+      instance.moving_obstacles.push_back(std::move(turning));
     }
     instance.moving_obstacles.push_back(std::move(*moving));
   }

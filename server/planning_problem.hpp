@@ -17,6 +17,12 @@ struct MovingPrediction {
   // s: a still copy of each one stays where it is now for this long, in case it stops or turns
   // back (people do; a constant-velocity guess would let robots close in behind them). 0: none.
   double hold_seconds = 1.0;
+  // s: a person whose line meets a side of the workspace within the horizon must turn, and the
+  // turn that meets whoever follows them is straight back. A copy walking back from where they are
+  // now lasts this long, so robots keep the room to get away when they do. Over 120 s with 16
+  // robots and 4 people (seeds 1-3): none 54 collisions and 136 goals per minute, 0.4 s 37 and
+  // 136, 0.6 s 33 and 132, 1 s 38 and 113. 0: none.
+  double turn_back_seconds = 0.6;
   // s: how far ahead they are predicted (the planner's prediction_horizon, which this replaces).
   // A plan ends only where resting stays clear that long, so a robot leaves its goal as soon as a
   // crossing is predicted. Over 120 s with 16 robots and 4 people (seeds 1-3), 3 s against 5 s:

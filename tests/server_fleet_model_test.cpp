@@ -376,6 +376,64 @@ TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
   EXPECT_EQ(problem.agents[0].goal, Vec3(5, 5, 1));
 }
 
+// A person who would reach a side of the workspace within the horizon must turn: a copy walks
+// straight back from where they are for turn_back_seconds. One walking along a side, or who is
+// further from the side they face than the horizon reaches, gets none; a vehicle (a sphere)
+// heading for the ceiling does.
+TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
+  const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  server::PlanningSnapshot snapshot;
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
+  const auto person = [](const std::string& id, planner::Vec2 centre, Vec3 velocity) {
+    server::ReportedObstacle reported;
+    reported.id = id;
+    reported.shape = planner::CylinderObstacle{centre, 0.25, 0, 1.8};
+    reported.velocity = velocity;
+    return reported;
+  };
+  server::ReportedObstacle drone;
+  drone.id = "drone";
+  drone.shape = planner::SphereObstacle{Vec3(3, 3, 1.2), 0.2};
+  drone.velocity = Vec3(0, 0, 0.5);  // 0.55 m below the ceiling at its radius + margin: 1.1 s
+  snapshot.obstacles = {
+      person("to_wall", planner::Vec2(4.5, 3), Vec3(0.8, 0, 0)),           // 1.2 m to go: 1.5 s
+      person("far", planner::Vec2(2.0, 3), Vec3(0.8, 0, 0)),               // 3.7 m to go: 4.6 s
+      person("along", planner::Vec2(5.5, 3), Vec3(0, 0.8, 0)),             // 2.7 m to go: 3.4 s
+      person("to_floor_side", planner::Vec2(3, 0.6), Vec3(0.3, -0.4, 0)),  // 0.75 s
+      drone};
+  const planner::Instance problem = server::planning_problem(base, snapshot,
+                                                             {.radius_growth = 0.1,
+                                                              .margin = 0.05,
+                                                              .hold_seconds = 0.7,
+                                                              .turn_back_seconds = 1.2,
+                                                              .horizon_s = 2.5});
+  const auto find = [&](const std::string& id) -> const planner::MovingObstacle* {
+    for (const auto& moving : problem.moving_obstacles)
+      if (moving.id == id) return &moving;
+    return nullptr;
+  };
+  const auto* to_wall = find("to_wall (turning back)");
+  ASSERT_NE(to_wall, nullptr);
+  EXPECT_EQ(to_wall->velocity, Vec3(-0.8, 0, 0));
+  EXPECT_DOUBLE_EQ(to_wall->horizon, 1.2);
+  EXPECT_DOUBLE_EQ(to_wall->radius_growth, 0.1);
+  const auto& shape = std::get<planner::CylinderObstacle>(to_wall->shape);
+  EXPECT_EQ(shape.center, planner::Vec2(4.5, 3));  // from where they are now
+  EXPECT_DOUBLE_EQ(shape.radius, 0.30);
+  EXPECT_EQ(find("far (turning back)"), nullptr);
+  EXPECT_EQ(find("along (turning back)"), nullptr);
+  ASSERT_NE(find("to_floor_side (turning back)"), nullptr);
+  EXPECT_EQ(find("to_floor_side (turning back)")->velocity, Vec3(-0.3, 0.4, 0));
+  ASSERT_NE(find("drone (turning back)"), nullptr);
+  EXPECT_EQ(find("drone (turning back)")->velocity, Vec3(0, 0, -0.5));
+  // Each walker keeps itself and its still copy; 3 of them turn back.
+  EXPECT_EQ(problem.moving_obstacles.size(), 5u * 2u + 3u);
+
+  server::MovingPrediction no_turns;
+  no_turns.turn_back_seconds = 0;
+  EXPECT_EQ(server::planning_problem(base, snapshot, no_turns).moving_obstacles.size(), 10u);
+}
+
 // The robots are planned larger by the margin, the walls staying where they bind; a goal that
 // the API accepted but the margin would not fit shrinks this replan's margin instead of failing.
 TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
