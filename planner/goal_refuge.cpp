@@ -30,8 +30,16 @@ class RefugeSearch {
     return moving_.rest_clear(agent, p, from);
   }
 
-  // The refuge for `agent`, whose goal is not clear to rest at, or none.
+  // The refuge for `agent`, whose goal is not clear to rest at, or none. One reached by a straight
+  // move at full speed clear of the moving obstacles comes first: the nearest clear spot is often
+  // in a person's wake, on the far side of their line, and getting there means crossing it.
   std::optional<Vec3> refuge(int agent) const {
+    if (auto direct = refuge(agent, true)) return direct;
+    return refuge(agent, false);
+  }
+
+ private:
+  std::optional<Vec3> refuge(int agent, bool direct) const {
     const AgentTask& task = instance_.agents[agent];
     const double spacing = instance_.travel_distance / 2;
     for (int ring = 1; ring <= kRings; ++ring) {
@@ -42,7 +50,7 @@ class RefugeSearch {
         const Vec3 p = task.goal + ring * spacing * Vec3(std::cos(angle), std::sin(angle), 0);
         const double distance = (p - task.start).norm();
         if (best && distance >= best_distance) continue;
-        if (!usable(agent, p)) continue;
+        if (!usable(agent, p) || (direct && !straight_move_clear(agent, p))) continue;
         best = p;
         best_distance = distance;
       }
@@ -51,7 +59,22 @@ class RefugeSearch {
     return std::nullopt;
   }
 
- private:
+  // From the start to p in steps of d along the segment, each clear of the moving obstacles.
+  bool straight_move_clear(int agent, const Vec3& p) const {
+    const Vec3& start = instance_.agents[agent].start;
+    const double length = (p - start).norm();
+    const double d = instance_.travel_distance;
+    if (!(d > 0)) return true;
+    const int steps = static_cast<int>(std::ceil(length / d));
+    Vec3 from = start;
+    for (int step = 0; step < steps; ++step) {
+      const Vec3 to = step + 1 == steps ? p : start + (p - start) * ((step + 1) * d / length);
+      if (!moving_.move_clear(agent, from, to, step)) return false;
+      from = to;
+    }
+    return true;
+  }
+
   bool usable(int agent, const Vec3& p) const {
     // In sight of the goal, and clear of static obstacles by the margin of any stop.
     if (!field_.motion_valid(instance_.agents[agent].goal, p)) return false;

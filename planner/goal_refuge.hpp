@@ -24,7 +24,9 @@ struct GoalRefuge {
 // clear from the earliest step its robot could reach it) is replaced in `instance` by the point
 // of rings around it (steps of d/2, out to 10 d) that is clear from the earliest step its robot
 // could reach that point, valid for the field, in sight of the goal and 2 r from every other
-// goal; the ring nearest the goal wins, then the point nearest the robot. A goal with no such
+// goal; a point the robot reaches by a straight move at full speed clear of the moving obstacles
+// comes first (the nearest clear spot is often in a person's wake, across their line), then the
+// ring nearest the goal, then the point nearest the robot. A goal with no such
 // point is kept, and so is every goal not yet looked at when `deadline` passes. Returns the
 // replacements; later replans restore the goal once it is clear.
 std::vector<GoalRefuge> move_goals_out_of_the_way(

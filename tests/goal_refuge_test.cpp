@@ -54,6 +54,34 @@ TEST(GoalRefuge, AGoalOnAPersonsLineMovesToTheNearestClearSpotAndOthersKeepTheir
   EXPECT_FALSE(moving.rest_clear(0, Vec3(3, 3, 1), 0));
 }
 
+// The robot is north of the walker's line, its goal on it. The nearest spot clear to rest at is in
+// the walker's wake, west of it, but getting there in a straight line crosses the walker: the
+// refuge is on the robot's own side, reached by a straight move clear of the walker.
+TEST(GoalRefuge, ARefugeInThePersonsWakeBeyondTheirLineGivesWayToOneOnTheRobotsSide) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  const Vec3 start(3, 3.7, 1);
+  instance.agents.push_back({"north", start, Vec3(3, 3, 1)});
+  MovingObstacle walker = walker_along_y3();
+  walker.shape = CylinderObstacle{Vec2(2.6, 3), 0.3, 0, 1.8};
+  instance.moving_obstacles.push_back(walker);
+  const planner::ClearanceField field(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  ASSERT_EQ(refuges.size(), 1u);
+  const Vec3 refuge = refuges[0].refuge;
+  EXPECT_GE(refuge.y() - 3, 0.5 - 1e-9);  // north of the line by the walker's reach
+  const planner::MovingObstacles moving(instance);
+  EXPECT_TRUE(moving.rest_clear(0, refuge, 0));
+  const double length = (refuge - start).norm();
+  const int steps = static_cast<int>(std::ceil(length / instance.travel_distance));
+  for (int k = 0; k < steps; ++k) {
+    const Vec3 from = start + (refuge - start) * (k * 0.2 / length);
+    const Vec3 to = k + 1 == steps ? refuge : start + (refuge - start) * ((k + 1) * 0.2 / length);
+    EXPECT_TRUE(moving.move_clear(0, from, to, k)) << "step " << k;
+  }
+  // Such a spot exists: one west of the goal, clear once the walker has passed.
+  EXPECT_TRUE(moving.rest_clear(0, Vec3(2.6, 3, 1), 4));
+}
+
 TEST(GoalRefuge, APassedDeadlineKeepsEveryGoal) {
   Instance instance = crossing_instance();
   const planner::ClearanceField field(instance);
