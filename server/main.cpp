@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
-    "                 [--record-problems DIR] [--robot-margin M]\n"
+    "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -26,6 +26,10 @@ constexpr const char* kUsage =
     "access\n"
     "  --robot-margin  metres added to the fleet's radius for planning: room for tracking\n"
     "             error (default 0.05; less when a goal would not fit)\n"
+    "  --commit-ahead  seconds a new plan keeps the current one after the planner's deadline,\n"
+    "             so that it does not change what the agents' references are already steering\n"
+    "             for (they read plans ahead: lf-agent 0.33 s for multirotors, 0.67 s for ground\n"
+    "             robots); default 0.2, from 0 to 2\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -35,6 +39,7 @@ struct Arguments {
   int domain = 0;
   double rate_hz = 10;
   double robot_margin = 0.05;
+  double commit_ahead_s = 0.2;
 };
 
 std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
@@ -54,6 +59,11 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       args.robot_margin = std::strtod(value.c_str(), &end);
       if (*end != '\0' || !(args.robot_margin >= 0 && args.robot_margin <= 1))
         return "--robot-margin: expected metres from 0 to 1, got '" + value + "'";
+    } else if (flag == "--commit-ahead") {
+      char* end = nullptr;
+      args.commit_ahead_s = std::strtod(value.c_str(), &end);
+      if (*end != '\0' || !(args.commit_ahead_s >= 0 && args.commit_ahead_s <= 2))
+        return "--commit-ahead: expected seconds from 0 to 2, got '" + value + "'";
     } else if (flag == "--record-problems") {
       args.record_problems = value;
     } else if (flag == "--tokens") {
@@ -133,6 +143,7 @@ int main(int argc, char** argv) {
     options.planner.rate_hz = args.rate_hz;
     options.record_problems_dir = args.record_problems;
     options.planner.robot_margin = args.robot_margin;
+    options.planner.commit_ahead_s = args.commit_ahead_s;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

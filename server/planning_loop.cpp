@@ -328,7 +328,8 @@ FleetPlan PlanningLoop::replan_once() {
   request.instance = problem;
   request.options.time_limit = settings.deadline();
   request.max_repair = kMaxRepair;
-  const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs;
+  const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs +
+                             static_cast<TimeMs>(std::llround(settings.commit_ahead_s * 1000.0));
   const std::optional<Commitment> committed = commitment(snapshot, takeover_ms);
   if (committed) {
     // Planned from where the robots will be at the takeover, with the rest of the current plan.

@@ -31,6 +31,12 @@ struct LoopSettings {
   // Measured with 16 robots and 4 people over 120 s: 0.05 halved collisions (39 to 19) for 16 %
   // fewer goals per minute; 0.1 left too little room in a 6 x 6 m arena.
   double robot_margin = 0.05;
+  // s that a new plan keeps the current one's waypoints beyond the deadline before it takes over.
+  // The agents' references read their plans ahead (lf-agent's multirotors 1/3 s, 4 / bandwidth):
+  // taking over sooner changed, every replan, the part a reference was already steering for.
+  // With 16 robots and 4 people over 120 s (seeds 1-3), 0.2 s against 0: tracking p95 6 against
+  // 13-15 cm, collisions between robots or with poles 0 against 1; 0.35 s tracked no better.
+  double commit_ahead_s = 0.2;
   std::chrono::milliseconds deadline() const;
 };
 

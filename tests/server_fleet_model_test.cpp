@@ -175,36 +175,61 @@ struct LoopFixture {
                             settings_at(10)};
 };
 
+// Robot a00 appears at `from` with a goal at `to`: the loop's first plan.
+server::FleetPlan first_plan_of_a00(LoopFixture& f, const Vec3& from, const Vec3& to) {
+  const auto start = wall_now_ms();
+  fleet::RobotState a00 = state_at("a00", from);
+  a00.stamp = start * 1'000'000;
+  f.fleet.on_robot_state(a00, start);
+  f.fleet.set_goals({{"a00", to}}, start);
+  return f.loop.replan_once();
+}
+
+// Where a plan has robot 0 at time t: the step it is on and the point between its waypoints.
+struct PlanPoint {
+  std::size_t step = 0;
+  Vec3 position = Vec3::Zero();
+};
+PlanPoint point_on(const server::FleetPlan& plan, server::TimeMs t) {
+  const double step = static_cast<double>(t - plan.t0_ms) / (plan.dt * 1000.0);
+  const auto k = static_cast<std::size_t>(std::floor(step));
+  const planner::Path& path = plan.paths[0];
+  if (k + 1 >= path.size()) return {k, path.back()};
+  return {k, path[k] + (step - static_cast<double>(k)) * (path[k + 1] - path[k])};
+}
+
+// a00's agent reports it at time t where the plan has it then.
+PlanPoint report_a00_on(LoopFixture& f, const server::FleetPlan& plan, server::TimeMs t) {
+  const PlanPoint point = point_on(plan, t);
+  fleet::RobotState on_plan = state_at("a00", point.position);
+  on_plan.stamp = t * 1'000'000;
+  f.fleet.on_robot_state(on_plan, t);
+  return point;
+}
+
 // The robots fly the current plan while the next is solved: the next one keeps the current one's
 // waypoints until it can take over (after the solve's deadline), then goes on from there.
 TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
   LoopFixture f;
-  const auto start = wall_now_ms();
-  fleet::RobotState a00 = state_at("a00", Vec3(1, 1, 1));
-  a00.stamp = start * 1'000'000;
-  f.fleet.on_robot_state(a00, start);
-  f.fleet.set_goals({{"a00", Vec3(5, 1, 1)}}, start);
-  const server::FleetPlan first = f.loop.replan_once();
+  const server::FleetPlan first = first_plan_of_a00(f, Vec3(1, 1, 1), Vec3(5, 1, 1));
   ASSERT_EQ(first.origin, "solved") << first.message;
   ASSERT_GE(first.paths[0].size(), 6u);
 
   // The robot is where the first plan has it now: the second keeps the first's grid and steps.
   const auto later = wall_now_ms();
-  const double step = static_cast<double>(later - first.t0_ms) / (first.dt * 1000.0);
-  const auto k = static_cast<std::size_t>(std::floor(step));
+  const auto [k, here] = report_a00_on(f, first, later);
   ASSERT_LT(k + 2, first.paths[0].size());
-  const Vec3 here = first.paths[0][k] +
-                    (step - static_cast<double>(k)) * (first.paths[0][k + 1] - first.paths[0][k]);
-  fleet::RobotState on_plan = state_at("a00", here);
-  on_plan.stamp = later * 1'000'000;
-  f.fleet.on_robot_state(on_plan, later);
   const server::FleetPlan second = f.loop.replan_once();
   ASSERT_EQ(second.origin, "solved") << second.message;
   EXPECT_EQ(second.t0_ms, first.t0_ms + static_cast<server::TimeMs>(k * 200));
-  // Kept until the takeover, due at least the deadline (90 ms at 10 Hz) after the snapshot.
-  const auto kept =
-      static_cast<std::size_t>(std::ceil(static_cast<double>(later + 90 - second.t0_ms) / 200.0));
-  ASSERT_GE(kept, 1u);
+  // Kept until the takeover, due at least the deadline (90 ms at 10 Hz) and commit_ahead_s after
+  // the snapshot: the agents' references read that far ahead into the plan they follow.
+  const server::TimeMs commit_ahead_ms =
+      std::llround(server::LoopSettings{}.commit_ahead_s * 1000.0);
+  ASSERT_GE(commit_ahead_ms, 200);
+  const auto kept = static_cast<std::size_t>(
+      std::ceil(static_cast<double>(later + 90 + commit_ahead_ms - second.t0_ms) / 200.0));
+  ASSERT_GE(kept, 2u);
   for (std::size_t j = 0; j <= kept && k + j < first.paths[0].size(); ++j)
     EXPECT_TRUE(second.paths[0][j].isApprox(first.paths[0][k + j])) << "waypoint " << j;
   EXPECT_LE((second.paths[0].back() - Vec3(5, 1, 1)).norm(), f.base.target_radius);
@@ -216,6 +241,33 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
   const server::FleetPlan third = f.loop.replan_once();
   ASSERT_EQ(third.origin, "solved") << third.message;
   EXPECT_LE((third.paths[0].front() - off.position).norm(), 0.05);
+}
+
+// A new goal turns the robot only after the takeover: until commit_ahead_s past the deadline it
+// flies the waypoints its reference is already reading ahead into.
+TEST(PlanningLoop, ANewGoalTurnsTheRobotOnlyCommitAheadAfterTheDeadline) {
+  LoopFixture f;
+  const server::FleetPlan first = first_plan_of_a00(f, Vec3(1, 1, 1), Vec3(5, 1, 1));
+  ASSERT_EQ(first.origin, "solved") << first.message;
+
+  const auto later = wall_now_ms();
+  const std::size_t k = report_a00_on(f, first, later).step;
+  ASSERT_LT(k + 4, first.paths[0].size());
+  f.fleet.set_goals({{"a00", Vec3(1, 5, 1)}}, later);  // back and to the side: a sharp turn
+  const server::FleetPlan second = f.loop.replan_once();
+  ASSERT_EQ(second.origin, "solved") << second.message;
+  ASSERT_EQ(second.t0_ms, first.t0_ms + static_cast<server::TimeMs>(k * 200));
+  // The takeover is the first waypoint (due every 200 ms) at or after the deadline (90 ms) plus
+  // commit_ahead_s from the snapshot: up to it, the first plan's waypoints.
+  const auto kept = static_cast<std::size_t>(std::ceil(
+      (static_cast<double>(later + 90 - second.t0_ms) + 1000 * f.loop.settings().commit_ahead_s) /
+      200.0));
+  ASSERT_LT(k + kept + 2, first.paths[0].size());
+  ASSERT_LT(kept + 2, second.paths[0].size());
+  for (std::size_t j = 0; j <= kept; ++j)
+    EXPECT_TRUE(second.paths[0][j].isApprox(first.paths[0][k + j])) << "waypoint " << j;
+  EXPECT_FALSE(second.paths[0][kept + 2].isApprox(first.paths[0][k + kept + 2]));  // it turns
+  EXPECT_LE((second.paths[0].back() - Vec3(1, 5, 1)).norm(), f.base.target_radius);
 }
 
 // One robot off its plan (dodging someone, say) does not restart the others' plans: they keep
@@ -250,9 +302,11 @@ TEST(PlanningLoop, ARobotOffItsPlanIsPlannedFromWhereItIsAndTheOthersKeepTheirs)
   ASSERT_EQ(second.origin, "solved") << second.message;
   ASSERT_EQ(second.robots, (std::vector<std::string>{"a00", "a01"}));
   EXPECT_EQ(second.t0_ms, first.t0_ms + static_cast<server::TimeMs>(k * 200));
-  const auto kept =
-      static_cast<std::size_t>(std::ceil(static_cast<double>(later + 90 - second.t0_ms) / 200.0));
-  ASSERT_GE(kept, 1u);
+  const auto kept = static_cast<std::size_t>(
+      std::ceil(static_cast<double>(later + 90 + 1000 * server::LoopSettings{}.commit_ahead_s -
+                                    second.t0_ms) /
+                200.0));
+  ASSERT_GE(kept, 2u);
   for (std::size_t j = 0; j <= kept; ++j) {
     EXPECT_TRUE(second.paths[1][j].isApprox(first.paths[1][k + j])) << "a01 waypoint " << j;
     if (j < kept) {
