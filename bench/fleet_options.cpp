@@ -47,6 +47,11 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
     options.robot_margin = v.number();
     if (!(*options.robot_margin >= 0 && *options.robot_margin <= 1)) v.fail("expected 0 to 1 m");
   });
+  cli.value("--commit-ahead", [&](const FlagValue& v) {
+    options.commit_ahead_s = v.number();
+    if (!(*options.commit_ahead_s >= 0 && *options.commit_ahead_s <= 2))
+      v.fail("expected 0 to 2 s");
+  });
 }
 
 void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {
