@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "planner/io/instance_json.hpp"
@@ -37,10 +39,18 @@ struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
                      record_problems;
   int domain = 0;
-  double rate_hz = 10;
-  double robot_margin = 0.05;
-  double commit_ahead_s = 0.2;
+  double rate_hz = lf::server::LoopSettings{}.rate_hz;
+  double robot_margin = lf::server::LoopSettings{}.robot_margin;
+  double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
 };
+
+// `value` as a number from low to high, or nothing.
+std::optional<double> number_between(const std::string& value, double low, double high) {
+  char* end = nullptr;
+  const double number = std::strtod(value.c_str(), &end);
+  if (*end != '\0' || !(number >= low && number <= high)) return std::nullopt;
+  return number;
+}
 
 std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
   for (int i = 1; i < argc; ++i) {
@@ -55,15 +65,13 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
     } else if (flag == "--db") {
       args.db = value;
     } else if (flag == "--robot-margin") {
-      char* end = nullptr;
-      args.robot_margin = std::strtod(value.c_str(), &end);
-      if (*end != '\0' || !(args.robot_margin >= 0 && args.robot_margin <= 1))
-        return "--robot-margin: expected metres from 0 to 1, got '" + value + "'";
+      const auto margin = number_between(value, 0, 1);
+      if (!margin) return "--robot-margin: expected metres from 0 to 1, got '" + value + "'";
+      args.robot_margin = *margin;
     } else if (flag == "--commit-ahead") {
-      char* end = nullptr;
-      args.commit_ahead_s = std::strtod(value.c_str(), &end);
-      if (*end != '\0' || !(args.commit_ahead_s >= 0 && args.commit_ahead_s <= 2))
-        return "--commit-ahead: expected seconds from 0 to 2, got '" + value + "'";
+      const auto ahead = number_between(value, 0, 2);
+      if (!ahead) return "--commit-ahead: expected seconds from 0 to 2, got '" + value + "'";
+      args.commit_ahead_s = *ahead;
     } else if (flag == "--record-problems") {
       args.record_problems = value;
     } else if (flag == "--tokens") {
@@ -79,10 +87,9 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
           args.domain > 232)
         return "--domain: expected an integer from 0 to 232, got '" + value + "'";
     } else if (flag == "--rate-hz") {
-      char* end = nullptr;
-      args.rate_hz = std::strtod(value.c_str(), &end);
-      if (*end != '\0' || !(args.rate_hz >= 0.1 && args.rate_hz <= 100))
-        return "--rate-hz: expected a number from 0.1 to 100, got '" + value + "'";
+      const auto rate = number_between(value, 0.1, 100);
+      if (!rate) return "--rate-hz: expected a number from 0.1 to 100, got '" + value + "'";
+      args.rate_hz = *rate;
     } else {
       return "unknown flag '" + flag + "'";
     }
