@@ -24,8 +24,9 @@ using Clock = std::chrono::steady_clock;
 struct LacamStats {
   std::size_t high_level_nodes = 0;
   std::size_t low_level_nodes = 0;
-  std::size_t pruned = 0;   // children cut by the cost bound
-  std::size_t trapped = 0;  // dead ends: an agent with no step clear of the moving obstacles
+  std::size_t pruned = 0;     // children cut by the cost bound
+  std::size_t trapped = 0;    // dead ends: an agent with no step clear of the moving obstacles
+  std::size_t set_aside = 0;  // failed successors after which the node went to the open's bottom
 };
 
 struct LacamOptions {
@@ -83,6 +84,8 @@ class Lacam {
   // constraint can help, so the node's search tree is not worth exploring.
   bool has_trapped_agent(const HNode& node);
   bool resting_clear(const HNode& node) const;
+  // After a failed successor: the node at the top of `open` moves to its bottom.
+  void set_aside(std::vector<HNode*>& open);
 
   const Instance& instance_;
   SuccessorCache& successors_;

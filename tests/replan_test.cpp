@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "planner/io/instance_json.hpp"
 #include "planner/metrics.hpp"
 #include "planner/validator/validator.hpp"
 #include "tests/support/instances.hpp"
@@ -178,6 +179,26 @@ TEST(Replan, SameRequestGivesTheSamePlan) {
   const ReplanResult b = planner::replan(request);
   ASSERT_EQ(a.plan.status, PlanStatus::solved);
   EXPECT_EQ(a.plan.paths, b.plan.paths);
+}
+
+// A problem the server recorded (16 robots, 4 people with their still copies): two people walking
+// at robots that cannot all get away from where the committed plan leaves them, a dead end no
+// single robot's trap test shows. Enumerating its constraints had held the search there until
+// the deadline, or until they ran out at about 1.7 s: unsolved. A node whose successor fails now
+// goes below the others (Lacam::set_aside), and the search solves it in 10-20 ms here.
+TEST(Replan, ADeadEndBelowTheRootDoesNotHoldTheSearch) {
+  const Instance instance =
+      planner::read_instance_file(std::string(LF_SOURCE_DIR) + "/tests/data/crowd_dead_end.json");
+  ASSERT_EQ(instance.agents.size(), 16u);
+  ASSERT_EQ(instance.moving_obstacles.size(), 8u);
+  ReplanRequest request = request_for(instance, 2500);
+  request.max_repair = 0.75;        // as lf-server replans
+  request.options.anytime = false;  // the first solution is the point
+  const ReplanResult result = planner::replan(request);
+  ASSERT_EQ(result.plan.status, PlanStatus::solved) << result.plan.message;
+  const auto report =
+      planner::validate_solution(planner::planned_instance(request, result), result.plan.paths);
+  EXPECT_TRUE(report.ok()) << report.summary();
 }
 
 }  // namespace
