@@ -52,6 +52,12 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
     if (!(*options.commit_ahead_s >= 0 && *options.commit_ahead_s <= 2))
       v.fail("expected 0 to 2 s");
   });
+  cli.value("--server-flag", [&](const FlagValue& v) {
+    const auto equals = v.text.find('=');
+    if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
+      v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
+    options.server_flags.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
+  });
 }
 
 void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {

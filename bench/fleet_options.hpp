@@ -14,7 +14,7 @@ inline constexpr const char* kFleetBenchUsage =
     "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--mode async|sync]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
     "                      [--out DIR] [--db FILE] [--live] [--quiet] [--record-problems]\n"
-    "                      [--robot-margin M] [--commit-ahead S]\n"
+    "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
     "       lf-bench-fleet --combine NAME=DIR [--combine NAME=DIR ...] [--out-md FILE]\n"
     "                      [--out-json FILE] [--out-svg FILE]\n"
     "  runs lf-server, lf-agent, lf-sim (real time) and lf-missiond together and measures the "
@@ -37,6 +37,8 @@ inline constexpr const char* kFleetBenchUsage =
     "planning\n"
     "  --commit-ahead S  lf-server --commit-ahead: seconds a new plan keeps the current one\n"
     "                 after the planner's deadline\n"
+    "  --server-flag FLAG=VALUE  passes FLAG VALUE on to lf-server (repeatable), e.g.\n"
+    "                 --server-flag --moving-margin=0.1 (lf-server --help lists its flags)\n"
     "  --record-problems  the server writes each replan that does not end solved to\n"
     "                 DIR/problems/problem-<plan id>.json (lf-server --record-problems)\n"
     "  --combine      a finished run's DIR/report.json under NAME: one row each in --out-md\n"
@@ -61,7 +63,9 @@ struct FleetBenchOptions {
   bool record_problems = false;
   std::optional<double> robot_margin;    // none: the server's default
   std::optional<double> commit_ahead_s;  // none: the server's default
-  std::vector<std::string> arguments;    // the command line, for the report
+  // More lf-server flags with their values, in order (lf-server checks them).
+  std::vector<std::pair<std::string, std::string>> server_flags;
+  std::vector<std::string> arguments;  // the command line, for the report
 
   // Combine mode: (name, run directory) pairs and the outputs.
   std::vector<std::pair<std::string, std::string>> combine;

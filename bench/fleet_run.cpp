@@ -147,6 +147,8 @@ void FleetRunner::start_server() {
     server.insert(server.end(), {"--robot-margin", std::to_string(*options_.robot_margin)});
   if (options_.commit_ahead_s)
     server.insert(server.end(), {"--commit-ahead", std::to_string(*options_.commit_ahead_s)});
+  for (const auto& [flag, value] : options_.server_flags)
+    server.insert(server.end(), {flag, value});
   if (options_.record_problems)
     server.insert(server.end(), {"--record-problems", out("problems").string()});
   start("lf-server", server, 15s);

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
@@ -20,10 +21,15 @@ constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
+    "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
+    "                 [--turn-back-seconds S] [--prediction-horizon S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
+    "  --rate-hz  replanning rate, default 10 (from 0.1 to 100)\n"
+    "  --goal-mode  asynchronous (default: a new goal becomes active at once) or synchronous\n"
+    "             (new goals wait until every active goal is reached, then start together)\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
     "access\n"
     "  --robot-margin  metres added to the fleet's radius for planning: room for tracking\n"
@@ -32,6 +38,16 @@ constexpr const char* kUsage =
     "             so that it does not change what the agents' references are already steering\n"
     "             for (they read plans ahead: lf-agent 0.33 s for multirotors, 0.67 s for ground\n"
     "             robots); default 0.2, from 0 to 2\n"
+    "  --moving-margin  metres added to reported moving obstacles (people): room for the\n"
+    "             robots' tracking error around them (default 0.05, from 0 to 1)\n"
+    "  --moving-growth  m/s a moving obstacle's radius grows along the plan, the uncertainty of\n"
+    "             its constant-velocity prediction (default 0.05, from 0 to 2)\n"
+    "  --hold-seconds  seconds a still copy of each moving obstacle stays where it is, in case\n"
+    "             it stops (default 1, from 0 to 10; 0: none)\n"
+    "  --turn-back-seconds  seconds a copy walking back lasts for one heading for a side of the\n"
+    "             workspace (default 0.6, from 0 to 10; 0: none)\n"
+    "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
+    "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -42,14 +58,54 @@ struct Arguments {
   double rate_hz = lf::server::LoopSettings{}.rate_hz;
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
+  lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
 };
+
+// A flag whose value is a number within bounds, and where it goes.
+struct NumericFlag {
+  const char* flag;
+  double low, high;
+  const char* unit;
+  double* value;
+};
+
+std::vector<NumericFlag> numeric_flags(Arguments& args) {
+  return {{"--rate-hz", 0.1, 100, "Hz", &args.rate_hz},
+          {"--robot-margin", 0, 1, "metres", &args.robot_margin},
+          {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
+          {"--moving-margin", 0, 1, "metres", &args.moving.margin},
+          {"--moving-growth", 0, 2, "m/s", &args.moving.radius_growth},
+          {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
+          {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
+          {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s}};
+}
 
 // `value` as a number from low to high, or nothing.
 std::optional<double> number_between(const std::string& value, double low, double high) {
   char* end = nullptr;
   const double number = std::strtod(value.c_str(), &end);
-  if (*end != '\0' || !(number >= low && number <= high)) return std::nullopt;
+  if (value.empty() || *end != '\0' || !(number >= low && number <= high)) return std::nullopt;
   return number;
+}
+
+// Parses `value` into the numeric flag named `flag`: nothing when there is none of that name,
+// an error naming the flag and its range when the value is not a number within it.
+std::optional<std::string> parse_numeric(const std::string& flag, const std::string& value,
+                                         Arguments& args, bool& matched) {
+  for (const NumericFlag& numeric : numeric_flags(args)) {
+    if (flag != numeric.flag) continue;
+    matched = true;
+    const auto number = number_between(value, numeric.low, numeric.high);
+    if (!number) {
+      std::ostringstream message;
+      message << flag << ": expected " << numeric.unit << " from " << numeric.low << " to "
+              << numeric.high << ", got '" << value << "'";
+      return message.str();
+    }
+    *numeric.value = *number;
+    return std::nullopt;
+  }
+  return std::nullopt;
 }
 
 std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
@@ -58,20 +114,15 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
     if (flag == "--help" || flag == "-h") return "";
     if (i + 1 >= argc) return flag + ": needs a value";
     const std::string value = argv[++i];
+    bool numeric = false;
+    if (auto problem = parse_numeric(flag, value, args, numeric)) return problem;
+    if (numeric) continue;
     if (flag == "--fleet") {
       args.fleet = value;
     } else if (flag == "--listen") {
       args.listen = value;
     } else if (flag == "--db") {
       args.db = value;
-    } else if (flag == "--robot-margin") {
-      const auto margin = number_between(value, 0, 1);
-      if (!margin) return "--robot-margin: expected metres from 0 to 1, got '" + value + "'";
-      args.robot_margin = *margin;
-    } else if (flag == "--commit-ahead") {
-      const auto ahead = number_between(value, 0, 2);
-      if (!ahead) return "--commit-ahead: expected seconds from 0 to 2, got '" + value + "'";
-      args.commit_ahead_s = *ahead;
     } else if (flag == "--record-problems") {
       args.record_problems = value;
     } else if (flag == "--tokens") {
@@ -86,10 +137,6 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       if (error != std::errc() || end != value.data() + value.size() || args.domain < 0 ||
           args.domain > 232)
         return "--domain: expected an integer from 0 to 232, got '" + value + "'";
-    } else if (flag == "--rate-hz") {
-      const auto rate = number_between(value, 0.1, 100);
-      if (!rate) return "--rate-hz: expected a number from 0.1 to 100, got '" + value + "'";
-      args.rate_hz = *rate;
     } else {
       return "unknown flag '" + flag + "'";
     }
@@ -151,6 +198,7 @@ int main(int argc, char** argv) {
     options.record_problems_dir = args.record_problems;
     options.planner.robot_margin = args.robot_margin;
     options.planner.commit_ahead_s = args.commit_ahead_s;
+    options.planner.moving = args.moving;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

@@ -1,0 +1,80 @@
+// lf-server's bad-input contract for its flags: a numeric flag given a word, an empty value or a
+// number out of range ends the server at once (exit 1) with a first stderr line naming the flag
+// and its range; valid values get past the flags (to the fleet file); --help lists every flag.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
+
+namespace lf::test {
+namespace {
+
+struct NumericFlagCase {
+  std::string flag, in_range, too_big, range;
+};
+
+const std::vector<NumericFlagCase> kNumericFlags = {
+    {"--rate-hz", "10", "101", "Hz from 0.1 to 100"},
+    {"--robot-margin", "0.05", "1.5", "metres from 0 to 1"},
+    {"--commit-ahead", "0.2", "3", "seconds from 0 to 2"},
+    {"--moving-margin", "0.1", "2", "metres from 0 to 1"},
+    {"--moving-growth", "0.05", "2.5", "m/s from 0 to 2"},
+    {"--hold-seconds", "1", "11", "seconds from 0 to 10"},
+    {"--turn-back-seconds", "0.6", "11", "seconds from 0 to 10"},
+    {"--prediction-horizon", "3", "31", "seconds from 0.2 to 30"},
+};
+
+class ServerCli : public ::testing::Test {
+ protected:
+  CliRun run(std::vector<std::string> arguments) const {
+    return run_cli(LF_SERVER_BINARY, arguments, scratch_.path(), 30);
+  }
+  std::string missing_fleet() const { return (scratch_.path() / "missing.json").string(); }
+
+ private:
+  ScratchDir scratch_;
+};
+
+TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
+  for (const NumericFlagCase& c : kNumericFlags) {
+    for (const std::string& bad :
+         {std::string("fast"), std::string(""), c.too_big, std::string("-1")}) {
+      const CliRun result = run({"--fleet", missing_fleet(), c.flag, bad});
+      EXPECT_EQ(result.exit_code, 1) << c.flag << " " << bad;
+      EXPECT_EQ(result.first_error_line,
+                "lf-server: " + c.flag + ": expected " + c.range + ", got '" + bad + "'");
+    }
+  }
+}
+
+TEST_F(ServerCli, ValidNumbersGetPastTheFlagsToTheFleetFile) {
+  std::vector<std::string> arguments{"--fleet", missing_fleet()};
+  for (const NumericFlagCase& c : kNumericFlags)
+    arguments.insert(arguments.end(), {c.flag, c.in_range});
+  const CliRun result = run(arguments);
+  EXPECT_EQ(result.exit_code, 2);  // the fleet file, not a flag, is what is wrong
+  EXPECT_NE(result.first_error_line.find("missing.json"), std::string::npos)
+      << result.first_error_line;
+}
+
+TEST_F(ServerCli, HelpListsEveryFlag) {
+  const CliRun result = run({"--help"});
+  EXPECT_EQ(result.exit_code, 0);
+  for (const NumericFlagCase& c : kNumericFlags)
+    EXPECT_NE(result.out.find("  " + c.flag), std::string::npos) << c.flag;
+}
+
+TEST_F(ServerCli, AnUnknownFlagOrAMissingValueIsNamed) {
+  CliRun result = run({"--fleet", missing_fleet(), "--moving-margn", "0.1"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.first_error_line, "lf-server: unknown flag '--moving-margn'");
+  result = run({"--fleet", missing_fleet(), "--hold-seconds"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.first_error_line, "lf-server: --hold-seconds: needs a value");
+}
+
+}  // namespace
+}  // namespace lf::test
