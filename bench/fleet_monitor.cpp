@@ -35,6 +35,7 @@ PlannerCounters planner_counters(const json& state_result) {
   counters.kept = count_of(stats, "kept");
   counters.held = count_of(stats, "held");
   counters.deadline_misses = count_of(stats, "deadline_misses");
+  counters.hedges_dropped = count_of(stats, "hedges_dropped");
   counters.achieved_rate_hz = number_or(stats, "achieved_rate_hz", 0);
   counters.last_solve_ms = number_or(stats, "last_solve_ms", 0);
   return counters;
@@ -150,6 +151,7 @@ void FleetMonitor::update(const json& state) {
   status_.planner.kept -= baseline_.kept;
   status_.planner.held -= baseline_.held;
   status_.planner.deadline_misses -= baseline_.deadline_misses;
+  status_.planner.hedges_dropped -= baseline_.hedges_dropped;
 }
 
 }  // namespace lf::bench

@@ -82,7 +82,8 @@ ordered_json planner_json(const FleetRunSetup& setup, const FleetRunResult& resu
       {"deadline_misses", p.deadline_misses},
       {"deadline_miss_percent",
        p.replans > 0 ? rounded(100.0 * static_cast<double>(p.deadline_misses) / replans, 100)
-                     : ordered_json()}};
+                     : ordered_json()},
+      {"hedges_dropped", p.hedges_dropped}};
   return planner;
 }
 

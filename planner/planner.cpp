@@ -215,10 +215,10 @@ void refine_until_deadline(PlanningContext& context, const PlannerOptions& optio
 
 bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result,
-                       Clock::time_point stalled) {
+                       Clock::time_point stalled, Clock::time_point search_until) {
   const Instance& instance = context.instance;
   Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance));
-  if (auto configs = search.solve(deadline, stalled)) {
+  if (auto configs = search.solve(std::min(deadline, search_until), stalled)) {
     result.status = PlanStatus::solved;
     result.paths = to_paths(*configs, instance.agents.size());
     result.time_to_first_ms = milliseconds_since(start);

@@ -48,10 +48,12 @@ std::optional<std::string> check_positions(const Instance& instance, const Clear
 
 // LaCAM from the instance's starts, then refinement when options.anytime; fills `result`. Gives
 // up at `stalled` if the search has found no configuration beyond the starts by then (returns
-// true then).
+// true then), and at `search_until` if it has found no solution by then (refinement still runs
+// to the deadline).
 bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result,
-                       Clock::time_point stalled = Clock::time_point::max());
+                       Clock::time_point stalled = Clock::time_point::max(),
+                       Clock::time_point search_until = Clock::time_point::max());
 // Refinement of result.paths (already a solution) when options.anytime; records the cost trace.
 void refine_until_deadline(PlanningContext& context, const PlannerOptions& options,
                            Clock::time_point start, Clock::time_point deadline, PlanResult& result);

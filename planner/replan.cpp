@@ -113,9 +113,54 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
   return padded_to_common_length(std::move(seed));
 }
 
+ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_until);
+
+bool is_hedge(const MovingObstacle& moving) {
+  return moving.hedge;
+}
+
+// Steps of a partial plan's prefix (0 for anything else).
+std::size_t prefix_steps(const ReplanResult& result) {
+  if (result.plan.status != PlanStatus::partial) return 0;
+  std::size_t steps = 0;
+  for (const Path& path : result.plan.paths) steps = std::max(steps, path.size());
+  return steps == 0 ? 0 : steps - 1;
+}
+
 }  // namespace
 
 ReplanResult replan(const ReplanRequest& request) {
+  const auto& moving = request.instance.moving_obstacles;
+  if (!(request.hedge_share > 0 && request.hedge_share < 1) ||
+      std::none_of(moving.begin(), moving.end(), is_hedge))
+    return replan_pass(request, Clock::time_point::max());
+  const auto start = Clock::now();
+  const auto share =
+      std::chrono::duration_cast<Clock::duration>(request.options.time_limit * request.hedge_share);
+  ReplanResult hedged = replan_pass(request, start + share);
+  const PlanStatus status = hedged.plan.status;
+  if (status == PlanStatus::solved || status == PlanStatus::invalid) return hedged;
+  ReplanRequest relaxed = request;
+  std::erase_if(relaxed.instance.moving_obstacles, is_hedge);
+  relaxed.options.time_limit =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
+          request.options.time_limit - (Clock::now() - start), Clock::duration::zero()));
+  ReplanResult unhedged = replan_pass(relaxed, Clock::time_point::max());
+  unhedged.hedges_dropped = true;
+  // Unsolved both ways: the longer prefix, the hedged one on ties.
+  ReplanResult& chosen =
+      unhedged.plan.status == PlanStatus::solved || prefix_steps(unhedged) > prefix_steps(hedged)
+          ? unhedged
+          : hedged;
+  chosen.plan.elapsed_ms = milliseconds_since(start);
+  return std::move(chosen);
+}
+
+namespace {
+
+// One replan of the request's problem as given; the search gives up at `search_until` if it has no
+// solution by then.
+ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_until) {
   const auto start = Clock::now();
   const auto deadline =
       start + std::max<Clock::duration>(request.options.time_limit - request.teardown_reserve,
@@ -202,7 +247,7 @@ ReplanResult replan(const ReplanRequest& request) {
     fresh.options.time_limit =
         std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
             deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
-    return replan(fresh);
+    return replan_pass(fresh, search_until);
   }
   result.refuges = move_goals_out_of_the_way(instance, context.field, deadline);
   auto unprepared = context.prepare_agents(deadline);
@@ -251,16 +296,20 @@ ReplanResult replan(const ReplanRequest& request) {
   if (result.plan.status != PlanStatus::solved) {
     const auto stalled = instance.moving_obstacles.empty() ? Clock::time_point::max()
                                                            : start + (deadline - start) * 2 / 5;
-    if (search_and_refine(context, request.options, start, deadline, result.plan, stalled)) {
+    if (search_and_refine(context, request.options, start, deadline, result.plan, stalled,
+                          search_until)) {
       // Not one configuration beyond the starts: robots backing away from a pedestrian may have
       // no way out but through the others. Let them hold still through step 0 instead.
       fit_moving_obstacles(Backing::never);
-      search_and_refine(context, request.options, start, deadline, result.plan);
+      search_and_refine(context, request.options, start, deadline, result.plan,
+                        Clock::time_point::max(), search_until);
     }
   }
   result.plan.elapsed_ms = milliseconds_since(start);
   return result;
 }
+
+}  // namespace
 
 Instance planned_instance(const ReplanRequest& request, const ReplanResult& result) {
   Instance planned = request.instance;

@@ -36,6 +36,11 @@ struct ReplanRequest {
   // exceed deficit_dip_max_cut.
   double deficit_dip = 0.05;
   double deficit_dip_max_cut = 0.1;
+  // With hedges among the moving obstacles (MovingObstacle::hedge): the share of the time limit in
+  // which a search keeping clear of them must find a solution. If it does not, the rest of the
+  // time plans without them: a plan for the likely motion beats a robot left on a prefix that
+  // stops in the unlikely one's way. 0 or 1: hedges are kept like any moving obstacle.
+  double hedge_share = 0.5;
 };
 
 struct ReplanResult {
@@ -51,6 +56,8 @@ struct ReplanResult {
   std::vector<MovingObstacle> moving_obstacles;
   // Goals a moving obstacle will pass over: this plan ends at the refuge instead.
   std::vector<GoalRefuge> refuges;
+  // No plan kept clear of the hedges in time: this one was made without them.
+  bool hedges_dropped = false;
 };
 
 // The problem a replan's paths solve (what a validator must judge them against): the request's,

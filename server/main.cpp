@@ -21,7 +21,8 @@ constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
-    "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
+    "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S] [--hold-spread "
+    "F]\n"
     "                 [--turn-back-seconds S] [--prediction-horizon S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
@@ -44,6 +45,8 @@ constexpr const char* kUsage =
     "             its constant-velocity prediction (default 0.05, from 0 to 2)\n"
     "  --hold-seconds  seconds a still copy of each moving obstacle stays where it is, in case\n"
     "             it stops (default 1, from 0 to 10; 0: none)\n"
+    "  --hold-spread  the still copy's radius grows at this fraction of the obstacle's speed:\n"
+    "             where it may be by then if it turns (default 0, from 0 to 2)\n"
     "  --turn-back-seconds  seconds a copy walking back lasts for one heading for a side of the\n"
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
@@ -76,6 +79,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
           {"--moving-margin", 0, 1, "metres", &args.moving.margin},
           {"--moving-growth", 0, 2, "m/s", &args.moving.radius_growth},
           {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
+          {"--hold-spread", 0, 2, "a fraction of the speed", &args.moving.hold_spread},
           {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
           {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s}};
 }

@@ -387,6 +387,7 @@ FleetPlan PlanningLoop::replan_once() {
   if (status != PlanStatus::solved) write_problem(request.instance, request.options.seed);
   plan.solve_ms = result.plan.elapsed_ms;
   plan.reused = result.reused;
+  plan.hedges_dropped = result.hedges_dropped;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
   publish(plan);
   record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
@@ -434,6 +435,7 @@ void PlanningLoop::record(const FleetPlan& plan, double elapsed_ms) {
   if (plan.origin == "kept") ++stats_.kept, ++stats_.failed;
   if (plan.origin == "hold") ++stats_.held, ++stats_.failed;
   if (elapsed_ms > 1000.0 / settings_.rate_hz) ++stats_.deadline_misses;
+  if (plan.hedges_dropped) ++stats_.hedges_dropped;
   stats_.last_solve_ms = plan.solve_ms;
   stats_.last_status = plan.origin;
   stats_.last_message = plan.message;

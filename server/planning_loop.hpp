@@ -53,7 +53,8 @@ struct FleetPlan {
   double solve_ms = 0;
   int sum_of_costs = 0;
   bool reused = false;
-  std::string message;  // the planner's, on failure
+  bool hedges_dropped = false;  // no plan clear of the hedges was found in time
+  std::string message;          // the planner's, on failure
   // Robots this plan takes to a refuge near their goal instead: a person will cross the goal
   // within the prediction (planner goal_refuge.hpp). They go on once it is clear.
   std::vector<std::string> refuges;
@@ -62,6 +63,7 @@ struct FleetPlan {
 struct LoopStatistics {
   std::uint64_t replans = 0, solved = 0, partial = 0, failed = 0, kept = 0, held = 0;
   std::uint64_t deadline_misses = 0;  // replans that took longer than the period
+  std::uint64_t hedges_dropped = 0;   // planned without the hedges (planner ReplanResult)
   double last_solve_ms = 0;
   double achieved_rate_hz = 0;  // over the last ~2 s
   std::string last_status;

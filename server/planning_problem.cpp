@@ -95,6 +95,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       held.id += " (held)";
       held.velocity = Vec3::Zero();
       held.horizon = prediction.hold_seconds;
+      held.hedge = true;
+      held.radius_growth = std::max(
+          held.radius_growth, std::max(0.0, prediction.hold_spread) * moving->velocity.norm());
       instance.moving_obstacles.push_back(std::move(held));
     }
     if (prediction.turn_back_seconds > 0 && moving->velocity.squaredNorm() > 0 &&
@@ -103,6 +106,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       turning.id += " (turning back)";
       turning.velocity = -moving->velocity;
       turning.horizon = prediction.turn_back_seconds;
+      turning.hedge = true;
       instance.moving_obstacles.push_back(std::move(turning));
     }
     instance.moving_obstacles.push_back(std::move(*moving));

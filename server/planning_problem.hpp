@@ -17,6 +17,10 @@ struct MovingPrediction {
   // s: a still copy of each one stays where it is now for this long, in case it stops or turns
   // back (people do; a constant-velocity guess would let robots close in behind them). 0: none.
   double hold_seconds = 1.0;
+  // The still copy's radius grows at this fraction of the person's speed (at least at
+  // radius_growth): where they may be by then if they turn, which is what leaves a robot resting
+  // beside their line no time to react. 0: radius_growth only.
+  double hold_spread = 0.0;
   // s: a person whose line meets a side of the workspace within the horizon must turn, and the
   // turn that meets whoever follows them is straight back. A copy walking back from where they are
   // now lasts this long, so robots keep the room to get away when they do. Over 120 s with 16

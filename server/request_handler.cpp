@@ -77,6 +77,7 @@ ordered_json planner_json(FleetServer& server) {
             {"kept", stats.kept},
             {"held", stats.held},
             {"deadline_misses", stats.deadline_misses},
+            {"hedges_dropped", stats.hedges_dropped},
             {"last_solve_ms", stats.last_solve_ms},
             {"achieved_rate_hz", stats.achieved_rate_hz},
             {"last_status", stats.last_status},

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "planner/clearance_deficit.hpp"
@@ -398,6 +399,78 @@ TEST(MovingObstacles, FilesCarryThemAndRejectMovingBoxes) {
   } catch (const std::exception& error) {
     EXPECT_NE(std::string(error.what()).find("moving_obstacles[0] (cart).type"), std::string::npos)
         << error.what();
+  }
+}
+
+// Hedges (MovingObstacle::hedge): guesses at where a person may be instead (held still, walking
+// back). A plan keeps clear of them when one can; replan() drops them when none can be found in
+// its share of the time, and plans for the likely motion alone.
+Instance corridor_with_hedge(Vec3 hedge_velocity) {
+  // A dead end: the robot at x = 0.5 of a corridor 1.2 m wide, its goal at x = 3.5.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(4, 1.2, 2));
+  instance.agents.push_back({"a", Vec3(0.5, 0.6, 1), Vec3(3.5, 0.6, 1)});
+  MovingObstacle hedge = walker(Vec2(1.5, 0.6), hedge_velocity);
+  hedge.id = "walker (turning back)";
+  hedge.shape = CylinderObstacle{Vec2(1.5, 0.6), 0.5, 0, 2};
+  hedge.hedge = true;
+  instance.moving_obstacles.push_back(hedge);
+  return instance;
+}
+
+planner::ReplanRequest hedge_request(const Instance& instance, double share) {
+  planner::ReplanRequest request;
+  request.instance = instance;
+  request.options.time_limit = std::chrono::milliseconds(400);
+  request.options.anytime = false;
+  request.hedge_share = share;
+  return request;
+}
+
+TEST(Hedges, AreDroppedWhenNoPlanClearsThem) {
+  // Walking back into the dead end faster than the robot flies: no plan clears it.
+  const Instance instance = corridor_with_hedge(Vec3(-1.5, 0, 0));
+  const planner::ReplanResult kept = planner::replan(hedge_request(instance, 0));
+  EXPECT_NE(kept.plan.status, PlanStatus::solved);
+  EXPECT_FALSE(kept.hedges_dropped);
+
+  const planner::ReplanRequest request = hedge_request(instance, 0.5);
+  const planner::ReplanResult dropped = planner::replan(request);
+  ASSERT_EQ(dropped.plan.status, PlanStatus::solved) << dropped.plan.message;
+  EXPECT_TRUE(dropped.hedges_dropped);
+  EXPECT_TRUE(dropped.moving_obstacles.empty());
+  const Instance planned = planner::planned_instance(request, dropped);
+  EXPECT_TRUE(planner::validate_solution(planned, dropped.plan.paths).ok());
+  EXPECT_FALSE(
+      planner::validate_solution(instance, dropped.plan.paths).ok());  // it meets the hedge
+}
+
+TEST(Hedges, AreKeptClearOfWhenAPlanCan) {
+  // Walking away from the robot, ahead of it: following behind clears it.
+  const Instance instance = corridor_with_hedge(Vec3(1.0, 0, 0));
+  const planner::ReplanResult result = planner::replan(hedge_request(instance, 0.5));
+  ASSERT_EQ(result.plan.status, PlanStatus::solved) << result.plan.message;
+  EXPECT_FALSE(result.hedges_dropped);
+  ASSERT_EQ(result.moving_obstacles.size(), 1u);
+  EXPECT_TRUE(planner::validate_solution(instance, result.plan.paths).ok());
+}
+
+TEST(Hedges, RoundTripThroughInstanceFilesAndABadFlagIsNamed) {
+  const Instance instance = corridor_with_hedge(Vec3(1.0, 0, 0));
+  const Instance back = planner::parse_instance(planner::instance_to_json(instance));
+  ASSERT_EQ(back.moving_obstacles.size(), 1u);
+  EXPECT_TRUE(back.moving_obstacles[0].hedge);
+  auto document = nlohmann::json::parse(planner::instance_to_json(instance));
+  document["moving_obstacles"][0]["hedge"] = "yes";
+  try {
+    planner::parse_instance(document.dump());
+    FAIL() << "a hedge of \"yes\" was accepted";
+  } catch (const std::exception& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("moving_obstacles[0] (walker (turning back)).hedge: expected true or "
+                            "false",
+                            0),
+              0u)
+        << message;
   }
 }
 

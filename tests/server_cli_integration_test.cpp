@@ -23,6 +23,7 @@ const std::vector<NumericFlagCase> kNumericFlags = {
     {"--moving-margin", "0.1", "2", "metres from 0 to 1"},
     {"--moving-growth", "0.05", "2.5", "m/s from 0 to 2"},
     {"--hold-seconds", "1", "11", "seconds from 0 to 10"},
+    {"--hold-spread", "0.5", "3", "a fraction of the speed from 0 to 2"},
     {"--turn-back-seconds", "0.6", "11", "seconds from 0 to 10"},
     {"--prediction-horizon", "3", "31", "seconds from 0.2 to 30"},
 };

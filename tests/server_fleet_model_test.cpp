@@ -421,13 +421,21 @@ TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
   EXPECT_EQ(held.id, "person (held)");
   EXPECT_EQ(held.velocity, Vec3::Zero());
   EXPECT_DOUBLE_EQ(held.horizon, 0.7);
+  EXPECT_TRUE(held.hedge);                    // dropped by the planner when no plan clears it
+  EXPECT_DOUBLE_EQ(held.radius_growth, 0.1);  // hold_spread 0
   EXPECT_EQ(walking.id, "person");
+  EXPECT_FALSE(walking.hedge);
   EXPECT_TRUE(std::isinf(walking.horizon));
   EXPECT_DOUBLE_EQ(walking.radius_growth, 0.1);
   EXPECT_DOUBLE_EQ(std::get<planner::CylinderObstacle>(walking.shape).radius, 0.30);
   EXPECT_DOUBLE_EQ(std::get<planner::CylinderObstacle>(held.shape).radius, 0.30);
   ASSERT_EQ(problem.agents.size(), 1u);
   EXPECT_EQ(problem.agents[0].goal, Vec3(5, 5, 1));
+  // With hold_spread the still copy grows at that fraction of the person's speed (0.8 m/s).
+  const planner::Instance spread =
+      server::planning_problem(base, snapshot, {.radius_growth = 0.1, .hold_spread = 0.5});
+  EXPECT_DOUBLE_EQ(spread.moving_obstacles[0].radius_growth, 0.4);
+  EXPECT_DOUBLE_EQ(spread.moving_obstacles[1].radius_growth, 0.1);
 }
 
 // A person who would reach a side of the workspace within the horizon must turn: a copy walks
@@ -471,6 +479,7 @@ TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   EXPECT_EQ(to_wall->velocity, Vec3(-0.8, 0, 0));
   EXPECT_DOUBLE_EQ(to_wall->horizon, 1.2);
   EXPECT_DOUBLE_EQ(to_wall->radius_growth, 0.1);
+  EXPECT_TRUE(to_wall->hedge);
   const auto& shape = std::get<planner::CylinderObstacle>(to_wall->shape);
   EXPECT_EQ(shape.center, planner::Vec2(4.5, 3));  // from where they are now
   EXPECT_DOUBLE_EQ(shape.radius, 0.30);

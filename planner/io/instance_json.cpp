@@ -11,6 +11,7 @@
 namespace lf::planner {
 namespace {
 
+using io_detail::describe;
 using io_detail::element;
 using io_detail::fail;
 using io_detail::finite_number;
@@ -140,6 +141,11 @@ MovingObstacle parse_moving_obstacle(const json& value, const std::string& where
   if (const json* recovery = io_detail::optional(value, "deficit_recovery")) {
     moving.deficit_recovery = non_negative_number(*recovery, member(labelled, "deficit_recovery"));
   }
+  if (const json* hedge = io_detail::optional(value, "hedge")) {
+    if (!hedge->is_boolean())
+      fail(member(labelled, "hedge"), "expected true or false, got " + describe(*hedge));
+    moving.hedge = hedge->get<bool>();
+  }
   return moving;
 }
 
@@ -247,6 +253,7 @@ ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
   entry["velocity"] = to_json(moving.velocity);
   entry["radius_growth"] = moving.radius_growth;
   if (std::isfinite(moving.horizon)) entry["horizon"] = moving.horizon;
+  if (moving.hedge) entry["hedge"] = true;
   if (!moving.deficits.empty()) {
     ordered_json deficits = ordered_json::array();
     for (const auto& d : moving.deficits)
