@@ -21,9 +21,8 @@ constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
-    "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S] [--hold-spread "
-    "F]\n"
-    "                 [--turn-back-seconds S] [--prediction-horizon S]\n"
+    "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
+    "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -92,23 +91,22 @@ std::optional<double> number_between(const std::string& value, double low, doubl
   return number;
 }
 
-// Parses `value` into the numeric flag named `flag`: nothing when there is none of that name,
-// an error naming the flag and its range when the value is not a number within it.
-std::optional<std::string> parse_numeric(const std::string& flag, const std::string& value,
-                                         Arguments& args, bool& matched) {
-  for (const NumericFlag& numeric : numeric_flags(args)) {
-    if (flag != numeric.flag) continue;
-    matched = true;
-    const auto number = number_between(value, numeric.low, numeric.high);
-    if (!number) {
-      std::ostringstream message;
-      message << flag << ": expected " << numeric.unit << " from " << numeric.low << " to "
-              << numeric.high << ", got '" << value << "'";
-      return message.str();
-    }
-    *numeric.value = *number;
-    return std::nullopt;
+std::optional<NumericFlag> numeric_flag(const std::string& flag, Arguments& args) {
+  for (const NumericFlag& numeric : numeric_flags(args))
+    if (flag == numeric.flag) return numeric;
+  return std::nullopt;
+}
+
+// Sets the flag's value, or says what is wrong with it (the flag and its range).
+std::optional<std::string> set_number(const NumericFlag& numeric, const std::string& value) {
+  const auto number = number_between(value, numeric.low, numeric.high);
+  if (!number) {
+    std::ostringstream message;
+    message << numeric.flag << ": expected " << numeric.unit << " from " << numeric.low << " to "
+            << numeric.high << ", got '" << value << "'";
+    return message.str();
   }
+  *numeric.value = *number;
   return std::nullopt;
 }
 
@@ -118,9 +116,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
     if (flag == "--help" || flag == "-h") return "";
     if (i + 1 >= argc) return flag + ": needs a value";
     const std::string value = argv[++i];
-    bool numeric = false;
-    if (auto problem = parse_numeric(flag, value, args, numeric)) return problem;
-    if (numeric) continue;
+    if (const auto numeric = numeric_flag(flag, args)) {
+      if (auto problem = set_number(*numeric, value)) return problem;
+      continue;
+    }
     if (flag == "--fleet") {
       args.fleet = value;
     } else if (flag == "--listen") {
