@@ -18,6 +18,10 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
             [&](const FlagValue& v) { options.robots = static_cast<int>(v.integer(1, 200)); });
   cli.value("--pedestrians",
             [&](const FlagValue& v) { options.pedestrians = static_cast<int>(v.integer(0, 50)); });
+  cli.value("--pedestrian-accel", [&](const FlagValue& v) {
+    options.pedestrian_accel = v.non_negative();
+    if (options.pedestrian_accel > 20) v.fail("expected 0 to 20 m/s^2");
+  });
   cli.value("--mode", [&](const FlagValue& v) {
     if (v.text != "async" && v.text != "sync")
       v.fail(std::string("expected async or sync, got '").append(v.text).append("'"));

@@ -11,7 +11,8 @@
 namespace lf::bench {
 
 inline constexpr const char* kFleetBenchUsage =
-    "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--mode async|sync]\n"
+    "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--pedestrian-accel A]\n"
+    "                      [--mode async|sync]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
     "                      [--out DIR] [--db FILE] [--live] [--quiet] [--record-problems]\n"
     "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
@@ -22,6 +23,8 @@ inline constexpr const char* kFleetBenchUsage =
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
     "  --robots       instead: a generated arena (6 x 6 x 2 m, 5 poles) with N multirotors\n"
     "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 4)\n"
+    "  --pedestrian-accel A  m/s^2 they slow down to turn and speed up at (default 1.5; 0: they\n"
+    "                 turn back at full speed at once, which people cannot)\n"
     "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds); default "
     "async\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
@@ -50,6 +53,7 @@ struct FleetBenchOptions {
   std::string fleet_file;     // empty with robots
   std::optional<int> robots;  // generate an arena of this many multirotors
   int pedestrians = 4;
+  double pedestrian_accel = 1.5;  // m/s^2, lf-sim --pedestrian-accel
   bool synchronous = false;
   double rate_hz = 10;
   double duration_s = 600;  // 0: until SIGINT/SIGTERM

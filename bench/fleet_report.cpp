@@ -41,6 +41,7 @@ ordered_json config_json(const FleetRunSetup& setup, const FleetRunResult& resul
           {"robots", setup.fleet.agents.size()},
           {"agent_radius_m", setup.fleet.agent_radius},
           {"pedestrians", o.pedestrians},
+          {"pedestrian_accel_mps2", o.pedestrian_accel},
           {"mode", o.mode_name()},
           {"rate_hz", o.rate_hz},
           {"duration_s", o.duration_s},
@@ -230,7 +231,14 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
   const std::vector<TableColumn<Row>> columns = {
       {"run", [](const Row& r) { return r.first; }, true},
       {"robots", [](const Row& r) { return cell(r.second["config"]["robots"], 0); }},
-      {"peds", [](const Row& r) { return cell(r.second["pedestrians"]["requested"], 0); }},
+      {"peds (accel m/s^2)",
+       [](const Row& r) {
+         const json& config = r.second["config"];
+         std::string peds = cell(r.second["pedestrians"]["requested"], 0);
+         if (config.value("pedestrians", 0) > 0 && config.contains("pedestrian_accel_mps2"))
+           peds += " (" + cell(config["pedestrian_accel_mps2"], 1) + ")";
+         return peds;
+       }},
       {"mode", [](const Row& r) { return r.second["config"]["mode"].get<std::string>(); }, true},
       {"s", [](const Row& r) { return cell(r.second["measured_s"], 0); }},
       {"goals", [](const Row& r) { return cell(r.second["goals"]["reached"], 0); }},

@@ -172,6 +172,7 @@ void FleetRunner::start_fleet() {
                                   "--quiet"};
   if (options_.pedestrians > 0)
     sim.insert(sim.end(), {"--random-pedestrians", std::to_string(options_.pedestrians),
+                           "--pedestrian-accel", std::to_string(options_.pedestrian_accel),
                            "--report-obstacles", address()});
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);

@@ -17,7 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kFields = "id, shape, radius, z, waypoints, speed";
+constexpr const char* kFields = "id, shape, radius, z, waypoints, speed, max_acceleration";
 
 [[noreturn]] void fail(const std::string& field, const std::string& why) {
   throw std::invalid_argument(std::string(field).append(": ").append(why));
@@ -137,8 +137,8 @@ void parse_height(const json& value, const std::string& field, ScriptedObstacleS
 }
 
 void check_fields(const json& entry, const std::string& where) {
-  static constexpr std::array<const char*, 6> known = {"id", "shape", "radius",
-                                                       "z",  "speed", "waypoints"};
+  static constexpr std::array<const char*, 7> known = {"id",    "shape",     "radius",          "z",
+                                                       "speed", "waypoints", "max_acceleration"};
   for (const auto& [key, value] : entry.items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
       fail(std::string(where).append(".").append(key),
@@ -171,6 +171,10 @@ ScriptedObstacleSpec parse_pedestrian(const json& entry, const std::string& wher
                                    spec.kind, workspace);
   spec.speed =
       number_in(required(entry, where, "speed"), where + ".speed", 0, kMaxPedestrianSpeed, " m/s");
+  if (entry.contains("max_acceleration")) {
+    spec.max_acceleration = number_in(entry["max_acceleration"], where + ".max_acceleration", 0,
+                                      kMaxPedestrianAcceleration, " m/s^2");
+  }
   return spec;
 }
 

@@ -1,5 +1,6 @@
 // Scripted pedestrians from JSON: {"pedestrians": [{"id", "shape", "radius", "z", "waypoints",
-// "speed"}]} (docs/fleet-sim.md), every field checked, errors naming it ("pedestrians[1].speed").
+// "speed", "max_acceleration"}]} (docs/fleet-sim.md), every field checked, errors naming it
+// ("pedestrians[1].speed").
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -12,8 +13,9 @@
 namespace lf::sim {
 
 // The limits of a pedestrian file's fields.
-inline constexpr double kMaxPedestrianSpeed = 10;   // m/s
-inline constexpr double kMaxPedestrianRadius = 10;  // m
+inline constexpr double kMaxPedestrianSpeed = 10;         // m/s
+inline constexpr double kMaxPedestrianRadius = 10;        // m
+inline constexpr double kMaxPedestrianAcceleration = 20;  // m/s^2
 inline constexpr std::size_t kMaxPedestrianWaypoints = 1000;
 inline constexpr double kPedestrianHeight =
     1.8;  // m, a cylinder's default z = [floor, floor + this]

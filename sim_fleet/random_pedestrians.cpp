@@ -93,6 +93,9 @@ void check(const RandomPedestrianParams& params) {
   if (!(params.speed >= 0 && params.speed <= kMaxPedestrianSpeed)) {
     throw std::invalid_argument("pedestrian speed must be from 0 to 10 m/s");
   }
+  if (!(params.max_acceleration >= 0 && params.max_acceleration <= kMaxPedestrianAcceleration)) {
+    throw std::invalid_argument("pedestrian max_acceleration must be from 0 to 20 m/s^2");
+  }
   if (!(params.radius > 0 && params.radius <= kMaxPedestrianRadius)) {
     throw std::invalid_argument("pedestrian radius must be positive and at most 10 m");
   }
@@ -136,6 +139,7 @@ std::vector<ScriptedObstacleSpec> random_pedestrians(const planner::Instance& en
     spec.z_min = workspace.min.z();
     spec.z_max = workspace.min.z() + params.height;
     spec.speed = params.speed;
+    spec.max_acceleration = params.max_acceleration;
     for (const Eigen::Vector2d& point : *loop) spec.waypoints.emplace_back(point.x(), point.y(), 0);
     pedestrians.push_back(std::move(spec));
   }

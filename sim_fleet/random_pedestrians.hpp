@@ -15,7 +15,10 @@ namespace lf::sim {
 
 struct RandomPedestrianParams {
   std::size_t count = 0;
-  double speed = 0.8;                 // m/s, a calm walk
+  double speed = 0.8;  // m/s, a calm walk
+  // m/s^2: people slow down to turn and speed up again (ScriptedObstacleSpec::max_acceleration);
+  // 1.5 stops a 0.8 m/s walk in 0.5 s and 0.2 m. 0: they turn back at full speed at once.
+  double max_acceleration = 1.5;
   double radius = 0.25;               // m
   double height = kPedestrianHeight;  // m, cylinders from the workspace's floor (min z) up
   double margin = 0.1;                // m: segments keep radius + this from static obstacles

@@ -34,7 +34,7 @@ json two_pedestrians() {
     {"id": "alice", "shape": "cylinder", "radius": 0.3, "z": [0.0, 1.7],
      "waypoints": [[1, 1, 0], [5, 1]], "speed": 0.8},
     {"id": "drone.2", "shape": "sphere", "radius": 0.2, "waypoints": [[1, 3, 1], [5, 3, 1.5]],
-     "speed": 1.5}]})");
+     "speed": 1.5, "max_acceleration": 2.5}]})");
 }
 
 // The message of parse_pedestrians on `document`, or "" when it parses.
@@ -60,10 +60,12 @@ TEST(PedestrianFile, ReadsEveryField) {
   ASSERT_EQ(alice.waypoints.size(), 2u);
   EXPECT_EQ(alice.waypoints[1], Eigen::Vector3d(5, 1, 0));  // [x, y]: a cylinder on the floor
   EXPECT_DOUBLE_EQ(alice.speed, 0.8);
+  EXPECT_DOUBLE_EQ(alice.max_acceleration, 0.0);  // not given: turns at once, as scripted
   const ScriptedObstacleSpec& drone = pedestrians[1];
   EXPECT_EQ(drone.kind, MovingShapeKind::sphere);
   EXPECT_EQ(drone.waypoints[1], Eigen::Vector3d(5, 3, 1.5));
   EXPECT_DOUBLE_EQ(drone.speed, 1.5);
+  EXPECT_DOUBLE_EQ(drone.max_acceleration, 2.5);
 }
 
 TEST(PedestrianFile, DefaultsAreAPersonOnTheFloor) {
@@ -141,7 +143,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "pedestrians[0].waypoints[0][1]: expected a finite number"},
         BadField{"/pedestrians/0/colour", "red",
                  "pedestrians[0].colour: unknown field (expected id, shape, radius, z, waypoints, "
-                 "speed)"},
+                 "speed, max_acceleration)"},
+        BadField{"/pedestrians/1/max_acceleration", -1,
+                 "pedestrians[1].max_acceleration: expected a number from 0 to 20 m/s^2, got -1"},
+        BadField{"/pedestrians/1/max_acceleration", "soft",
+                 "pedestrians[1].max_acceleration: expected a number"},
         BadField{"/pedestrians/1", "bob", "pedestrians[1]: expected an object"},
         BadField{"/pedestrians", json::array(), "pedestrians: expected 1 to 10000 pedestrians"},
         BadField{"/pedestrians", kRemove, "pedestrians: missing"},

@@ -130,6 +130,12 @@ void add_pedestrian_flags(control::CommandLine& cli, SimNodeOptions& options,
     if (options.random_pedestrians.speed > kMaxPedestrianSpeed) v.fail("at most 10 m/s");
     given.random_only.push_back(v.flag);
   });
+  cli.value("--pedestrian-accel", [&](const FlagValue& v) {
+    options.random_pedestrians.max_acceleration = v.non_negative();
+    if (options.random_pedestrians.max_acceleration > kMaxPedestrianAcceleration)
+      v.fail("at most 20 m/s^2");
+    given.random_only.push_back(v.flag);
+  });
   cli.value("--pedestrian-radius", [&](const FlagValue& v) {
     options.random_pedestrians.radius = v.positive();
     if (options.random_pedestrians.radius > kMaxPedestrianRadius) v.fail("at most 10 m");

@@ -86,6 +86,7 @@ json pedestrians_json(const FleetSimulator& simulator) {
                            {"shape", shape_name(specs[i].kind)},
                            {"radius_m", specs[i].radius},
                            {"speed_mps", specs[i].speed},
+                           {"max_acceleration_mps2", specs[i].max_acceleration},
                            {"waypoints", specs[i].waypoints.size()},
                            {"min_robot_gap_m", rounded_or_null(approach.min_gap)},
                            {"closest_robot", met ? json(approach.robot) : json(nullptr)},
