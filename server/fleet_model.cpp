@@ -198,6 +198,14 @@ void FleetModel::upsert_obstacles(const std::vector<ReportedObstacle>& obstacles
   std::lock_guard lock(mutex_);
   for (ReportedObstacle obstacle : obstacles) {
     obstacle.updated_ms = now;
+    obstacle.recent_top_speed = obstacle.velocity.norm();
+    obstacle.top_speed_ms = now;
+    const auto known = obstacles_.find(obstacle.id);
+    if (known != obstacles_.end() && now - known->second.top_speed_ms <= kTopSpeedWindowMs &&
+        known->second.recent_top_speed > obstacle.recent_top_speed) {
+      obstacle.recent_top_speed = known->second.recent_top_speed;
+      obstacle.top_speed_ms = known->second.top_speed_ms;
+    }
     obstacles_[obstacle.id] = std::move(obstacle);
   }
   ++version_;

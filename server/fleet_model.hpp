@@ -44,8 +44,15 @@ struct ReportedObstacle {
   Vec3 velocity = Vec3::Zero();      // moving when non-zero (spheres and cylinders only)
   std::optional<TimeMs> expires_ms;  // time to live, if given
   TimeMs updated_ms = 0;
+  // m/s: the fastest it was reported moving within kTopSpeedWindowMs (FleetModel keeps it), so a
+  // person slowed by a turn is still known to walk at their usual pace.
+  double recent_top_speed = 0;
+  TimeMs top_speed_ms = 0;  // when it was reported that fast
   bool moving() const { return velocity.squaredNorm() > 0; }
 };
+
+// How long a moving obstacle's top speed is remembered: longer than people take to turn.
+inline constexpr TimeMs kTopSpeedWindowMs = 3000;
 
 struct RobotRecord {
   std::string id;

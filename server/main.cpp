@@ -37,7 +37,7 @@ constexpr const char* kUsage =
     "  --commit-ahead  seconds a new plan keeps the current one after the planner's deadline,\n"
     "             so that it does not change what the agents' references are already steering\n"
     "             for (they read plans ahead: lf-agent 0.33 s for multirotors, 0.67 s for ground\n"
-    "             robots); default 0.2, from 0 to 2\n"
+    "             robots); default 0.2, 0.5 for a planar fleet (ground robots), from 0 to 2\n"
     "  --moving-margin  metres added to reported moving obstacles (people): room for the\n"
     "             robots' tracking error around them (default 0.05, from 0 to 1)\n"
     "  --moving-growth  m/s a moving obstacle's radius grows along the plan, the uncertainty of\n"
@@ -61,6 +61,7 @@ struct Arguments {
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
+  bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
 };
 
 // A flag whose value is a number within bounds, and where it goes.
@@ -118,6 +119,7 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
     const std::string value = argv[++i];
     if (const auto numeric = numeric_flag(flag, args)) {
       if (auto problem = set_number(*numeric, value)) return problem;
+      if (flag == "--commit-ahead") args.commit_ahead_given = true;
       continue;
     }
     if (flag == "--fleet") {
@@ -200,7 +202,9 @@ int main(int argc, char** argv) {
     options.planner.rate_hz = args.rate_hz;
     options.record_problems_dir = args.record_problems;
     options.planner.robot_margin = args.robot_margin;
-    options.planner.commit_ahead_s = args.commit_ahead_s;
+    options.planner.commit_ahead_s = args.commit_ahead_given
+                                         ? args.commit_ahead_s
+                                         : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;

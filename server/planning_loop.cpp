@@ -87,6 +87,11 @@ Path suffix_from(const Path& path, std::size_t k) {
 
 }  // namespace
 
+double default_commit_ahead(const planner::Instance& fleet) {
+  constexpr double kGroundRobotsCommitAheadS = 0.5;
+  return fleet.workspace.planar() ? kGroundRobotsCommitAheadS : LoopSettings{}.commit_ahead_s;
+}
+
 std::chrono::milliseconds LoopSettings::deadline() const {
   if (time_limit.count() > 0) return time_limit;
   return std::chrono::milliseconds(static_cast<long>(std::floor(900.0 / rate_hz)));

@@ -40,6 +40,12 @@ struct LoopSettings {
   std::chrono::milliseconds deadline() const;
 };
 
+// The commitment lf-server uses for `fleet` unless told otherwise: ground robots (a planar
+// workspace, as lf-agent decides) read their plans 2/3 s ahead (bandwidth 6), so a new plan takes
+// over later. planar8 with 2 people, 120 s, seed 1: 0.5 s against 0.2 s, tracking p95 11.1
+// against 18.1 cm, collisions between robots or with obstacles 1 against 8 (seed 2: 2 against 9).
+double default_commit_ahead(const planner::Instance& fleet);
+
 // One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
 struct FleetPlan {
   std::uint64_t plan_id = 0;

@@ -11,10 +11,14 @@ namespace lf::server {
 namespace {
 
 // Moving obstacles are spheres or cylinders (the API refuses moving boxes).
-std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reported) {
+std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reported,
+                                                 bool at_top_speed) {
   planner::MovingObstacle moving;
   moving.id = reported.id;
   moving.velocity = reported.velocity;
+  const double speed = reported.velocity.norm();
+  if (at_top_speed && speed > 0 && reported.recent_top_speed > speed)
+    moving.velocity *= reported.recent_top_speed / speed;
   if (const auto* sphere = std::get_if<planner::SphereObstacle>(&reported.shape)) {
     moving.shape = *sphere;
   } else if (const auto* cylinder = std::get_if<planner::CylinderObstacle>(&reported.shape)) {
@@ -85,7 +89,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       instance.obstacles.push_back(reported.shape);
       continue;
     }
-    auto moving = as_moving(reported);
+    auto moving = as_moving(reported, prediction.at_top_speed);
     if (!moving) continue;
     moving->radius_growth = std::max(0.0, prediction.radius_growth);
     std::visit([&](auto& shape) { shape.radius += std::max(0.0, prediction.margin); },

@@ -32,6 +32,11 @@ struct MovingPrediction {
   // crossing is predicted. Over 120 s with 16 robots and 4 people (seeds 1-3), 3 s against 5 s:
   // 54 against 56 collisions, 136 against 123 goals per minute. 0: the instance's own.
   double horizon_s = 3.0;
+  // Predicted at their recent top speed (ReportedObstacle::recent_top_speed) along the way they
+  // head now, not at the speed of the moment: people slow down to turn and speed up again, and a
+  // constant-velocity guess at the speed of someone setting off again let robots cross just in
+  // front of them.
+  bool at_top_speed = true;
 };
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents

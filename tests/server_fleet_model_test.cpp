@@ -38,6 +38,22 @@ fleet::RobotState state_at(const std::string& robot, Vec3 position) {
   return state;
 }
 
+// A person at (3, 3) with `velocity`, as the API reports one.
+server::ReportedObstacle person_walking(Vec3 velocity) {
+  server::ReportedObstacle person;
+  person.id = "person";
+  person.shape = planner::CylinderObstacle{planner::Vec2(3, 3), 0.25, 0, 1.8};
+  person.velocity = velocity;
+  return person;
+}
+
+// One robot at (1, 1, 1) heading for (5, 5, 1).
+server::PlanningSnapshot one_robot_snapshot() {
+  server::PlanningSnapshot snapshot;
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
+  return snapshot;
+}
+
 TEST(FleetModel, AGoalIsActiveAtOnceAndReachedAfterSettling) {
   FleetModel fleet(robots(2), {.settle_ms = 300, .target_radius = 0.1});
   fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 0);
@@ -118,6 +134,24 @@ TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {
   EXPECT_TRUE(fleet.snapshot(600).obstacles.empty());
   EXPECT_EQ(fleet.expire_obstacles(600), std::vector<std::string>{"crate"});
   EXPECT_EQ(fleet.remove_obstacles({"crate"}), std::vector<std::string>{"crate"});  // unknown now
+}
+
+// A person slowing down to turn keeps the speed they walked at for kTopSpeedWindowMs; after that,
+// or when they walk faster, the new speed is theirs.
+TEST(FleetModel, AMovingObstacleKeepsItsRecentTopSpeed) {
+  FleetModel fleet(robots(1), {});
+  server::ReportedObstacle person = person_walking(Vec3::Zero());
+  const auto report = [&](Vec3 velocity, server::TimeMs at) {
+    person.velocity = velocity;
+    fleet.upsert_obstacles({person}, at);
+    return fleet.obstacles().front().recent_top_speed;
+  };
+  EXPECT_DOUBLE_EQ(report(Vec3(0.8, 0, 0), 0), 0.8);
+  EXPECT_DOUBLE_EQ(report(Vec3(0.2, 0, 0), 1000), 0.8);   // slowing to turn
+  EXPECT_DOUBLE_EQ(report(Vec3(-0.1, 0, 0), 2000), 0.8);  // turned, setting off again
+  EXPECT_DOUBLE_EQ(report(Vec3(-0.3, 0, 0), server::kTopSpeedWindowMs + 1), 0.3);  // too long ago
+  EXPECT_DOUBLE_EQ(report(Vec3(0, -0.9, 0), 4000), 0.9);
+  EXPECT_DOUBLE_EQ(fleet.obstacles().front().top_speed_ms, 4000);
 }
 
 TEST(FleetModel, SnapshotsCarryStatesAndMovingReportsForwardToTheirTime) {
@@ -245,6 +279,13 @@ TEST(PlanningLoop, ANewPlanKeepsTheCurrentOneUntilItCanTakeOver) {
 
 // A new goal turns the robot only after the takeover: until commit_ahead_s past the deadline it
 // flies the waypoints its reference is already reading ahead into.
+// Ground robots (a planar workspace) read their plans further ahead than multirotors.
+TEST(PlanningLoop, APlanarFleetIsCommittedLongerForItsGroundRobots) {
+  EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))),
+                   server::LoopSettings{}.commit_ahead_s);
+  EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))), 0.5);
+}
+
 TEST(PlanningLoop, ANewGoalTurnsTheRobotOnlyCommitAheadAfterTheDeadline) {
   LoopFixture f;
   const server::FleetPlan first = first_plan_of_a00(f, Vec3(1, 1, 1), Vec3(5, 1, 1));
@@ -400,12 +441,8 @@ TEST(PlanningLoop, RecordsTheProblemsOfReplansThatDoNotEndSolved) {
 // they are for a moment, in case they stop or turn back; a still report is a static obstacle.
 TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
   const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
-  server::PlanningSnapshot snapshot;
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
-  server::ReportedObstacle person;
-  person.id = "person";
-  person.shape = planner::CylinderObstacle{planner::Vec2(3, 3), 0.25, 0, 1.8};
-  person.velocity = Vec3(0.8, 0, 0);
+  server::PlanningSnapshot snapshot = one_robot_snapshot();
+  server::ReportedObstacle person = person_walking(Vec3(0.8, 0, 0));
   server::ReportedObstacle parked = person;
   parked.id = "parked";
   parked.velocity = Vec3::Zero();
@@ -436,6 +473,24 @@ TEST(PlanningProblem, MovingReportsGetAMarginAndAShortLivedStillCopy) {
       server::planning_problem(base, snapshot, {.radius_growth = 0.1, .hold_spread = 0.5});
   EXPECT_DOUBLE_EQ(spread.moving_obstacles[0].radius_growth, 0.4);
   EXPECT_DOUBLE_EQ(spread.moving_obstacles[1].radius_growth, 0.1);
+}
+
+// Someone setting off again after a turn is predicted at their recent top speed along the way
+// they head now; with at_top_speed off, at the speed of the moment.
+TEST(PlanningProblem, APersonSlowedByATurnIsPredictedAtTheirRecentTopSpeed) {
+  const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  server::PlanningSnapshot snapshot = one_robot_snapshot();
+  server::ReportedObstacle person = person_walking(Vec3(-0.12, 0.16, 0));  // 0.2 m/s
+  person.recent_top_speed = 0.8;
+  snapshot.obstacles = {person};
+  server::MovingPrediction prediction{.hold_seconds = 0, .turn_back_seconds = 0};
+  const planner::Instance problem = server::planning_problem(base, snapshot, prediction);
+  ASSERT_EQ(problem.moving_obstacles.size(), 1u);
+  EXPECT_TRUE(problem.moving_obstacles[0].velocity.isApprox(Vec3(-0.48, 0.64, 0)));
+  prediction.at_top_speed = false;
+  EXPECT_TRUE(server::planning_problem(base, snapshot, prediction)
+                  .moving_obstacles[0]
+                  .velocity.isApprox(Vec3(-0.12, 0.16, 0)));
 }
 
 // A person who would reach a side of the workspace within the horizon must turn: a copy walks
