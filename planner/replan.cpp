@@ -113,8 +113,6 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
   return padded_to_common_length(std::move(seed));
 }
 
-ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_until);
-
 bool is_hedge(const MovingObstacle& moving) {
   return moving.hedge;
 }
@@ -126,37 +124,6 @@ std::size_t prefix_steps(const ReplanResult& result) {
   for (const Path& path : result.plan.paths) steps = std::max(steps, path.size());
   return steps == 0 ? 0 : steps - 1;
 }
-
-}  // namespace
-
-ReplanResult replan(const ReplanRequest& request) {
-  const auto& moving = request.instance.moving_obstacles;
-  if (!(request.hedge_share > 0 && request.hedge_share < 1) ||
-      std::none_of(moving.begin(), moving.end(), is_hedge))
-    return replan_pass(request, Clock::time_point::max());
-  const auto start = Clock::now();
-  const auto share =
-      std::chrono::duration_cast<Clock::duration>(request.options.time_limit * request.hedge_share);
-  ReplanResult hedged = replan_pass(request, start + share);
-  const PlanStatus status = hedged.plan.status;
-  if (status == PlanStatus::solved || status == PlanStatus::invalid) return hedged;
-  ReplanRequest relaxed = request;
-  std::erase_if(relaxed.instance.moving_obstacles, is_hedge);
-  relaxed.options.time_limit =
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
-          request.options.time_limit - (Clock::now() - start), Clock::duration::zero()));
-  ReplanResult unhedged = replan_pass(relaxed, Clock::time_point::max());
-  unhedged.hedges_dropped = true;
-  // Unsolved both ways: the longer prefix, the hedged one on ties.
-  ReplanResult& chosen =
-      unhedged.plan.status == PlanStatus::solved || prefix_steps(unhedged) > prefix_steps(hedged)
-          ? unhedged
-          : hedged;
-  chosen.plan.elapsed_ms = milliseconds_since(start);
-  return std::move(chosen);
-}
-
-namespace {
 
 // One replan of the request's problem as given; the search gives up at `search_until` if it has no
 // solution by then.
@@ -310,6 +277,33 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
 }
 
 }  // namespace
+
+ReplanResult replan(const ReplanRequest& request) {
+  const auto& moving = request.instance.moving_obstacles;
+  if (!(request.hedge_share > 0 && request.hedge_share < 1) ||
+      std::none_of(moving.begin(), moving.end(), is_hedge))
+    return replan_pass(request, Clock::time_point::max());
+  const auto start = Clock::now();
+  const auto share =
+      std::chrono::duration_cast<Clock::duration>(request.options.time_limit * request.hedge_share);
+  ReplanResult hedged = replan_pass(request, start + share);
+  const PlanStatus status = hedged.plan.status;
+  if (status == PlanStatus::solved || status == PlanStatus::invalid) return hedged;
+  ReplanRequest relaxed = request;
+  std::erase_if(relaxed.instance.moving_obstacles, is_hedge);
+  relaxed.options.time_limit =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
+          request.options.time_limit - (Clock::now() - start), Clock::duration::zero()));
+  ReplanResult unhedged = replan_pass(relaxed, Clock::time_point::max());
+  unhedged.hedges_dropped = true;
+  // Unsolved both ways: the longer prefix, the hedged one on ties.
+  ReplanResult& chosen =
+      unhedged.plan.status == PlanStatus::solved || prefix_steps(unhedged) > prefix_steps(hedged)
+          ? unhedged
+          : hedged;
+  chosen.plan.elapsed_ms = milliseconds_since(start);
+  return std::move(chosen);
+}
 
 Instance planned_instance(const ReplanRequest& request, const ReplanResult& result) {
   Instance planned = request.instance;

@@ -51,13 +51,14 @@ std::vector<double> corner_speeds(const std::vector<double>& lengths,
                                   const std::vector<double>& turn_cosines, double speed,
                                   double acceleration) {
   const std::size_t n = lengths.size();
-  std::vector<double> corner(n);
+  std::vector<double> corner(n, speed);
+  if (!(acceleration > 0)) return corner;  // speed changes at once: no slowing down
   for (std::size_t i = 0; i < n; ++i) {
     const bool stops = lengths[i] <= 0 || lengths[(i + n - 1) % n] <= 0;
     corner[i] = stops ? 0.0 : speed * std::clamp(turn_cosines[i], 0.0, 1.0);
   }
-  // Each leg can change the speed by at most sqrt(2 a L) in v^2 terms; lowering one corner can
-  // only lower its neighbours, so n passes each way round the loop settle it.
+  // A leg of length L changes v^2 by at most 2 a L either way; lowering one corner can only lower
+  // its neighbours, so n + 1 passes round the loop settle it.
   for (std::size_t pass = 0; pass < n + 1; ++pass) {
     bool changed = false;
     for (std::size_t i = 0; i < n; ++i) {
@@ -65,8 +66,14 @@ std::vector<double> corner_speeds(const std::vector<double>& lengths,
       const double reach = 2 * acceleration * lengths[i];
       const double forward = std::sqrt(corner[i] * corner[i] + reach);
       const double backward = std::sqrt(corner[next] * corner[next] + reach);
-      if (corner[next] > forward) corner[next] = forward, changed = true;
-      if (corner[i] > backward) corner[i] = backward, changed = true;
+      if (corner[next] > forward) {
+        corner[next] = forward;
+        changed = true;
+      }
+      if (corner[i] > backward) {
+        corner[i] = backward;
+        changed = true;
+      }
     }
     if (!changed) break;
   }

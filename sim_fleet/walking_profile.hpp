@@ -33,8 +33,8 @@ class WalkingLeg {
 
 // Speeds at the corners of a closed walk (corner i starts leg i, leg i ends at corner i + 1):
 // a walker takes corner i at speed cos(turn) (0 from a right angle on; a leg of no length stops
-// it), then slower where `acceleration` could not reach or leave that speed within a leg. Sizes
-// of `lengths` and `turn_cosines` agree.
+// it), then slower where `acceleration` could not reach or leave that speed within a leg; with an
+// acceleration of 0, all at `speed`. Sizes of `lengths` and `turn_cosines` agree.
 std::vector<double> corner_speeds(const std::vector<double>& lengths,
                                   const std::vector<double>& turn_cosines, double speed,
                                   double acceleration);

@@ -53,6 +53,10 @@ TEST(CornerSpeeds, StopForTurnsFromARightAngleAndKeepSpeedOnStraights) {
   EXPECT_DOUBLE_EQ(corner_speeds({1, 1}, {0.0, 0.5}, 0.8, 1.0)[1], 0.4);
 }
 
+TEST(CornerSpeeds, WithoutAnAccelerationLimitAreAllTheWalkingSpeed) {
+  EXPECT_EQ(corner_speeds({1.0, 2.0}, {-1.0, -1.0}, 0.8, 0.0), (std::vector<double>{0.8, 0.8}));
+}
+
 TEST(CornerSpeeds, AreLoweredWhereALegIsTooShortToReachThem) {
   // Straight on at corner 1, but only 0.02 m after a stop: at most sqrt(2 * 1 * 0.02) = 0.2.
   const auto corners = corner_speeds({0.02, 1.0, 1.0}, {-1.0, 1.0, -1.0}, 0.8, 1.0);
