@@ -85,6 +85,14 @@ Path suffix_from(const Path& path, std::size_t k) {
   return Path(path.begin() + static_cast<std::ptrdiff_t>(k), path.end());
 }
 
+// What is left of `limit` since `started` (at least 1 ms, so that the planner still answers).
+std::chrono::milliseconds remaining(std::chrono::milliseconds limit,
+                                    std::chrono::steady_clock::time_point started) {
+  const auto spent = std::chrono::duration_cast<std::chrono::milliseconds>(
+      std::chrono::steady_clock::now() - started);
+  return std::max(std::chrono::milliseconds(1), limit - spent);
+}
+
 }  // namespace
 
 double default_commit_ahead(const planner::Instance& fleet) {
@@ -354,13 +362,22 @@ FleetPlan PlanningLoop::replan_once() {
   } else {
     request.previous = previous_remainder(snapshot);
   }
-  // The margin the final goals allow (idle robots hold at the takeover), for the fallback too.
-  add_robot_margin(problem, add_usable_margin(request.instance, settings.robot_margin));
   {
     std::lock_guard lock(mutex_);
     request.options.seed = next_plan_id_;
   }
-  const planner::ReplanResult result = planner::replan(request);
+  planner::ReplanRequest at_own_radius = request;
+  // The margin the final goals allow (idle robots hold at the takeover), for the fallback too.
+  const double margin = add_usable_margin(request.instance, settings.robot_margin);
+  add_robot_margin(problem, margin);
+  planner::ReplanResult result = planner::replan(request);
+  if (result.plan.status == PlanStatus::invalid && margin > 0) {
+    // Robots can end up closer than the margin allows, boxed in by others so that no start within
+    // kMaxRepair has room; held there, every later replan would fail the same way and the whole
+    // fleet would wait. Planned at their own radius, they get apart.
+    at_own_radius.options.time_limit = remaining(settings.deadline(), started);
+    result = planner::replan(at_own_radius);
+  }
 
   FleetPlan plan;
   const PlanStatus status = result.plan.status;

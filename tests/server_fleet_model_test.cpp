@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "planner/io/instance_json.hpp"
+#include "planner/metrics.hpp"
 #include "planner/validator/validator.hpp"
 #include "server/fleet_model.hpp"
 #include "server/planning_loop.hpp"
@@ -411,6 +412,35 @@ TEST(PlanningLoop, AnUnreachableGoalFailsAndTheRobotsHold) {
   EXPECT_EQ(transitions.back().goal.state, GoalState::failed);
   EXPECT_NE(transitions.back().goal.reason.find("a00"), std::string::npos);
   EXPECT_EQ(f.loop.replan_once().origin, "solved");  // without the goal it holds by plan
+}
+
+// Three robots in a row in a corridor 0.5 m wide, 0.42 m apart, the first 0.25 m from its end:
+// closer than the 0.05 m margin allows (0.5), and boxed in between the end and the others, so that
+// at that margin no start within the repair bound has room for it.
+// The loop plans them at their own radius instead of holding the fleet for good.
+TEST(PlanningLoop, RobotsBoxedInCloserThanTheMarginArePlannedAtTheirOwnRadius) {
+  const planner::Instance corridor = empty_instance(Vec3(0, 0, 0), Vec3(4, 0.5, 0));
+  FleetModel fleet(robots(3), {});
+  server::PlanningLoop loop(
+      corridor, fleet, [](const server::FleetPlan&) {}, settings_at(10));
+  const auto now = wall_now_ms();
+  for (int i = 0; i < 3; ++i)
+    fleet.on_robot_state(state_at(agent_name(i), Vec3(0.25 + 0.42 * i, 0.25, 0)), now);
+  // Goals well apart, so that they do not shrink the margin (add_usable_margin).
+  fleet.set_goals({{agent_name(0), Vec3(2.5, 0.25, 0)},
+                   {agent_name(1), Vec3(3.0, 0.25, 0)},
+                   {agent_name(2), Vec3(3.5, 0.25, 0)}},
+                  now);
+  const server::FleetPlan plan = loop.replan_once();
+  EXPECT_EQ(plan.origin, "solved") << plan.message;
+  ASSERT_EQ(plan.paths.size(), 3u);
+  EXPECT_GT(plan.paths[2].back().x(), 3.0);  // on its way to the goal
+  planner::Instance planned = corridor;
+  for (int i = 0; i < 3; ++i)
+    planned.agents.push_back({agent_name(i), plan.paths[i].front(), plan.paths[i].back()});
+  EXPECT_TRUE(planner::validate_solution(planned, planner::padded_to_common_length(plan.paths),
+                                         planner::SolutionScope::complete)
+                  .ok());
 }
 
 // Post-mortems: the problem of a replan that did not end solved is written as an instance file
