@@ -232,6 +232,9 @@ TEST_F(ObstacleReports, BadPedestrianFilesAndReportFlagsExitTwoNamingTheField) {
        "--report-obstacles: expected HOST:PORT, got '127.0.0.1'"},
       {{"--report-ttl-ms", "500"}, "--report-ttl-ms: only with --report-obstacles"},
       {{"--pedestrian-speed", "1"}, "--pedestrian-speed: only with --random-pedestrians"},
+      {{"--pedestrian-accel", "1"}, "--pedestrian-accel: only with --random-pedestrians"},
+      {{"--random-pedestrians", "2", "--pedestrian-accel", "25"},
+       "--pedestrian-accel: at most 20 m/s^2"},
       {{"--random-pedestrians", "2", "--report-obstacles", target, "--report-rate-hz", "2",
         "--report-ttl-ms", "300"},
        "--report-ttl-ms: 300 ms is shorter than the report period: the obstacles would expire "
