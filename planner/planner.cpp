@@ -220,6 +220,7 @@ bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
   Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance));
   if (auto configs = search.solve(std::min(deadline, search_until), stalled)) {
     result.status = PlanStatus::solved;
+    result.message.clear();  // an earlier pass's
     result.paths = to_paths(*configs, instance.agents.size());
     result.time_to_first_ms = milliseconds_since(start);
     refine_until_deadline(context, options, start, deadline, result);
@@ -232,6 +233,11 @@ bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
       result.paths = to_paths(prefix, instance.agents.size());
     }
   }
+  if (result.status == PlanStatus::timeout)
+    result.message = options.partial_on_timeout
+                         ? "no solution before the deadline, and not one collision-free step "
+                           "towards the goals"
+                         : "no solution before the deadline";
   result.high_level_nodes += search.stats().high_level_nodes;
   result.low_level_nodes += search.stats().low_level_nodes;
   return search.stalled();

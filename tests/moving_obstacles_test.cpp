@@ -348,6 +348,7 @@ TEST(PartialPlans, ATimeoutReturnsACollisionFreePrefixWhenAskedTo) {
   options.time_limit = std::chrono::milliseconds(100);
   const auto nothing = planner::plan(instance, options);
   EXPECT_EQ(nothing.status, PlanStatus::timeout);
+  EXPECT_EQ(nothing.message, "no solution before the deadline");
   EXPECT_TRUE(nothing.paths.empty());
   options.partial_on_timeout = true;
   const auto prefix = planner::plan(instance, options);
