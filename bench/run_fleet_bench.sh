@@ -7,9 +7,10 @@
 #   e: as a, 300 s, with pedestrians who turn back at full speed at once (--pedestrian-accel 0;
 #      people slow down to turn, at 1.5 m/s^2 in the other runs): the harder, older test
 #   f: 8 ground robots (examples/planar8.json), 2 pedestrians, async, 10 Hz, 300 s
+#   g: as b without pedestrians (the "32 multirotors at 5 Hz" read without people)
 # Writes bench/results/fleet.{md,json}, fleet_<run>.svg (tracking error and solve time over each
 # run) and fleet_sync_async.svg (time waited against distance, c against d); every run's full
-# output (report, recording, logs, database) stays in $WORK_DIR/<run>. About 35 minutes.
+# output (report, recording, logs, database) stays in $WORK_DIR/<run>. About 40 minutes.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (Release), DURATION_SCALE (default 1; e.g.
 # 0.1 for a quick try), WORK_DIR (default out/fleet-bench), LF_BENCH_DOMAIN (DDS domain, default
 # 199), LF_BENCH_PORT (the server's TCP port, default 7799), RESULTS_DIR (default bench/results).
@@ -61,13 +62,14 @@ run e-16-peds4-instant-turns 300 --fleet examples/arena16.json --pedestrians 4 \
   --pedestrian-accel 0 --mode async --rate-hz 10
 run f-planar8-peds2-async-10hz 300 --fleet examples/planar8.json --pedestrians 2 --mode async \
   --rate-hz 10
+run g-32-async-5hz 300 --robots 32 --pedestrians 0 --mode async --rate-hz 5
 
 mkdir -p "$results"
 if [[ ${#runs[@]} -gt 0 ]]; then
   "$bench" "${runs[@]}" --out-md "$results/fleet.md" --out-json "$results/fleet.json"
 fi
 for name in a-16-peds4-async-10hz b-32-peds4-async-5hz c-16-sync-10hz d-16-async-10hz \
-  e-16-peds4-instant-turns f-planar8-peds2-async-10hz; do
+  e-16-peds4-instant-turns f-planar8-peds2-async-10hz g-32-async-5hz; do
   [[ -f "$work/$name/plot.svg" ]] && cp "$work/$name/plot.svg" "$results/fleet_${name%%-*}.svg"
 done
 if [[ -f "$work/c-16-sync-10hz/report.json" && -f "$work/d-16-async-10hz/report.json" ]]; then
