@@ -69,7 +69,7 @@ struct CostSample {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::timeout;
-  std::string message;          // why it is invalid, or empty
+  std::string message;          // why it is not solved (invalid, timeout, partial); empty if solved
   std::vector<Path> paths;      // one per agent, in instance order, all of one length
   double time_to_first_ms = 0;  // from the call to the first solution (preprocessing included)
   double elapsed_ms = 0;        // the whole call
