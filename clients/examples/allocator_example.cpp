@@ -89,7 +89,9 @@ std::vector<lf::clients::RobotSnapshot> chosen(const lf::clients::FleetSnapshot&
   return robots;
 }
 
-// Polls the fleet until every chosen robot has reported a state, or `wait` has passed.
+// Polls the fleet until every chosen robot has reported a state with a pose, or `wait` has passed:
+// an agent that has no pose yet (lf-sim not started) reports failsafe at the origin, which is no
+// place to send another robot.
 std::vector<lf::clients::RobotSnapshot> wait_for_robots(lf::clients::FleetClient& client,
                                                         const Options& options,
                                                         lf::control::StopSignals& stop) {
@@ -97,7 +99,8 @@ std::vector<lf::clients::RobotSnapshot> wait_for_robots(lf::clients::FleetClient
   for (;;) {
     auto robots = chosen(client.get_state(), options);
     const auto unseen =
-        std::find_if(robots.begin(), robots.end(), [](const auto& r) { return !r.seen; });
+        std::find_if(robots.begin(), robots.end(),
+                     [](const auto& r) { return !r.seen || r.status == "failsafe"; });
     if (unseen == robots.end()) return robots;
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error(std::string("robot ")
