@@ -68,6 +68,10 @@ struct MovingObstacle {
   // Seconds it is predicted for (the instance's prediction_horizon caps it): a short-lived copy,
   // such as where a person is now held still for a moment in case they stop or turn back.
   double horizon = std::numeric_limits<double>::infinity();
+  // Seconds after which it stands still where its velocity has taken it, until its horizon: a
+  // person heading for a wall stops at it rather than walking on through (a constant-velocity
+  // guess would free the place by the wall while they are still there).
+  double stops_after = std::numeric_limits<double>::infinity();
   // A hedge: a guess at where it may be instead (a person held still in case they stop, or
   // walking back in case they turn), kept clear of when a plan can be found that way. replan()
   // drops the hedges when none can (ReplanRequest::hedge_share).

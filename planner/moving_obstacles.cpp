@@ -15,6 +15,7 @@ double prediction_end(const Instance& instance, const MovingObstacle& moving) {
 PredictedMotion predicted_motion(const MovingObstacle& moving) {
   PredictedMotion motion;
   motion.velocity = moving.velocity;
+  motion.stop = std::max(0.0, moving.stops_after);
   if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape)) {
     motion.start = sphere->center;
     motion.radius = sphere->radius;
@@ -40,12 +41,24 @@ Vec3 flat(const Vec3& v) {
 bool clear_on_piece(const MovingObstacle& moving, const PredictedMotion& motion,
                     double agent_radius, double deficit, const Vec3& p, const Vec3& q, double t0,
                     double t1) {
-  const Vec3 c0 = motion.start + motion.velocity * t0;
-  const Vec3 c1 = motion.start + motion.velocity * t1;
+  const Vec3 c0 = motion.centre_at(t0);
+  const Vec3 c1 = motion.centre_at(t1);
   const double reach0 = agent_radius + moving.predicted_radius(motion.radius, t0, deficit);
   const double reach1 = agent_radius + moving.predicted_radius(motion.radius, t1, deficit);
   if (!motion.vertical_cylinder) return swept_clear_of_changing_reach(p, q, c0, c1, reach0, reach1);
   return swept_clear_of_changing_reach(flat(p), flat(q), c0, c1, reach0, reach1);
+}
+
+// The interval split where the centre stops, so that on each piece it moves linearly.
+bool clear_between_stops(const MovingObstacle& moving, const PredictedMotion& motion,
+                         double agent_radius, double deficit, const Vec3& p, const Vec3& q,
+                         double t0, double t1) {
+  const double stop = motion.stop;
+  if (stop <= t0 || stop >= t1 || t1 <= t0)
+    return clear_on_piece(moving, motion, agent_radius, deficit, p, q, t0, t1);
+  const Vec3 at_stop = p + (q - p) * ((stop - t0) / (t1 - t0));
+  return clear_on_piece(moving, motion, agent_radius, deficit, p, at_stop, t0, stop) &&
+         clear_on_piece(moving, motion, agent_radius, deficit, at_stop, q, stop, t1);
 }
 
 }  // namespace
@@ -61,10 +74,10 @@ bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, d
   const double recovery = std::max(0.0, moving.deficit_recovery);
   const double kink = deficit > 0 && recovery > 0 ? deficit / recovery : t0;
   if (kink <= t0 || kink >= t1 || t1 <= t0)
-    return clear_on_piece(moving, motion, agent_radius, deficit, p, q, t0, t1);
+    return clear_between_stops(moving, motion, agent_radius, deficit, p, q, t0, t1);
   const Vec3 at_kink = p + (q - p) * ((kink - t0) / (t1 - t0));
-  return clear_on_piece(moving, motion, agent_radius, deficit, p, at_kink, t0, kink) &&
-         clear_on_piece(moving, motion, agent_radius, deficit, at_kink, q, kink, t1);
+  return clear_between_stops(moving, motion, agent_radius, deficit, p, at_kink, t0, kink) &&
+         clear_between_stops(moving, motion, agent_radius, deficit, at_kink, q, kink, t1);
 }
 
 MovingObstacles::MovingObstacles(const Instance& instance)

@@ -1,12 +1,13 @@
 // Clearance against moving obstacles along the plan's time axis: each is predicted at constant
-// velocity over a bounded horizon, its radius inflated by the prediction's uncertainty. Beyond the
-// horizon nothing is predicted (the loop will have replanned long before): holding obstacles there
-// instead would wall off any goal where a prediction happens to end.
+// velocity over a bounded horizon (or until it stops), its radius inflated by the prediction's
+// uncertainty. Beyond the horizon nothing is predicted (the loop will have replanned long before):
+// holding obstacles there instead would wall off any goal where a prediction happens to end.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "planner/instance.hpp"
@@ -20,6 +21,9 @@ struct PredictedMotion {
   double radius = 0;  // of its shape, before growth and cuts
   bool vertical_cylinder = false;
   double z_min = 0, z_max = 0;
+  double stop = std::numeric_limits<double>::infinity();  // s: still from then on
+
+  Vec3 centre_at(double t) const { return start + velocity * std::min(t, stop); }
 };
 PredictedMotion predicted_motion(const MovingObstacle& moving);
 // Seconds ahead at which its prediction ends: its own horizon within the instance's.
@@ -28,8 +32,8 @@ double prediction_end(const Instance& instance, const MovingObstacle& moving);
 // An agent of radius `agent_radius` moving linearly from p to q during [t0, t1] (seconds ahead)
 // keeps clear of `moving` with the agent's `deficit` applied. Exact while both the distance and
 // the predicted radius change during the interval (the radius is piecewise linear in time: it
-// grows with uncertainty and a deficit recovers), so a plan may be asked to win clearance back
-// within one step.
+// grows with uncertainty and a deficit recovers; the centre is piecewise linear too, still after
+// its stop), so a plan may be asked to win clearance back within one step.
 bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, double agent_radius,
                   double deficit, const Vec3& p, const Vec3& q, double t0, double t1);
 

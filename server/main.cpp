@@ -23,6 +23,7 @@ constexpr const char* kUsage =
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
+    "                 [--stop-at-sides on|off]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -50,6 +51,8 @@ constexpr const char* kUsage =
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
+    "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
+    "             predicted to stop there; off: to walk on through it\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -132,6 +135,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       args.record_problems = value;
     } else if (flag == "--tokens") {
       args.tokens = value;
+    } else if (flag == "--stop-at-sides") {
+      if (value != "on" && value != "off")
+        return "--stop-at-sides: expected on or off, got '" + value + "'";
+      args.moving.stop_at_sides = value == "on";
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";

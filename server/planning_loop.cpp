@@ -62,7 +62,7 @@ Path steps_between(const Path& path, std::size_t from, std::size_t until) {
 // short-lived ones nearer their end.
 void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
   for (auto& moving : instance.moving_obstacles) {
-    const Vec3 shift = moving.velocity * lead_s;
+    const Vec3 shift = moving.velocity * std::clamp(moving.stops_after, 0.0, lead_s);
     const double growth = std::max(0.0, moving.radius_growth) * lead_s;
     std::visit(
         [&](auto& shape) {
@@ -77,6 +77,7 @@ void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
         moving.shape);
     // A short-lived prediction runs out from the snapshot on.
     moving.horizon = std::max(0.0, moving.horizon - lead_s);
+    moving.stops_after = std::max(0.0, moving.stops_after - lead_s);
   }
 }
 

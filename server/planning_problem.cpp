@@ -104,15 +104,19 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
           held.radius_growth, std::max(0.0, prediction.hold_spread) * moving->velocity.norm());
       instance.moving_obstacles.push_back(std::move(held));
     }
+    const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
     if (prediction.turn_back_seconds > 0 && moving->velocity.squaredNorm() > 0 &&
-        seconds_to_a_side(*moving, instance.workspace) < instance.prediction_horizon) {
+        to_a_side < instance.prediction_horizon) {
       planner::MovingObstacle turning = *moving;
       turning.id += " (turning back)";
       turning.velocity = -moving->velocity;
       turning.horizon = prediction.turn_back_seconds;
       turning.hedge = true;
+      if (prediction.stop_at_sides)
+        turning.stops_after = seconds_to_a_side(turning, instance.workspace);
       instance.moving_obstacles.push_back(std::move(turning));
     }
+    if (prediction.stop_at_sides) moving->stops_after = to_a_side;
     instance.moving_obstacles.push_back(std::move(*moving));
   }
   return instance;

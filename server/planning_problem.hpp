@@ -37,6 +37,10 @@ struct MovingPrediction {
   // constant-velocity guess at the speed of someone setting off again let robots cross just in
   // front of them.
   bool at_top_speed = true;
+  // A person heading for a side of the workspace is predicted to stop there, not to walk on
+  // through it: a constant-velocity guess frees the place by the wall a moment after they reach
+  // it, and robots closed in behind them as they turned.
+  bool stop_at_sides = true;
 };
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents

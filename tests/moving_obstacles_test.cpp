@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -96,6 +98,66 @@ TEST(MovingObstacles, AShortLivedPredictionEndsAtItsOwnHorizon) {
   EXPECT_FALSE(planner::validate_solution(instance, paths, planner::SolutionScope::prefix).ok());
   const Instance back = planner::parse_instance(planner::instance_to_json(instance));
   EXPECT_DOUBLE_EQ(back.moving_obstacles[0].horizon, 1.25);
+}
+
+// A walker who stops (at a wall) stands where their velocity took them: the place beyond the stop
+// stays clear, the place of the stop stays taken until the horizon, a step that passes the stop
+// point after they arrived is hit; the validator agrees and files carry it.
+TEST(MovingObstacles, AWalkerWhoStopsStandsWhereTheyStopped) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
+  instance.step_duration = 0.5;
+  instance.prediction_horizon = 4.0;
+  instance.agents.push_back({"a", Vec3(5, 8, 1), Vec3(5, 2, 1)});
+  MovingObstacle stopping = walker(Vec2(1, 5), Vec3(1, 0, 0));
+  stopping.stops_after = 1.25;  // at x = 2.25 from 1.25 s on
+  instance.moving_obstacles.push_back(stopping);
+  const planner::MovingObstacles moving(instance);
+  const Vec3 stop_point(2.25, 5, 1), beyond(3.0, 5, 1);  // beyond: 0.75 from the stop point
+  EXPECT_TRUE(moving.rest_clear(0, beyond, 0));          // walking on, it would reach x = 3 at 2 s
+  EXPECT_FALSE(moving.rest_clear(0, stop_point, 6));     // 3 s: still there
+  EXPECT_FALSE(moving.move_clear(0, stop_point, stop_point, 7));
+  // Step 2 (1.0 to 1.5 s) ends by the stop point's side: hit only because it stops there.
+  const Vec3 side(2.25, 5.4, 1), off(2.25, 6.4, 1);
+  EXPECT_FALSE(moving.move_clear(0, off, side, 2));
+  EXPECT_TRUE(moving.move_clear(0, off, Vec3(2.25, 5.6, 1), 2));
+  // Without the stop the same place is clear at 3 s, long after the walker passed.
+  Instance walking_on = instance;
+  walking_on.moving_obstacles[0].stops_after = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(planner::MovingObstacles(walking_on).rest_clear(0, stop_point, 6));
+  EXPECT_FALSE(planner::MovingObstacles(walking_on).rest_clear(0, beyond, 0));
+  EXPECT_TRUE(planner::MovingObstacles(walking_on).move_clear(0, off, side, 2));
+
+  // A path that comes down to 0.4 m from the stop point by 3.5 s: fine for a walker walking on,
+  // not for one who stops; and the other way round for resting beyond it.
+  const auto at_y = [](double y) { return Vec3(2.25, y, 1); };
+  std::vector<planner::Path> to_stop = {
+      {at_y(6.0), at_y(6.0), at_y(6.0), at_y(6.0), at_y(6.0), at_y(5.8), at_y(5.6), at_y(5.4)}};
+  instance.agents[0] = {"a", at_y(6.0), at_y(5.4)};
+  walking_on.agents[0] = instance.agents[0];
+  using planner::SolutionScope;
+  EXPECT_FALSE(planner::validate_solution(instance, to_stop, SolutionScope::prefix).ok());
+  EXPECT_TRUE(planner::validate_solution(walking_on, to_stop, SolutionScope::prefix).ok());
+  std::vector<planner::Path> at_beyond = {{beyond, beyond, beyond, beyond, beyond}};
+  instance.agents[0] = {"a", beyond, beyond};
+  walking_on.agents[0] = instance.agents[0];
+  EXPECT_TRUE(planner::validate_solution(instance, at_beyond, SolutionScope::prefix).ok());
+  EXPECT_FALSE(planner::validate_solution(walking_on, at_beyond, SolutionScope::prefix).ok());
+
+  const Instance back = planner::parse_instance(planner::instance_to_json(instance));
+  EXPECT_DOUBLE_EQ(back.moving_obstacles[0].stops_after, 1.25);
+  EXPECT_TRUE(std::isinf(planner::parse_instance(planner::instance_to_json(walking_on))
+                             .moving_obstacles[0]
+                             .stops_after));
+  nlohmann::json bad = nlohmann::json::parse(planner::instance_to_json(instance));
+  bad["moving_obstacles"][0]["stops_after"] = -1;
+  try {
+    planner::parse_instance(bad.dump());
+    FAIL() << "a negative stops_after was accepted";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("moving_obstacles[0] (walker).stops_after"),
+              std::string::npos)
+        << error.what();
+  }
 }
 
 // How long resting somewhere stays clear: the rank of places to wait when none is safe.

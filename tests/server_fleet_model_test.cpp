@@ -576,6 +576,20 @@ TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   EXPECT_EQ(find("drone (turning back)")->velocity, Vec3(0, 0, -0.5));
   // Each walker keeps itself and its still copy; 3 of them turn back.
   EXPECT_EQ(problem.moving_obstacles.size(), 5u * 2u + 3u);
+  // Each is predicted to stop at the side it heads for (radius 0.3 with the margin), the copy
+  // walking back at the side behind them; one walking along a side stops at its end.
+  EXPECT_NEAR(find("to_wall")->stops_after, (6 - 0.3 - 4.5) / 0.8, 1e-12);
+  EXPECT_NEAR(find("far")->stops_after, (6 - 0.3 - 2.0) / 0.8, 1e-12);
+  EXPECT_NEAR(find("along")->stops_after, (6 - 0.3 - 3) / 0.8, 1e-12);
+  EXPECT_NEAR(find("to_floor_side")->stops_after, (0.6 - 0.3) / 0.4, 1e-12);
+  EXPECT_NEAR(to_wall->stops_after, (4.5 - 0.3) / 0.8, 1e-12);
+  EXPECT_NEAR(find("drone")->stops_after, (2 - 0.25 - 1.2) / 0.5, 1e-12);
+  EXPECT_TRUE(std::isinf(find("to_wall (held)")->stops_after));
+  server::MovingPrediction walking_through;
+  walking_through.stop_at_sides = false;
+  for (const auto& moving :
+       server::planning_problem(base, snapshot, walking_through).moving_obstacles)
+    EXPECT_TRUE(std::isinf(moving.stops_after)) << moving.id;
 
   server::MovingPrediction no_turns;
   no_turns.turn_back_seconds = 0;

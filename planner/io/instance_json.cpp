@@ -138,6 +138,9 @@ MovingObstacle parse_moving_obstacle(const json& value, const std::string& where
   if (const json* horizon = io_detail::optional(value, "horizon")) {
     moving.horizon = non_negative_number(*horizon, member(labelled, "horizon"));
   }
+  if (const json* stop = io_detail::optional(value, "stops_after")) {
+    moving.stops_after = non_negative_number(*stop, member(labelled, "stops_after"));
+  }
   if (const json* recovery = io_detail::optional(value, "deficit_recovery")) {
     moving.deficit_recovery = non_negative_number(*recovery, member(labelled, "deficit_recovery"));
   }
@@ -253,6 +256,7 @@ ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
   entry["velocity"] = to_json(moving.velocity);
   entry["radius_growth"] = moving.radius_growth;
   if (std::isfinite(moving.horizon)) entry["horizon"] = moving.horizon;
+  if (std::isfinite(moving.stops_after)) entry["stops_after"] = moving.stops_after;
   if (moving.hedge) entry["hedge"] = true;
   if (!moving.deficits.empty()) {
     ordered_json deficits = ordered_json::array();

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "planner/validator/obstacle_distance.hpp"
 #include "planner/validator/tolerances.hpp"
@@ -293,32 +294,36 @@ double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, cons
   return (offset + alpha * drift).norm();
 }
 
-// A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds,
-// not predicted after; its centre moves linearly and its radius is MovingObstacle::
+// A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds
+// (or until it stops, still from then on), not predicted after; its radius is MovingObstacle::
 // predicted_radius at each instant (growing with uncertainty, a robot's cut recovering).
 struct MovingCentre {
   Vec3 centre, velocity;
   double radius;
   bool cylinder;
+  double stop;
 };
 
 MovingCentre moving_centre(const MovingObstacle& moving) {
+  const double stop = std::max(0.0, moving.stops_after);
   if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape))
-    return {sphere->center, moving.velocity, sphere->radius, false};
+    return {sphere->center, moving.velocity, sphere->radius, false, stop};
   const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
   return {Vec3(cylinder.center.x(), cylinder.center.y(), 0),
-          Vec3(moving.velocity.x(), moving.velocity.y(), 0), cylinder.radius, true};
+          Vec3(moving.velocity.x(), moving.velocity.y(), 0), cylinder.radius, true, stop};
 }
 
 // The least of distance - (agent radius + obstacle radius) over [t0, t1], agent p0 -> p1. The
-// distance is convex in time (the norm of an affine offset) and the radius piecewise linear with
-// at most one kink (where the cut has recovered), so each piece is convex: golden-section search
-// finds its minimum (an independent method from the planner's closed form).
+// distance is convex in time on each piece where the centre moves linearly (the norm of an affine
+// offset) and the radius piecewise linear with at most one kink (where the cut has recovered), so
+// each piece between the kink and the stop is convex: golden-section search finds its minimum (an
+// independent method from the planner's closed form).
 double least_gap(const MovingObstacle& moving, const MovingCentre& obstacle, double agent_radius,
                  double deficit, const Vec3& p0, const Vec3& p1, double t0, double t1) {
   const auto gap = [&](double t) {
     const double alpha = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
-    Vec3 offset = p0 + alpha * (p1 - p0) - (obstacle.centre + obstacle.velocity * t);
+    Vec3 offset =
+        p0 + alpha * (p1 - p0) - (obstacle.centre + obstacle.velocity * std::min(t, obstacle.stop));
     if (obstacle.cylinder) offset.z() = 0;
     return offset.norm() - agent_radius - moving.predicted_radius(obstacle.radius, t, deficit);
   };
@@ -333,12 +338,16 @@ double least_gap(const MovingObstacle& moving, const MovingCentre& obstacle, dou
     }
     return std::min({gap(a), gap(b), gap(0.5 * (a + b))});
   };
-  double least = std::min(gap(t0), gap(t1));
   const double recovery = std::max(0.0, moving.deficit_recovery);
   const double kink = deficit > 0 && recovery > 0 ? deficit / recovery : t0;
-  if (kink > t0 && kink < t1)
-    return std::min({least, piece_minimum(t0, kink), piece_minimum(kink, t1)});
-  return std::min(least, piece_minimum(t0, t1));
+  std::vector<double> breaks{t0, t1};
+  for (const double t : {kink, obstacle.stop})
+    if (t > t0 && t < t1) breaks.push_back(t);
+  std::sort(breaks.begin(), breaks.end());
+  double least = std::min(gap(t0), gap(t1));
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i)
+    least = std::min(least, piece_minimum(breaks[i], breaks[i + 1]));
+  return least;
 }
 
 // True when the agent's step p0 -> p1 (step k) keeps clear of the moving obstacle.
