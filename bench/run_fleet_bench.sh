@@ -13,7 +13,9 @@
 # output (report, recording, logs, database) stays in $WORK_DIR/<run>. About 40 minutes.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (Release), DURATION_SCALE (default 1; e.g.
 # 0.1 for a quick try), WORK_DIR (default out/fleet-bench), LF_BENCH_DOMAIN (DDS domain, default
-# 199), LF_BENCH_PORT (the server's TCP port, default 7799), RESULTS_DIR (default bench/results).
+# 199), LF_BENCH_PORT (the server's TCP port, default 7799), RESULTS_DIR (default bench/results),
+# RUNS (default "a b c d e f g": the runs to do; the table takes the others from the reports an
+# earlier run left in WORK_DIR, e.g. RUNS="a b e f" after a change that only people see).
 # Extra arguments go to every run.
 # Exit status 3 when a run failed (the others still run and are reported).
 set -euo pipefail
@@ -42,6 +44,13 @@ run() {
   local name="$1" duration
   duration="$(seconds "$2")"
   shift 2
+  if [[ " ${RUNS:-a b c d e f g} " != *" ${name%%-*} "* ]]; then
+    if [[ -f "$work/$name/report.json" ]]; then
+      echo "run_fleet_bench: $name not in RUNS, its earlier report is used" >&2
+      runs+=(--combine "$name=$work/$name")
+    fi
+    return 0
+  fi
   echo "run_fleet_bench: $name ($duration s): $*" >&2
   if "$bench" --duration-s "$duration" --domain "$domain" --port "$port" --out "$work/$name" \
     "$@" "${extra[@]}"; then

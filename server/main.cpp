@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
-    "                 [--stop-at-sides on|off]\n"
+    "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -49,6 +49,8 @@ constexpr const char* kUsage =
     "             where it may be by then if it turns (default 0, from 0 to 2)\n"
     "  --turn-back-seconds  seconds a copy walking back lasts for one heading for a side of the\n"
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
+    "  --turn-back-spread  the copy walking back grows at this fraction of the obstacle's\n"
+    "             speed: people turn back at an angle (default 0, from 0 to 2)\n"
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
@@ -84,6 +86,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
           {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
           {"--hold-spread", 0, 2, "a fraction of the speed", &args.moving.hold_spread},
           {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
+          {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
           {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s}};
 }
 

@@ -112,6 +112,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       turning.velocity = -moving->velocity;
       turning.horizon = prediction.turn_back_seconds;
       turning.hedge = true;
+      turning.radius_growth =
+          std::max(turning.radius_growth,
+                   std::max(0.0, prediction.turn_back_spread) * moving->velocity.norm());
       if (prediction.stop_at_sides)
         turning.stops_after = seconds_to_a_side(turning, instance.workspace);
       instance.moving_obstacles.push_back(std::move(turning));

@@ -585,6 +585,16 @@ TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   EXPECT_NEAR(to_wall->stops_after, (4.5 - 0.3) / 0.8, 1e-12);
   EXPECT_NEAR(find("drone")->stops_after, (2 - 0.25 - 1.2) / 0.5, 1e-12);
   EXPECT_TRUE(std::isinf(find("to_wall (held)")->stops_after));
+  // With a spread the copy walking back grows at that fraction of their speed (0.8 m/s).
+  const planner::Instance spread = server::planning_problem(
+      base, snapshot, {.radius_growth = 0.1, .turn_back_seconds = 1.2, .turn_back_spread = 0.5});
+  for (const auto& moving : spread.moving_obstacles) {
+    if (moving.id == "to_wall (turning back)") {
+      EXPECT_DOUBLE_EQ(moving.radius_growth, 0.4);
+    } else if (moving.id == "to_wall" || moving.id == "to_wall (held)") {
+      EXPECT_DOUBLE_EQ(moving.radius_growth, 0.1) << moving.id;
+    }
+  }
   server::MovingPrediction walking_through;
   walking_through.stop_at_sides = false;
   for (const auto& moving :
