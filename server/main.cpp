@@ -50,7 +50,7 @@ constexpr const char* kUsage =
     "  --turn-back-seconds  seconds a copy walking back lasts for one heading for a side of the\n"
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
     "  --turn-back-spread  the copy walking back grows at this fraction of the obstacle's\n"
-    "             speed: people turn back at an angle (default 0, from 0 to 2)\n"
+    "             speed: people turn back at an angle (default 0.5, from 0 to 2)\n"
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"

@@ -28,9 +28,11 @@ struct MovingPrediction {
   // 136, 0.6 s 33 and 132, 1 s 38 and 113. 0: none.
   double turn_back_seconds = 0.6;
   // The copy walking back grows at this fraction of the person's speed (at least at
-  // radius_growth): people turn back by 130-180 degrees rather than straight back, and the
-  // way they take meets a robot resting beside the way they came. 0: radius_growth only.
-  double turn_back_spread = 0.0;
+  // radius_growth): people turn back at an angle rather than straight back, and the way they
+  // take meets a robot beside or behind the way they came. 32 robots, 4 people, 5 Hz, 120 s
+  // (seeds 1-6): 0.5 against 0, 35 against 62 collisions, a median of 191.6 against 209.3
+  // goals per minute. 0: radius_growth only.
+  double turn_back_spread = 0.5;
   // s: how far ahead they are predicted (the planner's prediction_horizon, which this replaces).
   // A plan ends only where resting stays clear that long, so a robot leaves its goal as soon as a
   // crossing is predicted. Over 120 s with 16 robots and 4 people (seeds 1-3), 3 s against 5 s:

@@ -563,7 +563,7 @@ TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   ASSERT_NE(to_wall, nullptr);
   EXPECT_EQ(to_wall->velocity, Vec3(-0.8, 0, 0));
   EXPECT_DOUBLE_EQ(to_wall->horizon, 1.2);
-  EXPECT_DOUBLE_EQ(to_wall->radius_growth, 0.1);
+  EXPECT_DOUBLE_EQ(to_wall->radius_growth, 0.4);  // turn_back_spread 0.5 of 0.8 m/s
   EXPECT_TRUE(to_wall->hedge);
   const auto& shape = std::get<planner::CylinderObstacle>(to_wall->shape);
   EXPECT_EQ(shape.center, planner::Vec2(4.5, 3));  // from where they are now
@@ -585,14 +585,18 @@ TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   EXPECT_NEAR(to_wall->stops_after, (4.5 - 0.3) / 0.8, 1e-12);
   EXPECT_NEAR(find("drone")->stops_after, (2 - 0.25 - 1.2) / 0.5, 1e-12);
   EXPECT_TRUE(std::isinf(find("to_wall (held)")->stops_after));
-  // With a spread the copy walking back grows at that fraction of their speed (0.8 m/s).
+  // The spread is a fraction of their speed (0.8 m/s), for the copy walking back only.
   const planner::Instance spread = server::planning_problem(
-      base, snapshot, {.radius_growth = 0.1, .turn_back_seconds = 1.2, .turn_back_spread = 0.5});
-  for (const auto& moving : spread.moving_obstacles) {
-    if (moving.id == "to_wall (turning back)") {
-      EXPECT_DOUBLE_EQ(moving.radius_growth, 0.4);
-    } else if (moving.id == "to_wall" || moving.id == "to_wall (held)") {
-      EXPECT_DOUBLE_EQ(moving.radius_growth, 0.1) << moving.id;
+      base, snapshot, {.radius_growth = 0.1, .turn_back_seconds = 1.2, .turn_back_spread = 1.0});
+  const planner::Instance straight_back = server::planning_problem(
+      base, snapshot, {.radius_growth = 0.1, .turn_back_seconds = 1.2, .turn_back_spread = 0});
+  for (const auto* instance : {&spread, &straight_back}) {
+    for (const auto& moving : instance->moving_obstacles) {
+      if (moving.id == "to_wall (turning back)") {
+        EXPECT_DOUBLE_EQ(moving.radius_growth, instance == &spread ? 0.8 : 0.1);
+      } else if (moving.id == "to_wall" || moving.id == "to_wall (held)") {
+        EXPECT_DOUBLE_EQ(moving.radius_growth, 0.1) << moving.id;
+      }
     }
   }
   server::MovingPrediction walking_through;
