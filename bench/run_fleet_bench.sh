@@ -81,7 +81,9 @@ for name in a-16-peds4-async-10hz b-32-peds4-async-5hz c-16-sync-10hz d-16-async
   e-16-peds4-instant-turns f-planar8-peds2-async-10hz g-32-async-5hz; do
   [[ -f "$work/$name/plot.svg" ]] && cp "$work/$name/plot.svg" "$results/fleet_${name%%-*}.svg"
 done
-if [[ -f "$work/c-16-sync-10hz/report.json" && -f "$work/d-16-async-10hz/report.json" ]]; then
+# The plot needs the per-goal records of both runs' reports (fleet.json leaves them out).
+if grep -qs '"missiond"' "$work/c-16-sync-10hz/report.json" &&
+  grep -qs '"missiond"' "$work/d-16-async-10hz/report.json"; then
   "$bench" --combine "sync=$work/c-16-sync-10hz" --combine "async=$work/d-16-async-10hz" \
     --out-svg "$results/fleet_sync_async.svg"
 fi
