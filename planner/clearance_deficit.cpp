@@ -22,13 +22,9 @@ struct Sweep {
 };
 
 Sweep step_zero_sweep(const MovingObstacle& moving, double t1) {
-  const double moving_s = std::clamp(moving.stops_after, 0.0, t1);  // still after its stop
-  if (const auto* sphere = std::get_if<SphereObstacle>(&moving.shape))
-    return {sphere->center, sphere->center + moving.velocity * moving_s, sphere->radius, nullptr};
-  const auto& cylinder = std::get<CylinderObstacle>(moving.shape);
-  const Vec3 c0(cylinder.center.x(), cylinder.center.y(), 0);
-  return {c0, c0 + Vec3(moving.velocity.x(), moving.velocity.y(), 0) * moving_s, cylinder.radius,
-          &cylinder};
+  const PredictedMotion motion = predicted_motion(moving);
+  return {motion.start, motion.centre_at(t1), motion.radius,
+          std::get_if<CylinderObstacle>(&moving.shape)};
 }
 
 Vec3 flat(const Vec3& v) {
