@@ -72,6 +72,11 @@ double seconds_to_a_side(const planner::MovingObstacle& moving,
   return std::max(0.0, seconds);
 }
 
+// A copy's radius growth: `spread` times the obstacle's speed, at least its own growth.
+double spread_growth(const planner::MovingObstacle& moving, double spread) {
+  return std::max(moving.radius_growth, std::max(0.0, spread) * moving.velocity.norm());
+}
+
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
@@ -100,8 +105,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       held.velocity = Vec3::Zero();
       held.horizon = prediction.hold_seconds;
       held.hedge = true;
-      held.radius_growth = std::max(
-          held.radius_growth, std::max(0.0, prediction.hold_spread) * moving->velocity.norm());
+      held.radius_growth = spread_growth(*moving, prediction.hold_spread);
       instance.moving_obstacles.push_back(std::move(held));
     }
     const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
@@ -112,9 +116,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       turning.velocity = -moving->velocity;
       turning.horizon = prediction.turn_back_seconds;
       turning.hedge = true;
-      turning.radius_growth =
-          std::max(turning.radius_growth,
-                   std::max(0.0, prediction.turn_back_spread) * moving->velocity.norm());
+      turning.radius_growth = spread_growth(*moving, prediction.turn_back_spread);
       if (prediction.stop_at_sides)
         turning.stops_after = seconds_to_a_side(turning, instance.workspace);
       instance.moving_obstacles.push_back(std::move(turning));
