@@ -1,5 +1,6 @@
 #include "server/fleet_server.hpp"
 
+#include <cstdio>
 #include <iostream>
 
 #include "server/record_conversions.hpp"
@@ -122,6 +123,9 @@ bool FleetServer::record(const char* what, const std::function<bool()>& save) {
 
 void FleetServer::on_plan(const FleetPlan& plan) {
   if (dds_) dds_->dispatch(plan);
+  for (const FleetPlan::Dash& dash : plan.dashes) evasion_event(plan.plan_id, dash);
+  // A dash changes its robots' paths only; the team plan it belongs to is recorded already.
+  if (plan.origin == "evasion") return;
   record("plan", [&] { return store_.save_plan(to_record(plan, storage::unix_ms_now())); });
   listener_->broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
   pump_goal_transitions();
@@ -142,6 +146,27 @@ void FleetServer::pump_goal_transitions() {
     listener_->broadcast(api::Stream::goal_events, transition.goal.robot,
                          goal_event_json(transition));
   }
+}
+
+void FleetServer::evasion_event(std::uint64_t plan_id, const FleetPlan::Dash& dash) {
+  const auto now = storage::unix_ms_now();
+  char gaps[96];
+  std::snprintf(gaps, sizeof gaps, "gap %.2f m on its path, %.2f m on the dash", dash.gap_before,
+                dash.gap_after);
+  const std::string message = "dash from " + dash.obstacle + ": " + gaps;
+  nlohmann::ordered_json detail = {
+      {"plan_id", plan_id}, {"gap_before", dash.gap_before}, {"gap_after", dash.gap_after}};
+  record("event", [&] {
+    return store_.save_event({0, now, storage::EventKind::evasion, dash.robot, dash.obstacle,
+                              message, nlohmann::json(detail)});
+  });
+  listener_->broadcast(api::Stream::server_events, std::nullopt,
+                       {{"time_ms", now},
+                        {"kind", "evasion"},
+                        {"robot", dash.robot},
+                        {"subject", dash.obstacle},
+                        {"message", message},
+                        {"detail", std::move(detail)}});
 }
 
 void FleetServer::server_event(const std::string& kind, const std::string& message,

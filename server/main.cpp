@@ -23,7 +23,7 @@ constexpr const char* kUsage =
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
-    "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
+    "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -55,6 +55,9 @@ constexpr const char* kUsage =
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
     "             predicted to stop there; off: to walk on through it\n"
+    "  --evasion  on (default): every 50 ms the dispatched paths are checked against the\n"
+    "             moving obstacles as reported, and a robot one will reach is sent on a short\n"
+    "             dash at once, not after the next replan; off: none\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -67,6 +70,7 @@ struct Arguments {
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
+  bool evasion = true;              // LoopSettings::evasion
 };
 
 // A flag whose value is a number within bounds, and where it goes.
@@ -142,6 +146,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       if (value != "on" && value != "off")
         return "--stop-at-sides: expected on or off, got '" + value + "'";
       args.moving.stop_at_sides = value == "on";
+    } else if (flag == "--evasion") {
+      if (value != "on" && value != "off")
+        return "--evasion: expected on or off, got '" + value + "'";
+      args.evasion = value == "on";
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -216,6 +224,7 @@ int main(int argc, char** argv) {
                                          ? args.commit_ahead_s
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
+    options.planner.evasion = args.evasion;
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

@@ -78,6 +78,7 @@ ordered_json planner_json(FleetServer& server) {
             {"held", stats.held},
             {"deadline_misses", stats.deadline_misses},
             {"hedges_dropped", stats.hedges_dropped},
+            {"evasions", stats.evasions},
             {"last_solve_ms", stats.last_solve_ms},
             {"achieved_rate_hz", stats.achieved_rate_hz},
             {"last_status", stats.last_status},

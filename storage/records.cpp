@@ -23,13 +23,14 @@ constexpr NameTable<PlanStatus, 4> kPlanStatuses{{{PlanStatus::solved, "solved"}
                                                   {PlanStatus::partial, "partial"},
                                                   {PlanStatus::invalid, "invalid"}}};
 
-constexpr NameTable<EventKind, 7> kEventKinds{{{EventKind::robot_lost, "robot_lost"},
+constexpr NameTable<EventKind, 8> kEventKinds{{{EventKind::robot_lost, "robot_lost"},
                                                {EventKind::robot_found, "robot_found"},
                                                {EventKind::collision, "collision"},
                                                {EventKind::obstacle_changed, "obstacle_changed"},
                                                {EventKind::obstacle_removed, "obstacle_removed"},
                                                {EventKind::failure, "failure"},
-                                               {EventKind::server_started, "server_started"}}};
+                                               {EventKind::server_started, "server_started"},
+                                               {EventKind::evasion, "evasion"}}};
 
 constexpr NameTable<fleet::AgentStatus, 4> kAgentStatuses{
     {{fleet::AgentStatus::idle, "idle"},

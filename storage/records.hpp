@@ -79,6 +79,7 @@ enum class EventKind {
   obstacle_removed,
   failure,  // planning, dispatch or storage failures
   server_started,
+  evasion,  // the server's reflex sent a robot on a dash from a moving obstacle
 };
 const char* to_string(EventKind kind);
 EventKind parse_event_kind(std::string_view text, const std::string& field = "event.kind");

@@ -30,8 +30,13 @@ std::vector<ObstacleRecord> live_obstacles(Database& db, TimeMs now_ms) {
   return obstacles;
 }
 
+// Team plans are in `plans`; the reflex's dashes, dispatched with ids of their own, only in their
+// evasion events. Agents refuse a plan id they have seen, so numbering continues after both.
 std::optional<std::uint64_t> last_plan_id(Database& db) {
-  Statement statement = db.prepare("SELECT MAX(plan_id) FROM plans");
+  Statement statement = db.prepare(
+      "SELECT MAX(id) FROM (SELECT MAX(plan_id) AS id FROM plans UNION ALL"
+      " SELECT MAX(CAST(json_extract(detail, '$.plan_id') AS INTEGER)) FROM events"
+      " WHERE kind = 'evasion')");
   if (!statement.step() || statement.is_null(0)) return std::nullopt;
   return static_cast<std::uint64_t>(statement.int64(0));
 }

@@ -15,7 +15,8 @@ struct RestoredState {
   std::vector<GoalRecord> pending_goals{};  // queued and active, oldest first
   std::vector<ObstacleRecord>
       live_obstacles{};  // not removed, not expired at now_ms; by first report
-  std::optional<std::uint64_t> last_plan_id{};  // the highest plan id stored, to continue numbering
+  // The highest plan id stored (plans, and dashes' evasion events), to continue numbering.
+  std::optional<std::uint64_t> last_plan_id{};
 };
 
 // Obstacles keep the shape and time they were last reported with: one with a velocity has moved

@@ -50,6 +50,28 @@ TEST(StorageRestore, PendingGoalsComeBackOldestFirst) {
   EXPECT_EQ(restored.last_plan_id, 41u);
 }
 
+// A dash of the server's reflex goes out with a plan id of its own that only its event records.
+TEST(StorageRestore, PlanIdsContinueAfterTheDashesToo) {
+  test::ScratchDir dir;
+  const MissionStoreOptions options{.path = dir.file("fleet.db")};
+  {
+    MissionStore store(options);
+    store.save_plan({.plan_id = 41, .time_ms = 10, .robots = 3, .status = PlanStatus::solved});
+    store.save_event({.time_ms = 20,
+                      .kind = EventKind::evasion,
+                      .robot = "cf01",
+                      .subject = "person",
+                      .message = "dash from person",
+                      .detail = {{"plan_id", 43}, {"gap_before", -0.1}, {"gap_after", 0.2}}});
+    store.save_event({.time_ms = 30,
+                      .kind = EventKind::failure,
+                      .message = "not a dash",
+                      .detail = {{"plan_id", 99}}});
+  }
+  MissionStore store(options);
+  EXPECT_EQ(store.restore(1000).last_plan_id, 43u);
+}
+
 TEST(StorageRestore, LiveObstaclesExcludeRemovedAndExpiredOnes) {
   test::ScratchDir dir;
   MissionStore store({.path = dir.file("fleet.db")});

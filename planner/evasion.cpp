@@ -1,0 +1,268 @@
+#include "planner/evasion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <variant>
+
+#include "planner/moving_obstacles.hpp"
+
+namespace lf::planner {
+
+Vec3 TimedPath::at(double t) const {
+  if (waypoints.empty()) return Vec3::Zero();
+  const double step = dt > 0 ? (t - first_s) / dt : 0;
+  if (step <= 0) return waypoints.front();
+  const auto k = static_cast<std::size_t>(std::floor(step));
+  if (k + 1 >= waypoints.size()) return waypoints.back();
+  return waypoints[k] + (step - static_cast<double>(k)) * (waypoints[k + 1] - waypoints[k]);
+}
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Surface gap between a sphere of `radius` at p and `moving` at time t.
+double gap_at(const MovingObstacle& moving, const PredictedMotion& motion, const Vec3& p,
+              double radius, double t) {
+  if (t > moving.horizon) return kInfinity;
+  const Vec3 centre = motion.centre_at(t);
+  const double reach = moving.predicted_radius(motion.radius, t);
+  if (!motion.vertical_cylinder) return (p - centre).norm() - reach - radius;
+  const double across = std::hypot(p.x() - centre.x(), p.y() - centre.y()) - reach;
+  const double above = std::max(motion.z_min - p.z(), p.z() - motion.z_max);
+  if (above <= 0) return across - radius;
+  return std::hypot(std::max(0.0, across), above) - radius;
+}
+
+int sample_count(const EvasionSettings& settings) {
+  if (!(settings.sample_s > 0) || !(settings.horizon_s > 0)) return 1;
+  return static_cast<int>(std::ceil(settings.horizon_s / settings.sample_s)) + 1;
+}
+
+double sample_time(const EvasionSettings& settings, int k) {
+  return std::min(settings.horizon_s, k * settings.sample_s);
+}
+
+struct MovingGap {
+  double gap = kInfinity;
+  int obstacle = -1;
+};
+
+MovingGap nearest_moving(const EvasionProblem& problem, const std::vector<PredictedMotion>& motions,
+                         const TimedPath& path, double radius, const EvasionSettings& settings) {
+  MovingGap nearest;
+  for (std::size_t m = 0; m < problem.moving.size(); ++m) {
+    for (int k = 0; k < sample_count(settings); ++k) {
+      const double t = sample_time(settings, k);
+      const double gap = gap_at(problem.moving[m], motions[m], path.at(t), radius, t);
+      if (gap < nearest.gap) nearest = {gap, static_cast<int>(m)};
+    }
+  }
+  return nearest;
+}
+
+// How well a candidate keeps its gaps: the smallest surplus over what the other robots and the
+// static world ask (negative: a gap short by that much; a dash must not trade these for a person's
+// gap, which may not close as predicted), and the same for moving obstacles on its own.
+struct Score {
+  double hard_surplus = kInfinity;
+  double moving_surplus = kInfinity;
+  double moving_gap = kInfinity;
+};
+
+// Where a robot at `from` with `velocity` goes following `path`: its velocity turns towards the
+// path's at `acceleration` at most (sampled every sample_s), so the judge sees its momentum.
+TimedPath flown(const TimedPath& path, const Vec3& from, const Vec3& velocity,
+                const EvasionSettings& settings) {
+  if (!(settings.acceleration > 0)) return path;
+  TimedPath response{{from}, 0, settings.sample_s};
+  Vec3 position = from;
+  Vec3 v = velocity.allFinite() ? velocity : Vec3::Zero();
+  const double s = settings.sample_s;
+  for (int k = 1; k < sample_count(settings); ++k) {
+    const double t = sample_time(settings, k - 1);
+    const Vec3 wanted = (path.at(t + s) - path.at(t)) / s;
+    const Vec3 change = wanted - v;
+    const double most = settings.acceleration * s;
+    v += change.norm() > most ? change * (most / change.norm()) : change;
+    position += v * s;
+    response.waypoints.push_back(position);
+  }
+  return response;
+}
+
+class CandidateJudge {
+ public:
+  CandidateJudge(const EvasionProblem& problem, const std::vector<PredictedMotion>& motions,
+                 const std::vector<TimedPath>& paths, const EvasionSettings& settings)
+      : problem_(problem),
+        motions_(motions),
+        paths_(paths),
+        settings_(settings),
+        radius_(problem.environment->agent_radius) {}
+
+  Score operator()(int robot, const TimedPath& reference) const {
+    const Vec3 velocity = robot < static_cast<int>(problem_.velocities.size())
+                              ? problem_.velocities[robot]
+                              : Vec3::Zero();
+    const TimedPath candidate = flown(reference, problem_.positions[robot], velocity, settings_);
+    Score score;
+    for (int k = 0; k < sample_count(settings_); ++k) {
+      const double t = sample_time(settings_, k);
+      const Vec3 p = candidate.at(t);
+      for (std::size_t m = 0; m < problem_.moving.size(); ++m) {
+        const double gap = gap_at(problem_.moving[m], motions_[m], p, radius_, t);
+        score.moving_gap = std::min(score.moving_gap, gap);
+      }
+      // The robot flies the reference's way with its momentum, and ends where the reference does.
+      for (const Vec3& q : {p, reference.at(t)}) {
+        for (std::size_t j = 0; j < paths_.size(); ++j) {
+          if (static_cast<int>(j) == robot) continue;
+          const double gap = (q - paths_[j].at(t)).norm() - 2 * radius_;
+          score.hard_surplus = std::min(score.hard_surplus, gap - settings_.robot_gap);
+        }
+        score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - settings_.static_gap);
+      }
+    }
+    score.moving_surplus = score.moving_gap - settings_.clear_gap;
+    return score;
+  }
+
+ private:
+  double static_gap(const Vec3& p) const {
+    const Workspace& workspace = problem_.environment->workspace;
+    double gap = kInfinity;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (workspace.min[axis] == workspace.max[axis]) continue;  // planar
+      gap = std::min(
+          {gap, p[axis] - workspace.min[axis] - radius_, workspace.max[axis] - p[axis] - radius_});
+    }
+    for (const ObstacleDistance* distance : problem_.static_distances)
+      gap = std::min(gap, (*distance)(p, radius_ + settings_.static_gap + 0.1) - radius_);
+    return gap;
+  }
+
+  const EvasionProblem& problem_;
+  const std::vector<PredictedMotion>& motions_;
+  const std::vector<TimedPath>& paths_;
+  const EvasionSettings& settings_;
+  double radius_;
+};
+
+std::vector<Vec3> dash_directions(const Workspace& workspace, int horizontal) {
+  std::vector<Vec3> directions;
+  const int count = std::max(4, horizontal);
+  for (int i = 0; i < count; ++i) {
+    const double angle = 2 * std::numbers::pi * i / count;
+    directions.emplace_back(std::cos(angle), std::sin(angle), 0);
+  }
+  if (!workspace.planar()) {
+    directions.emplace_back(0, 0, 1);
+    directions.emplace_back(0, 0, -1);
+  }
+  return directions;
+}
+
+// A dash from `from` along `direction` for `duration`, laid on the problem's grid.
+TimedPath dash(const EvasionProblem& problem, const Vec3& from, const Vec3& direction, double speed,
+               double duration) {
+  TimedPath path{{}, problem.grid_first_s, problem.dt};
+  const double dt = problem.dt > 0 ? problem.dt : 0.2;
+  for (int j = 0;; ++j) {
+    const double t = problem.grid_first_s + j * dt;
+    path.waypoints.push_back(from + direction * speed * std::clamp(t, 0.0, duration));
+    if (t >= duration) break;
+  }
+  return path;
+}
+
+}  // namespace
+
+double moving_gap(const TimedPath& path, double radius, const MovingObstacle& moving,
+                  double horizon_s, double sample_s) {
+  const PredictedMotion motion = predicted_motion(moving);
+  const EvasionSettings settings{.horizon_s = horizon_s, .sample_s = sample_s};
+  double gap = kInfinity;
+  for (int k = 0; k < sample_count(settings); ++k) {
+    const double t = sample_time(settings, k);
+    gap = std::min(gap, gap_at(moving, motion, path.at(t), radius, t));
+  }
+  return gap;
+}
+
+std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionSettings& settings) {
+  std::vector<Evasion> evasions;
+  if (!problem.environment || problem.moving.empty()) return evasions;
+  const std::size_t robots = std::min(problem.paths.size(), problem.positions.size());
+  const double radius = problem.environment->agent_radius;
+  std::vector<PredictedMotion> motions;
+  for (const MovingObstacle& moving : problem.moving) motions.push_back(predicted_motion(moving));
+
+  struct Triggered {
+    int robot;
+    MovingGap nearest;
+  };
+  std::vector<Triggered> triggered;
+  EvasionSettings trigger_window = settings;
+  trigger_window.horizon_s = settings.trigger_horizon_s;
+  for (std::size_t i = 0; i < robots; ++i) {
+    // The path as planned, not as flown: the agents' references read ahead and turn in time.
+    // Judging it with the momentum model below as well set off three to four times as many
+    // dashes and more collisions (32 robots, 4 people, 5 Hz, 120 s, seeds 1-5).
+    const MovingGap nearest =
+        nearest_moving(problem, motions, problem.paths[i], radius, trigger_window);
+    if (nearest.gap < settings.trigger_gap) triggered.push_back({static_cast<int>(i), nearest});
+  }
+  std::stable_sort(triggered.begin(), triggered.end(),
+                   [](const auto& a, const auto& b) { return a.nearest.gap < b.nearest.gap; });
+
+  std::vector<TimedPath> paths(problem.paths.begin(), problem.paths.begin() + robots);
+  const CandidateJudge judge(problem, motions, paths, settings);
+  const std::vector<Vec3> directions =
+      dash_directions(problem.environment->workspace, settings.directions);
+  for (const Triggered& trigger : triggered) {
+    const int i = trigger.robot;
+    const TimedPath& planned = paths[i];
+    const Vec3 planned_end = planned.at(settings.horizon_s);
+    const Score kept = judge(i, planned);
+    // Candidates: hold still, or dash; the kept path is what each must beat.
+    std::vector<TimedPath> candidates{TimedPath{{problem.positions[i]}, 0, problem.dt}};
+    for (const Vec3& direction : directions)
+      for (double duration : settings.durations)
+        candidates.push_back(
+            dash(problem, problem.positions[i], direction, settings.speed, duration));
+    int best = -1;
+    Score best_score = kept;
+    double best_detour = kInfinity;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const Score score = judge(i, candidates[c]);
+      if (score.hard_surplus < 0) continue;
+      const double detour = (candidates[c].at(settings.horizon_s) - planned_end).norm();
+      const bool clear = score.moving_surplus >= 0;
+      const bool best_clear = best >= 0 && best_score.moving_surplus >= 0;
+      // Among those that keep every gap, the one that ends nearest where the plan would have been;
+      // else the one that keeps the most from the moving obstacles.
+      const bool better = clear ? (!best_clear || detour < best_detour)
+                                : (!best_clear && score.moving_surplus > best_score.moving_surplus);
+      if (better) {
+        best = static_cast<int>(c);
+        best_score = score;
+        best_detour = detour;
+      }
+    }
+    if (best < 0) continue;
+    TimedPath chosen = candidates[best];
+    if (chosen.waypoints.size() == 1) {  // holding, on the grid
+      chosen.first_s = problem.grid_first_s;
+      chosen.waypoints.push_back(chosen.waypoints.front());
+    }
+    evasions.push_back({i, problem.moving[trigger.nearest.obstacle].id, chosen, trigger.nearest.gap,
+                        best_score.moving_gap});
+    paths[i] = std::move(chosen);
+  }
+  return evasions;
+}
+
+}  // namespace lf::planner
