@@ -22,6 +22,8 @@ Vec3 TimedPath::at(double t) const {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// m a hard gap already short of what the settings ask may shrink by (tracking noise).
+constexpr double kSlack = 0.005;
 
 // Surface gap between a sphere of `radius` at p and `moving` at time t.
 double gap_at(const MovingObstacle& moving, const PredictedMotion& motion, const Vec3& p,
@@ -108,6 +110,14 @@ class CandidateJudge {
                               ? problem_.velocities[robot]
                               : Vec3::Zero();
     const TimedPath candidate = flown(reference, problem_.positions[robot], velocity, settings_);
+    // What each hard gap must keep: what the settings ask, or a little less than the robot has
+    // now where tracking left it closer (else nothing, not even holding, would pass at time 0).
+    const Vec3& here = problem_.positions[robot];
+    const double static_need = std::min(settings_.static_gap, static_gap(here) - kSlack);
+    std::vector<double> robot_need(paths_.size(), settings_.robot_gap);
+    for (std::size_t j = 0; j < paths_.size(); ++j)
+      robot_need[j] =
+          std::min(settings_.robot_gap, (here - paths_[j].at(0)).norm() - 2 * radius_ - kSlack);
     Score score;
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
@@ -121,9 +131,9 @@ class CandidateJudge {
         for (std::size_t j = 0; j < paths_.size(); ++j) {
           if (static_cast<int>(j) == robot) continue;
           const double gap = (q - paths_[j].at(t)).norm() - 2 * radius_;
-          score.hard_surplus = std::min(score.hard_surplus, gap - settings_.robot_gap);
+          score.hard_surplus = std::min(score.hard_surplus, gap - robot_need[j]);
         }
-        score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - settings_.static_gap);
+        score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - static_need);
       }
     }
     score.moving_surplus = score.moving_gap - settings_.clear_gap;

@@ -131,6 +131,19 @@ TEST(Evasion, TheMostUrgentRobotDashesFirstAndTheNextKeepsClearOfItsDash) {
   EXPECT_GE(robot_gap(evasions[0].path, evasions[1].path, 0.2), 0.0);
 }
 
+TEST(Evasion, ARobotTrackingLeftCloserToAnotherThanTheGapStillDashes) {
+  const planner::Instance world = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  // 3 cm between their surfaces, less than robot_gap: holding would not pass either.
+  const EvasionProblem problem =
+      holding(world, {Vec3(3.75, 3, 1), Vec3(3.75, 2.57, 1)}, {person_at(3, 3, Vec3(0.8, 0, 0))});
+  const auto evasions = planner::plan_evasions(problem);
+  ASSERT_FALSE(evasions.empty());
+  EXPECT_EQ(evasions[0].robot, 0);
+  EXPECT_GT(evasions[0].gap_after, evasions[0].gap_before);
+  const TimedPath& other = evasions.size() > 1 ? evasions[1].path : problem.paths[1];
+  EXPECT_GE(robot_gap(evasions[0].path, other, 0.2), 0.02);
+}
+
 TEST(Evasion, APlanarFleetDashesInItsPlane) {
   const planner::Instance world = empty_instance(Vec3(0, 0, 0.1), Vec3(6, 6, 0.1), 0.2, 0.1);
   const EvasionProblem problem =
