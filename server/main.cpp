@@ -55,9 +55,10 @@ constexpr const char* kUsage =
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
     "             predicted to stop there; off: to walk on through it\n"
-    "  --evasion  on (default): every 50 ms the dispatched paths are checked against the\n"
-    "             moving obstacles as reported, and a robot one will reach is sent on a short\n"
-    "             dash at once, not after the next replan; off: none\n"
+    "  --evasion  on: every 50 ms the dispatched paths are checked against the moving\n"
+    "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
+    "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
+    "             for a planar fleet (ground robots)\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -70,7 +71,7 @@ struct Arguments {
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
-  bool evasion = true;              // LoopSettings::evasion
+  std::optional<bool> evasion;      // else default_evasion of the fleet
 };
 
 // A flag whose value is a number within bounds, and where it goes.
@@ -224,7 +225,7 @@ int main(int argc, char** argv) {
                                          ? args.commit_ahead_s
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
-    options.planner.evasion = args.evasion;
+    options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

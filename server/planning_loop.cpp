@@ -103,6 +103,10 @@ double default_commit_ahead(const planner::Instance& fleet) {
   return fleet.workspace.planar() ? kGroundRobotsCommitAheadS : LoopSettings{}.commit_ahead_s;
 }
 
+bool default_evasion(const planner::Instance& fleet) {
+  return !fleet.workspace.planar();
+}
+
 std::chrono::milliseconds LoopSettings::deadline() const {
   if (time_limit.count() > 0) return time_limit;
   return std::chrono::milliseconds(static_cast<long>(std::floor(900.0 / rate_hz)));

@@ -56,6 +56,12 @@ struct LoopSettings {
 // against 18.1 cm, collisions between robots or with obstacles 1 against 8 (seed 2: 2 against 9).
 double default_commit_ahead(const planner::Instance& fleet);
 
+// Whether lf-server runs the reflex (LoopSettings::evasion) for `fleet` unless told otherwise: for
+// multirotors, not for ground robots (a planar workspace). planar8 with 2 people, 10 Hz, 120 s,
+// seeds 1 and 2, on against off: 3 and 11 collisions against 5 and 8, 2 of them between robots
+// (none off); in the fleet benchmark's 300 s run, 4 between robots against 2 at the last stop.
+bool default_evasion(const planner::Instance& fleet);
+
 // One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
 struct FleetPlan {
   std::uint64_t plan_id = 0;

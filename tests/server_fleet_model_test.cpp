@@ -285,6 +285,9 @@ TEST(PlanningLoop, APlanarFleetIsCommittedLongerForItsGroundRobots) {
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))),
                    server::LoopSettings{}.commit_ahead_s);
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))), 0.5);
+  // The reflex, on for multirotors only (planning_loop.hpp, default_evasion).
+  EXPECT_TRUE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
+  EXPECT_FALSE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
 }
 
 TEST(PlanningLoop, ANewGoalTurnsTheRobotOnlyCommitAheadAfterTheDeadline) {
