@@ -67,10 +67,9 @@ MovingGap nearest_moving(const EvasionProblem& problem, const std::vector<Predic
 
 // How well a candidate keeps its gaps: the smallest surplus over what the other robots and the
 // static world ask (negative: a gap short by that much; a dash must not trade these for a person's
-// gap, which may not close as predicted), and the same for moving obstacles on its own.
+// gap, which may not close as predicted), and the smallest gap to a moving obstacle on its own.
 struct Score {
   double hard_surplus = kInfinity;
-  double moving_surplus = kInfinity;
   double moving_gap = kInfinity;
 };
 
@@ -136,7 +135,6 @@ class CandidateJudge {
         score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - static_need);
       }
     }
-    score.moving_surplus = score.moving_gap - settings_.clear_gap;
     return score;
   }
 
@@ -250,12 +248,12 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
       const Score score = judge(i, candidates[c]);
       if (score.hard_surplus < 0) continue;
       const double detour = (candidates[c].at(settings.horizon_s) - planned_end).norm();
-      const bool clear = score.moving_surplus >= 0;
-      const bool best_clear = best >= 0 && best_score.moving_surplus >= 0;
+      const bool clear = score.moving_gap >= settings.clear_gap;
+      const bool best_clear = best >= 0 && best_score.moving_gap >= settings.clear_gap;
       // Among those that keep every gap, the one that ends nearest where the plan would have been;
       // else the one that keeps the most from the moving obstacles.
       const bool better = clear ? (!best_clear || detour < best_detour)
-                                : (!best_clear && score.moving_surplus > best_score.moving_surplus);
+                                : (!best_clear && score.moving_gap > best_score.moving_gap);
       if (better) {
         best = static_cast<int>(c);
         best_score = score;
