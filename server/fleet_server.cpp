@@ -160,11 +160,18 @@ void FleetServer::evasion_event(std::uint64_t plan_id, const FleetPlan::Dash& da
     return store_.save_event({0, now, storage::EventKind::evasion, dash.robot, dash.obstacle,
                               message, nlohmann::json(detail)});
   });
+  broadcast_server_event(now, "evasion", dash.robot, dash.obstacle, message, std::move(detail));
+}
+
+void FleetServer::broadcast_server_event(storage::TimeMs now, const std::string& kind,
+                                         const std::string& robot, const std::string& subject,
+                                         const std::string& message,
+                                         nlohmann::ordered_json detail) {
   listener_->broadcast(api::Stream::server_events, std::nullopt,
                        {{"time_ms", now},
-                        {"kind", "evasion"},
-                        {"robot", dash.robot},
-                        {"subject", dash.obstacle},
+                        {"kind", kind},
+                        {"robot", robot},
+                        {"subject", subject},
                         {"message", message},
                         {"detail", std::move(detail)}});
 }
@@ -179,13 +186,7 @@ void FleetServer::server_event(const std::string& kind, const std::string& messa
     record("event", [&] {
       return store_.save_event({0, now, stored, robot, "", message, nullptr});
     });
-  listener_->broadcast(api::Stream::server_events, std::nullopt,
-                       {{"time_ms", now},
-                        {"kind", kind},
-                        {"robot", robot},
-                        {"subject", ""},
-                        {"message", message},
-                        {"detail", std::move(detail)}});
+  broadcast_server_event(now, kind, robot, "", message, std::move(detail));
 }
 
 void FleetServer::obstacle_event(const std::string& change, const ReportedObstacle* obstacle,

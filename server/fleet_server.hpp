@@ -65,6 +65,9 @@ class FleetServer {
   void pump_goal_transitions();
 
  private:
+  void broadcast_server_event(storage::TimeMs now, const std::string& kind,
+                              const std::string& robot, const std::string& subject,
+                              const std::string& message, nlohmann::ordered_json detail);
   bool record(const char* what, const std::function<bool()>& save);
   void on_plan(const FleetPlan& plan);
   void on_robot_state(const fleet::RobotState& state);
