@@ -44,6 +44,8 @@ inline constexpr double kMinPlannerRateHz = 0.1;
 inline constexpr double kMaxPlannerRateHz = 50.0;
 inline constexpr std::int64_t kMinPlannerTimeLimitMs = 0;  // 0: automatic
 inline constexpr std::int64_t kMaxPlannerTimeLimitMs = 60000;
+inline constexpr double kMaxCommitAheadS = 2.0;  // from 0
+inline constexpr double kMaxRobotMarginM = 1.0;  // from 0
 
 // Obstacle time to live: 1 ms to one day.
 inline constexpr std::int64_t kMaxObstacleTtlMs = 24LL * 60 * 60 * 1000;

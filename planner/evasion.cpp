@@ -218,7 +218,10 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
   for (std::size_t i = 0; i < robots; ++i) {
     // The path as planned, not as flown: the agents' references read ahead and turn in time.
     // Judging it with the momentum model below as well set off three to four times as many
-    // dashes and more collisions (32 robots, 4 people, 5 Hz, 120 s, seeds 1-5).
+    // dashes and more collisions (32 robots, 4 people, 5 Hz, 120 s, seeds 1-5). So did taking a
+    // person slower than their usual pace to be turning, anywhere within a t^2 / 2 disc at
+    // 1.5 m/s^2 for 0.8 s (1197 dashes against 240, 11 collisions against 0, seed 1), or 0.5 s
+    // below 0.4 of their pace (seeds 2, 3: 3 and 3 against 4 and 0, 6-8 % fewer goals).
     const MovingGap nearest =
         nearest_moving(problem, motions, problem.paths[i], radius, trigger_window);
     if (nearest.gap < settings.trigger_gap) triggered.push_back({static_cast<int>(i), nearest});

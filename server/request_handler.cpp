@@ -69,6 +69,9 @@ ordered_json planner_json(FleetServer& server) {
           {"goal_mode",
            server.fleet().goal_mode() == GoalMode::synchronous ? "synchronous" : "asynchronous"},
           {"time_limit_ms", settings.time_limit.count()},
+          {"evasion", settings.evasion},
+          {"commit_ahead_s", settings.commit_ahead_s},
+          {"robot_margin", settings.robot_margin},
           {"statistics",
            {{"replans", stats.replans},
             {"solved", stats.solved},
@@ -287,6 +290,9 @@ class Handler {
                                                                            : PlanTrigger::event;
     if (request.time_limit_ms)
       settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
+    if (request.evasion) settings.evasion = *request.evasion;
+    if (request.commit_ahead_s) settings.commit_ahead_s = *request.commit_ahead_s;
+    if (request.robot_margin) settings.robot_margin = *request.robot_margin;
     if (request.goal_mode)
       server_.fleet().set_goal_mode(*request.goal_mode == api::GoalMode::synchronous
                                         ? GoalMode::synchronous
@@ -295,11 +301,10 @@ class Handler {
     server_.server_event("planner_settings",
                          "planner settings changed by " +
                              (auth_.name.empty() ? std::string("operator") : auth_.name));
-    const ordered_json planner = planner_json(server_);
-    return Reply::ok({{"rate_hz", planner["rate_hz"]},
-                      {"trigger", planner["trigger"]},
-                      {"goal_mode", planner["goal_mode"]},
-                      {"time_limit_ms", planner["time_limit_ms"]}});
+    ordered_json planner = planner_json(server_);
+    planner.erase("state");
+    planner.erase("statistics");
+    return Reply::ok(std::move(planner));
   }
 
   Reply operator()(const api::PauseRequest&) {
