@@ -25,19 +25,6 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // m a hard gap already short of what the settings ask may shrink by (tracking noise).
 constexpr double kSlack = 0.005;
 
-// Surface gap between a sphere of `radius` at p and `moving` at time t.
-double gap_at(const MovingObstacle& moving, const PredictedMotion& motion, const Vec3& p,
-              double radius, double t) {
-  if (t > moving.horizon) return kInfinity;
-  const Vec3 centre = motion.centre_at(t);
-  const double reach = moving.predicted_radius(motion.radius, t);
-  if (!motion.vertical_cylinder) return (p - centre).norm() - reach - radius;
-  const double across = std::hypot(p.x() - centre.x(), p.y() - centre.y()) - reach;
-  const double above = std::max(motion.z_min - p.z(), p.z() - motion.z_max);
-  if (above <= 0) return across - radius;
-  return std::hypot(std::max(0.0, across), above) - radius;
-}
-
 int sample_count(const EvasionSettings& settings) {
   if (!(settings.sample_s > 0) || !(settings.horizon_s > 0)) return 1;
   return static_cast<int>(std::ceil(settings.horizon_s / settings.sample_s)) + 1;
@@ -47,18 +34,105 @@ double sample_time(const EvasionSettings& settings, int k) {
   return std::min(settings.horizon_s, k * settings.sample_s);
 }
 
+// Where a moving obstacle goes every sample_s from now if it keeps changing its velocity by
+// `acceleration`, no faster than `top_speed`, stopping at the workspace's sides.
+std::vector<Vec3> accelerating_centres(const PredictedMotion& motion, const Vec3& acceleration,
+                                       double top_speed, const Workspace& workspace,
+                                       const EvasionSettings& settings) {
+  const double s = settings.sample_s;
+  const double top = std::max(top_speed, motion.velocity.norm());
+  const int samples =
+      static_cast<int>(std::ceil(std::max(settings.horizon_s, settings.trigger_horizon_s) / s));
+  std::vector<Vec3> centres{motion.start};
+  Vec3 p = motion.start, v = motion.velocity;
+  for (int k = 0; k < samples; ++k) {
+    Vec3 next = v + acceleration * s;
+    if (next.norm() > top) next *= top / next.norm();
+    p += 0.5 * (v + next) * s;
+    v = next;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (axis == 2 && motion.vertical_cylinder) continue;
+      const double low = workspace.min[axis] + motion.radius;
+      const double high = workspace.max[axis] - motion.radius;
+      if (low <= high && (p[axis] < low || p[axis] > high)) {
+        p[axis] = std::clamp(p[axis], low, high);
+        v[axis] = 0;
+      }
+    }
+    centres.push_back(p);
+  }
+  return centres;
+}
+
+// A moving obstacle as the reflex sees it: its constant-velocity prediction, or, when it was
+// reported changing its velocity by at least settings.follow_acceleration, where it goes if it
+// keeps doing so (accelerating_centres).
+class Predicted {
+ public:
+  explicit Predicted(const MovingObstacle& moving)
+      : moving_(&moving), motion_(predicted_motion(moving)) {}
+  Predicted(const MovingObstacle& moving, const Workspace& workspace, Vec3 acceleration,
+            double top_speed, const EvasionSettings& settings)
+      : Predicted(moving) {
+    if (motion_.vertical_cylinder) acceleration.z() = 0;
+    if (!(settings.follow_acceleration > 0) || !(settings.sample_s > 0) ||
+        !acceleration.allFinite() || acceleration.norm() < settings.follow_acceleration)
+      return;
+    sample_s_ = settings.sample_s;
+    centres_ = accelerating_centres(motion_, acceleration, top_speed, workspace, settings);
+  }
+
+  const MovingObstacle& moving() const { return *moving_; }
+  const PredictedMotion& motion() const { return motion_; }
+  Vec3 centre_at(double t) const {
+    if (centres_.empty()) return motion_.centre_at(t);
+    const auto k = static_cast<std::size_t>(std::max(0.0, std::round(t / sample_s_)));
+    return centres_[std::min(k, centres_.size() - 1)];
+  }
+
+ private:
+  const MovingObstacle* moving_;
+  PredictedMotion motion_;
+  double sample_s_ = 0;
+  std::vector<Vec3> centres_;  // every sample_s_ from now; empty: constant velocity
+};
+
+std::vector<Predicted> predict(const EvasionProblem& problem, const EvasionSettings& settings) {
+  std::vector<Predicted> all;
+  for (std::size_t m = 0; m < problem.moving.size(); ++m) {
+    const Vec3 a = m < problem.accelerations.size() ? problem.accelerations[m] : Vec3::Zero();
+    const double top = m < problem.top_speeds.size() ? problem.top_speeds[m] : 0;
+    all.emplace_back(problem.moving[m], problem.environment->workspace, a, top, settings);
+  }
+  return all;
+}
+
+// Surface gap between a sphere of `radius` at p and the obstacle at time t.
+double gap_at(const Predicted& obstacle, const Vec3& p, double radius, double t) {
+  const MovingObstacle& moving = obstacle.moving();
+  const PredictedMotion& motion = obstacle.motion();
+  if (t > moving.horizon) return kInfinity;
+  const Vec3 centre = obstacle.centre_at(t);
+  const double reach = moving.predicted_radius(motion.radius, t);
+  if (!motion.vertical_cylinder) return (p - centre).norm() - reach - radius;
+  const double across = std::hypot(p.x() - centre.x(), p.y() - centre.y()) - reach;
+  const double above = std::max(motion.z_min - p.z(), p.z() - motion.z_max);
+  if (above <= 0) return across - radius;
+  return std::hypot(std::max(0.0, across), above) - radius;
+}
+
 struct MovingGap {
   double gap = kInfinity;
   int obstacle = -1;
 };
 
-MovingGap nearest_moving(const EvasionProblem& problem, const std::vector<PredictedMotion>& motions,
-                         const TimedPath& path, double radius, const EvasionSettings& settings) {
+MovingGap nearest_moving(const std::vector<Predicted>& obstacles, const TimedPath& path,
+                         double radius, const EvasionSettings& settings) {
   MovingGap nearest;
-  for (std::size_t m = 0; m < problem.moving.size(); ++m) {
+  for (std::size_t m = 0; m < obstacles.size(); ++m) {
     for (int k = 0; k < sample_count(settings); ++k) {
       const double t = sample_time(settings, k);
-      const double gap = gap_at(problem.moving[m], motions[m], path.at(t), radius, t);
+      const double gap = gap_at(obstacles[m], path.at(t), radius, t);
       if (gap < nearest.gap) nearest = {gap, static_cast<int>(m)};
     }
   }
@@ -96,10 +170,10 @@ TimedPath flown(const TimedPath& path, const Vec3& from, const Vec3& velocity,
 
 class CandidateJudge {
  public:
-  CandidateJudge(const EvasionProblem& problem, const std::vector<PredictedMotion>& motions,
+  CandidateJudge(const EvasionProblem& problem, const std::vector<Predicted>& obstacles,
                  const std::vector<TimedPath>& paths, const EvasionSettings& settings)
       : problem_(problem),
-        motions_(motions),
+        obstacles_(obstacles),
         paths_(paths),
         settings_(settings),
         radius_(problem.environment->agent_radius) {}
@@ -121,10 +195,8 @@ class CandidateJudge {
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
       const Vec3 p = candidate.at(t);
-      for (std::size_t m = 0; m < problem_.moving.size(); ++m) {
-        const double gap = gap_at(problem_.moving[m], motions_[m], p, radius_, t);
-        score.moving_gap = std::min(score.moving_gap, gap);
-      }
+      for (const Predicted& obstacle : obstacles_)
+        score.moving_gap = std::min(score.moving_gap, gap_at(obstacle, p, radius_, t));
       // The robot flies the reference's way with its momentum, and ends where the reference does.
       for (const Vec3& q : {p, reference.at(t)}) {
         for (std::size_t j = 0; j < paths_.size(); ++j) {
@@ -153,7 +225,7 @@ class CandidateJudge {
   }
 
   const EvasionProblem& problem_;
-  const std::vector<PredictedMotion>& motions_;
+  const std::vector<Predicted>& obstacles_;
   const std::vector<TimedPath>& paths_;
   const EvasionSettings& settings_;
   double radius_;
@@ -190,12 +262,12 @@ TimedPath dash(const EvasionProblem& problem, const Vec3& from, const Vec3& dire
 
 double moving_gap(const TimedPath& path, double radius, const MovingObstacle& moving,
                   double horizon_s, double sample_s) {
-  const PredictedMotion motion = predicted_motion(moving);
+  const Predicted obstacle(moving);
   const EvasionSettings settings{.horizon_s = horizon_s, .sample_s = sample_s};
   double gap = kInfinity;
   for (int k = 0; k < sample_count(settings); ++k) {
     const double t = sample_time(settings, k);
-    gap = std::min(gap, gap_at(moving, motion, path.at(t), radius, t));
+    gap = std::min(gap, gap_at(obstacle, path.at(t), radius, t));
   }
   return gap;
 }
@@ -205,8 +277,7 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
   if (!problem.environment || problem.moving.empty()) return evasions;
   const std::size_t robots = std::min(problem.paths.size(), problem.positions.size());
   const double radius = problem.environment->agent_radius;
-  std::vector<PredictedMotion> motions;
-  for (const MovingObstacle& moving : problem.moving) motions.push_back(predicted_motion(moving));
+  const std::vector<Predicted> obstacles = predict(problem, settings);
 
   struct Triggered {
     int robot;
@@ -222,15 +293,14 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
     // person slower than their usual pace to be turning, anywhere within a t^2 / 2 disc at
     // 1.5 m/s^2 for 0.8 s (1197 dashes against 240, 11 collisions against 0, seed 1), or 0.5 s
     // below 0.4 of their pace (seeds 2, 3: 3 and 3 against 4 and 0, 6-8 % fewer goals).
-    const MovingGap nearest =
-        nearest_moving(problem, motions, problem.paths[i], radius, trigger_window);
+    const MovingGap nearest = nearest_moving(obstacles, problem.paths[i], radius, trigger_window);
     if (nearest.gap < settings.trigger_gap) triggered.push_back({static_cast<int>(i), nearest});
   }
   std::stable_sort(triggered.begin(), triggered.end(),
                    [](const auto& a, const auto& b) { return a.nearest.gap < b.nearest.gap; });
 
   std::vector<TimedPath> paths(problem.paths.begin(), problem.paths.begin() + robots);
-  const CandidateJudge judge(problem, motions, paths, settings);
+  const CandidateJudge judge(problem, obstacles, paths, settings);
   const std::vector<Vec3> directions =
       dash_directions(problem.environment->workspace, settings.directions);
   for (const Triggered& trigger : triggered) {

@@ -40,6 +40,11 @@ struct EvasionSettings {
   double acceleration = 3.0;
   std::vector<double> durations{0.4, 0.8};  // s a dash lasts before it holds
   int directions = 16;                      // in the horizontal plane (plus up and down in 3D)
+  // A moving obstacle reported changing its velocity by at least this (m/s^2) is predicted to go
+  // on doing so up to its top speed (EvasionProblem::accelerations): one slowing to turn comes
+  // back, one setting off gets up to pace. Below it, or 0: constant velocity. 32 robots, 4
+  // people, 5 Hz, 120 s, seeds 1-10: 56 collisions against 70 at 0, 4 % fewer goals.
+  double follow_acceleration = 0.3;
 };
 
 // One replan interval's situation: every robot's path and where it is, the moving obstacles as
@@ -48,6 +53,10 @@ struct EvasionProblem {
   const Instance* environment = nullptr;
   std::vector<const ObstacleDistance*> static_distances;  // the static obstacles, any number
   std::vector<MovingObstacle> moving;
+  // By moving obstacle (none: constant velocity): how its velocity changes (m/s^2) and the fastest
+  // it goes (m/s; less than its speed now: its speed now).
+  std::vector<Vec3> accelerations;
+  std::vector<double> top_speeds;
   std::vector<TimedPath> paths;  // by robot
   std::vector<Vec3> positions;   // by robot: where each is now
   std::vector<Vec3> velocities;  // by robot (none: at rest)

@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
+    "                 [--evasion-acceleration A]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -59,6 +60,9 @@ constexpr const char* kUsage =
     "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
     "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
     "             for a planar fleet (ground robots)\n"
+    "  --evasion-acceleration  m/s^2: the reflex predicts a moving obstacle reported changing\n"
+    "             its velocity by at least this to go on doing so, up to its top speed (one\n"
+    "             slowing to turn comes back); default 0.3, from 0 to 20; 0: constant velocity\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -70,6 +74,7 @@ struct Arguments {
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
+  lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
   std::optional<bool> evasion;      // else default_evasion of the fleet
 };
@@ -92,7 +97,8 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
           {"--hold-spread", 0, 2, "a fraction of the speed", &args.moving.hold_spread},
           {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
           {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
-          {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s}};
+          {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
+          {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration}};
 }
 
 // `value` as a number from low to high, or nothing.
@@ -225,6 +231,7 @@ int main(int argc, char** argv) {
                                          ? args.commit_ahead_s
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
+    options.planner.dash = args.dash;
     options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;

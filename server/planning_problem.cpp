@@ -127,17 +127,19 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   return instance;
 }
 
-std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
-                                                          const planner::Workspace& workspace,
-                                                          const MovingPrediction& prediction) {
-  std::vector<planner::MovingObstacle> now;
+MovingNow moving_obstacles_now(const PlanningSnapshot& snapshot,
+                               const planner::Workspace& workspace,
+                               const MovingPrediction& prediction) {
+  MovingNow now;
   for (const auto& reported : snapshot.obstacles) {
     if (!reported.moving()) continue;
     auto moving = as_moving(reported, false);
     if (!moving) continue;
     moving->radius_growth = std::max(0.0, prediction.radius_growth);
     if (prediction.stop_at_sides) moving->stops_after = seconds_to_a_side(*moving, workspace);
-    now.push_back(std::move(*moving));
+    now.obstacles.push_back(std::move(*moving));
+    now.accelerations.push_back(reported.acceleration);
+    now.top_speeds.push_back(reported.recent_top_speed);
   }
   return now;
 }

@@ -51,10 +51,16 @@ struct MovingPrediction {
 
 // The snapshot's moving obstacles (carried forward to its time) at their own velocity, not their
 // top speed, at their reported size with prediction.radius_growth, stopping at the workspace's
-// sides when prediction.stop_at_sides; no copies. What the evasion reflex checks paths against.
-std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
-                                                          const planner::Workspace& workspace,
-                                                          const MovingPrediction& prediction);
+// sides when prediction.stop_at_sides; no copies. What the evasion reflex checks paths against,
+// with how each is changing its velocity and the fastest it was seen going.
+struct MovingNow {
+  std::vector<planner::MovingObstacle> obstacles;
+  std::vector<Vec3> accelerations;  // m/s^2, by obstacle (ReportedObstacle::acceleration)
+  std::vector<double> top_speeds;   // m/s, by obstacle (ReportedObstacle::recent_top_speed)
+};
+MovingNow moving_obstacles_now(const PlanningSnapshot& snapshot,
+                               const planner::Workspace& workspace,
+                               const MovingPrediction& prediction);
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
 // are ignored. Agents follow snapshot.robots in order.

@@ -137,22 +137,47 @@ TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {
   EXPECT_EQ(fleet.remove_obstacles({"crate"}), std::vector<std::string>{"crate"});  // unknown now
 }
 
+// One person reported again and again, and what the fleet model keeps of them.
+struct PersonReports {
+  FleetModel fleet = FleetModel(robots(1), {});
+  server::ReportedObstacle person = person_walking(Vec3::Zero());
+
+  server::ReportedObstacle report(const Vec3& velocity, server::TimeMs at) {
+    person.velocity = velocity;
+    fleet.upsert_obstacles({person}, at);
+    return fleet.obstacles().front();
+  }
+};
+
 // A person slowing down to turn keeps the speed they walked at for kTopSpeedWindowMs; after that,
 // or when they walk faster, the new speed is theirs.
 TEST(FleetModel, AMovingObstacleKeepsItsRecentTopSpeed) {
-  FleetModel fleet(robots(1), {});
-  server::ReportedObstacle person = person_walking(Vec3::Zero());
+  PersonReports reports;
   const auto report = [&](Vec3 velocity, server::TimeMs at) {
-    person.velocity = velocity;
-    fleet.upsert_obstacles({person}, at);
-    return fleet.obstacles().front().recent_top_speed;
+    return reports.report(velocity, at).recent_top_speed;
   };
   EXPECT_DOUBLE_EQ(report(Vec3(0.8, 0, 0), 0), 0.8);
   EXPECT_DOUBLE_EQ(report(Vec3(0.2, 0, 0), 1000), 0.8);   // slowing to turn
   EXPECT_DOUBLE_EQ(report(Vec3(-0.1, 0, 0), 2000), 0.8);  // turned, setting off again
   EXPECT_DOUBLE_EQ(report(Vec3(-0.3, 0, 0), server::kTopSpeedWindowMs + 1), 0.3);  // too long ago
   EXPECT_DOUBLE_EQ(report(Vec3(0, -0.9, 0), 4000), 0.9);
-  EXPECT_DOUBLE_EQ(fleet.obstacles().front().top_speed_ms, 4000);
+  EXPECT_DOUBLE_EQ(reports.fleet.obstacles().front().top_speed_ms, 4000);
+}
+
+// Slowing to turn shows as the change of velocity between two reports; reports too far apart say
+// nothing, and a noisy pair is capped.
+TEST(FleetModel, AMovingObstacleKeepsHowItsVelocityChanges) {
+  PersonReports reports;
+  const auto report = [&](Vec3 velocity, server::TimeMs at) {
+    return reports.report(velocity, at).acceleration;
+  };
+  EXPECT_TRUE(report(Vec3(0.8, 0, 0), 0).isZero());  // the first report
+  EXPECT_TRUE(report(Vec3(0.65, 0, 0), 100).isApprox(Vec3(-1.5, 0, 0)));
+  EXPECT_TRUE(report(Vec3(0.65, 0.2, 0), 200).isApprox(Vec3(0, 2, 0)));
+  EXPECT_TRUE(report(Vec3(0.1, 0, 0), 200 + server::kAccelerationWindowMs + 1).isZero());
+  const Vec3 jump = report(Vec3(-0.8, 0, 0), 800);  // 0.9 m/s in 99 ms
+  EXPECT_NEAR(jump.norm(), server::kMaxObstacleAcceleration, 1e-9);
+  EXPECT_LT(jump.x(), 0);
 }
 
 TEST(FleetModel, SnapshotsCarryStatesAndMovingReportsForwardToTheirTime) {
