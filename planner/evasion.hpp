@@ -42,9 +42,10 @@ struct EvasionSettings {
   int directions = 16;                      // in the horizontal plane (plus up and down in 3D)
   // A moving obstacle reported changing its velocity by at least this (m/s^2) is predicted to go
   // on doing so up to its top speed (EvasionProblem::accelerations): one slowing to turn comes
-  // back, one setting off gets up to pace. Below it, or 0: constant velocity. 32 robots, 4
-  // people, 5 Hz, 120 s, seeds 1-10: 56 collisions against 70 at 0, 4 % fewer goals.
-  double follow_acceleration = 0.3;
+  // back, one setting off gets up to pace. Below it, or 0 (the default): constant velocity.
+  // 0.3 against 0, 120 s runs: 32 robots at 5 Hz (seeds 1-10), 56 collisions against 70; but 16
+  // robots at 10 Hz (seeds 1-4), 7 against 4 (docs/server.md, "The reflex").
+  double follow_acceleration = 0;
 };
 
 // One replan interval's situation: every robot's path and where it is, the moving obstacles as

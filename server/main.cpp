@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
-    "                 [--evasion-acceleration A]\n"
+    "                 [--evasion-acceleration A] [--slowing-turn-back-seconds S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -52,6 +52,9 @@ constexpr const char* kUsage =
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
     "  --turn-back-spread  the copy walking back grows at this fraction of the obstacle's\n"
     "             speed: people turn back at an angle (default 0.5, from 0 to 2)\n"
+    "  --slowing-turn-back-seconds  seconds the copy walking back lasts for a moving obstacle\n"
+    "             slowing down (people slow to turn), wherever it is (from 0 to 10; default 0:\n"
+    "             only for one heading for a side, for --turn-back-seconds)\n"
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
@@ -62,7 +65,7 @@ constexpr const char* kUsage =
     "             for a planar fleet (ground robots)\n"
     "  --evasion-acceleration  m/s^2: the reflex predicts a moving obstacle reported changing\n"
     "             its velocity by at least this to go on doing so, up to its top speed (one\n"
-    "             slowing to turn comes back); default 0.3, from 0 to 20; 0: constant velocity\n"
+    "             slowing to turn comes back); from 0 to 20, default 0: constant velocity\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -88,17 +91,19 @@ struct NumericFlag {
 };
 
 std::vector<NumericFlag> numeric_flags(Arguments& args) {
-  return {{"--rate-hz", 0.1, 100, "Hz", &args.rate_hz},
-          {"--robot-margin", 0, 1, "metres", &args.robot_margin},
-          {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
-          {"--moving-margin", 0, 1, "metres", &args.moving.margin},
-          {"--moving-growth", 0, 2, "m/s", &args.moving.radius_growth},
-          {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
-          {"--hold-spread", 0, 2, "a fraction of the speed", &args.moving.hold_spread},
-          {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
-          {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
-          {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
-          {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration}};
+  return {
+      {"--rate-hz", 0.1, 100, "Hz", &args.rate_hz},
+      {"--robot-margin", 0, 1, "metres", &args.robot_margin},
+      {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
+      {"--moving-margin", 0, 1, "metres", &args.moving.margin},
+      {"--moving-growth", 0, 2, "m/s", &args.moving.radius_growth},
+      {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
+      {"--hold-spread", 0, 2, "a fraction of the speed", &args.moving.hold_spread},
+      {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
+      {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
+      {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
+      {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration},
+      {"--slowing-turn-back-seconds", 0, 10, "seconds", &args.moving.slowing_turn_back_seconds}};
 }
 
 // `value` as a number from low to high, or nothing.

@@ -77,6 +77,16 @@ double spread_growth(const planner::MovingObstacle& moving, double spread) {
   return std::max(moving.radius_growth, std::max(0.0, spread) * moving.velocity.norm());
 }
 
+// How long the copy walking back lasts: longer for one slowing down, who is about to turn.
+double turn_back_seconds(const ReportedObstacle& reported, const MovingPrediction& prediction) {
+  const double speed = reported.velocity.norm();
+  const bool slowing = speed > 0 && prediction.slowing_turn_back_seconds > 0 &&
+                       reported.acceleration.dot(reported.velocity) / speed <
+                           -std::max(0.0, prediction.slowing_acceleration);
+  return slowing ? std::max(prediction.turn_back_seconds, prediction.slowing_turn_back_seconds)
+                 : prediction.turn_back_seconds;
+}
+
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
@@ -109,12 +119,13 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       instance.moving_obstacles.push_back(std::move(held));
     }
     const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
-    if (prediction.turn_back_seconds > 0 && moving->velocity.squaredNorm() > 0 &&
-        to_a_side < instance.prediction_horizon) {
+    const double turn_back_s = turn_back_seconds(reported, prediction);
+    if (turn_back_s > 0 && moving->velocity.squaredNorm() > 0 &&
+        (to_a_side < instance.prediction_horizon || turn_back_s > prediction.turn_back_seconds)) {
       planner::MovingObstacle turning = *moving;
       turning.id += " (turning back)";
       turning.velocity = -moving->velocity;
-      turning.horizon = prediction.turn_back_seconds;
+      turning.horizon = turn_back_s;
       turning.hedge = true;
       turning.radius_growth = spread_growth(*moving, prediction.turn_back_spread);
       if (prediction.stop_at_sides)

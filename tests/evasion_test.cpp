@@ -152,16 +152,15 @@ TEST(Evasion, APersonSlowingToTurnBackSendsTheRobotBehindThemAway) {
   // Slowing at 1.5 m/s^2 from a walk of 0.8 m/s, they will be back within the second.
   problem.accelerations = {Vec3(-1.5, 0, 0)};
   problem.top_speeds = {0.8};
-  const auto evasions = planner::plan_evasions(problem);
+  const planner::EvasionSettings following{.follow_acceleration = 0.3};
+  const auto evasions = planner::plan_evasions(problem, following);
   ASSERT_EQ(evasions.size(), 1u);
   EXPECT_LT(evasions[0].gap_before, 0);
   EXPECT_GE(evasions[0].gap_after, planner::EvasionSettings{}.clear_gap);  // out of their way
-  // Nothing follows the acceleration when it is off, or too small to count.
-  planner::EvasionSettings off;
-  off.follow_acceleration = 0;
-  EXPECT_TRUE(planner::plan_evasions(problem, off).empty());
-  problem.accelerations = {Vec3(-0.2, 0, 0)};
+  // Nothing follows the acceleration when it is off (the default), or too small to count.
   EXPECT_TRUE(planner::plan_evasions(problem).empty());
+  problem.accelerations = {Vec3(-0.2, 0, 0)};
+  EXPECT_TRUE(planner::plan_evasions(problem, following).empty());
 }
 
 TEST(Evasion, APersonSettingOffIsPredictedUpToTheirPace) {
@@ -173,12 +172,13 @@ TEST(Evasion, APersonSettingOffIsPredictedUpToTheirPace) {
   EXPECT_TRUE(planner::plan_evasions(problem).empty());
   problem.accelerations = {Vec3(2, 0, 0)};
   problem.top_speeds = {0.8};
-  EXPECT_EQ(planner::plan_evasions(problem).size(), 1u);
+  const planner::EvasionSettings following{.follow_acceleration = 0.3};
+  EXPECT_EQ(planner::plan_evasions(problem, following).size(), 1u);
   // Capped at their pace they cover 0.84 m in 1.2 s (1.56 m if they kept accelerating): a robot
   // 1.2 m ahead is left alone.
   problem.paths[0] = holding_at(Vec3(3 + 0.45 + 1.2, 3, 1));
   problem.positions[0] = problem.paths[0].at(0);
-  EXPECT_TRUE(planner::plan_evasions(problem).empty());
+  EXPECT_TRUE(planner::plan_evasions(problem, following).empty());
 }
 
 TEST(Evasion, APlanarFleetDashesInItsPlane) {
