@@ -78,7 +78,7 @@ double spread_growth(const planner::MovingObstacle& moving, double spread) {
 }
 
 // How long the copy walking back lasts: longer for one slowing down, who is about to turn.
-double turn_back_seconds(const ReportedObstacle& reported, const MovingPrediction& prediction) {
+double turn_back_lasts(const ReportedObstacle& reported, const MovingPrediction& prediction) {
   const double speed = reported.velocity.norm();
   const bool slowing = speed > 0 && prediction.slowing_turn_back_seconds > 0 &&
                        reported.acceleration.dot(reported.velocity) / speed <
@@ -119,7 +119,7 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       instance.moving_obstacles.push_back(std::move(held));
     }
     const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
-    const double turn_back_s = turn_back_seconds(reported, prediction);
+    const double turn_back_s = turn_back_lasts(reported, prediction);
     if (turn_back_s > 0 && moving->velocity.squaredNorm() > 0 &&
         (to_a_side < instance.prediction_horizon || turn_back_s > prediction.turn_back_seconds)) {
       planner::MovingObstacle turning = *moving;
