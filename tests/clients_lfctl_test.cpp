@@ -204,6 +204,19 @@ TEST_F(LfctlTest, ServerThatNeverAnswersTimesOut) {
                          ": no answer within 500 ms (is lf-server running? check --server)\n");
 }
 
+TEST_F(LfctlTest, ServerThatNeverRepliesTimesOutAfterTheTimeoutToo) {
+  // Listening but never reading: the kernel completes the connect, no reply ever comes.
+  const lf::clients::UniqueFd listener(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
+  const auto address = lf::test::bind_to_loopback(listener.get());
+  ASSERT_TRUE(address && ::listen(listener.get(), 4) == 0);
+  const std::string where = "127.0.0.1:" + std::to_string(ntohs(address->sin_port));
+  const auto start = std::chrono::steady_clock::now();
+  const Outcome run = run_lfctl(dir_, {"--server", where, "--timeout", "0.5", "status"});
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(3000));
+  EXPECT_EQ(run.code, 3) << run.err;
+  EXPECT_NE(run.err.find("no reply came within 0.5 s"), std::string::npos) << run.err;
+}
+
 TEST_F(LfctlTest, TimeoutMustBeAPositiveNumberOfSeconds) {
   for (const char* value : {"0", "-1", "soon", "7200"}) {
     const Outcome run = run_lfctl(dir_, {"--timeout", value, "status"});

@@ -278,6 +278,7 @@ void set_timeout(const std::string& value, Command& command) {
   if (seconds <= 0 || seconds > 3600) throw UsageError("--timeout: seconds must be in (0, 3600]");
   command.connect_timeout = std::max(std::chrono::milliseconds(1),
                                      std::chrono::milliseconds(std::llround(seconds * 1000)));
+  command.reply_timeout = command.connect_timeout;
 }
 
 bool is_help_flag(const std::string& word) {

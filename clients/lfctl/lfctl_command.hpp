@@ -44,8 +44,10 @@ struct Command {
   std::string db;          // history only: read this mission database instead of the server
   nlohmann::json request;  // without id and token
   View view = View::status;
-  // --timeout: how long a connect may wait, so that a blackholed address fails in seconds.
+  // --timeout: how long a connect may wait, so that a blackholed address fails in seconds, and
+  // how long a reply may take.
   std::chrono::milliseconds connect_timeout{5000};
+  std::chrono::milliseconds reply_timeout{10000};
 };
 
 Command parse_command(const std::vector<std::string>& args);

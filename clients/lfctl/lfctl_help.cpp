@@ -153,7 +153,8 @@ constexpr std::string_view kGlobalOptions =
     "  --server HOST:PORT  lf-server's API address (default 127.0.0.1:7700)\n"
     "  --token T           the token to send (servers with a token file)\n"
     "  --json              print the server's result JSON instead of tables\n"
-    "  --timeout S         give up connecting after S seconds (default 5)\n";
+    "  --timeout S         give up connecting, or waiting for a reply, after S seconds\n"
+    "                      (default 5 to connect, 10 for a reply)\n";
 
 const CommandHelp* find(const std::string& name) {
   for (const auto& command : kCommands)

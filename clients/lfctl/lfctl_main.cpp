@@ -22,8 +22,6 @@ constexpr int kServerError = 1;
 constexpr int kUsageError = 2;
 constexpr int kUnreachable = 3;
 
-constexpr auto kReplyTimeout = std::chrono::seconds(10);
-
 // `why` names the address and what failed (LineClient::connect_error()).
 int unreachable(const std::string& why) {
   std::cerr << "lfctl: " << why << " (is lf-server running? check --server)\n";
@@ -33,7 +31,8 @@ int unreachable(const std::string& why) {
 int connection_lost(const Command& command) {
   std::cerr << "lfctl: no reply from lf-server at "
             << lf::clients::endpoint(command.host, command.port)
-            << ": the connection dropped or no reply came within " << kReplyTimeout.count()
+            << ": the connection dropped or no reply came within "
+            << static_cast<double>(command.reply_timeout.count()) / 1000.0
             << " s (is lf-server still running?)\n";
   return kUnreachable;
 }
@@ -96,7 +95,7 @@ int run(const Command& command) {
   }
   if (!command.db.empty()) return run_offline_history(command);
   lf::clients::LineClient client(command.host, command.port, std::chrono::milliseconds(0),
-                                 kReplyTimeout, command.connect_timeout);
+                                 command.reply_timeout, command.connect_timeout);
   if (!client.connected()) return unreachable(client.connect_error());
   return command.watch ? run_watch(command, client) : run_once(command, client, false);
 }
