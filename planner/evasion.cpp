@@ -178,19 +178,26 @@ class CandidateJudge {
         settings_(settings),
         radius_(problem.environment->agent_radius) {}
 
-  Score operator()(int robot, const TimedPath& reference) const {
+  // What each hard gap of `robot` must keep: what the settings ask, or a little less than it has
+  // now where tracking left it closer (else nothing, not even holding, would pass at time 0).
+  struct Needs {
+    double static_gap = 0;
+    std::vector<double> robot_gap;  // by robot
+  };
+  Needs needs(int robot) const {
+    const Vec3& here = problem_.positions[robot];
+    Needs needs{std::min(settings_.static_gap, static_gap(here) - kSlack), {}};
+    for (const TimedPath& other : paths_)
+      needs.robot_gap.push_back(
+          std::min(settings_.robot_gap, (here - other.at(0)).norm() - 2 * radius_ - kSlack));
+    return needs;
+  }
+
+  Score operator()(int robot, const TimedPath& reference, const Needs& needs) const {
     const Vec3 velocity = robot < static_cast<int>(problem_.velocities.size())
                               ? problem_.velocities[robot]
                               : Vec3::Zero();
     const TimedPath candidate = flown(reference, problem_.positions[robot], velocity, settings_);
-    // What each hard gap must keep: what the settings ask, or a little less than the robot has
-    // now where tracking left it closer (else nothing, not even holding, would pass at time 0).
-    const Vec3& here = problem_.positions[robot];
-    const double static_need = std::min(settings_.static_gap, static_gap(here) - kSlack);
-    std::vector<double> robot_need(paths_.size(), settings_.robot_gap);
-    for (std::size_t j = 0; j < paths_.size(); ++j)
-      robot_need[j] =
-          std::min(settings_.robot_gap, (here - paths_[j].at(0)).norm() - 2 * radius_ - kSlack);
     Score score;
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
@@ -202,9 +209,9 @@ class CandidateJudge {
         for (std::size_t j = 0; j < paths_.size(); ++j) {
           if (static_cast<int>(j) == robot) continue;
           const double gap = (q - paths_[j].at(t)).norm() - 2 * radius_;
-          score.hard_surplus = std::min(score.hard_surplus, gap - robot_need[j]);
+          score.hard_surplus = std::min(score.hard_surplus, gap - needs.robot_gap[j]);
         }
-        score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - static_need);
+        score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - needs.static_gap);
       }
     }
     return score;
@@ -307,7 +314,8 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
     const int i = trigger.robot;
     const TimedPath& planned = paths[i];
     const Vec3 planned_end = planned.at(settings.horizon_s);
-    const Score kept = judge(i, planned);
+    const CandidateJudge::Needs needs = judge.needs(i);  // the same for every candidate
+    const Score kept = judge(i, planned, needs);
     // Candidates: hold still, or dash; the kept path is what each must beat.
     std::vector<TimedPath> candidates{TimedPath{{problem.positions[i]}, 0, problem.dt}};
     for (const Vec3& direction : directions)
@@ -318,7 +326,7 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
     Score best_score = kept;
     double best_detour = kInfinity;
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-      const Score score = judge(i, candidates[c]);
+      const Score score = judge(i, candidates[c], needs);
       if (score.hard_surplus < 0) continue;
       const double detour = (candidates[c].at(settings.horizon_s) - planned_end).norm();
       const bool clear = score.moving_gap >= settings.clear_gap;
