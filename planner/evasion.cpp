@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <variant>
@@ -193,11 +194,35 @@ class CandidateJudge {
     return needs;
   }
 
+  // The robots `reference` comes closer to than `needs` asks, and whether it keeps the static
+  // gap: the robots a dash would have to push out of its way.
+  struct Blockers {
+    bool static_kept = true;
+    std::vector<int> robots;
+  };
+  Blockers blockers(int robot, const TimedPath& reference, const Needs& needs) const {
+    const TimedPath candidate =
+        flown(reference, problem_.positions[robot], velocity(robot), settings_);
+    Blockers blockers;
+    std::vector<char> blocking(paths_.size(), 0);
+    for (int k = 0; k < sample_count(settings_); ++k) {
+      const double t = sample_time(settings_, k);
+      for (const Vec3& q : {candidate.at(t), reference.at(t)}) {
+        for (std::size_t j = 0; j < paths_.size(); ++j) {
+          if (static_cast<int>(j) == robot || blocking[j]) continue;
+          if ((q - paths_[j].at(t)).norm() - 2 * radius_ < needs.robot_gap[j]) blocking[j] = 1;
+        }
+        if (static_gap(q) < needs.static_gap) blockers.static_kept = false;
+      }
+    }
+    for (std::size_t j = 0; j < blocking.size(); ++j)
+      if (blocking[j]) blockers.robots.push_back(static_cast<int>(j));
+    return blockers;
+  }
+
   Score operator()(int robot, const TimedPath& reference, const Needs& needs) const {
-    const Vec3 velocity = robot < static_cast<int>(problem_.velocities.size())
-                              ? problem_.velocities[robot]
-                              : Vec3::Zero();
-    const TimedPath candidate = flown(reference, problem_.positions[robot], velocity, settings_);
+    const TimedPath candidate =
+        flown(reference, problem_.positions[robot], velocity(robot), settings_);
     Score score;
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
@@ -218,6 +243,10 @@ class CandidateJudge {
   }
 
  private:
+  Vec3 velocity(int robot) const {
+    return robot < static_cast<int>(problem_.velocities.size()) ? problem_.velocities[robot]
+                                                                : Vec3::Zero();
+  }
   double static_gap(const Vec3& p) const {
     const Workspace& workspace = problem_.environment->workspace;
     double gap = kInfinity;
@@ -263,6 +292,115 @@ TimedPath dash(const EvasionProblem& problem, const Vec3& from, const Vec3& dire
     if (t >= duration) break;
   }
   return path;
+}
+
+// Hold still, or dash in each direction for each duration, from where the robot is.
+std::vector<TimedPath> candidates_from(const EvasionProblem& problem, const Vec3& from,
+                                       const std::vector<Vec3>& directions,
+                                       const EvasionSettings& settings) {
+  std::vector<TimedPath> candidates{TimedPath{{from}, 0, problem.dt}};
+  for (const Vec3& direction : directions)
+    for (double duration : settings.durations)
+      candidates.push_back(dash(problem, from, direction, settings.speed, duration));
+  return candidates;
+}
+
+// Of the candidates that keep every hard gap, the one that keeps clear_gap from the moving
+// obstacles and ends nearest `planned_end`; else the one that keeps the most from them, if more
+// than `to_beat`. -1: none.
+struct Choice {
+  int candidate = -1;
+  Score score;
+};
+Choice choose(const CandidateJudge& judge, int robot, const std::vector<TimedPath>& candidates,
+              const CandidateJudge::Needs& needs, const Vec3& planned_end, const Score& to_beat,
+              const EvasionSettings& settings) {
+  Choice best{-1, to_beat};
+  double best_detour = kInfinity;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const Score score = judge(robot, candidates[c], needs);
+    if (score.hard_surplus < 0) continue;
+    const double detour = (candidates[c].at(settings.horizon_s) - planned_end).norm();
+    const bool clear = score.moving_gap >= settings.clear_gap;
+    const bool best_clear = best.candidate >= 0 && best.score.moving_gap >= settings.clear_gap;
+    const bool better = clear ? (!best_clear || detour < best_detour)
+                              : (!best_clear && score.moving_gap > best.score.moving_gap);
+    if (better) {
+      best = {static_cast<int>(c), score};
+      best_detour = detour;
+    }
+  }
+  return best;
+}
+
+// A holding candidate laid on the grid, so that it has a step like a dash.
+TimedPath on_grid(TimedPath chosen, const EvasionProblem& problem) {
+  if (chosen.waypoints.size() == 1) {
+    chosen.first_s = problem.grid_first_s;
+    chosen.waypoints.push_back(chosen.waypoints.front());
+  }
+  return chosen;
+}
+
+// Dashes for `dashing`'s robot and for the robots in its way, when none of its own keeps clear:
+// its candidates that keep the static gap and more than `to_beat` from the moving obstacles, best
+// first, each with at most settings.pushes robots in its way, every one of which gets a dash of
+// its own that keeps clear of it and of the others, and as much from the moving obstacles as it
+// had (or clear_gap). The first evasion is `dashing` with its dash; `paths` holds them all. None:
+// `paths` is as it was.
+std::vector<Evasion> push_through(const CandidateJudge& judge, std::vector<TimedPath>& paths,
+                                  const Evasion& dashing, const std::vector<TimedPath>& candidates,
+                                  const CandidateJudge::Needs& needs, const Vec3& planned_end,
+                                  const Score& to_beat, const std::vector<Vec3>& directions,
+                                  const EvasionProblem& problem, const EvasionSettings& settings) {
+  const int robot = dashing.robot;
+  CandidateJudge::Needs alone = needs;  // the robots left out: they are to make room
+  std::fill(alone.robot_gap.begin(), alone.robot_gap.end(), -kInfinity);
+  struct Ranked {
+    int candidate;
+    bool clear;
+    double detour, moving_gap;
+  };
+  std::vector<Ranked> ranked;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const Score score = judge(robot, candidates[c], alone);
+    if (score.hard_surplus < 0 || !(score.moving_gap > to_beat.moving_gap)) continue;
+    ranked.push_back({static_cast<int>(c), score.moving_gap >= settings.clear_gap,
+                      (candidates[c].at(settings.horizon_s) - planned_end).norm(),
+                      score.moving_gap});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    if (a.clear != b.clear) return a.clear;
+    return a.clear ? a.detour < b.detour : a.moving_gap > b.moving_gap;
+  });
+  for (const Ranked& option : ranked) {
+    const TimedPath dash = on_grid(candidates[option.candidate], problem);
+    const std::vector<int> in_way = judge.blockers(robot, dash, needs).robots;
+    if (in_way.empty() || static_cast<int>(in_way.size()) > settings.pushes) continue;
+    const std::vector<TimedPath> before = paths;
+    paths[robot] = dash;
+    std::vector<Evasion> evasions{dashing};
+    evasions.front().path = dash;
+    evasions.front().gap_after = option.moving_gap;
+    for (int j : in_way) {
+      const CandidateJudge::Needs needs_j = judge.needs(j);
+      const Score kept_j = judge(j, paths[j], needs_j);
+      Score floor_j = kept_j;
+      floor_j.moving_gap = std::min(settings.clear_gap, kept_j.moving_gap) - 1e-9;
+      const std::vector<TimedPath> candidates_j =
+          candidates_from(problem, problem.positions[j], directions, settings);
+      const Choice choice = choose(judge, j, candidates_j, needs_j, paths[j].at(settings.horizon_s),
+                                   floor_j, settings);
+      if (choice.candidate < 0) break;
+      paths[j] = on_grid(candidates_j[choice.candidate], problem);
+      evasions.push_back(
+          {j, dashing.obstacle, paths[j], kept_j.moving_gap, choice.score.moving_gap, robot});
+    }
+    if (evasions.size() == in_way.size() + 1 && judge(robot, dash, needs).hard_surplus >= 0)
+      return evasions;
+    paths = before;
+  }
+  return {};
 }
 
 }  // namespace
@@ -312,44 +450,26 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
       dash_directions(problem.environment->workspace, settings.directions);
   for (const Triggered& trigger : triggered) {
     const int i = trigger.robot;
-    const TimedPath& planned = paths[i];
-    const Vec3 planned_end = planned.at(settings.horizon_s);
+    const Vec3 planned_end = paths[i].at(settings.horizon_s);
     const CandidateJudge::Needs needs = judge.needs(i);  // the same for every candidate
-    const Score kept = judge(i, planned, needs);
-    // Candidates: hold still, or dash; the kept path is what each must beat.
-    std::vector<TimedPath> candidates{TimedPath{{problem.positions[i]}, 0, problem.dt}};
-    for (const Vec3& direction : directions)
-      for (double duration : settings.durations)
-        candidates.push_back(
-            dash(problem, problem.positions[i], direction, settings.speed, duration));
-    int best = -1;
-    Score best_score = kept;
-    double best_detour = kInfinity;
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      const Score score = judge(i, candidates[c], needs);
-      if (score.hard_surplus < 0) continue;
-      const double detour = (candidates[c].at(settings.horizon_s) - planned_end).norm();
-      const bool clear = score.moving_gap >= settings.clear_gap;
-      const bool best_clear = best >= 0 && best_score.moving_gap >= settings.clear_gap;
-      // Among those that keep every gap, the one that ends nearest where the plan would have been;
-      // else the one that keeps the most from the moving obstacles.
-      const bool better = clear ? (!best_clear || detour < best_detour)
-                                : (!best_clear && score.moving_gap > best_score.moving_gap);
-      if (better) {
-        best = static_cast<int>(c);
-        best_score = score;
-        best_detour = detour;
-      }
+    const Score kept = judge(i, paths[i], needs);
+    const std::vector<TimedPath> candidates =
+        candidates_from(problem, problem.positions[i], directions, settings);
+    const Choice best = choose(judge, i, candidates, needs, planned_end, kept, settings);
+    const std::string& obstacle = problem.moving[trigger.nearest.obstacle].id;
+    const bool clear = best.candidate >= 0 && best.score.moving_gap >= settings.clear_gap;
+    // No dash of its own keeps clear: one that other robots' dashes make room for may.
+    std::vector<Evasion> chosen;
+    if (!clear && settings.pushes > 0)
+      chosen = push_through(judge, paths, {i, obstacle, {}, trigger.nearest.gap, 0}, candidates,
+                            needs, planned_end, best.candidate >= 0 ? best.score : kept, directions,
+                            problem, settings);
+    if (chosen.empty() && best.candidate >= 0) {
+      chosen.push_back({i, obstacle, on_grid(candidates[best.candidate], problem),
+                        trigger.nearest.gap, best.score.moving_gap});
+      paths[i] = chosen.back().path;
     }
-    if (best < 0) continue;
-    TimedPath chosen = candidates[best];
-    if (chosen.waypoints.size() == 1) {  // holding, on the grid
-      chosen.first_s = problem.grid_first_s;
-      chosen.waypoints.push_back(chosen.waypoints.front());
-    }
-    evasions.push_back({i, problem.moving[trigger.nearest.obstacle].id, chosen, trigger.nearest.gap,
-                        best_score.moving_gap});
-    paths[i] = std::move(chosen);
+    for (Evasion& evasion : chosen) evasions.push_back(std::move(evasion));
   }
   return evasions;
 }

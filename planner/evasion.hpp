@@ -40,6 +40,9 @@ struct EvasionSettings {
   double acceleration = 3.0;
   std::vector<double> durations{0.4, 0.8};  // s a dash lasts before it holds
   int directions = 16;                      // in the horizontal plane (plus up and down in 3D)
+  // Robots a dash may push out of its way when none keeps clear without: each gets a dash of its
+  // own that keeps clear of it and keeps as much room from the moving obstacles. 0: none.
+  int pushes = 2;
   // A moving obstacle reported changing its velocity by at least this (m/s^2) is predicted to go
   // on doing so up to its top speed (EvasionProblem::accelerations): one slowing to turn comes
   // back, one setting off gets up to pace. Below it, or 0 (the default): constant velocity.
@@ -69,10 +72,11 @@ struct EvasionProblem {
 
 struct Evasion {
   int robot = 0;
-  std::string obstacle;   // the moving obstacle that set it off
-  TimedPath path;         // on the grid, from its current step
-  double gap_before = 0;  // m: the smallest surface gap to a moving obstacle on the old path
-  double gap_after = 0;   // and on the dash
+  std::string obstacle;      // the moving obstacle that set it off
+  TimedPath path;            // on the grid, from its current step
+  double gap_before = 0;     // m: the smallest surface gap to a moving obstacle on the old path
+  double gap_after = 0;      // and on the dash
+  int making_room_for = -1;  // the robot whose dash it clears the way for; -1: its own
 };
 
 // The smallest surface gap (negative: overlap) between a robot of `radius` on `path` and

@@ -153,9 +153,13 @@ void FleetServer::evasion_event(std::uint64_t plan_id, const FleetPlan::Dash& da
   char gaps[96];
   std::snprintf(gaps, sizeof gaps, "gap %.2f m on its path, %.2f m on the dash", dash.gap_before,
                 dash.gap_after);
-  const std::string message = "dash from " + dash.obstacle + ": " + gaps;
+  const std::string message = dash.making_room_for.empty()
+                                  ? "dash from " + dash.obstacle + ": " + gaps
+                                  : "dash making room for " + dash.making_room_for + " (from " +
+                                        dash.obstacle + "): " + gaps;
   nlohmann::ordered_json detail = {
       {"plan_id", plan_id}, {"gap_before", dash.gap_before}, {"gap_after", dash.gap_after}};
+  if (!dash.making_room_for.empty()) detail["making_room_for"] = dash.making_room_for;
   record("event", [&] {
     return store_.save_event({0, now, storage::EventKind::evasion, dash.robot, dash.obstacle,
                               message, nlohmann::json(detail)});

@@ -24,7 +24,8 @@ constexpr const char* kUsage =
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
-    "                 [--evasion-acceleration A] [--slowing-turn-back-seconds S]\n"
+    "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
+    "                 [--slowing-turn-back-seconds S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -66,6 +67,8 @@ constexpr const char* kUsage =
     "  --evasion-acceleration  m/s^2: the reflex predicts a moving obstacle reported changing\n"
     "             its velocity by at least this to go on doing so, up to its top speed (one\n"
     "             slowing to turn comes back); from 0 to 20, default 0: constant velocity\n"
+    "  --evasion-pushes  robots a dash may push out of its way when no dash of the robot's\n"
+    "             own keeps clear (each sent on a dash of its own); from 0 to 4, default 2\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -78,6 +81,7 @@ struct Arguments {
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
   lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
+  double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
   std::optional<bool> evasion;      // else default_evasion of the fleet
 };
@@ -88,6 +92,7 @@ struct NumericFlag {
   double low, high;
   const char* unit;
   double* value;
+  bool whole = false;  // a count: fractions are refused
 };
 
 std::vector<NumericFlag> numeric_flags(Arguments& args) {
@@ -103,6 +108,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
       {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
       {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration},
+      {"--evasion-pushes", 0, 4, "a whole number of robots", &args.dash_pushes, true},
       {"--slowing-turn-back-seconds", 0, 10, "seconds", &args.moving.slowing_turn_back_seconds}};
 }
 
@@ -123,7 +129,7 @@ std::optional<NumericFlag> numeric_flag(const std::string& flag, Arguments& args
 // Sets the flag's value, or says what is wrong with it (the flag and its range).
 std::optional<std::string> set_number(const NumericFlag& numeric, const std::string& value) {
   const auto number = number_between(value, numeric.low, numeric.high);
-  if (!number) {
+  if (!number || (numeric.whole && std::floor(*number) != *number)) {
     std::ostringstream message;
     message << numeric.flag << ": expected " << numeric.unit << " from " << numeric.low << " to "
             << numeric.high << ", got '" << value << "'";
@@ -237,6 +243,7 @@ int main(int argc, char** argv) {
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
     options.planner.dash = args.dash;
+    options.planner.dash.pushes = static_cast<int>(args.dash_pushes);
     options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;

@@ -309,7 +309,8 @@ std::vector<FleetPlan::Dash> PlanningLoop::add_dashes(FleetPlan& plan,
     stitched.insert(stitched.end(), evasion.path.waypoints.begin(), evasion.path.waypoints.end());
     path = std::move(stitched);
     dashes.push_back(
-        {plan.robots[evasion.robot], evasion.obstacle, evasion.gap_before, evasion.gap_after});
+        {plan.robots[evasion.robot], evasion.obstacle, evasion.gap_before, evasion.gap_after,
+         evasion.making_room_for >= 0 ? plan.robots[evasion.making_room_for] : std::string()});
   }
   return dashes;
 }

@@ -84,9 +84,10 @@ struct FleetPlan {
   // the plan's only robots, otherwise robots of a new plan whose paths led into a person.
   struct Dash {
     std::string robot;
-    std::string obstacle;   // the moving obstacle it dodges
-    double gap_before = 0;  // m: the smallest surface gap on the path it had
-    double gap_after = 0;   // and on the dash
+    std::string obstacle;         // the moving obstacle it dodges
+    double gap_before = 0;        // m: the smallest surface gap on the path it had
+    double gap_after = 0;         // and on the dash
+    std::string making_room_for;  // the robot whose dash it clears the way for; empty: its own
   };
   std::vector<Dash> dashes;
 };

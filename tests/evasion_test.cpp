@@ -109,9 +109,11 @@ TEST(Evasion, ADashKeepsClearOfTheOtherRobotsPolesAndSides) {
   ASSERT_FALSE(evasions.empty());
   ASSERT_EQ(evasions[0].robot, 0);
   const TimedPath& dash = evasions[0].path;
-  // Boxed in, it gets as far from the person as the pole and the robot let it.
+  // Boxed in, it gets as far from the person as the pole and the robot (which it may push out of
+  // its way) let it.
   EXPECT_GT(evasions[0].gap_after, evasions[0].gap_before + 0.1);
-  EXPECT_GE(robot_gap(dash, problem.paths[1], 0.2), settings.robot_gap - 0.02);
+  const TimedPath& other = evasions.size() > 1 ? evasions[1].path : problem.paths[1];
+  EXPECT_GE(robot_gap(dash, other, 0.2), settings.robot_gap - 0.02);
   for (double t = 0; t <= 1.2; t += 0.05) {
     const Vec3 p = dash.at(t);
     EXPECT_LE(p.y(), 6 - 0.2 + 1e-9) << "t " << t;
@@ -179,6 +181,42 @@ TEST(Evasion, APersonSettingOffIsPredictedUpToTheirPace) {
   problem.paths[0] = holding_at(Vec3(3 + 0.45 + 1.2, 3, 1));
   problem.positions[0] = problem.paths[0].at(0);
   EXPECT_TRUE(planner::plan_evasions(problem, following).empty());
+}
+
+TEST(Evasion, ARobotBoxedInByOthersPushesOneOutOfItsWay) {
+  // A planar fleet (no escape up or down): a person walks at a robot flanked by two others 15 cm
+  // from it, reaching it in about a second. Its own dashes squeeze past a neighbour at best.
+  const planner::Instance world = empty_instance(Vec3(0, 0, 0.1), Vec3(6, 6, 0.1), 0.2, 0.1);
+  const EvasionProblem problem =
+      holding(world, {Vec3(1.8, 3, 0.1), Vec3(1.8, 3.55, 0.1), Vec3(1.8, 2.45, 0.1)},
+              {person_at(0.5, 3, Vec3(0.8, 0, 0))});
+  planner::EvasionSettings alone;
+  alone.pushes = 0;
+  const auto boxed = planner::plan_evasions(problem, alone);
+  ASSERT_FALSE(boxed.empty());
+  ASSERT_EQ(boxed[0].robot, 0);
+  EXPECT_LT(boxed[0].gap_after, alone.clear_gap);
+
+  const planner::EvasionSettings settings;
+  const auto evasions = planner::plan_evasions(problem, settings);
+  ASSERT_FALSE(evasions.empty());
+  EXPECT_EQ(evasions[0].robot, 0);
+  EXPECT_EQ(evasions[0].making_room_for, -1);
+  EXPECT_GT(evasions[0].gap_after, boxed[0].gap_after + 0.05);
+  // A neighbour was pushed for it, keeping at least as much room from the person, and every
+  // robot keeps its gap to every other on the paths they end up with.
+  std::vector<TimedPath> paths = problem.paths;
+  int pushed = 0;
+  for (const planner::Evasion& evasion : evasions) {
+    paths[evasion.robot] = evasion.path;
+    if (evasion.making_room_for != 0) continue;
+    ++pushed;
+    EXPECT_GE(evasion.gap_after, std::min(settings.clear_gap, evasion.gap_before));
+  }
+  EXPECT_EQ(pushed, 1);
+  for (int a = 0; a < 3; ++a)
+    for (int b = a + 1; b < 3; ++b)
+      EXPECT_GE(robot_gap(paths[a], paths[b], 0.2), settings.robot_gap - 0.02) << a << " " << b;
 }
 
 TEST(Evasion, APlanarFleetDashesInItsPlane) {

@@ -26,6 +26,7 @@ const std::vector<NumericFlagCase> kNumericFlags = {
     {"--hold-spread", "0.5", "3", "a fraction of the speed from 0 to 2"},
     {"--turn-back-seconds", "0.6", "11", "seconds from 0 to 10"},
     {"--prediction-horizon", "3", "31", "seconds from 0.2 to 30"},
+    {"--evasion-pushes", "2", "5", "a whole number of robots from 0 to 4"},
 };
 
 class ServerCli : public ::testing::Test {
@@ -49,6 +50,13 @@ TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
                 "lf-server: " + c.flag + ": expected " + c.range + ", got '" + bad + "'");
     }
   }
+}
+
+TEST_F(ServerCli, ACountRefusesFractions) {
+  const CliRun result = run({"--fleet", missing_fleet(), "--evasion-pushes", "1.5"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.first_error_line,
+            "lf-server: --evasion-pushes: expected a whole number of robots from 0 to 4, got '1.5'");
 }
 
 TEST_F(ServerCli, ValidNumbersGetPastTheFlagsToTheFleetFile) {
