@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <variant>
 
 #include "planner/moving_obstacles.hpp"
@@ -194,30 +194,24 @@ class CandidateJudge {
     return needs;
   }
 
-  // The robots `reference` comes closer to than `needs` asks, and whether it keeps the static
-  // gap: the robots a dash would have to push out of its way.
-  struct Blockers {
-    bool static_kept = true;
-    std::vector<int> robots;
-  };
-  Blockers blockers(int robot, const TimedPath& reference, const Needs& needs) const {
+  // The robots `reference` comes closer to than `needs` asks: those a dash would have to push
+  // out of its way.
+  std::vector<int> blockers(int robot, const TimedPath& reference, const Needs& needs) const {
     const TimedPath candidate =
         flown(reference, problem_.positions[robot], velocity(robot), settings_);
-    Blockers blockers;
     std::vector<char> blocking(paths_.size(), 0);
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
-      for (const Vec3& q : {candidate.at(t), reference.at(t)}) {
-        for (std::size_t j = 0; j < paths_.size(); ++j) {
-          if (static_cast<int>(j) == robot || blocking[j]) continue;
-          if ((q - paths_[j].at(t)).norm() - 2 * radius_ < needs.robot_gap[j]) blocking[j] = 1;
-        }
-        if (static_gap(q) < needs.static_gap) blockers.static_kept = false;
-      }
+      for (const Vec3& q : {candidate.at(t), reference.at(t)})
+        for (std::size_t j = 0; j < paths_.size(); ++j)
+          if (static_cast<int>(j) != robot &&
+              (q - paths_[j].at(t)).norm() - 2 * radius_ < needs.robot_gap[j])
+            blocking[j] = 1;
     }
+    std::vector<int> robots;
     for (std::size_t j = 0; j < blocking.size(); ++j)
-      if (blocking[j]) blockers.robots.push_back(static_cast<int>(j));
-    return blockers;
+      if (blocking[j]) robots.push_back(static_cast<int>(j));
+    return robots;
   }
 
   Score operator()(int robot, const TimedPath& reference, const Needs& needs) const {
@@ -342,66 +336,90 @@ TimedPath on_grid(TimedPath chosen, const EvasionProblem& problem) {
   return chosen;
 }
 
-// Dashes for `dashing`'s robot and for the robots in its way, when none of its own keeps clear:
-// its candidates that keep the static gap and more than `to_beat` from the moving obstacles, best
-// first, each with at most settings.pushes robots in its way, every one of which gets a dash of
-// its own that keeps clear of it and of the others, and as much from the moving obstacles as it
-// had (or clear_gap). The first evasion is `dashing` with its dash; `paths` holds them all. None:
-// `paths` is as it was.
-std::vector<Evasion> push_through(const CandidateJudge& judge, std::vector<TimedPath>& paths,
-                                  const Evasion& dashing, const std::vector<TimedPath>& candidates,
-                                  const CandidateJudge::Needs& needs, const Vec3& planned_end,
-                                  const Score& to_beat, const std::vector<Vec3>& directions,
-                                  const EvasionProblem& problem, const EvasionSettings& settings) {
-  const int robot = dashing.robot;
-  CandidateJudge::Needs alone = needs;  // the robots left out: they are to make room
-  std::fill(alone.robot_gap.begin(), alone.robot_gap.end(), -kInfinity);
-  struct Ranked {
-    int candidate;
-    bool clear;
-    double detour, moving_gap;
-  };
-  std::vector<Ranked> ranked;
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
-    const Score score = judge(robot, candidates[c], alone);
-    if (score.hard_surplus < 0 || !(score.moving_gap > to_beat.moving_gap)) continue;
-    ranked.push_back({static_cast<int>(c), score.moving_gap >= settings.clear_gap,
-                      (candidates[c].at(settings.horizon_s) - planned_end).norm(),
-                      score.moving_gap});
+// What dashes are chosen with: the problem, its judge, and every robot's path as the dashes
+// chosen so far have changed it.
+struct DashSearch {
+  const EvasionProblem& problem;
+  const EvasionSettings& settings;
+  const CandidateJudge& judge;
+  const std::vector<Vec3>& directions;
+  std::vector<TimedPath>& paths;  // the judge's: by robot, with the dashes chosen so far
+
+  std::vector<TimedPath> candidates(int robot) const {
+    return candidates_from(problem, problem.positions[robot], directions, settings);
   }
-  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
-    if (a.clear != b.clear) return a.clear;
-    return a.clear ? a.detour < b.detour : a.moving_gap > b.moving_gap;
-  });
-  for (const Ranked& option : ranked) {
-    const TimedPath dash = on_grid(candidates[option.candidate], problem);
-    const std::vector<int> in_way = judge.blockers(robot, dash, needs).robots;
-    if (in_way.empty() || static_cast<int>(in_way.size()) > settings.pushes) continue;
-    const std::vector<TimedPath> before = paths;
-    paths[robot] = dash;
-    std::vector<Evasion> evasions{dashing};
-    evasions.front().path = dash;
-    evasions.front().gap_after = option.moving_gap;
-    for (int j : in_way) {
-      const CandidateJudge::Needs needs_j = judge.needs(j);
-      const Score kept_j = judge(j, paths[j], needs_j);
-      Score floor_j = kept_j;
-      floor_j.moving_gap = std::min(settings.clear_gap, kept_j.moving_gap) - 1e-9;
-      const std::vector<TimedPath> candidates_j =
-          candidates_from(problem, problem.positions[j], directions, settings);
-      const Choice choice = choose(judge, j, candidates_j, needs_j, paths[j].at(settings.horizon_s),
-                                   floor_j, settings);
-      if (choice.candidate < 0) break;
-      paths[j] = on_grid(candidates_j[choice.candidate], problem);
-      evasions.push_back(
-          {j, dashing.obstacle, paths[j], kept_j.moving_gap, choice.score.moving_gap, robot});
+
+  // A dash for `robot`, pushed out of another's way, that keeps every hard gap and as much room
+  // from the moving obstacles as its path had (or clear_gap); the evasion has no obstacle yet.
+  std::optional<Evasion> make_room(int robot, int for_robot) const {
+    const CandidateJudge::Needs needs = judge.needs(robot);
+    const Score kept = judge(robot, paths[robot], needs);
+    Score floor = kept;
+    floor.moving_gap = std::min(settings.clear_gap, kept.moving_gap) - 1e-9;
+    const std::vector<TimedPath> options = candidates(robot);
+    const Choice choice =
+        choose(judge, robot, options, needs, paths[robot].at(settings.horizon_s), floor, settings);
+    if (choice.candidate < 0) return std::nullopt;
+    return Evasion{robot,
+                   "",
+                   on_grid(options[choice.candidate], problem),
+                   kept.moving_gap,
+                   choice.score.moving_gap,
+                   for_robot};
+  }
+
+  // Dashes for `dashing`'s robot and for the robots in its way, when none of its own keeps
+  // clear: its candidates that keep the static gap and more than `to_beat` from the moving
+  // obstacles, best first (clear ones nearest `planned_end`, then by the room they keep), the
+  // first that at most settings.pushes robots block and each of them can make room for
+  // (make_room). The first evasion is `dashing` with its dash; `paths` holds them all. None:
+  // `paths` is as it was.
+  std::vector<Evasion> push_through(const Evasion& dashing, const std::vector<TimedPath>& options,
+                                    const CandidateJudge::Needs& needs, const Vec3& planned_end,
+                                    const Score& to_beat) {
+    const int robot = dashing.robot;
+    CandidateJudge::Needs alone = needs;  // the robots left out: they are to make room
+    std::fill(alone.robot_gap.begin(), alone.robot_gap.end(), -kInfinity);
+    struct Ranked {
+      int candidate;
+      bool clear;
+      double detour, moving_gap;
+    };
+    std::vector<Ranked> ranked;
+    for (std::size_t c = 0; c < options.size(); ++c) {
+      const Score score = judge(robot, options[c], alone);
+      if (score.hard_surplus < 0 || !(score.moving_gap > to_beat.moving_gap)) continue;
+      ranked.push_back({static_cast<int>(c), score.moving_gap >= settings.clear_gap,
+                        (options[c].at(settings.horizon_s) - planned_end).norm(),
+                        score.moving_gap});
     }
-    if (evasions.size() == in_way.size() + 1 && judge(robot, dash, needs).hard_surplus >= 0)
-      return evasions;
-    paths = before;
+    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+      if (a.clear != b.clear) return a.clear;
+      return a.clear ? a.detour < b.detour : a.moving_gap > b.moving_gap;
+    });
+    for (const Ranked& option : ranked) {
+      const TimedPath dash = on_grid(options[option.candidate], problem);
+      const std::vector<int> in_way = judge.blockers(robot, dash, needs);
+      if (in_way.empty() || static_cast<int>(in_way.size()) > settings.pushes) continue;
+      const std::vector<TimedPath> before = paths;
+      paths[robot] = dash;
+      std::vector<Evasion> evasions{dashing};
+      evasions.front().path = dash;
+      evasions.front().gap_after = option.moving_gap;
+      for (int j : in_way) {
+        std::optional<Evasion> room = make_room(j, robot);
+        if (!room) break;
+        room->obstacle = dashing.obstacle;
+        paths[j] = room->path;
+        evasions.push_back(std::move(*room));
+      }
+      if (evasions.size() == in_way.size() + 1 && judge(robot, dash, needs).hard_surplus >= 0)
+        return evasions;
+      paths = before;
+    }
+    return {};
   }
-  return {};
-}
+};
 
 }  // namespace
 
@@ -448,22 +466,21 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
   const CandidateJudge judge(problem, obstacles, paths, settings);
   const std::vector<Vec3> directions =
       dash_directions(problem.environment->workspace, settings.directions);
+  DashSearch search{problem, settings, judge, directions, paths};
   for (const Triggered& trigger : triggered) {
     const int i = trigger.robot;
     const Vec3 planned_end = paths[i].at(settings.horizon_s);
     const CandidateJudge::Needs needs = judge.needs(i);  // the same for every candidate
     const Score kept = judge(i, paths[i], needs);
-    const std::vector<TimedPath> candidates =
-        candidates_from(problem, problem.positions[i], directions, settings);
+    const std::vector<TimedPath> candidates = search.candidates(i);
     const Choice best = choose(judge, i, candidates, needs, planned_end, kept, settings);
     const std::string& obstacle = problem.moving[trigger.nearest.obstacle].id;
     const bool clear = best.candidate >= 0 && best.score.moving_gap >= settings.clear_gap;
     // No dash of its own keeps clear: one that other robots' dashes make room for may.
     std::vector<Evasion> chosen;
     if (!clear && settings.pushes > 0)
-      chosen = push_through(judge, paths, {i, obstacle, {}, trigger.nearest.gap, 0}, candidates,
-                            needs, planned_end, best.candidate >= 0 ? best.score : kept, directions,
-                            problem, settings);
+      chosen = search.push_through({i, obstacle, {}, trigger.nearest.gap, 0}, candidates, needs,
+                                   planned_end, best.candidate >= 0 ? best.score : kept);
     if (chosen.empty() && best.candidate >= 0) {
       chosen.push_back({i, obstacle, on_grid(candidates[best.candidate], problem),
                         trigger.nearest.gap, best.score.moving_gap});
