@@ -203,10 +203,9 @@ class CandidateJudge {
     for (int k = 0; k < sample_count(settings_); ++k) {
       const double t = sample_time(settings_, k);
       for (const Vec3& q : {candidate.at(t), reference.at(t)})
-        for (std::size_t j = 0; j < paths_.size(); ++j)
-          if (static_cast<int>(j) != robot &&
-              (q - paths_[j].at(t)).norm() - 2 * radius_ < needs.robot_gap[j])
-            blocking[j] = 1;
+        for_each_robot_surplus(robot, q, t, needs, [&](std::size_t j, double surplus) {
+          if (surplus < 0) blocking[j] = 1;
+        });
     }
     std::vector<int> robots;
     for (std::size_t j = 0; j < blocking.size(); ++j)
@@ -225,11 +224,9 @@ class CandidateJudge {
         score.moving_gap = std::min(score.moving_gap, gap_at(obstacle, p, radius_, t));
       // The robot flies the reference's way with its momentum, and ends where the reference does.
       for (const Vec3& q : {p, reference.at(t)}) {
-        for (std::size_t j = 0; j < paths_.size(); ++j) {
-          if (static_cast<int>(j) == robot) continue;
-          const double gap = (q - paths_[j].at(t)).norm() - 2 * radius_;
-          score.hard_surplus = std::min(score.hard_surplus, gap - needs.robot_gap[j]);
-        }
+        for_each_robot_surplus(robot, q, t, needs, [&](std::size_t, double surplus) {
+          score.hard_surplus = std::min(score.hard_surplus, surplus);
+        });
         score.hard_surplus = std::min(score.hard_surplus, static_gap(q) - needs.static_gap);
       }
     }
@@ -237,6 +234,14 @@ class CandidateJudge {
   }
 
  private:
+  // f(j, surplus) for every other robot j: how much more than `needs` asks the robot at q keeps
+  // from j's path at time t (negative: short by that much).
+  template <typename F>
+  void for_each_robot_surplus(int robot, const Vec3& q, double t, const Needs& needs, F&& f) const {
+    for (std::size_t j = 0; j < paths_.size(); ++j)
+      if (static_cast<int>(j) != robot)
+        f(j, (q - paths_[j].at(t)).norm() - 2 * radius_ - needs.robot_gap[j]);
+  }
   Vec3 velocity(int robot) const {
     return robot < static_cast<int>(problem_.velocities.size()) ? problem_.velocities[robot]
                                                                 : Vec3::Zero();
