@@ -1,6 +1,8 @@
 #include "planner/goal_refuge.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -20,26 +22,49 @@ int earliest_step(const Vec3& start, const Vec3& p, double d) {
 
 class RefugeSearch {
  public:
-  RefugeSearch(const Instance& instance, const ClearanceField& field)
-      : instance_(instance), field_(field), moving_(instance) {}
+  RefugeSearch(const Instance& instance, const ClearanceField& field,
+               const RefugeSettings& settings)
+      : instance_(instance), field_(field), moving_(instance) {
+    if (!settings.walk_back_from_sides) return;
+    std::vector<MovingObstacle> ways_back = walking_back_from_sides(instance.moving_obstacles);
+    if (ways_back.empty()) return;
+    Instance waiting = instance;
+    for (MovingObstacle& back : ways_back) waiting.moving_obstacles.push_back(std::move(back));
+    waiting_.emplace(waiting);
+  }
 
   bool empty() const { return moving_.empty() || moving_.horizon_steps() == 0; }
 
-  bool clear_to_rest(int agent, const Vec3& p) const {
-    const int from = earliest_step(instance_.agents[agent].start, p, instance_.travel_distance);
-    return moving_.rest_clear(agent, p, from);
+  // Resting at p from the earliest step the agent could be there stays clear of the moving
+  // obstacles (and of their ways back from the sides, when judged).
+  bool clear_to_rest(int agent, const Vec3& p, bool ways_back) const {
+    const MovingObstacles& judge = ways_back && waiting_ ? *waiting_ : moving_;
+    return judge.rest_clear(agent, p, earliest(agent, p));
+  }
+  // The agent's goal is clear to rest at, ways back and all.
+  bool goal_clear(int agent) const {
+    return clear_to_rest(agent, instance_.agents[agent].goal, true);
   }
 
-  // The refuge for `agent`, whose goal is not clear to rest at, or none. One reached by a straight
-  // move at full speed clear of the moving obstacles comes first: the nearest clear spot is often
-  // in a person's wake, on the far side of their line, and getting there means crossing it.
+  // The refuge for `agent`, whose goal is not clear to rest at, or none. One clear of the ways
+  // back comes first, then any; in each, one reached by a straight move at full speed clear of
+  // the moving obstacles first: the nearest clear spot is often in a person's wake, on the far
+  // side of their line, and getting there means crossing it.
   std::optional<Vec3> refuge(int agent) const {
-    if (auto direct = refuge(agent, true)) return direct;
-    return refuge(agent, false);
+    for (const bool ways_back : {true, false}) {
+      if (ways_back && !waiting_) continue;
+      for (const bool direct : {true, false})
+        if (auto found = refuge(agent, direct, ways_back)) return found;
+    }
+    return std::nullopt;
   }
 
  private:
-  std::optional<Vec3> refuge(int agent, bool direct) const {
+  int earliest(int agent, const Vec3& p) const {
+    return earliest_step(instance_.agents[agent].start, p, instance_.travel_distance);
+  }
+
+  std::optional<Vec3> refuge(int agent, bool direct, bool ways_back) const {
     const AgentTask& task = instance_.agents[agent];
     const double spacing = instance_.travel_distance / 2;
     for (int ring = 1; ring <= kRings; ++ring) {
@@ -50,7 +75,7 @@ class RefugeSearch {
         const Vec3 p = task.goal + ring * spacing * Vec3(std::cos(angle), std::sin(angle), 0);
         const double distance = (p - task.start).norm();
         if (best && distance >= best_distance) continue;
-        if (!usable(agent, p) || (direct && !straight_move_clear(agent, p))) continue;
+        if (!usable(agent, p, ways_back) || (direct && !straight_move_clear(agent, p))) continue;
         best = p;
         best_distance = distance;
       }
@@ -75,7 +100,7 @@ class RefugeSearch {
     return true;
   }
 
-  bool usable(int agent, const Vec3& p) const {
+  bool usable(int agent, const Vec3& p, bool ways_back) const {
     // In sight of the goal, and clear of static obstacles by the margin of any stop.
     if (!field_.motion_valid(instance_.agents[agent].goal, p)) return false;
     const double separation = 2 * instance_.agent_radius + 1e-3;
@@ -83,25 +108,47 @@ class RefugeSearch {
       if (static_cast<int>(j) != agent && (instance_.agents[j].goal - p).norm() < separation)
         return false;
     }
-    return clear_to_rest(agent, p);
+    return clear_to_rest(agent, p, ways_back);
   }
 
   const Instance& instance_;
   const ClearanceField& field_;
   MovingObstacles moving_;
+  std::optional<MovingObstacles> waiting_;  // with the ways back, when judged and there are any
 };
 
 }  // namespace
 
+std::vector<MovingObstacle> walking_back_from_sides(const std::vector<MovingObstacle>& moving) {
+  std::vector<MovingObstacle> ways_back;
+  for (const MovingObstacle& obstacle : moving) {
+    if (obstacle.hedge || !std::isfinite(obstacle.stops_after) ||
+        obstacle.velocity.squaredNorm() == 0)
+      continue;
+    MovingObstacle back = obstacle;
+    back.id += " (walking back)";
+    const Vec3 mirrored = 2 * std::max(0.0, obstacle.stops_after) * obstacle.velocity;
+    if (auto* sphere = std::get_if<SphereObstacle>(&back.shape)) sphere->center += mirrored;
+    if (auto* cylinder = std::get_if<CylinderObstacle>(&back.shape))
+      cylinder->center += mirrored.head<2>();
+    back.velocity = -obstacle.velocity;
+    back.stops_after = std::numeric_limits<double>::infinity();
+    ways_back.push_back(std::move(back));
+  }
+  return ways_back;
+}
+
 std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field,
+                                                  const RefugeSettings& settings,
                                                   std::chrono::steady_clock::time_point deadline) {
   std::vector<GoalRefuge> moved;
-  const RefugeSearch search(instance, field);  // reads instance's goals as they are replaced
+  // Reads instance's goals as they are replaced.
+  const RefugeSearch search(instance, field, settings);
   if (search.empty()) return moved;
   for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
     if (std::chrono::steady_clock::now() >= deadline) break;
     AgentTask& agent = instance.agents[i];
-    if (search.clear_to_rest(i, agent.goal)) continue;
+    if (search.goal_clear(i)) continue;
     const std::optional<Vec3> refuge = search.refuge(i);
     if (!refuge) continue;
     moved.push_back({agent.id, agent.goal, *refuge});

@@ -12,6 +12,15 @@
 
 namespace lf::planner {
 
+struct RefugeSettings {
+  // Where a robot waits (its goal, or a refuge) also keeps clear of each moving obstacle that
+  // stops at a side (MovingObstacle::stops_after) walking back from there the way it came (its
+  // mirror image in the side, at its speed): people turn at walls, and a robot resting in their
+  // way back, say in the strip between their line and the wall, was caught there or fled along
+  // it ahead of them. Judged only for where robots wait, not for the plan's moves.
+  bool walk_back_from_sides = true;
+};
+
 struct GoalRefuge {
   std::string agent;
   Vec3 goal;    // the robot's own goal
@@ -26,12 +35,18 @@ struct GoalRefuge {
 // could reach that point, valid for the field, in sight of the goal and 2 r from every other
 // goal; a point the robot reaches by a straight move at full speed clear of the moving obstacles
 // comes first (the nearest clear spot is often in a person's wake, across their line), then the
-// ring nearest the goal, then the point nearest the robot. A goal with no such
-// point is kept, and so is every goal not yet looked at when `deadline` passes. Returns the
-// replacements; later replans restore the goal once it is clear.
+// ring nearest the goal, then the point nearest the robot. With settings.walk_back_from_sides, a
+// goal in the way back of someone heading for a side is moved too, and points clear of those ways
+// back come before the others. A goal with no such point is kept, and so is every goal not yet
+// looked at when `deadline` passes. Returns the replacements; later replans restore the goal once
+// it is clear.
 std::vector<GoalRefuge> move_goals_out_of_the_way(
-    Instance& instance, const ClearanceField& field,
+    Instance& instance, const ClearanceField& field, const RefugeSettings& settings = {},
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+
+// Each moving obstacle that stops at a side walking back from there: its mirror image in the
+// side (from c + 2 t v at -v, passing its stop when it does), which never stops.
+std::vector<MovingObstacle> walking_back_from_sides(const std::vector<MovingObstacle>& moving);
 
 // Sets the goal of each agent in `refuges` to its refuge (`&GoalRefuge::refuge`) or back to its
 // own goal (`&GoalRefuge::goal`).

@@ -216,7 +216,7 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
             deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
     return replan_pass(fresh, search_until);
   }
-  result.refuges = move_goals_out_of_the_way(instance, context.field, deadline);
+  result.refuges = move_goals_out_of_the_way(instance, context.field, request.refuge, deadline);
   auto unprepared = context.prepare_agents(deadline);
   if (unprepared && !result.refuges.empty() && Clock::now() < deadline) {
     // A refuge the roadmap does not reach: plan to the goals themselves.

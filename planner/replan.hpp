@@ -41,6 +41,7 @@ struct ReplanRequest {
   // time plans without them: a plan for the likely motion beats a robot left on a prefix that
   // stops in the unlikely one's way. 0 or 1: hedges are kept like any moving obstacle.
   double hedge_share = 0.5;
+  RefugeSettings refuge;  // where robots wait when a moving obstacle will pass over their goals
 };
 
 struct ReplanResult {

@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
-    "                 [--slowing-turn-back-seconds S]\n"
+    "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -60,6 +60,9 @@ constexpr const char* kUsage =
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
     "             predicted to stop there; off: to walk on through it\n"
+    "  --walk-back-from-sides  on (default): where a robot waits (its goal, or a refuge from\n"
+    "             a person) also keeps clear of each one heading for a side walking back from\n"
+    "             there the way they came; off: of the way there only\n"
     "  --evasion  on: every 50 ms the dispatched paths are checked against the moving\n"
     "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
     "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
@@ -81,6 +84,7 @@ struct Arguments {
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
   lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
+  lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
   double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
   std::optional<bool> evasion;      // else default_evasion of the fleet
@@ -139,6 +143,13 @@ std::optional<std::string> set_number(const NumericFlag& numeric, const std::str
   return std::nullopt;
 }
 
+// Sets an on/off flag, or says what is wrong with its value.
+std::optional<std::string> set_switch(const std::string& flag, const std::string& value, bool& on) {
+  if (value != "on" && value != "off") return flag + ": expected on or off, got '" + value + "'";
+  on = value == "on";
+  return std::nullopt;
+}
+
 std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
@@ -161,13 +172,13 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
     } else if (flag == "--tokens") {
       args.tokens = value;
     } else if (flag == "--stop-at-sides") {
-      if (value != "on" && value != "off")
-        return "--stop-at-sides: expected on or off, got '" + value + "'";
-      args.moving.stop_at_sides = value == "on";
+      if (auto problem = set_switch(flag, value, args.moving.stop_at_sides)) return problem;
+    } else if (flag == "--walk-back-from-sides") {
+      if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
     } else if (flag == "--evasion") {
-      if (value != "on" && value != "off")
-        return "--evasion: expected on or off, got '" + value + "'";
-      args.evasion = value == "on";
+      bool on = false;
+      if (auto problem = set_switch(flag, value, on)) return problem;
+      args.evasion = on;
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -243,6 +254,7 @@ int main(int argc, char** argv) {
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
     options.planner.dash = args.dash;
+    options.planner.refuge = args.refuge;
     options.planner.dash.pushes = static_cast<int>(args.dash_pushes);
     options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
     if (args.goal_mode == "synchronous")

@@ -487,6 +487,7 @@ FleetPlan PlanningLoop::replan_once() {
   request.instance = problem;
   request.options.time_limit = settings.deadline();
   request.max_repair = kMaxRepair;
+  request.refuge = settings.refuge;
   const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs +
                              static_cast<TimeMs>(std::llround(settings.commit_ahead_s * 1000.0));
   const std::optional<Commitment> committed = commitment(snapshot, takeover_ms);

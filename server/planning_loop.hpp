@@ -46,7 +46,8 @@ struct LoopSettings {
   // after its deadline and commitment (about half a second at 5 Hz). Off: none.
   bool evasion = true;
   std::chrono::milliseconds evasion_period{50};
-  planner::EvasionSettings dash;  // its speed: the fleet's top speed (travel_distance per step)
+  planner::EvasionSettings dash;   // its speed: the fleet's top speed (travel_distance per step)
+  planner::RefugeSettings refuge;  // where robots wait when a person will pass over their goals
   std::chrono::milliseconds deadline() const;
 };
 

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "planner/clearance_field.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/replan.hpp"
@@ -82,11 +85,62 @@ TEST(GoalRefuge, ARefugeInThePersonsWakeBeyondTheirLineGivesWayToOneOnTheRobotsS
   EXPECT_TRUE(moving.rest_clear(0, Vec3(2.6, 3, 1), 4));
 }
 
+// A person walking east along y = 5.45, 0.3 m from the wall y = 6 (a strip narrower than a robot
+// beside them), who reaches the east side in 0.5 s and stops there; a robot waits at its goal in
+// that strip, 2 m west of them.
+Instance strip_instance() {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  instance.prediction_horizon = 3;
+  instance.agents.push_back({"by-the-wall", Vec3(3.3, 5.75, 1), Vec3(3.3, 5.75, 1)});
+  MovingObstacle walker;
+  walker.id = "walker";
+  walker.shape = CylinderObstacle{Vec2(5.1, 5.45), 0.25, 0, 1.8};
+  walker.velocity = Vec3(0.8, 0, 0);
+  walker.stops_after = 0.5;
+  instance.moving_obstacles.push_back(walker);
+  return instance;
+}
+
+TEST(GoalRefuge, APersonStoppingAtASideWalksBackAsTheirMirrorImageInIt) {
+  MovingObstacle walker = strip_instance().moving_obstacles[0];
+  MovingObstacle held = walker;
+  held.hedge = true;
+  MovingObstacle still = walker;
+  still.velocity = Vec3::Zero();
+  MovingObstacle walking_on = walker;
+  walking_on.stops_after = std::numeric_limits<double>::infinity();
+  const auto back = planner::walking_back_from_sides({walker, held, still, walking_on});
+  ASSERT_EQ(back.size(), 1u);  // hedges, still ones and those never stopping have none
+  EXPECT_EQ(back[0].id, "walker (walking back)");
+  const auto motion = planner::predicted_motion(back[0]);
+  EXPECT_TRUE(motion.centre_at(0.5).isApprox(Vec3(5.5, 5.45, 0)));  // at the stop, when they stop
+  EXPECT_TRUE(motion.centre_at(2.5).isApprox(Vec3(3.9, 5.45, 0)));  // then back at their speed
+  EXPECT_FALSE(std::isfinite(back[0].stops_after));
+  EXPECT_DOUBLE_EQ(motion.radius, 0.25);
+}
+
+TEST(GoalRefuge, AGoalInTheWayBackOfAPersonAtASideMovesOnlyWhenWaysBackAreJudged) {
+  Instance kept = strip_instance();
+  const planner::ClearanceField field(kept);
+  EXPECT_TRUE(
+      planner::move_goals_out_of_the_way(kept, field, {.walk_back_from_sides = false}).empty());
+
+  Instance instance = strip_instance();
+  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  ASSERT_EQ(refuges.size(), 1u);
+  Instance with_way_back = strip_instance();
+  for (const auto& back : planner::walking_back_from_sides(with_way_back.moving_obstacles))
+    with_way_back.moving_obstacles.push_back(back);
+  const planner::MovingObstacles judge(with_way_back);
+  EXPECT_FALSE(judge.rest_clear(0, Vec3(3.3, 5.75, 1), 0));
+  EXPECT_TRUE(judge.rest_clear(0, refuges[0].refuge, 0));
+}
+
 TEST(GoalRefuge, APassedDeadlineKeepsEveryGoal) {
   Instance instance = crossing_instance();
   const planner::ClearanceField field(instance);
   const auto passed = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
-  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field, passed).empty());
+  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field, {}, passed).empty());
   EXPECT_EQ(instance.agents[0].goal, Vec3(3, 3, 1));
 }
 

@@ -55,8 +55,9 @@ TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
 TEST_F(ServerCli, ACountRefusesFractions) {
   const CliRun result = run({"--fleet", missing_fleet(), "--evasion-pushes", "1.5"});
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_EQ(result.first_error_line,
-            "lf-server: --evasion-pushes: expected a whole number of robots from 0 to 4, got '1.5'");
+  EXPECT_EQ(
+      result.first_error_line,
+      "lf-server: --evasion-pushes: expected a whole number of robots from 0 to 4, got '1.5'");
 }
 
 TEST_F(ServerCli, ValidNumbersGetPastTheFlagsToTheFleetFile) {
@@ -74,6 +75,23 @@ TEST_F(ServerCli, HelpListsEveryFlag) {
   EXPECT_EQ(result.exit_code, 0);
   for (const NumericFlagCase& c : kNumericFlags)
     EXPECT_NE(result.out.find("  " + c.flag), std::string::npos) << c.flag;
+}
+
+TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
+  const std::vector<std::string> switches = {"--stop-at-sides", "--walk-back-from-sides",
+                                             "--evasion"};
+  std::vector<std::string> valid{"--fleet", missing_fleet()};
+  for (const std::string& flag : switches) {
+    const CliRun result = run({"--fleet", missing_fleet(), flag, "maybe"});
+    EXPECT_EQ(result.exit_code, 1) << flag;
+    EXPECT_EQ(result.first_error_line, "lf-server: " + flag + ": expected on or off, got 'maybe'");
+    valid.insert(valid.end(), {flag, flag == "--evasion" ? "on" : "off"});
+  }
+  const CliRun result = run(valid);
+  EXPECT_EQ(result.exit_code, 2);  // the fleet file is what is wrong
+  const CliRun help = run({"--help"});
+  for (const std::string& flag : switches)
+    EXPECT_NE(help.out.find("  " + flag), std::string::npos) << flag;
 }
 
 TEST_F(ServerCli, AnUnknownFlagOrAMissingValueIsNamed) {
