@@ -160,4 +160,33 @@ int MovingObstacles::steps_clear_resting(int agent, const Vec3& p, int step, int
   return low - step;
 }
 
+MovingObstacles::Approach MovingObstacles::approach(int agent, const Vec3& p, const Vec3& q,
+                                                    int step, int until, double min_gain) const {
+  const int last = std::min(horizon_steps_, until);
+  if (step >= last) return Approach::unaffected;
+  bool any = false, all_sideways = true;
+  for (const auto& obstacle : obstacles_) {
+    const PredictedMotion& motion = obstacle.motion;
+    const double t = seconds(step);
+    const Vec3 here = motion.centre_at(t);
+    const Vec3 next = motion.centre_at(seconds(step + 1));
+    // Horizontal for a vertical cylinder: its height does not close.
+    const auto flat = [&](const Vec3& v) {
+      return motion.vertical_cylinder ? Vec3(v.x(), v.y(), 0) : v;
+    };
+    const Vec3 heading = flat(next - here);
+    if (!(heading.squaredNorm() > 0) || flat(p - next).norm() >= flat(p - here).norm()) continue;
+    if (clear_of(obstacle, agent, p, p, t, seconds(last))) continue;
+    if (flat(q - next).norm() < flat(p - next).norm()) return Approach::closer;
+    const Vec3 along = heading.normalized();
+    const auto off_line = [&](const Vec3& x) {
+      const Vec3 d = flat(x - next);
+      return (d - d.dot(along) * along).norm();
+    };
+    any = true;
+    all_sideways = all_sideways && off_line(q) >= off_line(p) + min_gain;
+  }
+  return any && all_sideways ? Approach::sideways : Approach::unaffected;
+}
+
 }  // namespace lf::planner

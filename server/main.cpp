@@ -26,6 +26,7 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
     "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
+    "                 [--step-aside on|off]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -63,6 +64,9 @@ constexpr const char* kUsage =
     "  --walk-back-from-sides  on (default): where a robot waits (its goal, or a refuge from\n"
     "             a person) also keeps clear of each one heading for a side walking back from\n"
     "             there the way they came; off: of the way there only\n"
+    "  --step-aside  on: of a robot's steps that a person reaches anyway, the planner tries\n"
+    "             those out of their way first and those towards them last; off: by the way to\n"
+    "             the goal. Default: on for a planar fleet (ground robots), off for multirotors\n"
     "  --evasion  on: every 50 ms the dispatched paths are checked against the moving\n"
     "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
     "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
@@ -88,6 +92,7 @@ struct Arguments {
   double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
   std::optional<bool> evasion;      // else default_evasion of the fleet
+  std::optional<bool> step_aside;   // else default_step_aside_first of the fleet
 };
 
 // A flag whose value is a number within bounds, and where it goes.
@@ -175,10 +180,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       if (auto problem = set_switch(flag, value, args.moving.stop_at_sides)) return problem;
     } else if (flag == "--walk-back-from-sides") {
       if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
-    } else if (flag == "--evasion") {
+    } else if (flag == "--evasion" || flag == "--step-aside") {
       bool on = false;
       if (auto problem = set_switch(flag, value, on)) return problem;
-      args.evasion = on;
+      (flag == "--evasion" ? args.evasion : args.step_aside) = on;
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -257,6 +262,8 @@ int main(int argc, char** argv) {
     options.planner.refuge = args.refuge;
     options.planner.dash.pushes = static_cast<int>(args.dash_pushes);
     options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
+    options.planner.step_aside_first =
+        args.step_aside.value_or(lf::server::default_step_aside_first(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     if (!args.tokens.empty())

@@ -48,6 +48,9 @@ struct LoopSettings {
   std::chrono::milliseconds evasion_period{50};
   planner::EvasionSettings dash;   // its speed: the fleet's top speed (travel_distance per step)
   planner::RefugeSettings refuge;  // where robots wait when a person will pass over their goals
+  // planner::PlannerOptions::step_aside_first: of a robot's steps a person reaches anyway, those
+  // out of their way first and those towards them last.
+  bool step_aside_first = false;
   std::chrono::milliseconds deadline() const;
 };
 
@@ -62,6 +65,11 @@ double default_commit_ahead(const planner::Instance& fleet);
 // seeds 1 and 2, on against off: 3 and 11 collisions against 5 and 8, 2 of them between robots
 // (none off); in the fleet benchmark's 300 s run, 4 between robots against 2 at the last stop.
 bool default_evasion(const planner::Instance& fleet);
+
+// Whether lf-server plans robots to step out of a person's way first (LoopSettings::
+// step_aside_first) for `fleet` unless told otherwise: for ground robots (a planar workspace),
+// which cannot dash away late, not for multirotors (docs/planner.md, "Stepping out of the way").
+bool default_step_aside_first(const planner::Instance& fleet);
 
 // One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
 struct FleetPlan {

@@ -313,6 +313,9 @@ TEST(PlanningLoop, APlanarFleetIsCommittedLongerForItsGroundRobots) {
   // The reflex, on for multirotors only (planning_loop.hpp, default_evasion).
   EXPECT_TRUE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
   EXPECT_FALSE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
+  // Stepping out of a person's way first, for ground robots only (default_step_aside_first).
+  EXPECT_FALSE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
+  EXPECT_TRUE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
 }
 
 TEST(PlanningLoop, ANewGoalTurnsTheRobotOnlyCommitAheadAfterTheDeadline) {
