@@ -130,10 +130,10 @@ bool Pibt::plan_agent(int agent) {
   const Vec3& here = (*from_)[agent];
   const auto clear_first = [&](const Candidate& candidate) {
     if (moving_.rest_clear(agent, candidate.position, step_ + 1, until)) return move(candidate);
-    const auto approach =
-        step_aside_first_ ? moving_.approach(agent, here, candidate.position, step_, until,
-                                             kSidewaysGain * step_length_)
-                          : MovingObstacles::Approach::unaffected;
+    const auto approach = step_aside_first_
+                              ? moving_.approach(agent, here, candidate.position, step_, until,
+                                                 kSidewaysGain * step_length_)
+                              : MovingObstacles::Approach::unaffected;
     later[static_cast<std::size_t>(approach)].push_back(&candidate);
     return false;
   };

@@ -64,7 +64,7 @@ class Pibt {
   SpatialGrid grid_;            // of the current positions
   int agents_;
   const MovingObstacles& moving_;
-  const int look_ahead_;  // steps
+  const int look_ahead_;      // steps
   const double step_length_;  // d
   const bool step_aside_first_;
   int step_ = 0;

@@ -197,7 +197,7 @@ TEST(MovingObstacles, AStepIsTowardsOrOutOfTheWayOfAWalkerComingAtTheAgent) {
   EXPECT_EQ(approach(Vec3(6, 5, 1), Vec3(5.8, 5, 1)), Approach::unaffected);
   EXPECT_EQ(approach(Vec3(2.5, 5, 1), Vec3(2.7, 5, 1)), Approach::closer);  // reached in 2.6 s
   EXPECT_EQ(approach(Vec3(2.5, 5, 1), Vec3(2.7, 5, 1), 5), Approach::unaffected);  // not in 1 s
-  EXPECT_EQ(approach(Vec3(1, 5, 1), Vec3(1.2, 5, 1)), Approach::unaffected);  // not in 3 s
+  EXPECT_EQ(approach(Vec3(1, 5, 1), Vec3(1.2, 5, 1)), Approach::unaffected);       // not in 3 s
 }
 
 TEST(MovingObstacles, WithStepAsideFirstARobotInAPocketLeavesAWalkersLineInsteadOfClosingOnThem) {

@@ -755,7 +755,7 @@ TEST(PlanningLoop, APersonWalkingAtARobotBetweenReplansSendsItOnADashAtOnce) {
   EXPECT_LT(dash.dashes[0].gap_before, 0);
   EXPECT_GT(dash.dashes[0].gap_after, 0.1);
   EXPECT_TRUE(dash.dashes[0].making_room_for.empty());  // its own dash
-  EXPECT_EQ(dash.t0_ms, held.t0_ms);  // on the plan's grid
+  EXPECT_EQ(dash.t0_ms, held.t0_ms);                    // on the plan's grid
   EXPECT_EQ(f.sent.back().origin, "evasion");
   EXPECT_EQ(f.loop.statistics().evasions, 1u);
   // It leaves the person's line (y = 3) within the second.
