@@ -65,7 +65,7 @@ class MovingObstacles {
   // and reach it resting at p before step `until`: `closer` when it takes it nearer to one (less
   // room for the flight that must follow), `sideways` when it takes it at least `min_gain` farther
   // from each one's line (the way out of someone's path), else `unaffected` (also when none).
-  enum class Approach { sideways, unaffected, closer };
+  enum class Approach { sideways, unaffected, closer };  // in the order PIBT tries them
   Approach approach(int agent, const Vec3& p, const Vec3& q, int step, int until,
                     double min_gain) const;
 
