@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "planner/geometry.hpp"
 
@@ -129,12 +130,15 @@ bool Pibt::plan_agent(int agent) {
   std::array<std::vector<const Candidate*>, 3> later;
   const int until = step_ + 1 + look_ahead_;
   const Vec3& here = (*from_)[agent];
+  std::optional<std::vector<int>> walkers;  // walking_at here: found once, at the first deferral
   const auto clear_first = [&](const Candidate& candidate) {
     if (moving_.rest_clear(agent, candidate.position, step_ + 1, until)) return move(candidate);
-    const auto approach = step_aside_first_
-                              ? moving_.approach(agent, here, candidate.position, step_, until,
-                                                 kSidewaysGain * step_length_)
-                              : MovingObstacles::Approach::unaffected;
+    auto approach = MovingObstacles::Approach::unaffected;
+    if (step_aside_first_) {
+      if (!walkers) walkers = moving_.walking_at(agent, here, step_, until);
+      approach =
+          moving_.approach(*walkers, here, candidate.position, step_, kSidewaysGain * step_length_);
+    }
     later[static_cast<std::size_t>(approach)].push_back(&candidate);
     return false;
   };
