@@ -93,6 +93,9 @@ struct AgentTask {
   std::string id;
   Vec3 start;
   Vec3 goal;
+  // The goal is a hold point: where a robot without a task waits, which the planner may move
+  // (hold_points.hpp) so that it never blocks another robot's goal.
+  bool hold = false;
 };
 
 struct Instance {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/hold_points.hpp"
 #include "planner/metrics.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/planning_context.hpp"
@@ -35,6 +36,25 @@ ReuseChoice closest_step(const std::vector<Path>& previous, const Instance& inst
     if (deviation <= best.deviation) best = {k, deviation};
   }
   return best;
+}
+
+// A holding agent waits where its start was repaired to, not at the drifted position it left.
+void hold_where_repaired(Instance& instance, const std::vector<Displacement>& moved) {
+  for (const Displacement& displacement : moved) {
+    AgentTask& agent = instance.agents[displacement.agent];
+    if (agent.hold) agent.goal = agent.start;
+  }
+}
+
+// The holding agents whose goal in `planned` is not the one they were given in `given`.
+std::vector<Displacement> moved_hold_points(const Instance& given, const Instance& planned) {
+  std::vector<Displacement> moved;
+  for (int i = 0; i < static_cast<int>(planned.agents.size()); ++i) {
+    const AgentTask& agent = planned.agents[i];
+    if (agent.hold && agent.goal != given.agents[i].goal)
+      moved.push_back({i, given.agents[i].goal, agent.goal});
+  }
+  return moved;
 }
 
 bool usable_previous(const std::vector<Path>& previous, const Instance& instance) {
@@ -198,13 +218,10 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
         repair_starts(instance, context.field, request.max_repair, request.options.seed);
     result.repairs = repair.moved;
     if (!repair.feasible) return refuse(repair.message);
-    // An agent told to stay where it is (goal = start: an idle robot) stays where its start is
-    // repaired to; its drifted position would otherwise be an invalid goal for the whole fleet.
-    for (const Displacement& moved : repair.moved) {
-      AgentTask& agent = instance.agents[moved.agent];
-      if (agent.goal == moved.from) agent.goal = agent.start;
-    }
+    hold_where_repaired(instance, repair.moved);
   }
+  place_hold_points(instance, context.field);
+  result.held = moved_hold_points(request.instance, instance);
   if (auto problem = check_positions(instance, context.field)) {
     if (!result.reused) return refuse(*problem);
     // The reused configuration no longer fits (a moving obstacle came close): plan afresh.
@@ -253,6 +270,9 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
           repair_starts(instance, context.field, request.max_repair, request.options.seed);
       result.repairs = repair.moved;
       if (!repair.feasible) return refuse(repair.message);
+      hold_where_repaired(instance, repair.moved);
+      place_hold_points(instance, context.field);
+      result.held = moved_hold_points(request.instance, instance);
       if (auto problem = context.prepare_agents(deadline)) {
         return refuse(*problem,
                       Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
@@ -310,6 +330,7 @@ Instance planned_instance(const ReplanRequest& request, const ReplanResult& resu
   planned.moving_obstacles = result.moving_obstacles;
   for (std::size_t i = 0; i < planned.agents.size() && i < result.plan.paths.size(); ++i)
     if (!result.plan.paths[i].empty()) planned.agents[i].start = result.plan.paths[i].front();
+  for (const Displacement& held : result.held) planned.agents[held.agent].goal = held.to;
   set_goals(planned, result.refuges, &GoalRefuge::refuge);
   return planned;
 }

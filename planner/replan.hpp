@@ -47,6 +47,9 @@ struct ReplanRequest {
 struct ReplanResult {
   PlanResult plan;                    // status, paths (from the possibly repaired or reused starts)
   std::vector<Displacement> repairs;  // robots moved to make the start feasible
+  // Holding agents' goals moved from the request's: to a repaired start, or out of other goals'
+  // way (hold_points.hpp).
+  std::vector<Displacement> held;
   bool reused = false;                // the previous plan seeded this one
   int reused_from_step = -1;          // its step k
   double reuse_deviation = 0;         // max over robots of |Q^k - position|

@@ -30,17 +30,20 @@ std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reporte
 }
 
 // The margin every goal allows: goals the API accepted (r from obstacles and 2r from each other)
-// stay valid, so a goal near a pole shrinks this replan's margin rather than failing.
+// stay valid, so a goal near a pole shrinks this replan's margin rather than failing. Hold points
+// do not shrink it: the planner moves them to where the margin fits (hold_points.hpp).
 double usable_margin(const planner::Instance& instance, double margin) {
   if (!(margin > 0) || instance.agents.empty()) return 0;
   constexpr double kSlack = 1e-6;
   const double r = instance.agent_radius;
   const planner::ObstacleDistance distance(instance, r + margin + 0.01);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    if (instance.agents[i].hold) continue;
     const Vec3& goal = instance.agents[i].goal;
     margin = std::min(margin, distance(goal, r + margin + 2 * kSlack) - r - kSlack);
     for (std::size_t j = 0; j < i; ++j)
-      margin = std::min(margin, (goal - instance.agents[j].goal).norm() / 2 - r - kSlack);
+      if (!instance.agents[j].hold)
+        margin = std::min(margin, (goal - instance.agents[j].goal).norm() / 2 - r - kSlack);
   }
   return std::max(0.0, margin);
 }
@@ -94,8 +97,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   planner::Instance instance = base;
   if (prediction.horizon_s > 0) instance.prediction_horizon = prediction.horizon_s;
   instance.agents.clear();
+  // A robot without a goal holds where it is, giving way to other robots' goals (hold_points.hpp).
   for (const auto& robot : snapshot.robots)
-    instance.agents.push_back({robot.id, robot.position, robot.goal});
+    instance.agents.push_back({robot.id, robot.position, robot.goal, !robot.goal_id.has_value()});
   // A lost robot may still be there: others keep clear of where it was last seen.
   for (const Vec3& position : snapshot.lost_robots)
     instance.obstacles.push_back(planner::SphereObstacle{position, base.agent_radius});

@@ -101,6 +101,14 @@ double non_negative_number(const json& value, const std::string& where) {
   return number;
 }
 
+// An optional true or false member of `value`; absent is false.
+bool optional_flag(const json& value, const char* key, const std::string& where) {
+  const json* flag = io_detail::optional(value, key);
+  if (flag == nullptr) return false;
+  if (!flag->is_boolean()) fail(member(where, key), "expected true or false, got " + describe(*flag));
+  return flag->get<bool>();
+}
+
 // [{"agent": id, "metres": m}, ...]: robots already inside the clearance (see MovingObstacle).
 std::vector<MovingObstacle::Deficit> parse_deficits(const json& value, const std::string& where) {
   std::vector<MovingObstacle::Deficit> deficits;
@@ -144,11 +152,7 @@ MovingObstacle parse_moving_obstacle(const json& value, const std::string& where
   if (const json* recovery = io_detail::optional(value, "deficit_recovery")) {
     moving.deficit_recovery = non_negative_number(*recovery, member(labelled, "deficit_recovery"));
   }
-  if (const json* hedge = io_detail::optional(value, "hedge")) {
-    if (!hedge->is_boolean())
-      fail(member(labelled, "hedge"), "expected true or false, got " + describe(*hedge));
-    moving.hedge = hedge->get<bool>();
-  }
+  moving.hedge = optional_flag(value, "hedge", labelled);
   return moving;
 }
 
@@ -171,6 +175,7 @@ AgentTask parse_agent(const json& value, const std::string& where) {
   const std::string labelled = where + " (" + agent.id + ")";
   agent.start = fixed_vector<3>(required(value, "start", labelled), member(labelled, "start"));
   agent.goal = fixed_vector<3>(required(value, "goal", labelled), member(labelled, "goal"));
+  agent.hold = optional_flag(value, "hold", labelled);
   return agent;
 }
 
@@ -269,7 +274,10 @@ ordered_json moving_obstacle_to_json(const MovingObstacle& moving) {
 }
 
 ordered_json agent_to_json(const AgentTask& agent) {
-  return {{"id", agent.id}, {"start", to_json(agent.start)}, {"goal", to_json(agent.goal)}};
+  ordered_json entry = {
+      {"id", agent.id}, {"start", to_json(agent.start)}, {"goal", to_json(agent.goal)}};
+  if (agent.hold) entry["hold"] = true;
+  return entry;
 }
 
 // ---- Solutions ----

@@ -1,0 +1,81 @@
+#include "planner/hold_points.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace lf::planner {
+
+namespace {
+
+constexpr int kRings = 20;       // of spacing d/2: out to 10 d
+constexpr int kRingPoints = 16;  // per ring, evenly spaced in the horizontal plane
+constexpr double kSeparationSlack = 1e-6;
+
+class HoldPlacement {
+ public:
+  HoldPlacement(const Instance& instance, const ClearanceField& field)
+      : instance_(instance), field_(field), separation_(2 * instance.agent_radius) {
+    for (const AgentTask& agent : instance.agents)
+      if (!agent.hold) taken_.push_back(agent.goal);
+  }
+
+  // Where `agent` holds: its own hold point when that fits, else the nearest one that does.
+  std::optional<Vec3> place(const AgentTask& agent) const {
+    if (fits(agent.goal)) return agent.goal;
+    const double spacing = instance_.travel_distance / 2;
+    for (int ring = 1; ring <= kRings; ++ring) {
+      std::optional<Vec3> best;
+      double best_distance = 0;
+      for (int k = 0; k < kRingPoints; ++k) {
+        const double angle = 2 * std::numbers::pi * k / kRingPoints;
+        const Vec3 p = agent.goal + ring * spacing * Vec3(std::cos(angle), std::sin(angle), 0);
+        const double distance = (p - agent.start).norm();
+        if (best && distance >= best_distance) continue;
+        // Roomy rather than merely valid: a point grazing an obstacle would trap the robot.
+        if (!field_.position_roomy(p) || !field_.motion_valid(agent.goal, p) || !apart(p))
+          continue;
+        best = p;
+        best_distance = distance;
+      }
+      if (best) return best;
+    }
+    return std::nullopt;
+  }
+
+  void take(const Vec3& goal) { taken_.push_back(goal); }
+
+ private:
+  bool fits(const Vec3& p) const { return field_.position_valid(p) && apart(p); }
+
+  bool apart(const Vec3& p) const {
+    for (const Vec3& goal : taken_)
+      if ((goal - p).norm() < separation_ + kSeparationSlack) return false;
+    return true;
+  }
+
+  const Instance& instance_;
+  const ClearanceField& field_;
+  double separation_;
+  std::vector<Vec3> taken_;  // goals that stay where they are
+};
+
+}  // namespace
+
+std::vector<Displacement> place_hold_points(Instance& instance, const ClearanceField& field) {
+  HoldPlacement placement(instance, field);
+  std::vector<Displacement> moved;
+  for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
+    AgentTask& agent = instance.agents[i];
+    if (!agent.hold) continue;
+    const std::optional<Vec3> placed = placement.place(agent);
+    if (placed && *placed != agent.goal) {
+      moved.push_back({i, agent.goal, *placed});
+      agent.goal = *placed;
+    }
+    placement.take(agent.goal);
+  }
+  return moved;
+}
+
+}  // namespace lf::planner
