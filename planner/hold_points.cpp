@@ -23,6 +23,9 @@ class HoldPlacement {
   // Where `agent` holds: its own hold point when that fits, else the nearest one that does.
   std::optional<Vec3> place(const AgentTask& agent) const {
     if (fits(agent.goal)) return agent.goal;
+    // Sight is judged from a valid hold point only: from inside an obstacle's clearance no motion
+    // is valid, and the nearest way out is what is wanted.
+    const bool from_valid = field_.position_valid(agent.goal);
     const double spacing = instance_.travel_distance / 2;
     for (int ring = 1; ring <= kRings; ++ring) {
       std::optional<Vec3> best;
@@ -33,7 +36,8 @@ class HoldPlacement {
         const double distance = (p - agent.start).norm();
         if (best && distance >= best_distance) continue;
         // Roomy rather than merely valid: a point grazing an obstacle would trap the robot.
-        if (!field_.position_roomy(p) || !field_.motion_valid(agent.goal, p) || !apart(p))
+        if (!field_.position_roomy(p) || !apart(p) ||
+            (from_valid && !field_.motion_valid(agent.goal, p)))
           continue;
         best = p;
         best_distance = distance;

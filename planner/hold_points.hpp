@@ -17,8 +17,9 @@ namespace lf::planner {
 // Moves the goal of each holding agent (AgentTask::hold) that is not valid for `field`, or lies
 // closer than 2r to the goal of an agent with a task or of a holding agent placed before it, to
 // the nearest point of horizontal rings around it (steps of d/2, out to 10 d; points nearer the
-// agent's start first on a ring) that is valid, in sight of it, and 2r from all those goals.
-// A hold point with no such point is kept (the planner then names it). Returns the moves.
+// agent's start first on a ring) that is valid, in sight of it (when it is valid itself), and 2r
+// from all those goals. A hold point with no such point is kept (the planner then names it).
+// Returns the moves.
 std::vector<Displacement> place_hold_points(Instance& instance, const ClearanceField& field);
 
 }  // namespace lf::planner

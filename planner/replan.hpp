@@ -50,10 +50,10 @@ struct ReplanResult {
   // Holding agents' goals moved from the request's: to a repaired start, or out of other goals'
   // way (hold_points.hpp).
   std::vector<Displacement> held;
-  bool reused = false;                // the previous plan seeded this one
-  int reused_from_step = -1;          // its step k
-  double reuse_deviation = 0;         // max over robots of |Q^k - position|
-  std::vector<int> replanned;         // with reuse: agents whose paths were made anew
+  bool reused = false;         // the previous plan seeded this one
+  int reused_from_step = -1;   // its step k
+  double reuse_deviation = 0;  // max over robots of |Q^k - position|
+  std::vector<int> replanned;  // with reuse: agents whose paths were made anew
   // Moving obstacles that had come closer to a robot than its clearance, and were shrunk to fit.
   std::vector<ShrunkObstacle> shrunk_obstacles;
   // The moving obstacles the plan keeps clear of: the request's, with those shrinks applied.

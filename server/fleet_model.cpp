@@ -341,6 +341,15 @@ std::vector<Goal> FleetModel::goals() const {
   return goals;
 }
 
+std::vector<Goal> FleetModel::goals_alongside(const std::vector<std::string>& robots) const {
+  std::lock_guard lock(mutex_);
+  const auto& pursued = options_.goal_mode == GoalMode::synchronous ? queued_ : active_;
+  std::vector<Goal> goals;
+  for (const auto& [robot, goal] : pursued)
+    if (std::find(robots.begin(), robots.end(), robot) == robots.end()) goals.push_back(goal);
+  return goals;
+}
+
 std::vector<ReportedObstacle> FleetModel::obstacles() const {
   std::lock_guard lock(mutex_);
   std::vector<ReportedObstacle> obstacles;

@@ -144,6 +144,9 @@ class FleetModel {
   PlanningSnapshot snapshot(TimeMs now) const;
   std::vector<RobotRecord> robots() const;
   std::vector<Goal> goals() const;  // active and queued
+  // The goals that new goals for `robots` would be pursued alongside: the other robots' active
+  // goals (asynchronous), or their queued ones, which start together with these (synchronous).
+  std::vector<Goal> goals_alongside(const std::vector<std::string>& robots) const;
   std::vector<ReportedObstacle> obstacles() const;
   // Bumped by every change the planner should react to (goals, obstacles, robots appearing).
   std::uint64_t version() const;

@@ -36,6 +36,7 @@ FleetModelOptions model_options(const ServerOptions& options) {
 
 FleetServer::FleetServer(ServerOptions options)
     : options_(std::move(options)),
+      goal_feasibility_(options_.fleet),
       access_(options_.access ? *options_.access : api::AccessControl::open_access()),
       fleet_(robots_of(options_.fleet), model_options(options_)),
       store_(storage::MissionStoreOptions{.path = options_.database,
@@ -186,7 +187,8 @@ void FleetServer::server_event(const std::string& kind, const std::string& messa
   const storage::EventKind stored = kind == "robot_lost"    ? storage::EventKind::robot_lost
                                     : kind == "robot_found" ? storage::EventKind::robot_found
                                                             : storage::EventKind::failure;
-  if (kind == "robot_lost" || kind == "robot_found" || kind == "failure")
+  if (kind == "robot_lost" || kind == "robot_found" || kind == "failure" ||
+      kind == "planner_degraded")
     record("event", [&] {
       return store_.save_event({0, now, stored, robot, "", message, nullptr});
     });
@@ -225,7 +227,21 @@ void FleetServer::housekeeping(std::stop_token stop) {
     for (const auto& id : fleet_.expire_obstacles(now)) obstacle_event("expired", nullptr, id);
     fleet_.update_goals(now);
     pump_goal_transitions();
+    report_planner_health();
   }
+}
+
+// Replans failing one after another leave robots safe but goals unpursued: say so once when it
+// starts, with the planner's reason, and once when a replan succeeds again.
+void FleetServer::report_planner_health() {
+  const LoopStatistics stats = loop_->statistics();
+  if (stats.degraded() == planner_degraded_) return;
+  planner_degraded_ = stats.degraded();
+  if (planner_degraded_)
+    server_event("planner_degraded", std::to_string(stats.failed_in_a_row) +
+                                         " replans in a row failed: " + stats.last_message);
+  else
+    server_event("planner_recovered", "a replan succeeded again (" + stats.last_status + ")");
 }
 
 }  // namespace lf::server

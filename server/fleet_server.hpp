@@ -16,6 +16,7 @@
 #include "server/asio.hpp"
 #include "server/dds_bridge.hpp"
 #include "server/fleet_model.hpp"
+#include "server/goal_feasibility.hpp"
 #include "server/planning_loop.hpp"
 #include "storage/mission_store.hpp"
 
@@ -55,6 +56,7 @@ class FleetServer {
   storage::MissionStore& store() { return store_; }
   const ServerOptions& options() const { return options_; }
   const api::AccessControl& access() const { return access_; }
+  const GoalFeasibility& goal_feasibility() const { return goal_feasibility_; }
   bool emergency_stopped() const { return emergency_stopped_; }
   void set_emergency_stopped(bool stopped) { emergency_stopped_ = stopped; }
   void server_event(const std::string& kind, const std::string& message,
@@ -73,8 +75,10 @@ class FleetServer {
   void on_robot_state(const fleet::RobotState& state);
   void restore();
   void housekeeping(std::stop_token stop);
+  void report_planner_health();
 
   ServerOptions options_;
+  GoalFeasibility goal_feasibility_;
   api::AccessControl access_;
   FleetModel fleet_;
   storage::MissionStore store_;
@@ -82,6 +86,7 @@ class FleetServer {
   std::unique_ptr<ApiListener> listener_;
   std::unique_ptr<DdsBridge> dds_;
   std::unique_ptr<PlanningLoop> loop_;
+  bool planner_degraded_ = false;  // as last reported (housekeeping thread only)
   std::atomic<bool> emergency_stopped_{false};
   std::jthread housekeeper_;
 };

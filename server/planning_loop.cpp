@@ -21,19 +21,20 @@ using planner::PlanStatus;
 constexpr std::chrono::seconds kEventKeepAlive{1};  // event-triggered loops still replan this often
 
 // "agent cf03: goal [...] cannot be reached ..." and "agents cf01 and cf03: goals closer ...":
-// the robot whose goal the planner refused (the later one of a pair), if the message names one.
-std::optional<std::string> robot_with_bad_goal(const std::string& message) {
+// the robots whose goal the planner refused, the later one of a pair first, if the message names
+// them. Of a pair only one may have a goal (the other holding), so each is tried in turn.
+std::vector<std::string> robots_with_bad_goal(const std::string& message) {
   if (message.rfind("agent ", 0) == 0) {
     const auto colon = message.find(": goal ");
-    if (colon != std::string::npos) return message.substr(6, colon - 6);
+    if (colon != std::string::npos) return {message.substr(6, colon - 6)};
   }
   if (message.rfind("agents ", 0) == 0 && message.find(": goals ") != std::string::npos) {
     const auto and_at = message.find(" and ");
     const auto colon = message.find(':');
     if (and_at != std::string::npos && colon > and_at)
-      return message.substr(and_at + 5, colon - and_at - 5);
+      return {message.substr(and_at + 5, colon - and_at - 5), message.substr(7, and_at - 7)};
   }
-  return std::nullopt;
+  return {};
 }
 
 // A robot farther than this from where the current plan has it is not committed to the plan.
@@ -553,8 +554,8 @@ FleetPlan PlanningLoop::replan_once() {
     for (const auto& refuge : result.refuges) plan.refuges.push_back(refuge.agent);
   } else {
     if (status == PlanStatus::invalid) {
-      if (auto robot = robot_with_bad_goal(result.plan.message))
-        fleet_.fail_goal(*robot, now, result.plan.message);
+      for (const std::string& robot : robots_with_bad_goal(result.plan.message))
+        if (fleet_.fail_goal(robot, now, result.plan.message)) break;
     }
     plan = fallback(problem, snapshot, result);
   }
@@ -632,6 +633,8 @@ void PlanningLoop::record(const FleetPlan& plan, double elapsed_ms) {
   if (plan.origin == "partial") ++stats_.partial;
   if (plan.origin == "kept") ++stats_.kept, ++stats_.failed;
   if (plan.origin == "hold") ++stats_.held, ++stats_.failed;
+  const bool failed = plan.origin == "kept" || plan.origin == "hold";
+  stats_.failed_in_a_row = failed ? stats_.failed_in_a_row + 1 : 0;
   if (elapsed_ms > 1000.0 / settings_.rate_hz) ++stats_.deadline_misses;
   if (plan.hedges_dropped) ++stats_.hedges_dropped;
   stats_.last_solve_ms = plan.solve_ms;

@@ -111,6 +111,11 @@ struct LoopStatistics {
   std::string last_status;
   std::string last_message;
   std::vector<std::string> last_refuges;  // FleetPlan::refuges of the last plan
+  std::uint64_t failed_in_a_row = 0;      // replans that failed (kept or hold) since one did not
+  // Failing this many replans in a row is a degraded planner (get_state, server_events): robots
+  // are safe, held or on a plan still clear, but goals are no longer being pursued.
+  static constexpr std::uint64_t kDegradedAfter = 10;
+  bool degraded() const { return failed_in_a_row >= kDegradedAfter; }
 };
 
 class PlanningLoop {

@@ -64,6 +64,7 @@ ordered_json planner_json(FleetServer& server) {
   const LoopSettings settings = server.loop().settings();
   const LoopStatistics stats = server.loop().statistics();
   return {{"state", planner_state(server)},
+          {"health", stats.degraded() ? "degraded" : "ok"},
           {"rate_hz", settings.rate_hz},
           {"trigger", settings.trigger == PlanTrigger::periodic ? "periodic" : "event"},
           {"goal_mode",
@@ -77,6 +78,7 @@ ordered_json planner_json(FleetServer& server) {
             {"solved", stats.solved},
             {"partial", stats.partial},
             {"failed", stats.failed},
+            {"failed_in_a_row", stats.failed_in_a_row},
             {"kept", stats.kept},
             {"held", stats.held},
             {"deadline_misses", stats.deadline_misses},
@@ -110,29 +112,6 @@ class Handler {
                       {"fleet", fleet_summary(server_)}});
   }
 
-  // A goal the robot's sphere cannot reach without leaving the workspace (docs/api.md: the
-  // workspace shrunk by the robot radius; a planar workspace fixes z).
-  std::optional<Reply> goal_outside_workspace(const api::SetGoalsRequest& request) const {
-    const planner::Instance& fleet = server_.options().fleet;
-    const planner::Workspace& box = fleet.workspace;
-    const double r = fleet.agent_radius;
-    for (std::size_t i = 0; i < request.goals.size(); ++i) {
-      const Vec3& p = request.goals[i].position;
-      for (int axis = 0; axis < 3; ++axis) {
-        const bool flat = box.min[axis] == box.max[axis];
-        const double low = flat ? box.min[axis] : box.min[axis] + r;
-        const double high = flat ? box.max[axis] : box.max[axis] - r;
-        if (p[axis] >= low - 1e-9 && p[axis] <= high + 1e-9) continue;
-        const std::string field = "goals[" + std::to_string(i) + "].position";
-        std::ostringstream message;
-        message << field << "[" << axis << "]: " << p[axis] << " is outside the workspace [" << low
-                << ", " << high << "] (its bounds shrunk by the robot radius " << r << ")";
-        return Reply::error(api::ErrorCode::invalid_argument, message.str(), field);
-      }
-    }
-    return std::nullopt;
-  }
-
   Reply operator()(const api::SetGoalsRequest& request) {
     std::vector<std::string> robots;
     for (const auto& entry : request.goals) robots.push_back(entry.robot);
@@ -140,9 +119,11 @@ class Handler {
     if (server_.emergency_stopped())
       return Reply::error(api::ErrorCode::conflict,
                           "set_goals: the fleet is in emergency stop; resume first");
-    if (auto error = goal_outside_workspace(request)) return *error;
     std::vector<FleetModel::GoalRequest> goals;
     for (const auto& entry : request.goals) goals.push_back({entry.robot, entry.position});
+    if (auto problem = server_.goal_feasibility().check(
+            goals, server_.fleet().goals_alongside(robots), server_.fleet().obstacles()))
+      return Reply::error(api::ErrorCode::invalid_argument, problem->message, problem->field);
     const auto created = server_.fleet().set_goals(goals, now_ms());
     server_.pump_goal_transitions();
     server_.loop().notify();

@@ -203,6 +203,20 @@ TEST(InstanceJson, WritingAMapNeedsItsFileName) {
 
 // ---- Errors name the field ----
 
+// A hold point (AgentTask::hold) is written only when set and read back as written.
+TEST(InstanceJson, HoldPointsRoundTrip) {
+  Instance instance = parse_instance(kInstanceText);
+  EXPECT_FALSE(instance.agents[0].hold);
+  EXPECT_EQ(instance_to_json(instance).find("hold"), std::string::npos);
+  instance.agents[1].hold = true;
+  const Instance again = parse_instance(instance_to_json(instance));
+  EXPECT_FALSE(again.agents[0].hold);
+  EXPECT_TRUE(again.agents[1].hold);
+  EXPECT_EQ(
+      instance_error(edited("\"goal\": [5.5, 5.5, 1.0]", "\"goal\": [5.5, 5.5, 1.0], \"hold\": 1")),
+      "agents[0] (cf01).hold: expected true or false, got 1");
+}
+
 TEST(InstanceJsonErrors, MissingAgentRadius) {
   EXPECT_EQ(instance_error(edited("\"agent_radius\": 0.2,", "")),
             "agent_radius: missing required field");

@@ -74,16 +74,16 @@ TEST(StartRepair, SeparatesTouchingRobotsAndFreesOneInAnObstaclesClearance) {
   EXPECT_TRUE(c_moved);
 }
 
-// Idle robots are told to stay where they are (goal = start). One that drifted below the floor
-// margin, and two that drifted into each other, stay where their starts are repaired to instead
-// of making the whole fleet's problem invalid.
+// Idle robots are told to hold where they are (goal = start, AgentTask::hold). One that drifted
+// below the floor margin, and two that drifted into each other, stay where their starts are
+// repaired to instead of making the whole fleet's problem invalid.
 TEST(StartRepair, AnIdleRobotsGoalFollowsItsRepairedStart) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   const Vec3 sunk(1.0, 1.0, 0.19);  // 1 cm below the workspace shrunk by r = 0.2
   const Vec3 near(4.0, 4.0, 1.0), nearer(4.3, 4.0, 1.0);  // 0.3 m apart, 2r = 0.4
-  instance.agents.push_back({"sunk", sunk, sunk});
-  instance.agents.push_back({"near", near, near});
-  instance.agents.push_back({"nearer", nearer, nearer});
+  instance.agents.push_back({"sunk", sunk, sunk, true});
+  instance.agents.push_back({"near", near, near, true});
+  instance.agents.push_back({"nearer", nearer, nearer, true});
   instance.agents.push_back({"busy", Vec3(1, 5, 1), Vec3(5, 1, 1)});
   const ReplanResult result = planner::replan(request_for(instance));
   ASSERT_EQ(result.plan.status, PlanStatus::solved) << result.plan.message;

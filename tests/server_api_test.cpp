@@ -179,5 +179,51 @@ TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
   EXPECT_FALSE(history["result"]["items"].empty());
 }
 
+// A goal the planner could never take is refused when it is set, naming the field: within r of a
+// static obstacle (the fleet file's or a reported one) or within 2r of another goal pursued
+// alongside it; moving that other goal in the same request makes room.
+TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
+  const ScratchDir scratch;
+  auto options = options_for(scratch.file("missions.db"), kFirstDomain + 5);
+  options.fleet = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  options.fleet.obstacles.push_back(planner::CylinderObstacle{planner::Vec2(3, 3), 0.2, 0, 2});
+  add_random_agents(options.fleet, 3, 1);
+  RunningServer running(std::move(options));
+  LineClient client("127.0.0.1", running.port());
+  int id = 0;
+  const auto set = [&](const json& goals) {
+    return client.request(json{{"type", "set_goals"}, {"id", ++id}, {"goals", goals}});
+  };
+  const auto goal = [](const char* robot, double x, double y) {
+    return json{{"robot", robot}, {"position", {x, y, 1.0}}};
+  };
+  const json pole = set(json::array({goal("a00", 3.1, 3.0)}));
+  EXPECT_EQ(error_code(pole), "invalid_argument");
+  EXPECT_EQ(pole["error"]["field"], "goals[0].position");
+  EXPECT_NE(pole["error"]["message"].get<std::string>().find("static obstacle"), std::string::npos)
+      << pole;
+  const json pair = set(json::array({goal("a00", 1.0, 1.0), goal("a01", 1.3, 1.0)}));
+  EXPECT_EQ(pair["error"]["field"], "goals[1].position") << pair;
+  EXPECT_NE(pair["error"]["message"].get<std::string>().find("a00"), std::string::npos) << pair;
+  const json first = set(json::array({goal("a00", 1.0, 1.0)}));
+  ASSERT_EQ(first["ok"], true) << first;
+  const json beside = set(json::array({goal("a01", 1.3, 1.0)}));
+  EXPECT_EQ(beside["error"]["field"], "goals[0].position") << beside;
+  EXPECT_NE(beside["error"]["message"].get<std::string>().find("a00's goal"), std::string::npos)
+      << beside;
+  EXPECT_EQ(set(json::array({goal("a00", 5.0, 5.0), goal("a01", 1.3, 1.0)}))["ok"],
+            true);                                                   // a00 makes room
+  EXPECT_EQ(set(json::array({goal("a02", 1.3, 1.4)}))["ok"], true);  // exactly 2r: fine
+  const json crate = {{"id", "crate"},
+                      {"shape", {{"type", "box"}, {"min", {4, 1, 0}}, {"max", {4.5, 1.5, 2}}}}};
+  ASSERT_EQ(client.request(
+                json{{"type", "report_obstacles"}, {"id", ++id}, {"obstacles", {crate}}})["ok"],
+            true);
+  const json boxed = set(json::array({goal("a02", 4.6, 1.2)}));
+  EXPECT_EQ(boxed["error"]["field"], "goals[0].position") << boxed;
+  EXPECT_NE(boxed["error"]["message"].get<std::string>().find("\"crate\""), std::string::npos)
+      << boxed;
+}
+
 }  // namespace
 }  // namespace lf::test

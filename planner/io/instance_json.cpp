@@ -105,7 +105,8 @@ double non_negative_number(const json& value, const std::string& where) {
 bool optional_flag(const json& value, const char* key, const std::string& where) {
   const json* flag = io_detail::optional(value, key);
   if (flag == nullptr) return false;
-  if (!flag->is_boolean()) fail(member(where, key), "expected true or false, got " + describe(*flag));
+  if (!flag->is_boolean())
+    fail(member(where, key), "expected true or false, got " + describe(*flag));
   return flag->get<bool>();
 }
 
