@@ -6,7 +6,7 @@ target_link_libraries(lf_bench_gen PUBLIC lf_planner lf_validator)
 # Provenance, statistics and plotting shared by the benchmarks.
 add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp flag_parser.cpp
                                     svg_chart.cpp)
-target_link_libraries(lf_bench_support PUBLIC lf_planner_io)
+target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_tool_report)
 
 add_executable(lf-bench-planner planner_bench.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)

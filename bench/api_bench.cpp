@@ -20,6 +20,7 @@
 #include "bench/goal_sampler.hpp"
 #include "bench/instance_generator.hpp"
 #include "bench/kinematic_fleet.hpp"
+#include "cli/tool_report.hpp"
 #include "clients/line_client.hpp"
 #include "server/fleet_server.hpp"
 
@@ -285,8 +286,7 @@ int main(int argc, char** argv) {
       std::cout << lf::bench::kUsage;
       return 0;
     }
-    std::cerr << "lf-bench-api: " << *problem << "\n" << lf::bench::kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-api", *problem);
   }
   return lf::bench::run(settings, argc, argv);
 }

@@ -20,6 +20,7 @@
 #include "bench/loop_recording.hpp"
 #include "bench/loop_report.hpp"
 #include "bench/loop_summary.hpp"
+#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::bench {
@@ -38,8 +39,8 @@ constexpr const char* kUsage =
     "  trajectories. --horizon-s: how far ahead pedestrians are predicted (default 5 s).\n"
     "  --dump-failures writes the first K (--dump-max, default 10) replans of each run that\n"
     "  timed out, returned invalid, or returned an invalid plan, as files.\n"
-    "  Exit status 2: a bug (invalid plan, arena not generated); 3: a target\n"
-    "  configuration missed its target; 1: a usage or file error.\n";
+    "  Exit status 2: bad usage (one line naming the flag) or a bug (invalid plan, arena not\n"
+    "  generated); 3: a target configuration missed its target; 1: an output not written.\n";
 
 constexpr int kProgressEvery = 100;
 
@@ -288,8 +289,7 @@ int run(int argc, char** argv) {
   CommandLine command;
   const FlagParse parse = parse_flags(argc, argv, flag_handlers(command));
   if (!parse.error.empty()) {
-    std::cerr << "lf-bench-loop: " << parse.error << "\n" << kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-loop", parse.error);
   }
   if (parse.help) {
     std::cout << kUsage;
@@ -297,12 +297,10 @@ int run(int argc, char** argv) {
   }
   const auto pairs = configurations(command);
   if (!pairs) {
-    std::cerr << "lf-bench-loop: --n and --rate-hz lists differ in length\n" << kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-loop", "--n and --rate-hz lists differ in length");
   }
   if (const std::string problem = output_problem(command); !problem.empty()) {
-    std::cerr << "lf-bench-loop: " << problem << "\n";
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-loop", problem);
   }
   Provenance provenance{machine_description(),     utc_timestamp(), git_commit(LF_BENCH_SOURCE_DIR),
                         shell_command(argc, argv), load_average(),  ""};

@@ -15,6 +15,7 @@
 #include "bench/bench_env.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/markdown_table.hpp"
+#include "cli/tool_report.hpp"
 #include "control_agents/control_agent.hpp"
 #include "control_agents/flatness_map.hpp"
 
@@ -42,7 +43,7 @@ constexpr const char* kUsage =
     "usage: lf-bench-controller [--robots N] [--iterations I] [--repetitions R] [--rate HZ]\n"
     "                           [--kind multirotor|ground|both] [--out-md FILE]\n"
     "  Times on_pose + step of every robot's ControlAgent, I steps per repetition after a\n"
-    "  warm-up, and prints median and p99 ns per robot and step; exit status 1 on usage errors.\n";
+    "  warm-up, and prints median and p99 ns per robot and step; exit status 2 on usage errors.\n";
 
 std::string parse_command_line(int argc, char** argv, CommandLine& command) {
   const auto positive_int = [](int& target, const char* flag) -> FlagHandler {
@@ -272,8 +273,7 @@ int main(int argc, char** argv) {
   using namespace lf::bench;
   CommandLine command;
   if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    std::cerr << error << "\n" << kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-controller", error);
   }
   if (command.help) {
     std::cout << kUsage;

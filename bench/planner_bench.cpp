@@ -23,6 +23,7 @@
 #include "bench/bench_report.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/instance_generator.hpp"
+#include "cli/tool_report.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
 #include "planner/validator/validator.hpp"
@@ -65,8 +66,9 @@ constexpr const char* kUsage =
     "                        [--out-svg FILE] [--out-anytime-svg FILE] [--out-json FILE]\n"
     "                        [--search-share F] [--mc-samples K]\n"
     "  --instances, --n and --limit-ms override every selected suite; --large-limit-ms overrides\n"
-    "  the large suite only (and wins over --limit-ms there). Exit status 2 means a bug\n"
-    "  (invalid solution, valid instance rejected, generation failure), 1 a usage or I/O error.\n";
+    "  the large suite only (and wins over --limit-ms there). Exit status 2 means bad usage (one\n"
+    "  line naming the flag) or a bug (invalid solution, valid instance rejected, generation\n"
+    "  failure), 1 an output not written.\n";
 
 // The paper's target for anytime refinement, shown in the table heading and on the plot.
 constexpr AnytimeTarget kAnytimeTarget{32, 200, 1.15};
@@ -111,7 +113,7 @@ std::string apply_flag(CommandLine& command, const std::string& flag, const std:
   };
   if (flag == "--suite") {
     command.suite = value;
-    return known_suite(value) ? "" : "unknown suite '" + value + "'";
+    return known_suite(value) ? "" : "--suite: unknown suite '" + value + "'";
   }
   if (flag == "--instances") return set_int(command.instances);
   if (flag == "--limit-ms") return set_int(command.limit_ms);
@@ -480,16 +482,14 @@ bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& s
 int run(int argc, char** argv) {
   CommandLine command;
   if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    std::cerr << "lf-bench-planner: " << error << "\n" << kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-planner", error);
   }
   if (command.help) {
     std::cout << kUsage;
     return 0;
   }
   if (const std::string problem = output_problem(command); !problem.empty()) {
-    std::cerr << "lf-bench-planner: " << problem << "\n";
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-planner", problem);
   }
   const Provenance provenance = collect_provenance(argc, argv);
   const std::vector<SuiteConfig> suites = selected_suites(command);

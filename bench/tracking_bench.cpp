@@ -1,6 +1,6 @@
 // lf-bench-tracking: the report of bench/run_tracking_bench.sh. Reads each run's instance,
 // solution and lf-sim summary and recording; writes the Markdown table, the SVG and the JSON.
-// Exit: 0 every target met, 3 a target missed (outputs still written), 1 usage or file error.
+// Exit: 0 every target met, 3 a target missed (outputs still written), 2 bad usage, 1 a file error.
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +11,7 @@
 #include "bench/tracking_case.hpp"
 #include "bench/tracking_plot.hpp"
 #include "bench/tracking_report.hpp"
+#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace {
@@ -56,12 +57,10 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (flags.error.empty() && command.cases.empty()) {
-    std::cerr << "lf-bench-tracking: --case: at least one is required\n" << kUsage << '\n';
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-tracking", "--case: at least one is required");
   }
   if (!flags.error.empty()) {
-    std::cerr << "lf-bench-tracking: " << flags.error << '\n' << kUsage << '\n';
-    return 1;
+    return lf::cli::report_usage_error("lf-bench-tracking", flags.error);
   }
   std::vector<TrackingCase> runs;
   for (const TrackingCaseFiles& files : command.cases) runs.push_back(load_tracking_case(files));

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
 
@@ -230,13 +231,12 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
-    std::cerr << "lf-server: " << *problem << "\n" << kUsage;
-    return 1;
+    return lf::cli::report_usage_error("lf-server", *problem);
   }
   const auto listen = split_listen(args.listen);
   if (!listen) {
-    std::cerr << "lf-server: --listen: expected ADDRESS:PORT, got '" << args.listen << "'\n";
-    return 1;
+    return lf::cli::report_usage_error(
+        "lf-server", "--listen: expected ADDRESS:PORT, got '" + args.listen + "'");
   }
   // Signals are taken by a watcher thread with sigwait, not by a handler.
   sigset_t signals;

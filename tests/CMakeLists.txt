@@ -45,3 +45,19 @@ foreach(source ${test_sources})
     endforeach()
   endif()
 endforeach()
+
+# The command-line contract (cli_*_test) runs every executable the project builds; the loop
+# benchmark's tests (bench_loop_*_test) run lf-bench-loop. lf-plan's macro is set above.
+set(lf_all_tools ${lf_e2e_tools} lf-bench-planner lf-bench-loop lf-bench-controller lf-bench-api
+                 lf-bench-tracking)
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^cli_|^bench_loop_")
+    foreach(tool ${lf_all_tools})
+      string(TOUPPER ${tool} macro)
+      string(REPLACE "-" "_" macro ${macro})
+      target_compile_definitions(${name} PRIVATE ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+      add_dependencies(${name} ${tool})
+    endforeach()
+  endif()
+endforeach()

@@ -109,12 +109,12 @@ TEST_F(LfctlHelp, UnknownCommandIsAnErrorNamingIt) {
   }
 }
 
-TEST_F(LfctlHelp, AUsageErrorShowsThatCommandsUsage) {
+TEST_F(LfctlHelp, AUsageErrorPointsToThatCommandsHelp) {
   const CliRun run = lfctl({"goal", "set", "cf01", "1", "x", "1"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(contains(run.first_error_line, "lfctl goal --help")) << run.err;
-  EXPECT_TRUE(contains(run.err, "usage: lfctl [OPTIONS] goal set")) << run.err;
-  EXPECT_FALSE(contains(run.err, "obstacle add")) << run.err;
+  EXPECT_EQ(run.err,
+            "lfctl: X Y Z of cf01: expected a number, got 'x'\n"
+            "lfctl: see 'lfctl goal --help' for the usage\n");
 }
 
 }  // namespace

@@ -136,7 +136,7 @@ TEST_F(LfctlHistory, OfflinePagesEqualTheServersAndNeedNoServer) {
 TEST_F(LfctlHistory, MissingOrForeignFilesAndBadFlags) {
   const CliRun missing =
       run_cli(LFCTL_BINARY, {"history", "goals", "--db", (dir_ / "none.db").string()}, dir_, 30);
-  EXPECT_EQ(missing.exit_code, 3);
+  EXPECT_EQ(missing.exit_code, 2);  // a file named on the command line that is not there
   EXPECT_NE(missing.first_error_line.find("--db: no file"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir_ / "none.db"));  // never created
 

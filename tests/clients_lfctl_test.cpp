@@ -174,7 +174,7 @@ TEST_F(LfctlTest, CommandsAgainstARealServer) {
 TEST_F(LfctlTest, BadCommandLineExitsTwo) {
   const Outcome bad = lfctl(dir_, {"fly"});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("usage: lfctl"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("see 'lfctl --help'"), std::string::npos) << bad.err;
   EXPECT_EQ(lfctl(dir_, {"goal", "set", "cf01", "1", "x", "1"}).code, 2);
   EXPECT_EQ(lfctl(dir_, {"obstacle", "add", "o1", "cone"}).code, 2);
   const Outcome help = lfctl(dir_, {"goal", "--help"});

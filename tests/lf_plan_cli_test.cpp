@@ -157,7 +157,7 @@ TEST_F(LfPlanCli, GoalThatCannotBeReached) {
   expect_rejected(instance, {"cf02"});
 }
 
-// ---- Usage errors: exit 2, the problem, then the usage line ----
+// ---- Usage errors: exit 2, the problem, then where the usage is ----
 
 void expect_usage_error(const CliRun& result, const std::string& problem) {
   EXPECT_EQ(result.exit_code, 2);
@@ -166,7 +166,7 @@ void expect_usage_error(const CliRun& result, const std::string& problem) {
   ASSERT_EQ(lines.size(), 2u) << result.err;
   EXPECT_EQ(lines[0].rfind("lf-plan: ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find(problem), std::string::npos) << lines[0];
-  EXPECT_EQ(lines[1].rfind("usage: lf-plan INSTANCE.json", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[1], "lf-plan: see 'lf-plan --help' for the usage");
 }
 
 TEST_F(LfPlanCli, BadFlags) {

@@ -45,7 +45,7 @@ TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
     for (const std::string& bad :
          {std::string("fast"), std::string(""), c.too_big, std::string("-1")}) {
       const CliRun result = run({"--fleet", missing_fleet(), c.flag, bad});
-      EXPECT_EQ(result.exit_code, 1) << c.flag << " " << bad;
+      EXPECT_EQ(result.exit_code, 2) << c.flag << " " << bad;
       EXPECT_EQ(result.first_error_line,
                 "lf-server: " + c.flag + ": expected " + c.range + ", got '" + bad + "'");
     }
@@ -54,7 +54,7 @@ TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
 
 TEST_F(ServerCli, ACountRefusesFractions) {
   const CliRun result = run({"--fleet", missing_fleet(), "--evasion-pushes", "1.5"});
-  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(
       result.first_error_line,
       "lf-server: --evasion-pushes: expected a whole number of robots from 0 to 4, got '1.5'");
@@ -83,7 +83,7 @@ TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
   std::vector<std::string> valid{"--fleet", missing_fleet()};
   for (const std::string& flag : switches) {
     const CliRun result = run({"--fleet", missing_fleet(), flag, "maybe"});
-    EXPECT_EQ(result.exit_code, 1) << flag;
+    EXPECT_EQ(result.exit_code, 2) << flag;
     EXPECT_EQ(result.first_error_line, "lf-server: " + flag + ": expected on or off, got 'maybe'");
     valid.insert(valid.end(), {flag, flag == "--evasion" ? "on" : "off"});
   }
@@ -96,10 +96,10 @@ TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
 
 TEST_F(ServerCli, AnUnknownFlagOrAMissingValueIsNamed) {
   CliRun result = run({"--fleet", missing_fleet(), "--moving-margn", "0.1"});
-  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.first_error_line, "lf-server: unknown flag '--moving-margn'");
   result = run({"--fleet", missing_fleet(), "--hold-seconds"});
-  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.first_error_line, "lf-server: --hold-seconds: needs a value");
 }
 

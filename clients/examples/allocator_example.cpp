@@ -98,9 +98,9 @@ std::vector<lf::clients::RobotSnapshot> wait_for_robots(lf::clients::FleetClient
   const auto deadline = std::chrono::steady_clock::now() + options.wait;
   for (;;) {
     auto robots = chosen(client.get_state(), options);
-    const auto unseen =
-        std::find_if(robots.begin(), robots.end(),
-                     [](const auto& r) { return !r.seen || r.status == "failsafe"; });
+    const auto unseen = std::find_if(robots.begin(), robots.end(), [](const auto& r) {
+      return !r.seen || r.status == "failsafe";
+    });
     if (unseen == robots.end()) return robots;
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error(std::string("robot ")
@@ -141,8 +141,7 @@ int run(int argc, char** argv) {
   try {
     robots = wait_for_robots(client, options, stop);
   } catch (const UsageError& error) {  // --robots names a robot the fleet does not have
-    lf::control::report_line("lf-allocator-example", error.what());
-    return lf::control::kToolBadUsage;
+    return lf::cli::report_usage_error("lf-allocator-example", error.what());
   }
   if (robots.empty()) return lf::control::kToolDone;  // stopped by a signal
   for (const auto& robot : robots) {

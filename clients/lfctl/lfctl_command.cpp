@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include "clients/lfctl/lfctl_help.hpp"
 
@@ -178,6 +179,9 @@ void parse_history(Words& words, Command& command) {
     else
       command.request[field_name(option)] = to_integer(value, option);
   }
+  // A database file that is not there is a mistake in the command line, not an unreachable source.
+  if (!command.db.empty() && !std::filesystem::is_regular_file(command.db))
+    throw UsageError(std::string("--db: no file '").append(command.db).append("'"));
   command.view = View::history;
 }
 

@@ -3,7 +3,6 @@
 #include "clients/lfctl/lfctl_history_store.hpp"
 
 #include <algorithm>
-#include <filesystem>
 #include <variant>
 
 #include "fleet_api/api_error.hpp"
@@ -81,9 +80,8 @@ api::GetHistoryRequest parsed_request(const json& request) {
   return *history;
 }
 
+// lfctl's parser has checked that the file is there; create = false keeps it from being made.
 storage::Database open_read_only(const std::string& db_file) {
-  if (!std::filesystem::is_regular_file(db_file))
-    throw HistoryFileError(std::string("--db: no file '").append(db_file).append("'"));
   try {
     storage::Database database(db_file, {.query_only = true, .create = false});
     // Closing the last connection would checkpoint the write-ahead log into the file: not ours.

@@ -16,7 +16,7 @@ struct HistoryRequestError : std::runtime_error {
   std::string code;
 };
 
-// The database cannot be read (missing, not an SQLite file, not a mission history).
+// The database cannot be read (not an SQLite file, not a mission history, gone since parsing).
 struct HistoryFileError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };

@@ -1,12 +1,13 @@
 // lfctl, the operator's command line for lf-server: status, goals, obstacles, history, planner.
-// Exit codes: 0 success (or help), 1 server error reply, 2 bad command line, 3 server (or --db)
-// unreachable.
+// Exit codes: 0 success (or help), 1 server error reply, 2 bad command line (a --db file that is
+// not there included), 3 server unreachable or --db not a mission history.
 #include <chrono>
 #include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "cli/tool_report.hpp"
 #include "clients/lfctl/lfctl_command.hpp"
 #include "clients/lfctl/lfctl_format.hpp"
 #include "clients/lfctl/lfctl_help.hpp"
@@ -19,7 +20,6 @@ using lf::lfctl::Command;
 using nlohmann::json;
 
 constexpr int kServerError = 1;
-constexpr int kUsageError = 2;
 constexpr int kUnreachable = 3;
 
 // `why` names the address and what failed (LineClient::connect_error()).
@@ -108,8 +108,6 @@ int main(int argc, char** argv) {
     return run(lf::lfctl::parse_command(args));
   } catch (const lf::lfctl::UsageError& error) {
     const std::string help = error.command.empty() ? "--help" : error.command + " --help";
-    std::cerr << "lfctl: " << error.what() << " (see lfctl " << help << ")\n"
-              << lf::lfctl::command_help(error.command);
-    return kUsageError;
+    return lf::cli::report_usage_error("lfctl", error.what(), "lfctl " + help);
   }
 }

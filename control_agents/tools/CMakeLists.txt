@@ -1,7 +1,7 @@
 # The fleet tools' shared command line, stop signals and fleet clock (also used by sim_fleet/tools).
 add_library(lf_fleet_cli STATIC command_line.cpp stop_signals.cpp fleet_clock.cpp)
 target_include_directories(lf_fleet_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_fleet_cli PUBLIC lf_fleet_messages Eigen3::Eigen)
+target_link_libraries(lf_fleet_cli PUBLIC lf_tool_report lf_fleet_messages Eigen3::Eigen)
 
 # lf-agent: many robots' ControlAgents behind one DDS participant.
 add_library(lf_agent_node STATIC agent_team.cpp agent_options.cpp agent_node.cpp)

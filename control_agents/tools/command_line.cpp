@@ -139,14 +139,6 @@ void CommandLine::parse_flag(const std::vector<std::string>& arguments, std::siz
   found->second({flag, inline_value ? *inline_value : arguments[++i]});
 }
 
-void report_line(const std::string& tool, const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << tool << ": " << line << '\n';
-}
-
 int tool_main(const std::string& tool, const std::function<int()>& body) {
   try {
     return body();

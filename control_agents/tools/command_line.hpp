@@ -13,6 +13,8 @@
 #include <variant>
 #include <vector>
 
+#include "cli/tool_report.hpp"
+
 namespace lf::control {
 
 // A bad command line; what() is one line naming the flag, e.g. "--rate-hz: expected a positive
@@ -22,17 +24,16 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// "TOOL: message" on stderr as one line: newlines from deeper layers are folded.
-void report_line(const std::string& tool, const std::string& message);
+using cli::report_line;
 
 // The fleet tools' exit codes.
-enum ToolExit : int { kToolDone = 0, kToolBadUsage = 2, kToolFailure = 3 };
+enum ToolExit : int { kToolDone = 0, kToolBadUsage = cli::kExitBadUsage, kToolFailure = 3 };
 
 // A fleet tool's main: runs `body`; an exception becomes one "TOOL: ..." line and kToolFailure.
 int tool_main(const std::string& tool, const std::function<int()>& body);
 
 // What `parse` read, or the exit code when there is nothing to run: --help (parse gives nothing)
-// prints `usage` and exits 0; a UsageError prints its line and `usage` and exits 2.
+// prints `usage` and exits 0; a UsageError prints its line and a pointer to --help and exits 2.
 template <class Options, class Parse>
 std::variant<Options, int> options_or_exit(const std::string& tool, const char* usage,
                                            Parse&& parse) {
@@ -44,9 +45,7 @@ std::variant<Options, int> options_or_exit(const std::string& tool, const char* 
     }
     return std::move(*options);
   } catch (const UsageError& error) {
-    report_line(tool, error.what());
-    std::cerr << usage << '\n';
-    return kToolBadUsage;
+    return cli::report_usage_error(tool, error.what());
   }
 }
 
@@ -69,7 +68,7 @@ class CommandLine {
   using ValueHandler = std::function<void(const FlagValue&)>;
   using SwitchHandler = std::function<void()>;
 
-  // `usage` is printed for --help and after usage errors.
+  // `usage` is printed for --help.
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
 
   void value(const std::string& flag, ValueHandler handler);

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/io/svg.hpp"
 #include "planner/metrics.hpp"
@@ -50,13 +51,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Every message is one stderr line, so newlines from deeper layers are folded.
+// Every message is one stderr line, as every LF tool writes them.
 void report(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "lf-plan: " << line << '\n';
+  lf::cli::report_line("lf-plan", message);
 }
 
 std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
@@ -312,9 +309,7 @@ int main(int argc, char** argv) {
     try {
       options = parse_arguments(argc, argv);
     } catch (const UsageError& error) {
-      report(error.what());
-      std::cerr << kUsage << '\n';
-      return kBadInput;
+      return lf::cli::report_usage_error("lf-plan", error.what());
     }
     return run(options);
   } catch (const std::exception& error) {
