@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/validator/obstacle_distance.hpp"
+
 namespace lf::bench {
 
 using planner::Vec3;
@@ -29,13 +31,46 @@ CollisionMonitor::CollisionMonitor(const planner::Instance& arena,
     : agent_radius_(arena.agent_radius),
       ids_(std::move(robot_ids)),
       criterion_(criterion),
-      geometry_(arena) {}
+      geometry_(arena),
+      obstacles_(arena.obstacles),
+      pairs_inside_(ids_.size() * ids_.size(), 0),
+      static_inside_(ids_.size(), 0) {}
 
 void CollisionMonitor::check_move(int tick, const std::vector<Vec3>& before,
                                   const ExecutedStep& step, const PedestrianCrowd& crowd) {
   check_robot_pairs(tick, before, step);
   check_static(tick, before, step);
+  check_static_envelope(before, step);
   check_pedestrians(tick, step, crowd);
+}
+
+// A breach is counted when the gap goes below 0 and ends above release_margin, like a contact.
+void CollisionMonitor::track_breach(char& inside, double gap, int& count) const {
+  if (!inside && gap < 0) {
+    inside = 1;
+    ++count;
+  } else if (inside && gap > criterion_.release_margin) {
+    inside = 0;
+  }
+}
+
+// The nearest static surface to each robot's move; obstacles whose bounds are farther than both
+// the smallest distance so far and the release distance can change neither, so are skipped.
+void CollisionMonitor::check_static_envelope(const std::vector<Vec3>& before,
+                                             const ExecutedStep& step) {
+  const double release = agent_radius_ + criterion_.release_margin;
+  for (std::size_t i = 0; i < step.executed.size(); ++i) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const planner::Obstacle& obstacle : obstacles_) {
+      const double margin = std::max(release, tally_.min_obstacle_clearance);
+      if (planner::validation::bounds_separated(obstacle, before[i], step.executed[i], margin))
+        continue;
+      nearest = std::min(
+          nearest, planner::validation::segment_distance(obstacle, before[i], step.executed[i]));
+    }
+    tally_.min_obstacle_clearance = std::min(tally_.min_obstacle_clearance, nearest);
+    track_breach(static_inside_[i], nearest - agent_radius_, tally_.robot_obstacle_breaches);
+  }
 }
 
 void CollisionMonitor::check_robot_pairs(int tick, const std::vector<Vec3>& before,
@@ -46,6 +81,8 @@ void CollisionMonitor::check_robot_pairs(int tick, const std::vector<Vec3>& befo
     for (std::size_t j = i + 1; j < after.size(); ++j) {
       const double distance = synchronous_distance(before[i], after[i], before[j], after[j]);
       tally_.min_robot_distance = std::min(tally_.min_robot_distance, distance);
+      track_breach(pairs_inside_[i * after.size() + j], distance - 2 * agent_radius_,
+                   tally_.robot_robot_breaches);
       if (distance >= limit) continue;
       ++tally_.robot_robot;
       const double commanded =
@@ -73,10 +110,13 @@ void CollisionMonitor::check_pedestrians(int tick, const ExecutedStep& step,
                                          const PedestrianCrowd& crowd) {
   const double limit = agent_radius_ - criterion_.pedestrian_slack;
   const auto& pedestrians = crowd.pedestrians();
+  pedestrians_inside_.resize(step.executed.size() * pedestrians.size(), 0);
   for (std::size_t i = 0; i < step.executed.size(); ++i) {
     for (std::size_t p = 0; p < pedestrians.size(); ++p) {
       const double clearance = crowd.surface_distance(p, step.executed[i]);
       tally_.min_pedestrian_clearance = std::min(tally_.min_pedestrian_clearance, clearance);
+      track_breach(pedestrians_inside_[i * pedestrians.size() + p], clearance - agent_radius_,
+                   tally_.robot_pedestrian_breaches);
       if (clearance >= limit) continue;
       ++tally_.robot_pedestrian;
       const double commanded = crowd.surface_distance(p, step.commanded[i]);

@@ -1,5 +1,6 @@
 // Ground truth of the closed-loop benchmark: collisions in what the robots actually executed,
-// judged on the executed tick positions and, for robot pairs, on the straight moves between them.
+// judged on the executed tick positions and, for robot pairs, on the straight moves between them;
+// and beside them the envelope breaches (robots' spheres touching, collision or not).
 #pragma once
 
 #include <limits>
@@ -19,6 +20,8 @@ struct CollisionCriterion {
   double robot_robot_slack = 0.1;  // centres closer than 2r - this
   double obstacle_slack = 0.05;    // centre closer than r - this to a static obstacle's surface
   double pedestrian_slack = 0.05;  // or to a pedestrian's surface
+  // A breach of the envelope ends only this far outside it, so a robot grazing it is one breach.
+  double release_margin = 0.01;
 };
 
 struct CollisionEvent {
@@ -39,8 +42,18 @@ struct CollisionTally {
   int robot_pedestrian = 0;  // (robot, pedestrian, tick)
   double min_robot_distance = std::numeric_limits<double>::infinity();        // centres
   double min_pedestrian_clearance = std::numeric_limits<double>::infinity();  // to surfaces
+  double min_obstacle_clearance = std::numeric_limits<double>::infinity();    // centre to surface
+  // Envelope breaches, one per entry (left again only release_margin outside): a pair's centres
+  // closer than 2r on a move, a robot's swept centre within r of a static obstacle, or within r
+  // of a pedestrian's surface at a tick. Each collision lies inside one of these.
+  int robot_robot_breaches = 0;
+  int robot_obstacle_breaches = 0;
+  int robot_pedestrian_breaches = 0;
   std::vector<CollisionEvent> first_events;  // the first few of each kind, for reproduction
   int total() const { return robot_robot + robot_obstacle + robot_pedestrian; }
+  int breaches() const {
+    return robot_robot_breaches + robot_obstacle_breaches + robot_pedestrian_breaches;
+  }
 };
 
 class CollisionMonitor {
@@ -59,13 +72,19 @@ class CollisionMonitor {
                          const ExecutedStep& step);
   void check_static(int tick, const std::vector<planner::Vec3>& before, const ExecutedStep& step);
   void check_pedestrians(int tick, const ExecutedStep& step, const PedestrianCrowd& crowd);
+  void check_static_envelope(const std::vector<planner::Vec3>& before, const ExecutedStep& step);
+  void track_breach(char& inside, double gap, int& count) const;
   void report(CollisionEvent event);
 
   double agent_radius_;
   std::vector<std::string> ids_;
   CollisionCriterion criterion_;
   planner::StaticGeometry geometry_;
+  std::vector<planner::Obstacle> obstacles_;  // the arena's, for the distances to them
   CollisionTally tally_;
+  // Whether each pair (i * n + j), each robot near the static obstacles, and each (robot,
+  // pedestrian) is inside the envelope now.
+  std::vector<char> pairs_inside_, static_inside_, pedestrians_inside_;
 };
 
 // Closest approach of two points moving synchronously and linearly from p0, q0 to p1, q1.

@@ -118,6 +118,7 @@ ordered_json safety_json(const FleetRunResult& result) {
       {"collisions_by_kind", at(sim, "/collisions/summary")},
       {"collision_events", optional_number(number_at(sim, "/collision_events"))},
       {"collisions", collisions},
+      {"envelope_breaches", at(sim, "/envelope_breaches")},
       {"estimated_min_distance_m", rounded(result.live.min_distance_m)},
       {"estimated_collisions", result.live.estimated_collisions}};
 }
@@ -178,6 +179,18 @@ std::string pair_cell(const json& a, const json& b, int decimals, double scale =
     return v.is_number() ? json(v.get<double>() * scale) : json();
   };
   return cell(scaled(a), decimals).append(" / ").append(cell(scaled(b), decimals));
+}
+
+// "robot-robot / robot-obstacle / robot-pedestrian" envelope breaches; "-" before lf-sim counted
+// them.
+std::string breaches_cell(const json& safety) {
+  const json breaches = safety.value("envelope_breaches", json());
+  if (!breaches.is_object()) return "-";
+  return cell(breaches.value("robot_robot", json()), 0)
+      .append(" / ")
+      .append(cell(breaches.value("robot_obstacle", json()), 0))
+      .append(" / ")
+      .append(cell(breaches.value("robot_pedestrian", json()), 0));
 }
 
 std::string centimetres(const json& metres) {
@@ -261,6 +274,14 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
       {"min distance m",
        [](const Row& r) { return cell(r.second["safety"]["min_robot_distance_m"], 3); }},
       {"collisions", [](const Row& r) { return cell(r.second["safety"]["collision_events"], 0); }},
+      {"breaches r-r / r-obst / r-ped",
+       [](const Row& r) { return breaches_cell(r.second["safety"]); }},
+      {"min gap r-obst / r-ped m",
+       [](const Row& r) {
+         const json& safety = r.second["safety"];
+         return pair_cell(safety.value("min_obstacle_clearance_m", json()),
+                          safety.value("min_pedestrian_gap_m", json()), 3);
+       }},
       {"tracking p50 / p95 cm",
        [](const Row& r) {
          return pair_cell(r.second["tracking"]["p50_m"], r.second["tracking"]["p95_m"], 1, 100);
@@ -330,7 +351,10 @@ std::string fleet_summary_text(const json& report) {
     out << " (" << cell(kinds.value("robot_robot_collisions", json()), 0) << " robot-robot, "
         << cell(kinds.value("robot_obstacle_collisions", json()), 0) << " robot-obstacle, "
         << cell(kinds.value("robot_moving_collisions", json()), 0) << " robot-pedestrian)";
-  out << " (lf-sim ground truth)\n";
+  out << "; envelope breaches (r-r / r-obst / r-ped) " << breaches_cell(safety)
+      << ", min gap to obstacles " << cell(safety.value("min_obstacle_clearance_m", json()), 3)
+      << " m, to people " << cell(safety.value("min_pedestrian_gap_m", json()), 3)
+      << " m (lf-sim ground truth)\n";
   out << "tracking: p50 " << centimetres(tracking["p50_m"]) << " cm, p95 "
       << centimetres(tracking["p95_m"]) << " cm, RMS " << centimetres(tracking["rms_m"])
       << " cm, max " << centimetres(tracking["max_m"]) << " cm\n";

@@ -78,6 +78,11 @@ Columns timing_columns() {
   return columns;
 }
 
+// A smallest distance in metres; "-" when nothing was measured.
+std::string metres_or_dash(double metres) {
+  return std::isfinite(metres) ? fixed_decimals(metres, 3) : "-";
+}
+
 Columns execution_columns() {
   Columns columns = key_columns();
   const Columns more = {
@@ -87,16 +92,19 @@ Columns execution_columns() {
          return loud_cell(c.robot_robot) + " / " + loud_cell(c.robot_obstacle) + " / " +
                 loud_cell(c.robot_pedestrian);
        }},
+      {"breaches r-r / r-obst / r-ped",
+       [](const LoopSummary& s) {
+         const CollisionTally& c = s.collisions;
+         return std::to_string(c.robot_robot_breaches) + " / " +
+                std::to_string(c.robot_obstacle_breaches) + " / " +
+                std::to_string(c.robot_pedestrian_breaches);
+       }},
       {"min r-r distance m",
-       [](const LoopSummary& s) {
-         const double d = s.collisions.min_robot_distance;
-         return std::isfinite(d) ? fixed_decimals(d, 3) : "-";
-       }},
+       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_robot_distance); }},
+      {"min obst clearance m",
+       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_obstacle_clearance); }},
       {"min ped clearance m",
-       [](const LoopSummary& s) {
-         const double d = s.collisions.min_pedestrian_clearance;
-         return std::isfinite(d) ? fixed_decimals(d, 3) : "-";
-       }},
+       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_pedestrian_clearance); }},
       {"goals", [](const LoopSummary& s) { return std::to_string(s.goals_reached); }},
       {"goals/min", [](const LoopSummary& s) { return fixed_decimals(s.goals_per_minute, 1); }},
       {"max wait (cycles)", [](const LoopSummary& s) { return std::to_string(s.max_goal_wait); }},
@@ -250,7 +258,12 @@ nlohmann::json summary_json(const LoopSummary& s) {
        {{"robot_robot", s.collisions.robot_robot},
         {"robot_obstacle", s.collisions.robot_obstacle},
         {"robot_pedestrian", s.collisions.robot_pedestrian}}},
+      {"envelope_breaches",
+       {{"robot_robot", s.collisions.robot_robot_breaches},
+        {"robot_obstacle", s.collisions.robot_obstacle_breaches},
+        {"robot_pedestrian", s.collisions.robot_pedestrian_breaches}}},
       {"min_robot_distance_m", finite_json(s.collisions.min_robot_distance)},
+      {"min_obstacle_clearance_m", finite_json(s.collisions.min_obstacle_clearance)},
       {"min_pedestrian_clearance_m", finite_json(s.collisions.min_pedestrian_clearance)},
       {"goals_reached", s.goals_reached},
       {"simulated_minutes", s.simulated_minutes},
@@ -387,8 +400,8 @@ std::string loop_markdown_document(const Provenance& provenance, const std::stri
              << c.pedestrian.min_speed << "-" << c.pedestrian.max_speed << " m/s, radius_growth "
              << c.pedestrian.radius_growth << " m/s, predicted " << c.prediction_horizon_s
              << " s ahead, told to the planner " << 100 * c.pedestrian_margin
-             << " cm larger as room for tracking noise); tracking noise sigma " << 100 * c.noise.sigma
-             << " cm per axis, clipped at " << c.noise.clip_sigmas
+             << " cm larger as room for tracking noise); tracking noise sigma "
+             << 100 * c.noise.sigma << " cm per axis, clipped at " << c.noise.clip_sigmas
              << " sigma; a goal is reached within " << c.goal_tolerance_factor
              << " r_t; a replan misses its deadline when it takes "
              << "longer than the period + " << c.deadline_slack_ms

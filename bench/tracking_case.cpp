@@ -1,11 +1,15 @@
 #include "bench/tracking_case.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 namespace lf::bench {
 namespace {
+
+// lf-sim gives no obstacle clearance (null) when the instance has no obstacles.
+constexpr double kNoObstacles = std::numeric_limits<double>::infinity();
 
 nlohmann::json read_json(const std::string& file) {
   std::ifstream stream(file);
@@ -59,6 +63,10 @@ TrackingCase load_tracking_case(const TrackingCaseFiles& files) {
   run.max = number_at(s, f, "tracking/max_m");
   run.min_distance = number_at(s, f, "min_robot_distance_m");
   run.collisions = static_cast<int>(number_at(s, f, "collision_events"));
+  run.robot_breaches = static_cast<int>(number_at(s, f, "envelope_breaches/robot_robot"));
+  run.obstacle_breaches = static_cast<int>(number_at(s, f, "envelope_breaches/robot_obstacle"));
+  const nlohmann::json& clearance = s.value("min_obstacle_clearance_m", nlohmann::json());
+  run.min_obstacle_clearance = clearance.is_number() ? clearance.get<double>() : kNoObstacles;
   run.goals_reached = static_cast<int>(number_at(s, f, "goals/reached"));
   run.command_timeouts = static_cast<int>(number_at(s, f, "run/command_timeouts"));
   run.simulated_s = number_at(s, f, "simulated_s");

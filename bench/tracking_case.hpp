@@ -33,6 +33,12 @@ struct TrackingCase {
   double max = 0;           // max tracking error, m
   double min_distance = 0;  // ground-truth minimum centre distance between robots, m
   int collisions = 0;
+  // Envelope breaches (lf-sim's envelope_breaches): entries of robot pairs closer than 2r, and of
+  // robots within r of a static obstacle.
+  int robot_breaches = 0;
+  int obstacle_breaches = 0;
+  // Robot surface to obstacle surface, m (negative: a breach; infinite: no obstacles).
+  double min_obstacle_clearance = 0;
   int goals_reached = 0;
   int command_timeouts = 0;
   double simulated_s = 0;

@@ -1,5 +1,6 @@
 #include "bench/tracking_report.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "bench/markdown_table.hpp"
@@ -43,6 +44,16 @@ std::vector<TableColumn<TrackingCase>> columns() {
       {"min >= 2r - 2 max", [](const Run& r) { return yes_no(r.distance_ok()); }},
       {"RMS <= 5 cm", [](const Run& r) { return yes_no(r.rms <= kTargetRms); }},
       {"collisions", [](const Run& r) { return std::to_string(r.collisions); }},
+      {"breaches r-r / r-obst",
+       [](const Run& r) {
+         return std::to_string(r.robot_breaches) + " / " + std::to_string(r.obstacle_breaches);
+       }},
+      {"min obstacle gap m",
+       [](const Run& r) {
+         return std::isfinite(r.min_obstacle_clearance)
+                    ? fixed_decimals(r.min_obstacle_clearance, 3)
+                    : std::string("-");
+       }},
       {"goals",
        [](const Run& r) {
          return std::to_string(r.goals_reached) + "/" + std::to_string(r.robots);
@@ -88,7 +99,11 @@ std::string tracking_markdown(const std::vector<TrackingCase>& runs,
          "samples. **Min distance**: the smallest true centre-to-centre distance between any two "
          "robots over the whole run, from lf-sim's collision monitor at every 1 ms physics step. "
          "The planner keeps the planned centres at least 2r apart at all times, so by the triangle "
-         "inequality the flown ones stay at least 2r - 2 max error apart.\n\n";
+         "inequality the flown ones stay at least 2r - 2 max error apart. **Breaches**: entries "
+         "into the robots' envelopes, beside the collisions (centres below 2r - 0.1 m): a pair's "
+         "centres closer than 2r, or a robot within r of an obstacle's surface (a negative "
+         "**min obstacle gap**, robot surface to obstacle surface), each counted once per entry; "
+         "so no collisions does not mean that the envelopes never touched.\n\n";
   out << render_markdown_table(columns(), runs) << '\n';
   const std::vector<std::string> missed = missed_targets(runs);
   out << "## Targets\n\n- RMS tracking error at most 5 cm; min distance never below 2r - 2 max "
@@ -119,6 +134,7 @@ nlohmann::json tracking_json(const std::vector<TrackingCase>& runs,
                        {"distance_ok", run.distance_ok()},
                        {"min_obstacle_clearance_m", run.summary["min_obstacle_clearance_m"]},
                        {"collision_events", run.collisions},
+                       {"envelope_breaches", run.summary["envelope_breaches"]},
                        {"goals_reached", run.goals_reached},
                        {"run_stats", run.summary["run"]}});
   }

@@ -60,6 +60,9 @@ CollisionMonitor::CollisionMonitor(std::vector<MonitoredRobot> robots,
   open_pairs_.assign(n * n, kNoEvent);
   open_obstacles_.assign(n * obstacles_.size(), kNoEvent);
   open_moving_.assign(n * moving_ids_.size(), kNoEvent);
+  breached_pairs_.assign(open_pairs_.size(), 0);
+  breached_obstacles_.assign(open_obstacles_.size(), 0);
+  breached_moving_.assign(open_moving_.size(), 0);
   moving_approaches_.resize(moving_ids_.size());
 }
 
@@ -82,6 +85,7 @@ void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now,
       const double radii = robots_[a].radius + robots_[b].radius;
       summary_.min_robot_distance = std::min(summary_.min_robot_distance, distance);
       summary_.min_robot_gap = std::min(summary_.min_robot_gap, distance - radii);
+      track_breach(breached_pairs_, a * n + b, distance - radii, summary_.robot_robot_breaches);
       track(open_pairs_, a * n + b, now,
             {CollisionKind::robot_robot, a, &robots_[b].id, distance,
              radii - thresholds_.robot_robot_slack});
@@ -98,6 +102,8 @@ void CollisionMonitor::observe_obstacles(fleet::TimeNs now,
       const double distance = signed_distance(positions[robot], obstacles_[k]);
       summary_.min_obstacle_distance = std::min(summary_.min_obstacle_distance, distance);
       summary_.min_obstacle_gap = std::min(summary_.min_obstacle_gap, distance - radius);
+      track_breach(breached_obstacles_, robot * m + k, distance - radius,
+                   summary_.robot_obstacle_breaches);
       track(open_obstacles_, robot * m + k, now,
             {CollisionKind::robot_obstacle, robot, &obstacle_names_[k], distance,
              radius - thresholds_.obstacle_slack});
@@ -114,6 +120,8 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
       const double distance = signed_distance_to(positions[robot], moving[k]);
       summary_.min_moving_distance = std::min(summary_.min_moving_distance, distance);
       summary_.min_moving_gap = std::min(summary_.min_moving_gap, distance - radius);
+      track_breach(breached_moving_, robot * m + k, distance - radius,
+                   summary_.robot_moving_breaches);
       MovingApproach& approach = moving_approaches_[k];
       if (distance - radius < approach.min_gap) {
         approach = {distance - radius, robots_[robot].id, now};
@@ -141,6 +149,18 @@ void CollisionMonitor::track(std::vector<int>& open_events, std::size_t key, fle
   if (contact.distance > contact.threshold + thresholds_.release_margin) {
     event.end = now;
     open = kNoEvent;
+  }
+}
+
+// A breach is counted when the gap goes below 0 and ends above release_margin, like a contact.
+void CollisionMonitor::track_breach(std::vector<char>& inside, std::size_t key, double gap,
+                                    int& count) const {
+  char& in = inside[key];
+  if (!in && gap < 0) {
+    in = 1;
+    ++count;
+  } else if (in && gap > thresholds_.release_margin) {
+    in = 0;
   }
 }
 

@@ -1,5 +1,6 @@
 // Ground truth of a run: the closest approaches between robots (centres and surfaces) and from
-// robots to static and moving obstacles, and one collision event per contact onset.
+// robots to static and moving obstacles, one collision event per contact onset, and the envelope
+// breaches beside them (robots' spheres touching each other or an obstacle, collision or not).
 #pragma once
 
 #include <Eigen/Core>
@@ -21,7 +22,8 @@ struct CollisionThresholds {
   double robot_robot_slack = 0.1;       // centres closer than r_a + r_b - this
   double obstacle_slack = 0.05;         // centre closer than r - this to a static surface
   double moving_obstacle_slack = 0.05;  // centre closer than r - this to a moving surface
-  // A contact ends only this far above its threshold, so a robot grazing it is one event.
+  // A contact (or breach) ends only this far above its threshold, so a robot grazing it is one
+  // event.
   double release_margin = 0.01;
 };
 
@@ -52,8 +54,17 @@ struct MonitorSummary {
   int robot_robot_collisions = 0;
   int robot_obstacle_collisions = 0;
   int robot_moving_collisions = 0;
+  // Envelope breaches, one per entry (as contacts are): surfaces closer than 0 (the gaps above),
+  // i.e. centres closer than r_a + r_b, or a centre within r of an obstacle's surface. Every
+  // collision is also a breach, not the other way round.
+  int robot_robot_breaches = 0;
+  int robot_obstacle_breaches = 0;
+  int robot_moving_breaches = 0;
   int collisions() const {
     return robot_robot_collisions + robot_obstacle_collisions + robot_moving_collisions;
+  }
+  int breaches() const {
+    return robot_robot_breaches + robot_obstacle_breaches + robot_moving_breaches;
   }
 };
 
@@ -97,6 +108,7 @@ class CollisionMonitor {
   };
   void track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
              const Contact& contact);
+  void track_breach(std::vector<char>& inside, std::size_t key, double gap, int& count) const;
   void observe_robot_pairs(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
   void observe_obstacles(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
   void observe_moving(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions,
@@ -112,6 +124,8 @@ class CollisionMonitor {
   std::vector<int> open_pairs_;      // robot a * n + robot b (a < b)
   std::vector<int> open_obstacles_;  // robot * obstacles + obstacle
   std::vector<int> open_moving_;     // robot * moving obstacles + moving obstacle
+  // Whether each (robot, other) under the same keys is inside the envelope now.
+  std::vector<char> breached_pairs_, breached_obstacles_, breached_moving_;
   std::vector<CollisionEvent> events_;
   MonitorSummary summary_;
   std::vector<MovingApproach> moving_approaches_;

@@ -28,7 +28,10 @@ json summary_json(const MonitorSummary& summary) {
           {"min_moving_gap", finite_or_null(summary.min_moving_gap)},
           {"robot_robot_collisions", summary.robot_robot_collisions},
           {"robot_obstacle_collisions", summary.robot_obstacle_collisions},
-          {"robot_moving_collisions", summary.robot_moving_collisions}};
+          {"robot_moving_collisions", summary.robot_moving_collisions},
+          {"robot_robot_breaches", summary.robot_robot_breaches},
+          {"robot_obstacle_breaches", summary.robot_obstacle_breaches},
+          {"robot_moving_breaches", summary.robot_moving_breaches}};
 }
 
 json event_json(const CollisionEvent& event) {

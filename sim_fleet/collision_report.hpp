@@ -9,8 +9,8 @@
 namespace lf::sim {
 
 // {"thresholds": {...slacks, release_margin}, "summary": {min_* (null when never measured),
-//  *_collisions}, "events": [{"kind", "robot", "other", "onset_ns", "end_ns" (null while it
-//  lasts), "distance_at_onset", "min_distance", "threshold"}]}
+//  *_collisions, *_breaches}, "events": [{"kind", "robot", "other", "onset_ns", "end_ns" (null
+//  while it lasts), "distance_at_onset", "min_distance", "threshold"}]}
 nlohmann::json collision_report_json(const CollisionMonitor& monitor);
 
 }  // namespace lf::sim

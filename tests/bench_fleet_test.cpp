@@ -98,6 +98,14 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
   // Ground truth from lf-sim: collisions are counted (zero or not), the distance measured.
   EXPECT_GE(number(report, "/safety/collision_events"), 0);
   EXPECT_GT(number(report, "/safety/min_robot_distance_m"), 0);
+  // Beside the collisions, the envelope breaches (at least one per collision of the kind) and the
+  // smallest gaps; the cylinder and the person are there, so both gaps are measured.
+  for (const char* kind : {"robot_robot", "robot_obstacle", "robot_pedestrian"})
+    EXPECT_GE(number(report, std::string("/safety/envelope_breaches/") + kind), 0) << kind;
+  EXPECT_GE(number(report, "/safety/envelope_breaches/robot_pedestrian"),
+            number(report, "/safety/collisions_by_kind/robot_moving_collisions"));
+  EXPECT_TRUE(report["safety"]["min_obstacle_clearance_m"].is_number());
+  EXPECT_TRUE(report["safety"]["min_pedestrian_gap_m"].is_number());
   EXPECT_GE(number(report, "/tracking/p95_m"), number(report, "/tracking/p50_m"));
   EXPECT_TRUE(report["targets"]["zero_collisions"].is_boolean());
   EXPECT_TRUE(report["targets"]["replans_on_time_99_percent"].is_boolean());
@@ -124,6 +132,9 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
     EXPECT_TRUE(fs::exists(dir_ / "run" / file)) << file;
   const std::string markdown = read_file(dir_ / "run" / "report.md");
   EXPECT_NE(markdown.find("| run | robots |"), std::string::npos);
+  EXPECT_NE(markdown.find("| breaches r-r / r-obst / r-ped | min gap r-obst / r-ped m |"),
+            std::string::npos)
+      << markdown;
   EXPECT_NE(markdown.find("lf-missiond"), std::string::npos);
   EXPECT_NE(read_file(dir_ / "run" / "plot.svg").find("</svg>"), std::string::npos);
   EXPECT_TRUE(read_json(dir_ / "run" / "recording.json").contains("paths"));

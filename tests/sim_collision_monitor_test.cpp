@@ -1,5 +1,6 @@
 // The ground-truth monitor: point-to-primitive distances, one event per contact onset with the
-// right distances, closest approaches; and the scripted moving obstacles it watches.
+// right distances, closest approaches, envelope breaches; and the scripted moving obstacles it
+// watches.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -170,6 +171,49 @@ TEST(CollisionMonitor, MovingObstacleContact) {
   EXPECT_NEAR(monitor.events()[0].min_distance, 0.05, 1e-9);
   EXPECT_NEAR(monitor.summary().min_moving_distance, 0.05, 1e-9);
   EXPECT_EQ(monitor.summary().robot_moving_collisions, 1);
+}
+
+// The envelopes touch before a collision counts: 0.366 m between r = 0.2 robots is no collision
+// but a breach, and each entry into the envelope is one, however long it lasts.
+TEST(CollisionMonitor, EnvelopeBreachesAreCountedPerEntryBesideCollisions) {
+  CollisionMonitor monitor({{"a", 0.2}, {"b", 0.2}}, {}, {});
+  std::vector<V3> robots{{0, 0, 1}, {1.0, 0, 1}};
+  Walk walk(monitor);
+  walk.to(robots, 1, 0.366);  // below 2r = 0.4, above 2r - 0.1
+  EXPECT_EQ(monitor.summary().robot_robot_breaches, 1);
+  EXPECT_EQ(monitor.summary().robot_robot_collisions, 0);
+  walk.to(robots, 1, 0.405);  // out, but within the release margin: the same breach
+  walk.to(robots, 1, 0.39);
+  EXPECT_EQ(monitor.summary().robot_robot_breaches, 1);
+  walk.to(robots, 1, 1.0);
+  walk.to(robots, 1, 0.2);  // a second entry, and a collision inside it
+  EXPECT_EQ(monitor.summary().robot_robot_breaches, 2);
+  EXPECT_EQ(monitor.summary().robot_robot_collisions, 1);
+  EXPECT_EQ(monitor.summary().breaches(), 2);
+  EXPECT_NEAR(monitor.summary().min_robot_distance, 0.2, 1e-9);
+}
+
+TEST(CollisionMonitor, ObstacleAndPedestrianBreachesWithinTheRadius) {
+  // Passing 0.18 from a surface (r = 0.2, collision below 0.15): a breach each, no collision.
+  CollisionMonitor monitor({{"rm01", 0.2}}, {SphereObstacle{{2.0, -0.58, 1.0}, 0.4}}, {"person"});
+  std::vector<V3> robots{{0, 0, 1}};
+  ScriptedObstacleSpec spec;
+  spec.id = "person";
+  spec.radius = 0.25;
+  spec.waypoints = {{3, 0.43, 1}};  // standing, 0.18 from the path with its surface
+  const ScriptedObstacle person(spec);
+  const std::vector<MovingShape> shapes{person.shape_at(0)};
+  Walk walk(monitor);
+  walk.to(robots, 0, 4.0, shapes);
+  const MonitorSummary& summary = monitor.summary();
+  EXPECT_EQ(summary.collisions(), 0);
+  EXPECT_EQ(summary.robot_obstacle_breaches, 1);
+  EXPECT_EQ(summary.robot_moving_breaches, 1);
+  EXPECT_NEAR(summary.min_obstacle_gap, -0.02, 1e-9);
+  EXPECT_NEAR(summary.min_moving_gap, -0.02, 1e-9);
+  walk.to(robots, 0, 0.0, shapes);  // and back past both: one more each
+  EXPECT_EQ(monitor.summary().robot_obstacle_breaches, 2);
+  EXPECT_EQ(monitor.summary().robot_moving_breaches, 2);
 }
 
 TEST(CollisionMonitor, MismatchedCountsAreRejected) {

@@ -2,7 +2,7 @@
 // lf-sim, lf-agent and lf-play-plan (an lf-plan solution, four multirotors) with two random
 // pedestrians. tracking.p50_m and p95_m match the percentiles of the tracking errors recomputed
 // from the recorded trajectories and the plan; each pedestrian's closest approach to a robot
-// matches the recorded positions. Domain 224.
+// matches the recorded positions; the envelope breaches agree with the smallest gaps. Domain 224.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -172,6 +172,22 @@ TEST_F(SummaryAgainstRecording, PercentilesAndPedestrianApproachesMatchTheGround
     fleet_min = std::min(fleet_min, gap);
   }
   EXPECT_DOUBLE_EQ(summary["min_pedestrian_gap_m"].get<double>(), fleet_min);
+
+  // Envelope breaches beside the collisions: some exactly when a smallest gap is below 0, and at
+  // least as many as the collisions of their kind (each collision is inside a breach).
+  const json& breaches = summary["envelope_breaches"];
+  const json& collisions = summary["collisions"]["summary"];
+  const auto expect_breaches = [&](const char* kind, const char* gap, const char* collided) {
+    const int count = breaches[kind].get<int>();
+    EXPECT_EQ(count > 0, summary[gap].get<double>() < 0) << kind << " " << summary.dump();
+    EXPECT_GE(count, collisions[collided].get<int>()) << kind;
+  };
+  expect_breaches("robot_robot", "min_robot_gap_m", "robot_robot_collisions");
+  expect_breaches("robot_pedestrian", "min_pedestrian_gap_m", "robot_moving_collisions");
+  EXPECT_EQ(breaches["robot_obstacle"], 0);  // no static obstacles
+  EXPECT_EQ(breaches["total"].get<int>(),
+            breaches["robot_robot"].get<int>() + breaches["robot_pedestrian"].get<int>());
+  EXPECT_EQ(collisions["robot_robot_breaches"], breaches["robot_robot"]);
 }
 
 }  // namespace

@@ -97,6 +97,14 @@ json pedestrians_json(const FleetSimulator& simulator) {
   return pedestrians;
 }
 
+// Beside the collisions: entries into the robots' envelopes, which touch at a gap of 0.
+json breaches_json(const MonitorSummary& monitor) {
+  return {{"robot_robot", monitor.robot_robot_breaches},
+          {"robot_obstacle", monitor.robot_obstacle_breaches},
+          {"robot_pedestrian", monitor.robot_moving_breaches},
+          {"total", monitor.breaches()}};
+}
+
 json obstacle_reports_json(const ReportCounts& counts, const SimNodeOptions& options) {
   return {{"target", options.report->name()},
           {"rate_hz", options.report->rate_hz},
@@ -129,6 +137,7 @@ json summary_json(const FleetSimulator& simulator, const TrackingMonitor& tracki
                   {"min_pedestrian_gap_m", rounded_or_null(monitor.min_moving_gap)},
                   {"pedestrians", pedestrians_json(simulator)},
                   {"collision_events", monitor.collisions()},
+                  {"envelope_breaches", breaches_json(monitor)},
                   {"collisions", collision_report_json(simulator.monitor())},
                   {"tracking", tracking.to_json()},
                   {"goals", goals_json(simulator)},
@@ -145,6 +154,7 @@ std::string summary_markdown(const json& summary) {
   };
   const json& run = summary["run"];
   const json& tracking = summary["tracking"];
+  const json& breaches = summary["envelope_breaches"];
   std::ostringstream out;
   out << "| quantity | value |\n|---|---:|\n"
       << "| mode | " << summary["mode"].get<std::string>() << " |\n"
@@ -156,6 +166,8 @@ std::string summary_markdown(const json& summary) {
       << "| min robot-robot distance m | " << cell(summary["min_robot_distance_m"]) << " |\n"
       << "| min obstacle clearance m | " << cell(summary["min_obstacle_clearance_m"]) << " |\n"
       << "| collision events | " << summary["collision_events"] << " |\n"
+      << "| envelope breaches r-r / r-obst / r-ped | " << breaches["robot_robot"] << " / "
+      << breaches["robot_obstacle"] << " / " << breaches["robot_pedestrian"] << " |\n"
       << "| RMS tracking error m | " << cell(tracking["rms_m"]) << " |\n"
       << "| max tracking error m | " << cell(tracking["max_m"]) << " |\n"
       << "| p50 / p95 tracking error m | " << cell(tracking["p50_m"]) << " / "

@@ -1,0 +1,51 @@
+// lf-bench-loop's ground truth beside its collisions: a short real run (16 robots, 4 pedestrians)
+// whose JSON reports the envelope breaches per kind and the smallest distances to robots,
+// obstacles and pedestrians, consistent with one another, and whose table shows them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/cli_run.hpp"
+#include "tests/support/scratch_dir.hpp"
+
+namespace lf::test {
+namespace {
+
+using nlohmann::json;
+
+TEST(BenchLoopBreaches, ReportedPerKindBesideTheCollisionsAndTheSmallestDistances) {
+  ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
+  const CliRun run = run_cli(
+      LF_BENCH_LOOP_BINARY,
+      {"--n", "16", "--rate-hz", "10", "--cycles", "150", "--pedestrians", "4", "--mode", "full",
+       "--out-json", (dir / "loop.json").string(), "--out-md", (dir / "loop.md").string()},
+      dir, 240);
+  ASSERT_NE(run.exit_code, 1) << run.err;  // 0, or 3 for a missed target: both report
+  ASSERT_NE(run.exit_code, 2) << run.err;
+  const json document = json::parse(read_file(dir / "loop.json"));
+  ASSERT_EQ(document["runs"].size(), 1u);
+  const json& summary = document["runs"][0]["summary"];
+  const json& breaches = summary["envelope_breaches"];
+  const json& collisions = summary["collisions"];
+  const double r = 0.2;  // the generated arenas' agent radius
+  for (const char* kind : {"robot_robot", "robot_obstacle", "robot_pedestrian"}) {
+    ASSERT_TRUE(breaches[kind].is_number_integer()) << kind << " " << summary.dump();
+    // A collision is counted per move or tick, a breach per entry: no entry, no collision.
+    if (collisions[kind].get<int>() > 0) EXPECT_GT(breaches[kind].get<int>(), 0) << kind;
+  }
+  EXPECT_EQ(breaches["robot_robot"].get<int>() > 0, summary["min_robot_distance_m"] < 2 * r)
+      << summary.dump();
+  ASSERT_TRUE(summary["min_obstacle_clearance_m"].is_number()) << summary.dump();
+  EXPECT_EQ(breaches["robot_obstacle"].get<int>() > 0, summary["min_obstacle_clearance_m"] < r)
+      << summary.dump();
+  EXPECT_EQ(breaches["robot_pedestrian"].get<int>() > 0, summary["min_pedestrian_clearance_m"] < r)
+      << summary.dump();
+  EXPECT_NE(read_file(dir / "loop.md").find("breaches r-r / r-obst / r-ped"), std::string::npos);
+  EXPECT_NE(read_file(dir / "loop.md").find("min obst clearance m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lf::test
