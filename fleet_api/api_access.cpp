@@ -24,7 +24,15 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
   return difference == 0;
 }
 
+// `value` must be an object; a string is not quoted in the error, for it may be a token.
+void require_object(const json& value, const std::string& where) {
+  if (value.is_object()) return;
+  detail::fail(where, std::string("expected an object, got ")
+                          .append(value.is_string() ? "a string" : detail::describe(value)));
+}
+
 TokenEntry parse_token_entry(const json& value, const std::string& where) {
+  require_object(value, where);
   const ObjectFields fields(value, where, {"name", "token", "role"});
   TokenEntry entry;
   entry.name =
@@ -46,10 +54,12 @@ TokenEntry parse_token_entry(const json& value, const std::string& where) {
 }
 
 std::vector<TokenEntry> parse_token_document(const json& document) {
+  require_object(document, "");
   const ObjectFields fields(document, "", {"tokens"});
   const json& array = fields.required("tokens");
   if (!array.is_array()) {
-    detail::fail("tokens", std::string("expected an array, got ").append(detail::describe(array)));
+    detail::fail("tokens", std::string("expected an array, got ")
+                               .append(array.is_string() ? "a string" : detail::describe(array)));
   }
   std::vector<TokenEntry> tokens;
   detail::UniqueNames names("tokens");

@@ -56,7 +56,8 @@ class StrictDomBuilder : public nlohmann::json_sax<json> {
       overflow_ = NumberOverflow{path_of_next_value(), last_token, position - last_token.size()};
       return false;
     }
-    return reject("", std::string("line is not valid JSON: ").append(strip_prefix(error.what())));
+    return reject("", std::string("line is not valid JSON: ")
+                          .append(without_input_text(error.what(), last_token)));
   }
 
   const std::optional<NumberOverflow>& overflow() const { return overflow_; }
@@ -68,10 +69,17 @@ class StrictDomBuilder : public nlohmann::json_sax<json> {
     std::string key;  // the member being read, for objects
   };
 
-  // nlohmann prefixes "[json.exception.parse_error.101] "; the rest carries the column.
-  static std::string strip_prefix(std::string message) {
+  // nlohmann's "[json.exception.parse_error.101] " prefix goes, and so does its "; last read:
+  // '...'" excerpt of the line: it may be a token (docs/api.md: tokens are never echoed).
+  static std::string without_input_text(std::string message, const std::string& last_token) {
     if (const auto end = message.find("] "); message.starts_with("[json.") && end != message.npos) {
       message.erase(0, end + 2);
+    }
+    const std::string excerpt = std::string("; last read: '").append(last_token).append("'");
+    if (const auto at = message.find(excerpt); at != message.npos) {
+      message.erase(at, excerpt.size());
+    } else if (const auto last_read = message.find("; last read"); last_read != message.npos) {
+      message.erase(last_read);  // a format this library did not expect: drop all after it
     }
     if (message.size() > kMaxSyntaxMessageBytes) message.resize(kMaxSyntaxMessageBytes);
     return message;

@@ -131,6 +131,22 @@ TEST(ApiTokens, RejectsBadTokenFiles) {
   expect_config_error(R"({"tokens": )", "line is not valid JSON: ...");
 }
 
+// A token file's errors go to lf-server's stderr and logs: they must not quote a token.
+TEST(ApiTokens, TokenFileErrorsQuoteNoToken) {
+  const std::string secret = "ops-secret-3a7c9e1b5d2f4a80";
+  expect_config_error(R"({"tokens": [{"name": "a", "token": ")" + secret,
+                      "line is not valid JSON: parse error at line 1, column 64: syntax error "
+                      "while parsing value - invalid string: missing closing quote");
+  expect_config_error(R"({"tokens": [{"name": "a", "token": ")" + secret + R"(\x"}]})",
+                      "line is not valid JSON: parse error at line 1, column 65: syntax error "
+                      "while parsing value - invalid string: forbidden character after backslash");
+  expect_config_error(R"({"tokens": [")" + secret + R"("]})",
+                      "tokens[0]: expected an object, got a string");
+  expect_config_error(R"({"tokens": ")" + secret + R"("})",
+                      "tokens: expected an array, got a string");
+  expect_config_error(R"(")" + secret + R"(")", "expected an object, got a string");
+}
+
 class ApiAccess : public ::testing::Test {
  protected:
   AccessControl access{parse_token_config(kTokenFile)};

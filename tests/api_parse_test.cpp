@@ -546,5 +546,28 @@ TEST(ApiParse, TokensAreNeverEchoed) {
   EXPECT_EQ(error.message.find("sss"), std::string::npos);
 }
 
+// nlohmann's syntax errors quote the token being read ("last read: '...'"): issue 25, part 2.
+TEST(ApiParse, SyntaxErrorsNameThePositionButQuoteNoInput) {
+  const std::string secret = "bar-operator-3a7c9e1b5d2f4a80";
+  const ApiError unterminated = error_of(R"({"type":"get_state","id":1,"token":")" + secret);
+  EXPECT_EQ(unterminated.message,
+            "line is not valid JSON: parse error at line 1, column 66: syntax error while parsing "
+            "value - invalid string: missing closing quote");
+  const std::string start = R"({"type": "pause", "id": 1, "token": )";
+  const std::vector<std::string> lines = {
+      start + "\"" + secret + "\x01\"}",                        // a control character
+      start + "\"" + secret + "\xff\"}",                        // not UTF-8
+      start + "\"" + secret + "\\q\"}",                         // a bad escape
+      start + secret + "}",                                     // not a string
+      R"({"type": "pause", "id": 1, ")" + secret + R"(" 1})"};  // a key without its colon
+  for (const std::string& line : lines) {
+    const ApiError error = error_of(line);
+    EXPECT_TRUE(error.message.starts_with("line is not valid JSON: parse error at line 1, column "))
+        << error.message;
+    EXPECT_EQ(error.message.find("bar-operator"), std::string::npos) << error.message;
+    EXPECT_EQ(error.message.find("last read"), std::string::npos) << error.message;
+  }
+}
+
 }  // namespace
 }  // namespace lf::api
