@@ -44,6 +44,10 @@ inline constexpr double kMinPlannerRateHz = 0.1;
 inline constexpr double kMaxPlannerRateHz = 50.0;
 inline constexpr std::int64_t kMinPlannerTimeLimitMs = 0;  // 0: automatic
 inline constexpr std::int64_t kMaxPlannerTimeLimitMs = 60000;
+// The time limit (0: automatic) may not be longer than the period, 1000 / rate_hz ms.
+inline constexpr bool time_limit_fits_period(std::int64_t time_limit_ms, double rate_hz) {
+  return static_cast<double>(time_limit_ms) * rate_hz <= 1000.0 * (1 + 1e-12);
+}
 inline constexpr double kMaxCommitAheadS = 2.0;  // from 0
 inline constexpr double kMaxRobotMarginM = 1.0;  // from 0
 

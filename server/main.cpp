@@ -3,6 +3,8 @@
 #include <signal.h>
 
 #include <charconv>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "fleet_api/api_limits.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
 
@@ -31,7 +34,7 @@ constexpr const char* kUsage =
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
-    "  --rate-hz  replanning rate, default 10 (from 0.1 to 100)\n"
+    "  --rate-hz  replanning rate, default 10 (from 0.1 to 50, as set_planner)\n"
     "  --goal-mode  asynchronous (default: a new goal becomes active at once) or synchronous\n"
     "             (new goals wait until every active goal is reached, then start together)\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
@@ -106,7 +109,7 @@ struct NumericFlag {
 
 std::vector<NumericFlag> numeric_flags(Arguments& args) {
   return {
-      {"--rate-hz", 0.1, 100, "Hz", &args.rate_hz},
+      {"--rate-hz", lf::api::kMinPlannerRateHz, lf::api::kMaxPlannerRateHz, "Hz", &args.rate_hz},
       {"--robot-margin", 0, 1, "metres", &args.robot_margin},
       {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
       {"--moving-margin", 0, 1, "metres", &args.moving.margin},

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "fleet_api/api_limits.hpp"
 #include "fleet_api/api_reply.hpp"
 #include "fleet_api/api_roles.hpp"
 #include "server/fleet_server.hpp"
@@ -282,6 +283,25 @@ class Handler {
 
   Reply operator()(const api::GetHistoryRequest& request);
 
+  // The settings a set_planner leaves must give the planner its time within the period
+  // (docs/api.md); the field named is the request's that breaks it.
+  static std::optional<Reply> time_limit_beyond_period(const api::SetPlannerRequest& request,
+                                                       const LoopSettings& settings) {
+    const std::int64_t limit_ms = settings.time_limit.count();
+    if (api::time_limit_fits_period(limit_ms, settings.rate_hz)) return std::nullopt;
+    std::ostringstream message;
+    if (request.time_limit_ms) {
+      message << "time_limit_ms: " << limit_ms << " ms is longer than the period of "
+              << 1000.0 / settings.rate_hz << " ms at " << settings.rate_hz
+              << " Hz (at most the period, or 0: automatic)";
+      return Reply::error(api::ErrorCode::invalid_argument, message.str(), "time_limit_ms");
+    }
+    message << "rate_hz: " << settings.rate_hz << " Hz leaves a period of "
+            << 1000.0 / settings.rate_hz << " ms, shorter than the time limit of " << limit_ms
+            << " ms (lower time_limit_ms too, or set it to 0: automatic)";
+    return Reply::error(api::ErrorCode::invalid_argument, message.str(), "rate_hz");
+  }
+
   Reply operator()(const api::SetPlannerRequest& request) {
     LoopSettings settings = server_.loop().settings();
     if (request.rate_hz) settings.rate_hz = *request.rate_hz;
@@ -290,6 +310,7 @@ class Handler {
                                                                            : PlanTrigger::event;
     if (request.time_limit_ms)
       settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
+    if (auto error = time_limit_beyond_period(request, settings)) return *error;
     if (request.evasion) settings.evasion = *request.evasion;
     if (request.commit_ahead_s) settings.commit_ahead_s = *request.commit_ahead_s;
     if (request.robot_margin) settings.robot_margin = *request.robot_margin;

@@ -164,6 +164,12 @@ TEST_F(LfctlTest, CommandsAgainstARealServer) {
   const Outcome wrong = lfctl(dir_, {"planner", "set", "--robot-margin", "2"});
   EXPECT_NE(wrong.code, 0);
   EXPECT_NE(wrong.err.find("robot_margin"), std::string::npos) << wrong.err;
+  // Longer than the period (250 ms at 4 Hz): the server's error, on one line.
+  const Outcome too_long = lfctl(dir_, {"planner", "set", "--time-limit-ms", "5000"});
+  EXPECT_EQ(too_long.code, 1);
+  EXPECT_EQ(too_long.err,
+            "lfctl: invalid_argument: time_limit_ms: 5000 ms is longer than the period of 250 ms "
+            "at 4 Hz (at most the period, or 0: automatic)\n");
   EXPECT_EQ(lfctl(dir_, {"pause"}).code, 0);
   EXPECT_EQ(lfctl(dir_, {"resume"}).code, 0);
   const Outcome watch = lfctl(dir_, {"watch", "--count", "2", "--interval-s", "0.1"});
