@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "control_agents/tools/command_line.hpp"
+#include "fleet_api/api_limits.hpp"
 
 namespace lf::bench {
 namespace {
@@ -29,7 +30,8 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
   });
   cli.value("--rate-hz", [&](const FlagValue& v) {
     options.rate_hz = v.positive();
-    if (options.rate_hz < 0.1 || options.rate_hz > 50) v.fail("expected 0.1 to 50 Hz");
+    if (options.rate_hz < api::kMinPlannerRateHz || options.rate_hz > api::kMaxPlannerRateHz)
+      v.fail("expected 0.1 to 50 Hz");  // the rate goes on to lf-server, which takes these
   });
   cli.value("--duration-s", [&](const FlagValue& v) {
     options.duration_s = v.non_negative();
