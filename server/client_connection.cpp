@@ -19,8 +19,8 @@ ClientConnection::ClientConnection(tcp::socket socket, RequestHandler handler,
       refilled_(std::chrono::steady_clock::now()) {
   boost::system::error_code error;
   const auto endpoint = socket_.remote_endpoint(error);
-  peer_ =
-      error ? "unknown" : endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
+  address_ = error ? "unknown" : endpoint.address().to_string();
+  peer_ = error ? address_ : address_ + ":" + std::to_string(endpoint.port());
 }
 
 void ClientConnection::start() {

@@ -17,6 +17,7 @@
 #include "fleet_api/api_parse.hpp"
 #include "fleet_api/api_requests.hpp"
 #include "server/asio.hpp"
+#include "server/token_attempt_limiter.hpp"
 
 namespace lf::server {
 
@@ -53,6 +54,8 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   void set_session_token(std::optional<std::string> token) { session_token_ = std::move(token); }
   const std::optional<std::string>& session_token() const { return session_token_; }
   std::string peer() const { return peer_; }
+  const std::string& address() const { return address_; }  // the peer's, without its port
+  TokenAttemptLimiter::Connection& token_attempts() { return token_attempts_; }
 
  private:
   struct Subscription {
@@ -87,6 +90,8 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   std::atomic<unsigned> subscribed_{0};  // bit per stream, mirrors subscriptions_
   std::optional<std::string> session_token_;
   std::string peer_;
+  std::string address_;
+  TokenAttemptLimiter::Connection token_attempts_;
 };
 
 }  // namespace lf::server

@@ -37,6 +37,7 @@ FleetModelOptions model_options(const ServerOptions& options) {
 FleetServer::FleetServer(ServerOptions options)
     : options_(std::move(options)),
       access_(options_.access ? *options_.access : api::AccessControl::open_access()),
+      token_attempts_(options_.token_attempts),
       fleet_(robots_of(options_.fleet), model_options(options_)),
       store_(storage::MissionStoreOptions{.path = options_.database,
                                           .telemetry_period = options_.telemetry_period}) {

@@ -17,6 +17,7 @@
 #include "server/dds_bridge.hpp"
 #include "server/fleet_model.hpp"
 #include "server/planning_loop.hpp"
+#include "server/token_attempt_limiter.hpp"
 #include "storage/mission_store.hpp"
 
 namespace lf::server {
@@ -33,6 +34,7 @@ struct ServerOptions {
   // A robot this far off its reference (metres) is an event: the loop replans for it.
   double replan_tracking_error = 0.3;
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)
+  TokenAttemptLimits token_attempts;         // failed tokens before token checks pause
   // Not empty: problems of replans that do not end solved are written there (post-mortems).
   std::filesystem::path record_problems_dir;
 };
@@ -55,6 +57,7 @@ class FleetServer {
   storage::MissionStore& store() { return store_; }
   const ServerOptions& options() const { return options_; }
   const api::AccessControl& access() const { return access_; }
+  TokenAttemptLimiter& token_attempts() { return token_attempts_; }
   bool emergency_stopped() const { return emergency_stopped_; }
   void set_emergency_stopped(bool stopped) { emergency_stopped_ = stopped; }
   void server_event(const std::string& kind, const std::string& message,
@@ -76,6 +79,7 @@ class FleetServer {
 
   ServerOptions options_;
   api::AccessControl access_;
+  TokenAttemptLimiter token_attempts_;
   FleetModel fleet_;
   storage::MissionStore store_;
   boost::asio::io_context io_;

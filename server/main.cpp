@@ -29,7 +29,7 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
     "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
-    "                 [--step-aside on|off]\n"
+    "                 [--step-aside on|off] [--token-pause S]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -39,6 +39,9 @@ constexpr const char* kUsage =
     "             (new goals wait until every active goal is reached, then start together)\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
     "access\n"
+    "  --token-pause  seconds token checks are refused after too many wrong tokens on a\n"
+    "             connection or from an address (docs/api.md, Limits); default 30, from 0.1\n"
+    "             to 3600\n"
     "  --robot-margin  metres added to the fleet's radius for planning: room for tracking\n"
     "             error (default 0.05; less when a goal would not fit)\n"
     "  --commit-ahead  seconds a new plan keeps the current one after the planner's deadline,\n"
@@ -93,6 +96,8 @@ struct Arguments {
   lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
   lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
   double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
+  double token_pause_s =
+      std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
   std::optional<bool> evasion;      // else default_evasion of the fleet
   std::optional<bool> step_aside;   // else default_step_aside_first of the fleet
@@ -110,6 +115,7 @@ struct NumericFlag {
 std::vector<NumericFlag> numeric_flags(Arguments& args) {
   return {
       {"--rate-hz", lf::api::kMinPlannerRateHz, lf::api::kMaxPlannerRateHz, "Hz", &args.rate_hz},
+      {"--token-pause", 0.1, 3600, "seconds", &args.token_pause_s},
       {"--robot-margin", 0, 1, "metres", &args.robot_margin},
       {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
       {"--moving-margin", 0, 1, "metres", &args.moving.margin},
@@ -269,6 +275,8 @@ int main(int argc, char** argv) {
         args.step_aside.value_or(lf::server::default_step_aside_first(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
+    options.token_attempts.pause =
+        std::chrono::milliseconds(std::llround(args.token_pause_s * 1000));
     if (!args.tokens.empty())
       options.access = lf::api::AccessControl(lf::api::parse_token_config(read_file(args.tokens)));
     lf::server::FleetServer server(std::move(options));

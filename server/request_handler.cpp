@@ -435,11 +435,36 @@ Reply Handler::operator()(const api::GetHistoryRequest& request) {
   return Reply::error(api::ErrorCode::internal, "get_history: unknown kind");
 }
 
+// authorize(), with token guessing bounded: a request's own token, unless it is the one the
+// connection's hello proved, is a guess that counts when wrong and waits out a pause.
+std::variant<api::Authorization, api::ApiError> authorize(FleetServer& server,
+                                                          const api::ParsedRequest& request,
+                                                          ClientConnection& connection) {
+  const bool guess = server.access().requires_tokens() && request.token &&
+                     request.token != connection.session_token();
+  if (!guess) return server.access().authorize(request, connection.session_token());
+  TokenAttemptLimiter& limiter = server.token_attempts();
+  const auto refused = limiter.refused_for(connection.address(), connection.token_attempts());
+  if (refused.count() > 0) {
+    const auto seconds = (refused.count() + 999) / 1000;
+    return api::ApiError{api::ErrorCode::rate_limited,
+                         "token: too many failed token attempts on this connection or from " +
+                             connection.address() + "; token checks resume in " +
+                             std::to_string(seconds) + " s",
+                         request.id, "token"};
+  }
+  auto authorized = server.access().authorize(request, connection.session_token());
+  const auto* error = std::get_if<api::ApiError>(&authorized);
+  if (error != nullptr && error->code == api::ErrorCode::unauthorized)
+    limiter.failed(connection.address(), connection.token_attempts());
+  return authorized;
+}
+
 }  // namespace
 
 std::string handle_request(FleetServer& server, const api::ParsedRequest& request,
                            ClientConnection& connection) {
-  const auto authorized = server.access().authorize(request, connection.session_token());
+  const auto authorized = authorize(server, request, connection);
   if (const auto* error = std::get_if<api::ApiError>(&authorized)) return api::error_reply(*error);
   Handler handler(server, connection, request, std::get<api::Authorization>(authorized));
   Reply reply = std::visit(handler, request.request);

@@ -1,5 +1,5 @@
 // The TCP API against the real lf-server binary with a token file (issue 25): syntax errors quote
-// no token, and set_planner keeps the time limit within the period.
+// no token, set_planner keeps the time limit within the period, and token guessing pauses.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -21,20 +21,21 @@ namespace {
 using clients::LineClient;
 using nlohmann::json;
 
-constexpr int kDomain = 230;
+// Domains 230-232 belong to this file (each test its own: ctest runs them in parallel).
+constexpr int kFirstDomain = 230;
 constexpr const char* kViewer = "viewer-token-5e1f0c9a";
 constexpr const char* kOperator = "operator-token-3a7c9e1b";
 
 class ServerApiIntegration : public ::testing::Test {
  protected:
-  void start(const std::vector<std::string>& extra = {}) {
+  void start(int domain, const std::vector<std::string>& extra = {}) {
     std::ofstream(scratch_.path() / "tokens.json")
         << R"({"tokens": [{"name": "dashboard", "token": ")" << kViewer
         << R"(", "role": "viewer"}, {"name": "ops", "token": ")" << kOperator
         << R"(", "role": "operator"}]})";
     std::vector<std::string> flags{"--tokens", (scratch_.path() / "tokens.json").string()};
     flags.insert(flags.end(), extra.begin(), extra.end());
-    server_ = std::make_unique<ServerProcess>(scratch_.path(), kTwoMultirotorFleet, kDomain, flags);
+    server_ = std::make_unique<ServerProcess>(scratch_.path(), kTwoMultirotorFleet, domain, flags);
     ASSERT_TRUE(server_->port()) << server_->log();
   }
   std::unique_ptr<LineClient> connect() const {
@@ -54,7 +55,7 @@ class ServerApiIntegration : public ::testing::Test {
 };
 
 TEST_F(ServerApiIntegration, AnUnterminatedTokenIsNotEchoed) {
-  ASSERT_NO_FATAL_FAILURE(start());
+  ASSERT_NO_FATAL_FAILURE(start(kFirstDomain));
   auto client = connect();
   const std::string secret = "bar-operator-3a7c9e1b5d2f4a80";
   client->send_raw(R"({"type":"get_state","id":1,"token":")" + secret + "\n");
@@ -71,7 +72,7 @@ TEST_F(ServerApiIntegration, AnUnterminatedTokenIsNotEchoed) {
 }
 
 TEST_F(ServerApiIntegration, SetPlannerKeepsTheTimeLimitWithinThePeriod) {
-  ASSERT_NO_FATAL_FAILURE(start());
+  ASSERT_NO_FATAL_FAILURE(start(kFirstDomain + 1));
   auto client = connect();
   ASSERT_EQ(hello(*client, kOperator)["ok"], true);
   auto set = [&](json fields) {
@@ -100,6 +101,34 @@ TEST_F(ServerApiIntegration, SetPlannerKeepsTheTimeLimitWithinThePeriod) {
   EXPECT_EQ(both["result"]["time_limit_ms"], 40);
   const json automatic = set({{"rate_hz", 50}, {"time_limit_ms", 0}});
   EXPECT_EQ(automatic["ok"], true) << automatic;
+}
+
+// --token-pause 2: five wrong tokens pause a connection, twenty an address; then right ones work.
+TEST_F(ServerApiIntegration, GuessingTokensIsRateLimited) {
+  ASSERT_NO_FATAL_FAILURE(start(kFirstDomain + 2, {"--token-pause", "2"}));
+  auto first = connect();
+  for (int i = 0; i < 5; ++i) {
+    const json guess = hello(*first, "guess-" + std::to_string(i));
+    EXPECT_EQ(code(guess), "unauthorized") << guess;
+  }
+  const json paused = hello(*first, kViewer);  // right, but during the pause
+  EXPECT_EQ(code(paused), "rate_limited") << paused;
+  EXPECT_EQ(paused["error"]["field"], "token");
+  EXPECT_EQ(paused["error"]["message"].get<std::string>().find(kViewer), std::string::npos);
+  std::vector<std::unique_ptr<LineClient>> others;
+  for (int connection = 0; connection < 3; ++connection) {  // failures 6 to 20 of the address
+    others.push_back(connect());
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(code(hello(*others.back(), "guess")), "unauthorized");
+  }
+  auto fresh = connect();
+  const json address_paused = hello(*fresh, kViewer);
+  EXPECT_EQ(code(address_paused), "rate_limited") << address_paused;
+  EXPECT_NE(address_paused["error"]["message"].get<std::string>().find("127.0.0.1"),
+            std::string::npos)
+      << address_paused;
+  std::this_thread::sleep_for(std::chrono::milliseconds(2100));
+  EXPECT_EQ(hello(*fresh, kViewer)["ok"], true);
+  EXPECT_EQ(hello(*first, kViewer)["ok"], true);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ struct NumericFlagCase {
 
 const std::vector<NumericFlagCase> kNumericFlags = {
     {"--rate-hz", "10", "51", "Hz from 0.1 to 50"},  // as set_planner
+    {"--token-pause", "30", "3601", "seconds from 0.1 to 3600"},
     {"--robot-margin", "0.05", "1.5", "metres from 0 to 1"},
     {"--commit-ahead", "0.2", "3", "seconds from 0 to 2"},
     {"--moving-margin", "0.1", "2", "metres from 0 to 1"},
