@@ -1,6 +1,7 @@
 #include "server/request_handler.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <set>
 #include <sstream>
 
@@ -455,8 +456,12 @@ std::variant<api::Authorization, api::ApiError> authorize(FleetServer& server,
   }
   auto authorized = server.access().authorize(request, connection.session_token());
   const auto* error = std::get_if<api::ApiError>(&authorized);
-  if (error != nullptr && error->code == api::ErrorCode::unauthorized)
-    limiter.failed(connection.address(), connection.token_attempts());
+  const bool unknown = error != nullptr && error->code == api::ErrorCode::unauthorized;
+  if (unknown && limiter.failed(connection.address(), connection.token_attempts())) {
+    std::cerr << "lf-server: token checks for " << connection.peer() << " paused for "
+              << std::chrono::duration<double>(limiter.limits().pause).count()
+              << " s after too many unknown tokens\n";
+  }
   return authorized;
 }
 

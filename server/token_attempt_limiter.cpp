@@ -29,11 +29,13 @@ std::chrono::milliseconds TokenAttemptLimiter::refused_for(const std::string& ad
   return refused;
 }
 
-void TokenAttemptLimiter::failed(const std::string& address, Connection& connection) {
+bool TokenAttemptLimiter::failed(const std::string& address, Connection& connection) {
   const Clock::time_point now = now_();
+  bool paused = false;
   if (++connection.failures >= limits_.per_connection) {
     connection.failures = 0;
     connection.paused_until = now + limits_.pause;
+    paused = true;
   }
   std::lock_guard lock(mutex_);
   if (addresses_.size() >= kTrackedAddresses) forget_quiet_addresses(now);
@@ -44,7 +46,9 @@ void TokenAttemptLimiter::failed(const std::string& address, Connection& connect
   if (from.failures.size() >= limits_.per_address) {
     from.failures.clear();
     from.paused_until = now + limits_.pause;
+    paused = true;
   }
+  return paused;
 }
 
 std::size_t TokenAttemptLimiter::tracked_addresses() {

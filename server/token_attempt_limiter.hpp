@@ -35,8 +35,9 @@ class TokenAttemptLimiter {
 
   // How much longer token checks are refused for this connection from `address`; zero: go on.
   std::chrono::milliseconds refused_for(const std::string& address, const Connection& connection);
-  // Counts a token the server does not know; the one that reaches a bound starts the pause.
-  void failed(const std::string& address, Connection& connection);
+  // Counts a token the server does not know; the one that reaches a bound starts the pause, and
+  // then it returns true (for the server's log).
+  bool failed(const std::string& address, Connection& connection);
 
   const TokenAttemptLimits& limits() const { return limits_; }
   // Addresses with failures or a pause remembered (bounded: quiet ones are forgotten).

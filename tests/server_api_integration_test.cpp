@@ -126,6 +126,10 @@ TEST_F(ServerApiIntegration, GuessingTokensIsRateLimited) {
   EXPECT_NE(address_paused["error"]["message"].get<std::string>().find("127.0.0.1"),
             std::string::npos)
       << address_paused;
+  const std::string log = server_->log();  // a line per pause, and never a token
+  EXPECT_NE(log.find("token checks for 127.0.0.1:"), std::string::npos) << log;
+  EXPECT_EQ(log.find("guess"), std::string::npos) << log;
+  EXPECT_EQ(log.find(kViewer), std::string::npos) << log;
   std::this_thread::sleep_for(std::chrono::milliseconds(2100));
   EXPECT_EQ(hello(*fresh, kViewer)["ok"], true);
   EXPECT_EQ(hello(*first, kViewer)["ok"], true);

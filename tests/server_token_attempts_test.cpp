@@ -32,7 +32,7 @@ TEST_F(TokenAttempts, AConnectionPausesAtItsBoundAndResumesAfterThePause) {
   TokenAttemptLimiter::Connection connection;
   fail(connection, 2);
   EXPECT_EQ(limiter.refused_for("10.0.0.1", connection), milliseconds(0));
-  fail(connection, 1);
+  EXPECT_TRUE(limiter.failed("10.0.0.1", connection));  // the third starts the pause
   EXPECT_EQ(limiter.refused_for("10.0.0.1", connection), milliseconds(10000));
   now += milliseconds(9999);
   EXPECT_EQ(limiter.refused_for("10.0.0.1", connection), milliseconds(1));
