@@ -1,9 +1,11 @@
 #include "server/request_handler.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <set>
 #include <sstream>
 
+#include "fleet_api/api_limits.hpp"
 #include "fleet_api/api_reply.hpp"
 #include "fleet_api/api_roles.hpp"
 #include "server/fleet_server.hpp"
@@ -263,6 +265,25 @@ class Handler {
 
   Reply operator()(const api::GetHistoryRequest& request);
 
+  // The settings a set_planner leaves must give the planner its time within the period
+  // (docs/api.md); the field named is the request's that breaks it.
+  static std::optional<Reply> time_limit_beyond_period(const api::SetPlannerRequest& request,
+                                                       const LoopSettings& settings) {
+    const std::int64_t limit_ms = settings.time_limit.count();
+    if (api::time_limit_fits_period(limit_ms, settings.rate_hz)) return std::nullopt;
+    std::ostringstream message;
+    if (request.time_limit_ms) {
+      message << "time_limit_ms: " << limit_ms << " ms is longer than the period of "
+              << 1000.0 / settings.rate_hz << " ms at " << settings.rate_hz
+              << " Hz (at most the period, or 0: automatic)";
+      return Reply::error(api::ErrorCode::invalid_argument, message.str(), "time_limit_ms");
+    }
+    message << "rate_hz: " << settings.rate_hz << " Hz leaves a period of "
+            << 1000.0 / settings.rate_hz << " ms, shorter than the time limit of " << limit_ms
+            << " ms (lower time_limit_ms too, or set it to 0: automatic)";
+    return Reply::error(api::ErrorCode::invalid_argument, message.str(), "rate_hz");
+  }
+
   Reply operator()(const api::SetPlannerRequest& request) {
     LoopSettings settings = server_.loop().settings();
     if (request.rate_hz) settings.rate_hz = *request.rate_hz;
@@ -271,6 +292,7 @@ class Handler {
                                                                            : PlanTrigger::event;
     if (request.time_limit_ms)
       settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
+    if (auto error = time_limit_beyond_period(request, settings)) return *error;
     if (request.evasion) settings.evasion = *request.evasion;
     if (request.commit_ahead_s) settings.commit_ahead_s = *request.commit_ahead_s;
     if (request.robot_margin) settings.robot_margin = *request.robot_margin;
@@ -395,11 +417,40 @@ Reply Handler::operator()(const api::GetHistoryRequest& request) {
   return Reply::error(api::ErrorCode::internal, "get_history: unknown kind");
 }
 
+// authorize(), with token guessing bounded: a request's own token, unless it is the one the
+// connection's hello proved, is a guess that counts when wrong and waits out a pause.
+std::variant<api::Authorization, api::ApiError> authorize(FleetServer& server,
+                                                          const api::ParsedRequest& request,
+                                                          ClientConnection& connection) {
+  const bool guess = server.access().requires_tokens() && request.token &&
+                     request.token != connection.session_token();
+  if (!guess) return server.access().authorize(request, connection.session_token());
+  TokenAttemptLimiter& limiter = server.token_attempts();
+  const auto refused = limiter.refused_for(connection.address(), connection.token_attempts());
+  if (refused.count() > 0) {
+    const auto seconds = (refused.count() + 999) / 1000;
+    return api::ApiError{api::ErrorCode::rate_limited,
+                         "token: too many failed token attempts on this connection or from " +
+                             connection.address() + "; token checks resume in " +
+                             std::to_string(seconds) + " s",
+                         request.id, "token"};
+  }
+  auto authorized = server.access().authorize(request, connection.session_token());
+  const auto* error = std::get_if<api::ApiError>(&authorized);
+  const bool unknown = error != nullptr && error->code == api::ErrorCode::unauthorized;
+  if (unknown && limiter.failed(connection.address(), connection.token_attempts())) {
+    std::cerr << "lf-server: token checks for " << connection.peer() << " paused for "
+              << std::chrono::duration<double>(limiter.limits().pause).count()
+              << " s after too many unknown tokens\n";
+  }
+  return authorized;
+}
+
 }  // namespace
 
 std::string handle_request(FleetServer& server, const api::ParsedRequest& request,
                            ClientConnection& connection) {
-  const auto authorized = server.access().authorize(request, connection.session_token());
+  const auto authorized = authorize(server, request, connection);
   if (const auto* error = std::get_if<api::ApiError>(&authorized)) return api::error_reply(*error);
   Handler handler(server, connection, request, std::get<api::Authorization>(authorized));
   Reply reply = std::visit(handler, request.request);
