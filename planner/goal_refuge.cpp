@@ -3,17 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 
 #include "planner/moving_obstacles.hpp"
+#include "planner/ring_search.hpp"
 
 namespace lf::planner {
 
 namespace {
-
-constexpr int kRings = 20;       // of spacing d/2: out to 10 d from the goal
-constexpr int kRingPoints = 16;  // per ring, evenly spaced in the horizontal plane
 
 // The earliest step at which an agent moving d per step from `start` can be at `p`.
 int earliest_step(const Vec3& start, const Vec3& p, double d) {
@@ -66,22 +63,10 @@ class RefugeSearch {
 
   std::optional<Vec3> refuge(int agent, bool direct, bool ways_back) const {
     const AgentTask& task = instance_.agents[agent];
-    const double spacing = instance_.travel_distance / 2;
-    for (int ring = 1; ring <= kRings; ++ring) {
-      std::optional<Vec3> best;
-      double best_distance = 0;
-      for (int k = 0; k < kRingPoints; ++k) {
-        const double angle = 2 * std::numbers::pi * k / kRingPoints;
-        const Vec3 p = task.goal + ring * spacing * Vec3(std::cos(angle), std::sin(angle), 0);
-        const double distance = (p - task.start).norm();
-        if (best && distance >= best_distance) continue;
-        if (!usable(agent, p, ways_back) || (direct && !straight_move_clear(agent, p))) continue;
-        best = p;
-        best_distance = distance;
-      }
-      if (best) return best;
-    }
-    return std::nullopt;
+    const RingSearch rings{.spacing = instance_.travel_distance / 2};  // out to 10 d
+    return nearest_on_rings(task.goal, task.start, rings, [&](const Vec3& p) {
+      return usable(agent, p, ways_back) && (!direct || straight_move_clear(agent, p));
+    });
   }
 
   // From the start to p in steps of d along the segment, each clear of the moving obstacles.

@@ -1,15 +1,13 @@
 #include "planner/hold_points.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <optional>
+
+#include "planner/ring_search.hpp"
 
 namespace lf::planner {
 
 namespace {
 
-constexpr int kRings = 20;       // of spacing d/2: out to 10 d
-constexpr int kRingPoints = 16;  // per ring, evenly spaced in the horizontal plane
 constexpr double kSeparationSlack = 1e-6;
 
 class HoldPlacement {
@@ -26,25 +24,12 @@ class HoldPlacement {
     // Sight is judged from a valid hold point only: from inside an obstacle's clearance no motion
     // is valid, and the nearest way out is what is wanted.
     const bool from_valid = field_.position_valid(agent.goal);
-    const double spacing = instance_.travel_distance / 2;
-    for (int ring = 1; ring <= kRings; ++ring) {
-      std::optional<Vec3> best;
-      double best_distance = 0;
-      for (int k = 0; k < kRingPoints; ++k) {
-        const double angle = 2 * std::numbers::pi * k / kRingPoints;
-        const Vec3 p = agent.goal + ring * spacing * Vec3(std::cos(angle), std::sin(angle), 0);
-        const double distance = (p - agent.start).norm();
-        if (best && distance >= best_distance) continue;
-        // Roomy rather than merely valid: a point grazing an obstacle would trap the robot.
-        if (!field_.position_roomy(p) || !apart(p) ||
-            (from_valid && !field_.motion_valid(agent.goal, p)))
-          continue;
-        best = p;
-        best_distance = distance;
-      }
-      if (best) return best;
-    }
-    return std::nullopt;
+    const RingSearch rings{.spacing = instance_.travel_distance / 2};  // out to 10 d
+    // Roomy rather than merely valid: a point grazing an obstacle would trap the robot.
+    return nearest_on_rings(agent.goal, agent.start, rings, [&](const Vec3& p) {
+      return field_.position_roomy(p) && apart(p) &&
+             (!from_valid || field_.motion_valid(agent.goal, p));
+    });
   }
 
   void take(const Vec3& goal) { taken_.push_back(goal); }

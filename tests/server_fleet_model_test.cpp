@@ -682,8 +682,9 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
   planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   base.obstacles.push_back(planner::CylinderObstacle{planner::Vec2(3, 3), 0.2, 0, 2});
   server::PlanningSnapshot snapshot;
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}, Vec3::Zero()});
-  snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), {}, Vec3::Zero()});
+  // Robots with goals (ids): hold points of robots without one do not shrink the margin.
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), 1, Vec3::Zero()});
+  snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), 2, Vec3::Zero()});
   const auto margin_of = [&](const server::PlanningSnapshot& s) {
     planner::Instance problem = server::planning_problem(base, s, {});
     const double added = server::add_usable_margin(problem, 0.05);
@@ -702,6 +703,9 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
   planner::Instance unchanged = server::planning_problem(base, snapshot, {});
   EXPECT_DOUBLE_EQ(server::add_usable_margin(unchanged, 0), 0);
   EXPECT_DOUBLE_EQ(unchanged.agent_radius, 0.2);
+  server::PlanningSnapshot holding = close_goals;  // a01 waits there without a goal: no shrink
+  holding.robots[1].goal_id.reset();
+  EXPECT_NEAR(margin_of(holding), 0.05, 1e-9);
 }
 
 TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {

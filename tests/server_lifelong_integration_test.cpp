@@ -11,6 +11,7 @@
 #include "clients/line_client.hpp"
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/cli_run.hpp"
 #include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -41,9 +42,9 @@ std::string robot_name(int i) {
 
 json grid_fleet() {
   json agents = json::array();
-  const json starts = grid(false);
+  const json starts = grid(false), goals = grid(true);
   for (int i = 0; i < 9; ++i)
-    agents.push_back({{"id", robot_name(i)}, {"start", starts[i]}, {"goal", starts[i]}});
+    agents.push_back({{"id", robot_name(i)}, {"start", starts[i]}, {"goal", goals[i]}});
   return {{"workspace", {{"min", {0, 0, 0}}, {"max", {4, 4, 2}}}},
           {"obstacles", json::array()},
           {"agent_radius", 0.2},
@@ -114,19 +115,32 @@ std::vector<std::string> wait_until_goals_done(LineClient& client, Clock::durati
   return active;
 }
 
-TEST(ServerLifelong, TwentyRoundTripsBetweenTightGridsReachEveryGoal) {
+// arena16's robots with their goal grid 2.5 m nearer and no poles: two 2 x 8 grids 0.5 m by
+// 0.65 m, every robot crossing to the other end of the other grid.
+json crossing_fleet() {
+  json fleet = json::parse(read_file(fs::path(LF_SOURCE_DIR) / "examples" / "arena16.json"));
+  fleet["workspace"]["max"][0] = 4;
+  fleet["obstacles"] = json::array();
+  for (auto& agent : fleet["agents"]) agent["goal"][0] = agent["goal"][0].get<double>() - 2.5;
+  return fleet;
+}
+
+// Sends every robot of `fleet_file` to its goal and back to its start, `round_trips` times, each
+// time waiting for every goal to be reached; then every goal in the history was reached and the
+// simulator saw no collision.
+void go_back_and_forth(const json& fleet_file, int round_trips, int domain, int port) {
   const ScratchDir scratch;
-  Fleet fleet(scratch.path(), grid_fleet(), 230, 17330);
+  Fleet fleet(scratch.path(), fleet_file, domain, port);
   ASSERT_TRUE(fleet.started());
   LineClient client("127.0.0.1", fleet.port(), 10s);
   ASSERT_TRUE(client.connected()) << fleet.logs();
   ASSERT_TRUE(wait_until_seen(client, 15s)) << fleet.logs();
-  constexpr int kTrips = 40;  // 20 round trips
-  for (int trip = 0; trip < kTrips; ++trip) {
-    const json points = grid(trip % 2 == 0);
+  const int trips = 2 * round_trips;
+  const std::size_t robots = fleet_file["agents"].size();
+  for (int trip = 0; trip < trips; ++trip) {
     json goals = json::array();
-    for (int i = 0; i < 9; ++i)
-      goals.push_back({{"robot", robot_name(i)}, {"position", points[i]}});
+    for (const auto& agent : fleet_file["agents"])
+      goals.push_back({{"robot", agent["id"]}, {"position", agent[trip % 2 ? "start" : "goal"]}});
     const json set = client.request({{"type", "set_goals"}, {"goals", goals}});
     ASSERT_EQ(set["ok"], true) << set.dump();
     const auto stuck = wait_until_goals_done(client, 30s);
@@ -140,12 +154,20 @@ TEST(ServerLifelong, TwentyRoundTripsBetweenTightGridsReachEveryGoal) {
   storage::HistoryFilter all;
   all.limit = 1000;
   const auto goals = store.goals(all).items;
-  ASSERT_EQ(goals.size(), 9u * kTrips);
+  ASSERT_EQ(goals.size(), robots * trips);
   for (const auto& goal : goals)
     EXPECT_EQ(goal.state, storage::GoalState::reached) << goal.robot << " goal " << goal.goal_id;
   const json summary = json::parse(read_file(scratch.path() / "summary.json"), nullptr, false);
   ASSERT_TRUE(summary.is_object() && summary.contains("collision_events"));
   EXPECT_EQ(summary["collision_events"], 0) << summary.dump();
+}
+
+TEST(ServerLifelong, TwentyRoundTripsBetweenInterleavedGridsReachEveryGoal) {
+  go_back_and_forth(grid_fleet(), 20, 230, 17330);
+}
+
+TEST(ServerLifelong, TenRoundTripsAcrossArena16sGridsReachEveryGoal) {
+  go_back_and_forth(crossing_fleet(), 10, 232, 17332);
 }
 
 // Replans that fail for a cause outside the planner (here a reported box over a robot, beyond
@@ -195,6 +217,10 @@ TEST(ServerLifelong, APlannerThatKeepsFailingSaysSoAndRecoversWhenTheCauseGoes) 
   ASSERT_TRUE(event.has_value()) << json(client.events()).dump();
   EXPECT_NE((*event)["message"].get<std::string>().find("replans in a row failed"),
             std::string::npos);
+  const CliRun status =
+      run_cli(LFCTL_BINARY, {"--server", "127.0.0.1:" + std::to_string(fleet.port()), "status"},
+              scratch.path());
+  EXPECT_NE(status.out.find("degraded: "), std::string::npos) << status.out;
 
   ASSERT_EQ(client.request({{"type", "remove_obstacles"}, {"ids", {"tarp"}}})["ok"], true);
   const json recovered = wait_for_health("ok");

@@ -57,13 +57,21 @@ std::string waiting_line(const json& refuges) {
   return "\nwaiting off their goals for a person to pass: " + robots;
 }
 
+// A degraded planner (docs/api.md, get_state) says why on a line of its own.
+std::string health_line(const json& planner) {
+  if (field(planner, "health") != "degraded") return "";
+  const json& stats = field(planner, "statistics");
+  return "\ndegraded: " + cell(field(stats, "failed_in_a_row")) +
+         " replans in a row failed: " + cell(field(stats, "last_message"));
+}
+
 std::string planner_line(const json& planner) {
   const json& stats = field(planner, "statistics");
   return std::string("planner: ").append(cell(field(planner, "state"))) + ", rate " +
          with_unit(field(planner, "rate_hz"), " Hz") + " (achieved " +
          with_unit(field(stats, "achieved_rate_hz"), " Hz") + "), replans " +
          cell(field(stats, "replans")) + ", last " + cell(field(stats, "last_status")) +
-         waiting_line(field(stats, "refuges")) + "\n";
+         waiting_line(field(stats, "refuges")) + health_line(planner) + "\n";
 }
 
 std::string format_status(const json& state) {
