@@ -38,19 +38,20 @@ ReuseChoice closest_step(const std::vector<Path>& previous, const Instance& inst
   return best;
 }
 
-// A holding agent waits where its start was repaired to, not at the drifted position it left.
-void hold_where_repaired(Instance& instance, const std::vector<Displacement>& moved) {
-  for (const Displacement& displacement : moved) {
+// Holding agents wait where their starts were `repaired` to, not at the drifted positions they
+// left, and then give way to other goals (hold_points.hpp). Returns the holding agents whose goal
+// is no longer the one `given` had.
+std::vector<Displacement> settle_hold_points(Instance& instance, const Instance& given,
+                                             const std::vector<Displacement>& repaired,
+                                             const ClearanceField& field) {
+  for (const Displacement& displacement : repaired) {
     AgentTask& agent = instance.agents[displacement.agent];
     if (agent.hold) agent.goal = agent.start;
   }
-}
-
-// The holding agents whose goal in `planned` is not the one they were given in `given`.
-std::vector<Displacement> moved_hold_points(const Instance& given, const Instance& planned) {
+  place_hold_points(instance, field);
   std::vector<Displacement> moved;
-  for (int i = 0; i < static_cast<int>(planned.agents.size()); ++i) {
-    const AgentTask& agent = planned.agents[i];
+  for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
+    const AgentTask& agent = instance.agents[i];
     if (agent.hold && agent.goal != given.agents[i].goal)
       moved.push_back({i, given.agents[i].goal, agent.goal});
   }
@@ -218,10 +219,8 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
         repair_starts(instance, context.field, request.max_repair, request.options.seed);
     result.repairs = repair.moved;
     if (!repair.feasible) return refuse(repair.message);
-    hold_where_repaired(instance, repair.moved);
   }
-  place_hold_points(instance, context.field);
-  result.held = moved_hold_points(request.instance, instance);
+  result.held = settle_hold_points(instance, request.instance, result.repairs, context.field);
   if (auto problem = check_positions(instance, context.field)) {
     if (!result.reused) return refuse(*problem);
     // The reused configuration no longer fits (a moving obstacle came close): plan afresh.
@@ -270,9 +269,7 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
           repair_starts(instance, context.field, request.max_repair, request.options.seed);
       result.repairs = repair.moved;
       if (!repair.feasible) return refuse(repair.message);
-      hold_where_repaired(instance, repair.moved);
-      place_hold_points(instance, context.field);
-      result.held = moved_hold_points(request.instance, instance);
+      result.held = settle_hold_points(instance, request.instance, result.repairs, context.field);
       if (auto problem = context.prepare_agents(deadline)) {
         return refuse(*problem,
                       Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);

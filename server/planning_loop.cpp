@@ -631,9 +631,10 @@ void PlanningLoop::record(const FleetPlan& plan, double elapsed_ms) {
   ++stats_.replans;
   if (plan.origin == "solved") ++stats_.solved;
   if (plan.origin == "partial") ++stats_.partial;
-  if (plan.origin == "kept") ++stats_.kept, ++stats_.failed;
-  if (plan.origin == "hold") ++stats_.held, ++stats_.failed;
+  if (plan.origin == "kept") ++stats_.kept;
+  if (plan.origin == "hold") ++stats_.held;
   const bool failed = plan.origin == "kept" || plan.origin == "hold";
+  stats_.failed += failed;
   stats_.failed_in_a_row = failed ? stats_.failed_in_a_row + 1 : 0;
   if (elapsed_ms > 1000.0 / settings_.rate_hz) ++stats_.deadline_misses;
   if (plan.hedges_dropped) ++stats_.hedges_dropped;
