@@ -34,7 +34,9 @@ TEST(BenchLoopBreaches, ReportedPerKindBesideTheCollisionsAndTheSmallestDistance
   for (const char* kind : {"robot_robot", "robot_obstacle", "robot_pedestrian"}) {
     ASSERT_TRUE(breaches[kind].is_number_integer()) << kind << " " << summary.dump();
     // A collision is counted per move or tick, a breach per entry: no entry, no collision.
-    if (collisions[kind].get<int>() > 0) EXPECT_GT(breaches[kind].get<int>(), 0) << kind;
+    if (collisions[kind].get<int>() > 0) {
+      EXPECT_GT(breaches[kind].get<int>(), 0) << kind;
+    }
   }
   EXPECT_EQ(breaches["robot_robot"].get<int>() > 0, summary["min_robot_distance_m"] < 2 * r)
       << summary.dump();

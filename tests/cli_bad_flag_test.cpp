@@ -110,7 +110,9 @@ TEST_P(BadFlag, OneLineNamingTheFlagAPointerToHelpAndExit2) {
   EXPECT_LE(lines.size(), 2u) << run.err;
   EXPECT_EQ(lines[0].rfind(c.tool + ": ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find(c.flag), std::string::npos) << lines[0];
-  if (lines.size() == 2) EXPECT_NE(lines[1].find("--help"), std::string::npos) << lines[1];
+  if (lines.size() == 2) {
+    EXPECT_NE(lines[1].find("--help"), std::string::npos) << lines[1];
+  }
 }
 
 std::string label(const ::testing::TestParamInfo<BadFlagCase>& info) {
