@@ -7,7 +7,9 @@ namespace lf::server {
 
 namespace {
 
-constexpr double kTolerance = 1e-9;  // goals exactly at a bound are accepted
+// Goals exactly at a workspace bound are accepted; the static world and the spacing are judged
+// exactly as the planner judges them (check_positions), so that it takes every goal accepted.
+constexpr double kTolerance = 1e-9;
 
 std::string field_of(std::size_t i) {
   return "goals[" + std::to_string(i) + "].position";
@@ -33,7 +35,7 @@ std::optional<GoalProblem> GoalFeasibility::check(
     std::ostringstream message;
     for (std::size_t j = 0; j < i; ++j) {
       const double apart = (p - goals[j].position).norm();
-      if (apart >= separation - kTolerance) continue;
+      if (apart >= separation) continue;
       message << field_of(i) << ": " << apart << " m from the goal of " << goals[j].robot
               << " (goals[" << j << "]); goals must be at least 2 * agent_radius = " << separation
               << " m apart";
@@ -41,7 +43,7 @@ std::optional<GoalProblem> GoalFeasibility::check(
     }
     for (const Goal& other : alongside) {
       const double apart = (p - other.position).norm();
-      if (apart >= separation - kTolerance) continue;
+      if (apart >= separation) continue;
       message << field_of(i) << ": " << apart << " m from " << other.robot << "'s goal " << other.id
               << "; goals must be at least 2 * agent_radius = " << separation
               << " m apart (move or cancel that goal in the same request)";
@@ -71,7 +73,7 @@ std::optional<std::string> GoalFeasibility::in_static_world(
     const Vec3& p, const std::vector<ReportedObstacle>& reported) const {
   std::ostringstream message;
   const double clearance = static_world_(p, radius_);
-  if (clearance < radius_ - kTolerance) {
+  if (clearance < radius_) {
     message << clearance << " m from a static obstacle of the fleet file, within the robot radius "
             << radius_;
     return message.str();
@@ -80,7 +82,7 @@ std::optional<std::string> GoalFeasibility::in_static_world(
     if (obstacle.moving()) continue;
     const double gap = std::visit([&](const auto& shape) { return planner::distance_to(shape, p); },
                                   obstacle.shape);
-    if (gap >= radius_ - kTolerance) continue;
+    if (gap >= radius_) continue;
     message << gap << " m from the reported obstacle \"" << obstacle.id
             << "\", within the robot radius " << radius_;
     return message.str();

@@ -212,8 +212,9 @@ TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
   EXPECT_NE(beside["error"]["message"].get<std::string>().find("a00's goal"), std::string::npos)
       << beside;
   EXPECT_EQ(set(json::array({goal("a00", 5.0, 5.0), goal("a01", 1.3, 1.0)}))["ok"],
-            true);                                                   // a00 makes room
-  EXPECT_EQ(set(json::array({goal("a02", 1.3, 1.4)}))["ok"], true);  // exactly 2r: fine
+            true);  // a00 makes room
+  // 2r or more apart is fine, judged exactly as the planner judges it (no rounding up).
+  EXPECT_EQ(set(json::array({goal("a02", 1.3, 1.4 + 1e-12)}))["ok"], true);
   const json crate = {{"id", "crate"},
                       {"shape", {{"type", "box"}, {"min", {4, 1, 0}}, {"max", {4.5, 1.5, 2}}}}};
   ASSERT_EQ(client.request(
