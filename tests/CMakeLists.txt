@@ -28,36 +28,31 @@ foreach(source ${test_sources})
   endif()
 endforeach()
 
+# Gives test `name` a <TOOL>_BINARY macro for each of the tools that exists, built before it.
+function(lf_test_runs_tools name)
+  foreach(tool ${ARGN})
+    if(TARGET ${tool})
+      string(TOUPPER ${tool} macro)
+      string(REPLACE "-" "_" macro ${macro})
+      target_compile_definitions(${name} PRIVATE ${macro}_BINARY="$<TARGET_FILE:${tool}>")
+      add_dependencies(${name} ${tool})
+    endif()
+  endforeach()
+endfunction()
+
 # End-to-end tests (integration, clients, bench) run the real server and client binaries. Tools
 # that other folders add later (lf-missiond, lf-bench-fleet, the client example) join when present.
+# The command-line contract (cli_*_test) runs every executable the project builds, and the loop
+# benchmark's tests (bench_loop_*_test) run lf-bench-loop. lf-plan's macro is set above.
 set(lf_e2e_tools lf-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-bench-fleet
                  lf-allocator-example)
-foreach(source ${test_sources})
-  get_filename_component(name ${source} NAME_WE)
-  if(name MATCHES "integration|^clients_|^bench_")
-    foreach(tool ${lf_e2e_tools})
-      if(TARGET ${tool})
-        string(TOUPPER ${tool} macro)
-        string(REPLACE "-" "_" macro ${macro})
-        target_compile_definitions(${name} PRIVATE ${macro}_BINARY="$<TARGET_FILE:${tool}>")
-        add_dependencies(${name} ${tool})
-      endif()
-    endforeach()
-  endif()
-endforeach()
-
-# The command-line contract (cli_*_test) runs every executable the project builds; the loop
-# benchmark's tests (bench_loop_*_test) run lf-bench-loop. lf-plan's macro is set above.
 set(lf_all_tools ${lf_e2e_tools} lf-bench-planner lf-bench-loop lf-bench-controller lf-bench-api
                  lf-bench-tracking)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   if(name MATCHES "^cli_|^bench_loop_")
-    foreach(tool ${lf_all_tools})
-      string(TOUPPER ${tool} macro)
-      string(REPLACE "-" "_" macro ${macro})
-      target_compile_definitions(${name} PRIVATE ${macro}_BINARY="$<TARGET_FILE:${tool}>")
-      add_dependencies(${name} ${tool})
-    endforeach()
+    lf_test_runs_tools(${name} ${lf_all_tools})
+  elseif(name MATCHES "integration|^clients_|^bench_")
+    lf_test_runs_tools(${name} ${lf_e2e_tools})
   endif()
 endforeach()
