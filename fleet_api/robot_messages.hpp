@@ -85,4 +85,30 @@ struct RobotState {
   std::uint64_t plan_id = 0;  // the plan being followed, 0 for none
 };
 
+enum class ObstacleShape : std::uint8_t { sphere = 0, cylinder = 1, box = 2 };
+
+// An obstacle the server knows of, where it was at `stamp` and how fast it moves: a sphere
+// (centre, radius), a vertical cylinder (centre x and y, radius, z_min to z_max) or an
+// axis-aligned box (centre, half_extents). Only spheres and cylinders move.
+struct ObstacleState {
+  std::string id;
+  ObstacleShape shape = ObstacleShape::sphere;
+  TimeNs stamp = 0;  // when it was at `center` (its report)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
+  double radius = 0;                                   // sphere, cylinder
+  double z_min = 0;                                    // cylinder
+  double z_max = 0;                                    // cylinder
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box
+};
+
+// The server's heartbeat: it is alive while these keep coming (at least every 100 ms), and each
+// carries every obstacle reported to it that is live now, so agents keep clear of them.
+struct ServerHeartbeat {
+  std::string server;         // which server (the key)
+  TimeNs stamp = 0;           // when it was published
+  std::uint64_t sequence = 0;  // counts up from 1 for each heartbeat of one server run
+  std::vector<ObstacleState> obstacles;
+};
+
 }  // namespace lf::fleet
