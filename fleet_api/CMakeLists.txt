@@ -28,6 +28,7 @@ add_library(lf_dds STATIC
   topic_qos.cpp
   wait_set.cpp
   wire_conversions.cpp
+  wire_heartbeat.cpp
   wire_plan.cpp
   wire_validation.cpp)
 target_link_libraries(lf_dds

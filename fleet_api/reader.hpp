@@ -35,7 +35,7 @@ class Reader {
     data_waitset_.attach(any_sample_.get());
   }
 
-  // Removes every waiting sample (with keep-last 1: at most the newest per robot) and returns
+  // Removes every waiting sample (with keep-last 1: at most the newest per key) and returns
   // them converted. Samples that fail validation are dropped; take_rejections() says why.
   std::vector<Message> take() {
     std::vector<Message> messages;
@@ -60,7 +60,7 @@ class Reader {
 
  private:
   void accept(const void* data, std::vector<Message>& messages) {
-    if (data == nullptr) return;  // a disposed or unregistered robot: no data
+    if (data == nullptr) return;  // a disposed or unregistered instance (robot, server): no data
     try {
       messages.push_back(from_wire(*static_cast<const Wire*>(data)));
     } catch (const InvalidMessage& rejected) {
@@ -80,5 +80,6 @@ using PlanReader = Reader<fleet::PlanMessage>;
 using RobotStateReader = Reader<fleet::RobotState>;
 using PoseReader = Reader<fleet::Pose>;
 using CommandReader = Reader<fleet::Command>;
+using HeartbeatReader = Reader<fleet::ServerHeartbeat>;
 
 }  // namespace lf::dds

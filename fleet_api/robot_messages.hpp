@@ -15,8 +15,12 @@ namespace lf::fleet {
 // pose stamps, and agents run off the newest pose stamp instead of their own clock.
 using TimeNs = std::int64_t;
 
-inline constexpr double seconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
-inline constexpr TimeNs nanoseconds(double s) { return static_cast<TimeNs>(s * 1e9); }
+inline constexpr double seconds(TimeNs t) {
+  return static_cast<double>(t) * 1e-9;
+}
+inline constexpr TimeNs nanoseconds(double s) {
+  return static_cast<TimeNs>(s * 1e9);
+}
 
 enum class RobotKind : std::uint8_t { multirotor = 0, ground = 1 };
 
@@ -65,10 +69,10 @@ struct PlanMessage {
 };
 
 enum class AgentStatus : std::uint8_t {
-  idle = 0,       // no plan yet: holding where it is
-  tracking = 1,   // following a plan
-  holding = 2,    // plan finished or stale: holding its last point
-  failsafe = 3,   // pose lost: level attitude and slow descent (multirotor) or stop (ground)
+  idle = 0,      // no plan yet: holding where it is
+  tracking = 1,  // following a plan
+  holding = 2,   // plan finished or stale: holding its last point
+  failsafe = 3,  // pose lost: level attitude and slow descent (multirotor) or stop (ground)
 };
 
 // What a control agent reports about its robot (estimated, not ground truth).
@@ -88,25 +92,26 @@ struct RobotState {
 enum class ObstacleShape : std::uint8_t { sphere = 0, cylinder = 1, box = 2 };
 
 // An obstacle the server knows of, where it was at `stamp` and how fast it moves: a sphere
-// (centre, radius), a vertical cylinder (centre x and y, radius, z_min to z_max) or an
-// axis-aligned box (centre, half_extents). Only spheres and cylinders move.
+// (centre, radius), a vertical cylinder (centre x and y, radius, z_min to z_max; the server puts
+// centre z midway between them and velocity z at 0) or an axis-aligned box (centre, half_extents).
+// Only spheres and cylinders move. The fields a shape does not use are 0 and ignored.
 struct ObstacleState {
   std::string id;
   ObstacleShape shape = ObstacleShape::sphere;
   TimeNs stamp = 0;  // when it was at `center` (its report)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
-  double radius = 0;                                   // sphere, cylinder
-  double z_min = 0;                                    // cylinder
-  double z_max = 0;                                    // cylinder
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // m/s
+  double radius = 0;                                       // sphere, cylinder
+  double z_min = 0;                                        // cylinder
+  double z_max = 0;                                        // cylinder
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // box
 };
 
 // The server's heartbeat: it is alive while these keep coming (at least every 100 ms), and each
 // carries every obstacle reported to it that is live now, so agents keep clear of them.
 struct ServerHeartbeat {
-  std::string server;         // which server (the key)
-  TimeNs stamp = 0;           // when it was published
+  std::string server;          // which server (the key)
+  TimeNs stamp = 0;            // when it was published
   std::uint64_t sequence = 0;  // counts up from 1 for each heartbeat of one server run
   std::vector<ObstacleState> obstacles;
 };

@@ -34,4 +34,8 @@ Qos command_qos() {
   return keep_last_one(DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE);
 }
 
+Qos heartbeat_qos() {
+  return keep_last_one(DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE);
+}
+
 }  // namespace lf::dds

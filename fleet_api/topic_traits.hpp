@@ -1,5 +1,6 @@
 // Which topic, IDL C type and QoS carry each in-process message type.
-// TopicTraits<Message> is specialized for PlanMessage, RobotState, Pose and Command.
+// TopicTraits<Message> is specialized for PlanMessage, RobotState, Pose, Command and
+// ServerHeartbeat.
 #pragma once
 
 #include <dds/dds.h>
@@ -43,6 +44,14 @@ struct TopicTraits<fleet::Command> {
   static constexpr const char* name = "lf/command";
   static const dds_topic_descriptor_t& descriptor() { return lf_dds_Command_desc; }
   static Qos qos() { return command_qos(); }
+};
+
+template <>
+struct TopicTraits<fleet::ServerHeartbeat> {
+  using Wire = lf_dds_ServerHeartbeat;
+  static constexpr const char* name = "lf/heartbeat";
+  static const dds_topic_descriptor_t& descriptor() { return lf_dds_ServerHeartbeat_desc; }
+  static Qos qos() { return heartbeat_qos(); }
 };
 
 }  // namespace lf::dds

@@ -1,5 +1,7 @@
 #include "fleet_api/wire_conversions.hpp"
 
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -16,6 +18,9 @@ static_assert(lf_dds_IDLE == static_cast<int>(fleet::AgentStatus::idle));
 static_assert(lf_dds_TRACKING == static_cast<int>(fleet::AgentStatus::tracking));
 static_assert(lf_dds_HOLDING == static_cast<int>(fleet::AgentStatus::holding));
 static_assert(lf_dds_FAILSAFE == static_cast<int>(fleet::AgentStatus::failsafe));
+static_assert(lf_dds_SPHERE == static_cast<int>(fleet::ObstacleShape::sphere));
+static_assert(lf_dds_CYLINDER == static_cast<int>(fleet::ObstacleShape::cylinder));
+static_assert(lf_dds_BOX == static_cast<int>(fleet::ObstacleShape::box));
 
 std::string member(std::string_view parent, std::string_view name) {
   return std::string(parent) + "." + std::string(name);
@@ -97,6 +102,78 @@ lf_dds_VelocityCommand to_wire_velocity(const fleet::VelocityCommand& v, std::st
 fleet::VelocityCommand from_wire_velocity(const lf_dds_VelocityCommand& v, std::string_view field) {
   return {from_wire_vector(v.velocity, member(field, "velocity")),
           finite(v.yaw_rate, field, "yaw_rate")};
+}
+
+lf_dds_ObstacleShape to_wire_shape(fleet::ObstacleShape shape, std::string_view field) {
+  require_enum_value(static_cast<long long>(shape), lf_dds_BOX, field);
+  return static_cast<lf_dds_ObstacleShape>(shape);
+}
+
+fleet::ObstacleShape from_wire_shape(lf_dds_ObstacleShape shape, std::string_view field) {
+  require_enum_value(static_cast<long long>(shape), lf_dds_BOX, field);
+  return static_cast<fleet::ObstacleShape>(shape);
+}
+
+// The shortest text that reads back as `value` (1e+300, -0.3), for messages.
+std::string number_text(double value) {
+  std::array<char, 32> text{};
+  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
+  return std::string(text.data(), result.ptr);
+}
+
+// A radius or half extent: finite, not negative and at most lf_dds_OBSTACLE_MAX_EXTENT, so that
+// a reader's geometry (squares, sums) cannot overflow on it.
+double extent(double value, std::string_view parent, std::string_view name) {
+  if (std::isfinite(value) && value >= 0 && value <= lf_dds_OBSTACLE_MAX_EXTENT) return value;
+  const std::string field = member(parent, name);
+  require_finite(value, field);
+  if (value < 0) throw InvalidMessage(field, "negative (" + number_text(value) + ")");
+  throw InvalidMessage(field, "more than the " + number_text(lf_dds_OBSTACLE_MAX_EXTENT) +
+                                  " m allowed (" + number_text(value) + ")");
+}
+
+Eigen::Vector3d extents(const Eigen::Vector3d& v, std::string_view field) {
+  return {extent(v.x(), field, "x"), extent(v.y(), field, "y"), extent(v.z(), field, "z")};
+}
+
+// A cylinder's height range, checked once both ends are known to be finite.
+void require_ordered_heights(double z_min, double z_max, std::string_view parent) {
+  if (z_max >= z_min) return;
+  throw InvalidMessage(member(parent, "z_max"),
+                       "less than z_min (" + number_text(z_max) + " < " + number_text(z_min) + ")");
+}
+
+lf_dds_ObstacleState to_wire_obstacle(const fleet::ObstacleState& obstacle,
+                                      std::string_view field) {
+  lf_dds_ObstacleState wire{};
+  copy_bounded_string(obstacle.id, wire.id, member(field, "id"));
+  wire.shape = to_wire_shape(obstacle.shape, member(field, "shape"));
+  wire.stamp = obstacle.stamp;
+  wire.center = to_wire_vector(obstacle.center, member(field, "center"));
+  wire.velocity = to_wire_vector(obstacle.velocity, member(field, "velocity"));
+  wire.radius = extent(obstacle.radius, field, "radius");
+  wire.z_min = finite(obstacle.z_min, field, "z_min");
+  wire.z_max = finite(obstacle.z_max, field, "z_max");
+  require_ordered_heights(wire.z_min, wire.z_max, field);
+  const Eigen::Vector3d half = extents(obstacle.half_extents, member(field, "half_extents"));
+  wire.half_extents = {half.x(), half.y(), half.z()};
+  return wire;
+}
+
+fleet::ObstacleState from_wire_obstacle(const lf_dds_ObstacleState& wire, std::string_view field) {
+  fleet::ObstacleState obstacle;
+  obstacle.id = read_bounded_string(wire.id, member(field, "id"));
+  obstacle.shape = from_wire_shape(wire.shape, member(field, "shape"));
+  obstacle.stamp = wire.stamp;
+  obstacle.center = from_wire_vector(wire.center, member(field, "center"));
+  obstacle.velocity = from_wire_vector(wire.velocity, member(field, "velocity"));
+  obstacle.radius = extent(wire.radius, field, "radius");
+  obstacle.z_min = finite(wire.z_min, field, "z_min");
+  obstacle.z_max = finite(wire.z_max, field, "z_max");
+  require_ordered_heights(obstacle.z_min, obstacle.z_max, field);
+  obstacle.half_extents = extents({wire.half_extents.x, wire.half_extents.y, wire.half_extents.z},
+                                  member(field, "half_extents"));
+  return obstacle;
 }
 
 }  // namespace
@@ -196,6 +273,37 @@ fleet::Command from_wire(const lf_dds_Command& command) {
   message.kind = from_wire_kind(command.kind, "Command.kind");
   message.attitude = from_wire_attitude(command.attitude, "Command.attitude");
   message.velocity = from_wire_velocity(command.velocity, "Command.velocity");
+  return message;
+}
+
+WireHeartbeat to_wire(const fleet::ServerHeartbeat& heartbeat) {
+  lf_dds_ServerHeartbeat header{};
+  copy_bounded_string(heartbeat.server, header.server, "ServerHeartbeat.server");
+  header.stamp = heartbeat.stamp;
+  header.sequence = heartbeat.sequence;
+  require_at_most(heartbeat.obstacles.size(), lf_dds_HEARTBEAT_MAX_OBSTACLES,
+                  "ServerHeartbeat.obstacles");
+  std::vector<lf_dds_ObstacleState> obstacles;
+  obstacles.reserve(heartbeat.obstacles.size());
+  for (std::size_t k = 0; k < heartbeat.obstacles.size(); ++k) {
+    obstacles.push_back(
+        to_wire_obstacle(heartbeat.obstacles[k], element("ServerHeartbeat.obstacles", k)));
+  }
+  return WireHeartbeat(header, std::move(obstacles));
+}
+
+fleet::ServerHeartbeat from_wire(const lf_dds_ServerHeartbeat& heartbeat) {
+  fleet::ServerHeartbeat message;
+  message.server = read_bounded_string(heartbeat.server, "ServerHeartbeat.server");
+  message.stamp = heartbeat.stamp;
+  message.sequence = heartbeat.sequence;
+  require_at_most(heartbeat.obstacles._length, lf_dds_HEARTBEAT_MAX_OBSTACLES,
+                  "ServerHeartbeat.obstacles");
+  message.obstacles.reserve(heartbeat.obstacles._length);
+  for (std::uint32_t k = 0; k < heartbeat.obstacles._length; ++k) {
+    message.obstacles.push_back(from_wire_obstacle(heartbeat.obstacles._buffer[k],
+                                                   element("ServerHeartbeat.obstacles", k)));
+  }
   return message;
 }
 

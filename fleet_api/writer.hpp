@@ -56,5 +56,6 @@ using PlanWriter = Writer<fleet::PlanMessage>;
 using RobotStateWriter = Writer<fleet::RobotState>;
 using PoseWriter = Writer<fleet::Pose>;
 using CommandWriter = Writer<fleet::Command>;
+using HeartbeatWriter = Writer<fleet::ServerHeartbeat>;
 
 }  // namespace lf::dds

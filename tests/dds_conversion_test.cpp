@@ -1,11 +1,14 @@
 // The fleet messages and their IDL C forms: every type survives the round trip, and invalid data
-// is rejected in either direction with an InvalidMessage that names the field.
+// is rejected in either direction with an InvalidMessage that names the field (the heartbeat's
+// obstacles included: NaN, negative or huge sizes, heights upside down, unknown shapes, too many).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "fleet_api/wire_conversions.hpp"
 
@@ -53,6 +56,36 @@ fleet::Pose sample_pose() {
   pose.orientation =
       Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   return pose;
+}
+
+fleet::ServerHeartbeat sample_heartbeat() {
+  fleet::ServerHeartbeat heartbeat;
+  heartbeat.server = "lf-server";
+  heartbeat.stamp = kStamp;
+  heartbeat.sequence = 12;
+  fleet::ObstacleState person;
+  person.id = "person1";
+  person.shape = fleet::ObstacleShape::cylinder;
+  person.stamp = kStamp - 40'000'000;
+  person.center = {0.5, 3.0, 1.0};
+  person.velocity = {0.8, -0.1, 0};
+  person.radius = 0.25;
+  person.z_min = 0;
+  person.z_max = 2;
+  fleet::ObstacleState balloon;
+  balloon.id = "balloon";
+  balloon.shape = fleet::ObstacleShape::sphere;
+  balloon.stamp = kStamp - 1'000'000'000;
+  balloon.center = {3, 3, 1.5};
+  balloon.radius = 0.3;
+  fleet::ObstacleState crate;
+  crate.id = std::string(lf_dds_OBSTACLE_ID_MAX_LENGTH, 'c');
+  crate.shape = fleet::ObstacleShape::box;
+  crate.stamp = kStamp - 9'000'000'000;
+  crate.center = {4.1, 1, 1};
+  crate.half_extents = {0.1, 1, 1};
+  heartbeat.obstacles = {person, balloon, crate};
+  return heartbeat;
 }
 
 fleet::Command sample_command() {
@@ -142,6 +175,125 @@ TEST(DdsConversion, CommandRoundTrip) {
   EXPECT_EQ(back.attitude.thrust, command.attitude.thrust);
   EXPECT_EQ(back.velocity.velocity, command.velocity.velocity);
   EXPECT_EQ(back.velocity.yaw_rate, command.velocity.yaw_rate);
+}
+
+void expect_obstacle(const fleet::ObstacleState& got, const fleet::ObstacleState& sent) {
+  EXPECT_EQ(got.id, sent.id);
+  EXPECT_EQ(got.shape, sent.shape);
+  EXPECT_EQ(got.stamp, sent.stamp);
+  EXPECT_EQ(got.center, sent.center);
+  EXPECT_EQ(got.velocity, sent.velocity);
+  EXPECT_EQ(got.radius, sent.radius);
+  EXPECT_EQ(got.z_min, sent.z_min);
+  EXPECT_EQ(got.z_max, sent.z_max);
+  EXPECT_EQ(got.half_extents, sent.half_extents);
+}
+
+TEST(DdsConversion, HeartbeatRoundTrip) {
+  const fleet::ServerHeartbeat heartbeat = sample_heartbeat();
+  const dds::WireHeartbeat wire = to_wire(heartbeat);
+  EXPECT_STREQ(wire.sample().server, "lf-server");
+  ASSERT_EQ(wire.sample().obstacles._length, 3u);
+  EXPECT_EQ(wire.sample().obstacles._buffer[0].shape, lf_dds_CYLINDER);
+  const fleet::ServerHeartbeat back = from_wire(wire.sample());
+  EXPECT_EQ(back.server, heartbeat.server);
+  EXPECT_EQ(back.stamp, heartbeat.stamp);
+  EXPECT_EQ(back.sequence, heartbeat.sequence);
+  ASSERT_EQ(back.obstacles.size(), heartbeat.obstacles.size());
+  for (std::size_t i = 0; i < back.obstacles.size(); ++i)
+    expect_obstacle(back.obstacles[i], heartbeat.obstacles[i]);
+}
+
+TEST(DdsConversion, HeartbeatWithoutObstaclesAndWithTheMostRoundTrips) {
+  fleet::ServerHeartbeat heartbeat = sample_heartbeat();
+  heartbeat.obstacles.clear();
+  EXPECT_TRUE(from_wire(to_wire(heartbeat).sample()).obstacles.empty());
+  heartbeat.obstacles.assign(lf_dds_HEARTBEAT_MAX_OBSTACLES, sample_heartbeat().obstacles[0]);
+  dds::WireHeartbeat first = to_wire(heartbeat);
+  const dds::WireHeartbeat moved = std::move(first);
+  EXPECT_EQ(from_wire(moved.sample()).obstacles.size(), lf_dds_HEARTBEAT_MAX_OBSTACLES);
+}
+
+TEST(DdsConversion, RejectsInvalidHeartbeats) {
+  fleet::ServerHeartbeat heartbeat = sample_heartbeat();
+  heartbeat.obstacles[2].center.y() = kNaN;
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }),
+                        "ServerHeartbeat.obstacles[2].center.y");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[1].radius = -0.3;
+  const std::string negative = rejection([&] { to_wire(heartbeat); });
+  EXPECT_EQ(negative, "ServerHeartbeat.obstacles[1].radius: negative (-0.3)");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[2].half_extents.z() = 1e300;  // finite, but no arena is that large
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }),
+                        "ServerHeartbeat.obstacles[2].half_extents.z");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[0].z_max = -1;
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }),
+                        "ServerHeartbeat.obstacles[0].z_max");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[0].velocity.x() = kInfinity;
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }),
+                        "ServerHeartbeat.obstacles[0].velocity.x");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[2].id.push_back('c');  // 65 characters
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }), "ServerHeartbeat.obstacles[2].id");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles[1].shape = static_cast<fleet::ObstacleShape>(3);
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }),
+                        "ServerHeartbeat.obstacles[1].shape");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.server.clear();
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }), "ServerHeartbeat.server");
+
+  heartbeat = sample_heartbeat();
+  heartbeat.obstacles.assign(lf_dds_HEARTBEAT_MAX_OBSTACLES + 1, heartbeat.obstacles[0]);
+  expect_rejected_field(rejection([&] { to_wire(heartbeat); }), "ServerHeartbeat.obstacles");
+}
+
+// What another implementation might send: each bad field is named, whatever the shape.
+TEST(DdsConversion, RejectsInvalidIncomingHeartbeats) {
+  const dds::WireHeartbeat wire = to_wire(sample_heartbeat());
+  std::vector<lf_dds_ObstacleState> obstacles(wire.sample().obstacles._buffer,
+                                              wire.sample().obstacles._buffer + 3);
+  auto rejected_with = [&](const std::function<void(lf_dds_ObstacleState&)>& spoil) {
+    std::vector<lf_dds_ObstacleState> spoilt = obstacles;
+    spoil(spoilt[2]);
+    lf_dds_ServerHeartbeat sample = wire.sample();
+    sample.obstacles._buffer = spoilt.data();
+    return rejection([&] { from_wire(sample); });
+  };
+  expect_rejected_field(
+      rejected_with([](auto& o) { o.shape = static_cast<lf_dds_ObstacleShape>(7); }),
+      "ServerHeartbeat.obstacles[2].shape");
+  expect_rejected_field(
+      rejected_with([](auto& o) { o.shape = static_cast<lf_dds_ObstacleShape>(-1); }),
+      "ServerHeartbeat.obstacles[2].shape");
+  expect_rejected_field(rejected_with([](auto& o) { o.radius = kNaN; }),
+                        "ServerHeartbeat.obstacles[2].radius");
+  expect_rejected_field(rejected_with([](auto& o) { o.radius = -1; }),
+                        "ServerHeartbeat.obstacles[2].radius");
+  expect_rejected_field(rejected_with([](auto& o) { o.half_extents.x = -0.1; }),
+                        "ServerHeartbeat.obstacles[2].half_extents.x");
+  expect_rejected_field(rejected_with([](auto& o) { o.z_min = kNaN; }),
+                        "ServerHeartbeat.obstacles[2].z_min");
+  expect_rejected_field(rejected_with([](auto& o) { o.z_min = 3; }),
+                        "ServerHeartbeat.obstacles[2].z_max");
+  expect_rejected_field(rejected_with([](auto& o) { std::memset(o.id, 'x', sizeof o.id); }),
+                        "ServerHeartbeat.obstacles[2].id");
+  expect_rejected_field(rejected_with([](auto& o) { o.id[0] = '\0'; }),
+                        "ServerHeartbeat.obstacles[2].id");
+
+  lf_dds_ServerHeartbeat too_many = wire.sample();
+  too_many.obstacles._length = lf_dds_HEARTBEAT_MAX_OBSTACLES + 1;  // never read past the bound
+  expect_rejected_field(rejection([&] { from_wire(too_many); }), "ServerHeartbeat.obstacles");
 }
 
 TEST(DdsConversion, RobotIdUpToTheBoundIsAccepted) {

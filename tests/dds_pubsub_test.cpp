@@ -1,6 +1,7 @@
-// Fleet topics between real Cyclone DDS participants on loopback: plans, states, poses and
-// commands arrive; plans are transient-local and kept per robot; invalid data never gets through.
-// Every test runs on its own domain id (160..168) so that `ctest -j` runs cannot cross-talk.
+// Fleet topics between real Cyclone DDS participants on loopback: plans, states, poses, commands
+// and heartbeats arrive; plans are transient-local and kept per robot; invalid data never gets
+// through. Every test runs on its own domain id (160..169) so that `ctest -j` runs cannot
+// cross-talk.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -193,6 +194,57 @@ TEST(DdsPubSub, ReaderDropsInvalidSamplesOfForeignWriters) {
   EXPECT_EQ(plans[0].robot, "good");
   ASSERT_EQ(rejections.size(), 1u);
   EXPECT_EQ(rejections[0].rfind("PlanMessage.dt: ", 0), 0u) << rejections[0];
+}
+
+TEST(DdsPubSub, HeartbeatArrivesAndAHostileOneIsDropped) {
+  using Traits = dds::TopicTraits<fleet::ServerHeartbeat>;
+  dds::Participant server(domain(169));
+  dds::Participant foreign(server.domain());
+  dds::Participant agent(server.domain());
+  dds::HeartbeatReader reader(agent);
+  dds::HeartbeatWriter writer(server);
+  const dds::Entity topic =
+      dds::create_topic(foreign, Traits::descriptor(), Traits::name, Traits::qos());
+  const dds::Entity raw_writer = dds::create_writer(foreign, topic, Traits::qos());
+  ASSERT_TRUE(writer.wait_for_readers(1, kTimeout));
+  ASSERT_TRUE(dds::wait_for_readers(raw_writer.get(), 1, kTimeout));
+
+  fleet::ServerHeartbeat heartbeat;
+  heartbeat.server = "lf-server";
+  heartbeat.stamp = 1'700'000'000'000'000'000;
+  heartbeat.sequence = 1;
+  fleet::ObstacleState person;
+  person.id = "person1";
+  person.shape = fleet::ObstacleShape::cylinder;
+  person.center = {0.5, 3, 1};
+  person.velocity = {0.8, 0, 0};
+  person.radius = 0.25;
+  person.z_max = 2;
+  heartbeat.obstacles = {person};
+  writer.write(heartbeat);
+  fleet::ServerHeartbeat rogue = heartbeat;
+  rogue.server = "rogue";
+  const dds::WireHeartbeat wire = dds::to_wire(rogue);
+  lf_dds_ServerHeartbeat hostile = wire.sample();
+  lf_dds_ObstacleState bad = wire.sample().obstacles._buffer[0];
+  bad.radius = -std::nan("");  // another implementation's: nothing validated it
+  hostile.obstacles._buffer = &bad;
+  ASSERT_EQ(dds_write(raw_writer.get(), &hostile), DDS_RETCODE_OK);
+
+  std::vector<fleet::ServerHeartbeat> heartbeats;
+  std::vector<std::string> rejections;
+  while (heartbeats.size() + rejections.size() < 2 && reader.wait_for_data(kTimeout)) {
+    for (auto& beat : reader.take()) heartbeats.push_back(std::move(beat));
+    for (auto& why : reader.take_rejections()) rejections.push_back(std::move(why));
+  }
+  ASSERT_EQ(heartbeats.size(), 1u);
+  EXPECT_EQ(heartbeats[0].server, "lf-server");
+  ASSERT_EQ(heartbeats[0].obstacles.size(), 1u);
+  EXPECT_EQ(heartbeats[0].obstacles[0].id, "person1");
+  EXPECT_EQ(heartbeats[0].obstacles[0].velocity, person.velocity);
+  ASSERT_EQ(rejections.size(), 1u);
+  EXPECT_EQ(rejections[0].rfind("ServerHeartbeat.obstacles[0].radius: not finite", 0), 0u)
+      << rejections[0];
 }
 
 TEST(DdsPubSub, DifferentDomainIdsDoNotSeeEachOther) {
