@@ -16,12 +16,14 @@ TimeMs unix_ms_now() {
 }  // namespace
 
 DdsBridge::DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
-                     std::function<void(const fleet::RobotState&)> on_state)
+                     std::function<void(const fleet::RobotState&)> on_state,
+                     HeartbeatSettings heartbeat)
     : fleet_(fleet),
       on_state_(std::move(on_state)),
       participant_(domain),
       plans_(participant_),
       states_(participant_),
+      heartbeat_(participant_, fleet_, std::move(heartbeat)),
       listener_([this](std::stop_token stop) { listen(stop); }) {}
 
 DdsBridge::~DdsBridge() {

@@ -1,5 +1,6 @@
 // The server's side of the DDS loop: plans out to the control agents (one PlanMessage per robot),
-// robot states in from them into the fleet model. One participant for both.
+// robot states in from them into the fleet model, and the heartbeat with the live obstacles out
+// (HeartbeatPublisher). One participant for all three.
 #pragma once
 
 #include <functional>
@@ -8,6 +9,7 @@
 
 #include "fleet_api/fleet_dds.hpp"
 #include "server/fleet_model.hpp"
+#include "server/heartbeat_publisher.hpp"
 #include "server/planning_loop.hpp"
 
 namespace lf::server {
@@ -15,9 +17,9 @@ namespace lf::server {
 class DdsBridge {
  public:
   // `on_state` runs on the bridge's thread after the model took each state (for telemetry and
-  // subscribers); it must not block.
+  // subscribers); it must not block. Heartbeats start at once.
   DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
-            std::function<void(const fleet::RobotState&)> on_state);
+            std::function<void(const fleet::RobotState&)> on_state, HeartbeatSettings heartbeat);
   ~DdsBridge();
   DdsBridge(const DdsBridge&) = delete;
   DdsBridge& operator=(const DdsBridge&) = delete;
@@ -33,6 +35,7 @@ class DdsBridge {
   dds::Participant participant_;
   dds::PlanWriter plans_;
   dds::Reader<fleet::RobotState> states_;
+  HeartbeatPublisher heartbeat_;
   std::jthread listener_;
 };
 

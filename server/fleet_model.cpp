@@ -219,6 +219,7 @@ void FleetModel::upsert_obstacles(const std::vector<ReportedObstacle>& obstacles
     obstacles_[obstacle.id] = std::move(obstacle);
   }
   ++version_;
+  note_obstacles_changed();
 }
 
 std::vector<std::string> FleetModel::remove_obstacles(const std::vector<std::string>& ids) {
@@ -228,6 +229,7 @@ std::vector<std::string> FleetModel::remove_obstacles(const std::vector<std::str
     if (obstacles_.erase(id) == 0) unknown.push_back(id);
   }
   ++version_;
+  if (unknown.size() < ids.size()) note_obstacles_changed();
   return unknown;
 }
 
@@ -242,7 +244,10 @@ std::vector<std::string> FleetModel::expire_obstacles(TimeMs now) {
       ++it;
     }
   }
-  if (!expired.empty()) ++version_;
+  if (!expired.empty()) {
+    ++version_;
+    note_obstacles_changed();
+  }
   return expired;
 }
 
@@ -267,6 +272,7 @@ void FleetModel::restore(const std::vector<Goal>& goals,
   for (const auto& obstacle : obstacles) obstacles_[obstacle.id] = obstacle;
   next_goal_id_ = std::max(next_goal_id_, next_id);
   ++version_;
+  if (!obstacles.empty()) note_obstacles_changed();
 }
 
 void FleetModel::note_plan_dispatched(const std::vector<std::string>& robots, TimeMs now) {
@@ -360,6 +366,24 @@ std::vector<ReportedObstacle> FleetModel::obstacles() const {
 std::uint64_t FleetModel::version() const {
   std::lock_guard lock(mutex_);
   return version_;
+}
+
+std::uint64_t FleetModel::obstacles_version() const {
+  std::lock_guard lock(mutex_);
+  return obstacles_version_;
+}
+
+std::uint64_t FleetModel::wait_for_obstacle_change(std::uint64_t seen,
+                                                   std::chrono::steady_clock::time_point deadline,
+                                                   std::stop_token stop) const {
+  std::unique_lock lock(mutex_);
+  obstacles_changed_.wait_until(lock, stop, deadline, [&] { return obstacles_version_ != seen; });
+  return obstacles_version_;
+}
+
+void FleetModel::note_obstacles_changed() {
+  ++obstacles_version_;
+  obstacles_changed_.notify_all();
 }
 
 }  // namespace lf::server

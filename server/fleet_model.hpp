@@ -2,10 +2,13 @@
 // lifecycle, and reported obstacles with their lifetimes. Thread-safe; no I/O of its own.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <variant>
 #include <vector>
@@ -150,12 +153,20 @@ class FleetModel {
   std::vector<ReportedObstacle> obstacles() const;
   // Bumped by every change the planner should react to (goals, obstacles, robots appearing).
   std::uint64_t version() const;
+  // Bumped by every change to the reported obstacles: reports, removals, expiries and restores.
+  std::uint64_t obstacles_version() const;
+  // Blocks until obstacles_version() differs from `seen`, `deadline` passes or `stop` is
+  // requested, and returns obstacles_version() then: the heartbeat wakes on changes, not polls.
+  std::uint64_t wait_for_obstacle_change(std::uint64_t seen,
+                                         std::chrono::steady_clock::time_point deadline,
+                                         std::stop_token stop) const;
 
  private:
   RobotRecord* find_robot(const std::string& id);
   void transition(Goal& goal, GoalState to, TimeMs now, const std::string& reason = {});
   void activate(Goal goal, TimeMs now);
   void release_queued_if_all_reached(TimeMs now);
+  void note_obstacles_changed();  // mutex_ held
 
   mutable std::mutex mutex_;
   FleetModelOptions options_;
@@ -167,6 +178,8 @@ class FleetModel {
   std::vector<GoalTransition> transitions_;
   std::int64_t next_goal_id_ = 1;
   std::uint64_t version_ = 0;
+  std::uint64_t obstacles_version_ = 0;
+  mutable std::condition_variable_any obstacles_changed_;  // with mutex_
 };
 
 }  // namespace lf::server

@@ -32,6 +32,7 @@ struct ServerOptions {
   LoopSettings planner;
   FleetModelOptions model;
   std::chrono::milliseconds telemetry_period{500};
+  HeartbeatSettings heartbeat;  // lf/heartbeat: the server's id and period
   // A robot this far off its reference (metres) is an event: the loop replans for it.
   double replan_tracking_error = 0.3;
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)

@@ -30,11 +30,13 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
     "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
-    "                 [--step-aside on|off] [--token-pause S]\n"
+    "                 [--step-aside on|off] [--token-pause S] [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
+    "  --heartbeat-ms  longest time between two heartbeats on lf/heartbeat (the live obstacles;\n"
+    "             agents take a server silent for 0.5 s as gone): 10 to 100, default 100\n"
     "  --rate-hz  replanning rate, default 10 (from 0.1 to 50, as set_planner)\n"
     "  --goal-mode  asynchronous (default: a new goal becomes active at once) or synchronous\n"
     "             (new goals wait until every active goal is reached, then start together)\n"
@@ -97,6 +99,7 @@ struct Arguments {
   lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
   lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
   double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
+  double heartbeat_ms = static_cast<double>(lf::server::HeartbeatSettings{}.period.count());
   double token_pause_s =
       std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
@@ -128,6 +131,8 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
       {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration},
       {"--evasion-pushes", 0, 4, "a whole number of robots", &args.dash_pushes, true},
+      // At most the 100 ms the agents are promised (fleet_api/README.md): faster only.
+      {"--heartbeat-ms", 10, 100, "a whole number of milliseconds", &args.heartbeat_ms, true},
       {"--slowing-turn-back-seconds", 0, 10, "seconds", &args.moving.slowing_turn_back_seconds}};
 }
 
@@ -260,6 +265,7 @@ int main(int argc, char** argv) {
     options.port = listen->second;
     options.database = args.db;
     options.dds_domain = args.domain;
+    options.heartbeat.period = std::chrono::milliseconds(std::llround(args.heartbeat_ms));
     options.planner.rate_hz = args.rate_hz;
     options.record_problems_dir = args.record_problems;
     options.planner.robot_margin = args.robot_margin;

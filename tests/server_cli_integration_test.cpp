@@ -28,6 +28,7 @@ const std::vector<NumericFlagCase> kNumericFlags = {
     {"--turn-back-seconds", "0.6", "11", "seconds from 0 to 10"},
     {"--prediction-horizon", "3", "31", "seconds from 0.2 to 30"},
     {"--evasion-pushes", "2", "5", "a whole number of robots from 0 to 4"},
+    {"--heartbeat-ms", "50", "101", "a whole number of milliseconds from 10 to 100"},
 };
 
 class ServerCli : public ::testing::Test {
