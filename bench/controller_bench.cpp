@@ -1,6 +1,8 @@
 // lf-bench-controller: the cost of one control-agent step per robot (pose update plus
 // ControlAgent::step) for a fleet of point-mass robots following plans, as median and p99
-// nanoseconds over several repetitions; the target is at most 2 us per robot.
+// nanoseconds over several repetitions, without the safety filter and with it (the scene of 15
+// neighbours, 4 people and the walls built and filtered every step); the targets are at most
+// 2 us and 5 us per robot.
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +20,7 @@
 #include "cli/tool_report.hpp"
 #include "control_agents/control_agent.hpp"
 #include "control_agents/flatness_map.hpp"
+#include "control_agents/safety_scene.hpp"
 
 namespace lf::bench {
 namespace {
@@ -26,6 +29,9 @@ using Clock = std::chrono::steady_clock;
 using fleet::TimeNs;
 
 constexpr double kTargetNs = 2000;
+constexpr double kFilteredTargetNs = 5000;
+constexpr int kNeighbours = 15;
+constexpr int kPeople = 4;
 constexpr double kReplanPeriod = 2.0;  // s between new plans for each robot (not timed)
 constexpr int kWarmupIterations = 100;
 
@@ -104,10 +110,12 @@ struct FleetUnderTest {
   std::vector<std::uint64_t> plan_ids;
 };
 
-FleetUnderTest make_fleet(fleet::RobotKind kind, int count, double rate_hz) {
+FleetUnderTest make_fleet(fleet::RobotKind kind, int count, double rate_hz, bool filtered) {
   control::AgentParameters parameters;
   parameters.kind = kind;
   parameters.loop_rate_hz = rate_hz;
+  if (kind == fleet::RobotKind::ground) parameters.safety = control::ground_safety_options();
+  parameters.safety.enabled = filtered;
   FleetUnderTest fleet_under_test;
   for (int i = 0; i < count; ++i) {
     const std::string name = std::string("r").append(std::to_string(i));
@@ -148,8 +156,52 @@ double percentile(const std::vector<double>& sorted, double fraction) {
   return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
 }
 
+// What robot i's filter sees: its kNeighbours nearest robots, kPeople people walking past within
+// 2 m of it at 1.2 m/s, and the walls of the 4 x 4 m square the fleet stands in (not timed).
+struct Surroundings {
+  std::vector<control::NeighbourState> neighbours;
+  std::vector<fleet::ObstacleState> people;
+  std::vector<Eigen::Vector3d> walls;
+};
+
+void surroundings_of(const FleetUnderTest& f, std::size_t i, TimeNs now, std::mt19937& random,
+                     Surroundings& out) {
+  const Eigen::Vector3d& p = f.robots[i].position;
+  std::vector<std::size_t> order;
+  for (std::size_t j = 0; j < f.robots.size(); ++j)
+    if (j != i) order.push_back(j);
+  const std::size_t count = std::min<std::size_t>(kNeighbours, order.size());
+  std::partial_sort(order.begin(), order.begin() + count, order.end(),
+                    [&](std::size_t a, std::size_t b) {
+                      return (f.robots[a].position - p).squaredNorm() <
+                             (f.robots[b].position - p).squaredNorm();
+                    });
+  out.neighbours.clear();
+  for (std::size_t k = 0; k < count; ++k) {
+    const PointMass& other = f.robots[order[k]];
+    out.neighbours.push_back({f.names[order[k]], now, other.position, other.velocity, 0.2, 0, 4});
+  }
+  std::uniform_real_distribution<double> around(-2, 2), heading(0, 2 * 3.14159265358979);
+  out.people.clear();
+  for (int k = 0; k < kPeople; ++k) {
+    fleet::ObstacleState person;
+    person.id = std::string("person").append(std::to_string(k));
+    person.shape = fleet::ObstacleShape::cylinder;
+    person.stamp = now - 50'000'000;
+    person.center = p + Eigen::Vector3d(around(random), around(random), 0);
+    const double angle = heading(random);
+    person.velocity = Eigen::Vector3d(1.2 * std::cos(angle), 1.2 * std::sin(angle), 0);
+    person.radius = 0.25;
+    person.z_max = 1.8;
+    out.people.push_back(person);
+  }
+  out.walls = {{-0.5, p.y(), p.z()}, {3.5, p.y(), p.z()}, {p.x(), -0.5, p.z()},
+               {p.x(), 3.5, p.z()}};
+}
+
 struct Row {
   std::string kind;
+  bool filtered = false;
   std::string repetition;  // "1".."R" or "all"
   int robots = 0;
   std::size_t samples = 0;
@@ -157,10 +209,11 @@ struct Row {
   double p99_ns = 0;
 };
 
-Row summarise(const std::string& kind, const std::string& repetition, int robots,
+Row summarise(const std::string& kind, bool filtered, const std::string& repetition, int robots,
               std::vector<double> durations_ns) {
   std::sort(durations_ns.begin(), durations_ns.end());
   return {kind,
+          filtered,
           repetition,
           robots,
           durations_ns.size(),
@@ -168,10 +221,13 @@ Row summarise(const std::string& kind, const std::string& repetition, int robots
           percentile(durations_ns, 0.99)};
 }
 
-// One repetition: iterations lock-step control periods; only on_pose + step are timed.
-std::vector<double> run_repetition(fleet::RobotKind kind, const CommandLine& command,
-                                   unsigned seed) {
-  FleetUnderTest fleet_under_test = make_fleet(kind, command.robots, command.rate_hz);
+// One repetition: iterations lock-step control periods; only on_pose + step are timed, and with
+// the filter the scene's build.
+std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered,
+                                   const CommandLine& command, unsigned seed) {
+  FleetUnderTest fleet_under_test = make_fleet(kind, command.robots, command.rate_hz, filtered);
+  control::SafetyScene scene;
+  Surroundings around;
   std::mt19937 random(seed);
   const TimeNs period = fleet::nanoseconds(1 / command.rate_hz);
   const int replan_every =
@@ -187,9 +243,14 @@ std::vector<double> run_repetition(fleet::RobotKind kind, const CommandLine& com
         agent.on_plan(random_plan(fleet_under_test.names[i], ++fleet_under_test.plan_ids[i], now,
                                   plant, random));
       const fleet::Pose pose = measure(fleet_under_test.names[i], plant, now, random);
+      if (filtered) surroundings_of(fleet_under_test, i, now, random, around);
       const Clock::time_point start = Clock::now();
       agent.on_pose(pose);
-      const fleet::Command output = agent.step(now);
+      std::span<const control::SafetyObject> objects;
+      if (filtered)
+        objects = scene.build(fleet_under_test.names[i], pose.position, 0.2, now,
+                              around.neighbours, around.people, around.walls);
+      const fleet::Command output = agent.step(now, objects);
       const Clock::time_point stop = Clock::now();
       if (iteration >= 0)
         durations_ns.push_back(std::chrono::duration<double, std::nano>(stop - start).count());
@@ -225,13 +286,22 @@ std::string kind_name(fleet::RobotKind kind) {
 std::string render_table(const std::vector<Row>& rows) {
   const std::vector<TableColumn<Row>> columns{
       {"kind", [](const Row& r) { return r.kind; }, true},
+      {"safety filter",
+       [](const Row& r) {
+         return std::string(r.filtered ? "on: 15 robots, 4 people, 4 walls" : "off");
+       }},
       {"repetition", [](const Row& r) { return r.repetition; }},
       {"robots", [](const Row& r) { return std::to_string(r.robots); }},
       {"steps timed", [](const Row& r) { return std::to_string(r.samples); }},
       {"median ns/robot", [](const Row& r) { return fixed_decimals(r.median_ns, 0); }},
       {"p99 ns/robot", [](const Row& r) { return fixed_decimals(r.p99_ns, 0); }},
-      {"p99 <= 2 us",
-       [](const Row& r) { return std::string(r.p99_ns <= kTargetNs ? "yes" : "no"); }},
+      {"target p99",
+       [](const Row& r) { return std::string(r.filtered ? "5 us" : "2 us"); }},
+      {"met",
+       [](const Row& r) {
+         return std::string(r.p99_ns <= (r.filtered ? kFilteredTargetNs : kTargetNs) ? "yes"
+                                                                                    : "no");
+       }},
   };
   return render_markdown_table(columns, rows);
 }
@@ -256,7 +326,10 @@ std::string report(const CommandLine& command, const std::vector<Row>& rows, dou
       .append(std::to_string(kWarmupIterations))
       .append(" warm-up steps; a new plan every ")
       .append(shortest_number(kReplanPeriod))
-      .append(" s per robot (not timed). Target: at most 2 us per robot.\n\n");
+      .append(" s per robot (not timed). With the safety filter on, each step also builds the ")
+      .append("scene (`SafetyScene::build`: the robot's 15 nearest robots, 4 people walking ")
+      .append("within 2 m of it and 4 walls, chosen untimed) and filters the command through ")
+      .append("its barriers. Targets: at most 2 us per robot without the filter, 5 us with.\n\n");
   text.append(render_table(rows));
   text.append(
           "\nPercentiles are nearest-rank over every timed step; \"all\" pools the repetitions. ")
@@ -281,17 +354,20 @@ int main(int argc, char** argv) {
   }
   std::vector<Row> rows;
   for (const lf::fleet::RobotKind kind : selected_kinds(command.kind)) {
-    std::vector<double> pooled;
-    for (int repetition = 1; repetition <= command.repetitions; ++repetition) {
-      const std::vector<double> durations =
-          run_repetition(kind, command, static_cast<unsigned>(repetition));
+    for (const bool filtered : {false, true}) {
+      std::vector<double> pooled;
+      for (int repetition = 1; repetition <= command.repetitions; ++repetition) {
+        const std::vector<double> durations =
+            run_repetition(kind, filtered, command, static_cast<unsigned>(repetition));
+        rows.push_back(summarise(kind_name(kind), filtered, std::to_string(repetition),
+                                 command.robots, durations));
+        pooled.insert(pooled.end(), durations.begin(), durations.end());
+        std::cerr << kind_name(kind) << (filtered ? " filtered" : "") << " repetition "
+                  << repetition << "/" << command.repetitions << " done\n";
+      }
       rows.push_back(
-          summarise(kind_name(kind), std::to_string(repetition), command.robots, durations));
-      pooled.insert(pooled.end(), durations.begin(), durations.end());
-      std::cerr << kind_name(kind) << " repetition " << repetition << "/" << command.repetitions
-                << " done\n";
+          summarise(kind_name(kind), filtered, "all", command.robots, std::move(pooled)));
     }
-    rows.push_back(summarise(kind_name(kind), "all", command.robots, std::move(pooled)));
   }
   const std::string text = report(command, rows, clock_overhead_ns(), argc, argv);
   std::cout << text;

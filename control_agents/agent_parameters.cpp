@@ -68,9 +68,13 @@ std::string parameter_problem(const AgentParameters& p) {
       {positive(p.reference.bandwidth) && positive(p.reference.max_substep),
        "reference.bandwidth and reference.max_substep must be positive"},
       {positive(s.pose_timeout) && non_negative(s.descent_speed) &&
-           positive(s.descent_acceleration) && non_negative(s.stale_plan_age),
+           positive(s.descent_acceleration) && non_negative(s.stale_plan_age) &&
+           non_negative(s.land_after) && std::isfinite(s.landing_height),
        "failsafe options must be positive"},
   });
+  if (problem.empty() && !positive(p.radius)) problem = "radius must be positive";
+  if (problem.empty())
+    problem = SafetyFilter::problem(p.safety, p.kind == fleet::RobotKind::ground);
   return problem.empty() ? estimator_problem(p.estimator) : problem;
 }
 

@@ -10,6 +10,7 @@
 #include "control_agents/flatness_map.hpp"
 #include "control_agents/lqr_regulator.hpp"
 #include "control_agents/reference_trajectory.hpp"
+#include "control_agents/safety_filter.hpp"
 #include "control_agents/state_estimator.hpp"
 #include "control_agents/velocity_integrator.hpp"
 #include "fleet_api/robot_messages.hpp"
@@ -32,6 +33,10 @@ struct AgentParameters {
   DisturbanceOptions disturbance{};  // multirotor only
   ReferenceOptions reference{};
   FailsafeOptions failsafe{};
+  double radius = 0.2;  // m, the robot's bounding sphere (its footprint for a ground robot)
+  // The safety filter's options; the kind's defaults are multirotor_safety_options() and
+  // ground_safety_options().
+  SafetyOptions safety = multirotor_safety_options();
 };
 
 // The first invalid parameter and why, or empty. (Q and R are checked by the LQR design.)

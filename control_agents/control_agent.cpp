@@ -45,7 +45,8 @@ ControlAgent::ControlAgent(std::string robot, const AgentParameters& parameters)
       estimator_(parameters.estimator),
       observer_(parameters.disturbance),
       reference_(parameters.reference),
-      descent_(parameters.failsafe) {}
+      descent_(parameters.failsafe),
+      safety_(parameters.safety, parameters.kind == fleet::RobotKind::ground) {}
 
 void ControlAgent::note_time(fleet::TimeNs t) {
   latest_time_ = latest_time_ ? std::max(*latest_time_, t) : t;
@@ -61,6 +62,10 @@ bool ControlAgent::on_pose(const fleet::Pose& pose) {
 }
 
 PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
+  if (server_silent_since_) {
+    last_plan_rejection_ = "the server is silent: waiting for its heartbeat";
+    return {false, last_plan_rejection_};
+  }
   const std::optional<std::uint64_t> current =
       plan_ ? std::optional<std::uint64_t>(plan_->id) : std::nullopt;
   if (std::string rejection = plan_rejection(plan, robot_, current); !rejection.empty()) {
@@ -86,6 +91,7 @@ PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
 fleet::AgentStatus ControlAgent::status_at(fleet::TimeNs now) const {
   return select_status(
       {.pose_fresh = !pose_is_stale(estimator_.newest_stamp(), now, parameters_.failsafe),
+       .server_silent = server_silent_since_.has_value(),
        .has_plan = plan_.has_value(),
        .plan_stale = plan_ && plan_->stale,
        .plan_finished = plan_ && now > plan_->end});
@@ -96,7 +102,56 @@ double ControlAgent::step_interval(fleet::TimeNs now) const {
   return std::max(0.0, fleet::seconds(now - *last_step_));
 }
 
-fleet::Command ControlAgent::step(fleet::TimeNs now) {
+void ControlAgent::on_server_silent(fleet::TimeNs now) {
+  if (server_silent_since_) return;
+  server_silent_since_ = now;
+  stopping_ = true;
+  // A restarted server may count its plans from 1 again: any plan it sends is taken.
+  plan_.reset();
+}
+
+void ControlAgent::on_server_heard() {
+  server_silent_since_.reset();
+  landing_since_.reset();
+  stopping_ = false;
+}
+
+// Below this speed a robot braking after the server fell silent has stopped and holds there.
+constexpr double kStoppedSpeed = 0.02;  // m/s
+
+// While stopping: the braking acceleration at the filter's braking rate, along the velocity
+// (none once stopped, and the robot then holds where it stopped); a multirotor then lowers its
+// hold point at the descent speed until it has landed.
+std::optional<Eigen::Vector3d> ControlAgent::after_server_silence(fleet::TimeNs now,
+                                                                  const EstimatedState& estimate,
+                                                                  double dt) {
+  Eigen::Vector3d velocity = estimate.velocity;
+  if (parameters_.kind == fleet::RobotKind::ground) velocity.z() = 0;
+  if (stopping_ && velocity.norm() > kStoppedSpeed) {
+    const double speed = velocity.norm();
+    return Eigen::Vector3d(-velocity / speed *
+                           std::min(parameters_.safety.braking, speed / std::max(dt, 1e-3)));
+  }
+  if (stopping_) {
+    stopping_ = false;
+    stop_point_ = estimate.position;
+    // Hold first: restarting then clears the slide from the old plan's target to the new one.
+    reference_.hold(stop_point_);
+    reference_.restart(now, {estimate.position, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  }
+  const FailsafeOptions& f = parameters_.failsafe;
+  if (parameters_.kind != fleet::RobotKind::multirotor ||
+      fleet::seconds(now - *server_silent_since_) < f.land_after)
+    return std::nullopt;
+  if (!landing_since_) landing_since_ = now;
+  const double lowered = f.descent_speed * fleet::seconds(now - *landing_since_);
+  Eigen::Vector3d target = stop_point_;
+  target.z() = std::max(f.landing_height, stop_point_.z() - lowered);
+  reference_.hold(target);
+  return std::nullopt;
+}
+
+fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObject> surroundings) {
   const double dt = step_interval(now);
   last_step_ = now;
   note_time(now);
@@ -111,9 +166,16 @@ fleet::Command ControlAgent::step(fleet::TimeNs now) {
   const EstimatedState estimate = estimator_.estimate_at(now);
   const bool resuming = std::exchange(in_failsafe_, false);
   prepare_reference(now, estimate, resuming);
+  const double period = std::max(dt, 1 / parameters_.loop_rate_hz);
+  std::optional<Eigen::Vector3d> braking;
+  if (server_silent_since_) braking = after_server_silence(now, estimate, period);
   const ReferenceState& reference = reference_.advance(now);
   update_observer(now, estimate, dt, resuming);
-  const ControlInput u = regulate(estimate, reference);
+  ControlInput u = regulate(estimate, reference);
+  if (braking) u.head<3>() = *braking;
+  last_safety_ =
+      safety_.filter(estimate.position, estimate.velocity, u.head<3>(), surroundings, period);
+  u.head<3>() = last_safety_.acceleration;
   if (parameters_.kind == fleet::RobotKind::multirotor)
     multirotor_command(now, estimate, u, command);
   else

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "control_agents/agent_parameters.hpp"
@@ -12,6 +13,7 @@
 #include "control_agents/flatness_map.hpp"
 #include "control_agents/lqr_regulator.hpp"
 #include "control_agents/reference_trajectory.hpp"
+#include "control_agents/safety_filter.hpp"
 #include "control_agents/state_estimator.hpp"
 #include "control_agents/velocity_integrator.hpp"
 #include "fleet_api/robot_messages.hpp"
@@ -35,8 +37,19 @@ class ControlAgent {
   // Ignores another robot's plan, one without waypoints, with non-finite numbers, or not newer
   // than the current one. A stale plan (ended long before it arrived) is taken but held.
   PlanDecision on_plan(const fleet::PlanMessage& plan);
-  // The command for now; call at the loop rate.
-  fleet::Command step(fleet::TimeNs now);
+  // The command for now, its acceleration kept clear of `surroundings` by the safety filter
+  // (safety_filter.hpp); call at the loop rate.
+  fleet::Command step(fleet::TimeNs now, std::span<const SafetyObject> surroundings = {});
+  // The server fell silent: the plan is dropped, the robot brakes to a stop where it is and
+  // reports failsafe, and a multirotor lands after failsafe.land_after. Repeated calls are no-ops.
+  void on_server_silent(fleet::TimeNs now);
+  // The server is heard again: the robot holds where it stopped until it sends a plan.
+  void on_server_heard();
+  bool server_silent() const { return server_silent_since_.has_value(); }
+  // A multirotor descending to land after the server fell silent (its floor is not kept clear).
+  bool landing() const { return landing_since_.has_value(); }
+  // What the safety filter did at the last step.
+  const SafetyOutcome& last_safety() const { return last_safety_; }
   // The estimate at now, the status at now and the tracking error of the last step.
   fleet::RobotState state(fleet::TimeNs now) const;
 
@@ -61,6 +74,10 @@ class ControlAgent {
   void prepare_reference(fleet::TimeNs now, const EstimatedState& estimate, bool resuming);
   void update_observer(fleet::TimeNs now, const EstimatedState& estimate, double dt, bool resuming);
   ControlInput regulate(const EstimatedState& estimate, const ReferenceState& reference) const;
+  // The braking acceleration while stopping after the server fell silent, else none (the
+  // reference holds the stop, or lowers it to land).
+  std::optional<Eigen::Vector3d> after_server_silence(fleet::TimeNs now,
+                                                      const EstimatedState& estimate, double dt);
   void multirotor_command(fleet::TimeNs now, const EstimatedState& estimate, const ControlInput& u,
                           fleet::Command& command);
   void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,
@@ -76,12 +93,18 @@ class ControlAgent {
   DisturbanceObserver observer_;
   ReferenceTrajectory reference_;
   DescentProfile descent_;
+  SafetyFilter safety_;
+  SafetyOutcome last_safety_;
 
   std::optional<ActivePlan> plan_;
   std::string last_plan_rejection_;
   std::optional<fleet::TimeNs> last_step_;
   std::optional<fleet::TimeNs> latest_time_;  // newest of step times and pose stamps
   bool in_failsafe_ = false;
+  std::optional<fleet::TimeNs> server_silent_since_;
+  bool stopping_ = false;  // braking after the server fell silent, not yet stopped
+  Eigen::Vector3d stop_point_ = Eigen::Vector3d::Zero();
+  std::optional<fleet::TimeNs> landing_since_;
   Eigen::Vector3d last_model_acceleration_ = Eigen::Vector3d::Zero();
   // The disturbance observer updates only on new poses: the newest it has seen, and the model's
   // velocity change and time since then.

@@ -14,7 +14,7 @@ bool plan_is_stale(fleet::TimeNs plan_end, fleet::TimeNs now, const FailsafeOpti
 }
 
 fleet::AgentStatus select_status(const StatusInputs& inputs) {
-  if (!inputs.pose_fresh) return fleet::AgentStatus::failsafe;
+  if (!inputs.pose_fresh || inputs.server_silent) return fleet::AgentStatus::failsafe;
   if (!inputs.has_plan) return fleet::AgentStatus::idle;
   if (inputs.plan_stale || inputs.plan_finished) return fleet::AgentStatus::holding;
   return fleet::AgentStatus::tracking;

@@ -14,6 +14,10 @@ struct FailsafeOptions {
   double descent_speed = 0.3;         // m/s, multirotor descent without pose
   double descent_acceleration = 1.0;  // m/s^2, to reach the descent speed
   double stale_plan_age = 1.0;        // s: a plan that ended this long before it arrived is stale
+  // s a multirotor hovers after the server fell silent before it lands (descends to
+  // landing_height under control, its safety filter still on).
+  double land_after = 10.0;
+  double landing_height = 0.0;  // m, z of a landed multirotor's centre
 };
 
 // No pose yet, or the newest is older than the timeout at now.
@@ -25,12 +29,14 @@ bool plan_is_stale(fleet::TimeNs plan_end, fleet::TimeNs now, const FailsafeOpti
 
 struct StatusInputs {
   bool pose_fresh = false;
+  bool server_silent = false;
   bool has_plan = false;
   bool plan_stale = false;
   bool plan_finished = false;
 };
 
-// failsafe without a fresh pose; else idle without a plan; holding once it is stale or finished.
+// failsafe without a fresh pose or while the server is silent; else idle without a plan; holding
+// once it is stale or finished.
 fleet::AgentStatus select_status(const StatusInputs& inputs);
 
 std::string to_string(fleet::AgentStatus status);

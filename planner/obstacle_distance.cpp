@@ -21,6 +21,22 @@ double distance_to(const BoxObstacle& box, const Vec3& p) {
   return (box.min - p).cwiseMax(p - box.max).cwiseMax(0.0).norm();
 }
 
+Vec3 nearest_point(const SphereObstacle& sphere, const Vec3& p) {
+  const Vec3 offset = p - sphere.center;
+  const double distance = offset.norm();
+  return distance <= sphere.radius ? p : Vec3(sphere.center + offset * (sphere.radius / distance));
+}
+
+Vec3 nearest_point(const CylinderObstacle& cylinder, const Vec3& p) {
+  Vec2 radial = p.head<2>() - cylinder.center;
+  const double off_axis = radial.norm();
+  if (off_axis > cylinder.radius) radial *= cylinder.radius / off_axis;
+  return {cylinder.center.x() + radial.x(), cylinder.center.y() + radial.y(),
+          std::clamp(p.z(), cylinder.z_min, cylinder.z_max)};
+}
+
+Vec3 nearest_point(const BoxObstacle& box, const Vec3& p) { return p.cwiseMax(box.min).cwiseMin(box.max); }
+
 namespace {
 
 ObstacleDistance::Bounds bounds_of(const Obstacle& obstacle) {
@@ -110,6 +126,25 @@ double ObstacleDistance::operator()(const Vec3& p, double enough) const {
   }
   if (leaf_centres_) best = std::min(best, map_distance(p, best));
   return best;
+}
+
+void ObstacleDistance::nearest_points_within(const Vec3& p, double radius,
+                                             std::vector<Vec3>& out) const {
+  const double limit = std::min(radius, cap_);
+  auto consider = [&](const Obstacle& obstacle) {
+    const Vec3 q = std::visit([&](const auto& shape) { return nearest_point(shape, p); }, obstacle);
+    if ((q - p).squaredNorm() <= limit * limit) out.push_back(q);
+  };
+  if (const auto* near = primitives_near(p)) {
+    for (std::uint32_t i : *near) consider(primitives_[i]);
+  } else {
+    for (const auto& obstacle : primitives_) consider(obstacle);
+  }
+  if (!leaf_centres_) return;
+  leaf_centres_->for_each_within(p, limit + leaf_half_diagonal_, [&](std::uint32_t i, double) {
+    const Vec3 q = nearest_point(leaves_[i], p);
+    if ((q - p).squaredNorm() <= limit * limit) out.push_back(q);
+  });
 }
 
 double ObstacleDistance::map_distance(const Vec3& p, double cap) const {

@@ -17,6 +17,11 @@ double distance_to(const SphereObstacle& sphere, const Vec3& p);
 double distance_to(const CylinderObstacle& cylinder, const Vec3& p);
 double distance_to(const BoxObstacle& box, const Vec3& p);
 
+// The point of the solid nearest to p (p itself when inside).
+Vec3 nearest_point(const SphereObstacle& sphere, const Vec3& p);
+Vec3 nearest_point(const CylinderObstacle& cylinder, const Vec3& p);
+Vec3 nearest_point(const BoxObstacle& box, const Vec3& p);
+
 class ObstacleDistance {
  public:
   // `cap` bounds every answer: distances beyond it are reported as `cap`, which keeps map queries
@@ -27,6 +32,9 @@ class ObstacleDistance {
   // Distance from p to the nearest obstacle solid (0 inside one), at most min(cap(), enough):
   // callers that only compare against `enough` save the map search beyond it.
   double operator()(const Vec3& p, double enough = std::numeric_limits<double>::infinity()) const;
+  // Appends to `out` the nearest point of every obstacle solid (primitive or map leaf) within
+  // `radius` <= cap() of p, for filters that keep clear of each of them.
+  void nearest_points_within(const Vec3& p, double radius, std::vector<Vec3>& out) const;
   std::size_t primitive_count() const { return primitives_.size(); }
   // Axis-aligned bounds of every obstacle, so a field updates only the cells near each one.
   struct Bounds {

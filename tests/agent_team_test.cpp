@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <optional>
 
 #include "control_agents/tools/agent_options.hpp"
@@ -102,6 +104,52 @@ TEST(AgentTeam, ARobotWithoutPosesIsSteppedOnTheClockIntoFailsafe) {
   ASSERT_TRUE(failsafe_at.has_value());
   EXPECT_GT(*failsafe_at, 700 * kMs);  // the pose timeout (0.5 s) after its last pose
   EXPECT_LE(*failsafe_at, 720 * kMs);
+}
+
+// Poses at 100 Hz for `robots` from `from` to `to`, heartbeats of the server every 100 ms while
+// `beating(t)`; returns the statuses each robot reported, in order.
+std::map<std::string, std::vector<fleet::AgentStatus>> fly(
+    AgentTeam& team, const std::vector<std::string>& robots, fleet::TimeNs from, fleet::TimeNs to,
+    const std::function<bool(fleet::TimeNs)>& beating, std::vector<std::string>* notes = nullptr) {
+  std::map<std::string, std::vector<fleet::AgentStatus>> statuses;
+  TeamOutput out;
+  for (fleet::TimeNs t = from; t <= to; t += 10 * kMs) {
+    out.clear();
+    if (beating(t) && t % (100 * kMs) == 0) team.on_heartbeats({{"lf-server", t, 1, {}}}, t);
+    team.check_server(t, out);
+    std::vector<fleet::Pose> batch;
+    for (const std::string& robot : robots) batch.push_back(pose_of(robot, t));
+    team.on_poses_lockstep(batch, out);
+    for (const fleet::RobotState& state : out.states) statuses[state.robot].push_back(state.status);
+    if (notes) notes->insert(notes->end(), out.notes.begin(), out.notes.end());
+  }
+  return statuses;
+}
+
+TEST(AgentTeam, EveryRobotStopsWhenTheServerFallsSilentAndResumesWhenItIsBack) {
+  AgentTeam team = team_of({"cf01", "cf02"});
+  std::vector<std::string> notes;
+  const auto beating = [](fleet::TimeNs t) { return t < 1000 * kMs || t >= 2000 * kMs; };
+  auto before = fly(team, {"cf01", "cf02"}, 0, 1400 * kMs, beating, &notes);
+  EXPECT_FALSE(team.server_silent()) << "0.5 s have not passed since the last heartbeat";
+  auto silent = fly(team, {"cf01", "cf02"}, 1410 * kMs, 1990 * kMs, beating, &notes);
+  EXPECT_TRUE(team.server_silent());
+  for (const char* robot : {"cf01", "cf02"}) {
+    ASSERT_FALSE(silent[robot].empty());
+    EXPECT_EQ(silent[robot].back(), fleet::AgentStatus::failsafe) << robot;
+  }
+  ASSERT_FALSE(notes.empty());
+  EXPECT_NE(notes.back().find("no server heartbeat"), std::string::npos) << notes.back();
+  auto back = fly(team, {"cf01", "cf02"}, 2000 * kMs, 2300 * kMs, beating, &notes);
+  EXPECT_FALSE(team.server_silent());
+  EXPECT_EQ(back["cf01"].back(), fleet::AgentStatus::idle);
+}
+
+TEST(AgentTeam, WithoutAServerEverHeardNoRobotWaitsForOne) {
+  AgentTeam team = team_of({"cf01"});
+  auto statuses = fly(team, {"cf01"}, 0, 2000 * kMs, [](fleet::TimeNs) { return false; });
+  EXPECT_FALSE(team.server_silent());
+  EXPECT_EQ(statuses["cf01"].back(), fleet::AgentStatus::idle);
 }
 
 TEST(AgentTeam, RepeatedIdsAreRejected) {

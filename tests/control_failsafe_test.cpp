@@ -236,3 +236,64 @@ TEST(ControlFailsafe, IgnoresOtherRobotsAndBrokenPoses) {
 
 }  // namespace
 }  // namespace lf::control
+
+namespace lf::control {
+namespace {
+
+// Flies a 1 m/s line, then the server falls silent: the robot must stop within its braking
+// distance at the filter's braking rate (plus the reference's and the loop's lag), report
+// failsafe, ignore plans until the server is heard, and then take any plan.
+void expect_stops_when_the_server_falls_silent(fleet::RobotKind kind) {
+  Harness h(kind);
+  if (kind == fleet::RobotKind::ground) h.robot.position.z() = 0;
+  h.run(0.5);
+  const Eigen::Vector3d start = h.robot.position;
+  ASSERT_TRUE(h.agent.on_plan(line_plan(start, start + Eigen::Vector3d(4, 0, 0), h.now, 7, 20))
+                  .accepted);
+  h.run(1.5);
+  ASSERT_EQ(h.status(), AgentStatus::tracking);
+  const double speed = h.robot.velocity.norm();
+  ASSERT_GT(speed, 0.8);
+  const Eigen::Vector3d at_silence = h.robot.position;
+  h.agent.on_server_silent(h.now);
+  EXPECT_EQ(h.status(), AgentStatus::failsafe);
+  h.run(3);
+  const double braking = h.agent.parameters().safety.braking;
+  const double travelled = (h.robot.position - at_silence).norm();
+  EXPECT_LT(travelled, speed * speed / (2 * braking) + 0.15) << "braking distance exceeded";
+  EXPECT_LT(h.robot.velocity.norm(), 0.02);
+  const PlanDecision while_silent =
+      h.agent.on_plan(line_plan(h.robot.position, start, h.now, 8));
+  EXPECT_FALSE(while_silent.accepted);
+  EXPECT_NE(while_silent.reason.find("server is silent"), std::string::npos);
+  h.agent.on_server_heard();
+  h.run(0.1);
+  EXPECT_EQ(h.status(), AgentStatus::idle);
+  EXPECT_TRUE(h.agent.on_plan(line_plan(h.robot.position, start, h.now, 1)).accepted)
+      << "a restarted server counts its plans from 1 again";
+}
+
+TEST(ControlFailsafe, AMultirotorStopsWhenTheServerFallsSilent) {
+  expect_stops_when_the_server_falls_silent(fleet::RobotKind::multirotor);
+}
+
+TEST(ControlFailsafe, AGroundRobotStopsWhenTheServerFallsSilent) {
+  expect_stops_when_the_server_falls_silent(fleet::RobotKind::ground);
+}
+
+TEST(ControlFailsafe, AMultirotorLandsAfterTheServerStaysSilent) {
+  Harness h;
+  h.run(1);
+  h.agent.on_server_silent(h.now);
+  const FailsafeOptions& f = h.agent.parameters().failsafe;
+  h.run(f.land_after - 0.5);
+  EXPECT_NEAR(h.robot.position.z(), 1, 0.02) << "hovers until land_after";
+  EXPECT_FALSE(h.agent.landing());
+  h.run(0.5 + 1 / f.descent_speed + 2);
+  EXPECT_TRUE(h.agent.landing());
+  EXPECT_NEAR(h.robot.position.z(), f.landing_height, 0.05);
+  EXPECT_EQ(h.status(), AgentStatus::failsafe);
+}
+
+}  // namespace
+}  // namespace lf::control

@@ -3,7 +3,7 @@
 // that interleave (goals 0.41 m from the other grid's points, 2r = 0.4 m), the case where a robot
 // that reached its goal used to block a neighbour's goal and every later replan failed; and a
 // planner that keeps failing for a cause outside it says so and recovers once the cause is gone.
-// Domains 230 and 231, ports 17330 and 17331.
+// Domains 219, 220 and 225, ports 17319, 17320 and 17325.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -163,11 +163,11 @@ void go_back_and_forth(const json& fleet_file, int round_trips, int domain, int 
 }
 
 TEST(ServerLifelong, TwentyRoundTripsBetweenInterleavedGridsReachEveryGoal) {
-  go_back_and_forth(grid_fleet(), 20, 230, 17330);
+  go_back_and_forth(grid_fleet(), 20, 219, 17319);
 }
 
 TEST(ServerLifelong, TenRoundTripsAcrossArena16sGridsReachEveryGoal) {
-  go_back_and_forth(crossing_fleet(), 10, 232, 17332);
+  go_back_and_forth(crossing_fleet(), 10, 225, 17325);
 }
 
 // Replans that fail for a cause outside the planner (here a reported box over a robot, beyond
@@ -175,7 +175,7 @@ TEST(ServerLifelong, TenRoundTripsAcrossArena16sGridsReachEveryGoal) {
 // reason, get_state's health and last_message; once the box is removed the planner recovers.
 TEST(ServerLifelong, APlannerThatKeepsFailingSaysSoAndRecoversWhenTheCauseGoes) {
   const ScratchDir scratch;
-  Fleet fleet(scratch.path(), json::parse(kTwoMultirotorFleet), 231, 17331);
+  Fleet fleet(scratch.path(), json::parse(kTwoMultirotorFleet), 220, 17320);
   ASSERT_TRUE(fleet.started());
   LineClient client("127.0.0.1", fleet.port(), 10s);
   ASSERT_TRUE(client.connected()) << fleet.logs();

@@ -30,7 +30,11 @@ AgentNode::AgentNode(const AgentNodeOptions& options)
       poses_(participant_),
       plans_(participant_),
       commands_(participant_),
-      states_(participant_) {}
+      states_(participant_),
+      others_(participant_),
+      heartbeats_(participant_) {
+  if (options.world) team_.set_static_world(*options.world);
+}
 
 void AgentNode::log(const std::string& line) const {
   if (!options_.quiet) std::cerr << "lf-agent: " << line << '\n';
@@ -62,6 +66,7 @@ void AgentNode::run_realtime(StopSignals& stop, Clock::time_point end) {
     if (stop.wait_for(next - Clock::now())) return;
     if (Clock::now() > next + 5 * period) next = Clock::now();  // fell behind: do not race
     const fleet::TimeNs now = fleet_clock_now();
+    take_surroundings(now);
     take_plans(now);
     std::vector<fleet::Pose> poses = poses_.take();
     stats_.poses += poses.size();
@@ -87,6 +92,7 @@ void AgentNode::run_lockstep(StopSignals& stop, Clock::time_point end) {
       publish();
       continue;
     }
+    take_surroundings(team_.clock().value_or(0));
     take_plans(team_.clock().value_or(0));
     std::vector<fleet::Pose> poses = poses_.take();
     stats_.poses += poses.size();
@@ -101,6 +107,12 @@ void AgentNode::take_plans(fleet::TimeNs now) {
   team_.on_plans(plans, now, out_);
 }
 
+void AgentNode::take_surroundings(fleet::TimeNs now) {
+  team_.on_robot_states(others_.take());
+  team_.on_heartbeats(heartbeats_.take(), now);
+  team_.check_server(now, out_);
+}
+
 void AgentNode::publish() {
   for (const fleet::Command& command : out_.commands) commands_.write(command);
   for (const fleet::RobotState& state : out_.states) states_.write(state);
@@ -113,6 +125,14 @@ void AgentNode::publish() {
   for (const std::string& rejection : plans_.take_rejections()) {
     ++stats_.rejected;
     log(std::string("plan dropped: ").append(rejection));
+  }
+  for (const std::string& rejection : others_.take_rejections()) {
+    ++stats_.rejected;
+    log(std::string("robot state dropped: ").append(rejection));
+  }
+  for (const std::string& rejection : heartbeats_.take_rejections()) {
+    ++stats_.rejected;
+    log(std::string("heartbeat dropped: ").append(rejection));
   }
   out_.clear();
 }

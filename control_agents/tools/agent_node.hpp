@@ -1,5 +1,6 @@
-// lf-agent's DDS side: one participant for all of the process's robots, reading lf/pose and
-// lf/plan and writing lf/command and lf/robot_state, in real time or in lock-step.
+// lf-agent's DDS side: one participant for all of the process's robots, reading lf/pose, lf/plan,
+// lf/heartbeat and other teams' lf/robot_state, and writing lf/command and lf/robot_state, in
+// real time or in lock-step.
 #pragma once
 
 #include <chrono>
@@ -33,6 +34,8 @@ class AgentNode {
   void run_realtime(StopSignals& stop, std::chrono::steady_clock::time_point end);
   void run_lockstep(StopSignals& stop, std::chrono::steady_clock::time_point end);
   void take_plans(fleet::TimeNs now);
+  // Other teams' states and the server's heartbeats, for the safety filters and the failsafe.
+  void take_surroundings(fleet::TimeNs now);
   void publish();
   void log(const std::string& line) const;
 
@@ -43,6 +46,8 @@ class AgentNode {
   dds::PlanReader plans_;
   dds::CommandWriter commands_;
   dds::RobotStateWriter states_;
+  dds::Reader<fleet::RobotState> others_;
+  dds::HeartbeatReader heartbeats_;
   TeamOutput out_;
   AgentRunStats stats_;
 };

@@ -16,15 +16,19 @@ fleet::RobotKind kind_named(const FlagValue& value) {
   value.fail(std::string("expected multirotor or ground, got '").append(value.text).append("'"));
 }
 
-// The instance's agents: ground robots when its workspace is planar, else multirotors.
-std::vector<TeamRobot> robots_of_instance(const FlagValue& value) {
-  planner::Instance instance;
+std::shared_ptr<const planner::Instance> read_fleet(const FlagValue& value) {
+  auto instance = std::make_shared<planner::Instance>();
   try {
-    instance = planner::read_instance_file(value.text);
+    *instance = planner::read_instance_file(value.text);
   } catch (const std::exception& error) {
     value.fail(error.what());
   }
-  if (instance.agents.empty()) value.fail("the instance has no agents");
+  if (instance->agents.empty()) value.fail("the instance has no agents");
+  return instance;
+}
+
+// The instance's agents: ground robots when its workspace is planar, else multirotors.
+std::vector<TeamRobot> robots_of_instance(const planner::Instance& instance) {
   const fleet::RobotKind kind =
       instance.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
   std::vector<TeamRobot> robots;
@@ -36,7 +40,10 @@ std::vector<TeamRobot> robots_of_instance(const FlagValue& value) {
 struct Settings {
   std::vector<std::string> ids;
   std::optional<fleet::RobotKind> kind;
-  std::optional<std::vector<TeamRobot>> fleet;
+  std::shared_ptr<const planner::Instance> fleet;
+  std::optional<double> radius;
+  std::optional<double> person_acceleration;
+  bool safety_filter = true;
   std::optional<double> mass;
   std::optional<double> bandwidth;
   std::optional<double> position_weight;
@@ -54,7 +61,25 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
   });
   cli.value("--robots", [&](const FlagValue& v) { settings.ids = v.list(); });
   cli.value("--kind", [&](const FlagValue& v) { settings.kind = kind_named(v); });
-  cli.value("--fleet", [&](const FlagValue& v) { settings.fleet = robots_of_instance(v); });
+  cli.value("--fleet", [&](const FlagValue& v) { settings.fleet = read_fleet(v); });
+  cli.value("--radius", [&](const FlagValue& v) {
+    settings.radius = v.positive();
+    if (*settings.radius > 10) v.fail("at most 10 m");
+  });
+  cli.on_switch("--no-safety-filter", [&] { settings.safety_filter = false; });
+  cli.value("--person-acceleration", [&](const FlagValue& v) {
+    settings.person_acceleration = v.non_negative();
+    if (*settings.person_acceleration > 100) v.fail("at most 100 m/s^2");
+  });
+  cli.value("--server-timeout-s", [&](const FlagValue& v) {
+    options.team.server_timeout = v.positive();
+    if (options.team.server_timeout > 3600) v.fail("at most 3600 s");
+  });
+  cli.value("--land-after-s", [&](const FlagValue& v) {
+    const double s = v.non_negative();
+    if (s > 86400) v.fail("at most 86400 s");
+    options.multirotor.failsafe.land_after = s;
+  });
   cli.value("--rate-hz", [&](const FlagValue& v) {
     options.rate_hz = v.positive();
     if (options.rate_hz > 1000) v.fail("at most 1000 Hz");
@@ -80,7 +105,8 @@ std::vector<TeamRobot> chosen_robots(const Settings& settings) {
   }
   if (settings.fleet) {
     if (settings.kind) throw UsageError("--kind: the kinds come from --fleet's instance");
-    return *settings.fleet;
+    if (settings.radius) throw UsageError("--radius: the radius comes from --fleet's instance");
+    return robots_of_instance(*settings.fleet);
   }
   if (settings.ids.empty()) throw UsageError("--robots or --fleet: one of them is required");
   std::vector<TeamRobot> robots;
@@ -100,6 +126,11 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
   if (settings.position_weight) parameters.q(0, 0) = parameters.q(1, 1) = *settings.position_weight;
   if (settings.height_weight) parameters.q(2, 2) = *settings.height_weight;
   if (settings.observer_bandwidth) parameters.disturbance.bandwidth = *settings.observer_bandwidth;
+  if (settings.fleet) parameters.radius = settings.fleet->agent_radius;
+  if (settings.radius) parameters.radius = *settings.radius;
+  if (settings.person_acceleration)
+    parameters.safety.person_acceleration = *settings.person_acceleration;
+  parameters.safety.enabled = settings.safety_filter;
 }
 
 }  // namespace
@@ -125,6 +156,7 @@ AgentParameters default_tool_parameters(fleet::RobotKind kind) {
     parameters.reference.bandwidth = 6;
     parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 5;
+    parameters.safety = ground_safety_options();
   }
   return parameters;
 }
@@ -138,6 +170,7 @@ std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const*
   add_flags(cli, options, settings);
   if (!cli.parse(argc, argv)) return std::nullopt;
   options.robots = chosen_robots(settings);
+  options.world = settings.fleet;
   apply(settings, options.multirotor, options.rate_hz);
   apply(settings, options.ground, options.rate_hz);
   for (const AgentParameters* parameters : {&options.multirotor, &options.ground}) {

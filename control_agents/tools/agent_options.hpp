@@ -2,6 +2,7 @@
 // settings, parsed from its command line with one clear error naming the flag.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "control_agents/agent_parameters.hpp"
 #include "control_agents/tools/agent_team.hpp"
 #include "fleet_api/domain_config.hpp"
+#include "planner/instance.hpp"
 
 namespace lf::control {
 
@@ -21,6 +23,9 @@ struct AgentNodeOptions {
   AgentParameters multirotor;        // loop rate, mass and tuning applied by parse
   AgentParameters ground;
   TeamOptions team;
+  // --fleet's instance: its workspace, obstacles and map are what the safety filters keep clear
+  // of, besides robots and the server's obstacles. Empty with --robots.
+  std::shared_ptr<const planner::Instance> world;
   bool quiet = false;  // no progress lines on stderr
 };
 
@@ -28,7 +33,8 @@ inline constexpr const char* kAgentUsage =
     "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json) "
     "[--domain N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
     "[--reference-bandwidth W] [--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
-    "[--state-rate-hz HZ] [--max-participant-index N] [--quiet]";
+    "[--state-rate-hz HZ] [--radius M] [--no-safety-filter] [--person-acceleration A] "
+    "[--server-timeout-s S] [--land-after-s S] [--max-participant-index N] [--quiet]";
 
 // Empty when --help was asked for; throws UsageError naming the flag (also for an unreadable or
 // invalid --fleet instance).

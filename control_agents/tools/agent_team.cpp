@@ -29,6 +29,8 @@ AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multi
     : options_(options) {
   if (!(options.state_rate_hz > 0)) throw std::invalid_argument("state rate must be positive");
   if (!(options.lost_after > 0)) throw std::invalid_argument("lost_after must be positive");
+  if (!(options.server_timeout > 0))
+    throw std::invalid_argument("server timeout must be positive");
   state_period_ = period_of(options.state_rate_hz);
   multirotor.kind = fleet::RobotKind::multirotor;
   ground.kind = fleet::RobotKind::ground;
@@ -41,6 +43,72 @@ AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multi
         robot.kind == fleet::RobotKind::multirotor ? multirotor : ground;
     members_.emplace_back(ControlAgent(robot.id, parameters), period_of(parameters.loop_rate_hz));
   }
+  world_.scene = SafetyScene({.person_acceleration = multirotor.safety.person_acceleration});
+}
+
+void AgentTeam::set_static_world(const planner::Instance& world) {
+  double range = 0;
+  for (const Member& member : members_)
+    range = std::max(range, member.agent.parameters().safety.range);
+  world_.statics = std::make_unique<StaticSurroundings>(world, range);
+}
+
+void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states) {
+  for (const fleet::RobotState& state : states) {
+    if (find(state.robot) != nullptr) continue;
+    auto [at, added] = world_.remote_index.emplace(state.robot, world_.remote.size());
+    if (added) world_.remote.emplace_back();
+    NeighbourState& n = world_.remote[at->second];
+    if (!added && state.stamp < n.stamp) continue;  // an older state, reordered
+    // A robot of another team is taken to be like ours (issue 32 brings per-robot sizes).
+    const AgentParameters& like = members_.empty() ? AgentParameters{} : members_[0].agent.parameters();
+    n = {state.robot, state.stamp, state.position, state.velocity, like.radius, like.safety.braking,
+         like.safety.horizontal_limit};
+  }
+}
+
+void AgentTeam::on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats,
+                              fleet::TimeNs now) {
+  if (beats.empty()) return;
+  const fleet::ServerHeartbeat* newest = &beats.front();
+  for (const fleet::ServerHeartbeat& beat : beats)
+    if (beat.stamp > newest->stamp) newest = &beat;
+  world_.obstacles = newest->obstacles;
+  last_heartbeat_ = now;
+}
+
+void AgentTeam::check_server(fleet::TimeNs now, TeamOutput& out) {
+  if (!last_heartbeat_) return;
+  const double silent_for = fleet::seconds(now - *last_heartbeat_);
+  if (!server_silent_ && silent_for > options_.server_timeout) {
+    // The last obstacles stay: carried forward as the scene does, they are better than nothing.
+    server_silent_ = true;
+    for (Member& member : members_) member.agent.on_server_silent(now);
+    out.notes.push_back(std::string("no server heartbeat for ")
+                            .append(std::to_string(silent_for))
+                            .append(" s: every robot stops (failsafe)"));
+  } else if (server_silent_ && silent_for <= options_.server_timeout) {
+    server_silent_ = false;
+    for (Member& member : members_) member.agent.on_server_heard();
+    out.notes.push_back("the server's heartbeat is back: waiting for its plans");
+  }
+}
+
+std::span<const SafetyObject> AgentTeam::surroundings(const Member& member, fleet::TimeNs now) {
+  const ControlAgent& agent = member.agent;
+  const fleet::RobotState self = agent.state(now);
+  world_.neighbours = world_.remote;
+  for (const Member& other : members_) {
+    if (&other == &member || !other.newest_pose) continue;
+    const fleet::RobotState state = other.agent.state(now);
+    const AgentParameters& p = other.agent.parameters();
+    world_.neighbours.push_back(
+        {state.robot, now, state.position, state.velocity, p.radius, p.safety.braking, 0});
+  }
+  world_.surfaces.clear();
+  if (world_.statics) world_.statics->near(self.position, !agent.landing(), world_.surfaces);
+  return world_.scene.build(agent.robot(), self.position, agent.parameters().radius, now,
+                            world_.neighbours, world_.obstacles, world_.surfaces);
 }
 
 AgentTeam::Member* AgentTeam::find(const std::string& robot) {
@@ -127,7 +195,7 @@ void AgentTeam::step_lost_robots(TeamOutput& out) {
 
 void AgentTeam::step(Member& member, fleet::TimeNs now, TeamOutput& out) {
   member.last_step = now;
-  send(member, member.agent.step(now), out);
+  send(member, member.agent.step(now, surroundings(member, now)), out);
   report_if_due(member, now, out);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -11,7 +12,10 @@
 
 #include "control_agents/agent_parameters.hpp"
 #include "control_agents/control_agent.hpp"
+#include "control_agents/safety_scene.hpp"
+#include "control_agents/tools/static_surroundings.hpp"
 #include "fleet_api/robot_messages.hpp"
+#include "planner/instance.hpp"
 
 namespace lf::control {
 
@@ -27,6 +31,10 @@ struct TeamOptions {
   // Lock-step: a robot whose newest pose is this much older than the newest pose of any robot of
   // the team has lost motion capture; it is stepped on the team's clock instead of its own poses.
   double lost_after = 0.1;  // s
+  // s without a server heartbeat, once one was heard, after which every robot stops following
+  // its plan and brakes to a stop (ControlAgent::on_server_silent). Measured on the team's clock
+  // when the heartbeats are taken.
+  double server_timeout = 0.5;
 };
 
 // What the team has to send after an event: commands, robot states and one-line notes (plans
@@ -46,6 +54,20 @@ class AgentTeam {
   // field is overwritten). Throws std::invalid_argument for bad parameters or repeated ids.
   AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multirotor,
             AgentParameters ground, const TeamOptions& options);
+
+  // The static world the safety filters keep clear of: the fleet file's workspace, obstacles and
+  // map. Without one, only robots and the server's obstacles are kept clear of.
+  void set_static_world(const planner::Instance& world);
+
+  // The newest states of robots of other teams (the team's own are ignored): the safety filters
+  // keep clear of them.
+  void on_robot_states(const std::vector<fleet::RobotState>& states);
+  // Heartbeats of the server, taken at `now`: their obstacles replace the previous ones.
+  void on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now);
+  // Once a heartbeat was heard: past server_timeout without one, every robot goes to its
+  // failsafe; with the next one, back. Notes go to `out`.
+  void check_server(fleet::TimeNs now, TeamOutput& out);
+  bool server_silent() const { return server_silent_; }
 
   // Hands each plan for one of the team's robots to its agent; others are not for this team.
   void on_plans(const std::vector<fleet::PlanMessage>& plans, fleet::TimeNs now, TeamOutput& out);
@@ -91,12 +113,26 @@ class AgentTeam {
   void report_if_due(Member& member, fleet::TimeNs now, TeamOutput& out);
   void report(Member& member, fleet::TimeNs now, TeamOutput& out);
   void step_lost_robots(TeamOutput& out);
+  std::span<const SafetyObject> surroundings(const Member& member, fleet::TimeNs now);
+
+  struct SafetyWorld {
+    std::unique_ptr<StaticSurroundings> statics;
+    std::vector<NeighbourState> remote;                   // other teams' robots
+    std::unordered_map<std::string, std::size_t> remote_index;
+    std::vector<NeighbourState> neighbours;               // remote ones and team-mates now
+    std::vector<fleet::ObstacleState> obstacles;          // the newest heartbeat's
+    std::vector<Eigen::Vector3d> surfaces;
+    SafetyScene scene;
+  };
 
   std::vector<Member> members_;
   std::unordered_map<std::string, std::size_t> index_;  // robot id -> member
   TeamOptions options_;
   fleet::TimeNs state_period_;
   std::optional<fleet::TimeNs> clock_;
+  SafetyWorld world_;
+  std::optional<fleet::TimeNs> last_heartbeat_;  // when the newest was taken
+  bool server_silent_ = false;
 };
 
 }  // namespace lf::control

@@ -1,0 +1,133 @@
+#include "control_agents/braking_barriers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lf::control {
+namespace {
+
+// Below this centre distance the direction to the other is unknown; the robot's own heading
+// stands in for it, so that the barrier at least forbids going on.
+constexpr double kMinimumDirectionDistance = 1e-6;  // m
+// The direction changes as 1/d; closer than this it is held, so gains stay bounded.
+constexpr double kMinimumTurnDistance = 1e-3;  // m
+
+struct Frame {
+  Eigen::Vector3d n;         // unit, from the other's point to the robot
+  double distance = 0;       // |robot - point|
+  double gap = 0;            // distance - clearance
+  double root_gap = 0;       // the gap, at least kMinimumBarrierGap: where the root is taken
+  Eigen::Vector3d relative;  // velocity of the robot relative to the point
+  Eigen::Vector3d turn;      // dn/dt
+};
+
+Frame frame_of(const BarrierGeometry& g) {
+  Frame f;
+  const Eigen::Vector3d offset = g.position - g.point;
+  f.distance = offset.norm();
+  f.relative = g.velocity - g.point_velocity;
+  if (f.distance > kMinimumDirectionDistance) {
+    f.n = offset / f.distance;
+  } else if (f.relative.norm() > kMinimumDirectionDistance) {
+    f.n = -f.relative.normalized();
+  } else {
+    f.n = Eigen::Vector3d::UnitX();
+  }
+  f.gap = f.distance - g.clearance;
+  f.root_gap = std::max(f.gap, kMinimumBarrierGap);
+  const double d = std::max(f.distance, kMinimumTurnDistance);
+  f.turn = g.slides ? Eigen::Vector3d::Zero()
+                    : Eigen::Vector3d((f.relative - f.n * f.n.dot(f.relative)) / d);
+  return f;
+}
+
+// The largest speed towards the obstacle from which braking at `braking` stops the robot before
+// an obstacle closing in at `closing` and accelerating by `disturbance` covers `gap`:
+// the positive root s of s^2 (braking + disturbance) / (2 braking^2) + s closing / braking = gap.
+struct StoppableSpeed {
+  double speed = 0;
+  double by_gap = 0;      // d speed / d gap
+  double by_closing = 0;  // d speed / d closing (0 while the obstacle does not close in)
+};
+
+StoppableSpeed stoppable_speed(double gap, double closing, double braking, double disturbance) {
+  const double kappa = (braking + disturbance) / (2 * braking * braking);
+  const double c = std::max(closing, 0.0) / braking;
+  const double root_gap = std::max(gap, kMinimumBarrierGap);
+  const double root = std::sqrt(c * c + 4 * kappa * root_gap);
+  StoppableSpeed s;
+  s.speed = (root - c) / (2 * kappa) + (gap - root_gap) / root;  // the tangent below the minimum
+  s.by_gap = 1 / root;
+  if (closing > 0) s.by_closing = (c / root - 1) / (2 * kappa * braking);
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+// sqrt(2 braking gap), continued by its tangent below kMinimumBarrierGap, and its slope.
+struct BrakingRoot {
+  double value = 0;
+  double slope = 0;
+};
+
+BrakingRoot braking_root(const Frame& f, double braking) {
+  const double root = std::sqrt(2 * braking * f.root_gap);
+  const double slope = braking / root;
+  return {root + slope * (f.gap - f.root_gap), slope};
+}
+
+double centripetal(const Frame& f, bool slides) {
+  if (slides) return 0;
+  const double separating = f.n.dot(f.relative);
+  return std::max(0.0, f.relative.squaredNorm() - separating * separating) /
+         std::max(f.distance, kMinimumTurnDistance);
+}
+
+}  // namespace
+
+double relative_barrier_value(const BarrierGeometry& geometry, double braking) {
+  const Frame f = frame_of(geometry);
+  return braking_root(f, braking).value + f.n.dot(f.relative);
+}
+
+HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braking, double share,
+                                   double disturbance, double gain) {
+  const Frame f = frame_of(geometry);
+  const double separating = f.n.dot(f.relative);
+  const BrakingRoot root = braking_root(f, braking);
+  const double h = root.value + separating;
+  // dh/dt = slope separating + centripetal + n.(a - a_other) >= -gain h, the robot's share of
+  // it, with the other accelerating at the worst towards the robot.
+  const double needed =
+      share * (-gain * h - root.slope * separating - centripetal(f, geometry.slides)) +
+      disturbance;
+  return {-f.n, -needed};
+}
+
+double passive_barrier_value(const BarrierGeometry& geometry, double braking, double disturbance,
+                             double stopped_speed) {
+  const Frame f = frame_of(geometry);
+  const double closing = f.n.dot(geometry.point_velocity);
+  const double towards = -f.n.dot(geometry.velocity);
+  return stoppable_speed(f.gap, closing, braking, disturbance).speed + stopped_speed - towards;
+}
+
+HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, double braking,
+                                  double disturbance, double stopped_speed, double gain) {
+  const Frame f = frame_of(geometry);
+  const double closing = f.n.dot(geometry.point_velocity);  // the obstacle's speed at the robot
+  const double towards = -f.n.dot(geometry.velocity);       // the robot's speed at the obstacle
+  const StoppableSpeed s = stoppable_speed(f.gap, closing, braking, disturbance);
+  const double h = s.speed + stopped_speed - towards;
+  // dh/dt = by_gap n.(v - w) + by_closing d(closing)/dt + n.a + dn/dt.v, where the obstacle's
+  // d(closing)/dt = n.a_other + dn/dt.w is at most disturbance + dn/dt.w (by_closing <= 0).
+  const double gap_rate = f.n.dot(f.relative);
+  const double closing_rate = disturbance + f.turn.dot(geometry.point_velocity);
+  const double needed =
+      -gain * h - s.by_gap * gap_rate - s.by_closing * closing_rate - f.turn.dot(geometry.velocity);
+  return {-f.n, -needed};
+}
+
+}  // namespace lf::control

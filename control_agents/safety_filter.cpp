@@ -1,0 +1,189 @@
+#include "control_agents/safety_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "control_agents/braking_barriers.hpp"
+
+namespace lf::control {
+namespace {
+
+constexpr int kOctagonFaces = 8;
+
+double octagon_inradius(double corner_radius) {
+  return corner_radius * std::cos(std::numbers::pi / kOctagonFaces);
+}
+
+bool positive(double value) { return std::isfinite(value) && value > 0; }
+bool non_negative(double value) { return std::isfinite(value) && value >= 0; }
+
+}  // namespace
+
+SafetyOptions multirotor_safety_options() { return {}; }
+
+SafetyOptions ground_safety_options() {
+  SafetyOptions options;
+  options.braking = 1.5;
+  options.horizontal_limit = 2.0;
+  return options;
+}
+
+const char* to_string(SafetyMode mode) {
+  switch (mode) {
+    case SafetyMode::unchanged:
+      return "unchanged";
+    case SafetyMode::adjusted:
+      return "adjusted";
+    case SafetyMode::own_motion:
+      return "own_motion";
+    case SafetyMode::braking:
+      return "braking";
+    case SafetyMode::off:
+      return "off";
+  }
+  return "unknown";
+}
+
+std::string SafetyFilter::problem(const SafetyOptions& o, bool planar) {
+  if (!positive(o.braking)) return "safety.braking must be positive";
+  if (!positive(o.horizontal_limit) || o.braking > octagon_inradius(o.horizontal_limit))
+    return "safety.braking must fit inside the horizontal limit (at most cos(pi/8) of it)";
+  if (!planar && (!positive(o.up_limit) || !positive(o.down_limit) || o.braking > o.up_limit ||
+                  o.braking > o.down_limit))
+    return "safety.up_limit and safety.down_limit must be at least safety.braking";
+  if (!positive(o.gain)) return "safety.gain must be positive";
+  if (!non_negative(o.robot_margin) || !non_negative(o.surface_margin) ||
+      !non_negative(o.person_margin))
+    return "safety margins must be >= 0";
+  if (!non_negative(o.person_acceleration)) return "safety.person_acceleration must be >= 0";
+  if (!non_negative(o.stopped_speed)) return "safety.stopped_speed must be >= 0";
+  if (!positive(o.range)) return "safety.range must be positive";
+  return {};
+}
+
+SafetyFilter::SafetyFilter(const SafetyOptions& options, bool planar)
+    : options_(options), planar_(planar) {
+  add_limits();
+}
+
+void SafetyFilter::add_limits() {
+  std::size_t count = 0;
+  const double face = octagon_inradius(options_.horizontal_limit);
+  for (int k = 0; k < kOctagonFaces; ++k) {
+    const double angle = 2 * std::numbers::pi * k / kOctagonFaces;
+    constraints_[count++] = {Eigen::Vector3d(std::cos(angle), std::sin(angle), 0), face};
+  }
+  if (planar_) {
+    constraints_[count++] = {Eigen::Vector3d::UnitZ(), 0};
+    constraints_[count++] = {-Eigen::Vector3d::UnitZ(), 0};
+  } else {
+    constraints_[count++] = {Eigen::Vector3d::UnitZ(), options_.up_limit};
+    constraints_[count++] = {-Eigen::Vector3d::UnitZ(), options_.down_limit};
+  }
+  limit_count_ = count;
+}
+
+void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                                std::span<const SafetyObject> objects) {
+  barrier_count_ = 0;
+  const SafetyOptions& o = options_;
+  const std::size_t used = std::min(objects.size(), kMaxSafetyObjects);
+  for (std::size_t i = 0; i < used; ++i) {
+    const SafetyObject& object = objects[i];
+    if ((object.point - position).squaredNorm() > o.range * o.range) continue;
+    BarrierGeometry g{position, velocity, object.point, object.velocity, object.clearance,
+                      object.slides || object.kind == SafetyObjectKind::surface};
+    if (planar_) {  // the plane's barriers: heights do not count
+      g.point.z() = position.z();
+      g.point_velocity.z() = 0;
+      g.velocity.z() = 0;
+    }
+    switch (object.kind) {
+      case SafetyObjectKind::robot: {
+        // Each keeps the pair's closing speed within what it alone can brake away, so that when
+        // the other cannot help (pressed from its other side), the robot can do it all.
+        g.clearance += o.robot_margin;
+        const double other = object.braking > 0 ? object.braking : o.braking;
+        const bool approaching = g.velocity.dot(g.point - g.position) > 0;
+        barriers_[barrier_count_++] = {
+            relative_braking_barrier(g, o.braking, o.braking / (o.braking + other), 0, o.gain),
+            BarrierRole::robot_share};
+        if (approaching)
+          barriers_[barrier_count_++] = {relative_braking_barrier(g, o.braking, 1, 0, o.gain),
+                                         BarrierRole::robot_approached};
+        break;
+      }
+      case SafetyObjectKind::surface:
+        g.clearance += o.surface_margin;
+        barriers_[barrier_count_++] = {relative_braking_barrier(g, o.braking, 1, 0, o.gain),
+                                       BarrierRole::always};
+        break;
+      case SafetyObjectKind::person:
+        g.clearance += o.person_margin;
+        barriers_[barrier_count_++] = {
+            passive_braking_barrier(g, o.braking, o.person_acceleration, o.stopped_speed, o.gain),
+            BarrierRole::always};
+        barriers_[barrier_count_++] = {
+            relative_braking_barrier(g, o.braking, 1, o.person_acceleration, o.gain),
+            BarrierRole::person_clear};
+        break;
+    }
+  }
+}
+
+bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out) {
+  std::size_t count = limit_count_;
+  for (std::size_t i = 0; i < barrier_count_; ++i) {
+    const BarrierRole role = barriers_[i].role;
+    const bool used = role == BarrierRole::always ||
+                      (cooperative ? role == BarrierRole::robot_share ||
+                                         role == BarrierRole::person_clear
+                                   : role == BarrierRole::robot_approached);
+    if (used) constraints_[count++] = barriers_[i].constraint;
+  }
+  const Projection projection =
+      project_onto_halfspaces(target, std::span<const HalfSpace>(constraints_.data(), count));
+  if (projection.feasible) out = projection.point;
+  return projection.feasible;
+}
+
+SafetyOutcome SafetyFilter::filter(const Eigen::Vector3d& position,
+                                   const Eigen::Vector3d& velocity, const Eigen::Vector3d& desired,
+                                   std::span<const SafetyObject> objects, double dt) {
+  if (!options_.enabled) return {desired, SafetyMode::off, 0};
+  Eigen::Vector3d target = desired;
+  if (planar_) target.z() = 0;
+  add_barriers(position, velocity, objects);
+  SafetyOutcome outcome{Eigen::Vector3d::Zero(), SafetyMode::adjusted, barrier_count_};
+  if (solve(target, true, outcome.acceleration)) {
+    if ((outcome.acceleration - target).squaredNorm() < 1e-18) outcome.mode = SafetyMode::unchanged;
+    return outcome;
+  }
+  if (solve(target, false, outcome.acceleration)) {
+    outcome.mode = SafetyMode::own_motion;
+    return outcome;
+  }
+  return {braking_acceleration(velocity, dt), SafetyMode::braking, barrier_count_};
+}
+
+Eigen::Vector3d SafetyFilter::braking_acceleration(const Eigen::Vector3d& velocity,
+                                                   double dt) const {
+  // Braking harder than stops the robot within dt would reverse it.
+  const double step = std::max(dt, 1e-3);
+  Eigen::Vector3d brake = Eigen::Vector3d::Zero();
+  const Eigen::Vector2d horizontal = velocity.head<2>();
+  const double speed = horizontal.norm();
+  if (speed > 0) {
+    const double magnitude = std::min(octagon_inradius(options_.horizontal_limit), speed / step);
+    brake.head<2>() = -horizontal * (magnitude / speed);
+  }
+  if (!planar_) {
+    const double vertical = velocity.z();
+    const double limit = vertical > 0 ? options_.down_limit : options_.up_limit;
+    brake.z() = -std::copysign(std::min(limit, std::abs(vertical) / step), vertical);
+  }
+  return brake;
+}
+
+}  // namespace lf::control

@@ -1,0 +1,138 @@
+// The agent's safety filter: at every control step the commanded acceleration is replaced by the
+// closest one that keeps the robot clear of other robots, surfaces and people, whatever the plan.
+// Maths: braking-distance barrier certificates (braking_barriers.hpp; Wang, Ames and Egerstedt,
+// IEEE T-RO 2017) as linear constraints, the acceleration limits as a polytope inside the true
+// limits, solved exactly as a small QP (halfspace_projection.hpp); when even that is infeasible,
+// the robot keeps only the constraints on its own motion, and when even those contradict, it
+// brakes at its limit (passive safety).
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string>
+
+#include "control_agents/halfspace_projection.hpp"
+
+namespace lf::control {
+
+struct SafetyOptions {
+  bool enabled = true;
+  // m/s^2 every barrier assumes the robot can brake at, along any direction: below the limits,
+  // so that braking stays possible while the polytope also holds the command.
+  double braking = 2.5;
+  // m/s^2, the corners of the octagon that bounds the horizontal command; its faces are
+  // cos(pi/8) of this away, and braking must fit inside.
+  double horizontal_limit = 4.0;
+  double up_limit = 4.0;    // m/s^2 above hover (multirotor)
+  double down_limit = 3.5;  // m/s^2 below hover (multirotor): tilting stays within its limit
+  // 1/s: how fast a barrier may be used up, dh/dt >= -gain h. Lower is more cautious: the
+  // robot slows sooner and is less often pressed into a corner where nothing satisfies them all.
+  double gain = 1.0;
+  double robot_margin = 0.02;     // m beyond r_i + r_j kept between robots
+  double surface_margin = 0.02;   // m beyond r kept from surfaces and walls
+  double person_margin = 0.05;    // m beyond r kept from moving obstacles
+  // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
+  double person_acceleration = 2.0;
+  // m/s: the speed towards a person still allowed at contact (a stopped robot has 0; the ground
+  // truth calls a contact the robot's fault above 0.1 m/s).
+  double stopped_speed = 0.03;
+  // m: objects whose point is farther than this from the robot's centre are not constrained.
+  double range = 2.5;
+};
+
+// Defaults for a kind: a multirotor brakes at 2.5 m/s^2 (the defaults above), a ground robot at
+// 1.5 m/s^2 within its 2 m/s^2 limit.
+SafetyOptions multirotor_safety_options();
+SafetyOptions ground_safety_options();
+
+enum class SafetyObjectKind {
+  robot,    // another robot running this filter: each of the pair takes its share
+  surface,  // a static surface point: an obstacle's or a wall's nearest point
+  person,   // an uncontrolled moving obstacle: full responsibility and passive safety
+};
+
+// One thing to keep clear of, as the scene gives it: its nearest point to the robot (a robot's
+// centre), that point's velocity, and how far from it the robot's centre must stay.
+struct SafetyObject {
+  SafetyObjectKind kind = SafetyObjectKind::surface;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double clearance = 0;  // r_i + r_j for robots, r_i otherwise (margins are added here)
+  double braking = 0;    // robots: the other robot's braking, for the shares
+  // The point is a surface's nearest and slides along it (BarrierGeometry::slides); always so
+  // for surfaces.
+  bool slides = false;
+};
+
+enum class SafetyMode {
+  unchanged,  // the command satisfied every constraint
+  adjusted,   // the closest safe command replaced it
+  // Not every constraint could hold (a robot pressed from two sides, a person closing in): only
+  // those on the robot's own motion did, keeping clear of what it moves towards at its full
+  // responsibility, and stopping for people.
+  own_motion,
+  braking,  // not even those hold: braking at the limit
+  off,      // the filter is disabled
+};
+
+const char* to_string(SafetyMode mode);
+
+struct SafetyOutcome {
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  SafetyMode mode = SafetyMode::unchanged;
+  std::size_t constraints = 0;  // barrier constraints applied (limits not counted)
+};
+
+// The filter constrains at most this many objects, the first ones given: the scene passes the
+// nearest first.
+inline constexpr std::size_t kMaxSafetyObjects = 48;
+
+class SafetyFilter {
+ public:
+  // `planar`: a ground robot, whose vertical acceleration is always 0.
+  SafetyFilter(const SafetyOptions& options, bool planar);
+
+  const SafetyOptions& options() const { return options_; }
+  // The first invalid option and why, or empty.
+  static std::string problem(const SafetyOptions& options, bool planar);
+
+  // The acceleration closest to `desired` that keeps every barrier, for a robot at `position`
+  // moving at `velocity`, held for the step `dt` (s). Not thread-safe (it keeps its constraint
+  // buffer).
+  SafetyOutcome filter(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                       const Eigen::Vector3d& desired, std::span<const SafetyObject> objects,
+                       double dt);
+
+  // Braking at the limit: against the velocity, at the largest acceleration the polytope allows.
+  Eigen::Vector3d braking_acceleration(const Eigen::Vector3d& velocity, double dt) const;
+
+ private:
+  // Which stage of the filter uses a barrier.
+  enum class BarrierRole {
+    always,            // surfaces, and stopping for people
+    robot_share,       // first stage: the robot's share of a pair's braking
+    person_clear,      // first stage: keeping clear of a person, not only stopping
+    robot_approached,  // second stage: the whole braking towards a robot it moves towards
+  };
+  struct Barrier {
+    HalfSpace constraint;
+    BarrierRole role = BarrierRole::always;
+  };
+
+  void add_limits();
+  void add_barriers(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                    std::span<const SafetyObject> objects);
+  // The stage's projection of target into `out`; false when its constraints contradict.
+  bool solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out);
+
+  SafetyOptions options_;
+  bool planar_;
+  std::array<Barrier, 2 * kMaxSafetyObjects> barriers_{};
+  std::size_t barrier_count_ = 0;
+  std::array<HalfSpace, 2 * kMaxSafetyObjects + 16> constraints_{};  // the limits first
+  std::size_t limit_count_ = 0;
+};
+
+}  // namespace lf::control

@@ -1,0 +1,36 @@
+// The static world a robot's safety filter keeps clear of: the fleet file's obstacles and map, and
+// the workspace's walls, as the nearest points near the robot, a few per direction.
+// Maths: nearest points of each solid (planner/obstacle_distance.hpp); the points are thinned to
+// the nearest one in each cone of directions, since a filter gains nothing from a second point
+// of the same wall but pays for it.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/instance.hpp"
+#include "planner/obstacle_distance.hpp"
+
+namespace lf::control {
+
+class StaticSurroundings {
+ public:
+  // Points farther than `range` from the robot's centre are left out.
+  StaticSurroundings(const planner::Instance& instance, double range);
+
+  // The nearest points near `p`, into `out` (cleared first), at most kMaxPoints of obstacles
+  // plus one per wall; the floor only when `with_floor` (a landing multirotor goes down to it).
+  // Planar workspaces have no floor or ceiling.
+  void near(const Eigen::Vector3d& p, bool with_floor, std::vector<Eigen::Vector3d>& out);
+
+  static constexpr std::size_t kMaxPoints = 8;
+
+ private:
+  planner::Workspace workspace_;
+  bool planar_;
+  double range_;
+  planner::ObstacleDistance distance_;
+  std::vector<Eigen::Vector3d> candidates_;
+};
+
+}  // namespace lf::control

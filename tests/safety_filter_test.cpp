@@ -1,0 +1,214 @@
+// The safety filter on ideal double integrators: robots, walls and people, with commands that
+// would collide, must keep their envelopes (2r, r) and stop for people.
+#include "control_agents/safety_filter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <random>
+#include <vector>
+
+#include "control_agents/braking_barriers.hpp"
+#include "control_agents/safety_scene.hpp"
+
+namespace lf::control {
+namespace {
+
+constexpr double kDt = 0.01;
+constexpr double kRadius = 0.2;
+
+struct Body {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+};
+
+void integrate(Body& body, const Eigen::Vector3d& a) {
+  body.p += body.v * kDt + 0.5 * a * kDt * kDt;
+  body.v += a * kDt;
+}
+
+// A proportional-derivative command towards `goal` at up to 1 m/s, as a tracking controller
+// would give, careless of everything else.
+Eigen::Vector3d careless(const Body& body, const Eigen::Vector3d& goal) {
+  Eigen::Vector3d wanted = goal - body.p;
+  if (wanted.norm() > 1) wanted.normalize();
+  return 4 * (wanted - body.v);
+}
+
+TEST(SafetyFilter, LeavesACommandFarFromEverythingUnchanged) {
+  SafetyFilter filter(multirotor_safety_options(), false);
+  const std::vector<SafetyObject> objects = {
+      {SafetyObjectKind::robot, Eigen::Vector3d(2, 0, 0), Eigen::Vector3d::Zero(), 0.4, 0}};
+  const SafetyOutcome out = filter.filter(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0.5, 0),
+                                          Eigen::Vector3d(0.3, 0.2, 0.1), objects, kDt);
+  EXPECT_EQ(out.mode, SafetyMode::unchanged);
+  EXPECT_NEAR((out.acceleration - Eigen::Vector3d(0.3, 0.2, 0.1)).norm(), 0, 1e-12);
+}
+
+TEST(SafetyFilter, KeepsTheCommandWithinTheAccelerationLimits) {
+  SafetyFilter filter(ground_safety_options(), true);
+  const SafetyOutcome out = filter.filter(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                          Eigen::Vector3d(10, -10, 3), {}, kDt);
+  EXPECT_LE(out.acceleration.norm(), ground_safety_options().horizontal_limit + 1e-9);
+  EXPECT_EQ(out.acceleration.z(), 0);
+}
+
+TEST(SafetyFilter, TwoRobotsDrivenHeadOnKeepTwoRadii) {
+  SafetyFilter a_filter(ground_safety_options(), true), b_filter(ground_safety_options(), true);
+  Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
+  double closest = 10;
+  for (int k = 0; k < 600; ++k) {
+    const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, 1.5};
+    const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, 1.5};
+    const Eigen::Vector3d a_cmd =
+        a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt).acceleration;
+    const Eigen::Vector3d b_cmd =
+        b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt)
+            .acceleration;
+    integrate(a, a_cmd);
+    integrate(b, b_cmd);
+    closest = std::min(closest, (a.p - b.p).norm());
+  }
+  EXPECT_GE(closest, 2 * kRadius);
+  EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
+}
+
+TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
+  SafetyFilter filter(multirotor_safety_options(), false);
+  Body robot{{0, 0, 1}, {1.5, 0, 0}};
+  double closest = 10;
+  for (int k = 0; k < 400; ++k) {
+    const SafetyObject wall{SafetyObjectKind::surface, Eigen::Vector3d(2, robot.p.y(), robot.p.z()),
+                            Eigen::Vector3d::Zero(), kRadius, 0};
+    integrate(robot, filter.filter(robot.p, robot.v, careless(robot, {5, 0, 1}),
+                                   std::span(&wall, 1), kDt)
+                         .acceleration);
+    closest = std::min(closest, 2 - robot.p.x());
+  }
+  EXPECT_GE(closest, kRadius);
+  EXPECT_LT(robot.v.norm(), 0.05);
+}
+
+// A person walks at `person_speed` along -x through where the robot wants to go; the robot must
+// not be moving towards them (above 0.1 m/s) when they touch.
+double approach_speed_at_contact(double person_speed, const Eigen::Vector3d& robot_goal) {
+  SafetyFilter filter(ground_safety_options(), true);
+  Body robot{{0, 0, 0}, {0, 0, 0}};
+  Body person{{4, 0.1, 0}, {-person_speed, 0, 0}};
+  const double person_radius = 0.25;
+  double worst = -1;
+  bool touching = false;
+  for (int k = 0; k < 800; ++k) {
+    const SafetyObject seen{SafetyObjectKind::person, person.p, person.v,
+                            kRadius + person_radius, 0};
+    integrate(robot, filter.filter(robot.p, robot.v, careless(robot, robot_goal),
+                                   std::span(&seen, 1), kDt)
+                         .acceleration);
+    integrate(person, Eigen::Vector3d::Zero());
+    const Eigen::Vector3d to_person = person.p - robot.p;
+    const bool touch = to_person.norm() < kRadius + person_radius;
+    if (touch && !touching) worst = std::max(worst, robot.v.dot(to_person.normalized()));
+    touching = touch;
+  }
+  return worst;
+}
+
+TEST(SafetyFilter, ARobotIsStoppedWhenAPersonWalksIntoIt) {
+  for (double speed : {0.5, 1.0, 1.5, 2.0}) {
+    EXPECT_LE(approach_speed_at_contact(speed, {5, 0, 0}), 0.1) << "person at " << speed;
+  }
+}
+
+TEST(SafetyFilter, BrakesWhenNothingSatisfiesTheBarriers) {
+  SafetyFilter filter(ground_safety_options(), true);
+  // Walls on both sides closer than r: each asks to be left faster than the limits allow.
+  const std::vector<SafetyObject> walls = {
+      {SafetyObjectKind::surface, Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::Zero(), kRadius, 0},
+      {SafetyObjectKind::surface, Eigen::Vector3d(-0.1, 0, 0), Eigen::Vector3d::Zero(), kRadius,
+       0}};
+  const SafetyOutcome out = filter.filter(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0.8, 0),
+                                          Eigen::Vector3d(1, 1, 0), walls, kDt);
+  EXPECT_EQ(out.mode, SafetyMode::braking);
+  EXPECT_LT(out.acceleration.y(), -1);
+  EXPECT_NEAR(out.acceleration.x(), 0, 1e-12);
+}
+
+// Eight robots in a 3 x 3 m room, each driven at random goals with no care for the others, all
+// filtered with the scene as the agents build it: nobody comes within 2r of another or within r
+// of a wall, and no robot ever has to fall back on braking.
+TEST(SafetyFilter, ACrowdDrivenAtRandomKeepsItsEnvelopes) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(0.4, 2.6);
+  constexpr int kRobots = 8;
+  std::vector<Body> bodies(kRobots);
+  std::vector<Eigen::Vector3d> goals(kRobots);
+  for (int i = 0; i < kRobots; ++i) {
+    bodies[i].p = Eigen::Vector3d(0.5 + 0.65 * (i % 4), 0.8 + 1.4 * (i / 4), 0);
+    goals[i] = Eigen::Vector3d(coordinate(random), coordinate(random), 0);
+  }
+  std::vector<SafetyFilter> filters(kRobots, SafetyFilter(ground_safety_options(), true));
+  SafetyScene scene;
+  double closest_pair = 10, closest_wall = 10;
+  std::array<int, 5> modes{};
+  for (int k = 0; k < 3000; ++k) {
+    if (k % 300 == 0)
+      for (auto& goal : goals) goal = Eigen::Vector3d(coordinate(random), coordinate(random), 0);
+    std::vector<NeighbourState> states;
+    for (int i = 0; i < kRobots; ++i)
+      states.push_back({std::to_string(i), 0, bodies[i].p, bodies[i].v, kRadius, 1.5, 0});
+    std::vector<Eigen::Vector3d> commands(kRobots);
+    for (int i = 0; i < kRobots; ++i) {
+      const Eigen::Vector3d& p = bodies[i].p;
+      const std::vector<Eigen::Vector3d> walls = {{0, p.y(), 0}, {3, p.y(), 0}, {p.x(), 0, 0},
+                                                  {p.x(), 3, 0}};
+      const auto objects = scene.build(std::to_string(i), p, kRadius, 0, states, {}, walls);
+      const SafetyOutcome out =
+          filters[i].filter(p, bodies[i].v, careless(bodies[i], goals[i]), objects, kDt);
+      commands[i] = out.acceleration;
+      ++modes[static_cast<int>(out.mode)];
+    }
+    for (int i = 0; i < kRobots; ++i) {
+      integrate(bodies[i], commands[i]);
+      const Eigen::Vector3d& p = bodies[i].p;
+      closest_wall = std::min({closest_wall, p.x(), p.y(), 3 - p.x(), 3 - p.y()});
+      for (int j = 0; j < i; ++j) closest_pair = std::min(closest_pair, (p - bodies[j].p).norm());
+    }
+  }
+  // The barriers hold in continuous time; the 10 ms step lets a pair close in by a few mm more.
+  EXPECT_GE(closest_pair, 2 * kRadius - 0.005);
+  EXPECT_GE(closest_wall, kRadius);
+  EXPECT_EQ(modes[static_cast<int>(SafetyMode::braking)], 0);
+  EXPECT_GT(modes[static_cast<int>(SafetyMode::adjusted)], 100) << "the crowd should meet";
+}
+
+TEST(SafetyScene, CarriesPeopleForwardAndGrowsTheirClearance) {
+  SafetyScene scene({.max_extrapolation = 1.0, .person_acceleration = 2.0});
+  fleet::ObstacleState person;
+  person.id = "p";
+  person.shape = fleet::ObstacleShape::cylinder;
+  person.center = Eigen::Vector3d(2, 0, 0);
+  person.velocity = Eigen::Vector3d(-1, 0, 0);
+  person.radius = 0.25;
+  person.z_min = 0;
+  person.z_max = 1.8;
+  person.stamp = 0;
+  const auto objects = scene.build("r", Eigen::Vector3d(0, 0, 0.5), kRadius,
+                                   fleet::nanoseconds(0.2), {}, std::span(&person, 1), {});
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_EQ(objects[0].kind, SafetyObjectKind::person);
+  EXPECT_NEAR((objects[0].point - Eigen::Vector3d(1.8, 0, 0.5)).norm(), 0, 1e-12);
+  EXPECT_NEAR(objects[0].clearance, kRadius + 0.25 + 0.5 * 2.0 * 0.04, 1e-12);
+}
+
+TEST(BrakingBarriers, ASafeStateHasANonNegativeBarrier) {
+  // 1 m apart, closing at 1 m/s, braking together at 3 m/s^2: 1/6 m needed of 0.6 m.
+  const BarrierGeometry g{Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0),
+                          Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero(), 0.4};
+  EXPECT_GT(relative_barrier_value(g, 3.0), 0);
+  const BarrierGeometry late{Eigen::Vector3d::Zero(), Eigen::Vector3d(3, 0, 0),
+                             Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero(), 0.4};
+  EXPECT_LT(relative_barrier_value(late, 3.0), 0);
+}
+
+}  // namespace
+}  // namespace lf::control

@@ -1,0 +1,170 @@
+// The fleet when lf-server dies: the real lf-server, lf-agent and lf-sim on loopback in real time,
+// 16 multirotors flying to their goals among 4 people that lf-sim reports to the server. The server
+// is killed (SIGKILL) mid-flight: every robot must notice (no heartbeat for 0.5 s), report
+// failsafe and stop within its braking distance, with no collision; a server started again on
+// the same history takes the fleet on and every pending goal is reached.
+// Domain 229, port 17329.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "clients/line_client.hpp"
+#include "fleet_api/fleet_dds.hpp"
+#include "storage/mission_store.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/scratch_dir.hpp"
+
+namespace lf::test {
+namespace {
+
+namespace fs = std::filesystem;
+using clients::LineClient;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr int kDomain = 229;
+constexpr int kPort = 17329;
+// The multirotors' braking in lf-agent's safety filter (control::multirotor_safety_options()).
+constexpr double kBraking = 2.5;
+
+std::vector<std::string> server_arguments(const fs::path& dir) {
+  return {LF_SERVER_BINARY, "--fleet",  (dir / "fleet.json").string(), "--listen",
+          "127.0.0.1:" + std::to_string(kPort), "--db", (dir / "missions.db").string(),
+          "--domain", std::to_string(kDomain), "--rate-hz", "10"};
+}
+
+// Every robot's newest state, read over DDS as any monitoring tool would.
+class StateWatch {
+ public:
+  StateWatch() : participant_({.domain_id = kDomain}), states_(participant_) {}
+
+  // Takes what came; for each robot, when it first reported failsafe after `since` and where it
+  // was then, and the newest state.
+  void poll(Clock::time_point since) {
+    for (const fleet::RobotState& state : states_.take()) {
+      newest_[state.robot] = state;
+      if (Clock::now() >= since && state.status == fleet::AgentStatus::failsafe &&
+          !failsafe_.count(state.robot))
+        failsafe_[state.robot] = {Clock::now(), state};
+    }
+  }
+  struct Onset {
+    Clock::time_point at;
+    fleet::RobotState state;
+  };
+  const std::map<std::string, fleet::RobotState>& newest() const { return newest_; }
+  const std::map<std::string, Onset>& failsafe() const { return failsafe_; }
+
+ private:
+  dds::Participant participant_;
+  dds::RobotStateReader states_;
+  std::map<std::string, fleet::RobotState> newest_;
+  std::map<std::string, Onset> failsafe_;
+};
+
+bool wait_until_seen(LineClient& client, Clock::duration patience) {
+  const auto deadline = Clock::now() + patience;
+  while (Clock::now() < deadline) {
+    const json state = client.request({{"type", "get_state"}});
+    bool seen = state.value("ok", false);
+    for (const auto& robot : state["result"]["robots"]) seen &= !robot["position"].is_null();
+    if (seen) return true;
+    std::this_thread::sleep_for(100ms);
+  }
+  return false;
+}
+
+std::size_t active_goals(LineClient& client) {
+  const json state = client.request({{"type", "get_state"}});
+  std::size_t active = 0;
+  for (const auto& robot : state["result"]["robots"]) active += !robot["goal"].is_null();
+  return active;
+}
+
+TEST(ServerFailsafe, AKilledServerStopsTheFleetSafelyAndARestartedOneFinishesItsGoals) {
+  const ScratchDir scratch;
+  const fs::path dir = scratch.path();
+  json fleet = json::parse(read_file(fs::path(LF_SOURCE_DIR) / "examples" / "arena16.json"));
+  std::ofstream(dir / "fleet.json") << fleet.dump(2);
+  auto server = std::make_unique<ChildProcess>(server_arguments(dir), dir / "lf-server.log");
+  ChildProcess agent({LF_AGENT_BINARY, "--fleet", (dir / "fleet.json").string(), "--domain",
+                      std::to_string(kDomain)},
+                     dir / "lf-agent.log");
+  ChildProcess sim({LF_SIM_BINARY, (dir / "fleet.json").string(), "--domain",
+                    std::to_string(kDomain), "--random-pedestrians", "4", "--seed", "3",
+                    "--report-obstacles", "127.0.0.1:" + std::to_string(kPort), "--duration-s",
+                    "120", "--summary-out", (dir / "summary.json").string()},
+                   dir / "lf-sim.log");
+  ASSERT_TRUE(server->started() && agent.started() && sim.started());
+  StateWatch watch;
+  {
+    LineClient client("127.0.0.1", kPort, 10s);
+    ASSERT_TRUE(client.connected()) << server->log();
+    ASSERT_TRUE(wait_until_seen(client, 20s)) << server->log() << agent.log();
+    json goals = json::array();
+    for (const auto& a : fleet["agents"])
+      goals.push_back({{"robot", a["id"]}, {"position", a["goal"]}});
+    const json set = client.request({{"type", "set_goals"}, {"goals", goals}});
+    ASSERT_EQ(set["ok"], true) << set.dump();
+  }
+  // Mid-flight: the robots have set off across the arena.
+  for (auto until = Clock::now() + 2500ms; Clock::now() < until;) {
+    watch.poll(Clock::time_point::max());
+    std::this_thread::sleep_for(20ms);
+  }
+  std::map<std::string, double> speed_at_kill;
+  for (const auto& [robot, state] : watch.newest()) speed_at_kill[robot] = state.velocity.norm();
+  ASSERT_EQ(speed_at_kill.size(), 16u);
+  server->kill_now();
+  const Clock::time_point killed = Clock::now();
+  std::map<std::string, Eigen::Vector3d> position_at_onset;
+  for (auto until = killed + 4s; Clock::now() < until;) {
+    watch.poll(killed);
+    std::this_thread::sleep_for(10ms);
+  }
+  double fastest_at_kill = 0;
+  for (const auto& [robot, speed] : speed_at_kill) fastest_at_kill = std::max(fastest_at_kill, speed);
+  EXPECT_GT(fastest_at_kill, 0.3) << "the fleet should have been flying when the server died";
+  for (const auto& [robot, state] : watch.newest()) {
+    ASSERT_TRUE(watch.failsafe().count(robot)) << robot << " never reported failsafe";
+    const auto& onset = watch.failsafe().at(robot);
+    const double noticed_s = std::chrono::duration<double>(onset.at - killed).count();
+    EXPECT_LT(noticed_s, 1.0) << robot << " noticed the dead server late";
+    const double v = onset.state.velocity.norm();
+    const double travelled = (state.position - onset.state.position).norm();
+    // Braking at kBraking from v, plus what the reference and the 10 Hz states lag.
+    EXPECT_LT(travelled, v * v / (2 * kBraking) + 0.2)
+        << robot << " went on " << travelled << " m from " << v << " m/s";
+    EXPECT_LT(state.velocity.norm(), 0.1) << robot << " did not stop";
+    EXPECT_EQ(state.status, fleet::AgentStatus::failsafe) << robot;
+  }
+
+  server = std::make_unique<ChildProcess>(server_arguments(dir), dir / "lf-server-2.log");
+  ASSERT_TRUE(server->started());
+  {
+    LineClient client("127.0.0.1", kPort, 10s);
+    ASSERT_TRUE(client.connected()) << server->log();
+    const auto deadline = Clock::now() + 60s;
+    std::size_t active = 16;
+    while (Clock::now() < deadline && (active = active_goals(client)) > 0)
+      std::this_thread::sleep_for(200ms);
+    EXPECT_EQ(active, 0u) << "pending goals not reached after the restart\n" << server->log();
+  }
+  server->stop();
+  sim.stop();
+  agent.stop();
+  storage::MissionStore store({.path = dir / "missions.db"});
+  storage::HistoryFilter all;
+  all.limit = 1000;
+  std::size_t reached = 0;
+  for (const auto& goal : store.goals(all).items) reached += goal.state == storage::GoalState::reached;
+  EXPECT_EQ(reached, 16u);
+  const json summary = json::parse(read_file(dir / "summary.json"), nullptr, false);
+  ASSERT_TRUE(summary.is_object() && summary.contains("collision_events")) << sim.log();
+  EXPECT_EQ(summary["collision_events"], 0) << summary["collisions"].dump();
+}
+
+}  // namespace
+}  // namespace lf::test
