@@ -1,6 +1,7 @@
 #include "sim_fleet/collision_monitor.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 #include <variant>
@@ -29,6 +30,25 @@ std::string obstacle_name(std::size_t index, const planner::Obstacle& obstacle) 
 double signed_distance_to(const Eigen::Vector3d& point, const MovingShape& shape) {
   return std::visit([&](const auto& primitive) { return signed_distance(point, primitive); },
                     shape);
+}
+
+// Half the step of the central difference below, m: far below any shape's size, far above the
+// rounding of distances of a few metres.
+constexpr double kDifferenceStep = 1e-6;
+
+// The robot's speed towards the person: v . n, n = -grad d at the centre (d the signed distance
+// to the surface), i.e. the unit vector to the nearest surface point (horizontally to the axis
+// beside a cylinder, to the centre of a sphere; deeper in from inside), as a central difference
+// of d along v so that it is the very distance the monitor judges the contact by. A robot at
+// rest, or whose velocity is not finite, is not approaching.
+double approach_speed(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity,
+                      const MovingShape& person) {
+  const double speed = velocity.norm();
+  if (speed == 0 || !std::isfinite(speed)) return 0;
+  const Eigen::Vector3d step = velocity * (kDifferenceStep / speed);
+  const double ahead = signed_distance_to(centre + step, person);
+  const double behind = signed_distance_to(centre - step, person);
+  return speed * (behind - ahead) / (2 * kDifferenceStep);
 }
 
 }  // namespace
@@ -62,18 +82,35 @@ CollisionMonitor::CollisionMonitor(std::vector<MonitoredRobot> robots,
   open_moving_.assign(n * moving_ids_.size(), kNoEvent);
   breached_pairs_.assign(open_pairs_.size(), 0);
   breached_obstacles_.assign(open_obstacles_.size(), 0);
-  breached_moving_.assign(open_moving_.size(), 0);
+  open_contacts_.assign(open_moving_.size(), kNoEvent);
   moving_approaches_.resize(moving_ids_.size());
 }
 
 void CollisionMonitor::observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
+                               std::span<const Eigen::Vector3d> robot_velocities,
                                std::span<const MovingShape> moving_obstacles) {
-  if (robot_positions.size() != robots_.size() || moving_obstacles.size() != moving_ids_.size()) {
+  if (robot_positions.size() != robots_.size() || robot_velocities.size() != robots_.size() ||
+      moving_obstacles.size() != moving_ids_.size()) {
     throw std::invalid_argument("collision monitor: observed counts differ from the configured");
   }
   observe_robot_pairs(now, robot_positions);
   observe_obstacles(now, robot_positions);
-  observe_moving(now, robot_positions, moving_obstacles);
+  observe_moving(now, robot_positions, robot_velocities, moving_obstacles);
+  previous_positions_.assign(robot_positions.begin(), robot_positions.end());
+  previous_time_ = now;
+}
+
+void CollisionMonitor::observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
+                               std::span<const MovingShape> moving_obstacles) {
+  differenced_velocities_.assign(robot_positions.size(), Eigen::Vector3d::Zero());
+  if (previous_time_ && now > *previous_time_ &&
+      previous_positions_.size() == robot_positions.size()) {
+    const double dt = fleet::seconds(now - *previous_time_);
+    for (std::size_t i = 0; i < robot_positions.size(); ++i) {
+      differenced_velocities_[i] = (robot_positions[i] - previous_positions_[i]) / dt;
+    }
+  }
+  observe(now, robot_positions, differenced_velocities_, moving_obstacles);
 }
 
 void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now,
@@ -112,6 +149,7 @@ void CollisionMonitor::observe_obstacles(fleet::TimeNs now,
 }
 
 void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions,
+                                      std::span<const Eigen::Vector3d> velocities,
                                       std::span<const MovingShape> moving) {
   const std::size_t m = moving.size();
   for (std::size_t robot = 0; robot < robots_.size(); ++robot) {
@@ -120,8 +158,15 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
       const double distance = signed_distance_to(positions[robot], moving[k]);
       summary_.min_moving_distance = std::min(summary_.min_moving_distance, distance);
       summary_.min_moving_gap = std::min(summary_.min_moving_gap, distance - radius);
-      track_breach(breached_moving_, robot * m + k, distance - radius,
-                   summary_.robot_moving_breaches);
+      // The envelope breach is the contact: begun below a gap of 0, ended above release_margin.
+      int& contact = open_contacts_[robot * m + k];
+      if (contact == kNoEvent && distance - radius < 0) {
+        contact = begin_contact(now, robot, k,
+                                approach_speed(positions[robot], velocities[robot], moving[k]));
+      } else if (contact != kNoEvent && distance - radius > thresholds_.release_margin) {
+        contacts_[static_cast<std::size_t>(contact)].end = now;
+        contact = kNoEvent;
+      }
       MovingApproach& approach = moving_approaches_[k];
       if (distance - radius < approach.min_gap) {
         approach = {distance - radius, robots_[robot].id, now};
@@ -134,25 +179,25 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
 }
 
 void CollisionMonitor::track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
-                             const Contact& contact) {
+                             const Proximity& proximity) {
   int& open = open_events[key];
   if (open == kNoEvent) {
-    if (contact.distance >= contact.threshold) return;
+    if (proximity.distance >= proximity.threshold) return;
     open = static_cast<int>(events_.size());
-    events_.push_back({contact.kind, robots_[contact.robot].id, *contact.other, now, std::nullopt,
-                       contact.distance, contact.distance, contact.threshold});
-    ++count_of(contact.kind);
+    events_.push_back({proximity.kind, robots_[proximity.robot].id, *proximity.other, now,
+                       std::nullopt, proximity.distance, proximity.distance, proximity.threshold});
+    ++count_of(proximity.kind);
     return;
   }
   CollisionEvent& event = events_[static_cast<std::size_t>(open)];
-  event.min_distance = std::min(event.min_distance, contact.distance);
-  if (contact.distance > contact.threshold + thresholds_.release_margin) {
+  event.min_distance = std::min(event.min_distance, proximity.distance);
+  if (proximity.distance > proximity.threshold + thresholds_.release_margin) {
     event.end = now;
     open = kNoEvent;
   }
 }
 
-// A breach is counted when the gap goes below 0 and ends above release_margin, like a contact.
+// A breach is counted when the gap goes below 0 and ends above release_margin, like a collision.
 void CollisionMonitor::track_breach(std::vector<char>& inside, std::size_t key, double gap,
                                     int& count) const {
   char& in = inside[key];
@@ -162,6 +207,20 @@ void CollisionMonitor::track_breach(std::vector<char>& inside, std::size_t key, 
   } else if (in && gap > thresholds_.release_margin) {
     in = 0;
   }
+}
+
+// A contact is a robot-moving breach too; the fault is decided once, at the onset, since what
+// matters is whether the robot was still moving into the person when they touched. Returns the
+// new contact's index.
+int CollisionMonitor::begin_contact(fleet::TimeNs now, std::size_t robot, std::size_t person,
+                                    double approach) {
+  const bool at_fault = approach > thresholds_.at_fault_approach_speed;
+  contacts_.push_back(
+      {robots_[robot].id, moving_ids_[person], now, std::nullopt, approach, at_fault});
+  ++summary_.robot_moving_breaches;
+  ++summary_.robot_moving_contacts;
+  if (at_fault) ++summary_.robot_moving_at_fault_contacts;
+  return static_cast<int>(contacts_.size() - 1);
 }
 
 int& CollisionMonitor::count_of(CollisionKind kind) {

@@ -1,6 +1,8 @@
 // Ground truth of a run: the closest approaches between robots (centres and surfaces) and from
-// robots to static and moving obstacles, one collision event per contact onset, and the envelope
-// breaches beside them (robots' spheres touching each other or an obstacle, collision or not).
+// robots to static and moving obstacles, one collision event per onset, the envelope breaches
+// beside them (robots' spheres touching each other or an obstacle, collision or not), and the
+// robot-person contacts classified by fault (ISO 3691-4's passive safety: a robot touching a
+// person must be stopped).
 #pragma once
 
 #include <Eigen/Core>
@@ -16,15 +18,18 @@
 
 namespace lf::sim {
 
-// A contact closer than these is a collision. The slack below the plan's own clearances (r_a + r_b
-// between robots, r to obstacles) absorbs tracking error that no plan can know about.
+// An approach closer than these is a collision. The slack below the plan's own clearances (r_a +
+// r_b between robots, r to obstacles) absorbs tracking error that no plan can know about.
 struct CollisionThresholds {
   double robot_robot_slack = 0.1;       // centres closer than r_a + r_b - this
   double obstacle_slack = 0.05;         // centre closer than r - this to a static surface
   double moving_obstacle_slack = 0.05;  // centre closer than r - this to a moving surface
-  // A contact (or breach) ends only this far above its threshold, so a robot grazing it is one
-  // event.
+  // A collision (or breach, or contact) ends only this far above its threshold, so a robot
+  // grazing it is one event.
   double release_margin = 0.01;
+  // A robot-person contact is the robot's fault when the robot's velocity towards the person at
+  // its onset is above this (m/s): it was not stopped. Otherwise it is the person's.
+  double at_fault_approach_speed = 0.1;
 };
 
 enum class CollisionKind { robot_robot, robot_obstacle, robot_moving_obstacle };
@@ -36,11 +41,23 @@ struct CollisionEvent {
   std::string robot;
   std::string other;  // the other robot, "obstacles[i] (type)" or the moving obstacle's id
   fleet::TimeNs onset = 0;
-  std::optional<fleet::TimeNs> end;  // empty while the contact lasts
+  std::optional<fleet::TimeNs> end;  // empty while the collision lasts
   // Centre distance for robot pairs, centre-to-surface distance for obstacles (negative inside).
   double distance_at_onset = 0;
-  double min_distance = 0;  // the smallest over the contact
+  double min_distance = 0;  // the smallest over the collision
   double threshold = 0;     // the distance below which it counts
+};
+
+// A robot's centre within its radius of a moving obstacle's (a person's) surface: the same episode
+// as a robot-moving envelope breach, judged at its onset by who was moving into whom.
+struct ContactEvent {
+  std::string robot;
+  std::string other;  // the moving obstacle's id
+  fleet::TimeNs onset = 0;
+  std::optional<fleet::TimeNs> end;  // empty while the contact lasts
+  // The robot's true velocity towards the person at the onset, m/s (negative: moving away).
+  double approach_speed = 0;
+  bool at_fault = false;  // approach_speed above CollisionThresholds::at_fault_approach_speed
 };
 
 struct MonitorSummary {
@@ -54,12 +71,16 @@ struct MonitorSummary {
   int robot_robot_collisions = 0;
   int robot_obstacle_collisions = 0;
   int robot_moving_collisions = 0;
-  // Envelope breaches, one per entry (as contacts are): surfaces closer than 0 (the gaps above),
+  // Envelope breaches, one per entry (as collisions are): surfaces closer than 0 (the gaps above),
   // i.e. centres closer than r_a + r_b, or a centre within r of an obstacle's surface. Every
   // collision is also a breach, not the other way round.
   int robot_robot_breaches = 0;
   int robot_obstacle_breaches = 0;
   int robot_moving_breaches = 0;
+  // Robot-person contacts: the robot_moving_breaches again (one per entry), and those of them the
+  // robot is at fault for (moving towards the person faster than at_fault_approach_speed).
+  int robot_moving_contacts = 0;
+  int robot_moving_at_fault_contacts = 0;
   int collisions() const {
     return robot_robot_collisions + robot_obstacle_collisions + robot_moving_collisions;
   }
@@ -86,12 +107,18 @@ class CollisionMonitor {
                    std::vector<std::string> moving_obstacle_ids,
                    const CollisionThresholds& thresholds = {});
 
-  // The robots' true centres (in the constructor's order) and the moving obstacles' shapes
-  // (likewise) at `now`.
+  // The robots' true centres and velocities (in the constructor's order) and the moving obstacles'
+  // shapes (likewise) at `now`. Throws std::invalid_argument for counts that differ from those.
+  void observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
+               std::span<const Eigen::Vector3d> robot_velocities,
+               std::span<const MovingShape> moving_obstacles);
+  // The same without velocities: each robot's is its displacement since the previous observation
+  // over the time between (zero at the first), for callers that have positions only.
   void observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
                std::span<const MovingShape> moving_obstacles);
 
   const std::vector<CollisionEvent>& events() const { return events_; }
+  const std::vector<ContactEvent>& contacts() const { return contacts_; }
   const MonitorSummary& summary() const { return summary_; }
   // One per moving obstacle, in the constructor's order.
   const std::vector<MovingApproach>& moving_approaches() const { return moving_approaches_; }
@@ -99,7 +126,7 @@ class CollisionMonitor {
 
  private:
   // One (robot, other) distance seen now and the distance below which it is a collision.
-  struct Contact {
+  struct Proximity {
     CollisionKind kind;
     std::size_t robot;
     const std::string* other;
@@ -107,11 +134,13 @@ class CollisionMonitor {
     double threshold;
   };
   void track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
-             const Contact& contact);
+             const Proximity& proximity);
   void track_breach(std::vector<char>& inside, std::size_t key, double gap, int& count) const;
+  int begin_contact(fleet::TimeNs now, std::size_t robot, std::size_t person, double approach);
   void observe_robot_pairs(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
   void observe_obstacles(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
   void observe_moving(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions,
+                      std::span<const Eigen::Vector3d> velocities,
                       std::span<const MovingShape> moving);
   int& count_of(CollisionKind kind);
 
@@ -120,15 +149,23 @@ class CollisionMonitor {
   std::vector<std::string> obstacle_names_;
   std::vector<std::string> moving_ids_;
   CollisionThresholds thresholds_;
-  // The open contact's event index per (robot, other) key, or -1 when not in contact.
+  // The open collision's event index per (robot, other) key, or -1 when not colliding.
   std::vector<int> open_pairs_;      // robot a * n + robot b (a < b)
   std::vector<int> open_obstacles_;  // robot * obstacles + obstacle
   std::vector<int> open_moving_;     // robot * moving obstacles + moving obstacle
-  // Whether each (robot, other) under the same keys is inside the envelope now.
-  std::vector<char> breached_pairs_, breached_obstacles_, breached_moving_;
+  // Whether each robot pair and (robot, obstacle) under the same keys is inside the envelope now.
+  std::vector<char> breached_pairs_, breached_obstacles_;
+  // The open contact's index per (robot, moving obstacle) key, or -1: a moving obstacle inside a
+  // robot's envelope is a contact.
+  std::vector<int> open_contacts_;
   std::vector<CollisionEvent> events_;
+  std::vector<ContactEvent> contacts_;
   MonitorSummary summary_;
   std::vector<MovingApproach> moving_approaches_;
+  // The previous observation, for the velocities of the position-only observe().
+  std::vector<Eigen::Vector3d> previous_positions_;
+  std::optional<fleet::TimeNs> previous_time_;
+  std::vector<Eigen::Vector3d> differenced_velocities_;
 };
 
 }  // namespace lf::sim

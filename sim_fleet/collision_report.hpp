@@ -1,5 +1,6 @@
 // The collision monitor's findings as JSON, for recordings and reports: the thresholds, the
-// closest approaches and every collision event (times in nanoseconds on the fleet clock).
+// closest approaches, every collision event and every robot-person contact (times in nanoseconds
+// on the fleet clock).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -8,9 +9,11 @@
 
 namespace lf::sim {
 
-// {"thresholds": {...slacks, release_margin}, "summary": {min_* (null when never measured),
-//  *_collisions, *_breaches}, "events": [{"kind", "robot", "other", "onset_ns", "end_ns" (null
-//  while it lasts), "distance_at_onset", "min_distance", "threshold"}]}
+// {"thresholds": {...slacks, release_margin, at_fault_approach_speed}, "summary": {min_* (null
+//  when never measured), *_collisions, *_breaches, robot_moving_contacts,
+//  robot_moving_at_fault_contacts}, "events": [{"kind", "robot", "other", "onset_ns", "end_ns"
+//  (null while it lasts), "distance_at_onset", "min_distance", "threshold"}], "contacts":
+//  [{"robot", "other", "onset_ns", "end_ns", "approach_speed" (m/s at the onset), "at_fault"}]}
 nlohmann::json collision_report_json(const CollisionMonitor& monitor);
 
 }  // namespace lf::sim

@@ -64,6 +64,7 @@ FleetSimulator::FleetSimulator(FleetConfig config)
   tracked_.assign(robots_.size(), true);
   for (const ScriptedObstacleSpec& spec : config_.scripted_obstacles) scripted_.emplace_back(spec);
   positions_.resize(robots_.size());
+  velocities_.resize(robots_.size());
   update_moving_obstacles();
   observe();
 }
@@ -113,8 +114,11 @@ void FleetSimulator::update_moving_obstacles() {
 
 // Everything that looks at the fleet at the new instant: monitor, motion capture, recorder.
 void FleetSimulator::observe() {
-  for (std::size_t i = 0; i < robots_.size(); ++i) positions_[i] = robots_[i].position();
-  monitor_.observe(now_, positions_, moving_shapes_);
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    positions_[i] = robots_[i].position();
+    velocities_[i] = robots_[i].velocity();
+  }
+  monitor_.observe(now_, positions_, velocities_, moving_shapes_);
   if (motion_capture_.due(now_)) motion_capture_.measure(now_, tracked_true_poses());
   if (recorder_.due(now_)) recorder_.record(now_, positions_, moving_shapes_);
 }

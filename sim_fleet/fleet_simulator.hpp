@@ -83,6 +83,7 @@ class FleetSimulator {
   TrajectoryRecorder recorder_;
   // Per-step buffers, kept to spare the hot loop its allocations.
   std::vector<Eigen::Vector3d> positions_;
+  std::vector<Eigen::Vector3d> velocities_;  // true, for the monitor's contacts
   std::vector<MovingShape> moving_shapes_;
 };
 

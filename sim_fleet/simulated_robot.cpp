@@ -61,6 +61,14 @@ Eigen::Vector3d SimulatedRobot::position() const {
   return std::visit([](const auto& model) { return model.state().position; }, model_);
 }
 
+Eigen::Vector3d SimulatedRobot::velocity() const {
+  if (const auto* multirotor = std::get_if<MultirotorModel>(&model_)) {
+    return multirotor->state().velocity;
+  }
+  const Eigen::Vector2d& planar = std::get<GroundRobotModel>(model_).state().velocity;
+  return {planar.x(), planar.y(), 0.0};
+}
+
 Eigen::Quaterniond SimulatedRobot::orientation() const {
   return std::visit([](const auto& model) { return model.orientation(); }, model_);
 }

@@ -46,6 +46,7 @@ class SimulatedRobot {
 
   const RobotSpec& spec() const { return spec_; }
   Eigen::Vector3d position() const;
+  Eigen::Vector3d velocity() const;  // a ground robot's with z = 0
   Eigen::Quaterniond orientation() const;
   TrueState true_state(fleet::TimeNs now) const;
 

@@ -1,6 +1,6 @@
-// The ground-truth monitor: point-to-primitive distances, one event per contact onset with the
-// right distances, closest approaches, envelope breaches; and the scripted moving obstacles it
-// watches.
+// The ground-truth monitor: point-to-primitive distances, one event per collision onset with the
+// right distances, closest approaches, envelope breaches, robot-person contacts and who is at
+// fault for them; and the scripted moving obstacles it watches.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -216,10 +216,159 @@ TEST(CollisionMonitor, ObstacleAndPedestrianBreachesWithinTheRadius) {
   EXPECT_EQ(monitor.summary().robot_moving_breaches, 2);
 }
 
+// --- robot-person contacts ---------------------------------------------------------------------
+
+// A robot (r = 0.2) and a person (a cylinder of radius 0.25 m, 0 to 1.8 m tall), each at a
+// constant velocity from t = 0, observed every 1 ms for `seconds` with the robot's true velocity.
+struct Encounter {
+  V3 robot;
+  V3 robot_velocity = V3::Zero();
+  Eigen::Vector2d person;
+  Eigen::Vector2d person_velocity = Eigen::Vector2d::Zero();
+};
+
+CollisionMonitor run_encounter(const Encounter& e, double seconds) {
+  CollisionMonitor monitor({{"rm01", 0.2}}, {}, {"person"});
+  const int ticks = static_cast<int>(std::lround(seconds * 1e3));
+  for (int ms = 0; ms <= ticks; ++ms) {
+    const double t = ms * 1e-3;
+    const std::vector<V3> positions{e.robot + t * e.robot_velocity};
+    const std::vector<V3> velocities{e.robot_velocity};
+    const std::vector<MovingShape> person{
+        CylinderObstacle{e.person + t * e.person_velocity, 0.25, 0.0, 1.8}};
+    monitor.observe(ms * kTick, positions, velocities, person);
+  }
+  return monitor;
+}
+
+TEST(CollisionMonitor, RobotDrivingIntoAStandingPersonIsAtFault) {
+  // Its centre is within r of the person's surface from x = 1 - 0.25 - 0.2 = 0.55 on (1.1 s).
+  const CollisionMonitor monitor = run_encounter({{0, 0, 0.5}, {0.5, 0, 0}, {1.0, 0}}, 1.5);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  const ContactEvent& contact = monitor.contacts()[0];
+  EXPECT_EQ(contact.robot, "rm01");
+  EXPECT_EQ(contact.other, "person");
+  EXPECT_GE(contact.onset, 1100 * kTick);  // the first sample past x = 0.55, give or take rounding
+  EXPECT_LE(contact.onset, 1101 * kTick);
+  EXPECT_NEAR(contact.approach_speed, 0.5, 1e-6);
+  EXPECT_TRUE(contact.at_fault);
+  EXPECT_FALSE(contact.end.has_value());
+  const MonitorSummary& summary = monitor.summary();
+  EXPECT_EQ(summary.robot_moving_contacts, 1);
+  EXPECT_EQ(summary.robot_moving_at_fault_contacts, 1);
+  EXPECT_EQ(summary.robot_moving_breaches, 1);  // the same episode
+  EXPECT_EQ(summary.robot_moving_collisions, 1);
+}
+
+TEST(CollisionMonitor, PersonWalkingIntoAStoppedRobotIsNotTheRobotsFault) {
+  const CollisionMonitor monitor = run_encounter({{0, 0, 0.5}, V3::Zero(), {1.5, 0}, {-1, 0}}, 1.2);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_DOUBLE_EQ(monitor.contacts()[0].approach_speed, 0.0);
+  EXPECT_FALSE(monitor.contacts()[0].at_fault);
+  EXPECT_EQ(monitor.summary().robot_moving_contacts, 1);
+  EXPECT_EQ(monitor.summary().robot_moving_at_fault_contacts, 0);
+  EXPECT_EQ(monitor.summary().robot_moving_collisions, 1);  // a collision, but the person's
+}
+
+TEST(CollisionMonitor, RobotCaughtFromBehindWhileMovingAwayIsNotAtFault) {
+  // The person (1.2 m/s) gains 0.7 m/s on the robot driving away from it at 0.5 m/s.
+  const CollisionMonitor monitor =
+      run_encounter({{0, 0, 0.5}, {0.5, 0, 0}, {-1.0, 0}, {1.2, 0}}, 1.0);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_NEAR(monitor.contacts()[0].approach_speed, -0.5, 1e-6);
+  EXPECT_FALSE(monitor.contacts()[0].at_fault);
+  EXPECT_EQ(monitor.summary().robot_moving_at_fault_contacts, 0);
+}
+
+TEST(CollisionMonitor, RobotSlidingTangentiallyPastAPersonIsNotAtFault) {
+  // Along y at 0.5 m/s, its centre passing 0.4499 m from the axis: inside the envelope (gap
+  // -0.1 mm) only near the closest point, where it moves almost along the surface.
+  const CollisionMonitor monitor =
+      run_encounter({{0.4499, -1.0, 0.5}, {0, 0.5, 0}, {0.0, 0.0}}, 4.0);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  const ContactEvent& contact = monitor.contacts()[0];
+  // At the onset y = -sqrt(0.45^2 - 0.4499^2) = -9.5 mm: 0.5 * 0.0095 / 0.45 = 0.011 m/s in.
+  EXPECT_GT(contact.approach_speed, 0.0);
+  EXPECT_LT(contact.approach_speed, 0.02);
+  EXPECT_FALSE(contact.at_fault);
+  EXPECT_TRUE(contact.end.has_value());
+  EXPECT_EQ(monitor.summary().robot_moving_collisions, 0);
+}
+
+TEST(CollisionMonitor, ApproachIsTowardsTheNearestPointOfThePersonNotOnlyItsAxis) {
+  // A multirotor coming down at 0.5 m/s onto a person's head (1.8 m): straight towards the
+  // nearest surface point, although not towards the axis horizontally.
+  const CollisionMonitor monitor = run_encounter({{0, 0, 2.5}, {0, 0, -0.5}, {0.0, 0.0}}, 1.2);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_NEAR(monitor.contacts()[0].approach_speed, 0.5, 1e-6);
+  EXPECT_TRUE(monitor.contacts()[0].at_fault);
+}
+
+TEST(CollisionMonitor, GrazingAcrossTheReleaseMarginIsOneContact) {
+  // Positions only, 1 mm per 1 ms: the velocity is differenced from them (1 m/s towards it).
+  CollisionMonitor monitor({{"rm01", 0.2}}, {}, {"person"});
+  const std::vector<MovingShape> person{CylinderObstacle{{1.0, 0.0}, 0.25, 0.0, 1.8}};
+  std::vector<V3> robots{{0, 0, 0.5}};
+  Walk walk(monitor);
+  walk.to(robots, 0, 0.555, person);  // gap -5 mm
+  walk.to(robots, 0, 0.545, person);  // gap +5 mm: out, but within the release margin
+  walk.to(robots, 0, 0.553, person);  // and in again: the same contact
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_NEAR(monitor.contacts()[0].approach_speed, 1.0, 1e-6);
+  EXPECT_TRUE(monitor.contacts()[0].at_fault);
+  EXPECT_FALSE(monitor.contacts()[0].end.has_value());
+  walk.to(robots, 0, 0.5, person);  // 5 cm out: it ends
+  EXPECT_TRUE(monitor.contacts()[0].end.has_value());
+  walk.to(robots, 0, 0.56, person);  // a second entry, a second contact
+  EXPECT_EQ(monitor.summary().robot_moving_contacts, 2);
+  EXPECT_EQ(monitor.summary().robot_moving_at_fault_contacts, 2);
+  EXPECT_EQ(monitor.summary().robot_moving_breaches, 2);
+}
+
+TEST(CollisionMonitor, OneContactMayHoldSeveralCollisions) {
+  // Collisions end 1 cm above r - 0.05, contacts 1 cm above r: in and out of the collision
+  // threshold without leaving the envelope is two collisions in one contact, so contacts are not
+  // bounded below by collisions; a collision always lies inside a contact.
+  CollisionMonitor monitor({{"rm01", 0.2}}, {}, {"person"});
+  const std::vector<MovingShape> person{CylinderObstacle{{1.0, 0.0}, 0.25, 0.0, 1.8}};
+  std::vector<V3> robots{{0, 0, 0.5}};
+  Walk walk(monitor);
+  walk.to(robots, 0, 0.61, person);  // 0.14 from the surface: below r - 0.05
+  walk.to(robots, 0, 0.58, person);  // 0.17: the collision ends, the contact goes on
+  walk.to(robots, 0, 0.61, person);
+  EXPECT_EQ(monitor.summary().robot_moving_collisions, 2);
+  EXPECT_EQ(monitor.summary().robot_moving_contacts, 1);
+}
+
+TEST(CollisionMonitor, AtFaultThresholdIsAParameter) {
+  CollisionThresholds strict;
+  strict.at_fault_approach_speed = 0.6;
+  CollisionMonitor monitor({{"rm01", 0.2}}, {}, {"person"}, strict);
+  const std::vector<V3> velocities{{0.5, 0, 0}};
+  const std::vector<MovingShape> person{CylinderObstacle{{1.0, 0.0}, 0.25, 0.0, 1.8}};
+  monitor.observe(0, std::vector<V3>{{0.56, 0, 0.5}}, velocities, person);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_NEAR(monitor.contacts()[0].approach_speed, 0.5, 1e-6);
+  EXPECT_FALSE(monitor.contacts()[0].at_fault);  // 0.5 m/s is below this threshold
+}
+
+TEST(CollisionMonitor, NonFiniteVelocityIsNotCountedAsApproach) {
+  CollisionMonitor monitor({{"rm01", 0.2}}, {}, {"person"});
+  const double nan = std::nan("");
+  const std::vector<V3> velocities{{nan, 0, 0}};
+  const std::vector<MovingShape> person{CylinderObstacle{{1.0, 0.0}, 0.25, 0.0, 1.8}};
+  monitor.observe(0, std::vector<V3>{{0.56, 0, 0.5}}, velocities, person);
+  ASSERT_EQ(monitor.contacts().size(), 1u);
+  EXPECT_DOUBLE_EQ(monitor.contacts()[0].approach_speed, 0.0);
+  EXPECT_FALSE(monitor.contacts()[0].at_fault);
+}
+
 TEST(CollisionMonitor, MismatchedCountsAreRejected) {
   CollisionMonitor monitor({{"a", 0.2}}, {}, {});
   const std::vector<V3> two{{0, 0, 0}, {1, 0, 0}};
   EXPECT_THROW(monitor.observe(0, two, {}), std::invalid_argument);
+  const std::vector<V3> one{{0, 0, 0}};
+  EXPECT_THROW(monitor.observe(0, one, two, {}), std::invalid_argument);  // velocities
 }
 
 // --- scripted obstacles -------------------------------------------------------------------------

@@ -2,7 +2,8 @@
 // lf-sim, lf-agent and lf-play-plan (an lf-plan solution, four multirotors) with two random
 // pedestrians. tracking.p50_m and p95_m match the percentiles of the tracking errors recomputed
 // from the recorded trajectories and the plan; each pedestrian's closest approach to a robot
-// matches the recorded positions; the envelope breaches agree with the smallest gaps. Domain 224.
+// matches the recorded positions; the envelope breaches agree with the smallest gaps, and the
+// contacts with people with the breaches and their own events. Domain 224.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -188,6 +189,37 @@ TEST_F(SummaryAgainstRecording, PercentilesAndPedestrianApproachesMatchTheGround
   EXPECT_EQ(breaches["total"].get<int>(),
             breaches["robot_robot"].get<int>() + breaches["robot_pedestrian"].get<int>());
   EXPECT_EQ(collisions["robot_robot_breaches"], breaches["robot_robot"]);
+
+  // Contacts with people: the robot-pedestrian breaches again, each judged by fault at its onset.
+  // A collision with a person (centre within r - 0.05 of it) lies inside a contact (within r), but
+  // one contact may hold several collisions: collisions imply contacts, not fewer of them.
+  const json& contacts = summary["pedestrian_contacts"];
+  ASSERT_TRUE(contacts["contacts"].is_number_integer()) << summary.dump();
+  ASSERT_TRUE(contacts["at_fault"].is_number_integer()) << summary.dump();
+  const int contact_count = contacts["contacts"].get<int>();
+  const int at_fault = contacts["at_fault"].get<int>();
+  EXPECT_EQ(contact_count, breaches["robot_pedestrian"].get<int>());
+  EXPECT_GE(at_fault, 0);
+  EXPECT_LE(at_fault, contact_count);
+  if (collisions["robot_moving_collisions"].get<int>() > 0) {
+    EXPECT_GT(contact_count, 0);
+  }
+  EXPECT_DOUBLE_EQ(contacts["at_fault_approach_speed_mps"].get<double>(), 0.1);
+  EXPECT_EQ(collisions["robot_moving_contacts"], contacts["contacts"]);
+  EXPECT_EQ(collisions["robot_moving_at_fault_contacts"], contacts["at_fault"]);
+  // One event per contact, at fault exactly when its approach speed is above the threshold.
+  const json& contact_events = summary["collisions"]["contacts"];
+  ASSERT_EQ(contact_events.size(), static_cast<std::size_t>(contact_count));
+  int events_at_fault = 0;
+  for (const json& event : contact_events) {
+    const bool fault = event["at_fault"].get<bool>();
+    events_at_fault += fault ? 1 : 0;
+    EXPECT_EQ(fault, event["approach_speed"].get<double>() > 0.1) << event.dump();
+    EXPECT_TRUE(event["robot"].is_string() && event["other"].is_string()) << event.dump();
+  }
+  EXPECT_EQ(events_at_fault, at_fault);
+  RecordProperty("pedestrian_contacts", std::to_string(contact_count));
+  RecordProperty("at_fault_contacts", std::to_string(at_fault));
 }
 
 }  // namespace

@@ -105,6 +105,13 @@ json breaches_json(const MonitorSummary& monitor) {
           {"total", monitor.breaches()}};
 }
 
+// Robot-pedestrian contacts (the robot_pedestrian breaches) and those the robot is at fault for.
+json pedestrian_contacts_json(const CollisionMonitor& monitor) {
+  return {{"contacts", monitor.summary().robot_moving_contacts},
+          {"at_fault", monitor.summary().robot_moving_at_fault_contacts},
+          {"at_fault_approach_speed_mps", monitor.thresholds().at_fault_approach_speed}};
+}
+
 json obstacle_reports_json(const ReportCounts& counts, const SimNodeOptions& options) {
   return {{"target", options.report->name()},
           {"rate_hz", options.report->rate_hz},
@@ -138,6 +145,7 @@ json summary_json(const FleetSimulator& simulator, const TrackingMonitor& tracki
                   {"pedestrians", pedestrians_json(simulator)},
                   {"collision_events", monitor.collisions()},
                   {"envelope_breaches", breaches_json(monitor)},
+                  {"pedestrian_contacts", pedestrian_contacts_json(simulator.monitor())},
                   {"collisions", collision_report_json(simulator.monitor())},
                   {"tracking", tracking.to_json()},
                   {"goals", goals_json(simulator)},
@@ -155,6 +163,8 @@ std::string summary_markdown(const json& summary) {
   const json& run = summary["run"];
   const json& tracking = summary["tracking"];
   const json& breaches = summary["envelope_breaches"];
+  // A summary from before lf-sim counted contacts has none: "-".
+  const json contacts = summary.value("pedestrian_contacts", json::object());
   std::ostringstream out;
   out << "| quantity | value |\n|---|---:|\n"
       << "| mode | " << summary["mode"].get<std::string>() << " |\n"
@@ -168,6 +178,8 @@ std::string summary_markdown(const json& summary) {
       << "| collision events | " << summary["collision_events"] << " |\n"
       << "| envelope breaches r-r / r-obst / r-ped | " << breaches["robot_robot"] << " / "
       << breaches["robot_obstacle"] << " / " << breaches["robot_pedestrian"] << " |\n"
+      << "| pedestrian contacts / at fault | " << cell(contacts.value("contacts", json())) << " / "
+      << cell(contacts.value("at_fault", json())) << " |\n"
       << "| RMS tracking error m | " << cell(tracking["rms_m"]) << " |\n"
       << "| max tracking error m | " << cell(tracking["max_m"]) << " |\n"
       << "| p50 / p95 tracking error m | " << cell(tracking["p50_m"]) << " / "

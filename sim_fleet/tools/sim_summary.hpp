@@ -1,6 +1,6 @@
-// lf-sim's end-of-run report: closest approaches, collisions, envelope breaches, tracking error
-// against the plans, goals reached, pedestrians, obstacle reports, what the agents reported and
-// the lock-step bookkeeping, as JSON or Markdown.
+// lf-sim's end-of-run report: closest approaches, collisions, envelope breaches, pedestrian
+// contacts by fault, tracking error against the plans, goals reached, pedestrians, obstacle
+// reports, what the agents reported and the lock-step bookkeeping, as JSON or Markdown.
 #pragma once
 
 #include <cstddef>
