@@ -11,6 +11,11 @@ target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_tool_report)
 add_executable(lf-bench-planner planner_bench.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
 
+# The closed loop's ground truth (its collision monitor and the pedestrians it watches), a library
+# so that tests/bench_collision_monitor_test.cpp can build it.
+add_library(lf_bench_loop_truth STATIC collision_monitor.cpp pedestrian_crowd.cpp)
+target_link_libraries(lf_bench_loop_truth PUBLIC lf_planner lf_validator)
+
 # The closed loop: replanning at a fixed rate with a kinematic executor, lifelong goals and
 # pedestrians.
 add_executable(
@@ -23,12 +28,11 @@ add_executable(
   loop_plot.cpp
   loop_recording.cpp
   loop_failure_dump.cpp
-  pedestrian_crowd.cpp
   goal_sampler.cpp
   lifelong_goals.cpp
-  tracking_executor.cpp
-  collision_monitor.cpp)
-target_link_libraries(lf-bench-loop PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
+  tracking_executor.cpp)
+target_link_libraries(lf-bench-loop PRIVATE lf_bench_loop_truth lf_bench_gen lf_bench_support
+                                            lf_planner_io)
 
 # git rev-parse runs here, so the commit is the source tree's even when run from elsewhere.
 foreach(bench lf-bench-planner lf-bench-loop)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "planner/validator/obstacle_distance.hpp"
 
@@ -13,6 +14,20 @@ namespace {
 constexpr std::size_t kEventsKeptPerKind = 10;
 // Rounding slack when asking whether a commanded move kept the plan's clearance.
 constexpr double kPlanTolerance = 1e-6;
+
+double checked_tick(double step_duration) {
+  if (!(step_duration > 0) || !std::isfinite(step_duration))
+    throw std::invalid_argument("collision monitor: the tick (step_duration) must be positive");
+  return step_duration;
+}
+
+// Robot i's velocity over the tick as the plan moved it: the tracking noise is drawn afresh each
+// tick, so the difference of the executed positions would move a resting robot at sqrt(2) sigma
+// per tick (0.57 m/s per axis for 2 cm at 20 Hz), far above any at-fault threshold.
+Vec3 planned_velocity(const ExecutedStep& step, std::size_t i, double tick_seconds) {
+  if (i >= step.commanded.size() || i >= step.departed.size()) return Vec3::Zero();
+  return (step.commanded[i] - step.departed[i]) / tick_seconds;
+}
 }  // namespace
 
 double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
@@ -29,6 +44,7 @@ CollisionMonitor::CollisionMonitor(const planner::Instance& arena,
                                    std::vector<std::string> robot_ids,
                                    const CollisionCriterion& criterion)
     : agent_radius_(arena.agent_radius),
+      tick_seconds_(checked_tick(arena.step_duration)),
       ids_(std::move(robot_ids)),
       criterion_(criterion),
       geometry_(arena),
@@ -44,14 +60,25 @@ void CollisionMonitor::check_move(int tick, const std::vector<Vec3>& before,
   check_pedestrians(tick, step, crowd);
 }
 
-// A breach is counted when the gap goes below 0 and ends above release_margin, like a contact.
-void CollisionMonitor::track_breach(char& inside, double gap, int& count) const {
+// A breach is counted when the gap goes below 0 and ends above release_margin, so that a robot
+// grazing the envelope is one breach. True when one begins.
+bool CollisionMonitor::track_breach(char& inside, double gap, int& count) const {
   if (!inside && gap < 0) {
     inside = 1;
     ++count;
-  } else if (inside && gap > criterion_.release_margin) {
-    inside = 0;
+    return true;
   }
+  if (inside && gap > criterion_.release_margin) inside = 0;
+  return false;
+}
+
+// A robot-pedestrian breach is a contact, judged once at its first tick: the robot is at fault
+// when it was still moving into the person then (v . n above the threshold, n the unit vector
+// from its centre to the person's nearest point).
+void CollisionMonitor::count_contact(const Vec3& velocity, const Vec3& towards_person) {
+  ++tally_.robot_pedestrian_contacts;
+  if (velocity.dot(towards_person) > criterion_.at_fault_approach_speed)
+    ++tally_.robot_pedestrian_at_fault_contacts;
 }
 
 // The nearest static surface to each robot's move; obstacles whose bounds are farther than both
@@ -115,8 +142,10 @@ void CollisionMonitor::check_pedestrians(int tick, const ExecutedStep& step,
     for (std::size_t p = 0; p < pedestrians.size(); ++p) {
       const double clearance = crowd.surface_distance(p, step.executed[i]);
       tally_.min_pedestrian_clearance = std::min(tally_.min_pedestrian_clearance, clearance);
-      track_breach(pedestrians_inside_[i * pedestrians.size() + p], clearance - agent_radius_,
-                   tally_.robot_pedestrian_breaches);
+      if (track_breach(pedestrians_inside_[i * pedestrians.size() + p], clearance - agent_radius_,
+                       tally_.robot_pedestrian_breaches))
+        count_contact(planned_velocity(step, i, tick_seconds_),
+                      crowd.direction_to(p, step.executed[i]));
       if (clearance >= limit) continue;
       ++tally_.robot_pedestrian;
       const double commanded = crowd.surface_distance(p, step.commanded[i]);

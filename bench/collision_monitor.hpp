@@ -1,6 +1,8 @@
 // Ground truth of the closed-loop benchmark: collisions in what the robots actually executed,
 // judged on the executed tick positions and, for robot pairs, on the straight moves between them;
-// and beside them the envelope breaches (robots' spheres touching, collision or not).
+// beside them the envelope breaches (robots' spheres touching, collision or not) and the
+// robot-pedestrian contacts by fault (ISO 3691-4's passive safety: a robot touching a person must
+// be stopped).
 #pragma once
 
 #include <limits>
@@ -22,6 +24,9 @@ struct CollisionCriterion {
   double pedestrian_slack = 0.05;  // or to a pedestrian's surface
   // A breach of the envelope ends only this far outside it, so a robot grazing it is one breach.
   double release_margin = 0.01;
+  // A robot-pedestrian contact is the robot's fault when its velocity towards the person at the
+  // contact's first tick is above this (m/s): it was not stopped. Otherwise it is the person's.
+  double at_fault_approach_speed = 0.1;
 };
 
 struct CollisionEvent {
@@ -49,6 +54,10 @@ struct CollisionTally {
   int robot_robot_breaches = 0;
   int robot_obstacle_breaches = 0;
   int robot_pedestrian_breaches = 0;
+  // Robot-pedestrian contacts: the robot_pedestrian_breaches again (one per entry), and those the
+  // robot is at fault for (moving towards the person faster than at_fault_approach_speed).
+  int robot_pedestrian_contacts = 0;
+  int robot_pedestrian_at_fault_contacts = 0;
   std::vector<CollisionEvent> first_events;  // the first few of each kind, for reproduction
   int total() const { return robot_robot + robot_obstacle + robot_pedestrian; }
   int breaches() const {
@@ -58,6 +67,8 @@ struct CollisionTally {
 
 class CollisionMonitor {
  public:
+  // One tick lasts arena.step_duration (one plan step); throws std::invalid_argument unless it is
+  // positive and finite.
   CollisionMonitor(const planner::Instance& arena, std::vector<std::string> robot_ids,
                    const CollisionCriterion& criterion = {});
 
@@ -73,10 +84,12 @@ class CollisionMonitor {
   void check_static(int tick, const std::vector<planner::Vec3>& before, const ExecutedStep& step);
   void check_pedestrians(int tick, const ExecutedStep& step, const PedestrianCrowd& crowd);
   void check_static_envelope(const std::vector<planner::Vec3>& before, const ExecutedStep& step);
-  void track_breach(char& inside, double gap, int& count) const;
+  bool track_breach(char& inside, double gap, int& count) const;
+  void count_contact(const planner::Vec3& velocity, const planner::Vec3& towards_person);
   void report(CollisionEvent event);
 
   double agent_radius_;
+  double tick_seconds_;
   std::vector<std::string> ids_;
   CollisionCriterion criterion_;
   planner::StaticGeometry geometry_;

@@ -119,6 +119,7 @@ ordered_json safety_json(const FleetRunResult& result) {
       {"collision_events", optional_number(number_at(sim, "/collision_events"))},
       {"collisions", collisions},
       {"envelope_breaches", at(sim, "/envelope_breaches")},
+      {"pedestrian_contacts", at(sim, "/pedestrian_contacts")},
       {"estimated_min_distance_m", rounded(result.live.min_distance_m)},
       {"estimated_collisions", result.live.estimated_collisions}};
 }
@@ -191,6 +192,12 @@ std::string breaches_cell(const json& safety) {
       .append(cell(breaches.value("robot_obstacle", json()), 0))
       .append(" / ")
       .append(cell(breaches.value("robot_pedestrian", json()), 0));
+}
+
+// A count of lf-sim's pedestrian_contacts ("contacts" or "at_fault"); "-" before it counted them.
+std::string contacts_cell(const json& safety, const char* field) {
+  const json contacts = safety.is_object() ? safety.value("pedestrian_contacts", json()) : json();
+  return contacts.is_object() ? cell(contacts.value(field, json()), 0) : std::string("-");
 }
 
 std::string centimetres(const json& metres) {
@@ -276,6 +283,8 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
       {"collisions", [](const Row& r) { return cell(r.second["safety"]["collision_events"], 0); }},
       {"breaches r-r / r-obst / r-ped",
        [](const Row& r) { return breaches_cell(r.second["safety"]); }},
+      {"contacts", [](const Row& r) { return contacts_cell(r.second["safety"], "contacts"); }},
+      {"at fault", [](const Row& r) { return contacts_cell(r.second["safety"], "at_fault"); }},
       {"min gap r-obst / r-ped m",
        [](const Row& r) {
          const json& safety = r.second["safety"];
@@ -352,6 +361,8 @@ std::string fleet_summary_text(const json& report) {
         << cell(kinds.value("robot_obstacle_collisions", json()), 0) << " robot-obstacle, "
         << cell(kinds.value("robot_moving_collisions", json()), 0) << " robot-pedestrian)";
   out << "; envelope breaches (r-r / r-obst / r-ped) " << breaches_cell(safety)
+      << ", contacts with people " << contacts_cell(safety, "contacts") << " ("
+      << contacts_cell(safety, "at_fault") << " at fault)"
       << ", min gap to obstacles " << cell(safety.value("min_obstacle_clearance_m", json()), 3)
       << " m, to people " << cell(safety.value("min_pedestrian_gap_m", json()), 3)
       << " m (lf-sim ground truth)\n";

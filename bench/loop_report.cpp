@@ -99,6 +99,12 @@ Columns execution_columns() {
                 std::to_string(c.robot_obstacle_breaches) + " / " +
                 std::to_string(c.robot_pedestrian_breaches);
        }},
+      {"contacts",
+       [](const LoopSummary& s) { return std::to_string(s.collisions.robot_pedestrian_contacts); }},
+      {"at fault",
+       [](const LoopSummary& s) {
+         return std::to_string(s.collisions.robot_pedestrian_at_fault_contacts);
+       }},
       {"min r-r distance m",
        [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_robot_distance); }},
       {"min obst clearance m",
@@ -262,6 +268,9 @@ nlohmann::json summary_json(const LoopSummary& s) {
        {{"robot_robot", s.collisions.robot_robot_breaches},
         {"robot_obstacle", s.collisions.robot_obstacle_breaches},
         {"robot_pedestrian", s.collisions.robot_pedestrian_breaches}}},
+      {"pedestrian_contacts",
+       {{"contacts", s.collisions.robot_pedestrian_contacts},
+        {"at_fault", s.collisions.robot_pedestrian_at_fault_contacts}}},
       {"min_robot_distance_m", finite_json(s.collisions.min_robot_distance)},
       {"min_obstacle_clearance_m", finite_json(s.collisions.min_obstacle_clearance)},
       {"min_pedestrian_clearance_m", finite_json(s.collisions.min_pedestrian_clearance)},

@@ -89,6 +89,21 @@ std::vector<planner::MovingObstacle> PedestrianCrowd::moving_obstacles() const {
   return obstacles;
 }
 
+Vec3 PedestrianCrowd::direction_to(std::size_t i, const Vec3& p) const {
+  const Vec2 to_axis = pedestrians_[i].position - p.head<2>();
+  const double axis_distance = to_axis.norm();
+  // p to the nearest point of the solid: the horizontal part reaches the side, the vertical the
+  // cap or the floor of the cylinder (each zero when p is within that extent already).
+  const double inward = std::max(axis_distance - spec_.radius, 0.0);
+  const Vec2 horizontal =
+      axis_distance > 0 ? Vec2(to_axis * (inward / axis_distance)) : Vec2::Zero();
+  const double vertical = std::clamp(p.z(), spec_.z_min, spec_.z_max) - p.z();
+  const Vec3 to_nearest(horizontal.x(), horizontal.y(), vertical);
+  if (to_nearest.norm() > 0) return to_nearest.normalized();
+  if (axis_distance > 0) return Vec3(to_axis.x(), to_axis.y(), 0) / axis_distance;
+  return Vec3::Zero();
+}
+
 double PedestrianCrowd::surface_distance(std::size_t i, const Vec3& p) const {
   const double radial =
       std::max((p.head<2>() - pedestrians_[i].position).norm() - spec_.radius, 0.0);

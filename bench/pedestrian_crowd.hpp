@@ -51,6 +51,10 @@ class PedestrianCrowd {
   std::vector<planner::MovingObstacle> moving_obstacles() const;
   // Distance from p to the surface of pedestrian i's cylinder (0 inside it).
   double surface_distance(std::size_t i, const planner::Vec3& p) const;
+  // The unit vector from p to the nearest point of pedestrian i's cylinder (horizontally to its
+  // axis beside it, vertically above or below it); from inside, horizontally to the axis; zero on
+  // the axis inside.
+  planner::Vec3 direction_to(std::size_t i, const planner::Vec3& p) const;
 
  private:
   void enter(Pedestrian& pedestrian, int tick, const std::vector<planner::Vec3>& robots);

@@ -17,6 +17,11 @@ const Vec3& DispatchedPlan::next_waypoint(std::size_t robot) const {
   return path[std::min<std::size_t>(step_ + 1, path.size() - 1)];
 }
 
+const Vec3& DispatchedPlan::current_waypoint(std::size_t robot) const {
+  const Path& path = paths_[robot];
+  return path[std::min<std::size_t>(step_, path.size() - 1)];
+}
+
 std::vector<Path> DispatchedPlan::remaining() const {
   std::vector<Path> rest;
   rest.reserve(paths_.size());
@@ -42,6 +47,7 @@ Vec3 TrackingExecutor::tracking_error() {
 ExecutedStep TrackingExecutor::execute(DispatchedPlan& plan, const std::vector<Vec3>& positions) {
   ExecutedStep step;
   for (std::size_t robot = 0; robot < positions.size(); ++robot) {
+    step.departed.push_back(plan.empty() ? positions[robot] : plan.current_waypoint(robot));
     step.commanded.push_back(plan.empty() ? positions[robot] : plan.next_waypoint(robot));
     step.executed.push_back(step.commanded.back() + tracking_error());
   }

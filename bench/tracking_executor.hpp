@@ -18,6 +18,8 @@ class DispatchedPlan {
   void dispatch(std::vector<planner::Path> paths);
   // Robot i's next waypoint: the following step, or the last point once the plan has ended.
   const planner::Vec3& next_waypoint(std::size_t robot) const;
+  // Robot i's waypoint of the step reached, the one it sets out from towards next_waypoint.
+  const planner::Vec3& current_waypoint(std::size_t robot) const;
   void advance() { ++step_; }
   // The plan from the step the robots have reached: the previous plan for the next replan.
   std::vector<planner::Path> remaining() const;
@@ -34,10 +36,13 @@ struct TrackingNoise {
   bool vertical = true;    // z noise too (off in planar workspaces)
 };
 
-// One tick of execution: where the robots were told to go and where they ended up.
+// One tick of execution: where the robots were told to go and where they ended up, and the
+// waypoint each set out from (its own position when it holds one without a plan): commanded -
+// departed is the plan's motion over the tick, which the tracking noise does not touch.
 struct ExecutedStep {
   std::vector<planner::Vec3> commanded;
   std::vector<planner::Vec3> executed;
+  std::vector<planner::Vec3> departed;
 };
 
 class TrackingExecutor {

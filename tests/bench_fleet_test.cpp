@@ -104,6 +104,15 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
     EXPECT_GE(number(report, std::string("/safety/envelope_breaches/") + kind), 0) << kind;
   EXPECT_GE(number(report, "/safety/envelope_breaches/robot_pedestrian"),
             number(report, "/safety/collisions_by_kind/robot_moving_collisions"));
+  // The contacts with people are those breaches, some of them the robots' fault.
+  const double contacts = number(report, "/safety/pedestrian_contacts/contacts");
+  const double at_fault = number(report, "/safety/pedestrian_contacts/at_fault");
+  EXPECT_EQ(contacts, number(report, "/safety/envelope_breaches/robot_pedestrian"));
+  EXPECT_GE(at_fault, 0);
+  EXPECT_LE(at_fault, contacts);
+  if (number(report, "/safety/collisions_by_kind/robot_moving_collisions") > 0) {
+    EXPECT_GT(contacts, 0);
+  }
   EXPECT_TRUE(report["safety"]["min_obstacle_clearance_m"].is_number());
   EXPECT_TRUE(report["safety"]["min_pedestrian_gap_m"].is_number());
   EXPECT_GE(number(report, "/tracking/p95_m"), number(report, "/tracking/p50_m"));
@@ -132,8 +141,10 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
     EXPECT_TRUE(fs::exists(dir_ / "run" / file)) << file;
   const std::string markdown = read_file(dir_ / "run" / "report.md");
   EXPECT_NE(markdown.find("| run | robots |"), std::string::npos);
-  EXPECT_NE(markdown.find("| breaches r-r / r-obst / r-ped | min gap r-obst / r-ped m |"),
-            std::string::npos)
+  EXPECT_NE(
+      markdown.find(
+          "| breaches r-r / r-obst / r-ped | contacts | at fault | min gap r-obst / r-ped m |"),
+      std::string::npos)
       << markdown;
   EXPECT_NE(markdown.find("lf-missiond"), std::string::npos);
   EXPECT_NE(read_file(dir_ / "run" / "plot.svg").find("</svg>"), std::string::npos);

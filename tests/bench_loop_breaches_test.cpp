@@ -1,6 +1,7 @@
 // lf-bench-loop's ground truth beside its collisions: a short real run (16 robots, 4 pedestrians)
-// whose JSON reports the envelope breaches per kind and the smallest distances to robots,
-// obstacles and pedestrians, consistent with one another, and whose table shows them.
+// whose JSON reports the envelope breaches per kind, the contacts with people and those the robots
+// are at fault for, and the smallest distances to robots, obstacles and pedestrians, consistent
+// with one another, and whose table shows them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,7 +46,16 @@ TEST(BenchLoopBreaches, ReportedPerKindBesideTheCollisionsAndTheSmallestDistance
       << summary.dump();
   EXPECT_EQ(breaches["robot_pedestrian"].get<int>() > 0, summary["min_pedestrian_clearance_m"] < r)
       << summary.dump();
-  EXPECT_NE(read_file(dir / "loop.md").find("breaches r-r / r-obst / r-ped"), std::string::npos);
+  // The contacts with people are the robot-pedestrian breaches, some of them the robots' fault.
+  const json& contacts = summary["pedestrian_contacts"];
+  ASSERT_TRUE(contacts["contacts"].is_number_integer()) << summary.dump();
+  ASSERT_TRUE(contacts["at_fault"].is_number_integer()) << summary.dump();
+  EXPECT_EQ(contacts["contacts"], breaches["robot_pedestrian"]);
+  EXPECT_GE(contacts["at_fault"].get<int>(), 0);
+  EXPECT_LE(contacts["at_fault"].get<int>(), contacts["contacts"].get<int>());
+  EXPECT_NE(
+      read_file(dir / "loop.md").find("| breaches r-r / r-obst / r-ped | contacts | at fault |"),
+      std::string::npos);
   EXPECT_NE(read_file(dir / "loop.md").find("min obst clearance m"), std::string::npos);
 }
 
