@@ -161,7 +161,7 @@ double percentile(const std::vector<double>& sorted, double fraction) {
 struct Surroundings {
   std::vector<control::NeighbourState> neighbours;
   std::vector<fleet::ObstacleState> people;
-  std::vector<Eigen::Vector3d> walls;
+  std::vector<control::SafetyObject> walls;
 };
 
 void surroundings_of(const FleetUnderTest& f, std::size_t i, TimeNs now, std::mt19937& random,
@@ -171,11 +171,10 @@ void surroundings_of(const FleetUnderTest& f, std::size_t i, TimeNs now, std::mt
   for (std::size_t j = 0; j < f.robots.size(); ++j)
     if (j != i) order.push_back(j);
   const std::size_t count = std::min<std::size_t>(kNeighbours, order.size());
-  std::partial_sort(order.begin(), order.begin() + count, order.end(),
-                    [&](std::size_t a, std::size_t b) {
-                      return (f.robots[a].position - p).squaredNorm() <
-                             (f.robots[b].position - p).squaredNorm();
-                    });
+  std::partial_sort(
+      order.begin(), order.begin() + count, order.end(), [&](std::size_t a, std::size_t b) {
+        return (f.robots[a].position - p).squaredNorm() < (f.robots[b].position - p).squaredNorm();
+      });
   out.neighbours.clear();
   for (std::size_t k = 0; k < count; ++k) {
     const PointMass& other = f.robots[order[k]];
@@ -195,8 +194,12 @@ void surroundings_of(const FleetUnderTest& f, std::size_t i, TimeNs now, std::mt
     person.z_max = 1.8;
     out.people.push_back(person);
   }
-  out.walls = {{-0.5, p.y(), p.z()}, {3.5, p.y(), p.z()}, {p.x(), -0.5, p.z()},
-               {p.x(), 3.5, p.z()}};
+  out.walls.clear();
+  for (const Eigen::Vector3d& wall :
+       {Eigen::Vector3d(-0.5, p.y(), p.z()), Eigen::Vector3d(3.5, p.y(), p.z()),
+        Eigen::Vector3d(p.x(), -0.5, p.z()), Eigen::Vector3d(p.x(), 3.5, p.z())})
+    out.walls.push_back(
+        {control::SafetyObjectKind::surface, wall, Eigen::Vector3d::Zero(), 0.2, 0, true});
 }
 
 struct Row {
@@ -223,8 +226,8 @@ Row summarise(const std::string& kind, bool filtered, const std::string& repetit
 
 // One repetition: iterations lock-step control periods; only on_pose + step are timed, and with
 // the filter the scene's build.
-std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered,
-                                   const CommandLine& command, unsigned seed) {
+std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered, const CommandLine& command,
+                                   unsigned seed) {
   FleetUnderTest fleet_under_test = make_fleet(kind, command.robots, command.rate_hz, filtered);
   control::SafetyScene scene;
   Surroundings around;
@@ -248,8 +251,8 @@ std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered,
       agent.on_pose(pose);
       std::span<const control::SafetyObject> objects;
       if (filtered)
-        objects = scene.build(fleet_under_test.names[i], pose.position, 0.2, now,
-                              around.neighbours, around.people, around.walls);
+        objects = scene.build(fleet_under_test.names[i], pose.position, 0.2, now, around.neighbours,
+                              around.people, around.walls);
       const fleet::Command output = agent.step(now, objects);
       const Clock::time_point stop = Clock::now();
       if (iteration >= 0)
@@ -295,12 +298,11 @@ std::string render_table(const std::vector<Row>& rows) {
       {"steps timed", [](const Row& r) { return std::to_string(r.samples); }},
       {"median ns/robot", [](const Row& r) { return fixed_decimals(r.median_ns, 0); }},
       {"p99 ns/robot", [](const Row& r) { return fixed_decimals(r.p99_ns, 0); }},
-      {"target p99",
-       [](const Row& r) { return std::string(r.filtered ? "5 us" : "2 us"); }},
+      {"target p99", [](const Row& r) { return std::string(r.filtered ? "5 us" : "2 us"); }},
       {"met",
        [](const Row& r) {
          return std::string(r.p99_ns <= (r.filtered ? kFilteredTargetNs : kTargetNs) ? "yes"
-                                                                                    : "no");
+                                                                                     : "no");
        }},
   };
   return render_markdown_table(columns, rows);

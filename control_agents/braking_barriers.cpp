@@ -41,24 +41,29 @@ Frame frame_of(const BarrierGeometry& g) {
   return f;
 }
 
-// The largest speed towards the obstacle from which braking at `braking` stops the robot before
-// an obstacle closing in at `closing` and accelerating by `disturbance` covers `gap`:
-// the positive root s of s^2 (braking + disturbance) / (2 braking^2) + s closing / braking = gap.
+// The largest speed towards the obstacle from which braking at `braking`, after `lag`, stops the
+// robot before an obstacle closing in at `closing` and accelerating by `disturbance` covers
+// `gap`: the positive root s of
+//   s^2 (braking + disturbance) / (2 braking^2) + s (closing / braking + lag) = gap - closing lag.
 struct StoppableSpeed {
   double speed = 0;
   double by_gap = 0;      // d speed / d gap
   double by_closing = 0;  // d speed / d closing (0 while the obstacle does not close in)
 };
 
-StoppableSpeed stoppable_speed(double gap, double closing, double braking, double disturbance) {
+StoppableSpeed stoppable_speed(double gap, double closing, double braking, double disturbance,
+                               double lag) {
   const double kappa = (braking + disturbance) / (2 * braking * braking);
-  const double c = std::max(closing, 0.0) / braking;
-  const double root_gap = std::max(gap, kMinimumBarrierGap);
-  const double root = std::sqrt(c * c + 4 * kappa * root_gap);
+  const double approach = std::max(closing, 0.0);
+  const double b = approach / braking + lag;
+  const double reach = gap - approach * lag;
+  const double root_reach = std::max(reach, kMinimumBarrierGap);
+  const double root = std::sqrt(b * b + 4 * kappa * root_reach);
   StoppableSpeed s;
-  s.speed = (root - c) / (2 * kappa) + (gap - root_gap) / root;  // the tangent below the minimum
+  s.speed = (root - b) / (2 * kappa) + (reach - root_reach) / root;  // the tangent below
   s.by_gap = 1 / root;
-  if (closing > 0) s.by_closing = (c / root - 1) / (2 * kappa * braking);
+  if (closing > 0)
+    s.by_closing = ((b / braking - 2 * kappa * lag) / root - 1 / braking) / (2 * kappa);
   return s;
 }
 
@@ -85,6 +90,13 @@ double centripetal(const Frame& f, bool slides) {
          std::max(f.distance, kMinimumTurnDistance);
 }
 
+// How fast a barrier may be used up at value h: gain h^3 (Wang et al.'s class-K function), so
+// that far from danger the filter leaves the command alone and near it closes in ever slower;
+// below 0, gain h, to push the robot back out at once.
+double decay(double gain, double h) {
+  return h > 0 ? gain * h * h * h : gain * h;
+}
+
 }  // namespace
 
 double relative_barrier_value(const BarrierGeometry& geometry, double braking) {
@@ -101,32 +113,35 @@ HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braki
   // dh/dt = slope separating + centripetal + n.(a - a_other) >= -gain h, the robot's share of
   // it, with the other accelerating at the worst towards the robot.
   const double needed =
-      share * (-gain * h - root.slope * separating - centripetal(f, geometry.slides)) +
+      share * (-decay(gain, h) - root.slope * separating - centripetal(f, geometry.slides)) +
       disturbance;
   return {-f.n, -needed};
 }
 
-double passive_barrier_value(const BarrierGeometry& geometry, double braking, double disturbance,
-                             double stopped_speed) {
+double passive_barrier_value(const BarrierGeometry& geometry, const PassiveSafety& passive) {
   const Frame f = frame_of(geometry);
-  const double closing = f.n.dot(geometry.point_velocity);
+  const double closing = f.n.dot(geometry.point_velocity) + geometry.speed_uncertainty;
   const double towards = -f.n.dot(geometry.velocity);
-  return stoppable_speed(f.gap, closing, braking, disturbance).speed + stopped_speed - towards;
+  return stoppable_speed(f.gap, closing, passive.braking, passive.disturbance, passive.lag).speed +
+         passive.stopped_speed - towards;
 }
 
-HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, double braking,
-                                  double disturbance, double stopped_speed, double gain) {
+HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const PassiveSafety& passive,
+                                  double gain) {
   const Frame f = frame_of(geometry);
-  const double closing = f.n.dot(geometry.point_velocity);  // the obstacle's speed at the robot
-  const double towards = -f.n.dot(geometry.velocity);       // the robot's speed at the obstacle
-  const StoppableSpeed s = stoppable_speed(f.gap, closing, braking, disturbance);
-  const double h = s.speed + stopped_speed - towards;
+  const double disturbance = passive.disturbance;
+  // The obstacle's speed at the robot, at the worst its uncertainty allows, and the robot's at it.
+  const double closing = f.n.dot(geometry.point_velocity) + geometry.speed_uncertainty;
+  const double towards = -f.n.dot(geometry.velocity);
+  const StoppableSpeed s =
+      stoppable_speed(f.gap, closing, passive.braking, disturbance, passive.lag);
+  const double h = s.speed + passive.stopped_speed - towards;
   // dh/dt = by_gap n.(v - w) + by_closing d(closing)/dt + n.a + dn/dt.v, where the obstacle's
   // d(closing)/dt = n.a_other + dn/dt.w is at most disturbance + dn/dt.w (by_closing <= 0).
   const double gap_rate = f.n.dot(f.relative);
   const double closing_rate = disturbance + f.turn.dot(geometry.point_velocity);
-  const double needed =
-      -gain * h - s.by_gap * gap_rate - s.by_closing * closing_rate - f.turn.dot(geometry.velocity);
+  const double needed = -decay(gain, h) - s.by_gap * gap_rate - s.by_closing * closing_rate -
+                        f.turn.dot(geometry.velocity);
   return {-f.n, -needed};
 }
 

@@ -27,6 +27,9 @@ struct BarrierGeometry {
   // the walls of a room that errs on the safe side). Otherwise the point is a centre (of a
   // robot, a sphere or a cylinder's axis), from which moving sideways does gain distance.
   bool slides = false;
+  // m/s the other's speed towards the robot may be above what point_velocity says (it was seen
+  // a while ago and may have turned since): passive safety assumes the worst.
+  double speed_uncertainty = 0;
 };
 
 // Below this gap the square root is continued by its tangent, so that inside the clearance the
@@ -41,17 +44,23 @@ inline constexpr double kMinimumBarrierGap = 0.005;  // m
 HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braking, double share,
                                    double disturbance, double gain);
 
+struct PassiveSafety {
+  double braking = 0;        // m/s^2 the robot brakes at
+  double disturbance = 0;    // m/s^2 the obstacle may accelerate towards the robot by
+  double stopped_speed = 0;  // m/s towards it still allowed at contact
+  double lag = 0;            // s before a command takes effect (the robot's response)
+};
+
 // The passive-safety barrier towards an uncontrolled moving obstacle (a person): the robot's own
-// speed towards it, s, stays below the largest s from which braking at `braking` stops the robot
-// before the obstacle, closing in at its speed now and accelerating by up to `disturbance`, can
-// reach it; plus `stopped_speed`, the approach speed still allowed at contact.
-HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, double braking,
-                                  double disturbance, double stopped_speed, double gain);
+// speed towards it, s, stays below the largest s from which braking (after the lag) stops the
+// robot before the obstacle, closing in at its speed now and accelerating by up to the
+// disturbance, can reach it; plus the stopped speed, the approach still allowed at contact.
+HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const PassiveSafety& passive,
+                                  double gain);
 
 // The barrier value h of relative_braking_barrier (m/s; >= 0 is safe), for tests and reports.
 double relative_barrier_value(const BarrierGeometry& geometry, double braking);
 // The barrier value of passive_braking_barrier (m/s; >= 0 is safe).
-double passive_barrier_value(const BarrierGeometry& geometry, double braking, double disturbance,
-                             double stopped_speed);
+double passive_barrier_value(const BarrierGeometry& geometry, const PassiveSafety& passive);
 
 }  // namespace lf::control

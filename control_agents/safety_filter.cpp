@@ -15,16 +15,22 @@ double octagon_inradius(double corner_radius) {
   return corner_radius * std::cos(std::numbers::pi / kOctagonFaces);
 }
 
-bool positive(double value) { return std::isfinite(value) && value > 0; }
-bool non_negative(double value) { return std::isfinite(value) && value >= 0; }
+bool positive(double value) {
+  return std::isfinite(value) && value > 0;
+}
+bool non_negative(double value) {
+  return std::isfinite(value) && value >= 0;
+}
 
 }  // namespace
 
-SafetyOptions multirotor_safety_options() { return {}; }
+SafetyOptions multirotor_safety_options() {
+  return {};
+}
 
 SafetyOptions ground_safety_options() {
   SafetyOptions options;
-  options.braking = 1.5;
+  options.braking = 1.8;
   options.horizontal_limit = 2.0;
   return options;
 }
@@ -58,6 +64,8 @@ std::string SafetyFilter::problem(const SafetyOptions& o, bool planar) {
     return "safety margins must be >= 0";
   if (!non_negative(o.person_acceleration)) return "safety.person_acceleration must be >= 0";
   if (!non_negative(o.stopped_speed)) return "safety.stopped_speed must be >= 0";
+  if (!non_negative(o.response_lag) || o.response_lag > 1)
+    return "safety.response_lag must be in [0, 1] s";
   if (!positive(o.range)) return "safety.range must be positive";
   return {};
 }
@@ -92,8 +100,8 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
   for (std::size_t i = 0; i < used; ++i) {
     const SafetyObject& object = objects[i];
     if ((object.point - position).squaredNorm() > o.range * o.range) continue;
-    BarrierGeometry g{position, velocity, object.point, object.velocity, object.clearance,
-                      object.slides || object.kind == SafetyObjectKind::surface};
+    BarrierGeometry g{position,        velocity,         object.point,
+                      object.velocity, object.clearance, object.slides};
     if (planar_) {  // the plane's barriers: heights do not count
       g.point.z() = position.z();
       g.point_velocity.z() = 0;
@@ -101,16 +109,19 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
     }
     switch (object.kind) {
       case SafetyObjectKind::robot: {
-        // Each keeps the pair's closing speed within what it alone can brake away, so that when
-        // the other cannot help (pressed from its other side), the robot can do it all.
+        // The pair's closing speed is kept within what either can brake away alone, each taking
+        // its share (Wang et al. share the sum; that leaves a robot whose partner cannot help,
+        // pressed from its far side, unable to do it all). In the second stage a robot does all
+        // of it towards what it moves to.
         g.clearance += o.robot_margin;
         const double other = object.braking > 0 ? object.braking : o.braking;
+        const double alone = std::min(o.braking, other);
         const bool approaching = g.velocity.dot(g.point - g.position) > 0;
         barriers_[barrier_count_++] = {
-            relative_braking_barrier(g, o.braking, o.braking / (o.braking + other), 0, o.gain),
+            relative_braking_barrier(g, alone, o.braking / (o.braking + other), 0, o.gain),
             BarrierRole::robot_share};
         if (approaching)
-          barriers_[barrier_count_++] = {relative_braking_barrier(g, o.braking, 1, 0, o.gain),
+          barriers_[barrier_count_++] = {relative_braking_barrier(g, alone, 1, 0, o.gain),
                                          BarrierRole::robot_approached};
         break;
       }
@@ -121,8 +132,10 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
         break;
       case SafetyObjectKind::person:
         g.clearance += o.person_margin;
+        g.speed_uncertainty = object.speed_uncertainty;
         barriers_[barrier_count_++] = {
-            passive_braking_barrier(g, o.braking, o.person_acceleration, o.stopped_speed, o.gain),
+            passive_braking_barrier(
+                g, {o.braking, o.person_acceleration, o.stopped_speed, o.response_lag}, o.gain),
             BarrierRole::always};
         barriers_[barrier_count_++] = {
             relative_braking_barrier(g, o.braking, 1, o.person_acceleration, o.gain),
@@ -136,10 +149,10 @@ bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen:
   std::size_t count = limit_count_;
   for (std::size_t i = 0; i < barrier_count_; ++i) {
     const BarrierRole role = barriers_[i].role;
-    const bool used = role == BarrierRole::always ||
-                      (cooperative ? role == BarrierRole::robot_share ||
-                                         role == BarrierRole::person_clear
-                                   : role == BarrierRole::robot_approached);
+    const bool used =
+        role == BarrierRole::always ||
+        (cooperative ? role == BarrierRole::robot_share || role == BarrierRole::person_clear
+                     : role == BarrierRole::robot_approached);
     if (used) constraints_[count++] = barriers_[i].constraint;
   }
   const Projection projection =
@@ -148,8 +161,8 @@ bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen:
   return projection.feasible;
 }
 
-SafetyOutcome SafetyFilter::filter(const Eigen::Vector3d& position,
-                                   const Eigen::Vector3d& velocity, const Eigen::Vector3d& desired,
+SafetyOutcome SafetyFilter::filter(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                                   const Eigen::Vector3d& desired,
                                    std::span<const SafetyObject> objects, double dt) {
   if (!options_.enabled) return {desired, SafetyMode::off, 0};
   Eigen::Vector3d target = desired;
@@ -169,19 +182,21 @@ SafetyOutcome SafetyFilter::filter(const Eigen::Vector3d& position,
 
 Eigen::Vector3d SafetyFilter::braking_acceleration(const Eigen::Vector3d& velocity,
                                                    double dt) const {
-  // Braking harder than stops the robot within dt would reverse it.
-  const double step = std::max(dt, 1e-3);
+  // Near standstill the braking eases off in proportion to the speed (at least over a few
+  // steps): a command at the limit outlasts the stop by the robot's response lag and would
+  // reverse it, towards what it braked for.
+  const double rate = 1 / std::max({dt, 1e-3, options_.response_lag / 2});
   Eigen::Vector3d brake = Eigen::Vector3d::Zero();
   const Eigen::Vector2d horizontal = velocity.head<2>();
   const double speed = horizontal.norm();
   if (speed > 0) {
-    const double magnitude = std::min(octagon_inradius(options_.horizontal_limit), speed / step);
+    const double magnitude = std::min(octagon_inradius(options_.horizontal_limit), rate * speed);
     brake.head<2>() = -horizontal * (magnitude / speed);
   }
   if (!planar_) {
     const double vertical = velocity.z();
     const double limit = vertical > 0 ? options_.down_limit : options_.up_limit;
-    brake.z() = -std::copysign(std::min(limit, std::abs(vertical) / step), vertical);
+    brake.z() = -std::copysign(std::min(limit, rate * std::abs(vertical)), vertical);
   }
   return brake;
 }

@@ -21,29 +21,36 @@ struct SafetyOptions {
   bool enabled = true;
   // m/s^2 every barrier assumes the robot can brake at, along any direction: below the limits,
   // so that braking stays possible while the polytope also holds the command.
-  double braking = 2.5;
+  double braking = 3.5;
   // m/s^2, the corners of the octagon that bounds the horizontal command; its faces are
   // cos(pi/8) of this away, and braking must fit inside.
   double horizontal_limit = 4.0;
   double up_limit = 4.0;    // m/s^2 above hover (multirotor)
   double down_limit = 3.5;  // m/s^2 below hover (multirotor): tilting stays within its limit
-  // 1/s: how fast a barrier may be used up, dh/dt >= -gain h. Lower is more cautious: the
-  // robot slows sooner and is less often pressed into a corner where nothing satisfies them all.
-  double gain = 1.0;
-  double robot_margin = 0.02;     // m beyond r_i + r_j kept between robots
-  double surface_margin = 0.02;   // m beyond r kept from surfaces and walls
-  double person_margin = 0.05;    // m beyond r kept from moving obstacles
+  // How fast a barrier h (m/s) may be used up: dh/dt >= -gain h^3 (Wang et al.). Lower is more
+  // cautious: the robot slows sooner and is less often pressed into a corner where nothing
+  // satisfies them all; higher leaves the plan alone until closer.
+  double gain = 50.0;
+  // m beyond r_i + r_j kept between robots, and beyond r from surfaces and walls: what one
+  // 10 ms step at 1 m/s may overshoot by. More would push robots off plans that keep exactly
+  // 2r and r.
+  double robot_margin = 0.01;
+  double surface_margin = 0.01;
+  double person_margin = 0.05;  // m beyond r kept from moving obstacles
   // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
   double person_acceleration = 2.0;
   // m/s: the speed towards a person still allowed at contact (a stopped robot has 0; the ground
   // truth calls a contact the robot's fault above 0.1 m/s).
   double stopped_speed = 0.03;
+  // s between a command and the robot's acceleration (attitude or wheel response), during which
+  // it keeps closing in on a person.
+  double response_lag = 0.1;
   // m: objects whose point is farther than this from the robot's centre are not constrained.
   double range = 2.5;
 };
 
-// Defaults for a kind: a multirotor brakes at 2.5 m/s^2 (the defaults above), a ground robot at
-// 1.5 m/s^2 within its 2 m/s^2 limit.
+// Defaults for a kind: a multirotor brakes at 3.5 m/s^2 (the defaults above), a ground robot at
+// 1.8 m/s^2 within its 2 m/s^2 limit.
 SafetyOptions multirotor_safety_options();
 SafetyOptions ground_safety_options();
 
@@ -61,9 +68,11 @@ struct SafetyObject {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   double clearance = 0;  // r_i + r_j for robots, r_i otherwise (margins are added here)
   double braking = 0;    // robots: the other robot's braking, for the shares
-  // The point is a surface's nearest and slides along it (BarrierGeometry::slides); always so
-  // for surfaces.
+  // The point is a surface's nearest and slides along it (BarrierGeometry::slides): walls,
+  // boxes, map cells; not a centre or axis kept at a radius.
   bool slides = false;
+  // m/s a person's speed towards the robot may exceed what `velocity` says (BarrierGeometry).
+  double speed_uncertainty = 0;
 };
 
 enum class SafetyMode {

@@ -56,17 +56,25 @@ void SafetyScene::add_neighbour(const NeighbourState& n, const Eigen::Vector3d& 
 
 void SafetyScene::add_obstacle(const fleet::ObstacleState& o, const Eigen::Vector3d& position,
                                double radius, fleet::TimeNs now) {
+  // Reported moving, it is taken for a person: it may start, stop or turn at any time. Reported
+  // still (a box, a person standing in a lane, a balloon), it is kept clear of like a surface
+  // until a report says it moves.
+  const bool moves = o.shape != fleet::ObstacleShape::box && o.velocity.squaredNorm() > 0;
+  // Not reported for longer than max_extrapolation (the server is silent), a moving one is left
+  // out: where it went is unknown, a guess would push robots away from nothing, and a robot
+  // that has stopped cannot be at fault.
+  if (moves && fleet::seconds(now - o.stamp) > options_.max_extrapolation) return;
   const double t = age(o.stamp, now);
-  const bool moves = o.shape != fleet::ObstacleShape::box;
   const Eigen::Vector3d centre = moves ? Eigen::Vector3d(o.center + o.velocity * t) : o.center;
   const NearestPoint nearest = nearest_point(o, centre, position, radius);
   SafetyObject object;
-  // Anything that may move is treated as a person: it may start, stop or turn at any time.
   object.kind = moves ? SafetyObjectKind::person : SafetyObjectKind::surface;
   object.point = nearest.point;
   object.slides = nearest.slides;
   object.velocity = moves ? o.velocity : Eigen::Vector3d::Zero();
   object.clearance = nearest.clearance + (moves ? 0.5 * options_.person_acceleration * t * t : 0);
+  // Seen t ago, it may have turned towards the robot by as much as its acceleration allows.
+  object.speed_uncertainty = moves ? options_.person_acceleration * t : 0;
   objects_.push_back(object);
   gaps_.push_back((object.point - position).norm() - object.clearance);
 }
@@ -76,15 +84,15 @@ std::span<const SafetyObject> SafetyScene::build(const std::string& robot,
                                                  fleet::TimeNs now,
                                                  std::span<const NeighbourState> neighbours,
                                                  std::span<const fleet::ObstacleState> obstacles,
-                                                 std::span<const Eigen::Vector3d> surfaces) {
+                                                 std::span<const SafetyObject> statics) {
   objects_.clear();
   gaps_.clear();
   for (const NeighbourState& n : neighbours)
     if (n.robot != robot) add_neighbour(n, position, radius, now);
   for (const fleet::ObstacleState& o : obstacles) add_obstacle(o, position, radius, now);
-  for (const Eigen::Vector3d& s : surfaces) {
-    objects_.push_back({SafetyObjectKind::surface, s, Eigen::Vector3d::Zero(), radius, 0});
-    gaps_.push_back((s - position).norm() - radius);
+  for (const SafetyObject& s : statics) {
+    objects_.push_back(s);
+    gaps_.push_back((s.point - position).norm() - s.clearance);
   }
   if (objects_.size() > kMaxSafetyObjects) {
     std::vector<std::size_t> order(objects_.size());

@@ -39,14 +39,14 @@ class SafetyScene {
  public:
   explicit SafetyScene(const SceneOptions& options = {}) : options_(options) {}
 
-  // The objects for `robot` (at `position`, radius `radius`) at `now`, nearest first and at most
-  // kMaxSafetyObjects: `neighbours` (its own entry, if any, is skipped), every obstacle of the
-  // server and the static `surfaces` (nearest points of obstacles and walls).
+  // The objects for `robot` (at `position`, radius `radius`) at `now`, at most kMaxSafetyObjects
+  // (the nearest): `neighbours` (its own entry, if any, is skipped), every obstacle of the server
+  // and the static world's objects `statics` (its obstacles and walls, as given).
   std::span<const SafetyObject> build(const std::string& robot, const Eigen::Vector3d& position,
                                       double radius, fleet::TimeNs now,
                                       std::span<const NeighbourState> neighbours,
                                       std::span<const fleet::ObstacleState> obstacles,
-                                      std::span<const Eigen::Vector3d> surfaces);
+                                      std::span<const SafetyObject> statics);
 
  private:
   void add_neighbour(const NeighbourState& n, const Eigen::Vector3d& position, double radius,

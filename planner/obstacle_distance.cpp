@@ -35,7 +35,9 @@ Vec3 nearest_point(const CylinderObstacle& cylinder, const Vec3& p) {
           std::clamp(p.z(), cylinder.z_min, cylinder.z_max)};
 }
 
-Vec3 nearest_point(const BoxObstacle& box, const Vec3& p) { return p.cwiseMax(box.min).cwiseMin(box.max); }
+Vec3 nearest_point(const BoxObstacle& box, const Vec3& p) {
+  return p.cwiseMax(box.min).cwiseMin(box.max);
+}
 
 namespace {
 
@@ -128,12 +130,26 @@ double ObstacleDistance::operator()(const Vec3& p, double enough) const {
   return best;
 }
 
-void ObstacleDistance::nearest_points_within(const Vec3& p, double radius,
-                                             std::vector<Vec3>& out) const {
+namespace {
+
+ObstacleDistance::Nearby nearby_solid(const Obstacle& obstacle, const Vec3& p) {
+  if (const auto* sphere = std::get_if<SphereObstacle>(&obstacle))
+    return {sphere->center, sphere->radius};
+  if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
+    if (p.z() >= cylinder->z_min && p.z() <= cylinder->z_max)
+      return {Vec3(cylinder->center.x(), cylinder->center.y(), p.z()), cylinder->radius};
+    return {nearest_point(*cylinder, p), 0};
+  }
+  return {nearest_point(std::get<BoxObstacle>(obstacle), p), 0};
+}
+
+}  // namespace
+
+void ObstacleDistance::solids_within(const Vec3& p, double radius, std::vector<Nearby>& out) const {
   const double limit = std::min(radius, cap_);
   auto consider = [&](const Obstacle& obstacle) {
-    const Vec3 q = std::visit([&](const auto& shape) { return nearest_point(shape, p); }, obstacle);
-    if ((q - p).squaredNorm() <= limit * limit) out.push_back(q);
+    const Nearby solid = nearby_solid(obstacle, p);
+    if ((solid.point - p).norm() - solid.radius <= limit) out.push_back(solid);
   };
   if (const auto* near = primitives_near(p)) {
     for (std::uint32_t i : *near) consider(primitives_[i]);
@@ -143,7 +159,7 @@ void ObstacleDistance::nearest_points_within(const Vec3& p, double radius,
   if (!leaf_centres_) return;
   leaf_centres_->for_each_within(p, limit + leaf_half_diagonal_, [&](std::uint32_t i, double) {
     const Vec3 q = nearest_point(leaves_[i], p);
-    if ((q - p).squaredNorm() <= limit * limit) out.push_back(q);
+    if ((q - p).squaredNorm() <= limit * limit) out.push_back({q, 0});
   });
 }
 

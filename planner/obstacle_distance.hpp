@@ -32,9 +32,16 @@ class ObstacleDistance {
   // Distance from p to the nearest obstacle solid (0 inside one), at most min(cap(), enough):
   // callers that only compare against `enough` save the map search beyond it.
   double operator()(const Vec3& p, double enough = std::numeric_limits<double>::infinity()) const;
-  // Appends to `out` the nearest point of every obstacle solid (primitive or map leaf) within
-  // `radius` <= cap() of p, for filters that keep clear of each of them.
-  void nearest_points_within(const Vec3& p, double radius, std::vector<Vec3>& out) const;
+  // A solid near a point, for filters that keep clear of each: a sphere's centre, or a
+  // cylinder's axis at the point's height, with their radius (keeping clear of it keeps clear of
+  // the curved surface exactly); for anything else its nearest point, with radius 0.
+  struct Nearby {
+    Vec3 point;
+    double radius = 0;
+  };
+  // Appends to `out` every obstacle solid (primitive or map leaf) whose surface is within
+  // `radius` <= cap() of p.
+  void solids_within(const Vec3& p, double radius, std::vector<Nearby>& out) const;
   std::size_t primitive_count() const { return primitives_.size(); }
   // Axis-aligned bounds of every obstacle, so a field updates only the cells near each one.
   struct Bounds {

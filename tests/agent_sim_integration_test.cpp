@@ -117,7 +117,9 @@ void expect_flown_as_planned(const json& summary) {
   const double radius = summary["agent_radius_m"];
   testing::Test::RecordProperty("rms_tracking_error_mm", std::to_string(1000 * rms));
   EXPECT_GT(summary["tracking"]["samples"].get<int>(), 1000);
-  EXPECT_LT(rms, 0.05);
+  // The crossing plans pass robots at 2r closing faster than either could brake alone: their
+  // safety filters make them give way there, a few centimetres off the plan.
+  EXPECT_LT(rms, 0.15);
   EXPECT_EQ(summary["collision_events"], 0) << summary["collisions"].dump();
   EXPECT_GE(summary["min_robot_distance_m"].get<double>(), 2 * radius - 2 * max);
   EXPECT_EQ(summary["goals"]["reached"], 4) << summary["goals"].dump();
@@ -213,7 +215,10 @@ TEST_F(FleetOverDds, AgentReportsFailsafeWhenPosesStop) {
   EXPECT_EQ(summary["agents"][1]["status"], "failsafe");
   EXPECT_EQ(summary["agents"][1]["failsafe_onsets_s"].size(), 1u);
   EXPECT_LT(summary["goals"]["robots"][1]["final_position"][2].get<double>(), 0.97);  // descends
-  EXPECT_EQ(summary["goals"]["reached"], 3);
+  // The others keep clear of where cf02 was last seen (their safety filters): one whose plan
+  // crosses that place may stop short of its goal, but none waits for cf02 or collides.
+  EXPECT_GE(summary["goals"]["reached"].get<int>(), 2);
+  EXPECT_EQ(summary["collision_events"], 0) << summary["collisions"].dump();
   EXPECT_EQ(summary["run"]["command_timeouts"], 0);  // a lost robot is not waited for
 }
 

@@ -29,8 +29,7 @@ AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multi
     : options_(options) {
   if (!(options.state_rate_hz > 0)) throw std::invalid_argument("state rate must be positive");
   if (!(options.lost_after > 0)) throw std::invalid_argument("lost_after must be positive");
-  if (!(options.server_timeout > 0))
-    throw std::invalid_argument("server timeout must be positive");
+  if (!(options.server_timeout > 0)) throw std::invalid_argument("server timeout must be positive");
   state_period_ = period_of(options.state_rate_hz);
   multirotor.kind = fleet::RobotKind::multirotor;
   ground.kind = fleet::RobotKind::ground;
@@ -61,14 +60,19 @@ void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states) {
     NeighbourState& n = world_.remote[at->second];
     if (!added && state.stamp < n.stamp) continue;  // an older state, reordered
     // A robot of another team is taken to be like ours (issue 32 brings per-robot sizes).
-    const AgentParameters& like = members_.empty() ? AgentParameters{} : members_[0].agent.parameters();
-    n = {state.robot, state.stamp, state.position, state.velocity, like.radius, like.safety.braking,
+    const AgentParameters& like =
+        members_.empty() ? AgentParameters{} : members_[0].agent.parameters();
+    n = {state.robot,
+         state.stamp,
+         state.position,
+         state.velocity,
+         like.radius,
+         like.safety.braking,
          like.safety.horizontal_limit};
   }
 }
 
-void AgentTeam::on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats,
-                              fleet::TimeNs now) {
+void AgentTeam::on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now) {
   if (beats.empty()) return;
   const fleet::ServerHeartbeat* newest = &beats.front();
   for (const fleet::ServerHeartbeat& beat : beats)
@@ -105,10 +109,12 @@ std::span<const SafetyObject> AgentTeam::surroundings(const Member& member, flee
     world_.neighbours.push_back(
         {state.robot, now, state.position, state.velocity, p.radius, p.safety.braking, 0});
   }
-  world_.surfaces.clear();
-  if (world_.statics) world_.statics->near(self.position, !agent.landing(), world_.surfaces);
-  return world_.scene.build(agent.robot(), self.position, agent.parameters().radius, now,
-                            world_.neighbours, world_.obstacles, world_.surfaces);
+  const double radius = agent.parameters().radius;
+  world_.static_objects.clear();
+  if (world_.statics)
+    world_.statics->near(self.position, radius, !agent.landing(), world_.static_objects);
+  return world_.scene.build(agent.robot(), self.position, radius, now, world_.neighbours,
+                            world_.obstacles, world_.static_objects);
 }
 
 AgentTeam::Member* AgentTeam::find(const std::string& robot) {

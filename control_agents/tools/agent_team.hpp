@@ -117,11 +117,11 @@ class AgentTeam {
 
   struct SafetyWorld {
     std::unique_ptr<StaticSurroundings> statics;
-    std::vector<NeighbourState> remote;                   // other teams' robots
+    std::vector<NeighbourState> remote;  // other teams' robots
     std::unordered_map<std::string, std::size_t> remote_index;
-    std::vector<NeighbourState> neighbours;               // remote ones and team-mates now
-    std::vector<fleet::ObstacleState> obstacles;          // the newest heartbeat's
-    std::vector<Eigen::Vector3d> surfaces;
+    std::vector<NeighbourState> neighbours;       // remote ones and team-mates now
+    std::vector<fleet::ObstacleState> obstacles;  // the newest heartbeat's
+    std::vector<SafetyObject> static_objects;     // near the robot being stepped
     SafetyScene scene;
   };
 

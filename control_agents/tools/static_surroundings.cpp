@@ -17,35 +17,40 @@ StaticSurroundings::StaticSurroundings(const planner::Instance& instance, double
       range_(range),
       distance_(instance, range) {}
 
-void StaticSurroundings::near(const Eigen::Vector3d& p, bool with_floor,
-                              std::vector<Eigen::Vector3d>& out) {
+void StaticSurroundings::near(const Eigen::Vector3d& p, double radius, bool with_floor,
+                              std::vector<SafetyObject>& out) {
+  using Nearby = planner::ObstacleDistance::Nearby;
   out.clear();
+  const auto add = [&](const Nearby& solid) {
+    // A centre or axis is kept at its radius more, and the robot may slide round it.
+    out.push_back({SafetyObjectKind::surface, solid.point, Eigen::Vector3d::Zero(),
+                   radius + solid.radius, 0, solid.radius == 0});
+  };
   candidates_.clear();
-  distance_.nearest_points_within(p, range_, candidates_);
+  distance_.solids_within(p, range_, candidates_);
+  const auto gap = [&](const Nearby& s) { return (s.point - p).norm() - s.radius; };
   std::sort(candidates_.begin(), candidates_.end(),
-            [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-              return (a - p).squaredNorm() < (b - p).squaredNorm();
-            });
-  for (const Eigen::Vector3d& q : candidates_) {
+            [&](const Nearby& a, const Nearby& b) { return gap(a) < gap(b); });
+  for (const Nearby& solid : candidates_) {
     if (out.size() == kMaxPoints) break;
-    const Eigen::Vector3d direction = (q - p).normalized();
-    const bool shares_cone = std::any_of(out.begin(), out.end(), [&](const Eigen::Vector3d& kept) {
-      return (kept - p).normalized().dot(direction) > kSameConeCosine;
+    const Eigen::Vector3d direction = (solid.point - p).normalized();
+    const bool shares_cone = std::any_of(out.begin(), out.end(), [&](const SafetyObject& kept) {
+      return (kept.point - p).normalized().dot(direction) > kSameConeCosine;
     });
     // A point at the robot's centre has no direction: keep it (the filter pushes the robot out).
-    if (!shares_cone || (q - p).squaredNorm() == 0) out.push_back(q);
+    if (!shares_cone || (solid.point - p).squaredNorm() == 0) add(solid);
   }
   const int axes = planar_ ? 2 : 3;
   for (int axis = 0; axis < axes; ++axis) {
     if (p[axis] - workspace_.min[axis] < range_ && (axis < 2 || with_floor)) {
       Eigen::Vector3d wall = p;
       wall[axis] = workspace_.min[axis];
-      out.push_back(wall);
+      add({wall, 0});
     }
     if (workspace_.max[axis] - p[axis] < range_) {
       Eigen::Vector3d wall = p;
       wall[axis] = workspace_.max[axis];
-      out.push_back(wall);
+      add({wall, 0});
     }
   }
 }

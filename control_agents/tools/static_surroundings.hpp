@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "control_agents/safety_filter.hpp"
 #include "planner/instance.hpp"
 #include "planner/obstacle_distance.hpp"
 
@@ -18,10 +19,12 @@ class StaticSurroundings {
   // Points farther than `range` from the robot's centre are left out.
   StaticSurroundings(const planner::Instance& instance, double range);
 
-  // The nearest points near `p`, into `out` (cleared first), at most kMaxPoints of obstacles
-  // plus one per wall; the floor only when `with_floor` (a landing multirotor goes down to it).
-  // Planar workspaces have no floor or ceiling.
-  void near(const Eigen::Vector3d& p, bool with_floor, std::vector<Eigen::Vector3d>& out);
+  // What a robot of `radius` at `p` keeps clear of, into `out` (cleared first): at most
+  // kMaxPoints obstacle solids (spheres by their centre, cylinders by their axis, anything else
+  // by its nearest point), plus one point per wall; the floor only when `with_floor` (a landing
+  // multirotor goes down to it). Planar workspaces have no floor or ceiling.
+  void near(const Eigen::Vector3d& p, double radius, bool with_floor,
+            std::vector<SafetyObject>& out);
 
   static constexpr std::size_t kMaxPoints = 8;
 
@@ -30,7 +33,7 @@ class StaticSurroundings {
   bool planar_;
   double range_;
   planner::ObstacleDistance distance_;
-  std::vector<Eigen::Vector3d> candidates_;
+  std::vector<planner::ObstacleDistance::Nearby> candidates_;
 };
 
 }  // namespace lf::control
