@@ -184,8 +184,9 @@ TEST(ServerFailsafe, AKilledServerStopsTheFleetSafelyAndARestartedOneFinishesIts
   EXPECT_EQ(truth["robot_obstacle_collisions"], 0) << truth.dump();
   for (const json& contact : summary["collisions"]["contacts"]) {
     const fleet::TimeNs onset = contact["onset_ns"];
-    if (onset >= killed_ns && onset <= restarted_ns)
+    if (onset >= killed_ns && onset <= restarted_ns) {
       EXPECT_FALSE(contact["at_fault"].get<bool>()) << contact.dump();
+    }
   }
 }
 
