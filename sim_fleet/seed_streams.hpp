@@ -14,6 +14,7 @@ enum class SeedStream : std::uint64_t {
   obstacle_reports = 3,  // the position noise of lf-sim's report_obstacles
   robot_wind = 1000,
   random_pedestrians = 1000000,  // + i for pedestrian i (robot_wind + i stays below it)
+  pose_loss = 2000000,           // + i for robot i: lf-sim's --pose-loss (pedestrians stay below)
 };
 
 inline std::uint64_t stream_seed(std::uint64_t seed, SeedStream stream, std::uint64_t index = 0) {

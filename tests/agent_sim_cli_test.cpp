@@ -99,6 +99,11 @@ TEST_F(FleetToolsCli, SimNamesTheBadFlagOrFile) {
                      {"--lose-tracking", "cf09"});
   expect_usage_error(sim, "lf-sim", {instance, "--lose-tracking", "cf01:2:1"},
                      {"--lose-tracking", "UNTIL_S"});
+  expect_usage_error(sim, "lf-sim", {instance, "--pose-loss", "half"}, {"--pose-loss", "'half'"});
+  expect_usage_error(sim, "lf-sim", {instance, "--pose-loss", "-0.1"}, {"--pose-loss", "'-0.1'"});
+  expect_usage_error(sim, "lf-sim", {instance, "--pose-loss", "1"},
+                     {"--pose-loss", "below 1", "'1'"});
+  expect_usage_error(sim, "lf-sim", {instance, "--pose-loss"}, {"--pose-loss", "needs a value"});
   expect_usage_error(sim, "lf-sim", {instance, "--wait-for-plans"}, {"--lockstep"});
   expect_usage_error(sim, "lf-sim", {instance, "--summary-format", "xml"}, {"--summary-format"});
   expect_usage_error(sim, "lf-sim", {instance, instance}, {"only one instance"});

@@ -26,6 +26,12 @@ Clock::duration wall(double seconds) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
+std::vector<std::string> robot_ids(const FleetConfig& config) {
+  std::vector<std::string> ids;
+  for (const RobotSpec& robot : config.robots) ids.push_back(robot.id);
+  return ids;
+}
+
 std::string joined(const std::vector<std::string>& items) {
   std::string text;
   for (const std::string& item : items) text.append(text.empty() ? "" : ", ").append(item);
@@ -38,6 +44,7 @@ SimNode::SimNode(const SimNodeOptions& options)
     : options_(options),
       simulator_(make_fleet_config(options, options.lockstep ? 0 : control::fleet_clock_now())),
       outages_(options.outages, simulator_),
+      pose_loss_(options.pose_loss, options.seed, robot_ids(simulator_.config())),
       tracking_(simulator_.config(), options.settle_s, kSeriesPeriod),
       agents_(simulator_.config()),
       next_observation_(simulator_.now()),
@@ -67,6 +74,7 @@ void SimNode::run(control::StopSignals& stop) {
         << " on domain " << options_.domain.domain_id << ", "
         << (options_.lockstep ? "lock-step" : "real time") << ", poses at "
         << options_.motion_capture.rate_hz << " Hz";
+  if (options_.pose_loss > 0) start << ", " << options_.pose_loss * 100 << " % of them lost";
   if (!options_.pedestrians.empty()) start << ", " << options_.pedestrians.size() << " pedestrians";
   if (options_.report) {
     start << " reported to " << options_.report->name() << " at " << options_.report->rate_hz
@@ -84,6 +92,7 @@ void SimNode::run(control::StopSignals& stop) {
     run_realtime(stop);
   }
   stats_.wall_s = seconds_since(began);
+  stats_.poses_dropped = pose_loss_.dropped();
   stats_.stopped_by_signal = stop.requested();
   if (reporter_) {
     reporter_->stop();
@@ -103,7 +112,7 @@ void SimNode::run_realtime(control::StopSignals& stop) {
   while (!finished() && !stop.wait_for(kRealtimeLoop)) {
     outages_.apply(simulator_);
     simulator_.advance_to(std::min(control::fleet_clock_now(), end_));  // not past --duration-s
-    const std::vector<fleet::Pose> poses = simulator_.poses_due();
+    const std::vector<fleet::Pose> poses = pose_loss_.filter(simulator_.poses_due());
     if (!poses.empty()) {
       publish(poses);
       ++stats_.ticks;
@@ -120,7 +129,9 @@ void SimNode::run_lockstep(control::StopSignals& stop) {
   if (!await_plans(stop)) return;
   bool startup = true;
   while (!finished() && !stop.requested()) {
-    const std::vector<fleet::Pose> batch = next_batch();
+    // After next_batch: a delivery whose poses are all lost still makes a tick (an empty one,
+    // answered at once), so the tracking samples keep the motion-capture cadence.
+    const std::vector<fleet::Pose> batch = pose_loss_.filter(next_batch());
     observe_if_due();
     report_if_due();
     publish(batch);

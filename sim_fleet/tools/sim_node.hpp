@@ -12,6 +12,7 @@
 #include "fleet_api/fleet_dds.hpp"
 #include "sim_fleet/fleet_simulator.hpp"
 #include "sim_fleet/obstacle_perception.hpp"
+#include "sim_fleet/pose_loss.hpp"
 #include "sim_fleet/tools/agent_status_board.hpp"
 #include "sim_fleet/tools/command_barrier.hpp"
 #include "sim_fleet/tools/obstacle_reporter.hpp"
@@ -25,6 +26,8 @@ namespace lf::sim {
 // Lock-step protocol (docs/fleet-sim.md): advance to the next motion-capture delivery, publish
 // the batch of poses (stamp t), wait until every robot in it has a command stamped >= t (sending
 // the poses again every 20 ms of wall time, giving up after the step timeout), apply, repeat.
+// Poses lost to --pose-loss are left out of the batch before it is published, so nobody owes a
+// command for them and the wait cannot hang on one.
 // With --report-obstacles, every 1 / rate of simulated time the pedestrians' shapes and
 // velocities at the simulated time go to the reporter's thread (ObstacleReporter).
 class SimNode {
@@ -61,6 +64,7 @@ class SimNode {
   SimNodeOptions options_;
   FleetSimulator simulator_;
   OutageSchedule outages_;
+  PoseLoss pose_loss_;
   TrackingMonitor tracking_;
   AgentStatusBoard agents_;
   CommandBarrier barrier_;

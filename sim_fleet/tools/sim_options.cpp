@@ -36,6 +36,14 @@ void add_motion_capture_flags(control::CommandLine& cli, SimNodeOptions& options
   cli.value("--latency-ms", [&](const FlagValue& v) {
     options.motion_capture.latency = milliseconds_value(v, false);
   });
+  cli.value("--pose-loss", [&](const FlagValue& v) {
+    options.pose_loss = v.number();
+    // 1 would drop every pose: that is --lose-tracking, which says so.
+    if (!(options.pose_loss >= 0 && options.pose_loss < 1)) {
+      v.fail(
+          std::string("expected a fraction from 0 to below 1, got '").append(v.text).append("'"));
+    }
+  });
   cli.value("--lose-tracking", [&](const FlagValue& v) {
     try {
       options.outages.push_back(parse_tracking_outage(v.text));

@@ -1,5 +1,6 @@
 // What lf-sim is asked to do: the instance, domain, clock mode, duration, motion capture, wind,
-// mass mismatch, outages, pedestrians, obstacle reports, lock-step timeouts and outputs.
+// mass mismatch, outages, lost poses, pedestrians, obstacle reports, lock-step timeouts and
+// outputs.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +36,7 @@ struct SimNodeOptions {
   fleet::TimeNs record_period = 100'000'000;
   std::optional<std::string> record_file;
   std::vector<TrackingOutage> outages;
+  double pose_loss = 0;  // share of pose samples dropped, each on its own (PoseLoss), in [0, 1)
   // --pedestrians FILE's, then --random-pedestrians' (drawn with --seed).
   std::optional<std::string> pedestrians_file;
   RandomPedestrianParams random_pedestrians;  // count 0: none
@@ -57,7 +59,8 @@ inline constexpr const char* kSimUsage =
     "[--pose-rate-hz HZ] "
     "[--pose-noise-m M] [--orientation-noise-rad R] [--latency-ms MS] [--wind X,Y,Z] "
     "[--gust-std M/S] [--mass-mismatch F] [--seed S] [--record FILE] [--record-period-ms MS] "
-    "[--lose-tracking ROBOT:FROM_S[:UNTIL_S]]... [--pedestrians FILE] [--random-pedestrians N] "
+    "[--lose-tracking ROBOT:FROM_S[:UNTIL_S]]... [--pose-loss F] [--pedestrians FILE] "
+    "[--random-pedestrians N] "
     "[--pedestrian-speed M/S] [--pedestrian-accel M/S2] [--pedestrian-radius M] "
     "[--report-obstacles HOST:PORT] "
     "[--report-token T] [--report-rate-hz HZ] [--report-ttl-ms MS] [--report-position-noise-m M] "

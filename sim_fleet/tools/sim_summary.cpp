@@ -20,6 +20,7 @@ json settings_json(const SimNodeOptions& options) {
           {"pose_noise_m", capture.position_std},
           {"orientation_noise_rad", capture.orientation_std},
           {"latency_ms", fleet::seconds(capture.latency) * 1e3},
+          {"pose_loss", options.pose_loss},
           {"wind_mps", {options.wind.mean.x(), options.wind.mean.y(), options.wind.mean.z()}},
           {"gust_std_mps", options.wind.gust_std},
           {"mass_mismatch", options.mass_mismatch},
@@ -58,6 +59,7 @@ json run_json(const SimRunStats& stats, double simulated_s, bool lockstep) {
   const double running_s = stats.wall_s - stats.startup_wall_s;
   return {{"ticks", stats.ticks},
           {"poses", stats.poses},
+          {"poses_dropped", stats.poses_dropped},
           {"retransmissions", stats.retransmissions},
           {"commands_applied", stats.commands_applied},
           {"commands_refused", stats.commands_refused},
@@ -172,6 +174,8 @@ std::string summary_markdown(const json& summary) {
       << "| simulated s | " << cell(summary["simulated_s"]) << " |\n"
       << "| wall s | " << cell(run["wall_s"]) << " |\n"
       << "| real-time factor | " << cell(run["realtime_factor"]) << " |\n"
+      << "| poses published / dropped | " << run["poses"] << " / "
+      << cell(run.value("poses_dropped", json())) << " |\n"
       << "| command timeouts | " << run["command_timeouts"] << " |\n"
       << "| min robot-robot distance m | " << cell(summary["min_robot_distance_m"]) << " |\n"
       << "| min obstacle clearance m | " << cell(summary["min_obstacle_clearance_m"]) << " |\n"

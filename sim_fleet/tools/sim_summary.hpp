@@ -20,6 +20,7 @@ namespace lf::sim {
 struct SimRunStats {
   std::size_t ticks = 0;            // pose batches published
   std::size_t poses = 0;            // poses published, retransmissions not counted
+  std::size_t poses_dropped = 0;    // --pose-loss: samples lost instead of published
   std::size_t retransmissions = 0;  // lock-step: poses sent again while waiting for commands
   std::size_t commands_applied = 0;
   std::size_t commands_refused = 0;  // unknown robot, wrong kind or not finite
