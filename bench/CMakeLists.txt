@@ -63,6 +63,7 @@ add_executable(
   lf-bench-fleet
   fleet_bench.cpp
   fleet_options.cpp
+  fleet_faults.cpp
   fleet_binaries.cpp
   fleet_process.cpp
   fleet_process_set.cpp

@@ -79,7 +79,12 @@ int run(int argc, char** argv) {
     combine_fleet_reports(options, provenance);
     return lf::control::kToolDone;
   }
-  const FleetRunSetup setup = prepare_fleet_run(options);
+  FleetRunSetup setup;
+  try {
+    setup = prepare_fleet_run(options);
+  } catch (const lf::control::UsageError& error) {  // a flag only the fleet can check
+    return lf::cli::report_usage_error(kTool, error.what());
+  }
   const FleetRunResult result = run_fleet(setup, stop, options.live ? std::cout : std::cerr);
   write_outputs(setup, result, provenance);
   if (!result.completed()) {

@@ -1,5 +1,6 @@
 // lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
-// outputs, live board) or the combination of finished runs into one results table and plot.
+// outputs, live board, lf-sim's faults) or the combination of finished runs into one results table
+// and plot.
 #include "bench/fleet_options.hpp"
 
 #include <filesystem>
@@ -93,6 +94,7 @@ void check_run(FleetBenchOptions& options) {
   if (!options.fleet_file.empty() && !std::filesystem::is_regular_file(options.fleet_file))
     throw UsageError(std::string("--fleet: no file '").append(options.fleet_file).append("'"));
   if (options.live && options.quiet) throw UsageError("--live: not with --quiet");
+  check_sim_faults(options.sim_faults, options.pedestrians);
 }
 
 void check_combine(const FleetBenchOptions& options) {
@@ -110,6 +112,7 @@ std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char*
   options.arguments.assign(argv, argv + argc);
   control::CommandLine cli(kFleetBenchUsage);
   add_run_flags(cli, options);
+  add_sim_fault_flags(cli, options.sim_faults);
   add_combine_flags(cli, options);
   if (!cli.parse(argc, argv)) return std::nullopt;
   if (options.combine.empty())

@@ -1,5 +1,6 @@
 // lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
-// outputs, live board) or the combination of finished runs into one results table and plot.
+// outputs, live board, lf-sim's faults) or the combination of finished runs into one results table
+// and plot.
 #pragma once
 
 #include <cstdint>
@@ -8,11 +9,14 @@
 #include <utility>
 #include <vector>
 
+#include "bench/fleet_faults.hpp"
+
 namespace lf::bench {
 
 inline constexpr const char* kFleetBenchUsage =
     "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--pedestrian-accel A]\n"
-    "                      [--mode async|sync]\n"
+    "                      [--pedestrian-speed V] [--pose-latency-ms MS] [--pose-loss F]\n"
+    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...] [--mode async|sync]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
     "                      [--out DIR] [--db FILE] [--live] [--quiet] [--record-problems]\n"
     "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
@@ -25,6 +29,13 @@ inline constexpr const char* kFleetBenchUsage =
     "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 4)\n"
     "  --pedestrian-accel A  m/s^2 they slow down to turn and speed up at (default 1.5; 0: they\n"
     "                 turn back at full speed at once, which people cannot)\n"
+    "  --pedestrian-speed V  m/s the people walk at (lf-sim's default 0.8)\n"
+    "  --pose-latency-ms MS  motion-capture latency (lf-sim --latency-ms; its default 10)\n"
+    "  --pose-loss F  share of pose samples lf-sim drops, each on its own, 0 <= F < 1 (default 0)\n"
+    "  --lose-tracking ROBOT:FROM_S[:UNTIL_S]  lf-sim loses the robot's motion capture from "
+    "FROM_S\n"
+    "                 to UNTIL_S (or the end), seconds since lf-sim started, which is before\n"
+    "                 the measuring window opens (report.json: sim_started_before_window_s)\n"
     "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds); default "
     "async\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
@@ -54,6 +65,7 @@ struct FleetBenchOptions {
   std::optional<int> robots;  // generate an arena of this many multirotors
   int pedestrians = 4;
   double pedestrian_accel = 1.5;  // m/s^2, lf-sim --pedestrian-accel
+  SimFaults sim_faults;           // what lf-sim injects besides (none by default)
   bool synchronous = false;
   double rate_hz = 10;
   double duration_s = 600;  // 0: until SIGINT/SIGTERM

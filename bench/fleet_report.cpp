@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bench/bench_report.hpp"
+#include "bench/fleet_faults.hpp"
 #include "bench/markdown_table.hpp"
 
 namespace lf::bench {
@@ -42,6 +43,7 @@ ordered_json config_json(const FleetRunSetup& setup, const FleetRunResult& resul
           {"agent_radius_m", setup.fleet.agent_radius},
           {"pedestrians", o.pedestrians},
           {"pedestrian_accel_mps2", o.pedestrian_accel},
+          {"sim_faults", sim_faults_json(o.sim_faults)},
           {"mode", o.mode_name()},
           {"rate_hz", o.rate_hz},
           {"duration_s", o.duration_s},
@@ -134,6 +136,17 @@ ordered_json tracking_json(const FleetRunResult& result) {
           {"samples", optional_number(number_at(sim, "/tracking/samples"))}};
 }
 
+// What lf-sim's motion capture did: its latency and loss as it ran them, and the poses it
+// published and dropped.
+ordered_json motion_capture_json(const FleetRunResult& result) {
+  const json& sim = result.sim_summary;
+  return {{"source", sim.is_null() ? "none (no lf-sim summary)" : "lf-sim"},
+          {"latency_ms", optional_number(number_at(sim, "/settings/latency_ms"))},
+          {"pose_loss", optional_number(number_at(sim, "/settings/pose_loss"))},
+          {"poses_published", optional_number(number_at(sim, "/run/poses"))},
+          {"poses_dropped", optional_number(number_at(sim, "/run/poses_dropped"))}};
+}
+
 ordered_json processes_json(const FleetRunResult& result) {
   ordered_json processes = ordered_json::array();
   for (const ProcessOutcome& outcome : result.processes) {
@@ -214,6 +227,8 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
                                const std::optional<FleetHistory>& history,
                                const std::string& history_error,
                                const FleetProvenance& provenance) {
+  // lf-sim's clock (--lose-tracking, its series) is this much ahead of the window's.
+  const ordered_json sim_lead_s = rounded(result.sim_started_before_window_s, 10);
   ordered_json report = {{"tool", "lf-bench-fleet"},
                          {"provenance",
                           {{"machine", provenance.machine},
@@ -226,11 +241,13 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
                          {"failure", result.failure},
                          {"measured_s", rounded(result.measured_s, 10)},
                          {"window_ms", {result.window_start_ms, result.window_end_ms}},
+                         {"sim_started_before_window_s", sim_lead_s},
                          {"goals", goals_json(result, history)},
                          {"planner", planner_json(setup, result)},
                          {"replan_time", replan_json(history, history_error)},
                          {"safety", safety_json(result)},
                          {"tracking", tracking_json(result)},
+                         {"motion_capture", motion_capture_json(result)},
                          {"pedestrians",
                           {{"requested", setup.options.pedestrians},
                            {"seen_on_server_max", result.pedestrians_seen_max}}},
@@ -261,6 +278,9 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
          return peds;
        }},
       {"mode", [](const Row& r) { return r.second["config"]["mode"].get<std::string>(); }, true},
+      {"faults",
+       [](const Row& r) { return sim_faults_text(r.second["config"].value("sim_faults", json())); },
+       true},
       {"s", [](const Row& r) { return cell(r.second["measured_s"], 0); }},
       {"goals", [](const Row& r) { return cell(r.second["goals"]["reached"], 0); }},
       {"goals/min", [](const Row& r) { return cell(r.second["goals"]["per_minute"], 1); }},
@@ -345,6 +365,13 @@ std::string fleet_summary_text(const json& report) {
   const json& tracking = report["tracking"];
   out << "run: " << cell(report["measured_s"], 0) << " s measured, stopped by "
       << report["stopped_by"].get<std::string>() << "\n";
+  const std::string faults = sim_faults_text(report["config"].value("sim_faults", json()));
+  if (faults != "-") {
+    const json capture = report.value("motion_capture", json::object());
+    out << "faults (lf-sim): " << faults << "; " << cell(capture.value("poses_dropped", json()), 0)
+        << " poses dropped of " << cell(capture.value("poses_published", json()), 0)
+        << " published\n";
+  }
   out << "goals: " << cell(g["reached"], 0) << " reached, " << cell(g["per_minute"], 1)
       << " per minute\n";
   out << "planner: " << cell(planner["achieved_hz"], 2) << " Hz of "

@@ -171,9 +171,11 @@ void FleetRunner::start_fleet() {
                                   out("sim-summary.json").string(),
                                   "--quiet"};
   if (options_.pedestrians > 0)
-    sim.insert(sim.end(), {"--random-pedestrians", std::to_string(options_.pedestrians),
-                           "--pedestrian-accel", std::to_string(options_.pedestrian_accel),
-                           "--report-obstacles", address()});
+    sim.insert(sim.end(),
+               {"--random-pedestrians", std::to_string(options_.pedestrians), "--pedestrian-accel",
+                std::to_string(options_.pedestrian_accel), "--report-obstacles", address()});
+  const std::vector<std::string> faults = sim_fault_arguments(options_.sim_faults);
+  sim.insert(sim.end(), faults.begin(), faults.end());
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);
   sim_started_ = Clock::now();
@@ -329,6 +331,7 @@ FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options) {
   }
   if (setup.fleet.agents.empty())
     throw std::runtime_error(setup.fleet_file.string().append(": the fleet has no robots"));
+  check_sim_fault_robots(options.sim_faults, setup.fleet);
   if (options.db_file.empty()) {
     // The run's own database: a fresh history each run (a given --db is kept and added to).
     setup.db_file = setup.out_dir / "missions.db";

@@ -47,7 +47,7 @@ struct FleetRunResult {
 
 // Checks the tools, creates the output directory, writes the fleet file (DIR/fleet.json, a
 // generated arena for --robots) and removes a previous run's default database. Throws
-// std::runtime_error.
+// std::runtime_error, or control::UsageError for a --lose-tracking robot the fleet does not have.
 FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options);
 // Runs it; progress goes to `display` (a board with --live, else a line every 10 s; nothing
 // with --quiet). Never throws once processes are started: failures end up in the result.

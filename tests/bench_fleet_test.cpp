@@ -1,7 +1,8 @@
 // lf-bench-fleet, the whole loop under load: a short real run (4 multirotors, a pedestrian,
 // lf-missiond's lifelong goals) whose report has every field, reached goals, counted collisions
-// and sampled CPU, and leaves no process behind; a stop by SIGTERM; bad flags; and the /proc
-// parsing of its sampler. Domain 217/218, ports 17297/17298.
+// and sampled CPU, and leaves no process behind; a stop by SIGTERM of a run with lf-sim's faults,
+// which reach lf-sim; bad flags; and the /proc parsing of its sampler. Domain 217/218, ports
+// 17297/17298.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -155,7 +156,10 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
 TEST_F(BenchFleet, SigtermStopsTheRunCleanlyWithAReport) {
   std::vector<std::string> arguments = {LF_BENCH_FLEET_BINARY};
   for (const std::string& flag : run_flags("stopped", 218, 17298)) arguments.push_back(flag);
-  arguments.insert(arguments.end(), {"--duration-s", "0", "--pedestrians", "0"});
+  // The faults lf-sim is to inject, to see that they reach it (an outage that never comes).
+  arguments.insert(arguments.end(),
+                   {"--duration-s", "0", "--pedestrians", "0", "--pose-latency-ms", "12",
+                    "--pose-loss", "0.25", "--lose-tracking", "cf03:1000:1001"});
   ChildProcess bench(arguments, dir_ / "bench.log");
   ASSERT_TRUE(bench.started());
   const auto deadline = std::chrono::steady_clock::now() + 60s;
@@ -171,6 +175,23 @@ TEST_F(BenchFleet, SigtermStopsTheRunCleanlyWithAReport) {
   EXPECT_EQ(report["completed"], true);
   EXPECT_GT(number(report, "/planner/replans"), 10);
   expect_no_survivor(report);
+
+  const json& faults = report["config"]["sim_faults"];
+  EXPECT_EQ(faults["pose_latency_ms"], 12) << faults.dump();
+  EXPECT_EQ(faults["pose_loss"], 0.25) << faults.dump();
+  EXPECT_EQ(faults["lose_tracking"][0]["robot"], "cf03") << faults.dump();
+  EXPECT_TRUE(faults["pedestrian_speed_mps"].is_null()) << faults.dump();
+  EXPECT_GE(number(report, "/sim_started_before_window_s"), 0);
+  // lf-sim ran them: its own settings, and about a quarter of its poses dropped.
+  EXPECT_EQ(report["motion_capture"]["latency_ms"], 12) << report["motion_capture"].dump();
+  EXPECT_EQ(report["motion_capture"]["pose_loss"], 0.25) << report["motion_capture"].dump();
+  const double published = number(report, "/motion_capture/poses_published");
+  const double dropped = number(report, "/motion_capture/poses_dropped");
+  EXPECT_GT(published + dropped, 4 * 100) << "four robots for more than a second at 100 Hz";
+  EXPECT_NEAR(dropped / (published + dropped), 0.25, 0.1);
+  EXPECT_NE(read_file(dir_ / "stopped" / "report.md")
+                .find("pose latency 12 ms, cf03 lost 1000-1001 s, 25 % poses lost"),
+            std::string::npos);
 }
 
 TEST_F(BenchFleet, BadFlagsExitTwoNamingTheFlag) {
@@ -184,6 +205,18 @@ TEST_F(BenchFleet, BadFlagsExitTwoNamingTheFlag) {
       {{"--port", "70000"}, "--port"},
       {{"--live", "--quiet"}, "--live"},
       {{"--combine", "nodir"}, "--combine"},
+      {{"--pedestrian-speed", "fast"}, "--pedestrian-speed"},
+      {{"--pedestrian-speed", "11"}, "--pedestrian-speed"},
+      {{"--pedestrians", "0", "--pedestrian-speed", "1"}, "--pedestrian-speed"},
+      {{"--pose-latency-ms", "-5"}, "--pose-latency-ms"},
+      {{"--pose-loss", "1"}, "--pose-loss"},
+      {{"--pose-loss", "-0.5"}, "--pose-loss"},
+      {{"--lose-tracking", "cf01"}, "--lose-tracking"},
+      {{"--lose-tracking", "cf01:soon"}, "--lose-tracking"},
+      {{"--lose-tracking", "cf01:5:2"}, "--lose-tracking"},
+      {{"--lose-tracking", "cf01:1:2:3"}, "--lose-tracking"},
+      // Only the fleet knows its robots: arena16 has no cf99.
+      {{"--lose-tracking", "cf99:1:2", "--out", (dir_ / "unused").string()}, "cf99"},
       {{"--frobnicate"}, "--frobnicate"}};
   for (const auto& [flags, named] : cases) {
     const CliRun run = run_cli(LF_BENCH_FLEET_BINARY, flags, dir_, 30);
