@@ -165,7 +165,7 @@ TEST(InstanceJson, RoundTripIsExact) {
 }
 
 TEST(InstanceJson, ExamplesParseAndRoundTrip) {
-  for (const char* name : {"arena16.json", "planar8.json", "arena_map.json"}) {
+  for (const char* name : {"arena16.json", "arena15.json", "planar8.json", "arena_map.json"}) {
     SCOPED_TRACE(name);
     const Instance instance = read_instance_file(fs::path(LF_SOURCE_DIR) / "examples" / name);
     EXPECT_FALSE(instance.agents.empty());
@@ -181,6 +181,14 @@ TEST(InstanceJson, ExampleSizesMatchTheirDocumentation) {
   const Instance arena = read_instance_file(examples / "arena16.json");
   EXPECT_EQ(arena.agents.size(), 16u);
   EXPECT_EQ(arena.obstacles.size(), 5u);
+  // arena16 without cf16: the LF paper's real-robot fleet of 15 (bench/run_fleet_bench.sh, row l).
+  const Instance arena15 = read_instance_file(examples / "arena15.json");
+  ASSERT_EQ(arena15.agents.size(), 15u);
+  EXPECT_EQ(arena15.obstacles.size(), 5u);
+  for (std::size_t i = 0; i < arena15.agents.size(); ++i) {
+    EXPECT_EQ(arena15.agents[i].id, arena.agents[i].id);
+    EXPECT_EQ(arena15.agents[i].start, arena.agents[i].start) << arena15.agents[i].id;
+  }
   const Instance planar = read_instance_file(examples / "planar8.json");
   EXPECT_EQ(planar.agents.size(), 8u);
   EXPECT_TRUE(planar.workspace.planar());

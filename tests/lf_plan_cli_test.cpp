@@ -266,7 +266,7 @@ TEST_F(LfPlanCli, WritesFilesAndSummary) {
 }
 
 TEST_F(LfPlanCli, ShippedExamplesAreValidAndSolve) {
-  for (const char* name : {"arena16.json", "planar8.json", "arena_map.json"}) {
+  for (const char* name : {"arena16.json", "arena15.json", "planar8.json", "arena_map.json"}) {
     SCOPED_TRACE(name);
     const fs::path file = fs::path(LF_SOURCE_DIR) / "examples" / name;
     const fs::path out = dir() / "solution.json";
