@@ -31,11 +31,11 @@ struct SafetyOptions {
   // cautious: the robot slows sooner and is less often pressed into a corner where nothing
   // satisfies them all; higher leaves the plan alone until closer.
   double gain = 50.0;
-  // m beyond r_i + r_j kept between robots, and beyond r from surfaces and walls: what one
-  // 10 ms step at 1 m/s may overshoot by. More would push robots off plans that keep exactly
-  // 2r and r.
-  double robot_margin = 0.01;
-  double surface_margin = 0.01;
+  // m beyond r_i + r_j kept between robots, and beyond r from surfaces and walls: none, as the
+  // planner keeps exactly 2r and r. Any more and a plan through a gap of exactly 4r, between two
+  // parked robots, could not be flown, and the planner would send the robot there for ever.
+  double robot_margin = 0;
+  double surface_margin = 0;
   double person_margin = 0.05;  // m beyond r kept from moving obstacles
   // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
   double person_acceleration = 2.0;

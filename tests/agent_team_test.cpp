@@ -158,3 +158,68 @@ TEST(AgentTeam, RepeatedIdsAreRejected) {
 
 }  // namespace
 }  // namespace lf::control
+
+namespace lf::control {
+namespace {
+
+planner::Instance world_with_pole_and_box() {
+  planner::Instance world;
+  world.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 4, 2)};
+  world.obstacles.push_back(planner::CylinderObstacle{Eigen::Vector2d(2, 2), 0.2, 0, 2});
+  world.obstacles.push_back(
+      planner::BoxObstacle{Eigen::Vector3d(2.5, 0.5, 0), Eigen::Vector3d(3, 1, 1)});
+  return world;
+}
+
+TEST(StaticSurroundings, KeepsPolesByTheirAxisAndBoxesByTheirNearestPoint) {
+  StaticSurroundings statics(world_with_pole_and_box(), 1.0);
+  std::vector<SafetyObject> out;
+  statics.near(Eigen::Vector3d(2, 1.2, 0.5), 0.1, true, out);
+  bool pole = false, box = false;
+  for (const SafetyObject& o : out) {
+    EXPECT_EQ(o.kind, SafetyObjectKind::surface);
+    if ((o.point - Eigen::Vector3d(2, 2, 0.5)).norm() < 1e-12) {
+      pole = true;
+      EXPECT_NEAR(o.clearance, 0.3, 1e-12);  // the pole's radius and the robot's
+      EXPECT_FALSE(o.slides);
+    }
+    if ((o.point - Eigen::Vector3d(2.5, 1, 0.5)).norm() < 1e-12) {
+      box = true;
+      EXPECT_NEAR(o.clearance, 0.1, 1e-12);
+      EXPECT_TRUE(o.slides);
+    }
+  }
+  EXPECT_TRUE(pole);
+  EXPECT_TRUE(box);
+  // The floor, 0.5 m below, is there unless the robot lands; the far walls are out of range.
+  const auto floor = [](const std::vector<SafetyObject>& objects) {
+    return std::count_if(objects.begin(), objects.end(), [](const SafetyObject& o) {
+      return o.point.z() == 0 && o.slides && o.clearance == 0.1;
+    });
+  };
+  EXPECT_GE(floor(out), 1);
+  statics.near(Eigen::Vector3d(2, 1.2, 0.5), 0.1, false, out);
+  EXPECT_EQ(
+      std::count_if(out.begin(), out.end(),
+                    [](const SafetyObject& o) { return o.point == Eigen::Vector3d(2, 1.2, 0); }),
+      0);
+}
+
+TEST(StaticSurroundings, OnePointPerConeOfDirections) {
+  planner::Instance world;
+  world.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 10, 0)};
+  for (int i = 0; i < 20; ++i)  // a wall of small boxes in a row, 0.6 m away
+    world.obstacles.push_back(planner::BoxObstacle{Eigen::Vector3d(5.6, 4 + 0.1 * i, 0),
+                                                   Eigen::Vector3d(5.7, 4.1 + 0.1 * i, 0)});
+  StaticSurroundings statics(world, 1.0);
+  std::vector<SafetyObject> out;
+  statics.near(Eigen::Vector3d(5, 5, 0), 0.2, true, out);
+  EXPECT_LE(out.size(), StaticSurroundings::kMaxPoints);
+  EXPECT_GE(out.size(), 2u);  // the nearest, and ones at the sides of its cone
+  EXPECT_TRUE(std::any_of(out.begin(), out.end(), [](const SafetyObject& o) {
+    return (o.point - Eigen::Vector3d(5.6, 5, 0)).norm() < 1e-9;
+  }));
+}
+
+}  // namespace
+}  // namespace lf::control
