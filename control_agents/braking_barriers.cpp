@@ -100,21 +100,30 @@ double decay(double gain, double h) {
 }  // namespace
 
 double relative_barrier_value(const BarrierGeometry& geometry, double braking) {
-  const Frame f = frame_of(geometry);
-  return braking_root(f, braking).value + f.n.dot(f.relative);
+  Frame f = frame_of(geometry);
+  const double separating = f.n.dot(f.relative);
+  f.gap -= geometry.response_lag * std::max(0.0, -separating);
+  f.root_gap = std::max(f.gap, kMinimumBarrierGap);
+  return braking_root(f, braking).value + separating;
 }
 
 HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braking, double share,
                                    double disturbance, double gain) {
-  const Frame f = frame_of(geometry);
+  Frame f = frame_of(geometry);
   const double separating = f.n.dot(f.relative);
+  // While closing in, the response lag uses up closing * lag of the gap before braking begins.
+  const double closing = std::max(0.0, -separating);
+  f.gap -= geometry.response_lag * closing;
+  f.root_gap = std::max(f.gap, kMinimumBarrierGap);
   const BrakingRoot root = braking_root(f, braking);
   const double h = root.value + separating;
-  // dh/dt = slope separating + centripetal + n.(a - a_other) >= -gain h, the robot's share of
-  // it, with the other accelerating at the worst towards the robot.
-  const double needed =
-      share * (-decay(gain, h) - root.slope * separating - centripetal(f, geometry.slides)) +
-      disturbance;
+  // dh/dt = slope (separating + lag d separating/dt) + d separating/dt, with d separating/dt =
+  // n.(a - a_other) + centripetal, >= -decay(h); the robot takes its share of it, the other
+  // accelerating at the worst towards it.
+  const double lag_factor = closing > 0 ? 1 + root.slope * geometry.response_lag : 1;
+  const double needed = share * ((-decay(gain, h) - root.slope * separating) / lag_factor -
+                                 centripetal(f, geometry.slides)) +
+                        disturbance;
   return {-f.n, -needed};
 }
 

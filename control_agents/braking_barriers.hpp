@@ -30,6 +30,9 @@ struct BarrierGeometry {
   // m/s the other's speed towards the robot may be above what point_velocity says (it was seen
   // a while ago and may have turned since): passive safety assumes the worst.
   double speed_uncertainty = 0;
+  // s before a commanded acceleration takes effect (the robot's attitude or wheel response):
+  // while closing in, the gap shrinks by that much more before braking begins.
+  double response_lag = 0;
 };
 
 // Below this gap the square root is continued by its tangent, so that inside the clearance the
