@@ -13,6 +13,7 @@
 #include "fleet_api/fleet_dds.hpp"
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_waits.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
@@ -71,18 +72,6 @@ class StateWatch {
   std::map<std::string, fleet::RobotState> newest_;
   std::map<std::string, Onset> failsafe_;
 };
-
-bool wait_until_seen(LineClient& client, Clock::duration patience) {
-  const auto deadline = Clock::now() + patience;
-  while (Clock::now() < deadline) {
-    const json state = client.request({{"type", "get_state"}});
-    bool seen = state.value("ok", false);
-    for (const auto& robot : state["result"]["robots"]) seen &= !robot["position"].is_null();
-    if (seen) return true;
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
-}
 
 std::size_t active_goals(LineClient& client) {
   const json state = client.request({{"type", "get_state"}});

@@ -13,6 +13,7 @@
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/fleet_waits.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
@@ -86,19 +87,6 @@ class Fleet {
   int port_;
   ChildProcess server_, agent_, sim_;
 };
-
-// Every robot has reported a state.
-bool wait_until_seen(LineClient& client, Clock::duration patience) {
-  const auto deadline = Clock::now() + patience;
-  while (Clock::now() < deadline) {
-    const json state = client.request({{"type", "get_state"}});
-    bool seen = state.value("ok", false);
-    for (const auto& robot : state["result"]["robots"]) seen &= !robot["position"].is_null();
-    if (seen) return true;
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
-}
 
 // Polls get_state until no goal is active; the robots still active when `patience` runs out.
 std::vector<std::string> wait_until_goals_done(LineClient& client, Clock::duration patience) {
