@@ -188,17 +188,24 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
 }
 
 void ControlAgent::failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command) {
-  if (!in_failsafe_) descent_.begin(now, estimator_.estimate_at(now).velocity.z());
+  if (!in_failsafe_) {
+    const Eigen::Vector3d velocity = estimator_.estimate_at(now).velocity;
+    descent_.begin(now, velocity.z());
+    drift_braking_.begin(now, velocity.head<2>(), parameters_.safety.braking, kStoppedSpeed);
+  }
   in_failsafe_ = true;
   if (parameters_.kind == fleet::RobotKind::ground) {
     command.velocity.velocity = integrator_.brake(dt);
     command.velocity.yaw_rate = 0;
     return;
   }
-  // Level attitude; only the vertical part of the disturbance estimate still applies.
+  // Braking the drift on the last estimate, then level; only the vertical part of the
+  // disturbance estimate still applies.
   const Eigen::Vector3d vertical_bias(0, 0, observer_.bias(now).z());
+  const Eigen::Vector2d braking = drift_braking_.acceleration(now);
   const FlatnessOutput level = flatness_.attitude_for(
-      Eigen::Vector3d(0, 0, descent_.vertical_acceleration(now)), vertical_bias, 0, 0);
+      Eigen::Vector3d(braking.x(), braking.y(), descent_.vertical_acceleration(now)), vertical_bias,
+      estimator_.estimate_at(now).yaw, 0);
   command.attitude = level.attitude;
   last_model_acceleration_ = level.model_acceleration;
 }

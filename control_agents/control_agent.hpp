@@ -93,6 +93,7 @@ class ControlAgent {
   DisturbanceObserver observer_;
   ReferenceTrajectory reference_;
   DescentProfile descent_;
+  OpenLoopBraking drift_braking_;
   SafetyFilter safety_;
   SafetyOutcome last_safety_;
 

@@ -2,6 +2,7 @@
 // Maths: none beyond an open-loop descent ramp (level attitude, bounded vertical acceleration).
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 
@@ -43,6 +44,23 @@ std::string to_string(fleet::AgentStatus status);
 
 // Vertical acceleration without pose: from the vertical velocity at entry to -descent_speed at
 // descent_acceleration, then zero (open loop: the estimate is not trusted any more).
+// Horizontal acceleration without pose: braking the horizontal velocity at entry at `braking`,
+// open loop, until it would be gone, then zero (level). A multirotor held level keeps drifting
+// at whatever speed it had; braking on the last estimate stops most of it.
+class OpenLoopBraking {
+ public:
+  // Speeds below `ignored_speed` at entry are not braked (a hovering robot stays level).
+  void begin(fleet::TimeNs t, const Eigen::Vector2d& velocity, double braking,
+             double ignored_speed);
+  Eigen::Vector2d acceleration(fleet::TimeNs t) const;
+
+ private:
+  fleet::TimeNs start_ = 0;
+  Eigen::Vector2d direction_ = Eigen::Vector2d::Zero();
+  double braking_ = 0;
+  double duration_ = 0;  // s
+};
+
 class DescentProfile {
  public:
   explicit DescentProfile(const FailsafeOptions& options);

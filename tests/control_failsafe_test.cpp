@@ -296,3 +296,27 @@ TEST(ControlFailsafe, AMultirotorLandsAfterTheServerStaysSilent) {
 
 }  // namespace
 }  // namespace lf::control
+
+namespace lf::control {
+namespace {
+
+// A multirotor flying at 1 m/s loses its poses: held level it would drift on at that speed;
+// braking on its last estimate, it comes nearly to rest.
+TEST(ControlFailsafe, AMultirotorWithoutPosesBrakesItsDrift) {
+  Harness h;
+  h.run(0.5);
+  const Eigen::Vector3d start = h.robot.position;
+  ASSERT_TRUE(
+      h.agent.on_plan(line_plan(start, start + Eigen::Vector3d(6, 0, 0), h.now, 1, 30)).accepted);
+  h.run(1.5);
+  ASSERT_GT(h.robot.velocity.head<2>().norm(), 0.8);
+  h.run(1.5, false);  // the pose timeout, then the failsafe's braking
+  ASSERT_EQ(h.status(), AgentStatus::failsafe);
+  EXPECT_LT(h.robot.velocity.head<2>().norm(), 0.15);
+  h.run(0.5, false);
+  EXPECT_EQ(h.last.attitude.roll, 0);  // level once the braking is done
+  EXPECT_EQ(h.last.attitude.pitch, 0);
+}
+
+}  // namespace
+}  // namespace lf::control
