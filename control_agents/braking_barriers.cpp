@@ -127,14 +127,6 @@ HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braki
   return {-f.n, -needed};
 }
 
-double passive_barrier_value(const BarrierGeometry& geometry, const PassiveSafety& passive) {
-  const Frame f = frame_of(geometry);
-  const double closing = f.n.dot(geometry.point_velocity) + geometry.speed_uncertainty;
-  const double towards = -f.n.dot(geometry.velocity);
-  return stoppable_speed(f.gap, closing, passive.braking, passive.disturbance, passive.lag).speed +
-         passive.stopped_speed - towards;
-}
-
 HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const PassiveSafety& passive,
                                   double gain) {
   const Frame f = frame_of(geometry);

@@ -63,7 +63,5 @@ HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const Passive
 
 // The barrier value h of relative_braking_barrier (m/s; >= 0 is safe), for tests and reports.
 double relative_barrier_value(const BarrierGeometry& geometry, double braking);
-// The barrier value of passive_braking_barrier (m/s; >= 0 is safe).
-double passive_barrier_value(const BarrierGeometry& geometry, const PassiveSafety& passive);
 
 }  // namespace lf::control

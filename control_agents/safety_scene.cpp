@@ -41,13 +41,12 @@ void SafetyScene::add_neighbour(const NeighbourState& n, const Eigen::Vector3d& 
   object.kind = SafetyObjectKind::robot;
   object.braking = n.braking;
   object.clearance = radius + n.radius + 0.5 * n.acceleration * t * t;
+  object.point = n.position + n.velocity * t;
   if (late > options_.max_extrapolation) {
-    // Its agent is silent: wherever it was heading, it stands no further than that by now (its
-    // own filter brakes it), so it is kept clear of like a surface there.
+    // Its agent is silent: it is held where it was carried to, like a surface (its own filter
+    // brakes it when it hears no server either).
     object.kind = SafetyObjectKind::surface;
-    object.point = n.position + n.velocity * t;
   } else {
-    object.point = n.position + n.velocity * t;
     object.velocity = n.velocity;
   }
   objects_.push_back(object);

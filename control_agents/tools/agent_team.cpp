@@ -98,22 +98,27 @@ void AgentTeam::check_server(fleet::TimeNs now, TeamOutput& out) {
   }
 }
 
-std::span<const SafetyObject> AgentTeam::surroundings(const Member& member, fleet::TimeNs now) {
-  const ControlAgent& agent = member.agent;
-  const fleet::RobotState self = agent.state(now);
-  world_.neighbours = world_.remote;
-  for (const Member& other : members_) {
-    if (&other == &member || !other.newest_pose) continue;
-    const fleet::RobotState state = other.agent.state(now);
-    const AgentParameters& p = other.agent.parameters();
-    world_.neighbours.push_back(
-        {state.robot, now, state.position, state.velocity, p.radius, p.safety.braking, 0});
+const NeighbourState& AgentTeam::seen_at(Member& member, fleet::TimeNs now) {
+  if (!member.seen || member.seen->stamp != now) {
+    const fleet::RobotState state = member.agent.state(now);
+    const AgentParameters& p = member.agent.parameters();
+    member.seen = NeighbourState{state.robot,      now, state.position, state.velocity, p.radius,
+                                 p.safety.braking, 0};
   }
+  return *member.seen;
+}
+
+std::span<const SafetyObject> AgentTeam::surroundings(Member& member, fleet::TimeNs now) {
+  const ControlAgent& agent = member.agent;
+  const Eigen::Vector3d position = seen_at(member, now).position;
+  world_.neighbours = world_.remote;
+  for (Member& other : members_)
+    if (&other != &member && other.newest_pose) world_.neighbours.push_back(seen_at(other, now));
   const double radius = agent.parameters().radius;
   world_.static_objects.clear();
   if (world_.statics)
-    world_.statics->near(self.position, radius, !agent.landing(), world_.static_objects);
-  return world_.scene.build(agent.robot(), self.position, radius, now, world_.neighbours,
+    world_.statics->near(position, radius, !agent.landing(), world_.static_objects);
+  return world_.scene.build(agent.robot(), position, radius, now, world_.neighbours,
                             world_.obstacles, world_.static_objects);
 }
 
@@ -143,6 +148,7 @@ void AgentTeam::on_poses(const std::vector<fleet::Pose>& poses) {
   for (const fleet::Pose& pose : poses) {
     Member* member = find(pose.robot);
     if (member == nullptr || !member->agent.on_pose(pose)) continue;
+    member->seen.reset();
     member->newest_pose = std::max(member->newest_pose.value_or(pose.stamp), pose.stamp);
   }
 }
@@ -169,6 +175,7 @@ void AgentTeam::on_poses_lockstep(const std::vector<fleet::Pose>& poses, TeamOut
       continue;
     }
     if (!member->agent.on_pose(pose)) continue;
+    member->seen.reset();
     member->newest_pose = pose.stamp;
     answer_pose(*member, pose.stamp, out);
   }

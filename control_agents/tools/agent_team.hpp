@@ -104,6 +104,9 @@ class AgentTeam {
     fleet::AgentStatus reported_status = fleet::AgentStatus::idle;
     std::uint64_t reported_plan = 0;
     bool reported = false;
+    // Its estimate as the safety filters see it, at one time: taken once per time for every
+    // team-mate's scene, dropped with each new pose.
+    std::optional<NeighbourState> seen;
   };
 
   Member* find(const std::string& robot);
@@ -113,7 +116,8 @@ class AgentTeam {
   void report_if_due(Member& member, fleet::TimeNs now, TeamOutput& out);
   void report(Member& member, fleet::TimeNs now, TeamOutput& out);
   void step_lost_robots(TeamOutput& out);
-  std::span<const SafetyObject> surroundings(const Member& member, fleet::TimeNs now);
+  std::span<const SafetyObject> surroundings(Member& member, fleet::TimeNs now);
+  const NeighbourState& seen_at(Member& member, fleet::TimeNs now);
 
   struct SafetyWorld {
     std::unique_ptr<StaticSurroundings> statics;
