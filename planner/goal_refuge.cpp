@@ -127,6 +127,7 @@ std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const Clea
                                                   const RefugeSettings& settings,
                                                   std::chrono::steady_clock::time_point deadline) {
   std::vector<GoalRefuge> moved;
+  if (!settings.move_goals) return moved;
   // Reads instance's goals as they are replaced.
   const RefugeSearch search(instance, field, settings);
   if (search.empty()) return moved;

@@ -13,6 +13,9 @@
 namespace lf::planner {
 
 struct RefugeSettings {
+  // Goals a moving obstacle will pass over move to a refuge for the plan; off: they stay, and the
+  // search may find no plan that ends clear of the obstacles.
+  bool move_goals = true;
   // Where a robot waits (its goal, or a refuge) also keeps clear of each moving obstacle that
   // stops at a side (MovingObstacle::stops_after) walking back from there the way it came (its
   // mirror image in the side, at its speed): people turn at walls, and a robot resting in their

@@ -30,7 +30,8 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
     "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
     "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
-    "                 [--step-aside on|off] [--token-pause S] [--heartbeat-ms MS]\n"
+    "                 [--step-aside on|off] [--refuges on|off] [--token-pause S]\n"
+    "                 [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -70,6 +71,8 @@ constexpr const char* kUsage =
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
     "             predicted to stop there; off: to walk on through it\n"
+    "  --refuges  on (default): a goal a moving obstacle will pass over is replaced, for the\n"
+    "             plan, by the nearest clear spot in sight of it (a refuge); off: kept\n"
     "  --walk-back-from-sides  on (default): where a robot waits (its goal, or a refuge from\n"
     "             a person) also keeps clear of each one heading for a side walking back from\n"
     "             there the way they came; off: of the way there only\n"
@@ -193,6 +196,8 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       args.tokens = value;
     } else if (flag == "--stop-at-sides") {
       if (auto problem = set_switch(flag, value, args.moving.stop_at_sides)) return problem;
+    } else if (flag == "--refuges") {
+      if (auto problem = set_switch(flag, value, args.refuge.move_goals)) return problem;
     } else if (flag == "--walk-back-from-sides") {
       if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
     } else if (flag == "--evasion" || flag == "--step-aside") {
