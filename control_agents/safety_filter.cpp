@@ -184,8 +184,7 @@ Eigen::Vector3d SafetyFilter::braking_acceleration(const Eigen::Vector3d& veloci
                                                    double dt) const {
   // Near standstill the braking eases off in proportion to the speed, at a rate slow against the
   // robot's response lag: braking at k v through a lag tau rings, and grows, once k tau passes
-  // about 1 (a robot pinned by a person against a wall shook towards them at 0.15 m/s with
-  // k tau = 2); below 1 / (1.5 tau) it settles.
+  // about 1 (docs/safety.md, "When the constraints contradict").
   const double rate = 1 / std::max({dt, 1e-3, 1.5 * options_.response_lag});
   Eigen::Vector3d brake = Eigen::Vector3d::Zero();
   const Eigen::Vector2d horizontal = velocity.head<2>();
