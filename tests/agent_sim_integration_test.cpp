@@ -23,6 +23,7 @@
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
+#include "tests/support/sim_summary.hpp"
 
 extern char** environ;
 
@@ -96,13 +97,8 @@ class FleetOverDds : public ::testing::Test {
         path("lf-play-plan.log"));
   }
 
-  // Waits for lf-sim to finish its run and returns its summary.
-  json finish(ChildProcess& sim) {
-    const std::optional<int> exit_code = sim.wait_exit(kRunTimeout);
-    EXPECT_EQ(exit_code, std::optional<int>(0)) << sim.log();
-    if (exit_code != 0) return json::object();
-    return json::parse(read_file(path("summary.json")));
-  }
+  // Waits for lf-sim and returns its summary (an empty object when it failed).
+  json finish(ChildProcess& sim) { return finish_sim(sim, path("summary.json"), kRunTimeout); }
 
  private:
   ScratchDir scratch_;

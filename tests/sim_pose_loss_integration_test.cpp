@@ -15,6 +15,7 @@
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
+#include "tests/support/sim_summary.hpp"
 
 namespace lf::test {
 namespace {
@@ -39,12 +40,7 @@ class PoseLossRun : public ::testing::Test {
   }
 
   // Waits for lf-sim and returns its summary (an empty object when it failed).
-  json finish(ChildProcess& sim) {
-    const std::optional<int> exit_code = sim.wait_exit(kRunTimeout);
-    EXPECT_EQ(exit_code, std::optional<int>(0)) << sim.log();
-    if (exit_code != 0) return json::object();
-    return json::parse(read_file(path("summary.json")));
-  }
+  json finish(ChildProcess& sim) { return finish_sim(sim, path("summary.json"), kRunTimeout); }
 
  private:
   ScratchDir scratch_;
