@@ -90,11 +90,16 @@ double centripetal(const Frame& f, bool slides) {
          std::max(f.distance, kMinimumTurnDistance);
 }
 
+// Inside its envelope (h < 0) a robot is asked to win h back at no more than this share of its
+// braking: a demand beyond its limits would leave no command satisfying it, and the filter would
+// brake where it is, inside, for good.
+constexpr double kRecoveryShare = 0.5;
+
 // How fast a barrier may be used up at value h: gain h^3 (Wang et al.'s class-K function), so
 // that far from danger the filter leaves the command alone and near it closes in ever slower;
-// below 0, gain h, to push the robot back out at once.
-double decay(double gain, double h) {
-  return h > 0 ? gain * h * h * h : gain * h;
+// below 0, gain h (to push the robot back out at once), bounded by the recovery.
+double decay(double gain, double h, double braking) {
+  return h > 0 ? gain * h * h * h : std::max(gain * h, -kRecoveryShare * braking);
 }
 
 }  // namespace
@@ -121,7 +126,7 @@ HalfSpace relative_braking_barrier(const BarrierGeometry& geometry, double braki
   // n.(a - a_other) + centripetal, >= -decay(h); the robot takes its share of it, the other
   // accelerating at the worst towards it.
   const double lag_factor = closing > 0 ? 1 + root.slope * geometry.response_lag : 1;
-  const double needed = share * ((-decay(gain, h) - root.slope * separating) / lag_factor -
+  const double needed = share * ((-decay(gain, h, braking) - root.slope * separating) / lag_factor -
                                  centripetal(f, geometry.slides)) +
                         disturbance;
   return {-f.n, -needed};
@@ -141,8 +146,8 @@ HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const Passive
   // d(closing)/dt = n.a_other + dn/dt.w is at most disturbance + dn/dt.w (by_closing <= 0).
   const double gap_rate = f.n.dot(f.relative);
   const double closing_rate = disturbance + f.turn.dot(geometry.point_velocity);
-  const double needed = -decay(gain, h) - s.by_gap * gap_rate - s.by_closing * closing_rate -
-                        f.turn.dot(geometry.velocity);
+  const double needed = -decay(gain, h, passive.braking) - s.by_gap * gap_rate -
+                        s.by_closing * closing_rate - f.turn.dot(geometry.velocity);
   return {-f.n, -needed};
 }
 

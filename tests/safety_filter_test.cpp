@@ -93,6 +93,43 @@ TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   EXPECT_LT(robot.v.norm(), 0.05);
 }
 
+// A robot that finds itself inside an envelope (tracking error, a push) is asked to get back out
+// at what it can do, not to brake where it is for good: one 5 cm inside a pole's, and a pair
+// 10 cm inside each other's, each told to hold where it is.
+TEST(SafetyFilter, ARobotInsideAnEnvelopeGetsBackOut) {
+  SafetyFilter filter(multirotor_safety_options(), false);
+  Body robot{{0.35, 0, 1}, {0, 0, 0}};
+  const Eigen::Vector3d pole_axis(0, 0, 1);
+  const Eigen::Vector3d home = robot.p;
+  for (int k = 0; k < 300; ++k) {
+    const SafetyObject pole{SafetyObjectKind::surface, Eigen::Vector3d(0, 0, robot.p.z()),
+                            Eigen::Vector3d::Zero(), kRadius + 0.2, 0};
+    const SafetyOutcome out =
+        filter.filter(robot.p, robot.v, careless(robot, home), std::span(&pole, 1), kDt);
+    ASSERT_NE(out.mode, SafetyMode::braking) << "step " << k;
+    integrate(robot, out.acceleration);
+  }
+  EXPECT_GE((robot.p - pole_axis).head<2>().norm(), kRadius + 0.2 - 0.005);
+
+  std::array<Body, 2> pair{Body{{0, 0, 1}, {}}, Body{{0.3, 0, 1}, {}}};
+  std::array<SafetyFilter, 2> filters{SafetyFilter(multirotor_safety_options(), false),
+                                      SafetyFilter(multirotor_safety_options(), false)};
+  const std::array<Eigen::Vector3d, 2> homes{pair[0].p, pair[1].p};
+  for (int k = 0; k < 300; ++k) {
+    std::array<Eigen::Vector3d, 2> commands;
+    for (int i = 0; i < 2; ++i) {
+      const Body& other = pair[1 - i];
+      const SafetyObject seen{SafetyObjectKind::robot, other.p, other.v, 2 * kRadius, 3.5};
+      const SafetyOutcome out = filters[i].filter(pair[i].p, pair[i].v, careless(pair[i], homes[i]),
+                                                  std::span(&seen, 1), kDt);
+      ASSERT_NE(out.mode, SafetyMode::braking) << "robot " << i << ", step " << k;
+      commands[i] = out.acceleration;
+    }
+    for (int i = 0; i < 2; ++i) integrate(pair[i], commands[i]);
+  }
+  EXPECT_GE((pair[0].p - pair[1].p).norm(), 2 * kRadius - 0.01);
+}
+
 // A person walks at `person_speed` along -x through where the robot wants to go; the robot must
 // not be moving towards them (above 0.1 m/s) when they touch.
 double approach_speed_at_contact(double person_speed, const Eigen::Vector3d& robot_goal) {
