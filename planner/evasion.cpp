@@ -35,76 +35,24 @@ double sample_time(const EvasionSettings& settings, int k) {
   return std::min(settings.horizon_s, k * settings.sample_s);
 }
 
-// Where a moving obstacle goes every sample_s from now if it keeps changing its velocity by
-// `acceleration`, no faster than `top_speed`, stopping at the workspace's sides.
-std::vector<Vec3> accelerating_centres(const PredictedMotion& motion, const Vec3& acceleration,
-                                       double top_speed, const Workspace& workspace,
-                                       const EvasionSettings& settings) {
-  const double s = settings.sample_s;
-  const double top = std::max(top_speed, motion.velocity.norm());
-  const int samples =
-      static_cast<int>(std::ceil(std::max(settings.horizon_s, settings.trigger_horizon_s) / s));
-  std::vector<Vec3> centres{motion.start};
-  Vec3 p = motion.start, v = motion.velocity;
-  for (int k = 0; k < samples; ++k) {
-    Vec3 next = v + acceleration * s;
-    if (next.norm() > top) next *= top / next.norm();
-    p += 0.5 * (v + next) * s;
-    v = next;
-    for (int axis = 0; axis < 3; ++axis) {
-      if (axis == 2 && motion.vertical_cylinder) continue;
-      const double low = workspace.min[axis] + motion.radius;
-      const double high = workspace.max[axis] - motion.radius;
-      if (low <= high && (p[axis] < low || p[axis] > high)) {
-        p[axis] = std::clamp(p[axis], low, high);
-        v[axis] = 0;
-      }
-    }
-    centres.push_back(p);
-  }
-  return centres;
-}
-
-// A moving obstacle as the reflex sees it: its constant-velocity prediction, or, when it was
-// reported changing its velocity by at least settings.follow_acceleration, where it goes if it
-// keeps doing so (accelerating_centres).
+// A moving obstacle as the reflex sees it: its constant-velocity prediction.
 class Predicted {
  public:
   explicit Predicted(const MovingObstacle& moving)
       : moving_(&moving), motion_(predicted_motion(moving)) {}
-  Predicted(const MovingObstacle& moving, const Workspace& workspace, Vec3 acceleration,
-            double top_speed, const EvasionSettings& settings)
-      : Predicted(moving) {
-    if (motion_.vertical_cylinder) acceleration.z() = 0;
-    if (!(settings.follow_acceleration > 0) || !(settings.sample_s > 0) ||
-        !acceleration.allFinite() || acceleration.norm() < settings.follow_acceleration)
-      return;
-    sample_s_ = settings.sample_s;
-    centres_ = accelerating_centres(motion_, acceleration, top_speed, workspace, settings);
-  }
 
   const MovingObstacle& moving() const { return *moving_; }
   const PredictedMotion& motion() const { return motion_; }
-  Vec3 centre_at(double t) const {
-    if (centres_.empty()) return motion_.centre_at(t);
-    const auto k = static_cast<std::size_t>(std::max(0.0, std::round(t / sample_s_)));
-    return centres_[std::min(k, centres_.size() - 1)];
-  }
+  Vec3 centre_at(double t) const { return motion_.centre_at(t); }
 
  private:
   const MovingObstacle* moving_;
   PredictedMotion motion_;
-  double sample_s_ = 0;
-  std::vector<Vec3> centres_;  // every sample_s_ from now; empty: constant velocity
 };
 
-std::vector<Predicted> predict(const EvasionProblem& problem, const EvasionSettings& settings) {
+std::vector<Predicted> predict(const EvasionProblem& problem) {
   std::vector<Predicted> all;
-  for (std::size_t m = 0; m < problem.moving.size(); ++m) {
-    const Vec3 a = m < problem.accelerations.size() ? problem.accelerations[m] : Vec3::Zero();
-    const double top = m < problem.top_speeds.size() ? problem.top_speeds[m] : 0;
-    all.emplace_back(problem.moving[m], problem.environment->workspace, a, top, settings);
-  }
+  for (const MovingObstacle& moving : problem.moving) all.emplace_back(moving);
   return all;
 }
 
@@ -445,7 +393,7 @@ std::vector<Evasion> plan_evasions(const EvasionProblem& problem, const EvasionS
   if (!problem.environment || problem.moving.empty()) return evasions;
   const std::size_t robots = std::min(problem.paths.size(), problem.positions.size());
   const double radius = problem.environment->agent_radius;
-  const std::vector<Predicted> obstacles = predict(problem, settings);
+  const std::vector<Predicted> obstacles = predict(problem);
 
   struct Triggered {
     int robot;

@@ -43,12 +43,6 @@ struct EvasionSettings {
   // Robots a dash may push out of its way when none keeps clear without: each gets a dash of its
   // own that keeps clear of it and keeps as much room from the moving obstacles. 0: none.
   int pushes = 2;
-  // A moving obstacle reported changing its velocity by at least this (m/s^2) is predicted to go
-  // on doing so up to its top speed (EvasionProblem::accelerations): one slowing to turn comes
-  // back, one setting off gets up to pace. Below it, or 0 (the default): constant velocity.
-  // 0.3 against 0, 120 s runs: 32 robots at 5 Hz (seeds 1-10), 56 collisions against 70; but 16
-  // robots at 10 Hz (seeds 1-4), 7 against 4 (docs/server.md, "The reflex").
-  double follow_acceleration = 0;
 };
 
 // One replan interval's situation: every robot's path and where it is, the moving obstacles as
@@ -56,14 +50,10 @@ struct EvasionSettings {
 struct EvasionProblem {
   const Instance* environment = nullptr;
   std::vector<const ObstacleDistance*> static_distances;  // the static obstacles, any number
-  std::vector<MovingObstacle> moving;
-  // By moving obstacle (none: constant velocity): how its velocity changes (m/s^2) and the fastest
-  // it goes (m/s; less than its speed now: its speed now).
-  std::vector<Vec3> accelerations;
-  std::vector<double> top_speeds;
-  std::vector<TimedPath> paths;  // by robot
-  std::vector<Vec3> positions;   // by robot: where each is now
-  std::vector<Vec3> velocities;  // by robot (none: at rest)
+  std::vector<MovingObstacle> moving;                     // at constant velocity
+  std::vector<TimedPath> paths;                           // by robot
+  std::vector<Vec3> positions;                            // by robot: where each is now
+  std::vector<Vec3> velocities;                           // by robot (none: at rest)
   // The grid a dash is laid on (the dispatched plan's): its current step is due at grid_first_s
   // (<= 0), steps dt apart.
   double grid_first_s = 0;

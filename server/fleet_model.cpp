@@ -201,16 +201,6 @@ void FleetModel::upsert_obstacles(const std::vector<ReportedObstacle>& obstacles
     obstacle.recent_top_speed = obstacle.velocity.norm();
     obstacle.top_speed_ms = now;
     const auto known = obstacles_.find(obstacle.id);
-    obstacle.acceleration = Vec3::Zero();
-    if (known != obstacles_.end()) {
-      const TimeMs since = now - known->second.updated_ms;
-      if (since > 0 && since <= kAccelerationWindowMs) {
-        Vec3 change = (obstacle.velocity - known->second.velocity) * (1000.0 / since);
-        if (change.norm() > kMaxObstacleAcceleration)
-          change *= kMaxObstacleAcceleration / change.norm();
-        if (change.allFinite()) obstacle.acceleration = change;
-      }
-    }
     if (known != obstacles_.end() && now - known->second.top_speed_ms <= kTopSpeedWindowMs &&
         known->second.recent_top_speed > obstacle.recent_top_speed) {
       obstacle.recent_top_speed = known->second.recent_top_speed;

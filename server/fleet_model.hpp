@@ -51,18 +51,11 @@ struct ReportedObstacle {
   // person slowed by a turn is still known to walk at their usual pace.
   double recent_top_speed = 0;
   TimeMs top_speed_ms = 0;  // when it was reported that fast
-  // m/s^2: the change of velocity since its previous report (FleetModel keeps it; zero without
-  // one within kAccelerationWindowMs), so that one slowing to turn or setting off is seen doing so.
-  Vec3 acceleration = Vec3::Zero();
   bool moving() const { return velocity.squaredNorm() > 0; }
 };
 
 // How long a moving obstacle's top speed is remembered: longer than people take to turn.
 inline constexpr TimeMs kTopSpeedWindowMs = 3000;
-// Reports further apart than this say nothing of an acceleration.
-inline constexpr TimeMs kAccelerationWindowMs = 500;
-// m/s^2 an estimate is capped at: more than people manage, less than a noisy pair of reports says.
-inline constexpr double kMaxObstacleAcceleration = 4.0;
 
 struct RobotRecord {
   std::string id;

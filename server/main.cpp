@@ -28,8 +28,7 @@ constexpr const char* kUsage =
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
-    "                 [--evasion-acceleration A] [--evasion-pushes N]\n"
-    "                 [--slowing-turn-back-seconds S] [--walk-back-from-sides on|off]\n"
+    "                 [--evasion-pushes N] [--walk-back-from-sides on|off]\n"
     "                 [--step-aside on|off] [--refuges on|off] [--token-pause S]\n"
     "                 [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
@@ -64,9 +63,7 @@ constexpr const char* kUsage =
     "             workspace (default 0.6, from 0 to 10; 0: none)\n"
     "  --turn-back-spread  the copy walking back grows at this fraction of the obstacle's\n"
     "             speed: people turn back at an angle (default 0.5, from 0 to 2)\n"
-    "  --slowing-turn-back-seconds  seconds the copy walking back lasts for a moving obstacle\n"
-    "             slowing down (people slow to turn), wherever it is (from 0 to 10; default 0:\n"
-    "             only for one heading for a side, for --turn-back-seconds)\n"
+
     "  --prediction-horizon  seconds moving obstacles are predicted ahead; a plan ends only\n"
     "             where resting stays clear that long (default 3, from 0.2 to 30)\n"
     "  --stop-at-sides  on (default): a moving obstacle heading for a side of the workspace is\n"
@@ -83,9 +80,7 @@ constexpr const char* kUsage =
     "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
     "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
     "             for a planar fleet (ground robots)\n"
-    "  --evasion-acceleration  m/s^2: the reflex predicts a moving obstacle reported changing\n"
-    "             its velocity by at least this to go on doing so, up to its top speed (one\n"
-    "             slowing to turn comes back); from 0 to 20, default 0: constant velocity\n"
+
     "  --evasion-pushes  robots a dash may push out of its way when no dash of the robot's\n"
     "             own keeps clear (each sent on a dash of its own); from 0 to 4, default 2\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
@@ -132,11 +127,9 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
       {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
       {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
-      {"--evasion-acceleration", 0, 20, "m/s^2", &args.dash.follow_acceleration},
       {"--evasion-pushes", 0, 4, "a whole number of robots", &args.dash_pushes, true},
       // At most the 100 ms the agents are promised (fleet_api/README.md): faster only.
-      {"--heartbeat-ms", 10, 100, "a whole number of milliseconds", &args.heartbeat_ms, true},
-      {"--slowing-turn-back-seconds", 0, 10, "seconds", &args.moving.slowing_turn_back_seconds}};
+      {"--heartbeat-ms", 10, 100, "a whole number of milliseconds", &args.heartbeat_ms, true}};
 }
 
 // `value` as a number from low to high, or nothing.

@@ -270,10 +270,7 @@ std::vector<FleetPlan::Dash> PlanningLoop::add_dashes(FleetPlan& plan,
   if (!settings.evasion || plan.paths.empty() || !(plan.dt > 0)) return {};
   planner::EvasionProblem problem;
   problem.environment = &base_;
-  MovingNow moving = moving_obstacles_now(snapshot, base_.workspace, settings.moving);
-  problem.moving = std::move(moving.obstacles);
-  problem.accelerations = std::move(moving.accelerations);
-  problem.top_speeds = std::move(moving.top_speeds);
+  problem.moving = moving_obstacles_now(snapshot, base_.workspace, settings.moving);
   if (problem.moving.empty()) return {};
   // Obstacles reported since the start and lost robots stand where the fleet file has none.
   planner::Instance reported;

@@ -80,16 +80,6 @@ double spread_growth(const planner::MovingObstacle& moving, double spread) {
   return std::max(moving.radius_growth, std::max(0.0, spread) * moving.velocity.norm());
 }
 
-// How long the copy walking back lasts: longer for one slowing down, who is about to turn.
-double turn_back_lasts(const ReportedObstacle& reported, const MovingPrediction& prediction) {
-  const double speed = reported.velocity.norm();
-  const bool slowing = speed > 0 && prediction.slowing_turn_back_seconds > 0 &&
-                       reported.acceleration.dot(reported.velocity) / speed <
-                           -std::max(0.0, prediction.slowing_acceleration);
-  return slowing ? std::max(prediction.turn_back_seconds, prediction.slowing_turn_back_seconds)
-                 : prediction.turn_back_seconds;
-}
-
 }  // namespace
 
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
@@ -123,9 +113,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       instance.moving_obstacles.push_back(std::move(held));
     }
     const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
-    const double turn_back_s = turn_back_lasts(reported, prediction);
+    const double turn_back_s = prediction.turn_back_seconds;
     if (turn_back_s > 0 && moving->velocity.squaredNorm() > 0 &&
-        (to_a_side < instance.prediction_horizon || turn_back_s > prediction.turn_back_seconds)) {
+        to_a_side < instance.prediction_horizon) {
       planner::MovingObstacle turning = *moving;
       turning.id += " (turning back)";
       turning.velocity = -moving->velocity;
@@ -142,19 +132,17 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   return instance;
 }
 
-MovingNow moving_obstacles_now(const PlanningSnapshot& snapshot,
-                               const planner::Workspace& workspace,
-                               const MovingPrediction& prediction) {
-  MovingNow now;
+std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
+                                                          const planner::Workspace& workspace,
+                                                          const MovingPrediction& prediction) {
+  std::vector<planner::MovingObstacle> now;
   for (const auto& reported : snapshot.obstacles) {
     if (!reported.moving()) continue;
     auto moving = as_moving(reported, false);
     if (!moving) continue;
     moving->radius_growth = std::max(0.0, prediction.radius_growth);
     if (prediction.stop_at_sides) moving->stops_after = seconds_to_a_side(*moving, workspace);
-    now.obstacles.push_back(std::move(*moving));
-    now.accelerations.push_back(reported.acceleration);
-    now.top_speeds.push_back(reported.recent_top_speed);
+    now.push_back(std::move(*moving));
   }
   return now;
 }

@@ -27,12 +27,6 @@ struct MovingPrediction {
   // robots and 4 people (seeds 1-3): none 54 collisions and 136 goals per minute, 0.4 s 37 and
   // 136, 0.6 s 33 and 132, 1 s 38 and 113. 0: none.
   double turn_back_seconds = 0.6;
-  // s the copy walking back lasts for a person slowing down (reported decelerating along their
-  // way by slowing_acceleration or more, ReportedObstacle::acceleration), wherever they are:
-  // people slow down to turn. 0: only those heading for a side get the copy, for
-  // turn_back_seconds (the default: measured both ways, docs/server.md, "The reflex").
-  double slowing_turn_back_seconds = 0;
-  double slowing_acceleration = 0.3;  // m/s^2
   // The copy walking back grows at this fraction of the person's speed (at least at
   // radius_growth): people turn back at an angle rather than straight back, and the way they
   // take meets a robot beside or behind the way they came. 32 robots, 4 people, 5 Hz, 120 s
@@ -57,16 +51,10 @@ struct MovingPrediction {
 
 // The snapshot's moving obstacles (carried forward to its time) at their own velocity, not their
 // top speed, at their reported size with prediction.radius_growth, stopping at the workspace's
-// sides when prediction.stop_at_sides; no copies. What the evasion reflex checks paths against,
-// with how each is changing its velocity and the fastest it was seen going.
-struct MovingNow {
-  std::vector<planner::MovingObstacle> obstacles;
-  std::vector<Vec3> accelerations;  // m/s^2, by obstacle (ReportedObstacle::acceleration)
-  std::vector<double> top_speeds;   // m/s, by obstacle (ReportedObstacle::recent_top_speed)
-};
-MovingNow moving_obstacles_now(const PlanningSnapshot& snapshot,
-                               const planner::Workspace& workspace,
-                               const MovingPrediction& prediction);
+// sides when prediction.stop_at_sides; no copies. What the evasion reflex checks paths against.
+std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
+                                                          const planner::Workspace& workspace,
+                                                          const MovingPrediction& prediction);
 
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
 // are ignored. Agents follow snapshot.robots in order.

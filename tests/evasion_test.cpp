@@ -146,43 +146,6 @@ TEST(Evasion, ARobotTrackingLeftCloserToAnotherThanTheGapStillDashes) {
   EXPECT_GE(robot_gap(evasions[0].path, other, 0.2), 0.02);
 }
 
-TEST(Evasion, APersonSlowingToTurnBackSendsTheRobotBehindThemAway) {
-  const planner::Instance world = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
-  // Walking away from a robot 0.35 m behind them, but slowing: at constant velocity they leave it.
-  EvasionProblem problem = holding(world, {Vec3(2.2, 3, 1)}, {person_at(3, 3, Vec3(0.3, 0, 0))});
-  EXPECT_TRUE(planner::plan_evasions(problem).empty());
-  // Slowing at 1.5 m/s^2 from a walk of 0.8 m/s, they will be back within the second.
-  problem.accelerations = {Vec3(-1.5, 0, 0)};
-  problem.top_speeds = {0.8};
-  const planner::EvasionSettings following{.follow_acceleration = 0.3};
-  const auto evasions = planner::plan_evasions(problem, following);
-  ASSERT_EQ(evasions.size(), 1u);
-  EXPECT_LT(evasions[0].gap_before, 0);
-  EXPECT_GE(evasions[0].gap_after, planner::EvasionSettings{}.clear_gap);  // out of their way
-  // Nothing follows the acceleration when it is off (the default), or too small to count.
-  EXPECT_TRUE(planner::plan_evasions(problem).empty());
-  problem.accelerations = {Vec3(-0.2, 0, 0)};
-  EXPECT_TRUE(planner::plan_evasions(problem, following).empty());
-}
-
-TEST(Evasion, APersonSettingOffIsPredictedUpToTheirPace) {
-  const planner::Instance world = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
-  // A robot 0.6 m (surface to surface) ahead of someone setting off at 2 m/s^2: at constant
-  // velocity (0.1 m/s) they stay clear for the 1.2 s checked; getting up to 0.8 m/s they reach it.
-  EvasionProblem problem =
-      holding(world, {Vec3(3 + 0.45 + 0.6, 3, 1)}, {person_at(3, 3, Vec3(0.1, 0, 0))});
-  EXPECT_TRUE(planner::plan_evasions(problem).empty());
-  problem.accelerations = {Vec3(2, 0, 0)};
-  problem.top_speeds = {0.8};
-  const planner::EvasionSettings following{.follow_acceleration = 0.3};
-  EXPECT_EQ(planner::plan_evasions(problem, following).size(), 1u);
-  // Capped at their pace they cover 0.84 m in 1.2 s (1.56 m if they kept accelerating): a robot
-  // 1.2 m ahead is left alone.
-  problem.paths[0] = holding_at(Vec3(3 + 0.45 + 1.2, 3, 1));
-  problem.positions[0] = problem.paths[0].at(0);
-  EXPECT_TRUE(planner::plan_evasions(problem, following).empty());
-}
-
 TEST(Evasion, ARobotBoxedInByOthersPushesOneOutOfItsWay) {
   // A planar fleet (no escape up or down): a person walks at a robot flanked by two others 15 cm
   // from it, reaching it in about a second. Its own dashes squeeze past a neighbour at best.

@@ -164,22 +164,6 @@ TEST(FleetModel, AMovingObstacleKeepsItsRecentTopSpeed) {
   EXPECT_DOUBLE_EQ(reports.fleet.obstacles().front().top_speed_ms, 4000);
 }
 
-// Slowing to turn shows as the change of velocity between two reports; reports too far apart say
-// nothing, and a noisy pair is capped.
-TEST(FleetModel, AMovingObstacleKeepsHowItsVelocityChanges) {
-  PersonReports reports;
-  const auto report = [&](Vec3 velocity, server::TimeMs at) {
-    return reports.report(velocity, at).acceleration;
-  };
-  EXPECT_TRUE(report(Vec3(0.8, 0, 0), 0).isZero());  // the first report
-  EXPECT_TRUE(report(Vec3(0.65, 0, 0), 100).isApprox(Vec3(-1.5, 0, 0)));
-  EXPECT_TRUE(report(Vec3(0.65, 0.2, 0), 200).isApprox(Vec3(0, 2, 0)));
-  EXPECT_TRUE(report(Vec3(0.1, 0, 0), 200 + server::kAccelerationWindowMs + 1).isZero());
-  const Vec3 jump = report(Vec3(-0.8, 0, 0), 800);  // 0.9 m/s in 99 ms
-  EXPECT_NEAR(jump.norm(), server::kMaxObstacleAcceleration, 1e-9);
-  EXPECT_LT(jump.x(), 0);
-}
-
 TEST(FleetModel, SnapshotsCarryStatesAndMovingReportsForwardToTheirTime) {
   FleetModel fleet(robots(2), {});
   fleet::RobotState moving = state_at("a00", Vec3(1, 1, 1));
@@ -552,41 +536,6 @@ TEST(PlanningProblem, APersonSlowedByATurnIsPredictedAtTheirRecentTopSpeed) {
   EXPECT_TRUE(server::planning_problem(base, snapshot, prediction)
                   .moving_obstacles[0]
                   .velocity.isApprox(Vec3(-0.12, 0.16, 0)));
-}
-
-// A person slowing down is about to turn, wherever they are: their copy walking back lasts
-// slowing_turn_back_seconds, whether or not they head for a side; one speeding up gets none.
-TEST(PlanningProblem, APersonSlowingDownGetsALongerCopyTurningBack) {
-  const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
-  server::PlanningSnapshot snapshot;
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}, Vec3::Zero()});
-  const auto person = [](const std::string& id, double x, Vec3 acceleration) {
-    server::ReportedObstacle reported;
-    reported.id = id;
-    reported.shape = planner::CylinderObstacle{planner::Vec2(x, 3), 0.25, 0, 1.8};
-    reported.velocity = Vec3(0.6, 0, 0);
-    reported.acceleration = acceleration;
-    return reported;
-  };
-  snapshot.obstacles = {person("slowing", 1.0, Vec3(-1.5, 0.2, 0)),   // 4.4 m from the side
-                        person("speeding up", 1.0, Vec3(1.5, 0, 0)),  // as far
-                        person("by the wall", 4.5, Vec3(-1.5, 0, 0)),
-                        person("steady", 4.5, Vec3::Zero())};
-  const auto turn_back = [&](const server::MovingPrediction& prediction, const std::string& id) {
-    const planner::Instance problem = server::planning_problem(base, snapshot, prediction);
-    for (const auto& moving : problem.moving_obstacles)
-      if (moving.id == id + " (turning back)") return moving.horizon;
-    return 0.0;  // none
-  };
-  const server::MovingPrediction prediction{.turn_back_seconds = 0.6,
-                                            .slowing_turn_back_seconds = 1.2};
-  EXPECT_DOUBLE_EQ(turn_back(prediction, "slowing"), 1.2);
-  EXPECT_DOUBLE_EQ(turn_back(prediction, "speeding up"), 0.0);
-  EXPECT_DOUBLE_EQ(turn_back(prediction, "by the wall"), 1.2);
-  EXPECT_DOUBLE_EQ(turn_back(prediction, "steady"), 0.6);
-  const server::MovingPrediction off{.turn_back_seconds = 0.6, .slowing_turn_back_seconds = 0};
-  EXPECT_DOUBLE_EQ(turn_back(off, "slowing"), 0.0);
-  EXPECT_DOUBLE_EQ(turn_back(off, "by the wall"), 0.6);
 }
 
 // A person who would reach a side of the workspace within the horizon must turn: a copy walks
