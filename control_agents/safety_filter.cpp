@@ -102,6 +102,9 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
     if ((object.point - position).squaredNorm() > o.range * o.range) continue;
     BarrierGeometry g{position,        velocity,         object.point,
                       object.velocity, object.clearance, object.slides};
+    // Every barrier allows for the response lag: a robot closing in goes on doing so for that
+    // long before its braking takes effect, towards a robot or a wall as towards a person.
+    g.response_lag = o.response_lag;
     if (planar_) {  // the plane's barriers: heights do not count
       g.point.z() = position.z();
       g.point_velocity.z() = 0;

@@ -72,6 +72,31 @@ TEST(SafetyFilter, TwoRobotsDrivenHeadOnKeepTwoRadii) {
   EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
 }
 
+// As above, but each robot realises its command through a first-order lag of the filter's
+// response_lag (a ground robot's wheels, a multirotor's attitude): closing in for that long
+// before braking bites, the pair must still keep 2r.
+TEST(SafetyFilter, TwoLaggingRobotsDrivenHeadOnKeepTwoRadii) {
+  const SafetyOptions options = ground_safety_options();
+  SafetyFilter a_filter(options, true), b_filter(options, true);
+  Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
+  Eigen::Vector3d a_acc = Eigen::Vector3d::Zero(), b_acc = Eigen::Vector3d::Zero();
+  double closest = 10;
+  for (int k = 0; k < 600; ++k) {
+    const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, options.braking};
+    const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, options.braking};
+    const Eigen::Vector3d a_cmd =
+        a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt).acceleration;
+    const Eigen::Vector3d b_cmd =
+        b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt).acceleration;
+    a_acc += (a_cmd - a_acc) * (kDt / options.response_lag);
+    b_acc += (b_cmd - b_acc) * (kDt / options.response_lag);
+    integrate(a, a_acc);
+    integrate(b, b_acc);
+    closest = std::min(closest, (a.p - b.p).norm());
+  }
+  EXPECT_GE(closest, 2 * kRadius - 0.005);
+}
+
 TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   SafetyFilter filter(multirotor_safety_options(), false);
   Body robot{{0, 0, 1}, {1.5, 0, 0}};
