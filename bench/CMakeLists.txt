@@ -16,7 +16,13 @@ target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_
 add_library(lf_bench_loop_truth STATIC collision_monitor.cpp pedestrian_crowd.cpp)
 target_link_libraries(lf_bench_loop_truth PUBLIC lf_planner lf_validator)
 
-# The closed loop: replanning at a fixed rate with a kinematic executor, lifelong goals and
+# The closed loop's executors: kinematic, and double integrators behind the agents' safety filter
+# (a library so that tests/bench_filtered_executor_test.cpp can build them).
+add_library(lf_bench_loop_executors STATIC tracking_executor.cpp filtered_executor.cpp)
+target_link_libraries(lf_bench_loop_executors PUBLIC lf_bench_loop_truth lf_static_surroundings
+                                                     lf_control)
+
+# The closed loop: replanning at a fixed rate with either executor, lifelong goals and
 # pedestrians.
 add_executable(
   lf-bench-loop
@@ -29,10 +35,9 @@ add_executable(
   loop_recording.cpp
   loop_failure_dump.cpp
   goal_sampler.cpp
-  lifelong_goals.cpp
-  tracking_executor.cpp)
-target_link_libraries(lf-bench-loop PRIVATE lf_bench_loop_truth lf_bench_gen lf_bench_support
-                                            lf_planner_io)
+  lifelong_goals.cpp)
+target_link_libraries(lf-bench-loop PRIVATE lf_bench_loop_executors lf_bench_loop_truth lf_bench_gen
+                                            lf_bench_support lf_planner_io)
 
 # git rev-parse runs here, so the commit is the source tree's even when run from elsewhere.
 foreach(bench lf-bench-planner lf-bench-loop)

@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "bench/collision_monitor.hpp"
+#include "bench/filtered_executor.hpp"
 #include "bench/lifelong_goals.hpp"
 #include "bench/tracking_executor.hpp"
 #include "planner/replan.hpp"
@@ -67,7 +69,11 @@ class ClosedLoop {
         crowd_(arena_.workspace, config.pedestrian, config.pedestrians,
                stream_seed(config, "pedestrians"), positions_, arena_.agent_radius),
         executor_(noise_for(config, arena_), stream_seed(config, "noise")),
-        monitor_(arena_, ids_of(arena_), config.collision) {}
+        monitor_(arena_, ids_of(arena_), config.collision) {
+    if (config.executor == LoopExecutor::filtered)
+      filtered_.emplace(arena_, ids_of(arena_), positions_, noise_for(config, arena_),
+                        stream_seed(config, "noise"), config.filtered);
+  }
 
   LoopRun run(std::uint64_t seed_of_arena) {
     run_.config = config_;
@@ -179,11 +185,28 @@ class ClosedLoop {
   }
 
   void move(int tick) {
-    ExecutedStep step = executor_.execute(plan_, positions_);
-    crowd_.advance(config_.period_s(), tick, step.executed);
-    monitor_.check_move(tick, positions_, step, crowd_);
-    positions_ = std::move(step.executed);
+    if (filtered_) {
+      move_filtered(tick);
+    } else {
+      ExecutedStep step = executor_.execute(plan_, positions_);
+      crowd_.advance(config_.period_s(), tick, step.executed);
+      monitor_.check_move(tick, positions_, step, crowd_);
+      positions_ = std::move(step.executed);
+    }
     notify_tick(tick, goals_.update(positions_, tick));
+  }
+
+  // The robots, the people and the ground truth go in step at the executor's sub-steps, so that
+  // each filter sees the people where they are and contacts are judged when they begin.
+  void move_filtered(int tick) {
+    filtered_->begin_tick(plan_);
+    for (int substep = 0; substep < filtered_->substeps_per_tick(); ++substep) {
+      const std::vector<Vec3> before = filtered_->positions();
+      const ExecutedStep step = filtered_->substep(crowd_);
+      crowd_.advance(filtered_->substep_seconds(), tick, step.executed);
+      monitor_.check_move(tick, before, step, crowd_);
+    }
+    positions_ = filtered_->positions();
   }
 
   void notify_tick(int tick, const std::vector<int>& new_goals) {
@@ -201,6 +224,7 @@ class ClosedLoop {
     for (std::size_t i = 0; i < positions_.size(); ++i)
       run_.longest_wait_per_robot.push_back(goals_.longest_wait(i, config_.cycles));
     run_.unreachable_goal_candidates = goals_.unreachable_candidates();
+    if (filtered_) run_.filter_activity = filtered_->activity();
   }
 
   const LoopConfig& config_;
@@ -210,6 +234,7 @@ class ClosedLoop {
   LifelongGoals goals_;
   PedestrianCrowd crowd_;
   TrackingExecutor executor_;
+  std::optional<FilteredExecutor> filtered_;  // instead of executor_, when configured
   CollisionMonitor monitor_;
   DispatchedPlan plan_;
   LoopRun run_;

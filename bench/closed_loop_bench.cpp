@@ -1,5 +1,6 @@
-// lf-bench-loop: the planner in a closed loop with a kinematic executor. Robots replan 5-20 times
-// a second from their noisy executed positions, with lifelong goals and pedestrians to dodge.
+// lf-bench-loop: the planner in a closed loop with a kinematic executor, or with double
+// integrators behind the agents' safety filter. Robots replan 5-20 times a second from their
+// executed positions, with lifelong goals and pedestrians to dodge.
 
 #include <unistd.h>
 
@@ -28,7 +29,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: lf-bench-loop [--n N1,N2,...] [--rate-hz R1,R2,...] [--cycles C] [--pedestrians P]\n"
-    "                     [--seed S] [--mode full|no-reuse|no-refine|all] [--out-md FILE]\n"
+    "                     [--seed S] [--mode full|no-reuse|no-refine|all]\n"
+    "                     [--executor kinematic|filtered] [--out-md FILE]\n"
     "                     [--out-json FILE] [--out-svg FILE] [--record FILE]\n"
     "                     [--horizon-s T] [--reuse-threshold M] [--pedestrian-margin M]\n"
     "                     [--dump-failures DIR]\n"
@@ -37,6 +39,8 @@ constexpr const char* kUsage =
     "  other list): --n 32,64 --rate-hz 20,10 runs 32 robots at 20 Hz and 64 at 10 Hz. Each\n"
     "  (n, rate) runs in every selected mode. --record writes the first run's executed\n"
     "  trajectories. --horizon-s: how far ahead pedestrians are predicted (default 5 s).\n"
+    "  --executor: kinematic (default: the next waypoint plus tracking noise) or filtered\n"
+    "  (double integrators at 100 Hz through the control agents' safety filter).\n"
     "  --dump-failures writes the first K (--dump-max, default 10) replans of each run that\n"
     "  timed out, returned invalid, or returned an invalid plan, as files.\n"
     "  Exit status 2: bad usage (one line naming the flag) or a bug (invalid plan, arena not\n"
@@ -61,6 +65,7 @@ struct CommandLine {
   double reuse_threshold = LoopConfig{}.reuse_threshold;
   double pedestrian_margin = LoopConfig{}.pedestrian_margin;
   std::vector<LoopMode> modes{LoopMode::full};
+  LoopExecutor executor = LoopExecutor::kinematic;
   std::string out_md, out_json, out_svg, record, dump_failures;
   int dump_max = 10;
   bool help = false;
@@ -126,6 +131,11 @@ std::map<std::string, FlagHandler> flag_handlers(CommandLine& command) {
          return set(command.seed, parse_uint64(v), "--seed needs a non-negative integer");
        }},
       {"--mode", [&](const std::string& v) { return set_modes(command, v); }},
+      {"--executor",
+       [&, set](const std::string& v) {
+         return set(command.executor, parse_executor(v),
+                    "--executor needs kinematic or filtered, not '" + v + "'");
+       }},
       {"--out-md", set_path(command.out_md)},
       {"--out-json", set_path(command.out_json)},
       {"--out-svg", set_path(command.out_svg)},
@@ -163,6 +173,7 @@ std::vector<LoopConfig> loop_configs(const CommandLine& command,
       config.reuse_threshold = command.reuse_threshold;
       config.pedestrian_margin = command.pedestrian_margin;
       config.mode = mode;
+      config.executor = command.executor;
       configs.push_back(config);
     }
   }
@@ -219,6 +230,7 @@ bool write_output(const std::string& path, const std::string& text) {
 std::string run_file_stem(const LoopConfig& config) {
   std::ostringstream stem;
   stem << mode_name(config.mode) << "_n" << config.robots << "_" << config.rate_hz << "hz";
+  if (config.executor == LoopExecutor::filtered) stem << "_filtered";
   return stem.str();
 }
 
@@ -248,8 +260,13 @@ std::string plot_title(const LoopConfig& c) {
   std::ostringstream title;
   title << "LF closed loop: " << c.arena.size.x() << "x" << c.arena.size.y() << "x"
         << c.arena.size.z() << " m arena, " << c.arena.poles << " poles, r=" << c.arena.agent_radius
-        << " m, d=" << c.arena.travel_distance << " m, tracking noise " << 100 * c.noise.sigma
-        << " cm";
+        << " m, d=" << c.arena.travel_distance << " m, ";
+  if (c.executor == LoopExecutor::filtered) {
+    title << "filtered executor, disturbance " << c.filtered.position_gain * c.noise.sigma
+          << " m/s^2";
+  } else {
+    title << "tracking noise " << 100 * c.noise.sigma << " cm";
+  }
   return title.str();
 }
 

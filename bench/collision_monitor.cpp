@@ -21,10 +21,14 @@ double checked_tick(double step_duration) {
   return step_duration;
 }
 
-// Robot i's velocity over the tick as the plan moved it: the tracking noise is drawn afresh each
-// tick, so the difference of the executed positions would move a resting robot at sqrt(2) sigma
-// per tick (0.57 m/s per axis for 2 cm at 20 Hz), far above any at-fault threshold.
-Vec3 planned_velocity(const ExecutedStep& step, std::size_t i, double tick_seconds) {
+constexpr int kNoTick = std::numeric_limits<int>::min();
+
+// Robot i's velocity: the executor's when it models one, else the plan's motion over the tick.
+// Not the difference of the kinematic executor's positions: its tracking noise is drawn afresh
+// each tick, so that difference moves a resting robot at sqrt(2) sigma per tick, far above any
+// at-fault threshold.
+Vec3 robot_velocity(const ExecutedStep& step, std::size_t i, double tick_seconds) {
+  if (i < step.velocities.size()) return step.velocities[i];
   if (i >= step.commanded.size() || i >= step.departed.size()) return Vec3::Zero();
   return (step.commanded[i] - step.departed[i]) / tick_seconds;
 }
@@ -50,7 +54,9 @@ CollisionMonitor::CollisionMonitor(const planner::Instance& arena,
       geometry_(arena),
       obstacles_(arena.obstacles),
       pairs_inside_(ids_.size() * ids_.size(), 0),
-      static_inside_(ids_.size(), 0) {}
+      static_inside_(ids_.size(), 0),
+      pairs_collided_(ids_.size() * ids_.size(), kNoTick),
+      static_collided_(ids_.size(), kNoTick) {}
 
 void CollisionMonitor::check_move(int tick, const std::vector<Vec3>& before,
                                   const ExecutedStep& step, const PedestrianCrowd& crowd) {
@@ -70,6 +76,13 @@ bool CollisionMonitor::track_breach(char& inside, double gap, int& count) const 
   }
   if (inside && gap > criterion_.release_margin) inside = 0;
   return false;
+}
+
+// True the first time something collides in `tick`, so that sub-steps count once per tick.
+bool CollisionMonitor::first_this_tick(int& last_tick, int tick) {
+  if (last_tick == tick) return false;
+  last_tick = tick;
+  return true;
 }
 
 // A robot-pedestrian breach is a contact, judged once at its first tick: the robot is at fault
@@ -110,7 +123,8 @@ void CollisionMonitor::check_robot_pairs(int tick, const std::vector<Vec3>& befo
       tally_.min_robot_distance = std::min(tally_.min_robot_distance, distance);
       track_breach(pairs_inside_[i * after.size() + j], distance - 2 * agent_radius_,
                    tally_.robot_robot_breaches);
-      if (distance >= limit) continue;
+      if (distance >= limit || !first_this_tick(pairs_collided_[i * after.size() + j], tick))
+        continue;
       ++tally_.robot_robot;
       const double commanded =
           synchronous_distance(before[i], step.commanded[i], before[j], step.commanded[j]);
@@ -125,7 +139,9 @@ void CollisionMonitor::check_static(int tick, const std::vector<Vec3>& before,
                                     const ExecutedStep& step) {
   const double radius = agent_radius_ - criterion_.obstacle_slack;
   for (std::size_t i = 0; i < step.executed.size(); ++i) {
-    if (geometry_.segment_clear(before[i], step.executed[i], radius)) continue;
+    if (geometry_.segment_clear(before[i], step.executed[i], radius) ||
+        !first_this_tick(static_collided_[i], tick))
+      continue;
     ++tally_.robot_obstacle;
     const bool commanded_clear =
         geometry_.segment_clear(before[i], step.commanded[i], agent_radius_ - kPlanTolerance);
@@ -138,15 +154,17 @@ void CollisionMonitor::check_pedestrians(int tick, const ExecutedStep& step,
   const double limit = agent_radius_ - criterion_.pedestrian_slack;
   const auto& pedestrians = crowd.pedestrians();
   pedestrians_inside_.resize(step.executed.size() * pedestrians.size(), 0);
+  pedestrians_collided_.resize(pedestrians_inside_.size(), kNoTick);
   for (std::size_t i = 0; i < step.executed.size(); ++i) {
     for (std::size_t p = 0; p < pedestrians.size(); ++p) {
       const double clearance = crowd.surface_distance(p, step.executed[i]);
       tally_.min_pedestrian_clearance = std::min(tally_.min_pedestrian_clearance, clearance);
-      if (track_breach(pedestrians_inside_[i * pedestrians.size() + p], clearance - agent_radius_,
+      const std::size_t k = i * pedestrians.size() + p;
+      if (track_breach(pedestrians_inside_[k], clearance - agent_radius_,
                        tally_.robot_pedestrian_breaches))
-        count_contact(planned_velocity(step, i, tick_seconds_),
+        count_contact(robot_velocity(step, i, tick_seconds_),
                       crowd.direction_to(p, step.executed[i]));
-      if (clearance >= limit) continue;
+      if (clearance >= limit || !first_this_tick(pedestrians_collided_[k], tick)) continue;
       ++tally_.robot_pedestrian;
       const double commanded = crowd.surface_distance(p, step.commanded[i]);
       report({tick, "robot-pedestrian", ids_[i], pedestrians[p].id, clearance, commanded,

@@ -1,5 +1,6 @@
 // Ground truth of the closed-loop benchmark: collisions in what the robots actually executed,
-// judged on the executed tick positions and, for robot pairs, on the straight moves between them;
+// judged on the executed positions (each tick's, or each sub-step's for an executor that has
+// them) and, for robot pairs and static obstacles, on the straight moves between them;
 // beside them the envelope breaches (robots' spheres touching, collision or not) and the
 // robot-pedestrian contacts by fault (ISO 3691-4's passive safety: a robot touching a person must
 // be stopped).
@@ -41,6 +42,7 @@ struct CollisionEvent {
   bool commanded_clear = false;
 };
 
+// Collisions count once per tick: moves checked in sub-steps of one tick count as one move.
 struct CollisionTally {
   int robot_robot = 0;       // (pair, move) with a closest approach below the criterion
   int robot_obstacle = 0;    // (robot, move) whose swept sphere touches a static obstacle
@@ -72,7 +74,8 @@ class CollisionMonitor {
   CollisionMonitor(const planner::Instance& arena, std::vector<std::string> robot_ids,
                    const CollisionCriterion& criterion = {});
 
-  // The robots moved from `before` as `step` says, arriving at `tick`, where the crowd now is.
+  // The robots moved from `before` as `step` says, arriving at `tick` (or at one of its
+  // sub-steps: the moves of one tick may be checked in several calls), where the crowd now is.
   void check_move(int tick, const std::vector<planner::Vec3>& before, const ExecutedStep& step,
                   const PedestrianCrowd& crowd);
   const CollisionTally& tally() const { return tally_; }
@@ -85,6 +88,7 @@ class CollisionMonitor {
   void check_pedestrians(int tick, const ExecutedStep& step, const PedestrianCrowd& crowd);
   void check_static_envelope(const std::vector<planner::Vec3>& before, const ExecutedStep& step);
   bool track_breach(char& inside, double gap, int& count) const;
+  static bool first_this_tick(int& last_tick, int tick);
   void count_contact(const planner::Vec3& velocity, const planner::Vec3& towards_person);
   void report(CollisionEvent event);
 
@@ -98,6 +102,8 @@ class CollisionMonitor {
   // Whether each pair (i * n + j), each robot near the static obstacles, and each (robot,
   // pedestrian) is inside the envelope now.
   std::vector<char> pairs_inside_, static_inside_, pedestrians_inside_;
+  // The last tick each pair, robot (static obstacles) and (robot, pedestrian) collided in.
+  std::vector<int> pairs_collided_, static_collided_, pedestrians_collided_;
 };
 
 // Closest approach of two points moving synchronously and linearly from p0, q0 to p1, q1.

@@ -51,7 +51,11 @@ std::string LoopRecorder::to_json() const {
       {"robot_robot_min_centre_distance_m", 2 * r - config_.collision.robot_robot_slack},
       {"robot_obstacle_min_clearance_m", r - config_.collision.obstacle_slack},
       {"robot_pedestrian_min_clearance_m", r - config_.collision.pedestrian_slack},
-      {"robot_pairs_checked_on", "ticks and the synchronous straight moves between them"}};
+      {"robot_pairs_checked_on",
+       config_.executor == LoopExecutor::filtered
+           ? "the executor's sub-steps (not recorded) and the straight moves between them"
+           : "ticks and the synchronous straight moves between them"}};
+  document["executor"] = executor_name(config_.executor);
   document["robots"] = nlohmann::json::array();
   document["goals"] = nlohmann::json::array();
   for (const RobotTrack& robot : robots_) {

@@ -19,8 +19,9 @@ class LoopRecorder : public LoopObserver {
               const std::vector<planner::Vec3>& goals, const std::vector<int>& new_goals) override;
 
   // {"instance": <instance JSON with the starts and first goals>, "tick_s", "collision_criterion",
-  //  "robots": [{"id", "path": [[x, y, z] per tick]}], "goals": [{"id", "assigned": [{"tick",
-  //  "goal"}]}], "pedestrians": [{"id", "radius", "z", "entered_ticks", "positions": [[x, y]]}]}
+  //  "executor", "robots": [{"id", "path": [[x, y, z] per tick]}], "goals": [{"id", "assigned":
+  //  [{"tick", "goal"}]}], "pedestrians": [{"id", "radius", "z", "entered_ticks", "positions":
+  //  [[x, y]]}]}
   std::string to_json() const;
 
  private:

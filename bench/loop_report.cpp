@@ -20,7 +20,12 @@ std::string rerun_command(const LoopConfig& config) {
          shortest_number(config.rate_hz) + " --cycles " + std::to_string(config.cycles) +
          " --pedestrians " + std::to_string(config.pedestrians) + " --seed " +
          std::to_string(config.seed) + " --mode " + mode_name(config.mode) + " --horizon-s " +
-         shortest_number(config.prediction_horizon_s);
+         shortest_number(config.prediction_horizon_s) +
+         (config.executor == LoopExecutor::filtered ? " --executor filtered" : "");
+}
+
+bool filtered(const LoopSummary& summary) {
+  return summary.executor == executor_name(LoopExecutor::filtered);
 }
 
 std::string bug_cell(int count) {
@@ -39,6 +44,7 @@ using Columns = std::vector<TableColumn<LoopSummary>>;
 
 Columns key_columns() {
   return {{"mode", [](const LoopSummary& s) { return s.mode; }, true},
+          {"executor", [](const LoopSummary& s) { return s.executor; }, true},
           {"n", [](const LoopSummary& s) { return std::to_string(s.robots); }},
           {"Hz", [](const LoopSummary& s) { return shortest_number(s.rate_hz); }}};
 }
@@ -120,6 +126,37 @@ Columns execution_columns() {
   return columns;
 }
 
+// Shares of the robots' sub-steps the filter changed, and how well they tracked the plan.
+Columns filter_columns() {
+  Columns columns = key_columns();
+  const auto share = [](long long count, const LoopSummary& s) {
+    const long long steps = s.filter_activity.steps;
+    return fixed_decimals(steps > 0 ? 100.0 * static_cast<double>(count) / steps : 0, 2) + "%";
+  };
+  const Columns more = {
+      {"robot sub-steps",
+       [](const LoopSummary& s) { return std::to_string(s.filter_activity.steps); }},
+      {"adjusted", [=](const LoopSummary& s) { return share(s.filter_activity.adjusted, s); }},
+      {"own motion", [=](const LoopSummary& s) { return share(s.filter_activity.own_motion, s); }},
+      {"braking", [=](const LoopSummary& s) { return share(s.filter_activity.braking, s); }},
+      {"tracking RMS m",
+       [](const LoopSummary& s) { return fixed_decimals(s.filter_activity.tracking_rms(), 3); }},
+      {"max speed m/s",
+       [](const LoopSummary& s) { return fixed_decimals(s.filter_activity.max_speed, 2); }},
+  };
+  columns.insert(columns.end(), more.begin(), more.end());
+  return columns;
+}
+
+std::string met_line(const LoopSummary& summary) {
+  return "**met** (" + std::to_string(summary.cycles) + " replans, " +
+         fixed_decimals(100 - summary.miss_percent, 2) +
+         "% within the deadline, every dispatched plan valid, " +
+         (filtered(summary) ? "no robot-robot or robot-obstacle collision, no contact at fault"
+                            : "no collision") +
+         ", no robot starved)\n";
+}
+
 std::string target_lines(const std::vector<LoopSummary>& summaries) {
   std::string lines;
   for (const LoopSummary& summary : summaries) {
@@ -128,10 +165,7 @@ std::string target_lines(const std::vector<LoopSummary>& summaries) {
     const std::vector<std::string> shortfalls = target_shortfalls(summary, *target);
     lines += "- " + summary.label + ": ";
     if (shortfalls.empty()) {
-      lines += "**met** (" + std::to_string(summary.cycles) + " replans, " +
-               fixed_decimals(100 - summary.miss_percent, 2) +
-               "% within the deadline, every dispatched plan valid, no collision, no robot "
-               "starved)\n";
+      lines += met_line(summary);
       continue;
     }
     lines += "**NOT MET**: ";
@@ -185,8 +219,12 @@ std::string collision_line(const CollisionEvent& e, const LoopSummary& summary) 
          " " + e.robot + (e.other.empty() ? "" : " / " + e.other) +
          (measured ? " at " + fixed_decimals(e.distance, 3) + " m" : "") +
          (measured ? " (commanded " + fixed_decimals(e.commanded_distance, 3) + " m)" : "") +
-         (e.commanded_clear ? "; the commanded move kept the plan's clearance: tracking noise"
-                            : "; the commanded move itself was too close") +
+         (filtered(summary)
+              ? (e.commanded_clear ? "; the plan's reference kept its clearance: the dynamics"
+                                   : "; the plan's reference itself was too close")
+              : (e.commanded_clear
+                     ? "; the commanded move kept the plan's clearance: tracking noise"
+                     : "; the commanded move itself was too close")) +
          "\n";
 }
 
@@ -232,10 +270,17 @@ nlohmann::json finite_json(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
+nlohmann::json filter_json(const FilterActivity& f) {
+  return {{"robot_substeps", f.steps},          {"adjusted", f.adjusted},
+          {"own_motion", f.own_motion},         {"braking", f.braking},
+          {"tracking_rms_m", f.tracking_rms()}, {"max_speed_m_s", f.max_speed}};
+}
+
 nlohmann::json summary_json(const LoopSummary& s) {
   const auto target = target_for(s);
   nlohmann::json json = {
       {"mode", s.mode},
+      {"executor", s.executor},
       {"n", s.robots},
       {"rate_hz", s.rate_hz},
       {"period_ms", s.period_ms},
@@ -282,7 +327,19 @@ nlohmann::json summary_json(const LoopSummary& s) {
       {"max_start_shift_m", s.max_start_shift},
       {"setup_error", s.setup_error}};
   if (target) json["target_shortfalls"] = target_shortfalls(s, *target);
+  if (filtered(s)) json["safety_filter"] = filter_json(s.filter_activity);
   return json;
+}
+
+nlohmann::json filtered_options_json(const LoopConfig& c) {
+  const FilteredExecutorOptions& f = c.filtered;
+  const bool planar = !(c.arena.size.z() > 0);
+  return {{"substep_rate_hz", f.substep_rate_hz},
+          {"max_speed_m_s", tracking_speed_limit(f, planar, c.arena.agent_radius)},
+          {"position_gain", f.position_gain},
+          {"velocity_gain", f.velocity_gain},
+          {"response_lag_s", f.response_lag},
+          {"disturbance_correlation_s", f.disturbance_correlation}};
 }
 
 nlohmann::json config_json(const LoopConfig& c) {
@@ -299,7 +356,10 @@ nlohmann::json config_json(const LoopConfig& c) {
           {"deadline_slack_ms", c.deadline_slack_ms},
           {"prediction_horizon_s", c.prediction_horizon_s},
           {"reuse_threshold_m", c.mode == LoopMode::no_reuse ? -1 : c.reuse_threshold},
-          {"anytime", c.mode != LoopMode::no_refine}};
+          {"anytime", c.mode != LoopMode::no_refine},
+          {"executor", executor_name(c.executor)},
+          {"filtered", c.executor == LoopExecutor::filtered ? filtered_options_json(c)
+                                                            : nlohmann::json(nullptr)}};
 }
 
 // Per-cycle samples as one array per field: compact, and easy to plot.
@@ -363,6 +423,26 @@ nlohmann::json run_json(const LoopRun& run, const LoopSummary& summary) {
           {"cycles", cycles_json(run.cycles)}};
 }
 
+// The executor's part of the settings line.
+std::string executor_settings(const LoopConfig& c) {
+  std::ostringstream text;
+  if (c.executor == LoopExecutor::kinematic) {
+    text << "tracking noise sigma " << 100 * c.noise.sigma << " cm per axis, clipped at "
+         << c.noise.clip_sigmas << " sigma";
+    return text.str();
+  }
+  const FilteredExecutorOptions& f = c.filtered;
+  const bool planar = !(c.arena.size.z() > 0);
+  text << "filtered executor: double integrators at " << f.substep_rate_hz << " Hz, PD gains "
+       << f.position_gain << " / " << f.velocity_gain << ", speed limit "
+       << fixed_decimals(tracking_speed_limit(f, planar, c.arena.agent_radius), 2)
+       << " m/s, response lag " << f.response_lag << " s, the control agents' safety filter ("
+       << (planar ? "ground" : "multirotor") << " options), disturbance sigma "
+       << f.position_gain * c.noise.sigma << " m/s^2 per axis (Gauss-Markov, "
+       << f.disturbance_correlation << " s), clipped at " << c.noise.clip_sigmas << " sigma";
+  return text.str();
+}
+
 }  // namespace
 
 std::string loop_problem_report(const std::vector<LoopRun>& runs,
@@ -386,6 +466,11 @@ std::string loop_markdown_report(const std::vector<LoopRun>& runs,
   report += "\n## Replanning\n\n" + render_markdown_table(timing_columns(), summaries);
   report +=
       "\n## Execution (ground truth)\n\n" + render_markdown_table(execution_columns(), summaries);
+  std::vector<LoopSummary> filtered_runs;
+  std::copy_if(summaries.begin(), summaries.end(), std::back_inserter(filtered_runs), filtered);
+  if (!filtered_runs.empty())
+    report += "\n## Safety filter (filtered executor)\n\n" +
+              render_markdown_table(filter_columns(), filtered_runs);
   report += "\n## Goals per minute by mode\n\n" + comparison_table(summaries);
   std::string failures;
   for (std::size_t i = 0; i < runs.size(); ++i) failures += failure_lines(runs[i], summaries[i]);
@@ -409,9 +494,8 @@ std::string loop_markdown_document(const Provenance& provenance, const std::stri
              << c.pedestrian.min_speed << "-" << c.pedestrian.max_speed << " m/s, radius_growth "
              << c.pedestrian.radius_growth << " m/s, predicted " << c.prediction_horizon_s
              << " s ahead, told to the planner " << 100 * c.pedestrian_margin
-             << " cm larger as room for tracking noise); tracking noise sigma "
-             << 100 * c.noise.sigma << " cm per axis, clipped at " << c.noise.clip_sigmas
-             << " sigma; a goal is reached within " << c.goal_tolerance_factor
+             << " cm larger as room for tracking noise); " << executor_settings(c)
+             << "; a goal is reached within " << c.goal_tolerance_factor
              << " r_t; a replan misses its deadline when it takes "
              << "longer than the period + " << c.deadline_slack_ms
              << " ms; collision: robots closer than 2r - " << c.collision.robot_robot_slack

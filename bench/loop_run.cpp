@@ -16,9 +16,20 @@ const char* mode_name(LoopMode mode) {
   return "unknown";
 }
 
+const char* executor_name(LoopExecutor executor) {
+  return executor == LoopExecutor::filtered ? "filtered" : "kinematic";
+}
+
+std::optional<LoopExecutor> parse_executor(std::string_view name) {
+  for (const LoopExecutor executor : {LoopExecutor::kinematic, LoopExecutor::filtered})
+    if (name == executor_name(executor)) return executor;
+  return std::nullopt;
+}
+
 std::string run_label(const LoopConfig& config) {
   return std::string(mode_name(config.mode)) + " n=" + std::to_string(config.robots) + " @ " +
-         shortest_number(config.rate_hz) + " Hz";
+         shortest_number(config.rate_hz) + " Hz" +
+         (config.executor == LoopExecutor::filtered ? ", filtered" : "");
 }
 
 std::optional<LoopMode> parse_mode(std::string_view name) {

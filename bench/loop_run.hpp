@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench/collision_monitor.hpp"
+#include "bench/filtered_executor.hpp"
 #include "bench/instance_generator.hpp"
 #include "bench/pedestrian_crowd.hpp"
 #include "bench/tracking_executor.hpp"
@@ -24,6 +25,14 @@ enum class LoopMode { full, no_reuse, no_refine };
 const char* mode_name(LoopMode mode);
 std::optional<LoopMode> parse_mode(std::string_view name);
 
+// kinematic: each robot is put at its next waypoint plus tracking noise (tracking_executor.hpp);
+// filtered: double integrators that track the plan through the agents' safety filter
+// (filtered_executor.hpp).
+enum class LoopExecutor { kinematic, filtered };
+
+const char* executor_name(LoopExecutor executor);
+std::optional<LoopExecutor> parse_executor(std::string_view name);
+
 struct LoopConfig {
   int robots = 32;
   double rate_hz = 20;  // replans per second; one plan step per replan period
@@ -31,9 +40,12 @@ struct LoopConfig {
   int pedestrians = 2;
   std::uint64_t seed = 1;
   LoopMode mode = LoopMode::full;
+  LoopExecutor executor = LoopExecutor::kinematic;
+  FilteredExecutorOptions filtered;  // for the filtered executor
   ArenaSpec arena;  // 6x6x2 m, 5 poles r=0.2, r=0.2, r_t=0.1, d=0.2; agents = robots
   PedestrianSpec pedestrian;
-  TrackingNoise noise;  // vertical is set from the workspace
+  // vertical is set from the workspace; the filtered executor draws its disturbance from it.
+  TrackingNoise noise;
   CollisionCriterion collision;
   // Arrived when the executed position is within this many r_t of the goal: the planner brings
   // the commanded waypoint within r_t, and the tracking noise may then carry it a little past.
@@ -51,7 +63,7 @@ struct LoopConfig {
   double period_ms() const { return 1000 / rate_hz; }
 };
 
-// "full n=32 @ 20 Hz".
+// "full n=32 @ 20 Hz", and ", filtered" after it for the filtered executor.
 std::string run_label(const LoopConfig& config);
 
 struct CycleSample {
@@ -89,7 +101,8 @@ struct LoopRun {
   std::vector<PlanEvent> failures;       // the first few unsolved replans of each status
   int failures_timeout = 0;
   int failures_invalid = 0;
-  double max_start_shift = 0;  // largest |dispatched path's first point - executed position|
+  double max_start_shift = 0;      // largest |dispatched path's first point - executed position|
+  FilterActivity filter_activity;  // the filtered executor's; empty for the kinematic one
 };
 
 }  // namespace lf::bench

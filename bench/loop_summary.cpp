@@ -42,6 +42,7 @@ LoopSummary summarize_loop_run(const LoopRun& run) {
   LoopSummary summary;
   summary.label = run_label(run.config);
   summary.mode = mode_name(run.config.mode);
+  summary.executor = executor_name(run.config.executor);
   summary.robots = run.config.robots;
   summary.rate_hz = run.config.rate_hz;
   summary.period_ms = run.config.period_ms();
@@ -57,6 +58,7 @@ LoopSummary summarize_loop_run(const LoopRun& run) {
   summary.max_goal_wait = run.max_goal_wait;
   summary.starved_robots = run.starved_robots;
   summary.max_start_shift = run.max_start_shift;
+  summary.filter_activity = run.filter_activity;
   return summary;
 }
 
@@ -82,8 +84,17 @@ std::vector<std::string> target_shortfalls(const LoopSummary& summary, const Loo
   if (within < target.min_within_deadline_percent)
     shortfalls.push_back(std::to_string(summary.deadline_misses) + " deadline misses");
   if (summary.invalid > 0) shortfalls.push_back(std::to_string(summary.invalid) + " invalid plans");
-  if (summary.collisions.total() > 0)
-    shortfalls.push_back(std::to_string(summary.collisions.total()) + " collisions");
+  const CollisionTally& c = summary.collisions;
+  if (summary.executor == executor_name(LoopExecutor::filtered)) {
+    if (c.robot_robot + c.robot_obstacle > 0)
+      shortfalls.push_back(std::to_string(c.robot_robot + c.robot_obstacle) +
+                           " robot-robot or robot-obstacle collisions");
+    if (c.robot_pedestrian_at_fault_contacts > 0)
+      shortfalls.push_back(std::to_string(c.robot_pedestrian_at_fault_contacts) +
+                           " contacts at fault");
+  } else if (c.total() > 0) {
+    shortfalls.push_back(std::to_string(c.total()) + " collisions");
+  }
   if (summary.starved_robots > 0)
     shortfalls.push_back(std::to_string(summary.starved_robots) + " starved robots");
   return shortfalls;

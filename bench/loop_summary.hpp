@@ -13,6 +13,7 @@ namespace lf::bench {
 struct LoopSummary {
   std::string label;  // run_label of its configuration
   std::string mode;
+  std::string executor;  // kinematic or filtered
   int robots = 0;
   double rate_hz = 0;
   double period_ms = 0;
@@ -38,6 +39,7 @@ struct LoopSummary {
   int max_goal_wait = 0;
   int starved_robots = 0;
   double max_start_shift = 0;
+  FilterActivity filter_activity;  // the filtered executor's
   std::string setup_error;
 };
 
@@ -55,6 +57,8 @@ std::vector<LoopTarget> loop_targets();
 // The target the summary's configuration is measured against, if any (full mode only).
 std::optional<LoopTarget> target_for(const LoopSummary& summary);
 // What the run falls short of, one phrase each ("3 collisions"); empty when it meets them all.
+// With the filtered executor people walk into robots that stopped for them, so its collision
+// targets are issue 26's: no robot-robot or robot-obstacle collision and no contact at fault.
 std::vector<std::string> target_shortfalls(const LoopSummary& summary, const LoopTarget& target);
 
 }  // namespace lf::bench

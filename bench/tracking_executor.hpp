@@ -38,11 +38,14 @@ struct TrackingNoise {
 
 // One tick of execution: where the robots were told to go and where they ended up, and the
 // waypoint each set out from (its own position when it holds one without a plan): commanded -
-// departed is the plan's motion over the tick, which the tracking noise does not touch.
+// departed is the plan's motion over the tick, which the tracking noise does not touch. An
+// executor that models the robots' velocities (filtered_executor.hpp) gives them, at the end of
+// the move; without them the plan's motion over the tick stands for the velocity.
 struct ExecutedStep {
   std::vector<planner::Vec3> commanded;
   std::vector<planner::Vec3> executed;
   std::vector<planner::Vec3> departed;
+  std::vector<planner::Vec3> velocities;  // empty for the kinematic executor
 };
 
 class TrackingExecutor {

@@ -15,8 +15,9 @@ foreach(source ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The loop benchmark's ground truth is in no library every test links.
+# The loop benchmark's ground truth and executors are in no library every test links.
 target_link_libraries(bench_collision_monitor_test PRIVATE lf_bench_loop_truth)
+target_link_libraries(bench_filtered_executor_test PRIVATE lf_bench_loop_executors)
 
 # The fleet tools' tests start the real lf-sim, lf-agent and lf-play-plan processes.
 foreach(source ${test_sources})

@@ -42,7 +42,7 @@ Vec3 ahead_of(const Pedestrian& person, double metres) {
 
 // One robot's tick as the plan moved it from `from` to `to`, executed with `noise`.
 ExecutedStep planned_step(const Vec3& from, const Vec3& to, const Vec3& noise = Vec3::Zero()) {
-  return {{to}, {to + noise}, {from}};  // commanded, executed, departed
+  return {{to}, {to + noise}, {from}, {}};  // commanded, executed, departed, no velocities
 }
 
 TEST(BenchCollisionMonitor, RobotDrivingIntoAStandingPersonIsAtFault) {
@@ -102,6 +102,36 @@ TEST(BenchCollisionMonitor, RobotCaughtFromBehindWhileMovingAwayIsNotAtFault) {
   }
   EXPECT_EQ(monitor.tally().robot_pedestrian_contacts, 1);
   EXPECT_EQ(monitor.tally().robot_pedestrian_at_fault_contacts, 0);
+}
+
+// An executor that models velocities (the filtered one) is judged by them, not by the plan.
+TEST(BenchCollisionMonitor, TheExecutorsVelocityJudgesTheFault) {
+  for (const double speed : {0.5, 0.0}) {
+    const PedestrianCrowd crowd = crowd_walked_in(1.5);
+    const Pedestrian& person = crowd.pedestrians()[0];
+    // Already touching it, held by the plan, but moving into it at `speed`.
+    const Vec3 robot = ahead_of(person, crowd.spec().radius + 0.5 * kRadius);
+    const Vec3 into = -Vec3(person.velocity.x(), person.velocity.y(), 0).normalized() * speed;
+    ExecutedStep step = planned_step(robot, robot);
+    step.velocities = {into};
+    CollisionMonitor monitor(arena(), {"r0"});
+    monitor.check_move(1, {robot}, step, crowd);
+    EXPECT_EQ(monitor.tally().robot_pedestrian_contacts, 1) << speed;
+    EXPECT_EQ(monitor.tally().robot_pedestrian_at_fault_contacts, speed > 0.1 ? 1 : 0) << speed;
+  }
+}
+
+// Sub-steps of one tick are one move: a pair inside the collision line throughout counts once
+// per tick, as the kinematic executor's single move would.
+TEST(BenchCollisionMonitor, SubStepsOfOneTickCountACollisionOnce) {
+  CollisionMonitor monitor(arena(), {"r0", "r1"});
+  const Vec3 a(2, 2, 1), b(2.25, 2, 1);  // 0.25 m apart: below 2r - 0.1
+  const PedestrianCrowd nobody(arena().workspace, PedestrianSpec{}, 0, 1, {a, b}, kRadius);
+  const ExecutedStep still{{a, b}, {a, b}, {a, b}, {Vec3::Zero(), Vec3::Zero()}};
+  for (int tick = 1; tick <= 2; ++tick)
+    for (int substep = 0; substep < 5; ++substep) monitor.check_move(tick, {a, b}, still, nobody);
+  EXPECT_EQ(monitor.tally().robot_robot, 2);
+  EXPECT_EQ(monitor.tally().robot_robot_breaches, 1);
 }
 
 TEST(BenchCollisionMonitor, DirectionToThePersonIsToItsNearestPoint) {

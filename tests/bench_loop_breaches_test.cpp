@@ -1,7 +1,8 @@
 // lf-bench-loop's ground truth beside its collisions: a short real run (16 robots, 4 pedestrians)
 // whose JSON reports the envelope breaches per kind, the contacts with people and those the robots
 // are at fault for, and the smallest distances to robots, obstacles and pedestrians, consistent
-// with one another, and whose table shows them.
+// with one another, and whose table shows them; and a short run of the filtered executor, which
+// says so in its table and JSON and reports what the safety filter did.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -57,6 +58,42 @@ TEST(BenchLoopBreaches, ReportedPerKindBesideTheCollisionsAndTheSmallestDistance
       read_file(dir / "loop.md").find("| breaches r-r / r-obst / r-ped | contacts | at fault |"),
       std::string::npos);
   EXPECT_NE(read_file(dir / "loop.md").find("min obst clearance m"), std::string::npos);
+}
+
+// The filtered executor's run reports itself as such, the filter's activity beside the ground
+// truth, and the contacts judged by the robots' own velocities.
+TEST(BenchLoopBreaches, FilteredExecutorRunIsLabelledAndReportsTheFilter) {
+  ScratchDir scratch;
+  const std::filesystem::path dir = scratch.path();
+  const CliRun run = run_cli(LF_BENCH_LOOP_BINARY,
+                             {"--n", "8", "--rate-hz", "10", "--cycles", "60", "--pedestrians", "2",
+                              "--executor", "filtered", "--out-json", (dir / "loop.json").string(),
+                              "--out-md", (dir / "loop.md").string()},
+                             dir, 240);
+  ASSERT_NE(run.exit_code, 1) << run.err;
+  ASSERT_NE(run.exit_code, 2) << run.err;
+  const json document = json::parse(read_file(dir / "loop.json"));
+  ASSERT_EQ(document["runs"].size(), 1u);
+  const json& config = document["runs"][0]["config"];
+  const json& summary = document["runs"][0]["summary"];
+  EXPECT_EQ(config["executor"], "filtered");
+  EXPECT_EQ(summary["executor"], "filtered");
+  ASSERT_TRUE(summary.contains("safety_filter")) << summary.dump();
+  // 8 robots, 60 ticks of 10 sub-steps.
+  EXPECT_EQ(summary["safety_filter"]["robot_substeps"], 8 * 60 * 10);
+  EXPECT_LE(summary["pedestrian_contacts"]["at_fault"].get<int>(),
+            summary["pedestrian_contacts"]["contacts"].get<int>());
+  const std::string markdown = read_file(dir / "loop.md");
+  EXPECT_NE(markdown.find("## Safety filter (filtered executor)"), std::string::npos);
+  EXPECT_NE(markdown.find("| full | filtered | 8 |"), std::string::npos);
+  EXPECT_NE(markdown.find("filtered executor: double integrators"), std::string::npos);
+}
+
+TEST(BenchLoopBreaches, UnknownExecutorIsAUsageError) {
+  ScratchDir scratch;
+  const CliRun run = run_cli(LF_BENCH_LOOP_BINARY, {"--executor", "teleport"}, scratch.path(), 60);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--executor"), std::string::npos) << run.err;
 }
 
 }  // namespace
