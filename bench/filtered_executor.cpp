@@ -78,8 +78,11 @@ FilteredExecutor::FilteredExecutor(const planner::Instance& arena, std::vector<s
       reference_velocity_(starts.size(), Vec3::Zero()) {
   if (ids_.size() != starts.size())
     throw std::invalid_argument("filtered executor: one id per robot");
-  if (!(options_.response_lag > 0) || !(options_.disturbance_correlation > 0))
-    throw std::invalid_argument("filtered executor: lag and disturbance correlation must be > 0");
+  if (!(options_.response_lag > 0) || !(options_.disturbance_correlation > 0) ||
+      !(options_.velocity_gain > 0) || !(options_.position_gain >= 0) || !(max_speed_ > 0))
+    throw std::invalid_argument(
+        "filtered executor: lag, disturbance correlation, velocity gain and speed limit must be "
+        "> 0, the position gain >= 0");
   noise_.vertical = noise_.vertical && !planar_;
 }
 
