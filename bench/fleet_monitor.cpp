@@ -36,7 +36,6 @@ PlannerCounters planner_counters(const json& state_result) {
   counters.held = count_of(stats, "held");
   counters.deadline_misses = count_of(stats, "deadline_misses");
   counters.hedges_dropped = count_of(stats, "hedges_dropped");
-  counters.evasions = count_of(stats, "evasions");
   counters.achieved_rate_hz = number_or(stats, "achieved_rate_hz", 0);
   counters.last_solve_ms = number_or(stats, "last_solve_ms", 0);
   return counters;
@@ -153,7 +152,6 @@ void FleetMonitor::update(const json& state) {
   status_.planner.held -= baseline_.held;
   status_.planner.deadline_misses -= baseline_.deadline_misses;
   status_.planner.hedges_dropped -= baseline_.hedges_dropped;
-  status_.planner.evasions -= baseline_.evasions;
 }
 
 }  // namespace lf::bench

@@ -19,7 +19,6 @@ struct PlannerCounters {
   long long replans = 0, solved = 0, partial = 0, failed = 0, kept = 0, held = 0;
   long long deadline_misses = 0;
   long long hedges_dropped = 0;
-  long long evasions = 0;  // dashes the server's reflex sent
   double achieved_rate_hz = 0;
   double last_solve_ms = 0;
 };

@@ -86,8 +86,7 @@ ordered_json planner_json(const FleetRunSetup& setup, const FleetRunResult& resu
       {"deadline_miss_percent",
        p.replans > 0 ? rounded(100.0 * static_cast<double>(p.deadline_misses) / replans, 100)
                      : ordered_json()},
-      {"hedges_dropped", p.hedges_dropped},
-      {"evasions", p.evasions}};
+      {"hedges_dropped", p.hedges_dropped}};
   return planner;
 }
 
@@ -378,8 +377,7 @@ std::string fleet_summary_text(const json& report) {
       << cell(planner["requested_hz"], 0) << ", replan p50 "
       << cell(replan.value("p50_ms", json()), 1) << " ms, p99 "
       << cell(replan.value("p99_ms", json()), 1) << " ms, " << cell(planner["deadline_misses"], 0)
-      << " deadline misses (" << cell(planner["deadline_miss_percent"], 2) << " %), "
-      << cell(planner.value("evasions", json()), 0) << " dashes from people (the reflex)\n";
+      << " deadline misses (" << cell(planner["deadline_miss_percent"], 2) << " %)\n";
   const json kinds = safety.value("collisions_by_kind", json());
   out << "safety: min robot distance " << cell(safety["min_robot_distance_m"], 3) << " m, "
       << cell(safety["collision_events"], 0) << " collisions";

@@ -24,7 +24,7 @@ port="${LF_BENCH_PORT:-7798}"
 case "$row" in
   multirotor)
     row_flags=(--fleet examples/arena16.json --pedestrians 4 --mode async --rate-hz 10)
-    none="--evasion off --turn-back-seconds 0 --walk-back-from-sides off --refuges off"
+    none="--turn-back-seconds 0 --walk-back-from-sides off --refuges off"
     ;;
   ground)
     row_flags=(--fleet examples/planar8.json --pedestrians 2 --mode async --rate-hz 10)

@@ -56,7 +56,6 @@ PlannerSnapshot planner_snapshot(const json& planner) {
   snapshot.trigger = text(planner, "trigger");
   snapshot.goal_mode = text(planner, "goal_mode");
   snapshot.time_limit_ms = optional_field<std::int64_t>(planner, "time_limit_ms", 0);
-  snapshot.evasion = optional_field(planner, "evasion", false);
   snapshot.commit_ahead_s = optional_field(planner, "commit_ahead_s", 0.0);
   snapshot.robot_margin = optional_field(planner, "robot_margin", 0.0);
   snapshot.statistics = planner.value("statistics", json::object());

@@ -104,7 +104,6 @@ struct PlannerSnapshot {
   std::string trigger;    // periodic or event
   std::string goal_mode;  // asynchronous or synchronous
   std::int64_t time_limit_ms = 0;
-  bool evasion = false;       // the reflex between replans
   double commit_ahead_s = 0;  // s
   double robot_margin = 0;    // m
   nlohmann::json statistics;  // replans, solved, partial, failed, ... (docs/api.md get_state)

@@ -139,12 +139,6 @@ const json* ObjectFields::optional(std::string_view key) const {
   return found == object_.end() ? nullptr : &*found;
 }
 
-bool boolean(const json& value, const std::string& where) {
-  if (!value.is_boolean())
-    fail(where, std::string("expected true or false, got ").append(describe(value)));
-  return value.get<bool>();
-}
-
 double finite_number(const json& value, const std::string& where) {
   // Booleans are not numbers in nlohmann; JSON has no NaN or infinity, and overflowing literals
   // such as 1e999 are caught while reading the line. The isfinite check is a second guard.

@@ -66,7 +66,6 @@ class ObjectFields {
   std::string path_;
 };
 
-bool boolean(const json& value, const std::string& where);
 double finite_number(const json& value, const std::string& where);
 double positive_number(const json& value, const std::string& where);
 double number_in_range(const json& value, const std::string& where, double min, double max);

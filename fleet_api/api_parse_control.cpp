@@ -5,9 +5,9 @@
 namespace lf::api::detail {
 
 SetPlannerRequest parse_set_planner(const json& request) {
-  const ObjectFields fields =
-      request_fields(request, {"rate_hz", "trigger", "goal_mode", "time_limit_ms", "evasion",
-                               "commit_ahead_s", "robot_margin"});
+  const ObjectFields fields = request_fields(
+      request,
+      {"rate_hz", "trigger", "goal_mode", "time_limit_ms", "commit_ahead_s", "robot_margin"});
   SetPlannerRequest planner;
   if (const json* rate = fields.optional("rate_hz")) {
     planner.rate_hz = number_in_range(*rate, "rate_hz", kMinPlannerRateHz, kMaxPlannerRateHz);
@@ -24,8 +24,6 @@ SetPlannerRequest parse_set_planner(const json& request) {
     planner.time_limit_ms =
         integer_in_range(*limit, "time_limit_ms", kMinPlannerTimeLimitMs, kMaxPlannerTimeLimitMs);
   }
-  if (const json* evasion = fields.optional("evasion"))
-    planner.evasion = boolean(*evasion, "evasion");
   if (const json* commit = fields.optional("commit_ahead_s"))
     planner.commit_ahead_s = number_in_range(*commit, "commit_ahead_s", 0, kMaxCommitAheadS);
   if (const json* margin = fields.optional("robot_margin"))
@@ -33,7 +31,7 @@ SetPlannerRequest parse_set_planner(const json& request) {
   if (planner == SetPlannerRequest{}) {
     fail("rate_hz",
          "missing required field (give at least one of rate_hz, trigger, goal_mode, "
-         "time_limit_ms, evasion, commit_ahead_s, robot_margin)");
+         "time_limit_ms, commit_ahead_s, robot_margin)");
   }
   return planner;
 }

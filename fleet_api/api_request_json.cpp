@@ -94,7 +94,6 @@ struct FieldWriter {
     if (planner.trigger) fields["trigger"] = to_string(*planner.trigger);
     if (planner.goal_mode) fields["goal_mode"] = to_string(*planner.goal_mode);
     add_optional(fields, "time_limit_ms", planner.time_limit_ms);
-    add_optional(fields, "evasion", planner.evasion);
     add_optional(fields, "commit_ahead_s", planner.commit_ahead_s);
     add_optional(fields, "robot_margin", planner.robot_margin);
   }

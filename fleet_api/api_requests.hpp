@@ -137,7 +137,6 @@ struct SetPlannerRequest {
   std::optional<PlannerTrigger> trigger;
   std::optional<GoalMode> goal_mode;
   std::optional<std::int64_t> time_limit_ms;  // 0: automatic (the period less a tenth)
-  std::optional<bool> evasion;                // the reflex between replans, on or off
   std::optional<double> commit_ahead_s;       // s a new plan keeps the current one ahead
   std::optional<double> robot_margin;         // m added to the fleet's radius for planning
 

@@ -62,7 +62,8 @@ struct PlannerOptions {
   bool partial_on_timeout = false;
   // Of an agent's steps that a moving obstacle reaches within PIBT's look-ahead anyway, try those
   // that leave the line of one walking at it first and those towards it last (Pibt, "deferred").
-  // For robots that cannot dash late (ground robots: lf-server's default for planar fleets).
+  // lf-server's default for planar fleets (ground robots), not for multirotors, whose goals it
+  // cost more than it kept them clear (docs/planner.md, "Stepping out of the way").
   bool step_aside_first = false;
 };
 

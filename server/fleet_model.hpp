@@ -76,7 +76,6 @@ struct PlanningSnapshot {
     Vec3 position;
     Vec3 goal;
     std::optional<std::int64_t> goal_id;  // the active goal, if any
-    Vec3 velocity = Vec3::Zero();         // as its agent last estimated it
   };
   std::vector<Robot> robots;                // in configuration order, live ones only
   std::vector<Vec3> lost_robots;            // last positions of lost robots: static obstacles

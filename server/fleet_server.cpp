@@ -1,6 +1,5 @@
 #include "server/fleet_server.hpp"
 
-#include <cstdio>
 #include <iostream>
 
 #include "server/record_conversions.hpp"
@@ -125,9 +124,6 @@ bool FleetServer::record(const char* what, const std::function<bool()>& save) {
 
 void FleetServer::on_plan(const FleetPlan& plan) {
   if (dds_) dds_->dispatch(plan);
-  for (const FleetPlan::Dash& dash : plan.dashes) evasion_event(plan.plan_id, dash);
-  // A dash changes its robots' paths only; the team plan it belongs to is recorded already.
-  if (plan.origin == "evasion") return;
   record("plan", [&] { return store_.save_plan(to_record(plan, storage::unix_ms_now())); });
   listener_->broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
   pump_goal_transitions();
@@ -148,25 +144,6 @@ void FleetServer::pump_goal_transitions() {
     listener_->broadcast(api::Stream::goal_events, transition.goal.robot,
                          goal_event_json(transition));
   }
-}
-
-void FleetServer::evasion_event(std::uint64_t plan_id, const FleetPlan::Dash& dash) {
-  const auto now = storage::unix_ms_now();
-  char gaps[96];
-  std::snprintf(gaps, sizeof gaps, "gap %.2f m on its path, %.2f m on the dash", dash.gap_before,
-                dash.gap_after);
-  const std::string message = dash.making_room_for.empty()
-                                  ? "dash from " + dash.obstacle + ": " + gaps
-                                  : "dash making room for " + dash.making_room_for + " (from " +
-                                        dash.obstacle + "): " + gaps;
-  nlohmann::ordered_json detail = {
-      {"plan_id", plan_id}, {"gap_before", dash.gap_before}, {"gap_after", dash.gap_after}};
-  if (!dash.making_room_for.empty()) detail["making_room_for"] = dash.making_room_for;
-  record("event", [&] {
-    return store_.save_event({0, now, storage::EventKind::evasion, dash.robot, dash.obstacle,
-                              message, nlohmann::json(detail)});
-  });
-  broadcast_server_event(now, "evasion", dash.robot, dash.obstacle, message, std::move(detail));
 }
 
 void FleetServer::broadcast_server_event(storage::TimeMs now, const std::string& kind,

@@ -67,7 +67,6 @@ class FleetServer {
                     const std::string& robot = {}, nlohmann::ordered_json detail = nullptr);
   void obstacle_event(const std::string& change, const ReportedObstacle* obstacle,
                       const std::string& id);
-  void evasion_event(std::uint64_t plan_id, const FleetPlan::Dash& dash);
   void pump_goal_transitions();
 
  private:

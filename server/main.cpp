@@ -27,10 +27,9 @@ constexpr const char* kUsage =
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
-    "                 [--turn-back-spread F] [--stop-at-sides on|off] [--evasion on|off]\n"
-    "                 [--evasion-pushes N] [--walk-back-from-sides on|off]\n"
-    "                 [--step-aside on|off] [--refuges on|off] [--token-pause S]\n"
-    "                 [--heartbeat-ms MS]\n"
+    "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
+    "                 [--walk-back-from-sides on|off] [--step-aside on|off]\n"
+    "                 [--refuges on|off] [--token-pause S] [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -76,13 +75,6 @@ constexpr const char* kUsage =
     "  --step-aside  on: of a robot's steps that a person reaches anyway, the planner tries\n"
     "             those out of their way first and those towards them last; off: by the way to\n"
     "             the goal. Default: on for a planar fleet (ground robots), off for multirotors\n"
-    "  --evasion  on: every 50 ms the dispatched paths are checked against the moving\n"
-    "             obstacles as reported, and a robot one will reach is sent on a short dash at\n"
-    "             once, not after the next replan; off: none. Default: on for multirotors, off\n"
-    "             for a planar fleet (ground robots)\n"
-
-    "  --evasion-pushes  robots a dash may push out of its way when no dash of the robot's\n"
-    "             own keeps clear (each sent on a dash of its own); from 0 to 4, default 2\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -94,14 +86,11 @@ struct Arguments {
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
-  lf::planner::EvasionSettings dash = lf::server::LoopSettings{}.dash;
   lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
-  double dash_pushes = lf::server::LoopSettings{}.dash.pushes;  // a count, read as a number
   double heartbeat_ms = static_cast<double>(lf::server::HeartbeatSettings{}.period.count());
   double token_pause_s =
       std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
-  std::optional<bool> evasion;      // else default_evasion of the fleet
   std::optional<bool> step_aside;   // else default_step_aside_first of the fleet
 };
 
@@ -127,7 +116,6 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--turn-back-seconds", 0, 10, "seconds", &args.moving.turn_back_seconds},
       {"--turn-back-spread", 0, 2, "a fraction of the speed", &args.moving.turn_back_spread},
       {"--prediction-horizon", 0.2, 30, "seconds", &args.moving.horizon_s},
-      {"--evasion-pushes", 0, 4, "a whole number of robots", &args.dash_pushes, true},
       // At most the 100 ms the agents are promised (fleet_api/README.md): faster only.
       {"--heartbeat-ms", 10, 100, "a whole number of milliseconds", &args.heartbeat_ms, true}};
 }
@@ -193,10 +181,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       if (auto problem = set_switch(flag, value, args.refuge.move_goals)) return problem;
     } else if (flag == "--walk-back-from-sides") {
       if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
-    } else if (flag == "--evasion" || flag == "--step-aside") {
+    } else if (flag == "--step-aside") {
       bool on = false;
       if (auto problem = set_switch(flag, value, on)) return problem;
-      (flag == "--evasion" ? args.evasion : args.step_aside) = on;
+      args.step_aside = on;
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -271,10 +259,7 @@ int main(int argc, char** argv) {
                                          ? args.commit_ahead_s
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
-    options.planner.dash = args.dash;
     options.planner.refuge = args.refuge;
-    options.planner.dash.pushes = static_cast<int>(args.dash_pushes);
-    options.planner.evasion = args.evasion.value_or(lf::server::default_evasion(options.fleet));
     options.planner.step_aside_first =
         args.step_aside.value_or(lf::server::default_step_aside_first(options.fleet));
     if (args.goal_mode == "synchronous")

@@ -45,8 +45,6 @@ constexpr double kCommitTolerance = 0.15;  // m
 constexpr double kMaxRepair = 0.75;  // m
 // Dispatch and delivery after the planner's deadline, before the new plan may take over.
 constexpr TimeMs kDispatchMarginMs = 15;
-// m beyond the fleet's radius that the reflex looks for static obstacles (dashes are short).
-constexpr double kStaticDistanceCap = 0.5;
 
 Vec3 position_on(const Path& path, double step) {
   if (step <= 0) return path.front();
@@ -104,10 +102,6 @@ double default_commit_ahead(const planner::Instance& fleet) {
   return fleet.workspace.planar() ? kGroundRobotsCommitAheadS : LoopSettings{}.commit_ahead_s;
 }
 
-bool default_evasion(const planner::Instance& fleet) {
-  return !fleet.workspace.planar();
-}
-
 bool default_step_aside_first(const planner::Instance& fleet) {
   return fleet.workspace.planar();
 }
@@ -119,11 +113,7 @@ std::chrono::milliseconds LoopSettings::deadline() const {
 
 PlanningLoop::PlanningLoop(planner::Instance base, FleetModel& fleet, PlanSink sink,
                            LoopSettings settings)
-    : base_(std::move(base)),
-      fleet_(fleet),
-      sink_(std::move(sink)),
-      static_distance_(base_, base_.agent_radius + kStaticDistanceCap),
-      settings_(settings) {
+    : base_(std::move(base)), fleet_(fleet), sink_(std::move(sink)), settings_(settings) {
   plan_.dt = base_.step_duration;
 }
 
@@ -134,16 +124,13 @@ PlanningLoop::~PlanningLoop() {
 void PlanningLoop::start() {
   if (thread_.joinable()) return;
   thread_ = std::jthread([this](std::stop_token stop) { run(stop); });
-  reflex_thread_ = std::jthread([this](std::stop_token stop) { run_reflex(stop); });
 }
 
 void PlanningLoop::stop() {
   if (!thread_.joinable()) return;
   thread_.request_stop();
-  reflex_thread_.request_stop();
   wake_.notify_all();
   thread_.join();
-  reflex_thread_.join();
 }
 
 void PlanningLoop::notify() {
@@ -249,135 +236,6 @@ void PlanningLoop::run(std::stop_token stop) {
                       ? period
                       : std::chrono::duration_cast<Clock::duration>(kEventKeepAlive));
   }
-}
-
-void PlanningLoop::run_reflex(std::stop_token stop) {
-  std::unique_lock lock(mutex_);
-  while (!stop.stop_requested()) {
-    const auto period = settings_.evasion_period;
-    wake_.wait_for(lock, stop, std::max(period, std::chrono::milliseconds(1)),
-                   [] { return false; });
-    if (stop.stop_requested()) break;
-    lock.unlock();
-    evade_once();
-    lock.lock();
-  }
-}
-
-std::vector<FleetPlan::Dash> PlanningLoop::add_dashes(FleetPlan& plan,
-                                                      const PlanningSnapshot& snapshot, TimeMs now,
-                                                      const LoopSettings& settings) const {
-  if (!settings.evasion || plan.paths.empty() || !(plan.dt > 0)) return {};
-  planner::EvasionProblem problem;
-  problem.environment = &base_;
-  problem.moving = moving_obstacles_now(snapshot, base_.workspace, settings.moving);
-  if (problem.moving.empty()) return {};
-  // Obstacles reported since the start and lost robots stand where the fleet file has none.
-  planner::Instance reported;
-  reported.workspace = base_.workspace;
-  for (const auto& obstacle : snapshot.obstacles)
-    if (!obstacle.moving()) reported.obstacles.push_back(obstacle.shape);
-  for (const Vec3& position : snapshot.lost_robots)
-    reported.obstacles.push_back(planner::SphereObstacle{position, base_.agent_radius});
-  std::optional<planner::ObstacleDistance> reported_distance;
-  problem.static_distances.push_back(&static_distance_);
-  if (!reported.obstacles.empty()) {
-    reported_distance.emplace(reported, base_.agent_radius + kStaticDistanceCap);
-    problem.static_distances.push_back(&*reported_distance);
-  }
-  const double dt_ms = plan.dt * 1000.0;
-  const double elapsed_ms = static_cast<double>(now - plan.t0_ms);
-  const auto step = static_cast<std::size_t>(std::max(0.0, std::floor(elapsed_ms / dt_ms)));
-  problem.dt = plan.dt;
-  problem.grid_first_s = (static_cast<double>(step) * dt_ms - elapsed_ms) / 1000.0;
-  const double first_s = -elapsed_ms / 1000.0;
-  for (std::size_t i = 0; i < plan.paths.size(); ++i) {
-    problem.paths.push_back({plan.paths[i], first_s, plan.dt});
-    Vec3 position = problem.paths.back().at(0);
-    Vec3 velocity = Vec3::Zero();
-    for (const auto& robot : snapshot.robots)
-      if (robot.id == plan.robots[i]) position = robot.position, velocity = robot.velocity;
-    problem.positions.push_back(position);
-    problem.velocities.push_back(velocity);
-  }
-  planner::EvasionSettings dash = settings.dash;
-  if (base_.step_duration > 0) dash.speed = base_.travel_distance / base_.step_duration;
-  std::vector<FleetPlan::Dash> dashes;
-  for (const planner::Evasion& evasion : planner::plan_evasions(problem, dash)) {
-    Path& path = plan.paths[evasion.robot];
-    Path stitched(path.begin(),
-                  path.begin() + static_cast<std::ptrdiff_t>(std::min(step, path.size())));
-    while (stitched.size() < step) stitched.push_back(path.back());
-    stitched.insert(stitched.end(), evasion.path.waypoints.begin(), evasion.path.waypoints.end());
-    path = std::move(stitched);
-    dashes.push_back(
-        {plan.robots[evasion.robot], evasion.obstacle, evasion.gap_before, evasion.gap_after,
-         evasion.making_room_for >= 0 ? plan.robots[evasion.making_room_for] : std::string()});
-  }
-  return dashes;
-}
-
-// A robot sent on a dash after the snapshot a plan was made from keeps its dash: that plan still
-// had it on the path it dodged from. The next plan starts from the dash (its commitment).
-void PlanningLoop::keep_dashes_since(FleetPlan& plan, TimeMs snapshot_ms) const {
-  std::lock_guard lock(mutex_);
-  if (!(plan.dt > 0) || !(plan_.dt > 0)) return;
-  for (std::size_t i = 0; i < plan.robots.size() && i < plan.paths.size(); ++i) {
-    const auto dashed = dashed_at_.find(plan.robots[i]);
-    if (dashed == dashed_at_.end() || dashed->second <= snapshot_ms) continue;
-    const auto at = std::find(plan_.robots.begin(), plan_.robots.end(), plan.robots[i]);
-    if (at == plan_.robots.end()) continue;
-    const Path& dash = plan_.paths[static_cast<std::size_t>(at - plan_.robots.begin())];
-    // The dash on this plan's grid, to its end.
-    const double offset = static_cast<double>(plan.t0_ms - plan_.t0_ms) / (plan_.dt * 1000.0);
-    const double end = static_cast<double>(dash.size() - 1) - offset;
-    Path kept;
-    for (std::size_t k = 0; static_cast<double>(k) <= std::max(0.0, end) + 1e-9; ++k)
-      kept.push_back(position_on(dash, offset + static_cast<double>(k) * plan.dt / plan_.dt));
-    // Unless the new plan moved another robot into it: then the reflex judges the new path.
-    if (clear_of_the_others(plan, i, kept)) plan.paths[i] = std::move(kept);
-  }
-}
-
-bool PlanningLoop::clear_of_the_others(const FleetPlan& plan, std::size_t robot,
-                                       const Path& path) const {
-  constexpr double kSampleSteps = 0.25;  // of a step: 5 cm at the top speed
-  const double least = 2 * base_.agent_radius + settings_.dash.robot_gap;
-  std::size_t steps = path.size();
-  for (const Path& other : plan.paths) steps = std::max(steps, other.size());
-  for (double s = 0; s <= static_cast<double>(steps); s += kSampleSteps)
-    for (std::size_t j = 0; j < plan.paths.size(); ++j)
-      if (j != robot && (position_on(path, s) - position_on(plan.paths[j], s)).norm() < least)
-        return false;
-  return true;
-}
-
-FleetPlan PlanningLoop::evade_once() {
-  std::lock_guard dispatching(dispatch_mutex_);
-  FleetPlan current;
-  LoopSettings settings;
-  {
-    std::lock_guard lock(mutex_);
-    if (paused_) return {};
-    current = plan_;
-    settings = settings_;
-  }
-  const TimeMs now = now_ms();
-  const std::vector<FleetPlan::Dash> dashes =
-      add_dashes(current, fleet_.snapshot(now), now, settings);
-  if (dashes.empty()) return {};
-  FleetPlan plan;
-  plan.t0_ms = current.t0_ms;
-  plan.dt = current.dt;
-  plan.origin = "evasion";
-  plan.dashes = dashes;
-  for (const auto& dash : dashes) {
-    const auto at = std::find(current.robots.begin(), current.robots.end(), dash.robot);
-    plan.robots.push_back(dash.robot);
-    plan.paths.push_back(current.paths[static_cast<std::size_t>(at - current.robots.begin())]);
-  }
-  publish_locked(plan);
-  return plan;
 }
 
 std::vector<Path> PlanningLoop::previous_remainder(const PlanningSnapshot& snapshot) const {
@@ -561,14 +419,7 @@ FleetPlan PlanningLoop::replan_once() {
   plan.reused = result.reused;
   plan.hedges_dropped = result.hedges_dropped;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
-  {
-    std::lock_guard dispatching(dispatch_mutex_);
-    keep_dashes_since(plan, snapshot.taken_ms);
-    // Planned from where people were at the snapshot: one that turned since may meet its paths.
-    const TimeMs dispatched = now_ms();
-    plan.dashes = add_dashes(plan, fleet_.snapshot(dispatched), dispatched, settings);
-    publish_locked(plan);
-  }
+  publish(plan);
   record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                    .count());
   return plan;
@@ -598,26 +449,10 @@ void PlanningLoop::write_problem(const planner::Instance& problem, std::uint64_t
 
 void PlanningLoop::publish(FleetPlan& plan) {
   std::lock_guard dispatching(dispatch_mutex_);
-  publish_locked(plan);
-}
-
-void PlanningLoop::publish_locked(FleetPlan& plan) {
   {
     std::lock_guard lock(mutex_);
     plan.plan_id = next_plan_id_++;
-    stats_.evasions += plan.dashes.size();
-    for (const auto& dash : plan.dashes) dashed_at_[dash.robot] = now_ms();
-    if (plan.origin != "evasion") {
-      plan_ = plan;
-    } else {
-      // A dash replaces its robot's path in the current plan (same t0 and dt), so that the next
-      // replan's commitment starts from it.
-      for (std::size_t i = 0; i < plan.robots.size(); ++i) {
-        const auto at = std::find(plan_.robots.begin(), plan_.robots.end(), plan.robots[i]);
-        if (at != plan_.robots.end())
-          plan_.paths[static_cast<std::size_t>(at - plan_.robots.begin())] = plan.paths[i];
-      }
-    }
+    plan_ = plan;
   }
   fleet_.note_plan_dispatched(plan.robots, plan.t0_ms);
   sink_(plan);

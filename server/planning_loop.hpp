@@ -7,15 +7,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "planner/evasion.hpp"
-#include "planner/obstacle_distance.hpp"
 #include "planner/replan.hpp"
 #include "server/fleet_model.hpp"
 #include "server/planning_problem.hpp"
@@ -40,13 +37,6 @@ struct LoopSettings {
   // With 16 robots and 4 people over 120 s (seeds 1-3), 0.2 s against 0: tracking p95 6 against
   // 13-15 cm, collisions between robots or with poles 0 against 1; 0.35 s tracked no better.
   double commit_ahead_s = 0.2;
-  // The reflex between replans (planner/evasion.hpp): every evasion_period the dispatched paths
-  // are checked against the moving obstacles as last reported, and a robot one of them will reach
-  // gets a dash at once, as does a robot a new plan would send into one. A replan reacts only
-  // after its deadline and commitment (about half a second at 5 Hz). Off: none.
-  bool evasion = true;
-  std::chrono::milliseconds evasion_period{50};
-  planner::EvasionSettings dash;   // its speed: the fleet's top speed (travel_distance per step)
   planner::RefugeSettings refuge;  // where robots wait when a person will pass over their goals
   // planner::PlannerOptions::step_aside_first: of a robot's steps a person reaches anyway, those
   // out of their way first and those towards them last.
@@ -60,15 +50,10 @@ struct LoopSettings {
 // against 18.1 cm, collisions between robots or with obstacles 1 against 8 (seed 2: 2 against 9).
 double default_commit_ahead(const planner::Instance& fleet);
 
-// Whether lf-server runs the reflex (LoopSettings::evasion) for `fleet` unless told otherwise: for
-// multirotors, not for ground robots (a planar workspace). planar8 with 2 people, 10 Hz, 120 s,
-// seeds 1 and 2, on against off: 3 and 11 collisions against 5 and 8, 2 of them between robots
-// (none off); in the fleet benchmark's 300 s run, 4 between robots against 2 at the last stop.
-bool default_evasion(const planner::Instance& fleet);
-
 // Whether lf-server plans robots to step out of a person's way first (LoopSettings::
 // step_aside_first) for `fleet` unless told otherwise: for ground robots (a planar workspace),
-// which cannot dash away late, not for multirotors (docs/planner.md, "Stepping out of the way").
+// not for multirotors, whose goals it cost more than it kept them clear (docs/planner.md,
+// "Stepping out of the way").
 bool default_step_aside_first(const planner::Instance& fleet);
 
 // One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
@@ -89,23 +74,12 @@ struct FleetPlan {
   // Robots this plan takes to a refuge near their goal instead: a person will cross the goal
   // within the prediction (planner goal_refuge.hpp). They go on once it is clear.
   std::vector<std::string> refuges;
-  // Robots sent on a dash by the reflex (LoopSettings::evasion): with origin "evasion" these are
-  // the plan's only robots, otherwise robots of a new plan whose paths led into a person.
-  struct Dash {
-    std::string robot;
-    std::string obstacle;         // the moving obstacle it dodges
-    double gap_before = 0;        // m: the smallest surface gap on the path it had
-    double gap_after = 0;         // and on the dash
-    std::string making_room_for;  // the robot whose dash it clears the way for; empty: its own
-  };
-  std::vector<Dash> dashes;
 };
 
 struct LoopStatistics {
   std::uint64_t replans = 0, solved = 0, partial = 0, failed = 0, kept = 0, held = 0;
   std::uint64_t deadline_misses = 0;  // replans that took longer than the period
   std::uint64_t hedges_dropped = 0;   // planned without the hedges (planner ReplanResult)
-  std::uint64_t evasions = 0;         // dashes the reflex sent (FleetPlan::dashes)
   double last_solve_ms = 0;
   double achieved_rate_hz = 0;  // over the last ~2 s
   std::string last_status;
@@ -146,9 +120,6 @@ class PlanningLoop {
 
   // One replan now, on the caller's thread (the loop's body; public for tests).
   FleetPlan replan_once();
-  // One reflex check of the current plan now, on the caller's thread (the reflex thread's body;
-  // public for tests): dispatches the dashes, if any, as a plan of origin "evasion".
-  FleetPlan evade_once();
 
   // For post-mortems: every replan that does not end solved writes the problem it was given
   // (instance JSON, starts and moving obstacles as planned from) to DIR/problem-<plan id>.json,
@@ -157,13 +128,6 @@ class PlanningLoop {
 
  private:
   void run(std::stop_token stop);
-  void run_reflex(std::stop_token stop);
-  // The dashes `plan` needs against the moving obstacles of `snapshot` at `now`, applied to it.
-  void keep_dashes_since(FleetPlan& plan, TimeMs snapshot_ms) const;  // mutex_ not held
-  bool clear_of_the_others(const FleetPlan& plan, std::size_t robot,
-                           const planner::Path& path) const;  // mutex_ held
-  std::vector<FleetPlan::Dash> add_dashes(FleetPlan& plan, const PlanningSnapshot& snapshot,
-                                          TimeMs now, const LoopSettings& settings) const;
   FleetPlan fallback(const planner::Instance& instance, const PlanningSnapshot& snapshot,
                      const planner::ReplanResult& result);
   std::vector<planner::Path> previous_remainder(const PlanningSnapshot& snapshot) const;
@@ -180,8 +144,7 @@ class PlanningLoop {
   };
   std::optional<Commitment> commitment(const PlanningSnapshot& snapshot, TimeMs takeover_ms) const;
   FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;
-  void publish(FleetPlan& plan);         // gives it its plan id
-  void publish_locked(FleetPlan& plan);  // the same, dispatch_mutex_ held
+  void publish(FleetPlan& plan);  // gives it its plan id
   void record(const FleetPlan& plan, double elapsed_ms);
   void write_problem(const planner::Instance& problem, std::uint64_t plan_id);
   static TimeMs now_ms();
@@ -189,22 +152,20 @@ class PlanningLoop {
   planner::Instance base_;
   FleetModel& fleet_;
   PlanSink sink_;
-  planner::ObstacleDistance static_distance_;  // of base_'s obstacles, for the reflex
-  std::mutex dispatch_mutex_;  // one plan dispatched at a time, the reflex's or a replan's
-  mutable std::mutex mutex_;   // settings_, paused_, plan_, stats_
+  // One plan dispatched at a time, a replan's or an emergency stop's, in plan id order.
+  std::mutex dispatch_mutex_;
+  mutable std::mutex mutex_;  // settings_, paused_, plan_, stats_
   std::condition_variable_any wake_;
   LoopSettings settings_;
   bool paused_ = false;
   bool woken_ = false;
   FleetPlan plan_;
   std::uint64_t next_plan_id_ = 1;
-  std::map<std::string, TimeMs> dashed_at_;  // when each robot was last sent on a dash
   LoopStatistics stats_;
   std::vector<TimeMs> recent_starts_;
   std::filesystem::path problems_dir_;  // empty: none recorded
   std::size_t problems_left_ = 0;
   std::jthread thread_;
-  std::jthread reflex_thread_;
 };
 
 }  // namespace lf::server

@@ -132,21 +132,6 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   return instance;
 }
 
-std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
-                                                          const planner::Workspace& workspace,
-                                                          const MovingPrediction& prediction) {
-  std::vector<planner::MovingObstacle> now;
-  for (const auto& reported : snapshot.obstacles) {
-    if (!reported.moving()) continue;
-    auto moving = as_moving(reported, false);
-    if (!moving) continue;
-    moving->radius_growth = std::max(0.0, prediction.radius_growth);
-    if (prediction.stop_at_sides) moving->stops_after = seconds_to_a_side(*moving, workspace);
-    now.push_back(std::move(*moving));
-  }
-  return now;
-}
-
 double add_usable_margin(planner::Instance& instance, double margin) {
   const double usable = usable_margin(instance, margin);
   add_robot_margin(instance, usable);

@@ -49,13 +49,6 @@ struct MovingPrediction {
   bool stop_at_sides = true;
 };
 
-// The snapshot's moving obstacles (carried forward to its time) at their own velocity, not their
-// top speed, at their reported size with prediction.radius_growth, stopping at the workspace's
-// sides when prediction.stop_at_sides; no copies. What the evasion reflex checks paths against.
-std::vector<planner::MovingObstacle> moving_obstacles_now(const PlanningSnapshot& snapshot,
-                                                          const planner::Workspace& workspace,
-                                                          const MovingPrediction& prediction);
-
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
 // are ignored. Agents follow snapshot.robots in order.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,

@@ -72,7 +72,6 @@ ordered_json planner_json(FleetServer& server) {
           {"goal_mode",
            server.fleet().goal_mode() == GoalMode::synchronous ? "synchronous" : "asynchronous"},
           {"time_limit_ms", settings.time_limit.count()},
-          {"evasion", settings.evasion},
           {"commit_ahead_s", settings.commit_ahead_s},
           {"robot_margin", settings.robot_margin},
           {"statistics",
@@ -85,7 +84,6 @@ ordered_json planner_json(FleetServer& server) {
             {"held", stats.held},
             {"deadline_misses", stats.deadline_misses},
             {"hedges_dropped", stats.hedges_dropped},
-            {"evasions", stats.evasions},
             {"last_solve_ms", stats.last_solve_ms},
             {"achieved_rate_hz", stats.achieved_rate_hz},
             {"last_status", stats.last_status},
@@ -293,7 +291,6 @@ class Handler {
     if (request.time_limit_ms)
       settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
     if (auto error = time_limit_beyond_period(request, settings)) return *error;
-    if (request.evasion) settings.evasion = *request.evasion;
     if (request.commit_ahead_s) settings.commit_ahead_s = *request.commit_ahead_s;
     if (request.robot_margin) settings.robot_margin = *request.robot_margin;
     if (request.goal_mode)

@@ -79,7 +79,10 @@ enum class EventKind {
   obstacle_removed,
   failure,  // planning, dispatch or storage failures
   server_started,
-  evasion,  // the server's reflex sent a robot on a dash from a moving obstacle
+  // Historical: lf-server's reflex, removed in issue 26, sent a robot on a dash from a moving
+  // obstacle (detail.plan_id: the dash's own plan id). Older histories hold such rows, so the
+  // kind is still read back; no server writes it now.
+  evasion,
 };
 const char* to_string(EventKind kind);
 EventKind parse_event_kind(std::string_view text, const std::string& field = "event.kind");

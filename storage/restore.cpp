@@ -30,8 +30,9 @@ std::vector<ObstacleRecord> live_obstacles(Database& db, TimeMs now_ms) {
   return obstacles;
 }
 
-// Team plans are in `plans`; the reflex's dashes, dispatched with ids of their own, only in their
-// evasion events. Agents refuse a plan id they have seen, so numbering continues after both.
+// Team plans are in `plans`. Servers before issue 26 also dispatched their reflex's dashes with
+// ids of their own, recorded only in their (historical) evasion events. Agents refuse a plan id
+// they have seen, so an older history's numbering continues after both.
 std::optional<std::uint64_t> last_plan_id(Database& db) {
   Statement statement = db.prepare(
       "SELECT MAX(id) FROM (SELECT MAX(plan_id) AS id FROM plans UNION ALL"

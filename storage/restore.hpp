@@ -15,7 +15,8 @@ struct RestoredState {
   std::vector<GoalRecord> pending_goals{};  // queued and active, oldest first
   std::vector<ObstacleRecord>
       live_obstacles{};  // not removed, not expired at now_ms; by first report
-  // The highest plan id stored (plans, and dashes' evasion events), to continue numbering.
+  // The highest plan id stored (plans, and the historical evasion events' dashes), to continue
+  // numbering.
   std::optional<std::uint64_t> last_plan_id{};
 };
 

@@ -166,10 +166,9 @@ TEST(ApiParse, SetPlannerTakesAnySubset) {
   EXPECT_EQ(all.trigger, PlannerTrigger::event);
   EXPECT_EQ(all.goal_mode, GoalMode::synchronous);
   EXPECT_EQ(all.time_limit_ms, 0);
-  EXPECT_FALSE(all.evasion);
+  EXPECT_FALSE(all.commit_ahead_s);
   const auto loop = parsed_as<SetPlannerRequest>(R"({"type": "set_planner", "id": 1,
-      "evasion": false, "commit_ahead_s": 0.5, "robot_margin": 0})");
-  EXPECT_EQ(loop.evasion, false);
+      "commit_ahead_s": 0.5, "robot_margin": 0})");
   EXPECT_EQ(loop.commit_ahead_s, 0.5);
   EXPECT_EQ(loop.robot_margin, 0.0);
   EXPECT_FALSE(loop.rate_hz);
@@ -228,7 +227,7 @@ TEST(ApiParse, EveryRequestTypeSurvivesARoundTrip) {
       R"({"type": "subscribe", "id": 8, "streams": [{"stream": "robot_states", "rate_hz": 0.1, "robots": ["a"]}, {"stream": "goal_events", "robots": ["a"]}, {"stream": "obstacle_changes"}]})",
       R"({"type": "unsubscribe", "id": 9, "streams": ["robot_states"]})",
       R"({"type": "get_history", "id": 10, "kind": "plans", "from_ms": 0, "to_ms": 5, "limit": 3, "cursor": "x"})",
-      R"({"type": "set_planner", "id": 11, "rate_hz": 2.5, "trigger": "periodic", "goal_mode": "asynchronous", "time_limit_ms": 60000, "evasion": true, "commit_ahead_s": 0.2, "robot_margin": 0.05})",
+      R"({"type": "set_planner", "id": 11, "rate_hz": 2.5, "trigger": "periodic", "goal_mode": "asynchronous", "time_limit_ms": 60000, "commit_ahead_s": 0.2, "robot_margin": 0.05})",
       R"({"type": "pause", "id": 12})",
       R"({"type": "resume", "id": 13})",
       R"({"type": "emergency_stop", "id": 14, "mode": "land"})",
@@ -507,10 +506,14 @@ const Malformed kStructureCases[] = {
      kInvalid, "cursor", "cursor: expected 1 to 256 bytes, got 257", 9},
     {"empty set_planner", R"({"type": "set_planner", "id": 7})", kInvalid, "rate_hz",
      "rate_hz: missing required field (give at least one of rate_hz, trigger, goal_mode, "
-     "time_limit_ms, evasion, commit_ahead_s, robot_margin)",
+     "time_limit_ms, commit_ahead_s, robot_margin)",
      7},
-    {"evasion not a boolean", R"({"type": "set_planner", "id": 7, "evasion": "on"})", kInvalid,
-     "evasion", R"(evasion: expected true or false, got string "on")", 7},
+    // The reflex between replans is gone (issue 26): a client still switching it is told so.
+    {"evasion, removed", R"({"type": "set_planner", "id": 7, "evasion": false, "rate_hz": 5})",
+     kInvalid, "evasion",
+     "evasion: unknown field (expected type, id, token, rate_hz, trigger, goal_mode, "
+     "time_limit_ms, commit_ahead_s, robot_margin)",
+     7},
     {"commit ahead too long", R"({"type": "set_planner", "id": 7, "commit_ahead_s": 3})", kInvalid,
      "commit_ahead_s", "commit_ahead_s: must be in [0.0, 2.0], got 3", 7},
     {"negative robot margin", R"({"type": "set_planner", "id": 7, "robot_margin": -0.1})", kInvalid,

@@ -188,8 +188,8 @@ TEST_F(FleetClientTest, TypedCallsAndTheServersErrors) {
   EXPECT_TRUE(cf01->goal->position.isApprox(Eigen::Vector3d(2.0, 2.0, 1.0)));
   EXPECT_EQ(state.planner.state, "running");
   EXPECT_TRUE(state.planner.statistics.contains("replans"));
+  EXPECT_FALSE(state.planner.statistics.contains("evasions"));  // the reflex is gone (issue 26)
   // lf-server's defaults for multirotors (lf-server --help).
-  EXPECT_TRUE(state.planner.evasion);
   EXPECT_DOUBLE_EQ(state.planner.commit_ahead_s, 0.2);
   EXPECT_DOUBLE_EQ(state.planner.robot_margin, 0.05);
   EXPECT_EQ(client.get_state({"cf02"}).robots.size(), 1u);

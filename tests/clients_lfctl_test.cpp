@@ -151,16 +151,19 @@ TEST_F(LfctlTest, CommandsAgainstARealServer) {
   const Outcome cancelled = lfctl(dir_, {"goal", "cancel", "--id", std::to_string(goal_id)});
   EXPECT_EQ(cancelled.code, 0) << cancelled.err;
   EXPECT_EQ(lfctl(dir_, {"planner", "set", "--rate-hz", "4"}).code, 0);
-  const Outcome loop = lfctl(dir_, {"--json", "planner", "set", "--evasion", "off",
-                                    "--commit-ahead", "0.3", "--robot-margin", "0.1"});
+  const Outcome loop =
+      lfctl(dir_, {"--json", "planner", "set", "--commit-ahead", "0.3", "--robot-margin", "0.1"});
   ASSERT_EQ(loop.code, 0) << loop.err;
   const json changed = json::parse(loop.out);
-  EXPECT_EQ(changed["evasion"], false) << loop.out;
   EXPECT_DOUBLE_EQ(changed["commit_ahead_s"].get<double>(), 0.3);
   EXPECT_DOUBLE_EQ(changed["robot_margin"].get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(changed["rate_hz"].get<double>(), 4.0);  // kept
   const Outcome shown = lfctl(dir_, {"planner"});
-  EXPECT_NE(shown.out.find("evasion: no"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("robot_margin: 0.10"), std::string::npos) << shown.out;
+  EXPECT_EQ(shown.out.find("evasion"), std::string::npos) << shown.out;  // gone (issue 26)
+  const Outcome reflex = lfctl(dir_, {"planner", "set", "--evasion", "off"});
+  EXPECT_EQ(reflex.code, 2);
+  EXPECT_NE(reflex.err.find("got '--evasion'"), std::string::npos) << reflex.err;
   const Outcome wrong = lfctl(dir_, {"planner", "set", "--robot-margin", "2"});
   EXPECT_NE(wrong.code, 0);
   EXPECT_NE(wrong.err.find("robot_margin"), std::string::npos) << wrong.err;

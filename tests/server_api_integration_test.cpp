@@ -1,5 +1,6 @@
 // The TCP API against the real lf-server binary with a token file (issue 25): syntax errors quote
-// no token, set_planner keeps the time limit within the period, and token guessing pauses.
+// no token, set_planner keeps the time limit within the period and refuses the reflex's removed
+// field, and token guessing pauses.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -101,6 +102,19 @@ TEST_F(ServerApiIntegration, SetPlannerKeepsTheTimeLimitWithinThePeriod) {
   EXPECT_EQ(both["result"]["time_limit_ms"], 40);
   const json automatic = set({{"rate_hz", 50}, {"time_limit_ms", 0}});
   EXPECT_EQ(automatic["ok"], true) << automatic;
+  // The reflex between replans is gone (issue 26): a client that still switches it is told so
+  // on one line naming the field, and nothing changes.
+  const json reflex = set({{"id", 512}, {"evasion", false}, {"rate_hz", 10}});
+  EXPECT_EQ(code(reflex), "invalid_argument") << reflex;
+  EXPECT_EQ(reflex["id"], 512);
+  EXPECT_EQ(reflex["error"]["field"], "evasion");
+  EXPECT_EQ(reflex["error"]["message"],
+            "evasion: unknown field (expected type, id, token, rate_hz, trigger, goal_mode, "
+            "time_limit_ms, commit_ahead_s, robot_margin)");
+  const json planner = client->request(json{{"type", "get_state"}})["result"]["planner"];
+  EXPECT_EQ(planner["rate_hz"], 50.0) << planner;
+  EXPECT_FALSE(planner.contains("evasion")) << planner;
+  EXPECT_FALSE(planner["statistics"].contains("evasions")) << planner;
 }
 
 // --token-pause 2: five wrong tokens pause a connection, twenty an address; then right ones work.

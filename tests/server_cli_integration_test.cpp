@@ -27,7 +27,6 @@ const std::vector<NumericFlagCase> kNumericFlags = {
     {"--hold-spread", "0.5", "3", "a fraction of the speed from 0 to 2"},
     {"--turn-back-seconds", "0.6", "11", "seconds from 0 to 10"},
     {"--prediction-horizon", "3", "31", "seconds from 0.2 to 30"},
-    {"--evasion-pushes", "2", "5", "a whole number of robots from 0 to 4"},
     {"--heartbeat-ms", "50", "101", "a whole number of milliseconds from 10 to 100"},
 };
 
@@ -55,11 +54,12 @@ TEST_F(ServerCli, ABadNumberNamesTheFlagAndItsRange) {
 }
 
 TEST_F(ServerCli, ACountRefusesFractions) {
-  const CliRun result = run({"--fleet", missing_fleet(), "--evasion-pushes", "1.5"});
+  const CliRun result = run({"--fleet", missing_fleet(), "--heartbeat-ms", "50.5"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(
       result.first_error_line,
-      "lf-server: --evasion-pushes: expected a whole number of robots from 0 to 4, got '1.5'");
+      "lf-server: --heartbeat-ms: expected a whole number of milliseconds from 10 to 100, got "
+      "'50.5'");
 }
 
 TEST_F(ServerCli, ValidNumbersGetPastTheFlagsToTheFleetFile) {
@@ -81,13 +81,13 @@ TEST_F(ServerCli, HelpListsEveryFlag) {
 
 TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
   const std::vector<std::string> switches = {"--stop-at-sides", "--walk-back-from-sides",
-                                             "--evasion", "--step-aside", "--refuges"};
+                                             "--step-aside", "--refuges"};
   std::vector<std::string> valid{"--fleet", missing_fleet()};
   for (const std::string& flag : switches) {
     const CliRun result = run({"--fleet", missing_fleet(), flag, "maybe"});
     EXPECT_EQ(result.exit_code, 2) << flag;
     EXPECT_EQ(result.first_error_line, "lf-server: " + flag + ": expected on or off, got 'maybe'");
-    valid.insert(valid.end(), {flag, flag == "--evasion" ? "on" : "off"});
+    valid.insert(valid.end(), {flag, "off"});
   }
   const CliRun result = run(valid);
   EXPECT_EQ(result.exit_code, 2);  // the fleet file is what is wrong
@@ -103,6 +103,16 @@ TEST_F(ServerCli, AnUnknownFlagOrAMissingValueIsNamed) {
   result = run({"--fleet", missing_fleet(), "--hold-seconds"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(result.first_error_line, "lf-server: --hold-seconds: needs a value");
+}
+
+// The reflex's flags went with it (issue 26): a script that still passes them is told at once.
+TEST_F(ServerCli, TheRemovedReflexFlagsAreUnknown) {
+  for (const std::string flag : {"--evasion", "--evasion-pushes"}) {
+    const CliRun result = run({"--fleet", missing_fleet(), flag, "1"});
+    EXPECT_EQ(result.exit_code, 2) << flag;
+    EXPECT_EQ(result.first_error_line, "lf-server: unknown flag '" + flag + "'");
+  }
+  EXPECT_EQ(run({"--help"}).out.find("evasion"), std::string::npos);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ server::ReportedObstacle person_walking(Vec3 velocity) {
 // One robot at (1, 1, 1) heading for (5, 5, 1).
 server::PlanningSnapshot one_robot_snapshot() {
   server::PlanningSnapshot snapshot;
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}, Vec3::Zero()});
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
   return snapshot;
 }
 
@@ -294,9 +294,6 @@ TEST(PlanningLoop, APlanarFleetIsCommittedLongerForItsGroundRobots) {
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))),
                    server::LoopSettings{}.commit_ahead_s);
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))), 0.5);
-  // The reflex, on for multirotors only (planning_loop.hpp, default_evasion).
-  EXPECT_TRUE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
-  EXPECT_FALSE(server::default_evasion(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
   // Stepping out of a person's way first, for ground robots only (default_step_aside_first).
   EXPECT_FALSE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
   EXPECT_TRUE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
@@ -545,7 +542,7 @@ TEST(PlanningProblem, APersonSlowedByATurnIsPredictedAtTheirRecentTopSpeed) {
 TEST(PlanningProblem, APersonHeadingForAWallGetsACopyTurningBack) {
   const planner::Instance base = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   server::PlanningSnapshot snapshot;
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}, Vec3::Zero()});
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), {}});
   const auto person = [](const std::string& id, planner::Vec2 centre, Vec3 velocity) {
     server::ReportedObstacle reported;
     reported.id = id;
@@ -632,8 +629,8 @@ TEST(PlanningProblem, TheRobotMarginShrinksToWhatTheGoalsAllow) {
   base.obstacles.push_back(planner::CylinderObstacle{planner::Vec2(3, 3), 0.2, 0, 2});
   server::PlanningSnapshot snapshot;
   // Robots with goals (ids): hold points of robots without one do not shrink the margin.
-  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), 1, Vec3::Zero()});
-  snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), 2, Vec3::Zero()});
+  snapshot.robots.push_back({"a00", Vec3(1, 1, 1), Vec3(5, 5, 1), 1});
+  snapshot.robots.push_back({"a01", Vec3(1, 2, 1), Vec3(5, 4, 1), 2});
   const auto margin_of = [&](const server::PlanningSnapshot& s) {
     planner::Instance problem = server::planning_problem(base, s, {});
     const double added = server::add_usable_margin(problem, 0.05);
@@ -674,49 +671,6 @@ TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
   const auto during = f.loop.statistics().replans - before;
   EXPECT_GE(during, 1u);  // the events were acted on
   EXPECT_LE(during, 2u);  // at 4 Hz, 0.4 s holds at most two replans
-}
-
-// The reflex between replans: a person reported walking at a robot after its plan was made sends
-// it on a dash at once (a plan of its own with a new id), which the current plan takes over so
-// that the next replan starts from it; switched off or paused, nothing happens.
-TEST(PlanningLoop, APersonWalkingAtARobotBetweenReplansSendsItOnADashAtOnce) {
-  LoopFixture f;
-  const auto now = wall_now_ms();
-  f.fleet.on_robot_state(state_at("a00", Vec3(3.8, 3, 1)), now);
-  f.fleet.on_robot_state(state_at("a01", Vec3(1, 5, 1)), now);
-  const server::FleetPlan held = f.loop.replan_once();
-  ASSERT_EQ(held.origin, "solved") << held.message;
-  EXPECT_TRUE(held.dashes.empty());
-  EXPECT_TRUE(f.loop.evade_once().robots.empty());  // nobody about
-
-  f.fleet.upsert_obstacles({person_walking(Vec3(0.8, 0, 0))}, wall_now_ms());
-  server::LoopSettings off = settings_at(10);
-  off.evasion = false;
-  f.loop.set_settings(off);
-  EXPECT_TRUE(f.loop.evade_once().robots.empty());
-  f.loop.pause();
-  f.loop.set_settings(settings_at(10));
-  EXPECT_TRUE(f.loop.evade_once().robots.empty());
-  f.loop.resume();
-
-  const server::FleetPlan dash = f.loop.evade_once();
-  ASSERT_EQ(dash.robots, (std::vector<std::string>{"a00"}));
-  EXPECT_EQ(dash.origin, "evasion");
-  EXPECT_GT(dash.plan_id, held.plan_id);
-  ASSERT_EQ(dash.dashes.size(), 1u);
-  EXPECT_EQ(dash.dashes[0].obstacle, "person");
-  EXPECT_LT(dash.dashes[0].gap_before, 0);
-  EXPECT_GT(dash.dashes[0].gap_after, 0.1);
-  EXPECT_TRUE(dash.dashes[0].making_room_for.empty());  // its own dash
-  EXPECT_EQ(dash.t0_ms, held.t0_ms);                    // on the plan's grid
-  EXPECT_EQ(f.sent.back().origin, "evasion");
-  EXPECT_EQ(f.loop.statistics().evasions, 1u);
-  // It leaves the person's line (y = 3) within the second.
-  EXPECT_GE(std::abs(dash.paths[0].back().y() - 3), 0.25 + 0.2 + 0.1);
-  const server::FleetPlan current = f.loop.current_plan();
-  EXPECT_EQ(current.plan_id, held.plan_id);
-  EXPECT_EQ(current.paths[0], dash.paths[0]);
-  EXPECT_EQ(current.paths[1], held.paths[1]);  // the other robot keeps its path
 }
 
 TEST(PlanningLoop, EmergencyStopHoldsOrLandsAndPauses) {

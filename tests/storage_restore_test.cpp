@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "storage/database.hpp"
 #include "storage/mission_store.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -50,26 +51,36 @@ TEST(StorageRestore, PendingGoalsComeBackOldestFirst) {
   EXPECT_EQ(restored.last_plan_id, 41u);
 }
 
-// A dash of the server's reflex goes out with a plan id of its own that only its event records.
-TEST(StorageRestore, PlanIdsContinueAfterTheDashesToo) {
+// Servers before issue 26 sent their reflex's dashes with plan ids of their own that only their
+// evasion events record. Such a history, written by an old server (the rows as it wrote them),
+// still opens and restores, numbering goes on after the dashes, and the events read back.
+TEST(StorageRestore, AnOlderHistoryWithTheReflexsEvasionEventsStillRestores) {
   test::ScratchDir dir;
   const MissionStoreOptions options{.path = dir.file("fleet.db")};
   {
     MissionStore store(options);
     store.save_plan({.plan_id = 41, .time_ms = 10, .robots = 3, .status = PlanStatus::solved});
-    store.save_event({.time_ms = 20,
-                      .kind = EventKind::evasion,
-                      .robot = "cf01",
-                      .subject = "person",
-                      .message = "dash from person",
-                      .detail = {{"plan_id", 43}, {"gap_before", -0.1}, {"gap_after", 0.2}}});
     store.save_event({.time_ms = 30,
                       .kind = EventKind::failure,
                       .message = "not a dash",
                       .detail = {{"plan_id", 99}}});
   }
+  {
+    Database old_server(options.path);
+    old_server.execute(
+        "INSERT INTO events (time_ms, kind, robot, subject, message, detail) VALUES (20, "
+        "'evasion', 'cf01', 'person', 'dash from person: gap -0.10 m on its path, 0.20 m on the "
+        "dash', '{\"plan_id\":43,\"gap_before\":-0.1,\"gap_after\":0.2}')");
+  }
   MissionStore store(options);
   EXPECT_EQ(store.restore(1000).last_plan_id, 43u);
+  const Page<EventRecord> events = store.events({});
+  ASSERT_EQ(events.items.size(), 2u);
+  EXPECT_EQ(events.items[0].kind, EventKind::evasion);
+  EXPECT_STREQ(to_string(events.items[0].kind), "evasion");
+  EXPECT_EQ(events.items[0].robot, "cf01");
+  EXPECT_EQ(events.items[0].detail["plan_id"], 43);
+  EXPECT_EQ(events.items[1].kind, EventKind::failure);
 }
 
 TEST(StorageRestore, LiveObstaclesExcludeRemovedAndExpiredOnes) {

@@ -196,18 +196,15 @@ void parse_planner(Words& words, Command& command) {
   take_choice(words, "planner action", {"show", "set"});
   command.request = {{"type", "set_planner"}};
   while (!words.done()) {
-    const std::string option =
-        take_choice(words, "option",
-                    {"--rate-hz", "--trigger", "--goal-mode", "--time-limit-ms", "--evasion",
-                     "--commit-ahead", "--robot-margin"});
+    const std::string option = take_choice(words, "option",
+                                           {"--rate-hz", "--trigger", "--goal-mode",
+                                            "--time-limit-ms", "--commit-ahead", "--robot-margin"});
     if (option == "--rate-hz")
       command.request["rate_hz"] = to_number(words.take("R"), option);
     else if (option == "--trigger")
       command.request["trigger"] = take_choice(words, option, {"periodic", "event"});
     else if (option == "--goal-mode")
       command.request["goal_mode"] = take_choice(words, option, {"synchronous", "asynchronous"});
-    else if (option == "--evasion")
-      command.request["evasion"] = take_choice(words, option, {"on", "off"}) == "on";
     else if (option == "--commit-ahead")
       command.request["commit_ahead_s"] = to_number(words.take("S"), option);
     else if (option == "--robot-margin")

@@ -97,7 +97,7 @@ constexpr std::array<CommandHelp, 9> kCommands = {{
      "       lfctl [OPTIONS] planner set [--rate-hz R] [--trigger periodic|event]\n"
      "                                   [--goal-mode synchronous|asynchronous] [--time-limit-ms "
      "T]\n"
-     "                                   [--evasion on|off] [--commit-ahead S] [--robot-margin M]\n"
+     "                                   [--commit-ahead S] [--robot-margin M]\n"
      "\n"
      "planner show prints the planner's state, settings and statistics; planner set changes the\n"
      "settings given (at least one; role operator).\n"
@@ -108,8 +108,6 @@ constexpr std::array<CommandHelp, 9> kCommands = {{
      "  --goal-mode synchronous|asynchronous  new goals start together when all are reached,\n"
      "                                        or each at once\n"
      "  --time-limit-ms T                     planner time per replan, 0: automatic\n"
-     "  --evasion on|off                      the reflex: dashes out of a person's way between\n"
-     "                                        replans (docs/server.md, \"The reflex\")\n"
      "  --commit-ahead S                      seconds a new plan keeps the current one after\n"
      "                                        its deadline, 0 to 2\n"
      "  --robot-margin M                      metres added to the robots' radius for planning,\n"
@@ -118,7 +116,7 @@ constexpr std::array<CommandHelp, 9> kCommands = {{
      "examples:\n"
      "  lfctl planner\n"
      "  lfctl planner set --rate-hz 5 --trigger event\n"
-     "  lfctl planner set --evasion off --robot-margin 0.1\n"},
+     "  lfctl planner set --commit-ahead 0.3 --robot-margin 0.1\n"},
     {"pause", "stop replanning",
      "usage: lfctl [OPTIONS] pause\n"
      "\n"
