@@ -114,8 +114,9 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
       case SafetyObjectKind::robot: {
         // The pair's closing speed is kept within what either can brake away alone, each taking
         // its share (Wang et al. share the sum; that leaves a robot whose partner cannot help,
-        // pressed from its far side, unable to do it all). In the second stage a robot does all
-        // of it towards what it moves to.
+        // pressed from its far side, unable to do it all). A robot moving towards the other does
+        // all of it, in both stages: the other may be unable to take its share (held against a
+        // wall, or braking for something else), and then the pair closed in at half the rate.
         g.clearance += o.robot_margin;
         const double other = object.braking > 0 ? object.braking : o.braking;
         const double alone = std::min(o.braking, other);
@@ -154,8 +155,8 @@ bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen:
     const BarrierRole role = barriers_[i].role;
     const bool used =
         role == BarrierRole::always ||
-        (cooperative ? role == BarrierRole::robot_share || role == BarrierRole::person_clear
-                     : role == BarrierRole::robot_approached);
+        role == BarrierRole::robot_approached ||
+        (cooperative && (role == BarrierRole::robot_share || role == BarrierRole::person_clear));
     if (used) constraints_[count++] = barriers_[i].constraint;
   }
   const Projection projection =

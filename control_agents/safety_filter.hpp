@@ -123,7 +123,7 @@ class SafetyFilter {
     always,            // surfaces, and stopping for people
     robot_share,       // first stage: the robot's share of a pair's braking
     person_clear,      // first stage: keeping clear of a person, not only stopping
-    robot_approached,  // second stage: the whole braking towards a robot it moves towards
+    robot_approached,  // both stages: the whole braking towards a robot it moves towards
   };
   struct Barrier {
     HalfSpace constraint;

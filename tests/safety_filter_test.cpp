@@ -97,6 +97,37 @@ TEST(SafetyFilter, TwoLaggingRobotsDrivenHeadOnKeepTwoRadii) {
   EXPECT_GE(closest, 2 * kRadius - 0.005);
 }
 
+// A robot driven at another that cannot give way (held against a wall, it cannot take its share
+// of the braking) must do all of it: the pair keeps 2r.
+TEST(SafetyFilter, ARobotDrivenAtAPinnedRobotStopsBeforeIt) {
+  for (const bool planar : {true, false}) {
+    const SafetyOptions options = planar ? ground_safety_options() : multirotor_safety_options();
+    SafetyFilter mover_filter(options, planar), pinned_filter(options, planar);
+    Body mover{{2.5, 0, 0}, {-1, 0, 0}}, pinned{{kRadius + 0.01, 0, 0}, {}};
+    const Eigen::Vector3d hold = pinned.p;
+    double closest = 10;
+    for (int k = 0; k < 600; ++k) {
+      const std::vector<SafetyObject> pinned_sees = {
+          {SafetyObjectKind::robot, mover.p, mover.v, 2 * kRadius, options.braking},
+          {SafetyObjectKind::surface, Eigen::Vector3d(0, pinned.p.y(), pinned.p.z()),
+           Eigen::Vector3d::Zero(), kRadius, 0, true}};
+      const SafetyObject mover_sees{SafetyObjectKind::robot, pinned.p, pinned.v, 2 * kRadius,
+                                    options.braking};
+      const Eigen::Vector3d mover_cmd =
+          mover_filter
+              .filter(mover.p, mover.v, careless(mover, {-1, 0, 0}), std::span(&mover_sees, 1), kDt)
+              .acceleration;
+      const Eigen::Vector3d pinned_cmd =
+          pinned_filter.filter(pinned.p, pinned.v, careless(pinned, hold), pinned_sees, kDt)
+              .acceleration;
+      integrate(mover, mover_cmd);
+      integrate(pinned, pinned_cmd);
+      closest = std::min(closest, (mover.p - pinned.p).norm());
+    }
+    EXPECT_GE(closest, 2 * kRadius - 0.01) << (planar ? "ground" : "multirotor");
+  }
+}
+
 TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   SafetyFilter filter(multirotor_safety_options(), false);
   Body robot{{0, 0, 1}, {1.5, 0, 0}};
