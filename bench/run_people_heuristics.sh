@@ -28,7 +28,7 @@ case "$row" in
     ;;
   ground)
     row_flags=(--fleet examples/planar8.json --pedestrians 2 --mode async --rate-hz 10)
-    none="--turn-back-seconds 0 --walk-back-from-sides off --refuges off"
+    none="--step-aside off --turn-back-seconds 0 --walk-back-from-sides off --refuges off"
     ;;
   *)
     echo "run_people_heuristics: ROW: expected multirotor or ground, got '$row'" >&2

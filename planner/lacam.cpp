@@ -28,7 +28,8 @@ Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
       moving_(instance),
-      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_),
+      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_,
+            options.step_aside_first),
       prefix_depth_cap_(std::max(kMinPrefixSteps, moving_.horizon_steps())) {}
 
 bool Lacam::at_goal(int agent, const Vec3& position) const {

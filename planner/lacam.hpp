@@ -36,6 +36,7 @@ struct LacamOptions {
   // Branch and bound: configurations whose cost so far plus a lower bound of the cost to go
   // reaches this (a known solution's sum of costs) are not searched.
   int cost_bound = std::numeric_limits<int>::max();
+  bool step_aside_first = false;  // PlannerOptions::step_aside_first
 };
 
 class Lacam {

@@ -160,4 +160,47 @@ int MovingObstacles::steps_clear_resting(int agent, const Vec3& p, int step, int
   return low - step;
 }
 
+namespace {
+
+// Horizontal for a vertical cylinder: its height does not close.
+Vec3 flat(const PredictedMotion& motion, const Vec3& v) {
+  return motion.vertical_cylinder ? Vec3(v.x(), v.y(), 0) : v;
+}
+
+}  // namespace
+
+std::vector<int> MovingObstacles::walking_at(int agent, const Vec3& p, int step, int until) const {
+  std::vector<int> walkers;
+  const int last = std::min(horizon_steps_, until);
+  if (step >= last) return walkers;
+  const double t = seconds(step);
+  for (std::size_t m = 0; m < obstacles_.size(); ++m) {
+    const PredictedMotion& motion = obstacles_[m].motion;
+    const Vec3 next = motion.centre_at(seconds(step + 1));
+    const bool heading_for_it =
+        flat(motion, p - next).norm() < flat(motion, p - motion.centre_at(t)).norm();
+    if (heading_for_it && !clear_of(obstacles_[m], agent, p, p, t, seconds(last)))
+      walkers.push_back(static_cast<int>(m));
+  }
+  return walkers;
+}
+
+MovingObstacles::Approach MovingObstacles::approach(const std::vector<int>& walkers, const Vec3& p,
+                                                    const Vec3& q, int step,
+                                                    double min_gain) const {
+  bool all_sideways = !walkers.empty();
+  for (int m : walkers) {
+    const PredictedMotion& motion = obstacles_[m].motion;
+    const Vec3 next = motion.centre_at(seconds(step + 1));
+    if (flat(motion, q - next).norm() < flat(motion, p - next).norm()) return Approach::closer;
+    const Vec3 along = flat(motion, next - motion.centre_at(seconds(step))).normalized();
+    const auto off_line = [&](const Vec3& x) {
+      const Vec3 d = flat(motion, x - next);
+      return (d - d.dot(along) * along).norm();
+    };
+    all_sideways = all_sideways && off_line(q) >= off_line(p) + min_gain;
+  }
+  return all_sideways ? Approach::sideways : Approach::unaffected;
+}
+
 }  // namespace lf::planner

@@ -61,6 +61,20 @@ class MovingObstacles {
   // How many steps from step k on resting at p stays clear (at most until - k): where a moving
   // obstacle arrives later is the better place to wait when none is safe.
   int steps_clear_resting(int agent, const Vec3& p, int step, int until) const;
+  // The moving obstacles (indices) that head for the agent at p during step k and reach it
+  // resting there before step `until`: those it would have to get out of the way of.
+  std::vector<int> walking_at(int agent, const Vec3& p, int step, int until) const;
+  // How stepping from p to q during step k meets `walkers` (walking_at(agent, p, k, ...)):
+  // `closer` when it takes the agent nearer to one (less room for the flight that must follow),
+  // `sideways` when it takes it at least `min_gain` farther from each one's line (the way out of
+  // someone's path), else `unaffected` (also when there are none).
+  enum class Approach { sideways, unaffected, closer };  // in the order PIBT tries them
+  Approach approach(const std::vector<int>& walkers, const Vec3& p, const Vec3& q, int step,
+                    double min_gain) const;
+  Approach approach(int agent, const Vec3& p, const Vec3& q, int step, int until,
+                    double min_gain) const {
+    return approach(walking_at(agent, p, step, until), p, q, step, min_gain);
+  }
 
  private:
   struct Predicted {

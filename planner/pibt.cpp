@@ -10,13 +10,15 @@
 namespace lf::planner {
 
 Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-           const MovingObstacles& moving)
+           const MovingObstacles& moving, bool step_aside_first)
     : min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
       // Two agents can only collide during a step if they start within 2r + 2d.
       grid_(workspace, 2 * agent_radius + 2 * travel_distance),
       agents_(agents),
       moving_(moving),
       look_ahead_(moving.look_ahead_steps(kLookAheadSteps, kLookAheadSeconds)),
+      step_length_(travel_distance),
+      step_aside_first_(step_aside_first),
       decided_(agents, false) {}
 
 template <class Visit>
@@ -119,21 +121,34 @@ bool Pibt::plan_agent(int agent) {
   // Positions a moving obstacle reaches within the look-ahead go last: an agent that waits for the
   // obstacle to arrive before stepping aside may find no step left. An agent the obstacle is
   // coming for gets more ways out (the primitives follow the descent to its goal and may all
-  // lead into the obstacle's path) before the deferred ones, which keep the candidates' order.
-  std::vector<const Candidate*> later;
+  // lead into the obstacle's path) before the deferred ones.
+  // With step_aside_first, of the deferred ones, steps out of the way of an obstacle walking at
+  // the agent come first and steps towards it last (MovingObstacles::approach), each group in
+  // the candidates' order: 25 collisions against 49 for ground robots with people. Without, all
+  // in the candidates' order: for 16 multirotors and 4 people it cost 11 % of the goals per
+  // minute, 2 collisions against 3 (docs/planner.md, "Stepping out of the way").
+  std::array<std::vector<const Candidate*>, 3> later;
   const int until = step_ + 1 + look_ahead_;
   const Vec3& here = (*from_)[agent];
+  std::optional<std::vector<int>> walkers;  // walking_at here: found once, at the first deferral
   const auto clear_first = [&](const Candidate& candidate) {
     if (moving_.rest_clear(agent, candidate.position, step_ + 1, until)) return move(candidate);
-    later.push_back(&candidate);
+    auto approach = MovingObstacles::Approach::unaffected;
+    if (step_aside_first_) {
+      if (!walkers) walkers = moving_.walking_at(agent, here, step_, until);
+      approach =
+          moving_.approach(*walkers, here, candidate.position, step_, kSidewaysGain * step_length_);
+    }
+    later[static_cast<std::size_t>(approach)].push_back(&candidate);
     return false;
   };
   if (first_in_order(candidates, clear_first)) return true;
   if (escapes_ != nullptr && !moving_.rest_clear(agent, here, step_, until) &&
       first_in_order((*escapes_)(agent), clear_first))
     return true;
-  for (const Candidate* candidate : later)
-    if (move(*candidate)) return true;
+  for (const auto& deferred : later)
+    for (const Candidate* candidate : deferred)
+      if (move(*candidate)) return true;
   return false;
 }
 

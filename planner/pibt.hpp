@@ -26,8 +26,9 @@ class Pibt {
   };
 
   // `moving` (may be empty) is checked for every move at the step given to generate().
+  // step_aside_first: PlannerOptions::step_aside_first.
   Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-       const MovingObstacles& moving);
+       const MovingObstacles& moving, bool step_aside_first = false);
 
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
   // agent-agent collisions, honouring the constraints. Agents are served in `order`.
@@ -57,11 +58,15 @@ class Pibt {
   // A candidate should stay clear of moving obstacles this far ahead (steps, and seconds).
   static constexpr int kLookAheadSteps = 5;
   static constexpr double kLookAheadSeconds = 3.0;
+  // A step counts as out of a moving obstacle's way when it leaves its line by this share of d.
+  static constexpr double kSidewaysGain = 0.5;
   const double min_distance2_;  // (2r)^2, slightly widened against rounding
   SpatialGrid grid_;            // of the current positions
   int agents_;
   const MovingObstacles& moving_;
-  const int look_ahead_;  // steps
+  const int look_ahead_;      // steps
+  const double step_length_;  // d
+  const bool step_aside_first_;
   int step_ = 0;
 
   // Per-call state; reused across calls to avoid allocations.

@@ -170,7 +170,8 @@ void improve_by_search(PlanningContext& context, const PlannerOptions& options,
   for (std::uint64_t restart = 1; Clock::now() < until; ++restart) {
     const int incumbent = sum_of_costs(result.paths);
     const LacamOptions bounded{.monte_carlo_samples = options.monte_carlo_samples,
-                               .cost_bound = incumbent};
+                               .cost_bound = incumbent,
+                               .step_aside_first = options.step_aside_first};
     Lacam search(instance, *context.successors, options.seed + 7919 * restart,
                  duplicate_cell_of(instance), bounded);
     const auto configs = search.solve(until);
@@ -217,7 +218,8 @@ bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result,
                        Clock::time_point stalled, Clock::time_point search_until) {
   const Instance& instance = context.instance;
-  Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance));
+  Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance),
+               {.step_aside_first = options.step_aside_first});
   if (auto configs = search.solve(std::min(deadline, search_until), stalled)) {
     result.status = PlanStatus::solved;
     result.message.clear();  // an earlier pass's

@@ -60,6 +60,11 @@ struct PlannerOptions {
   // When the search times out, return the most promising collision-free prefix it reached as
   // PlanStatus::partial instead of nothing (a feedback loop would rather move than freeze).
   bool partial_on_timeout = false;
+  // Of an agent's steps that a moving obstacle reaches within PIBT's look-ahead anyway, try those
+  // that leave the line of one walking at it first and those towards it last (Pibt, "deferred").
+  // lf-server's default for planar fleets (ground robots), not for multirotors, whose goals it
+  // cost more than it kept them clear (docs/planner.md, "Stepping out of the way").
+  bool step_aside_first = false;
 };
 
 struct CostSample {

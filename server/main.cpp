@@ -28,8 +28,8 @@ constexpr const char* kUsage =
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
     "                 [--hold-spread F] [--turn-back-seconds S] [--prediction-horizon S]\n"
     "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
-    "                 [--walk-back-from-sides on|off] [--refuges on|off]\n"
-    "                 [--token-pause S] [--heartbeat-ms MS]\n"
+    "                 [--walk-back-from-sides on|off] [--step-aside on|off]\n"
+    "                 [--refuges on|off] [--token-pause S] [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
@@ -72,6 +72,9 @@ constexpr const char* kUsage =
     "  --walk-back-from-sides  on (default): where a robot waits (its goal, or a refuge from\n"
     "             a person) also keeps clear of each one heading for a side walking back from\n"
     "             there the way they came; off: of the way there only\n"
+    "  --step-aside  on: of a robot's steps that a person reaches anyway, the planner tries\n"
+    "             those out of their way first and those towards them last; off: by the way to\n"
+    "             the goal. Default: on for a planar fleet (ground robots), off for multirotors\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
     "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
 
@@ -88,6 +91,7 @@ struct Arguments {
   double token_pause_s =
       std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
+  std::optional<bool> step_aside;   // else default_step_aside_first of the fleet
 };
 
 // A flag whose value is a number within bounds, and where it goes.
@@ -177,6 +181,10 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       if (auto problem = set_switch(flag, value, args.refuge.move_goals)) return problem;
     } else if (flag == "--walk-back-from-sides") {
       if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
+    } else if (flag == "--step-aside") {
+      bool on = false;
+      if (auto problem = set_switch(flag, value, on)) return problem;
+      args.step_aside = on;
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -252,6 +260,8 @@ int main(int argc, char** argv) {
                                          : lf::server::default_commit_ahead(options.fleet);
     options.planner.moving = args.moving;
     options.planner.refuge = args.refuge;
+    options.planner.step_aside_first =
+        args.step_aside.value_or(lf::server::default_step_aside_first(options.fleet));
     if (args.goal_mode == "synchronous")
       options.model.goal_mode = lf::server::GoalMode::synchronous;
     options.token_attempts.pause =

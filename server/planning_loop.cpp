@@ -102,6 +102,10 @@ double default_commit_ahead(const planner::Instance& fleet) {
   return fleet.workspace.planar() ? kGroundRobotsCommitAheadS : LoopSettings{}.commit_ahead_s;
 }
 
+bool default_step_aside_first(const planner::Instance& fleet) {
+  return fleet.workspace.planar();
+}
+
 std::chrono::milliseconds LoopSettings::deadline() const {
   if (time_limit.count() > 0) return time_limit;
   return std::chrono::milliseconds(static_cast<long>(std::floor(900.0 / rate_hz)));
@@ -344,6 +348,7 @@ FleetPlan PlanningLoop::replan_once() {
   request.options.time_limit = settings.deadline();
   request.max_repair = kMaxRepair;
   request.refuge = settings.refuge;
+  request.options.step_aside_first = settings.step_aside_first;
   const TimeMs takeover_ms = now + settings.deadline().count() + kDispatchMarginMs +
                              static_cast<TimeMs>(std::llround(settings.commit_ahead_s * 1000.0));
   const std::optional<Commitment> committed = commitment(snapshot, takeover_ms);

@@ -38,6 +38,9 @@ struct LoopSettings {
   // 13-15 cm, collisions between robots or with poles 0 against 1; 0.35 s tracked no better.
   double commit_ahead_s = 0.2;
   planner::RefugeSettings refuge;  // where robots wait when a person will pass over their goals
+  // planner::PlannerOptions::step_aside_first: of a robot's steps a person reaches anyway, those
+  // out of their way first and those towards them last.
+  bool step_aside_first = false;
   std::chrono::milliseconds deadline() const;
 };
 
@@ -46,6 +49,12 @@ struct LoopSettings {
 // over later. planar8 with 2 people, 120 s, seed 1: 0.5 s against 0.2 s, tracking p95 11.1
 // against 18.1 cm, collisions between robots or with obstacles 1 against 8 (seed 2: 2 against 9).
 double default_commit_ahead(const planner::Instance& fleet);
+
+// Whether lf-server plans robots to step out of a person's way first (LoopSettings::
+// step_aside_first) for `fleet` unless told otherwise: for ground robots (a planar workspace),
+// not for multirotors, whose goals it cost more than it kept them clear (docs/planner.md,
+// "Stepping out of the way").
+bool default_step_aside_first(const planner::Instance& fleet);
 
 // One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
 struct FleetPlan {

@@ -175,6 +175,62 @@ TEST(MovingObstacles, StepsClearRestingCountUntilTheObstacleArrives) {
   EXPECT_EQ(moving.steps_clear_resting(0, Vec3(1.2, 5, 1), 0, 10), 0);
 }
 
+TEST(MovingObstacles, AStepIsTowardsOrOutOfTheWayOfAWalkerComingAtTheAgent) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
+  instance.step_duration = 0.2;
+  instance.prediction_horizon = 3.0;
+  instance.moving_obstacles.push_back(walker(Vec2(5, 5), Vec3(-0.8, 0, 0)));
+  const planner::MovingObstacles moving(instance);
+  using Approach = planner::MovingObstacles::Approach;
+  const auto approach = [&](const Vec3& p, const Vec3& q, int until = 15) {
+    return moving.approach(0, p, q, 0, until, 0.1);
+  };
+  const Vec3 on_line(4, 5, 1);  // the walker reaches it resting within 1 s
+  EXPECT_EQ(approach(on_line, Vec3(4.2, 5, 1)), Approach::closer);
+  EXPECT_EQ(approach(on_line, Vec3(4.1, 5.2, 1)), Approach::closer);  // aside, but nearer
+  EXPECT_EQ(approach(on_line, Vec3(4, 5.2, 1)), Approach::sideways);
+  EXPECT_EQ(approach(on_line, Vec3(3.9, 4.8, 1)), Approach::sideways);
+  EXPECT_EQ(approach(on_line, Vec3(4, 5.05, 1)), Approach::unaffected);  // less than the gain
+  EXPECT_EQ(approach(on_line, Vec3(3.8, 5, 1)), Approach::unaffected);   // flees along the line
+  EXPECT_EQ(approach(on_line, on_line), Approach::unaffected);
+  // Behind the walker, or beyond their reach within the look-ahead: nothing to step out of.
+  EXPECT_EQ(approach(Vec3(6, 5, 1), Vec3(5.8, 5, 1)), Approach::unaffected);
+  EXPECT_EQ(approach(Vec3(2.5, 5, 1), Vec3(2.7, 5, 1)), Approach::closer);  // reached in 2.6 s
+  EXPECT_EQ(approach(Vec3(2.5, 5, 1), Vec3(2.7, 5, 1), 5), Approach::unaffected);  // not in 1 s
+  EXPECT_EQ(approach(Vec3(1, 5, 1), Vec3(1.2, 5, 1)), Approach::unaffected);       // not in 3 s
+}
+
+TEST(MovingObstacles, WithStepAsideFirstARobotInAPocketLeavesAWalkersLineInsteadOfClosingOnThem) {
+  // Ground robot between the wall y = 0 and a box, its goal just beyond a person walking along
+  // the wall at it: every step within reach is one the person reaches anyway. In the way to the
+  // goal's order the first step goes towards them (seen live, docs/planner.md "Stepping out of
+  // the way"); stepping aside first, it leaves their line or at least does not close on them.
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0));
+  instance.obstacles.push_back(BoxObstacle{Vec3(2.7, 1.0, 0), Vec3(3.3, 2.5, 0.5)});
+  instance.step_duration = 0.2;
+  instance.prediction_horizon = 3;
+  instance.agents.push_back({"pocketed", Vec3(2.73, 0.65, 0), Vec3(3.27, 0.43, 0)});
+  instance.agents.push_back({"elsewhere", Vec3(1, 4.5, 0), Vec3(5, 4.5, 0)});
+  MovingObstacle person = walker(Vec2(3.87, 0.57), Vec3(-0.8, 0, 0), 0.05);
+  person.shape = CylinderObstacle{Vec2(3.87, 0.57), 0.3, 0, 1.8};
+  instance.moving_obstacles.push_back(person);
+
+  planner::ReplanRequest request;
+  request.instance = instance;
+  request.options.time_limit = std::chrono::milliseconds(200);
+  request.options.step_aside_first = true;
+  const auto replanned = planner::replan(request);
+  ASSERT_EQ(replanned.plan.status, PlanStatus::solved) << replanned.plan.message;
+  const auto& path = replanned.plan.paths[0];
+  ASSERT_GE(path.size(), 2u);
+  const Vec3& start = instance.agents[0].start;
+  EXPECT_GE(distance_to_walker(instance, path[1], 1), distance_to_walker(instance, start, 1));
+  EXPECT_GT(std::abs(path[1].y() - 0.57), std::abs(start.y() - 0.57) + 0.05);  // off their line
+  const auto report = planner::validate_solution(planner::planned_instance(request, replanned),
+                                                 replanned.plan.paths);
+  EXPECT_TRUE(report.ok()) << report.summary();
+}
+
 TEST(MovingObstacles, UncertaintyInflatesTheRadiusAlongThePlan) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(10, 10, 2));
   instance.step_duration = 1.0;

@@ -81,7 +81,7 @@ TEST_F(ServerCli, HelpListsEveryFlag) {
 
 TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
   const std::vector<std::string> switches = {"--stop-at-sides", "--walk-back-from-sides",
-                                             "--refuges"};
+                                             "--step-aside", "--refuges"};
   std::vector<std::string> valid{"--fleet", missing_fleet()};
   for (const std::string& flag : switches) {
     const CliRun result = run({"--fleet", missing_fleet(), flag, "maybe"});

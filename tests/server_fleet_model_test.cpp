@@ -294,6 +294,9 @@ TEST(PlanningLoop, APlanarFleetIsCommittedLongerForItsGroundRobots) {
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))),
                    server::LoopSettings{}.commit_ahead_s);
   EXPECT_DOUBLE_EQ(server::default_commit_ahead(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))), 0.5);
+  // Stepping out of a person's way first, for ground robots only (default_step_aside_first).
+  EXPECT_FALSE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2))));
+  EXPECT_TRUE(server::default_step_aside_first(empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0))));
 }
 
 TEST(PlanningLoop, ANewGoalTurnsTheRobotOnlyCommitAheadAfterTheDeadline) {

@@ -28,7 +28,7 @@ enum ExitCode : int { kSolved = 0, kUnsolved = 1, kBadInput = 2, kInternalError 
 
 constexpr std::string_view kUsage =
     "usage: lf-plan INSTANCE.json [--time-limit-ms N] [--seed S] [-o SOLUTION.json] "
-    "[--svg FILE] [--summary] [--anytime] [--replan]";
+    "[--svg FILE] [--summary] [--anytime] [--replan] [--step-aside]";
 // About 31 years: large enough for any use, small enough that now + limit cannot overflow.
 constexpr std::uint64_t kMaxTimeLimitMs = 1'000'000'000'000;
 
@@ -119,6 +119,9 @@ CliOptions parse_arguments(int argc, char** argv) {
     } else if (flag == "--anytime") {
       if (inline_value) throw UsageError("--anytime takes no value");
       options.planner.anytime = true;
+    } else if (flag == "--step-aside") {
+      if (inline_value) throw UsageError("--step-aside takes no value");
+      options.planner.step_aside_first = true;
     } else if (flag.starts_with("-") && flag != "-") {
       throw UsageError("unknown option '" + flag + "'");
     } else if (options.instance_file.empty()) {
