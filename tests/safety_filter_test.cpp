@@ -72,6 +72,62 @@ TEST(SafetyFilter, TwoRobotsDrivenHeadOnKeepTwoRadii) {
   EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
 }
 
+// As above, but each robot realises its command through a first-order lag of the filter's
+// response_lag (a ground robot's wheels, a multirotor's attitude): closing in for that long
+// before braking bites, the pair must still keep 2r.
+TEST(SafetyFilter, TwoLaggingRobotsDrivenHeadOnKeepTwoRadii) {
+  const SafetyOptions options = ground_safety_options();
+  SafetyFilter a_filter(options, true), b_filter(options, true);
+  Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
+  Eigen::Vector3d a_acc = Eigen::Vector3d::Zero(), b_acc = Eigen::Vector3d::Zero();
+  double closest = 10;
+  for (int k = 0; k < 600; ++k) {
+    const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, options.braking};
+    const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, options.braking};
+    const Eigen::Vector3d a_cmd =
+        a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt).acceleration;
+    const Eigen::Vector3d b_cmd =
+        b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt).acceleration;
+    a_acc += (a_cmd - a_acc) * (kDt / options.response_lag);
+    b_acc += (b_cmd - b_acc) * (kDt / options.response_lag);
+    integrate(a, a_acc);
+    integrate(b, b_acc);
+    closest = std::min(closest, (a.p - b.p).norm());
+  }
+  EXPECT_GE(closest, 2 * kRadius - 0.005);
+}
+
+// A robot driven at another that cannot give way (held against a wall, it cannot take its share
+// of the braking) must do all of it: the pair keeps 2r.
+TEST(SafetyFilter, ARobotDrivenAtAPinnedRobotStopsBeforeIt) {
+  for (const bool planar : {true, false}) {
+    const SafetyOptions options = planar ? ground_safety_options() : multirotor_safety_options();
+    SafetyFilter mover_filter(options, planar), pinned_filter(options, planar);
+    Body mover{{2.5, 0, 0}, {-1, 0, 0}}, pinned{{kRadius + 0.01, 0, 0}, {}};
+    const Eigen::Vector3d hold = pinned.p;
+    double closest = 10;
+    for (int k = 0; k < 600; ++k) {
+      const std::vector<SafetyObject> pinned_sees = {
+          {SafetyObjectKind::robot, mover.p, mover.v, 2 * kRadius, options.braking},
+          {SafetyObjectKind::surface, Eigen::Vector3d(0, pinned.p.y(), pinned.p.z()),
+           Eigen::Vector3d::Zero(), kRadius, 0, true}};
+      const SafetyObject mover_sees{SafetyObjectKind::robot, pinned.p, pinned.v, 2 * kRadius,
+                                    options.braking};
+      const Eigen::Vector3d mover_cmd =
+          mover_filter
+              .filter(mover.p, mover.v, careless(mover, {-1, 0, 0}), std::span(&mover_sees, 1), kDt)
+              .acceleration;
+      const Eigen::Vector3d pinned_cmd =
+          pinned_filter.filter(pinned.p, pinned.v, careless(pinned, hold), pinned_sees, kDt)
+              .acceleration;
+      integrate(mover, mover_cmd);
+      integrate(pinned, pinned_cmd);
+      closest = std::min(closest, (mover.p - pinned.p).norm());
+    }
+    EXPECT_GE(closest, 2 * kRadius - 0.01) << (planar ? "ground" : "multirotor");
+  }
+}
+
 TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   SafetyFilter filter(multirotor_safety_options(), false);
   Body robot{{0, 0, 1}, {1.5, 0, 0}};
@@ -91,6 +147,43 @@ TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   EXPECT_GE(closest,
             kRadius - 0.005);  // the barrier holds in continuous time; 10 ms steps overshoot
   EXPECT_LT(robot.v.norm(), 0.05);
+}
+
+// A robot that finds itself inside an envelope (tracking error, a push) is asked to get back out
+// at what it can do, not to brake where it is for good: one 5 cm inside a pole's, and a pair
+// 10 cm inside each other's, each told to hold where it is.
+TEST(SafetyFilter, ARobotInsideAnEnvelopeGetsBackOut) {
+  SafetyFilter filter(multirotor_safety_options(), false);
+  Body robot{{0.35, 0, 1}, {0, 0, 0}};
+  const Eigen::Vector3d pole_axis(0, 0, 1);
+  const Eigen::Vector3d home = robot.p;
+  for (int k = 0; k < 300; ++k) {
+    const SafetyObject pole{SafetyObjectKind::surface, Eigen::Vector3d(0, 0, robot.p.z()),
+                            Eigen::Vector3d::Zero(), kRadius + 0.2, 0};
+    const SafetyOutcome out =
+        filter.filter(robot.p, robot.v, careless(robot, home), std::span(&pole, 1), kDt);
+    ASSERT_NE(out.mode, SafetyMode::braking) << "step " << k;
+    integrate(robot, out.acceleration);
+  }
+  EXPECT_GE((robot.p - pole_axis).head<2>().norm(), kRadius + 0.2 - 0.005);
+
+  std::array<Body, 2> pair{Body{{0, 0, 1}, {}}, Body{{0.3, 0, 1}, {}}};
+  std::array<SafetyFilter, 2> filters{SafetyFilter(multirotor_safety_options(), false),
+                                      SafetyFilter(multirotor_safety_options(), false)};
+  const std::array<Eigen::Vector3d, 2> homes{pair[0].p, pair[1].p};
+  for (int k = 0; k < 300; ++k) {
+    std::array<Eigen::Vector3d, 2> commands;
+    for (int i = 0; i < 2; ++i) {
+      const Body& other = pair[1 - i];
+      const SafetyObject seen{SafetyObjectKind::robot, other.p, other.v, 2 * kRadius, 3.5};
+      const SafetyOutcome out = filters[i].filter(pair[i].p, pair[i].v, careless(pair[i], homes[i]),
+                                                  std::span(&seen, 1), kDt);
+      ASSERT_NE(out.mode, SafetyMode::braking) << "robot " << i << ", step " << k;
+      commands[i] = out.acceleration;
+    }
+    for (int i = 0; i < 2; ++i) integrate(pair[i], commands[i]);
+  }
+  EXPECT_GE((pair[0].p - pair[1].p).norm(), 2 * kRadius - 0.01);
 }
 
 // A person walks at `person_speed` along -x through where the robot wants to go; the robot must
