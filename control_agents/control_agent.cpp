@@ -119,22 +119,17 @@ void ControlAgent::on_server_heard() {
 // Below this speed a robot braking after the server fell silent has stopped and holds there:
 // above the estimate's noise, and the hold point's LQR takes what is left.
 constexpr double kStoppedSpeed = 0.1;  // m/s
-// 1/s: near standstill the braking eases off in proportion to the speed, so that the lag of
-// the robot's response does not turn it into an oscillation.
-constexpr double kBrakingEaseRate = 5;
 
-// While stopping: the braking acceleration at the filter's braking rate, along the velocity
-// (none once stopped, and the robot then holds where it stopped); a multirotor then lowers its
-// hold point at the descent speed until it has landed.
+// While stopping: the safety filter's braking at the limit, easing off near standstill as its
+// fallback does (none once stopped, and the robot then holds where it stopped); a multirotor
+// then lowers its hold point at the descent speed until it has landed.
 std::optional<Eigen::Vector3d> ControlAgent::after_server_silence(fleet::TimeNs now,
-                                                                  const EstimatedState& estimate) {
+                                                                  const EstimatedState& estimate,
+                                                                  double period) {
   Eigen::Vector3d velocity = estimate.velocity;
   if (parameters_.kind == fleet::RobotKind::ground) velocity.z() = 0;
-  if (stopping_ && velocity.norm() > kStoppedSpeed) {
-    const double speed = velocity.norm();
-    return Eigen::Vector3d(-velocity / speed *
-                           std::min(parameters_.safety.braking, kBrakingEaseRate * speed));
-  }
+  if (stopping_ && velocity.norm() > kStoppedSpeed)
+    return safety_.braking_acceleration(velocity, period);
   if (stopping_) {
     stopping_ = false;
     stop_point_ = estimate.position;
@@ -171,7 +166,7 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
   prepare_reference(now, estimate, resuming);
   const double period = std::max(dt, 1 / parameters_.loop_rate_hz);
   std::optional<Eigen::Vector3d> braking;
-  if (server_silent_since_) braking = after_server_silence(now, estimate);
+  if (server_silent_since_) braking = after_server_silence(now, estimate, period);
   const ReferenceState& reference = reference_.advance(now);
   update_observer(now, estimate, dt, resuming);
   ControlInput u = regulate(estimate, reference);

@@ -77,7 +77,8 @@ class ControlAgent {
   // The braking acceleration while stopping after the server fell silent, else none (the
   // reference holds the stop, or lowers it to land).
   std::optional<Eigen::Vector3d> after_server_silence(fleet::TimeNs now,
-                                                      const EstimatedState& estimate);
+                                                      const EstimatedState& estimate,
+                                                      double period);
   void multirotor_command(fleet::TimeNs now, const EstimatedState& estimate, const ControlInput& u,
                           fleet::Command& command);
   void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,

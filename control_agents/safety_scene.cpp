@@ -29,6 +29,10 @@ NearestPoint nearest_point(const fleet::ObstacleState& obstacle, const Eigen::Ve
   return {centre, radius};
 }
 
+bool taken_for_person(const fleet::ObstacleState& obstacle) {
+  return obstacle.shape != fleet::ObstacleShape::box && obstacle.velocity.squaredNorm() > 0;
+}
+
 double SafetyScene::age(fleet::TimeNs stamp, fleet::TimeNs now) const {
   return std::clamp(fleet::seconds(now - stamp), 0.0, options_.max_extrapolation);
 }
@@ -55,10 +59,7 @@ void SafetyScene::add_neighbour(const NeighbourState& n, const Eigen::Vector3d& 
 
 void SafetyScene::add_obstacle(const fleet::ObstacleState& o, const Eigen::Vector3d& position,
                                double radius, fleet::TimeNs now) {
-  // Reported moving, it is taken for a person: it may start, stop or turn at any time. Reported
-  // still (a box, a person standing in a lane, a balloon), it is kept clear of like a surface
-  // until a report says it moves.
-  const bool moves = o.shape != fleet::ObstacleShape::box && o.velocity.squaredNorm() > 0;
+  const bool moves = taken_for_person(o);
   // Not reported for longer than max_extrapolation (the server is silent), a moving one is left
   // out: where it went is unknown, a guess would push robots away from nothing, and a robot
   // that has stopped cannot be at fault.

@@ -34,6 +34,11 @@ struct SceneOptions {
   double person_acceleration = 2.0;  // m/s^2, as SafetyOptions::person_acceleration
 };
 
+// Whether the safety filter takes a server obstacle for a person: reported moving and not a box.
+// A person may start, stop or turn at any time; an obstacle reported still (a box, a person
+// standing in a lane, a balloon) is kept clear of like a surface until a report says it moves.
+bool taken_for_person(const fleet::ObstacleState& obstacle);
+
 // Builds the objects for one robot; keeps its buffer between steps. Not thread-safe.
 class SafetyScene {
  public:

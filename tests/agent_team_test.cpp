@@ -145,6 +145,37 @@ TEST(AgentTeam, EveryRobotStopsWhenTheServerFallsSilentAndResumesWhenItIsBack) {
   EXPECT_EQ(back["cf01"].back(), fleet::AgentStatus::idle);
 }
 
+// A silent server's people are dropped at once, since only guesses of where they went remain;
+// its still obstacles are kept. The next heartbeat brings its obstacles back.
+TEST(AgentTeam, ASilentServersPeopleAreDroppedAndItsStillObstaclesKept) {
+  AgentTeam team = team_of({"cf01"});
+  fleet::ObstacleState person;
+  person.id = "ped1";
+  person.shape = fleet::ObstacleShape::cylinder;
+  person.center = Eigen::Vector3d(3, 1, 0);
+  person.velocity = Eigen::Vector3d(-0.8, 0, 0);
+  fleet::ObstacleState standing = person;
+  standing.id = "ped2";
+  standing.velocity.setZero();
+  fleet::ObstacleState box = person;
+  box.id = "box1";
+  box.shape = fleet::ObstacleShape::box;
+  const fleet::ServerHeartbeat beat{"lf-server", 0, 1, {person, standing, box}};
+  TeamOutput out;
+  team.on_heartbeats({beat}, 0);
+  team.check_server(400 * kMs, out);
+  EXPECT_EQ(team.server_obstacles().size(), 3u);
+  team.check_server(600 * kMs, out);
+  ASSERT_TRUE(team.server_silent());
+  std::vector<std::string> kept;
+  for (const auto& o : team.server_obstacles()) kept.push_back(o.id);
+  EXPECT_EQ(kept, (std::vector<std::string>{"ped2", "box1"}));
+  team.on_heartbeats({{"lf-server", 700 * kMs, 2, {person, box}}}, 700 * kMs);
+  team.check_server(700 * kMs, out);
+  EXPECT_FALSE(team.server_silent());
+  EXPECT_EQ(team.server_obstacles().size(), 2u);
+}
+
 TEST(AgentTeam, WithoutAServerEverHeardNoRobotWaitsForOne) {
   AgentTeam team = team_of({"cf01"});
   auto statuses = fly(team, {"cf01"}, 0, 2000 * kMs, [](fleet::TimeNs) { return false; });

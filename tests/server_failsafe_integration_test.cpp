@@ -2,10 +2,12 @@
 // 16 multirotors flying to their goals among 4 people that lf-sim reports to the server. The server
 // is killed (SIGKILL) mid-flight: every robot must notice (no heartbeat for 0.5 s), report
 // failsafe and stop within its braking distance, with no collision; a server started again on
-// the same history takes the fleet on and the pending goals are reached.
+// the same history takes the fleet on and the pending goals are reached, or wait for the people
+// walking across them.
 // Domain 229, port 17329.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -73,11 +75,40 @@ class StateWatch {
   std::map<std::string, Onset> failsafe_;
 };
 
-std::size_t active_goals(LineClient& client) {
+// A robot that still has a goal: where it is and where its goal is.
+struct Unfinished {
+  std::string robot;
+  Eigen::Vector3d position;
+  Eigen::Vector3d goal;
+  std::string status;
+};
+
+// A position of the server's state; not a number while the server has not heard of the robot.
+Eigen::Vector3d vector_of(const json& v) {
+  if (!v.is_array() || v.size() != 3) return Eigen::Vector3d::Constant(std::nan(""));
+  return Eigen::Vector3d(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+}
+
+// The robots with a goal in the server's state; `crossed` keeps, for each, the newest time a
+// person reported to the server was within kCrossing of its goal (horizontally).
+constexpr double kCrossing = 1.5;  // m: closer than this, refuges keep robots off a goal
+std::vector<Unfinished> unfinished_robots(LineClient& client,
+                                          std::map<std::string, Clock::time_point>& crossed) {
   const json state = client.request({{"type", "get_state"}});
-  std::size_t active = 0;
-  for (const auto& robot : state["result"]["robots"]) active += !robot["goal"].is_null();
-  return active;
+  std::vector<Unfinished> unfinished;
+  for (const auto& robot : state["result"]["robots"]) {
+    if (robot["goal"].is_null()) continue;
+    Unfinished u{robot["robot"], vector_of(robot["position"]), vector_of(robot["goal"]["position"]),
+                 robot["status"]};
+    for (const auto& obstacle : state["result"]["obstacles"]) {
+      if (obstacle["velocity"].is_null() || obstacle["shape"]["type"] != "cylinder") continue;
+      const auto& c = obstacle["shape"]["center"];
+      const Eigen::Vector2d centre(c[0].get<double>(), c[1].get<double>());
+      if ((centre - u.goal.head<2>()).norm() < kCrossing) crossed[u.robot] = Clock::now();
+    }
+    unfinished.push_back(std::move(u));
+  }
+  return unfinished;
 }
 
 // Sends every robot of `fleet` to its goal over TCP.
@@ -117,18 +148,34 @@ void expect_every_robot_stopped(const StateWatch& watch, Clock::time_point kille
   }
 }
 
-// The restarted server brings the pending goals to reached, in its history too. One robot may
-// still be short of its goal after 90 s: in some runs a robot stops half a metre from its goal
-// next to robots parked at theirs, and the planner keeps sending it the same way (under study).
-void expect_every_goal_reached(const fs::path& dir, ChildProcess& server) {
+// The restarted server takes every pending goal on. Each is reached, in its history too, or
+// still waiting because people keep walking across it: its robot waits at a refuge by it (rings
+// out to 10 travel distances) and a person was within kCrossing of it in the last 5 s. With
+// lf-sim's seed 3 two of the four people walk up and down the strip by the wall x = 6 for the
+// whole run, across four of the goals, so those may wait for the whole 90 s.
+void expect_every_goal_reached_or_waiting(const fs::path& dir, ChildProcess& server,
+                                          double refuge_reach) {
+  std::size_t short_of_goal = 0;
   {
     LineClient client("127.0.0.1", kPort, 10s);
     ASSERT_TRUE(client.connected()) << server.log();
     const auto deadline = Clock::now() + 90s;
-    std::size_t active = 16;
-    while (Clock::now() < deadline && (active = active_goals(client)) > 0)
+    std::map<std::string, Clock::time_point> crossed;
+    std::vector<Unfinished> unfinished(16);
+    while (Clock::now() < deadline && !(unfinished = unfinished_robots(client, crossed)).empty())
       std::this_thread::sleep_for(200ms);
-    EXPECT_LE(active, 1u) << "pending goals not reached after the restart\n" << server.log();
+    for (const Unfinished& u : unfinished) {
+      const double away = (u.position - u.goal).norm();
+      const bool person_near = crossed.count(u.robot) && Clock::now() - crossed[u.robot] < 5s;
+      const bool planned = u.status == "tracking" || u.status == "holding";
+      EXPECT_TRUE(away <= refuge_reach && person_near && planned)
+          << u.robot << " is " << away << " m from its goal " << u.goal.transpose() << " ("
+          << u.status << "), "
+          << (person_near ? "with a person near the goal" : "with nobody near the goal for 5 s")
+          << "\n"
+          << server.log();
+    }
+    short_of_goal = unfinished.size();
   }
   server.stop();
   storage::MissionStore store({.path = dir / "missions.db"});
@@ -137,7 +184,7 @@ void expect_every_goal_reached(const fs::path& dir, ChildProcess& server) {
   std::size_t reached = 0;
   for (const auto& goal : store.goals(all).items)
     reached += goal.state == storage::GoalState::reached;
-  EXPECT_GE(reached, 15u);
+  EXPECT_EQ(reached, 16 - short_of_goal) << "the history disagrees with the server's state";
 }
 
 // Robots may not touch each other or the poles. People may walk into robots that the dead
@@ -160,11 +207,12 @@ TEST(ServerFailsafe, AKilledServerStopsTheFleetSafelyAndARestartedOneFinishesIts
   ChildProcess agent({LF_AGENT_BINARY, "--fleet", (dir / "fleet.json").string(), "--domain",
                       std::to_string(kDomain)},
                      dir / "lf-agent.log");
-  ChildProcess sim({LF_SIM_BINARY, (dir / "fleet.json").string(), "--domain",
-                    std::to_string(kDomain), "--random-pedestrians", "4", "--seed", "3",
-                    "--report-obstacles", "127.0.0.1:" + std::to_string(kPort), "--duration-s",
-                    "120", "--summary-out", (dir / "summary.json").string()},
-                   dir / "lf-sim.log");
+  ChildProcess sim(
+      {LF_SIM_BINARY, (dir / "fleet.json").string(), "--domain", std::to_string(kDomain),
+       "--random-pedestrians", "4", "--seed", "3", "--report-obstacles",
+       "127.0.0.1:" + std::to_string(kPort), "--duration-s", "120", "--summary-out",
+       (dir / "summary.json").string(), "--record", (dir / "recording.json").string()},
+      dir / "lf-sim.log");
   ASSERT_TRUE(server->started() && agent.started() && sim.started());
   StateWatch watch;
   set_every_goal(fleet, server->log() + agent.log());
@@ -182,7 +230,8 @@ TEST(ServerFailsafe, AKilledServerStopsTheFleetSafelyAndARestartedOneFinishesIts
 
   server = std::make_unique<ChildProcess>(server_arguments(dir), dir / "lf-server-2.log");
   ASSERT_TRUE(server->started());
-  expect_every_goal_reached(dir, *server);
+  expect_every_goal_reached_or_waiting(dir, *server,
+                                       10 * fleet["travel_distance"].get<double>() + 0.1);
   sim.stop();
   agent.stop();
   expect_no_robot_collision(dir / "summary.json");

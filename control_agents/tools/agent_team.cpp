@@ -85,8 +85,11 @@ void AgentTeam::check_server(fleet::TimeNs now, TeamOutput& out) {
   if (!last_heartbeat_) return;
   const double silent_for = fleet::seconds(now - *last_heartbeat_);
   if (!server_silent_ && silent_for > options_.server_timeout) {
-    // The last obstacles stay: carried forward as the scene does, they are better than nothing.
+    // The still obstacles stay. The people go: braking at the full rate is already the quickest
+    // stop that passive safety asks for, and barriers around guesses of where they went since
+    // would push a stopping robot away from nothing (into people nobody reports any more).
     server_silent_ = true;
+    std::erase_if(world_.obstacles, taken_for_person);
     for (Member& member : members_) member.agent.on_server_silent(now);
     out.notes.push_back(std::string("no server heartbeat for ")
                             .append(std::to_string(silent_for))

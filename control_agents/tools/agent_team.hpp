@@ -87,6 +87,9 @@ class AgentTeam {
   void report_all(fleet::TimeNs now, TeamOutput& out);
 
   std::size_t size() const { return members_.size(); }
+  // The server's obstacles the safety filters keep clear of: the newest heartbeat's, less the
+  // people once the server is silent.
+  std::span<const fleet::ObstacleState> server_obstacles() const { return world_.obstacles; }
   // The newest pose stamp of any robot of the team (lock-step time), empty before the first.
   std::optional<fleet::TimeNs> clock() const { return clock_; }
 
