@@ -126,7 +126,7 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
             BarrierRole::robot_share};
         if (approaching)
           barriers_[barrier_count_++] = {relative_braking_barrier(g, alone, 1, 0, o.gain),
-                                         BarrierRole::robot_approached};
+                                         BarrierRole::always};
         break;
       }
       case SafetyObjectKind::surface:
@@ -155,7 +155,6 @@ bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen:
     const BarrierRole role = barriers_[i].role;
     const bool used =
         role == BarrierRole::always ||
-        role == BarrierRole::robot_approached ||
         (cooperative && (role == BarrierRole::robot_share || role == BarrierRole::person_clear));
     if (used) constraints_[count++] = barriers_[i].constraint;
   }

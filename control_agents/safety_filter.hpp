@@ -120,10 +120,9 @@ class SafetyFilter {
  private:
   // Which stage of the filter uses a barrier.
   enum class BarrierRole {
-    always,            // surfaces, and stopping for people
-    robot_share,       // first stage: the robot's share of a pair's braking
-    person_clear,      // first stage: keeping clear of a person, not only stopping
-    robot_approached,  // both stages: the whole braking towards a robot it moves towards
+    always,        // surfaces, stopping for people, all of a pair's braking towards a robot
+    robot_share,   // first stage: the robot's share of a pair's braking
+    person_clear,  // first stage: keeping clear of a person, not only stopping
   };
   struct Barrier {
     HalfSpace constraint;
