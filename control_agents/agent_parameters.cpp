@@ -54,6 +54,8 @@ std::string parameter_problem(const AgentParameters& p) {
       {std::isfinite(p.reference_yaw), "reference_yaw must be finite"},
       {positive(p.max_acceleration), "max_acceleration must be positive"},
       {positive(p.max_yaw_rate), "max_yaw_rate must be positive"},
+      {non_negative(p.attitude_time_constant) && p.attitude_time_constant <= 1,
+       "attitude_time_constant must be in [0, 1] s"},
       {positive(f.max_tilt) && f.max_tilt < std::numbers::pi / 2,
        "flatness.max_tilt must be in (0, pi/2)"},
       {std::isfinite(f.max_thrust_to_weight) && f.max_thrust_to_weight > 1,
@@ -67,7 +69,7 @@ std::string parameter_problem(const AgentParameters& p) {
        "disturbance options must be positive"},
       {positive(p.reference.bandwidth) && positive(p.reference.max_substep),
        "reference.bandwidth and reference.max_substep must be positive"},
-      {positive(s.pose_timeout) && non_negative(s.descent_speed) &&
+      {positive(s.blind_after) && positive(s.pose_timeout) && non_negative(s.descent_speed) &&
            positive(s.descent_acceleration) && non_negative(s.stale_plan_age) &&
            non_negative(s.land_after) && std::isfinite(s.landing_height),
        "failsafe options must be positive"},

@@ -28,7 +28,10 @@ struct AgentParameters {
   double max_acceleration = 6.0;  // m/s^2, norm of the regulator's acceleration
   double max_yaw_rate = 1.5;      // rad/s
   FlatnessLimits flatness{};      // multirotor
-  GroundLimits ground{};          // ground robot
+  // s, the time constant of a multirotor's roll and pitch after a command (its attitude loop),
+  // for dead reckoning while blind: the nominal value, which safety.response_lag bounds above.
+  double attitude_time_constant = 0.07;
+  GroundLimits ground{};  // ground robot
   EstimatorOptions estimator{};
   DisturbanceOptions disturbance{};  // multirotor only
   ReferenceOptions reference{};

@@ -46,6 +46,7 @@ ControlAgent::ControlAgent(std::string robot, const AgentParameters& parameters)
       observer_(parameters.disturbance),
       reference_(parameters.reference),
       descent_(parameters.failsafe),
+      attitude_response_(parameters.attitude_time_constant),
       safety_(parameters.safety, parameters.kind == fleet::RobotKind::ground) {}
 
 void ControlAgent::note_time(fleet::TimeNs t) {
@@ -54,10 +55,12 @@ void ControlAgent::note_time(fleet::TimeNs t) {
 
 bool ControlAgent::on_pose(const fleet::Pose& pose) {
   if (pose.robot != robot_ || !finite_pose(pose)) return false;
+  const std::optional<fleet::TimeNs> newest = estimator_.newest_stamp();
   const PoseUse use =
       estimator_.add_pose(pose.stamp, pose.position, yaw_from_quaternion(pose.orientation));
   if (use == PoseUse::dropped_too_late) return false;
   note_time(pose.stamp);
+  if (estimator_.newest_stamp() != newest) pose_arrival_ = latest_time_;
   return true;
 }
 
@@ -89,12 +92,17 @@ PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
 }
 
 fleet::AgentStatus ControlAgent::status_at(fleet::TimeNs now) const {
-  return select_status(
-      {.pose_fresh = !pose_is_stale(estimator_.newest_stamp(), now, parameters_.failsafe),
-       .server_silent = server_silent_since_.has_value(),
-       .has_plan = plan_.has_value(),
-       .plan_stale = plan_ && plan_->stale,
-       .plan_finished = plan_ && now > plan_->end});
+  return select_status({.pose_fresh = !blind_at(now),
+                        .server_silent = server_silent_since_.has_value(),
+                        .has_plan = plan_.has_value(),
+                        .plan_stale = plan_ && plan_->stale,
+                        .plan_finished = plan_ && now > plan_->end});
+}
+
+bool ControlAgent::blind_at(fleet::TimeNs now) const {
+  const FailsafeOptions& f = parameters_.failsafe;
+  return !pose_arrival_ || fleet::seconds(now - *pose_arrival_) > f.blind_after ||
+         pose_is_stale(estimator_.newest_stamp(), now, f);
 }
 
 double ControlAgent::step_interval(fleet::TimeNs now) const {
@@ -157,14 +165,24 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
   command.robot = robot_;
   command.stamp = now;
   command.kind = parameters_.kind;
-  if (pose_is_stale(estimator_.newest_stamp(), now, parameters_.failsafe)) {
+  const double period = std::max(dt, 1 / parameters_.loop_rate_hz);
+  if (!reckoning_.started() && blind_at(now)) {
     failsafe_step(now, dt, command);
+    return command;
+  }
+  if (blind_at(now)) {
+    blind_step(now, dt, period, surroundings, command);
     return command;
   }
   const EstimatedState estimate = estimator_.estimate_at(now);
   const bool resuming = std::exchange(in_failsafe_, false);
+  if (resuming) {
+    blind_stopping_ = true;
+    blind_landing_since_.reset();
+    // Blind while the server was silent: stop again where the robot really is.
+    if (server_silent_since_) stopping_ = true;
+  }
   prepare_reference(now, estimate, resuming);
-  const double period = std::max(dt, 1 / parameters_.loop_rate_hz);
   std::optional<Eigen::Vector3d> braking;
   if (server_silent_since_) braking = after_server_silence(now, estimate, period);
   const ReferenceState& reference = reference_.advance(now);
@@ -175,32 +193,94 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
       safety_.filter(estimate.position, estimate.velocity, u.head<3>(), surroundings, period);
   u.head<3>() = last_safety_.acceleration;
   if (parameters_.kind == fleet::RobotKind::multirotor)
-    multirotor_command(now, estimate, u, command);
+    multirotor_command(estimate, u, observer_.bias(now), command);
   else
     ground_command(estimate, u, dt, command);
   tracking_error_ = tracking_error(estimate, reference);
+  reckon(now, estimate, period, observer_.bias(now), command);
   return command;
 }
 
-void ControlAgent::failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command) {
-  if (!in_failsafe_) {
-    const Eigen::Vector3d velocity = estimator_.estimate_at(now).velocity;
-    descent_.begin(now, velocity.z());
-    drift_braking_.begin(now, velocity.head<2>(), parameters_.safety.braking, kStoppedSpeed);
+void ControlAgent::reckon(fleet::TimeNs now, const EstimatedState& estimate, double period,
+                          const Eigen::Vector3d& bias, const fleet::Command& command) {
+  if (estimator_.newest_stamp() != reckoned_from_) {
+    reckoned_from_ = estimator_.newest_stamp();
+    reckoning_.start(now, estimate);
   }
+  if (parameters_.kind == fleet::RobotKind::multirotor) {
+    // What the command gives on the model, plus the disturbance the observer has learnt.
+    const Eigen::Vector3d model =
+        attitude_response_.follow(command.attitude, period, estimate.yaw, flatness_.mass());
+    reckoning_.command(now, model + bias);
+    return;
+  }
+  // A ground robot follows its velocity command: reach it over a period.
+  const Eigen::Vector3d velocity(command.velocity.velocity.x(), command.velocity.velocity.y(), 0);
+  reckoning_.command(now, (velocity - reckoning_.at(now).velocity) / period);
+}
+
+// Blind: the plan is kept for when poses return, but not tracked. The robot brakes on its dead
+// reckoning with the filter still on, then holds where the reckoning stopped.
+void ControlAgent::blind_step(fleet::TimeNs now, double dt, double period,
+                              std::span<const SafetyObject> surroundings, fleet::Command& command) {
+  in_failsafe_ = true;
+  const EstimatedState reckoned = reckoning_.at(now);
+  if (parameters_.kind == fleet::RobotKind::ground) {
+    // Braking at the limit is the quickest stop, and wheels do not drift once stopped.
+    command.velocity.velocity = integrator_.brake(dt);
+    command.velocity.yaw_rate = 0;
+    reckon(now, reckoned, period, Eigen::Vector3d::Zero(), command);
+    return;
+  }
+  ControlInput u = blind_control(now, reckoned, period);
+  last_safety_ =
+      safety_.filter(reckoned.position, reckoned.velocity, u.head<3>(), surroundings, period);
+  u.head<3>() = last_safety_.acceleration;
+  u(3) = 0;  // the yaw is not seen either
+  // The horizontal estimate is mostly drag learnt while moving, which a robot braking to a hover
+  // loses: compensating it blind would push the robot on. The vertical one (thrust, mass) stays.
+  const Eigen::Vector3d vertical_bias(0, 0, observer_.bias(now).z());
+  multirotor_command(reckoned, u, vertical_bias, command);
+  reckon(now, reckoned, period, vertical_bias, command);
+}
+
+// Braking at the limit, then holding where the reckoning stopped; once pose_timeout has passed
+// without a new pose, the hold point is lowered at the descent speed (landing).
+ControlInput ControlAgent::blind_control(fleet::TimeNs now, const EstimatedState& reckoned,
+                                         double period) {
+  if (blind_stopping_ && reckoned.velocity.norm() > kStoppedSpeed) {
+    ControlInput u = ControlInput::Zero();
+    u.head<3>() = safety_.braking_acceleration(reckoned.velocity, period);
+    return u;
+  }
+  if (blind_stopping_) {
+    blind_stopping_ = false;
+    blind_hold_ = reckoned.position;
+  }
+  ReferenceState hold;
+  hold.position = blind_hold_;
+  const FailsafeOptions& f = parameters_.failsafe;
+  if (fleet::seconds(now - *pose_arrival_) >= f.pose_timeout) {
+    if (!blind_landing_since_) blind_landing_since_ = now;
+    const double lowered = f.descent_speed * fleet::seconds(now - *blind_landing_since_);
+    hold.position.z() = std::max(f.landing_height, blind_hold_.z() - lowered);
+    if (hold.position.z() > f.landing_height) hold.velocity.z() = -f.descent_speed;
+  }
+  return regulate(reckoned, hold);
+}
+
+// No pose yet: level, descending slowly (a multirotor), or stopped (a ground robot).
+void ControlAgent::failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command) {
+  if (!in_failsafe_) descent_.begin(now, 0);
   in_failsafe_ = true;
   if (parameters_.kind == fleet::RobotKind::ground) {
     command.velocity.velocity = integrator_.brake(dt);
     command.velocity.yaw_rate = 0;
     return;
   }
-  // Braking the drift on the last estimate, then level; only the vertical part of the
-  // disturbance estimate still applies.
   const Eigen::Vector3d vertical_bias(0, 0, observer_.bias(now).z());
-  const Eigen::Vector2d braking = drift_braking_.acceleration(now);
   const FlatnessOutput level = flatness_.attitude_for(
-      Eigen::Vector3d(braking.x(), braking.y(), descent_.vertical_acceleration(now)), vertical_bias,
-      estimator_.estimate_at(now).yaw, 0);
+      Eigen::Vector3d(0, 0, descent_.vertical_acceleration(now)), vertical_bias, 0, 0);
   command.attitude = level.attitude;
   last_model_acceleration_ = level.model_acceleration;
 }
@@ -255,10 +335,9 @@ ControlInput ControlAgent::regulate(const EstimatedState& estimate,
   return u;
 }
 
-void ControlAgent::multirotor_command(fleet::TimeNs now, const EstimatedState& estimate,
-                                      const ControlInput& u, fleet::Command& command) {
-  const FlatnessOutput output =
-      flatness_.attitude_for(u.head<3>(), observer_.bias(now), estimate.yaw, u(3));
+void ControlAgent::multirotor_command(const EstimatedState& estimate, const ControlInput& u,
+                                      const Eigen::Vector3d& bias, fleet::Command& command) {
+  const FlatnessOutput output = flatness_.attitude_for(u.head<3>(), bias, estimate.yaw, u(3));
   command.attitude = output.attitude;
   last_model_acceleration_ = output.model_acceleration;
 }
@@ -280,7 +359,8 @@ fleet::RobotState ControlAgent::state(fleet::TimeNs now) const {
   state.robot = robot_;
   state.stamp = now;
   state.kind = parameters_.kind;
-  const EstimatedState estimate = estimator_.estimate_at(now);
+  const EstimatedState estimate =
+      blind_at(now) && reckoning_.started() ? reckoning_.at(now) : estimator_.estimate_at(now);
   state.position = estimate.position;
   state.velocity = estimate.velocity;
   state.acceleration = estimate.acceleration;

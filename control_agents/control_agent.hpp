@@ -8,6 +8,7 @@
 #include <string>
 
 #include "control_agents/agent_parameters.hpp"
+#include "control_agents/dead_reckoning.hpp"
 #include "control_agents/disturbance_observer.hpp"
 #include "control_agents/failsafe.hpp"
 #include "control_agents/flatness_map.hpp"
@@ -46,8 +47,12 @@ class ControlAgent {
   // The server is heard again: the robot holds where it stopped until it sends a plan.
   void on_server_heard();
   bool server_silent() const { return server_silent_since_.has_value(); }
-  // A multirotor descending to land after the server fell silent (its floor is not kept clear).
-  bool landing() const { return landing_since_.has_value(); }
+  // A multirotor descending to land, after the server fell silent or while blind (its floor is
+  // not kept clear).
+  bool landing() const { return landing_since_.has_value() || blind_landing_since_.has_value(); }
+  // No new pose has arrived for failsafe.blind_after, or the newest is older than pose_timeout:
+  // the robot brakes and holds on dead reckoning, and its state is that reckoning.
+  bool blind_at(fleet::TimeNs now) const;
   // What the safety filter did at the last step.
   const SafetyOutcome& last_safety() const { return last_safety_; }
   // The estimate at now, the status at now and the tracking error of the last step.
@@ -71,6 +76,13 @@ class ControlAgent {
   double step_interval(fleet::TimeNs now) const;
   void note_time(fleet::TimeNs t);
   void failsafe_step(fleet::TimeNs now, double dt, fleet::Command& command);
+  void blind_step(fleet::TimeNs now, double dt, double period,
+                  std::span<const SafetyObject> surroundings, fleet::Command& command);
+  ControlInput blind_control(fleet::TimeNs now, const EstimatedState& reckoned, double period);
+  // Carries the dead reckoning on from now with the command just given; restarts it from the
+  // estimate when a new pose has come in.
+  void reckon(fleet::TimeNs now, const EstimatedState& estimate, double period,
+              const Eigen::Vector3d& bias, const fleet::Command& command);
   void prepare_reference(fleet::TimeNs now, const EstimatedState& estimate, bool resuming);
   void update_observer(fleet::TimeNs now, const EstimatedState& estimate, double dt, bool resuming);
   ControlInput regulate(const EstimatedState& estimate, const ReferenceState& reference) const;
@@ -79,8 +91,8 @@ class ControlAgent {
   std::optional<Eigen::Vector3d> after_server_silence(fleet::TimeNs now,
                                                       const EstimatedState& estimate,
                                                       double period);
-  void multirotor_command(fleet::TimeNs now, const EstimatedState& estimate, const ControlInput& u,
-                          fleet::Command& command);
+  void multirotor_command(const EstimatedState& estimate, const ControlInput& u,
+                          const Eigen::Vector3d& bias, fleet::Command& command);
   void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,
                       fleet::Command& command);
   double tracking_error(const EstimatedState& estimate, const ReferenceState& reference) const;
@@ -94,7 +106,8 @@ class ControlAgent {
   DisturbanceObserver observer_;
   ReferenceTrajectory reference_;
   DescentProfile descent_;
-  OpenLoopBraking drift_braking_;
+  DeadReckoning reckoning_;
+  AttitudeResponse attitude_response_;
   SafetyFilter safety_;
   SafetyOutcome last_safety_;
 
@@ -102,6 +115,12 @@ class ControlAgent {
   std::string last_plan_rejection_;
   std::optional<fleet::TimeNs> last_step_;
   std::optional<fleet::TimeNs> latest_time_;  // newest of step times and pose stamps
+  // When the newest pose came in (latest_time_ then), and the pose the reckoning started from.
+  std::optional<fleet::TimeNs> pose_arrival_;
+  std::optional<fleet::TimeNs> reckoned_from_;
+  bool blind_stopping_ = true;  // blind and braking, not yet stopped
+  Eigen::Vector3d blind_hold_ = Eigen::Vector3d::Zero();
+  std::optional<fleet::TimeNs> blind_landing_since_;
   bool in_failsafe_ = false;
   std::optional<fleet::TimeNs> server_silent_since_;
   bool stopping_ = false;  // braking after the server fell silent, not yet stopped

@@ -48,19 +48,4 @@ double DescentProfile::vertical_acceleration(fleet::TimeNs t) const {
   return elapsed < ramp_duration_ ? ramp_sign_ * options_.descent_acceleration : 0.0;
 }
 
-void OpenLoopBraking::begin(fleet::TimeNs t, const Eigen::Vector2d& velocity, double braking,
-                            double ignored_speed) {
-  start_ = t;
-  const double speed = velocity.norm();
-  const bool brakes = speed > ignored_speed && braking > 0;
-  direction_ = brakes ? Eigen::Vector2d(velocity / speed) : Eigen::Vector2d::Zero();
-  braking_ = braking;
-  duration_ = brakes ? speed / braking : 0;
-}
-
-Eigen::Vector2d OpenLoopBraking::acceleration(fleet::TimeNs t) const {
-  if (fleet::seconds(t - start_) >= duration_) return Eigen::Vector2d::Zero();
-  return -direction_ * braking_;
-}
-
 }  // namespace lf::control

@@ -11,8 +11,14 @@
 namespace lf::control {
 
 struct FailsafeOptions {
-  double pose_timeout = 0.5;          // s: a newer pose than this is needed to control
-  double descent_speed = 0.3;         // m/s, multirotor descent without pose
+  // s without a new pose arriving (or with the newest older than pose_timeout): the robot is
+  // blind, stops tracking and brakes on dead reckoning. Well above the motion capture's period,
+  // and judged by arrival, so that a steady latency does not count.
+  double blind_after = 0.15;
+  // s: a pose older than this is not used to control; a blind multirotor that has gone this
+  // long without a new pose lands (lowers its hold point at descent_speed).
+  double pose_timeout = 0.5;
+  double descent_speed = 0.3;         // m/s, multirotor descent when blind or landing
   double descent_acceleration = 1.0;  // m/s^2, to reach the descent speed
   double stale_plan_age = 1.0;        // s: a plan that ended this long before it arrived is stale
   // s a multirotor hovers after the server fell silent before it lands (descends to
@@ -42,25 +48,8 @@ fleet::AgentStatus select_status(const StatusInputs& inputs);
 
 std::string to_string(fleet::AgentStatus status);
 
-// Vertical acceleration without pose: from the vertical velocity at entry to -descent_speed at
-// descent_acceleration, then zero (open loop: the estimate is not trusted any more).
-// Horizontal acceleration without pose: braking the horizontal velocity at entry at `braking`,
-// open loop, until it would be gone, then zero (level). A multirotor held level keeps drifting
-// at whatever speed it had; braking on the last estimate stops most of it.
-class OpenLoopBraking {
- public:
-  // Speeds below `ignored_speed` at entry are not braked (a hovering robot stays level).
-  void begin(fleet::TimeNs t, const Eigen::Vector2d& velocity, double braking,
-             double ignored_speed);
-  Eigen::Vector2d acceleration(fleet::TimeNs t) const;
-
- private:
-  fleet::TimeNs start_ = 0;
-  Eigen::Vector2d direction_ = Eigen::Vector2d::Zero();
-  double braking_ = 0;
-  double duration_ = 0;  // s
-};
-
+// Vertical acceleration of a multirotor that has never had a pose: from the vertical velocity at
+// entry to -descent_speed at descent_acceleration, then zero (open loop, level).
 class DescentProfile {
  public:
   explicit DescentProfile(const FailsafeOptions& options);

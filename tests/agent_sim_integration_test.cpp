@@ -176,7 +176,8 @@ struct StateLog {
 };
 
 // Motion capture loses cf02 at 2 s: its agent, stepping it on the team's clock, reports failsafe
-// on lf/robot_state once its newest pose is 0.5 s old, and it descends; the others carry on.
+// on lf/robot_state once no pose has come for blind_after (0.15 s), and it stops and descends
+// on dead reckoning without running into the pole; the others carry on.
 TEST_F(FleetOverDds, AgentReportsFailsafeWhenPosesStop) {
   constexpr int kDomain = 182;
   plan(crossing_instance(false));
@@ -202,8 +203,8 @@ TEST_F(FleetOverDds, AgentReportsFailsafeWhenPosesStop) {
 
   const std::optional<fleet::TimeNs> onset = log.first_failsafe_after_tracking("cf02");
   ASSERT_TRUE(onset.has_value()) << "no failsafe state of cf02 heard among " << log.states.size();
-  EXPECT_GE(fleet::seconds(*onset), 2.5);  // pose timeout 0.5 s after the last pose
-  EXPECT_LE(fleet::seconds(*onset), 2.7);
+  EXPECT_GE(fleet::seconds(*onset), 2.15);  // blind_after (0.15 s) after the last pose
+  EXPECT_LE(fleet::seconds(*onset), 2.35);
   EXPECT_FALSE(log.first_failsafe_after_tracking("cf01").has_value());
 
   ASSERT_TRUE(summary.contains("agents")) << summary.dump();

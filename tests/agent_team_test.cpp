@@ -102,8 +102,8 @@ TEST(AgentTeam, ARobotWithoutPosesIsSteppedOnTheClockIntoFailsafe) {
   EXPECT_GT(*first_clock_step, 300 * kMs);  // lost only once 0.1 s behind the clock
   EXPECT_LE(*first_clock_step, 320 * kMs);
   ASSERT_TRUE(failsafe_at.has_value());
-  EXPECT_GT(*failsafe_at, 700 * kMs);  // the pose timeout (0.5 s) after its last pose
-  EXPECT_LE(*failsafe_at, 720 * kMs);
+  EXPECT_GE(*failsafe_at, 350 * kMs);  // blind: no new pose for blind_after (0.15 s)
+  EXPECT_LE(*failsafe_at, 370 * kMs);
 }
 
 // Poses at 100 Hz for `robots` from `from` to `to`, heartbeats of the server every 100 ms while

@@ -1,4 +1,5 @@
-// ControlAgent failsafes and plan handling: pose loss (level descent, ground stop, recovery),
+// ControlAgent failsafes and plan handling: pose loss (blind: braking and holding on dead
+// reckoning, then a slow descent; ground stop; recovery),
 // finished and stale plans (hold), and the plans and poses it must ignore, with their reasons.
 #include <gtest/gtest.h>
 
@@ -89,29 +90,34 @@ TEST(ControlFailsafe, WithoutAnyPoseItIsInFailsafeAndLevel) {
   EXPECT_LT(command.attitude.thrust, AgentParameters{}.mass * fleet::kGravity);
 }
 
-TEST(ControlFailsafe, StalePoseGivesLevelAttitudeAndASlowDescent) {
+TEST(ControlFailsafe, ABlindMultirotorHoldsLevelThenDescendsSlowly) {
   Harness h;
   h.run(2);
   EXPECT_EQ(h.status(), AgentStatus::idle);
   const double height = h.robot.position.z();
   EXPECT_NEAR(height, 1, 0.01);
-  h.run(0.45, false);  // within the timeout: still controlling on the estimate
+  const FailsafeOptions& f = h.agent.parameters().failsafe;
+  h.run(f.blind_after - 0.05, false);  // a few poses missed: still controlling on the estimate
   EXPECT_EQ(h.status(), AgentStatus::idle);
   h.run(0.1, false);
   EXPECT_EQ(h.status(), AgentStatus::failsafe);
-  EXPECT_EQ(h.agent.state(h.now).status, AgentStatus::failsafe);
+  EXPECT_FALSE(h.agent.landing()) << "it holds until pose_timeout has passed";
+  h.run(f.pose_timeout - f.blind_after, false);
   bool thrust_below_weight = false;
   for (int k = 0; k < 300; ++k) {
     h.run(0.01, false);
-    EXPECT_EQ(h.last.attitude.roll, 0);
-    EXPECT_EQ(h.last.attitude.pitch, 0);
+    EXPECT_NEAR(h.last.attitude.roll, 0, 1e-3);
+    EXPECT_NEAR(h.last.attitude.pitch, 0, 1e-3);
     EXPECT_GT(h.last.attitude.thrust, 0);
     thrust_below_weight |= h.last.attitude.thrust < h.robot.mass * fleet::kGravity - 0.1;
   }
+  EXPECT_TRUE(h.agent.landing());
   EXPECT_TRUE(thrust_below_weight);
-  EXPECT_NEAR(h.robot.velocity.z(), -0.3, 0.02);  // the descent speed
-  EXPECT_LT(h.robot.position.z(), height - 0.5);
+  EXPECT_NEAR(h.robot.velocity.z(), -f.descent_speed, 0.02);
+  EXPECT_LT(h.robot.position.z(), height - 0.7);
   EXPECT_LT(h.robot.velocity.head<2>().norm(), 0.01);
+  EXPECT_NEAR(h.agent.state(h.now).position.z(), h.robot.position.z(), 0.05)
+      << "its state is the dead reckoning, not the last pose";
 }
 
 TEST(ControlFailsafe, RecoversWhenPosesReturn) {
@@ -301,7 +307,7 @@ namespace lf::control {
 namespace {
 
 // A multirotor flying at 1 m/s loses its poses: held level it would drift on at that speed;
-// braking on its last estimate, it comes nearly to rest.
+// braking on its dead reckoning, it comes nearly to rest.
 TEST(ControlFailsafe, AMultirotorWithoutPosesBrakesItsDrift) {
   Harness h;
   h.run(0.5);
@@ -314,8 +320,8 @@ TEST(ControlFailsafe, AMultirotorWithoutPosesBrakesItsDrift) {
   ASSERT_EQ(h.status(), AgentStatus::failsafe);
   EXPECT_LT(h.robot.velocity.head<2>().norm(), 0.15);
   h.run(0.5, false);
-  EXPECT_EQ(h.last.attitude.roll, 0);  // level once the braking is done
-  EXPECT_EQ(h.last.attitude.pitch, 0);
+  EXPECT_NEAR(h.last.attitude.roll, 0, 0.01);  // level once the braking is done
+  EXPECT_NEAR(h.last.attitude.pitch, 0, 0.01);
 }
 
 }  // namespace
