@@ -69,9 +69,11 @@ std::string parameter_problem(const AgentParameters& p) {
        "disturbance options must be positive"},
       {positive(p.reference.bandwidth) && positive(p.reference.max_substep),
        "reference.bandwidth and reference.max_substep must be positive"},
-      {positive(s.blind_after) && positive(s.pose_timeout) && non_negative(s.descent_speed) &&
-           positive(s.descent_acceleration) && non_negative(s.stale_plan_age) &&
-           non_negative(s.land_after) && std::isfinite(s.landing_height),
+      {positive(s.blind_after) && non_negative(s.reckoning_drift) &&
+           non_negative(s.max_reckoning_uncertainty) && positive(s.pose_timeout) &&
+           non_negative(s.descent_speed) && positive(s.descent_acceleration) &&
+           non_negative(s.stale_plan_age) && non_negative(s.land_after) &&
+           std::isfinite(s.landing_height),
        "failsafe options must be positive"},
   });
   if (problem.empty() && !positive(p.radius)) problem = "radius must be positive";

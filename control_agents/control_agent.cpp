@@ -359,8 +359,8 @@ fleet::RobotState ControlAgent::state(fleet::TimeNs now) const {
   state.robot = robot_;
   state.stamp = now;
   state.kind = parameters_.kind;
-  const EstimatedState estimate =
-      blind_at(now) && reckoning_.started() ? reckoning_.at(now) : estimator_.estimate_at(now);
+  const bool reckoned = blind_at(now) && reckoning_.started();
+  const EstimatedState estimate = reckoned ? reckoning_.at(now) : estimator_.estimate_at(now);
   state.position = estimate.position;
   state.velocity = estimate.velocity;
   state.acceleration = estimate.acceleration;
@@ -368,6 +368,12 @@ fleet::RobotState ControlAgent::state(fleet::TimeNs now) const {
   state.status = status_at(now);
   state.tracking_error = tracking_error_;
   state.plan_id = plan_ ? plan_->id : 0;
+  if (reckoned) {
+    const FailsafeOptions& f = parameters_.failsafe;
+    const double t = std::max(0.0, fleet::seconds(now - *pose_arrival_));
+    state.position_uncertainty =
+        std::min(f.max_reckoning_uncertainty, 0.5 * f.reckoning_drift * t * t);
+  }
   return state;
 }
 

@@ -15,6 +15,11 @@ struct FailsafeOptions {
   // blind, stops tracking and brakes on dead reckoning. Well above the motion capture's period,
   // and judged by arrival, so that a steady latency does not count.
   double blind_after = 0.15;
+  // m/s^2 by which a blind robot's true acceleration may differ from what its commands give
+  // (drag, gusts, the attitude model): its reported place is uncertain by half this times the
+  // square of the time since its last pose, up to max_reckoning_uncertainty (m).
+  double reckoning_drift = 0.3;
+  double max_reckoning_uncertainty = 1.0;
   // s: a pose older than this is not used to control; a blind multirotor that has gone this
   // long without a new pose lands (lowers its hold point at descent_speed).
   double pose_timeout = 0.5;

@@ -44,7 +44,7 @@ void SafetyScene::add_neighbour(const NeighbourState& n, const Eigen::Vector3d& 
   SafetyObject object;
   object.kind = SafetyObjectKind::robot;
   object.braking = n.braking;
-  object.clearance = radius + n.radius + 0.5 * n.acceleration * t * t;
+  object.clearance = radius + n.radius + n.uncertainty + 0.5 * n.acceleration * t * t;
   object.point = n.position + n.velocity * t;
   if (late > options_.max_extrapolation) {
     // Its agent is silent: it is held where it was carried to, like a surface (its own filter

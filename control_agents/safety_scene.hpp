@@ -25,6 +25,7 @@ struct NeighbourState {
   double radius = 0;
   double braking = 0;       // its safety filter's braking (0: as ours)
   double acceleration = 0;  // the most it may accelerate by between two of its states, m/s^2
+  double uncertainty = 0;   // m its true position may be from `position` (dead reckoning)
 };
 
 struct SceneOptions {

@@ -87,6 +87,9 @@ struct RobotState {
   AgentStatus status = AgentStatus::idle;
   double tracking_error = 0;  // |reference position - estimated position|, metres
   std::uint64_t plan_id = 0;  // the plan being followed, 0 for none
+  // m the true position may be from `position`: 0 while poses come in; a blind robot's dead
+  // reckoning grows it, and the others keep this much farther from it.
+  double position_uncertainty = 0;
 };
 
 enum class ObstacleShape : std::uint8_t { sphere = 0, cylinder = 1, box = 2 };

@@ -32,6 +32,13 @@ double finite(double value, std::string_view parent, std::string_view name) {
   return value;
 }
 
+// A position uncertainty: finite and not negative.
+double uncertainty(double value) {
+  finite(value, "RobotState", "position_uncertainty");
+  if (value < 0) throw InvalidMessage("RobotState.position_uncertainty", "negative");
+  return value;
+}
+
 lf_dds_Vector3 to_wire_vector(const Eigen::Vector3d& v, std::string_view field) {
   return {finite(v.x(), field, "x"), finite(v.y(), field, "y"), finite(v.z(), field, "z")};
 }
@@ -220,6 +227,7 @@ lf_dds_RobotState to_wire(const fleet::RobotState& state) {
   wire.status = to_wire_status(state.status, "RobotState.status");
   wire.tracking_error = finite(state.tracking_error, "RobotState", "tracking_error");
   wire.plan_id = state.plan_id;
+  wire.position_uncertainty = uncertainty(state.position_uncertainty);
   return wire;
 }
 
@@ -235,6 +243,7 @@ fleet::RobotState from_wire(const lf_dds_RobotState& state) {
   message.status = from_wire_status(state.status, "RobotState.status");
   message.tracking_error = finite(state.tracking_error, "RobotState", "tracking_error");
   message.plan_id = state.plan_id;
+  message.position_uncertainty = uncertainty(state.position_uncertainty);
   return message;
 }
 

@@ -64,14 +64,18 @@ RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
   const MovingObstacles moving(instance);
   const int n = static_cast<int>(instance.agents.size());
   std::vector<Vec3> original;
-  for (const auto& agent : instance.agents) original.push_back(agent.start);
+  for (auto& agent : instance.agents) {
+    original.push_back(agent.start);
+    // A robot outside the workspace (blown or drifted out) plans from the nearest point inside.
+    agent.start = field.clamp_to_workspace(agent.start);
+  }
   for (int pass = 0; pass < kPasses; ++pass) {
     bool all_feasible = true;
     for (int agent = 0; agent < n; ++agent) {
       if (feasible_start(instance, field, moving, agent)) continue;
       all_feasible = false;
-      auto room =
-          nearest_room(instance, field, moving, agent, original[agent], max_displacement, rng);
+      auto room = nearest_room(instance, field, moving, agent,
+                               field.clamp_to_workspace(original[agent]), max_displacement, rng);
       if (!room) {
         std::ostringstream message;
         message << "agent " << instance.agents[agent].id << ": no feasible start within "

@@ -26,7 +26,8 @@ struct RepairOutcome {
 };
 
 // Moves infeasible starts (modifying `instance`) until every start is valid, 2r from the others and
-// clear of the moving obstacles, moving no agent farther than `max_displacement`.
+// clear of the moving obstacles, moving no agent farther than `max_displacement` from the nearest
+// point inside the workspace (a start outside is brought in first, however far out).
 RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
                             double max_displacement, std::uint64_t seed);
 

@@ -303,8 +303,8 @@ PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
   snapshot.taken_ms = now;
   for (const auto& robot : robots_) {
     if (!robot.state) continue;
-    if (robot.lost) {
-      snapshot.lost_robots.push_back(robot.state->position);
+    if (robot.lost || robot.state->status == fleet::AgentStatus::failsafe) {
+      snapshot.unplanned_robots.push_back(robot.state->position);
       continue;
     }
     const TimeMs age = now - static_cast<TimeMs>(robot.state->stamp / 1'000'000);

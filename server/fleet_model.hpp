@@ -77,8 +77,10 @@ struct PlanningSnapshot {
     Vec3 goal;
     std::optional<std::int64_t> goal_id;  // the active goal, if any
   };
-  std::vector<Robot> robots;                // in configuration order, live ones only
-  std::vector<Vec3> lost_robots;            // last positions of lost robots: static obstacles
+  std::vector<Robot> robots;  // in configuration order, live ones only
+  // Robots not planned, as static obstacles where they were last heard of: lost ones (silent),
+  // and those in failsafe, which follow no plan (blind, or not hearing the server).
+  std::vector<Vec3> unplanned_robots;
   std::vector<ReportedObstacle> obstacles;  // live ones
   TimeMs taken_ms = 0;
 };

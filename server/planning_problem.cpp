@@ -90,8 +90,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   // A robot without a goal holds where it is, giving way to other robots' goals (hold_points.hpp).
   for (const auto& robot : snapshot.robots)
     instance.agents.push_back({robot.id, robot.position, robot.goal, !robot.goal_id.has_value()});
-  // A lost robot may still be there: others keep clear of where it was last seen.
-  for (const Vec3& position : snapshot.lost_robots)
+  // A robot not planned (lost, or in failsafe) is still there, or may be: others keep clear of
+  // where it was last heard of.
+  for (const Vec3& position : snapshot.unplanned_robots)
     instance.obstacles.push_back(planner::SphereObstacle{position, base.agent_radius});
   for (const auto& reported : snapshot.obstacles) {
     if (!reported.moving()) {

@@ -1,7 +1,7 @@
 // A multirotor that loses motion capture mid-manoeuvre, flown by the real agent (estimator, LQR,
 // safety filter, flatness map) on lf-sim's robot model: it must stop near where it went blind,
 // not run away on a stale estimate, keep its height, report where it really is, and take its
-// plan up again once poses return.
+// plan up again once poses return. What it reports has an uncertainty that covers its error.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +41,7 @@ struct BlindFlight {
   // m between the reported and the true position while blind, horizontally and vertically
   double worst_report = 0;
   double worst_report_z = 0;
+  double worst_beyond_uncertainty = -1;  // m the report was off by more than its uncertainty
   double final_error = 0;  // m from the plan's end at the end: 8 s after the poses returned
   bool failsafe_while_blind = false;
 };
@@ -79,6 +80,9 @@ BlindFlight fly_losing_poses(double loss_from, double loss_for, std::uint64_t se
           std::max(flight.worst_report, (reported.position - truth.position).head<2>().norm());
       flight.worst_report_z =
           std::max(flight.worst_report_z, std::abs(reported.position.z() - truth.position.z()));
+      flight.worst_beyond_uncertainty =
+          std::max(flight.worst_beyond_uncertainty,
+                   (reported.position - truth.position).norm() - reported.position_uncertainty);
       flight.failsafe_while_blind |= reported.status == fleet::AgentStatus::failsafe;
     }
     robot.step(1e-9 * kPhysicsStep, command.attitude, Eigen::Vector3d::Zero());
@@ -102,6 +106,9 @@ TEST(ControlBlind, AMultirotorLosingPosesMidManoeuvreStopsWhereItWentBlind) {
     EXPECT_LT(f.worst_report, 0.3) << "lost at " << loss_from << " s";
     EXPECT_LT(f.worst_report_z, 0.2) << "lost at " << loss_from << " s";
     EXPECT_TRUE(f.failsafe_while_blind) << "lost at " << loss_from << " s";
+    // The others keep its uncertainty farther from it: it must cover the error, up to what the
+    // estimate had wrong when the poses stopped.
+    EXPECT_LT(f.worst_beyond_uncertainty, 0.05) << "lost at " << loss_from << " s";
     EXPECT_LT(f.final_error, unbroken + 0.02) << "lost at " << loss_from << " s";
   }
 }

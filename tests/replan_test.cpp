@@ -97,6 +97,25 @@ TEST(StartRepair, AnIdleRobotsGoalFollowsItsRepairedStart) {
   EXPECT_LE((result.plan.paths[3].back() - Vec3(5, 1, 1)).norm(), instance.target_radius);
 }
 
+// A robot blown or drifted far out of the workspace (here 1.5 m above its top, farther than any
+// repair reaches) is planned from the nearest point inside, rather than failing the whole fleet.
+TEST(StartRepair, ARobotFarOutsideTheWorkspaceIsPlannedFromTheNearestPointInside) {
+  Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
+  const Vec3 above(3.0, 3.0, 3.5), wide(-1.0, 5.0, 1.0);
+  instance.agents.push_back({"above", above, Vec3(5, 5, 1)});
+  instance.agents.push_back({"wide", wide, wide, true});  // idle: holds where it is brought
+  instance.agents.push_back({"busy", Vec3(1, 1, 1), Vec3(5, 1, 1)});
+  const ReplanResult result = planner::replan(request_for(instance));
+  Instance held_where_brought = instance;
+  held_where_brought.agents[1].goal = Vec3(0.2, 5.0, 1.0);
+  expect_valid_from_own_starts(held_where_brought, result);
+  EXPECT_LE((result.plan.paths[0].front() - Vec3(3.0, 3.0, 1.8)).norm(), 1e-6);
+  EXPECT_LE((result.plan.paths[1].front() - Vec3(0.2, 5.0, 1.0)).norm(), 1e-6);
+  EXPECT_LE((result.plan.paths[1].back() - result.plan.paths[1].front()).norm(),
+            instance.target_radius);
+  EXPECT_EQ(result.repairs.size(), 2u);
+}
+
 TEST(StartRepair, RefusesWhenNoFeasibleStartIsNearEnough) {
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   instance.obstacles.push_back(BoxObstacle{Vec3(2, 2, 0), Vec3(4, 4, 2)});

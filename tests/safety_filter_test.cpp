@@ -302,6 +302,21 @@ TEST(SafetyScene, CarriesPeopleForwardAndGrowsTheirClearance) {
   EXPECT_NEAR(objects[0].clearance, kRadius + 0.25 + 0.5 * 2.0 * 0.04, 1e-12);
 }
 
+// A blind robot reports where its dead reckoning puts it and how far off that may be: the others
+// keep that much farther from it, on top of the pair's radii and what its state's age allows.
+TEST(SafetyScene, KeepsABlindRobotsUncertaintyFartherFromIt) {
+  SafetyScene scene({.max_extrapolation = 1.0, .person_acceleration = 2.0});
+  const std::vector<NeighbourState> neighbours = {
+      {"seen", 0, Eigen::Vector3d(1, 0, 0.5), Eigen::Vector3d::Zero(), kRadius, 3.5, 2.0, 0},
+      {"blind", 0, Eigen::Vector3d(-1, 0, 0.5), Eigen::Vector3d::Zero(), kRadius, 3.5, 2.0, 0.3}};
+  const auto objects = scene.build("r", Eigen::Vector3d(0, 0, 0.5), kRadius,
+                                   fleet::nanoseconds(0.1), neighbours, {}, {});
+  ASSERT_EQ(objects.size(), 2u);
+  const double aged = 0.5 * 2.0 * 0.01;
+  EXPECT_NEAR(objects[0].clearance, 2 * kRadius + aged, 1e-12);
+  EXPECT_NEAR(objects[1].clearance, 2 * kRadius + 0.3 + aged, 1e-12);
+}
+
 TEST(BrakingBarriers, ASafeStateHasANonNegativeBarrier) {
   // 1 m apart, closing at 1 m/s, braking together at 3 m/s^2: 1/6 m needed of 0.6 m.
   const BarrierGeometry g{Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0),

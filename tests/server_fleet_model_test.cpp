@@ -120,8 +120,27 @@ TEST(FleetModel, SilentRobotsAreLostAndBecomeObstacles) {
   const auto snapshot = fleet.snapshot(1600);
   ASSERT_EQ(snapshot.robots.size(), 1u);
   EXPECT_EQ(snapshot.robots[0].id, "a01");
-  ASSERT_EQ(snapshot.lost_robots.size(), 1u);
+  ASSERT_EQ(snapshot.unplanned_robots.size(), 1u);
   EXPECT_TRUE(fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 1700));  // found again
+}
+
+// A robot in failsafe (blind, or not hearing the server) follows no plan: the others are planned
+// around where it is, and it is planned again once it reports otherwise.
+TEST(FleetModel, RobotsInFailsafeAreNotPlannedButAvoided) {
+  FleetModel fleet(robots(2), {});
+  fleet::RobotState blind = state_at("a00", Vec3(1, 1, 1));
+  blind.status = fleet::AgentStatus::failsafe;
+  fleet.on_robot_state(blind, 0);
+  fleet.on_robot_state(state_at("a01", Vec3(2, 2, 1)), 0);
+  auto snapshot = fleet.snapshot(10);
+  ASSERT_EQ(snapshot.robots.size(), 1u);
+  EXPECT_EQ(snapshot.robots[0].id, "a01");
+  ASSERT_EQ(snapshot.unplanned_robots.size(), 1u);
+  EXPECT_EQ(snapshot.unplanned_robots[0], Vec3(1, 1, 1));
+  fleet.on_robot_state(state_at("a00", Vec3(1.1, 1, 1)), 20);
+  snapshot = fleet.snapshot(30);
+  EXPECT_EQ(snapshot.robots.size(), 2u);
+  EXPECT_TRUE(snapshot.unplanned_robots.empty());
 }
 
 TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {

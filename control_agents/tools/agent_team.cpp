@@ -68,7 +68,8 @@ void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states) {
          state.velocity,
          like.radius,
          like.safety.braking,
-         like.safety.horizontal_limit};
+         like.safety.horizontal_limit,
+         state.position_uncertainty};
   }
 }
 
@@ -105,8 +106,14 @@ const NeighbourState& AgentTeam::seen_at(Member& member, fleet::TimeNs now) {
   if (!member.seen || member.seen->stamp != now) {
     const fleet::RobotState state = member.agent.state(now);
     const AgentParameters& p = member.agent.parameters();
-    member.seen = NeighbourState{state.robot,      now, state.position, state.velocity, p.radius,
-                                 p.safety.braking, 0};
+    member.seen = NeighbourState{state.robot,
+                                 now,
+                                 state.position,
+                                 state.velocity,
+                                 p.radius,
+                                 p.safety.braking,
+                                 0,
+                                 state.position_uncertainty};
   }
   return *member.seen;
 }
