@@ -4,6 +4,8 @@
 #include "bench/fleet_report.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <optional>
 #include <sstream>
 
 #include "bench/bench_report.hpp"
@@ -169,17 +171,41 @@ ordered_json processes_json(const FleetRunResult& result) {
   return processes;
 }
 
-ordered_json targets_json(const ordered_json& report) {
-  const json& collisions = report["safety"]["collision_events"];
-  const json& misses = report["planner"]["deadline_miss_percent"];
+// The number at `path` in `report`, if there is one (a report of an older build may lack it).
+template <class Json>
+std::optional<double> number_at(const Json& report, std::initializer_list<const char*> path) {
+  const Json* at = &report;
+  for (const char* key : path) {
+    if (!at->is_object() || !at->contains(key)) return std::nullopt;
+    at = &(*at)[key];
+  }
+  return at->is_number() ? std::optional<double>(at->template get<double>()) : std::nullopt;
+}
+
+ordered_json yes_if(std::optional<double> value, bool (*good)(double)) {
+  return value ? ordered_json(good(*value)) : ordered_json();
+}
+
+// Issue 26's targets: no robot-robot or robot-static collision, no contact with a person at the
+// robot's fault (a person walking into a stopped robot is not one), and replans on time. Judged
+// from the measured numbers, so that a table of older reports judges them the same way.
+template <class Json>
+ordered_json targets_json(const Json& report) {
+  const auto r_r = number_at(report, {"safety", "collisions_by_kind", "robot_robot_collisions"});
+  const auto r_static =
+      number_at(report, {"safety", "collisions_by_kind", "robot_obstacle_collisions"});
+  const auto at_fault = number_at(report, {"safety", "pedestrian_contacts", "at_fault"});
+  const auto misses = number_at(report, {"planner", "deadline_miss_percent"});
+  const std::optional<double> robot_collisions =
+      r_r && r_static ? std::optional<double>(*r_r + *r_static) : std::nullopt;
   ordered_json targets = {
-      {"zero_collisions",
-       collisions.is_number() ? ordered_json(collisions.get<double>() == 0) : ordered_json()},
+      {"no_robot_or_static_collision", yes_if(robot_collisions, [](double n) { return n == 0; })},
+      {"no_contact_at_fault", yes_if(at_fault, [](double n) { return n == 0; })},
       {"replans_on_time_99_percent",
-       misses.is_number() ? ordered_json(misses.get<double>() <= 100 * (1 - kOnTimeTarget))
-                          : ordered_json()}};
-  targets["held"] =
-      targets["zero_collisions"] == true && targets["replans_on_time_99_percent"] == true;
+       yes_if(misses, [](double p) { return p <= 100 * (1 - kOnTimeTarget); })}};
+  targets["held"] = targets["no_robot_or_static_collision"] == true &&
+                    targets["no_contact_at_fault"] == true &&
+                    targets["replans_on_time_99_percent"] == true;
   return targets;
 }
 
@@ -318,7 +344,7 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
        [](const Row& r) {
          return pair_cell(r.second["tracking"]["rms_m"], r.second["tracking"]["max_m"], 1, 100);
        }},
-      {"targets held", [](const Row& r) { return yes_no(r.second["targets"]["held"]); }}};
+      {"targets held", [](const Row& r) { return yes_no(targets_json(r.second)["held"]); }}};
   return render_markdown_table(columns, reports);
 }
 
@@ -346,8 +372,10 @@ std::string fleet_report_markdown(const json& report) {
       << p["command"].get<std::string>() << "`\n\n";
   out << fleet_runs_table({{"run", report}}) << "\n" << fleet_process_table(report) << "\n";
   const json& t = report["targets"];
-  out << "Targets: zero collisions " << yes_no(t["zero_collisions"])
-      << ", >= 99 % of replans on time " << yes_no(t["replans_on_time_99_percent"])
+  out << "Targets: no robot-robot or robot-static collision "
+      << yes_no(t["no_robot_or_static_collision"]) << ", no contact at the robot's fault "
+      << yes_no(t["no_contact_at_fault"]) << ", >= 99 % of replans on time "
+      << yes_no(t["replans_on_time_99_percent"])
       << ". Goals from " << report["config"]["goal_source"].get<std::string>() << "; stopped by "
       << report["stopped_by"].get<std::string>() << ".\n";
   if (!report["failure"].get<std::string>().empty())

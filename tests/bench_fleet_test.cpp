@@ -117,7 +117,8 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
   EXPECT_TRUE(report["safety"]["min_obstacle_clearance_m"].is_number());
   EXPECT_TRUE(report["safety"]["min_pedestrian_gap_m"].is_number());
   EXPECT_GE(number(report, "/tracking/p95_m"), number(report, "/tracking/p50_m"));
-  EXPECT_TRUE(report["targets"]["zero_collisions"].is_boolean());
+  EXPECT_TRUE(report["targets"]["no_robot_or_static_collision"].is_boolean());
+  EXPECT_TRUE(report["targets"]["no_contact_at_fault"].is_boolean());
   EXPECT_TRUE(report["targets"]["replans_on_time_99_percent"].is_boolean());
   EXPECT_GE(number(report, "/pedestrians/seen_on_server_max"), 1) << "lf-sim reported no person";
 
