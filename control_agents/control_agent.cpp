@@ -166,12 +166,11 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
   command.stamp = now;
   command.kind = parameters_.kind;
   const double period = std::max(dt, 1 / parameters_.loop_rate_hz);
-  if (!reckoning_.started() && blind_at(now)) {
-    failsafe_step(now, dt, command);
-    return command;
-  }
   if (blind_at(now)) {
-    blind_step(now, dt, period, surroundings, command);
+    if (reckoning_.started())
+      blind_step(now, dt, period, surroundings, command);
+    else
+      failsafe_step(now, dt, command);  // never seen: nothing to reckon from
     return command;
   }
   const EstimatedState estimate = estimator_.estimate_at(now);
