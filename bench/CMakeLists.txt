@@ -8,7 +8,7 @@ add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cp
                                     svg_chart.cpp)
 target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_tool_report)
 
-add_executable(lf-bench-planner planner_bench.cpp)
+add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
 
 # The closed loop's ground truth (its collision monitor and the pedestrians it watches), a library

@@ -134,6 +134,7 @@ ordered_json tracking_json(const FleetRunResult& result) {
           {"max_m", optional_number(number_at(sim, "/tracking/max_m"))},
           {"p50_m", optional_number(number_at(sim, "/tracking/p50_m"))},
           {"p95_m", optional_number(number_at(sim, "/tracking/p95_m"))},
+          {"p99_m", optional_number(number_at(sim, "/tracking/p99_m"))},
           {"samples", optional_number(number_at(sim, "/tracking/samples"))}};
 }
 
@@ -186,9 +187,10 @@ ordered_json yes_if(std::optional<double> value, bool (*good)(double)) {
   return value ? ordered_json(good(*value)) : ordered_json();
 }
 
-// Issue 26's targets: no robot-robot or robot-static collision, no contact with a person at the
-// robot's fault (a person walking into a stopped robot is not one), and replans on time. Judged
-// from the measured numbers, so that a table of older reports judges them the same way.
+// Issue 26's targets, which "held" sums up: no robot-robot or robot-static collision, no contact
+// with a person at the robot's fault (a person walking into a stopped robot is not one), and
+// replans on time; then issue 27's for runs without people. Judged from the measured numbers, so
+// that a table of older reports judges them the same way.
 template <class Json>
 ordered_json targets_json(const Json& report) {
   const auto r_r = number_at(report, {"safety", "collisions_by_kind", "robot_robot_collisions"});
@@ -206,6 +208,21 @@ ordered_json targets_json(const Json& report) {
   targets["held"] = targets["no_robot_or_static_collision"] == true &&
                     targets["no_contact_at_fault"] == true &&
                     targets["replans_on_time_99_percent"] == true;
+  // Issue 27's, for runs without people (people make robots leave their plans on purpose): the
+  // robots fly their plans to within 5 cm (p99), and their centres never come closer than
+  // 2r - 0.02 m. Null for runs with people.
+  const auto people = number_at(report, {"config", "pedestrians"});
+  const auto p99 = number_at(report, {"tracking", "p99_m"});
+  const auto closest = number_at(report, {"safety", "min_robot_distance_m"});
+  const auto radius = number_at(report, {"config", "agent_radius_m"});
+  if (people && *people == 0) {
+    targets["tracking_p99_within_5cm"] = yes_if(p99, [](double e) { return e <= 0.05; });
+    targets["centres_at_least_2r_minus_2cm"] =
+        radius && closest ? ordered_json(*closest >= 2 * *radius - 0.02) : ordered_json();
+  } else {
+    targets["tracking_p99_within_5cm"] = nullptr;
+    targets["centres_at_least_2r_minus_2cm"] = nullptr;
+  }
   return targets;
 }
 
@@ -336,9 +353,10 @@ std::string fleet_runs_table(const std::vector<std::pair<std::string, json>>& re
          return pair_cell(safety.value("min_obstacle_clearance_m", json()),
                           safety.value("min_pedestrian_gap_m", json()), 3);
        }},
-      {"tracking p50 / p95 cm",
+      {"tracking p50 / p99 cm",
        [](const Row& r) {
-         return pair_cell(r.second["tracking"]["p50_m"], r.second["tracking"]["p95_m"], 1, 100);
+         return pair_cell(r.second["tracking"]["p50_m"],
+                          r.second["tracking"].value("p99_m", json()), 1, 100);
        }},
       {"tracking RMS / max cm",
        [](const Row& r) {
@@ -375,8 +393,8 @@ std::string fleet_report_markdown(const json& report) {
   out << "Targets: no robot-robot or robot-static collision "
       << yes_no(t["no_robot_or_static_collision"]) << ", no contact at the robot's fault "
       << yes_no(t["no_contact_at_fault"]) << ", >= 99 % of replans on time "
-      << yes_no(t["replans_on_time_99_percent"])
-      << ". Goals from " << report["config"]["goal_source"].get<std::string>() << "; stopped by "
+      << yes_no(t["replans_on_time_99_percent"]) << ". Goals from "
+      << report["config"]["goal_source"].get<std::string>() << "; stopped by "
       << report["stopped_by"].get<std::string>() << ".\n";
   if (!report["failure"].get<std::string>().empty())
     out << "\n**Failure:** " << report["failure"].get<std::string>() << "\n";

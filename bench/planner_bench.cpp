@@ -21,11 +21,13 @@
 #include "bench/bench_env.hpp"
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
+#include "bench/feasibility_report.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/instance_generator.hpp"
 #include "cli/tool_report.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
+#include "planner/step_dynamics.hpp"
 #include "planner/validator/validator.hpp"
 
 namespace lf::bench {
@@ -41,6 +43,8 @@ struct SuiteConfig {
   // Seeds instances as this suite would (empty: its own name), so two suites can share instances.
   std::string seeds_of{};
   bool anytime = false;  // PlannerOptions::anytime: refine until the limit
+  // Instance::max_acceleration for every instance (0: kinematic steps), at 0.2 s per step.
+  double max_acceleration = 0;
   // PlannerOptions::search_share and monte_carlo_samples (anytime suites).
   double search_share = planner::PlannerOptions{}.search_share;
   int monte_carlo_samples = planner::PlannerOptions{}.monte_carlo_samples;
@@ -61,7 +65,8 @@ struct CommandLine {
 };
 
 constexpr const char* kUsage =
-    "usage: lf-bench-planner [--suite arena|small|large|anytime|all] [--instances K]\n"
+    "usage: lf-bench-planner [--suite arena|small|large|anytime|arena-flyable|planar|\n"
+    "                        planar-flyable|flyable|all] [--instances K]\n"
     "                        [--n N1,N2,...] [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
     "                        [--out-svg FILE] [--out-anytime-svg FILE] [--out-json FILE]\n"
     "                        [--search-share F] [--mc-samples K]\n"
@@ -86,6 +91,8 @@ std::vector<SuiteConfig> default_suites() {
   large.size = planner::Vec3(14, 14, 2);
   large.poles = 27;
   large.agents = 500;
+  ArenaSpec planar = arena;  // ground robots among the same poles
+  planar.size = planner::Vec3(6, 6, 0);
   return {{"arena", arena, {8, 16, 32, 48, 64}, 100, 200},
           {"small", small, {100}, 100, 250},
           {"large", large, {500}, 5, 1000},
@@ -95,11 +102,33 @@ std::vector<SuiteConfig> default_suites() {
            .instances = 100,
            .limit_ms = 200,
            .seeds_of = "arena",
-           .anytime = true}};
+           .anytime = true},
+          {.name = "arena-flyable",
+           .arena = arena,
+           .agent_counts = {8, 16, 32, 48, 64},
+           .instances = 100,
+           .limit_ms = 200,
+           .seeds_of = "arena",
+           .max_acceleration = planner::kMultirotorMaxAcceleration},
+          {"planar", planar, {8, 16, 32}, 100, 200},
+          {.name = "planar-flyable",
+           .arena = planar,
+           .agent_counts = {8, 16, 32},
+           .instances = 100,
+           .limit_ms = 200,
+           .seeds_of = "planar",
+           .max_acceleration = planner::kGroundMaxAcceleration}};
+}
+
+// "flyable" runs the flyable suites with the kinematic ones of the same instances.
+bool in_selection(const std::string& selection, const std::string& suite) {
+  if (selection == "all" || selection == suite) return true;
+  return selection == "flyable" && (suite == "arena" || suite == "arena-flyable" ||
+                                    suite == "planar" || suite == "planar-flyable");
 }
 
 bool known_suite(const std::string& name) {
-  if (name == "all") return true;
+  if (name == "all" || name == "flyable") return true;
   for (const SuiteConfig& suite : default_suites())
     if (suite.name == name) return true;
   return false;
@@ -156,7 +185,7 @@ std::string parse_command_line(int argc, char** argv, CommandLine& command) {
 std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
   std::vector<SuiteConfig> suites;
   for (SuiteConfig suite : default_suites()) {
-    if (command.suite != "all" && command.suite != suite.name) continue;
+    if (!in_selection(command.suite, suite.name)) continue;
     if (command.instances) suite.instances = *command.instances;
     if (command.agent_counts) suite.agent_counts = *command.agent_counts;
     if (command.limit_ms) suite.limit_ms = *command.limit_ms;
@@ -246,7 +275,11 @@ InstanceRecord run_instance(const SuiteConfig& suite, int agents, int index) {
     record.message = generated.error;
     return record;
   }
-  const planner::Instance& instance = *generated.instance;
+  planner::Instance& instance = *generated.instance;
+  if (suite.max_acceleration > 0) {
+    instance.max_acceleration = suite.max_acceleration;
+    instance.step_duration = 0.2;
+  }
   record.lower_bound = planner::sum_of_costs_lower_bound(instance);
 
   planner::PlannerOptions options;
@@ -407,12 +440,30 @@ std::string anytime_heading(const AnytimeTarget& target) {
   return heading.str();
 }
 
+// Flyable suites beside the kinematic ones of the same instances; the makespan target is issue
+// 27's, for arena n = 32 (the arena's other counts and the ground robots are reported).
+const std::vector<FeasibilityPair> kFeasibilityPairs{
+    {"arena-flyable", "arena", planner::kMultirotorMaxAcceleration, 1.10, 32},
+    {"planar-flyable", "planar", planner::kGroundMaxAcceleration}};
+
+std::string feasibility_heading() {
+  return "What flyable plans cost: the same instances planned with each kind's acceleration "
+         "limit (each step changes the velocity by at most a_max * 0.2 s) and with kinematic "
+         "steps. Makespan ratio: median over instances both solved. Target (issue 27): success "
+         "unchanged, makespan at most 10 % longer on arena n = 32, first solutions within the "
+         "limit.\n\n";
+}
+
 // The tables as printed, then any bugs, loudly.
 std::string markdown_report(const std::vector<SuiteSummary>& summaries,
+                            const std::vector<InstanceRecord>& records,
                             const std::string& problems) {
   std::string report = markdown_table(summaries);
   if (const std::string anytime = anytime_markdown_table(summaries); !anytime.empty())
     report += "\n" + anytime_heading(kAnytimeTarget) + anytime;
+  const std::string feasibility = feasibility_markdown_table(records, kFeasibilityPairs);
+  if (feasibility.find("\n|", feasibility.find("|---")) != std::string::npos)
+    report += "\n" + feasibility_heading() + feasibility;
   if (!problems.empty()) report += "\n**BUGS FOUND:**\n\n" + problems;
   return report;
 }
@@ -496,7 +547,7 @@ int run(int argc, char** argv) {
   const std::vector<InstanceRecord> records = run_suites(suites);
   const std::vector<SuiteSummary> summaries = summarize(records);
   const std::string problems = problem_report(records);
-  const std::string report = markdown_report(summaries, problems);
+  const std::string report = markdown_report(summaries, records, problems);
   std::cout << report << std::flush;
   const bool wrote = write_outputs(command, suites, provenance, summaries, records, report);
   if (!problems.empty()) {

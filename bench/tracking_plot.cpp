@@ -132,7 +132,7 @@ void draw_errors(SvgChartDocument& svg, const std::vector<TrackingCase>& runs, d
     svg.polyline(area, series_of(series, "max_m"), {color, 1.0, "4 3"});
     legend.push_back({runs[i].files.name, {color, 1.6, ""}});
   }
-  svg.horizontal_line(area, 100 * kTargetRms, {"#d62728", 1.2, "6 3"}, "5 cm (RMS target)");
+  svg.horizontal_line(area, 100 * kTargetMax, {"#d62728", 1.2, "6 3"}, "5 cm (max target)");
   svg.legend(area, legend);
 }
 

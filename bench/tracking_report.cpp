@@ -42,7 +42,9 @@ std::vector<TableColumn<TrackingCase>> columns() {
       {"min distance m", [](const Run& r) { return fixed_decimals(r.min_distance, 3); }},
       {"2r - 2 max m", [](const Run& r) { return fixed_decimals(r.distance_bound(), 3); }},
       {"min >= 2r - 2 max", [](const Run& r) { return yes_no(r.distance_ok()); }},
-      {"RMS <= 5 cm", [](const Run& r) { return yes_no(r.rms <= kTargetRms); }},
+      {"max <= 5 cm", [](const Run& r) { return yes_no(r.max <= kTargetMax); }},
+      {"min >= 2r - 0.02 m",
+       [](const Run& r) { return yes_no(r.min_distance >= 2 * r.radius - kTargetCloseness); }},
       {"collisions", [](const Run& r) { return std::to_string(r.collisions); }},
       {"breaches r-r / r-obst",
        [](const Run& r) {
@@ -72,7 +74,9 @@ std::vector<std::string> missed_targets(const std::vector<TrackingCase>& runs) {
   std::vector<std::string> missed;
   for (const TrackingCase& run : runs) {
     const std::string name = run.files.name + ": ";
-    if (run.rms > kTargetRms) missed.push_back(name + "RMS tracking error above 5 cm");
+    if (run.max > kTargetMax) missed.push_back(name + "max tracking error above 5 cm");
+    if (run.min_distance < 2 * run.radius - kTargetCloseness)
+      missed.push_back(name + "flown centres closer than 2r - 0.02 m");
     if (!run.distance_ok()) missed.push_back(name + "min distance below 2r - 2 max error");
     if (run.collisions > 0) missed.push_back(name + std::to_string(run.collisions) + " collisions");
     if (run.goals_reached < run.robots) missed.push_back(name + "not every goal reached");
@@ -92,10 +96,11 @@ std::string tracking_markdown(const std::vector<TrackingCase>& runs,
          "loopback; motion capture at 100 Hz, control at 100 Hz, physics at 1 kHz. See "
          "docs/fleet-sim.md.\n\n"
       << "**Tracking error** e(t) = |p_true(t) - p_plan(t)|: the robot's true (simulated) centre "
-         "against the plan's continuous reference, the piecewise-linear path through waypoint k "
-         "at t0 + k dt (held at the last waypoint), in 3-D for multirotors and in x, y for ground "
-         "robots; sampled at every motion-capture tick (100 Hz) from t0 until 1 s after the last "
-         "waypoint is due. RMS = sqrt(mean of e^2 over all robots and samples); max over the same "
+         "against the plan's own curve, the quadratic B-spline of its waypoints (waypoint k due at "
+         "t0 + k dt, at rest after the last), which the planner checked and the agents fly, in "
+         "3-D for multirotors and in x, y for ground robots; sampled at every motion-capture tick "
+         "(100 Hz) from t0 until 1 s after the last waypoint is due. RMS = sqrt(mean of e^2 over "
+         "all robots and samples); max over the same "
          "samples. **Min distance**: the smallest true centre-to-centre distance between any two "
          "robots over the whole run, from lf-sim's collision monitor at every 1 ms physics step. "
          "The planner keeps the planned centres at least 2r apart at all times, so by the triangle "
@@ -106,13 +111,13 @@ std::string tracking_markdown(const std::vector<TrackingCase>& runs,
          "so no collisions does not mean that the envelopes never touched.\n\n";
   out << render_markdown_table(columns(), runs) << '\n';
   const std::vector<std::string> missed = missed_targets(runs);
-  out << "## Targets\n\n- RMS tracking error at most 5 cm; min distance never below 2r - 2 max "
-         "error; no collisions; every goal reached: "
+  out << "## Targets\n\n- Max tracking error at most 5 cm; flown centres never closer than "
+         "2r - 0.02 m, nor than 2r - 2 max error; no collisions; every goal reached: "
       << (missed.empty() ? "**met** in every run" : "**NOT MET**") << "\n";
   for (const std::string& line : missed) out << "  - " << line << '\n';
-  out << "\nThe max error is reached in the sharpest corners of the plans (the controller's "
-         "reference rounds them, see docs/fleet-sim.md); `lf-bench-tracking` writes this file "
-         "from lf-sim's summaries (`tracking.json` has the per-robot numbers).\n";
+  out << "\nThe plans are flyable (each kind's acceleration limit, docs/planner.md \"Plans a "
+         "robot can fly\"), so the reference is the plan itself; `lf-bench-tracking` writes this "
+         "file from lf-sim's summaries (`tracking.json` has the per-robot numbers).\n";
   return out.str();
 }
 

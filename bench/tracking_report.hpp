@@ -10,7 +10,10 @@
 
 namespace lf::bench {
 
-inline constexpr double kTargetRms = 0.05;  // m
+// Issue 27's targets for plans flown as planned: the largest tracking error, and how much closer
+// than 2r flown centres may come.
+inline constexpr double kTargetMax = 0.05;        // m
+inline constexpr double kTargetCloseness = 0.02;  // m below 2r
 
 struct TrackingProvenance {
   std::string machine;

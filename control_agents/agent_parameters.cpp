@@ -56,6 +56,8 @@ std::string parameter_problem(const AgentParameters& p) {
       {positive(p.max_yaw_rate), "max_yaw_rate must be positive"},
       {non_negative(p.attitude_time_constant) && p.attitude_time_constant <= 1,
        "attitude_time_constant must be in [0, 1] s"},
+      {non_negative(p.ground.velocity_time_constant) && p.ground.velocity_time_constant <= 1,
+       "ground.velocity_time_constant must be in [0, 1] s"},
       {positive(f.max_tilt) && f.max_tilt < std::numbers::pi / 2,
        "flatness.max_tilt must be in (0, pi/2)"},
       {std::isfinite(f.max_thrust_to_weight) && f.max_thrust_to_weight > 1,
@@ -67,8 +69,9 @@ std::string parameter_problem(const AgentParameters& p) {
       {!d.enabled ||
            (positive(d.bandwidth) && non_negative(d.max_magnitude) && non_negative(d.ramp_time)),
        "disturbance options must be positive"},
-      {positive(p.reference.bandwidth) && positive(p.reference.max_substep),
-       "reference.bandwidth and reference.max_substep must be positive"},
+      {non_negative(p.reference.switch_blend_time) && positive(p.reference.blend_acceleration),
+       "reference.switch_blend_time must not be negative and reference.blend_acceleration must be "
+       "positive"},
       {positive(s.blind_after) && non_negative(s.reckoning_drift) &&
            non_negative(s.max_reckoning_uncertainty) && positive(s.pose_timeout) &&
            non_negative(s.descent_speed) && positive(s.descent_acceleration) &&

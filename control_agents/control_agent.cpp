@@ -75,7 +75,7 @@ PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
     last_plan_rejection_ = rejection;
     return {false, std::move(rejection)};
   }
-  const fleet::TimeNs end = plan_end_time(plan);
+  const fleet::TimeNs end = plan_rest_time(plan);
   const bool stale = latest_time_ && plan_is_stale(end, *latest_time_, parameters_.failsafe);
   plan_ = ActivePlan{plan.plan_id, end, stale};
   if (!stale) {
@@ -184,7 +184,12 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
   prepare_reference(now, estimate, resuming);
   std::optional<Eigen::Vector3d> braking;
   if (server_silent_since_) braking = after_server_silence(now, estimate, period);
-  const ReferenceState& reference = reference_.advance(now);
+  ReferenceState reference = reference_.advance(now);
+  // The feedforward leads by the robot's response time: roll and pitch, or the wheels, follow a
+  // command as a first-order lag, so the acceleration asked for now is had a lag later.
+  reference.acceleration = reference_.acceleration_ahead(
+      parameters_.kind == fleet::RobotKind::multirotor ? parameters_.attitude_time_constant
+                                                       : parameters_.ground.velocity_time_constant);
   update_observer(now, estimate, dt, resuming);
   ControlInput u = regulate(estimate, reference);
   if (braking) u.head<3>() = *braking;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/plan_reference.hpp"
+
 namespace lf::control {
 
 fleet::TimeNs plan_end_time(const fleet::PlanMessage& plan) {
@@ -10,17 +12,48 @@ fleet::TimeNs plan_end_time(const fleet::PlanMessage& plan) {
   return plan.t0 + fleet::nanoseconds(plan.dt * steps);
 }
 
+fleet::TimeNs plan_rest_time(const fleet::PlanMessage& plan) {
+  return plan_end_time(plan) + fleet::nanoseconds(plan.dt / 2);
+}
+
 PlanPath::PlanPath(const fleet::PlanMessage& plan)
-    : waypoints_(plan.waypoints), t0_(plan.t0), end_(plan_end_time(plan)), dt_(plan.dt) {}
+    : start_velocity_(plan.start_velocity), t0_(plan.t0), end_(plan_end_time(plan)), dt_(plan.dt) {
+  points_.reserve(plan.waypoints.size() + 2);
+  points_.push_back(plan.waypoints.front() - plan.start_velocity * plan.dt);
+  points_.insert(points_.end(), plan.waypoints.begin(), plan.waypoints.end());
+  points_.push_back(plan.waypoints.back());
+}
+
+PlanPath::Where PlanPath::locate(fleet::TimeNs t) const {
+  const double pieces = static_cast<double>(points_.size() - 2);
+  const double along = fleet::seconds(t - t0_) / dt_ + 0.5;  // 0 where the curve begins
+  if (along < 0) return {0, 0, false, -along * dt_};
+  if (along >= pieces) return {points_.size() - 3, 1, false};
+  const double piece = std::floor(along);
+  return {static_cast<std::size_t>(piece), along - piece, true};
+}
 
 Eigen::Vector3d PlanPath::position_at(fleet::TimeNs t) const {
-  const double last = static_cast<double>(waypoints_.size() - 1);
-  const double steps = std::clamp(fleet::seconds(t - t0_) / dt_, 0.0, last);
-  const double segment = std::min(std::floor(steps), std::max(last - 1, 0.0));
-  const auto k = static_cast<std::size_t>(segment);
-  if (k + 1 >= waypoints_.size()) return waypoints_[k];
-  const double fraction = steps - segment;
-  return waypoints_[k] + fraction * (waypoints_[k + 1] - waypoints_[k]);
+  const Where at = locate(t);
+  const planner::ReferencePiece piece{points_[at.piece], points_[at.piece + 1],
+                                      points_[at.piece + 2]};
+  return piece.position(at.u) - start_velocity_ * at.early;
+}
+
+Eigen::Vector3d PlanPath::velocity_at(fleet::TimeNs t) const {
+  const Where at = locate(t);
+  if (!at.inside) return at.early > 0 ? start_velocity_ : Eigen::Vector3d::Zero();
+  const planner::ReferencePiece piece{points_[at.piece], points_[at.piece + 1],
+                                      points_[at.piece + 2]};
+  return piece.velocity(at.u) / dt_;
+}
+
+Eigen::Vector3d PlanPath::acceleration_at(fleet::TimeNs t) const {
+  const Where at = locate(t);
+  if (!at.inside) return Eigen::Vector3d::Zero();
+  const planner::ReferencePiece piece{points_[at.piece], points_[at.piece + 1],
+                                      points_[at.piece + 2]};
+  return piece.second_difference() / (dt_ * dt_);
 }
 
 }  // namespace lf::control

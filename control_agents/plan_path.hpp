@@ -1,9 +1,9 @@
-// A plan's waypoints as a path in time: waypoint k at t0 + k dt, straight lines in between.
-// Maths: piecewise-linear interpolation, clamped to the first and last waypoints.
+// A plan's waypoints as the curve a robot flies: the quadratic B-spline of the waypoints
+// (planner/plan_reference.hpp, the planner's own definition), from half a step before t0 at the
+// plan's start velocity, to rest at the last waypoint half a step after it is due.
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
@@ -12,6 +12,8 @@ namespace lf::control {
 
 // When the last waypoint is due: t0 + (n - 1) dt.
 fleet::TimeNs plan_end_time(const fleet::PlanMessage& plan);
+// When the curve comes to rest at the last waypoint: half a step later.
+fleet::TimeNs plan_rest_time(const fleet::PlanMessage& plan);
 
 class PlanPath {
  public:
@@ -19,14 +21,27 @@ class PlanPath {
   // The plan must have at least one waypoint and dt > 0 (see plan_validation.hpp).
   explicit PlanPath(const fleet::PlanMessage& plan);
 
+  // Before the curve begins, it is extrapolated back at the start velocity; after it rests, it
+  // stays at the last waypoint.
   Eigen::Vector3d position_at(fleet::TimeNs t) const;
+  Eigen::Vector3d velocity_at(fleet::TimeNs t) const;      // m/s
+  Eigen::Vector3d acceleration_at(fleet::TimeNs t) const;  // m/s^2, constant over each piece
   fleet::TimeNs start_time() const { return t0_; }
   fleet::TimeNs end_time() const { return end_; }
-  const Eigen::Vector3d& last_waypoint() const { return waypoints_.back(); }
-  bool empty() const { return waypoints_.empty(); }
+  const Eigen::Vector3d& last_waypoint() const { return points_.back(); }
+  bool empty() const { return points_.empty(); }
 
  private:
-  std::vector<Eigen::Vector3d> waypoints_;
+  struct Where {
+    std::size_t piece;  // control points piece, piece + 1, piece + 2
+    double u;           // in [0, 1]
+    bool inside;        // false: before the curve begins or after it rests
+    double early = 0;   // seconds before the curve begins
+  };
+  Where locate(fleet::TimeNs t) const;
+
+  std::vector<Eigen::Vector3d> points_;  // w_{-1}, the waypoints, w_K again
+  Eigen::Vector3d start_velocity_ = Eigen::Vector3d::Zero();
   fleet::TimeNs t0_ = 0;
   fleet::TimeNs end_ = 0;
   double dt_ = 1;

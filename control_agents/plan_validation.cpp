@@ -35,6 +35,8 @@ std::string plan_rejection(const fleet::PlanMessage& plan, const std::string& ro
         .append(" has a non-finite waypoint (index ")
         .append(std::to_string(k))
         .append(")");
+  if (!plan.start_velocity.allFinite())
+    return plan_name(plan).append(" has a start_velocity that is not finite");
   if (current_plan_id && plan.plan_id < *current_plan_id)
     return plan_name(plan)
         .append(" is older than the current plan ")

@@ -1,21 +1,24 @@
-// The continuous reference p(t), v(t), a(t) a robot tracks, from its discrete plan or a hold point.
-// Maths: the piecewise-linear plan path, sampled ahead by the lag of a ReferenceFilter, filtered.
+// The continuous reference p(t), v(t), a(t) a robot tracks: its plan's own curve (plan_path.hpp,
+// the planner's definition, so the robot flies what the planner checked), or a hold point.
+// Maths: a switch from one reference to another is blended by a cubic Hermite offset that starts
+// at the difference in position and velocity and fades to zero, so both stay continuous.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 
 #include "control_agents/plan_path.hpp"
-#include "control_agents/reference_filter.hpp"
 #include "fleet_api/robot_messages.hpp"
 
 namespace lf::control {
 
 struct ReferenceOptions {
-  double bandwidth = 10;           // rad/s of the reference filter: higher, sharper corners
-  bool lead_by_filter_lag = true;  // sample the plan 4/bandwidth ahead, so the reference is on time
-  double max_substep = 0.02;       // s: longer advances are split, to follow the path's corners
-  double switch_blend_time = 0.5;  // s over which the target slides from an old plan to a new one
+  // s: the shortest blend from the old reference to a new one (0: only as long as the
+  // difference needs, by blend_acceleration).
+  double switch_blend_time = 0.5;
+  // m/s^2: a blend lasts long enough that it asks about this much acceleration to close the
+  // difference (a new plan that starts where the old one was needs none).
+  double blend_acceleration = 1.0;
 };
 
 struct ReferenceState {
@@ -24,10 +27,6 @@ struct ReferenceState {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
 };
 
-// Switching the target (a new plan, a hold point) leaves the filter's state alone, so position,
-// velocity, acceleration and jerk stay continuous across the switch. The target itself slides
-// from the old one to the new one over switch_blend_time, so that a switch is no harsher than a
-// corner of a plan (the filter would otherwise see a step of the look-ahead point).
 class ReferenceTrajectory {
  public:
   explicit ReferenceTrajectory(const ReferenceOptions& options = {});
@@ -41,29 +40,33 @@ class ReferenceTrajectory {
 
   void follow(const fleet::PlanMessage& plan);  // plan must be valid (plan_validation.hpp)
   void hold(const Eigen::Vector3d& point);
-  // Holds wherever the reference is now.
-  void hold_here() { hold(state_.position); }
+  // Holds where the reference comes to rest, braking from its velocity now.
+  void hold_here();
   bool following_plan() const { return following_plan_; }
 
   // Advances to now (not backwards) and returns the reference there.
   const ReferenceState& advance(fleet::TimeNs now);
+  // The reference's acceleration `lead` seconds after the current time (a blend's part at the
+  // current time): a feedforward ahead by the robot's response time arrives on time.
+  Eigen::Vector3d acceleration_ahead(double lead) const;
   const ReferenceState& current() const { return state_; }
 
  private:
-  Eigen::Vector3d target_at(fleet::TimeNs t) const;
-  Eigen::Vector3d unblended_target_at(fleet::TimeNs t) const;
-  // After changing the target: slide from old_target, the target just before, to the new one.
-  void begin_blend_from(const Eigen::Vector3d& old_target);
-  void advance_filter(fleet::TimeNs from, fleet::TimeNs to);
+  ReferenceState target_at(fleet::TimeNs t) const;
+  // After changing the target at the current time: blend from the state there to it, over
+  // `duration` seconds when positive, else as long as blend_acceleration asks.
+  void begin_blend(double duration = 0);
 
   ReferenceOptions options_;
-  ReferenceFilter filter_;
-  fleet::TimeNs lead_ = 0;
   PlanPath path_;
   bool following_plan_ = false;
   Eigen::Vector3d hold_point_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d blend_offset_ = Eigen::Vector3d::Zero();  // old target - new, at blend start
-  fleet::TimeNs blend_start_ = 0;
+  struct Blend {
+    fleet::TimeNs start = 0;
+    double duration = 0;  // s; 0: none
+    Eigen::Vector3d position_offset = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity_offset = Eigen::Vector3d::Zero();
+  } blend_;
   std::optional<fleet::TimeNs> time_;
   ReferenceState state_;
 };

@@ -10,6 +10,9 @@ struct GroundLimits {
   double max_speed = 1.5;          // m/s
   double max_acceleration = 2.0;   // m/s^2, also when braking
   double max_velocity_lead = 0.5;  // m/s: how far the command may run ahead of the measurement
+  // s: the wheels follow a velocity command as a first-order lag of this time constant (the
+  // simulated robot's), which the acceleration feedforward leads by.
+  double velocity_time_constant = 0.1;
 };
 
 class VelocityIntegrator {

@@ -59,13 +59,16 @@ struct Command {
   VelocityCommand velocity;  // when kind == ground
 };
 
-// A robot's part of the team plan: waypoint k is due at t0 + k * dt.
+// A robot's part of the team plan: waypoint k is due at t0 + k * dt, and the robot flies the
+// quadratic B-spline of the waypoints (planner/plan_reference.hpp), continuous in velocity. The
+// curve begins half a step before t0, moving at start_velocity.
 struct PlanMessage {
   std::string robot;
   std::uint64_t plan_id = 0;
   TimeNs t0 = 0;
   double dt = 0.2;  // seconds per step
   std::vector<Eigen::Vector3d> waypoints;
+  Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();  // m/s, at t0 - dt / 2
 };
 
 enum class AgentStatus : std::uint8_t {

@@ -197,6 +197,7 @@ WirePlan to_wire(const fleet::PlanMessage& plan) {
   for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
     waypoints.push_back(to_wire_vector(plan.waypoints[k], element("PlanMessage.waypoints", k)));
   }
+  header.start_velocity = to_wire_vector(plan.start_velocity, "PlanMessage.start_velocity");
   return WirePlan(header, std::move(waypoints));
 }
 
@@ -212,6 +213,7 @@ fleet::PlanMessage from_wire(const lf_dds_Plan& plan) {
     message.waypoints.push_back(
         from_wire_vector(plan.waypoints._buffer[k], element("PlanMessage.waypoints", k)));
   }
+  message.start_velocity = from_wire_vector(plan.start_velocity, "PlanMessage.start_velocity");
   return message;
 }
 

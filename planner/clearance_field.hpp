@@ -57,6 +57,11 @@ class ClearanceField {
     return inside_workspace(b) && (fixed_target || clears_with_margin(b)) &&
            segment_clear(a, b, radius_, 0);
   }
+  // The sphere of radius r + extra swept from a to b clears the obstacles (and a, b are inside
+  // the workspace): for curves that stray from the segment by at most `extra`.
+  bool segment_clear_by(const Vec3& a, const Vec3& b, double extra) const {
+    return inside_workspace(a) && inside_workspace(b) && segment_clear(a, b, radius_ + extra, 0);
+  }
   double endpoint_margin() const { return endpoint_margin_; }
   // A roadmap link or line of sight: clear by the endpoint margin all along, as an agent must be
   // wherever it stops; a gap the roadmap threads is then one that agents can pass in steps.

@@ -96,6 +96,8 @@ struct AgentTask {
   // The goal is a hold point: where a robot without a task waits, which the planner may move
   // (hold_points.hpp) so that it never blocks another robot's goal.
   bool hold = false;
+  // m/s at the start: a robot already moving cannot stop at once (with Instance::max_acceleration).
+  Vec3 velocity = Vec3::Zero();
 };
 
 struct Instance {
@@ -113,6 +115,9 @@ struct Instance {
   double step_duration = 0.2;
   // Moving obstacles are predicted this far ahead (seconds); later steps ignore them.
   double prediction_horizon = 5.0;
+  // m/s^2: the most each plan step may change a robot's velocity by, over the step duration
+  // (step_dynamics.hpp). 0: kinematic steps, which may turn or stop at once.
+  double max_acceleration = 0;
 };
 
 }  // namespace lf::planner

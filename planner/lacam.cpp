@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numeric>
 
+#include "planner/braking_tail.hpp"
+#include "planner/plan_reference.hpp"
+
 namespace lf::planner {
 
 namespace {
@@ -29,8 +32,51 @@ Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t
       agents_(static_cast<int>(instance.agents.size())),
       moving_(instance),
       pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_,
-            options.step_aside_first),
-      prefix_depth_cap_(std::max(kMinPrefixSteps, moving_.horizon_steps())) {}
+            options.step_aside_first, successors.dynamics()),
+      prefix_depth_cap_(std::max(kMinPrefixSteps, moving_.horizon_steps())) {
+  for (const AgentTask& agent : instance.agents)
+    root_previous_.push_back(
+        successors.dynamics().previous_of(agent.start, agent.velocity, instance.step_duration));
+}
+
+ConfigKey Lacam::key_of(const std::vector<Vec3>& config, const std::vector<Vec3>& previous,
+                        int depth) const {
+  if (!successors_.dynamics().limited())
+    return make_config_key(config, duplicate_cell_, time_key(depth));
+  std::vector<Vec3> both(config);
+  both.insert(both.end(), previous.begin(), previous.end());
+  return make_config_key(both, duplicate_cell_, time_key(depth));
+}
+
+bool Lacam::all_stoppable(const HNode& node) const {
+  const StepDynamics& dynamics = successors_.dynamics();
+  if (!dynamics.limited()) return true;
+  const std::vector<Vec3>& previous = previous_of(node);
+  for (int i = 0; i < agents_; ++i)
+    if (!dynamics.stoppable(previous[i], node.config[i])) return false;
+  return true;
+}
+
+bool Lacam::can_rest(const HNode& node) const {
+  const StepDynamics& dynamics = successors_.dynamics();
+  if (!dynamics.limited()) return true;
+  if (!all_stoppable(node)) return false;
+  const std::vector<Vec3>& previous = previous_of(node);
+  const double min_distance2 = std::pow(2 * instance_.agent_radius + 1e-7, 2);
+  const double near = 2 * instance_.agent_radius + 2 * dynamics.step_length;
+  const auto piece = [&](int i) {
+    const ReferencePiece whole{previous[i], node.config[i], node.config[i]};
+    return node.parent ? whole : whole.later_half();  // the root's earlier half is flown
+  };
+  for (int i = 0; i < agents_; ++i) {
+    const ReferencePiece mine = piece(i);
+    for (int j = 0; j < i; ++j) {
+      if ((node.config[i] - node.config[j]).norm() > near) continue;
+      if (!pieces_clear(mine, piece(j), min_distance2)) return false;
+    }
+  }
+  return true;
+}
 
 bool Lacam::at_goal(int agent, const Vec3& position) const {
   return (position - instance_.agents[agent].goal).norm() <= instance_.target_radius;
@@ -44,7 +90,7 @@ bool Lacam::all_at_goals(const std::vector<Vec3>& config) const {
 }
 
 bool Lacam::finished(const HNode& node) const {
-  if (!all_at_goals(node.config)) return false;
+  if (!all_at_goals(node.config) || !can_rest(node)) return false;
   if (moving_.empty()) return true;
   return resting_clear(node);
 }
@@ -97,9 +143,10 @@ bool Lacam::resting_clear(const HNode& node) const {
 
 bool Lacam::has_trapped_agent(const HNode& node) {
   if (moving_.empty() || node.depth >= moving_.horizon_steps()) return false;
+  const std::vector<Vec3>& previous = previous_of(node);
   const auto clear_step = [&](int agent) {
     const Vec3& from = node.config[agent];
-    return successors_.any_step(agent, from, [&](const Candidate& c) {
+    return successors_.any_step(agent, previous[agent], from, [&](const Candidate& c) {
       return moving_.move_clear(agent, from, c.position, node.depth);
     });
   };
@@ -175,17 +222,18 @@ bool Lacam::generate_successor(const HNode& node, const Pibt::CandidateSource& s
                                const std::vector<Pibt::Constraint>& constraints,
                                Clock::time_point deadline, std::vector<Vec3>& next) {
   // More ways out for agents a moving obstacle is coming for (PIBT asks only for those).
+  const std::vector<Vec3>& previous = previous_of(node);
   const Pibt::CandidateSource escapes = [&](int agent) -> const std::vector<Candidate>& {
-    return successors_.escapes(agent, node.config[agent]);
+    return successors_.escapes(agent, previous[agent], node.config[agent]);
   };
   const Pibt::CandidateSource* escape_source = moving_.empty() ? nullptr : &escapes;
   bool found = pibt_.generate(node.config, source, node.order, constraints, node.depth, next,
-                              deadline, nullptr, escape_source);
+                              deadline, nullptr, escape_source, &previous);
   if (options_.monte_carlo_samples <= 1) return found;
   double best = found ? estimated_cost_to_go(next) : std::numeric_limits<double>::infinity();
   for (int sample = 1; sample < options_.monte_carlo_samples; ++sample) {
     if (!pibt_.generate(node.config, source, node.order, constraints, node.depth, sample_, deadline,
-                        &perturbation_rng_, escape_source))
+                        &perturbation_rng_, escape_source, &previous))
       continue;
     const double estimate = estimated_cost_to_go(sample_);
     if (estimate < best) {
@@ -201,7 +249,36 @@ std::vector<std::vector<Vec3>> Lacam::best_prefix() const {
   std::vector<std::vector<Vec3>> configs;
   for (const HNode* n = best_prefix_; n; n = n->parent) configs.push_back(n->config);
   std::reverse(configs.begin(), configs.end());
-  return configs;
+  if (!successors_.dynamics().limited() || configs.empty()) return configs;
+  // With inertia the robots cannot stop where the prefix ends: it goes on with every robot
+  // braking to rest (PIBT's braking motions checked those pair by pair on the way there). Ends
+  // whose braking runs into a moving obstacle are cut back until one does not.
+  while (true) {
+    std::vector<std::vector<Vec3>> braked = configs;
+    if (append_braking(braked) || configs.size() == 1) return braked;
+    configs.pop_back();
+  }
+}
+
+bool Lacam::append_braking(std::vector<std::vector<Vec3>>& configs) const {
+  const StepDynamics& dynamics = successors_.dynamics();
+  std::vector<Vec3> previous = configs.size() > 1 ? configs[configs.size() - 2] : root_previous_;
+  bool clear = true;
+  for (int step = 0; step < BrakingMotion::kMaxPoints; ++step) {
+    const std::vector<Vec3>& last = configs.back();
+    bool stopped = true;
+    for (int i = 0; i < agents_; ++i) stopped = stopped && dynamics.stoppable(previous[i], last[i]);
+    if (stopped) break;
+    std::vector<Vec3> next(agents_);
+    const int depth = static_cast<int>(configs.size()) - 1;
+    for (int i = 0; i < agents_; ++i) {
+      next[i] = dynamics.brake(previous[i], last[i]);
+      if (!moving_.empty() && !moving_.move_clear(i, last[i], next[i], depth)) clear = false;
+    }
+    previous = last;
+    configs.push_back(std::move(next));
+  }
+  return clear;
 }
 
 void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
@@ -212,7 +289,7 @@ void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
   if (low_nodes_.size() >= kMaxLowLevelNodes) return;
   const int agent = node.order[depth];
   std::vector<Vec3> options;
-  for (const auto& candidate : candidates(agent, node.config[agent])) {
+  for (const auto& candidate : candidates(node, agent)) {
     options.push_back(candidate.position);
   }
   std::shuffle(options.begin(), options.end(), rng_);
@@ -241,12 +318,12 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
   std::vector<Vec3> starts;
   for (const auto& agent : instance_.agents) starts.push_back(agent.start);
   HNode* root = make_node(starts, nullptr);
-  explored_.emplace(make_config_key(root->config, duplicate_cell_, time_key(0)), root);
+  explored_.emplace(key_of(root->config, root_previous_, 0), root);
   std::vector<HNode*> open{root};
   std::vector<Vec3> next;
   std::vector<Pibt::Constraint> constraints;
   const Pibt::CandidateSource source = [&](int agent) -> const std::vector<Candidate>& {
-    return candidates(agent, open.back()->config[agent]);
+    return candidates(*open.back(), agent);
   };
 
   while (!open.empty()) {
@@ -287,7 +364,7 @@ std::optional<std::vector<std::vector<Vec3>>> Lacam::solve(Clock::time_point dea
       ++stats_.pruned;
       continue;
     }
-    ConfigKey key = make_config_key(next, duplicate_cell_, time_key(node.depth + 1));
+    ConfigKey key = key_of(next, node.config, node.depth + 1);
     auto found = explored_.find(key);
     if (found != explored_.end()) {
       open.push_back(found->second);  // revisit, as LaCAM does, to keep the search complete

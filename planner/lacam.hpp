@@ -54,13 +54,27 @@ class Lacam {
   // After solve() failed: the configurations from the starts to the most promising one reached
   // (deepest up to the look-ahead, then closest to the goals). Every step is collision-free, so a
   // robot can follow this prefix while the next replan runs. Only the start when nothing else.
+  // With limited dynamics it ends with the robots braking to rest.
   std::vector<std::vector<Vec3>> best_prefix() const;
   const LacamStats& stats() const { return stats_; }
+  // With limited dynamics, appends every robot braking to rest; false when that runs into a
+  // moving obstacle.
+  bool append_braking(std::vector<std::vector<Vec3>>& configs) const;
 
  private:
-  const std::vector<Candidate>& candidates(int agent, const Vec3& position) {
-    return successors_.successors(agent, position);
+  // The configuration a step before the node's (from the agents' start velocities at the root).
+  const std::vector<Vec3>& previous_of(const HNode& node) const {
+    return node.parent ? node.parent->config : root_previous_;
   }
+  const std::vector<Candidate>& candidates(const HNode& node, int agent) {
+    return successors_.successors(agent, previous_of(node)[agent], node.config[agent]);
+  }
+  // With limited dynamics the key holds the step before too: arriving fast is another state.
+  ConfigKey key_of(const std::vector<Vec3>& config, const std::vector<Vec3>& previous,
+                   int depth) const;
+  bool all_stoppable(const HNode& node) const;
+  // Slow enough everywhere to stop, and the curves into that rest keep the agents apart.
+  bool can_rest(const HNode& node) const;
   HNode* make_node(std::vector<Vec3> config, const HNode* parent);
   bool at_goal(int agent, const Vec3& position) const;
   bool all_at_goals(const std::vector<Vec3>& config) const;
@@ -90,6 +104,7 @@ class Lacam {
 
   const Instance& instance_;
   SuccessorCache& successors_;
+  std::vector<Vec3> root_previous_;
   std::mt19937_64 rng_;
   LacamOptions options_;
   std::mt19937_64 perturbation_rng_;

@@ -5,20 +5,24 @@
 #include <cmath>
 #include <optional>
 
+#include "planner/braking_tail.hpp"
 #include "planner/geometry.hpp"
 
 namespace lf::planner {
 
 Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-           const MovingObstacles& moving, bool step_aside_first)
+           const MovingObstacles& moving, bool step_aside_first, StepDynamics dynamics)
     : min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
-      // Two agents can only collide during a step if they start within 2r + 2d.
-      grid_(workspace, 2 * agent_radius + 2 * travel_distance),
+      // Two agents can only collide during a step (and the braking after it) if they start within
+      // 2r + 2 (d + braking distance).
+      grid_(workspace, 2 * agent_radius + 2 * travel_distance +
+                           2 * dynamics.stopping_distance(travel_distance)),
       agents_(agents),
       moving_(moving),
       look_ahead_(moving.look_ahead_steps(kLookAheadSteps, kLookAheadSeconds)),
       step_length_(travel_distance),
       step_aside_first_(step_aside_first),
+      dynamics_(dynamics),
       decided_(agents, false) {}
 
 template <class Visit>
@@ -28,13 +32,37 @@ void Pibt::for_each_near(int agent, Visit&& visit) const {
   });
 }
 
+bool Pibt::moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to) const {
+  const Vec3& a_from = (*from_)[a];
+  const Vec3& b_from = (*from_)[b];
+  if (swept_squared_distance(a_from, a_to, b_from, b_to) < min_distance2_) return false;
+  if (previous_ == nullptr) return true;
+  return braking_motions_clear(BrakingMotion(dynamics_, (*previous_)[a], a_from, a_to),
+                               BrakingMotion(dynamics_, (*previous_)[b], b_from, b_to),
+                               min_distance2_, step_ == 0);
+}
+
+// Kinematic: resting at `target` from the next step. With inertia: braking to rest from the
+// move to `target`, then resting there, as far as `until`.
+bool Pibt::stops_clear(int agent, const Vec3& target, int until) const {
+  if (previous_ == nullptr) return moving_.rest_clear(agent, target, step_ + 1, until);
+  const BrakingMotion braking(dynamics_, (*previous_)[agent], (*from_)[agent], target);
+  int step = step_ + 1;
+  for (int k = 2; k + 1 < braking.count() && step < until; ++k, ++step)
+    if (!moving_.move_clear(agent, braking.at(k), braking.at(k + 1), step)) return false;
+  return moving_.rest_clear(agent, braking.at(braking.count() - 1), step, until);
+}
+
+Vec3 Pibt::idle_target(int agent) const {
+  if (previous_ == nullptr) return (*from_)[agent];
+  return dynamics_.brake((*previous_)[agent], (*from_)[agent]);
+}
+
 bool Pibt::conflicts_with_decided(int agent, const Vec3& target) const {
-  const Vec3& start = (*from_)[agent];
   bool conflict = false;
   for_each_near(agent, [&](int other) {
     if (conflict || !decided_[other]) return;
-    conflict =
-        swept_squared_distance(start, target, (*from_)[other], (*to_)[other]) < min_distance2_;
+    conflict = !moves_clear(agent, target, other, (*to_)[other]);
   });
   return conflict;
 }
@@ -55,15 +83,11 @@ void Pibt::undo_to(std::size_t mark) {
 // Undecided agents that would be hit while they stay put inherit the agent's priority and must
 // move; if any cannot, the agent's move is withdrawn with everything decided on its behalf.
 bool Pibt::make_room_for(int agent) {
-  const Vec3& start = (*from_)[agent];
   const Vec3& target = (*to_)[agent];
   std::vector<int> blocked;
   for_each_near(agent, [&](int other) {
     if (decided_[other]) return;
-    const Vec3& there = (*from_)[other];
-    if (swept_squared_distance(start, target, there, there) < min_distance2_) {
-      blocked.push_back(other);
-    }
+    if (!moves_clear(agent, target, other, idle_target(other))) blocked.push_back(other);
   });
   for (int other : blocked) {
     if (!decided_[other] && !plan_agent(other)) return false;
@@ -132,7 +156,7 @@ bool Pibt::plan_agent(int agent) {
   const Vec3& here = (*from_)[agent];
   std::optional<std::vector<int>> walkers;  // walking_at here: found once, at the first deferral
   const auto clear_first = [&](const Candidate& candidate) {
-    if (moving_.rest_clear(agent, candidate.position, step_ + 1, until)) return move(candidate);
+    if (stops_clear(agent, candidate.position, until)) return move(candidate);
     auto approach = MovingObstacles::Approach::unaffected;
     if (step_aside_first_) {
       if (!walkers) walkers = moving_.walking_at(agent, here, step_, until);
@@ -155,8 +179,10 @@ bool Pibt::plan_agent(int agent) {
 bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candidates,
                     const std::vector<int>& order, const std::vector<Constraint>& constraints,
                     int step, std::vector<Vec3>& to, std::chrono::steady_clock::time_point deadline,
-                    std::mt19937_64* perturbation, const CandidateSource* escapes) {
+                    std::mt19937_64* perturbation, const CandidateSource* escapes,
+                    const std::vector<Vec3>* previous) {
   perturbation_ = perturbation;
+  previous_ = dynamics_.limited() ? previous : nullptr;
   escapes_ = escapes;
   from_ = &from;
   step_ = step;

@@ -13,6 +13,7 @@
 #include "planner/motion_primitives.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
+#include "planner/step_dynamics.hpp"
 
 namespace lf::planner {
 
@@ -26,12 +27,15 @@ class Pibt {
   };
 
   // `moving` (may be empty) is checked for every move at the step given to generate().
-  // step_aside_first: PlannerOptions::step_aside_first.
+  // step_aside_first: PlannerOptions::step_aside_first. With limited `dynamics`, pairs are also
+  // checked along the curves they fly (plan_reference.hpp), and an agent left to itself brakes
+  // rather than stays.
   Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-       const MovingObstacles& moving, bool step_aside_first = false);
+       const MovingObstacles& moving, bool step_aside_first = false, StepDynamics dynamics = {});
 
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
-  // agent-agent collisions, honouring the constraints. Agents are served in `order`.
+  // agent-agent collisions, honouring the constraints. Agents are served in `order`. `previous`
+  // is the configuration a step before `from` (needed with limited dynamics).
   // Returns false when the constraints cannot be met. `escapes` (may be null) gives more ways out
   // for an agent a moving obstacle is coming for, tried when its own candidates all lead into
   // danger or conflict.
@@ -40,7 +44,8 @@ class Pibt {
       const std::vector<int>& order, const std::vector<Constraint>& constraints, int step,
       std::vector<Vec3>& to,
       std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
-      std::mt19937_64* perturbation = nullptr, const CandidateSource* escapes = nullptr);
+      std::mt19937_64* perturbation = nullptr, const CandidateSource* escapes = nullptr,
+      const std::vector<Vec3>* previous = nullptr);
 
  private:
   bool plan_agent(int agent);
@@ -50,6 +55,13 @@ class Pibt {
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
+  // The agents' moves (to their targets) keep 2r apart, along the flown curves too.
+  bool moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to) const;
+  // Where an undecided agent goes if nothing moves it: it stays, or brakes.
+  Vec3 idle_target(int agent) const;
+  // No moving obstacle reaches the agent stopping after its move to `target` (resting there, or
+  // braking to rest first) before step `until`.
+  bool stops_clear(int agent, const Vec3& target, int until) const;
   void decide(int agent, const Vec3& target);
   void undo_to(std::size_t mark);
   template <class Visit>
@@ -67,10 +79,12 @@ class Pibt {
   const int look_ahead_;      // steps
   const double step_length_;  // d
   const bool step_aside_first_;
+  const StepDynamics dynamics_;
   int step_ = 0;
 
   // Per-call state; reused across calls to avoid allocations.
   const std::vector<Vec3>* from_ = nullptr;
+  const std::vector<Vec3>* previous_ = nullptr;
   const CandidateSource* candidates_ = nullptr;
   const CandidateSource* escapes_ = nullptr;
   std::vector<Vec3>* to_ = nullptr;

@@ -56,6 +56,12 @@ std::optional<std::string> check_parameters(const Instance& instance) {
   if (!finite_positive(instance.target_radius)) return "target_radius must be positive and finite";
   if (!finite_positive(instance.travel_distance))
     return "travel_distance must be positive and finite";
+  if (!std::isfinite(instance.max_acceleration) || instance.max_acceleration < 0)
+    return "max_acceleration must be finite and not negative";
+  if (instance.max_acceleration > 0 && !finite_positive(instance.step_duration))
+    return "step_duration must be positive and finite with max_acceleration";
+  for (const AgentTask& agent : instance.agents)
+    if (!agent.velocity.allFinite()) return "agent " + agent.id + ": velocity must be finite";
   if (!instance.workspace.min.allFinite() || !instance.workspace.max.allFinite() ||
       (instance.workspace.min.array() > instance.workspace.max.array()).any())
     return "workspace: min must not exceed max";
@@ -116,7 +122,7 @@ std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point dea
       return "agent " + agent.id + ": goal " + describe(agent.goal) +
              " cannot be reached from its start through free space";
   }
-  if (!same_goals) successors.emplace(primitives, costs_to_go);
+  if (!same_goals) successors.emplace(primitives, costs_to_go, StepDynamics::of(instance), &field);
   return std::nullopt;
 }
 

@@ -7,6 +7,7 @@
 
 #include "planner/metrics.hpp"
 #include "planner/space_time_search.hpp"
+#include "planner/steered_successors.hpp"
 
 namespace lf::planner {
 
@@ -144,8 +145,9 @@ bool Refiner::replan_neighbourhood(TrajectoryTable& table, const std::vector<int
       complete = false;
       break;
     }
-    auto path = find_space_time_path(agent, instance_.agents[agent].start, instance_, successors_,
-                                     table, limits);
+    auto path =
+        find_space_time_path(agent, table.before_start(agent), instance_.agents[agent].start,
+                             instance_, successors_, table, limits);
     if (!path) {
       complete = false;
       break;
@@ -187,18 +189,28 @@ bool Refiner::smooth_agent(TrajectoryTable& table, int agent) {
   const Path before = table.path(agent);
   const auto candidate = smoothed(before);
   if (!candidate || path_cost(*candidate) > path_cost(before)) return false;
-  for (std::size_t k = 0; k + 1 < candidate->size(); ++k) {
-    const bool last = k + 2 == candidate->size();
-    if (((*candidate)[k + 1] - (*candidate)[k]).norm() > instance_.travel_distance + 1e-12 ||
-        !field_.motion_valid((*candidate)[k], (*candidate)[k + 1], last))
+  const Path& path = *candidate;
+  const StepDynamics& dynamics = successors_.dynamics();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const bool last = k + 2 == path.size();
+    const Vec3& previous = table.previous_on(agent, path, static_cast<int>(k));
+    if ((path[k + 1] - path[k]).norm() > instance_.travel_distance + 1e-12 ||
+        !field_.motion_valid(path[k], path[k + 1], last))
+      return false;
+    if (dynamics.limited() &&
+        (!dynamics.feasible(previous, path[k], path[k + 1]) ||
+         !steered_step_clear(previous, path[k], path[k + 1], dynamics, field_)))
       return false;
   }
+  const int end = static_cast<int>(path.size()) - 1;
+  if (!dynamics.stoppable(table.previous_on(agent, path, end), path.back())) return false;
   table.remove(agent);
   bool free = true;
-  for (std::size_t k = 0; free && k + 1 < candidate->size(); ++k) {
-    free = table.move_free(agent, (*candidate)[k], (*candidate)[k + 1], static_cast<int>(k));
+  for (std::size_t k = 0; free && k + 1 < path.size(); ++k) {
+    const int t = static_cast<int>(k);
+    free = table.move_free(agent, table.previous_on(agent, path, t), path[k], path[k + 1], t);
   }
-  free = free && table.rest_free(agent, candidate->back(), static_cast<int>(candidate->size()) - 1);
+  free = free && table.rest_free(agent, table.previous_on(agent, path, end), path.back(), end);
   table.insert(agent, free ? *candidate : before);
   return free && path_cost(*candidate) < path_cost(before);
 }

@@ -94,9 +94,11 @@ std::vector<int> agents_to_replan(const std::vector<Path>& seed, const Instance&
     if (replan[i]) continue;
     table.remove(i);
     const Path& path = seed[i];
-    bool free = table.rest_free(i, path.back(), static_cast<int>(path.size()) - 1);
+    const int end = static_cast<int>(path.size()) - 1;
+    bool free = table.rest_free(i, table.previous_on(i, path, end), path.back(), end);
     for (std::size_t k = 0; free && k + 1 < path.size(); ++k) {
-      free = table.move_free(i, path[k], path[k + 1], static_cast<int>(k));
+      const int t = static_cast<int>(k);
+      free = table.move_free(i, table.previous_on(i, path, t), path[k], path[k + 1], t);
     }
     if (free) {
       table.insert(i, path);
@@ -125,8 +127,8 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
         table.horizon() + 2 * cost_lower_bound(instance.agents[agent], instance) + 32;
     limits.max_expansions = 8000;
     limits.deadline = deadline;
-    auto path = find_space_time_path(agent, instance.agents[agent].start, instance,
-                                     *context.successors, table, limits);
+    auto path = find_space_time_path(agent, table.before_start(agent), instance.agents[agent].start,
+                                     instance, *context.successors, table, limits);
     if (!path) return std::nullopt;
     seed[agent] = *path;
     table.insert(agent, std::move(*path));
@@ -211,6 +213,11 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
       for (std::size_t i = 0; i < instance.agents.size(); ++i) {
         seed.push_back(suffix(request.previous[i], choice.step));
         instance.agents[i].start = seed.back().front();
+        // Joined with continuous velocity: the kept plan's own step into its step k.
+        if (choice.step > 0 && instance.step_duration > 0)
+          instance.agents[i].velocity = (at_step(request.previous[i], choice.step) -
+                                         at_step(request.previous[i], choice.step - 1)) /
+                                        instance.step_duration;
       }
     }
   }
@@ -264,6 +271,7 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
       result.replanned.clear();
       for (std::size_t i = 0; i < instance.agents.size(); ++i) {
         instance.agents[i].start = request.instance.agents[i].start;
+        instance.agents[i].velocity = request.instance.agents[i].velocity;
       }
       const RepairOutcome repair =
           repair_starts(instance, context.field, request.max_repair, request.options.seed);
@@ -290,6 +298,7 @@ ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_
     }
   }
   result.plan.elapsed_ms = milliseconds_since(start);
+  for (const AgentTask& agent : instance.agents) result.start_velocities.push_back(agent.velocity);
   return result;
 }
 
@@ -327,6 +336,8 @@ Instance planned_instance(const ReplanRequest& request, const ReplanResult& resu
   planned.moving_obstacles = result.moving_obstacles;
   for (std::size_t i = 0; i < planned.agents.size() && i < result.plan.paths.size(); ++i)
     if (!result.plan.paths[i].empty()) planned.agents[i].start = result.plan.paths[i].front();
+  for (std::size_t i = 0; i < planned.agents.size() && i < result.start_velocities.size(); ++i)
+    planned.agents[i].velocity = result.start_velocities[i];
   for (const Displacement& held : result.held) planned.agents[held.agent].goal = held.to;
   set_goals(planned, result.refuges, &GoalRefuge::refuge);
   return planned;

@@ -62,6 +62,9 @@ struct ReplanResult {
   std::vector<GoalRefuge> refuges;
   // No plan kept clear of the hedges in time: this one was made without them.
   bool hedges_dropped = false;
+  // Each robot's velocity where its path starts (the request's, or with reuse the kept plan's
+  // into its step k): what the acceleration bound is judged from.
+  std::vector<Vec3> start_velocities;
 };
 
 // The problem a replan's paths solve (what a validator must judge them against): the request's,

@@ -24,9 +24,11 @@ struct Entry {
   }
 };
 
-// Positions rounded to cells, with the step: the key of a visited state.
+// Positions rounded to cells, with the step (and, with limited dynamics, the cell of the step's
+// change of position): the key of a visited state.
 struct StateKey {
   std::int64_t x, y, z;
+  std::int64_t vx, vy, vz;
   int step;
   bool operator==(const StateKey&) const = default;
 };
@@ -34,7 +36,7 @@ struct StateKey {
 struct StateKeyHash {
   std::size_t operator()(const StateKey& key) const {
     std::size_t hash = static_cast<std::size_t>(key.step) * 0x9e3779b97f4a7c15ull;
-    for (std::int64_t v : {key.x, key.y, key.z})
+    for (std::int64_t v : {key.x, key.y, key.z, key.vx, key.vy, key.vz})
       hash = (hash ^ static_cast<std::size_t>(v)) * 0x100000001b3ull;
     return hash;
   }
@@ -48,9 +50,9 @@ Path trace(const std::vector<Node>& nodes, int last) {
 
 }  // namespace
 
-std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Instance& instance,
-                                         SuccessorCache& successors, TrajectoryTable& others,
-                                         const SpaceTimeLimits& limits) {
+std::optional<Path> find_space_time_path(int agent, const Vec3& before_start, const Vec3& start,
+                                         const Instance& instance, SuccessorCache& successors,
+                                         TrajectoryTable& others, const SpaceTimeLimits& limits) {
   const Vec3& goal = instance.agents[agent].goal;
   const double step_length = instance.travel_distance;
   const double cell = std::min(instance.travel_distance, instance.target_radius) / 2;
@@ -59,14 +61,23 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
     const double remaining = estimate - instance.target_radius;
     return remaining > 0 ? std::ceil(remaining / step_length) : 0.0;
   };
-  auto key_of = [&](const Vec3& p, int step) {
-    return StateKey{std::llround(p.x() / cell), std::llround(p.y() / cell),
-                    std::llround(p.z() / cell), step};
+  const StepDynamics& dynamics = successors.dynamics();
+  auto key_of = [&](const Vec3& previous, const Vec3& p, int step) {
+    const Vec3 v = dynamics.limited() ? Vec3(p - previous) : Vec3::Zero();
+    return StateKey{std::llround(p.x() / cell),
+                    std::llround(p.y() / cell),
+                    std::llround(p.z() / cell),
+                    std::llround(v.x() / cell),
+                    std::llround(v.y() / cell),
+                    std::llround(v.z() / cell),
+                    step};
   };
-
   std::vector<Node> nodes{{start, 0, -1}};
+  auto previous_of = [&](const Node& node) -> const Vec3& {
+    return node.parent < 0 ? before_start : nodes[node.parent].position;
+  };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::unordered_set<StateKey, StateKeyHash> visited{key_of(start, 0)};
+  std::unordered_set<StateKey, StateKeyHash> visited{key_of(before_start, start, 0)};
   const double start_estimate = steps_to_go(successors.estimate(agent, start));
   if (std::isinf(start_estimate)) return std::nullopt;
   open.push({start_estimate, 0, 0});
@@ -76,16 +87,19 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Ins
     const Entry top = open.top();
     open.pop();
     const Node node = nodes[top.node];
+    const Vec3 previous = previous_of(node);
     if ((node.position - goal).norm() <= instance.target_radius &&
-        others.rest_free(agent, node.position, node.step)) {
+        dynamics.stoppable(previous, node.position) &&
+        others.rest_free(agent, previous, node.position, node.step)) {
       return trace(nodes, top.node);
     }
     if (node.step >= limits.max_steps) continue;
-    for (const Candidate& candidate : successors.successors(agent, node.position)) {
+    for (const Candidate& candidate : successors.successors(agent, previous, node.position)) {
       if (std::isinf(candidate.cost_to_go)) continue;
       const int step = node.step + 1;
-      if (!visited.insert(key_of(candidate.position, step)).second) continue;
-      if (!others.move_free(agent, node.position, candidate.position, node.step)) continue;
+      if (!visited.insert(key_of(node.position, candidate.position, step)).second) continue;
+      if (!others.move_free(agent, previous, node.position, candidate.position, node.step))
+        continue;
       nodes.push_back({candidate.position, step, top.node});
       open.push(
           {step + steps_to_go(candidate.cost_to_go), step, static_cast<int>(nodes.size()) - 1});

@@ -18,9 +18,10 @@ struct SpaceTimeLimits {
 };
 
 // The quickest path (fewest steps until it rests within r_t of the goal for good) from `start`,
-// or nothing within the limits.
-std::optional<Path> find_space_time_path(int agent, const Vec3& start, const Instance& instance,
-                                         SuccessorCache& successors, TrajectoryTable& others,
-                                         const SpaceTimeLimits& limits);
+// or nothing within the limits. `before_start` is the position a step before the start (for the
+// acceleration bound: TrajectoryTable::before_start).
+std::optional<Path> find_space_time_path(int agent, const Vec3& before_start, const Vec3& start,
+                                         const Instance& instance, SuccessorCache& successors,
+                                         TrajectoryTable& others, const SpaceTimeLimits& limits);
 
 }  // namespace lf::planner

@@ -13,6 +13,47 @@ std::size_t SuccessorCache::PositionHash::operator()(const Vec3& p) const {
   return hash;
 }
 
+std::size_t SuccessorCache::MotionHash::operator()(const Motion& m) const {
+  const PositionHash position;
+  return position(m.previous) * 0x100000001b3ull ^ position(m.here);
+}
+
+const std::vector<Candidate>& SuccessorCache::steered(SteeredMap& cache,
+                                                      const std::vector<Candidate>& aims, int agent,
+                                                      const Vec3& previous, const Vec3& here) {
+  const Motion key{previous, here};
+  auto found = cache.find(key);
+  if (found != cache.end()) return found->second;
+  const SteeringInput input{previous, here, goal(agent), estimate(agent, here)};
+  return cache.emplace(key, steer_candidates(aims, input, dynamics_, *field_)).first->second;
+}
+
+const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& previous,
+                                                         const Vec3& here) {
+  if (!dynamics_.limited()) return successors(agent, here);
+  const Motion key{previous, here};
+  auto found = steered_[agent].find(key);
+  if (found != steered_[agent].end()) return found->second;
+  // A step of a_max dt^2 from rest gains little on a neighbour unless it points nearly away from
+  // it: the primitives' few directions are joined by the fan of escapes.
+  std::vector<Candidate> aims = successors(agent, here);
+  if ((here - previous).norm() <= 2 * dynamics_.max_change) {  // slow: where it heads is open
+    const auto& fan = escapes(agent, here);
+    aims.insert(aims.end(), fan.begin(), fan.end());
+  }
+  std::stable_sort(aims.begin(), aims.end(), [](const Candidate& a, const Candidate& b) {
+    return a.cost_to_go < b.cost_to_go;
+  });
+  return steered(steered_[agent], aims, agent, previous, here);
+}
+
+const std::vector<Candidate>& SuccessorCache::escapes(int agent, const Vec3& previous,
+                                                      const Vec3& here) {
+  if (!dynamics_.limited()) return escapes(agent, here);
+  const auto& aims = escapes(agent, here);
+  return steered(steered_escapes_[agent], aims, agent, previous, here);
+}
+
 const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& p) {
   auto& cache = cache_[agent];
   auto found = cache.find(p);

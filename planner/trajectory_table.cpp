@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/geometry.hpp"
+#include "planner/plan_reference.hpp"
 
 namespace lf::planner {
 
@@ -11,10 +12,14 @@ TrajectoryTable::TrajectoryTable(const Instance& instance, std::vector<Path> pat
     : instance_(instance),
       moving_(instance),
       min_distance2_(std::pow(2 * instance.agent_radius + 1e-7, 2)),
+      dynamics_(StepDynamics::of(instance)),
       // A step of either agent is at most d, so colliding pairs start within 2r + 2d.
       cell_size_(2 * instance.agent_radius + 2 * instance.travel_distance),
       paths_(std::move(paths)),
       present_(paths_.size(), 1) {
+  for (const AgentTask& agent : instance.agents)
+    before_start_.push_back(
+        dynamics_.previous_of(agent.start, agent.velocity, instance.step_duration));
   update_horizon();
 }
 
@@ -57,28 +62,38 @@ void TrajectoryTable::rebuild() {
   stale_ = false;
 }
 
-bool TrajectoryTable::move_free(int agent, const Vec3& from, const Vec3& to, int t) {
+bool TrajectoryTable::move_free(int agent, const Vec3& previous, const Vec3& from, const Vec3& to,
+                                int t) {
   if (!moving_.empty() && !moving_.move_clear(agent, from, to, t)) return false;
-  return clear_of_agents(from, to, t);
+  return clear_of_agents(previous, from, to, t);
 }
 
-bool TrajectoryTable::clear_of_agents(const Vec3& from, const Vec3& to, int t) {
+bool TrajectoryTable::clear_of_agents(const Vec3& previous, const Vec3& from, const Vec3& to,
+                                      int t) {
   if (stale_) rebuild();
   const int step = std::min(t, horizon_);  // beyond the horizon everyone rests
   bool free = true;
   grids_[step].for_each_near(from, [&](std::uint32_t other) {
     if (!free) return;
     const int j = static_cast<int>(other);
-    free = swept_squared_distance(from, to, position(j, t), position(j, t + 1)) >= min_distance2_;
+    const Vec3& there = position(j, t);
+    const Vec3& next = position(j, t + 1);
+    free = swept_squared_distance(from, to, there, next) >= min_distance2_;
+    if (free && dynamics_.limited()) {
+      const ReferencePiece mine{previous, from, to};
+      const ReferencePiece theirs{previous_position(j, t), there, next};
+      free = t == 0 ? pieces_clear(mine.later_half(), theirs.later_half(), min_distance2_)
+                    : pieces_clear(mine, theirs, min_distance2_);
+    }
   });
   return free;
 }
 
-bool TrajectoryTable::rest_free(int agent, const Vec3& p, int t) {
+bool TrajectoryTable::rest_free(int agent, const Vec3& previous, const Vec3& p, int t) {
   if (!moving_.empty() && !moving_.rest_clear(agent, p, t)) return false;
   // At least one check: past the horizon everyone rests, and resting must still keep apart.
   for (int step = t;; ++step) {
-    if (!clear_of_agents(p, p, step)) return false;
+    if (!clear_of_agents(step == t ? previous : p, p, p, step)) return false;
     if (step >= horizon_) return true;
   }
 }

@@ -8,6 +8,7 @@
 #include "planner/instance.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
+#include "planner/step_dynamics.hpp"
 
 namespace lf::planner {
 
@@ -23,21 +24,33 @@ class TrajectoryTable {
   int horizon() const { return horizon_; }
 
   // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table
-  // and clear of the moving obstacles.
-  bool move_free(int agent, const Vec3& from, const Vec3& to, int t);
+  // and clear of the moving obstacles. With limited dynamics, along the flown curve from
+  // `previous` (the position at step t - 1) too (plan_reference.hpp).
+  bool move_free(int agent, const Vec3& previous, const Vec3& from, const Vec3& to, int t);
   // Resting at p from step t on never comes within 2r of an agent in the table, nor meets a
-  // moving obstacle.
-  bool rest_free(int agent, const Vec3& p, int t);
+  // moving obstacle; `previous` as for move_free.
+  bool rest_free(int agent, const Vec3& previous, const Vec3& p, int t);
+  // The position before the agent's first (from its start velocity).
+  const Vec3& before_start(int agent) const { return before_start_[agent]; }
+  // The position at step t - 1 of a path (before_start at t = 0).
+  const Vec3& previous_on(int agent, const Path& path, int t) const {
+    return t <= 0 ? before_start_[agent] : path[std::min<std::size_t>(t - 1, path.size() - 1)];
+  }
 
  private:
   const Vec3& position(int agent, int t) const;
-  bool clear_of_agents(const Vec3& from, const Vec3& to, int t);
+  bool clear_of_agents(const Vec3& previous, const Vec3& from, const Vec3& to, int t);
+  const Vec3& previous_position(int agent, int t) const {
+    return previous_on(agent, paths_[agent], t);
+  }
   void rebuild();
   void update_horizon();
 
   const Instance& instance_;
   MovingObstacles moving_;
   double min_distance2_;
+  StepDynamics dynamics_;
+  std::vector<Vec3> before_start_;
   double cell_size_;
   std::vector<Path> paths_;
   std::vector<char> present_;

@@ -39,6 +39,7 @@ void DdsBridge::dispatch(const FleetPlan& plan) {
     message.t0 = plan.t0_ms * 1'000'000;
     message.dt = plan.dt;
     message.waypoints.assign(plan.paths[i].begin(), plan.paths[i].end());
+    if (i < plan.start_velocities.size()) message.start_velocity = plan.start_velocities[i];
     try {
       plans_.write(message);
     } catch (const std::exception& error) {

@@ -309,7 +309,8 @@ PlanningSnapshot FleetModel::snapshot(TimeMs now) const {
     }
     const TimeMs age = now - static_cast<TimeMs>(robot.state->stamp / 1'000'000);
     const Vec3 position = carried_forward(robot.state->position, robot.state->velocity, age);
-    PlanningSnapshot::Robot planned{robot.id, position, position, {}};
+    PlanningSnapshot::Robot planned{robot.id, position, position, {}, robot.state->velocity};
+    if (!planned.velocity.allFinite()) planned.velocity.setZero();
     if (auto goal = active_.find(robot.id); goal != active_.end()) {
       planned.goal = goal->second.position;
       planned.goal_id = goal->second.id;

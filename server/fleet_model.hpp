@@ -76,6 +76,7 @@ struct PlanningSnapshot {
     Vec3 position;
     Vec3 goal;
     std::optional<std::int64_t> goal_id;  // the active goal, if any
+    Vec3 velocity = Vec3::Zero();         // m/s, as its agent last reported it
   };
   std::vector<Robot> robots;  // in configuration order, live ones only
   // Robots not planned, as static obstacles where they were last heard of: lost ones (silent),

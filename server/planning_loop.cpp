@@ -8,6 +8,7 @@
 
 #include "planner/io/instance_json.hpp"
 #include "planner/metrics.hpp"
+#include "planner/step_dynamics.hpp"
 #include "planner/validator/validator.hpp"
 #include "server/planning_problem.hpp"
 
@@ -80,6 +81,31 @@ void advance_moving_obstacles(planner::Instance& instance, double lead_s) {
     moving.horizon = std::max(0.0, moving.horizon - lead_s);
     moving.stops_after = std::max(0.0, moving.stops_after - lead_s);
   }
+}
+
+// The velocity into waypoint k of a plan's path: the step before it, or the plan's start velocity.
+Vec3 velocity_into(const FleetPlan& plan, std::size_t robot, std::size_t k) {
+  const Path& path = plan.paths[robot];
+  const Vec3 start =
+      robot < plan.start_velocities.size() ? plan.start_velocities[robot] : Vec3::Zero();
+  if (k == 0 || path.size() < 2) return k == 0 ? start : Vec3::Zero();
+  const std::size_t at = std::min(k, path.size() - 1);
+  if (at < k) return Vec3::Zero();  // resting after the path's end
+  return (path[at] - path[at - 1]) / plan.dt;
+}
+
+// From `at` moving at `velocity`, braking as hard as the acceleration bound allows until at rest:
+// `steps` + 1 waypoints (without a bound, it stops at once).
+Path braking_path(const planner::StepDynamics& dynamics, const Vec3& at, const Vec3& velocity,
+                  double dt, std::size_t steps) {
+  Path path{at};
+  Vec3 previous = dynamics.previous_of(at, velocity, dt);
+  while (path.size() < steps + 1) {
+    const Vec3 next = dynamics.limited() ? dynamics.brake(previous, path.back()) : path.back();
+    previous = path.back();
+    path.push_back(next);
+  }
+  return path;
 }
 
 Path suffix_from(const Path& path, std::size_t k) {
@@ -265,6 +291,7 @@ std::optional<PlanningLoop::Commitment> PlanningLoop::commitment(const PlanningS
   commitment.until = std::max(commitment.until, commitment.from + 1);
   commitment.t0_ms =
       plan_.t0_ms + static_cast<TimeMs>(std::llround(static_cast<double>(commitment.from) * dt_ms));
+  const planner::StepDynamics dynamics = planner::StepDynamics::of(base_);
   for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
     if (plan_.robots[i] != snapshot.robots[i].id) return std::nullopt;
     const Path& path = plan_.paths[i];
@@ -272,12 +299,21 @@ std::optional<PlanningLoop::Commitment> PlanningLoop::commitment(const PlanningS
     if ((position_on(path, now_step) - at).norm() <= kCommitTolerance) {
       commitment.flown.push_back(steps_between(path, commitment.from, commitment.until));
       commitment.remainder.push_back(suffix_from(path, commitment.until));
+      commitment.from_velocity.push_back(velocity_into(plan_, i, commitment.from));
+      commitment.until_velocity.push_back(velocity_into(plan_, i, commitment.until));
     } else {
-      // Off its plan: planned from where it is, held there until the takeover. The others keep
-      // theirs: restarting every robot's plan from its position now would move each reference
-      // back by the replan's latency, and one robot dodging a person would unsettle the fleet.
-      commitment.flown.push_back(Path(commitment.until - commitment.from + 1, at));
-      commitment.remainder.push_back({at});
+      // Off its plan: planned from where it is, braking to a stop until the takeover. The others
+      // keep theirs: restarting every robot's plan from its position now would move each
+      // reference back by the replan's latency, and one robot dodging a person would unsettle the
+      // fleet.
+      const Vec3& velocity = snapshot.robots[i].velocity;
+      Path braking =
+          braking_path(dynamics, at, velocity, plan_.dt, commitment.until - commitment.from);
+      const Vec3 last_step = (braking.back() - braking[braking.size() - 2]) / plan_.dt;
+      commitment.remainder.push_back({braking.back()});
+      commitment.flown.push_back(std::move(braking));
+      commitment.from_velocity.push_back(dynamics.limited() ? velocity : Vec3::Zero());
+      commitment.until_velocity.push_back(dynamics.limited() ? last_step : Vec3::Zero());
     }
   }
   return commitment;
@@ -290,9 +326,21 @@ FleetPlan PlanningLoop::hold_plan(const PlanningSnapshot& snapshot, bool land) c
   plan.origin = land ? "land" : "hold";
   plan.status = PlanStatus::timeout;
   const double floor_z = base_.workspace.min.z() + base_.agent_radius;
+  const planner::StepDynamics dynamics = planner::StepDynamics::of(base_);
   for (const auto& robot : snapshot.robots) {
     plan.robots.push_back(robot.id);
+    // A moving robot cannot stop at once: it brakes, then holds (or lands) there.
+    Vec3 velocity = dynamics.limited() ? robot.velocity : Vec3::Zero();
+    if (base_.workspace.planar()) velocity.z() = 0;
     Path path{robot.position};
+    if (dynamics.limited()) {
+      const double top_speed = base_.travel_distance / base_.step_duration;
+      const auto braking_steps = static_cast<std::size_t>(std::ceil(
+                                     top_speed * base_.step_duration / dynamics.max_change)) +
+                                 1;
+      path = braking_path(dynamics, robot.position, velocity, plan.dt, braking_steps);
+    }
+    plan.start_velocities.push_back(velocity);
     while (land && !base_.workspace.planar() && path.back().z() > floor_z + 1e-9) {
       Vec3 next = path.back();
       next.z() = std::max(floor_z, next.z() - base_.travel_distance);
@@ -312,6 +360,16 @@ FleetPlan PlanningLoop::fallback(const planner::Instance& instance,
   FleetPlan plan;
   if (!remainder.empty()) {
     planner::Instance kept = instance;
+    std::size_t k = 0;
+    {
+      std::lock_guard lock(mutex_);
+      const double elapsed_s = static_cast<double>(snapshot.taken_ms - plan_.t0_ms) / 1000.0;
+      k = static_cast<std::size_t>(std::max(0.0, std::floor(elapsed_s / plan_.dt)));
+      for (std::size_t i = 0; i < kept.agents.size() && i < plan_.paths.size(); ++i) {
+        kept.agents[i].velocity = velocity_into(plan_, i, k);
+        plan.start_velocities.push_back(kept.agents[i].velocity);
+      }
+    }
     kept.moving_obstacles =
         result.moving_obstacles.empty() ? instance.moving_obstacles : result.moving_obstacles;
     for (std::size_t i = 0; i < kept.agents.size(); ++i)
@@ -320,12 +378,18 @@ FleetPlan PlanningLoop::fallback(const planner::Instance& instance,
     if (planner::validate_solution(kept, padded, planner::SolutionScope::prefix).ok()) {
       plan.paths = padded;
       plan.origin = "kept";
-      plan.t0_ms = snapshot.taken_ms;
+      {
+        std::lock_guard lock(mutex_);
+        plan.t0_ms = plan_.t0_ms +
+                     static_cast<TimeMs>(std::llround(static_cast<double>(k) * plan_.dt * 1000.0));
+      }
       plan.dt = base_.step_duration;
       for (const auto& robot : snapshot.robots) plan.robots.push_back(robot.id);
     }
   }
-  if (plan.paths.empty()) plan = hold_plan(snapshot, false);
+  if (plan.paths.empty()) {
+    plan = hold_plan(snapshot, false);
+  }
   plan.status = result.plan.status;
   plan.message = result.plan.message;
   return plan;
@@ -361,6 +425,7 @@ FleetPlan PlanningLoop::replan_once() {
     for (std::size_t i = 0; i < request.instance.agents.size(); ++i) {
       planner::AgentTask& agent = request.instance.agents[i];
       agent.start = committed->remainder[i].front();
+      agent.velocity = committed->until_velocity[i];
       // A robot without a goal holds where it will be, not where it drifted to.
       if (!snapshot.robots[i].goal_id) agent.goal = agent.start;
     }
@@ -369,6 +434,16 @@ FleetPlan PlanningLoop::replan_once() {
     request.previous = committed->remainder;
   } else {
     request.previous = previous_remainder(snapshot);
+    // Planned from the robots' own velocities (a plan's step may change it only so much).
+    if (planner::StepDynamics::of(base_).limited()) {
+      const double top_speed = base_.travel_distance / base_.step_duration;
+      for (std::size_t i = 0; i < request.instance.agents.size(); ++i) {
+        Vec3 velocity = snapshot.robots[i].velocity;
+        if (base_.workspace.planar()) velocity.z() = 0;
+        if (velocity.norm() > top_speed) velocity *= top_speed / velocity.norm();
+        request.instance.agents[i].velocity = velocity;
+      }
+    }
   }
   {
     std::lock_guard lock(mutex_);
@@ -392,7 +467,10 @@ FleetPlan PlanningLoop::replan_once() {
   if (status == PlanStatus::solved || status == PlanStatus::partial) {
     plan.paths = result.plan.paths;
     plan.t0_ms = snapshot.taken_ms;
+    for (const planner::AgentTask& agent : request.instance.agents)
+      plan.start_velocities.push_back(agent.velocity);
     if (committed) {
+      plan.start_velocities = committed->from_velocity;
       // The committed steps first: waypoint k of the dispatched plan stays due at t0 + k dt.
       for (std::size_t i = 0; i < plan.paths.size(); ++i) {
         Path flown = committed->flown[i];

@@ -63,6 +63,9 @@ struct FleetPlan {
   double dt = 0.2;
   std::vector<std::string> robots;
   std::vector<planner::Path> paths;
+  // Each robot's velocity where its curve begins, half a step before t0 (fleet::PlanMessage);
+  // empty: all at rest.
+  std::vector<planner::Vec3> start_velocities;
   // How it came about: "solved", "partial", "kept" (the last plan, still clear), "hold".
   std::string origin;
   planner::PlanStatus status = planner::PlanStatus::solved;
@@ -140,7 +143,9 @@ class PlanningLoop {
     std::size_t from = 0;              // the step the robots are on now
     std::size_t until = 0;             // the step the new plan starts at (due after the deadline)
     std::vector<planner::Path> flown;  // each robot's waypoints from..until
-    std::vector<planner::Path> remainder;  // each robot's waypoints from until on
+    std::vector<planner::Path> remainder;       // each robot's waypoints from until on
+    std::vector<planner::Vec3> from_velocity;   // each robot's velocity into step `from`
+    std::vector<planner::Vec3> until_velocity;  // and into step `until`, where the new plan starts
   };
   std::optional<Commitment> commitment(const PlanningSnapshot& snapshot, TimeMs takeover_ms) const;
   FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;

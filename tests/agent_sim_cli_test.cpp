@@ -79,8 +79,9 @@ TEST_F(FleetToolsCli, AgentNamesTheBadFlag) {
                      {"--fleet", "cannot read"});
   expect_usage_error(agent, "lf-agent", {"--fleet", file("malformed.json")},
                      {"--fleet", "malformed JSON"});
-  expect_usage_error(agent, "lf-agent", {"--fleet", file("instance.json"), "--robots", "cf01"},
-                     {"not both"});
+  expect_usage_error(agent, "lf-agent",
+                     {"--fleet", file("instance.json"), "--robots", "cf01,nobody"},
+                     {"--robots", "'nobody' is not in --fleet's instance"});
   EXPECT_EQ(run(agent, {"--help"}).exit_code, 0);
 }
 

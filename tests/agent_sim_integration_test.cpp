@@ -129,13 +129,18 @@ void expect_flown_as_planned(const json& summary) {
   }
 }
 
-// Two lf-agent processes of two robots each (--robots), so the simulator waits on both.
+// Two lf-agent processes of two robots each (--fleet with --robots), so the simulator waits on
+// both.
 TEST_F(FleetOverDds, FourMultirotorsFollowTheirPlanInLockStep) {
   constexpr int kDomain = 180;
   plan(crossing_instance(false));
   ChildProcess sim = start_sim(kDomain);
-  ChildProcess first = start_agent(kDomain, {"--robots", "cf01,cf02"}, "lf-agent-1.log");
-  ChildProcess second = start_agent(kDomain, {"--robots", "cf03,cf04"}, "lf-agent-2.log");
+  // Each knows the fleet's world (the pole), as an agent on board would.
+  const std::string fleet = path("instance.json").string();
+  ChildProcess first =
+      start_agent(kDomain, {"--fleet", fleet, "--robots", "cf01,cf02"}, "lf-agent-1.log");
+  ChildProcess second =
+      start_agent(kDomain, {"--fleet", fleet, "--robots", "cf03,cf04"}, "lf-agent-2.log");
   ChildProcess player = start_player(kDomain);
   ASSERT_TRUE(sim.started() && first.started() && second.started() && player.started());
   const json summary = finish(sim);

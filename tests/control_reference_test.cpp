@@ -1,6 +1,6 @@
-// Discrete plans to continuous references: the plan path's interpolation, on-time tracking of a
-// straight plan, holding at the end, and numerically continuous p, v, a at the loop rate, also
-// across corners and plan switches.
+// Discrete plans to continuous references: the plan's curve (the quadratic B-spline of its
+// waypoints), followed exactly, held at the end, and continuous in position and velocity at the
+// loop rate, also through corners and across plan switches.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,44 +71,69 @@ std::vector<ReferenceState> sample(ReferenceTrajectory& reference, TimeNs from, 
   return samples;
 }
 
-TEST(ControlPlanPath, InterpolatesLinearlyAndClampsAtTheEnds) {
-  const PlanPath path(make_plan({{0, 0, 1}, {1, 0, 1}, {1, 2, 1}}, kT0, 0.5));
+TEST(ControlPlanPath, IsTheQuadraticBSplineOfTheWaypoints) {
+  const double dt = 0.5;
+  const std::vector<Eigen::Vector3d> w{{0, 0, 1}, {1, 0, 1}, {1, 2, 1}};
+  const PlanPath path(make_plan(w, kT0, dt));
   EXPECT_EQ(path.end_time(), kT0 + nanoseconds(1.0));
-  EXPECT_LT((path.position_at(kT0 - nanoseconds(3)) - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
-  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.25)) - Eigen::Vector3d(0.5, 0, 1)).norm(), 1e-12);
-  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.5)) - Eigen::Vector3d(1, 0, 1)).norm(), 1e-12);
-  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.75)) - Eigen::Vector3d(1, 1, 1)).norm(), 1e-12);
-  EXPECT_LT((path.position_at(kT0 + nanoseconds(9)) - Eigen::Vector3d(1, 2, 1)).norm(), 1e-12);
+  EXPECT_EQ(plan_rest_time(make_plan(w, kT0, dt)), kT0 + nanoseconds(1.25));
+  // Before the curve begins (half a step before t0) it waits at the first waypoint.
+  EXPECT_LT((path.position_at(kT0 - nanoseconds(3)) - w[0]).norm(), 1e-12);
+  // Half a step after each waypoint it is at the midpoint, at the step's velocity.
+  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.25)) - 0.5 * (w[0] + w[1])).norm(), 1e-9);
+  EXPECT_LT((path.velocity_at(kT0 + nanoseconds(0.25)) - (w[1] - w[0]) / dt).norm(), 1e-9);
+  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.75)) - 0.5 * (w[1] + w[2])).norm(), 1e-9);
+  // When a waypoint is due the curve is an eighth of the second difference inside it.
+  const Eigen::Vector3d inside = (w[0] + 6 * w[1] + w[2]) / 8;
+  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.5)) - inside).norm(), 1e-9);
+  EXPECT_LT(
+      (path.acceleration_at(kT0 + nanoseconds(0.6)) - (w[0] - 2 * w[1] + w[2]) / (dt * dt)).norm(),
+      1e-9);
+  // At rest at the last waypoint after it.
+  EXPECT_LT((path.position_at(kT0 + nanoseconds(9)) - w[2]).norm(), 1e-12);
+  EXPECT_LT(path.velocity_at(kT0 + nanoseconds(9)).norm(), 1e-12);
   const PlanPath single(make_plan({{3, 4, 5}}, kT0));
   EXPECT_EQ(single.end_time(), kT0);
   EXPECT_LT((single.position_at(kT0 + 5) - Eigen::Vector3d(3, 4, 5)).norm(), 1e-12);
 }
 
-TEST(ControlReference, StraightPlanIsFollowedOnTimeAndHeldAtTheEnd) {
+TEST(ControlPlanPath, BeginsHalfAStepBeforeT0AtTheStartVelocity) {
+  fleet::PlanMessage plan = make_plan({{1, 0, 1}, {1.2, 0, 1}, {1.4, 0, 1}}, kT0, 0.2);
+  plan.start_velocity = {1, 0, 0};
+  const PlanPath path(plan);
+  const TimeNs begins = kT0 - nanoseconds(0.1);
+  EXPECT_LT((path.position_at(begins) - Eigen::Vector3d(0.9, 0, 1)).norm(), 1e-9);
+  EXPECT_LT((path.velocity_at(begins) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-9);
+  // Earlier, extrapolated at that velocity: a robot flying on meets the curve.
+  EXPECT_LT((path.position_at(begins - nanoseconds(0.5)) - Eigen::Vector3d(0.4, 0, 1)).norm(),
+            1e-9);
+  // Steady at 1 m/s: it passes each waypoint when it is due.
+  EXPECT_LT((path.position_at(kT0 + nanoseconds(0.2)) - Eigen::Vector3d(1.2, 0, 1)).norm(), 1e-9);
+}
+
+TEST(ControlReference, StraightPlanIsFollowedExactlyAndHeldAtTheEnd) {
   // 0.5 m/s along x for 4 s, starting at rest on the first waypoint.
-  std::vector<Eigen::Vector3d> waypoints;
-  for (int k = 0; k <= 20; ++k) waypoints.emplace_back(0.1 * k, 0, 1);
+  std::vector<Eigen::Vector3d> waypoints{{0, 0, 1}};
+  for (int k = 1; k <= 20; ++k) waypoints.emplace_back(0.1 * k - 0.05, 0, 1);
+  waypoints[1].x() = 0.025;  // a gentle start: 0.625 m/s^2, as a flyable plan has it
   const fleet::PlanMessage plan = make_plan(waypoints, kT0 + nanoseconds(1.0));
   ReferenceTrajectory reference;
   reference.start(kT0, waypoints.front());
   reference.follow(plan);
   const PlanPath path(plan);
-  const TimeNs period = nanoseconds(0.01);
-  double worst_mid_plan = 0;
-  for (TimeNs t = kT0; t <= kT0 + nanoseconds(8); t += period) {
+  double worst = 0;
+  for (TimeNs t = kT0; t <= kT0 + nanoseconds(8); t += nanoseconds(0.01)) {
     const ReferenceState& state = reference.advance(t);
-    // Once the start transient has passed, the lead cancels the filter's lag.
-    if (t > kT0 + nanoseconds(2.5) && t < kT0 + nanoseconds(4.5))
-      worst_mid_plan = std::max(worst_mid_plan, (state.position - path.position_at(t)).norm());
+    worst = std::max(worst, (state.position - path.position_at(t)).norm());
   }
-  EXPECT_LT(worst_mid_plan, 1e-3);
+  EXPECT_LT(worst, 1e-12);  // the plan itself: no lag, no rounding
   const ReferenceState& end = reference.current();
-  EXPECT_LT((end.position - waypoints.back()).norm(), 1e-4);
-  EXPECT_LT(end.velocity.norm(), 1e-3);
-  EXPECT_LT(end.acceleration.norm(), 1e-2);
+  EXPECT_LT((end.position - waypoints.back()).norm(), 1e-12);
+  EXPECT_LT(end.velocity.norm(), 1e-12);
+  EXPECT_LT(end.acceleration.norm(), 1e-12);
 }
 
-TEST(ControlReference, ContinuousAtTheLoopRateThroughCorners) {
+TEST(ControlReference, ContinuousInVelocityAtTheLoopRateThroughCorners) {
   const fleet::PlanMessage plan = make_plan(zigzag({0, 0, 1}, 30), kT0 + nanoseconds(0.5));
   const auto run = [&](double rate) {
     ReferenceTrajectory reference;
@@ -117,14 +142,22 @@ TEST(ControlReference, ContinuousAtTheLoopRateThroughCorners) {
     return max_jumps(sample(reference, kT0, kT0 + nanoseconds(8.5), nanoseconds(1 / rate)));
   };
   const Jumps at_100 = run(100), at_1000 = run(1000);
-  // Bounded by speed, acceleration and jerk of a smooth reference times 10 ms.
   EXPECT_LT(at_100.position, 0.02);
-  EXPECT_LT(at_100.velocity, 0.05);
-  EXPECT_LT(at_100.acceleration, 0.3);
-  // And continuous: the jumps shrink with the sampling period (a step would not).
+  EXPECT_LT(at_100.velocity, 0.1);
+  // Continuous: the jumps shrink with the sampling period (a step would not).
   EXPECT_LT(at_1000.position, 0.15 * at_100.position);
   EXPECT_LT(at_1000.velocity, 0.15 * at_100.velocity);
-  EXPECT_LT(at_1000.acceleration, 0.15 * at_100.acceleration);
+  // The acceleration is piecewise constant: the second difference over dt^2, at most
+  // |(0, 0.2, 0.05) - (0.2, 0, 0)| / 0.04 = 7.1 m/s^2 at these kinematic corners.
+  ReferenceTrajectory reference;
+  reference.start(kT0, plan.waypoints.front());
+  reference.follow(plan);
+  double most = 0;
+  for (const ReferenceState& state :
+       sample(reference, kT0, kT0 + nanoseconds(8.5), nanoseconds(0.001)))
+    most = std::max(most, state.acceleration.norm());
+  EXPECT_LT(most, 7.2);
+  EXPECT_GT(most, 5.0);
 }
 
 TEST(ControlReference, ContinuousAcrossAPlanSwitch) {
@@ -136,10 +169,10 @@ TEST(ControlReference, ContinuousAcrossAPlanSwitch) {
     reference.follow(first);
     bool switched = false;
     std::vector<ReferenceState> samples;
-    for (TimeNs t = kT0; t <= kT0 + nanoseconds(5); t += nanoseconds(1 / rate)) {
+    for (TimeNs t = kT0; t <= kT0 + nanoseconds(8); t += nanoseconds(1 / rate)) {
       if (!switched && t >= switch_time) {
         // A replanned path from 10 cm beside where the reference is, turning back (a worst case:
-        // the reference must brake from 0.8 m/s and reverse).
+        // the reference must brake from 1 m/s and reverse).
         const Eigen::Vector3d from = reference.current().position + Eigen::Vector3d(0, 0.1, 0);
         std::vector<Eigen::Vector3d> waypoints;
         for (int k = 0; k <= 15; ++k)
@@ -162,34 +195,35 @@ TEST(ControlReference, ContinuousAcrossAPlanSwitch) {
   const Jumps switch_jumps_100 = around_switch(at_100, switch_100);
   const Jumps switch_jumps_1000 = around_switch(at_1000, switch_1000);
   EXPECT_LT(switch_jumps_100.position, 0.02);
-  EXPECT_LT(switch_jumps_100.velocity, 0.05);
-  EXPECT_LT(switch_jumps_100.acceleration, 0.6);
+  EXPECT_LT(switch_jumps_100.velocity, 0.1);
   EXPECT_LT(switch_jumps_1000.position, 0.15 * switch_jumps_100.position);
   EXPECT_LT(switch_jumps_1000.velocity, 0.15 * switch_jumps_100.velocity);
-  EXPECT_LT(switch_jumps_1000.acceleration, 0.15 * switch_jumps_100.acceleration);
-  // Over the whole run as well: at most 8 m/s^2 and 60 m/s^3 while reversing.
-  const Jumps overall = max_jumps(at_100);
-  EXPECT_LT(overall.position, 0.02);
-  EXPECT_LT(overall.velocity, 0.08);
-  EXPECT_LT(overall.acceleration, 0.6);
+  // After the blend the reference is the new plan's own curve.
+  const ReferenceState& end = at_100.back();
+  EXPECT_LT(end.velocity.norm(), 1e-9);
 }
 
-TEST(ControlReference, HoldHereStopsSmoothlyWhereItIs) {
+TEST(ControlReference, HoldHereBrakesToAStopAhead) {
   const fleet::PlanMessage plan = make_plan(zigzag({0, 0, 1}, 30), kT0);
-  ReferenceTrajectory reference;
+  ReferenceOptions options;
+  ReferenceTrajectory reference(options);
   reference.start(kT0, plan.waypoints.front());
   reference.follow(plan);
   reference.advance(kT0 + nanoseconds(2));
-  const Eigen::Vector3d here = reference.current().position;
+  const ReferenceState before = reference.current();
   reference.hold_here();
   EXPECT_FALSE(reference.following_plan());
   const std::vector<ReferenceState> samples =
-      sample(reference, kT0 + nanoseconds(2.01), kT0 + nanoseconds(6), nanoseconds(0.01));
+      sample(reference, kT0 + nanoseconds(2.01), kT0 + nanoseconds(8), nanoseconds(0.01));
   const Jumps jumps = max_jumps(samples);
   EXPECT_LT(jumps.velocity, 0.05);
-  EXPECT_LT(jumps.acceleration, 0.6);
-  EXPECT_LT((samples.back().position - here).norm(), 0.6);  // stops within its braking distance
-  EXPECT_LT(samples.back().velocity.norm(), 1e-3);
+  // Within the stopping distance at the blend's acceleration, and never back.
+  const double speed = before.velocity.norm();
+  const double stopping = speed * speed / (2 * options.blend_acceleration);
+  EXPECT_LT((samples.back().position - before.position).norm(), 1.1 * stopping + 1e-6);
+  for (const ReferenceState& state : samples)
+    EXPECT_GT(state.velocity.dot(before.velocity), -0.05 * speed * speed);
+  EXPECT_LT(samples.back().velocity.norm(), 1e-9);
 }
 
 TEST(ControlReference, RestartTakesTheGivenState) {
@@ -198,7 +232,7 @@ TEST(ControlReference, RestartTakesTheGivenState) {
   const ReferenceState given{{0, 0, 1}, {0.5, 0, 0}, {0, 0.2, 0}};
   reference.restart(kT0 + 10, given);
   EXPECT_LT((reference.current().position - given.position).norm(), 1e-12);
-  // The filter's state is the given one: advancing a little changes it only a little.
+  // The blend starts from the given state: advancing a little changes it only a little.
   reference.advance(kT0 + 10 + nanoseconds(0.001));
   EXPECT_LT((reference.current().position - given.position).norm(), 1e-3);
   EXPECT_LT((reference.current().velocity - given.velocity).norm(), 1e-2);

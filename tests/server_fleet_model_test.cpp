@@ -143,6 +143,17 @@ TEST(FleetModel, RobotsInFailsafeAreNotPlannedButAvoided) {
   EXPECT_TRUE(snapshot.unplanned_robots.empty());
 }
 
+// Plans start from the robots' velocities (issue 27): a moving robot cannot stop at once.
+TEST(FleetModel, TheSnapshotCarriesEachRobotsVelocity) {
+  FleetModel fleet(robots(1), {});
+  fleet::RobotState moving = state_at("a00", Vec3(1, 1, 1));
+  moving.velocity = Vec3(0.8, -0.2, 0);
+  fleet.on_robot_state(moving, 0);
+  const auto snapshot = fleet.snapshot(0);
+  ASSERT_EQ(snapshot.robots.size(), 1u);
+  EXPECT_EQ(snapshot.robots[0].velocity, Vec3(0.8, -0.2, 0));
+}
+
 TEST(FleetModel, ObstaclesExpireAfterTheirTimeToLive) {
   FleetModel fleet(robots(1), {});
   server::ReportedObstacle box;

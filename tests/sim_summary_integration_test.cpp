@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/plan_reference.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
@@ -46,12 +47,17 @@ Eigen::Vector3d point_of(const json& value) {
 }
 
 // The plan's reference at t: through waypoint k at t0 + k dt, held before and after.
+// The plan's curve at t: the quadratic B-spline of the waypoints (planner/plan_reference.hpp),
+// from rest, beginning half a step before t0 and resting at the last waypoint.
 Eigen::Vector3d plan_at(const json& waypoints, double t) {
-  const double steps = std::clamp((t - kT0) / kDt, 0.0, static_cast<double>(waypoints.size() - 1));
-  const auto k = static_cast<std::size_t>(std::floor(steps));
-  if (k + 1 >= waypoints.size()) return point_of(waypoints.back());
-  return point_of(waypoints[k]) +
-         (steps - static_cast<double>(k)) * (point_of(waypoints[k + 1]) - point_of(waypoints[k]));
+  std::vector<Eigen::Vector3d> points{point_of(waypoints.front())};
+  for (const json& w : waypoints) points.push_back(point_of(w));
+  points.push_back(point_of(waypoints.back()));
+  const double pieces = static_cast<double>(points.size() - 2);
+  const double along = std::clamp((t - kT0) / kDt + 0.5, 0.0, pieces - 1e-12);
+  const auto k = static_cast<std::size_t>(std::floor(along));
+  const planner::ReferencePiece piece{points[k], points[k + 1], points[k + 2]};
+  return piece.position(along - static_cast<double>(k));
 }
 
 double nearest_rank(std::vector<double> samples, double q) {

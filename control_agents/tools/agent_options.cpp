@@ -1,5 +1,6 @@
 #include "control_agents/tools/agent_options.hpp"
 
+#include <algorithm>
 #include <exception>
 
 #include "control_agents/tools/command_line.hpp"
@@ -45,7 +46,6 @@ struct Settings {
   std::optional<double> person_acceleration;
   bool safety_filter = true;
   std::optional<double> mass;
-  std::optional<double> bandwidth;
   std::optional<double> position_weight;
   std::optional<double> height_weight;
   std::optional<double> observer_bandwidth;
@@ -87,8 +87,6 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
   cli.value("--duration-s", [&](const FlagValue& v) { options.duration_s = v.positive(); });
   cli.value("--mass", [&](const FlagValue& v) { settings.mass = v.positive(); });
-  cli.value("--reference-bandwidth",
-            [&](const FlagValue& v) { settings.bandwidth = v.positive(); });
   cli.value("--position-weight",
             [&](const FlagValue& v) { settings.position_weight = v.positive(); });
   cli.value("--height-weight", [&](const FlagValue& v) { settings.height_weight = v.positive(); });
@@ -100,13 +98,22 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
 }
 
 std::vector<TeamRobot> chosen_robots(const Settings& settings) {
-  if (settings.fleet && !settings.ids.empty()) {
-    throw UsageError("--robots and --fleet: give one of them, not both");
-  }
   if (settings.fleet) {
     if (settings.kind) throw UsageError("--kind: the kinds come from --fleet's instance");
     if (settings.radius) throw UsageError("--radius: the radius comes from --fleet's instance");
-    return robots_of_instance(*settings.fleet);
+    std::vector<TeamRobot> fleet = robots_of_instance(*settings.fleet);
+    if (settings.ids.empty()) return fleet;
+    // Some of the fleet's robots (an agent on board, or one per group), with the fleet's world.
+    std::vector<TeamRobot> chosen;
+    for (const std::string& id : settings.ids) {
+      const auto found = std::find_if(fleet.begin(), fleet.end(),
+                                      [&](const TeamRobot& robot) { return robot.id == id; });
+      if (found == fleet.end())
+        throw UsageError(
+            std::string("--robots: '").append(id).append("' is not in --fleet's instance"));
+      chosen.push_back(*found);
+    }
+    return chosen;
   }
   if (settings.ids.empty()) throw UsageError("--robots or --fleet: one of them is required");
   std::vector<TeamRobot> robots;
@@ -122,7 +129,6 @@ std::vector<TeamRobot> chosen_robots(const Settings& settings) {
 void apply(const Settings& settings, AgentParameters& parameters, double rate_hz) {
   parameters.loop_rate_hz = rate_hz;
   if (settings.mass) parameters.mass = *settings.mass;
-  if (settings.bandwidth) parameters.reference.bandwidth = *settings.bandwidth;
   if (settings.position_weight) parameters.q(0, 0) = parameters.q(1, 1) = *settings.position_weight;
   if (settings.height_weight) parameters.q(2, 2) = *settings.height_weight;
   if (settings.observer_bandwidth) parameters.disturbance.bandwidth = *settings.observer_bandwidth;
@@ -136,24 +142,20 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
 }  // namespace
 
 // Tuned on examples/arena16.json and examples/planar8.json in lf-sim (docs/fleet-sim.md): the
-// library's defaults are soft for the simulated Crazyflie, whose drag (0.3 m/s^2 at 1 m/s) the
-// agent does not model, and for the ground robots' 2 m/s^2 acceleration limit. No blending of
-// plan switches: lf-server commits each new plan to the current one until it takes over, so
-// consecutive plans agree where the robots are, and a blend (0.5 s) only delayed the new plan's
-// turns (a robot flew through a pole the plans went round; 72 collisions in 90 s of the 16-robot
-// fleet with blending, 27 without).
+// library's defaults are soft for the simulated Crazyflie, whose drag the agent does not model,
+// and for the ground robots' acceleration limit. No minimum blend of plan switches: lf-server
+// commits each new plan to the current one until it takes over, so consecutive plans agree where
+// the robots are, and a fixed blend only delays the new plan's turns (docs/fleet-sim.md).
 AgentParameters default_tool_parameters(fleet::RobotKind kind) {
   AgentParameters parameters;
   parameters.kind = kind;
   parameters.mass = kCrazyflieMass;
   if (kind == fleet::RobotKind::multirotor) {
-    parameters.reference.bandwidth = 12;
     parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 20;
     parameters.q(2, 2) = 20;
     parameters.disturbance.bandwidth = 3;
   } else {
-    parameters.reference.bandwidth = 6;
     parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 5;
     parameters.safety = ground_safety_options();

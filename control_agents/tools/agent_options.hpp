@@ -30,9 +30,10 @@ struct AgentNodeOptions {
 };
 
 inline constexpr const char* kAgentUsage =
-    "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json) "
+    "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json "
+    "[--robots ID[,ID...]]) "
     "[--domain N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
-    "[--reference-bandwidth W] [--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
+    "[--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
     "[--state-rate-hz HZ] [--radius M] [--no-safety-filter] [--person-acceleration A] "
     "[--server-timeout-s S] [--land-after-s S] [--max-participant-index N] [--quiet]";
 
@@ -41,8 +42,8 @@ inline constexpr const char* kAgentUsage =
 std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const* argv);
 
 // The controller settings lf-agent uses by default: AgentParameters for `kind` with the
-// simulated fleet's Crazyflie mass (0.034 kg) and the tuning of docs/fleet-sim.md (reference
-// bandwidth, xy and z position weights of Q, disturbance observer bandwidth).
+// simulated fleet's Crazyflie mass (0.034 kg) and the tuning of docs/fleet-sim.md (xy and z
+// position weights of Q, disturbance observer bandwidth).
 AgentParameters default_tool_parameters(fleet::RobotKind kind);
 
 }  // namespace lf::control

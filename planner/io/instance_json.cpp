@@ -7,6 +7,7 @@
 #include "planner/io/json_format.hpp"
 #include "planner/io/octomap_file.hpp"
 #include "planner/metrics.hpp"
+#include "planner/step_dynamics.hpp"
 
 namespace lf::planner {
 namespace {
@@ -168,6 +169,23 @@ std::vector<MovingObstacle> parse_moving_obstacles(const json* value) {
   return obstacles;
 }
 
+// A number (m/s^2), or one per kind of robot: {"multirotor": 3, "ground": 1.5}, of which the
+// workspace's kind applies (a planar workspace holds ground robots); a kind left out takes its
+// default (step_dynamics.hpp).
+double parse_acceleration_limit(const json& value, bool planar) {
+  if (!value.is_object()) return non_negative_number(value, "max_acceleration");
+  for (const auto& [key, entry] : value.items()) {
+    if (key != "multirotor" && key != "ground") {
+      fail("max_acceleration." + key, "unknown robot kind (expected multirotor or ground)");
+    }
+  }
+  const char* kind = planar ? "ground" : "multirotor";
+  if (const json* limit = io_detail::optional(value, kind)) {
+    return non_negative_number(*limit, std::string("max_acceleration.") + kind);
+  }
+  return default_max_acceleration(planar);
+}
+
 AgentTask parse_agent(const json& value, const std::string& where) {
   io_detail::require_object(value, where);
   AgentTask agent;
@@ -177,6 +195,9 @@ AgentTask parse_agent(const json& value, const std::string& where) {
   agent.start = fixed_vector<3>(required(value, "start", labelled), member(labelled, "start"));
   agent.goal = fixed_vector<3>(required(value, "goal", labelled), member(labelled, "goal"));
   agent.hold = optional_flag(value, "hold", labelled);
+  if (const json* velocity = io_detail::optional(value, "velocity")) {
+    agent.velocity = fixed_vector<3>(*velocity, member(labelled, "velocity"));
+  }
   return agent;
 }
 
@@ -219,6 +240,12 @@ Instance parse_instance_document(const json& document, const std::filesystem::pa
   }
   if (const json* horizon = io_detail::optional(document, "prediction_horizon")) {
     instance.prediction_horizon = non_negative_number(*horizon, "prediction_horizon");
+  }
+  // Plans a robot can fly by default: each kind's limit unless the file says otherwise (0 for
+  // kinematic steps, which may turn or stop at once).
+  instance.max_acceleration = default_max_acceleration(instance.workspace.planar());
+  if (const json* limit = io_detail::optional(document, "max_acceleration")) {
+    instance.max_acceleration = parse_acceleration_limit(*limit, instance.workspace.planar());
   }
   // Last: the map is the expensive part, so cheap mistakes are reported first.
   if (const json* octomap = io_detail::optional(document, "octomap")) {
@@ -278,6 +305,7 @@ ordered_json agent_to_json(const AgentTask& agent) {
   ordered_json entry = {
       {"id", agent.id}, {"start", to_json(agent.start)}, {"goal", to_json(agent.goal)}};
   if (agent.hold) entry["hold"] = true;
+  if (agent.velocity != Vec3::Zero()) entry["velocity"] = to_json(agent.velocity);
   return entry;
 }
 
@@ -409,9 +437,12 @@ std::string instance_to_json(const Instance& instance, const InstanceWriteOption
     for (const auto& moving : instance.moving_obstacles) {
       document["moving_obstacles"].push_back(moving_obstacle_to_json(moving));
     }
-    document["step_duration"] = instance.step_duration;
     document["prediction_horizon"] = instance.prediction_horizon;
   }
+  if (!instance.moving_obstacles.empty() || instance.max_acceleration > 0) {
+    document["step_duration"] = instance.step_duration;
+  }
+  document["max_acceleration"] = instance.max_acceleration;  // 0 too: the default is not 0
   return io_detail::format_json(document);
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/validator/dynamics_checks.hpp"
 #include "planner/validator/obstacle_distance.hpp"
 #include "planner/validator/tolerances.hpp"
 
@@ -74,6 +75,7 @@ Violations parameter_violations(const Instance& instance) {
   check_positive_finite("target_radius", instance.target_radius, out);
   check_positive_finite("travel_distance", instance.travel_distance, out);
   check_workspace(instance.workspace, out);
+  validation::check_dynamics_parameters(instance, out);
   return out;
 }
 
@@ -511,6 +513,9 @@ ValidationReport validate_solution(const Instance& instance, const std::vector<P
   }
   check_agent_pairs(instance, paths, usable, out);
   check_moving_obstacles(instance, paths, usable, scope, out);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) names.push_back(agent_name(instance, i));
+  validation::check_dynamics(instance, geometry, paths, usable, names, out);
   return report;
 }
 

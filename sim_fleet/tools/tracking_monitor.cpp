@@ -8,10 +8,11 @@ namespace lf::sim {
 namespace {
 
 constexpr const char* kDefinition =
-    "e(t) = |p_true(t) - p_plan(t)| (x, y for ground robots), p_plan the piecewise-linear path "
-    "through waypoint k at t0 + k dt, sampled at every motion-capture tick from t0 to the last "
-    "waypoint's time + settle_s; rms = sqrt(mean of e^2 over robots and samples); p50, p95: "
-    "nearest-rank percentiles of all samples of all robots (log histogram, within 0.5%)";
+    "e(t) = |p_true(t) - p_plan(t)| (x, y for ground robots), p_plan the plan's curve (the "
+    "quadratic B-spline of its waypoints, waypoint k due at t0 + k dt), sampled at every "
+    "motion-capture tick from t0 to the last waypoint's time + settle_s; rms = sqrt(mean of e^2 "
+    "over robots and samples); p50, p95, p99: nearest-rank percentiles of all samples of all "
+    "robots (log histogram, within 0.5%)";
 
 double rounded(double value) {
   return std::round(value * 1e6) / 1e6;
@@ -124,6 +125,7 @@ nlohmann::json TrackingMonitor::to_json() const {
           {"max_m", rounded(total.max)},
           {"p50_m", rounded(quantiles_.quantile(0.5))},
           {"p95_m", rounded(quantiles_.quantile(0.95))},
+          {"p99_m", rounded(quantiles_.quantile(0.99))},
           {"robots", robots},
           {"series",
            {{"period_ms", fleet::seconds(series_period_) * 1e3},

@@ -65,7 +65,7 @@ class TrackingMonitor {
   const std::vector<TrackingSample>& series() const { return series_; }
   double settle_s() const { return fleet::seconds(settle_); }
 
-  // {"definition", "settle_s", "samples", "rms_m", "max_m", "p50_m", "p95_m" (fleet-wide
+  // {"definition", "settle_s", "samples", "rms_m", "max_m", "p50_m", "p95_m", "p99_m" (fleet-wide
   // percentiles of the samples, within 0.5%), "robots": [{"id", "plan_id",
   // "samples", "rms_m", "max_m", "final_error_m"}], "series": {"period_ms", "t_s" (since the
   // start of the run), "rms_m", "max_m"}}.
