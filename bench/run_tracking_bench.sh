@@ -2,7 +2,8 @@
 # Builds the fleet tools and measures tracking over DDS: lf-plan solves examples/arena16.json (16
 # multirotors) and examples/planar8.json (8 ground robots); lf-sim (lock-step, 1 mm pose noise),
 # one lf-agent for the fleet and lf-play-plan fly each solution as separate processes on loopback.
-# A third run repeats arena16 with wind, gusts and a 5 % heavier fleet. Writes
+# A third run repeats arena16 with wind, gusts and a 5 % heavier fleet; two more fly arena16 and
+# planar8 without the agents' safety filter (--no-safety-filter). Writes
 # bench/results/tracking.{md,svg,json}. Takes a few seconds after the build.
 # Environment: BUILD_DIR (default build), BUILD_TYPE (Release), LF_BENCH_DOMAIN (first DDS domain
 # id, default 195; one per run). Exit status 3 when a target is missed (outputs still written).
@@ -31,6 +32,7 @@ trap cleanup EXIT
 
 domain="${LF_BENCH_DOMAIN:-195}"
 cases=()
+agent_flags=()  # extra lf-agent flags of the next cases
 
 # run_case NAME INSTANCE [lf-sim flags...]: plans (once per instance), then flies the plan.
 run_case() {
@@ -40,7 +42,7 @@ run_case() {
   base="$(basename "$instance" .json)"
   local solution="$work/$base-solution.json"
   [[ -f "$solution" ]] || "$plan" "$instance" -o "$solution" >/dev/null
-  "$agent" --fleet "$instance" --domain "$domain" --lockstep --quiet &
+  "$agent" --fleet "$instance" --domain "$domain" --lockstep --quiet ${agent_flags[@]+"${agent_flags[@]}"} &
   local agent_pid=$!
   "$player" "$instance" "$solution" --domain "$domain" --lockstep --quiet &
   local player_pid=$!
@@ -59,6 +61,11 @@ run_case() {
 run_case arena16 examples/arena16.json
 run_case planar8 examples/planar8.json
 run_case arena16-wind examples/arena16.json --wind 0.3,0,0 --gust-std 0.3 --mass-mismatch 0.05
+# The same plans without the agents' safety filter: what the controllers alone make of them.
+agent_flags=(--no-safety-filter)
+run_case arena16-unfiltered examples/arena16.json
+run_case planar8-unfiltered examples/planar8.json
+agent_flags=()
 
 mkdir -p bench/results
 status=0
