@@ -57,9 +57,6 @@ class Lacam {
   // With limited dynamics it ends with the robots braking to rest.
   std::vector<std::vector<Vec3>> best_prefix() const;
   const LacamStats& stats() const { return stats_; }
-  // With limited dynamics, appends every robot braking to rest; false when that runs into a
-  // moving obstacle.
-  bool append_braking(std::vector<std::vector<Vec3>>& configs) const;
 
  private:
   // The configuration a step before the node's (from the agents' start velocities at the root).
@@ -73,6 +70,9 @@ class Lacam {
   ConfigKey key_of(const std::vector<Vec3>& config, const std::vector<Vec3>& previous,
                    int depth) const;
   bool all_stoppable(const HNode& node) const;
+  // With limited dynamics, appends every robot braking to rest; false when that runs into a
+  // moving obstacle.
+  bool append_braking(std::vector<std::vector<Vec3>>& configs) const;
   // Slow enough everywhere to stop, and the curves into that rest keep the agents apart.
   bool can_rest(const HNode& node) const;
   HNode* make_node(std::vector<Vec3> config, const HNode* parent);
