@@ -217,11 +217,18 @@ TEST(ServerFailsafe, AKilledServerStopsTheFleetSafelyAndARestartedOneFinishesIts
   StateWatch watch;
   set_every_goal(fleet, server->log() + agent.log());
   watch_for(watch, 2500ms, Clock::time_point::max());  // mid-flight: they have set off
-  double fastest = 0;
-  for (const auto& [robot, state] : watch.newest())
-    fastest = std::max(fastest, state.velocity.norm());
+  // Killed while some robot flies faster than 0.3 m/s (within 10 s more: people may hold the
+  // fleet a while at the start, longer on a loaded machine).
+  const auto fastest_now = [&] {
+    double fastest = 0;
+    for (const auto& [robot, state] : watch.newest())
+      fastest = std::max(fastest, state.velocity.norm());
+    return fastest;
+  };
+  for (auto until = Clock::now() + 10s; fastest_now() <= 0.3 && Clock::now() < until;)
+    watch_for(watch, 50ms, Clock::time_point::max());
   ASSERT_EQ(watch.newest().size(), 16u);
-  EXPECT_GT(fastest, 0.3) << "the fleet should have been flying when the server died";
+  EXPECT_GT(fastest_now(), 0.3) << "the fleet should have been flying when the server died";
 
   server->kill_now();
   const Clock::time_point killed = Clock::now();
