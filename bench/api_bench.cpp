@@ -19,6 +19,7 @@
 #include "bench/bench_report.hpp"
 #include "bench/goal_sampler.hpp"
 #include "bench/instance_generator.hpp"
+#include "planner/step_dynamics.hpp"
 #include "bench/kinematic_fleet.hpp"
 #include "cli/tool_report.hpp"
 #include "clients/line_client.hpp"
@@ -164,7 +165,9 @@ int run(const Settings& settings, int argc, char** argv) {
     std::cerr << "lf-bench-api: " << generated.error << "\n";
     return 2;
   }
-  const planner::Instance& instance = *generated.instance;
+  planner::Instance instance = *generated.instance;
+  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
+  instance.max_acceleration = planner::default_max_acceleration(instance.workspace.planar());
   const auto pool = goal_pool(instance, 40);
 
   // The fleet runs in a child started before this process has any thread.

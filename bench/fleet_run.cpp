@@ -13,6 +13,7 @@
 #include "bench/fleet_status_board.hpp"
 #include "bench/instance_generator.hpp"
 #include "planner/io/instance_json.hpp"
+#include "planner/step_dynamics.hpp"
 #include "storage/records.hpp"
 
 namespace lf::bench {
@@ -75,7 +76,10 @@ planner::Instance generated_fleet(int robots, std::uint64_t seed) {
                                  .append(std::to_string(robots))
                                  .append(" robots: ")
                                  .append(generated.error));
-  return *generated.instance;
+  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
+  planner::Instance fleet = *generated.instance;
+  fleet.max_acceleration = planner::default_max_acceleration(fleet.workspace.planar());
+  return fleet;
 }
 
 // The processes and the live view of one run, torn down in reverse order by RAII.
