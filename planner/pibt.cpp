@@ -32,13 +32,14 @@ void Pibt::for_each_near(int agent, Visit&& visit) const {
   });
 }
 
-bool Pibt::moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to) const {
+bool Pibt::moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to,
+                       std::optional<BrakingMotion>& a_braking) const {
   const Vec3& a_from = (*from_)[a];
   const Vec3& b_from = (*from_)[b];
   if (swept_squared_distance(a_from, a_to, b_from, b_to) < min_distance2_) return false;
   if (previous_ == nullptr) return true;
-  return braking_motions_clear(BrakingMotion(dynamics_, (*previous_)[a], a_from, a_to),
-                               BrakingMotion(dynamics_, (*previous_)[b], b_from, b_to),
+  if (!a_braking) a_braking.emplace(dynamics_, (*previous_)[a], a_from, a_to);
+  return braking_motions_clear(*a_braking, BrakingMotion(dynamics_, (*previous_)[b], b_from, b_to),
                                min_distance2_, step_ == 0);
 }
 
@@ -60,9 +61,10 @@ Vec3 Pibt::idle_target(int agent) const {
 
 bool Pibt::conflicts_with_decided(int agent, const Vec3& target) const {
   bool conflict = false;
+  std::optional<BrakingMotion> braking;  // the agent's, built once for all its neighbours
   for_each_near(agent, [&](int other) {
     if (conflict || !decided_[other]) return;
-    conflict = !moves_clear(agent, target, other, (*to_)[other]);
+    conflict = !moves_clear(agent, target, other, (*to_)[other], braking);
   });
   return conflict;
 }
@@ -85,9 +87,10 @@ void Pibt::undo_to(std::size_t mark) {
 bool Pibt::make_room_for(int agent) {
   const Vec3& target = (*to_)[agent];
   std::vector<int> blocked;
+  std::optional<BrakingMotion> braking;  // the agent's, built once for all its neighbours
   for_each_near(agent, [&](int other) {
     if (decided_[other]) return;
-    if (!moves_clear(agent, target, other, idle_target(other))) blocked.push_back(other);
+    if (!moves_clear(agent, target, other, idle_target(other), braking)) blocked.push_back(other);
   });
   for (int other : blocked) {
     if (!decided_[other] && !plan_agent(other)) return false;

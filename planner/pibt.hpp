@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
 
+#include "planner/braking_tail.hpp"
 #include "planner/motion_primitives.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
@@ -55,8 +57,10 @@ class Pibt {
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
-  // The agents' moves (to their targets) keep 2r apart, along the flown curves too.
-  bool moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to) const;
+  // The agents' moves (to their targets) keep 2r apart, along the flown curves too. `a_braking`
+  // is a's braking motion, built on first need and kept by the caller for a's other neighbours.
+  bool moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to,
+                   std::optional<BrakingMotion>& a_braking) const;
   // Where an undecided agent goes if nothing moves it: it stays, or brakes.
   Vec3 idle_target(int agent) const;
   // No moving obstacle reaches the agent stopping after its move to `target` (resting there, or
