@@ -65,9 +65,10 @@ FilteredExecutor::FilteredExecutor(const planner::Instance& arena, std::vector<s
       substeps_(substeps_for(arena.step_duration, options.substep_rate_hz)),
       substep_seconds_(arena.step_duration / substeps_),
       ids_(std::move(ids)),
-      filter_(safety_options_for(planar_), planar_),
-      scene_({.person_acceleration = filter_.options().person_acceleration}),
-      statics_(arena, filter_.options().range),
+      safety_options_(safety_options_for(planar_)),
+      filters_(starts.size(), control::SafetyFilter(safety_options_, planar_)),
+      scene_({.person_acceleration = safety_options_.person_acceleration}),
+      statics_(arena, safety_options_.range),
       rng_(seed),
       positions_(starts),
       velocities_(starts.size(), Vec3::Zero()),
@@ -103,7 +104,7 @@ Vec3 FilteredExecutor::reference_at(std::size_t robot, double fraction) const {
 
 void FilteredExecutor::gather_scene_inputs(const PedestrianCrowd& crowd) {
   neighbours_.clear();
-  const double braking = filter_.options().braking;
+  const double braking = safety_options().braking;
   for (std::size_t robot = 0; robot < positions_.size(); ++robot)
     neighbours_.push_back(
         {ids_[robot], kNow, positions_[robot], velocities_[robot], radius_, braking, 0});
@@ -130,7 +131,8 @@ Vec3 FilteredExecutor::filtered_command(std::size_t robot) {
   statics_.near(p, radius_, true, static_objects_);
   const auto objects =
       scene_.build(ids_[robot], p, radius_, kNow, neighbours_, people_, static_objects_);
-  const control::SafetyOutcome outcome = filter_.filter(p, v, desired, objects, substep_seconds_);
+  const control::SafetyOutcome outcome =
+      filters_[robot].filter(p, v, desired, objects, substep_seconds_);
   count(outcome.mode);
   return outcome.acceleration;
 }

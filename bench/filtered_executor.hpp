@@ -90,7 +90,7 @@ class FilteredExecutor {
   const std::vector<planner::Vec3>& positions() const { return positions_; }
   const std::vector<planner::Vec3>& velocities() const { return velocities_; }
   const FilterActivity& activity() const { return activity_; }
-  const control::SafetyOptions& safety_options() const { return filter_.options(); }
+  const control::SafetyOptions& safety_options() const { return safety_options_; }
   double max_speed() const { return max_speed_; }
 
  private:
@@ -110,7 +110,8 @@ class FilteredExecutor {
   int substeps_;
   double substep_seconds_;
   std::vector<std::string> ids_;
-  control::SafetyFilter filter_;
+  control::SafetyOptions safety_options_;
+  std::vector<control::SafetyFilter> filters_;  // one per robot: each keeps its robot's state
   control::SafetyScene scene_;
   control::StaticSurroundings statics_;
   std::mt19937_64 rng_;

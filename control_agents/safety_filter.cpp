@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "control_agents/braking_barriers.hpp"
+#include "control_agents/pair_braking_barrier.hpp"
 
 namespace lf::control {
 namespace {
@@ -59,6 +60,10 @@ std::string SafetyFilter::problem(const SafetyOptions& o, bool planar) {
                   o.braking > o.down_limit))
     return "safety.up_limit and safety.down_limit must be at least safety.braking";
   if (!positive(o.gain)) return "safety.gain must be positive";
+  if (!positive(o.braking_gain)) return "safety.braking_gain must be positive";
+  if (!non_negative(o.robot_tolerance) || o.robot_tolerance > 0.05 ||
+      !non_negative(o.surface_tolerance) || o.surface_tolerance > 0.05)
+    return "safety.robot_tolerance and safety.surface_tolerance must be in [0, 0.05] m";
   if (!non_negative(o.robot_margin) || !non_negative(o.surface_margin) ||
       !non_negative(o.person_margin))
     return "safety margins must be >= 0";
@@ -111,28 +116,11 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
       g.velocity.z() = 0;
     }
     switch (object.kind) {
-      case SafetyObjectKind::robot: {
-        // The pair's closing speed is kept within what either can brake away alone, each taking
-        // its share (Wang et al. share the sum; that leaves a robot whose partner cannot help,
-        // pressed from its far side, unable to do it all). A robot moving towards the other does
-        // all of it, in both stages: the other may be unable to take its share (held against a
-        // wall, or braking for something else), and then the pair closed in at half the rate.
-        g.clearance += o.robot_margin;
-        const double other = object.braking > 0 ? object.braking : o.braking;
-        const double alone = std::min(o.braking, other);
-        const bool approaching = g.velocity.dot(g.point - g.position) > 0;
-        barriers_[barrier_count_++] = {
-            relative_braking_barrier(g, alone, o.braking / (o.braking + other), 0, o.gain),
-            BarrierRole::robot_share};
-        if (approaching)
-          barriers_[barrier_count_++] = {relative_braking_barrier(g, alone, 1, 0, o.gain),
-                                         BarrierRole::always};
+      case SafetyObjectKind::robot:
+        add_robot(g, object);
         break;
-      }
       case SafetyObjectKind::surface:
-        g.clearance += o.surface_margin;
-        barriers_[barrier_count_++] = {relative_braking_barrier(g, o.braking, 1, 0, o.gain),
-                                       BarrierRole::always};
+        add_surface(g, object);
         break;
       case SafetyObjectKind::person:
         g.clearance += o.person_margin;
@@ -147,6 +135,44 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
         break;
     }
   }
+}
+
+void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object) {
+  // Both robots braking to rest must keep them apart, as the planner's plans do
+  // (pair_braking_barrier.hpp). Each takes its share against braking, so braking always keeps
+  // it; in the robot's own-motion stage it need do no better than brake.
+  const SafetyOptions& o = options_;
+  const double other = object.braking > 0 ? object.braking : o.braking;
+  const BrakingBody self{g.position, g.velocity, o.braking, own_lag(g.velocity)};
+  // The other's acceleration is not known: it may coast on for the whole lag.
+  const BrakingBody seen{g.point, g.point_velocity, other, o.response_lag};
+  PairBarrierOptions pair{g.clearance + o.robot_margin - o.robot_tolerance,
+                          o.braking / (o.braking + other), o.braking_gain, false};
+  barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::robot_share};
+  pair.at_most_braking = true;
+  barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::always};
+}
+
+void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object) {
+  // The robot braking to rest must stay clear of it, as the planner's plans do, with all of the
+  // allowance its own: a centre or an axis kept at a radius, or the plane of a surface.
+  const SafetyOptions& o = options_;
+  const BrakingBody self{g.position, g.velocity, o.braking, own_lag(g.velocity)};
+  const PairBarrierOptions surface{g.clearance + o.surface_margin - o.surface_tolerance, 1,
+                                   o.braking_gain, false};
+  const BrakingBody fixed{g.point, Eigen::Vector3d::Zero(), o.braking, 0};
+  barriers_[barrier_count_++] = {object.slides ? surface_braking_barrier(self, g.point, surface)
+                                               : pair_braking_barrier(self, fixed, surface),
+                                 BarrierRole::always};
+}
+
+double SafetyFilter::own_lag(const Eigen::Vector3d& velocity) const {
+  // The robot's acceleration reaches a new command over its response lag. Braking already, it
+  // loses none of that time; accelerating on, twice as much.
+  const double speed = velocity.norm();
+  if (speed <= 0) return options_.response_lag;
+  const double along = acceleration_now_.dot(velocity) / (speed * options_.braking);
+  return options_.response_lag * std::clamp(1 + along, 0.0, 2.0);
 }
 
 bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out) {
@@ -168,6 +194,15 @@ SafetyOutcome SafetyFilter::filter(const Eigen::Vector3d& position, const Eigen:
                                    const Eigen::Vector3d& desired,
                                    std::span<const SafetyObject> objects, double dt) {
   if (!options_.enabled) return {desired, SafetyMode::off, 0};
+  SafetyOutcome outcome = choose(position, velocity, desired, objects, dt);
+  const double follow = options_.response_lag > 0 ? std::min(1.0, dt / options_.response_lag) : 1.0;
+  acceleration_now_ += (outcome.acceleration - acceleration_now_) * follow;
+  return outcome;
+}
+
+SafetyOutcome SafetyFilter::choose(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                                   const Eigen::Vector3d& desired,
+                                   std::span<const SafetyObject> objects, double dt) {
   Eigen::Vector3d target = desired;
   if (planar_) target.z() = 0;
   add_barriers(position, velocity, objects);

@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 
+#include "control_agents/braking_barriers.hpp"
 #include "control_agents/halfspace_projection.hpp"
 
 namespace lf::control {
@@ -31,6 +32,14 @@ struct SafetyOptions {
   // cautious: the robot slows sooner and is less often pressed into a corner where nothing
   // satisfies them all; higher leaves the plan alone until closer.
   double gain = 50.0;
+  // 1/s: how fast the margin of a braking motion, towards a robot or a static obstacle, may be
+  // used up: dh/dt >= -braking_gain h (pair_braking_barrier.hpp).
+  double braking_gain = 50.0;
+  // m the filter lets a robot's centre come within r_i + r_j of another's, or within r of an
+  // obstacle: the planner keeps exactly that, so a plan flown a centimetre off would otherwise
+  // be steered at every close pass. The envelopes hold up to it.
+  double robot_tolerance = 0.01;
+  double surface_tolerance = 0.01;
   // m beyond r_i + r_j kept between robots, and beyond r from surfaces and walls: none, as the
   // planner keeps exactly 2r and r. Any more and a plan through a gap of exactly 4r, between two
   // parked robots, could not be flown, and the planner would send the robot there for ever.
@@ -108,8 +117,9 @@ class SafetyFilter {
   static std::string problem(const SafetyOptions& options, bool planar);
 
   // The acceleration closest to `desired` that keeps every barrier, for a robot at `position`
-  // moving at `velocity`, held for the step `dt` (s). Not thread-safe (it keeps its constraint
-  // buffer).
+  // moving at `velocity`, held for the step `dt` (s). Not thread-safe: it keeps its constraint
+  // buffer and the robot's acceleration now (its commands through the response lag), so one
+  // filter serves one robot, called every control step.
   SafetyOutcome filter(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& desired, std::span<const SafetyObject> objects,
                        double dt);
@@ -132,6 +142,13 @@ class SafetyFilter {
   void add_limits();
   void add_barriers(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                     std::span<const SafetyObject> objects);
+  SafetyOutcome choose(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
+                       const Eigen::Vector3d& desired, std::span<const SafetyObject> objects,
+                       double dt);
+  void add_robot(const BarrierGeometry& g, const SafetyObject& object);
+  void add_surface(const BarrierGeometry& g, const SafetyObject& object);
+  // s the robot goes on at its velocity before braking bites, from the acceleration it has now.
+  double own_lag(const Eigen::Vector3d& velocity) const;
   // The stage's projection of target into `out`; false when its constraints contradict.
   bool solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out);
 
@@ -141,6 +158,8 @@ class SafetyFilter {
   std::size_t barrier_count_ = 0;
   std::array<HalfSpace, 2 * kMaxSafetyObjects + 16> constraints_{};  // the limits first
   std::size_t limit_count_ = 0;
+  // The robot's acceleration now: the filter's commands through the response lag.
+  Eigen::Vector3d acceleration_now_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace lf::control

@@ -92,27 +92,40 @@ inline int cubic_roots_in_unit(double c3, double c2, double c1, double c0,
 
 }  // namespace reference_detail
 
-// The least squared distance between two robots flying pieces of the same time interval. Exact:
-// their offset is itself a quadratic Bezier curve alpha + beta u + gamma u^2, so its squared norm
-// is a quartic whose minimum lies at an end or at a real root of the cubic derivative.
-inline double piece_squared_distance(const ReferencePiece& a, const ReferencePiece& b) {
-  const Eigen::Vector3d start = 0.5 * ((a.before + a.at) - (b.before + b.at));
-  const Eigen::Vector3d middle = a.at - b.at;
-  const Eigen::Vector3d end = 0.5 * ((a.at + a.after) - (b.at + b.after));
-  const Eigen::Vector3d alpha = start;
-  const Eigen::Vector3d beta = 2 * (middle - start);
-  const Eigen::Vector3d gamma = start - 2 * middle + end;
-  double best = std::min(start.squaredNorm(), end.squaredNorm());
+// Where a quadratic curve alpha + beta u + gamma u^2, u in [0, 1], comes closest to the origin,
+// and its squared distance there. Exact: the squared norm is a quartic whose minimum lies at an
+// end or at a real root of the cubic derivative. Of equal minima, the latest u is given.
+struct QuadraticClosest {
+  double u = 0;
+  double squared_distance = 0;
+};
+
+inline QuadraticClosest closest_on_quadratic(const Eigen::Vector3d& alpha,
+                                             const Eigen::Vector3d& beta,
+                                             const Eigen::Vector3d& gamma) {
+  QuadraticClosest best{0, alpha.squaredNorm()};
+  const auto consider = [&](double u) {
+    const double squared = (alpha + u * beta + u * u * gamma).squaredNorm();
+    if (squared <= best.squared_distance) best = {u, squared};
+  };
   // d/du |D|^2 / 2 = D . D' = 2 g.g u^3 + 3 b.g u^2 + (b.b + 2 a.g) u + a.b
   std::array<double, 3> roots{};
   const int count = reference_detail::cubic_roots_in_unit(
       2 * gamma.squaredNorm(), 3 * beta.dot(gamma), beta.squaredNorm() + 2 * alpha.dot(gamma),
       alpha.dot(beta), roots);
-  for (int i = 0; i < count; ++i) {
-    const double u = roots[i];
-    best = std::min(best, (alpha + u * beta + u * u * gamma).squaredNorm());
-  }
+  for (int i = 0; i < count; ++i) consider(roots[i]);
+  consider(1);
   return best;
+}
+
+// The least squared distance between two robots flying pieces of the same time interval: their
+// offset is itself a quadratic Bezier curve.
+inline double piece_squared_distance(const ReferencePiece& a, const ReferencePiece& b) {
+  const Eigen::Vector3d start = 0.5 * ((a.before + a.at) - (b.before + b.at));
+  const Eigen::Vector3d middle = a.at - b.at;
+  const Eigen::Vector3d end = 0.5 * ((a.at + a.after) - (b.at + b.after));
+  return closest_on_quadratic(start, 2 * (middle - start), start - 2 * middle + end)
+      .squared_distance;
 }
 
 // Whether two robots flying pieces of the same interval stay at least sqrt(min_distance2) apart.

@@ -68,7 +68,9 @@ TEST(SafetyFilter, TwoRobotsDrivenHeadOnKeepTwoRadii) {
     integrate(b, b_cmd);
     closest = std::min(closest, (a.p - b.p).norm());
   }
-  EXPECT_GE(closest, 2 * kRadius);
+  // Each command is held for a 10 ms step: sliding round each other, they may close in by a
+  // fraction of a millimetre more than the barrier allows.
+  EXPECT_GE(closest, 2 * kRadius - ground_safety_options().robot_tolerance - 0.001);
   EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
 }
 
@@ -94,7 +96,7 @@ TEST(SafetyFilter, TwoLaggingRobotsDrivenHeadOnKeepTwoRadii) {
     integrate(b, b_acc);
     closest = std::min(closest, (a.p - b.p).norm());
   }
-  EXPECT_GE(closest, 2 * kRadius - 0.005);
+  EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.005);
 }
 
 // A robot driven at another that cannot give way (held against a wall, it cannot take its share
@@ -124,7 +126,8 @@ TEST(SafetyFilter, ARobotDrivenAtAPinnedRobotStopsBeforeIt) {
       integrate(pinned, pinned_cmd);
       closest = std::min(closest, (mover.p - pinned.p).norm());
     }
-    EXPECT_GE(closest, 2 * kRadius - 0.01) << (planar ? "ground" : "multirotor");
+    EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.001)
+        << (planar ? "ground" : "multirotor");
   }
 }
 
@@ -144,8 +147,8 @@ TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
                   .acceleration);
     closest = std::min(closest, 2 - robot.p.x());
   }
-  EXPECT_GE(closest,
-            kRadius - 0.005);  // the barrier holds in continuous time; 10 ms steps overshoot
+  // The barrier holds in continuous time; 10 ms steps overshoot by a few millimetres.
+  EXPECT_GE(closest, kRadius - multirotor_safety_options().surface_tolerance - 0.005);
   EXPECT_LT(robot.v.norm(), 0.05);
 }
 
@@ -165,7 +168,8 @@ TEST(SafetyFilter, ARobotInsideAnEnvelopeGetsBackOut) {
     ASSERT_NE(out.mode, SafetyMode::braking) << "step " << k;
     integrate(robot, out.acceleration);
   }
-  EXPECT_GE((robot.p - pole_axis).head<2>().norm(), kRadius + 0.2 - 0.005);
+  const double tolerance = multirotor_safety_options().surface_tolerance;
+  EXPECT_GE((robot.p - pole_axis).head<2>().norm(), kRadius + 0.2 - tolerance - 0.005);
 
   std::array<Body, 2> pair{Body{{0, 0, 1}, {}}, Body{{0.3, 0, 1}, {}}};
   std::array<SafetyFilter, 2> filters{SafetyFilter(multirotor_safety_options(), false),
@@ -183,7 +187,8 @@ TEST(SafetyFilter, ARobotInsideAnEnvelopeGetsBackOut) {
     }
     for (int i = 0; i < 2; ++i) integrate(pair[i], commands[i]);
   }
-  EXPECT_GE((pair[0].p - pair[1].p).norm(), 2 * kRadius - 0.01);
+  EXPECT_GE((pair[0].p - pair[1].p).norm(),
+            2 * kRadius - multirotor_safety_options().robot_tolerance - 0.01);
 }
 
 // A person walks at `person_speed` along -x through where the robot wants to go; the robot must

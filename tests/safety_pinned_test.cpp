@@ -61,7 +61,9 @@ Contact pinned_by_a_person(fleet::RobotKind kind, double overlap, std::uint64_t 
   AgentParameters parameters;
   parameters.kind = kind;
   ControlAgent agent("r1", parameters);
-  const Eigen::Vector3d home(kRadius + 0.01, 3.0, kind == fleet::RobotKind::multirotor ? 0.8 : 0);
+  // 1 cm off the nearest the filter lets it come to the wall: it can back away no further.
+  const double wall_gap = kRadius - parameters.safety.surface_tolerance + 0.01;
+  const Eigen::Vector3d home(wall_gap, 3.0, kind == fleet::RobotKind::multirotor ? 0.8 : 0);
   Robot robot(kind, home);
   sim::MotionCapture mocap({}, kT0, seed);
   fleet::PlanMessage hold{"r1", 1, kT0, 0.2, std::vector<Eigen::Vector3d>(100, home)};

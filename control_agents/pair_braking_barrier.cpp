@@ -1,0 +1,170 @@
+#include "control_agents/pair_braking_barrier.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "planner/plan_reference.hpp"
+
+namespace lf::control {
+namespace {
+
+// Below this speed a robot is at rest: it has no direction to brake along.
+constexpr double kRestSpeed = 1e-9;  // m/s
+// Closer than this the direction between the two braking motions is unknown.
+constexpr double kMinimumDirectionDistance = 1e-9;  // m
+
+// The braking motions are compared from this time on: what a robot does now changes where it is
+// only later, and from then on its velocity always counts, so a robot inside the clearance is
+// pushed out.
+constexpr double kLookaheadStart = 0.01;  // s
+
+// One robot's motion if it brakes now: on at its velocity for `lag`, then braking along it at
+// its rate to rest. `s` is the time from now.
+class BrakingMotion {
+ public:
+  explicit BrakingMotion(const BrakingBody& body)
+      : body_(body), lag_(body.lag), speed_(body.velocity.norm()) {
+    if (speed_ > kRestSpeed) heading_ = body.velocity / speed_;
+    stop_time_ = speed_ > kRestSpeed ? speed_ / body.braking : 0;
+  }
+
+  double lag() const { return lag_; }
+  double end() const { return lag_ + stop_time_; }
+
+  Eigen::Vector3d position(double s) const {
+    const Eigen::Vector3d& p = body_.position;
+    const Eigen::Vector3d& v = body_.velocity;
+    if (s <= lag_) return p + v * s;
+    const double braked = std::min(s - lag_, stop_time_);
+    return p + v * (lag_ + braked) - 0.5 * body_.braking * braked * braked * heading_;
+  }
+  Eigen::Vector3d velocity(double s) const {
+    if (s <= lag_) return body_.velocity;
+    if (s >= end()) return Eigen::Vector3d::Zero();
+    return body_.velocity - body_.braking * (s - lag_) * heading_;
+  }
+  // The acceleration over a stretch that begins at s.
+  Eigen::Vector3d acceleration(double s) const {
+    if (s < lag_ || s >= end()) return Eigen::Vector3d::Zero();
+    return -body_.braking * heading_;
+  }
+  // The braking acceleration now, without the lag: what the robot would do to brake.
+  Eigen::Vector3d braking_now() const { return -body_.braking * heading_; }
+
+  // d position(s) / d velocity, applied to a direction (the Jacobian is symmetric).
+  Eigen::Vector3d position_by_velocity(double s, const Eigen::Vector3d& direction) const {
+    if (s <= lag_) return s * direction;
+    const Eigen::Vector3d along = heading_ * heading_.dot(direction);
+    if (s >= end()) return lag_ * direction + speed_ / (2 * body_.braking) * (direction + along);
+    const double braked = s - lag_;
+    const double bend = body_.braking * braked * braked / (2 * speed_);
+    return s * direction - bend * (direction - along);
+  }
+
+ private:
+  BrakingBody body_;
+  double lag_;
+  double speed_;
+  double stop_time_ = 0;
+  Eigen::Vector3d heading_ = Eigen::Vector3d::Zero();
+};
+
+// The time at which the two braking motions come closest (the latest of equal ones), from
+// `start` on.
+double closest_time(const BrakingMotion& mine, const BrakingMotion& theirs, double start) {
+  std::array<double, 5> times{start, mine.lag(), theirs.lag(), mine.end(), theirs.end()};
+  for (double& time : times) time = std::max(time, start);
+  std::sort(times.begin(), times.end());
+  double best_time = start;
+  double best = (mine.position(start) - theirs.position(start)).squaredNorm();
+  for (int i = 0; i + 1 < static_cast<int>(times.size()); ++i) {
+    const double from = times[i], length = times[i + 1] - from;
+    if (length <= 0) continue;
+    const Eigen::Vector3d alpha = mine.position(from) - theirs.position(from);
+    const Eigen::Vector3d beta = (mine.velocity(from) - theirs.velocity(from)) * length;
+    const Eigen::Vector3d gamma =
+        0.5 * (mine.acceleration(from) - theirs.acceleration(from)) * length * length;
+    const planner::QuadraticClosest closest = planner::closest_on_quadratic(alpha, beta, gamma);
+    if (closest.squared_distance <= best) {
+      best = closest.squared_distance;
+      best_time = from + closest.u * length;
+    }
+  }
+  return best_time;
+}
+
+}  // namespace
+
+PairBraking pair_braking(const BrakingBody& robot, const BrakingBody& other, double clearance) {
+  const BrakingMotion mine(robot), theirs(other);
+  const double s = closest_time(mine, theirs, kLookaheadStart);
+  const Eigen::Vector3d offset = mine.position(s) - theirs.position(s);
+  const double distance = offset.norm();
+  Eigen::Vector3d direction;
+  if (distance > kMinimumDirectionDistance) {
+    direction = offset / distance;
+  } else if ((robot.position - other.position).norm() > kMinimumDirectionDistance) {
+    direction = (robot.position - other.position).normalized();
+  } else {
+    direction = Eigen::Vector3d::UnitX();
+  }
+  PairBraking out;
+  out.margin = distance - clearance;
+  out.by_own_velocity = mine.position_by_velocity(s, direction);
+  out.by_other_velocity = -theirs.position_by_velocity(s, direction);
+  out.drift = direction.dot(robot.velocity - other.velocity);
+  return out;
+}
+
+PairBraking surface_braking(const BrakingBody& robot, const Eigen::Vector3d& point,
+                            double clearance) {
+  const BrakingMotion mine(robot);
+  const Eigen::Vector3d offset = robot.position - point;
+  const double distance = offset.norm();
+  const Eigen::Vector3d normal = distance > kMinimumDirectionDistance
+                                     ? Eigen::Vector3d(offset / distance)
+                                     : Eigen::Vector3d(-robot.velocity.normalized());
+  // Along the normal the braking motion is monotone: moving in, it is nearest at rest; else now.
+  const double s =
+      robot.velocity.dot(normal) < 0 ? std::max(mine.end(), kLookaheadStart) : kLookaheadStart;
+  PairBraking out;
+  out.margin = normal.dot(mine.position(s) - point) - clearance;
+  out.by_own_velocity = mine.position_by_velocity(s, normal);
+  out.drift = normal.dot(robot.velocity);
+  return out;
+}
+
+namespace {
+
+// The robot's share of the allowance as a half-space, given the barrier and how the other's
+// braking (if any) changes it.
+HalfSpace share_of(const PairBraking& pair, const BrakingMotion& mine, double others_braking,
+                   const PairBarrierOptions& options, double own_rate) {
+  const Eigen::Vector3d& g = pair.by_own_velocity;
+  const double own_braking = g.dot(mine.braking_now());
+  const double both_braking = pair.drift + own_braking + others_braking;
+  // The least g . a the robot must reach.
+  double demand = own_braking - options.share * (options.gain * pair.margin + both_braking);
+  if (pair.margin < 0) demand = std::min(demand, std::max(own_braking, 0.5 * own_rate * g.norm()));
+  if (options.at_most_braking) demand = std::min(demand, own_braking);
+  return {-g, -demand};
+}
+
+}  // namespace
+
+HalfSpace surface_braking_barrier(const BrakingBody& robot, const Eigen::Vector3d& point,
+                                  const PairBarrierOptions& options) {
+  const PairBraking surface = surface_braking(robot, point, options.clearance);
+  return share_of(surface, BrakingMotion(robot), 0, options, robot.braking);
+}
+
+HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
+                               const PairBarrierOptions& options) {
+  const PairBraking pair = pair_braking(robot, other, options.clearance);
+  const BrakingMotion theirs(other);
+  return share_of(pair, BrakingMotion(robot), pair.by_other_velocity.dot(theirs.braking_now()),
+                  options, robot.braking);
+}
+
+}  // namespace lf::control
