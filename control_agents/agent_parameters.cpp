@@ -49,6 +49,7 @@ std::string parameter_problem(const AgentParameters& p) {
       {p.kind == fleet::RobotKind::multirotor || p.kind == fleet::RobotKind::ground,
        "kind must be multirotor or ground"},
       {positive(p.mass), "mass must be positive"},
+      {non_negative(p.drag_linear), "drag_linear must be >= 0"},
       {positive(p.loop_rate_hz) && p.loop_rate_hz <= 1000, "loop_rate_hz must be in (0, 1000]"},
       {std::isfinite(p.feedforward_gain), "feedforward_gain must be finite"},
       {std::isfinite(p.reference_yaw), "reference_yaw must be finite"},

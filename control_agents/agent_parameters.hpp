@@ -19,7 +19,10 @@ namespace lf::control {
 
 struct AgentParameters {
   fleet::RobotKind kind = fleet::RobotKind::multirotor;
-  double mass = 1.0;          // kg, multirotor
+  double mass = 1.0;  // kg, multirotor
+  // N/(m/s), multirotor: the airframe's linear drag, -drag_linear v, flown against in the
+  // feedforward (0: none; the disturbance observer learns whatever the model leaves).
+  double drag_linear = 0;
   double loop_rate_hz = 100;  // the gain is designed for this step; 50-100 Hz is typical
   StateWeights q = default_state_weights();
   InputWeights r = default_input_weights();

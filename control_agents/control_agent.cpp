@@ -215,7 +215,7 @@ void ControlAgent::reckon(fleet::TimeNs now, const EstimatedState& estimate, dou
     // What the command gives on the model, plus the disturbance the observer has learnt.
     const Eigen::Vector3d model =
         attitude_response_.follow(command.attitude, period, estimate.yaw, flatness_.mass());
-    reckoning_.command(now, model + bias);
+    reckoning_.command(now, model + drag_acceleration(estimate.velocity) + bias);
     return;
   }
   // A ground robot follows its velocity command: reach it over a period.
@@ -341,9 +341,17 @@ ControlInput ControlAgent::regulate(const EstimatedState& estimate,
 
 void ControlAgent::multirotor_command(const EstimatedState& estimate, const ControlInput& u,
                                       const Eigen::Vector3d& bias, fleet::Command& command) {
-  const FlatnessOutput output = flatness_.attitude_for(u.head<3>(), bias, estimate.yaw, u(3));
+  // The drag is a known disturbance: the thrust flies against it, and the observer, comparing
+  // the motion with the model's, learns only what the model leaves.
+  const Eigen::Vector3d drag = drag_acceleration(estimate.velocity);
+  const FlatnessOutput output =
+      flatness_.attitude_for(u.head<3>(), bias + drag, estimate.yaw, u(3));
   command.attitude = output.attitude;
-  last_model_acceleration_ = output.model_acceleration;
+  last_model_acceleration_ = output.model_acceleration + drag;
+}
+
+Eigen::Vector3d ControlAgent::drag_acceleration(const Eigen::Vector3d& velocity) const {
+  return -parameters_.drag_linear / parameters_.mass * velocity;
 }
 
 void ControlAgent::ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,

@@ -91,6 +91,8 @@ class ControlAgent {
   std::optional<Eigen::Vector3d> after_server_silence(fleet::TimeNs now,
                                                       const EstimatedState& estimate,
                                                       double period);
+  // m/s^2 the airframe's modelled drag gives at `velocity` (multirotor).
+  Eigen::Vector3d drag_acceleration(const Eigen::Vector3d& velocity) const;
   void multirotor_command(const EstimatedState& estimate, const ControlInput& u,
                           const Eigen::Vector3d& bias, fleet::Command& command);
   void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,

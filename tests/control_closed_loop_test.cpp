@@ -26,6 +26,7 @@ class PointMassPlant {
       : kind_(kind), mass_(mass), position_(position), yaw_(yaw) {}
 
   void set_disturbance(const Eigen::Vector3d& acceleration) { disturbance_ = acceleration; }
+  void set_drag(double drag_linear) { drag_linear_ = drag_linear; }
 
   void apply(const fleet::Command& command, double period) {
     const double h = period / kSimulationSubsteps;
@@ -44,7 +45,7 @@ class PointMassPlant {
               .toRotationMatrix();
       const Eigen::Vector3d acceleration = command.attitude.thrust / mass_ * rotation.col(2) -
                                            fleet::kGravity * Eigen::Vector3d::UnitZ() +
-                                           disturbance_;
+                                           disturbance_ - drag_linear_ / mass_ * velocity_;
       position_ += velocity_ * h + 0.5 * acceleration * h * h;
       velocity_ += acceleration * h;
     }
@@ -69,6 +70,7 @@ class PointMassPlant {
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   double yaw_;
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
+  double drag_linear_ = 0;  // N/(m/s)
 };
 
 struct Scenario {
@@ -82,6 +84,8 @@ struct Scenario {
   Eigen::Vector3d disturbance = Eigen::Vector3d::Zero();
   bool observer = true;
   double hover_before = 1.0;  // s before the plan starts
+  double drag = 0;            // N/(m/s), the plant's linear drag
+  double modelled_drag = 0;   // N/(m/s), the agent's
 };
 
 struct Outcome {
@@ -102,9 +106,11 @@ Outcome fly(const Scenario& scenario) {
   parameters.kind = scenario.kind;
   parameters.loop_rate_hz = scenario.rate_hz;
   parameters.disturbance.enabled = scenario.observer;
+  parameters.drag_linear = scenario.modelled_drag;
   ControlAgent agent("cf1", parameters);
   PointMassPlant plant(scenario.kind, parameters.mass, scenario.start, scenario.start_yaw);
   plant.set_disturbance(scenario.disturbance);
+  plant.set_drag(scenario.drag);
   std::mt19937 random(11);
 
   const TimeNs period = nanoseconds(1 / scenario.rate_hz);
@@ -174,6 +180,18 @@ TEST(ControlClosedLoop, DisturbanceObserverRemovesAConstantBias) {
   EXPECT_LT(with.rms_to_reference, 0.02);
   EXPECT_LT(with.final_error, 0.01);
   EXPECT_GT(without.final_error, 0.1);
+}
+
+// Drag grows with the speed, so the observer learns it only after each change of speed; modelled,
+// the thrust flies against it at once and the observer learns the rest.
+TEST(ControlClosedLoop, ModelledDragIsFlownAgainst) {
+  const Outcome modelled = fly({.drag = 0.3, .modelled_drag = 0.3});
+  const Outcome learnt = fly({.drag = 0.3});
+  record("drag_modelled", modelled);
+  record("drag_learnt", learnt);
+  EXPECT_LT(modelled.rms_to_reference, 0.02);
+  EXPECT_LT(modelled.rms_to_reference, 0.7 * learnt.rms_to_reference);
+  EXPECT_LT(modelled.final_error, 0.01);
 }
 
 TEST(ControlClosedLoop, GroundRobotTracksAStraightLine) {

@@ -10,6 +10,7 @@ namespace lf::control {
 namespace {
 
 constexpr double kCrazyflieMass = 0.034;  // kg, sim_fleet's default nominal mass
+constexpr double kCrazyflieDrag = 0.01;   // N/(m/s), sim_fleet's default linear drag
 
 fleet::RobotKind kind_named(const FlagValue& value) {
   if (value.text == "multirotor") return fleet::RobotKind::multirotor;
@@ -142,15 +143,18 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
 }  // namespace
 
 // Tuned on examples/arena16.json and examples/planar8.json in lf-sim (docs/fleet-sim.md): the
-// library's defaults are soft for the simulated Crazyflie, whose drag the agent does not model,
-// and for the ground robots' acceleration limit. No minimum blend of plan switches: lf-server
-// commits each new plan to the current one until it takes over, so consecutive plans agree where
-// the robots are, and a fixed blend only delays the new plan's turns (docs/fleet-sim.md).
+// library's defaults are soft for the simulated Crazyflie and for the ground robots' acceleration
+// limit. A multirotor flies against the simulated Crazyflie's linear drag, as a real one's rotor
+// drag would be identified; the disturbance observer learns the rest (wind, mass errors). No
+// minimum blend of plan switches: lf-server commits each new plan to the current one until it takes
+// over, so consecutive plans agree where the robots are, and a fixed blend only delays the new
+// plan's turns (docs/fleet-sim.md).
 AgentParameters default_tool_parameters(fleet::RobotKind kind) {
   AgentParameters parameters;
   parameters.kind = kind;
   parameters.mass = kCrazyflieMass;
   if (kind == fleet::RobotKind::multirotor) {
+    parameters.drag_linear = kCrazyflieDrag;
     parameters.reference.switch_blend_time = 0;
     parameters.q(0, 0) = parameters.q(1, 1) = 20;
     parameters.q(2, 2) = 20;
