@@ -137,6 +137,54 @@ PairBraking surface_braking(const BrakingBody& robot, const Eigen::Vector3d& poi
 
 namespace {
 
+// Golden-section steps over a braking motion: its positions lie on one segment, in order, so the
+// distance to a convex solid is unimodal in time.
+constexpr int kGoldenSteps = 48;
+
+}  // namespace
+
+PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
+                        double clearance) {
+  const BrakingMotion mine(robot);
+  const auto distance = [&](double s) { return box.exteriorDistance(mine.position(s)); };
+  double lo = kLookaheadStart, hi = std::max(mine.end(), kLookaheadStart);
+  const double ratio = (std::sqrt(5.0) - 1) / 2;
+  for (int step = 0; step < kGoldenSteps && hi - lo > 1e-6; ++step) {
+    const double left = hi - ratio * (hi - lo), right = lo + ratio * (hi - lo);
+    if (distance(left) < distance(right))
+      hi = right;
+    else
+      lo = left;
+  }
+  // Of the ends and the bracket, the nearest; at rest, the latest, so a robot inside is pushed out.
+  double s = 0.5 * (lo + hi);
+  for (const double end : {kLookaheadStart, std::max(mine.end(), kLookaheadStart)})
+    if (distance(end) <= distance(s)) s = end;
+  const Eigen::Vector3d at = mine.position(s);
+  const Eigen::Vector3d nearest = at.cwiseMax(box.min()).cwiseMin(box.max());
+  const Eigen::Vector3d offset = at - nearest;
+  Eigen::Vector3d normal;
+  if (offset.norm() > kMinimumDirectionDistance) {
+    normal = offset.normalized();
+  } else {  // inside: out through the nearest face
+    const Eigen::Vector3d to_min = at - box.min(), to_max = box.max() - at;
+    Eigen::Index axis_min = 0, axis_max = 0;
+    const double below = to_min.minCoeff(&axis_min), above = to_max.minCoeff(&axis_max);
+    normal = Eigen::Vector3d::Zero();
+    if (below < above)
+      normal[axis_min] = -1;
+    else
+      normal[axis_max] = 1;
+  }
+  PairBraking out;
+  out.margin = offset.norm() - clearance;
+  out.by_own_velocity = mine.position_by_velocity(s, normal);
+  out.drift = normal.dot(robot.velocity);
+  return out;
+}
+
+namespace {
+
 // The robot's share of the allowance as a half-space, given the barrier and how the other's
 // braking (if any) changes it.
 HalfSpace share_of(const PairBraking& pair, const BrakingMotion& mine, double others_braking,
@@ -157,6 +205,12 @@ HalfSpace surface_braking_barrier(const BrakingBody& robot, const Eigen::Vector3
                                   const PairBarrierOptions& options) {
   const PairBraking surface = surface_braking(robot, point, options.clearance);
   return share_of(surface, BrakingMotion(robot), 0, options, robot.braking);
+}
+
+HalfSpace box_braking_barrier(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
+                              const PairBarrierOptions& options) {
+  const PairBraking margin = box_braking(robot, box, options.clearance);
+  return share_of(margin, BrakingMotion(robot), 0, options, robot.braking);
 }
 
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "control_agents/halfspace_projection.hpp"
 
@@ -42,6 +43,11 @@ PairBraking pair_braking(const BrakingBody& robot, const BrakingBody& other, dou
 PairBraking surface_braking(const BrakingBody& robot, const Eigen::Vector3d& point,
                             double clearance);
 
+// The same for a box: the braking motion's least distance to the box itself (Eigen's exterior
+// distance, 0 inside), so a robot turning round a box's corner is not held off by the plane of
+// its nearest face.
+PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box, double clearance);
+
 struct PairBarrierOptions {
   double clearance = 0;  // m, r_i + r_j (plus margins)
   double share = 0.5;    // the robot's share of the pair's allowance, in [0, 1]
@@ -57,6 +63,10 @@ struct PairBarrierOptions {
 // the robot's braking along g, so that a robot pushed in is pushed out at a bounded rate.
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
                                const PairBarrierOptions& options);
+
+// The box's barrier, all of it the robot's (the share is ignored).
+HalfSpace box_braking_barrier(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
+                              const PairBarrierOptions& options);
 
 // The surface's barrier, all of it the robot's (the share is ignored).
 HalfSpace surface_braking_barrier(const BrakingBody& robot, const Eigen::Vector3d& point,

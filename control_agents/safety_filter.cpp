@@ -161,9 +161,16 @@ void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& obj
   const PairBarrierOptions surface{g.clearance + o.surface_margin - o.surface_tolerance, 1,
                                    o.braking_gain, false};
   const BrakingBody fixed{g.point, Eigen::Vector3d::Zero(), o.braking, 0};
-  barriers_[barrier_count_++] = {object.slides ? surface_braking_barrier(self, g.point, surface)
-                                               : pair_braking_barrier(self, fixed, surface),
-                                 BarrierRole::always};
+  HalfSpace barrier;
+  if (object.box) {
+    Eigen::AlignedBox3d box = *object.box;
+    if (planar_) box.min().z() = box.max().z() = g.position.z();  // heights do not count
+    barrier = box_braking_barrier(self, box, surface);
+  } else {
+    barrier = object.slides ? surface_braking_barrier(self, g.point, surface)
+                            : pair_braking_barrier(self, fixed, surface);
+  }
+  barriers_[barrier_count_++] = {barrier, BarrierRole::always};
 }
 
 double SafetyFilter::own_lag(const Eigen::Vector3d& velocity) const {

@@ -8,8 +8,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -82,6 +84,9 @@ struct SafetyObject {
   bool slides = false;
   // m/s a person's speed towards the robot may exceed what `velocity` says (BarrierGeometry).
   double speed_uncertainty = 0;
+  // Surfaces: the box `point` is the nearest point of, when known (a box obstacle, a map leaf):
+  // the robot then keeps clear of the box, not only of the plane at that point.
+  std::optional<Eigen::AlignedBox3d> box = std::nullopt;
 };
 
 enum class SafetyMode {

@@ -138,9 +138,10 @@ ObstacleDistance::Nearby nearby_solid(const Obstacle& obstacle, const Vec3& p) {
   if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
     if (p.z() >= cylinder->z_min && p.z() <= cylinder->z_max)
       return {Vec3(cylinder->center.x(), cylinder->center.y(), p.z()), cylinder->radius};
-    return {nearest_point(*cylinder, p), 0};
+    return {nearest_point(*cylinder, p), 0, std::nullopt};
   }
-  return {nearest_point(std::get<BoxObstacle>(obstacle), p), 0};
+  const BoxObstacle& box = std::get<BoxObstacle>(obstacle);
+  return {nearest_point(box, p), 0, box};
 }
 
 }  // namespace
@@ -159,7 +160,7 @@ void ObstacleDistance::solids_within(const Vec3& p, double radius, std::vector<N
   if (!leaf_centres_) return;
   leaf_centres_->for_each_within(p, limit + leaf_half_diagonal_, [&](std::uint32_t i, double) {
     const Vec3 q = nearest_point(leaves_[i], p);
-    if ((q - p).squaredNorm() <= limit * limit) out.push_back({q, 0});
+    if ((q - p).squaredNorm() <= limit * limit) out.push_back({q, 0, leaves_[i]});
   });
 }
 

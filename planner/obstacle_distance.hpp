@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "planner/instance.hpp"
@@ -38,6 +39,9 @@ class ObstacleDistance {
   struct Nearby {
     Vec3 point;
     double radius = 0;
+    // The solid itself when it is a box (a box obstacle or a map leaf): its nearest point slides
+    // along it, and a filter may keep clear of the whole box.
+    std::optional<BoxObstacle> box = std::nullopt;
   };
   // Appends to `out` every obstacle solid (primitive or map leaf) whose surface is within
   // `radius` <= cap() of p.

@@ -134,5 +134,34 @@ TEST(SurfaceBraking, MarginIsWhereBrakingStopsAlongTheNormal) {
   EXPECT_NEAR(surface_braking(leaving, {0, 0, 0}, 0.2).margin, 0.8 + 0.01, 1e-9);
 }
 
+// A box's margin is the braking motion's least exterior distance to it, sampled finely.
+TEST(BoxBraking, MarginIsTheLeastDistanceOfTheBrakingMotionToTheBox) {
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.6, 1.5, 0.5));
+  for (int trial = 0; trial < 60; ++trial) {
+    const BrakingBody robot{Eigen::Vector3d(0.3 + 1.2 * unit(random), 0.75 + 1.5 * unit(random),
+                                            0.25 + 0.6 * unit(random)),
+                            Eigen::Vector3d(unit(random), unit(random), 0.3 * unit(random)), 1.8,
+                            0.1};
+    if (box.contains(robot.position)) continue;
+    double sampled = 1e9;
+    for (double s = 0.01; s < 1.6; s += 1e-4)
+      sampled = std::min(sampled, box.exteriorDistance(braked_position(robot, s)));
+    const double exact = box_braking(robot, box, 0.2).margin;
+    EXPECT_NEAR(exact, sampled - 0.2, 1e-4) << "trial " << trial;
+  }
+}
+
+// Past a box's corner and turning away from it, the plane of its nearest face would say the
+// braking motion goes through it; the box says it stays clear.
+TEST(BoxBraking, ARobotLeavingPastACornerIsNotHeldByTheFacesPlane) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(2.7, 1.0, 0), Eigen::Vector3d(3.3, 2.5, 0.5));
+  const BrakingBody robot{{3.4, 2.75, 0.25}, {1, -0.6, 0}, 1.8, 0.1};
+  const Eigen::Vector3d corner(3.3, 2.5, 0.25);
+  EXPECT_LT(surface_braking(robot, corner, 0.2).margin, 0);
+  EXPECT_GT(box_braking(robot, box, 0.2).margin, 0.05);
+}
+
 }  // namespace
 }  // namespace lf::control

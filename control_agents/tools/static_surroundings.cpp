@@ -23,8 +23,10 @@ void StaticSurroundings::near(const Eigen::Vector3d& p, double radius, bool with
   out.clear();
   const auto add = [&](const Nearby& solid) {
     // A centre or axis is kept at its radius more, and the robot may slide round it.
-    out.push_back({SafetyObjectKind::surface, solid.point, Eigen::Vector3d::Zero(),
-                   radius + solid.radius, 0, solid.radius == 0});
+    SafetyObject object{SafetyObjectKind::surface, solid.point, Eigen::Vector3d::Zero(),
+                        radius + solid.radius,     0,           solid.radius == 0};
+    if (solid.box) object.box = Eigen::AlignedBox3d(solid.box->min, solid.box->max);
+    out.push_back(object);
   };
   candidates_.clear();
   distance_.solids_within(p, range_, candidates_);
