@@ -19,11 +19,12 @@ constexpr double kMinimumDirectionDistance = 1e-9;  // m
 // pushed out.
 constexpr double kLookaheadStart = 0.01;  // s
 
-// One robot's motion if it brakes now: on at its velocity for `lag`, then braking along it at
-// its rate to rest. `s` is the time from now.
-class BrakingMotion {
+// One robot's motion if it brakes now, in continuous time: on at its velocity for its lag, then
+// braking along it at its rate to rest (the planner's BrakingMotion is the same on waypoints,
+// without the lag). `s` is the time from now.
+class LaggedBraking {
  public:
-  explicit BrakingMotion(const BrakingBody& body)
+  explicit LaggedBraking(const BrakingBody& body)
       : body_(body), lag_(body.lag), speed_(body.velocity.norm()) {
     if (speed_ > kRestSpeed) heading_ = body.velocity / speed_;
     stop_time_ = speed_ > kRestSpeed ? speed_ / body.braking : 0;
@@ -72,7 +73,7 @@ class BrakingMotion {
 
 // The time at which the two braking motions come closest (the latest of equal ones), from
 // `start` on.
-double closest_time(const BrakingMotion& mine, const BrakingMotion& theirs, double start) {
+double closest_time(const LaggedBraking& mine, const LaggedBraking& theirs, double start) {
   std::array<double, 5> times{start, mine.lag(), theirs.lag(), mine.end(), theirs.end()};
   for (double& time : times) time = std::max(time, start);
   std::sort(times.begin(), times.end());
@@ -97,7 +98,7 @@ double closest_time(const BrakingMotion& mine, const BrakingMotion& theirs, doub
 }  // namespace
 
 PairBraking pair_braking(const BrakingBody& robot, const BrakingBody& other, double clearance) {
-  const BrakingMotion mine(robot), theirs(other);
+  const LaggedBraking mine(robot), theirs(other);
   const double s = closest_time(mine, theirs, kLookaheadStart);
   const Eigen::Vector3d offset = mine.position(s) - theirs.position(s);
   const double distance = offset.norm();
@@ -119,12 +120,14 @@ PairBraking pair_braking(const BrakingBody& robot, const BrakingBody& other, dou
 
 PairBraking surface_braking(const BrakingBody& robot, const Eigen::Vector3d& point,
                             double clearance) {
-  const BrakingMotion mine(robot);
+  const LaggedBraking mine(robot);
   const Eigen::Vector3d offset = robot.position - point;
   const double distance = offset.norm();
-  const Eigen::Vector3d normal = distance > kMinimumDirectionDistance
-                                     ? Eigen::Vector3d(offset / distance)
-                                     : Eigen::Vector3d(-robot.velocity.normalized());
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // on the point and at rest: any way out
+  if (distance > kMinimumDirectionDistance)
+    normal = offset / distance;
+  else if (robot.velocity.norm() > kRestSpeed)
+    normal = -robot.velocity.normalized();
   // Along the normal the braking motion is monotone: moving in, it is nearest at rest; else now.
   const double s =
       robot.velocity.dot(normal) < 0 ? std::max(mine.end(), kLookaheadStart) : kLookaheadStart;
@@ -145,7 +148,7 @@ constexpr int kGoldenSteps = 48;
 
 PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
                         double clearance) {
-  const BrakingMotion mine(robot);
+  const LaggedBraking mine(robot);
   const auto distance = [&](double s) { return box.exteriorDistance(mine.position(s)); };
   double lo = kLookaheadStart, hi = std::max(mine.end(), kLookaheadStart);
   const double ratio = (std::sqrt(5.0) - 1) / 2;
@@ -187,7 +190,7 @@ namespace {
 
 // The robot's share of the allowance as a half-space, given the barrier and how the other's
 // braking (if any) changes it.
-HalfSpace share_of(const PairBraking& pair, const BrakingMotion& mine, double others_braking,
+HalfSpace share_of(const PairBraking& pair, const LaggedBraking& mine, double others_braking,
                    const PairBarrierOptions& options, double own_rate) {
   const Eigen::Vector3d& g = pair.by_own_velocity;
   const double own_braking = g.dot(mine.braking_now());
@@ -204,20 +207,20 @@ HalfSpace share_of(const PairBraking& pair, const BrakingMotion& mine, double ot
 HalfSpace surface_braking_barrier(const BrakingBody& robot, const Eigen::Vector3d& point,
                                   const PairBarrierOptions& options) {
   const PairBraking surface = surface_braking(robot, point, options.clearance);
-  return share_of(surface, BrakingMotion(robot), 0, options, robot.braking);
+  return share_of(surface, LaggedBraking(robot), 0, options, robot.braking);
 }
 
 HalfSpace box_braking_barrier(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
                               const PairBarrierOptions& options) {
   const PairBraking margin = box_braking(robot, box, options.clearance);
-  return share_of(margin, BrakingMotion(robot), 0, options, robot.braking);
+  return share_of(margin, LaggedBraking(robot), 0, options, robot.braking);
 }
 
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
                                const PairBarrierOptions& options) {
   const PairBraking pair = pair_braking(robot, other, options.clearance);
-  const BrakingMotion theirs(other);
-  return share_of(pair, BrakingMotion(robot), pair.by_other_velocity.dot(theirs.braking_now()),
+  const LaggedBraking theirs(other);
+  return share_of(pair, LaggedBraking(robot), pair.by_other_velocity.dot(theirs.braking_now()),
                   options, robot.braking);
 }
 
