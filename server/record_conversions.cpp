@@ -210,7 +210,11 @@ nlohmann::ordered_json plan_json(const FleetPlan& plan, const std::vector<std::s
       continue;
     nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
     for (const Vec3& p : plan.paths[i]) waypoints.push_back(vector_json(p));
-    entries.push_back({{"robot", plan.robots[i]}, {"waypoints", std::move(waypoints)}});
+    const Vec3 start_velocity =
+        i < plan.start_velocities.size() ? plan.start_velocities[i] : Vec3::Zero();
+    entries.push_back({{"robot", plan.robots[i]},
+                       {"waypoints", std::move(waypoints)},
+                       {"start_velocity", vector_json(start_velocity)}});
   }
   json["robots"] = std::move(entries);
   return json;
