@@ -102,6 +102,9 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
   barrier_count_ = 0;
   const SafetyOptions& o = options_;
   const std::size_t used = std::min(objects.size(), kMaxSafetyObjects);
+  Eigen::Vector3d moving = velocity;
+  if (planar_) moving.z() = 0;
+  const double lag = own_lag(moving);  // the same for every object: once per step
   for (std::size_t i = 0; i < used; ++i) {
     const SafetyObject& object = objects[i];
     if ((object.point - position).squaredNorm() > o.range * o.range) continue;
@@ -117,10 +120,10 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
     }
     switch (object.kind) {
       case SafetyObjectKind::robot:
-        add_robot(g, object);
+        add_robot(g, object, lag);
         break;
       case SafetyObjectKind::surface:
-        add_surface(g, object);
+        add_surface(g, object, lag);
         break;
       case SafetyObjectKind::person:
         g.clearance += o.person_margin;
@@ -137,13 +140,13 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
   }
 }
 
-void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object) {
+void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object, double lag) {
   // Both robots braking to rest must keep them apart, as the planner's plans do
   // (pair_braking_barrier.hpp). Each takes its share against braking, so braking always keeps
   // it; in the robot's own-motion stage it need do no better than brake.
   const SafetyOptions& o = options_;
   const double other = object.braking > 0 ? object.braking : o.braking;
-  const BrakingBody self{g.position, g.velocity, o.braking, own_lag(g.velocity)};
+  const BrakingBody self{g.position, g.velocity, o.braking, lag};
   // The other's acceleration is not known: it may coast on for the whole lag.
   const BrakingBody seen{g.point, g.point_velocity, other, o.response_lag};
   PairBarrierOptions pair{g.clearance + o.robot_margin - o.robot_tolerance,
@@ -153,11 +156,11 @@ void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& objec
   barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::always};
 }
 
-void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object) {
+void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object, double lag) {
   // The robot braking to rest must stay clear of it, as the planner's plans do, with all of the
   // allowance its own: a centre or an axis kept at a radius, or the plane of a surface.
   const SafetyOptions& o = options_;
-  const BrakingBody self{g.position, g.velocity, o.braking, own_lag(g.velocity)};
+  const BrakingBody self{g.position, g.velocity, o.braking, lag};
   const PairBarrierOptions surface{g.clearance + o.surface_margin - o.surface_tolerance, 1,
                                    o.braking_gain, false};
   const BrakingBody fixed{g.point, Eigen::Vector3d::Zero(), o.braking, 0};

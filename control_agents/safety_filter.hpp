@@ -150,8 +150,9 @@ class SafetyFilter {
   SafetyOutcome choose(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& desired, std::span<const SafetyObject> objects,
                        double dt);
-  void add_robot(const BarrierGeometry& g, const SafetyObject& object);
-  void add_surface(const BarrierGeometry& g, const SafetyObject& object);
+  // `lag`: own_lag at this step, the robot's for every object.
+  void add_robot(const BarrierGeometry& g, const SafetyObject& object, double lag);
+  void add_surface(const BarrierGeometry& g, const SafetyObject& object, double lag);
   // s the robot goes on at its velocity before braking bites, from the acceleration it has now.
   double own_lag(const Eigen::Vector3d& velocity) const;
   // The stage's projection of target into `out`; false when its constraints contradict.
