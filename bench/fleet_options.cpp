@@ -65,6 +65,11 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
       v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
     options.server_flags.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
   });
+  cli.value("--agent-flag", [&](const FlagValue& v) {
+    if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)
+      v.fail(std::string("expected --FLAG or --FLAG=VALUE, got '").append(v.text).append("'"));
+    options.agent_flags.push_back(v.text);
+  });
 }
 
 void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {

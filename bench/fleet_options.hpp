@@ -81,6 +81,8 @@ struct FleetBenchOptions {
   std::optional<double> commit_ahead_s;  // none: the server's default
   // More lf-server flags with their values, in order (lf-server checks them).
   std::vector<std::pair<std::string, std::string>> server_flags;
+  // lf-agent's own flags, passed on as given: --FLAG or --FLAG=VALUE.
+  std::vector<std::string> agent_flags;
   std::vector<std::string> arguments;  // the command line, for the report
 
   // Combine mode: (name, run directory) pairs and the outputs.

@@ -137,15 +137,21 @@ HalfSpace passive_braking_barrier(const BarrierGeometry& geometry, const Passive
   const Frame f = frame_of(geometry);
   const double disturbance = passive.disturbance;
   // The obstacle's speed at the robot, at the worst its uncertainty allows, and the robot's at it.
-  const double closing = f.n.dot(geometry.point_velocity) + geometry.speed_uncertainty;
+  const double walking =
+      passive.turns_at_once ? geometry.point_velocity.norm() : f.n.dot(geometry.point_velocity);
+  const double closing = walking + geometry.speed_uncertainty;
   const double towards = -f.n.dot(geometry.velocity);
-  const StoppableSpeed s =
-      stoppable_speed(f.gap, closing, passive.braking, disturbance, passive.lag);
+  StoppableSpeed s = stoppable_speed(f.gap, closing, passive.braking, disturbance, passive.lag);
+  // A robot at rest is never at fault: passive safety asks it to stop, not to flee, which would
+  // push it into whatever is behind it. Keeping clear of people is the keep-clear barrier's job.
+  if (s.speed < 0) s = StoppableSpeed{};
   const double h = s.speed + passive.stopped_speed - towards;
   // dh/dt = by_gap n.(v - w) + by_closing d(closing)/dt + n.a + dn/dt.v, where the obstacle's
   // d(closing)/dt = n.a_other + dn/dt.w is at most disturbance + dn/dt.w (by_closing <= 0).
   const double gap_rate = f.n.dot(f.relative);
-  const double closing_rate = disturbance + f.turn.dot(geometry.point_velocity);
+  // Taken at its whole speed, the closing speed does not change as the line of centres turns.
+  const double closing_rate =
+      disturbance + (passive.turns_at_once ? 0.0 : f.turn.dot(geometry.point_velocity));
   const double needed = -decay(gain, h, passive.braking) - s.by_gap * gap_rate -
                         s.by_closing * closing_rate - f.turn.dot(geometry.velocity);
   return {-f.n, -needed};

@@ -52,6 +52,10 @@ struct PassiveSafety {
   double disturbance = 0;    // m/s^2 the obstacle may accelerate towards the robot by
   double stopped_speed = 0;  // m/s towards it still allowed at contact
   double lag = 0;            // s before a command takes effect (the robot's response)
+  // The obstacle may head straight at the robot at any moment at the speed it has now (a person
+  // turning on the spot), so its closing speed is taken as that whole speed, whichever way it
+  // walks; otherwise as its velocity's part towards the robot, turning at `disturbance` at most.
+  bool turns_at_once = false;
 };
 
 // The passive-safety barrier towards an uncontrolled moving obstacle (a person): the robot's own

@@ -72,6 +72,8 @@ std::string SafetyFilter::problem(const SafetyOptions& o, bool planar) {
   if (!non_negative(o.response_lag) || o.response_lag > 1)
     return "safety.response_lag must be in [0, 1] s";
   if (!positive(o.range)) return "safety.range must be positive";
+  if (!non_negative(o.max_speed)) return "safety.max_speed must be >= 0";
+  if (!positive(o.speed_gain)) return "safety.speed_gain must be positive";
   return {};
 }
 
@@ -105,6 +107,7 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
   Eigen::Vector3d moving = velocity;
   if (planar_) moving.z() = 0;
   const double lag = own_lag(moving);  // the same for every object: once per step
+  add_speed_limit(moving);
   for (std::size_t i = 0; i < used; ++i) {
     const SafetyObject& object = objects[i];
     if ((object.point - position).squaredNorm() > o.range * o.range) continue;
@@ -129,8 +132,10 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
         g.clearance += o.person_margin;
         g.speed_uncertainty = object.speed_uncertainty;
         barriers_[barrier_count_++] = {
-            passive_braking_barrier(
-                g, {o.braking, o.person_acceleration, o.stopped_speed, o.response_lag}, o.gain),
+            passive_braking_barrier(g,
+                                    {o.braking, o.person_acceleration, o.stopped_speed,
+                                     o.response_lag, o.person_turns_at_once},
+                                    o.gain),
             BarrierRole::always};
         barriers_[barrier_count_++] = {
             relative_braking_barrier(g, o.braking, 1, o.person_acceleration, o.gain),
@@ -138,6 +143,15 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
         break;
     }
   }
+}
+
+void SafetyFilter::add_speed_limit(const Eigen::Vector3d& velocity) {
+  const double speed = velocity.norm();
+  if (options_.max_speed <= 0 || speed <= 0) return;
+  // Braking always keeps it: above the limit by more than braking / gain, it asks for no more.
+  const double most =
+      std::max(options_.speed_gain * (options_.max_speed - speed), -0.5 * options_.braking);
+  barriers_[barrier_count_++] = {{velocity / speed, most}, BarrierRole::always};
 }
 
 void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object, double lag) {

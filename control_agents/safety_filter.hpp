@@ -50,6 +50,9 @@ struct SafetyOptions {
   double person_margin = 0.05;  // m beyond r kept from moving obstacles
   // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
   double person_acceleration = 2.0;
+  // A person may turn towards the robot at once, at the speed they walk (passive safety takes
+  // their whole speed as closing in, not only its part towards the robot).
+  bool person_turns_at_once = true;
   // m/s: the speed towards a person still allowed at contact (a stopped robot has 0; the ground
   // truth calls a contact the robot's fault above 0.1 m/s).
   double stopped_speed = 0.03;
@@ -58,6 +61,12 @@ struct SafetyOptions {
   double response_lag = 0.1;
   // m: objects whose point is farther than this from the robot's centre are not constrained.
   double range = 2.5;
+  // m/s the robot may not fly faster than (0: no limit). A robot held back far behind its
+  // reference would otherwise race after it at the controller's full acceleration, through the
+  // crowd that held it back, with braking distances the plans never allowed for.
+  double max_speed = 0;
+  // 1/s: how fast the speed may approach max_speed, dv/dt <= speed_gain (max_speed - |v|).
+  double speed_gain = 10;
 };
 
 // Defaults for a kind: a multirotor brakes at 3.5 m/s^2 (the defaults above), a ground robot at
@@ -145,6 +154,8 @@ class SafetyFilter {
   };
 
   void add_limits();
+  // The speed limit as a barrier on the acceleration along the velocity.
+  void add_speed_limit(const Eigen::Vector3d& velocity);
   void add_barriers(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                     std::span<const SafetyObject> objects);
   SafetyOutcome choose(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
@@ -160,9 +171,9 @@ class SafetyFilter {
 
   SafetyOptions options_;
   bool planar_;
-  std::array<Barrier, 2 * kMaxSafetyObjects> barriers_{};
+  std::array<Barrier, 2 * kMaxSafetyObjects + 1> barriers_{};
   std::size_t barrier_count_ = 0;
-  std::array<HalfSpace, 2 * kMaxSafetyObjects + 16> constraints_{};  // the limits first
+  std::array<HalfSpace, 2 * kMaxSafetyObjects + 17> constraints_{};  // the limits first
   std::size_t limit_count_ = 0;
   // The robot's acceleration now: the filter's commands through the response lag.
   Eigen::Vector3d acceleration_now_ = Eigen::Vector3d::Zero();

@@ -221,6 +221,67 @@ TEST(SafetyFilter, ARobotIsStoppedWhenAPersonWalksIntoIt) {
   }
 }
 
+// A robot follows a person who walks away at 0.8 m/s towards its goal beyond them; the person
+// turns back at once at `turn_s` and walks at the robot. The robot's acceleration follows its
+// command through the response lag. Returns the robot's speed towards them when they first
+// touch (-1 without a touch).
+double approach_speed_after_a_turn(const SafetyOptions& options, double turn_s) {
+  SafetyFilter filter(options, true);
+  Body robot{{0, 0, 0}, {0, 0, 0}};
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  Body person{{1.2, 0, 0}, {0.8, 0, 0}};
+  const double person_radius = 0.25;
+  for (int k = 0; k < 800; ++k) {
+    if (k == static_cast<int>(turn_s / kDt)) person.v = -person.v;
+    const SafetyObject seen{SafetyObjectKind::person, person.p, person.v, kRadius + person_radius,
+                            0};
+    const Eigen::Vector3d command =
+        filter.filter(robot.p, robot.v, careless(robot, {8, 0, 0}), std::span(&seen, 1), kDt)
+            .acceleration;
+    acceleration += (command - acceleration) * (kDt / options.response_lag);
+    integrate(robot, acceleration);
+    integrate(person, Eigen::Vector3d::Zero());
+    const Eigen::Vector3d to_person = person.p - robot.p;
+    if (to_person.norm() < kRadius + person_radius) return robot.v.dot(to_person.normalized());
+  }
+  return -1;
+}
+
+TEST(SafetyFilter, ARobotFollowingAPersonIsStoppedWhenTheyTurnBackAtOnce) {
+  SafetyOptions options = ground_safety_options();
+  double worst_gradual = -1;
+  for (double turn_s = 0.5; turn_s < 4; turn_s += 0.25) {
+    EXPECT_LE(approach_speed_after_a_turn(options, turn_s), 0.1) << "turning at " << turn_s;
+    SafetyOptions gradual = options;
+    gradual.person_turns_at_once = false;
+    worst_gradual = std::max(worst_gradual, approach_speed_after_a_turn(gradual, turn_s));
+  }
+  // Assuming people turn within their acceleration, the robot follows too close for such a turn.
+  EXPECT_GT(worst_gradual, 0.1);
+}
+
+// A robot far behind its reference is commanded flat out; it flies no faster than max_speed, and
+// may still brake at once.
+TEST(SafetyFilter, ARobotRacingAfterItsReferenceKeepsToTheSpeedLimit) {
+  SafetyOptions options = multirotor_safety_options();
+  options.max_speed = 1.25;
+  SafetyFilter filter(options, false);
+  Body robot{{0, 0, 1}, {0, 0, 0}};
+  double fastest = 0;
+  for (int k = 0; k < 300; ++k) {
+    integrate(robot,
+              filter.filter(robot.p, robot.v, Eigen::Vector3d(3, 1, 0), {}, kDt).acceleration);
+    fastest = std::max(fastest, robot.v.norm());
+  }
+  EXPECT_LE(fastest, 1.25 + 1e-6);
+  EXPECT_GT(fastest, 1.2);
+  const Eigen::Vector3d brake = -3 * robot.v.normalized();
+  const SafetyOutcome braking = filter.filter(robot.p, robot.v, brake, {}, kDt);
+  EXPECT_EQ(braking.mode, SafetyMode::unchanged);
+  options.max_speed = -1;
+  EXPECT_NE(SafetyFilter::problem(options, false).find("max_speed"), std::string::npos);
+}
+
 TEST(SafetyFilter, BrakesWhenNothingSatisfiesTheBarriers) {
   SafetyFilter filter(ground_safety_options(), true);
   // Walls on both sides closer than r: each asks to be left faster than the limits allow.

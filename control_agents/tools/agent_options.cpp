@@ -9,8 +9,9 @@
 namespace lf::control {
 namespace {
 
-constexpr double kCrazyflieMass = 0.034;  // kg, sim_fleet's default nominal mass
-constexpr double kCrazyflieDrag = 0.01;   // N/(m/s), sim_fleet's default linear drag
+constexpr double kCrazyflieMass = 0.034;      // kg, sim_fleet's default nominal mass
+constexpr double kCrazyflieDrag = 0.01;       // N/(m/s), sim_fleet's default linear drag
+constexpr double kCatchUpSpeedFactor = 1.25;  // the robots' top speed over the plans'
 
 fleet::RobotKind kind_named(const FlagValue& value) {
   if (value.text == "multirotor") return fleet::RobotKind::multirotor;
@@ -46,6 +47,7 @@ struct Settings {
   std::optional<double> radius;
   std::optional<double> person_acceleration;
   bool safety_filter = true;
+  bool people_turn_gradually = false;
   std::optional<double> mass;
   std::optional<double> position_weight;
   std::optional<double> height_weight;
@@ -68,6 +70,7 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
     if (*settings.radius > 10) v.fail("at most 10 m");
   });
   cli.on_switch("--no-safety-filter", [&] { settings.safety_filter = false; });
+  cli.on_switch("--people-turn-gradually", [&] { settings.people_turn_gradually = true; });
   cli.value("--person-acceleration", [&](const FlagValue& v) {
     settings.person_acceleration = v.non_negative();
     if (*settings.person_acceleration > 100) v.fail("at most 100 m/s^2");
@@ -133,11 +136,20 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
   if (settings.position_weight) parameters.q(0, 0) = parameters.q(1, 1) = *settings.position_weight;
   if (settings.height_weight) parameters.q(2, 2) = *settings.height_weight;
   if (settings.observer_bandwidth) parameters.disturbance.bandwidth = *settings.observer_bandwidth;
-  if (settings.fleet) parameters.radius = settings.fleet->agent_radius;
+  if (settings.fleet) {
+    parameters.radius = settings.fleet->agent_radius;
+    // A little above the plans' top speed, so that a robot can make up a small lag but never
+    // races far beyond what the planner flies.
+    const planner::Instance& fleet = *settings.fleet;
+    if (fleet.step_duration > 0)
+      parameters.safety.max_speed =
+          kCatchUpSpeedFactor * fleet.travel_distance / fleet.step_duration;
+  }
   if (settings.radius) parameters.radius = *settings.radius;
   if (settings.person_acceleration)
     parameters.safety.person_acceleration = *settings.person_acceleration;
   parameters.safety.enabled = settings.safety_filter;
+  parameters.safety.person_turns_at_once = !settings.people_turn_gradually;
 }
 
 }  // namespace
