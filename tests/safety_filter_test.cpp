@@ -249,6 +249,7 @@ double approach_speed_after_a_turn(const SafetyOptions& options, double turn_s) 
 
 TEST(SafetyFilter, ARobotFollowingAPersonIsStoppedWhenTheyTurnBackAtOnce) {
   SafetyOptions options = ground_safety_options();
+  options.person_turns_at_once = true;
   double worst_gradual = -1;
   for (double turn_s = 0.5; turn_s < 4; turn_s += 0.25) {
     EXPECT_LE(approach_speed_after_a_turn(options, turn_s), 0.1) << "turning at " << turn_s;

@@ -47,7 +47,7 @@ struct Settings {
   std::optional<double> radius;
   std::optional<double> person_acceleration;
   bool safety_filter = true;
-  bool people_turn_gradually = false;
+  bool people_turn_at_once = false;
   std::optional<double> mass;
   std::optional<double> position_weight;
   std::optional<double> height_weight;
@@ -70,7 +70,7 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
     if (*settings.radius > 10) v.fail("at most 10 m");
   });
   cli.on_switch("--no-safety-filter", [&] { settings.safety_filter = false; });
-  cli.on_switch("--people-turn-gradually", [&] { settings.people_turn_gradually = true; });
+  cli.on_switch("--people-turn-at-once", [&] { settings.people_turn_at_once = true; });
   cli.value("--person-acceleration", [&](const FlagValue& v) {
     settings.person_acceleration = v.non_negative();
     if (*settings.person_acceleration > 100) v.fail("at most 100 m/s^2");
@@ -149,7 +149,7 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
   if (settings.person_acceleration)
     parameters.safety.person_acceleration = *settings.person_acceleration;
   parameters.safety.enabled = settings.safety_filter;
-  parameters.safety.person_turns_at_once = !settings.people_turn_gradually;
+  parameters.safety.person_turns_at_once = settings.people_turn_at_once;
 }
 
 }  // namespace
