@@ -68,7 +68,9 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--agent-flag", [&](const FlagValue& v) {
     if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)
       v.fail(std::string("expected --FLAG or --FLAG=VALUE, got '").append(v.text).append("'"));
-    options.agent_flags.push_back(v.text);
+    const auto equals = v.text.find('=');
+    options.agent_flags.push_back(v.text.substr(0, equals));
+    if (equals != std::string::npos) options.agent_flags.push_back(v.text.substr(equals + 1));
   });
 }
 

@@ -81,7 +81,7 @@ struct FleetBenchOptions {
   std::optional<double> commit_ahead_s;  // none: the server's default
   // More lf-server flags with their values, in order (lf-server checks them).
   std::vector<std::pair<std::string, std::string>> server_flags;
-  // lf-agent's own flags, passed on as given: --FLAG or --FLAG=VALUE.
+  // More lf-agent arguments, in order: each --FLAG, and its VALUE after it when it has one.
   std::vector<std::string> agent_flags;
   std::vector<std::string> arguments;  // the command line, for the report
 

@@ -162,11 +162,7 @@ void FleetRunner::start_fleet() {
   std::vector<std::string> agent = {setup_.binaries.agent.string(),  "--fleet",
                                     setup_.fleet_file.string(),      "--domain",
                                     std::to_string(options_.domain), "--quiet"};
-  for (const std::string& flag : options_.agent_flags) {
-    const auto equals = flag.find('=');
-    agent.push_back(flag.substr(0, equals));
-    if (equals != std::string::npos) agent.push_back(flag.substr(equals + 1));
-  }
+  agent.insert(agent.end(), options_.agent_flags.begin(), options_.agent_flags.end());
   start("lf-agent", agent, 10s);
   std::vector<std::string> sim = {setup_.binaries.sim.string(),
                                   setup_.fleet_file.string(),

@@ -51,8 +51,8 @@ struct SafetyOptions {
   // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
   double person_acceleration = 2.0;
   // A person may turn towards the robot at once, at the speed they walk (passive safety takes
-  // their whole speed as closing in, not only its part towards the robot). Off by default: on,
-  // it brought robot-obstacle collisions among fast people (docs/safety.md).
+  // their whole speed as closing in, not only its part towards the robot). Off by default, since
+  // it is not yet safe near obstacles (docs/safety.md, "People who turn at once").
   bool person_turns_at_once = false;
   // m/s: the speed towards a person still allowed at contact (a stopped robot has 0; the ground
   // truth calls a contact the robot's fault above 0.1 m/s).
