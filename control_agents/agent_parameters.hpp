@@ -36,6 +36,9 @@ struct AgentParameters {
   double attitude_time_constant = 0.07;
   GroundLimits ground{};  // ground robot
   EstimatorOptions estimator{};
+  // Carry each pose over its latency, from its stamp to the step, on the accelerations the
+  // commands gave (latency_predictor.hpp); off, on the Kalman filter's own acceleration.
+  bool compensate_latency = true;
   DisturbanceOptions disturbance{};  // multirotor only
   ReferenceOptions reference{};
   FailsafeOptions failsafe{};

@@ -173,8 +173,10 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
       failsafe_step(now, dt, command);  // never seen: nothing to reckon from
     return command;
   }
-  const EstimatedState estimate = estimator_.estimate_at(now);
   const bool resuming = std::exchange(in_failsafe_, false);
+  if (resuming) latency_.clear();  // the commands while blind or unseen are not the robot's motion
+  const EstimatedState measured = estimator_.estimate_at(now);
+  const EstimatedState estimate = estimate_now(now);
   if (resuming) {
     blind_stopping_ = true;
     blind_landing_since_.reset();
@@ -190,7 +192,9 @@ fleet::Command ControlAgent::step(fleet::TimeNs now, std::span<const SafetyObjec
   reference.acceleration = reference_.acceleration_ahead(
       parameters_.kind == fleet::RobotKind::multirotor ? parameters_.attitude_time_constant
                                                        : parameters_.ground.velocity_time_constant);
-  update_observer(now, estimate, dt, resuming);
+  // The observer learns what the model misses: it must see the filter's own estimate, not one
+  // carried on that model.
+  update_observer(now, measured, dt, resuming);
   ControlInput u = regulate(estimate, reference);
   if (braking) u.head<3>() = *braking;
   last_safety_ =
@@ -215,12 +219,27 @@ void ControlAgent::reckon(fleet::TimeNs now, const EstimatedState& estimate, dou
     // What the command gives on the model, plus the disturbance the observer has learnt.
     const Eigen::Vector3d model =
         attitude_response_.follow(command.attitude, period, estimate.yaw, flatness_.mass());
-    reckoning_.command(now, model + drag_acceleration(estimate.velocity) + bias);
+    const Eigen::Vector3d acceleration = model + drag_acceleration(estimate.velocity) + bias;
+    reckoning_.command(now, acceleration);
+    latency_.record(now, acceleration);
     return;
   }
   // A ground robot follows its velocity command: reach it over a period.
   const Eigen::Vector3d velocity(command.velocity.velocity.x(), command.velocity.velocity.y(), 0);
-  reckoning_.command(now, (velocity - reckoning_.at(now).velocity) / period);
+  const Eigen::Vector3d acceleration = (velocity - reckoning_.at(now).velocity) / period;
+  reckoning_.command(now, acceleration);
+  latency_.record(now, acceleration);
+}
+
+EstimatedState ControlAgent::estimate_now(fleet::TimeNs now) const {
+  EstimatedState estimate = estimator_.estimate_at(now);
+  const std::optional<fleet::TimeNs> stamp = estimator_.newest_stamp();
+  if (!parameters_.compensate_latency || !stamp || *stamp >= now) return estimate;
+  const EstimatedState carried = latency_.predict(estimator_.estimate_at(*stamp), *stamp, now);
+  estimate.position = carried.position;
+  estimate.velocity = carried.velocity;
+  estimate.acceleration = carried.acceleration;
+  return estimate;
 }
 
 // Blind: the plan is kept for when poses return, but not tracked. The robot brakes on its dead
@@ -372,7 +391,7 @@ fleet::RobotState ControlAgent::state(fleet::TimeNs now) const {
   state.stamp = now;
   state.kind = parameters_.kind;
   const bool reckoned = blind_at(now) && reckoning_.started();
-  const EstimatedState estimate = reckoned ? reckoning_.at(now) : estimator_.estimate_at(now);
+  const EstimatedState estimate = reckoned ? reckoning_.at(now) : estimate_now(now);
   state.position = estimate.position;
   state.velocity = estimate.velocity;
   state.acceleration = estimate.acceleration;

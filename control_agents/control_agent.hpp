@@ -12,6 +12,7 @@
 #include "control_agents/disturbance_observer.hpp"
 #include "control_agents/failsafe.hpp"
 #include "control_agents/flatness_map.hpp"
+#include "control_agents/latency_predictor.hpp"
 #include "control_agents/lqr_regulator.hpp"
 #include "control_agents/reference_trajectory.hpp"
 #include "control_agents/safety_filter.hpp"
@@ -98,6 +99,8 @@ class ControlAgent {
   void ground_command(const EstimatedState& estimate, const ControlInput& u, double dt,
                       fleet::Command& command);
   double tracking_error(const EstimatedState& estimate, const ReferenceState& reference) const;
+  // The estimate at now: the newest pose's, carried to now on the commands' accelerations.
+  EstimatedState estimate_now(fleet::TimeNs now) const;
 
   std::string robot_;
   AgentParameters parameters_;
@@ -109,6 +112,7 @@ class ControlAgent {
   ReferenceTrajectory reference_;
   DescentProfile descent_;
   DeadReckoning reckoning_;
+  LatencyPredictor latency_;  // the model's accelerations, to carry poses over their latency
   AttitudeResponse attitude_response_;
   SafetyFilter safety_;
   SafetyOutcome last_safety_;

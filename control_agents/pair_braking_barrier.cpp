@@ -19,14 +19,17 @@ constexpr double kMinimumDirectionDistance = 1e-9;  // m
 // pushed out.
 constexpr double kLookaheadStart = 0.01;  // s
 
-// One robot's motion if it brakes now, in continuous time: on at its velocity for its lag, then
-// braking along it at its rate to rest (the planner's BrakingMotion is the same on waypoints,
-// without the lag). `s` is the time from now.
+// One robot's motion if it brakes now, in continuous time: on at its acceleration now for its
+// lag, then braking along its velocity at its rate to rest (the planner's BrakingMotion is the
+// same on waypoints, without the lag). `s` is the time from now.
 class LaggedBraking {
  public:
   explicit LaggedBraking(const BrakingBody& body)
-      : body_(body), lag_(body.lag), speed_(body.velocity.norm()) {
-    if (speed_ > kRestSpeed) heading_ = body.velocity / speed_;
+      : body_(body),
+        lag_(body.lag),
+        after_lag_(body.velocity + body.acceleration * body.lag),
+        speed_(after_lag_.norm()) {
+    if (speed_ > kRestSpeed) heading_ = after_lag_ / speed_;
     stop_time_ = speed_ > kRestSpeed ? speed_ / body.braking : 0;
   }
 
@@ -36,21 +39,24 @@ class LaggedBraking {
   Eigen::Vector3d position(double s) const {
     const Eigen::Vector3d& p = body_.position;
     const Eigen::Vector3d& v = body_.velocity;
-    if (s <= lag_) return p + v * s;
+    const Eigen::Vector3d& a = body_.acceleration;
+    if (s <= lag_) return p + v * s + 0.5 * a * s * s;
     const double braked = std::min(s - lag_, stop_time_);
-    return p + v * (lag_ + braked) - 0.5 * body_.braking * braked * braked * heading_;
+    return p + v * lag_ + 0.5 * a * lag_ * lag_ + after_lag_ * braked -
+           0.5 * body_.braking * braked * braked * heading_;
   }
   Eigen::Vector3d velocity(double s) const {
-    if (s <= lag_) return body_.velocity;
+    if (s <= lag_) return body_.velocity + body_.acceleration * s;
     if (s >= end()) return Eigen::Vector3d::Zero();
-    return body_.velocity - body_.braking * (s - lag_) * heading_;
+    return after_lag_ - body_.braking * (s - lag_) * heading_;
   }
   // The acceleration over a stretch that begins at s.
   Eigen::Vector3d acceleration(double s) const {
-    if (s < lag_ || s >= end()) return Eigen::Vector3d::Zero();
+    if (s < lag_) return body_.acceleration;
+    if (s >= end()) return Eigen::Vector3d::Zero();
     return -body_.braking * heading_;
   }
-  // The braking acceleration now, without the lag: what the robot would do to brake.
+  // Braking as a command now: along the velocity the robot will have when braking bites.
   Eigen::Vector3d braking_now() const { return -body_.braking * heading_; }
 
   // d position(s) / d velocity, applied to a direction (the Jacobian is symmetric).
@@ -62,10 +68,28 @@ class LaggedBraking {
     const double bend = body_.braking * braked * braked / (2 * speed_);
     return s * direction - bend * (direction - along);
   }
+  // d position(s) / d acceleration, divided by the lag: what a command buys per second, as the
+  // acceleration moves towards it at (command - acceleration) / lag. Without a lag the command
+  // is the acceleration, and it buys what a velocity change does.
+  Eigen::Vector3d position_by_command(double s, const Eigen::Vector3d& direction) const {
+    if (lag_ <= 0) return position_by_velocity(s, direction);
+    if (s <= lag_) return s * s / (2 * lag_) * direction;
+    return position_by_velocity(s, direction) - 0.5 * lag_ * direction;
+  }
+  // The drift of a margin with `direction` as its gradient in position: the part of its rate that
+  // comes of the robot's velocity and of its acceleration now, with a command of 0. Without a lag
+  // the acceleration is the command and adds nothing.
+  double drift(double s, const Eigen::Vector3d& direction) const {
+    const double moving = direction.dot(body_.velocity);
+    if (lag_ <= 0) return moving;
+    const Eigen::Vector3d& a = body_.acceleration;
+    return moving + (position_by_velocity(s, direction) - position_by_command(s, direction)).dot(a);
+  }
 
  private:
   BrakingBody body_;
   double lag_;
+  Eigen::Vector3d after_lag_;  // the velocity when braking bites
   double speed_;
   double stop_time_ = 0;
   Eigen::Vector3d heading_ = Eigen::Vector3d::Zero();
@@ -114,7 +138,9 @@ PairBraking pair_braking(const BrakingBody& robot, const BrakingBody& other, dou
   out.margin = distance - clearance;
   out.by_own_velocity = mine.position_by_velocity(s, direction);
   out.by_other_velocity = -theirs.position_by_velocity(s, direction);
-  out.drift = direction.dot(robot.velocity - other.velocity);
+  out.by_own_command = mine.position_by_command(s, direction);
+  out.by_other_command = -theirs.position_by_command(s, direction);
+  out.drift = mine.drift(s, direction) + theirs.drift(s, -direction);
   return out;
 }
 
@@ -128,29 +154,33 @@ PairBraking surface_braking(const BrakingBody& robot, const Eigen::Vector3d& poi
     normal = offset / distance;
   else if (robot.velocity.norm() > kRestSpeed)
     normal = -robot.velocity.normalized();
-  // Along the normal the braking motion is monotone: moving in, it is nearest at rest; else now.
-  const double s =
-      robot.velocity.dot(normal) < 0 ? std::max(mine.end(), kLookaheadStart) : kLookaheadStart;
+  // Along the normal the motion is a parabola over the lag and monotone while braking: it is
+  // nearest at one of its ends or at the parabola's turn (the latest of equal ones).
+  std::array<double, 4> times{kLookaheadStart, mine.lag(), mine.end(), kLookaheadStart};
+  const double normal_acceleration = normal.dot(robot.acceleration);
+  if (normal_acceleration > 0) times[3] = -normal.dot(robot.velocity) / normal_acceleration;
+  double s = kLookaheadStart, nearest = normal.dot(mine.position(s) - point);
+  for (double time : times) {
+    time = std::clamp(time, kLookaheadStart, std::max(mine.end(), kLookaheadStart));
+    const double along = normal.dot(mine.position(time) - point);
+    if (along < nearest || (along == nearest && time > s)) nearest = along, s = time;
+  }
   PairBraking out;
-  out.margin = normal.dot(mine.position(s) - point) - clearance;
+  out.margin = nearest - clearance;
   out.by_own_velocity = mine.position_by_velocity(s, normal);
-  out.drift = normal.dot(robot.velocity);
+  out.by_own_command = mine.position_by_command(s, normal);
+  out.drift = mine.drift(s, normal);
   return out;
 }
 
 namespace {
 
-// Golden-section steps over a braking motion: its positions lie on one segment, in order, so the
-// distance to a convex solid is unimodal in time.
+// Golden-section steps over a stretch of a braking motion: its positions lie on one segment, or
+// on a short parabola, in order, so the distance to a convex solid is unimodal in time.
 constexpr int kGoldenSteps = 48;
 
-}  // namespace
-
-PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
-                        double clearance) {
-  const LaggedBraking mine(robot);
-  const auto distance = [&](double s) { return box.exteriorDistance(mine.position(s)); };
-  double lo = kLookaheadStart, hi = std::max(mine.end(), kLookaheadStart);
+template <class Distance>
+double golden_nearest(const Distance& distance, double lo, double hi) {
   const double ratio = (std::sqrt(5.0) - 1) / 2;
   for (int step = 0; step < kGoldenSteps && hi - lo > 1e-6; ++step) {
     const double left = hi - ratio * (hi - lo), right = lo + ratio * (hi - lo);
@@ -159,9 +189,24 @@ PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box
     else
       lo = left;
   }
-  // Of the ends and the bracket, the nearest; at rest, the latest, so a robot inside is pushed out.
-  double s = 0.5 * (lo + hi);
-  for (const double end : {kLookaheadStart, std::max(mine.end(), kLookaheadStart)})
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box,
+                        double clearance) {
+  const LaggedBraking mine(robot);
+  const auto distance = [&](double s) { return box.exteriorDistance(mine.position(s)); };
+  const double stop = std::max(mine.end(), kLookaheadStart);
+  const double lag_end = std::clamp(mine.lag(), kLookaheadStart, stop);
+  // Over the lag and over the braking, each on its own: a short parabola, then a segment.
+  double s = golden_nearest(distance, kLookaheadStart, lag_end);
+  const double braking = golden_nearest(distance, lag_end, stop);
+  if (distance(braking) <= distance(s)) s = braking;
+  // Of the ends and the brackets, the nearest; at rest, the latest, so a robot inside is pushed
+  // out.
+  for (const double end : {kLookaheadStart, lag_end, stop})
     if (distance(end) <= distance(s)) s = end;
   const Eigen::Vector3d at = mine.position(s);
   const Eigen::Vector3d nearest = at.cwiseMax(box.min()).cwiseMin(box.max());
@@ -182,7 +227,8 @@ PairBraking box_braking(const BrakingBody& robot, const Eigen::AlignedBox3d& box
   PairBraking out;
   out.margin = offset.norm() - clearance;
   out.by_own_velocity = mine.position_by_velocity(s, normal);
-  out.drift = normal.dot(robot.velocity);
+  out.by_own_command = mine.position_by_command(s, normal);
+  out.drift = mine.drift(s, normal);
   return out;
 }
 
@@ -192,7 +238,7 @@ namespace {
 // braking (if any) changes it.
 HalfSpace share_of(const PairBraking& pair, const LaggedBraking& mine, double others_braking,
                    const PairBarrierOptions& options, double own_rate) {
-  const Eigen::Vector3d& g = pair.by_own_velocity;
+  const Eigen::Vector3d& g = pair.by_own_command;
   const double own_braking = g.dot(mine.braking_now());
   const double both_braking = pair.drift + own_braking + others_braking;
   // The least g . a the robot must reach.
@@ -220,7 +266,7 @@ HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& othe
                                const PairBarrierOptions& options) {
   const PairBraking pair = pair_braking(robot, other, options.clearance);
   const LaggedBraking theirs(other);
-  return share_of(pair, LaggedBraking(robot), pair.by_other_velocity.dot(theirs.braking_now()),
+  return share_of(pair, LaggedBraking(robot), pair.by_other_command.dot(theirs.braking_now()),
                   options, robot.braking);
 }
 

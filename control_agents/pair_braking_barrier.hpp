@@ -16,20 +16,29 @@
 
 namespace lf::control {
 
-// A robot as the pair barrier sees it: where it is, how fast it goes and how hard it brakes.
+// A robot as the pair barrier sees it: where it is, how fast it goes, how hard it brakes, and
+// how its acceleration follows a command: as a first-order lag, da/dt = (command - a) / lag.
 struct BrakingBody {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   double braking = 0;  // m/s^2, > 0
-  double lag = 0;      // s it goes on at its velocity before its braking begins
+  double lag = 0;      // s it goes on at its acceleration now before its braking begins
+  // m/s^2: its acceleration now, kept through the lag. A robot accelerating towards a wall at
+  // low speed gains speed before it can brake, which coasting at its velocity would not show.
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
 };
 
 struct PairBraking {
   double margin = 0;  // m: least distance of the two braking motions minus the clearance
-  // d margin / d velocity (s), for the robot and for the other: what an acceleration buys.
+  // d margin / d velocity (s), for the robot and for the other.
   Eigen::Vector3d by_own_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d by_other_velocity = Eigen::Vector3d::Zero();
-  // d margin / dt from the motion alone (m/s), at the current velocities: the drift term.
+  // d margin/dt per unit of command (s), for the robot and for the other: what a command buys
+  // through the lag, (d margin / d acceleration) / lag; without a lag, by_*_velocity.
+  Eigen::Vector3d by_own_command = Eigen::Vector3d::Zero();
+  Eigen::Vector3d by_other_command = Eigen::Vector3d::Zero();
+  // d margin / dt from the motion alone (m/s), with the commands at 0: the drift term. Its
+  // derivative along the lagged dynamics is drift + by_own_command . u + by_other_command . u'.
   double drift = 0;
 };
 
@@ -56,11 +65,12 @@ struct PairBarrierOptions {
   bool at_most_braking = false;
 };
 
-// The robot's share as a half-space on its acceleration a:
+// The robot's share as a half-space on its command a:
 //   g . a >= g . b - share (gain h + drift + g . b + g_other . b_other)
-// where b is braking at the robot's rate along its velocity, b_other the other's, and g, g_other
-// the derivatives above. Below a margin of 0 (inside the clearance) the demand is capped at half
-// the robot's braking along g, so that a robot pushed in is pushed out at a bounded rate.
+// where b is braking at the robot's rate along its velocity after the lag, b_other the other's,
+// and g, g_other the derivatives by command above. Below a margin of 0 (inside the clearance) the
+// demand is capped at half the robot's braking along g, so that a robot pushed in is pushed out at
+// a bounded rate.
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
                                const PairBarrierOptions& options);
 

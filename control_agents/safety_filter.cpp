@@ -106,7 +106,6 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
   const std::size_t used = std::min(objects.size(), kMaxSafetyObjects);
   Eigen::Vector3d moving = velocity;
   if (planar_) moving.z() = 0;
-  const double lag = own_lag(moving);  // the same for every object: once per step
   add_speed_limit(moving);
   for (std::size_t i = 0; i < used; ++i) {
     const SafetyObject& object = objects[i];
@@ -116,17 +115,19 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
     // Every barrier allows for the response lag: a robot closing in goes on doing so for that
     // long before its braking takes effect, towards a robot or a wall as towards a person.
     g.response_lag = o.response_lag;
-    if (planar_) {  // the plane's barriers: heights do not count
+    // The plane's barriers, and those across an upright axis: heights do not count. Braking
+    // across the axis at the full rate stays possible, as the vertical limits are apart.
+    if (planar_ || object.upright_axis) {
       g.point.z() = position.z();
       g.point_velocity.z() = 0;
       g.velocity.z() = 0;
     }
     switch (object.kind) {
       case SafetyObjectKind::robot:
-        add_robot(g, object, lag);
+        add_robot(g, object);
         break;
       case SafetyObjectKind::surface:
-        add_surface(g, object, lag);
+        add_surface(g, object);
         break;
       case SafetyObjectKind::person:
         g.clearance += o.person_margin;
@@ -148,19 +149,24 @@ void SafetyFilter::add_barriers(const Eigen::Vector3d& position, const Eigen::Ve
 void SafetyFilter::add_speed_limit(const Eigen::Vector3d& velocity) {
   const double speed = velocity.norm();
   if (options_.max_speed <= 0 || speed <= 0) return;
-  // Braking always keeps it: above the limit by more than braking / gain, it asks for no more.
+  // The speed the robot reaches through its response lag at its acceleration now counts, as the
+  // braking barriers count it. Braking always keeps it: above the limit by more than
+  // braking / gain, it asks for no more.
+  Eigen::Vector3d acceleration = acceleration_now_;
+  if (planar_) acceleration.z() = 0;
+  const double after_lag = speed + options_.response_lag * acceleration.dot(velocity) / speed;
   const double most =
-      std::max(options_.speed_gain * (options_.max_speed - speed), -0.5 * options_.braking);
+      std::max(options_.speed_gain * (options_.max_speed - after_lag), -0.5 * options_.braking);
   barriers_[barrier_count_++] = {{velocity / speed, most}, BarrierRole::always};
 }
 
-void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object, double lag) {
+void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& object) {
   // Both robots braking to rest must keep them apart, as the planner's plans do
   // (pair_braking_barrier.hpp). Each takes its share against braking, so braking always keeps
   // it; in the robot's own-motion stage it need do no better than brake.
   const SafetyOptions& o = options_;
   const double other = object.braking > 0 ? object.braking : o.braking;
-  const BrakingBody self{g.position, g.velocity, o.braking, lag};
+  const BrakingBody self = own_body(g, planar_ || object.upright_axis);
   // The other's acceleration is not known: it may coast on for the whole lag.
   const BrakingBody seen{g.point, g.point_velocity, other, o.response_lag};
   PairBarrierOptions pair{g.clearance + o.robot_margin - o.robot_tolerance,
@@ -170,11 +176,11 @@ void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& objec
   barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::always};
 }
 
-void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object, double lag) {
+void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object) {
   // The robot braking to rest must stay clear of it, as the planner's plans do, with all of the
   // allowance its own: a centre or an axis kept at a radius, or the plane of a surface.
   const SafetyOptions& o = options_;
-  const BrakingBody self{g.position, g.velocity, o.braking, lag};
+  const BrakingBody self = own_body(g, planar_ || object.upright_axis);
   const PairBarrierOptions surface{g.clearance + o.surface_margin - o.surface_tolerance, 1,
                                    o.braking_gain, false};
   const BrakingBody fixed{g.point, Eigen::Vector3d::Zero(), o.braking, 0};
@@ -190,13 +196,12 @@ void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& obj
   barriers_[barrier_count_++] = {barrier, BarrierRole::always};
 }
 
-double SafetyFilter::own_lag(const Eigen::Vector3d& velocity) const {
-  // The robot's acceleration reaches a new command over its response lag. Braking already, it
-  // loses none of that time; accelerating on, twice as much.
-  const double speed = velocity.norm();
-  if (speed <= 0) return options_.response_lag;
-  const double along = acceleration_now_.dot(velocity) / (speed * options_.braking);
-  return options_.response_lag * std::clamp(1 + along, 0.0, 2.0);
+BrakingBody SafetyFilter::own_body(const BarrierGeometry& g, bool horizontal) const {
+  // The robot goes on at its acceleration now (the filter's commands through the response lag)
+  // until a braking command takes effect.
+  Eigen::Vector3d acceleration = acceleration_now_;
+  if (horizontal) acceleration.z() = 0;
+  return {g.position, g.velocity, options_.braking, options_.response_lag, acceleration};
 }
 
 bool SafetyFilter::solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out) {

@@ -17,6 +17,7 @@
 
 #include "control_agents/braking_barriers.hpp"
 #include "control_agents/halfspace_projection.hpp"
+#include "control_agents/pair_braking_barrier.hpp"
 
 namespace lf::control {
 
@@ -51,9 +52,9 @@ struct SafetyOptions {
   // m/s^2 a moving obstacle (a person) may change its velocity by, in any direction.
   double person_acceleration = 2.0;
   // A person may turn towards the robot at once, at the speed they walk (passive safety takes
-  // their whole speed as closing in, not only its part towards the robot). Off by default, since
-  // it is not yet safe near obstacles (docs/safety.md, "People who turn at once").
-  bool person_turns_at_once = false;
+  // their whole speed as closing in, not only its part towards the robot). Off, their velocity
+  // turns at person_acceleration at most (docs/safety.md, "People who turn at once").
+  bool person_turns_at_once = true;
   // m/s: the speed towards a person still allowed at contact (a stopped robot has 0; the ground
   // truth calls a contact the robot's fault above 0.1 m/s).
   double stopped_speed = 0.03;
@@ -97,6 +98,10 @@ struct SafetyObject {
   // Surfaces: the box `point` is the nearest point of, when known (a box obstacle, a map leaf):
   // the robot then keeps clear of the box, not only of the plane at that point.
   std::optional<Eigen::AlignedBox3d> box = std::nullopt;
+  // The point is on an upright axis at the robot's height (a cylinder's, within its heights, a
+  // pole's or a person's): only the distance across it counts. A point held fixed would let a
+  // robot climbing or descending beside a pole count the height it gains as clearance.
+  bool upright_axis = false;
 };
 
 enum class SafetyMode {
@@ -162,11 +167,11 @@ class SafetyFilter {
   SafetyOutcome choose(const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
                        const Eigen::Vector3d& desired, std::span<const SafetyObject> objects,
                        double dt);
-  // `lag`: own_lag at this step, the robot's for every object.
-  void add_robot(const BarrierGeometry& g, const SafetyObject& object, double lag);
-  void add_surface(const BarrierGeometry& g, const SafetyObject& object, double lag);
-  // s the robot goes on at its velocity before braking bites, from the acceleration it has now.
-  double own_lag(const Eigen::Vector3d& velocity) const;
+  void add_robot(const BarrierGeometry& g, const SafetyObject& object);
+  void add_surface(const BarrierGeometry& g, const SafetyObject& object);
+  // The robot as its braking barriers see it: with its acceleration now, through its lag;
+  // `horizontal`, in the plane (g's heights are already left out).
+  BrakingBody own_body(const BarrierGeometry& g, bool horizontal) const;
   // The stage's projection of target into `out`; false when its constraints contradict.
   bool solve(const Eigen::Vector3d& target, bool cooperative, Eigen::Vector3d& out);
 

@@ -13,7 +13,8 @@ NearestPoint nearest_point(const fleet::ObstacleState& obstacle, const Eigen::Ve
     case fleet::ObstacleShape::cylinder: {
       // z_min and z_max are absolute; a moving cylinder's heights stay where they were.
       if (p.z() >= obstacle.z_min && p.z() <= obstacle.z_max)
-        return {Eigen::Vector3d(centre.x(), centre.y(), p.z()), radius + obstacle.radius};
+        return {Eigen::Vector3d(centre.x(), centre.y(), p.z()), radius + obstacle.radius, false,
+                true};
       Eigen::Vector2d radial = p.head<2>() - centre.head<2>();
       const double off_axis = radial.norm();
       if (off_axis > obstacle.radius) radial *= obstacle.radius / off_axis;
@@ -71,6 +72,7 @@ void SafetyScene::add_obstacle(const fleet::ObstacleState& o, const Eigen::Vecto
   object.kind = moves ? SafetyObjectKind::person : SafetyObjectKind::surface;
   object.point = nearest.point;
   object.slides = nearest.slides;
+  object.upright_axis = nearest.upright_axis;
   object.velocity = moves ? o.velocity : Eigen::Vector3d::Zero();
   object.clearance = nearest.clearance + (moves ? 0.5 * options_.person_acceleration * t * t : 0);
   // Seen t ago, it may have turned towards the robot by as much as its acceleration allows.

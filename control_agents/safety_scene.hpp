@@ -72,7 +72,8 @@ class SafetyScene {
 struct NearestPoint {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   double clearance = 0;
-  bool slides = false;  // a surface point (BarrierGeometry::slides), not a centre or axis
+  bool slides = false;        // a surface point (BarrierGeometry::slides), not a centre or axis
+  bool upright_axis = false;  // a cylinder's axis at the robot's height (SafetyObject)
 };
 NearestPoint nearest_point(const fleet::ObstacleState& obstacle, const Eigen::Vector3d& centre,
                            const Eigen::Vector3d& p, double radius);

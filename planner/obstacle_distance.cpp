@@ -137,7 +137,8 @@ ObstacleDistance::Nearby nearby_solid(const Obstacle& obstacle, const Vec3& p) {
     return {sphere->center, sphere->radius};
   if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
     if (p.z() >= cylinder->z_min && p.z() <= cylinder->z_max)
-      return {Vec3(cylinder->center.x(), cylinder->center.y(), p.z()), cylinder->radius};
+      return {Vec3(cylinder->center.x(), cylinder->center.y(), p.z()), cylinder->radius,
+              std::nullopt, true};
     return {nearest_point(*cylinder, p), 0, std::nullopt};
   }
   const BoxObstacle& box = std::get<BoxObstacle>(obstacle);

@@ -42,6 +42,9 @@ class ObstacleDistance {
     // The solid itself when it is a box (a box obstacle or a map leaf): its nearest point slides
     // along it, and a filter may keep clear of the whole box.
     std::optional<BoxObstacle> box = std::nullopt;
+    // The point is on a cylinder's upright axis, at the point's height: only the distance across
+    // the axis counts (moving up or down beside the cylinder gains nothing).
+    bool upright_axis = false;
   };
   // Appends to `out` every obstacle solid (primitive or map leaf) whose surface is within
   // `radius` <= cap() of p.

@@ -23,7 +23,7 @@ constexpr double kTick = 0.05;  // s: the loop benchmark at 20 Hz
 constexpr double kRadius = 0.2;
 // The filter's 10 ms steps let a pair close in by a few millimetres more than it allows (at the
 // 8 m/s of two robots sent head-on at 4 m/s, a step is 8 cm).
-constexpr double kDiscretisation = 0.006;
+constexpr double kDiscretisation = 0.007;
 
 planner::Instance open_arena(const Vec3& size) {
   planner::Instance instance;

@@ -3,6 +3,7 @@
 // along straight-line plans; RMS tracking error, disturbance rejection and yaw regulation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -27,6 +28,8 @@ class PointMassPlant {
 
   void set_disturbance(const Eigen::Vector3d& acceleration) { disturbance_ = acceleration; }
   void set_drag(double drag_linear) { drag_linear_ = drag_linear; }
+  // Roll and pitch follow their commands as a first-order lag of this time constant (0: at once).
+  void set_attitude_lag(double time_constant) { attitude_lag_ = time_constant; }
 
   void apply(const fleet::Command& command, double period) {
     const double h = period / kSimulationSubsteps;
@@ -38,11 +41,13 @@ class PointMassPlant {
         continue;
       }
       yaw_ += command.attitude.yaw_rate * h;
-      const Eigen::Matrix3d rotation =
-          (Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) *
-           Eigen::AngleAxisd(command.attitude.pitch, Eigen::Vector3d::UnitY()) *
-           Eigen::AngleAxisd(command.attitude.roll, Eigen::Vector3d::UnitX()))
-              .toRotationMatrix();
+      const double follow = attitude_lag_ > 0 ? std::min(1.0, h / attitude_lag_) : 1.0;
+      roll_ += (command.attitude.roll - roll_) * follow;
+      pitch_ += (command.attitude.pitch - pitch_) * follow;
+      const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
       const Eigen::Vector3d acceleration = command.attitude.thrust / mass_ * rotation.col(2) -
                                            fleet::kGravity * Eigen::Vector3d::UnitZ() +
                                            disturbance_ - drag_linear_ / mass_ * velocity_;
@@ -70,7 +75,9 @@ class PointMassPlant {
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();
   double yaw_;
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
-  double drag_linear_ = 0;  // N/(m/s)
+  double drag_linear_ = 0;   // N/(m/s)
+  double attitude_lag_ = 0;  // s
+  double roll_ = 0, pitch_ = 0;
 };
 
 struct Scenario {
@@ -168,6 +175,68 @@ TEST(ControlClosedLoop, MultirotorTracksAt50HzWithLatency) {
   record("multirotor_50hz_latency", outcome);
   EXPECT_LT(outcome.rms_to_reference, 0.02);
   EXPECT_LT(outcome.final_error, 0.01);
+}
+
+// A multirotor whose plan runs through a wall 1.5 m ahead, at 0.75 m/s, its poses 50 ms late and
+// its attitude lagging 0.07 s as the agent's model says: the closest its centre comes to the wall.
+double closest_to_a_wall(bool compensate_latency, int latency_periods = 5) {
+  AgentParameters parameters;
+  parameters.compensate_latency = compensate_latency;
+  ControlAgent agent("cf1", parameters);
+  PointMassPlant plant(fleet::RobotKind::multirotor, parameters.mass, {0, 0, 1}, 0);
+  plant.set_attitude_lag(parameters.attitude_time_constant);
+  std::mt19937 random(11);
+  const TimeNs period = nanoseconds(0.01);
+  const TimeNs plan_start = kT0 + nanoseconds(1.0);
+  fleet::PlanMessage plan{"cf1", 1, plan_start, 0.2, {}};
+  for (int k = 0; k <= 20; ++k) plan.waypoints.push_back(Eigen::Vector3d(3 * k / 20.0, 0, 1));
+  constexpr double kWall = 1.5;
+  std::vector<fleet::Pose> in_flight;
+  double closest = 10;
+  for (TimeNs now = kT0; now <= plan_start + nanoseconds(6); now += period) {
+    in_flight.push_back(plant.measure(now, random, 0.001));
+    if (static_cast<int>(in_flight.size()) > latency_periods) {
+      agent.on_pose(in_flight.front());
+      in_flight.erase(in_flight.begin());
+    }
+    if (now == plan_start - nanoseconds(0.5)) {
+      EXPECT_TRUE(agent.on_plan(plan).accepted);
+    }
+    const Eigen::Vector3d p = plant.position();
+    const SafetyObject wall{SafetyObjectKind::surface,
+                            Eigen::Vector3d(kWall, p.y(), p.z()),
+                            Eigen::Vector3d::Zero(),
+                            parameters.radius,
+                            0,
+                            true};
+    plant.apply(agent.step(now, std::span(&wall, 1)), fleet::seconds(period));
+    closest = std::min(closest, kWall - plant.position().x());
+  }
+  return closest;
+}
+
+// 50 ms between a pose and its arrival: carried over the latency on its own commands, the robot
+// sees itself where it is and stops for the wall as it does without latency (within the filter's
+// tolerance and a few millimetres of the loop's own); on the Kalman filter's acceleration alone,
+// it sees itself late and goes on, into the wall's envelope. Tracking stays tight either way.
+TEST(ControlClosedLoop, PosesCarriedOverTheirLatencyKeepTheRobotClear) {
+  const double radius = AgentParameters{}.radius;
+  const double tolerance = AgentParameters{}.safety.surface_tolerance;
+  const double without_latency = closest_to_a_wall(true, 0);
+  const double compensated = closest_to_a_wall(true);
+  const double uncompensated = closest_to_a_wall(false);
+  testing::Test::RecordProperty("wall_closest_no_latency_mm",
+                                std::to_string(1000 * without_latency));
+  testing::Test::RecordProperty("wall_closest_mm", std::to_string(1000 * compensated));
+  testing::Test::RecordProperty("wall_closest_uncompensated_mm",
+                                std::to_string(1000 * uncompensated));
+  EXPECT_GE(without_latency, radius - tolerance - 0.01);
+  EXPECT_NEAR(compensated, without_latency, 0.002);
+  EXPECT_LT(uncompensated, compensated - 0.005);
+  const Outcome tracked = fly({.latency_periods = 5});
+  record("multirotor_latency_50ms", tracked);
+  EXPECT_LT(tracked.rms_to_reference, 0.02);
+  EXPECT_LT(tracked.final_error, 0.01);
 }
 
 TEST(ControlClosedLoop, DisturbanceObserverRemovesAConstantBias) {

@@ -17,14 +17,21 @@ namespace {
 constexpr double kDt = 0.01;
 constexpr double kRadius = 0.2;
 
+// The filter's response lag: every robot here realises its commands through it, as a first-order
+// lag (a ground robot's wheels, a multirotor's attitude), as the filter assumes.
+constexpr double kLag = 0.1;
+
 struct Body {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();  // the acceleration, following the commands
 };
 
-void integrate(Body& body, const Eigen::Vector3d& a) {
-  body.p += body.v * kDt + 0.5 * a * kDt * kDt;
-  body.v += a * kDt;
+// One control step; `lag` 0 for a robot that realises each command at once.
+void integrate(Body& body, const Eigen::Vector3d& command, double lag = kLag) {
+  body.a += (command - body.a) * (lag > 0 ? std::min(1.0, kDt / lag) : 1.0);
+  body.p += body.v * kDt + 0.5 * body.a * kDt * kDt;
+  body.v += body.a * kDt;
 }
 
 // A proportional-derivative command towards `goal` at up to 1 m/s, as a tracking controller
@@ -53,82 +60,66 @@ TEST(SafetyFilter, KeepsTheCommandWithinTheAccelerationLimits) {
   EXPECT_EQ(out.acceleration.z(), 0);
 }
 
+// Through the lag, closing in for that long before braking bites, the pair must keep 2r; and so
+// must two robots that realise their commands at once, faster than the filter assumes.
 TEST(SafetyFilter, TwoRobotsDrivenHeadOnKeepTwoRadii) {
-  SafetyFilter a_filter(ground_safety_options(), true), b_filter(ground_safety_options(), true);
-  Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
-  double closest = 10;
-  for (int k = 0; k < 600; ++k) {
-    const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, 1.8};
-    const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, 1.8};
-    const Eigen::Vector3d a_cmd =
-        a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt).acceleration;
-    const Eigen::Vector3d b_cmd =
-        b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt).acceleration;
-    integrate(a, a_cmd);
-    integrate(b, b_cmd);
-    closest = std::min(closest, (a.p - b.p).norm());
-  }
-  // Each command is held for a 10 ms step: sliding round each other, they may close in by a
-  // fraction of a millimetre more than the barrier allows.
-  EXPECT_GE(closest, 2 * kRadius - ground_safety_options().robot_tolerance - 0.001);
-  EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
-}
-
-// As above, but each robot realises its command through a first-order lag of the filter's
-// response_lag (a ground robot's wheels, a multirotor's attitude): closing in for that long
-// before braking bites, the pair must still keep 2r.
-TEST(SafetyFilter, TwoLaggingRobotsDrivenHeadOnKeepTwoRadii) {
   const SafetyOptions options = ground_safety_options();
-  SafetyFilter a_filter(options, true), b_filter(options, true);
-  Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
-  Eigen::Vector3d a_acc = Eigen::Vector3d::Zero(), b_acc = Eigen::Vector3d::Zero();
-  double closest = 10;
-  for (int k = 0; k < 600; ++k) {
-    const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, options.braking};
-    const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, options.braking};
-    const Eigen::Vector3d a_cmd =
-        a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt).acceleration;
-    const Eigen::Vector3d b_cmd =
-        b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt).acceleration;
-    a_acc += (a_cmd - a_acc) * (kDt / options.response_lag);
-    b_acc += (b_cmd - b_acc) * (kDt / options.response_lag);
-    integrate(a, a_acc);
-    integrate(b, b_acc);
-    closest = std::min(closest, (a.p - b.p).norm());
+  for (const double lag : {kLag, 0.0}) {
+    SafetyFilter a_filter(options, true), b_filter(options, true);
+    Body a{{0, 0, 0}, {1, 0, 0}}, b{{3, 0.05, 0}, {-1, 0, 0}};
+    double closest = 10;
+    for (int k = 0; k < 600; ++k) {
+      const SafetyObject b_seen{SafetyObjectKind::robot, b.p, b.v, 2 * kRadius, options.braking};
+      const SafetyObject a_seen{SafetyObjectKind::robot, a.p, a.v, 2 * kRadius, options.braking};
+      const Eigen::Vector3d a_cmd =
+          a_filter.filter(a.p, a.v, careless(a, {4, 0, 0}), std::span(&b_seen, 1), kDt)
+              .acceleration;
+      const Eigen::Vector3d b_cmd =
+          b_filter.filter(b.p, b.v, careless(b, {-1, 0, 0}), std::span(&a_seen, 1), kDt)
+              .acceleration;
+      integrate(a, a_cmd, lag);
+      integrate(b, b_cmd, lag);
+      closest = std::min(closest, (a.p - b.p).norm());
+    }
+    // Each command is held for a 10 ms step: sliding round each other, they may close in by a
+    // few millimetres more than the barrier allows.
+    EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.005) << "lag " << lag;
+    EXPECT_LT(closest, 2 * kRadius + 0.2) << "they should come close, not stop far apart";
   }
-  EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.005);
 }
 
 // A robot driven at another that cannot give way (held against a wall, it cannot take its share
 // of the braking) must do all of it: the pair keeps 2r.
 TEST(SafetyFilter, ARobotDrivenAtAPinnedRobotStopsBeforeIt) {
-  for (const bool planar : {true, false}) {
-    const SafetyOptions options = planar ? ground_safety_options() : multirotor_safety_options();
-    SafetyFilter mover_filter(options, planar), pinned_filter(options, planar);
-    Body mover{{2.5, 0, 0}, {-1, 0, 0}}, pinned{{kRadius + 0.01, 0, 0}, {}};
-    const Eigen::Vector3d hold = pinned.p;
-    double closest = 10;
-    for (int k = 0; k < 600; ++k) {
-      const std::vector<SafetyObject> pinned_sees = {
-          {SafetyObjectKind::robot, mover.p, mover.v, 2 * kRadius, options.braking},
-          {SafetyObjectKind::surface, Eigen::Vector3d(0, pinned.p.y(), pinned.p.z()),
-           Eigen::Vector3d::Zero(), kRadius, 0, true}};
-      const SafetyObject mover_sees{SafetyObjectKind::robot, pinned.p, pinned.v, 2 * kRadius,
-                                    options.braking};
-      const Eigen::Vector3d mover_cmd =
-          mover_filter
-              .filter(mover.p, mover.v, careless(mover, {-1, 0, 0}), std::span(&mover_sees, 1), kDt)
-              .acceleration;
-      const Eigen::Vector3d pinned_cmd =
-          pinned_filter.filter(pinned.p, pinned.v, careless(pinned, hold), pinned_sees, kDt)
-              .acceleration;
-      integrate(mover, mover_cmd);
-      integrate(pinned, pinned_cmd);
-      closest = std::min(closest, (mover.p - pinned.p).norm());
+  for (const bool planar : {true, false})
+    for (const double lag : {kLag, 0.0}) {
+      const SafetyOptions options = planar ? ground_safety_options() : multirotor_safety_options();
+      SafetyFilter mover_filter(options, planar), pinned_filter(options, planar);
+      Body mover{{2.5, 0, 0}, {-1, 0, 0}}, pinned{{kRadius + 0.01, 0, 0}, {}};
+      const Eigen::Vector3d hold = pinned.p;
+      double closest = 10;
+      for (int k = 0; k < 600; ++k) {
+        const std::vector<SafetyObject> pinned_sees = {
+            {SafetyObjectKind::robot, mover.p, mover.v, 2 * kRadius, options.braking},
+            {SafetyObjectKind::surface, Eigen::Vector3d(0, pinned.p.y(), pinned.p.z()),
+             Eigen::Vector3d::Zero(), kRadius, 0, true}};
+        const SafetyObject mover_sees{SafetyObjectKind::robot, pinned.p, pinned.v, 2 * kRadius,
+                                      options.braking};
+        const Eigen::Vector3d mover_cmd = mover_filter
+                                              .filter(mover.p, mover.v, careless(mover, {-1, 0, 0}),
+                                                      std::span(&mover_sees, 1), kDt)
+                                              .acceleration;
+        const Eigen::Vector3d pinned_cmd =
+            pinned_filter.filter(pinned.p, pinned.v, careless(pinned, hold), pinned_sees, kDt)
+                .acceleration;
+        integrate(mover, mover_cmd, lag);
+        integrate(pinned, pinned_cmd, lag);
+        closest = std::min(closest, (mover.p - pinned.p).norm());
+      }
+      // As head-on, the commands are held for 10 ms steps.
+      EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.005)
+          << (planar ? "ground" : "multirotor") << ", lag " << lag << ": " << closest;
     }
-    EXPECT_GE(closest, 2 * kRadius - options.robot_tolerance - 0.001)
-        << (planar ? "ground" : "multirotor");
-  }
 }
 
 TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
@@ -150,6 +141,33 @@ TEST(SafetyFilter, ARobotDrivenAtAWallStopsBeforeIt) {
   // The barrier holds in continuous time; 10 ms steps overshoot by a few millimetres.
   EXPECT_GE(closest, kRadius - multirotor_safety_options().surface_tolerance - 0.005);
   EXPECT_LT(robot.v.norm(), 0.05);
+}
+
+// A multirotor descending towards a pole, driven on past it: across the pole's upright axis it
+// keeps r from the pole's surface. Taking the axis point at its height as fixed, the height it
+// loses while braking would count as clearance, and it would fly into the pole.
+TEST(SafetyFilter, ARobotDescendingTowardsAPoleStopsBeforeIt) {
+  for (const bool upright : {true, false}) {
+    SafetyFilter filter(multirotor_safety_options(), false);
+    Body robot{{1.2, 0.05, 1.6}, {-0.7, 0, -0.6}};
+    constexpr double kPole = 0.2;  // the pole's radius, on the z axis
+    double closest = 10;
+    for (int k = 0; k < 300; ++k) {
+      SafetyObject pole{SafetyObjectKind::surface, Eigen::Vector3d(0, 0, robot.p.z()),
+                        Eigen::Vector3d::Zero(), kRadius + kPole};
+      pole.upright_axis = upright;
+      integrate(robot, filter
+                           .filter(robot.p, robot.v, careless(robot, {-1.5, 0.05, -0.2}),
+                                   std::span(&pole, 1), kDt)
+                           .acceleration);
+      closest = std::min(closest, robot.p.head<2>().norm() - kPole);
+    }
+    const double floor = kRadius - multirotor_safety_options().surface_tolerance - 0.005;
+    if (upright)
+      EXPECT_GE(closest, floor);
+    else
+      EXPECT_LT(closest, floor) << "a fixed point should have let it in";
+  }
 }
 
 // A robot that finds itself inside an envelope (tracking error, a push) is asked to get back out

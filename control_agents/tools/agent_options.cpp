@@ -47,7 +47,7 @@ struct Settings {
   std::optional<double> radius;
   std::optional<double> person_acceleration;
   bool safety_filter = true;
-  bool people_turn_at_once = false;
+  bool people_turn_at_once = true;
   std::optional<double> mass;
   std::optional<double> position_weight;
   std::optional<double> height_weight;
@@ -70,7 +70,7 @@ void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) 
     if (*settings.radius > 10) v.fail("at most 10 m");
   });
   cli.on_switch("--no-safety-filter", [&] { settings.safety_filter = false; });
-  cli.on_switch("--people-turn-at-once", [&] { settings.people_turn_at_once = true; });
+  cli.on_switch("--people-turn-gradually", [&] { settings.people_turn_at_once = false; });
   cli.value("--person-acceleration", [&](const FlagValue& v) {
     settings.person_acceleration = v.non_negative();
     if (*settings.person_acceleration > 100) v.fail("at most 100 m/s^2");

@@ -35,7 +35,7 @@ inline constexpr const char* kAgentUsage =
     "[--domain N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
     "[--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
     "[--state-rate-hz HZ] [--radius M] [--no-safety-filter] [--person-acceleration A] "
-    "[--people-turn-at-once] "
+    "[--people-turn-gradually] "
     "[--server-timeout-s S] [--land-after-s S] [--max-participant-index N] [--quiet]";
 
 // Empty when --help was asked for; throws UsageError naming the flag (also for an unreadable or

@@ -26,6 +26,7 @@ void StaticSurroundings::near(const Eigen::Vector3d& p, double radius, bool with
     SafetyObject object{SafetyObjectKind::surface, solid.point, Eigen::Vector3d::Zero(),
                         radius + solid.radius,     0,           solid.radius == 0};
     if (solid.box) object.box = Eigen::AlignedBox3d(solid.box->min, solid.box->max);
+    object.upright_axis = solid.upright_axis;
     out.push_back(object);
   };
   candidates_.clear();
