@@ -224,11 +224,17 @@ void ControlAgent::reckon(fleet::TimeNs now, const EstimatedState& estimate, dou
     latency_.record(now, acceleration);
     return;
   }
-  // A ground robot follows its velocity command: reach it over a period.
+  // A ground robot follows its velocity command: the reckoning reaches it over a period (braking
+  // blind, the quickest stop), the latency's prediction as the wheels do, through their lag and
+  // within their acceleration limit.
   const Eigen::Vector3d velocity(command.velocity.velocity.x(), command.velocity.velocity.y(), 0);
-  const Eigen::Vector3d acceleration = (velocity - reckoning_.at(now).velocity) / period;
-  reckoning_.command(now, acceleration);
-  latency_.record(now, acceleration);
+  reckoning_.command(now, (velocity - reckoning_.at(now).velocity) / period);
+  const GroundLimits& wheels = parameters_.ground;
+  const Eigen::Vector3d moving(estimate.velocity.x(), estimate.velocity.y(), 0);
+  Eigen::Vector3d response = (velocity - moving) / std::max(wheels.velocity_time_constant, period);
+  if (response.norm() > wheels.max_acceleration)
+    response *= wheels.max_acceleration / response.norm();
+  latency_.record(now, response);
 }
 
 EstimatedState ControlAgent::estimate_now(fleet::TimeNs now) const {

@@ -30,12 +30,17 @@ class PointMassPlant {
   void set_drag(double drag_linear) { drag_linear_ = drag_linear; }
   // Roll and pitch follow their commands as a first-order lag of this time constant (0: at once).
   void set_attitude_lag(double time_constant) { attitude_lag_ = time_constant; }
+  // A ground robot's wheels follow the velocity command as a first-order lag (0: at once).
+  void set_velocity_lag(double time_constant) { velocity_lag_ = time_constant; }
 
   void apply(const fleet::Command& command, double period) {
     const double h = period / kSimulationSubsteps;
     for (int i = 0; i < kSimulationSubsteps; ++i) {
       if (kind_ == fleet::RobotKind::ground) {
-        velocity_ << command.velocity.velocity, 0;
+        const Eigen::Vector3d commanded(command.velocity.velocity.x(),
+                                        command.velocity.velocity.y(), 0);
+        velocity_ +=
+            (commanded - velocity_) * (velocity_lag_ > 0 ? std::min(1.0, h / velocity_lag_) : 1.0);
         yaw_ += command.velocity.yaw_rate * h;
         position_ += velocity_ * h;
         continue;
@@ -77,6 +82,7 @@ class PointMassPlant {
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
   double drag_linear_ = 0;   // N/(m/s)
   double attitude_lag_ = 0;  // s
+  double velocity_lag_ = 0;  // s
   double roll_ = 0, pitch_ = 0;
 };
 
@@ -93,6 +99,8 @@ struct Scenario {
   double hover_before = 1.0;  // s before the plan starts
   double drag = 0;            // N/(m/s), the plant's linear drag
   double modelled_drag = 0;   // N/(m/s), the agent's
+  bool compensate_latency = true;
+  double velocity_lag = 0;  // s, the ground plant's wheels
 };
 
 struct Outcome {
@@ -114,10 +122,12 @@ Outcome fly(const Scenario& scenario) {
   parameters.loop_rate_hz = scenario.rate_hz;
   parameters.disturbance.enabled = scenario.observer;
   parameters.drag_linear = scenario.modelled_drag;
+  parameters.compensate_latency = scenario.compensate_latency;
   ControlAgent agent("cf1", parameters);
   PointMassPlant plant(scenario.kind, parameters.mass, scenario.start, scenario.start_yaw);
   plant.set_disturbance(scenario.disturbance);
   plant.set_drag(scenario.drag);
+  plant.set_velocity_lag(scenario.velocity_lag);
   std::mt19937 random(11);
 
   const TimeNs period = nanoseconds(1 / scenario.rate_hz);
@@ -269,6 +279,27 @@ TEST(ControlClosedLoop, GroundRobotTracksAStraightLine) {
   record("ground", outcome);
   EXPECT_LT(outcome.rms_to_reference, 0.02);
   EXPECT_LT(outcome.final_error, 0.01);
+}
+
+// A ground robot whose wheels lag 0.1 s, as the agent's model says, with its poses 50 ms late:
+// carried over the latency as its wheels respond, the estimate tracks as well as without latency.
+TEST(ControlClosedLoop, GroundRobotTracksWith50msOfPoseLatency) {
+  const Scenario ground{.kind = fleet::RobotKind::ground,
+                        .start = {0, 0, 0},
+                        .goal = {1.5, -1, 0},
+                        .velocity_lag = 0.1};
+  Scenario late = ground;
+  late.latency_periods = 5;
+  Scenario uncompensated = late;
+  uncompensated.compensate_latency = false;
+  const Outcome on_time = fly(ground), compensated = fly(late), without = fly(uncompensated);
+  record("ground_lagging_wheels", on_time);
+  record("ground_latency_50ms", compensated);
+  record("ground_latency_50ms_uncompensated", without);
+  EXPECT_LT(compensated.rms_to_reference, 0.02);
+  EXPECT_LT(compensated.rms_to_reference, 1.2 * on_time.rms_to_reference);
+  EXPECT_LT(compensated.rms_to_reference, without.rms_to_reference);
+  EXPECT_LT(compensated.final_error, 0.01);
 }
 
 TEST(ControlClosedLoop, YawIsRegulatedToTheReference) {
