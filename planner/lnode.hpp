@@ -1,8 +1,8 @@
 // Low-level search nodes of LaCAM: constraints fixing the next positions of some agents, kept as
 // a tree of single constraints in one arena per search (children share their parent's prefix),
 // so a search that generates millions of them neither copies nor frees them one by one. The arena
-// grows in fixed blocks: one vector doubling past half a million nodes copied 20 MB at once and
-// made a search overrun its deadline by 8 ms (measured in the closed loop).
+// grows in fixed blocks: one vector doubling past half a million nodes would copy it all at once,
+// long enough to overrun a search's deadline (docs/planner.md).
 // Okumura, "LaCAM: Search-Based Algorithm for Quick Multi-Agent Pathfinding", AAAI 2023.
 #pragma once
 

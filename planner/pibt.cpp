@@ -151,9 +151,8 @@ bool Pibt::plan_agent(int agent) {
   // lead into the obstacle's path) before the deferred ones.
   // With step_aside_first, of the deferred ones, steps out of the way of an obstacle walking at
   // the agent come first and steps towards it last (MovingObstacles::approach), each group in
-  // the candidates' order: 25 collisions against 49 for ground robots with people. Without, all
-  // in the candidates' order: for 16 multirotors and 4 people it cost 11 % of the goals per
-  // minute, 2 collisions against 3 (docs/planner.md, "Stepping out of the way").
+  // the candidates' order. Without, all in the candidates' order (what each costs and saves:
+  // docs/planner.md, "Stepping out of the way").
   std::array<std::vector<const Candidate*>, 3> later;
   const int until = step_ + 1 + look_ahead_;
   const Vec3& here = (*from_)[agent];

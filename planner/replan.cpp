@@ -150,156 +150,219 @@ std::size_t prefix_steps(const ReplanResult& result) {
 
 // One replan of the request's problem as given; the search gives up at `search_until` if it has no
 // solution by then.
-ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_until) {
-  const auto start = Clock::now();
-  const auto deadline =
-      start + std::max<Clock::duration>(request.options.time_limit - request.teardown_reserve,
-                                        Clock::duration::zero());
-  ReplanResult result;
-  Instance instance = request.instance;
-  auto refuse = [&](std::string message, PlanStatus status = PlanStatus::invalid) {
-    result.plan.status = status;
-    result.plan.message = std::move(message);
-    result.plan.elapsed_ms = milliseconds_since(start);
-    return result;
-  };
-  if (auto problem = check_parameters(instance)) return refuse(*problem);
-  if (instance.agents.empty()) {
-    result.plan = plan(instance, request.options);
-    return result;
+// One pass of a replan, from the request's problem (and the previous plan while it still fits) to
+// a plan by the deadline; run() takes its stages in order.
+class ReplanPass {
+ public:
+  ReplanPass(const ReplanRequest& request, Clock::time_point search_until)
+      : request_(request),
+        search_until_(search_until),
+        start_(Clock::now()),
+        deadline_(start_ +
+                  std::max<Clock::duration>(request.options.time_limit - request.teardown_reserve,
+                                            Clock::duration::zero())),
+        instance_(request.instance) {}
+
+  ReplanResult run();
+
+ private:
+  ReplanResult refuse(std::string message, PlanStatus status = PlanStatus::invalid);
+  ReplanResult refuse_unprepared(std::string message) {
+    return refuse(std::move(message),
+                  Clock::now() < deadline_ ? PlanStatus::invalid : PlanStatus::timeout);
   }
-  PlanningContext context(instance, request.options);
-  const auto fit_moving_obstacles = [&](Backing backing) {
-    instance.moving_obstacles = request.instance.moving_obstacles;
-    if (instance.step_duration > 0) {
-      const double top_speed = instance.travel_distance / instance.step_duration;
-      result.shrunk_obstacles = fit_moving_obstacles_to_starts(
-          instance, request.deficit_recovery_fraction * top_speed,
-          [&](const Vec3& p, const Vec3& q) {
-            return context.field.position_valid(q) && context.field.motion_valid(p, q);
-          },
-          backing, Dip{request.deficit_dip, request.deficit_dip_max_cut});
-    }
-    result.moving_obstacles = instance.moving_obstacles;
-  };
-  fit_moving_obstacles(Backing::where_possible);
+  void fit_moving_obstacles(Backing backing);
   // Once the starts are final and the agents prepared: robots the search would find trapped at
   // its root (no step of theirs clear of every moving obstacle) hold still through step 0.
-  const auto release_trapped_agents = [&] {
-    if (instance.step_duration <= 0) return;
-    const MovingObstacles moving(instance);
-    if (moving.empty() || moving.horizon_steps() == 0) return;
-    std::vector<int> trapped;
-    for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
-      const Vec3& from = instance.agents[i].start;
-      if (!context.successors->any_step(i, from, [&](const Candidate& c) {
-            return moving.move_clear(i, from, c.position, 0);
-          }))
-        trapped.push_back(i);
-    }
-    const double top_speed = instance.travel_distance / instance.step_duration;
-    for (ShrunkObstacle& cut :
-         let_agents_hold(instance, request.deficit_recovery_fraction * top_speed, trapped))
-      result.shrunk_obstacles.push_back(std::move(cut));
-    result.moving_obstacles = instance.moving_obstacles;
-  };
+  void release_trapped_agents();
+  // The previous plan from its step closest to the robots, when near enough: the search's seed,
+  // and the starts and velocities it joins at.
+  std::vector<Path> seed_from_previous();
+  // Starts moved out of obstacles and each other, and hold points settled; false when the
+  // starts cannot be repaired (the refusal is in result_).
+  bool repair();
+  // Refuges, then each agent's cost-to-go; the refusal's message when an agent cannot be.
+  std::optional<std::string> prepare();
+  // The previous plan kept for most robots and only those it no longer fits replanned; false
+  // when that is not worth it or fails, with the starts back at the robots' own.
+  bool solved_from_seed(std::vector<Path> seed);
+  // The reused configuration no longer fits (a moving obstacle came close): plan afresh.
+  ReplanResult afresh() const;
+  void search();
+
+  const ReplanRequest& request_;
+  Clock::time_point search_until_, start_, deadline_;
+  ReplanResult result_;
+  Instance instance_;
+  std::optional<PlanningContext> context_;  // built once the problem is checked
+};
+
+ReplanResult ReplanPass::refuse(std::string message, PlanStatus status) {
+  result_.plan.status = status;
+  result_.plan.message = std::move(message);
+  result_.plan.elapsed_ms = milliseconds_since(start_);
+  return result_;
+}
+
+void ReplanPass::fit_moving_obstacles(Backing backing) {
+  instance_.moving_obstacles = request_.instance.moving_obstacles;
+  if (instance_.step_duration > 0) {
+    const double top_speed = instance_.travel_distance / instance_.step_duration;
+    result_.shrunk_obstacles = fit_moving_obstacles_to_starts(
+        instance_, request_.deficit_recovery_fraction * top_speed,
+        [&](const Vec3& p, const Vec3& q) {
+          return context_->field.position_valid(q) && context_->field.motion_valid(p, q);
+        },
+        backing, Dip{request_.deficit_dip, request_.deficit_dip_max_cut});
+  }
+  result_.moving_obstacles = instance_.moving_obstacles;
+}
+
+void ReplanPass::release_trapped_agents() {
+  if (instance_.step_duration <= 0) return;
+  const MovingObstacles moving(instance_);
+  if (moving.empty() || moving.horizon_steps() == 0) return;
+  std::vector<int> trapped;
+  for (int i = 0; i < static_cast<int>(instance_.agents.size()); ++i) {
+    const Vec3& from = instance_.agents[i].start;
+    if (!context_->successors->any_step(
+            i, from, [&](const Candidate& c) { return moving.move_clear(i, from, c.position, 0); }))
+      trapped.push_back(i);
+  }
+  const double top_speed = instance_.travel_distance / instance_.step_duration;
+  for (ShrunkObstacle& cut :
+       let_agents_hold(instance_, request_.deficit_recovery_fraction * top_speed, trapped))
+    result_.shrunk_obstacles.push_back(std::move(cut));
+  result_.moving_obstacles = instance_.moving_obstacles;
+}
+
+std::vector<Path> ReplanPass::seed_from_previous() {
   std::vector<Path> seed;
-  if (usable_previous(request.previous, instance)) {
-    const ReuseChoice choice = closest_step(request.previous, instance);
-    if (choice.deviation <= request.reuse_threshold) {
-      result.reused = true;
-      result.reused_from_step = static_cast<int>(choice.step);
-      result.reuse_deviation = choice.deviation;
-      for (std::size_t i = 0; i < instance.agents.size(); ++i) {
-        seed.push_back(suffix(request.previous[i], choice.step));
-        instance.agents[i].start = seed.back().front();
-        // Joined with continuous velocity: the kept plan's own step into its step k.
-        if (choice.step > 0 && instance.step_duration > 0)
-          instance.agents[i].velocity = (at_step(request.previous[i], choice.step) -
-                                         at_step(request.previous[i], choice.step - 1)) /
-                                        instance.step_duration;
-      }
-    }
+  if (!usable_previous(request_.previous, instance_)) return seed;
+  const ReuseChoice choice = closest_step(request_.previous, instance_);
+  if (choice.deviation > request_.reuse_threshold) return seed;
+  result_.reused = true;
+  result_.reused_from_step = static_cast<int>(choice.step);
+  result_.reuse_deviation = choice.deviation;
+  for (std::size_t i = 0; i < instance_.agents.size(); ++i) {
+    const Path& previous = request_.previous[i];
+    seed.push_back(suffix(previous, choice.step));
+    instance_.agents[i].start = seed.back().front();
+    // Joined with continuous velocity: the kept plan's own step into its step k.
+    if (choice.step > 0 && instance_.step_duration > 0)
+      instance_.agents[i].velocity =
+          (at_step(previous, choice.step) - at_step(previous, choice.step - 1)) /
+          instance_.step_duration;
   }
-  if (!result.reused) {
-    const RepairOutcome repair =
-        repair_starts(instance, context.field, request.max_repair, request.options.seed);
-    result.repairs = repair.moved;
-    if (!repair.feasible) return refuse(repair.message);
+  return seed;
+}
+
+bool ReplanPass::repair() {
+  const RepairOutcome repair =
+      repair_starts(instance_, context_->field, request_.max_repair, request_.options.seed);
+  result_.repairs = repair.moved;
+  if (!repair.feasible) {
+    refuse(repair.message);
+    return false;
   }
-  result.held = settle_hold_points(instance, request.instance, result.repairs, context.field);
-  if (auto problem = check_positions(instance, context.field)) {
-    if (!result.reused) return refuse(*problem);
-    // The reused configuration no longer fits (a moving obstacle came close): plan afresh.
-    result = ReplanResult{};
-    ReplanRequest fresh = request;
-    fresh.previous.clear();
-    fresh.options.time_limit =
-        std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
-            deadline + request.teardown_reserve - Clock::now(), Clock::duration::zero()));
-    return replan_pass(fresh, search_until);
-  }
-  result.refuges = move_goals_out_of_the_way(instance, context.field, request.refuge, deadline);
-  auto unprepared = context.prepare_agents(deadline);
-  if (unprepared && !result.refuges.empty() && Clock::now() < deadline) {
+  result_.held = settle_hold_points(instance_, request_.instance, result_.repairs, context_->field);
+  return true;
+}
+
+std::optional<std::string> ReplanPass::prepare() {
+  result_.refuges =
+      move_goals_out_of_the_way(instance_, context_->field, request_.refuge, deadline_);
+  auto unprepared = context_->prepare_agents(deadline_);
+  if (unprepared && !result_.refuges.empty() && Clock::now() < deadline_) {
     // A refuge the roadmap does not reach: plan to the goals themselves.
-    set_goals(instance, result.refuges, &GoalRefuge::goal);
-    result.refuges.clear();
-    unprepared = context.prepare_agents(deadline);
+    set_goals(instance_, result_.refuges, &GoalRefuge::goal);
+    result_.refuges.clear();
+    unprepared = context_->prepare_agents(deadline_);
   }
-  if (unprepared) {
-    return refuse(*unprepared, Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
+  return unprepared;
+}
+
+bool ReplanPass::solved_from_seed(std::vector<Path> seed) {
+  result_.replanned = agents_to_replan(seed, instance_, context_->field);
+  // Single-agent searches one after another pay off for a few agents; for many, or when they
+  // take long, the full search from the robots' positions is the better use of the time.
+  const std::size_t most = std::max<std::size_t>(4, instance_.agents.size() / 4);
+  const auto reuse_deadline = start_ + (deadline_ - start_) * 2 / 5;
+  std::optional<std::vector<Path>> paths;
+  if (result_.replanned.size() <= most)
+    paths = reuse(*context_, std::move(seed), result_.replanned, reuse_deadline);
+  if (paths) {
+    result_.plan.status = PlanStatus::solved;
+    result_.plan.paths = std::move(*paths);
+    result_.plan.time_to_first_ms = milliseconds_since(start_);
+    refine_until_deadline(*context_, request_.options, start_, deadline_, result_.plan);
+    return true;
   }
-  result.plan.preprocess_ms = milliseconds_since(start);
+  result_.reused = false;  // fall back to a full search from the robots' own positions
+  result_.replanned.clear();
+  for (std::size_t i = 0; i < instance_.agents.size(); ++i) {
+    instance_.agents[i].start = request_.instance.agents[i].start;
+    instance_.agents[i].velocity = request_.instance.agents[i].velocity;
+  }
+  return false;
+}
+
+ReplanResult ReplanPass::afresh() const {
+  ReplanRequest fresh = request_;
+  fresh.previous.clear();
+  fresh.options.time_limit =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::max<Clock::duration>(
+          deadline_ + request_.teardown_reserve - Clock::now(), Clock::duration::zero()));
+  return ReplanPass(fresh, search_until_).run();
+}
+
+void ReplanPass::search() {
+  const auto stalled = instance_.moving_obstacles.empty() ? Clock::time_point::max()
+                                                          : start_ + (deadline_ - start_) * 2 / 5;
+  if (search_and_refine(*context_, request_.options, start_, deadline_, result_.plan, stalled,
+                        search_until_)) {
+    // Not one configuration beyond the starts: robots backing away from a pedestrian may have
+    // no way out but through the others. Let them hold still through step 0 instead.
+    fit_moving_obstacles(Backing::never);
+    search_and_refine(*context_, request_.options, start_, deadline_, result_.plan,
+                      Clock::time_point::max(), search_until_);
+  }
+}
+
+ReplanResult ReplanPass::run() {
+  if (auto problem = check_parameters(instance_)) return refuse(*problem);
+  if (instance_.agents.empty()) {
+    result_.plan = plan(instance_, request_.options);
+    return result_;
+  }
+  context_.emplace(instance_, request_.options);
+  fit_moving_obstacles(Backing::where_possible);
+  std::vector<Path> seed = seed_from_previous();
+  if (!result_.reused && !repair()) return result_;
+  if (result_.reused)
+    result_.held =
+        settle_hold_points(instance_, request_.instance, result_.repairs, context_->field);
+  if (auto problem = check_positions(instance_, context_->field)) {
+    if (!result_.reused) return refuse(*problem);
+    return afresh();
+  }
+  if (auto unprepared = prepare()) return refuse_unprepared(*unprepared);
+  result_.plan.preprocess_ms = milliseconds_since(start_);
   release_trapped_agents();
-  if (result.reused) {
-    result.replanned = agents_to_replan(seed, instance, context.field);
-    // Single-agent searches one after another pay off for a few agents; for many, or when they
-    // take long, the full search from the robots' positions is the better use of the time.
-    const std::size_t most = std::max<std::size_t>(4, instance.agents.size() / 4);
-    const auto reuse_deadline = start + (deadline - start) * 2 / 5;
-    std::optional<std::vector<Path>> paths;
-    if (result.replanned.size() <= most)
-      paths = reuse(context, std::move(seed), result.replanned, reuse_deadline);
-    if (paths) {
-      result.plan.status = PlanStatus::solved;
-      result.plan.paths = std::move(*paths);
-      result.plan.time_to_first_ms = milliseconds_since(start);
-      refine_until_deadline(context, request.options, start, deadline, result.plan);
-    } else {
-      result.reused = false;  // fall back to a full search from the robots' own positions
-      result.replanned.clear();
-      for (std::size_t i = 0; i < instance.agents.size(); ++i) {
-        instance.agents[i].start = request.instance.agents[i].start;
-        instance.agents[i].velocity = request.instance.agents[i].velocity;
-      }
-      const RepairOutcome repair =
-          repair_starts(instance, context.field, request.max_repair, request.options.seed);
-      result.repairs = repair.moved;
-      if (!repair.feasible) return refuse(repair.message);
-      result.held = settle_hold_points(instance, request.instance, result.repairs, context.field);
-      if (auto problem = context.prepare_agents(deadline)) {
-        return refuse(*problem,
-                      Clock::now() < deadline ? PlanStatus::invalid : PlanStatus::timeout);
-      }
-      release_trapped_agents();
-    }
+  if (result_.reused && !solved_from_seed(std::move(seed))) {
+    if (!repair()) return result_;
+    if (auto problem = context_->prepare_agents(deadline_)) return refuse_unprepared(*problem);
+    release_trapped_agents();
   }
-  if (result.plan.status != PlanStatus::solved) {
-    const auto stalled = instance.moving_obstacles.empty() ? Clock::time_point::max()
-                                                           : start + (deadline - start) * 2 / 5;
-    if (search_and_refine(context, request.options, start, deadline, result.plan, stalled,
-                          search_until)) {
-      // Not one configuration beyond the starts: robots backing away from a pedestrian may have
-      // no way out but through the others. Let them hold still through step 0 instead.
-      fit_moving_obstacles(Backing::never);
-      search_and_refine(context, request.options, start, deadline, result.plan,
-                        Clock::time_point::max(), search_until);
-    }
-  }
-  result.plan.elapsed_ms = milliseconds_since(start);
-  for (const AgentTask& agent : instance.agents) result.start_velocities.push_back(agent.velocity);
-  return result;
+  if (result_.plan.status != PlanStatus::solved) search();
+  result_.plan.elapsed_ms = milliseconds_since(start_);
+  for (const AgentTask& agent : instance_.agents)
+    result_.start_velocities.push_back(agent.velocity);
+  return result_;
+}
+
+ReplanResult replan_pass(const ReplanRequest& request, Clock::time_point search_until) {
+  return ReplanPass(request, search_until).run();
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ struct ReplanRequest {
   // Reuse the previous plan from its step k when every robot is within this of Q^k (metres).
   double reuse_threshold = 0.05;
   // The search stops this long before the time limit, so that freeing what it built still ends
-  // by the deadline (measured: 0.75 ms median, 1.5 ms p99 with 64 robots and pedestrians).
+  // by the deadline (how long that takes: docs/planner.md).
   std::chrono::microseconds teardown_reserve{1000};
   // Repair moves no robot farther than this (metres).
   double max_repair = 0.25;

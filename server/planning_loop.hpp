@@ -1,5 +1,6 @@
 // The server's replanning loop: at the configured rate (or on events) it plans the whole fleet
-// from the newest states with replan(), keeps or holds on failure, and hands plans to a sink.
+// from the newest states with replan(), behind the committed prefix (plan_commitment.hpp), keeps
+// or holds on failure (fallback_plan.hpp, hold_plan.hpp), and hands plans to a sink.
 #pragma once
 
 #include <chrono>
@@ -15,6 +16,8 @@
 
 #include "planner/replan.hpp"
 #include "server/fleet_model.hpp"
+#include "server/fleet_plan.hpp"
+#include "server/plan_commitment.hpp"
 #include "server/planning_problem.hpp"
 
 namespace lf::server {
@@ -27,15 +30,12 @@ struct LoopSettings {
   // 0: the period less a tenth (the loop must also dispatch within the period).
   std::chrono::milliseconds time_limit{0};
   MovingPrediction moving;  // how reported moving obstacles are predicted
-  // m added to the fleet's radius for planning: room for tracking error (planning_problem).
-  // Measured with 16 robots and 4 people over 120 s: 0.05 halved collisions (39 to 19) for 16 %
-  // fewer goals per minute; 0.1 left too little room in a 6 x 6 m arena.
+  // m added to the fleet's radius for planning: room for tracking error (planning_problem; what
+  // it costs and saves: docs/server.md, "Loop").
   double robot_margin = 0.05;
-  // s that a new plan keeps the current one's waypoints beyond the deadline before it takes over.
-  // The agents' references read their plans ahead (lf-agent's multirotors 1/3 s, 4 / bandwidth):
-  // taking over sooner changed, every replan, the part a reference was already steering for.
-  // With 16 robots and 4 people over 120 s (seeds 1-3), 0.2 s against 0: tracking p95 6 against
-  // 13-15 cm, collisions between robots or with poles 0 against 1; 0.35 s tracked no better.
+  // s that a new plan keeps the current one's waypoints beyond the deadline before it takes over:
+  // the agents' references read their plans ahead, and taking over sooner would change the part
+  // a reference is already steering for (docs/server.md, "Why commit_ahead_s").
   double commit_ahead_s = 0.2;
   planner::RefugeSettings refuge;  // where robots wait when a person will pass over their goals
   // planner::PlannerOptions::step_aside_first: of a robot's steps a person reaches anyway, those
@@ -46,8 +46,7 @@ struct LoopSettings {
 
 // The commitment lf-server uses for `fleet` unless told otherwise: ground robots (a planar
 // workspace, as lf-agent decides) read their plans 2/3 s ahead (bandwidth 6), so a new plan takes
-// over later. planar8 with 2 people, 120 s, seed 1: 0.5 s against 0.2 s, tracking p95 11.1
-// against 18.1 cm, collisions between robots or with obstacles 1 against 8 (seed 2: 2 against 9).
+// over later (docs/server.md, "Why commit_ahead_s").
 double default_commit_ahead(const planner::Instance& fleet);
 
 // Whether lf-server plans robots to step out of a person's way first (LoopSettings::
@@ -55,29 +54,6 @@ double default_commit_ahead(const planner::Instance& fleet);
 // not for multirotors, whose goals it cost more than it kept them clear (docs/planner.md,
 // "Stepping out of the way").
 bool default_step_aside_first(const planner::Instance& fleet);
-
-// One dispatched plan for the fleet: a path per robot, waypoint k due at t0 + k * dt.
-struct FleetPlan {
-  std::uint64_t plan_id = 0;
-  TimeMs t0_ms = 0;
-  double dt = 0.2;
-  std::vector<std::string> robots;
-  std::vector<planner::Path> paths;
-  // Each robot's velocity where its curve begins, half a step before t0 (fleet::PlanMessage);
-  // empty: all at rest.
-  std::vector<planner::Vec3> start_velocities;
-  // How it came about: "solved", "partial", "kept" (the last plan, still clear), "hold".
-  std::string origin;
-  planner::PlanStatus status = planner::PlanStatus::solved;
-  double solve_ms = 0;
-  int sum_of_costs = 0;
-  bool reused = false;
-  bool hedges_dropped = false;  // no plan clear of the hedges was found in time
-  std::string message;          // the planner's, on failure
-  // Robots this plan takes to a refuge near their goal instead: a person will cross the goal
-  // within the prediction (planner goal_refuge.hpp). They go on once it is clear.
-  std::vector<std::string> refuges;
-};
 
 struct LoopStatistics {
   std::uint64_t replans = 0, solved = 0, partial = 0, failed = 0, kept = 0, held = 0;
@@ -131,24 +107,13 @@ class PlanningLoop {
 
  private:
   void run(std::stop_token stop);
-  FleetPlan fallback(const planner::Instance& instance, const PlanningSnapshot& snapshot,
-                     const planner::ReplanResult& result);
-  std::vector<planner::Path> previous_remainder(const PlanningSnapshot& snapshot) const;
-  // The robots fly the current plan while the next one is solved, so the next one starts where
-  // they will be on it when it can take over: at the first of its waypoints due after the
-  // deadline (MPC with a committed prefix). A robot off it by more than kCommitTolerance holds
-  // where it is instead. None when the plan does not cover the snapshot's robots.
-  struct Commitment {
-    TimeMs t0_ms = 0;                  // when the current plan's step `from` was due
-    std::size_t from = 0;              // the step the robots are on now
-    std::size_t until = 0;             // the step the new plan starts at (due after the deadline)
-    std::vector<planner::Path> flown;  // each robot's waypoints from..until
-    std::vector<planner::Path> remainder;       // each robot's waypoints from until on
-    std::vector<planner::Vec3> from_velocity;   // each robot's velocity into step `from`
-    std::vector<planner::Vec3> until_velocity;  // and into step `until`, where the new plan starts
-  };
-  std::optional<Commitment> commitment(const PlanningSnapshot& snapshot, TimeMs takeover_ms) const;
-  FleetPlan hold_plan(const PlanningSnapshot& snapshot, bool land) const;
+  planner::ReplanRequest request_for(const planner::Instance& problem,
+                                     const PlanningSnapshot& snapshot, const LoopSettings& settings,
+                                     const std::optional<Commitment>& committed,
+                                     const FleetPlan& current) const;
+  FleetPlan dispatched(const planner::ReplanResult& result, const planner::ReplanRequest& request,
+                       const PlanningSnapshot& snapshot,
+                       const std::optional<Commitment>& committed) const;
   void publish(FleetPlan& plan);  // gives it its plan id
   void record(const FleetPlan& plan, double elapsed_ms);
   void write_problem(const planner::Instance& problem, std::uint64_t plan_id);

@@ -23,20 +23,16 @@ struct MovingPrediction {
   double hold_spread = 0.0;
   // s: a person whose line meets a side of the workspace within the horizon must turn, and the
   // turn that meets whoever follows them is straight back. A copy walking back from where they are
-  // now lasts this long, so robots keep the room to get away when they do. Over 120 s with 16
-  // robots and 4 people (seeds 1-3): none 54 collisions and 136 goals per minute, 0.4 s 37 and
-  // 136, 0.6 s 33 and 132, 1 s 38 and 113. 0: none.
+  // now lasts this long, so robots keep the room to get away when they do (its measurements, and
+  // those of the next two: docs/server.md, "Loop"). 0: none.
   double turn_back_seconds = 0.6;
   // The copy walking back grows at this fraction of the person's speed (at least at
   // radius_growth): people turn back at an angle rather than straight back, and the way they
-  // take meets a robot beside or behind the way they came. 32 robots, 4 people, 5 Hz, 120 s
-  // (seeds 1-6): 0.5 against 0, 35 against 62 collisions, a median of 191.6 against 209.3
-  // goals per minute. 0: radius_growth only.
+  // take meets a robot beside or behind the way they came. 0: radius_growth only.
   double turn_back_spread = 0.5;
   // s: how far ahead they are predicted (the planner's prediction_horizon, which this replaces).
   // A plan ends only where resting stays clear that long, so a robot leaves its goal as soon as a
-  // crossing is predicted. Over 120 s with 16 robots and 4 people (seeds 1-3), 3 s against 5 s:
-  // 54 against 56 collisions, 136 against 123 goals per minute. 0: the instance's own.
+  // crossing is predicted. 0: the instance's own.
   double horizon_s = 3.0;
   // Predicted at their recent top speed (ReportedObstacle::recent_top_speed) along the way they
   // head now, not at the speed of the moment: people slow down to turn and speed up again, and a
