@@ -20,7 +20,7 @@ find_package(GTest REQUIRED)
 
 include(CTest)
 
-add_subdirectory(cli)
+add_subdirectory(base)
 add_subdirectory(planner)
 add_subdirectory(fleet_api)
 add_subdirectory(control_agents)

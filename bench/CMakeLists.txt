@@ -6,7 +6,7 @@ target_link_libraries(lf_bench_gen PUBLIC lf_planner lf_validator)
 # Provenance, statistics and plotting shared by the benchmarks.
 add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp flag_parser.cpp
                                     svg_chart.cpp)
-target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_tool_report)
+target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_base)
 
 add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
@@ -81,7 +81,7 @@ add_executable(
   fleet_plot.cpp
   fleet_combine.cpp)
 target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_clients lf_storage
-                                             lf_fleet_cli lf_planner_io)
+                                             lf_base lf_planner_io)
 target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # It runs these from its build tree, so they are built with it.
 add_dependencies(lf-bench-fleet lf-server lf-agent lf-sim lf-missiond lfctl)

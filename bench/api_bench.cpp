@@ -15,14 +15,14 @@
 #include <sstream>
 #include <thread>
 
+#include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/goal_sampler.hpp"
 #include "bench/instance_generator.hpp"
-#include "planner/step_dynamics.hpp"
 #include "bench/kinematic_fleet.hpp"
-#include "cli/tool_report.hpp"
 #include "clients/line_client.hpp"
+#include "planner/step_dynamics.hpp"
 #include "server/fleet_server.hpp"
 
 namespace lf::bench {
@@ -289,7 +289,7 @@ int main(int argc, char** argv) {
       std::cout << lf::bench::kUsage;
       return 0;
     }
-    return lf::cli::report_usage_error("lf-bench-api", *problem);
+    return lf::base::report_usage_error("lf-bench-api", *problem);
   }
   return lf::bench::run(settings, argc, argv);
 }

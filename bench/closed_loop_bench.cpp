@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/closed_loop.hpp"
 #include "bench/flag_parser.hpp"
@@ -21,7 +22,6 @@
 #include "bench/loop_recording.hpp"
 #include "bench/loop_report.hpp"
 #include "bench/loop_summary.hpp"
-#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::bench {
@@ -306,7 +306,7 @@ int run(int argc, char** argv) {
   CommandLine command;
   const FlagParse parse = parse_flags(argc, argv, flag_handlers(command));
   if (!parse.error.empty()) {
-    return lf::cli::report_usage_error("lf-bench-loop", parse.error);
+    return lf::base::report_usage_error("lf-bench-loop", parse.error);
   }
   if (parse.help) {
     std::cout << kUsage;
@@ -314,10 +314,11 @@ int run(int argc, char** argv) {
   }
   const auto pairs = configurations(command);
   if (!pairs) {
-    return lf::cli::report_usage_error("lf-bench-loop", "--n and --rate-hz lists differ in length");
+    return lf::base::report_usage_error("lf-bench-loop",
+                                        "--n and --rate-hz lists differ in length");
   }
   if (const std::string problem = output_problem(command); !problem.empty()) {
-    return lf::cli::report_usage_error("lf-bench-loop", problem);
+    return lf::base::report_usage_error("lf-bench-loop", problem);
   }
   Provenance provenance{machine_description(),     utc_timestamp(), git_commit(LF_BENCH_SOURCE_DIR),
                         shell_command(argc, argv), load_average(),  ""};

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/markdown_table.hpp"
-#include "cli/tool_report.hpp"
 #include "control_agents/control_agent.hpp"
 #include "control_agents/flatness_map.hpp"
 #include "control_agents/safety_scene.hpp"
@@ -348,7 +348,7 @@ int main(int argc, char** argv) {
   using namespace lf::bench;
   CommandLine command;
   if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    return lf::cli::report_usage_error("lf-bench-controller", error);
+    return lf::base::report_usage_error("lf-bench-controller", error);
   }
   if (command.help) {
     std::cout << kUsage;

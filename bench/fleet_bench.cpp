@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 
+#include "base/command_line.hpp"
+#include "base/stop_signals.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/fleet_combine.hpp"
 #include "bench/fleet_history.hpp"
@@ -13,8 +15,6 @@
 #include "bench/fleet_report.hpp"
 #include "bench/fleet_run.hpp"
 #include "bench/markdown_table.hpp"
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace {
@@ -68,8 +68,8 @@ void write_outputs(const FleetRunSetup& setup, const FleetRunResult& result,
 
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
-  lf::control::StopSignals stop;
-  auto parsed = lf::control::options_or_exit<FleetBenchOptions>(
+  lf::base::StopSignals stop;
+  auto parsed = lf::base::options_or_exit<FleetBenchOptions>(
       kTool, kFleetBenchUsage, [&] { return parse_fleet_bench_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
   const FleetBenchOptions& options = std::get<FleetBenchOptions>(parsed);
@@ -77,25 +77,25 @@ int run(int argc, char** argv) {
                                    git_commit(LF_BENCH_SOURCE_DIR), shell_command(argc, argv)};
   if (!options.combine.empty()) {
     combine_fleet_reports(options, provenance);
-    return lf::control::kToolDone;
+    return lf::base::kToolDone;
   }
   FleetRunSetup setup;
   try {
     setup = prepare_fleet_run(options);
-  } catch (const lf::control::UsageError& error) {  // a flag only the fleet can check
-    return lf::cli::report_usage_error(kTool, error.what());
+  } catch (const lf::base::UsageError& error) {  // a flag only the fleet can check
+    return lf::base::report_usage_error(kTool, error.what());
   }
   const FleetRunResult result = run_fleet(setup, stop, options.live ? std::cout : std::cerr);
   write_outputs(setup, result, provenance);
   if (!result.completed()) {
-    lf::control::report_line(kTool, result.failure);
-    return lf::control::kToolFailure;
+    lf::base::report_line(kTool, result.failure);
+    return lf::base::kToolFailure;
   }
-  return lf::control::kToolDone;
+  return lf::base::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return lf::control::tool_main(kTool, [&] { return run(argc, argv); });
+  return lf::base::tool_main(kTool, [&] { return run(argc, argv); });
 }

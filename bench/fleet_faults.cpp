@@ -9,8 +9,6 @@
 namespace lf::bench {
 namespace {
 
-using control::FlagValue;
-using control::UsageError;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
@@ -23,13 +21,13 @@ std::string round_trip(double value) {
   return error == std::errc() ? std::string(buffer, end) : std::to_string(value);
 }
 
-double seconds_part(const FlagValue& v, const std::string& part) {
-  const double seconds = FlagValue{v.flag, part}.non_negative();
+double seconds_part(const base::FlagValue& v, const std::string& part) {
+  const double seconds = base::FlagValue{v.flag, part}.non_negative();
   if (seconds > kMaxSeconds) v.fail(std::string("at most 1e6 s, got '").append(part).append("'"));
   return seconds;
 }
 
-TrackingLoss parse_tracking_loss(const FlagValue& v) {
+TrackingLoss parse_tracking_loss(const base::FlagValue& v) {
   const std::string& text = v.text;
   const auto first = text.find(':');
   const auto second = first == std::string::npos ? first : text.find(':', first + 1);
@@ -49,20 +47,21 @@ TrackingLoss parse_tracking_loss(const FlagValue& v) {
 
 }  // namespace
 
-void add_sim_fault_flags(control::CommandLine& cli, SimFaults& faults) {
-  cli.value("--pedestrian-speed", [&](const FlagValue& v) {
+void add_sim_fault_flags(base::CommandLine& cli, SimFaults& faults) {
+  cli.value("--pedestrian-speed", [&](const base::FlagValue& v) {
     faults.pedestrian_speed = v.non_negative();
     if (*faults.pedestrian_speed > 10)
       v.fail(std::string("expected 0 to 10 m/s, got '").append(v.text).append("'"));
   });
-  cli.value("--pose-latency-ms", [&](const FlagValue& v) {
+  cli.value("--pose-latency-ms", [&](const base::FlagValue& v) {
     faults.pose_latency_ms = v.non_negative();
     if (*faults.pose_latency_ms > 10'000)
       v.fail(std::string("expected 0 to 10000 ms, got '").append(v.text).append("'"));
   });
-  cli.value("--lose-tracking",
-            [&](const FlagValue& v) { faults.lose_tracking.push_back(parse_tracking_loss(v)); });
-  cli.value("--pose-loss", [&](const FlagValue& v) {
+  cli.value("--lose-tracking", [&](const base::FlagValue& v) {
+    faults.lose_tracking.push_back(parse_tracking_loss(v));
+  });
+  cli.value("--pose-loss", [&](const base::FlagValue& v) {
     faults.pose_loss = v.number();
     if (!(faults.pose_loss >= 0 && faults.pose_loss < 1))
       v.fail(
@@ -72,7 +71,7 @@ void add_sim_fault_flags(control::CommandLine& cli, SimFaults& faults) {
 
 void check_sim_faults(const SimFaults& faults, int pedestrians) {
   if (faults.pedestrian_speed && pedestrians == 0)
-    throw UsageError("--pedestrian-speed: only with --pedestrians 1 or more");
+    throw base::UsageError("--pedestrian-speed: only with --pedestrians 1 or more");
 }
 
 void check_sim_fault_robots(const SimFaults& faults, const planner::Instance& fleet) {
@@ -80,9 +79,9 @@ void check_sim_fault_robots(const SimFaults& faults, const planner::Instance& fl
     const auto& agents = fleet.agents;
     if (std::none_of(agents.begin(), agents.end(),
                      [&](const planner::AgentTask& agent) { return agent.id == loss.robot; }))
-      throw UsageError(std::string("--lose-tracking: robot '")
-                           .append(loss.robot)
-                           .append("' is not in the fleet"));
+      throw base::UsageError(std::string("--lose-tracking: robot '")
+                                 .append(loss.robot)
+                                 .append("' is not in the fleet"));
   }
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "planner/instance.hpp"
 
 namespace lf::bench {
@@ -35,10 +35,10 @@ struct SimFaults {
 };
 
 // --pedestrian-speed, --pose-latency-ms, --lose-tracking (repeatable) and --pose-loss; a bad
-// value throws control::UsageError naming the flag.
-void add_sim_fault_flags(control::CommandLine& cli, SimFaults& faults);
+// value throws base::UsageError naming the flag.
+void add_sim_fault_flags(base::CommandLine& cli, SimFaults& faults);
 
-// Throws control::UsageError naming the flag: --pedestrian-speed without pedestrians, a
+// Throws base::UsageError naming the flag: --pedestrian-speed without pedestrians, a
 // --lose-tracking robot the fleet does not have.
 void check_sim_faults(const SimFaults& faults, int pedestrians);
 void check_sim_fault_robots(const SimFaults& faults, const planner::Instance& fleet);

@@ -5,67 +5,68 @@
 
 #include <filesystem>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "fleet_api/api_limits.hpp"
 
 namespace lf::bench {
 namespace {
 
-using control::FlagValue;
-using control::UsageError;
-
-void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
-  cli.value("--fleet", [&](const FlagValue& v) { options.fleet_file = v.text; });
-  cli.value("--robots",
-            [&](const FlagValue& v) { options.robots = static_cast<int>(v.integer(1, 200)); });
-  cli.value("--pedestrians",
-            [&](const FlagValue& v) { options.pedestrians = static_cast<int>(v.integer(0, 50)); });
-  cli.value("--pedestrian-accel", [&](const FlagValue& v) {
+void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--fleet", [&](const base::FlagValue& v) { options.fleet_file = v.text; });
+  cli.value("--robots", [&](const base::FlagValue& v) {
+    options.robots = static_cast<int>(v.integer(1, 200));
+  });
+  cli.value("--pedestrians", [&](const base::FlagValue& v) {
+    options.pedestrians = static_cast<int>(v.integer(0, 50));
+  });
+  cli.value("--pedestrian-accel", [&](const base::FlagValue& v) {
     options.pedestrian_accel = v.non_negative();
     if (options.pedestrian_accel > 20) v.fail("expected 0 to 20 m/s^2");
   });
-  cli.value("--mode", [&](const FlagValue& v) {
+  cli.value("--mode", [&](const base::FlagValue& v) {
     if (v.text != "async" && v.text != "sync")
       v.fail(std::string("expected async or sync, got '").append(v.text).append("'"));
     options.synchronous = v.text == "sync";
   });
-  cli.value("--rate-hz", [&](const FlagValue& v) {
+  cli.value("--rate-hz", [&](const base::FlagValue& v) {
     options.rate_hz = v.positive();
     if (options.rate_hz < api::kMinPlannerRateHz || options.rate_hz > api::kMaxPlannerRateHz)
       v.fail("expected 0.1 to 50 Hz");  // the rate goes on to lf-server, which takes these
   });
-  cli.value("--duration-s", [&](const FlagValue& v) {
+  cli.value("--duration-s", [&](const base::FlagValue& v) {
     options.duration_s = v.non_negative();
     if (options.duration_s > 1e6) v.fail("at most 1e6 s");
   });
-  cli.value("--seed", [&](const FlagValue& v) {
+  cli.value("--seed", [&](const base::FlagValue& v) {
     options.seed = static_cast<std::uint64_t>(v.integer(0, INT64_MAX));
   });
-  cli.value("--domain",
-            [&](const FlagValue& v) { options.domain = static_cast<int>(v.integer(0, 232)); });
-  cli.value("--port",
-            [&](const FlagValue& v) { options.port = static_cast<int>(v.integer(1, 65535)); });
-  cli.value("--out", [&](const FlagValue& v) { options.out_dir = v.text; });
-  cli.value("--db", [&](const FlagValue& v) { options.db_file = v.text; });
+  cli.value("--domain", [&](const base::FlagValue& v) {
+    options.domain = static_cast<int>(v.integer(0, 232));
+  });
+  cli.value("--port", [&](const base::FlagValue& v) {
+    options.port = static_cast<int>(v.integer(1, 65535));
+  });
+  cli.value("--out", [&](const base::FlagValue& v) { options.out_dir = v.text; });
+  cli.value("--db", [&](const base::FlagValue& v) { options.db_file = v.text; });
   cli.on_switch("--live", [&] { options.live = true; });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
   cli.on_switch("--record-problems", [&] { options.record_problems = true; });
-  cli.value("--robot-margin", [&](const FlagValue& v) {
+  cli.value("--robot-margin", [&](const base::FlagValue& v) {
     options.robot_margin = v.number();
     if (!(*options.robot_margin >= 0 && *options.robot_margin <= 1)) v.fail("expected 0 to 1 m");
   });
-  cli.value("--commit-ahead", [&](const FlagValue& v) {
+  cli.value("--commit-ahead", [&](const base::FlagValue& v) {
     options.commit_ahead_s = v.number();
     if (!(*options.commit_ahead_s >= 0 && *options.commit_ahead_s <= 2))
       v.fail("expected 0 to 2 s");
   });
-  cli.value("--server-flag", [&](const FlagValue& v) {
+  cli.value("--server-flag", [&](const base::FlagValue& v) {
     const auto equals = v.text.find('=');
     if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
       v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
     options.server_flags.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
   });
-  cli.value("--agent-flag", [&](const FlagValue& v) {
+  cli.value("--agent-flag", [&](const base::FlagValue& v) {
     if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)
       v.fail(std::string("expected --FLAG or --FLAG=VALUE, got '").append(v.text).append("'"));
     const auto equals = v.text.find('=');
@@ -74,23 +75,23 @@ void add_run_flags(control::CommandLine& cli, FleetBenchOptions& options) {
   });
 }
 
-void add_combine_flags(control::CommandLine& cli, FleetBenchOptions& options) {
-  cli.value("--combine", [&](const FlagValue& v) {
+void add_combine_flags(base::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--combine", [&](const base::FlagValue& v) {
     const auto equals = v.text.find('=');
     if (equals == std::string::npos || equals == 0 || equals + 1 == v.text.size())
       v.fail(std::string("expected NAME=DIR, got '").append(v.text).append("'"));
     options.combine.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
   });
-  cli.value("--out-md", [&](const FlagValue& v) { options.out_md = v.text; });
-  cli.value("--out-json", [&](const FlagValue& v) { options.out_json = v.text; });
-  cli.value("--out-svg", [&](const FlagValue& v) { options.out_svg = v.text; });
+  cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
+  cli.value("--out-json", [&](const base::FlagValue& v) { options.out_json = v.text; });
+  cli.value("--out-svg", [&](const base::FlagValue& v) { options.out_svg = v.text; });
 }
 
 void check_run(FleetBenchOptions& options) {
   if (!options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty())
-    throw UsageError("--out-md, --out-json, --out-svg: only with --combine");
+    throw base::UsageError("--out-md, --out-json, --out-svg: only with --combine");
   if (options.robots && !options.fleet_file.empty())
-    throw UsageError("--robots: give --fleet or --robots, not both");
+    throw base::UsageError("--robots: give --fleet or --robots, not both");
   if (!options.robots && options.fleet_file.empty()) {
     // The shipped arena, from the working directory or else from the source tree.
     options.fleet_file = "examples/arena16.json";
@@ -99,17 +100,18 @@ void check_run(FleetBenchOptions& options) {
     if (!std::filesystem::exists(options.fleet_file)) options.fleet_file = shipped.string();
   }
   if (!options.fleet_file.empty() && !std::filesystem::is_regular_file(options.fleet_file))
-    throw UsageError(std::string("--fleet: no file '").append(options.fleet_file).append("'"));
-  if (options.live && options.quiet) throw UsageError("--live: not with --quiet");
+    throw base::UsageError(
+        std::string("--fleet: no file '").append(options.fleet_file).append("'"));
+  if (options.live && options.quiet) throw base::UsageError("--live: not with --quiet");
   check_sim_faults(options.sim_faults, options.pedestrians);
 }
 
 void check_combine(const FleetBenchOptions& options) {
   if (options.out_md.empty() && options.out_json.empty() && options.out_svg.empty())
-    throw UsageError("--combine: give at least one of --out-md, --out-json, --out-svg");
+    throw base::UsageError("--combine: give at least one of --out-md, --out-json, --out-svg");
   for (const auto& [name, dir] : options.combine)
     if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / "report.json"))
-      throw UsageError(std::string("--combine: no report.json in '").append(dir).append("'"));
+      throw base::UsageError(std::string("--combine: no report.json in '").append(dir).append("'"));
 }
 
 }  // namespace
@@ -117,7 +119,7 @@ void check_combine(const FleetBenchOptions& options) {
 std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char* const* argv) {
   FleetBenchOptions options;
   options.arguments.assign(argv, argv + argc);
-  control::CommandLine cli(kFleetBenchUsage);
+  base::CommandLine cli(kFleetBenchUsage);
   add_run_flags(cli, options);
   add_sim_fault_flags(cli, options.sim_faults);
   add_combine_flags(cli, options);

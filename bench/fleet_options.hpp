@@ -92,7 +92,7 @@ struct FleetBenchOptions {
   const char* mode_name() const { return synchronous ? "sync" : "async"; }
 };
 
-// Nothing for --help; throws control::UsageError naming the flag for bad input.
+// Nothing for --help; throws base::UsageError naming the flag for bad input.
 std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char* const* argv);
 
 }  // namespace lf::bench

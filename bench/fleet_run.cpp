@@ -85,7 +85,7 @@ planner::Instance generated_fleet(int robots, std::uint64_t seed) {
 // The processes and the live view of one run, torn down in reverse order by RAII.
 class FleetRunner {
  public:
-  FleetRunner(const FleetRunSetup& setup, control::StopSignals& stop, std::ostream& display)
+  FleetRunner(const FleetRunSetup& setup, base::StopSignals& stop, std::ostream& display)
       : setup_(setup), options_(setup.options), stop_(stop), display_(display) {}
 
   FleetRunResult run();
@@ -122,7 +122,7 @@ class FleetRunner {
 
   const FleetRunSetup& setup_;
   const FleetBenchOptions& options_;
-  control::StopSignals& stop_;
+  base::StopSignals& stop_;
   std::ostream& display_;
   FleetProcessSet processes_;
   ProcSampler sampler_;
@@ -352,7 +352,7 @@ FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options) {
   return setup;
 }
 
-FleetRunResult run_fleet(const FleetRunSetup& setup, control::StopSignals& stop,
+FleetRunResult run_fleet(const FleetRunSetup& setup, base::StopSignals& stop,
                          std::ostream& display) {
   FleetRunner runner(setup, stop, display);
   return runner.run();

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "base/stop_signals.hpp"
 #include "bench/fleet_binaries.hpp"
 #include "bench/fleet_monitor.hpp"
 #include "bench/fleet_options.hpp"
 #include "bench/fleet_proc_sampler.hpp"
 #include "bench/fleet_process_set.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 #include "planner/instance.hpp"
 #include "storage/records.hpp"
 
@@ -47,11 +47,11 @@ struct FleetRunResult {
 
 // Checks the tools, creates the output directory, writes the fleet file (DIR/fleet.json, a
 // generated arena for --robots) and removes a previous run's default database. Throws
-// std::runtime_error, or control::UsageError for a --lose-tracking robot the fleet does not have.
+// std::runtime_error, or base::UsageError for a --lose-tracking robot the fleet does not have.
 FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options);
 // Runs it; progress goes to `display` (a board with --live, else a line every 10 s; nothing
 // with --quiet). Never throws once processes are started: failures end up in the result.
-FleetRunResult run_fleet(const FleetRunSetup& setup, control::StopSignals& stop,
+FleetRunResult run_fleet(const FleetRunSetup& setup, base::StopSignals& stop,
                          std::ostream& display);
 
 }  // namespace lf::bench

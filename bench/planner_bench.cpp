@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/feasibility_report.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/instance_generator.hpp"
-#include "cli/tool_report.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
 #include "planner/step_dynamics.hpp"
@@ -533,14 +533,14 @@ bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& s
 int run(int argc, char** argv) {
   CommandLine command;
   if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    return lf::cli::report_usage_error("lf-bench-planner", error);
+    return lf::base::report_usage_error("lf-bench-planner", error);
   }
   if (command.help) {
     std::cout << kUsage;
     return 0;
   }
   if (const std::string problem = output_problem(command); !problem.empty()) {
-    return lf::cli::report_usage_error("lf-bench-planner", problem);
+    return lf::base::report_usage_error("lf-bench-planner", problem);
   }
   const Provenance provenance = collect_provenance(argc, argv);
   const std::vector<SuiteConfig> suites = selected_suites(command);

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/flag_parser.hpp"
 #include "bench/tracking_case.hpp"
 #include "bench/tracking_plot.hpp"
 #include "bench/tracking_report.hpp"
-#include "cli/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace {
@@ -57,10 +57,10 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (flags.error.empty() && command.cases.empty()) {
-    return lf::cli::report_usage_error("lf-bench-tracking", "--case: at least one is required");
+    return lf::base::report_usage_error("lf-bench-tracking", "--case: at least one is required");
   }
   if (!flags.error.empty()) {
-    return lf::cli::report_usage_error("lf-bench-tracking", flags.error);
+    return lf::base::report_usage_error("lf-bench-tracking", flags.error);
   }
   std::vector<TrackingCase> runs;
   for (const TrackingCaseFiles& files : command.cases) runs.push_back(load_tracking_case(files));

@@ -15,13 +15,13 @@ target_link_libraries(lf_clients
 
 # The allocator example: connect, print the fleet, give each robot a goal, watch goal events.
 add_executable(lf-allocator-example examples/allocator_example.cpp)
-target_link_libraries(lf-allocator-example PRIVATE lf_clients lf_fleet_cli)
+target_link_libraries(lf-allocator-example PRIVATE lf_clients lf_base)
 
 # lfctl, the operator's command line (clients/lfctl/).
 # `lfctl history KIND --db FILE` reads a mission database offline with lf_storage.
 add_executable(lfctl lfctl/lfctl_main.cpp lfctl/lfctl_command.cpp lfctl/lfctl_help.cpp
                lfctl/lfctl_format.cpp lfctl/lfctl_table.cpp lfctl/lfctl_history_store.cpp)
-target_link_libraries(lfctl PRIVATE lf_clients lf_storage lf_tool_report nlohmann_json::nlohmann_json)
+target_link_libraries(lfctl PRIVATE lf_clients lf_storage lf_base nlohmann_json::nlohmann_json)
 
 # lf-missiond, the lifelong mission daemon (clients/missiond/).
 add_subdirectory(missiond)

@@ -1,7 +1,8 @@
-# The wire contracts. lf_fleet_messages: the in-process message structs (header only).
+# The wire contracts. lf_fleet_messages: the in-process message structs (header only; the time
+# base is base/fleet_time.hpp).
 add_library(lf_fleet_messages INTERFACE)
 target_include_directories(lf_fleet_messages INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_fleet_messages INTERFACE Eigen3::Eigen)
+target_link_libraries(lf_fleet_messages INTERFACE lf_base Eigen3::Eigen)
 
 # lf_dds: the DDS wire types generated from lf_fleet.idl (C, by idlc) and the lf::dds C++ wrapper.
 find_package(CycloneDDS REQUIRED)

@@ -8,19 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "base/fleet_time.hpp"
+
 namespace lf::fleet {
 
-// One time base across processes: nanoseconds on the fleet clock. In real time that is the unix
-// epoch (CLOCK_REALTIME); in the simulator's lock-step mode it is simulated time, carried by the
-// pose stamps, and agents run off the newest pose stamp instead of their own clock.
-using TimeNs = std::int64_t;
-
-inline constexpr double seconds(TimeNs t) {
-  return static_cast<double>(t) * 1e-9;
-}
-inline constexpr TimeNs nanoseconds(double s) {
-  return static_cast<TimeNs>(s * 1e9);
-}
+// The messages' stamps are on the fleet's one time base, defined once in base/fleet_time.hpp;
+// the wire contract names it too, since every stamp below is one. In lock-step simulation agents
+// run off the newest pose stamp instead of their own clock.
+using base::nanoseconds;
+using base::seconds;
+using base::TimeNs;
 
 enum class RobotKind : std::uint8_t { multirotor = 0, ground = 1 };
 

@@ -16,4 +16,4 @@ add_library(lf_planner_io STATIC ${io_sources})
 target_link_libraries(lf_planner_io PUBLIC lf_planner lf_validator nlohmann_json::nlohmann_json)
 
 add_executable(lf-plan tools/lf_plan.cpp)
-target_link_libraries(lf-plan PRIVATE lf_planner_io lf_tool_report)
+target_link_libraries(lf-plan PRIVATE lf_planner_io lf_base)

@@ -6,4 +6,4 @@ target_include_directories(lf_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lf_server PUBLIC lf_planner lf_planner_io lf_validator lf_fleet_messages lf_dds lf_api_messages lf_storage)
 
 add_executable(lf-server main.cpp)
-target_link_libraries(lf-server PRIVATE lf_server lf_planner_io lf_tool_report)
+target_link_libraries(lf-server PRIVATE lf_server lf_planner_io lf_base)

@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/tool_report.hpp"
+#include "base/tool_report.hpp"
 #include "fleet_api/api_limits.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
@@ -231,11 +231,11 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
-    return lf::cli::report_usage_error("lf-server", *problem);
+    return lf::base::report_usage_error("lf-server", *problem);
   }
   const auto listen = split_listen(args.listen);
   if (!listen) {
-    return lf::cli::report_usage_error(
+    return lf::base::report_usage_error(
         "lf-server", "--listen: expected ADDRESS:PORT, got '" + args.listen + "'");
   }
   // Signals are taken by a watcher thread with sigwait, not by a handler.

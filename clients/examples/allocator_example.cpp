@@ -7,15 +7,13 @@
 #include <sstream>
 #include <thread>
 
+#include "base/command_line.hpp"
+#include "base/stop_signals.hpp"
 #include "clients/fleet_client.hpp"
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
-using lf::control::FlagValue;
-using lf::control::UsageError;
 
 constexpr const char* kUsage =
     "usage: lf-allocator-example [--server HOST:PORT] [--token TOKEN] [--robots N|ID,ID,...]\n"
@@ -36,27 +34,29 @@ struct Options {
 std::optional<Options> parse_options(int argc, char** argv) {
   Options options;
   options.client.client_name = "lf-allocator-example";
-  lf::control::CommandLine cli(kUsage);
-  cli.value("--server", [&](const FlagValue& v) {
+  lf::base::CommandLine cli(kUsage);
+  cli.value("--server", [&](const lf::base::FlagValue& v) {
     const auto colon = v.text.rfind(':');
     if (colon == std::string::npos || colon == 0)
       v.fail(std::string("expected HOST:PORT, got '").append(v.text).append("'"));
     options.client.host = v.text.substr(0, colon);
-    options.client.port =
-        static_cast<unsigned short>(FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
+    options.client.port = static_cast<unsigned short>(
+        lf::base::FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
   });
-  cli.value("--token", [&](const FlagValue& v) { options.client.token = v.text; });
-  cli.value("--robots", [&](const FlagValue& v) {
+  cli.value("--token", [&](const lf::base::FlagValue& v) { options.client.token = v.text; });
+  cli.value("--robots", [&](const lf::base::FlagValue& v) {
     if (v.text.find_first_not_of("0123456789") == std::string::npos) {
       options.robot_count = static_cast<std::size_t>(v.integer(1, 10000));
     } else {
       options.robot_ids = v.list();
     }
   });
-  cli.value("--wait-s",
-            [&](const FlagValue& v) { options.wait = decltype(options.wait)(v.positive()); });
-  cli.value("--timeout-s",
-            [&](const FlagValue& v) { options.timeout = decltype(options.timeout)(v.positive()); });
+  cli.value("--wait-s", [&](const lf::base::FlagValue& v) {
+    options.wait = decltype(options.wait)(v.positive());
+  });
+  cli.value("--timeout-s", [&](const lf::base::FlagValue& v) {
+    options.timeout = decltype(options.timeout)(v.positive());
+  });
   if (!cli.parse(argc, argv)) return std::nullopt;
   return options;
 }
@@ -81,7 +81,8 @@ std::vector<lf::clients::RobotSnapshot> chosen(const lf::clients::FleetSnapshot&
   for (const std::string& id : options.robot_ids) {
     const auto* robot = fleet.robot(id);
     if (!robot)
-      throw UsageError(std::string("--robots: no robot '").append(id).append("' in the fleet"));
+      throw lf::base::UsageError(
+          std::string("--robots: no robot '").append(id).append("' in the fleet"));
     robots.push_back(*robot);
   }
   if (options.robot_ids.empty()) robots = fleet.robots;
@@ -94,7 +95,7 @@ std::vector<lf::clients::RobotSnapshot> chosen(const lf::clients::FleetSnapshot&
 // place to send another robot.
 std::vector<lf::clients::RobotSnapshot> wait_for_robots(lf::clients::FleetClient& client,
                                                         const Options& options,
-                                                        lf::control::StopSignals& stop) {
+                                                        lf::base::StopSignals& stop) {
   const auto deadline = std::chrono::steady_clock::now() + options.wait;
   for (;;) {
     auto robots = chosen(client.get_state(), options);
@@ -126,9 +127,9 @@ std::vector<lf::clients::GoalRequest> rotated_goals(
 }
 
 int run(int argc, char** argv) {
-  lf::control::StopSignals stop;  // before any thread: FleetClient starts one
-  auto parsed = lf::control::options_or_exit<Options>("lf-allocator-example", kUsage,
-                                                      [&] { return parse_options(argc, argv); });
+  lf::base::StopSignals stop;  // before any thread: FleetClient starts one
+  auto parsed = lf::base::options_or_exit<Options>("lf-allocator-example", kUsage,
+                                                   [&] { return parse_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
   const Options& options = std::get<Options>(parsed);
 
@@ -140,10 +141,10 @@ int run(int argc, char** argv) {
   std::vector<lf::clients::RobotSnapshot> robots;
   try {
     robots = wait_for_robots(client, options, stop);
-  } catch (const UsageError& error) {  // --robots names a robot the fleet does not have
-    return lf::cli::report_usage_error("lf-allocator-example", error.what());
+  } catch (const lf::base::UsageError& error) {  // --robots names a robot the fleet does not have
+    return lf::base::report_usage_error("lf-allocator-example", error.what());
   }
-  if (robots.empty()) return lf::control::kToolDone;  // stopped by a signal
+  if (robots.empty()) return lf::base::kToolDone;  // stopped by a signal
   for (const auto& robot : robots) {
     std::cout << "  " << robot.id << "  " << robot.kind << "  " << robot.status << "  at "
               << text(robot.position) << '\n';
@@ -195,7 +196,7 @@ int run(int argc, char** argv) {
     }
     if (reached == acks.size()) {
       std::cout << "all " << reached << " goals reached\n";
-      return lf::control::kToolDone;
+      return lf::base::kToolDone;
     }
     if (std::chrono::steady_clock::now() > deadline) {
       throw std::runtime_error(std::to_string(reached)
@@ -205,12 +206,12 @@ int run(int argc, char** argv) {
                                    .append(seconds(options.timeout))
                                    .append(" (see lfctl status)"));
     }
-    if (stop.wait_for(100ms)) return lf::control::kToolDone;
+    if (stop.wait_for(100ms)) return lf::base::kToolDone;
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return lf::control::tool_main("lf-allocator-example", [&] { return run(argc, argv); });
+  return lf::base::tool_main("lf-allocator-example", [&] { return run(argc, argv); });
 }

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "cli/tool_report.hpp"
+#include "base/tool_report.hpp"
 #include "clients/lfctl/lfctl_command.hpp"
 #include "clients/lfctl/lfctl_format.hpp"
 #include "clients/lfctl/lfctl_help.hpp"
@@ -108,6 +108,6 @@ int main(int argc, char** argv) {
     return run(lf::lfctl::parse_command(args));
   } catch (const lf::lfctl::UsageError& error) {
     const std::string help = error.command.empty() ? "--help" : error.command + " --help";
-    return lf::cli::report_usage_error("lfctl", error.what(), "lfctl " + help);
+    return lf::base::report_usage_error("lfctl", error.what(), "lfctl " + help);
   }
 }

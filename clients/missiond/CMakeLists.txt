@@ -11,5 +11,5 @@ target_link_libraries(lf_missions PUBLIC lf_planner Eigen3::Eigen)
 # The daemon: options, the mission loop over FleetClient, progress and summary.
 add_executable(lf-missiond missiond_main.cpp missiond_options.cpp mission_factory.cpp
                mission_runner.cpp missiond_report.cpp)
-target_link_libraries(lf-missiond PRIVATE lf_missions lf_clients lf_fleet_cli lf_planner_io
+target_link_libraries(lf-missiond PRIVATE lf_missions lf_clients lf_base lf_planner_io
                                           nlohmann_json::nlohmann_json)

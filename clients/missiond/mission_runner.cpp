@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::missions {
@@ -48,7 +48,7 @@ std::string server_name(const MissiondOptions& options) {
 }  // namespace
 
 MissionRunner::MissionRunner(const MissiondOptions& options, Mission& mission,
-                             control::StopSignals& stop)
+                             base::StopSignals& stop)
     : options_(options),
       mission_(mission),
       stop_(stop),
@@ -68,9 +68,9 @@ void MissionRunner::note_down(Seconds at) {
 }
 
 int MissionRunner::run() {
-  int exit_code = control::kToolDone;
+  int exit_code = base::kToolDone;
   if (!connect(exit_code)) {
-    if (exit_code != control::kToolDone) return exit_code;
+    if (exit_code != base::kToolDone) return exit_code;
     return finish("signal", now());
   }
   subscribe();
@@ -79,7 +79,7 @@ int MissionRunner::run() {
     if (stop_.wait_for(kTick)) return finish("signal", now());
     const Seconds t = now();
     drain_inbox(t);
-    if (!keep_connection(t)) return control::kToolFailure;
+    if (!keep_connection(t)) return base::kToolFailure;
     if (down_since_) {  // the client reconnects meanwhile
       report(t);
       if (const auto end = finished(t)) return finish(*end, t);
@@ -87,7 +87,7 @@ int MissionRunner::run() {
     }
     if (resync_due_ || t - last_resync_s_ >= kResyncEvery) resync(t);
     if (!mission_.started()) wait_for_robots(t);
-    if (!down_since_ && !send_orders(t)) return control::kToolFailure;
+    if (!down_since_ && !send_orders(t)) return base::kToolFailure;
     report(t);
     if (const auto end = finished(t)) return finish(*end, t);
   }
@@ -108,19 +108,19 @@ bool MissionRunner::connect(int& exit_code) {
       client_ = std::make_unique<clients::FleetClient>(client);
       return true;
     } catch (const clients::ApiFailure& failure) {
-      control::report_line(kTool, std::string("lf-server at ")
-                                      .append(server_name(options_))
-                                      .append(" refused hello: ")
-                                      .append(failure.what()));
-      exit_code = control::kToolFailure;
+      base::report_line(kTool, std::string("lf-server at ")
+                                   .append(server_name(options_))
+                                   .append(" refused hello: ")
+                                   .append(failure.what()));
+      exit_code = base::kToolFailure;
       return false;
     } catch (const clients::ConnectionLost& lost) {
       if (now() > options_.patience_s) {
-        control::report_line(kTool, std::string("gave up after ")
-                                        .append(seconds_text(options_.patience_s))
-                                        .append(": ")
-                                        .append(lost.what()));
-        exit_code = control::kToolFailure;
+        base::report_line(kTool, std::string("gave up after ")
+                                     .append(seconds_text(options_.patience_s))
+                                     .append(": ")
+                                     .append(lost.what()));
+        exit_code = base::kToolFailure;
         return false;
       }
       if (!said_waiting && !options_.quiet) {
@@ -183,11 +183,11 @@ bool MissionRunner::keep_connection(Seconds t) {
   }
   note_down(t);
   if (t - *down_since_ <= options_.patience_s) return true;
-  control::report_line(kTool, std::string("lf-server at ")
-                                  .append(server_name(options_))
-                                  .append(" gone for more than ")
-                                  .append(seconds_text(options_.patience_s))
-                                  .append("; giving up"));
+  base::report_line(kTool, std::string("lf-server at ")
+                               .append(server_name(options_))
+                               .append(" gone for more than ")
+                               .append(seconds_text(options_.patience_s))
+                               .append("; giving up"));
   return false;
 }
 
@@ -203,7 +203,7 @@ void MissionRunner::resync(Seconds t) {
   } catch (const clients::ConnectionLost&) {
     note_down(t);
   } catch (const clients::ApiFailure& failure) {
-    control::report_line(kTool, std::string("get_state refused: ").append(failure.what()));
+    base::report_line(kTool, std::string("get_state refused: ").append(failure.what()));
     last_resync_s_ = t;
   }
 }
@@ -240,7 +240,7 @@ bool MissionRunner::send_orders(Seconds t) {
       accepted.push_back({ack.robot, ack.goal_id});
     mission_.accepted(accepted, t);
   } catch (const clients::ApiFailure& failure) {
-    control::report_line(kTool, std::string("set_goals refused: ").append(failure.what()));
+    base::report_line(kTool, std::string("set_goals refused: ").append(failure.what()));
     if (hopeless(failure)) return false;
     mission_.refused(orders, t);
   } catch (const clients::ConnectionLost&) {
@@ -276,7 +276,7 @@ int MissionRunner::finish(const std::string& ended_by, Seconds t) {
   std::cout << summary_text(summary) << std::flush;
   if (options_.summary_file)
     planner::write_text_file(*options_.summary_file, summary.dump(2) + "\n");
-  return control::kToolDone;
+  return base::kToolDone;
 }
 
 }  // namespace lf::missions

@@ -7,18 +7,18 @@
 #include <optional>
 #include <string>
 
+#include "base/stop_signals.hpp"
 #include "clients/fleet_client.hpp"
 #include "clients/missiond/event_inbox.hpp"
 #include "clients/missiond/mission.hpp"
 #include "clients/missiond/missiond_options.hpp"
 #include "clients/missiond/missiond_report.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 
 namespace lf::missions {
 
 class MissionRunner {
  public:
-  MissionRunner(const MissiondOptions& options, Mission& mission, control::StopSignals& stop);
+  MissionRunner(const MissiondOptions& options, Mission& mission, base::StopSignals& stop);
   ~MissionRunner();
 
   // Runs until a signal, --duration-s or --goals; prints the summary and writes --summary-out.
@@ -49,7 +49,7 @@ class MissionRunner {
 
   const MissiondOptions& options_;
   Mission& mission_;
-  control::StopSignals& stop_;
+  base::StopSignals& stop_;
   std::chrono::steady_clock::time_point started_;
   EventInbox inbox_;
   std::unique_ptr<clients::FleetClient> client_;

@@ -6,14 +6,11 @@
 #include <numbers>
 #include <set>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::missions {
 namespace {
-
-using control::FlagValue;
-using control::UsageError;
 
 // What the flags say before the fleet file is read (the region and robots are checked against it).
 struct Flags {
@@ -21,28 +18,28 @@ struct Flags {
   bool server_given = false;
 };
 
-void parse_server(const FlagValue& v, MissiondOptions& options) {
+void parse_server(const base::FlagValue& v, MissiondOptions& options) {
   const auto colon = v.text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == v.text.size())
     v.fail(std::string("expected HOST:PORT, got '").append(v.text).append("'"));
   options.host = v.text.substr(0, colon);
-  options.port =
-      static_cast<unsigned short>(FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
+  options.port = static_cast<unsigned short>(
+      base::FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
 }
 
-MissionMode parse_mode(const FlagValue& v) {
+MissionMode parse_mode(const base::FlagValue& v) {
   if (v.text == "async") return MissionMode::async;
   if (v.text == "sync") return MissionMode::sync;
   if (v.text == "follow") return MissionMode::follow;
   v.fail(std::string("expected async, sync or follow, got '").append(v.text).append("'"));
 }
 
-Region parse_region(const FlagValue& v) {
+Region parse_region(const base::FlagValue& v) {
   const std::vector<std::string> items = v.list();
   if (items.size() != 6)
     v.fail(std::string("expected xmin,ymin,zmin,xmax,ymax,zmax, got '").append(v.text).append("'"));
   double numbers[6];
-  for (int i = 0; i < 6; ++i) numbers[i] = FlagValue{v.flag, items[i]}.number();
+  for (int i = 0; i < 6; ++i) numbers[i] = base::FlagValue{v.flag, items[i]}.number();
   Region region{Vec3(numbers[0], numbers[1], numbers[2]), Vec3(numbers[3], numbers[4], numbers[5])};
   for (int axis = 0; axis < 3; ++axis)
     if (region.max[axis] < region.min[axis])
@@ -51,63 +48,66 @@ Region parse_region(const FlagValue& v) {
   return region;
 }
 
-void add_connection_flags(control::CommandLine& cli, MissiondOptions& options, Flags& flags) {
-  cli.value("--server", [&](const FlagValue& v) {
+void add_connection_flags(base::CommandLine& cli, MissiondOptions& options, Flags& flags) {
+  cli.value("--server", [&](const base::FlagValue& v) {
     parse_server(v, options);
     flags.server_given = true;
   });
-  cli.value("--fleet", [&](const FlagValue& v) { options.fleet_file = v.text; });
-  cli.value("--token", [&](const FlagValue& v) {
+  cli.value("--fleet", [&](const base::FlagValue& v) { options.fleet_file = v.text; });
+  cli.value("--token", [&](const base::FlagValue& v) {
     if (v.text.empty()) v.fail("expected a token, got ''");
     options.token = v.text;
   });
-  cli.value("--patience-s", [&](const FlagValue& v) {
+  cli.value("--patience-s", [&](const base::FlagValue& v) {
     options.patience_s = v.positive();
     if (options.patience_s > 86400) v.fail("at most 86400 s");
   });
 }
 
-void add_mission_flags(control::CommandLine& cli, MissiondOptions& options, Flags& flags) {
-  cli.value("--mode", [&](const FlagValue& v) { options.mode = parse_mode(v); });
-  cli.value("--robots", [&](const FlagValue& v) {
+void add_mission_flags(base::CommandLine& cli, MissiondOptions& options, Flags& flags) {
+  cli.value("--mode", [&](const base::FlagValue& v) { options.mode = parse_mode(v); });
+  cli.value("--robots", [&](const base::FlagValue& v) {
     options.robots = v.list();
     const std::set<std::string> unique(options.robots.begin(), options.robots.end());
     if (unique.size() != options.robots.size()) v.fail("a robot is named twice");
   });
-  cli.value("--region", [&](const FlagValue& v) { flags.region = parse_region(v); });
-  cli.value("--seed", [&](const FlagValue& v) {
+  cli.value("--region", [&](const base::FlagValue& v) { flags.region = parse_region(v); });
+  cli.value("--seed", [&](const base::FlagValue& v) {
     options.seed = static_cast<std::uint64_t>(v.integer(0, INT64_MAX));
   });
-  cli.value("--target-speed", [&](const FlagValue& v) {
+  cli.value("--target-speed", [&](const base::FlagValue& v) {
     options.target_speed = v.non_negative();
     if (options.target_speed > 100) v.fail("at most 100 m/s");
   });
-  cli.value("--follow-radius", [&](const FlagValue& v) { options.follow_radius = v.positive(); });
+  cli.value("--follow-radius",
+            [&](const base::FlagValue& v) { options.follow_radius = v.positive(); });
 }
 
-void add_run_flags(control::CommandLine& cli, MissiondOptions& options) {
-  cli.value("--duration-s", [&](const FlagValue& v) {
+void add_run_flags(base::CommandLine& cli, MissiondOptions& options) {
+  cli.value("--duration-s", [&](const base::FlagValue& v) {
     options.duration_s = v.positive();
     if (*options.duration_s > 1e7) v.fail("at most 1e7 s");
   });
-  cli.value("--goals", [&](const FlagValue& v) { options.goals = v.integer(1, INT64_MAX); });
-  cli.value("--report-every-s", [&](const FlagValue& v) {
+  cli.value("--goals", [&](const base::FlagValue& v) { options.goals = v.integer(1, INT64_MAX); });
+  cli.value("--report-every-s", [&](const base::FlagValue& v) {
     options.report_every_s = v.positive();
     if (options.report_every_s > 86400) v.fail("at most 86400 s");
   });
-  cli.value("--summary-out", [&](const FlagValue& v) { options.summary_file = v.text; });
+  cli.value("--summary-out", [&](const base::FlagValue& v) { options.summary_file = v.text; });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
 }
 
 void read_fleet(MissiondOptions& options) {
-  if (options.fleet_file.empty()) throw UsageError("--fleet: missing (the server's fleet file)");
+  if (options.fleet_file.empty())
+    throw base::UsageError("--fleet: missing (the server's fleet file)");
   try {
     options.fleet = planner::read_instance_file(options.fleet_file);
   } catch (const std::exception& error) {
-    throw UsageError(std::string("--fleet: ").append(error.what()));
+    throw base::UsageError(std::string("--fleet: ").append(error.what()));
   }
   if (options.fleet.agents.empty())
-    throw UsageError(std::string("--fleet: ").append(options.fleet_file).append(" has no agents"));
+    throw base::UsageError(
+        std::string("--fleet: ").append(options.fleet_file).append(" has no agents"));
 }
 
 void check_robots(MissiondOptions& options) {
@@ -119,10 +119,10 @@ void check_robots(MissiondOptions& options) {
   for (const std::string& robot : options.robots) {
     if (std::none_of(agents.begin(), agents.end(),
                      [&](const planner::AgentTask& agent) { return agent.id == robot; }))
-      throw UsageError(std::string("--robots: '")
-                           .append(robot)
-                           .append("' is not a robot of ")
-                           .append(options.fleet_file));
+      throw base::UsageError(std::string("--robots: '")
+                                 .append(robot)
+                                 .append("' is not a robot of ")
+                                 .append(options.fleet_file));
   }
 }
 
@@ -133,7 +133,7 @@ void check_region(MissiondOptions& options, const Flags& flags) {
   }
   const auto clipped = clip_region(*flags.region, options.fleet);
   if (!clipped)
-    throw UsageError(
+    throw base::UsageError(
         "--region: does not overlap the fleet's workspace shrunk by the robot radius (the only "
         "goals the server accepts)");
   options.region = *clipped;
@@ -145,17 +145,17 @@ void check_follow(const MissiondOptions& options) {
   const double count = static_cast<double>(options.robots.size());
   const double spacing = 2 * options.fleet.agent_radius + 0.1;
   if (count > 1 && 2 * options.follow_radius * std::sin(std::numbers::pi / count) < spacing)
-    throw UsageError(std::string("--follow-radius: too small for ")
-                         .append(std::to_string(options.robots.size()))
-                         .append(" robots (neighbouring slots closer than 2r + 0.1 m)"));
+    throw base::UsageError(std::string("--follow-radius: too small for ")
+                               .append(std::to_string(options.robots.size()))
+                               .append(" robots (neighbouring slots closer than 2r + 0.1 m)"));
   const Vec3 extent = options.region.extent();
   if (2 * options.follow_radius > std::min(extent.x(), extent.y()))
-    throw UsageError("--follow-radius: the formation circle does not fit in the region");
+    throw base::UsageError("--follow-radius: the formation circle does not fit in the region");
 }
 
 void check_writable(const std::optional<std::string>& file) {
   if (file && !std::ofstream(*file, std::ios::app))
-    throw UsageError(std::string("--summary-out: cannot write '").append(*file).append("'"));
+    throw base::UsageError(std::string("--summary-out: cannot write '").append(*file).append("'"));
 }
 
 }  // namespace
@@ -175,12 +175,12 @@ const char* to_string(MissionMode mode) {
 std::optional<MissiondOptions> parse_missiond_options(int argc, const char* const* argv) {
   MissiondOptions options;
   Flags flags;
-  control::CommandLine cli(kMissiondUsage);
+  base::CommandLine cli(kMissiondUsage);
   add_connection_flags(cli, options, flags);
   add_mission_flags(cli, options, flags);
   add_run_flags(cli, options);
   if (!cli.parse(argc, argv)) return std::nullopt;
-  if (!flags.server_given) throw UsageError("--server: missing (HOST:PORT of lf-server)");
+  if (!flags.server_given) throw base::UsageError("--server: missing (HOST:PORT of lf-server)");
   read_fleet(options);
   check_robots(options);
   check_region(options, flags);

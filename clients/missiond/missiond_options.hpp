@@ -47,7 +47,7 @@ inline constexpr const char* kMissiondUsage =
     "  until SIGINT/SIGTERM, --duration-s or --goals reached, then prints a summary.\n"
     "  Exit: 0 done, 2 bad usage, 3 server unreachable longer than --patience-s or refusing.";
 
-// Empty when --help was asked for; throws control::UsageError naming the flag (or the fleet file).
+// Empty when --help was asked for; throws base::UsageError naming the flag (or the fleet file).
 std::optional<MissiondOptions> parse_missiond_options(int argc, const char* const* argv);
 
 }  // namespace lf::missions

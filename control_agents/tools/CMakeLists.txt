@@ -1,15 +1,10 @@
-# The fleet tools' shared command line, stop signals and fleet clock (also used by sim_fleet/tools).
-add_library(lf_fleet_cli STATIC command_line.cpp stop_signals.cpp fleet_clock.cpp)
-target_include_directories(lf_fleet_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_fleet_cli PUBLIC lf_tool_report lf_fleet_messages Eigen3::Eigen)
-
 # The static world a safety filter keeps clear of, without DDS: lf-agent's and lf-bench-loop's.
 add_library(lf_static_surroundings STATIC static_surroundings.cpp)
 target_link_libraries(lf_static_surroundings PUBLIC lf_control lf_planner)
 
 # lf-agent: many robots' ControlAgents behind one DDS participant.
 add_library(lf_agent_node STATIC agent_team.cpp agent_options.cpp agent_node.cpp)
-target_link_libraries(lf_agent_node PUBLIC lf_control lf_static_surroundings lf_dds lf_fleet_cli
+target_link_libraries(lf_agent_node PUBLIC lf_control lf_static_surroundings lf_dds lf_base
                                            lf_planner_io)
 
 add_executable(lf-agent lf_agent.cpp)

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "control_agents/tools/fleet_clock.hpp"
+#include "base/fleet_clock.hpp"
 
 namespace lf::control {
 namespace {
@@ -40,7 +40,7 @@ void AgentNode::log(const std::string& line) const {
   if (!options_.quiet) std::cerr << "lf-agent: " << line << '\n';
 }
 
-AgentRunStats AgentNode::run(StopSignals& stop) {
+AgentRunStats AgentNode::run(base::StopSignals& stop) {
   std::ostringstream mode;
   mode << team_.size() << " robots on domain " << options_.domain.domain_id << ", "
        << (options_.lockstep ? "lock-step on pose stamps" : "real time") << ", loop "
@@ -57,7 +57,7 @@ AgentRunStats AgentNode::run(StopSignals& stop) {
 }
 
 // Every period of the fleet clock: take the poses and plans that came, step every robot at now.
-void AgentNode::run_realtime(StopSignals& stop, Clock::time_point end) {
+void AgentNode::run_realtime(base::StopSignals& stop, Clock::time_point end) {
   const auto period = std::chrono::duration_cast<std::chrono::nanoseconds>(
       std::chrono::duration<double>(1.0 / options_.rate_hz));
   auto next = Clock::now();
@@ -65,7 +65,7 @@ void AgentNode::run_realtime(StopSignals& stop, Clock::time_point end) {
     next += period;
     if (stop.wait_for(next - Clock::now())) return;
     if (Clock::now() > next + 5 * period) next = Clock::now();  // fell behind: do not race
-    const fleet::TimeNs now = fleet_clock_now();
+    const fleet::TimeNs now = base::fleet_clock_now();
     take_surroundings(now);
     take_plans(now);
     std::vector<fleet::Pose> poses = poses_.take();
@@ -78,7 +78,7 @@ void AgentNode::run_realtime(StopSignals& stop, Clock::time_point end) {
 
 // Each new pose steps its robot at the pose's stamp; plans are taken first, so a plan that came
 // before a pose is in effect for it.
-void AgentNode::run_lockstep(StopSignals& stop, Clock::time_point end) {
+void AgentNode::run_lockstep(base::StopSignals& stop, Clock::time_point end) {
   Clock::time_point last_heartbeat = Clock::now();
   while (Clock::now() < end && !stop.requested()) {
     if (!poses_.wait_for_data(kLockstepPoll)) {

@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <string>
 
+#include "base/stop_signals.hpp"
 #include "control_agents/tools/agent_options.hpp"
 #include "control_agents/tools/agent_team.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 #include "fleet_api/fleet_dds.hpp"
 
 namespace lf::control {
@@ -28,11 +28,11 @@ class AgentNode {
   explicit AgentNode(const AgentNodeOptions& options);
 
   // Runs until a stop signal, or until --duration-s of wall-clock time has passed.
-  AgentRunStats run(StopSignals& stop);
+  AgentRunStats run(base::StopSignals& stop);
 
  private:
-  void run_realtime(StopSignals& stop, std::chrono::steady_clock::time_point end);
-  void run_lockstep(StopSignals& stop, std::chrono::steady_clock::time_point end);
+  void run_realtime(base::StopSignals& stop, std::chrono::steady_clock::time_point end);
+  void run_lockstep(base::StopSignals& stop, std::chrono::steady_clock::time_point end);
   void take_plans(fleet::TimeNs now);
   // Other teams' states and the server's heartbeats, for the safety filters and the failsafe.
   void take_surroundings(fleet::TimeNs now);

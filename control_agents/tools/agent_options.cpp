@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <exception>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::control {
@@ -13,13 +13,13 @@ constexpr double kCrazyflieMass = 0.034;      // kg, sim_fleet's default nominal
 constexpr double kCrazyflieDrag = 0.01;       // N/(m/s), sim_fleet's default linear drag
 constexpr double kCatchUpSpeedFactor = 1.25;  // the robots' top speed over the plans'
 
-fleet::RobotKind kind_named(const FlagValue& value) {
+fleet::RobotKind kind_named(const base::FlagValue& value) {
   if (value.text == "multirotor") return fleet::RobotKind::multirotor;
   if (value.text == "ground") return fleet::RobotKind::ground;
   value.fail(std::string("expected multirotor or ground, got '").append(value.text).append("'"));
 }
 
-std::shared_ptr<const planner::Instance> read_fleet(const FlagValue& value) {
+std::shared_ptr<const planner::Instance> read_fleet(const base::FlagValue& value) {
   auto instance = std::make_shared<planner::Instance>();
   try {
     *instance = planner::read_instance_file(value.text);
@@ -54,57 +54,59 @@ struct Settings {
   std::optional<double> observer_bandwidth;
 };
 
-void add_flags(CommandLine& cli, AgentNodeOptions& options, Settings& settings) {
-  cli.value("--domain", [&](const FlagValue& v) {
+void add_flags(base::CommandLine& cli, AgentNodeOptions& options, Settings& settings) {
+  cli.value("--domain", [&](const base::FlagValue& v) {
     options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
   });
-  cli.value("--max-participant-index", [&](const FlagValue& v) {
+  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
     options.domain.max_participant_index =
         static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
   });
-  cli.value("--robots", [&](const FlagValue& v) { settings.ids = v.list(); });
-  cli.value("--kind", [&](const FlagValue& v) { settings.kind = kind_named(v); });
-  cli.value("--fleet", [&](const FlagValue& v) { settings.fleet = read_fleet(v); });
-  cli.value("--radius", [&](const FlagValue& v) {
+  cli.value("--robots", [&](const base::FlagValue& v) { settings.ids = v.list(); });
+  cli.value("--kind", [&](const base::FlagValue& v) { settings.kind = kind_named(v); });
+  cli.value("--fleet", [&](const base::FlagValue& v) { settings.fleet = read_fleet(v); });
+  cli.value("--radius", [&](const base::FlagValue& v) {
     settings.radius = v.positive();
     if (*settings.radius > 10) v.fail("at most 10 m");
   });
   cli.on_switch("--no-safety-filter", [&] { settings.safety_filter = false; });
   cli.on_switch("--people-turn-gradually", [&] { settings.people_turn_at_once = false; });
-  cli.value("--person-acceleration", [&](const FlagValue& v) {
+  cli.value("--person-acceleration", [&](const base::FlagValue& v) {
     settings.person_acceleration = v.non_negative();
     if (*settings.person_acceleration > 100) v.fail("at most 100 m/s^2");
   });
-  cli.value("--server-timeout-s", [&](const FlagValue& v) {
+  cli.value("--server-timeout-s", [&](const base::FlagValue& v) {
     options.team.server_timeout = v.positive();
     if (options.team.server_timeout > 3600) v.fail("at most 3600 s");
   });
-  cli.value("--land-after-s", [&](const FlagValue& v) {
+  cli.value("--land-after-s", [&](const base::FlagValue& v) {
     const double s = v.non_negative();
     if (s > 86400) v.fail("at most 86400 s");
     options.multirotor.failsafe.land_after = s;
   });
-  cli.value("--rate-hz", [&](const FlagValue& v) {
+  cli.value("--rate-hz", [&](const base::FlagValue& v) {
     options.rate_hz = v.positive();
     if (options.rate_hz > 1000) v.fail("at most 1000 Hz");
   });
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
-  cli.value("--duration-s", [&](const FlagValue& v) { options.duration_s = v.positive(); });
-  cli.value("--mass", [&](const FlagValue& v) { settings.mass = v.positive(); });
+  cli.value("--duration-s", [&](const base::FlagValue& v) { options.duration_s = v.positive(); });
+  cli.value("--mass", [&](const base::FlagValue& v) { settings.mass = v.positive(); });
   cli.value("--position-weight",
-            [&](const FlagValue& v) { settings.position_weight = v.positive(); });
-  cli.value("--height-weight", [&](const FlagValue& v) { settings.height_weight = v.positive(); });
+            [&](const base::FlagValue& v) { settings.position_weight = v.positive(); });
+  cli.value("--height-weight",
+            [&](const base::FlagValue& v) { settings.height_weight = v.positive(); });
   cli.value("--observer-bandwidth",
-            [&](const FlagValue& v) { settings.observer_bandwidth = v.positive(); });
+            [&](const base::FlagValue& v) { settings.observer_bandwidth = v.positive(); });
   cli.value("--state-rate-hz",
-            [&](const FlagValue& v) { options.team.state_rate_hz = v.positive(); });
+            [&](const base::FlagValue& v) { options.team.state_rate_hz = v.positive(); });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
 }
 
 std::vector<TeamRobot> chosen_robots(const Settings& settings) {
   if (settings.fleet) {
-    if (settings.kind) throw UsageError("--kind: the kinds come from --fleet's instance");
-    if (settings.radius) throw UsageError("--radius: the radius comes from --fleet's instance");
+    if (settings.kind) throw base::UsageError("--kind: the kinds come from --fleet's instance");
+    if (settings.radius)
+      throw base::UsageError("--radius: the radius comes from --fleet's instance");
     std::vector<TeamRobot> fleet = robots_of_instance(*settings.fleet);
     if (settings.ids.empty()) return fleet;
     // Some of the fleet's robots (an agent on board, or one per group), with the fleet's world.
@@ -113,17 +115,17 @@ std::vector<TeamRobot> chosen_robots(const Settings& settings) {
       const auto found = std::find_if(fleet.begin(), fleet.end(),
                                       [&](const TeamRobot& robot) { return robot.id == id; });
       if (found == fleet.end())
-        throw UsageError(
+        throw base::UsageError(
             std::string("--robots: '").append(id).append("' is not in --fleet's instance"));
       chosen.push_back(*found);
     }
     return chosen;
   }
-  if (settings.ids.empty()) throw UsageError("--robots or --fleet: one of them is required");
+  if (settings.ids.empty()) throw base::UsageError("--robots or --fleet: one of them is required");
   std::vector<TeamRobot> robots;
   for (const std::string& id : settings.ids) {
     if (id.size() > 32)
-      throw UsageError(
+      throw base::UsageError(
           std::string("--robots: id '").append(id).append("' is longer than 32 characters"));
     robots.push_back({id, settings.kind.value_or(fleet::RobotKind::multirotor)});
   }
@@ -184,7 +186,7 @@ std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const*
   options.multirotor = default_tool_parameters(fleet::RobotKind::multirotor);
   options.ground = default_tool_parameters(fleet::RobotKind::ground);
   Settings settings;
-  CommandLine cli(kAgentUsage);
+  base::CommandLine cli(kAgentUsage);
   add_flags(cli, options, settings);
   if (!cli.parse(argc, argv)) return std::nullopt;
   options.robots = chosen_robots(settings);
@@ -193,7 +195,7 @@ std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const*
   apply(settings, options.ground, options.rate_hz);
   for (const AgentParameters* parameters : {&options.multirotor, &options.ground}) {
     if (const std::string problem = parameter_problem(*parameters); !problem.empty()) {
-      throw UsageError(std::string("controller parameters: ").append(problem));
+      throw base::UsageError(std::string("controller parameters: ").append(problem));
     }
   }
   return options;

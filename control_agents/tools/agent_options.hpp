@@ -38,8 +38,8 @@ inline constexpr const char* kAgentUsage =
     "[--people-turn-gradually] "
     "[--server-timeout-s S] [--land-after-s S] [--max-participant-index N] [--quiet]";
 
-// Empty when --help was asked for; throws UsageError naming the flag (also for an unreadable or
-// invalid --fleet instance).
+// Empty when --help was asked for; throws base::UsageError naming the flag (also for an unreadable
+// or invalid --fleet instance).
 std::optional<AgentNodeOptions> parse_agent_options(int argc, const char* const* argv);
 
 // The controller settings lf-agent uses by default: AgentParameters for `kind` with the

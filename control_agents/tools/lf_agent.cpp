@@ -4,17 +4,17 @@
 #include <iostream>
 #include <string>
 
+#include "base/command_line.hpp"
+#include "base/stop_signals.hpp"
 #include "control_agents/tools/agent_node.hpp"
 #include "control_agents/tools/agent_options.hpp"
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/stop_signals.hpp"
 
 namespace {
 
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
-  lf::control::StopSignals stop;
-  auto parsed = lf::control::options_or_exit<lf::control::AgentNodeOptions>(
+  lf::base::StopSignals stop;
+  auto parsed = lf::base::options_or_exit<lf::control::AgentNodeOptions>(
       "lf-agent", lf::control::kAgentUsage,
       [&] { return lf::control::parse_agent_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
@@ -25,11 +25,11 @@ int run(int argc, char** argv) {
     std::cerr << "lf-agent: stopped after " << stats.wall_s << " s: " << stats.poses << " poses, "
               << stats.steps << " commands, " << stats.rejected << " samples rejected\n";
   }
-  return lf::control::kToolDone;
+  return lf::base::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return lf::control::tool_main("lf-agent", [&] { return run(argc, argv); });
+  return lf::base::tool_main("lf-agent", [&] { return run(argc, argv); });
 }

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/tool_report.hpp"
+#include "base/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/io/svg.hpp"
 #include "planner/metrics.hpp"
@@ -53,7 +53,7 @@ class UsageError : public std::runtime_error {
 
 // Every message is one stderr line, as every LF tool writes them.
 void report(const std::string& message) {
-  lf::cli::report_line("lf-plan", message);
+  lf::base::report_line("lf-plan", message);
 }
 
 std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
@@ -309,7 +309,7 @@ int main(int argc, char** argv) {
     try {
       options = parse_arguments(argc, argv);
     } catch (const UsageError& error) {
-      return lf::cli::report_usage_error("lf-plan", error.what());
+      return lf::base::report_usage_error("lf-plan", error.what());
     }
     return run(options);
   } catch (const std::exception& error) {

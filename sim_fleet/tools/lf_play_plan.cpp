@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/stop_signals.hpp"
+#include "base/command_line.hpp"
+#include "base/stop_signals.hpp"
 #include "fleet_api/fleet_dds.hpp"
 #include "sim_fleet/tools/player_options.hpp"
 #include "sim_fleet/tools/solution_plans.hpp"
@@ -19,13 +19,13 @@ std::vector<lf::fleet::PlanMessage> plans_or_usage_error(const lf::sim::PlayerOp
   try {
     return lf::sim::plans_from_solution(options.instance, options.solution, options.timing);
   } catch (const std::invalid_argument& error) {
-    throw lf::control::UsageError(
+    throw lf::base::UsageError(
         std::string(options.solution_file).append(": ").append(error.what()));
   }
 }
 
 // Serves the plans until a stop signal or the duration: the transient-local writer must live.
-void serve(lf::control::StopSignals& stop, const std::optional<double>& duration_s) {
+void serve(lf::base::StopSignals& stop, const std::optional<double>& duration_s) {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point end = duration_s
                                     ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -52,9 +52,9 @@ std::optional<Loaded> load(int argc, char** argv) {
 
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
-  lf::control::StopSignals stop;
-  auto parsed = lf::control::options_or_exit<Loaded>("lf-play-plan", lf::sim::kPlayerUsage,
-                                                     [&] { return load(argc, argv); });
+  lf::base::StopSignals stop;
+  auto parsed = lf::base::options_or_exit<Loaded>("lf-play-plan", lf::sim::kPlayerUsage,
+                                                  [&] { return load(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
   const auto& [player, plans] = std::get<Loaded>(parsed);
   lf::dds::Participant participant(player.domain);
@@ -66,14 +66,14 @@ int run(int argc, char** argv) {
          << player.timing.plan_id << ", t0 " << lf::fleet::seconds(player.timing.t0) << " s, dt "
          << player.timing.dt << " s) on domain " << player.domain.domain_id
          << "; serving until stopped";
-    lf::control::report_line("lf-play-plan", line.str());
+    lf::base::report_line("lf-play-plan", line.str());
   }
   serve(stop, player.duration_s);
-  return lf::control::kToolDone;
+  return lf::base::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return lf::control::tool_main("lf-play-plan", [&] { return run(argc, argv); });
+  return lf::base::tool_main("lf-play-plan", [&] { return run(argc, argv); });
 }

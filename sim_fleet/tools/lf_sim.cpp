@@ -4,8 +4,8 @@
 #include <iostream>
 #include <string>
 
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/stop_signals.hpp"
+#include "base/command_line.hpp"
+#include "base/stop_signals.hpp"
 #include "planner/io/instance_json.hpp"
 #include "sim_fleet/tools/sim_node.hpp"
 #include "sim_fleet/tools/sim_options.hpp"
@@ -28,19 +28,19 @@ void write_outputs(const lf::sim::SimNode& node, const lf::sim::SimNodeOptions& 
 
 int run(int argc, char** argv) {
   // Before any thread: SIGINT and SIGTERM stay blocked everywhere and are collected here.
-  lf::control::StopSignals stop;
-  auto parsed = lf::control::options_or_exit<lf::sim::SimNodeOptions>(
+  lf::base::StopSignals stop;
+  auto parsed = lf::base::options_or_exit<lf::sim::SimNodeOptions>(
       "lf-sim", lf::sim::kSimUsage, [&] { return lf::sim::parse_sim_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
   const auto& options = std::get<lf::sim::SimNodeOptions>(parsed);
   lf::sim::SimNode node(options);
   node.run(stop);
   write_outputs(node, options);
-  return lf::control::kToolDone;
+  return lf::base::kToolDone;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  return lf::control::tool_main("lf-sim", [&] { return run(argc, argv); });
+  return lf::base::tool_main("lf-sim", [&] { return run(argc, argv); });
 }

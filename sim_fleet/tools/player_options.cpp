@@ -3,14 +3,11 @@
 #include <exception>
 #include <vector>
 
-#include "control_agents/tools/command_line.hpp"
-#include "control_agents/tools/fleet_clock.hpp"
+#include "base/command_line.hpp"
+#include "base/fleet_clock.hpp"
 
 namespace lf::sim {
 namespace {
-
-using control::FlagValue;
-using control::UsageError;
 
 constexpr double kLockstepT0 = 1.0;     // s of simulated time
 constexpr double kRealtimeDelay = 2.0;  // s after the player starts
@@ -22,30 +19,30 @@ struct Settings {
   std::optional<double> dt;
 };
 
-void add_flags(control::CommandLine& cli, PlayerOptions& options, Settings& settings) {
-  cli.positional([&](const FlagValue& v) {
+void add_flags(base::CommandLine& cli, PlayerOptions& options, Settings& settings) {
+  cli.positional([&](const base::FlagValue& v) {
     if (settings.files.size() == 2) v.fail("expected only INSTANCE.json and SOLUTION.json");
     settings.files.push_back(v.text);
   });
-  cli.value("--domain", [&](const FlagValue& v) {
+  cli.value("--domain", [&](const base::FlagValue& v) {
     options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
   });
-  cli.value("--max-participant-index", [&](const FlagValue& v) {
+  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
     options.domain.max_participant_index =
         static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
   });
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
-  cli.value("--t0-s", [&](const FlagValue& v) {
+  cli.value("--t0-s", [&](const base::FlagValue& v) {
     settings.t0_s = v.non_negative();
     if (*settings.t0_s > 9e9) v.fail("too large for the fleet clock");
   });
   cli.value("--start-delay-s",
-            [&](const FlagValue& v) { settings.start_delay_s = v.non_negative(); });
-  cli.value("--dt", [&](const FlagValue& v) { settings.dt = v.positive(); });
-  cli.value("--plan-id", [&](const FlagValue& v) {
+            [&](const base::FlagValue& v) { settings.start_delay_s = v.non_negative(); });
+  cli.value("--dt", [&](const base::FlagValue& v) { settings.dt = v.positive(); });
+  cli.value("--plan-id", [&](const base::FlagValue& v) {
     options.timing.plan_id = static_cast<std::uint64_t>(v.integer(1, INT64_MAX));
   });
-  cli.value("--duration-s", [&](const FlagValue& v) { options.duration_s = v.positive(); });
+  cli.value("--duration-s", [&](const base::FlagValue& v) { options.duration_s = v.positive(); });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
 }
 
@@ -54,20 +51,20 @@ auto read_file(const std::string& file, Read read) {
   try {
     return read(file);
   } catch (const std::exception& error) {
-    throw UsageError(error.what());
+    throw base::UsageError(error.what());
   }
 }
 
 fleet::TimeNs start_time(const PlayerOptions& options, const Settings& settings) {
   if (options.lockstep) {
-    if (settings.start_delay_s) throw UsageError("--start-delay-s: not with --lockstep");
+    if (settings.start_delay_s) throw base::UsageError("--start-delay-s: not with --lockstep");
     return fleet::nanoseconds(settings.t0_s.value_or(kLockstepT0));
   }
   if (settings.t0_s && settings.start_delay_s) {
-    throw UsageError("--t0-s and --start-delay-s: give one of them, not both");
+    throw base::UsageError("--t0-s and --start-delay-s: give one of them, not both");
   }
   if (settings.t0_s) return fleet::nanoseconds(*settings.t0_s);
-  return control::fleet_clock_now() +
+  return base::fleet_clock_now() +
          fleet::nanoseconds(settings.start_delay_s.value_or(kRealtimeDelay));
 }
 
@@ -76,10 +73,11 @@ fleet::TimeNs start_time(const PlayerOptions& options, const Settings& settings)
 std::optional<PlayerOptions> parse_player_options(int argc, const char* const* argv) {
   PlayerOptions options;
   Settings settings;
-  control::CommandLine cli(kPlayerUsage);
+  base::CommandLine cli(kPlayerUsage);
   add_flags(cli, options, settings);
   if (!cli.parse(argc, argv)) return std::nullopt;
-  if (settings.files.size() != 2) throw UsageError("expected INSTANCE.json and SOLUTION.json");
+  if (settings.files.size() != 2)
+    throw base::UsageError("expected INSTANCE.json and SOLUTION.json");
   options.instance_file = settings.files[0];
   options.solution_file = settings.files[1];
   options.instance = read_file(options.instance_file, planner::read_instance_file);

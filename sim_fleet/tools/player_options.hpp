@@ -29,7 +29,7 @@ inline constexpr const char* kPlayerUsage =
     "[--start-delay-s S] [--dt S] [--plan-id N] [--duration-s S] [--max-participant-index N] "
     "[--quiet]";
 
-// Empty when --help was asked for; throws control::UsageError naming the flag or file. t0: with
+// Empty when --help was asked for; throws base::UsageError naming the flag or file. t0: with
 // --lockstep, --t0-s simulated seconds (default 1); in real time --t0-s unix seconds, or else the
 // fleet clock's now + --start-delay-s (default 2).
 std::optional<PlayerOptions> parse_player_options(int argc, const char* const* argv);

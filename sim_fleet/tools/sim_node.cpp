@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "control_agents/tools/fleet_clock.hpp"
+#include "base/fleet_clock.hpp"
 
 namespace lf::sim {
 namespace {
@@ -42,7 +42,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 SimNode::SimNode(const SimNodeOptions& options)
     : options_(options),
-      simulator_(make_fleet_config(options, options.lockstep ? 0 : control::fleet_clock_now())),
+      simulator_(make_fleet_config(options, options.lockstep ? 0 : base::fleet_clock_now())),
       outages_(options.outages, simulator_),
       pose_loss_(options.pose_loss, options.seed, robot_ids(simulator_.config())),
       tracking_(simulator_.config(), options.settle_s, kSeriesPeriod),
@@ -68,7 +68,7 @@ void SimNode::log(const std::string& line) const {
   if (!options_.quiet) std::cerr << std::string("lf-sim: ").append(line).append("\n");
 }
 
-void SimNode::run(control::StopSignals& stop) {
+void SimNode::run(base::StopSignals& stop) {
   std::ostringstream start;
   start << simulator_.config().robots.size() << " robots of " << options_.instance_file
         << " on domain " << options_.domain.domain_id << ", "
@@ -108,10 +108,10 @@ bool SimNode::finished() const {
          simulator_.now() >= *plans_end + fleet::nanoseconds(*options_.end_after_plans_s);
 }
 
-void SimNode::run_realtime(control::StopSignals& stop) {
+void SimNode::run_realtime(base::StopSignals& stop) {
   while (!finished() && !stop.wait_for(kRealtimeLoop)) {
     outages_.apply(simulator_);
-    simulator_.advance_to(std::min(control::fleet_clock_now(), end_));  // not past --duration-s
+    simulator_.advance_to(std::min(base::fleet_clock_now(), end_));  // not past --duration-s
     const std::vector<fleet::Pose> poses = pose_loss_.filter(simulator_.poses_due());
     if (!poses.empty()) {
       publish(poses);
@@ -124,7 +124,7 @@ void SimNode::run_realtime(control::StopSignals& stop) {
   }
 }
 
-void SimNode::run_lockstep(control::StopSignals& stop) {
+void SimNode::run_lockstep(base::StopSignals& stop) {
   const Clock::time_point began = Clock::now();
   if (!await_plans(stop)) return;
   bool startup = true;
@@ -151,7 +151,7 @@ void SimNode::run_lockstep(control::StopSignals& stop) {
 
 // --wait-for-plans: before the first poses, so that every agent has its plan before it steps
 // (which keeps a run deterministic); the agents report their states while they have no poses.
-bool SimNode::await_plans(control::StopSignals& stop) {
+bool SimNode::await_plans(base::StopSignals& stop) {
   const Clock::time_point deadline = Clock::now() + wall(options_.startup_timeout_s);
   for (;;) {
     take_inputs();
@@ -176,7 +176,7 @@ std::vector<fleet::Pose> SimNode::next_batch() {
   }
 }
 
-bool SimNode::await_commands(const std::vector<fleet::Pose>& batch, control::StopSignals& stop,
+bool SimNode::await_commands(const std::vector<fleet::Pose>& batch, base::StopSignals& stop,
                              bool startup) {
   const Clock::time_point deadline =
       Clock::now() + wall(startup ? options_.startup_timeout_s : options_.step_timeout_s);

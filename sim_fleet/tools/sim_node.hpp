@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "control_agents/tools/stop_signals.hpp"
+#include "base/stop_signals.hpp"
 #include "fleet_api/fleet_dds.hpp"
 #include "sim_fleet/fleet_simulator.hpp"
 #include "sim_fleet/obstacle_perception.hpp"
@@ -38,19 +38,18 @@ class SimNode {
 
   // Until --duration-s of simulated time or a stop signal. Throws std::runtime_error when the
   // first lock-step tick is not answered within the startup timeout.
-  void run(control::StopSignals& stop);
+  void run(base::StopSignals& stop);
 
   nlohmann::json summary() const;
   const FleetSimulator& simulator() const { return simulator_; }
 
  private:
-  void run_realtime(control::StopSignals& stop);
-  void run_lockstep(control::StopSignals& stop);
+  void run_realtime(base::StopSignals& stop);
+  void run_lockstep(base::StopSignals& stop);
   std::vector<fleet::Pose> next_batch();
-  bool await_commands(const std::vector<fleet::Pose>& batch, control::StopSignals& stop,
-                      bool startup);
+  bool await_commands(const std::vector<fleet::Pose>& batch, base::StopSignals& stop, bool startup);
   std::vector<fleet::Pose> owed_poses(const std::vector<fleet::Pose>& batch) const;
-  bool await_plans(control::StopSignals& stop);
+  bool await_plans(base::StopSignals& stop);
   [[noreturn]] void startup_failed() const;
   bool plans_followed() const;
   void take_inputs();

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <set>
 
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 #include "fleet_api/api_limits.hpp"
 #include "planner/io/instance_json.hpp"
 #include "sim_fleet/pedestrian_file.hpp"
@@ -15,28 +15,27 @@
 namespace lf::sim {
 namespace {
 
-using control::FlagValue;
-using control::UsageError;
-
-fleet::TimeNs milliseconds_value(const FlagValue& value, bool positive) {
+fleet::TimeNs milliseconds_value(const base::FlagValue& value, bool positive) {
   const double ms = positive ? value.positive() : value.non_negative();
   if (ms > 1e7) value.fail("at most 1e7 ms");
   return fleet::nanoseconds(ms * 1e-3);
 }
 
-void add_motion_capture_flags(control::CommandLine& cli, SimNodeOptions& options) {
-  cli.value("--pose-rate-hz", [&](const FlagValue& v) {
+void add_motion_capture_flags(base::CommandLine& cli, SimNodeOptions& options) {
+  cli.value("--pose-rate-hz", [&](const base::FlagValue& v) {
     options.motion_capture.rate_hz = v.positive();
     if (options.motion_capture.rate_hz > 1000) v.fail("at most 1000 Hz (the physics rate)");
   });
-  cli.value("--pose-noise-m",
-            [&](const FlagValue& v) { options.motion_capture.position_std = v.non_negative(); });
-  cli.value("--orientation-noise-rad",
-            [&](const FlagValue& v) { options.motion_capture.orientation_std = v.non_negative(); });
-  cli.value("--latency-ms", [&](const FlagValue& v) {
+  cli.value("--pose-noise-m", [&](const base::FlagValue& v) {
+    options.motion_capture.position_std = v.non_negative();
+  });
+  cli.value("--orientation-noise-rad", [&](const base::FlagValue& v) {
+    options.motion_capture.orientation_std = v.non_negative();
+  });
+  cli.value("--latency-ms", [&](const base::FlagValue& v) {
     options.motion_capture.latency = milliseconds_value(v, false);
   });
-  cli.value("--pose-loss", [&](const FlagValue& v) {
+  cli.value("--pose-loss", [&](const base::FlagValue& v) {
     options.pose_loss = v.number();
     // 1 would drop every pose: that is --lose-tracking, which says so.
     if (!(options.pose_loss >= 0 && options.pose_loss < 1)) {
@@ -44,7 +43,7 @@ void add_motion_capture_flags(control::CommandLine& cli, SimNodeOptions& options
           std::string("expected a fraction from 0 to below 1, got '").append(v.text).append("'"));
     }
   });
-  cli.value("--lose-tracking", [&](const FlagValue& v) {
+  cli.value("--lose-tracking", [&](const base::FlagValue& v) {
     try {
       options.outages.push_back(parse_tracking_outage(v.text));
     } catch (const std::invalid_argument& error) {
@@ -53,45 +52,45 @@ void add_motion_capture_flags(control::CommandLine& cli, SimNodeOptions& options
   });
 }
 
-void add_disturbance_flags(control::CommandLine& cli, SimNodeOptions& options) {
-  cli.value("--wind", [&](const FlagValue& v) { options.wind.mean = v.vector3(); });
-  cli.value("--gust-std", [&](const FlagValue& v) {
+void add_disturbance_flags(base::CommandLine& cli, SimNodeOptions& options) {
+  cli.value("--wind", [&](const base::FlagValue& v) { options.wind.mean = v.vector3(); });
+  cli.value("--gust-std", [&](const base::FlagValue& v) {
     options.wind.gust_std = v.non_negative();
     options.wind.vertical_gust_std = options.wind.gust_std / 2;
   });
-  cli.value("--mass-mismatch", [&](const FlagValue& v) {
+  cli.value("--mass-mismatch", [&](const base::FlagValue& v) {
     options.mass_mismatch = v.number();
     if (options.mass_mismatch <= -1 || options.mass_mismatch > 10)
       v.fail("expected > -1 and <= 10");
   });
-  cli.value("--seed", [&](const FlagValue& v) {
+  cli.value("--seed", [&](const base::FlagValue& v) {
     options.seed = static_cast<std::uint64_t>(v.integer(0, INT64_MAX));
   });
 }
 
-void add_run_flags(control::CommandLine& cli, SimNodeOptions& options) {
-  cli.value("--domain", [&](const FlagValue& v) {
+void add_run_flags(base::CommandLine& cli, SimNodeOptions& options) {
+  cli.value("--domain", [&](const base::FlagValue& v) {
     options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
   });
-  cli.value("--max-participant-index", [&](const FlagValue& v) {
+  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
     options.domain.max_participant_index =
         static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
   });
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
-  cli.value("--duration-s", [&](const FlagValue& v) {
+  cli.value("--duration-s", [&](const base::FlagValue& v) {
     options.duration_s = v.positive();
     if (*options.duration_s > 1e6) v.fail("at most 1e6 s");
   });
-  cli.value("--end-after-plans-s", [&](const FlagValue& v) {
+  cli.value("--end-after-plans-s", [&](const base::FlagValue& v) {
     options.end_after_plans_s = v.non_negative();
     if (*options.end_after_plans_s > 1e6) v.fail("at most 1e6 s");
   });
   cli.on_switch("--wait-for-plans", [&] { options.wait_for_plans = true; });
   cli.value("--step-timeout-ms",
-            [&](const FlagValue& v) { options.step_timeout_s = v.positive() * 1e-3; });
+            [&](const base::FlagValue& v) { options.step_timeout_s = v.positive() * 1e-3; });
   cli.value("--startup-timeout-s",
-            [&](const FlagValue& v) { options.startup_timeout_s = v.positive(); });
-  cli.value("--settle-s", [&](const FlagValue& v) { options.settle_s = v.non_negative(); });
+            [&](const base::FlagValue& v) { options.startup_timeout_s = v.positive(); });
+  cli.value("--settle-s", [&](const base::FlagValue& v) { options.settle_s = v.non_negative(); });
 }
 
 constexpr std::int64_t kMaxRandomPedestrians = 1000;
@@ -106,7 +105,7 @@ struct PedestrianFlags {
   double rate_hz = 10;
 };
 
-ReportTarget parse_report_target(const FlagValue& v) {
+ReportTarget parse_report_target(const base::FlagValue& v) {
   const std::size_t colon = v.text.rfind(':');
   if (colon == std::string::npos || colon == 0) {
     v.fail(std::string("expected HOST:PORT, got '").append(v.text).append("'"));
@@ -120,55 +119,54 @@ ReportTarget parse_report_target(const FlagValue& v) {
                .append(target.host)
                .append("'"));
   }
-  target.port =
-      static_cast<unsigned short>(FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
+  target.port = static_cast<unsigned short>(
+      base::FlagValue{v.flag, v.text.substr(colon + 1)}.integer(1, 65535));
   return target;
 }
 
-void add_pedestrian_flags(control::CommandLine& cli, SimNodeOptions& options,
-                          PedestrianFlags& given) {
-  cli.value("--pedestrians", [&](const FlagValue& v) { options.pedestrians_file = v.text; });
-  cli.value("--random-pedestrians", [&](const FlagValue& v) {
+void add_pedestrian_flags(base::CommandLine& cli, SimNodeOptions& options, PedestrianFlags& given) {
+  cli.value("--pedestrians", [&](const base::FlagValue& v) { options.pedestrians_file = v.text; });
+  cli.value("--random-pedestrians", [&](const base::FlagValue& v) {
     options.random_pedestrians.count =
         static_cast<std::size_t>(v.integer(0, kMaxRandomPedestrians));
     given.random = true;
   });
-  cli.value("--pedestrian-speed", [&](const FlagValue& v) {
+  cli.value("--pedestrian-speed", [&](const base::FlagValue& v) {
     options.random_pedestrians.speed = v.non_negative();
     if (options.random_pedestrians.speed > kMaxPedestrianSpeed) v.fail("at most 10 m/s");
     given.random_only.push_back(v.flag);
   });
-  cli.value("--pedestrian-accel", [&](const FlagValue& v) {
+  cli.value("--pedestrian-accel", [&](const base::FlagValue& v) {
     options.random_pedestrians.max_acceleration = v.non_negative();
     if (options.random_pedestrians.max_acceleration > kMaxPedestrianAcceleration)
       v.fail("at most 20 m/s^2");
     given.random_only.push_back(v.flag);
   });
-  cli.value("--pedestrian-radius", [&](const FlagValue& v) {
+  cli.value("--pedestrian-radius", [&](const base::FlagValue& v) {
     options.random_pedestrians.radius = v.positive();
     if (options.random_pedestrians.radius > kMaxPedestrianRadius) v.fail("at most 10 m");
     given.random_only.push_back(v.flag);
   });
 }
 
-void add_report_flags(control::CommandLine& cli, SimNodeOptions& options, PedestrianFlags& given) {
+void add_report_flags(base::CommandLine& cli, SimNodeOptions& options, PedestrianFlags& given) {
   cli.value("--report-obstacles",
-            [&](const FlagValue& v) { options.report = parse_report_target(v); });
-  cli.value("--report-token", [&](const FlagValue& v) {
+            [&](const base::FlagValue& v) { options.report = parse_report_target(v); });
+  cli.value("--report-token", [&](const base::FlagValue& v) {
     if (v.text.empty() || v.text.size() > api::kMaxTokenLength) v.fail("expected 1 to 256 bytes");
     given.token = v.text;
     given.report_only.push_back(v.flag);
   });
-  cli.value("--report-rate-hz", [&](const FlagValue& v) {
+  cli.value("--report-rate-hz", [&](const base::FlagValue& v) {
     given.rate_hz = v.positive();
     if (given.rate_hz > kMaxReportRateHz) v.fail("at most 100 Hz");
     given.report_only.push_back(v.flag);
   });
-  cli.value("--report-ttl-ms", [&](const FlagValue& v) {
+  cli.value("--report-ttl-ms", [&](const base::FlagValue& v) {
     options.perception.ttl_ms = v.integer(1, api::kMaxObstacleTtlMs);
     given.report_only.push_back(v.flag);
   });
-  cli.value("--report-position-noise-m", [&](const FlagValue& v) {
+  cli.value("--report-position-noise-m", [&](const base::FlagValue& v) {
     options.perception.position_noise_m = v.non_negative();
     if (options.perception.position_noise_m > 10) v.fail("at most 10 m");
     given.report_only.push_back(v.flag);
@@ -181,7 +179,7 @@ void read_pedestrians(SimNodeOptions& options) {
       options.pedestrians =
           read_pedestrians_file(*options.pedestrians_file, options.instance.workspace);
     } catch (const std::invalid_argument& error) {
-      throw UsageError(std::string("--pedestrians ").append(error.what()));
+      throw base::UsageError(std::string("--pedestrians ").append(error.what()));
     }
   }
   if (options.random_pedestrians.count == 0) return;
@@ -190,16 +188,16 @@ void read_pedestrians(SimNodeOptions& options) {
   try {
     drawn = random_pedestrians(options.instance, options.random_pedestrians);
   } catch (const std::invalid_argument& error) {
-    throw UsageError(std::string("--random-pedestrians: ").append(error.what()));
+    throw base::UsageError(std::string("--random-pedestrians: ").append(error.what()));
   }
   std::set<std::string> taken;
   for (const ScriptedObstacleSpec& spec : options.pedestrians) taken.insert(spec.id);
   for (ScriptedObstacleSpec& spec : drawn) {
     if (taken.contains(spec.id)) {
-      throw UsageError(std::string("--random-pedestrians: id '")
-                           .append(spec.id)
-                           .append("' is taken by a pedestrian of --pedestrians ")
-                           .append(*options.pedestrians_file));
+      throw base::UsageError(std::string("--random-pedestrians: id '")
+                                 .append(spec.id)
+                                 .append("' is taken by a pedestrian of --pedestrians ")
+                                 .append(*options.pedestrians_file));
     }
     options.pedestrians.push_back(std::move(spec));
   }
@@ -207,18 +205,18 @@ void read_pedestrians(SimNodeOptions& options) {
 
 void check_pedestrian_flags(SimNodeOptions& options, const PedestrianFlags& given) {
   if (!given.random && !given.random_only.empty()) {
-    throw UsageError(
+    throw base::UsageError(
         std::string(given.random_only.front()).append(": only with --random-pedestrians"));
   }
   if (!options.report) {
     if (!given.report_only.empty()) {
-      throw UsageError(
+      throw base::UsageError(
           std::string(given.report_only.front()).append(": only with --report-obstacles"));
     }
     return;
   }
   if (options.pedestrians.empty()) {
-    throw UsageError(
+    throw base::UsageError(
         "--report-obstacles: no pedestrians to report (give --pedestrians FILE or "
         "--random-pedestrians N)");
   }
@@ -226,19 +224,19 @@ void check_pedestrian_flags(SimNodeOptions& options, const PedestrianFlags& give
   options.report->rate_hz = given.rate_hz;
   options.perception.seed = options.seed;
   if (static_cast<double>(options.perception.ttl_ms) < 1e3 / given.rate_hz) {
-    throw UsageError(std::string("--report-ttl-ms: ")
-                         .append(std::to_string(options.perception.ttl_ms))
-                         .append(" ms is shorter than the report period: the obstacles would "
-                                 "expire between reports"));
+    throw base::UsageError(std::string("--report-ttl-ms: ")
+                               .append(std::to_string(options.perception.ttl_ms))
+                               .append(" ms is shorter than the report period: the obstacles would "
+                                       "expire between reports"));
   }
 }
 
-void add_output_flags(control::CommandLine& cli, SimNodeOptions& options) {
-  cli.value("--record", [&](const FlagValue& v) { options.record_file = v.text; });
-  cli.value("--record-period-ms", [&](const FlagValue& v) {
+void add_output_flags(base::CommandLine& cli, SimNodeOptions& options) {
+  cli.value("--record", [&](const base::FlagValue& v) { options.record_file = v.text; });
+  cli.value("--record-period-ms", [&](const base::FlagValue& v) {
     options.record_period = static_cast<fleet::TimeNs>(v.integer(1, 60'000)) * 1'000'000;
   });
-  cli.value("--summary-format", [&](const FlagValue& v) {
+  cli.value("--summary-format", [&](const base::FlagValue& v) {
     if (v.text == "json") {
       options.summary_format = SummaryFormat::json;
     } else if (v.text == "markdown") {
@@ -247,26 +245,27 @@ void add_output_flags(control::CommandLine& cli, SimNodeOptions& options) {
       v.fail(std::string("expected json or markdown, got '").append(v.text).append("'"));
     }
   });
-  cli.value("--summary-out", [&](const FlagValue& v) { options.summary_file = v.text; });
+  cli.value("--summary-out", [&](const base::FlagValue& v) { options.summary_file = v.text; });
   cli.on_switch("--quiet", [&] { options.quiet = true; });
 }
 
 // Fails now rather than after the run: appending creates the file and leaves a present one alone.
 void check_writable(const std::optional<std::string>& file, const char* flag) {
   if (file && !std::ofstream(*file, std::ios::app)) {
-    throw UsageError(std::string(flag).append(": cannot write '").append(*file).append("'"));
+    throw base::UsageError(std::string(flag).append(": cannot write '").append(*file).append("'"));
   }
 }
 
 void read_instance(SimNodeOptions& options) {
-  if (options.instance_file.empty()) throw UsageError("INSTANCE.json: missing");
+  if (options.instance_file.empty()) throw base::UsageError("INSTANCE.json: missing");
   try {
     options.instance = planner::read_instance_file(options.instance_file);
   } catch (const std::exception& error) {
-    throw UsageError(error.what());
+    throw base::UsageError(error.what());
   }
   if (options.instance.agents.empty()) {
-    throw UsageError(std::string(options.instance_file).append(": the instance has no agents"));
+    throw base::UsageError(
+        std::string(options.instance_file).append(": the instance has no agents"));
   }
 }
 
@@ -275,15 +274,15 @@ void read_instance(SimNodeOptions& options) {
 std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* argv) {
   SimNodeOptions options;
   PedestrianFlags pedestrian_flags;
-  control::CommandLine cli(kSimUsage);
+  base::CommandLine cli(kSimUsage);
   add_motion_capture_flags(cli, options);
   add_disturbance_flags(cli, options);
   add_run_flags(cli, options);
   add_pedestrian_flags(cli, options, pedestrian_flags);
   add_report_flags(cli, options, pedestrian_flags);
   add_output_flags(cli, options);
-  cli.value("--instance", [&](const FlagValue& v) { options.instance_file = v.text; });
-  cli.positional([&](const FlagValue& v) {
+  cli.value("--instance", [&](const base::FlagValue& v) { options.instance_file = v.text; });
+  cli.positional([&](const base::FlagValue& v) {
     if (!options.instance_file.empty()) v.fail("only one instance file");
     options.instance_file = v.text;
   });
@@ -297,13 +296,13 @@ std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* arg
     const auto& agents = options.instance.agents;
     if (std::none_of(agents.begin(), agents.end(),
                      [&](const planner::AgentTask& agent) { return agent.id == outage.robot; })) {
-      throw UsageError(std::string("--lose-tracking: robot '")
-                           .append(outage.robot)
-                           .append("' is not an agent of the instance"));
+      throw base::UsageError(std::string("--lose-tracking: robot '")
+                                 .append(outage.robot)
+                                 .append("' is not an agent of the instance"));
     }
   }
   if (options.wait_for_plans && !options.lockstep) {
-    throw UsageError("--wait-for-plans: only with --lockstep");
+    throw base::UsageError("--wait-for-plans: only with --lockstep");
   }
   return options;
 }

@@ -68,7 +68,7 @@ inline constexpr const char* kSimUsage =
     "[--startup-timeout-s S] [--settle-s S] [--summary-format json|markdown] "
     "[--summary-out FILE] [--max-participant-index N] [--quiet]";
 
-// Empty when --help was asked for; throws control::UsageError naming the flag, or the instance
+// Empty when --help was asked for; throws base::UsageError naming the flag, or the instance
 // file for an unreadable or malformed instance, or the flag, file and field for a bad pedestrian
 // file ("--pedestrians p.json: pedestrians[1].speed: ...").
 std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* argv);

@@ -1,4 +1,4 @@
-#include "control_agents/tools/stop_signals.hpp"
+#include "base/stop_signals.hpp"
 
 #include <pthread.h>
 #include <signal.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace lf::control {
+namespace lf::base {
 namespace {
 
 sigset_t stop_set() {
@@ -59,4 +59,4 @@ bool StopSignals::wait_for(std::chrono::nanoseconds timeout) {
   }
 }
 
-}  // namespace lf::control
+}  // namespace lf::base

@@ -1,4 +1,4 @@
-#include "control_agents/tools/command_line.hpp"
+#include "base/command_line.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <sstream>
 
-namespace lf::control {
+namespace lf::base {
 namespace {
 
 std::string quoted(const std::string& text) {
@@ -148,4 +148,4 @@ int tool_main(const std::string& tool, const std::function<int()>& body) {
   }
 }
 
-}  // namespace lf::control
+}  // namespace lf::base

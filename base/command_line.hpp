@@ -1,5 +1,6 @@
-// Command-line flags of the fleet tools (lf-agent, lf-sim, lf-play-plan): "--flag value",
-// "--flag=value", bare switches and positional arguments, each checked where it is parsed.
+// The one command-line parser of the LF tools (lf-agent, lf-sim, lf-play-plan, lf-missiond, the
+// client example and the benchmarks): "--flag value", "--flag=value", bare switches and positional
+// arguments, each checked where it is parsed, and the tools' shared main and exit codes.
 #pragma once
 
 #include <Eigen/Core>
@@ -13,9 +14,9 @@
 #include <variant>
 #include <vector>
 
-#include "cli/tool_report.hpp"
+#include "base/tool_report.hpp"
 
-namespace lf::control {
+namespace lf::base {
 
 // A bad command line; what() is one line naming the flag, e.g. "--rate-hz: expected a positive
 // number, got 'fast'".
@@ -24,12 +25,10 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-using cli::report_line;
+// The tools' exit codes.
+enum ToolExit : int { kToolDone = 0, kToolBadUsage = kExitBadUsage, kToolFailure = 3 };
 
-// The fleet tools' exit codes.
-enum ToolExit : int { kToolDone = 0, kToolBadUsage = cli::kExitBadUsage, kToolFailure = 3 };
-
-// A fleet tool's main: runs `body`; an exception becomes one "TOOL: ..." line and kToolFailure.
+// A tool's main: runs `body`; an exception becomes one "TOOL: ..." line and kToolFailure.
 int tool_main(const std::string& tool, const std::function<int()>& body);
 
 // What `parse` read, or the exit code when there is nothing to run: --help (parse gives nothing)
@@ -45,7 +44,7 @@ std::variant<Options, int> options_or_exit(const std::string& tool, const char* 
     }
     return std::move(*options);
   } catch (const UsageError& error) {
-    return cli::report_usage_error(tool, error.what());
+    return report_usage_error(tool, error.what());
   }
 }
 
@@ -91,4 +90,4 @@ class CommandLine {
   ValueHandler positional_;
 };
 
-}  // namespace lf::control
+}  // namespace lf::base

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace lf::cli {
+namespace lf::base {
 
 // The exit code of every LF executable for a bad command line (a flag, its value, a file it
 // names).
@@ -20,4 +20,4 @@ void report_line(std::string_view tool, std::string_view message);
 int report_usage_error(std::string_view tool, std::string_view message,
                        std::string_view help_command = {});
 
-}  // namespace lf::cli
+}  // namespace lf::base

@@ -1,10 +1,10 @@
-// Clean shutdown of the fleet tools on SIGINT and SIGTERM, without a signal handler or any global
+// Clean shutdown of the LF tools on SIGINT and SIGTERM, without a signal handler or any global
 // state: StopSignals blocks both signals and collects them with sigtimedwait.
 #pragma once
 
 #include <chrono>
 
-namespace lf::control {
+namespace lf::base {
 
 // Construct it first thing in main, before any thread exists (DDS starts threads): threads
 // inherit the blocked mask, so the signals stay pending until this object collects them. The
@@ -26,4 +26,4 @@ class StopSignals {
   int signal_ = 0;  // the first stop signal collected, 0 for none
 };
 
-}  // namespace lf::control
+}  // namespace lf::base

@@ -2,10 +2,10 @@
 // of every stamp on the wire outside lock-step simulation (fleet_api/README.md, "Time base").
 #pragma once
 
-#include "fleet_api/robot_messages.hpp"
+#include "base/fleet_time.hpp"
 
-namespace lf::control {
+namespace lf::base {
 
-fleet::TimeNs fleet_clock_now();
+TimeNs fleet_clock_now();
 
-}  // namespace lf::control
+}  // namespace lf::base

@@ -1,8 +1,8 @@
-#include "cli/tool_report.hpp"
+#include "base/tool_report.hpp"
 
 #include <iostream>
 
-namespace lf::cli {
+namespace lf::base {
 
 void report_line(std::string_view tool, std::string_view message) {
   std::string line(message);
@@ -21,4 +21,4 @@ int report_usage_error(std::string_view tool, std::string_view message,
   return kExitBadUsage;
 }
 
-}  // namespace lf::cli
+}  // namespace lf::base
