@@ -3,9 +3,9 @@
 add_library(lf_bench_gen STATIC instance_generator.cpp)
 target_link_libraries(lf_bench_gen PUBLIC lf_planner lf_validator)
 
-# Provenance, statistics and plotting shared by the benchmarks.
-add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp flag_parser.cpp
-                                    svg_chart.cpp)
+# Provenance, statistics, plotting and flag values shared by the benchmarks.
+add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp
+                                    bench_flag_values.cpp svg_chart.cpp)
 target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_base)
 
 add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp)

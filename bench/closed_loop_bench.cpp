@@ -7,16 +7,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "base/tool_report.hpp"
+#include "base/command_line.hpp"
 #include "bench/bench_env.hpp"
+#include "bench/bench_flag_values.hpp"
 #include "bench/closed_loop.hpp"
-#include "bench/flag_parser.hpp"
 #include "bench/loop_failure_dump.hpp"
 #include "bench/loop_plot.hpp"
 #include "bench/loop_recording.hpp"
@@ -44,7 +44,7 @@ constexpr const char* kUsage =
     "  --dump-failures writes the first K (--dump-max, default 10) replans of each run that\n"
     "  timed out, returned invalid, or returned an invalid plan, as files.\n"
     "  Exit status 2: bad usage (one line naming the flag) or a bug (invalid plan, arena not\n"
-    "  generated); 3: a target configuration missed its target; 1: an output not written.\n";
+    "  generated); 3: a target configuration missed its target; 1: an output not written.";
 
 constexpr int kProgressEvery = 100;
 
@@ -55,7 +55,7 @@ std::string load_average() {
   return file >> one_minute ? one_minute : "unknown";
 }
 
-struct CommandLine {
+struct LoopBenchOptions {
   std::vector<int> robots{32};
   std::vector<double> rates_hz{20};
   int cycles = 2000;
@@ -68,88 +68,68 @@ struct CommandLine {
   LoopExecutor executor = LoopExecutor::kinematic;
   std::string out_md, out_json, out_svg, record, dump_failures;
   int dump_max = 10;
-  bool help = false;
 };
 
-std::string set_modes(CommandLine& command, const std::string& name) {
-  if (name == "all") {
-    command.modes = {LoopMode::full, LoopMode::no_reuse, LoopMode::no_refine};
-    return {};
-  }
-  const auto mode = parse_mode(name);
-  if (!mode) return "unknown mode '" + name + "' (full, no-reuse, no-refine or all)";
-  command.modes = {*mode};
-  return {};
+std::vector<LoopMode> modes_named(const base::FlagValue& v) {
+  if (v.text == "all") return {LoopMode::full, LoopMode::no_reuse, LoopMode::no_refine};
+  const auto mode = parse_mode(v.text);
+  if (!mode)
+    throw base::UsageError("unknown mode '" + v.text + "' (full, no-reuse, no-refine or all)");
+  return {*mode};
 }
 
-std::map<std::string, FlagHandler> flag_handlers(CommandLine& command) {
-  const auto set = [](auto& target, auto parsed, const std::string& problem) {
-    if (!parsed) return problem;
-    target = *parsed;
-    return std::string();
-  };
-  const auto set_path = [](std::string& target) {
-    return [&target](const std::string& value) { return target = value, std::string(); };
-  };
-  return {
-      {"--n",
-       [&, set](const std::string& v) {
-         return set(command.robots, parse_positive_int_list(v),
-                    "--n needs a comma-separated list of positive integers");
-       }},
-      {"--rate-hz",
-       [&, set](const std::string& v) {
-         return set(command.rates_hz, parse_positive_double_list(v),
-                    "--rate-hz needs a comma-separated list of positive numbers");
-       }},
-      {"--cycles",
-       [&, set](const std::string& v) {
-         return set(command.cycles, parse_positive_int(v), "--cycles needs a positive integer");
-       }},
-      {"--pedestrians",
-       [&, set](const std::string& v) {
-         return set(command.pedestrians, parse_non_negative_int(v),
-                    "--pedestrians needs a non-negative integer");
-       }},
-      {"--horizon-s",
-       [&, set](const std::string& v) {
-         return set(command.horizon_s, parse_positive_double(v),
-                    "--horizon-s needs a positive number of seconds");
-       }},
-      {"--pedestrian-margin",
-       [&, set](const std::string& v) {
-         return set(command.pedestrian_margin, parse_non_negative_double(v),
-                    "--pedestrian-margin needs a non-negative number of metres");
-       }},
-      {"--reuse-threshold",
-       [&, set](const std::string& v) {
-         return set(command.reuse_threshold, parse_positive_double(v),
-                    "--reuse-threshold needs a positive number of metres");
-       }},
-      {"--seed",
-       [&, set](const std::string& v) {
-         return set(command.seed, parse_uint64(v), "--seed needs a non-negative integer");
-       }},
-      {"--mode", [&](const std::string& v) { return set_modes(command, v); }},
-      {"--executor",
-       [&, set](const std::string& v) {
-         return set(command.executor, parse_executor(v),
-                    "--executor needs kinematic or filtered, not '" + v + "'");
-       }},
-      {"--out-md", set_path(command.out_md)},
-      {"--out-json", set_path(command.out_json)},
-      {"--out-svg", set_path(command.out_svg)},
-      {"--record", set_path(command.record)},
-      {"--dump-failures", set_path(command.dump_failures)},
-      {"--dump-max",
-       [&, set](const std::string& v) {
-         return set(command.dump_max, parse_positive_int(v), "--dump-max needs a positive integer");
-       }},
-  };
+LoopExecutor executor_named(const base::FlagValue& v) {
+  const auto executor = parse_executor(v.text);
+  if (!executor)
+    throw base::UsageError("--executor needs kinematic or filtered, not '" + v.text + "'");
+  return *executor;
+}
+
+void add_run_flags(base::CommandLine& cli, LoopBenchOptions& options) {
+  cli.value("--n", [&](const base::FlagValue& v) {
+    options.robots = positive_int_list(v, "--n needs a comma-separated list of positive integers");
+  });
+  cli.value("--rate-hz", [&](const base::FlagValue& v) {
+    options.rates_hz =
+        positive_number_list(v, "--rate-hz needs a comma-separated list of positive numbers");
+  });
+  cli.value("--cycles", [&](const base::FlagValue& v) {
+    options.cycles = positive_int(v, "--cycles needs a positive integer");
+  });
+  cli.value("--pedestrians", [&](const base::FlagValue& v) {
+    options.pedestrians = non_negative_int(v, "--pedestrians needs a non-negative integer");
+  });
+  cli.value("--horizon-s", [&](const base::FlagValue& v) {
+    options.horizon_s = positive_number(v, "--horizon-s needs a positive number of seconds");
+  });
+  cli.value("--pedestrian-margin", [&](const base::FlagValue& v) {
+    options.pedestrian_margin =
+        non_negative_number(v, "--pedestrian-margin needs a non-negative number of metres");
+  });
+  cli.value("--reuse-threshold", [&](const base::FlagValue& v) {
+    options.reuse_threshold =
+        positive_number(v, "--reuse-threshold needs a positive number of metres");
+  });
+  cli.value("--seed", [&](const base::FlagValue& v) {
+    options.seed = seed_number(v, "--seed needs a non-negative integer");
+  });
+  cli.value("--mode", [&](const base::FlagValue& v) { options.modes = modes_named(v); });
+  cli.value("--executor", [&](const base::FlagValue& v) { options.executor = executor_named(v); });
+}
+
+void add_output_flags(base::CommandLine& cli, LoopBenchOptions& options) {
+  cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
+  cli.value("--out-json", [&](const base::FlagValue& v) { options.out_json = v.text; });
+  cli.value("--out-svg", [&](const base::FlagValue& v) { options.out_svg = v.text; });
+  cli.value("--record", [&](const base::FlagValue& v) { options.record = v.text; });
+  cli.value("--dump-failures", [&](const base::FlagValue& v) { options.dump_failures = v.text; });
+  cli.value("--dump-max", [&](const base::FlagValue& v) {
+    options.dump_max = positive_int(v, "--dump-max needs a positive integer");
+  });
 }
 
 // (n, rate) pairs: lists of equal length pair up, a single value goes with every other one.
-std::optional<std::vector<std::pair<int, double>>> configurations(const CommandLine& command) {
+std::optional<std::vector<std::pair<int, double>>> configurations(const LoopBenchOptions& command) {
   const std::size_t n = command.robots.size(), r = command.rates_hz.size();
   if (n != r && n != 1 && r != 1) return std::nullopt;
   std::vector<std::pair<int, double>> pairs;
@@ -158,7 +138,7 @@ std::optional<std::vector<std::pair<int, double>>> configurations(const CommandL
   return pairs;
 }
 
-std::vector<LoopConfig> loop_configs(const CommandLine& command,
+std::vector<LoopConfig> loop_configs(const LoopBenchOptions& command,
                                      const std::vector<std::pair<int, double>>& pairs) {
   std::vector<LoopConfig> configs;
   for (const auto& [robots, rate_hz] : pairs) {
@@ -181,7 +161,7 @@ std::vector<LoopConfig> loop_configs(const CommandLine& command,
 }
 
 // Problems with the requested outputs that would otherwise surface only after a long run.
-std::string output_problem(const CommandLine& command) {
+std::string output_problem(const LoopBenchOptions& command) {
   if (!command.dump_failures.empty() && !std::filesystem::is_directory(command.dump_failures))
     return "--dump-failures: " + command.dump_failures + " is not a directory";
   for (const std::string& path :
@@ -270,7 +250,7 @@ std::string plot_title(const LoopConfig& c) {
   return title.str();
 }
 
-bool write_outputs(const CommandLine& command, const Provenance& provenance,
+bool write_outputs(const LoopBenchOptions& command, const Provenance& provenance,
                    const std::vector<LoopRun>& runs, const std::vector<LoopSummary>& summaries,
                    const std::string& report, const LoopRecorder* recorder) {
   bool ok = true;
@@ -302,24 +282,25 @@ int exit_status(const std::vector<LoopRun>& runs, const std::vector<LoopSummary>
   return missed ? 3 : 0;
 }
 
+// Nothing for --help; throws base::UsageError naming the flag.
+std::optional<LoopBenchOptions> parse_options(int argc, const char* const* argv) {
+  LoopBenchOptions options;
+  base::CommandLine cli(kUsage);
+  add_run_flags(cli, options);
+  add_output_flags(cli, options);
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (!configurations(options)) throw base::UsageError("--n and --rate-hz lists differ in length");
+  if (const std::string problem = output_problem(options); !problem.empty())
+    throw base::UsageError(problem);
+  return options;
+}
+
 int run(int argc, char** argv) {
-  CommandLine command;
-  const FlagParse parse = parse_flags(argc, argv, flag_handlers(command));
-  if (!parse.error.empty()) {
-    return lf::base::report_usage_error("lf-bench-loop", parse.error);
-  }
-  if (parse.help) {
-    std::cout << kUsage;
-    return 0;
-  }
+  auto parsed = base::options_or_exit<LoopBenchOptions>("lf-bench-loop", kUsage,
+                                                        [&] { return parse_options(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  const LoopBenchOptions& command = std::get<LoopBenchOptions>(parsed);
   const auto pairs = configurations(command);
-  if (!pairs) {
-    return lf::base::report_usage_error("lf-bench-loop",
-                                        "--n and --rate-hz lists differ in length");
-  }
-  if (const std::string problem = output_problem(command); !problem.empty()) {
-    return lf::base::report_usage_error("lf-bench-loop", problem);
-  }
   Provenance provenance{machine_description(),     utc_timestamp(), git_commit(LF_BENCH_SOURCE_DIR),
                         shell_command(argc, argv), load_average(),  ""};
   const std::vector<LoopConfig> configs = loop_configs(command, *pairs);

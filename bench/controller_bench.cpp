@@ -9,14 +9,15 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <map>
+#include <optional>
 #include <random>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "base/tool_report.hpp"
+#include "base/command_line.hpp"
 #include "bench/bench_env.hpp"
-#include "bench/flag_parser.hpp"
+#include "bench/bench_flag_values.hpp"
 #include "bench/markdown_table.hpp"
 #include "control_agents/control_agent.hpp"
 #include "control_agents/flatness_map.hpp"
@@ -35,52 +36,44 @@ constexpr int kPeople = 4;
 constexpr double kReplanPeriod = 2.0;  // s between new plans for each robot (not timed)
 constexpr int kWarmupIterations = 100;
 
-struct CommandLine {
+struct ControllerBenchOptions {
   int robots = 64;
   int iterations = 3000;  // control steps per repetition
   int repetitions = 5;
   double rate_hz = 100;
   std::string kind = "both";  // multirotor, ground or both
   std::string out_md;
-  bool help = false;
 };
 
 constexpr const char* kUsage =
     "usage: lf-bench-controller [--robots N] [--iterations I] [--repetitions R] [--rate HZ]\n"
     "                           [--kind multirotor|ground|both] [--out-md FILE]\n"
     "  Times on_pose + step of every robot's ControlAgent, I steps per repetition after a\n"
-    "  warm-up, and prints median and p99 ns per robot and step; exit status 2 on usage errors.\n";
+    "  warm-up, and prints median and p99 ns per robot and step; exit status 2 on usage errors.";
 
-std::string parse_command_line(int argc, char** argv, CommandLine& command) {
-  const auto positive_int = [](int& target, const char* flag) -> FlagHandler {
-    return [&target, flag](const std::string& value) {
-      const auto parsed = parse_positive_int(value);
-      if (parsed) target = *parsed;
-      return parsed ? std::string() : std::string(flag).append(" needs a positive integer");
-    };
+// Nothing for --help; throws base::UsageError naming the flag.
+std::optional<ControllerBenchOptions> parse_options(int argc, const char* const* argv) {
+  ControllerBenchOptions options;
+  base::CommandLine cli(kUsage);
+  const auto positive_int_flag = [&cli](const char* flag, int& target) {
+    cli.value(flag, [&target, problem = std::string(flag).append(" needs a positive integer")](
+                        const base::FlagValue& v) { target = positive_int(v, problem); });
   };
-  const std::map<std::string, FlagHandler> handlers{
-      {"--robots", positive_int(command.robots, "--robots")},
-      {"--iterations", positive_int(command.iterations, "--iterations")},
-      {"--repetitions", positive_int(command.repetitions, "--repetitions")},
-      {"--rate",
-       [&command](const std::string& value) {
-         const auto parsed = parse_positive_double(value);
-         if (parsed) command.rate_hz = *parsed;
-         return parsed && *parsed <= 1000 ? std::string() : std::string("--rate needs (0, 1000]");
-       }},
-      {"--kind",
-       [&command](const std::string& value) {
-         command.kind = value;
-         return value == "multirotor" || value == "ground" || value == "both"
-                    ? std::string()
-                    : std::string("--kind must be multirotor, ground or both");
-       }},
-      {"--out-md", [&command](const std::string& value) { return command.out_md = value, ""; }},
-  };
-  const FlagParse parse = parse_flags(argc, argv, handlers);
-  command.help = parse.help;
-  return parse.error;
+  positive_int_flag("--robots", options.robots);
+  positive_int_flag("--iterations", options.iterations);
+  positive_int_flag("--repetitions", options.repetitions);
+  cli.value("--rate", [&](const base::FlagValue& v) {
+    options.rate_hz = positive_number(v, "--rate needs (0, 1000]");
+    if (options.rate_hz > 1000) throw base::UsageError("--rate needs (0, 1000]");
+  });
+  cli.value("--kind", [&](const base::FlagValue& v) {
+    if (v.text != "multirotor" && v.text != "ground" && v.text != "both")
+      throw base::UsageError("--kind must be multirotor, ground or both");
+    options.kind = v.text;
+  });
+  cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  return options;
 }
 
 // The robot under control: multirotor a = (T/m) R e_z - g e_z, or an ideal ground robot.
@@ -226,8 +219,8 @@ Row summarise(const std::string& kind, bool filtered, const std::string& repetit
 
 // One repetition: iterations lock-step control periods; only on_pose + step are timed, and with
 // the filter the scene's build.
-std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered, const CommandLine& command,
-                                   unsigned seed) {
+std::vector<double> run_repetition(fleet::RobotKind kind, bool filtered,
+                                   const ControllerBenchOptions& command, unsigned seed) {
   FleetUnderTest fleet_under_test = make_fleet(kind, command.robots, command.rate_hz, filtered);
   control::SafetyScene scene;
   Surroundings around;
@@ -308,8 +301,8 @@ std::string render_table(const std::vector<Row>& rows) {
   return render_markdown_table(columns, rows);
 }
 
-std::string report(const CommandLine& command, const std::vector<Row>& rows, double overhead_ns,
-                   int argc, char** argv) {
+std::string report(const ControllerBenchOptions& command, const std::vector<Row>& rows,
+                   double overhead_ns, int argc, char** argv) {
   std::string text = "# LF controller benchmark\n\n";
   text.append("Machine: ").append(machine_description());
   text.append(" | Date (UTC): ").append(utc_timestamp());
@@ -346,14 +339,10 @@ std::string report(const CommandLine& command, const std::vector<Row>& rows, dou
 
 int main(int argc, char** argv) {
   using namespace lf::bench;
-  CommandLine command;
-  if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    return lf::base::report_usage_error("lf-bench-controller", error);
-  }
-  if (command.help) {
-    std::cout << kUsage;
-    return 0;
-  }
+  auto parsed = lf::base::options_or_exit<ControllerBenchOptions>(
+      "lf-bench-controller", kUsage, [&] { return parse_options(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  const ControllerBenchOptions& command = std::get<ControllerBenchOptions>(parsed);
   std::vector<Row> rows;
   for (const lf::fleet::RobotKind kind : selected_kinds(command.kind)) {
     for (const bool filtered : {false, true}) {

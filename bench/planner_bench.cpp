@@ -11,19 +11,19 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "base/tool_report.hpp"
+#include "base/command_line.hpp"
 #include "bench/bench_env.hpp"
+#include "bench/bench_flag_values.hpp"
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/feasibility_report.hpp"
-#include "bench/flag_parser.hpp"
 #include "bench/instance_generator.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
@@ -52,7 +52,7 @@ struct SuiteConfig {
   const std::string& seed_name() const { return seeds_of.empty() ? name : seeds_of; }
 };
 
-struct CommandLine {
+struct PlannerBenchOptions {
   std::string suite = "all";
   std::optional<int> instances;
   std::optional<std::vector<int>> agent_counts;
@@ -61,7 +61,6 @@ struct CommandLine {
   std::optional<double> search_share;
   std::optional<int> monte_carlo_samples;
   std::string out_md, out_svg, out_anytime_svg, out_json;
-  bool help = false;
 };
 
 constexpr const char* kUsage =
@@ -73,7 +72,7 @@ constexpr const char* kUsage =
     "  --instances, --n and --limit-ms override every selected suite; --large-limit-ms overrides\n"
     "  the large suite only (and wins over --limit-ms there). Exit status 2 means bad usage (one\n"
     "  line naming the flag) or a bug (invalid solution, valid instance rejected, generation\n"
-    "  failure), 1 an output not written.\n";
+    "  failure), 1 an output not written.";
 
 // The paper's target for anytime refinement, shown in the table heading and on the plot.
 constexpr AnytimeTarget kAnytimeTarget{32, 200, 1.15};
@@ -134,55 +133,38 @@ bool known_suite(const std::string& name) {
   return false;
 }
 
-// Applies one "--flag value" pair; returns an error message, empty on success.
-std::string apply_flag(CommandLine& command, const std::string& flag, const std::string& value) {
-  const auto set_int = [&](std::optional<int>& target) -> std::string {
-    target = parse_positive_int(value);
-    return target ? "" : flag + " needs a positive integer, got '" + value + "'";
+void add_suite_flags(base::CommandLine& cli, PlannerBenchOptions& options) {
+  cli.value("--suite", [&](const base::FlagValue& v) {
+    if (!known_suite(v.text)) throw base::UsageError("--suite: unknown suite '" + v.text + "'");
+    options.suite = v.text;
+  });
+  const auto positive_int_flag = [&cli](const char* flag, std::optional<int>& target) {
+    cli.value(flag, [&target](const base::FlagValue& v) {
+      target = positive_int(v, v.flag + " needs a positive integer, got '" + v.text + "'");
+    });
   };
-  if (flag == "--suite") {
-    command.suite = value;
-    return known_suite(value) ? "" : "--suite: unknown suite '" + value + "'";
-  }
-  if (flag == "--instances") return set_int(command.instances);
-  if (flag == "--limit-ms") return set_int(command.limit_ms);
-  if (flag == "--large-limit-ms") return set_int(command.large_limit_ms);
-  if (flag == "--mc-samples") return set_int(command.monte_carlo_samples);
-  if (flag == "--search-share") {
-    char* end = nullptr;
-    const double share = std::strtod(value.c_str(), &end);
-    if (end == value.c_str() || *end != '\0' || !(share >= 0 && share <= 1))
-      return "--search-share needs a number from 0 to 1";
-    command.search_share = share;
-    return "";
-  }
-  if (flag == "--n") {
-    command.agent_counts = parse_positive_int_list(value);
-    return command.agent_counts ? "" : "--n needs a comma-separated list of positive integers";
-  }
-  if (flag == "--out-md") return command.out_md = value, "";
-  if (flag == "--out-svg") return command.out_svg = value, "";
-  if (flag == "--out-anytime-svg") return command.out_anytime_svg = value, "";
-  if (flag == "--out-json") return command.out_json = value, "";
-  return "unknown flag '" + flag + "'";
+  positive_int_flag("--instances", options.instances);
+  positive_int_flag("--limit-ms", options.limit_ms);
+  positive_int_flag("--large-limit-ms", options.large_limit_ms);
+  positive_int_flag("--mc-samples", options.monte_carlo_samples);
+  cli.value("--search-share", [&](const base::FlagValue& v) {
+    options.search_share = number_between(v, 0, 1, "--search-share needs a number from 0 to 1");
+  });
+  cli.value("--n", [&](const base::FlagValue& v) {
+    options.agent_counts =
+        positive_int_list(v, "--n needs a comma-separated list of positive integers");
+  });
 }
 
-// Accepts "--flag value" and "--flag=value" (bench/flag_parser).
-std::string parse_command_line(int argc, char** argv, CommandLine& command) {
-  std::map<std::string, FlagHandler> handlers;
-  for (const char* flag :
-       {"--suite", "--instances", "--limit-ms", "--large-limit-ms", "--n", "--search-share",
-        "--mc-samples", "--out-md", "--out-svg", "--out-anytime-svg", "--out-json"}) {
-    handlers[flag] = [&command, name = std::string(flag)](const std::string& value) {
-      return apply_flag(command, name, value);
-    };
-  }
-  const FlagParse parse = parse_flags(argc, argv, handlers);
-  command.help = parse.help;
-  return parse.error;
+void add_output_flags(base::CommandLine& cli, PlannerBenchOptions& options) {
+  cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
+  cli.value("--out-svg", [&](const base::FlagValue& v) { options.out_svg = v.text; });
+  cli.value("--out-anytime-svg",
+            [&](const base::FlagValue& v) { options.out_anytime_svg = v.text; });
+  cli.value("--out-json", [&](const base::FlagValue& v) { options.out_json = v.text; });
 }
 
-std::vector<SuiteConfig> selected_suites(const CommandLine& command) {
+std::vector<SuiteConfig> selected_suites(const PlannerBenchOptions& command) {
   std::vector<SuiteConfig> suites;
   for (SuiteConfig suite : default_suites()) {
     if (!in_selection(command.suite, suite.name)) continue;
@@ -211,7 +193,7 @@ struct PlotRequest {
   PlotRenderer render;
 };
 
-std::vector<PlotRequest> plot_requests(const CommandLine& command) {
+std::vector<PlotRequest> plot_requests(const PlannerBenchOptions& command) {
   return {{"--out-svg", command.out_svg, "arena",
            [](const auto& rows, const auto& title, const auto& caption) {
              return arena_plot_svg(rows, paper_targets(), title, caption);
@@ -223,7 +205,7 @@ std::vector<PlotRequest> plot_requests(const CommandLine& command) {
 }
 
 // Problems with the requested outputs that would otherwise surface only after a long run.
-std::string output_problem(const CommandLine& command) {
+std::string output_problem(const PlannerBenchOptions& command) {
   for (const PlotRequest& plot : plot_requests(command))
     if (!plot.path.empty() && command.suite != "all" && command.suite != plot.suite)
       return plot.flag + " plots the " + plot.suite + " suite, which --suite " + command.suite +
@@ -517,7 +499,7 @@ bool write_plot(const PlotRequest& plot, const std::vector<SuiteConfig>& suites,
 }
 
 // Writes the requested output files; false when any of them failed.
-bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& suites,
+bool write_outputs(const PlannerBenchOptions& command, const std::vector<SuiteConfig>& suites,
                    const Provenance& provenance, const std::vector<SuiteSummary>& summaries,
                    const std::vector<InstanceRecord>& records, const std::string& report) {
   bool ok = true;
@@ -530,18 +512,23 @@ bool write_outputs(const CommandLine& command, const std::vector<SuiteConfig>& s
   return ok;
 }
 
+// Nothing for --help; throws base::UsageError naming the flag.
+std::optional<PlannerBenchOptions> parse_options(int argc, const char* const* argv) {
+  PlannerBenchOptions options;
+  base::CommandLine cli(kUsage);
+  add_suite_flags(cli, options);
+  add_output_flags(cli, options);
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (const std::string problem = output_problem(options); !problem.empty())
+    throw base::UsageError(problem);
+  return options;
+}
+
 int run(int argc, char** argv) {
-  CommandLine command;
-  if (const std::string error = parse_command_line(argc, argv, command); !error.empty()) {
-    return lf::base::report_usage_error("lf-bench-planner", error);
-  }
-  if (command.help) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (const std::string problem = output_problem(command); !problem.empty()) {
-    return lf::base::report_usage_error("lf-bench-planner", problem);
-  }
+  auto parsed = base::options_or_exit<PlannerBenchOptions>(
+      "lf-bench-planner", kUsage, [&] { return parse_options(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  const PlannerBenchOptions& command = std::get<PlannerBenchOptions>(parsed);
   const Provenance provenance = collect_provenance(argc, argv);
   const std::vector<SuiteConfig> suites = selected_suites(command);
   const std::vector<InstanceRecord> records = run_suites(suites);

@@ -3,12 +3,14 @@
 // Exit: 0 every target met, 3 a target missed (outputs still written), 2 bad usage, 1 a file error.
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "base/tool_report.hpp"
+#include "base/command_line.hpp"
 #include "bench/bench_env.hpp"
-#include "bench/flag_parser.hpp"
 #include "bench/tracking_case.hpp"
 #include "bench/tracking_plot.hpp"
 #include "bench/tracking_report.hpp"
@@ -27,41 +29,31 @@ struct Command {
   std::string out_md, out_svg, out_json, command;
 };
 
-FlagParse parse(int argc, char** argv, Command& command) {
-  const std::map<std::string, FlagHandler> handlers = {
-      {"--case",
-       [&](const std::string& value) {
-         try {
-           command.cases.push_back(parse_case_files(value));
-           return std::string();
-         } catch (const std::invalid_argument& error) {
-           return std::string("--case: ").append(error.what());
-         }
-       }},
-      {"--out-md", [&](const std::string& value) { return command.out_md = value, std::string(); }},
-      {"--out-svg",
-       [&](const std::string& value) { return command.out_svg = value, std::string(); }},
-      {"--out-json",
-       [&](const std::string& value) { return command.out_json = value, std::string(); }},
-      {"--command",
-       [&](const std::string& value) { return command.command = value, std::string(); }},
-  };
-  return parse_flags(argc, argv, handlers);
+// Nothing for --help; throws base::UsageError naming the flag.
+std::optional<Command> parse_command(int argc, const char* const* argv) {
+  Command command;
+  lf::base::CommandLine cli(kUsage);
+  cli.value("--case", [&](const lf::base::FlagValue& v) {
+    try {
+      command.cases.push_back(parse_case_files(v.text));
+    } catch (const std::invalid_argument& error) {
+      v.fail(error.what());
+    }
+  });
+  cli.value("--out-md", [&](const lf::base::FlagValue& v) { command.out_md = v.text; });
+  cli.value("--out-svg", [&](const lf::base::FlagValue& v) { command.out_svg = v.text; });
+  cli.value("--out-json", [&](const lf::base::FlagValue& v) { command.out_json = v.text; });
+  cli.value("--command", [&](const lf::base::FlagValue& v) { command.command = v.text; });
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (command.cases.empty()) throw lf::base::UsageError("--case: at least one is required");
+  return command;
 }
 
 int run(int argc, char** argv) {
-  Command command;
-  const FlagParse flags = parse(argc, argv, command);
-  if (flags.help) {
-    std::cout << kUsage << '\n';
-    return 0;
-  }
-  if (flags.error.empty() && command.cases.empty()) {
-    return lf::base::report_usage_error("lf-bench-tracking", "--case: at least one is required");
-  }
-  if (!flags.error.empty()) {
-    return lf::base::report_usage_error("lf-bench-tracking", flags.error);
-  }
+  auto parsed = lf::base::options_or_exit<Command>("lf-bench-tracking", kUsage,
+                                                   [&] { return parse_command(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  const Command& command = std::get<Command>(parsed);
   std::vector<TrackingCase> runs;
   for (const TrackingCaseFiles& files : command.cases) runs.push_back(load_tracking_case(files));
   const TrackingProvenance provenance{
