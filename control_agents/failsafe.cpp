@@ -20,20 +20,6 @@ fleet::AgentStatus select_status(const StatusInputs& inputs) {
   return fleet::AgentStatus::tracking;
 }
 
-std::string to_string(fleet::AgentStatus status) {
-  switch (status) {
-    case fleet::AgentStatus::idle:
-      return "idle";
-    case fleet::AgentStatus::tracking:
-      return "tracking";
-    case fleet::AgentStatus::holding:
-      return "holding";
-    case fleet::AgentStatus::failsafe:
-      return "failsafe";
-  }
-  return "unknown";
-}
-
 DescentProfile::DescentProfile(const FailsafeOptions& options) : options_(options) {}
 
 void DescentProfile::begin(fleet::TimeNs t, double vertical_velocity) {

@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 #include <optional>
-#include <string>
 
 #include "fleet_api/robot_messages.hpp"
 
@@ -50,8 +49,6 @@ struct StatusInputs {
 // failsafe without a fresh pose or while the server is silent; else idle without a plan; holding
 // once it is stale or finished.
 fleet::AgentStatus select_status(const StatusInputs& inputs);
-
-std::string to_string(fleet::AgentStatus status);
 
 // Vertical acceleration of a multirotor that has never had a pose: from the vertical velocity at
 // entry to -descent_speed at descent_acceleration, then zero (open loop, level).

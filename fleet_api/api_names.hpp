@@ -1,34 +1,26 @@
-// Internal: wire names of enums, looked up both ways from one table per enum.
-// Implements to_string / parse_* for the API's enums and the "a, b or c" lists of error texts.
+// Internal: wire names of the API's enums, looked up both ways from one table per enum
+// (fleet_api/name_table.hpp). Implements to_string / parse_* for the API's enums and the
+// "a, b or c" lists of error texts.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
+
+#include "fleet_api/name_table.hpp"
 
 namespace lf::api::detail {
 
 template <class Enum, std::size_t N>
-using NameTable = std::array<std::pair<Enum, std::string_view>, N>;
+using NameTable = fleet::NameTable<Enum, N>;
 
 template <class Enum, std::size_t N>
 constexpr std::string_view name_in(const NameTable<Enum, N>& table, Enum value) {
-  for (const auto& [entry, name] : table) {
-    if (entry == value) return name;
-  }
-  return "?";
+  return fleet::name_in(table, value, "?");
 }
 
-template <class Enum, std::size_t N>
-constexpr std::optional<Enum> value_in(const NameTable<Enum, N>& table, std::string_view name) {
-  for (const auto& [entry, entry_name] : table) {
-    if (entry_name == name) return entry;
-  }
-  return std::nullopt;
-}
+using fleet::value_in;
 
 // "a, b or c".
 template <class Enum, std::size_t N>

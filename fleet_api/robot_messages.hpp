@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "fleet_api/agent_status.hpp"
+
 namespace lf::fleet {
 
 // One time base across processes: nanoseconds on the fleet clock. In real time that is the unix
@@ -69,13 +71,6 @@ struct PlanMessage {
   double dt = 0.2;  // seconds per step
   std::vector<Eigen::Vector3d> waypoints;
   Eigen::Vector3d start_velocity = Eigen::Vector3d::Zero();  // m/s, at t0 - dt / 2
-};
-
-enum class AgentStatus : std::uint8_t {
-  idle = 0,      // no plan yet: holding where it is
-  tracking = 1,  // following a plan
-  holding = 2,   // plan finished or stale: holding its last point
-  failsafe = 3,  // pose lost: level attitude and slow descent (multirotor) or stop (ground)
 };
 
 // What a control agent reports about its robot (estimated, not ground truth).

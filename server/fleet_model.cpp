@@ -5,22 +5,6 @@
 
 namespace lf::server {
 
-const char* to_string(GoalState state) {
-  switch (state) {
-    case GoalState::queued:
-      return "queued";
-    case GoalState::active:
-      return "active";
-    case GoalState::reached:
-      return "reached";
-    case GoalState::cancelled:
-      return "cancelled";
-    case GoalState::failed:
-      return "failed";
-  }
-  return "unknown";
-}
-
 FleetModel::FleetModel(std::vector<RobotRecord> robots, FleetModelOptions options)
     : options_(options), robots_(std::move(robots)) {}
 

@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "fleet_api/goal_state.hpp"
 #include "fleet_api/robot_messages.hpp"
 #include "planner/instance.hpp"
 
@@ -21,8 +22,8 @@ namespace lf::server {
 using TimeMs = std::int64_t;  // unix milliseconds, as everywhere in the API
 using planner::Vec3;
 
-enum class GoalState { queued, active, reached, cancelled, failed };
-const char* to_string(GoalState state);
+// The goal lifecycle is the contracts' (fleet_api/goal_state.hpp), as the mission history's.
+using fleet::GoalState;
 
 struct Goal {
   std::int64_t id = 0;

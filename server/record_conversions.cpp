@@ -12,14 +12,6 @@ struct Overloaded : Visitors... {
   using Visitors::operator()...;
 };
 
-storage::GoalState to_record(GoalState state) {
-  return static_cast<storage::GoalState>(static_cast<int>(state));
-}
-
-GoalState from_record(storage::GoalState state) {
-  return static_cast<GoalState>(static_cast<int>(state));
-}
-
 storage::PlanStatus to_record(planner::PlanStatus status) {
   switch (status) {
     case planner::PlanStatus::solved:
@@ -37,7 +29,7 @@ storage::PlanStatus to_record(planner::PlanStatus status) {
 }  // namespace
 
 storage::GoalRecord to_record(const Goal& goal) {
-  return {std::to_string(goal.id), goal.robot,      goal.position, to_record(goal.state),
+  return {std::to_string(goal.id), goal.robot,      goal.position, goal.state,
           goal.created_ms,         goal.updated_ms, goal.reason};
 }
 
@@ -48,7 +40,7 @@ std::optional<Goal> from_record(const storage::GoalRecord& record) {
     return std::nullopt;
   goal.robot = record.robot;
   goal.position = record.position;
-  goal.state = from_record(record.state);
+  goal.state = record.state;
   goal.created_ms = record.created_ms;
   goal.updated_ms = record.updated_ms;
   goal.reason = record.reason;
@@ -180,14 +172,10 @@ nlohmann::ordered_json obstacle_json(const ReportedObstacle& obstacle) {
   return json;
 }
 
-const char* status_name(fleet::AgentStatus status) {
-  return storage::status_name(status);
-}
-
 nlohmann::ordered_json robot_state_json(const fleet::RobotState& state) {
   return {{"robot", state.robot},
           {"kind", state.kind == fleet::RobotKind::ground ? "ground" : "multirotor"},
-          {"status", status_name(state.status)},
+          {"status", fleet::to_string(state.status)},
           {"time_ms", storage::unix_ms(state.stamp)},
           {"position", vector_json(state.position)},
           {"velocity", vector_json(state.velocity)},

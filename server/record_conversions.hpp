@@ -26,6 +26,5 @@ nlohmann::ordered_json goal_event_json(const GoalTransition& transition);
 nlohmann::ordered_json obstacle_json(const ReportedObstacle& obstacle);
 nlohmann::ordered_json robot_state_json(const fleet::RobotState& state);
 nlohmann::ordered_json plan_json(const FleetPlan& plan, const std::vector<std::string>& robots);
-const char* status_name(fleet::AgentStatus status);
 
 }  // namespace lf::server

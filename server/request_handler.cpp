@@ -202,7 +202,7 @@ class Handler {
       ordered_json entry = {
           {"robot", robot.id},
           {"kind", robot.kind == fleet::RobotKind::ground ? "ground" : "multirotor"},
-          {"status", robot.state ? status_name(robot.state->status) : "unseen"},
+          {"status", robot.state ? fleet::to_string(robot.state->status) : "unseen"},
           {"lost", robot.lost}};
       entry["position"] = robot.state ? vector_json(robot.state->position) : ordered_json();
       entry["velocity"] = robot.state ? vector_json(robot.state->velocity) : ordered_json();
@@ -371,7 +371,7 @@ Reply Handler::operator()(const api::GetHistoryRequest& request) {
           return ordered_json{{"goal_id", std::stoll(g.goal_id)},
                               {"robot", g.robot},
                               {"position", vector_json(g.position)},
-                              {"state", storage::to_string(g.state)},
+                              {"state", fleet::to_string(g.state)},
                               {"created_ms", g.created_ms},
                               {"updated_ms", g.updated_ms},
                               {"reason", g.reason}};
@@ -402,7 +402,7 @@ Reply Handler::operator()(const api::GetHistoryRequest& request) {
                                   {"time_ms", t.time_ms},
                                   {"position", vector_json(t.position)},
                                   {"velocity", vector_json(t.velocity)},
-                                  {"status", storage::status_name(t.status)},
+                                  {"status", fleet::to_string(t.status)},
                                   {"tracking_error", t.tracking_error},
                                   {"plan_id", t.plan_id}};
             }));

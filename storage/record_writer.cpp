@@ -97,7 +97,7 @@ std::optional<std::string> RecordWriter::stored_goal_state(const std::string& go
 
 void RecordWriter::write_goal(const GoalRecord& goal) {
   const std::optional<std::string> before = stored_goal_state(goal.goal_id);
-  const char* after = to_string(goal.state);
+  const char* after = fleet::to_string(goal.state);
   upsert_goal_.bind(1, goal.goal_id).bind(2, goal.robot);
   bind_vector(upsert_goal_, 3, goal.position)
       .bind(6, after)
@@ -159,7 +159,7 @@ void RecordWriter::write_telemetry(const TelemetryRecord& telemetry) {
   bind_vector(insert_telemetry_, 3, telemetry.position);
   bind_vector(insert_telemetry_, 6, telemetry.velocity)
       .bind(9, telemetry.tracking_error)
-      .bind(10, status_name(telemetry.status))
+      .bind(10, fleet::to_string(telemetry.status))
       .bind(11, stored_id(telemetry.plan_id))
       .run();
 }

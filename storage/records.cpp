@@ -1,22 +1,15 @@
 #include "storage/records.hpp"
 
-#include <array>
 #include <chrono>
-#include <utility>
+#include <optional>
 
+#include "fleet_api/name_table.hpp"
 #include "storage/storage_error.hpp"
 
 namespace lf::storage {
 namespace {
 
-template <typename Enum, std::size_t N>
-using NameTable = std::array<std::pair<Enum, const char*>, N>;
-
-constexpr NameTable<GoalState, 5> kGoalStates{{{GoalState::queued, "queued"},
-                                               {GoalState::active, "active"},
-                                               {GoalState::reached, "reached"},
-                                               {GoalState::cancelled, "cancelled"},
-                                               {GoalState::failed, "failed"}}};
+using fleet::NameTable;
 
 constexpr NameTable<PlanStatus, 4> kPlanStatuses{{{PlanStatus::solved, "solved"},
                                                   {PlanStatus::timeout, "timeout"},
@@ -32,23 +25,10 @@ constexpr NameTable<EventKind, 8> kEventKinds{{{EventKind::robot_lost, "robot_lo
                                                {EventKind::server_started, "server_started"},
                                                {EventKind::evasion, "evasion"}}};
 
-constexpr NameTable<fleet::AgentStatus, 4> kAgentStatuses{
-    {{fleet::AgentStatus::idle, "idle"},
-     {fleet::AgentStatus::tracking, "tracking"},
-     {fleet::AgentStatus::holding, "holding"},
-     {fleet::AgentStatus::failsafe, "failsafe"}}};
-
-template <typename Enum, std::size_t N>
-const char* name_of(const NameTable<Enum, N>& table, Enum value) {
-  for (const auto& [entry, name] : table)
-    if (entry == value) return name;
-  return "unknown";
-}
-
+// The value named `text`, or InvalidRecord naming `field` and every name it could have been.
 template <typename Enum, std::size_t N>
 Enum parse_name(const NameTable<Enum, N>& table, std::string_view text, const std::string& field) {
-  for (const auto& [entry, name] : table)
-    if (text == name) return entry;
+  if (const std::optional<Enum> value = fleet::value_in(table, text)) return *value;
   std::string expected;
   for (const auto& [entry, name] : table)
     expected.append(expected.empty() ? "" : ", ").append(name);
@@ -66,32 +46,26 @@ TimeMs unix_ms_now() {
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
-const char* to_string(GoalState state) {
-  return name_of(kGoalStates, state);
-}
 GoalState parse_goal_state(std::string_view text, const std::string& field) {
-  return parse_name(kGoalStates, text, field);
+  return parse_name(fleet::kGoalStateNames, text, field);
 }
 
 const char* to_string(PlanStatus status) {
-  return name_of(kPlanStatuses, status);
+  return fleet::name_in(kPlanStatuses, status, "unknown");
 }
 PlanStatus parse_plan_status(std::string_view text, const std::string& field) {
   return parse_name(kPlanStatuses, text, field);
 }
 
 const char* to_string(EventKind kind) {
-  return name_of(kEventKinds, kind);
+  return fleet::name_in(kEventKinds, kind, "unknown");
 }
 EventKind parse_event_kind(std::string_view text, const std::string& field) {
   return parse_name(kEventKinds, text, field);
 }
 
-const char* status_name(fleet::AgentStatus status) {
-  return name_of(kAgentStatuses, status);
-}
 fleet::AgentStatus parse_agent_status(std::string_view text, const std::string& field) {
-  return parse_name(kAgentStatuses, text, field);
+  return parse_name(fleet::kAgentStatusNames, text, field);
 }
 
 const char* shape_name(const ObstacleShape& shape) {

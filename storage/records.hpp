@@ -10,6 +10,7 @@
 #include <string_view>
 #include <variant>
 
+#include "fleet_api/goal_state.hpp"
 #include "fleet_api/robot_messages.hpp"
 
 namespace lf::storage {
@@ -22,15 +23,10 @@ constexpr TimeMs unix_ms(fleet::TimeNs t) {
 }
 TimeMs unix_ms_now();
 
-// The goal lifecycle: queued -> active -> reached, or cancelled / failed (with a reason such as
-// "unreachable") from either. queued and active are pending: restored after a restart.
-enum class GoalState { queued, active, reached, cancelled, failed };
-const char* to_string(GoalState state);
-// Throws InvalidRecord naming `field` for anything but the five names above.
+// The goal lifecycle and its names are the contracts' (fleet_api/goal_state.hpp).
+using fleet::GoalState;
+// Throws InvalidRecord naming `field` for anything but fleet::kGoalStateNames.
 GoalState parse_goal_state(std::string_view text, const std::string& field = "goal.state");
-constexpr bool is_pending(GoalState state) {
-  return state == GoalState::queued || state == GoalState::active;
-}
 
 // A goal's current row. Saving one appends a transition whenever its state differs from the
 // stored one (and on creation), at updated_ms.
@@ -130,8 +126,8 @@ struct ObstacleRemoval {
   TimeMs time_ms = 0;
 };
 
-// "idle", "tracking", "holding", "failsafe".
-const char* status_name(fleet::AgentStatus status);
+// Throws InvalidRecord naming `field` for anything but fleet::kAgentStatusNames (written with
+// fleet::to_string).
 fleet::AgentStatus parse_agent_status(std::string_view text,
                                       const std::string& field = "telemetry.status");
 

@@ -25,7 +25,7 @@ json goal_item(const storage::GoalRecord& g) {
   return {{"goal_id", std::stoll(g.goal_id)},
           {"robot", g.robot},
           {"position", point(g.position)},
-          {"state", storage::to_string(g.state)},
+          {"state", fleet::to_string(g.state)},
           {"created_ms", g.created_ms},
           {"updated_ms", g.updated_ms},
           {"reason", g.reason}};
@@ -53,7 +53,7 @@ json telemetry_item(const storage::TelemetryRecord& t) {
           {"time_ms", t.time_ms},
           {"position", point(t.position)},
           {"velocity", point(t.velocity)},
-          {"status", storage::status_name(t.status)},
+          {"status", fleet::to_string(t.status)},
           {"tracking_error", t.tracking_error},
           {"plan_id", t.plan_id}};
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "fleet_api/goal_state.hpp"
+
 namespace lf::missions {
 
 namespace {
@@ -11,8 +13,10 @@ bool same_point(const Vec3& a, const Vec3& b) {
   return (a - b).norm() < 1e-6;
 }
 
+// Pending by the contracts' goal lifecycle; a name it does not know is not.
 bool is_pending(const std::string& state) {
-  return state == "queued" || state == "active";
+  const std::optional<fleet::GoalState> parsed = fleet::parse_goal_state(state);
+  return parsed && fleet::is_pending(*parsed);
 }
 
 }  // namespace
@@ -108,13 +112,16 @@ void GoalBook::observe_transition(const GoalTransition& transition, Seconds now)
                     (entry.assignment == Assignment::requested && !entry.goal_id && entry.goal &&
                      same_point(transition.position, *entry.goal));
   if (!ours || entry.free()) return;
-  if (is_pending(transition.to)) {
+  const std::optional<fleet::GoalState> to = fleet::parse_goal_state(transition.to);
+  if (!to) return;
+  if (fleet::is_pending(*to)) {
     entry.goal_id = transition.goal_id;
     entry.assignment = Assignment::active;
-  } else if (transition.to == "reached") {
+  } else if (*to == fleet::GoalState::reached) {
     reach(entry, transition.goal_id, now);
-  } else if (transition.to == "failed" || transition.to == "cancelled") {
-    ++(transition.to == "failed" ? statistics_.counts().failed : statistics_.counts().cancelled);
+  } else {  // failed or cancelled
+    ++(*to == fleet::GoalState::failed ? statistics_.counts().failed
+                                       : statistics_.counts().cancelled);
     release(entry, now, settings_.retry_pause_s);
   }
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "control_agents/tools/command_line.hpp"
+#include "fleet_api/goal_state.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace lf::missions {
@@ -22,7 +23,7 @@ RobotObservation observation(const clients::RobotSnapshot& robot) {
   seen.seen = robot.seen;
   seen.lost = robot.lost;
   seen.position = robot.position;
-  if (robot.goal && robot.goal->state == "active") {
+  if (robot.goal && fleet::parse_goal_state(robot.goal->state) == fleet::GoalState::active) {
     seen.goal_id = robot.goal->goal_id;
     seen.goal = robot.goal->position;
   }

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control_agents/failsafe.hpp"
-
 namespace lf::sim {
 
 AgentStatusBoard::AgentStatusBoard(const FleetConfig& config) : start_(config.start_time) {
@@ -48,7 +46,7 @@ nlohmann::json AgentStatusBoard::to_json() const {
     }
     agents.push_back({{"id", report.robot},
                       {"states", report.states},
-                      {"status", report.states > 0 ? control::to_string(report.status) : "unheard"},
+                      {"status", report.states > 0 ? fleet::to_string(report.status) : "unheard"},
                       {"plan_id", report.plan_id},
                       {"tracking_error_m", std::round(report.tracking_error * 1e6) / 1e6},
                       {"failsafe_onsets_s", onsets}});
