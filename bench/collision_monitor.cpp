@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/geometry.hpp"
 #include "planner/validator/obstacle_distance.hpp"
 
 namespace lf::bench {
@@ -32,17 +33,13 @@ Vec3 robot_velocity(const ExecutedStep& step, std::size_t i, double tick_seconds
   if (i >= step.commanded.size() || i >= step.departed.size()) return Vec3::Zero();
   return (step.commanded[i] - step.departed[i]) / tick_seconds;
 }
-}  // namespace
 
+// Closest approach of two robots moving synchronously and linearly from p0, q0 to p1, q1: the
+// planner's own swept distance, so that the truth judges moves as the plans were made.
 double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  // The offset is linear in the shared parameter, so its squared length is a quadratic.
-  const Vec3 offset = p0 - q0;
-  const Vec3 drift = (p1 - q1) - offset;
-  const double drift_squared = drift.squaredNorm();
-  const double t =
-      drift_squared > 0 ? std::clamp(-offset.dot(drift) / drift_squared, 0.0, 1.0) : 0.0;
-  return (offset + t * drift).norm();
+  return std::sqrt(planner::swept_squared_distance(p0, p1, q0, q1));
 }
+}  // namespace
 
 CollisionMonitor::CollisionMonitor(const planner::Instance& arena,
                                    std::vector<std::string> robot_ids,

@@ -106,8 +106,4 @@ class CollisionMonitor {
   std::vector<int> pairs_collided_, static_collided_, pedestrians_collided_;
 };
 
-// Closest approach of two points moving synchronously and linearly from p0, q0 to p1, q1.
-double synchronous_distance(const planner::Vec3& p0, const planner::Vec3& p1,
-                            const planner::Vec3& q0, const planner::Vec3& q1);
-
 }  // namespace lf::bench

@@ -1,6 +1,7 @@
-// The closed-loop benchmark's ground truth for people: each entry of a robot into a pedestrian's
-// envelope is one contact, the robot's fault when the plan was moving it into the person faster
-// than 0.1 m/s at that tick, and the tracking noise of a resting robot does not make it so.
+// The closed-loop benchmark's ground truth: robot pairs judged on their moves between ticks; for
+// people, each entry of a robot into a pedestrian's envelope is one contact, the robot's fault
+// when the plan was moving it into the person faster than 0.1 m/s at that tick, and the tracking
+// noise of a resting robot does not make it so.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -132,6 +133,29 @@ TEST(BenchCollisionMonitor, SubStepsOfOneTickCountACollisionOnce) {
     for (int substep = 0; substep < 5; ++substep) monitor.check_move(tick, {a, b}, still, nobody);
   EXPECT_EQ(monitor.tally().robot_robot, 2);
   EXPECT_EQ(monitor.tally().robot_robot_breaches, 1);
+}
+
+// Robot pairs are judged on the move between ticks (the planner's swept distance), not only at
+// the ticks: two robots that swap places within one tick collide although both ends are 1 m apart.
+TEST(BenchCollisionMonitor, PairsAreJudgedOnTheMoveBetweenTicks) {
+  CollisionMonitor monitor(arena(), {"r0", "r1"});
+  const Vec3 a(2, 2, 1), b(3, 2, 1);
+  const PedestrianCrowd nobody(arena().workspace, PedestrianSpec{}, 0, 1, {a, b}, kRadius);
+  const ExecutedStep swap{{b, a}, {b, a}, {a, b}, {}};
+  monitor.check_move(1, {a, b}, swap, nobody);
+  EXPECT_EQ(monitor.tally().robot_robot, 1);
+  EXPECT_NEAR(monitor.tally().min_robot_distance, 0.0, 1e-12);
+  ASSERT_EQ(monitor.tally().first_events.size(), 1u);
+  EXPECT_EQ(monitor.tally().first_events[0].kind, "robot-robot");
+  EXPECT_FALSE(monitor.tally().first_events[0].commanded_clear);  // the plan swapped them too
+
+  // Side by side and parallel, the pair keeps its 1 m throughout.
+  CollisionMonitor parallel(arena(), {"r0", "r1"});
+  const Vec3 lift(0, 0.5, 0);
+  const ExecutedStep side_by_side{{a + lift, b + lift}, {a + lift, b + lift}, {a, b}, {}};
+  parallel.check_move(1, {a, b}, side_by_side, nobody);
+  EXPECT_EQ(parallel.tally().robot_robot, 0);
+  EXPECT_NEAR(parallel.tally().min_robot_distance, 1.0, 1e-12);
 }
 
 TEST(BenchCollisionMonitor, DirectionToThePersonIsToItsNearestPoint) {
