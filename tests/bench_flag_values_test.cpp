@@ -1,12 +1,12 @@
 // The benchmarks' flag values (bench/bench_flag_values.hpp): the base's checked conversions, each
 // failing with the benchmark's own line for the flag instead of the base's standard one.
+#include "bench/bench_flag_values.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "bench/bench_flag_values.hpp"
 
 namespace lf::bench {
 namespace {
