@@ -21,6 +21,8 @@ find_package(GTest REQUIRED)
 include(CTest)
 
 add_subdirectory(base)
+add_subdirectory(world)
+add_subdirectory(scenario)
 add_subdirectory(planner)
 add_subdirectory(fleet_api)
 add_subdirectory(control_agents)

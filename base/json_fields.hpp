@@ -1,40 +1,31 @@
-// Internal: typed field access for the request parsers, whose errors name the field path,
-// e.g. "goals[2].position[1]: expected a finite number, got string \"x\"".
+// Typed access to the fields of a JSON document, for every reader of LF's JSON (the TCP API's
+// requests, instance and fleet files, pedestrian files): errors name the field path, e.g.
+// "agents[3] (cf04).start[2]: expected a finite number, got string \"nan\"". Each reader keeps
+// its own error type and turns FieldError into it.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <initializer_list>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <unordered_map>
-#include <utility>
-#include <vector>
 
-#include "fleet_api/api_error.hpp"
-
-namespace lf::api::detail {
+namespace lf::base::fields {
 
 using nlohmann::json;
 
-// One field's problem; parse_request turns it into an ApiError with the request's id.
+// One field's problem: what() is "FIELD: problem" (just the problem for the whole document).
 class FieldError : public std::runtime_error {
  public:
-  FieldError(ErrorCode code, std::string field, const std::string& problem);
-  ErrorCode code() const { return code_; }
+  FieldError(std::string field, const std::string& problem);
   const std::string& field() const { return field_; }
 
  private:
-  ErrorCode code_;
   std::string field_;
 };
 
 [[noreturn]] void fail(const std::string& where, const std::string& problem);
-[[noreturn]] void fail_too_large(const std::string& where, const std::string& problem);
 
 // Field paths: member("goals[3]", "position") is "goals[3].position"; a root member has no dot.
 std::string member(const std::string& parent, std::string_view key);
@@ -45,78 +36,23 @@ std::string quoted(const std::string& text);
 // A short description of a value for error messages: `string "x"`, `null`, `an array`, `1.5`.
 std::string describe(const json& value);
 
-// The fields of one JSON object. Construction checks that `value` is an object whose keys are
-// all in `known` (an unknown key is an error naming it and listing the known ones).
-class ObjectFields {
- public:
-  ObjectFields(const json& value, std::string path, std::initializer_list<std::string_view> known);
-  ObjectFields(const json& value, std::string path, const std::vector<std::string_view>& known);
+// The document in `text`; FieldError "malformed JSON: ..." (with line and column) otherwise.
+json parse_json_text(std::string_view text);
 
-  // The member `key`; a missing one is an error. (null is a value like any other, and no field
-  // accepts it.)
-  const json& required(std::string_view key) const;
-  // The member or nullptr when absent.
-  const json* optional(std::string_view key) const;
-  bool has(std::string_view key) const { return optional(key) != nullptr; }
-  std::string path_of(std::string_view key) const { return member(path_, key); }
-  const std::string& path() const { return path_; }
-
- private:
-  const json& object_;
-  std::string path_;
-};
+void require_object(const json& value, const std::string& where);
+const json& require_array(const json& value, const std::string& where);
+// The member `key` of object `value` at path `where`; missing (or null) is an error.
+const json& required(const json& object, std::string_view key, const std::string& where);
+// The member or nullptr when absent or null (null means "not given" in hand-written files).
+const json* optional(const json& object, std::string_view key);
 
 double finite_number(const json& value, const std::string& where);
 double positive_number(const json& value, const std::string& where);
+double non_negative_number(const json& value, const std::string& where);
 double number_in_range(const json& value, const std::string& where, double min, double max);
 std::int64_t integer_in_range(const json& value, const std::string& where, std::int64_t min,
                               std::int64_t max);
-std::int64_t unix_ms(const json& value, const std::string& where);
-// Goal ids: the server's positive 64-bit integers.
-std::int64_t goal_id(const json& value, const std::string& where);
+std::size_t non_negative_integer(const json& value, const std::string& where);
+std::string non_empty_string(const json& value, const std::string& where);
 
-// A fixed-length array of finite numbers.
-Eigen::Vector3d vector3(const json& value, const std::string& where);
-Eigen::Vector2d vector2(const json& value, const std::string& where);
-
-// A string of at most `max_length` bytes (and at least one).
-std::string bounded_string(const json& value, const std::string& where, std::size_t max_length);
-// Robot ids (1-32) and obstacle ids (1-64): characters A-Z a-z 0-9 _ . -.
-std::string robot_id(const json& value, const std::string& where);
-std::string object_id(const json& value, const std::string& where);
-
-// An array of 1 to kMaxListEntries entries (longer is too_large).
-const json& bounded_list(const json& value, const std::string& where);
-// A bounded list of robot ids, each named once.
-std::vector<std::string> robot_id_list(const json& value, const std::string& where);
-std::vector<std::string> object_id_list(const json& value, const std::string& where);
-
-// Keeps names unique within one list: add() fails when `name` (the value at `where`) was added
-// before, naming the entry that had it first.
-class UniqueNames {
- public:
-  explicit UniqueNames(std::string list_path) : list_path_(std::move(list_path)) {}
-  void add(const std::string& name, std::size_t index, const std::string& where);
-  void add(std::int64_t number, std::size_t index, const std::string& where);
-
- private:
-  void add_key(const std::string& key, const std::string& shown, std::size_t index,
-               const std::string& where);
-
-  std::string list_path_;
-  std::unordered_map<std::string, std::size_t> first_index_;
-};
-
-// A string naming one value of an enum, e.g. "hold" for StopMode::hold.
-template <class Enum, class Parse>
-Enum enum_value(const json& value, const std::string& where, Parse parse,
-                const std::string& expected) {
-  if (value.is_string()) {
-    if (const std::optional<Enum> parsed = parse(value.get_ref<const std::string&>())) {
-      return *parsed;
-    }
-  }
-  fail(where, std::string("expected ").append(expected).append(", got ").append(describe(value)));
-}
-
-}  // namespace lf::api::detail
+}  // namespace lf::base::fields

@@ -1,6 +1,6 @@
-#include "planner/io/json_format.hpp"
+#include "base/json_format.hpp"
 
-namespace lf::planner::io_detail {
+namespace lf::base {
 namespace {
 
 constexpr std::size_t kIndent = 2;
@@ -59,4 +59,4 @@ std::string format_json(const ordered_json& value, std::size_t line_width) {
   return out + "\n";
 }
 
-}  // namespace lf::planner::io_detail
+}  // namespace lf::base

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace lf::planner::io_detail {
+namespace lf::base {
 
 // Keys keep insertion order so files start with their most telling fields ("status", ...).
 using ordered_json = nlohmann::ordered_json;
 
 std::string format_json(const ordered_json& value, std::size_t line_width = 100);
 
-}  // namespace lf::planner::io_detail
+}  // namespace lf::base

@@ -1,7 +1,7 @@
-# Planner benchmarks (see bench/README.md). The instance generator is a library of its own so that
-# tests can build the same seeded arenas.
-add_library(lf_bench_gen STATIC instance_generator.cpp)
-target_link_libraries(lf_bench_gen PUBLIC lf_planner lf_validator)
+# Planner benchmarks (see bench/README.md). The arena instances (scenario/'s seeded arenas, checked
+# by the validator) are a library of their own so that tests can build the same seeded arenas.
+add_library(lf_bench_gen STATIC arena_instances.cpp)
+target_link_libraries(lf_bench_gen PUBLIC lf_scenario lf_planner_io lf_validator)
 
 # Provenance, statistics, plotting and flag values shared by the benchmarks.
 add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cpp

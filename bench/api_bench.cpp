@@ -16,10 +16,10 @@
 #include <thread>
 
 #include "base/tool_report.hpp"
+#include "bench/arena_instances.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/goal_sampler.hpp"
-#include "bench/instance_generator.hpp"
 #include "bench/kinematic_fleet.hpp"
 #include "clients/line_client.hpp"
 #include "planner/step_dynamics.hpp"

@@ -68,7 +68,7 @@ FilteredExecutor::FilteredExecutor(const planner::Instance& arena, std::vector<s
       safety_options_(safety_options_for(planar_)),
       filters_(starts.size(), control::SafetyFilter(safety_options_, planar_)),
       scene_({.person_acceleration = safety_options_.person_acceleration}),
-      statics_(arena, safety_options_.range),
+      statics_(arena.workspace, arena.obstacles, arena.octomap.get(), safety_options_.range),
       rng_(seed),
       positions_(starts),
       velocities_(starts.size(), Vec3::Zero()),

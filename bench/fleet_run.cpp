@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/arena_instances.hpp"
 #include "bench/fleet_status_board.hpp"
-#include "bench/instance_generator.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/step_dynamics.hpp"
 #include "storage/records.hpp"

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "bench/arena_instances.hpp"
 #include "bench/collision_monitor.hpp"
 #include "bench/filtered_executor.hpp"
-#include "bench/instance_generator.hpp"
 #include "bench/pedestrian_crowd.hpp"
 #include "bench/tracking_executor.hpp"
 #include "planner/planner.hpp"

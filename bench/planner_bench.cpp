@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "base/command_line.hpp"
+#include "bench/arena_instances.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_flag_values.hpp"
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/feasibility_report.hpp"
-#include "bench/instance_generator.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
 #include "planner/step_dynamics.hpp"

@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "control_agents/angles.hpp"
-#include "control_agents/plan_path.hpp"
 #include "control_agents/plan_validation.hpp"
+#include "fleet_api/plan_path.hpp"
 
 namespace lf::control {
 namespace {

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "planner/plan_reference.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::control {
 namespace {
@@ -110,7 +110,7 @@ double closest_time(const LaggedBraking& mine, const LaggedBraking& theirs, doub
     const Eigen::Vector3d beta = (mine.velocity(from) - theirs.velocity(from)) * length;
     const Eigen::Vector3d gamma =
         0.5 * (mine.acceleration(from) - theirs.acceleration(from)) * length * length;
-    const planner::QuadraticClosest closest = planner::closest_on_quadratic(alpha, beta, gamma);
+    const world::QuadraticClosest closest = world::closest_on_quadratic(alpha, beta, gamma);
     if (closest.squared_distance <= best) {
       best = closest.squared_distance;
       best_time = from + closest.u * length;

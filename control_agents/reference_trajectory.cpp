@@ -21,7 +21,7 @@ void ReferenceTrajectory::restart(fleet::TimeNs t, const ReferenceState& state) 
 }
 
 void ReferenceTrajectory::follow(const fleet::PlanMessage& plan) {
-  path_ = PlanPath(plan);
+  path_ = fleet::PlanPath(plan);
   following_plan_ = true;
   if (time_) begin_blend();
 }

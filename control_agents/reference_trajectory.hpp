@@ -1,13 +1,14 @@
-// The continuous reference p(t), v(t), a(t) a robot tracks: its plan's own curve (plan_path.hpp,
-// the planner's definition, so the robot flies what the planner checked), or a hold point.
-// Maths: a switch from one reference to another is blended by a cubic Hermite offset that starts
-// at the difference in position and velocity and fades to zero, so both stay continuous.
+// The continuous reference p(t), v(t), a(t) a robot tracks: its plan's own curve
+// (fleet_api/plan_path.hpp, the planner's definition, so the robot flies what the planner checked),
+// or a hold point. Maths: a switch from one reference to another is blended by a cubic Hermite
+// offset that starts at the difference in position and velocity and fades to zero, so both stay
+// continuous.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 
-#include "control_agents/plan_path.hpp"
+#include "fleet_api/plan_path.hpp"
 #include "fleet_api/robot_messages.hpp"
 
 namespace lf::control {
@@ -58,7 +59,7 @@ class ReferenceTrajectory {
   void begin_blend(double duration = 0);
 
   ReferenceOptions options_;
-  PlanPath path_;
+  fleet::PlanPath path_;
   bool following_plan_ = false;
   Eigen::Vector3d hold_point_ = Eigen::Vector3d::Zero();
   struct Blend {

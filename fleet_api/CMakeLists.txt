@@ -42,4 +42,10 @@ target_include_directories(lf_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 file(GLOB lf_api_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api_*.cpp)
 add_library(lf_api_messages STATIC ${lf_api_sources})
 target_include_directories(lf_api_messages PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_api_messages PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen lf_fleet_messages)
+target_link_libraries(lf_api_messages PUBLIC lf_json nlohmann_json::nlohmann_json Eigen3::Eigen lf_fleet_messages)
+
+# lf_plan_path: what a PlanMessage means, the curve a robot flies (plan_path.hpp), for the agents
+# and the simulator's tracking monitor alike.
+add_library(lf_plan_path STATIC plan_path.cpp)
+target_include_directories(lf_plan_path PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lf_plan_path PUBLIC lf_fleet_messages lf_world)

@@ -67,7 +67,10 @@ ApiError invalid(std::string field, std::string message, std::optional<RequestId
 }
 
 ApiError from_field_error(const FieldError& error, std::optional<RequestId> id) {
-  return ApiError{error.code(), error.what(), std::move(id), error.field()};
+  const ErrorCode code = dynamic_cast<const detail::TooLargeField*>(&error) != nullptr
+                             ? ErrorCode::too_large
+                             : ErrorCode::invalid_argument;
+  return ApiError{code, error.what(), std::move(id), error.field()};
 }
 
 RequestId read_id(const json& request) {

@@ -58,7 +58,7 @@ struct Command {
 };
 
 // A robot's part of the team plan: waypoint k is due at t0 + k * dt, and the robot flies the
-// quadratic B-spline of the waypoints (planner/plan_reference.hpp), continuous in velocity. The
+// quadratic B-spline of the waypoints (world/plan_reference.hpp), continuous in velocity. The
 // curve begins half a step before t0, moving at start_velocity.
 struct PlanMessage {
   std::string robot;

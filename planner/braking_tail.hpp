@@ -7,10 +7,13 @@
 
 #include <array>
 
-#include "planner/plan_reference.hpp"
 #include "planner/step_dynamics.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::planner {
+
+using world::pieces_clear;
+using world::ReferencePiece;
 
 // An agent's positions from a step before its move to where braking brings it to rest:
 // [previous, from, to, braked..., rest].

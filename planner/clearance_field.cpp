@@ -40,7 +40,8 @@ ClearanceField::ClearanceField(const Instance& instance, double sight_range)
       origin_(instance.workspace.min),
       spacing_(field_spacing(instance)),
       field_cap_(std::max(clearance_cap(instance), instance.agent_radius + sight_range + spacing_)),
-      exact_(instance, clearance_cap(instance)) {
+      exact_(instance.workspace, instance.obstacles, instance.octomap.get(),
+             clearance_cap(instance)) {
   const Vec3 extent = instance.workspace.max - instance.workspace.min;
   nx_ = node_count(extent.x(), spacing_);
   ny_ = node_count(extent.y(), spacing_);

@@ -6,9 +6,12 @@
 #include <vector>
 
 #include "planner/instance.hpp"
-#include "planner/obstacle_distance.hpp"
+#include "world/obstacle_distance.hpp"
 
 namespace lf::planner {
+
+using world::distance_to;
+using world::ObstacleDistance;
 
 class ClearanceField {
  public:

@@ -11,43 +11,23 @@
 #include <variant>
 #include <vector>
 
+#include "world/shapes.hpp"
+
 namespace octomap {
 class OcTree;
 }
 
 namespace lf::planner {
 
-using Vec3 = Eigen::Vector3d;
-using Vec2 = Eigen::Vector2d;
+// The static world's shapes are world/'s; the planner names them as its own.
+using world::BoxObstacle;
+using world::CylinderObstacle;
+using world::Obstacle;
+using world::SphereObstacle;
+using world::Vec2;
+using world::Vec3;
+using world::Workspace;
 using Path = std::vector<Vec3>;
-
-// An axis-aligned box; planar when min.z() == max.z(), then agents move in that plane and the
-// "sphere inside W" constraint applies to x and y only.
-struct Workspace {
-  Vec3 min = Vec3::Zero();
-  Vec3 max = Vec3::Zero();
-  bool planar() const { return min.z() == max.z(); }
-};
-
-struct SphereObstacle {
-  Vec3 center;
-  double radius = 0;
-};
-
-// A vertical cylinder (axis along z) from z_min to z_max.
-struct CylinderObstacle {
-  Vec2 center;
-  double radius = 0;
-  double z_min = 0;
-  double z_max = 0;
-};
-
-struct BoxObstacle {
-  Vec3 min;
-  Vec3 max;
-};
-
-using Obstacle = std::variant<SphereObstacle, CylinderObstacle, BoxObstacle>;
 
 // An obstacle that moves (a person, another vehicle): its shape now, a constant velocity, and an
 // uncertainty that inflates its radius as the prediction reaches further ahead.

@@ -5,9 +5,12 @@
 #include <numeric>
 
 #include "planner/braking_tail.hpp"
-#include "planner/plan_reference.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::planner {
+
+using world::pieces_clear;
+using world::ReferencePiece;
 
 namespace {
 

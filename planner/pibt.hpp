@@ -30,8 +30,8 @@ class Pibt {
 
   // `moving` (may be empty) is checked for every move at the step given to generate().
   // step_aside_first: PlannerOptions::step_aside_first. With limited `dynamics`, pairs are also
-  // checked along the curves they fly (plan_reference.hpp), and an agent left to itself brakes
-  // rather than stays.
+  // checked along the curves they fly (world/plan_reference.hpp), and an agent left to itself
+  // brakes rather than stays.
   Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
        const MovingObstacles& moving, bool step_aside_first = false, StepDynamics dynamics = {});
 

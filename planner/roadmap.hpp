@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "planner/clearance_field.hpp"
-#include "planner/point_index.hpp"
+#include "world/point_index.hpp"
 
 namespace lf::planner {
+
+using world::PointIndex;
 
 class Roadmap {
  public:

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/plan_reference.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::planner {
+
+using world::ReferencePiece;
 
 bool steered_step_clear(const Vec3& previous, const Vec3& here, const Vec3& next,
                         const StepDynamics& dynamics, const ClearanceField& field) {

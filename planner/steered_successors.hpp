@@ -1,9 +1,9 @@
 // An agent's successors within its acceleration bound (step_dynamics.hpp): each kinematic
 // successor (motion_primitives.hpp) is aimed at, slowed so that the agent can still stop at its
 // goal, and steered to the nearest step the bound allows. A step is kept when the curve flown
-// through it (plan_reference.hpp) and the straight braking after it clear the static obstacles,
-// so braking stays open at every step. Kinodynamic successors in the sense of LaValle and
-// Kuffner, "Randomized Kinodynamic Planning" (IJRR 2001), for a double integrator.
+// through it (world/plan_reference.hpp) and the straight braking after it clear the static
+// obstacles, so braking stays open at every step. Kinodynamic successors in the sense of LaValle
+// and Kuffner, "Randomized Kinodynamic Planning" (IJRR 2001), for a double integrator.
 #pragma once
 
 #include <vector>

@@ -1,7 +1,7 @@
 // What a robot can do in one plan step: travel at most d, and change its velocity by at most
 // a_max dt, that is |w_{k+1} - 2 w_k + w_{k-1}| <= a_max dt^2 (a double integrator with bounded
-// acceleration, sampled every step). With plan_reference.hpp's meaning of a plan, that bound is
-// exactly |acceleration| <= a_max along the flown reference.
+// acceleration, sampled every step). With world/plan_reference.hpp's meaning of a plan, that bound
+// is exactly |acceleration| <= a_max along the flown reference.
 #pragma once
 
 #include <cmath>

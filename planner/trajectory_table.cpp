@@ -4,9 +4,12 @@
 #include <cmath>
 
 #include "planner/geometry.hpp"
-#include "planner/plan_reference.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::planner {
+
+using world::pieces_clear;
+using world::ReferencePiece;
 
 TrajectoryTable::TrajectoryTable(const Instance& instance, std::vector<Path> paths)
     : instance_(instance),

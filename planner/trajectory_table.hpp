@@ -25,7 +25,7 @@ class TrajectoryTable {
 
   // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table
   // and clear of the moving obstacles. With limited dynamics, along the flown curve from
-  // `previous` (the position at step t - 1) too (plan_reference.hpp).
+  // `previous` (the position at step t - 1) too (world/plan_reference.hpp).
   bool move_free(int agent, const Vec3& previous, const Vec3& from, const Vec3& to, int t);
   // Resting at p from step t on never comes within 2r of an agent in the table, nor meets a
   // moving obstacle; `previous` as for move_free.

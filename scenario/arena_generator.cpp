@@ -1,4 +1,4 @@
-#include "bench/instance_generator.hpp"
+#include "scenario/arena_generator.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,14 +7,11 @@
 #include <utility>
 #include <vector>
 
-#include "planner/validator/validator.hpp"
-
-namespace lf::bench {
+namespace lf::scenario {
 namespace {
 
-using planner::CylinderObstacle;
-using planner::Vec2;
-using planner::Vec3;
+using world::CylinderObstacle;
+using world::Vec2;
 
 // Samples keep this much slack over the hard limits so that rounding in the planner or the
 // validator never turns a generated instance into a borderline one.
@@ -243,11 +240,9 @@ std::string check_spec(const ArenaSpec& spec) {
   return {};
 }
 
-planner::Instance assemble_instance(const ArenaSpec& spec,
-                                    const std::vector<CylinderObstacle>& poles,
-                                    const std::vector<Vec3>& starts,
-                                    const std::vector<Vec3>& goals) {
-  planner::Instance instance;
+Scenario assemble_scenario(const ArenaSpec& spec, const std::vector<CylinderObstacle>& poles,
+                           const std::vector<Vec3>& starts, const std::vector<Vec3>& goals) {
+  Scenario instance;
   instance.workspace.min = Vec3::Zero();
   instance.workspace.max = spec.size;
   instance.obstacles.assign(poles.begin(), poles.end());
@@ -257,12 +252,13 @@ planner::Instance assemble_instance(const ArenaSpec& spec,
   instance.agents.reserve(spec.agents);
   for (int i = 0; i < spec.agents; ++i)
     instance.agents.push_back({agent_id(i), starts[i], goals[i]});
+  instance.max_acceleration = 0;  // kinematic steps, as the planner benchmark's arenas have
   return instance;
 }
 
 }  // namespace
 
-GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed) {
+GeneratedArena sample_arena(const ArenaSpec& spec, std::uint64_t seed) {
   if (std::string problem = check_spec(spec); !problem.empty()) return {std::nullopt, problem};
 
   std::mt19937_64 rng(seed);
@@ -277,11 +273,7 @@ GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed) {
   const auto goals = sample_separated_points(rng, spec, box, poles, region, separation);
   if (!goals) return {std::nullopt, "could not place all goals clear of poles and each other"};
 
-  planner::Instance instance = assemble_instance(spec, poles, *starts, *goals);
-  // The generator's own checks are meant to imply validity; the independent validator confirms.
-  if (const auto report = planner::validate_instance(instance); !report.ok())
-    return {std::nullopt, "generated instance fails validate_instance: " + report.summary()};
-  return {std::move(instance), {}};
+  return {assemble_scenario(spec, poles, *starts, *goals), {}};
 }
 
 std::uint64_t instance_seed(std::string_view suite, int agents, int index) {
@@ -306,4 +298,4 @@ std::string agent_id(int index) {
   return buffer;
 }
 
-}  // namespace lf::bench
+}  // namespace lf::scenario

@@ -1,5 +1,6 @@
-// Seeded random "arena" instances for the planner benchmark: a box with full-height poles and
-// agents whose starts and goals are sampled uniformly, clear of poles and of each other.
+// Seeded random "arena" scenarios for the benchmarks and the fleet load test: a box with
+// full-height poles and agents whose starts and goals are sampled uniformly, clear of poles and of
+// each other. bench/arena_instances.hpp confirms each with the planner's validator.
 #pragma once
 
 #include <cstdint>
@@ -7,13 +8,13 @@
 #include <string>
 #include <string_view>
 
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 
-namespace lf::bench {
+namespace lf::scenario {
 
 // Everything that defines one family of arena instances except the seed.
 struct ArenaSpec {
-  planner::Vec3 size{6, 6, 2};  // workspace is [0,0,0]-[size]
+  Vec3 size{6, 6, 2};  // workspace is [0,0,0]-[size]
   int poles = 5;
   double pole_radius = 0.2;
   double agent_radius = 0.2;
@@ -29,16 +30,16 @@ struct ArenaSpec {
   bool require_connected = true;
 };
 
-// Either an instance that passed validate_instance or the reason there is none.
-struct GeneratedInstance {
-  std::optional<planner::Instance> instance;
+// Either an arena or the reason there is none. Its max_acceleration is 0 (kinematic steps).
+struct GeneratedArena {
+  std::optional<Scenario> scenario;
   std::string error;
-  bool ok() const { return instance.has_value(); }
+  bool ok() const { return scenario.has_value(); }
 };
 
 // Deterministic for a given (spec, seed) on one platform (std::uniform_real_distribution is not
 // specified bit-for-bit across standard libraries).
-GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed);
+GeneratedArena sample_arena(const ArenaSpec& spec, std::uint64_t seed);
 
 // A portable 64-bit hash of (suite, n, index), so every benchmark instance has its own seed and
 // changing one suite's parameters never reshuffles another's instances.
@@ -47,4 +48,4 @@ std::uint64_t instance_seed(std::string_view suite, int agents, int index);
 // "a000", "a001", ...: zero-padded so ids sort in instance order up to 1000 agents.
 std::string agent_id(int index);
 
-}  // namespace lf::bench
+}  // namespace lf::scenario

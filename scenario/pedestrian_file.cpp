@@ -1,4 +1,4 @@
-#include "sim_fleet/pedestrian_file.hpp"
+#include "scenario/pedestrian_file.hpp"
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 
 #include "fleet_api/api_limits.hpp"
 
-namespace lf::sim {
+namespace lf::scenario {
 namespace {
 
 using nlohmann::json;
@@ -77,7 +77,7 @@ MovingShapeKind parse_shape(const json& value, const std::string& field) {
 }
 
 void check_inside(const Eigen::Vector3d& point, const std::string& field,
-                  const planner::Workspace& workspace, bool check_z) {
+                  const world::Workspace& workspace, bool check_z) {
   const char* axes = "xyz";
   for (int axis = 0; axis < (check_z ? 3 : 2); ++axis) {
     if (point[axis] < workspace.min[axis] || point[axis] > workspace.max[axis]) {
@@ -111,7 +111,7 @@ Eigen::Vector3d parse_waypoint(const json& value, const std::string& field, Movi
 
 std::vector<Eigen::Vector3d> parse_waypoints(const json& value, const std::string& field,
                                              MovingShapeKind kind,
-                                             const planner::Workspace& workspace) {
+                                             const world::Workspace& workspace) {
   if (!value.is_array() || value.empty() || value.size() > kMaxPedestrianWaypoints) {
     fail(field, std::string("expected 1 to ")
                         .append(std::to_string(kMaxPedestrianWaypoints))
@@ -148,7 +148,7 @@ void check_fields(const json& entry, const std::string& where) {
 }
 
 ScriptedObstacleSpec parse_pedestrian(const json& entry, const std::string& where,
-                                      const planner::Workspace& workspace) {
+                                      const world::Workspace& workspace) {
   if (!entry.is_object())
     fail(where, std::string("expected an object {") + kFields + "}" + got(entry));
   check_fields(entry, where);
@@ -188,7 +188,7 @@ bool valid_obstacle_id(const std::string& id) {
 }
 
 std::vector<ScriptedObstacleSpec> parse_pedestrians(const json& document,
-                                                    const planner::Workspace& workspace) {
+                                                    const world::Workspace& workspace) {
   if (!document.is_object()) {
     throw std::invalid_argument(std::string("expected {\"pedestrians\": [...]}") + got(document));
   }
@@ -216,7 +216,7 @@ std::vector<ScriptedObstacleSpec> parse_pedestrians(const json& document,
 }
 
 std::vector<ScriptedObstacleSpec> read_pedestrians_file(const std::string& path,
-                                                        const planner::Workspace& workspace) {
+                                                        const world::Workspace& workspace) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::invalid_argument(std::string(path).append(": cannot read"));
   const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
@@ -234,4 +234,4 @@ std::vector<ScriptedObstacleSpec> read_pedestrians_file(const std::string& path,
   }
 }
 
-}  // namespace lf::sim
+}  // namespace lf::scenario

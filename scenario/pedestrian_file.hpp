@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/instance.hpp"
-#include "sim_fleet/scripted_obstacle.hpp"
+#include "scenario/pedestrian_spec.hpp"
+#include "world/shapes.hpp"
 
-namespace lf::sim {
+namespace lf::scenario {
 
 // The limits of a pedestrian file's fields.
 inline constexpr double kMaxPedestrianSpeed = 10;         // m/s
@@ -24,13 +24,13 @@ inline constexpr double kPedestrianHeight =
 // a-z 0-9 _ . -) and unique; waypoints lie inside `workspace` in x and y (and z for spheres when
 // it is not planar); the floor is its min z. Throws std::invalid_argument "FIELD: why".
 std::vector<ScriptedObstacleSpec> parse_pedestrians(const nlohmann::json& document,
-                                                    const planner::Workspace& workspace);
+                                                    const world::Workspace& workspace);
 
 // The same from a file; the message starts with the file's name ("p.json: pedestrians[1]...").
 std::vector<ScriptedObstacleSpec> read_pedestrians_file(const std::string& path,
-                                                        const planner::Workspace& workspace);
+                                                        const world::Workspace& workspace);
 
 // Whether `id` is a valid obstacle id of the TCP API.
 bool valid_obstacle_id(const std::string& id);
 
-}  // namespace lf::sim
+}  // namespace lf::scenario

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/obstacle_distance.hpp"
 #include "server/fleet_model.hpp"
+#include "world/obstacle_distance.hpp"
 
 namespace lf::server {
 

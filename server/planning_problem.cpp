@@ -4,7 +4,7 @@
 #include <limits>
 #include <variant>
 
-#include "planner/obstacle_distance.hpp"
+#include "world/obstacle_distance.hpp"
 
 namespace lf::server {
 

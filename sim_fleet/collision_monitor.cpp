@@ -13,13 +13,13 @@ namespace {
 
 constexpr int kNoEvent = -1;
 
-const char* type_name(const planner::Obstacle& obstacle) {
-  if (std::holds_alternative<planner::SphereObstacle>(obstacle)) return "sphere";
-  if (std::holds_alternative<planner::CylinderObstacle>(obstacle)) return "cylinder";
+const char* type_name(const world::Obstacle& obstacle) {
+  if (std::holds_alternative<world::SphereObstacle>(obstacle)) return "sphere";
+  if (std::holds_alternative<world::CylinderObstacle>(obstacle)) return "cylinder";
   return "box";
 }
 
-std::string obstacle_name(std::size_t index, const planner::Obstacle& obstacle) {
+std::string obstacle_name(std::size_t index, const world::Obstacle& obstacle) {
   return std::string("obstacles[")
       .append(std::to_string(index))
       .append("] (")
@@ -66,7 +66,7 @@ const char* to_string(CollisionKind kind) {
 }
 
 CollisionMonitor::CollisionMonitor(std::vector<MonitoredRobot> robots,
-                                   std::vector<planner::Obstacle> obstacles,
+                                   std::vector<world::Obstacle> obstacles,
                                    std::vector<std::string> moving_obstacle_ids,
                                    const CollisionThresholds& thresholds)
     : robots_(std::move(robots)),

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
 #include "sim_fleet/scripted_obstacle.hpp"
+#include "world/shapes.hpp"
 
 namespace lf::sim {
 
@@ -103,7 +103,7 @@ struct MonitoredRobot {
 
 class CollisionMonitor {
  public:
-  CollisionMonitor(std::vector<MonitoredRobot> robots, std::vector<planner::Obstacle> obstacles,
+  CollisionMonitor(std::vector<MonitoredRobot> robots, std::vector<world::Obstacle> obstacles,
                    std::vector<std::string> moving_obstacle_ids,
                    const CollisionThresholds& thresholds = {});
 
@@ -145,7 +145,7 @@ class CollisionMonitor {
   int& count_of(CollisionKind kind);
 
   std::vector<MonitoredRobot> robots_;
-  std::vector<planner::Obstacle> obstacles_;
+  std::vector<world::Obstacle> obstacles_;
   std::vector<std::string> obstacle_names_;
   std::vector<std::string> moving_ids_;
   CollisionThresholds thresholds_;

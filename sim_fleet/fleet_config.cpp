@@ -23,12 +23,12 @@ void validate_robot(const FleetConfig& config, const RobotSpec& robot) {
 
 }  // namespace
 
-FleetConfig fleet_config_for(const planner::Instance& instance) {
+FleetConfig fleet_config_for(const scenario::Scenario& instance) {
   FleetConfig config;
   config.environment = instance;
   const fleet::RobotKind kind =
       instance.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
-  for (const planner::AgentTask& agent : instance.agents) {
+  for (const scenario::Scenario::Agent& agent : instance.agents) {
     RobotSpec robot;
     robot.id = agent.id;
     robot.kind = kind;

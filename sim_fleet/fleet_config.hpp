@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/collision_monitor.hpp"
 #include "sim_fleet/ground_robot_model.hpp"
 #include "sim_fleet/motion_capture.hpp"
@@ -34,7 +34,7 @@ struct FleetConfig {
   std::vector<RobotSpec> robots;
   // Workspace and static obstacles (spheres, cylinders, boxes; an octomap is not monitored),
   // and the planner parameters written into recordings. Its agents give the recorded goals.
-  planner::Instance environment;
+  scenario::Scenario environment;
   std::vector<ScriptedObstacleSpec> scripted_obstacles;
 
   MultirotorParams multirotor;
@@ -55,7 +55,7 @@ struct FleetConfig {
 
 // One robot per agent of the instance at its start, with the instance's agent radius; ground
 // robots when the workspace is planar, else multirotors. The instance is the environment.
-FleetConfig fleet_config_for(const planner::Instance& instance);
+FleetConfig fleet_config_for(const scenario::Scenario& instance);
 
 // Throws std::invalid_argument naming the first problem: empty or repeated ids, non-positive
 // radius or mass, a true mass that is not positive, a bad step or record period.

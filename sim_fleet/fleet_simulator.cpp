@@ -23,7 +23,7 @@ std::vector<std::string> scripted_ids(const FleetConfig& config) {
 
 // The goal written into recordings: the environment's agent of the same id, else the start.
 Eigen::Vector3d recorded_goal(const FleetConfig& config, const RobotSpec& spec) {
-  for (const planner::AgentTask& agent : config.environment.agents) {
+  for (const scenario::Scenario::Agent& agent : config.environment.agents) {
     if (agent.id == spec.id) return agent.goal;
   }
   return spec.start;
@@ -148,10 +148,10 @@ std::optional<TrueState> FleetSimulator::true_state(const std::string& robot) co
   return robots_[*index].true_state(now_);
 }
 
-std::vector<planner::MovingObstacle> FleetSimulator::moving_obstacles() const {
-  std::vector<planner::MovingObstacle> obstacles;
+std::vector<MovingObstacleSighting> FleetSimulator::moving_obstacles() const {
+  std::vector<MovingObstacleSighting> obstacles;
   for (const ScriptedObstacle& obstacle : scripted_) {
-    obstacles.push_back(obstacle.as_planner_obstacle(elapsed_seconds()));
+    obstacles.push_back(obstacle.sighting_at(elapsed_seconds()));
   }
   return obstacles;
 }

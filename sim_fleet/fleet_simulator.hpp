@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/collision_monitor.hpp"
 #include "sim_fleet/fleet_config.hpp"
 #include "sim_fleet/motion_capture.hpp"
@@ -48,8 +48,8 @@ class FleetSimulator {
   std::vector<TrueState> true_states() const;
   std::optional<TrueState> true_state(const std::string& robot) const;
 
-  // The scripted obstacles now, as the planner sees moving obstacles (for publishing).
-  std::vector<planner::MovingObstacle> moving_obstacles() const;
+  // The scripted obstacles now, as a perception system sees them (for publishing).
+  std::vector<MovingObstacleSighting> moving_obstacles() const;
   const std::vector<MovingShape>& moving_obstacle_shapes() const { return moving_shapes_; }
 
   const CollisionMonitor& monitor() const { return monitor_; }

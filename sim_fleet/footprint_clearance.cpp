@@ -64,26 +64,25 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 }
 
 double footprint_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                          const planner::Obstacle& obstacle, const HeightBand& band) {
-  if (const auto* sphere = std::get_if<planner::SphereObstacle>(&obstacle)) {
+                          const world::Obstacle& obstacle, const HeightBand& band) {
+  if (const auto* sphere = std::get_if<world::SphereObstacle>(&obstacle)) {
     const double z = sphere->center.z();
     if (!overlaps(z - sphere->radius, z + sphere->radius, band)) return kNone;
     return std::max(0.0, point_segment_distance(sphere->center.head<2>(), a, b) - sphere->radius);
   }
-  if (const auto* cylinder = std::get_if<planner::CylinderObstacle>(&obstacle)) {
+  if (const auto* cylinder = std::get_if<world::CylinderObstacle>(&obstacle)) {
     if (!overlaps(cylinder->z_min, cylinder->z_max, band)) return kNone;
     return std::max(0.0, point_segment_distance(cylinder->center, a, b) - cylinder->radius);
   }
-  const auto& box = std::get<planner::BoxObstacle>(obstacle);
+  const auto& box = std::get<world::BoxObstacle>(obstacle);
   if (!overlaps(box.min.z(), box.max.z(), band)) return kNone;
   return segment_rectangle_distance(a, b, box.min.head<2>(), box.max.head<2>());
 }
 
 double footprint_clearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                           const std::vector<planner::Obstacle>& obstacles,
-                           const HeightBand& band) {
+                           const std::vector<world::Obstacle>& obstacles, const HeightBand& band) {
   double clearance = kNone;
-  for (const planner::Obstacle& obstacle : obstacles) {
+  for (const world::Obstacle& obstacle : obstacles) {
     clearance = std::min(clearance, footprint_distance(a, b, obstacle, band));
   }
   return clearance;

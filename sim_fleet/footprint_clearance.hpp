@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "planner/instance.hpp"
+#include "world/shapes.hpp"
 
 namespace lf::sim {
 
@@ -19,11 +19,11 @@ struct HeightBand {
 // boxes as rectangles), 0 when it crosses it; +infinity when the obstacle lies wholly above or
 // below the band.
 double footprint_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                          const planner::Obstacle& obstacle, const HeightBand& band);
+                          const world::Obstacle& obstacle, const HeightBand& band);
 
 // The smallest footprint_distance over the obstacles; +infinity for none.
 double footprint_clearance(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                           const std::vector<planner::Obstacle>& obstacles, const HeightBand& band);
+                           const std::vector<world::Obstacle>& obstacles, const HeightBand& band);
 
 // 2-D distance from point p to segment a-b.
 double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,

@@ -23,16 +23,16 @@ double ObstaclePerception::noise() {
 }
 
 api::ReportObstaclesRequest ObstaclePerception::report(
-    const std::vector<planner::MovingObstacle>& obstacles) {
+    const std::vector<MovingObstacleSighting>& obstacles) {
   api::ReportObstaclesRequest request;
-  for (const planner::MovingObstacle& obstacle : obstacles) {
+  for (const MovingObstacleSighting& obstacle : obstacles) {
     api::ObstacleReport entry;
     entry.id = obstacle.id;
-    if (const auto* sphere = std::get_if<planner::SphereObstacle>(&obstacle.shape)) {
+    if (const auto* sphere = std::get_if<world::SphereObstacle>(&obstacle.shape)) {
       const Eigen::Vector3d offset(noise(), noise(), noise());
       entry.shape = api::SphereShape{sphere->center + offset, sphere->radius};
     } else {
-      const auto& cylinder = std::get<planner::CylinderObstacle>(obstacle.shape);
+      const auto& cylinder = std::get<world::CylinderObstacle>(obstacle.shape);
       const Eigen::Vector2d offset(noise(), noise());
       entry.shape = api::CylinderShape{cylinder.center + offset, cylinder.radius, cylinder.z_min,
                                        cylinder.z_max};

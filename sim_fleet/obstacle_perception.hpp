@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fleet_api/api_requests.hpp"
-#include "planner/instance.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::sim {
 
@@ -25,7 +25,7 @@ class ObstaclePerception {
 
   // One report_obstacles of `obstacles` (FleetSimulator::moving_obstacles(): shapes now and
   // velocities); the velocity is sent exact, the centre with the noise. Empty in, empty out.
-  api::ReportObstaclesRequest report(const std::vector<planner::MovingObstacle>& obstacles);
+  api::ReportObstaclesRequest report(const std::vector<MovingObstacleSighting>& obstacles);
 
   const PerceptionParams& params() const { return params_; }
 

@@ -17,23 +17,23 @@ double combine_axes(const Eigen::Matrix<double, N, 1>& outside) {
 
 }  // namespace
 
-double signed_distance(const Eigen::Vector3d& point, const planner::SphereObstacle& sphere) {
+double signed_distance(const Eigen::Vector3d& point, const world::SphereObstacle& sphere) {
   return (point - sphere.center).norm() - sphere.radius;
 }
 
-double signed_distance(const Eigen::Vector3d& point, const planner::CylinderObstacle& cylinder) {
+double signed_distance(const Eigen::Vector3d& point, const world::CylinderObstacle& cylinder) {
   const double radial = (point.head<2>() - cylinder.center).norm() - cylinder.radius;
   const double axial = std::max(cylinder.z_min - point.z(), point.z() - cylinder.z_max);
   return combine_axes<2>(Eigen::Vector2d(radial, axial));
 }
 
-double signed_distance(const Eigen::Vector3d& point, const planner::BoxObstacle& box) {
+double signed_distance(const Eigen::Vector3d& point, const world::BoxObstacle& box) {
   const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
   const Eigen::Vector3d half_extent = 0.5 * (box.max - box.min);
   return combine_axes<3>(Eigen::Vector3d((point - centre).cwiseAbs() - half_extent));
 }
 
-double signed_distance(const Eigen::Vector3d& point, const planner::Obstacle& obstacle) {
+double signed_distance(const Eigen::Vector3d& point, const world::Obstacle& obstacle) {
   return std::visit([&](const auto& shape) { return signed_distance(point, shape); }, obstacle);
 }
 

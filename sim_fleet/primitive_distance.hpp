@@ -4,13 +4,13 @@
 
 #include <Eigen/Core>
 
-#include "planner/instance.hpp"
+#include "world/shapes.hpp"
 
 namespace lf::sim {
 
-double signed_distance(const Eigen::Vector3d& point, const planner::SphereObstacle& sphere);
-double signed_distance(const Eigen::Vector3d& point, const planner::CylinderObstacle& cylinder);
-double signed_distance(const Eigen::Vector3d& point, const planner::BoxObstacle& box);
-double signed_distance(const Eigen::Vector3d& point, const planner::Obstacle& obstacle);
+double signed_distance(const Eigen::Vector3d& point, const world::SphereObstacle& sphere);
+double signed_distance(const Eigen::Vector3d& point, const world::CylinderObstacle& cylinder);
+double signed_distance(const Eigen::Vector3d& point, const world::BoxObstacle& box);
+double signed_distance(const Eigen::Vector3d& point, const world::Obstacle& obstacle);
 
 }  // namespace lf::sim

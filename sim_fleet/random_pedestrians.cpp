@@ -24,7 +24,7 @@ struct Floor {
 
 class LoopDrawer {
  public:
-  LoopDrawer(const planner::Instance& environment, const RandomPedestrianParams& params,
+  LoopDrawer(const scenario::Scenario& environment, const RandomPedestrianParams& params,
              const Floor& floor, std::uint64_t seed)
       : environment_(environment),
         params_(params),
@@ -77,12 +77,12 @@ class LoopDrawer {
   bool clear_of_robot_starts(const Eigen::Vector2d& point) const {
     const double gap = params_.radius + environment_.agent_radius + params_.start_gap;
     return std::all_of(environment_.agents.begin(), environment_.agents.end(),
-                       [&](const planner::AgentTask& agent) {
+                       [&](const scenario::Scenario::Agent& agent) {
                          return (agent.start.head<2>() - point).norm() >= gap;
                        });
   }
 
-  const planner::Instance& environment_;
+  const scenario::Scenario& environment_;
   const RandomPedestrianParams& params_;
   Floor floor_;
   HeightBand band_;
@@ -90,13 +90,14 @@ class LoopDrawer {
 };
 
 void check(const RandomPedestrianParams& params) {
-  if (!(params.speed >= 0 && params.speed <= kMaxPedestrianSpeed)) {
+  if (!(params.speed >= 0 && params.speed <= scenario::kMaxPedestrianSpeed)) {
     throw std::invalid_argument("pedestrian speed must be from 0 to 10 m/s");
   }
-  if (!(params.max_acceleration >= 0 && params.max_acceleration <= kMaxPedestrianAcceleration)) {
+  if (!(params.max_acceleration >= 0 &&
+        params.max_acceleration <= scenario::kMaxPedestrianAcceleration)) {
     throw std::invalid_argument("pedestrian max_acceleration must be from 0 to 20 m/s^2");
   }
-  if (!(params.radius > 0 && params.radius <= kMaxPedestrianRadius)) {
+  if (!(params.radius > 0 && params.radius <= scenario::kMaxPedestrianRadius)) {
     throw std::invalid_argument("pedestrian radius must be positive and at most 10 m");
   }
   if (!(params.height > 0) || !(params.margin >= 0) || !(params.band_depth >= 0) ||
@@ -112,10 +113,10 @@ std::string id_of(const RandomPedestrianParams& params, std::size_t i) {
 
 }  // namespace
 
-std::vector<ScriptedObstacleSpec> random_pedestrians(const planner::Instance& environment,
+std::vector<ScriptedObstacleSpec> random_pedestrians(const scenario::Scenario& environment,
                                                      const RandomPedestrianParams& params) {
   check(params);
-  const planner::Workspace& workspace = environment.workspace;
+  const world::Workspace& workspace = environment.workspace;
   const Eigen::Vector2d inset = Eigen::Vector2d::Constant(params.radius);
   const Floor floor{workspace.min.head<2>() + inset, workspace.max.head<2>() - inset};
   if (!(floor.max.x() > floor.min.x()) || !(floor.max.y() > floor.min.y())) {

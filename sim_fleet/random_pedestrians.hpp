@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/instance.hpp"
-#include "sim_fleet/pedestrian_file.hpp"
+#include "scenario/pedestrian_file.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::sim {
@@ -19,10 +19,11 @@ struct RandomPedestrianParams {
   // m/s^2: people slow down to turn and speed up again (ScriptedObstacleSpec::max_acceleration);
   // 1.5 stops a 0.8 m/s walk in 0.5 s and 0.2 m. 0: they turn back at full speed at once.
   double max_acceleration = 1.5;
-  double radius = 0.25;               // m
-  double height = kPedestrianHeight;  // m, cylinders from the workspace's floor (min z) up
-  double margin = 0.1;                // m: segments keep radius + this from static obstacles
-  double band_depth = 1.0;            // m: how far in from its side a waypoint may lie (at most)
+  double radius = 0.25;  // m
+  double height =
+      scenario::kPedestrianHeight;  // m, cylinders from the workspace's floor (min z) up
+  double margin = 0.1;              // m: segments keep radius + this from static obstacles
+  double band_depth = 1.0;          // m: how far in from its side a waypoint may lie (at most)
   // m: where a pedestrian starts keeps radius + agent_radius + this from every robot's start (in
   // x, y), so that nobody starts in contact and the fleet has a moment to react.
   double start_gap = 0.5;
@@ -39,7 +40,7 @@ struct RandomPedestrianParams {
 // from its own stream of `seed` (SeedStream::random_pedestrians + i): the same seed gives the
 // same pedestrians, and a larger count keeps the first ones. Throws std::invalid_argument when
 // the workspace is narrower than a pedestrian or no clear loop is found.
-std::vector<ScriptedObstacleSpec> random_pedestrians(const planner::Instance& environment,
+std::vector<ScriptedObstacleSpec> random_pedestrians(const scenario::Scenario& environment,
                                                      const RandomPedestrianParams& params);
 
 }  // namespace lf::sim

@@ -71,16 +71,12 @@ Eigen::Vector3d ScriptedObstacle::velocity_at(double elapsed) const {
 
 MovingShape ScriptedObstacle::shape_at(double elapsed) const {
   const Eigen::Vector3d centre = centre_at(elapsed);
-  if (spec_.kind == MovingShapeKind::sphere) return planner::SphereObstacle{centre, spec_.radius};
-  return planner::CylinderObstacle{centre.head<2>(), spec_.radius, spec_.z_min, spec_.z_max};
+  if (spec_.kind == MovingShapeKind::sphere) return world::SphereObstacle{centre, spec_.radius};
+  return world::CylinderObstacle{centre.head<2>(), spec_.radius, spec_.z_min, spec_.z_max};
 }
 
-planner::MovingObstacle ScriptedObstacle::as_planner_obstacle(double elapsed) const {
-  planner::MovingObstacle obstacle;
-  obstacle.id = spec_.id;
-  obstacle.velocity = velocity_at(elapsed);
-  obstacle.shape = shape_at(elapsed);
-  return obstacle;
+MovingObstacleSighting ScriptedObstacle::sighting_at(double elapsed) const {
+  return {spec_.id, shape_at(elapsed), velocity_at(elapsed)};
 }
 
 }  // namespace lf::sim

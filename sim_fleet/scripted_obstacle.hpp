@@ -9,29 +9,23 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
+#include "scenario/pedestrian_spec.hpp"
 #include "sim_fleet/walking_profile.hpp"
 
 namespace lf::sim {
 
 // Where a moving obstacle is at one instant.
-using MovingShape = std::variant<planner::SphereObstacle, planner::CylinderObstacle>;
+using MovingShape = std::variant<world::SphereObstacle, world::CylinderObstacle>;
 
-enum class MovingShapeKind { sphere, cylinder };
+using scenario::MovingShapeKind;
+using scenario::ScriptedObstacleSpec;
 
-struct ScriptedObstacleSpec {
+// A scripted obstacle at one instant as a perception system sees it: its shape now and its
+// velocity, for reporting to lf-server (obstacle_perception.hpp).
+struct MovingObstacleSighting {
   std::string id;
-  MovingShapeKind kind = MovingShapeKind::cylinder;
-  double radius = 0.25;  // m
-  double z_min = 0.0;    // m, cylinders only
-  double z_max = 1.8;    // m, cylinders only
-  // The centre's closed loop. z is a sphere's centre height and is ignored for cylinders.
-  std::vector<Eigen::Vector3d> waypoints;
-  double speed = 1.0;  // m/s
-  // m/s^2 that the speed changes at, at most: a walker slows for a turn (to speed cos(turn), to a
-  // stop from a right angle on) and speeds up after it, as people do. 0: at once, so a walker
-  // turns back at full speed, which no person can.
-  double max_acceleration = 0.0;
+  MovingShape shape;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
 };
 
 class ScriptedObstacle {
@@ -44,8 +38,8 @@ class ScriptedObstacle {
   Eigen::Vector3d centre_at(double elapsed) const;
   Eigen::Vector3d velocity_at(double elapsed) const;
   MovingShape shape_at(double elapsed) const;
-  // The planner's constant-velocity view of it, for publishing to the server.
-  planner::MovingObstacle as_planner_obstacle(double elapsed) const;
+  // What a perception system sees of it at `elapsed`, for publishing to the server.
+  MovingObstacleSighting sighting_at(double elapsed) const;
 
   const ScriptedObstacleSpec& spec() const { return spec_; }
 

@@ -29,24 +29,24 @@ json exact_point(const Eigen::Vector3d& p) {
 }
 
 // The obstacle forms of docs/instance-format.md, written here so lf_sim needs no planner I/O.
-json obstacle_json(const planner::Obstacle& obstacle) {
-  if (const auto* sphere = std::get_if<planner::SphereObstacle>(&obstacle)) {
+json obstacle_json(const world::Obstacle& obstacle) {
+  if (const auto* sphere = std::get_if<world::SphereObstacle>(&obstacle)) {
     return {
         {"type", "sphere"}, {"center", exact_point(sphere->center)}, {"radius", sphere->radius}};
   }
-  if (const auto* cylinder = std::get_if<planner::CylinderObstacle>(&obstacle)) {
+  if (const auto* cylinder = std::get_if<world::CylinderObstacle>(&obstacle)) {
     return {{"type", "cylinder"},
             {"center", json::array({cylinder->center.x(), cylinder->center.y()})},
             {"radius", cylinder->radius},
             {"z", json::array({cylinder->z_min, cylinder->z_max})}};
   }
-  const auto& box = std::get<planner::BoxObstacle>(obstacle);
+  const auto& box = std::get<world::BoxObstacle>(obstacle);
   return {{"type", "box"}, {"min", exact_point(box.min)}, {"max", exact_point(box.max)}};
 }
 
 Eigen::Vector3d centre_of(const MovingShape& shape) {
-  if (const auto* sphere = std::get_if<planner::SphereObstacle>(&shape)) return sphere->center;
-  const auto& cylinder = std::get<planner::CylinderObstacle>(shape);
+  if (const auto* sphere = std::get_if<world::SphereObstacle>(&shape)) return sphere->center;
+  const auto& cylinder = std::get<world::CylinderObstacle>(shape);
   return {cylinder.center.x(), cylinder.center.y(), 0.0};
 }
 
@@ -58,7 +58,7 @@ double positive_or(double value, double fallback) {
 }  // namespace
 
 TrajectoryRecorder::TrajectoryRecorder(fleet::TimeNs start, fleet::TimeNs period,
-                                       const planner::Instance& environment,
+                                       const scenario::Scenario& environment,
                                        std::vector<RecordedRobot> robots,
                                        std::vector<ScriptedObstacleSpec> moving_obstacles)
     : start_(start),
@@ -94,7 +94,7 @@ json TrajectoryRecorder::instance_json() const {
   instance["workspace"] = {{"min", exact_point(environment_.workspace.min)},
                            {"max", exact_point(environment_.workspace.max)}};
   instance["obstacles"] = json::array();
-  for (const planner::Obstacle& obstacle : environment_.obstacles) {
+  for (const world::Obstacle& obstacle : environment_.obstacles) {
     instance["obstacles"].push_back(obstacle_json(obstacle));
   }
   instance["agent_radius"] = positive_or(environment_.agent_radius, largest_radius);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::sim {
@@ -26,7 +26,7 @@ class TrajectoryRecorder {
   // `environment` gives the workspace, static obstacles and the planner parameters written into
   // the recording's instance; its own agents are replaced by `robots`.
   TrajectoryRecorder(fleet::TimeNs start, fleet::TimeNs period,
-                     const planner::Instance& environment, std::vector<RecordedRobot> robots,
+                     const scenario::Scenario& environment, std::vector<RecordedRobot> robots,
                      std::vector<ScriptedObstacleSpec> moving_obstacles);
 
   bool due(fleet::TimeNs now) const { return now >= next_sample_; }
@@ -50,7 +50,7 @@ class TrajectoryRecorder {
   fleet::TimeNs start_;
   fleet::TimeNs period_;
   fleet::TimeNs next_sample_;
-  planner::Instance environment_;
+  scenario::Scenario environment_;
   std::vector<RecordedRobot> robots_;
   std::vector<ScriptedObstacleSpec> moving_specs_;
   std::vector<fleet::TimeNs> times_;

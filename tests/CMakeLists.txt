@@ -4,7 +4,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE lf_planner_io lf_control lf_sim lf_dds lf_storage lf_api_messages lf_server lf_clients GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lf_planner_io lf_scenario lf_world lf_json lf_control lf_sim lf_dds lf_storage lf_api_messages lf_server lf_clients GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     LF_PLAN_BINARY="$<TARGET_FILE:lf-plan>"
     LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -62,3 +62,17 @@ foreach(source ${test_sources})
     lf_test_runs_tools(${name} ${lf_e2e_tools})
   endif()
 endforeach()
+
+# Each folder includes only what its room may (tests/include_rooms.cmake): over the source tree,
+# and over a tree that breaks a room on purpose, where the check must fail.
+add_test(NAME include_rooms
+         COMMAND ${CMAKE_COMMAND} -DLF_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rooms.cmake)
+add_test(NAME include_rooms_detects_a_violation
+         COMMAND ${CMAKE_COMMAND}
+                 -DLF_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/include_rooms_violation
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/include_rooms.cmake)
+set_tests_properties(include_rooms_detects_a_violation PROPERTIES
+                     PASS_REGULAR_EXPRESSION "breaks_room.cpp: includes \"planner/instance.hpp\"")
+# scenario/'s test compares the arenas with the benchmarks' validated instances.
+target_link_libraries(scenario_file_test PRIVATE lf_bench_gen)

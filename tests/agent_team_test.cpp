@@ -193,17 +193,18 @@ TEST(AgentTeam, RepeatedIdsAreRejected) {
 namespace lf::control {
 namespace {
 
-planner::Instance world_with_pole_and_box() {
-  planner::Instance world;
+scenario::Scenario world_with_pole_and_box() {
+  scenario::Scenario world;
   world.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 4, 2)};
-  world.obstacles.push_back(planner::CylinderObstacle{Eigen::Vector2d(2, 2), 0.2, 0, 2});
+  world.obstacles.push_back(world::CylinderObstacle{Eigen::Vector2d(2, 2), 0.2, 0, 2});
   world.obstacles.push_back(
-      planner::BoxObstacle{Eigen::Vector3d(2.5, 0.5, 0), Eigen::Vector3d(3, 1, 1)});
+      world::BoxObstacle{Eigen::Vector3d(2.5, 0.5, 0), Eigen::Vector3d(3, 1, 1)});
   return world;
 }
 
 TEST(StaticSurroundings, KeepsPolesByTheirAxisAndBoxesByTheirNearestPoint) {
-  StaticSurroundings statics(world_with_pole_and_box(), 1.0);
+  const scenario::Scenario world = world_with_pole_and_box();
+  StaticSurroundings statics(world.workspace, world.obstacles, nullptr, 1.0);
   std::vector<SafetyObject> out;
   statics.near(Eigen::Vector3d(2, 1.2, 0.5), 0.1, true, out);
   bool pole = false, box = false;
@@ -237,12 +238,12 @@ TEST(StaticSurroundings, KeepsPolesByTheirAxisAndBoxesByTheirNearestPoint) {
 }
 
 TEST(StaticSurroundings, OnePointPerConeOfDirections) {
-  planner::Instance world;
+  scenario::Scenario world;
   world.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 10, 0)};
   for (int i = 0; i < 20; ++i)  // a wall of small boxes in a row, 0.6 m away
-    world.obstacles.push_back(planner::BoxObstacle{Eigen::Vector3d(5.6, 4 + 0.1 * i, 0),
-                                                   Eigen::Vector3d(5.7, 4.1 + 0.1 * i, 0)});
-  StaticSurroundings statics(world, 1.0);
+    world.obstacles.push_back(world::BoxObstacle{Eigen::Vector3d(5.6, 4 + 0.1 * i, 0),
+                                                 Eigen::Vector3d(5.7, 4.1 + 0.1 * i, 0)});
+  StaticSurroundings statics(world.workspace, world.obstacles, nullptr, 1.0);
   std::vector<SafetyObject> out;
   statics.near(Eigen::Vector3d(5, 5, 0), 0.2, true, out);
   EXPECT_LE(out.size(), StaticSurroundings::kMaxPoints);

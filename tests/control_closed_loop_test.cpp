@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "control_agents/control_agent.hpp"
-#include "control_agents/plan_path.hpp"
+#include "fleet_api/plan_path.hpp"
 
 namespace lf::control {
 namespace {
 
 using fleet::nanoseconds;
+using fleet::PlanPath;
 using fleet::TimeNs;
 
 constexpr TimeNs kT0 = 1'000'000'000;

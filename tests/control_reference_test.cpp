@@ -8,13 +8,14 @@
 #include <functional>
 #include <vector>
 
-#include "control_agents/plan_path.hpp"
 #include "control_agents/reference_trajectory.hpp"
+#include "fleet_api/plan_path.hpp"
 
 namespace lf::control {
 namespace {
 
 using fleet::nanoseconds;
+using fleet::PlanPath;
 using fleet::TimeNs;
 
 constexpr TimeNs kT0 = 1'000'000'000'000;  // an arbitrary epoch

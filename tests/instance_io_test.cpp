@@ -10,9 +10,9 @@
 #include <string>
 
 #include "planner/io/instance_json.hpp"
-#include "planner/io/octomap_file.hpp"
 #include "planner/io/svg.hpp"
 #include "tests/support/scratch_dir.hpp"
+#include "world/octomap_file.hpp"
 
 namespace lf::planner {
 namespace {
@@ -336,7 +336,8 @@ TEST(InstanceOctomap, LoadsAFullMapAndAnAbsolutePath) {
 }
 
 TEST(InstanceOctomap, LoadsTheShippedArenaMap) {
-  const auto map = read_octomap_file(fs::path(LF_SOURCE_DIR) / "examples/maps/arena.bt", "arena");
+  const auto map =
+      world::read_octomap_file(fs::path(LF_SOURCE_DIR) / "examples/maps/arena.bt", "arena");
   EXPECT_DOUBLE_EQ(map->getResolution(), 0.1);
   EXPECT_TRUE(occupied(*map, 2.95, 1.05, 1.05));   // wall A
   EXPECT_FALSE(occupied(*map, 2.95, 3.05, 1.05));  // its doorway is not mapped at all

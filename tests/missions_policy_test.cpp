@@ -21,10 +21,10 @@ namespace {
 const std::vector<std::string> kRobots = {"cf01", "cf02", "cf03", "cf04"};
 
 // A 6 x 6 x 2 m arena with a pole of radius 0.5 in the middle, robots of radius 0.2.
-planner::Instance arena() {
-  planner::Instance fleet;
+scenario::Scenario arena() {
+  scenario::Scenario fleet;
   fleet.workspace = {Vec3(0, 0, 0), Vec3(6, 6, 2)};
-  fleet.obstacles.push_back(planner::CylinderObstacle{planner::Vec2(3, 3), 0.5, 0, 2});
+  fleet.obstacles.push_back(world::CylinderObstacle{world::Vec2(3, 3), 0.5, 0, 2});
   fleet.agent_radius = 0.2;
   fleet.target_radius = 0.1;
   fleet.travel_distance = 0.2;
@@ -46,7 +46,7 @@ std::vector<RobotObservation> robots_at_starts() {
 }
 
 GoalSampler sampler(std::uint64_t seed = 1) {
-  const planner::Instance fleet = arena();
+  const scenario::Scenario fleet = arena();
   return GoalSampler(fleet, default_region(fleet), seed);
 }
 
@@ -83,7 +83,7 @@ std::set<std::string> robots_of(const std::vector<GoalOrder>& orders) {
 // --- regions and sampling ---
 
 TEST(MissionRegion, DefaultIsTheWorkspaceShrunkByTheRadiusAndClipsToIt) {
-  const planner::Instance fleet = arena();
+  const scenario::Scenario fleet = arena();
   const Region region = default_region(fleet);
   EXPECT_TRUE(region.min.isApprox(Vec3(0.2, 0.2, 0.2)));
   EXPECT_TRUE(region.max.isApprox(Vec3(5.8, 5.8, 1.8)));
@@ -93,7 +93,7 @@ TEST(MissionRegion, DefaultIsTheWorkspaceShrunkByTheRadiusAndClipsToIt) {
   EXPECT_TRUE(clipped->max.isApprox(Vec3(2, 5.8, 1)));
   EXPECT_FALSE(clip_region({Vec3(7, 7, 1), Vec3(8, 8, 1)}, fleet));
 
-  planner::Instance ground = fleet;
+  scenario::Scenario ground = fleet;
   ground.workspace = {Vec3(0, 0, 0), Vec3(6, 6, 0)};
   const Region plane = default_region(ground);
   EXPECT_EQ(plane.min.z(), 0);
@@ -102,7 +102,7 @@ TEST(MissionRegion, DefaultIsTheWorkspaceShrunkByTheRadiusAndClipsToIt) {
 }
 
 TEST(GoalSampler, GoalsStayInTheRegionClearOfObstaclesAndOfOccupiedPoints) {
-  const planner::Instance fleet = arena();
+  const scenario::Scenario fleet = arena();
   const Region region{Vec3(1, 1, 0.5), Vec3(5, 5, 1.5)};
   GoalSampler goals(fleet, region, 7);
   const std::vector<Vec3> occupied = {Vec3(2, 2, 1), Vec3(4, 4, 1), Vec3(1.5, 4.5, 1)};
@@ -137,7 +137,7 @@ TEST(GoalSampler, AvoidsGoalsNextToTheRobotAndGivesUpWhenNothingFits) {
   GoalSampler goals = sampler(3);
   const Vec3 from(1, 1, 1);
   for (int i = 0; i < 200; ++i) EXPECT_GE((*goals.sample(from, {}) - from).norm(), 0.4);
-  const planner::Instance fleet = arena();
+  const scenario::Scenario fleet = arena();
   GoalSampler tight(fleet, {Vec3(1, 1, 1), Vec3(1.2, 1.2, 1)}, 1);
   EXPECT_FALSE(tight.sample(std::nullopt, {Vec3(1.1, 1.1, 1)}));
 }
@@ -332,7 +332,7 @@ TEST(TargetPath, StartsAtTheCentreStaysInsideAndMovesAtTheSpeed) {
 }
 
 TEST(FollowMission, SlotsCircleTheTargetAndAreResentWhenItMoves) {
-  const planner::Instance fleet = arena();
+  const scenario::Scenario fleet = arena();
   FollowSettings follow;
   follow.radius = 0.8;
   follow.speed = 0.3;

@@ -7,13 +7,13 @@
 
 #include "planner/lacam.hpp"
 #include "planner/metrics.hpp"
-#include "planner/plan_reference.hpp"
 #include "planner/planner.hpp"
 #include "planner/planning_context.hpp"
 #include "planner/replan.hpp"
 #include "planner/step_dynamics.hpp"
 #include "planner/validator/validator.hpp"
 #include "tests/support/instances.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::test {
 namespace {

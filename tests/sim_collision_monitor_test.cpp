@@ -13,9 +13,9 @@
 namespace lf::sim {
 namespace {
 
-using planner::BoxObstacle;
-using planner::CylinderObstacle;
-using planner::SphereObstacle;
+using world::BoxObstacle;
+using world::CylinderObstacle;
+using world::SphereObstacle;
 using V3 = Eigen::Vector3d;
 
 constexpr fleet::TimeNs kTick = 1'000'000;
@@ -115,7 +115,7 @@ TEST(CollisionMonitor, RobotPairsUseEachRobotsRadius) {
 struct ObstacleCase {
   const char* name;
   const char* event_name;  // how events name it
-  planner::Obstacle obstacle;
+  world::Obstacle obstacle;
   double closest;  // centre-to-surface when passing at y = 0 along x
 };
 
@@ -392,7 +392,7 @@ TEST(ScriptedObstacle, WalksTheLoopAtConstantSpeed) {
   const auto shape = std::get<CylinderObstacle>(walker.shape_at(2.0));
   EXPECT_DOUBLE_EQ(shape.radius, 0.25);
   EXPECT_DOUBLE_EQ(shape.z_max, 1.8);
-  const planner::MovingObstacle published = walker.as_planner_obstacle(2.0);
+  const MovingObstacleSighting published = walker.sighting_at(2.0);
   EXPECT_EQ(published.id, "p");
   EXPECT_NEAR((published.velocity - V3(0.5, 0, 0)).norm(), 0.0, 1e-12);
 }

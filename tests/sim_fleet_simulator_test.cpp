@@ -58,8 +58,8 @@ MotionCaptureParams noiseless(fleet::TimeNs latency) {
 FleetConfig mixed_fleet(std::uint64_t seed) {
   FleetConfig config;
   config.environment.workspace = {V3(0, 0, 0), V3(6, 6, 2)};
-  config.environment.obstacles = {planner::CylinderObstacle{{3.0, 3.0}, 0.2, 0.0, 2.0},
-                                  planner::BoxObstacle{{4.5, 0.5, 0.0}, {5.0, 1.0, 2.0}}};
+  config.environment.obstacles = {world::CylinderObstacle{{3.0, 3.0}, 0.2, 0.0, 2.0},
+                                  world::BoxObstacle{{4.5, 0.5, 0.0}, {5.0, 1.0, 2.0}}};
   config.environment.agent_radius = 0.15;
   config.environment.agents = {{"cf01", V3(0.5, 0.5, 1.0), V3(5.5, 5.5, 1.0)}};
   config.robots = {robot("cf01", fleet::RobotKind::multirotor, {0.5, 0.5, 1.0}),
@@ -216,7 +216,7 @@ TEST(FleetSimulator, MonitorSeesARobotPairCollisionOnce) {
   FleetConfig config;
   config.robots = {robot("rm01", fleet::RobotKind::ground, {0, 0, 0}),
                    robot("rm02", fleet::RobotKind::ground, {2, 0, 0})};
-  config.environment.obstacles = {planner::BoxObstacle{{0.9, 1.0, -1.0}, {1.1, 2.0, 1.0}}};
+  config.environment.obstacles = {world::BoxObstacle{{0.9, 1.0, -1.0}, {1.1, 2.0, 1.0}}};
   FleetSimulator simulator(config);
   for (int tick = 0; tick < 300; ++tick) {
     simulator.set_command(ground_command("rm01", 0.5, 0));
@@ -276,16 +276,16 @@ TEST(FleetSimulator, RecordingReadsAsASolutionWithTheInstanceAndPedestrians) {
 TEST(FleetSimulator, PublishesTheScriptedObstacles) {
   FleetSimulator simulator(mixed_fleet(1));
   simulator.advance(2500 * kMs);
-  const std::vector<planner::MovingObstacle> moving = simulator.moving_obstacles();
+  const std::vector<MovingObstacleSighting> moving = simulator.moving_obstacles();
   ASSERT_EQ(moving.size(), 1u);
   EXPECT_EQ(moving[0].id, "person");
-  const auto& shape = std::get<planner::CylinderObstacle>(moving[0].shape);
+  const auto& shape = std::get<world::CylinderObstacle>(moving[0].shape);
   EXPECT_NEAR((shape.center - Eigen::Vector2d(3.0, 4.0)).norm(), 0.0, 1e-9);
   EXPECT_NEAR((moving[0].velocity - V3(0.8, 0, 0)).norm(), 0.0, 1e-12);
 }
 
 TEST(FleetSimulator, ConfigFromAnInstanceAndValidation) {
-  planner::Instance planar;
+  scenario::Scenario planar;
   planar.workspace = {V3(0, 0, 0), V3(6, 6, 0)};
   planar.agent_radius = 0.2;
   planar.agents = {{"rm01", V3(1, 1, 0), V3(5, 5, 0)}, {"rm02", V3(1, 2, 0), V3(5, 4, 0)}};

@@ -13,10 +13,10 @@
 
 #include "fleet_api/api_parse.hpp"
 #include "fleet_api/api_request_json.hpp"
+#include "scenario/pedestrian_file.hpp"
 #include "sim_fleet/fleet_simulator.hpp"
 #include "sim_fleet/footprint_clearance.hpp"
 #include "sim_fleet/obstacle_perception.hpp"
-#include "sim_fleet/pedestrian_file.hpp"
 #include "sim_fleet/random_pedestrians.hpp"
 #include "tests/support/scratch_dir.hpp"
 
@@ -24,8 +24,11 @@ namespace lf::sim {
 namespace {
 
 using nlohmann::json;
+using scenario::kPedestrianHeight;
+using scenario::parse_pedestrians;
+using scenario::read_pedestrians_file;
 
-planner::Workspace arena() {
+world::Workspace arena() {
   return {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4, 2)};
 }
 
@@ -38,7 +41,7 @@ json two_pedestrians() {
 }
 
 // The message of parse_pedestrians on `document`, or "" when it parses.
-std::string error_of(const json& document, const planner::Workspace& workspace = arena()) {
+std::string error_of(const json& document, const world::Workspace& workspace = arena()) {
   try {
     parse_pedestrians(document, workspace);
   } catch (const std::invalid_argument& error) {
@@ -69,7 +72,7 @@ TEST(PedestrianFile, ReadsEveryField) {
 }
 
 TEST(PedestrianFile, DefaultsAreAPersonOnTheFloor) {
-  const planner::Workspace raised{Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(6, 4, 2)};
+  const world::Workspace raised{Eigen::Vector3d(0, 0, 0.5), Eigen::Vector3d(6, 4, 2)};
   const auto pedestrians = parse_pedestrians(
       json::parse(R"({"pedestrians": [{"id": "p", "waypoints": [[1, 1, 0]], "speed": 0}]})"),
       raised);
@@ -154,7 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"/people", json::array(), "people: unknown field (expected pedestrians)"}));
 
 TEST(PedestrianFile, ASphereInAPlanarWorkspaceIsCheckedInXYOnly) {
-  const planner::Workspace floor{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4, 0)};
+  const world::Workspace floor{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 4, 0)};
   EXPECT_EQ(error_of(two_pedestrians(), floor), "");
 }
 
@@ -187,20 +190,20 @@ TEST(PedestrianFile, FileErrorsStartWithTheFileName) {
 
 TEST(FootprintClearance, DiscsAndRectanglesInTheHeightBand) {
   const HeightBand person{0, 1.8};
-  const planner::Obstacle pole = planner::CylinderObstacle{Eigen::Vector2d(2, 2), 0.5, 0, 2};
+  const world::Obstacle pole = world::CylinderObstacle{Eigen::Vector2d(2, 2), 0.5, 0, 2};
   EXPECT_DOUBLE_EQ(footprint_distance({0, 2}, {4, 2}, pole, person), 0.0);  // through it
   EXPECT_NEAR(footprint_distance({0, 3}, {4, 3}, pole, person), 0.5, 1e-12);
   EXPECT_NEAR(footprint_distance({0, 0}, {1, 0}, pole, person), std::hypot(1, 2) - 0.5, 1e-12);
-  const planner::Obstacle box = planner::BoxObstacle{Eigen::Vector3d(1, 1, 0), {2, 3, 1}};
+  const world::Obstacle box = world::BoxObstacle{Eigen::Vector3d(1, 1, 0), {2, 3, 1}};
   EXPECT_DOUBLE_EQ(footprint_distance({0, 0}, {3, 4}, box, person), 0.0);  // diagonal through
   EXPECT_NEAR(footprint_distance({0, 5}, {5, 0}, box, person), 0.0,
               1e-12);  // x + y = 5 touches (2, 3)
   EXPECT_NEAR(footprint_distance({0, 6}, {6, 0}, box, person), 1 / std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(footprint_distance({3, 0}, {3, 4}, box, person), 1.0, 1e-12);  // beside it
   EXPECT_NEAR(footprint_distance({4, 5}, {5, 6}, box, person), std::hypot(2, 2), 1e-12);  // corner
-  const planner::Obstacle lamp = planner::SphereObstacle{Eigen::Vector3d(2, 2, 2.5), 0.5};
+  const world::Obstacle lamp = world::SphereObstacle{Eigen::Vector3d(2, 2, 2.5), 0.5};
   EXPECT_TRUE(std::isinf(footprint_distance({0, 2}, {4, 2}, lamp, person)));  // overhead
-  const planner::Obstacle ball = planner::SphereObstacle{Eigen::Vector3d(2, 2, 2.0), 0.5};
+  const world::Obstacle ball = world::SphereObstacle{Eigen::Vector3d(2, 2, 2.0), 0.5};
   EXPECT_DOUBLE_EQ(footprint_distance({0, 2}, {4, 2}, ball, person), 0.0);  // reaches 1.5 m down
   EXPECT_TRUE(std::isinf(footprint_clearance({0, 2}, {4, 2}, {}, person)));
   EXPECT_NEAR(footprint_clearance({0, 3}, {4, 3}, {pole, box, lamp}, person), 0.0, 1e-12);
@@ -208,13 +211,13 @@ TEST(FootprintClearance, DiscsAndRectanglesInTheHeightBand) {
 
 // --- random pedestrians ---
 
-planner::Instance cluttered_arena() {
-  planner::Instance instance;
+scenario::Scenario cluttered_arena() {
+  scenario::Scenario instance;
   instance.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(8, 6, 2)};
-  instance.obstacles = {planner::CylinderObstacle{Eigen::Vector2d(4, 3), 0.5, 0, 2},
-                        planner::CylinderObstacle{Eigen::Vector2d(2, 1.5), 0.3, 0, 2},
-                        planner::BoxObstacle{Eigen::Vector3d(5.5, 4, 0), {6.5, 5, 1}},
-                        planner::SphereObstacle{Eigen::Vector3d(2, 4.5, 1.0), 0.4}};
+  instance.obstacles = {world::CylinderObstacle{Eigen::Vector2d(4, 3), 0.5, 0, 2},
+                        world::CylinderObstacle{Eigen::Vector2d(2, 1.5), 0.3, 0, 2},
+                        world::BoxObstacle{Eigen::Vector3d(5.5, 4, 0), {6.5, 5, 1}},
+                        world::SphereObstacle{Eigen::Vector3d(2, 4.5, 1.0), 0.4}};
   instance.agent_radius = 0.2;
   instance.agents = {{"cf01", Eigen::Vector3d(0.5, 0.5, 1), Eigen::Vector3d(7.5, 5.5, 1)},
                      {"cf02", Eigen::Vector3d(7.5, 0.5, 1), Eigen::Vector3d(0.5, 5.5, 1)}};
@@ -229,7 +232,7 @@ RandomPedestrianParams params(std::size_t count, std::uint64_t seed) {
 }
 
 TEST(RandomPedestrians, AreTheSameForASeedAndDifferForAnother) {
-  const planner::Instance instance = cluttered_arena();
+  const scenario::Scenario instance = cluttered_arena();
   const auto first = random_pedestrians(instance, params(6, 7));
   const auto again = random_pedestrians(instance, params(6, 7));
   const auto other = random_pedestrians(instance, params(6, 8));
@@ -247,7 +250,7 @@ TEST(RandomPedestrians, AreTheSameForASeedAndDifferForAnother) {
 }
 
 TEST(RandomPedestrians, CrossTheArenaInsideItClearOfStaticObstacles) {
-  const planner::Instance instance = cluttered_arena();
+  const scenario::Scenario instance = cluttered_arena();
   RandomPedestrianParams wanted = params(40, 1);
   wanted.speed = 1.1;
   wanted.radius = 0.3;
@@ -274,7 +277,7 @@ TEST(RandomPedestrians, CrossTheArenaInsideItClearOfStaticObstacles) {
       EXPECT_TRUE(step.x() >= 7.4 - 2 * 1.0 || step.y() >= 5.4 - 2 * 1.0)
           << pedestrian.id << " segment " << k << ": " << step.transpose();
     }
-    for (const planner::AgentTask& agent : instance.agents) {
+    for (const scenario::Scenario::Agent& agent : instance.agents) {
       EXPECT_GE((pedestrian.waypoints[0].head<2>() - agent.start.head<2>()).norm(),
                 0.3 + 0.2 + wanted.start_gap)
           << pedestrian.id << " starts on " << agent.id;
@@ -283,29 +286,29 @@ TEST(RandomPedestrians, CrossTheArenaInsideItClearOfStaticObstacles) {
 }
 
 TEST(RandomPedestrians, FailClearlyWhenNothingFits) {
-  planner::Instance walled = cluttered_arena();
-  walled.obstacles = {planner::BoxObstacle{Eigen::Vector3d(3.9, 0, 0), {4.1, 6, 2}},
-                      planner::BoxObstacle{Eigen::Vector3d(0, 2.9, 0), {8, 3.1, 2}}};
+  scenario::Scenario walled = cluttered_arena();
+  walled.obstacles = {world::BoxObstacle{Eigen::Vector3d(3.9, 0, 0), {4.1, 6, 2}},
+                      world::BoxObstacle{Eigen::Vector3d(0, 2.9, 0), {8, 3.1, 2}}};
   try {
     random_pedestrians(walled, params(2, 0));
     FAIL() << "a cross of walls leaves no crossing";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("ped1"), std::string::npos) << error.what();
   }
-  planner::Instance corridor = cluttered_arena();
+  scenario::Scenario corridor = cluttered_arena();
   corridor.workspace.max.y() = 0.4;
   EXPECT_THROW(random_pedestrians(corridor, params(1, 0)), std::invalid_argument);
   // A wall lower than the floor band's top blocks; a beam above head height does not.
-  planner::Instance beam = walled;
-  beam.obstacles = {planner::BoxObstacle{Eigen::Vector3d(3.9, 0, 1.9), {4.1, 6, 2}},
-                    planner::BoxObstacle{Eigen::Vector3d(0, 2.9, 1.9), {8, 3.1, 2}}};
+  scenario::Scenario beam = walled;
+  beam.obstacles = {world::BoxObstacle{Eigen::Vector3d(3.9, 0, 1.9), {4.1, 6, 2}},
+                    world::BoxObstacle{Eigen::Vector3d(0, 2.9, 1.9), {8, 3.1, 2}}};
   EXPECT_EQ(random_pedestrians(beam, params(2, 0)).size(), 2u);
 }
 
 // --- in the simulator: closest approach per pedestrian ---
 
 TEST(PedestrianApproach, IsKeptPerPedestrianWithRobotAndTime) {
-  planner::Instance instance;
+  scenario::Scenario instance;
   instance.workspace = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(6, 6, 0)};
   instance.agent_radius = 0.2;
   instance.agents = {{"rm01", Eigen::Vector3d(3, 3, 0), Eigen::Vector3d(3, 3, 0)},
@@ -344,9 +347,8 @@ TEST(ObstaclePerception, ReportsShapesVelocitiesAndTtlTheServerAccepts) {
   ball.id = "ball";
   ball.kind = MovingShapeKind::sphere;
   ball.waypoints = {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, 1, 3)};
-  const std::vector<planner::MovingObstacle> now = {
-      ScriptedObstacle(person).as_planner_obstacle(2.5),
-      ScriptedObstacle(ball).as_planner_obstacle(0.5)};
+  const std::vector<MovingObstacleSighting> now = {ScriptedObstacle(person).sighting_at(2.5),
+                                                   ScriptedObstacle(ball).sighting_at(0.5)};
   ObstaclePerception perception({.ttl_ms = 750, .position_noise_m = 0, .seed = 1});
   const api::ReportObstaclesRequest report = perception.report(now);
   ASSERT_EQ(report.obstacles.size(), 2u);
@@ -372,8 +374,7 @@ TEST(ObstaclePerception, PositionNoiseIsGaussianAndSeeded) {
   ScriptedObstacleSpec person;
   person.id = "person";
   person.waypoints = {Eigen::Vector3d(2, 3, 0)};
-  const std::vector<planner::MovingObstacle> now = {
-      ScriptedObstacle(person).as_planner_obstacle(0)};
+  const std::vector<MovingObstacleSighting> now = {ScriptedObstacle(person).sighting_at(0)};
   ObstaclePerception noisy({.ttl_ms = 1000, .position_noise_m = 0.05, .seed = 3});
   ObstaclePerception same({.ttl_ms = 1000, .position_noise_m = 0.05, .seed = 3});
   double sum = 0, sum_squares = 0;

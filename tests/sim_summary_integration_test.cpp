@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/plan_reference.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
+#include "world/plan_reference.hpp"
 
 namespace lf::test {
 namespace {
@@ -56,7 +56,7 @@ Eigen::Vector3d plan_at(const json& waypoints, double t) {
   const double pieces = static_cast<double>(points.size() - 2);
   const double along = std::clamp((t - kT0) / kDt + 0.5, 0.0, pieces - 1e-12);
   const auto k = static_cast<std::size_t>(std::floor(along));
-  const planner::ReferencePiece piece{points[k], points[k + 1], points[k + 2]};
+  const world::ReferencePiece piece{points[k], points[k + 1], points[k + 2]};
   return piece.position(along - static_cast<double>(k));
 }
 

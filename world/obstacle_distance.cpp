@@ -1,11 +1,11 @@
-#include "planner/obstacle_distance.hpp"
+#include "world/obstacle_distance.hpp"
 
 #include <octomap/OcTree.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace lf::planner {
+namespace lf::world {
 
 double distance_to(const SphereObstacle& sphere, const Vec3& p) {
   return std::max(0.0, (p - sphere.center).norm() - sphere.radius);
@@ -57,13 +57,15 @@ ObstacleDistance::Bounds bounds_of(const Obstacle& obstacle) {
 
 }  // namespace
 
-ObstacleDistance::ObstacleDistance(const Instance& instance, double cap)
-    : primitives_(instance.obstacles), cap_(cap) {
+ObstacleDistance::ObstacleDistance(const Workspace& workspace,
+                                   const std::vector<Obstacle>& obstacles,
+                                   const octomap::OcTree* map, double cap)
+    : primitives_(obstacles), cap_(cap) {
   for (const auto& obstacle : primitives_) bounds_.push_back(bounds_of(obstacle));
-  bucket_primitives(instance.workspace);
-  if (!instance.octomap) return;
+  bucket_primitives(workspace);
+  if (map == nullptr) return;
   std::vector<Vec3> centres;
-  const auto& tree = *instance.octomap;
+  const auto& tree = *map;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const double half = it.getSize() / 2;
@@ -174,4 +176,4 @@ double ObstacleDistance::map_distance(const Vec3& p, double cap) const {
   return best;
 }
 
-}  // namespace lf::planner
+}  // namespace lf::world

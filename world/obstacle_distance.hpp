@@ -1,5 +1,6 @@
 // Exact distance from a point to the static obstacles: analytic primitives plus OctoMap leaves.
-// The planner's ground truth for clearance; the field in clearance_field.hpp bounds it cheaply.
+// The ground truth for clearance of the planner, the agents' safety filter and the mission daemon;
+// the planner's field in planner/clearance_field.hpp bounds it cheaply.
 #pragma once
 
 #include <array>
@@ -9,10 +10,14 @@
 #include <optional>
 #include <vector>
 
-#include "planner/instance.hpp"
-#include "planner/point_index.hpp"
+#include "world/point_index.hpp"
+#include "world/shapes.hpp"
 
-namespace lf::planner {
+namespace octomap {
+class OcTree;
+}
+
+namespace lf::world {
 
 double distance_to(const SphereObstacle& sphere, const Vec3& p);
 double distance_to(const CylinderObstacle& cylinder, const Vec3& p);
@@ -27,7 +32,9 @@ class ObstacleDistance {
  public:
   // `cap` bounds every answer: distances beyond it are reported as `cap`, which keeps map queries
   // local. Choose it above the largest clearance any check needs.
-  ObstacleDistance(const Instance& instance, double cap);
+  // The workspace buckets the primitives; `map` (may be null) adds its occupied leaves.
+  ObstacleDistance(const Workspace& workspace, const std::vector<Obstacle>& obstacles,
+                   const octomap::OcTree* map, double cap);
 
   double cap() const { return cap_; }
   // Distance from p to the nearest obstacle solid (0 inside one), at most min(cap(), enough):
@@ -77,4 +84,4 @@ class ObstacleDistance {
   std::vector<Bounds> bounds_;
 };
 
-}  // namespace lf::planner
+}  // namespace lf::world

@@ -1,4 +1,4 @@
-#include "planner/io/octomap_file.hpp"
+#include "world/octomap_file.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -7,10 +7,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "planner/io/instance_json.hpp"
-#include "planner/io/json_fields.hpp"
+#include "base/text_file.hpp"
 
-namespace lf::planner {
+namespace lf::world {
 namespace {
 
 // OctoMap's own readers (OcTree::readBinary, AbstractOcTree::read) print progress and errors to
@@ -35,7 +34,7 @@ class MapFile {
       : contents_(std::move(contents)), shown_name_(std::move(shown_name)) {}
 
   [[noreturn]] void fail(const std::string& problem) const {
-    throw FormatError("cannot read '" + shown_name_ + "' (" + problem + ")");
+    throw MapFileError("cannot read '" + shown_name_ + "' (" + problem + ")");
   }
   const std::string& contents() const { return contents_; }
   const std::string& shown_name() const { return shown_name_; }
@@ -56,7 +55,7 @@ std::string lowercase_extension(const std::filesystem::path& file) {
 // order, '#' comment lines and unknown keywords skipped (as OctoMap does).
 MapHeader parse_header(const MapFile& file, std::string_view first_line, const char* format) {
   if (!std::string_view(file.contents()).starts_with(first_line)) {
-    throw FormatError("'" + file.shown_name() + "' is not an OctoMap " + format + " file");
+    throw MapFileError("'" + file.shown_name() + "' is not an OctoMap " + format + " file");
   }
   std::istringstream stream(file.contents());
   std::string line;
@@ -81,8 +80,8 @@ MapHeader parse_header(const MapFile& file, std::string_view first_line, const c
     file.fail("resolution must be positive");
   }
   if (header.tree_type != "OcTree") {
-    throw FormatError("'" + file.shown_name() + "' holds a " + header.tree_type +
-                      ", not an OcTree");
+    throw MapFileError("'" + file.shown_name() + "' holds a " + header.tree_type +
+                       ", not an OcTree");
   }
   header.data_offset = stream.eof() ? file.contents().size() : std::size_t(stream.tellg());
   return header;
@@ -145,22 +144,22 @@ std::shared_ptr<const octomap::OcTree> read_octomap_file(const std::filesystem::
                                                          const std::string& shown_name) {
   const std::string extension = lowercase_extension(file);
   if (extension != ".bt" && extension != ".ot") {
-    throw FormatError("unsupported map file '" + shown_name + "' (expected a .bt or .ot file)");
+    throw MapFileError("unsupported map file '" + shown_name + "' (expected a .bt or .ot file)");
   }
   std::string contents;
   try {
-    contents = io_detail::read_file_or_fail(file, shown_name);
-  } catch (const io_detail::FieldError& error) {
-    throw FormatError(error.what());
+    contents = base::read_text_file(file, shown_name);
+  } catch (const base::FileReadError& error) {
+    throw MapFileError(error.what());
   }
   const MapFile map_file(std::move(contents), shown_name);
   try {
     return read_tree(map_file, extension == ".bt");
-  } catch (const FormatError&) {
+  } catch (const MapFileError&) {
     throw;
   } catch (const std::exception& error) {  // e.g. bad_alloc
     map_file.fail(error.what());
   }
 }
 
-}  // namespace lf::planner
+}  // namespace lf::world

@@ -4,17 +4,24 @@
 
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace octomap {
 class OcTree;
 }
 
-namespace lf::planner {
+namespace lf::world {
 
-// Throws FormatError naming `shown_name` (the path as the user wrote it), e.g.
+// A map file that cannot be read or is no OcTree; what() is one line naming the file.
+class MapFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws MapFileError naming `shown_name` (the path as the user wrote it), e.g.
 // "cannot read 'maps/x.bt' (no such file)" or "'maps/y.ot' holds a ColorOcTree, not an OcTree".
 std::shared_ptr<const octomap::OcTree> read_octomap_file(const std::filesystem::path& file,
                                                          const std::string& shown_name);
 
-}  // namespace lf::planner
+}  // namespace lf::world

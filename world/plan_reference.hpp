@@ -10,7 +10,7 @@
 #include <array>
 #include <cmath>
 
-namespace lf::planner {
+namespace lf::world {
 
 // The reference from (k - 1/2) dt to (k + 1/2) dt: the quadratic Bezier curve from the midpoint of
 // waypoints k-1 and k, pulled towards waypoint k, to the midpoint of waypoints k and k+1. `u` runs
@@ -143,4 +143,4 @@ inline bool pieces_clear(const ReferencePiece& a, const ReferencePiece& b, doubl
   return piece_squared_distance(a, b) >= min_distance2;
 }
 
-}  // namespace lf::planner
+}  // namespace lf::world

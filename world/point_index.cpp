@@ -1,6 +1,6 @@
-#include "planner/point_index.hpp"
+#include "world/point_index.hpp"
 
-namespace lf::planner {
+namespace lf::world {
 
 PointIndex::PointIndex(std::vector<Vec3> points) : cloud_{std::move(points)} {
   tree_ = std::make_unique<Tree>(3, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -15,4 +15,4 @@ std::uint32_t PointIndex::nearest(const Vec3& query) const {
   return index;
 }
 
-}  // namespace lf::planner
+}  // namespace lf::world

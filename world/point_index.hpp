@@ -7,9 +7,9 @@
 #include <nanoflann.hpp>
 #include <vector>
 
-#include "planner/instance.hpp"
+#include "world/shapes.hpp"
 
-namespace lf::planner {
+namespace lf::world {
 
 class PointIndex {
  public:
@@ -67,4 +67,4 @@ class PointIndex {
   std::unique_ptr<Tree> tree_;  // refers to cloud_, so the index is neither copied nor moved
 };
 
-}  // namespace lf::planner
+}  // namespace lf::world

@@ -4,11 +4,12 @@
 
 namespace lf::missions {
 
-GoalSampler::GoalSampler(const planner::Instance& fleet, const Region& region, std::uint64_t seed,
+GoalSampler::GoalSampler(const scenario::Scenario& fleet, const Region& region, std::uint64_t seed,
                          SamplerOptions options)
     : region_(region),
       // Only "at least the clearance?" is asked, so the distance may saturate just above it.
-      obstacles_(fleet, fleet.agent_radius + options.clearance_margin + 0.1),
+      obstacles_(fleet.workspace, fleet.obstacles, fleet.octomap.get(),
+                 fleet.agent_radius + options.clearance_margin + 0.1),
       spacing_(2 * fleet.agent_radius + options.spacing_margin),
       clearance_(fleet.agent_radius + options.clearance_margin),
       min_travel_(options.min_travel < 0 ? 2 * fleet.agent_radius : options.min_travel),

@@ -9,8 +9,8 @@
 
 #include "clients/missiond/mission_region.hpp"
 #include "clients/missiond/mission_types.hpp"
-#include "planner/instance.hpp"
-#include "planner/obstacle_distance.hpp"
+#include "scenario/scenario.hpp"
+#include "world/obstacle_distance.hpp"
 
 namespace lf::missions {
 
@@ -26,7 +26,7 @@ struct SamplerOptions {
 class GoalSampler {
  public:
   // `region` should come from default_region or clip_region (inside the shrunk workspace).
-  GoalSampler(const planner::Instance& fleet, const Region& region, std::uint64_t seed,
+  GoalSampler(const scenario::Scenario& fleet, const Region& region, std::uint64_t seed,
               SamplerOptions options = {});
 
   // Inside the region, clear of obstacles and at least spacing() from every occupied point.
@@ -44,7 +44,7 @@ class GoalSampler {
   Vec3 draw();
 
   Region region_;
-  planner::ObstacleDistance obstacles_;
+  world::ObstacleDistance obstacles_;
   double spacing_;
   double clearance_;
   double min_travel_;

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "clients/missiond/mission_types.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 
 namespace lf::missions {
 
@@ -21,10 +21,10 @@ struct Region {
 };
 
 // The workspace shrunk by agent_radius on every side; a planar workspace keeps its one z.
-Region default_region(const planner::Instance& fleet);
+Region default_region(const scenario::Scenario& fleet);
 
 // `wanted` clipped to default_region(fleet), with z fixed to the plane for planar fleets; nullopt
 // when nothing of it remains (the server would refuse every goal).
-std::optional<Region> clip_region(const Region& wanted, const planner::Instance& fleet);
+std::optional<Region> clip_region(const Region& wanted, const scenario::Scenario& fleet);
 
 }  // namespace lf::missions

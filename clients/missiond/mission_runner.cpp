@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "base/command_line.hpp"
+#include "base/text_file.hpp"
 #include "fleet_api/goal_state.hpp"
-#include "planner/io/instance_json.hpp"
 
 namespace lf::missions {
 namespace {
@@ -275,8 +275,7 @@ int MissionRunner::finish(const std::string& ended_by, Seconds t) {
   client_.reset();  // stops the reader thread: nothing changes the mission from here on
   const nlohmann::ordered_json summary = summary_json(options_, mission_, t, facts);
   std::cout << summary_text(summary) << std::flush;
-  if (options_.summary_file)
-    planner::write_text_file(*options_.summary_file, summary.dump(2) + "\n");
+  if (options_.summary_file) base::write_text_file(*options_.summary_file, summary.dump(2) + "\n");
   return base::kToolDone;
 }
 

@@ -7,7 +7,7 @@
 #include <set>
 
 #include "base/command_line.hpp"
-#include "planner/io/instance_json.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace lf::missions {
 namespace {
@@ -101,7 +101,7 @@ void read_fleet(MissiondOptions& options) {
   if (options.fleet_file.empty())
     throw base::UsageError("--fleet: missing (the server's fleet file)");
   try {
-    options.fleet = planner::read_instance_file(options.fleet_file);
+    options.fleet = scenario::read_scenario_file(options.fleet_file);
   } catch (const std::exception& error) {
     throw base::UsageError(std::string("--fleet: ").append(error.what()));
   }
@@ -118,7 +118,7 @@ void check_robots(MissiondOptions& options) {
   }
   for (const std::string& robot : options.robots) {
     if (std::none_of(agents.begin(), agents.end(),
-                     [&](const planner::AgentTask& agent) { return agent.id == robot; }))
+                     [&](const scenario::Scenario::Agent& agent) { return agent.id == robot; }))
       throw base::UsageError(std::string("--robots: '")
                                  .append(robot)
                                  .append("' is not a robot of ")

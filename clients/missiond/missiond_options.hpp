@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "clients/missiond/mission_region.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 
 namespace lf::missions {
 
@@ -19,7 +19,7 @@ struct MissiondOptions {
   std::string host;
   unsigned short port = 0;
   std::string fleet_file;
-  planner::Instance fleet;
+  scenario::Scenario fleet;
   std::string token;
   MissionMode mode = MissionMode::async;
   std::vector<std::string> robots;  // default: every agent of the fleet file, in its order

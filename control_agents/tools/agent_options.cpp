@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "base/command_line.hpp"
-#include "planner/io/instance_json.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace lf::control {
 namespace {
@@ -19,10 +19,10 @@ fleet::RobotKind kind_named(const base::FlagValue& value) {
   value.fail(std::string("expected multirotor or ground, got '").append(value.text).append("'"));
 }
 
-std::shared_ptr<const planner::Instance> read_fleet(const base::FlagValue& value) {
-  auto instance = std::make_shared<planner::Instance>();
+std::shared_ptr<const scenario::Scenario> read_fleet(const base::FlagValue& value) {
+  auto instance = std::make_shared<scenario::Scenario>();
   try {
-    *instance = planner::read_instance_file(value.text);
+    *instance = scenario::read_scenario_file(value.text);
   } catch (const std::exception& error) {
     value.fail(error.what());
   }
@@ -31,11 +31,11 @@ std::shared_ptr<const planner::Instance> read_fleet(const base::FlagValue& value
 }
 
 // The instance's agents: ground robots when its workspace is planar, else multirotors.
-std::vector<TeamRobot> robots_of_instance(const planner::Instance& instance) {
+std::vector<TeamRobot> robots_of_instance(const scenario::Scenario& instance) {
   const fleet::RobotKind kind =
       instance.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
   std::vector<TeamRobot> robots;
-  for (const planner::AgentTask& agent : instance.agents) robots.push_back({agent.id, kind});
+  for (const scenario::Scenario::Agent& agent : instance.agents) robots.push_back({agent.id, kind});
   return robots;
 }
 
@@ -43,7 +43,7 @@ std::vector<TeamRobot> robots_of_instance(const planner::Instance& instance) {
 struct Settings {
   std::vector<std::string> ids;
   std::optional<fleet::RobotKind> kind;
-  std::shared_ptr<const planner::Instance> fleet;
+  std::shared_ptr<const scenario::Scenario> fleet;
   std::optional<double> radius;
   std::optional<double> person_acceleration;
   bool safety_filter = true;
@@ -142,7 +142,7 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
     parameters.radius = settings.fleet->agent_radius;
     // A little above the plans' top speed, so that a robot can make up a small lag but never
     // races far beyond what the planner flies.
-    const planner::Instance& fleet = *settings.fleet;
+    const scenario::Scenario& fleet = *settings.fleet;
     if (fleet.step_duration > 0)
       parameters.safety.max_speed =
           kCatchUpSpeedFactor * fleet.travel_distance / fleet.step_duration;

@@ -10,7 +10,7 @@
 #include "control_agents/agent_parameters.hpp"
 #include "control_agents/tools/agent_team.hpp"
 #include "fleet_api/domain_config.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 
 namespace lf::control {
 
@@ -25,7 +25,7 @@ struct AgentNodeOptions {
   TeamOptions team;
   // --fleet's instance: its workspace, obstacles and map are what the safety filters keep clear
   // of, besides robots and the server's obstacles. Empty with --robots.
-  std::shared_ptr<const planner::Instance> world;
+  std::shared_ptr<const scenario::Scenario> world;
   bool quiet = false;  // no progress lines on stderr
 };
 

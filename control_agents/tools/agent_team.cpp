@@ -45,11 +45,12 @@ AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multi
   world_.scene = SafetyScene({.person_acceleration = multirotor.safety.person_acceleration});
 }
 
-void AgentTeam::set_static_world(const planner::Instance& world) {
+void AgentTeam::set_static_world(const scenario::Scenario& world) {
   double range = 0;
   for (const Member& member : members_)
     range = std::max(range, member.agent.parameters().safety.range);
-  world_.statics = std::make_unique<StaticSurroundings>(world, range);
+  world_.statics = std::make_unique<StaticSurroundings>(world.workspace, world.obstacles,
+                                                        world.octomap.get(), range);
 }
 
 void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states) {

@@ -15,7 +15,7 @@
 #include "control_agents/safety_scene.hpp"
 #include "control_agents/tools/static_surroundings.hpp"
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 
 namespace lf::control {
 
@@ -57,7 +57,7 @@ class AgentTeam {
 
   // The static world the safety filters keep clear of: the fleet file's workspace, obstacles and
   // map. Without one, only robots and the server's obstacles are kept clear of.
-  void set_static_world(const planner::Instance& world);
+  void set_static_world(const scenario::Scenario& world);
 
   // The newest states of robots of other teams (the team's own are ignored): the safety filters
   // keep clear of them.

@@ -11,15 +11,17 @@ constexpr double kSameConeCosine = 0.866;
 
 }  // namespace
 
-StaticSurroundings::StaticSurroundings(const planner::Instance& instance, double range)
-    : workspace_(instance.workspace),
-      planar_(instance.workspace.planar()),
+StaticSurroundings::StaticSurroundings(const world::Workspace& workspace,
+                                       const std::vector<world::Obstacle>& obstacles,
+                                       const octomap::OcTree* map, double range)
+    : workspace_(workspace),
+      planar_(workspace.planar()),
       range_(range),
-      distance_(instance, range) {}
+      distance_(workspace, obstacles, map, range) {}
 
 void StaticSurroundings::near(const Eigen::Vector3d& p, double radius, bool with_floor,
                               std::vector<SafetyObject>& out) {
-  using Nearby = planner::ObstacleDistance::Nearby;
+  using Nearby = world::ObstacleDistance::Nearby;
   out.clear();
   const auto add = [&](const Nearby& solid) {
     // A centre or axis is kept at its radius more, and the robot may slide round it.

@@ -1,6 +1,6 @@
 // The static world a robot's safety filter keeps clear of: the fleet file's obstacles and map, and
 // the workspace's walls, as the nearest points near the robot, a few per direction.
-// Maths: nearest points of each solid (planner/obstacle_distance.hpp); the points are thinned to
+// Maths: nearest points of each solid (world/obstacle_distance.hpp); the points are thinned to
 // the nearest one in each cone of directions, since a filter gains nothing from a second point
 // of the same wall but pays for it.
 #pragma once
@@ -9,15 +9,17 @@
 #include <vector>
 
 #include "control_agents/safety_filter.hpp"
-#include "planner/instance.hpp"
-#include "planner/obstacle_distance.hpp"
+#include "world/obstacle_distance.hpp"
+#include "world/shapes.hpp"
 
 namespace lf::control {
 
 class StaticSurroundings {
  public:
-  // Points farther than `range` from the robot's centre are left out.
-  StaticSurroundings(const planner::Instance& instance, double range);
+  // Points farther than `range` from the robot's centre are left out. `map` may be null.
+  StaticSurroundings(const world::Workspace& workspace,
+                     const std::vector<world::Obstacle>& obstacles, const octomap::OcTree* map,
+                     double range);
 
   // What a robot of `radius` at `p` keeps clear of, into `out` (cleared first): at most
   // kMaxPoints obstacle solids (spheres by their centre, cylinders by their axis, anything else
@@ -29,11 +31,11 @@ class StaticSurroundings {
   static constexpr std::size_t kMaxPoints = 8;
 
  private:
-  planner::Workspace workspace_;
+  world::Workspace workspace_;
   bool planar_;
   double range_;
-  planner::ObstacleDistance distance_;
-  std::vector<planner::ObstacleDistance::Nearby> candidates_;
+  world::ObstacleDistance distance_;
+  std::vector<world::ObstacleDistance::Nearby> candidates_;
 };
 
 }  // namespace lf::control

@@ -1,5 +1,7 @@
-// Reading and writing LF's instance and solution files (JSON; see docs/instance-format.md).
-// Readers check structure and numbers and name the offending field; geometry is the validator's.
+// Reading and writing LF's instance and solution files (JSON; see docs/instance-format.md) for the
+// planner. Instances are read and written by scenario/scenario_file.hpp, the format's one reader,
+// and converted (instance_scenario.hpp); solutions are the planner's own and read here. Readers
+// check structure and numbers and name the offending field; geometry is the validator's.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/text_file.hpp"
 #include "planner/instance.hpp"
 #include "planner/planner.hpp"
 
@@ -70,7 +73,7 @@ std::string solution_to_json(const Instance& instance, const PlanResult& result)
 Solution parse_solution(std::string_view json_text);
 Solution read_solution_file(const std::filesystem::path& file);
 
-// Writes text to a file, replacing it; std::runtime_error "cannot write 'file'" on failure.
-void write_text_file(const std::filesystem::path& file, std::string_view text);
+// Writes text to a file, replacing it (base/text_file.hpp).
+using base::write_text_file;
 
 }  // namespace lf::planner

@@ -9,15 +9,16 @@ add_library(lf_sim_node STATIC
   sim_summary.cpp
   tracking_monitor.cpp
   tracking_outage.cpp)
-target_link_libraries(lf_sim_node PUBLIC lf_sim lf_control lf_dds lf_base lf_planner_io
-                      lf_clients lf_api_messages)
+target_link_libraries(lf_sim_node PUBLIC lf_sim lf_plan_path lf_dds lf_base lf_scenario lf_clients
+                      lf_api_messages)
 
 add_executable(lf-sim lf_sim.cpp)
 target_link_libraries(lf-sim PRIVATE lf_sim_node)
 
-# lf-play-plan: stands in for the server, publishing an lf-plan solution as plans.
+# lf-play-plan: stands in for the server, publishing an lf-plan solution as plans. The solution
+# file is the planner's (planner/io); the instance is read as any fleet file (scenario/).
 add_library(lf_plan_player STATIC solution_plans.cpp player_options.cpp)
-target_link_libraries(lf_plan_player PUBLIC lf_planner_io lf_dds lf_base)
+target_link_libraries(lf_plan_player PUBLIC lf_scenario lf_planner_io lf_dds lf_base)
 
 add_executable(lf-play-plan lf_play_plan.cpp)
 target_link_libraries(lf-play-plan PRIVATE lf_plan_player)

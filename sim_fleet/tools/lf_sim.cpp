@@ -6,7 +6,7 @@
 
 #include "base/command_line.hpp"
 #include "base/stop_signals.hpp"
-#include "planner/io/instance_json.hpp"
+#include "base/text_file.hpp"
 #include "sim_fleet/tools/sim_node.hpp"
 #include "sim_fleet/tools/sim_options.hpp"
 #include "sim_fleet/tools/sim_summary.hpp"
@@ -16,9 +16,9 @@ namespace {
 void write_outputs(const lf::sim::SimNode& node, const lf::sim::SimNodeOptions& options) {
   const nlohmann::json summary = node.summary();
   if (options.record_file) {
-    lf::planner::write_text_file(*options.record_file, node.simulator().recording_json().dump());
+    lf::base::write_text_file(*options.record_file, node.simulator().recording_json().dump());
   }
-  if (options.summary_file) lf::planner::write_text_file(*options.summary_file, summary.dump(2));
+  if (options.summary_file) lf::base::write_text_file(*options.summary_file, summary.dump(2));
   if (options.summary_format == lf::sim::SummaryFormat::markdown) {
     std::cout << lf::sim::summary_markdown(summary);
   } else {

@@ -5,6 +5,7 @@
 
 #include "base/command_line.hpp"
 #include "base/fleet_clock.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace lf::sim {
 namespace {
@@ -80,7 +81,7 @@ std::optional<PlayerOptions> parse_player_options(int argc, const char* const* a
     throw base::UsageError("expected INSTANCE.json and SOLUTION.json");
   options.instance_file = settings.files[0];
   options.solution_file = settings.files[1];
-  options.instance = read_file(options.instance_file, planner::read_instance_file);
+  options.instance = read_file(options.instance_file, scenario::read_scenario_file);
   options.solution = read_file(options.solution_file, planner::read_solution_file);
   options.timing.dt = settings.dt.value_or(options.instance.step_duration);
   options.timing.t0 = start_time(options, settings);

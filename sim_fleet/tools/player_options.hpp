@@ -6,8 +6,8 @@
 #include <string>
 
 #include "fleet_api/domain_config.hpp"
-#include "planner/instance.hpp"
 #include "planner/io/instance_json.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/tools/solution_plans.hpp"
 
 namespace lf::sim {
@@ -15,7 +15,7 @@ namespace lf::sim {
 struct PlayerOptions {
   std::string instance_file;
   std::string solution_file;
-  planner::Instance instance;
+  scenario::Scenario instance;
   planner::Solution solution;
   dds::DomainConfig domain;
   bool lockstep = false;

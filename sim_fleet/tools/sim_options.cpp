@@ -9,8 +9,8 @@
 
 #include "base/command_line.hpp"
 #include "fleet_api/api_limits.hpp"
-#include "planner/io/instance_json.hpp"
-#include "sim_fleet/pedestrian_file.hpp"
+#include "scenario/pedestrian_file.hpp"
+#include "scenario/scenario_file.hpp"
 
 namespace lf::sim {
 namespace {
@@ -133,18 +133,18 @@ void add_pedestrian_flags(base::CommandLine& cli, SimNodeOptions& options, Pedes
   });
   cli.value("--pedestrian-speed", [&](const base::FlagValue& v) {
     options.random_pedestrians.speed = v.non_negative();
-    if (options.random_pedestrians.speed > kMaxPedestrianSpeed) v.fail("at most 10 m/s");
+    if (options.random_pedestrians.speed > scenario::kMaxPedestrianSpeed) v.fail("at most 10 m/s");
     given.random_only.push_back(v.flag);
   });
   cli.value("--pedestrian-accel", [&](const base::FlagValue& v) {
     options.random_pedestrians.max_acceleration = v.non_negative();
-    if (options.random_pedestrians.max_acceleration > kMaxPedestrianAcceleration)
+    if (options.random_pedestrians.max_acceleration > scenario::kMaxPedestrianAcceleration)
       v.fail("at most 20 m/s^2");
     given.random_only.push_back(v.flag);
   });
   cli.value("--pedestrian-radius", [&](const base::FlagValue& v) {
     options.random_pedestrians.radius = v.positive();
-    if (options.random_pedestrians.radius > kMaxPedestrianRadius) v.fail("at most 10 m");
+    if (options.random_pedestrians.radius > scenario::kMaxPedestrianRadius) v.fail("at most 10 m");
     given.random_only.push_back(v.flag);
   });
 }
@@ -177,7 +177,7 @@ void read_pedestrians(SimNodeOptions& options) {
   if (options.pedestrians_file) {
     try {
       options.pedestrians =
-          read_pedestrians_file(*options.pedestrians_file, options.instance.workspace);
+          scenario::read_pedestrians_file(*options.pedestrians_file, options.instance.workspace);
     } catch (const std::invalid_argument& error) {
       throw base::UsageError(std::string("--pedestrians ").append(error.what()));
     }
@@ -259,7 +259,7 @@ void check_writable(const std::optional<std::string>& file, const char* flag) {
 void read_instance(SimNodeOptions& options) {
   if (options.instance_file.empty()) throw base::UsageError("INSTANCE.json: missing");
   try {
-    options.instance = planner::read_instance_file(options.instance_file);
+    options.instance = scenario::read_scenario_file(options.instance_file);
   } catch (const std::exception& error) {
     throw base::UsageError(error.what());
   }
@@ -294,8 +294,9 @@ std::optional<SimNodeOptions> parse_sim_options(int argc, const char* const* arg
   check_writable(options.summary_file, "--summary-out");
   for (const TrackingOutage& outage : options.outages) {
     const auto& agents = options.instance.agents;
-    if (std::none_of(agents.begin(), agents.end(),
-                     [&](const planner::AgentTask& agent) { return agent.id == outage.robot; })) {
+    if (std::none_of(agents.begin(), agents.end(), [&](const scenario::Scenario::Agent& agent) {
+          return agent.id == outage.robot;
+        })) {
       throw base::UsageError(std::string("--lose-tracking: robot '")
                                  .append(outage.robot)
                                  .append("' is not an agent of the instance"));

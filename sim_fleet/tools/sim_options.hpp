@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fleet_api/domain_config.hpp"
-#include "planner/instance.hpp"
+#include "scenario/scenario.hpp"
 #include "sim_fleet/fleet_config.hpp"
 #include "sim_fleet/obstacle_perception.hpp"
 #include "sim_fleet/random_pedestrians.hpp"
@@ -23,7 +23,7 @@ enum class SummaryFormat { json, markdown };
 
 struct SimNodeOptions {
   std::string instance_file;
-  planner::Instance instance;
+  scenario::Scenario instance;
   dds::DomainConfig domain;
   bool lockstep = false;
   std::optional<double> duration_s;  // simulated seconds; empty: until SIGINT or SIGTERM

@@ -32,10 +32,10 @@ json settings_json(const SimNodeOptions& options) {
 constexpr double kGoalTolerance = 0.05;  // m
 
 json goals_json(const FleetSimulator& simulator) {
-  const planner::Instance& instance = simulator.config().environment;
+  const scenario::Scenario& instance = simulator.config().environment;
   json robots = json::array();
   int reached = 0;
-  for (const planner::AgentTask& agent : instance.agents) {
+  for (const scenario::Scenario::Agent& agent : instance.agents) {
     const std::optional<TrueState> state = simulator.true_state(agent.id);
     if (!state) continue;
     Eigen::Vector3d offset = state->position - agent.goal;

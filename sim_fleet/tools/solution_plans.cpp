@@ -18,18 +18,18 @@ std::string path_name(std::size_t i, const std::string& id) {
   return std::string("paths[").append(std::to_string(i)).append("] (").append(id).append(")");
 }
 
-const planner::AgentTask& agent_of(const planner::Instance& instance, std::size_t i,
-                                   const std::string& id) {
+const scenario::Scenario::Agent& agent_of(const scenario::Scenario& instance, std::size_t i,
+                                          const std::string& id) {
   const auto agent = std::find_if(instance.agents.begin(), instance.agents.end(),
-                                  [&](const planner::AgentTask& a) { return a.id == id; });
+                                  [&](const scenario::Scenario::Agent& a) { return a.id == id; });
   if (agent == instance.agents.end())
     fail(path_name(i, id).append(": not an agent of the instance"));
   return *agent;
 }
 
-void check_path(const planner::Instance& instance, std::size_t i, const std::string& id,
+void check_path(const scenario::Scenario& instance, std::size_t i, const std::string& id,
                 const planner::Path& path) {
-  const planner::AgentTask& agent = agent_of(instance, i, id);
+  const scenario::Scenario::Agent& agent = agent_of(instance, i, id);
   if (path.empty()) fail(path_name(i, id).append(": empty path"));
   if (path.size() > lf_dds_PLAN_MAX_WAYPOINTS) {
     fail(path_name(i, id)
@@ -51,7 +51,7 @@ void check_path(const planner::Instance& instance, std::size_t i, const std::str
 
 }  // namespace
 
-std::vector<fleet::PlanMessage> plans_from_solution(const planner::Instance& instance,
+std::vector<fleet::PlanMessage> plans_from_solution(const scenario::Scenario& instance,
                                                     const planner::Solution& solution,
                                                     const PlanTiming& timing) {
   if (!solution.solved) fail("the solution is unsolved: no paths to play");

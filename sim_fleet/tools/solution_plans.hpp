@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "fleet_api/robot_messages.hpp"
-#include "planner/instance.hpp"
 #include "planner/io/instance_json.hpp"
+#include "scenario/scenario.hpp"
 
 namespace lf::sim {
 
@@ -20,7 +20,7 @@ struct PlanTiming {
 // One plan per path, in the solution's order. Throws std::invalid_argument naming the problem:
 // an unsolved solution, a robot the instance does not have (or has twice), a path that does not
 // start within the target radius of the robot's start, or more waypoints than a plan can carry.
-std::vector<fleet::PlanMessage> plans_from_solution(const planner::Instance& instance,
+std::vector<fleet::PlanMessage> plans_from_solution(const scenario::Scenario& instance,
                                                     const planner::Solution& solution,
                                                     const PlanTiming& timing);
 

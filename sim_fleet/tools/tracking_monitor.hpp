@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "control_agents/plan_path.hpp"
+#include "fleet_api/plan_path.hpp"
 #include "fleet_api/robot_messages.hpp"
 #include "sim_fleet/error_quantiles.hpp"
 #include "sim_fleet/fleet_config.hpp"
@@ -32,7 +32,7 @@ struct RobotTracking {
   std::string id;
   fleet::RobotKind kind = fleet::RobotKind::multirotor;
   std::uint64_t plan_id = 0;  // 0: no plan seen
-  std::optional<control::PlanPath> path;
+  std::optional<fleet::PlanPath> path;
   std::optional<fleet::TimeNs> window_start;  // the first plan's t0
   TrackingStats stats;
   double last_error = 0;  // m, at the latest observation (also after the window)
