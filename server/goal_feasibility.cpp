@@ -20,7 +20,8 @@ std::string field_of(std::size_t i) {
 GoalFeasibility::GoalFeasibility(const planner::Instance& fleet)
     : workspace_(fleet.workspace),
       radius_(fleet.agent_radius),
-      static_world_(fleet, 2 * fleet.agent_radius) {}
+      static_world_(fleet.workspace, fleet.obstacles, fleet.octomap.get(), 2 * fleet.agent_radius) {
+}
 
 std::optional<GoalProblem> GoalFeasibility::check(
     const std::vector<FleetModel::GoalRequest>& goals, const std::vector<Goal>& alongside,
@@ -80,8 +81,8 @@ std::optional<std::string> GoalFeasibility::in_static_world(
   }
   for (const ReportedObstacle& obstacle : reported) {
     if (obstacle.moving()) continue;
-    const double gap = std::visit([&](const auto& shape) { return planner::distance_to(shape, p); },
-                                  obstacle.shape);
+    const double gap =
+        std::visit([&](const auto& shape) { return world::distance_to(shape, p); }, obstacle.shape);
     if (gap >= radius_) continue;
     message << gap << " m from the reported obstacle \"" << obstacle.id
             << "\", within the robot radius " << radius_;

@@ -36,7 +36,7 @@ class GoalFeasibility {
 
   planner::Workspace workspace_;
   double radius_;
-  planner::ObstacleDistance static_world_;
+  world::ObstacleDistance static_world_;
 };
 
 }  // namespace lf::server

@@ -36,7 +36,8 @@ double usable_margin(const planner::Instance& instance, double margin) {
   if (!(margin > 0) || instance.agents.empty()) return 0;
   constexpr double kSlack = 1e-6;
   const double r = instance.agent_radius;
-  const planner::ObstacleDistance distance(instance, r + margin + 0.01);
+  const world::ObstacleDistance distance(instance.workspace, instance.obstacles,
+                                         instance.octomap.get(), r + margin + 0.01);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     if (instance.agents[i].hold) continue;
     const Vec3& goal = instance.agents[i].goal;

@@ -20,8 +20,8 @@ namespace {
 
 using planner::PlanResult;
 using planner::PlanStatus;
-using planner::ReferencePiece;
 using planner::StepDynamics;
+using world::ReferencePiece;
 
 Vec3 random_point(std::mt19937_64& rng, double spread) {
   std::uniform_real_distribution<double> u(-spread, spread);
@@ -48,7 +48,7 @@ TEST(PlanReference, PieceDistanceMatchesBruteForce) {
     EXPECT_LE(exact, sampled + 1e-12) << trial;
     EXPECT_NEAR(std::sqrt(exact), std::sqrt(sampled), 1e-4) << trial;
     for (const double gap : {0.1, 0.4, 0.8}) {
-      EXPECT_EQ(planner::pieces_clear(a, b, gap * gap),
+      EXPECT_EQ(world::pieces_clear(a, b, gap * gap),
                 sampled >= gap * gap + 1e-6 || exact >= gap * gap)
           << trial << " gap " << gap;
     }
