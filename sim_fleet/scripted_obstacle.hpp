@@ -11,6 +11,7 @@
 #include "fleet_api/robot_messages.hpp"
 #include "scenario/pedestrian_spec.hpp"
 #include "sim_fleet/walking_profile.hpp"
+#include "world/shapes.hpp"
 
 namespace lf::sim {
 

@@ -21,22 +21,31 @@ To copy_moving_obstacle(const From& from) {
   return to;
 }
 
+// The fields both have under the same names, either way round: all but max_acceleration.
+template <class To, class From>
+To copy_common_fields(const From& from) {
+  To to;
+  to.workspace = from.workspace;
+  to.obstacles = from.obstacles;
+  to.octomap = from.octomap;
+  to.agent_radius = from.agent_radius;
+  to.target_radius = from.target_radius;
+  to.travel_distance = from.travel_distance;
+  for (const auto& agent : from.agents)
+    to.agents.push_back({agent.id, agent.start, agent.goal, agent.hold, agent.velocity});
+  for (const auto& moving : from.moving_obstacles) {
+    to.moving_obstacles.push_back(
+        copy_moving_obstacle<typename decltype(to.moving_obstacles)::value_type>(moving));
+  }
+  to.step_duration = from.step_duration;
+  to.prediction_horizon = from.prediction_horizon;
+  return to;
+}
+
 }  // namespace
 
 Instance to_instance(const scenario::Scenario& scenario) {
-  Instance instance;
-  instance.workspace = scenario.workspace;
-  instance.obstacles = scenario.obstacles;
-  instance.octomap = scenario.octomap;
-  instance.agent_radius = scenario.agent_radius;
-  instance.target_radius = scenario.target_radius;
-  instance.travel_distance = scenario.travel_distance;
-  for (const auto& agent : scenario.agents)
-    instance.agents.push_back({agent.id, agent.start, agent.goal, agent.hold, agent.velocity});
-  for (const auto& moving : scenario.moving_obstacles)
-    instance.moving_obstacles.push_back(copy_moving_obstacle<MovingObstacle>(moving));
-  instance.step_duration = scenario.step_duration;
-  instance.prediction_horizon = scenario.prediction_horizon;
+  Instance instance = copy_common_fields<Instance>(scenario);
   // Plans a robot can fly by default: its kind's limit unless the file says otherwise.
   instance.max_acceleration =
       scenario.max_acceleration.value_or(default_max_acceleration(scenario.workspace.planar()));
@@ -44,20 +53,7 @@ Instance to_instance(const scenario::Scenario& scenario) {
 }
 
 scenario::Scenario to_scenario(const Instance& instance) {
-  scenario::Scenario scenario;
-  scenario.workspace = instance.workspace;
-  scenario.obstacles = instance.obstacles;
-  scenario.octomap = instance.octomap;
-  scenario.agent_radius = instance.agent_radius;
-  scenario.target_radius = instance.target_radius;
-  scenario.travel_distance = instance.travel_distance;
-  for (const AgentTask& agent : instance.agents)
-    scenario.agents.push_back({agent.id, agent.start, agent.goal, agent.hold, agent.velocity});
-  for (const MovingObstacle& moving : instance.moving_obstacles)
-    scenario.moving_obstacles.push_back(
-        copy_moving_obstacle<scenario::Scenario::MovingObstacle>(moving));
-  scenario.step_duration = instance.step_duration;
-  scenario.prediction_horizon = instance.prediction_horizon;
+  scenario::Scenario scenario = copy_common_fields<scenario::Scenario>(instance);
   scenario.max_acceleration = instance.max_acceleration;
   return scenario;
 }
