@@ -43,7 +43,7 @@ TEST(PlanReference, PieceDistanceMatchesBruteForce) {
     const ReferencePiece a{random_point(rng, 1), random_point(rng, 1), random_point(rng, 1)};
     ReferencePiece b{random_point(rng, 1), random_point(rng, 1), random_point(rng, 1)};
     if (trial % 3 == 0) b = {a.before + Vec3(0.4, 0, 0), a.at + Vec3(0.4, 0, 0), b.after};
-    const double exact = planner::piece_squared_distance(a, b);
+    const double exact = world::piece_squared_distance(a, b);
     const double sampled = brute_force_squared(a, b);
     EXPECT_LE(exact, sampled + 1e-12) << trial;
     EXPECT_NEAR(std::sqrt(exact), std::sqrt(sampled), 1e-4) << trial;
