@@ -13,7 +13,7 @@ target_link_libraries(lf_validator PUBLIC lf_planner fcl)
 # and SVG here.
 file(GLOB io_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 add_library(lf_planner_io STATIC ${io_sources})
-target_link_libraries(lf_planner_io PUBLIC lf_planner lf_validator lf_scenario lf_json lf_base)
+target_link_libraries(lf_planner_io PUBLIC lf_planner lf_scenario lf_json lf_base)
 
 add_executable(lf-plan tools/lf_plan.cpp)
-target_link_libraries(lf-plan PRIVATE lf_planner_io lf_base)
+target_link_libraries(lf-plan PRIVATE lf_planner_io lf_validator lf_base)

@@ -4,7 +4,7 @@ file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE lf_planner_io lf_scenario lf_world lf_json lf_control lf_sim lf_dds lf_storage lf_api_messages lf_server lf_clients GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE lf_planner_io lf_validator lf_scenario lf_world lf_json lf_control lf_sim lf_dds lf_storage lf_api_messages lf_server lf_clients GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     LF_PLAN_BINARY="$<TARGET_FILE:lf-plan>"
     LF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
