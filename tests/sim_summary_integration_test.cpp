@@ -47,7 +47,7 @@ Eigen::Vector3d point_of(const json& value) {
 }
 
 // The plan's reference at t: through waypoint k at t0 + k dt, held before and after.
-// The plan's curve at t: the quadratic B-spline of the waypoints (planner/plan_reference.hpp),
+// The plan's curve at t: the quadratic B-spline of the waypoints (world/plan_reference.hpp),
 // from rest, beginning half a step before t0 and resting at the last waypoint.
 Eigen::Vector3d plan_at(const json& waypoints, double t) {
   std::vector<Eigen::Vector3d> points{point_of(waypoints.front())};
