@@ -301,9 +301,9 @@ void Lacam::expand_search_tree(HNode& node, std::int32_t low) {
 
 // A node whose successor failed goes to the bottom of the open stack: its parent tries another
 // way first. Its remaining constraints stay, so it is tried again once the rest is set aside or
-// exhausted. Enumerating the constraints of a dead end (a person walking at robots that cannot
-// all get away, which no single agent's trap test shows) until the deadline had left 259 of 260
-// recorded problems unsolved at 90 ms, with 6 high-level nodes and 4 million low-level ones.
+// exhausted. Enumerating a dead end's constraints instead (a person walking at robots that cannot
+// all get away, which no single agent's trap test shows) holds the search until the deadline
+// (docs/planner.md has the measurement).
 void Lacam::set_aside(std::vector<HNode*>& open) {
   if (open.size() < 2) return;
   HNode* failed = open.back();
