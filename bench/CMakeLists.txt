@@ -61,26 +61,20 @@ add_executable(lf-bench-tracking tracking_bench.cpp tracking_case.cpp tracking_r
 target_link_libraries(lf-bench-tracking PRIVATE lf_bench_support lf_planner_io)
 target_compile_definitions(lf-bench-tracking PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The whole loop under load: lf-server, lf-agent, lf-sim and lf-missiond as real processes, with
-# CPU and memory per process, the server's planner statistics and history, and the simulator's
-# ground truth (bench/README.md, "Fleet load test").
+# The whole loop under load: lf-server, lf-agent, lf-sim and lf-missiond as the launcher starts
+# them (launcher/), with CPU and memory per process, the server's planner statistics and history,
+# and the simulator's ground truth (bench/README.md, "Fleet load test").
 add_executable(
   lf-bench-fleet
   fleet_bench.cpp
   fleet_options.cpp
   fleet_faults.cpp
-  fleet_binaries.cpp
-  fleet_process.cpp
-  fleet_process_set.cpp
-  fleet_proc_sampler.cpp
-  fleet_monitor.cpp
-  fleet_status_board.cpp
-  fleet_run.cpp
+  fleet_bench_run.cpp
   fleet_history.cpp
   fleet_report.cpp
   fleet_plot.cpp
   fleet_combine.cpp)
-target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_clients lf_storage
+target_link_libraries(lf-bench-fleet PRIVATE lf_launcher lf_bench_gen lf_bench_support lf_storage
                                              lf_base lf_planner_io)
 target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # It runs these from its build tree, so they are built with it.

@@ -1,5 +1,6 @@
-// lf-bench-fleet: the whole LF loop under load (lf-server, lf-agent, lf-sim and lf-missiond as
-// real processes) for a set time, with its report; or --combine finished runs into one table.
+// lf-bench-fleet: the whole LF loop under load (lf-server, lf-agent, lf-sim and lf-missiond, as
+// the launcher starts them) for a set time, with its report; or --combine finished runs into one
+// table.
 // Exit: 0 the run completed (targets held or not), 2 bad usage, 3 a process or file failed.
 #include <filesystem>
 #include <iostream>
@@ -13,8 +14,8 @@
 #include "bench/fleet_options.hpp"
 #include "bench/fleet_plot.hpp"
 #include "bench/fleet_report.hpp"
-#include "bench/fleet_run.hpp"
 #include "bench/markdown_table.hpp"
+#include "launcher/launch_summary.hpp"
 #include "planner/io/instance_json.hpp"
 
 namespace {
@@ -24,46 +25,39 @@ using namespace lf::bench;
 
 constexpr const char* kTool = "lf-bench-fleet";
 
-// `path` relative to the working directory when it lies under it, for commands to paste.
-std::string shown(const fs::path& path) {
-  const fs::path relative = fs::proximate(path);
-  return relative.empty() || relative.string().rfind("..", 0) == 0 ? path.string()
-                                                                   : relative.string();
-}
-
 void write_outputs(const FleetRunSetup& setup, const FleetRunResult& result,
                    const FleetProvenance& provenance) {
   std::optional<FleetHistory> history;
   std::string history_error;
   if (result.window_start_ms > 0) {
     try {
-      history = read_fleet_history(setup.db_file, result.window_start_ms, result.window_end_ms);
+      history =
+          read_fleet_history(setup.launch.db_file, result.window_start_ms, result.window_end_ms);
     } catch (const std::exception& error) {
       history_error = error.what();
     }
   }
   const nlohmann::ordered_json report =
       fleet_report_json(setup, result, history, history_error, provenance);
-  lf::planner::write_text_file(setup.out_dir / "report.json", report.dump(2));
-  lf::planner::write_text_file(setup.out_dir / "report.md", fleet_report_markdown(report));
+  const fs::path& out_dir = setup.launch.out_dir;
+  lf::planner::write_text_file(out_dir / "report.json", report.dump(2));
+  lf::planner::write_text_file(out_dir / "report.md", fleet_report_markdown(report));
   lf::planner::write_text_file(
-      setup.out_dir / "plot.svg",
+      out_dir / "plot.svg",
       fleet_plot_svg(result.sim_summary, result.sim_started_before_window_s,
                      history ? history->plans : std::vector<PlanTiming>{}, result.window_start_ms,
-                     result.measured_s, setup.options.rate_hz,
+                     result.measured_s, setup.launch.options.rate_hz,
                      std::string("lf-bench-fleet: ")
-                         .append(std::to_string(setup.fleet.agents.size()))
+                         .append(std::to_string(setup.launch.fleet.agents.size()))
                          .append(" robots, ")
-                         .append(setup.options.mode_name())
+                         .append(setup.launch.options.mode)
                          .append(", ")
-                         .append(shortest_number(setup.options.rate_hz))
+                         .append(shortest_number(setup.launch.options.rate_hz))
                          .append(" Hz")));
-  std::cout << fleet_summary_text(report) << "report: " << shown(setup.out_dir / "report.md")
+  std::cout << fleet_summary_text(report)
+            << "report: " << lf::launcher::shown(out_dir / "report.md")
             << " (and report.json, plot.svg, recording.json, logs)\n";
-  const std::string lfctl =
-      setup.binaries.lfctl ? shown(*setup.binaries.lfctl) : std::string("lfctl");
-  std::cout << "mission history: " << lfctl << " history goals --db " << shown(setup.db_file)
-            << " --limit 20\n";
+  std::cout << "mission history: " << lf::launcher::history_command(setup.launch) << "\n";
 }
 
 int run(int argc, char** argv) {
@@ -85,7 +79,7 @@ int run(int argc, char** argv) {
   } catch (const lf::base::UsageError& error) {  // a flag only the fleet can check
     return lf::base::report_usage_error(kTool, error.what());
   }
-  const FleetRunResult result = run_fleet(setup, stop, options.live ? std::cout : std::cerr);
+  const FleetRunResult result = run_fleet(setup, stop, options.launch.live ? std::cout : std::cerr);
   write_outputs(setup, result, provenance);
   if (!result.completed()) {
     lf::base::report_line(kTool, result.failure);

@@ -1,55 +1,20 @@
-// lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
-// outputs, live board, lf-sim's faults) or the combination of finished runs into one results table
-// and plot.
+// lf-bench-fleet's command line: the launch (the launcher's flags: fleet, pedestrians, goal mode,
+// rate, duration, ports, outputs, live board), the benchmark's own (a generated arena, lf-sim's
+// faults, lf-server's margins) or the combination of finished runs into one results table and plot.
 #include "bench/fleet_options.hpp"
 
 #include <filesystem>
 
 #include "base/command_line.hpp"
-#include "fleet_api/api_limits.hpp"
 
 namespace lf::bench {
 namespace {
 
+// The benchmark's own run flags; the launch's are the launcher's (add_launch_flags).
 void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
-  cli.value("--fleet", [&](const base::FlagValue& v) { options.fleet_file = v.text; });
   cli.value("--robots", [&](const base::FlagValue& v) {
     options.robots = static_cast<int>(v.integer(1, 200));
   });
-  cli.value("--pedestrians", [&](const base::FlagValue& v) {
-    options.pedestrians = static_cast<int>(v.integer(0, 50));
-  });
-  cli.value("--pedestrian-accel", [&](const base::FlagValue& v) {
-    options.pedestrian_accel = v.non_negative();
-    if (options.pedestrian_accel > 20) v.fail("expected 0 to 20 m/s^2");
-  });
-  cli.value("--mode", [&](const base::FlagValue& v) {
-    if (v.text != "async" && v.text != "sync")
-      v.fail(std::string("expected async or sync, got '").append(v.text).append("'"));
-    options.synchronous = v.text == "sync";
-  });
-  cli.value("--rate-hz", [&](const base::FlagValue& v) {
-    options.rate_hz = v.positive();
-    if (options.rate_hz < api::kMinPlannerRateHz || options.rate_hz > api::kMaxPlannerRateHz)
-      v.fail("expected 0.1 to 50 Hz");  // the rate goes on to lf-server, which takes these
-  });
-  cli.value("--duration-s", [&](const base::FlagValue& v) {
-    options.duration_s = v.non_negative();
-    if (options.duration_s > 1e6) v.fail("at most 1e6 s");
-  });
-  cli.value("--seed", [&](const base::FlagValue& v) {
-    options.seed = static_cast<std::uint64_t>(v.integer(0, INT64_MAX));
-  });
-  cli.value("--domain", [&](const base::FlagValue& v) {
-    options.domain = static_cast<int>(v.integer(0, 232));
-  });
-  cli.value("--port", [&](const base::FlagValue& v) {
-    options.port = static_cast<int>(v.integer(1, 65535));
-  });
-  cli.value("--out", [&](const base::FlagValue& v) { options.out_dir = v.text; });
-  cli.value("--db", [&](const base::FlagValue& v) { options.db_file = v.text; });
-  cli.on_switch("--live", [&] { options.live = true; });
-  cli.on_switch("--quiet", [&] { options.quiet = true; });
   cli.on_switch("--record-problems", [&] { options.record_problems = true; });
   cli.value("--robot-margin", [&](const base::FlagValue& v) {
     options.robot_margin = v.number();
@@ -59,19 +24,6 @@ void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
     options.commit_ahead_s = v.number();
     if (!(*options.commit_ahead_s >= 0 && *options.commit_ahead_s <= 2))
       v.fail("expected 0 to 2 s");
-  });
-  cli.value("--server-flag", [&](const base::FlagValue& v) {
-    const auto equals = v.text.find('=');
-    if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
-      v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
-    options.server_flags.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
-  });
-  cli.value("--agent-flag", [&](const base::FlagValue& v) {
-    if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)
-      v.fail(std::string("expected --FLAG or --FLAG=VALUE, got '").append(v.text).append("'"));
-    const auto equals = v.text.find('=');
-    options.agent_flags.push_back(v.text.substr(0, equals));
-    if (equals != std::string::npos) options.agent_flags.push_back(v.text.substr(equals + 1));
   });
 }
 
@@ -90,20 +42,13 @@ void add_combine_flags(base::CommandLine& cli, FleetBenchOptions& options) {
 void check_run(FleetBenchOptions& options) {
   if (!options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty())
     throw base::UsageError("--out-md, --out-json, --out-svg: only with --combine");
-  if (options.robots && !options.fleet_file.empty())
+  launcher::LaunchOptions& launch = options.launch;
+  if (options.robots && !launch.fleet_file.empty())
     throw base::UsageError("--robots: give --fleet or --robots, not both");
-  if (!options.robots && options.fleet_file.empty()) {
-    // The shipped arena, from the working directory or else from the source tree.
-    options.fleet_file = "examples/arena16.json";
-    const std::filesystem::path shipped =
-        std::filesystem::path(LF_BENCH_SOURCE_DIR) / options.fleet_file;
-    if (!std::filesystem::exists(options.fleet_file)) options.fleet_file = shipped.string();
-  }
-  if (!options.fleet_file.empty() && !std::filesystem::is_regular_file(options.fleet_file))
-    throw base::UsageError(
-        std::string("--fleet: no file '").append(options.fleet_file).append("'"));
-  if (options.live && options.quiet) throw base::UsageError("--live: not with --quiet");
-  check_sim_faults(options.sim_faults, options.pedestrians);
+  if (!options.robots && launch.fleet_file.empty())
+    launch.fleet_file = launcher::default_fleet_file(LF_BENCH_SOURCE_DIR);
+  launcher::check_launch_options(launch);
+  check_sim_faults(options.sim_faults, launch.pedestrians);
 }
 
 void check_combine(const FleetBenchOptions& options) {
@@ -118,8 +63,12 @@ void check_combine(const FleetBenchOptions& options) {
 
 std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char* const* argv) {
   FleetBenchOptions options;
+  options.launch.pedestrians = 4;
+  options.launch.duration_s = 600;
+  options.launch.out_dir = "out/bench-fleet";
   options.arguments.assign(argv, argv + argc);
   base::CommandLine cli(kFleetBenchUsage);
+  launcher::add_launch_flags(cli, options.launch);
   add_run_flags(cli, options);
   add_sim_fault_flags(cli, options.sim_faults);
   add_combine_flags(cli, options);

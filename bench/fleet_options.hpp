@@ -1,6 +1,6 @@
-// lf-bench-fleet's command line: the run (fleet, pedestrians, goal mode, rate, duration, ports,
-// outputs, live board, lf-sim's faults) or the combination of finished runs into one results table
-// and plot.
+// lf-bench-fleet's command line: the launch (the launcher's flags: fleet, pedestrians, goal mode,
+// rate, duration, ports, outputs, live board), the benchmark's own (a generated arena, lf-sim's
+// faults, lf-server's margins) or the combination of finished runs into one results table and plot.
 #pragma once
 
 #include <cstdint>
@@ -10,20 +10,24 @@
 #include <vector>
 
 #include "bench/fleet_faults.hpp"
+#include "launcher/launch_options.hpp"
 
 namespace lf::bench {
 
 inline constexpr const char* kFleetBenchUsage =
     "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--pedestrian-accel A]\n"
     "                      [--pedestrian-speed V] [--pose-latency-ms MS] [--pose-loss F]\n"
-    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...] [--mode async|sync]\n"
+    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...] [--mode "
+    "async|sync|follow]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
-    "                      [--out DIR] [--db FILE] [--live] [--quiet] [--record-problems]\n"
+    "                      [--out DIR] [--db FILE] [--live] [--quiet] [--logs] "
+    "[--record-problems]\n"
     "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
+    "                      [--agent-flag FLAG[=VALUE] ...]\n"
     "       lf-bench-fleet --combine NAME=DIR [--combine NAME=DIR ...] [--out-md FILE]\n"
     "                      [--out-json FILE] [--out-svg FILE]\n"
-    "  runs lf-server, lf-agent, lf-sim (real time) and lf-missiond together and measures the "
-    "loop\n"
+    "  launches lf-server, lf-agent, lf-sim (real time) and lf-missiond as lf-fleet does and "
+    "measures\n  the loop\n"
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
     "  --robots       instead: a generated arena (6 x 6 x 2 m, 5 poles) with N multirotors\n"
     "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 4)\n"
@@ -36,8 +40,8 @@ inline constexpr const char* kFleetBenchUsage =
     "FROM_S\n"
     "                 to UNTIL_S (or the end), seconds since lf-sim started, which is before\n"
     "                 the measuring window opens (report.json: sim_started_before_window_s)\n"
-    "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds); default "
-    "async\n"
+    "  --mode         lifelong goals: async (each robot on its own), sync (in rounds) or follow\n"
+    "                 (a formation around a moving target); default async\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
     "  --duration-s   measured run time after the robots appear (default 600; 0: until Ctrl-C)\n"
     "  --seed         seeds lf-missiond, lf-sim and a generated arena (default 1)\n"
@@ -47,12 +51,14 @@ inline constexpr const char* kFleetBenchUsage =
     "  --db           the server's SQLite history (default DIR/missions.db, replaced each run)\n"
     "  --live         a status board refreshed in place; default a progress line every 10 s\n"
     "  --quiet        no progress, only errors and the final summary\n"
+    "  --logs         follow the processes' logs (under the board with --live)\n"
     "  --robot-margin M  lf-server --robot-margin: metres added to the fleet's radius for "
     "planning\n"
     "  --commit-ahead S  lf-server --commit-ahead: seconds a new plan keeps the current one\n"
     "                 after the planner's deadline\n"
     "  --server-flag FLAG=VALUE  passes FLAG VALUE on to lf-server (repeatable), e.g.\n"
     "                 --server-flag --moving-margin=0.1 (lf-server --help lists its flags)\n"
+    "  --agent-flag FLAG[=VALUE]  passes FLAG (and VALUE) on to lf-agent (repeatable)\n"
     "  --record-problems  the server writes each replan that does not end solved to\n"
     "                 DIR/problems/problem-<plan id>.json (lf-server --record-problems)\n"
     "  --combine      a finished run's DIR/report.json under NAME: one row each in --out-md\n"
@@ -61,35 +67,19 @@ inline constexpr const char* kFleetBenchUsage =
     "exit: 0 run completed (targets missed or not), 2 bad usage, 3 a process failed";
 
 struct FleetBenchOptions {
-  std::string fleet_file;     // empty with robots
-  std::optional<int> robots;  // generate an arena of this many multirotors
-  int pedestrians = 4;
-  double pedestrian_accel = 1.5;  // m/s^2, lf-sim --pedestrian-accel
-  SimFaults sim_faults;           // what lf-sim injects besides (none by default)
-  bool synchronous = false;
-  double rate_hz = 10;
-  double duration_s = 600;  // 0: until SIGINT/SIGTERM
-  std::uint64_t seed = 1;
-  int domain = 42;
-  int port = 7742;
-  std::string out_dir = "out/bench-fleet";
-  std::string db_file;  // empty: out_dir/missions.db
-  bool live = false;
-  bool quiet = false;
+  // What the launcher starts and shows; the parser sets the benchmark's defaults (4 people,
+  // 600 s, out/bench-fleet).
+  launcher::LaunchOptions launch;
+  std::optional<int> robots;  // generate an arena of this many multirotors (no --fleet then)
+  SimFaults sim_faults;       // what lf-sim injects besides (none by default)
   bool record_problems = false;
   std::optional<double> robot_margin;    // none: the server's default
   std::optional<double> commit_ahead_s;  // none: the server's default
-  // More lf-server flags with their values, in order (lf-server checks them).
-  std::vector<std::pair<std::string, std::string>> server_flags;
-  // More lf-agent arguments, in order: each --FLAG, and its VALUE after it when it has one.
-  std::vector<std::string> agent_flags;
-  std::vector<std::string> arguments;  // the command line, for the report
+  std::vector<std::string> arguments;    // the command line, for the report
 
   // Combine mode: (name, run directory) pairs and the outputs.
   std::vector<std::pair<std::string, std::string>> combine;
   std::string out_md, out_json, out_svg;
-
-  const char* mode_name() const { return synchronous ? "sync" : "async"; }
 };
 
 // Nothing for --help; throws base::UsageError naming the flag for bad input.

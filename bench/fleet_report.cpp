@@ -15,6 +15,9 @@
 namespace lf::bench {
 namespace {
 
+using launcher::PlannerCounters;
+using launcher::ProcessOutcome;
+using launcher::ProcessUsage;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
@@ -38,21 +41,21 @@ std::optional<double> number_at(const json& document, const std::string& path) {
 }
 
 ordered_json config_json(const FleetRunSetup& setup, const FleetRunResult& result) {
-  const FleetBenchOptions& o = setup.options;
-  return {{"fleet", setup.fleet_file.string()},
-          {"generated", o.robots.has_value()},
-          {"robots", setup.fleet.agents.size()},
-          {"agent_radius_m", setup.fleet.agent_radius},
+  const launcher::LaunchOptions& o = setup.launch.options;
+  return {{"fleet", setup.launch.fleet_file.string()},
+          {"generated", setup.options.robots.has_value()},
+          {"robots", setup.launch.fleet.agents.size()},
+          {"agent_radius_m", setup.launch.fleet.agent_radius},
           {"pedestrians", o.pedestrians},
           {"pedestrian_accel_mps2", o.pedestrian_accel},
-          {"sim_faults", sim_faults_json(o.sim_faults)},
-          {"mode", o.mode_name()},
+          {"sim_faults", sim_faults_json(setup.options.sim_faults)},
+          {"mode", o.mode},
           {"rate_hz", o.rate_hz},
           {"duration_s", o.duration_s},
           {"seed", o.seed},
           {"domain", o.domain},
           {"port", o.port},
-          {"db", setup.db_file.string()},
+          {"db", setup.launch.db_file.string()},
           {"goal_source", result.goal_source}};
 }
 
@@ -75,7 +78,7 @@ ordered_json planner_json(const FleetRunSetup& setup, const FleetRunResult& resu
   const PlannerCounters& p = result.planner;
   const double replans = static_cast<double>(p.replans);
   ordered_json planner = {
-      {"requested_hz", setup.options.rate_hz},
+      {"requested_hz", setup.launch.options.rate_hz},
       {"achieved_hz",
        result.measured_s > 0 ? rounded(replans / result.measured_s, 100) : ordered_json()},
       {"replans", p.replans},
@@ -291,7 +294,7 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
                          {"tracking", tracking_json(result)},
                          {"motion_capture", motion_capture_json(result)},
                          {"pedestrians",
-                          {{"requested", setup.options.pedestrians},
+                          {{"requested", setup.launch.options.pedestrians},
                            {"seen_on_server_max", result.pedestrians_seen_max}}},
                          {"processes", processes_json(result)}};
   report["targets"] = targets_json(report);
@@ -301,7 +304,7 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
       {"recording", "recording.json"},
       {"sim_summary", "sim-summary.json"},
       {"missiond_summary", result.missiond_summary.is_null() ? "" : "missiond-summary.json"},
-      {"db", setup.db_file.string()}};
+      {"db", setup.launch.db_file.string()}};
   report["missiond"] = result.missiond_summary;
   return report;
 }

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "bench/fleet_bench_run.hpp"
 #include "bench/fleet_history.hpp"
-#include "bench/fleet_run.hpp"
 
 namespace lf::bench {
 

@@ -20,6 +20,8 @@ target_link_libraries(bench_collision_monitor_test PRIVATE lf_bench_loop_truth)
 target_link_libraries(bench_filtered_executor_test PRIVATE lf_bench_loop_executors)
 # The benchmarks' flag values are in their support library.
 target_link_libraries(bench_flag_values_test PRIVATE lf_bench_support)
+# The launcher's tests read its /proc parsing and log tails directly.
+target_link_libraries(launcher_fleet_test PRIVATE lf_launcher)
 
 # The fleet tools' tests start the real lf-sim, lf-agent and lf-play-plan processes.
 foreach(source ${test_sources})
@@ -46,11 +48,12 @@ function(lf_test_runs_tools name)
   endforeach()
 endfunction()
 
-# End-to-end tests (integration, clients, bench) run the real server and client binaries. Tools
-# that other folders add later (lf-missiond, lf-bench-fleet, the client example) join when present.
+# End-to-end tests (integration, clients, bench, launcher) run the real server and client binaries.
+# Tools that other folders add later (lf-missiond, lf-fleet, lf-bench-fleet, the client example)
+# join when present.
 # The command-line contract (cli_*_test) runs every executable the project builds, and the loop
 # benchmark's tests (bench_loop_*_test) run lf-bench-loop. lf-plan's macro is set above.
-set(lf_e2e_tools lf-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-bench-fleet
+set(lf_e2e_tools lf-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-fleet lf-bench-fleet
                  lf-allocator-example)
 set(lf_all_tools ${lf_e2e_tools} lf-bench-planner lf-bench-loop lf-bench-controller lf-bench-api
                  lf-bench-tracking)
@@ -58,7 +61,7 @@ foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   if(name MATCHES "^cli_|^bench_loop_")
     lf_test_runs_tools(${name} ${lf_all_tools})
-  elseif(name MATCHES "integration|^clients_|^bench_")
+  elseif(name MATCHES "integration|^clients_|^bench_|^launcher_")
     lf_test_runs_tools(${name} ${lf_e2e_tools})
   endif()
 endforeach()

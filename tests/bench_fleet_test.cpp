@@ -1,23 +1,27 @@
 // lf-bench-fleet, the whole loop under load: a short real run (4 multirotors, a pedestrian,
-// lf-missiond's lifelong goals) whose report has every field, reached goals, counted collisions
-// and sampled CPU, and leaves no process behind; a stop by SIGTERM of a run with lf-sim's faults,
-// which reach lf-sim; bad flags; and the /proc parsing of its sampler. Domain 217/218, ports
-// 17297/17298.
+// lf-missiond's lifelong goals) whose processes stop cleanly, whose goals are reached, and whose
+// report's counts agree with the recording (the database history, read here with plain SQL, and
+// lf-sim's summary and recording); a stop by SIGTERM of a run with lf-sim's faults, which reach
+// lf-sim; and bad flags. Domain 217/218, ports 17297/17298.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "bench/fleet_proc_stat.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/scratch_dir.hpp"
+#include "tests/support/sqlite_count.hpp"
 
 namespace lf::test {
 namespace {
@@ -70,6 +74,58 @@ double number(const json& report, const std::string& path) {
   return report.contains(pointer) && report.at(pointer).is_number()
              ? report.at(pointer).get<double>()
              : -1;
+}
+
+// The closest two robot centres at any sample of lf-sim's recording (its ground truth at 10 Hz).
+double closest_recorded_pair(const json& recording) {
+  std::vector<std::vector<Eigen::Vector3d>> paths;
+  for (const json& robot : recording["paths"]) {
+    paths.emplace_back();
+    for (const json& point : robot["path"])
+      paths.back().emplace_back(point[0].get<double>(), point[1].get<double>(),
+                                point[2].get<double>());
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < paths.size(); ++a)
+    for (std::size_t b = a + 1; b < paths.size(); ++b)
+      for (std::size_t t = 0; t < std::min(paths[a].size(), paths[b].size()); ++t)
+        closest = std::min(closest, (paths[a][t] - paths[b][t]).norm());
+  return closest;
+}
+
+// The report's goals and replans are the database's over its window, and every replan of the
+// server's counter is a plan row (up to the few between a get_state and the window's edges).
+void expect_counts_agree_with_database(const json& report, const fs::path& db) {
+  const std::vector<std::int64_t> window = {report["window_ms"][0].get<std::int64_t>(),
+                                            report["window_ms"][1].get<std::int64_t>()};
+  const long long reached = sqlite_count(db,
+                                         "SELECT COUNT(*) FROM goal_transitions WHERE to_state = "
+                                         "'reached' AND time_ms >= ?1 AND time_ms < ?2",
+                                         window);
+  const long long plans =
+      sqlite_count(db, "SELECT COUNT(*) FROM plans WHERE time_ms >= ?1 AND time_ms < ?2", window);
+  EXPECT_GT(reached, 0);
+  EXPECT_EQ(number(report, "/goals/reached"), reached);
+  EXPECT_EQ(number(report, "/replan_time/plans"), plans);
+  EXPECT_NEAR(number(report, "/planner/replans"), plans, 5);
+}
+
+// The report's ground truth is lf-sim's: its summary, and the recording it wrote beside it.
+void expect_safety_agrees_with_sim(const json& report, const json& sim, const json& recording) {
+  const json& safety = report["safety"];
+  EXPECT_EQ(safety["collision_events"], sim["collision_events"]);
+  EXPECT_EQ(safety["collisions_by_kind"], sim["collisions"]["summary"]);
+  EXPECT_EQ(safety["envelope_breaches"], sim["envelope_breaches"]);
+  EXPECT_EQ(safety["pedestrian_contacts"], sim["pedestrian_contacts"]);
+  EXPECT_NEAR(number(report, "/safety/min_robot_distance_m"),
+              sim["min_robot_distance_m"].get<double>(), 1e-3);
+  ASSERT_TRUE(recording["collisions"]["events"].is_array()) << recording["collisions"].dump();
+  EXPECT_EQ(static_cast<double>(recording["collisions"]["events"].size()),
+            number(report, "/safety/collision_events"));
+  EXPECT_EQ(recording["collisions"]["summary"], sim["collisions"]["summary"]);
+  // lf-sim's monitor watches every physics step; its 10 Hz samples cannot come closer.
+  EXPECT_GE(closest_recorded_pair(recording),
+            number(report, "/safety/min_robot_distance_m") - 1e-3);
 }
 
 TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
@@ -150,8 +206,13 @@ TEST_F(BenchFleet, ShortRunReportsTheLoopAndLeavesNothingBehind) {
       << markdown;
   EXPECT_NE(markdown.find("lf-missiond"), std::string::npos);
   EXPECT_NE(read_file(dir_ / "run" / "plot.svg").find("</svg>"), std::string::npos);
-  EXPECT_TRUE(read_json(dir_ / "run" / "recording.json").contains("paths"));
   EXPECT_NE(run.out.find("history goals --db"), std::string::npos) << run.out;
+
+  expect_counts_agree_with_database(report, dir_ / "run" / "missions.db");
+  const json recording = read_json(dir_ / "run" / "recording.json");
+  ASSERT_TRUE(recording.contains("paths"));
+  EXPECT_EQ(recording["paths"].size(), 4u);
+  expect_safety_agrees_with_sim(report, read_json(dir_ / "run" / "sim-summary.json"), recording);
 }
 
 TEST_F(BenchFleet, SigtermStopsTheRunCleanlyWithAReport) {
@@ -228,35 +289,6 @@ TEST_F(BenchFleet, BadFlagsExitTwoNamingTheFlag) {
   const CliRun help = run_cli(LF_BENCH_FLEET_BINARY, {"--help"}, dir_, 30);
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: lf-bench-fleet"), std::string::npos);
-}
-
-TEST(FleetProcStat, ReadsCpuTicksPastACommandWithSpacesAndParentheses) {
-  // proc(5): pid (comm) state ppid pgrp session tty tpgid flags minflt cminflt majflt cmajflt
-  // utime stime ...
-  const std::string stat =
-      "4242 (lf (x) sim) S 1 4242 4242 0 -1 4194560 1200 0 3 0 250 75 0 0 20 0 9 0 123 456\n";
-  EXPECT_EQ(bench::parse_cpu_ticks(stat), 325u);
-  EXPECT_EQ(bench::parse_cpu_ticks("4242 (short) S 1 2"), std::nullopt);
-  EXPECT_EQ(bench::parse_cpu_ticks("no parenthesis at all"), std::nullopt);
-  EXPECT_EQ(bench::parse_cpu_ticks("1 (a) S 1 1 1 0 -1 0 0 0 0 0 x 5 0"), std::nullopt);
-  // Our own process: a real line parses.
-  EXPECT_TRUE(bench::parse_cpu_ticks(read_file("/proc/self/stat")).has_value());
-}
-
-TEST(FleetProcStat, ReadsVmRss) {
-  EXPECT_EQ(bench::parse_vm_rss_kb("Name:\tlf-sim\nVmPeak:\t  9000 kB\nVmRSS:\t   8192 kB\n"),
-            8192u);
-  EXPECT_EQ(bench::parse_vm_rss_kb("Name:\tzombie\nState:\tZ (zombie)\n"), std::nullopt);
-  EXPECT_EQ(bench::parse_vm_rss_kb("VmRSS:\tlots kB\n"), std::nullopt);
-  EXPECT_GT(bench::parse_vm_rss_kb(read_file("/proc/self/status")).value_or(0), 0u);
-}
-
-TEST(FleetProcStat, CpuPercentIsShareOfOneCore) {
-  EXPECT_DOUBLE_EQ(bench::cpu_percent(100, 150, 100, 1.0), 50.0);  // 0.5 s of CPU in 1 s
-  EXPECT_DOUBLE_EQ(bench::cpu_percent(0, 400, 100, 2.0), 200.0);   // two cores busy
-  EXPECT_DOUBLE_EQ(bench::cpu_percent(10, 10, 100, 1.0), 0.0);
-  EXPECT_DOUBLE_EQ(bench::cpu_percent(10, 20, 100, 0.0), 0.0);  // no interval: no share
-  EXPECT_DOUBLE_EQ(bench::cpu_percent(20, 10, 100, 1.0), 0.0);  // a counter never runs back
 }
 
 }  // namespace

@@ -73,6 +73,7 @@ std::vector<BadFlagCase> bad_values() {
        "--robots"},
       {"lf_bench_api", "lf-bench-api", LF_BENCH_API_BINARY, {"--robots", "fast"}, "--robots"},
       {"lf_bench_tracking", "lf-bench-tracking", LF_BENCH_TRACKING_BINARY, {"--case"}, "--case"},
+      {"lf_fleet", "lf-fleet", LF_FLEET_BINARY, {"--mode", "fast"}, "--mode"},
       {"lf_bench_fleet",
        "lf-bench-fleet",
        LF_BENCH_FLEET_BINARY,

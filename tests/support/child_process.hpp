@@ -53,6 +53,7 @@ class ChildProcess {
   ~ChildProcess() { stop(); }
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
 
   // The exit code once it has exited (-1 when a signal ended it), or empty after `timeout`.
   std::optional<int> wait_exit(std::chrono::steady_clock::duration timeout) {

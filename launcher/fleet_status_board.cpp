@@ -1,15 +1,21 @@
-// What lf-bench-fleet shows while it runs: a status board redrawn in place (--live) or a
+// What the launcher shows while the fleet runs: a status board redrawn in place (--live) or a
 // one-line progress report, both from the monitor's live numbers and the processes' usage.
-#include "bench/fleet_status_board.hpp"
+#include "launcher/fleet_status_board.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <sstream>
 
-#include "bench/bench_report.hpp"
-
-namespace lf::bench {
+namespace lf::launcher {
 namespace {
+
+// "12.35" for (12.345, 2).
+std::string format_fixed(double value, int decimals) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(decimals) << value;
+  return text.str();
+}
 
 std::string distance_text(double metres) {
   return std::isfinite(metres) ? format_fixed(metres, 2).append(" m") : std::string("-");
@@ -71,7 +77,8 @@ std::string status_board(const LiveStatus& s, const std::vector<ProcessUsage>& u
       << format_fixed(s.tracking_max_so_far_m * 100, 1) << " cm\n";
   out << "pedestrians  " << s.pedestrians << " on the server (" << s.obstacles << " obstacles)\n";
   out << usage_line(usage) << "\n";
-  out << "Ctrl-C ends the run; the report goes to " << context.out_dir << "\n";
+  for (const std::string& line : context.log_lines) out << line << "\n";
+  out << context.footer << "\n";
   return out.str();
 }
 
@@ -84,9 +91,9 @@ std::string redraw(const std::string& board, int previous_lines) {
   return text;
 }
 
-std::string progress_line(const LiveStatus& s) {
+std::string progress_line(const std::string& tool, const LiveStatus& s) {
   std::ostringstream out;
-  out << "lf-bench-fleet: " << clock_text(s.elapsed_s) << ": " << s.robots_seen << "/" << s.robots
+  out << tool << ": " << clock_text(s.elapsed_s) << ": " << s.robots_seen << "/" << s.robots
       << " robots, " << s.goals_reached << " goals (" << format_fixed(s.goals_per_minute(), 1)
       << "/min), planner " << format_fixed(s.planner.achieved_rate_hz, 1) << " Hz, "
       << s.planner.deadline_misses << "/" << s.planner.replans << " misses, min distance "
@@ -95,4 +102,4 @@ std::string progress_line(const LiveStatus& s) {
   return out.str();
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

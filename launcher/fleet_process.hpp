@@ -1,4 +1,4 @@
-// One child process of the fleet load test: fork + exec in a process group of its own, output to
+// One child process of the fleet launcher: fork + exec in a process group of its own, output to
 // a log file, stopped with SIGINT (then SIGKILL of the whole group) and always reaped (RAII).
 #pragma once
 
@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-namespace lf::bench {
+namespace lf::launcher {
 
 class FleetProcess {
  public:
   // Starts `arguments` (arguments[0] is the binary's path) with stdin from /dev/null and stdout
   // and stderr appended to `log`. The child gets an empty signal mask, its own process group (so
-  // a terminal's Ctrl-C reaches only lf-bench-fleet, which stops the children in order) and is
-  // killed by the kernel should lf-bench-fleet die without cleaning up (PR_SET_PDEATHSIG). Throws
+  // a terminal's Ctrl-C reaches only the launcher, which stops the children in order) and is
+  // killed by the kernel should the launcher die without cleaning up (PR_SET_PDEATHSIG). Throws
   // std::runtime_error naming the process when it cannot be started.
   FleetProcess(std::string name, const std::vector<std::string>& arguments,
                const std::filesystem::path& log);
@@ -48,4 +48,4 @@ class FleetProcess {
   bool killed_ = false;
 };
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -4,14 +4,15 @@
 #pragma once
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "bench/fleet_process.hpp"
+#include "launcher/fleet_process.hpp"
 
-namespace lf::bench {
+namespace lf::launcher {
 
 struct ProcessOutcome {
   std::string name;
@@ -29,8 +30,10 @@ class FleetProcessSet {
                       const std::filesystem::path& log, std::chrono::seconds grace);
   // The first process that has exited on its own, if any.
   const FleetProcess* first_exited();
-  // Stops every process, the last started first; returns their outcomes in start order.
-  std::vector<ProcessOutcome> stop_all();
+  // Stops every process, the last started first, telling `stopped` of each as it is done;
+  // returns their outcomes in start order.
+  std::vector<ProcessOutcome> stop_all(
+      const std::function<void(const ProcessOutcome&)>& stopped = {});
 
  private:
   struct Entry {
@@ -38,7 +41,9 @@ class FleetProcessSet {
     std::chrono::seconds grace;
     bool died_early = false;
   };
+  static ProcessOutcome outcome(const Entry& entry);
+
   std::vector<Entry> entries_;
 };
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,22 +1,21 @@
-// One run of the fleet load test: prepares the output directory and fleet, starts lf-server,
-// lf-agent, lf-sim and lf-missiond, waits for the robots, measures for the duration (or until a
-// stop signal) while showing progress, and stops everything in order.
-#include "bench/fleet_run.hpp"
+// One launch of the fleet: prepares the output directory and fleet, starts lf-server, lf-agent,
+// lf-sim and lf-missiond in process groups of their own, waits for the robots, runs for the
+// duration (or until a stop signal) while showing the board or progress and the logs, and stops
+// everything in order: lf-missiond, lf-sim, lf-agent, lf-server.
+#include "launcher/fleet_launch.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <memory>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
 
-#include "bench/fleet_status_board.hpp"
-#include "bench/instance_generator.hpp"
+#include "launcher/fleet_status_board.hpp"
+#include "launcher/log_tail.hpp"
 #include "planner/io/instance_json.hpp"
-#include "planner/step_dynamics.hpp"
-#include "storage/records.hpp"
 
-namespace lf::bench {
+namespace lf::launcher {
 namespace {
 
 namespace fs = std::filesystem;
@@ -28,6 +27,7 @@ constexpr auto kAppearTimeout = 60s;  // DDS discovery and the agents' first sta
 constexpr auto kTick = 250ms;         // the run loop's period
 constexpr auto kPollPeriod = 500ms;   // get_state
 constexpr double kProgressPeriodS = 10;
+constexpr std::size_t kBoardWidth = 110;  // log lines under the board are cut to this
 
 storage::TimeMs unix_ms_now() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -49,66 +49,39 @@ json read_json_or_null(const fs::path& file) {
   }
 }
 
-// The last non-empty line of a log, for failure messages.
-std::string last_log_line(const fs::path& log) {
-  std::ifstream stream(log);
-  std::string line, last;
-  while (std::getline(stream, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
 std::string exit_text(const FleetProcess& process) {
   std::string text = std::string(process.name()).append(" exited");
   if (process.exit_code()) text.append(" with code ").append(std::to_string(*process.exit_code()));
   text.append(" (log ").append(process.log().string());
-  const std::string last = last_log_line(process.log());
-  if (!last.empty()) text.append(": ").append(last);
+  const std::vector<std::string> last = last_lines(process.log(), 1);
+  if (!last.empty()) text.append(": ").append(last.front());
   return text.append(")");
 }
 
-planner::Instance generated_fleet(int robots, std::uint64_t seed) {
-  ArenaSpec spec;
-  spec.agents = robots;
-  const GeneratedInstance generated = generate_arena(spec, seed);
-  if (!generated.ok())
-    throw std::runtime_error(std::string("--robots: cannot generate an arena of ")
-                                 .append(std::to_string(robots))
-                                 .append(" robots: ")
-                                 .append(generated.error));
-  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
-  planner::Instance fleet = *generated.instance;
-  fleet.max_acceleration = planner::default_max_acceleration(fleet.workspace.planar());
-  return fleet;
-}
-
-// The processes and the live view of one run, torn down in reverse order by RAII.
+// The processes and the live view of one launch, torn down in reverse order by RAII.
 class FleetRunner {
  public:
-  FleetRunner(const FleetRunSetup& setup, base::StopSignals& stop, std::ostream& display)
-      : setup_(setup), options_(setup.options), stop_(stop), display_(display) {}
+  FleetRunner(const FleetLaunch& launch, base::StopSignals& stop, std::ostream& display)
+      : launch_(launch), options_(launch.options), stop_(stop), display_(display) {}
 
-  FleetRunResult run();
+  LaunchResult run();
 
  private:
-  fs::path out(const std::string& name) const { return setup_.out_dir / name; }
+  fs::path out(const std::string& name) const { return launch_.out_dir / name; }
   std::string address() const {
     return std::string("127.0.0.1:").append(std::to_string(options_.port));
   }
   void say(const std::string& line) {
-    if (!options_.quiet) display_ << "lf-bench-fleet: " << line << "\n" << std::flush;
+    if (!options_.quiet) display_ << launch_.tool << ": " << line << "\n" << std::flush;
   }
   void start(const std::string& name, const std::vector<std::string>& arguments,
-             std::chrono::seconds grace) {
-    const FleetProcess& process =
-        processes_.start(name, arguments, out(std::string(name).append(".log")), grace);
-    sampler_.add(name, process.pid());
-  }
+             std::chrono::seconds grace);
   void start_server();
   void start_fleet();
   void start_missions();
   bool wait_for_robots();
   void measure();
+  void follow_logs();
   void show(double elapsed_s);
   void finish();
   bool failed() {
@@ -120,58 +93,65 @@ class FleetRunner {
     return false;
   }
 
-  const FleetRunSetup& setup_;
-  const FleetBenchOptions& options_;
+  const FleetLaunch& launch_;
+  const LaunchOptions& options_;
   base::StopSignals& stop_;
   std::ostream& display_;
   FleetProcessSet processes_;
   ProcSampler sampler_;
+  std::vector<LogFollower> logs_;
   std::unique_ptr<FleetMonitor> monitor_;
   Clock::time_point sim_started_{}, window_started_{};
   double next_progress_s_ = kProgressPeriodS;
   int board_lines_ = 0;
-  FleetRunResult result_;
+  LaunchResult result_;
 };
 
+void FleetRunner::start(const std::string& name, const std::vector<std::string>& arguments,
+                        std::chrono::seconds grace) {
+  const fs::path log = out(std::string(name).append(".log"));
+  const FleetProcess& process = processes_.start(name, arguments, log, grace);
+  sampler_.add(name, process.pid());
+  logs_.emplace_back(name, log);
+  say(std::string("started ")
+          .append(name)
+          .append(" (pid ")
+          .append(std::to_string(process.pid()))
+          .append(", log ")
+          .append(log.string())
+          .append(")"));
+}
+
 void FleetRunner::start_server() {
-  std::vector<std::string> server{setup_.binaries.server.string(),
+  std::vector<std::string> server{launch_.binaries.server.string(),
                                   "--fleet",
-                                  setup_.fleet_file.string(),
+                                  launch_.fleet_file.string(),
                                   "--listen",
                                   address(),
                                   "--db",
-                                  setup_.db_file.string(),
+                                  launch_.db_file.string(),
                                   "--domain",
                                   std::to_string(options_.domain),
                                   "--rate-hz",
                                   std::to_string(options_.rate_hz),
                                   "--goal-mode",
-                                  options_.synchronous ? "synchronous" : "asynchronous"};
-  if (options_.robot_margin)
-    server.insert(server.end(), {"--robot-margin", std::to_string(*options_.robot_margin)});
-  if (options_.commit_ahead_s)
-    server.insert(server.end(), {"--commit-ahead", std::to_string(*options_.commit_ahead_s)});
-  for (const auto& [flag, value] : options_.server_flags)
-    server.insert(server.end(), {flag, value});
-  if (options_.record_problems)
-    server.insert(server.end(), {"--record-problems", out("problems").string()});
+                                  options_.server_goal_mode()};
+  server.insert(server.end(), options_.server_arguments.begin(), options_.server_arguments.end());
   start("lf-server", server, 15s);
 }
 
 void FleetRunner::start_fleet() {
-  std::vector<std::string> agent = {setup_.binaries.agent.string(),  "--fleet",
-                                    setup_.fleet_file.string(),      "--domain",
+  std::vector<std::string> agent = {launch_.binaries.agent.string(), "--fleet",
+                                    launch_.fleet_file.string(),     "--domain",
                                     std::to_string(options_.domain), "--quiet"};
-  agent.insert(agent.end(), options_.agent_flags.begin(), options_.agent_flags.end());
+  agent.insert(agent.end(), options_.agent_arguments.begin(), options_.agent_arguments.end());
   start("lf-agent", agent, 10s);
-  std::vector<std::string> sim = {setup_.binaries.sim.string(),
-                                  setup_.fleet_file.string(),
+  std::vector<std::string> sim = {launch_.binaries.sim.string(),
+                                  launch_.fleet_file.string(),
                                   "--domain",
                                   std::to_string(options_.domain),
                                   "--seed",
                                   std::to_string(options_.seed),
-                                  "--record",
-                                  out("recording.json").string(),
                                   "--summary-out",
                                   out("sim-summary.json").string(),
                                   "--quiet"};
@@ -179,8 +159,7 @@ void FleetRunner::start_fleet() {
     sim.insert(sim.end(),
                {"--random-pedestrians", std::to_string(options_.pedestrians), "--pedestrian-accel",
                 std::to_string(options_.pedestrian_accel), "--report-obstacles", address()});
-  const std::vector<std::string> faults = sim_fault_arguments(options_.sim_faults);
-  sim.insert(sim.end(), faults.begin(), faults.end());
+  sim.insert(sim.end(), options_.sim_arguments.begin(), options_.sim_arguments.end());
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);
   sim_started_ = Clock::now();
@@ -189,8 +168,8 @@ void FleetRunner::start_fleet() {
 void FleetRunner::start_missions() {
   result_.goal_source = "lf-missiond";
   start("lf-missiond",
-        {setup_.binaries.missiond.string(), "--server", address(), "--fleet",
-         setup_.fleet_file.string(), "--mode", options_.mode_name(), "--seed",
+        {launch_.binaries.missiond.string(), "--server", address(), "--fleet",
+         launch_.fleet_file.string(), "--mode", options_.mode, "--seed",
          std::to_string(options_.seed), "--summary-out", out("missiond-summary.json").string(),
          "--quiet"},
         10s);
@@ -198,7 +177,7 @@ void FleetRunner::start_missions() {
 
 bool FleetRunner::wait_for_robots() {
   const auto deadline = Clock::now() + kAppearTimeout;
-  const int robots = static_cast<int>(setup_.fleet.agents.size());
+  const int robots = static_cast<int>(launch_.fleet.agents.size());
   int seen = -1;
   while (Clock::now() < deadline) {
     if (stop_.wait_for(kTick)) {
@@ -206,10 +185,10 @@ bool FleetRunner::wait_for_robots() {
       return false;
     }
     if (failed()) return false;
-    const std::optional<json> state = monitor_->poll();
+    const std::optional<clients::FleetSnapshot> state = monitor_->poll();
     if (!state) continue;
     const int now_seen = FleetMonitor::robots_seen(*state);
-    if (now_seen != seen && !options_.quiet && !options_.live)
+    if (now_seen != seen && !options_.live)
       say(std::to_string(now_seen).append("/").append(std::to_string(robots)).append(" robots up"));
     seen = now_seen;
     if (seen == robots) {
@@ -223,23 +202,41 @@ bool FleetRunner::wait_for_robots() {
                         .append(" of ")
                         .append(std::to_string(robots))
                         .append(" robots appeared in get_state within 60 s (logs in ")
-                        .append(setup_.out_dir.string())
+                        .append(launch_.out_dir.string())
                         .append(")");
   return false;
 }
 
+// --logs: new log lines as they come, or under the board the newest of each log.
+void FleetRunner::follow_logs() {
+  if (!options_.logs || options_.quiet) return;
+  for (LogFollower& log : logs_)
+    for (const std::string& line : log.new_lines())
+      if (!options_.live) display_ << "[" << log.name() << "] " << line << "\n";
+  display_ << std::flush;
+}
+
 void FleetRunner::show(double elapsed_s) {
   if (options_.quiet) return;
+  follow_logs();
   const LiveStatus& status = monitor_->status();
   if (options_.live) {
-    const std::string board = status_board(
-        status, sampler_.usage(),
-        {options_.mode_name(), options_.rate_hz, options_.duration_s, setup_.out_dir.string()});
+    BoardContext context{
+        options_.mode,
+        options_.rate_hz,
+        options_.duration_s,
+        std::string("Ctrl-C stops the fleet; logs in ").append(launch_.out_dir.string()),
+        {}};
+    if (options_.logs)
+      for (const LogFollower& log : logs_)
+        context.log_lines.push_back(clipped(
+            std::string("[").append(log.name()).append("] ").append(log.newest()), kBoardWidth));
+    const std::string board = status_board(status, sampler_.usage(), context);
     display_ << redraw(board, board_lines_) << std::flush;
     board_lines_ = static_cast<int>(std::count(board.begin(), board.end(), '\n'));
   } else if (elapsed_s >= next_progress_s_) {
     next_progress_s_ += kProgressPeriodS;
-    display_ << progress_line(status) << std::flush;
+    display_ << progress_line(launch_.tool, status) << std::flush;
   }
 }
 
@@ -292,17 +289,23 @@ void FleetRunner::finish() {
             .append(result_.stopped_by)
             .append("): lf-missiond, lf-sim, lf-agent, lf-server"));
   }
-  result_.processes = processes_.stop_all();
+  result_.processes = processes_.stop_all([this](const ProcessOutcome& process) {
+    say(std::string("stopped ")
+            .append(process.name)
+            .append(process.exit_code ? " (exit " + std::to_string(*process.exit_code) + ")"
+                                      : std::string(" (not reaped)")));
+  });
+  follow_logs();  // what they wrote while stopping
   result_.sim_summary = read_json_or_null(out("sim-summary.json"));
   result_.missiond_summary = read_json_or_null(out("missiond-summary.json"));
 }
 
-FleetRunResult FleetRunner::run() {
+LaunchResult FleetRunner::run() {
   try {
-    say(std::string("logs and report in ").append(setup_.out_dir.string()));
+    say(std::string("logs in ").append(launch_.out_dir.string()));
     start_server();
     monitor_ = std::make_unique<FleetMonitor>(static_cast<unsigned short>(options_.port),
-                                              setup_.fleet.agent_radius, 15s);
+                                              launch_.fleet.agent_radius, 15s);
     start_fleet();
     if (wait_for_robots()) {
       start_missions();
@@ -320,42 +323,43 @@ FleetRunResult FleetRunner::run() {
 
 }  // namespace
 
-FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options) {
-  FleetRunSetup setup;
-  setup.options = options;
-  setup.binaries = find_fleet_binaries(own_directory());
-  setup.out_dir = fs::absolute(options.out_dir);
-  fs::create_directories(setup.out_dir);
-  if (options.robots) {
-    setup.fleet = generated_fleet(*options.robots, options.seed);
-    setup.fleet_file = setup.out_dir / "fleet.json";
-    planner::write_instance_file(setup.fleet, setup.fleet_file);
-  } else {
-    setup.fleet_file = fs::absolute(options.fleet_file);
-    setup.fleet = planner::read_instance_file(setup.fleet_file);
-  }
-  if (setup.fleet.agents.empty())
-    throw std::runtime_error(setup.fleet_file.string().append(": the fleet has no robots"));
-  check_sim_fault_robots(options.sim_faults, setup.fleet);
-  if (options.db_file.empty()) {
-    // The run's own database: a fresh history each run (a given --db is kept and added to).
-    setup.db_file = setup.out_dir / "missions.db";
-    for (const char* suffix : {"", "-wal", "-shm"})
-      fs::remove(setup.db_file.string().append(suffix));
-  } else {
-    setup.db_file = fs::absolute(options.db_file);
-    if (setup.db_file.has_parent_path()) fs::create_directories(setup.db_file.parent_path());
-  }
-  for (const char* stale : {"sim-summary.json", "missiond-summary.json", "recording.json",
-                            "lf-server.log", "lf-agent.log", "lf-sim.log", "lf-missiond.log"})
-    fs::remove(setup.out_dir / stale);
-  return setup;
+bool LaunchResult::stopped_cleanly() const {
+  return completed() &&
+         std::all_of(processes.begin(), processes.end(), [](const ProcessOutcome& process) {
+           return process.exit_code == 0 && !process.killed && !process.died_early;
+         });
 }
 
-FleetRunResult run_fleet(const FleetRunSetup& setup, base::StopSignals& stop,
-                         std::ostream& display) {
-  FleetRunner runner(setup, stop, display);
+FleetLaunch prepare_fleet_launch(const LaunchOptions& options, const std::string& tool) {
+  FleetLaunch launch;
+  launch.options = options;
+  launch.tool = tool;
+  launch.binaries = find_fleet_binaries(own_directory());
+  launch.out_dir = fs::absolute(options.out_dir);
+  fs::create_directories(launch.out_dir);
+  launch.fleet_file = fs::absolute(options.fleet_file);
+  launch.fleet = planner::read_instance_file(launch.fleet_file);
+  if (launch.fleet.agents.empty())
+    throw std::runtime_error(launch.fleet_file.string().append(": the fleet has no robots"));
+  if (options.db_file.empty()) {
+    // The run's own database: a fresh history each run (a given --db is kept and added to).
+    launch.db_file = launch.out_dir / "missions.db";
+    for (const char* suffix : {"", "-wal", "-shm"})
+      fs::remove(launch.db_file.string().append(suffix));
+  } else {
+    launch.db_file = fs::absolute(options.db_file);
+    if (launch.db_file.has_parent_path()) fs::create_directories(launch.db_file.parent_path());
+  }
+  for (const char* stale : {"sim-summary.json", "missiond-summary.json", "lf-server.log",
+                            "lf-agent.log", "lf-sim.log", "lf-missiond.log"})
+    fs::remove(launch.out_dir / stale);
+  return launch;
+}
+
+LaunchResult run_fleet_launch(const FleetLaunch& launch, base::StopSignals& stop,
+                              std::ostream& display) {
+  FleetRunner runner(launch, stop, display);
   return runner.run();
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,9 +1,9 @@
 // The fleet's processes in start order (server, agent, sim, missiond), stopped in the reverse
 // order so that goals stop before the robots and the robots before the server: SIGINT, then
 // SIGKILL after each one's grace. Destruction kills whatever still runs.
-#include "bench/fleet_process_set.hpp"
+#include "launcher/fleet_process_set.hpp"
 
-namespace lf::bench {
+namespace lf::launcher {
 
 FleetProcess& FleetProcessSet::start(const std::string& name,
                                      const std::vector<std::string>& arguments,
@@ -21,18 +21,23 @@ const FleetProcess* FleetProcessSet::first_exited() {
   return nullptr;
 }
 
-std::vector<ProcessOutcome> FleetProcessSet::stop_all() {
+ProcessOutcome FleetProcessSet::outcome(const Entry& entry) {
+  return {entry.process->name(),   entry.process->pid(), entry.process->exit_code(),
+          entry.process->killed(), entry.died_early,     entry.process->log().string()};
+}
+
+std::vector<ProcessOutcome> FleetProcessSet::stop_all(
+    const std::function<void(const ProcessOutcome&)>& stopped) {
   for (auto entry = entries_.rbegin(); entry != entries_.rend(); ++entry) {
     if (entry->process->running())
       entry->process->stop(entry->grace);
     else
       entry->died_early = true;  // exited on its own before its turn
+    if (stopped) stopped(outcome(*entry));
   }
   std::vector<ProcessOutcome> outcomes;
-  for (const Entry& entry : entries_)
-    outcomes.push_back({entry.process->name(), entry.process->pid(), entry.process->exit_code(),
-                        entry.process->killed(), entry.died_early, entry.process->log().string()});
+  for (const Entry& entry : entries_) outcomes.push_back(outcome(entry));
   return outcomes;
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

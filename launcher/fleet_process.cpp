@@ -1,6 +1,6 @@
-// One child process of the fleet load test: fork + exec in a process group of its own, output to
+// One child process of the fleet launcher: fork + exec in a process group of its own, output to
 // a log file, stopped with SIGINT (then SIGKILL of the whole group) and always reaped (RAII).
-#include "bench/fleet_process.hpp"
+#include "launcher/fleet_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace lf::bench {
+namespace lf::launcher {
 namespace {
 
 // Runs in the forked child: only async-signal-safe calls until exec.
@@ -100,4 +100,4 @@ std::optional<int> FleetProcess::stop(std::chrono::steady_clock::duration grace)
   return exit_code_;
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,16 +1,23 @@
-// Where lf-bench-fleet finds the programs it runs: next to its own executable (an installed set)
-// or in the build tree it was built in (build/bench/../server/lf-server, ...).
-#include "bench/fleet_binaries.hpp"
+// Where the launcher finds the programs it runs: next to its own executable (an installed set)
+// or in the build tree it was built in (build/launcher/../server/lf-server, ...).
+#include "launcher/fleet_binaries.hpp"
 
 #include <unistd.h>
 
 #include <stdexcept>
 
-namespace lf::bench {
+namespace lf::launcher {
 namespace {
 
 bool executable(const std::filesystem::path& file) {
   return std::filesystem::is_regular_file(file) && access(file.c_str(), X_OK) == 0;
+}
+
+// The running program's name, for messages.
+std::string own_name() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("this program") : self.filename().string();
 }
 
 std::filesystem::path required(const std::filesystem::path& bin_dir, const std::string& name,
@@ -18,7 +25,9 @@ std::filesystem::path required(const std::filesystem::path& bin_dir, const std::
   if (auto found = find_tool(bin_dir, name, build_subdir)) return *found;
   throw std::runtime_error(std::string("cannot find ")
                                .append(name)
-                               .append(" next to lf-bench-fleet or in ")
+                               .append(" next to ")
+                               .append(own_name())
+                               .append(" or in ")
                                .append((bin_dir.parent_path() / build_subdir).string())
                                .append(" (build it: cmake --build BUILD --target ")
                                .append(name)
@@ -49,4 +58,4 @@ FleetBinaries find_fleet_binaries(const std::filesystem::path& bin_dir) {
           find_tool(bin_dir, "lfctl", "clients")};
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "bench/fleet_proc_stat.hpp"
+#include "launcher/fleet_proc_stat.hpp"
 
-namespace lf::bench {
+namespace lf::launcher {
 
 struct ProcessUsage {
   std::string name;
@@ -48,4 +48,4 @@ class ProcSampler {
   std::vector<Tracked> tracked_;
 };
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,6 +1,6 @@
 // CPU and memory of the fleet's processes from /proc: utime + stime of /proc/PID/stat as a share
 // of one core between samples, and VmRSS of /proc/PID/status; mean and max per process.
-#include "bench/fleet_proc_sampler.hpp"
+#include "launcher/fleet_proc_sampler.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace lf::bench {
+namespace lf::launcher {
 namespace {
 
 std::optional<std::string> read_proc(pid_t pid, const char* file) {
@@ -70,4 +70,4 @@ std::vector<ProcessUsage> ProcSampler::usage() const {
   return result;
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,7 +1,8 @@
-// The load test's view of the running fleet through lf-server's API: get_state polls and the
-// goal and server event streams, summed up as the live numbers of the status board.
+// The launcher's view of the running fleet through lf-server's API, as a FleetClient: get_state
+// polls and the goal and server event streams, summed up as the live numbers of the status board.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <limits>
 #include <memory>
@@ -10,9 +11,9 @@
 #include <set>
 #include <string>
 
-#include "clients/line_client.hpp"
+#include "clients/fleet_client.hpp"
 
-namespace lf::bench {
+namespace lf::launcher {
 
 // The planner's counters of get_state (docs/api.md, planner.statistics).
 struct PlannerCounters {
@@ -22,7 +23,7 @@ struct PlannerCounters {
   double achieved_rate_hz = 0;
   double last_solve_ms = 0;
 };
-PlannerCounters planner_counters(const nlohmann::json& state_result);
+PlannerCounters planner_counters(const nlohmann::json& statistics);
 
 struct LiveStatus {
   double elapsed_s = 0;  // since the measurement started
@@ -49,29 +50,32 @@ struct LiveStatus {
 class FleetMonitor {
  public:
   // Connects (retrying for `patience`) and subscribes to goal_events and server_events. Throws
-  // std::runtime_error when the server cannot be reached.
+  // clients::ConnectionLost when the server cannot be reached, ApiFailure when it refuses.
   FleetMonitor(unsigned short port, double agent_radius, std::chrono::milliseconds patience);
 
   // One get_state; empty (and no update) when the server did not answer.
-  std::optional<nlohmann::json> poll();
-  // How many robots have reported a state (position not null) in `state_result`.
-  static int robots_seen(const nlohmann::json& state_result);
+  std::optional<clients::FleetSnapshot> poll();
+  // How many robots have reported a state in `state`.
+  static int robots_seen(const clients::FleetSnapshot& state);
   // Zeroes the counters: the measurement starts with the next poll.
-  void start_measurement(const nlohmann::json& state_result);
+  void start_measurement(const clients::FleetSnapshot& state);
   const LiveStatus& status() const { return status_; }
-  const nlohmann::json& last_state() const { return last_state_; }
 
  private:
-  void drain_events();
-  void update(const nlohmann::json& state_result);
+  // Counted by the client's reader thread, read by the launcher's.
+  struct EventCounts {
+    std::atomic<bool> measuring{false};
+    std::atomic<long long> reached{0}, failed{0}, collisions{0};
+  };
+  void update(const clients::FleetSnapshot& state);
 
-  std::unique_ptr<clients::LineClient> client_;
+  EventCounts counts_;  // declared before the client, so that it outlives the reader thread
+  std::unique_ptr<clients::FleetClient> client_;
   double collision_distance_m_;
   std::chrono::steady_clock::time_point measurement_start_{};
   PlannerCounters baseline_;
   LiveStatus status_;
-  nlohmann::json last_state_;
   std::set<std::pair<std::string, std::string>> close_pairs_;  // closer than the threshold now
 };
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,4 +1,4 @@
-// Parsing the /proc files the fleet load test samples: utime + stime of /proc/PID/stat and VmRSS
+// Parsing the /proc files the fleet launcher samples: utime + stime of /proc/PID/stat and VmRSS
 // of /proc/PID/status (proc(5)), and CPU time between two readings as a share of one core.
 #pragma once
 
@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace lf::bench {
+namespace lf::launcher {
 namespace proc_detail {
 
 inline std::optional<std::uint64_t> to_uint(std::string_view text) {
@@ -75,4 +75,4 @@ inline double cpu_percent(std::uint64_t ticks_before, std::uint64_t ticks_after,
   return 100.0 * static_cast<double>(ticks_after - ticks_before) / ticks_per_s / wall_s;
 }
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,12 +1,12 @@
-// Where lf-bench-fleet finds the programs it runs: next to its own executable (an installed set)
-// or in the build tree it was built in (build/bench/../server/lf-server, ...).
+// Where the launcher finds the programs it runs: next to its own executable (an installed set)
+// or in the build tree it was built in (build/launcher/../server/lf-server, ...).
 #pragma once
 
 #include <filesystem>
 #include <optional>
 #include <string>
 
-namespace lf::bench {
+namespace lf::launcher {
 
 struct FleetBinaries {
   std::filesystem::path server, agent, sim, missiond;
@@ -22,4 +22,4 @@ std::optional<std::filesystem::path> find_tool(const std::filesystem::path& bin_
 // The fleet's tools; throws std::runtime_error naming the first required one missing.
 FleetBinaries find_fleet_binaries(const std::filesystem::path& bin_dir);
 
-}  // namespace lf::bench
+}  // namespace lf::launcher

@@ -1,0 +1,76 @@
+// One run of the fleet load test over the launcher: the benchmark's fleet (a file, or a generated
+// arena for --robots), its lf-sim faults and recording and its lf-server flags as the launch's
+// arguments; the launcher starts, shows and stops the processes.
+#include "bench/fleet_bench_run.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "bench/instance_generator.hpp"
+#include "planner/io/instance_json.hpp"
+#include "planner/step_dynamics.hpp"
+
+namespace lf::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+planner::Instance generated_fleet(int robots, std::uint64_t seed) {
+  ArenaSpec spec;
+  spec.agents = robots;
+  const GeneratedInstance generated = generate_arena(spec, seed);
+  if (!generated.ok())
+    throw std::runtime_error(std::string("--robots: cannot generate an arena of ")
+                                 .append(std::to_string(robots))
+                                 .append(" robots: ")
+                                 .append(generated.error));
+  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
+  planner::Instance fleet = *generated.instance;
+  fleet.max_acceleration = planner::default_max_acceleration(fleet.workspace.planar());
+  return fleet;
+}
+
+// The benchmark's flags as the programs' arguments: lf-server's margins (before any
+// --server-flag, which may repeat them) and problems, lf-sim's recording and faults.
+launcher::LaunchOptions launch_options(const FleetBenchOptions& options, const fs::path& out_dir) {
+  launcher::LaunchOptions launch = options.launch;
+  std::vector<std::string> server;
+  if (options.robot_margin)
+    server.insert(server.end(), {"--robot-margin", std::to_string(*options.robot_margin)});
+  if (options.commit_ahead_s)
+    server.insert(server.end(), {"--commit-ahead", std::to_string(*options.commit_ahead_s)});
+  launch.server_arguments.insert(launch.server_arguments.begin(), server.begin(), server.end());
+  if (options.record_problems)
+    launch.server_arguments.insert(launch.server_arguments.end(),
+                                   {"--record-problems", (out_dir / "problems").string()});
+  launch.sim_arguments.insert(launch.sim_arguments.end(),
+                              {"--record", (out_dir / "recording.json").string()});
+  const std::vector<std::string> faults = sim_fault_arguments(options.sim_faults);
+  launch.sim_arguments.insert(launch.sim_arguments.end(), faults.begin(), faults.end());
+  return launch;
+}
+
+}  // namespace
+
+FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options) {
+  FleetRunSetup setup;
+  setup.options = options;
+  const fs::path out_dir = fs::absolute(options.launch.out_dir);
+  fs::create_directories(out_dir);
+  launcher::LaunchOptions launch = launch_options(options, out_dir);
+  if (options.robots) {
+    launch.fleet_file = (out_dir / "fleet.json").string();
+    planner::write_instance_file(generated_fleet(*options.robots, launch.seed), launch.fleet_file);
+  }
+  fs::remove(out_dir / "recording.json");
+  setup.launch = launcher::prepare_fleet_launch(launch, "lf-bench-fleet");
+  check_sim_fault_robots(options.sim_faults, setup.launch.fleet);
+  return setup;
+}
+
+FleetRunResult run_fleet(const FleetRunSetup& setup, base::StopSignals& stop,
+                         std::ostream& display) {
+  return launcher::run_fleet_launch(setup.launch, stop, display);
+}
+
+}  // namespace lf::bench
