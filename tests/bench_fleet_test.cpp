@@ -20,6 +20,7 @@
 
 #include "tests/support/child_process.hpp"
 #include "tests/support/cli_run.hpp"
+#include "tests/support/fleet_files.hpp"
 #include "tests/support/scratch_dir.hpp"
 #include "tests/support/sqlite_count.hpp"
 
@@ -30,21 +31,9 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace std::chrono_literals;
 
-const char* kFleet = R"({
-  "workspace": {"min": [0, 0, 0], "max": [5, 5, 2]},
-  "obstacles": [{"type": "cylinder", "center": [2.5, 2.5], "radius": 0.2, "z": [0, 2]}],
-  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2,
-  "agents": [
-    {"id": "cf01", "start": [0.6, 0.6, 1.0], "goal": [0.6, 0.6, 1.0]},
-    {"id": "cf02", "start": [4.4, 0.6, 1.0], "goal": [4.4, 0.6, 1.0]},
-    {"id": "cf03", "start": [4.4, 4.4, 1.0], "goal": [4.4, 4.4, 1.0]},
-    {"id": "cf04", "start": [0.6, 4.4, 1.0], "goal": [0.6, 4.4, 1.0]}
-  ]
-})";
-
 class BenchFleet : public ::testing::Test {
  protected:
-  void SetUp() override { std::ofstream(dir_ / "fleet.json") << kFleet; }
+  void SetUp() override { std::ofstream(dir_ / "fleet.json") << kFourCornerFleet; }
   std::vector<std::string> run_flags(const std::string& out, int domain, int port) const {
     return {"--fleet", (dir_ / "fleet.json").string(), "--domain", std::to_string(domain),
             "--port",  std::to_string(port),           "--out",    (dir_ / out).string()};

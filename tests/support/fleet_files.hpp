@@ -1,5 +1,6 @@
-// Small fleet files (instance JSON) for the end-to-end tests of the server's clients.
-// Two multirotors in an empty room crossing each other's way; four robots at the corners of a pole.
+// Small fleet files (instance JSON) for the end-to-end tests of the server's clients and the
+// launcher: two multirotors in an empty room crossing each other's way; four robots at the
+// corners of a pole.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,20 @@ inline constexpr const char* kTwoMultirotorFleet = R"({
   "agents": [
     {"id": "cf01", "start": [0.5, 0.5, 1.0], "goal": [3.5, 3.5, 1.0]},
     {"id": "cf02", "start": [3.5, 0.5, 1.0], "goal": [0.5, 3.5, 1.0]}
+  ]
+})";
+
+// Four multirotors holding at the corners of a 5 x 5 m room with a pole in the middle, for runs
+// whose goals come from lf-missiond (lf-fleet, lf-bench-fleet).
+inline constexpr const char* kFourCornerFleet = R"({
+  "workspace": {"min": [0, 0, 0], "max": [5, 5, 2]},
+  "obstacles": [{"type": "cylinder", "center": [2.5, 2.5], "radius": 0.2, "z": [0, 2]}],
+  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2,
+  "agents": [
+    {"id": "cf01", "start": [0.6, 0.6, 1.0], "goal": [0.6, 0.6, 1.0]},
+    {"id": "cf02", "start": [4.4, 0.6, 1.0], "goal": [4.4, 0.6, 1.0]},
+    {"id": "cf03", "start": [4.4, 4.4, 1.0], "goal": [4.4, 4.4, 1.0]},
+    {"id": "cf04", "start": [0.6, 4.4, 1.0], "goal": [0.6, 4.4, 1.0]}
   ]
 })";
 
