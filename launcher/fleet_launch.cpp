@@ -146,15 +146,12 @@ void FleetRunner::start_fleet() {
                                     std::to_string(options_.domain), "--quiet"};
   agent.insert(agent.end(), options_.agent_arguments.begin(), options_.agent_arguments.end());
   start("lf-agent", agent, 10s);
-  std::vector<std::string> sim = {launch_.binaries.sim.string(),
-                                  launch_.fleet_file.string(),
-                                  "--domain",
-                                  std::to_string(options_.domain),
-                                  "--seed",
-                                  std::to_string(options_.seed),
-                                  "--summary-out",
+  std::vector<std::string> sim = {launch_.binaries.sim.string(), launch_.fleet_file.string(),
+                                  "--domain", std::to_string(options_.domain), "--seed",
+                                  std::to_string(options_.seed), "--summary-out",
                                   out("sim-summary.json").string(),
-                                  "--quiet"};
+                                  // The log gets the summary's table; the file keeps the JSON.
+                                  "--summary-format", "markdown", "--quiet"};
   if (options_.pedestrians > 0)
     sim.insert(sim.end(),
                {"--random-pedestrians", std::to_string(options_.pedestrians), "--pedestrian-accel",
@@ -229,8 +226,12 @@ void FleetRunner::show(double elapsed_s) {
         {}};
     if (options_.logs)
       for (const LogFollower& log : logs_)
-        context.log_lines.push_back(clipped(
-            std::string("[").append(log.name()).append("] ").append(log.newest()), kBoardWidth));
+        context.log_lines.push_back(
+            clipped(std::string("[")
+                        .append(log.name())
+                        .append("] ")
+                        .append(log.newest().empty() ? std::string("(nothing yet)") : log.newest()),
+                    kBoardWidth));
     const std::string board = status_board(status, sampler_.usage(), context);
     display_ << redraw(board, board_lines_) << std::flush;
     board_lines_ = static_cast<int>(std::count(board.begin(), board.end(), '\n'));
