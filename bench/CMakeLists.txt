@@ -11,19 +11,14 @@ target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_base)
 add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
 
-# The closed loop's ground truth (its collision monitor and the pedestrians it watches), a library
-# so that tests/bench_collision_monitor_test.cpp can build it.
-add_library(lf_bench_loop_truth STATIC collision_monitor.cpp pedestrian_crowd.cpp)
-target_link_libraries(lf_bench_loop_truth PUBLIC lf_planner lf_validator)
-
 # The closed loop's executors: kinematic, and double integrators behind the agents' safety filter
-# (a library so that tests/bench_filtered_executor_test.cpp can build them).
+# (a library so that tests/bench_filtered_executor_test.cpp can build them). The pedestrians they
+# meet and the ground truth that judges them are lf-sim's (lf_sim).
 add_library(lf_bench_loop_executors STATIC tracking_executor.cpp filtered_executor.cpp)
-target_link_libraries(lf_bench_loop_executors PUBLIC lf_bench_loop_truth lf_static_surroundings
-                                                     lf_control)
+target_link_libraries(lf_bench_loop_executors PUBLIC lf_sim lf_static_surroundings lf_control)
 
-# The closed loop: replanning at a fixed rate with either executor, lifelong goals and
-# pedestrians.
+# The closed loop: replanning at a fixed rate with either executor, lifelong goals (lf-missiond's
+# goal sampler, lf_missions) and lf-sim's pedestrians and ground truth.
 add_executable(
   lf-bench-loop
   closed_loop_bench.cpp
@@ -34,9 +29,8 @@ add_executable(
   loop_plot.cpp
   loop_recording.cpp
   loop_failure_dump.cpp
-  goal_sampler.cpp
   lifelong_goals.cpp)
-target_link_libraries(lf-bench-loop PRIVATE lf_bench_loop_executors lf_bench_loop_truth lf_bench_gen
+target_link_libraries(lf-bench-loop PRIVATE lf_bench_loop_executors lf_missions lf_bench_gen
                                             lf_bench_support lf_planner_io)
 
 # git rev-parse runs here, so the commit is the source tree's even when run from elsewhere.
@@ -50,9 +44,9 @@ target_link_libraries(lf-bench-controller PRIVATE lf_control lf_bench_support)
 target_compile_definitions(lf-bench-controller PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The TCP/JSON API under load, with the server replanning a fleet that follows its plans.
-add_executable(lf-bench-api api_bench.cpp kinematic_fleet.cpp goal_sampler.cpp)
-target_link_libraries(lf-bench-api PRIVATE lf_server lf_clients lf_bench_gen lf_bench_support
-                                           lf_planner_io)
+add_executable(lf-bench-api api_bench.cpp kinematic_fleet.cpp)
+target_link_libraries(lf-bench-api PRIVATE lf_server lf_clients lf_missions lf_bench_gen
+                                           lf_bench_support lf_planner_io)
 target_compile_definitions(lf-bench-api PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Tracking over DDS: the report of bench/run_tracking_bench.sh (lf-sim, lf-agent, lf-play-plan).

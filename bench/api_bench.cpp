@@ -18,10 +18,11 @@
 #include "base/tool_report.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
-#include "bench/goal_sampler.hpp"
 #include "bench/instance_generator.hpp"
 #include "bench/kinematic_fleet.hpp"
 #include "clients/line_client.hpp"
+#include "clients/missiond/goal_sampler.hpp"
+#include "clients/missiond/mission_region.hpp"
 #include "planner/step_dynamics.hpp"
 #include "server/fleet_server.hpp"
 
@@ -88,15 +89,25 @@ struct ClientResult {
   std::string first_error;
 };
 
-// Goals per robot, drawn round by round so that one round's goals keep apart.
+// Every point but robot i's.
+std::vector<planner::Vec3> all_but(const std::vector<planner::Vec3>& points, std::size_t i) {
+  std::vector<planner::Vec3> others = points;
+  others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+  return others;
+}
+
+// Goals per robot, drawn round by round so that one round's goals keep apart: lf-missiond's
+// sampler, asked for goals reachable from the first start (random poles can wall off pockets).
 std::vector<std::vector<planner::Vec3>> goal_pool(const planner::Instance& instance, int rounds) {
-  GoalSampler sampler(instance, instance.agents.front().start, GoalRules{}, 7);
+  missions::SamplerOptions options;
+  options.reachable_from = instance.agents.front().start;
+  missions::GoalSampler sampler(instance, missions::default_region(instance), 7, options);
   std::vector<planner::Vec3> goals;
   for (const auto& agent : instance.agents) goals.push_back(agent.start);
   std::vector<std::vector<planner::Vec3>> pool(instance.agents.size());
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t i = 0; i < goals.size(); ++i) {
-      if (auto goal = sampler.sample(goals, i)) goals[i] = *goal;
+      if (auto goal = sampler.sample(goals[i], all_but(goals, i))) goals[i] = *goal;
       pool[i].push_back(goals[i]);
     }
   }

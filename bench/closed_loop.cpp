@@ -1,16 +1,20 @@
 #include "bench/closed_loop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
-#include "bench/collision_monitor.hpp"
+#include "base/fleet_time.hpp"
 #include "bench/filtered_executor.hpp"
 #include "bench/lifelong_goals.hpp"
 #include "bench/tracking_executor.hpp"
 #include "planner/replan.hpp"
 #include "planner/validator/validator.hpp"
+#include "sim_fleet/collision_monitor.hpp"
+#include "sim_fleet/random_pedestrians.hpp"
 
 namespace lf::bench {
 
@@ -21,6 +25,7 @@ using planner::Vec3;
 namespace {
 
 constexpr int kFailuresKeptPerStatus = 10;
+constexpr std::size_t kCollisionsKeptPerKind = 10;
 
 // A seed of its own for each random stream, so that e.g. more pedestrians leave the noise alone.
 std::uint64_t stream_seed(const LoopConfig& config, const std::string& stream, int index = 0) {
@@ -49,6 +54,43 @@ std::vector<std::string> ids_of(const Instance& instance) {
   return ids;
 }
 
+// Every robot is a sphere of the arena's agent radius for the ground truth.
+std::vector<sim::MonitoredRobot> monitored_robots(const Instance& instance) {
+  std::vector<sim::MonitoredRobot> robots;
+  for (const auto& agent : instance.agents) robots.push_back({agent.id, instance.agent_radius});
+  return robots;
+}
+
+std::vector<std::string> ids_of(const std::vector<sim::ScriptedObstacle>& pedestrians) {
+  std::vector<std::string> ids;
+  for (const auto& pedestrian : pedestrians) ids.push_back(pedestrian.spec().id);
+  return ids;
+}
+
+// lf-sim's random pedestrians in the arena, clear of the robots' starts; throws
+// std::invalid_argument when no clear loop fits.
+std::vector<sim::ScriptedObstacle> pedestrians_for(const LoopConfig& config,
+                                                   const Instance& arena) {
+  sim::RandomPedestrianParams params = config.pedestrian;
+  params.count = static_cast<std::size_t>(std::max(config.pedestrians, 0));
+  params.seed = stream_seed(config, "pedestrians");
+  std::vector<sim::ScriptedObstacle> pedestrians;
+  for (sim::ScriptedObstacleSpec& spec : sim::random_pedestrians(arena, params))
+    pedestrians.emplace_back(std::move(spec));
+  return pedestrians;
+}
+
+// The first few collisions of each kind, for the report.
+std::vector<sim::CollisionEvent> first_of_each_kind(const std::vector<sim::CollisionEvent>& all) {
+  std::vector<sim::CollisionEvent> kept;
+  for (const sim::CollisionEvent& event : all) {
+    const auto same_kind = std::count_if(kept.begin(), kept.end(),
+                                         [&](const auto& e) { return e.kind == event.kind; });
+    if (static_cast<std::size_t>(same_kind) < kCollisionsKeptPerKind) kept.push_back(event);
+  }
+  return kept;
+}
+
 // The request's instance as the plan was made for it: each agent starts where its path does
 // (the planner may have repaired a start or picked up the previous plan at a step near it).
 Instance as_dispatched(Instance instance, const std::vector<Path>& paths) {
@@ -59,17 +101,18 @@ Instance as_dispatched(Instance instance, const std::vector<Path>& paths) {
 
 class ClosedLoop {
  public:
-  ClosedLoop(const LoopConfig& config, Instance arena, std::vector<LoopObserver*> observers)
+  ClosedLoop(const LoopConfig& config, Instance arena,
+             std::vector<sim::ScriptedObstacle> pedestrians, std::vector<LoopObserver*> observers)
       : config_(config),
         arena_(std::move(arena)),
         observers_(std::move(observers)),
         positions_(starts_of(arena_)),
         goals_(goals_of(arena_), config.goal_tolerance_factor * arena_.target_radius, arena_,
                positions_.front(), stream_seed(config, "goals")),
-        crowd_(arena_.workspace, config.pedestrian, config.pedestrians,
-               stream_seed(config, "pedestrians"), positions_, arena_.agent_radius),
-        executor_(noise_for(config, arena_), stream_seed(config, "noise")),
-        monitor_(arena_, ids_of(arena_), config.collision) {
+        pedestrians_(std::move(pedestrians)),
+        executor_(noise_for(config, arena_), arena_.step_duration, stream_seed(config, "noise")),
+        monitor_(monitored_robots(arena_), arena_.obstacles, ids_of(pedestrians_),
+                 config.collision) {
     if (config.executor == LoopExecutor::filtered)
       filtered_.emplace(arena_, ids_of(arena_), positions_, noise_for(config, arena_),
                         stream_seed(config, "noise"), config.filtered);
@@ -78,7 +121,7 @@ class ClosedLoop {
   LoopRun run(std::uint64_t seed_of_arena) {
     run_.config = config_;
     run_.arena_seed = seed_of_arena;
-    for (LoopObserver* observer : observers_) observer->started(arena_, crowd_);
+    for (LoopObserver* observer : observers_) observer->started(arena_, pedestrians_);
     notify_tick(0, goals_.update(positions_, 0));
     for (int cycle = 0; cycle < config_.cycles; ++cycle) {
       CycleSample sample = replan_and_dispatch(cycle);
@@ -105,9 +148,13 @@ class ClosedLoop {
       request.instance.agents[i].start = positions_[i];
       request.instance.agents[i].goal = goals_.goals()[i];
     }
-    request.instance.moving_obstacles = crowd_.moving_obstacles();
-    for (auto& pedestrian : request.instance.moving_obstacles)
-      std::visit([&](auto& shape) { shape.radius += config_.pedestrian_margin; }, pedestrian.shape);
+    // The robots are at tick `cycle`, and so are the pedestrians.
+    for (const sim::ScriptedObstacle& pedestrian : pedestrians_) {
+      planner::MovingObstacle obstacle = pedestrian.as_planner_obstacle(cycle * config_.period_s());
+      obstacle.radius_growth = config_.pedestrian_radius_growth;
+      std::visit([&](auto& shape) { shape.radius += config_.pedestrian_margin; }, obstacle.shape);
+      request.instance.moving_obstacles.push_back(std::move(obstacle));
+    }
     if (!plan_.empty()) request.previous = plan_.remaining();
     request.options.seed = stream_seed(config_, "replan", cycle);
     request.options.time_limit =
@@ -189,8 +236,7 @@ class ClosedLoop {
       move_filtered(tick);
     } else {
       ExecutedStep step = executor_.execute(plan_, positions_);
-      crowd_.advance(config_.period_s(), tick, step.executed);
-      monitor_.check_move(tick, positions_, step, crowd_);
+      observe(tick * config_.period_s(), positions_, step);
       positions_ = std::move(step.executed);
     }
     notify_tick(tick, goals_.update(positions_, tick));
@@ -200,22 +246,34 @@ class ClosedLoop {
   // each filter sees the people where they are and contacts are judged when they begin.
   void move_filtered(int tick) {
     filtered_->begin_tick(plan_);
+    const double tick_start = (tick - 1) * config_.period_s();
     for (int substep = 0; substep < filtered_->substeps_per_tick(); ++substep) {
       const std::vector<Vec3> before = filtered_->positions();
-      const ExecutedStep step = filtered_->substep(crowd_);
-      crowd_.advance(filtered_->substep_seconds(), tick, step.executed);
-      monitor_.check_move(tick, before, step, crowd_);
+      const double start = tick_start + substep * filtered_->substep_seconds();
+      const ExecutedStep step = filtered_->substep(pedestrians_, start);
+      observe(start + filtered_->substep_seconds(), before, step);
     }
     positions_ = filtered_->positions();
   }
 
+  // The ground truth of the moves from `before` as `step` says, arriving `elapsed` seconds into
+  // the run, where the pedestrians then are.
+  void observe(double elapsed, const std::vector<Vec3>& before, const ExecutedStep& step) {
+    shapes_.clear();
+    for (const sim::ScriptedObstacle& pedestrian : pedestrians_)
+      shapes_.push_back(pedestrian.shape_at(elapsed));
+    monitor_.observe_moves(base::nanoseconds(elapsed),
+                           {before, step.executed, step.velocities, step.commanded}, shapes_);
+  }
+
   void notify_tick(int tick, const std::vector<int>& new_goals) {
     for (LoopObserver* observer : observers_)
-      observer->ticked(tick, positions_, crowd_, goals_.goals(), new_goals);
+      observer->ticked(tick, positions_, pedestrians_, goals_.goals(), new_goals);
   }
 
   void finish() {
-    run_.collisions = monitor_.tally();
+    run_.collisions = monitor_.summary();
+    run_.collision_events = first_of_each_kind(monitor_.events());
     run_.goals_reached = goals_.reached();
     run_.max_goal_wait = goals_.max_wait(config_.cycles);
     run_.starved_robots =
@@ -232,10 +290,11 @@ class ClosedLoop {
   std::vector<LoopObserver*> observers_;
   std::vector<Vec3> positions_;  // executed, at the current tick
   LifelongGoals goals_;
-  PedestrianCrowd crowd_;
+  std::vector<sim::ScriptedObstacle> pedestrians_;  // lf-sim's, walking from the run's start
   TrackingExecutor executor_;
   std::optional<FilteredExecutor> filtered_;  // instead of executor_, when configured
-  CollisionMonitor monitor_;
+  sim::CollisionMonitor monitor_;             // lf-sim's ground truth, on the executed moves
+  std::vector<sim::MovingShape> shapes_;      // the pedestrians at the observed instant
   DispatchedPlan plan_;
   LoopRun run_;
 };
@@ -257,7 +316,17 @@ LoopRun run_closed_loop(const LoopConfig& config, const std::vector<LoopObserver
   Instance arena = std::move(*generated.instance);
   arena.step_duration = config.period_s();
   arena.prediction_horizon = config.prediction_horizon_s;
-  return ClosedLoop(config, std::move(arena), observers).run(seed);
+  std::vector<sim::ScriptedObstacle> pedestrians;
+  try {
+    pedestrians = pedestrians_for(config, arena);
+  } catch (const std::invalid_argument& error) {
+    LoopRun failed;
+    failed.config = config;
+    failed.arena_seed = seed;
+    failed.setup_error = std::string("pedestrians: ") + error.what();
+    return failed;
+  }
+  return ClosedLoop(config, std::move(arena), std::move(pedestrians), observers).run(seed);
 }
 
 }  // namespace lf::bench

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "bench/loop_run.hpp"
-#include "bench/pedestrian_crowd.hpp"
 #include "planner/instance.hpp"
 #include "planner/replan.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::bench {
 
@@ -15,11 +15,15 @@ namespace lf::bench {
 class LoopObserver {
  public:
   virtual ~LoopObserver() = default;
-  // Before the first cycle: the arena with the robots' starts and first goals, tick = one period.
-  virtual void started(const planner::Instance& /*arena*/, const PedestrianCrowd& /*crowd*/) {}
+  // Before the first cycle: the arena with the robots' starts and first goals, tick = one period,
+  // and the pedestrians (lf-sim's scripted walkers; at tick k they are where centre_at(k period)
+  // puts them).
+  virtual void started(const planner::Instance& /*arena*/,
+                       const std::vector<sim::ScriptedObstacle>& /*pedestrians*/) {}
   // After each move (tick 0: the starts), with the robots that were just given a new goal.
   virtual void ticked(int /*tick*/, const std::vector<planner::Vec3>& /*positions*/,
-                      const PedestrianCrowd& /*crowd*/, const std::vector<planner::Vec3>& /*goals*/,
+                      const std::vector<sim::ScriptedObstacle>& /*pedestrians*/,
+                      const std::vector<planner::Vec3>& /*goals*/,
                       const std::vector<int>& /*new_goals*/) {}
   // After each replan: what was asked, what came back, and whether it was dispatched.
   virtual void replanned(int /*cycle*/, const planner::ReplanRequest& /*request*/,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <variant>
 
 namespace lf::bench {
 
@@ -19,17 +20,26 @@ int substeps_for(double tick, double rate_hz) {
   return std::max(1, static_cast<int>(std::ceil(tick * rate_hz - 1e-9)));
 }
 
-// A pedestrian as the server's heartbeat reports a person: a moving cylinder.
-fleet::ObstacleState person_state(const Pedestrian& person, const PedestrianSpec& spec) {
+// A pedestrian as the server's heartbeat reports it: a moving cylinder (a person) or sphere.
+fleet::ObstacleState person_state(const sim::ScriptedObstacle& person, double elapsed) {
   fleet::ObstacleState state;
-  state.id = person.id;
-  state.shape = fleet::ObstacleShape::cylinder;
+  state.id = person.spec().id;
   state.stamp = kNow;
-  state.center = Vec3(person.position.x(), person.position.y(), 0.5 * (spec.z_min + spec.z_max));
-  state.velocity = Vec3(person.velocity.x(), person.velocity.y(), 0);
-  state.radius = spec.radius;
-  state.z_min = spec.z_min;
-  state.z_max = spec.z_max;
+  state.velocity = person.velocity_at(elapsed);
+  const sim::MovingShape shape = person.shape_at(elapsed);
+  if (const auto* cylinder = std::get_if<planner::CylinderObstacle>(&shape)) {
+    state.shape = fleet::ObstacleShape::cylinder;
+    state.center =
+        Vec3(cylinder->center.x(), cylinder->center.y(), 0.5 * (cylinder->z_min + cylinder->z_max));
+    state.radius = cylinder->radius;
+    state.z_min = cylinder->z_min;
+    state.z_max = cylinder->z_max;
+  } else {
+    const auto& sphere = std::get<planner::SphereObstacle>(shape);
+    state.shape = fleet::ObstacleShape::sphere;
+    state.center = sphere.center;
+    state.radius = sphere.radius;
+  }
   return state;
 }
 
@@ -102,15 +112,16 @@ Vec3 FilteredExecutor::reference_at(std::size_t robot, double fraction) const {
   return departed_[robot] + fraction * (commanded_[robot] - departed_[robot]);
 }
 
-void FilteredExecutor::gather_scene_inputs(const PedestrianCrowd& crowd) {
+void FilteredExecutor::gather_scene_inputs(const std::vector<sim::ScriptedObstacle>& pedestrians,
+                                           double elapsed) {
   neighbours_.clear();
   const double braking = safety_options().braking;
   for (std::size_t robot = 0; robot < positions_.size(); ++robot)
     neighbours_.push_back(
         {ids_[robot], kNow, positions_[robot], velocities_[robot], radius_, braking, 0});
   people_.clear();
-  for (const Pedestrian& person : crowd.pedestrians())
-    people_.push_back(person_state(person, crowd.spec()));
+  for (const sim::ScriptedObstacle& person : pedestrians)
+    people_.push_back(person_state(person, elapsed));
 }
 
 // The PD command towards the reference now, written as a velocity target so that its speed can
@@ -172,8 +183,9 @@ void FilteredExecutor::count(control::SafetyMode mode) {
   activity_.braking += mode == control::SafetyMode::braking;
 }
 
-ExecutedStep FilteredExecutor::substep(const PedestrianCrowd& crowd) {
-  gather_scene_inputs(crowd);
+ExecutedStep FilteredExecutor::substep(const std::vector<sim::ScriptedObstacle>& pedestrians,
+                                       double elapsed) {
+  gather_scene_inputs(pedestrians, elapsed);
   std::vector<Vec3> commands;
   commands.reserve(positions_.size());
   // Every robot's filter sees the others where they are at the sub-step's start.

@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "bench/pedestrian_crowd.hpp"
 #include "bench/tracking_executor.hpp"
 #include "control_agents/safety_filter.hpp"
 #include "control_agents/safety_scene.hpp"
 #include "control_agents/tools/static_surroundings.hpp"
 #include "planner/instance.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::bench {
 
@@ -82,10 +82,10 @@ class FilteredExecutor {
   // Sets each robot's reference for the coming tick (from its plan's waypoint of the step
   // reached to the next one; its position now without a plan) and advances the plan.
   void begin_tick(DispatchedPlan& plan);
-  // One sub-step of every robot, each filtered against the others and the crowd as they are
-  // now: commanded and departed are the reference at its end and start, executed and
-  // velocities the robots' true state at its end.
-  ExecutedStep substep(const PedestrianCrowd& crowd);
+  // One sub-step of every robot, each filtered against the others and the pedestrians as they
+  // are `elapsed` seconds into their walks: commanded and departed are the reference at its end
+  // and start, executed and velocities the robots' true state at its end.
+  ExecutedStep substep(const std::vector<sim::ScriptedObstacle>& pedestrians, double elapsed);
 
   const std::vector<planner::Vec3>& positions() const { return positions_; }
   const std::vector<planner::Vec3>& velocities() const { return velocities_; }
@@ -96,7 +96,7 @@ class FilteredExecutor {
  private:
   planner::Vec3 reference_at(std::size_t robot, double fraction) const;
   planner::Vec3 tracking_command(std::size_t robot) const;
-  void gather_scene_inputs(const PedestrianCrowd& crowd);
+  void gather_scene_inputs(const std::vector<sim::ScriptedObstacle>& pedestrians, double elapsed);
   planner::Vec3 filtered_command(std::size_t robot);
   planner::Vec3 next_disturbance(std::size_t robot);
   void integrate(std::size_t robot, const planner::Vec3& command);

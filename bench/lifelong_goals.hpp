@@ -1,16 +1,21 @@
 // Lifelong tasks for the closed-loop benchmark: every robot has a goal, and when its executed
-// position arrives within the tolerance the arrival is counted and it gets a new one.
+// position arrives within the tolerance the arrival is counted and it gets a new one from
+// lf-missiond's goal sampler, which is asked for goals reachable from the robots' free space.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
-#include "bench/goal_sampler.hpp"
+#include "clients/missiond/goal_sampler.hpp"
+#include "planner/instance.hpp"
 
 namespace lf::bench {
 
 class LifelongGoals {
  public:
-  // `tolerance`: how close to its goal an executed position counts as arrived (metres).
+  // `tolerance`: how close to its goal an executed position counts as arrived (metres); new goals
+  // lie in the arena's workspace shrunk by r and connect to `reference` (a generated start):
+  // random poles can wall off pockets that no robot could reach.
   LifelongGoals(std::vector<planner::Vec3> initial_goals, double tolerance,
                 const planner::Instance& arena, const planner::Vec3& reference, std::uint64_t seed);
 
@@ -32,9 +37,11 @@ class LifelongGoals {
   int unreachable_candidates() const { return sampler_.unreachable_candidates(); }
 
  private:
+  std::vector<planner::Vec3> goals_of_others(std::size_t robot) const;
+
   std::vector<planner::Vec3> goals_;
   double tolerance_;
-  GoalSampler sampler_;
+  missions::GoalSampler sampler_;
   std::vector<int> last_arrival_;    // tick of each robot's latest arrival (0: the start)
   std::vector<int> longest_closed_;  // each robot's longest wait between arrivals
   int reached_ = 0;

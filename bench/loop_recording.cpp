@@ -19,27 +19,29 @@ nlohmann::json point_json(const planner::Vec3& p) {
 
 }  // namespace
 
-void LoopRecorder::started(const planner::Instance& arena, const PedestrianCrowd& crowd) {
+void LoopRecorder::started(const planner::Instance& arena,
+                           const std::vector<sim::ScriptedObstacle>& pedestrians) {
   instance_json_ = planner::instance_to_json(arena);
   robots_.clear();
   for (const auto& agent : arena.agents) robots_.push_back({agent.id, {}, {}});
   pedestrians_.clear();
-  for (const Pedestrian& pedestrian : crowd.pedestrians())
-    pedestrians_.push_back({pedestrian.id, {}, {}});
+  for (const sim::ScriptedObstacle& pedestrian : pedestrians) {
+    const sim::ScriptedObstacleSpec& spec = pedestrian.spec();
+    pedestrians_.push_back({spec.id, spec.radius, spec.z_min, spec.z_max, {}});
+  }
 }
 
 void LoopRecorder::ticked(int tick, const std::vector<planner::Vec3>& positions,
-                          const PedestrianCrowd& crowd, const std::vector<planner::Vec3>& goals,
+                          const std::vector<sim::ScriptedObstacle>& pedestrians,
+                          const std::vector<planner::Vec3>& goals,
                           const std::vector<int>& new_goals) {
   for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].positions.push_back(positions[i]);
   if (tick == 0)
     for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].goals.push_back({0, goals[i]});
   for (const int robot : new_goals) robots_[robot].goals.push_back({tick, goals[robot]});
-  const auto& pedestrians = crowd.pedestrians();
-  for (std::size_t p = 0; p < pedestrians_.size(); ++p) {
-    pedestrians_[p].positions.push_back(pedestrians[p].position);
-    if (pedestrians[p].entered_tick == tick) pedestrians_[p].entered_ticks.push_back(tick);
-  }
+  const double elapsed = tick * config_.period_s();
+  for (std::size_t p = 0; p < pedestrians_.size(); ++p)
+    pedestrians_[p].positions.push_back(pedestrians[p].centre_at(elapsed).head<2>());
 }
 
 std::string LoopRecorder::to_json() const {
@@ -50,7 +52,8 @@ std::string LoopRecorder::to_json() const {
   document["collision_criterion"] = {
       {"robot_robot_min_centre_distance_m", 2 * r - config_.collision.robot_robot_slack},
       {"robot_obstacle_min_clearance_m", r - config_.collision.obstacle_slack},
-      {"robot_pedestrian_min_clearance_m", r - config_.collision.pedestrian_slack},
+      {"robot_pedestrian_min_clearance_m", r - config_.collision.moving_obstacle_slack},
+      {"counted", "once per onset, ended release_margin above the threshold (lf-sim's monitor)"},
       {"robot_pairs_checked_on",
        config_.executor == LoopExecutor::filtered
            ? "the executor's sub-steps (not recorded) and the straight moves between them"
@@ -73,9 +76,8 @@ std::string LoopRecorder::to_json() const {
     for (const auto& p : pedestrian.positions)
       positions.push_back({rounded(p.x()), rounded(p.y())});
     document["pedestrians"].push_back({{"id", pedestrian.id},
-                                       {"radius", config_.pedestrian.radius},
-                                       {"z", {config_.pedestrian.z_min, config_.pedestrian.z_max}},
-                                       {"entered_ticks", pedestrian.entered_ticks},
+                                       {"radius", pedestrian.radius},
+                                       {"z", {pedestrian.z_min, pedestrian.z_max}},
                                        {"positions", std::move(positions)}});
   }
   return document.dump() + "\n";

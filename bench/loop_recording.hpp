@@ -14,14 +14,15 @@ class LoopRecorder : public LoopObserver {
  public:
   explicit LoopRecorder(const LoopConfig& config) : config_(config) {}
 
-  void started(const planner::Instance& arena, const PedestrianCrowd& crowd) override;
-  void ticked(int tick, const std::vector<planner::Vec3>& positions, const PedestrianCrowd& crowd,
+  void started(const planner::Instance& arena,
+               const std::vector<sim::ScriptedObstacle>& pedestrians) override;
+  void ticked(int tick, const std::vector<planner::Vec3>& positions,
+              const std::vector<sim::ScriptedObstacle>& pedestrians,
               const std::vector<planner::Vec3>& goals, const std::vector<int>& new_goals) override;
 
   // {"instance": <instance JSON with the starts and first goals>, "tick_s", "collision_criterion",
   //  "executor", "robots": [{"id", "path": [[x, y, z] per tick]}], "goals": [{"id", "assigned":
-  //  [{"tick", "goal"}]}], "pedestrians": [{"id", "radius", "z", "entered_ticks", "positions":
-  //  [[x, y]]}]}
+  //  [{"tick", "goal"}]}], "pedestrians": [{"id", "radius", "z", "positions": [[x, y]]}]}
   std::string to_json() const;
 
  private:
@@ -32,8 +33,9 @@ class LoopRecorder : public LoopObserver {
   };
   struct PedestrianTrack {
     std::string id;
+    double radius = 0;
+    double z_min = 0, z_max = 0;
     std::vector<planner::Vec2> positions;  // one per tick
-    std::vector<int> entered_ticks;        // positions jump here: not one straight walk
   };
 
   LoopConfig config_;

@@ -94,29 +94,30 @@ Columns execution_columns() {
   const Columns more = {
       {"collisions r-r / r-obst / r-ped",
        [](const LoopSummary& s) {
-         const CollisionTally& c = s.collisions;
-         return loud_cell(c.robot_robot) + " / " + loud_cell(c.robot_obstacle) + " / " +
-                loud_cell(c.robot_pedestrian);
+         const sim::MonitorSummary& c = s.collisions;
+         return loud_cell(c.robot_robot_collisions) + " / " +
+                loud_cell(c.robot_obstacle_collisions) + " / " +
+                loud_cell(c.robot_moving_collisions);
        }},
       {"breaches r-r / r-obst / r-ped",
        [](const LoopSummary& s) {
-         const CollisionTally& c = s.collisions;
+         const sim::MonitorSummary& c = s.collisions;
          return std::to_string(c.robot_robot_breaches) + " / " +
                 std::to_string(c.robot_obstacle_breaches) + " / " +
-                std::to_string(c.robot_pedestrian_breaches);
+                std::to_string(c.robot_moving_breaches);
        }},
       {"contacts",
-       [](const LoopSummary& s) { return std::to_string(s.collisions.robot_pedestrian_contacts); }},
+       [](const LoopSummary& s) { return std::to_string(s.collisions.robot_moving_contacts); }},
       {"at fault",
        [](const LoopSummary& s) {
-         return std::to_string(s.collisions.robot_pedestrian_at_fault_contacts);
+         return std::to_string(s.collisions.robot_moving_at_fault_contacts);
        }},
       {"min r-r distance m",
        [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_robot_distance); }},
       {"min obst clearance m",
-       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_obstacle_clearance); }},
+       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_obstacle_distance); }},
       {"min ped clearance m",
-       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_pedestrian_clearance); }},
+       [](const LoopSummary& s) { return metres_or_dash(s.collisions.min_moving_distance); }},
       {"goals", [](const LoopSummary& s) { return std::to_string(s.goals_reached); }},
       {"goals/min", [](const LoopSummary& s) { return fixed_decimals(s.goals_per_minute, 1); }},
       {"max wait (cycles)", [](const LoopSummary& s) { return std::to_string(s.max_goal_wait); }},
@@ -213,29 +214,47 @@ std::string invalid_plan_lines(const LoopRun& run, const LoopSummary& summary) {
   return lines;
 }
 
-std::string collision_line(const CollisionEvent& e, const LoopSummary& summary) {
-  const bool measured = e.kind != "robot-obstacle";
-  return "- **COLLISION** " + summary.label + ", tick " + std::to_string(e.tick) + ": " + e.kind +
-         " " + e.robot + (e.other.empty() ? "" : " / " + e.other) +
-         (measured ? " at " + fixed_decimals(e.distance, 3) + " m" : "") +
-         (measured ? " (commanded " + fixed_decimals(e.commanded_distance, 3) + " m)" : "") +
+// The tick whose move (or sub-steps) the collision began in: ticks are one period apart.
+int onset_tick(const sim::CollisionEvent& e, const LoopConfig& config) {
+  return static_cast<int>(std::ceil(fleet::seconds(e.onset) / config.period_s() - 1e-6));
+}
+
+// Whether the commanded (reference) move kept the plan's own clearance: the threshold plus the
+// slack that absorbs tracking error.
+bool commanded_clear(const sim::CollisionEvent& e, const sim::CollisionThresholds& thresholds) {
+  const double slack = e.kind == sim::CollisionKind::robot_robot ? thresholds.robot_robot_slack
+                       : e.kind == sim::CollisionKind::robot_obstacle
+                           ? thresholds.obstacle_slack
+                           : thresholds.moving_obstacle_slack;
+  return e.commanded_distance && *e.commanded_distance >= e.threshold + slack - 1e-6;
+}
+
+std::string collision_line(const sim::CollisionEvent& e, const LoopRun& run,
+                           const LoopSummary& summary) {
+  const bool clear = commanded_clear(e, run.config.collision);
+  return "- **COLLISION** " + summary.label + ", tick " +
+         std::to_string(onset_tick(e, run.config)) + ": " + sim::to_string(e.kind) + " " + e.robot +
+         " / " + e.other + " at " + fixed_decimals(e.distance_at_onset, 3) + " m" +
+         (e.commanded_distance ? " (commanded " + fixed_decimals(*e.commanded_distance, 3) + " m)"
+                               : "") +
          (filtered(summary)
-              ? (e.commanded_clear ? "; the plan's reference kept its clearance: the dynamics"
-                                   : "; the plan's reference itself was too close")
-              : (e.commanded_clear
-                     ? "; the commanded move kept the plan's clearance: tracking noise"
-                     : "; the commanded move itself was too close")) +
+              ? (clear ? "; the plan's reference kept its clearance: the dynamics"
+                       : "; the plan's reference itself was too close")
+              : (clear ? "; the commanded move kept the plan's clearance: tracking noise"
+                       : "; the commanded move itself was too close")) +
          "\n";
 }
 
 // The first few collisions of each kind.
 std::string collision_lines(const LoopRun& run, const LoopSummary& summary) {
   std::string lines;
-  for (const char* kind : {"robot-robot", "robot-obstacle", "robot-pedestrian"}) {
+  for (const sim::CollisionKind kind :
+       {sim::CollisionKind::robot_robot, sim::CollisionKind::robot_obstacle,
+        sim::CollisionKind::robot_moving_obstacle}) {
     std::size_t listed = 0;
-    for (const CollisionEvent& e : run.collisions.first_events)
+    for (const sim::CollisionEvent& e : run.collision_events)
       if (e.kind == kind && listed++ < kCollisionsListedPerKind)
-        lines += collision_line(e, summary);
+        lines += collision_line(e, run, summary);
   }
   return lines;
 }
@@ -306,19 +325,19 @@ nlohmann::json summary_json(const LoopSummary& s) {
       {"repaired_robots", s.repaired_robots},
       {"replans_with_repair", s.replans_with_repair},
       {"collisions",
-       {{"robot_robot", s.collisions.robot_robot},
-        {"robot_obstacle", s.collisions.robot_obstacle},
-        {"robot_pedestrian", s.collisions.robot_pedestrian}}},
+       {{"robot_robot", s.collisions.robot_robot_collisions},
+        {"robot_obstacle", s.collisions.robot_obstacle_collisions},
+        {"robot_pedestrian", s.collisions.robot_moving_collisions}}},
       {"envelope_breaches",
        {{"robot_robot", s.collisions.robot_robot_breaches},
         {"robot_obstacle", s.collisions.robot_obstacle_breaches},
-        {"robot_pedestrian", s.collisions.robot_pedestrian_breaches}}},
+        {"robot_pedestrian", s.collisions.robot_moving_breaches}}},
       {"pedestrian_contacts",
-       {{"contacts", s.collisions.robot_pedestrian_contacts},
-        {"at_fault", s.collisions.robot_pedestrian_at_fault_contacts}}},
+       {{"contacts", s.collisions.robot_moving_contacts},
+        {"at_fault", s.collisions.robot_moving_at_fault_contacts}}},
       {"min_robot_distance_m", finite_json(s.collisions.min_robot_distance)},
-      {"min_obstacle_clearance_m", finite_json(s.collisions.min_obstacle_clearance)},
-      {"min_pedestrian_clearance_m", finite_json(s.collisions.min_pedestrian_clearance)},
+      {"min_obstacle_clearance_m", finite_json(s.collisions.min_obstacle_distance)},
+      {"min_pedestrian_clearance_m", finite_json(s.collisions.min_moving_distance)},
       {"goals_reached", s.goals_reached},
       {"simulated_minutes", s.simulated_minutes},
       {"goals_per_minute", s.goals_per_minute},
@@ -395,16 +414,20 @@ nlohmann::json events_json(const std::vector<PlanEvent>& events) {
   return json;
 }
 
-nlohmann::json collisions_json(const CollisionTally& tally) {
+nlohmann::json collisions_json(const LoopRun& run) {
   nlohmann::json events = nlohmann::json::array();
-  for (const CollisionEvent& e : tally.first_events)
-    events.push_back({{"tick", e.tick},
-                      {"kind", e.kind},
-                      {"robot", e.robot},
-                      {"other", e.other},
-                      {"distance_m", e.distance},
-                      {"commanded_distance_m", finite_json(e.commanded_distance)},
-                      {"commanded_clear", e.commanded_clear}});
+  for (const sim::CollisionEvent& e : run.collision_events)
+    events.push_back(
+        {{"tick", onset_tick(e, run.config)},
+         {"kind", sim::to_string(e.kind)},
+         {"robot", e.robot},
+         {"other", e.other},
+         {"distance_m", e.distance_at_onset},
+         {"min_distance_m", e.min_distance},
+         {"threshold_m", e.threshold},
+         {"commanded_distance_m",
+          e.commanded_distance ? nlohmann::json(*e.commanded_distance) : nlohmann::json(nullptr)},
+         {"commanded_clear", commanded_clear(e, run.config.collision)}});
   return events;
 }
 
@@ -416,7 +439,7 @@ nlohmann::json run_json(const LoopRun& run, const LoopSummary& summary) {
           {"failures_first", events_json(run.failures)},
           {"failures_timeout", run.failures_timeout},
           {"failures_invalid", run.failures_invalid},
-          {"collision_events_first", collisions_json(run.collisions)},
+          {"collision_events_first", collisions_json(run)},
           {"goal_sampling_failures", run.goal_sampling_failures},
           {"unreachable_goal_candidates", run.unreachable_goal_candidates},
           {"longest_goal_wait_per_robot_cycles", run.longest_wait_per_robot},
@@ -453,7 +476,7 @@ std::string loop_problem_report(const std::vector<LoopRun>& runs,
       report += "- **SETUP FAILED** " + summaries[i].label + ": " + summaries[i].setup_error + "\n";
     report += invalid_plan_lines(runs[i], summaries[i]);
     report += collision_lines(runs[i], summaries[i]);
-    if (!runs[i].invalid_plans.empty() || runs[i].collisions.total() > 0)
+    if (!runs[i].invalid_plans.empty() || runs[i].collisions.collisions() > 0)
       report += "  reproduce with `" + rerun_command(runs[i].config) +
                 "` (same arena, noise and pedestrians; replans depend on timing)\n";
   }
@@ -490,17 +513,19 @@ std::string loop_markdown_document(const Provenance& provenance, const std::stri
              << a.poles << " poles r=" << a.pole_radius << " m (seed " << c.seed << ", arena seed "
              << runs.front().arena_seed << "); robots r=" << a.agent_radius
              << ", r_t=" << a.target_radius << ", d=" << a.travel_distance << " m; "
-             << c.pedestrians << " pedestrians (r=" << c.pedestrian.radius << " m, "
-             << c.pedestrian.min_speed << "-" << c.pedestrian.max_speed << " m/s, radius_growth "
-             << c.pedestrian.radius_growth << " m/s, predicted " << c.prediction_horizon_s
-             << " s ahead, told to the planner " << 100 * c.pedestrian_margin
-             << " cm larger as room for tracking noise); " << executor_settings(c)
-             << "; a goal is reached within " << c.goal_tolerance_factor
+             << c.pedestrians
+             << " pedestrians (lf-sim's random pedestrians: r=" << c.pedestrian.radius << " m, "
+             << c.pedestrian.speed << " m/s, turning at " << c.pedestrian.max_acceleration
+             << " m/s^2; radius_growth " << c.pedestrian_radius_growth << " m/s, predicted "
+             << c.prediction_horizon_s << " s ahead, told to the planner "
+             << 100 * c.pedestrian_margin << " cm larger as room for tracking noise); "
+             << executor_settings(c) << "; a goal is reached within " << c.goal_tolerance_factor
              << " r_t; a replan misses its deadline when it takes "
              << "longer than the period + " << c.deadline_slack_ms
              << " ms; collision: robots closer than 2r - " << c.collision.robot_robot_slack
              << " m, or closer than r - " << c.collision.obstacle_slack
-             << " m to an obstacle or pedestrian.\n\n";
+             << " m to an obstacle or r - " << c.collision.moving_obstacle_slack
+             << " m to a pedestrian (lf-sim's monitor, one per onset).\n\n";
   }
   return "# LF closed-loop benchmark\n\nMachine: " + provenance.machine +
          " | Date (UTC): " + provenance.date + " | Commit: " + provenance.commit + " | Command: `" +

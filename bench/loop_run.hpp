@@ -8,13 +8,13 @@
 #include <string_view>
 #include <vector>
 
-#include "bench/collision_monitor.hpp"
 #include "bench/filtered_executor.hpp"
 #include "bench/instance_generator.hpp"
-#include "bench/pedestrian_crowd.hpp"
 #include "bench/tracking_executor.hpp"
 #include "planner/planner.hpp"
 #include "planner/replan.hpp"
+#include "sim_fleet/collision_monitor.hpp"
+#include "sim_fleet/random_pedestrians.hpp"
 
 namespace lf::bench {
 
@@ -37,16 +37,19 @@ struct LoopConfig {
   int robots = 32;
   double rate_hz = 20;  // replans per second; one plan step per replan period
   int cycles = 2000;
-  int pedestrians = 2;
+  int pedestrians = 2;  // lf-sim's random pedestrians (RandomPedestrianParams::count)
   std::uint64_t seed = 1;
   LoopMode mode = LoopMode::full;
   LoopExecutor executor = LoopExecutor::kinematic;
   FilteredExecutorOptions filtered;  // for the filtered executor
   ArenaSpec arena;  // 6x6x2 m, 5 poles r=0.2, r=0.2, r_t=0.1, d=0.2; agents = robots
-  PedestrianSpec pedestrian;
+  // lf-sim's --random-pedestrians; count and seed are set from pedestrians and the run's seed.
+  sim::RandomPedestrianParams pedestrian;
+  // What the planner is told about the pedestrians' uncertainty (MovingObstacle::radius_growth).
+  double pedestrian_radius_growth = 0.05;
   // vertical is set from the workspace; the filtered executor draws its disturbance from it.
   TrackingNoise noise;
-  CollisionCriterion collision;
+  sim::CollisionThresholds collision;  // lf-sim's ground truth, judged on the executed moves
   // Arrived when the executed position is within this many r_t of the goal: the planner brings
   // the commanded waypoint within r_t, and the tracking noise may then carry it a little past.
   double goal_tolerance_factor = 1.5;
@@ -90,7 +93,9 @@ struct LoopRun {
   std::uint64_t arena_seed = 0;
   std::string setup_error;  // the arena could not be generated; nothing ran
   std::vector<CycleSample> cycles;
-  CollisionTally collisions;
+  sim::MonitorSummary collisions;
+  // The first few collisions of each kind (their onsets), for reproduction.
+  std::vector<sim::CollisionEvent> collision_events;
   int goals_reached = 0;
   int max_goal_wait = 0;                    // cycles, LifelongGoals::max_wait at the end
   int starved_robots = 0;                   // robots whose wait exceeded config.starvation_bound

@@ -84,16 +84,16 @@ std::vector<std::string> target_shortfalls(const LoopSummary& summary, const Loo
   if (within < target.min_within_deadline_percent)
     shortfalls.push_back(std::to_string(summary.deadline_misses) + " deadline misses");
   if (summary.invalid > 0) shortfalls.push_back(std::to_string(summary.invalid) + " invalid plans");
-  const CollisionTally& c = summary.collisions;
+  const sim::MonitorSummary& c = summary.collisions;
   if (summary.executor == executor_name(LoopExecutor::filtered)) {
-    if (c.robot_robot + c.robot_obstacle > 0)
-      shortfalls.push_back(std::to_string(c.robot_robot + c.robot_obstacle) +
+    const int static_or_robots = c.robot_robot_collisions + c.robot_obstacle_collisions;
+    if (static_or_robots > 0)
+      shortfalls.push_back(std::to_string(static_or_robots) +
                            " robot-robot or robot-obstacle collisions");
-    if (c.robot_pedestrian_at_fault_contacts > 0)
-      shortfalls.push_back(std::to_string(c.robot_pedestrian_at_fault_contacts) +
-                           " contacts at fault");
-  } else if (c.total() > 0) {
-    shortfalls.push_back(std::to_string(c.total()) + " collisions");
+    if (c.robot_moving_at_fault_contacts > 0)
+      shortfalls.push_back(std::to_string(c.robot_moving_at_fault_contacts) + " contacts at fault");
+  } else if (c.collisions() > 0) {
+    shortfalls.push_back(std::to_string(c.collisions()) + " collisions");
   }
   if (summary.starved_robots > 0)
     shortfalls.push_back(std::to_string(summary.starved_robots) + " starved robots");

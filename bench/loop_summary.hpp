@@ -32,7 +32,7 @@ struct LoopSummary {
   double reuse_percent = 0;  // of all replans: ReplanResult::reused
   int repaired_robots = 0;   // start repairs, summed over replans
   int replans_with_repair = 0;
-  CollisionTally collisions;
+  sim::MonitorSummary collisions;
   int goals_reached = 0;
   double simulated_minutes = 0;
   double goals_per_minute = 0;

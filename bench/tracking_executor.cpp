@@ -1,6 +1,8 @@
 #include "bench/tracking_executor.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace lf::bench {
 
@@ -32,8 +34,12 @@ std::vector<Path> DispatchedPlan::remaining() const {
   return rest;
 }
 
-TrackingExecutor::TrackingExecutor(const TrackingNoise& noise, std::uint64_t seed)
-    : noise_(noise), rng_(seed), gaussian_(0.0, noise.sigma) {}
+TrackingExecutor::TrackingExecutor(const TrackingNoise& noise, double tick_seconds,
+                                   std::uint64_t seed)
+    : noise_(noise), tick_seconds_(tick_seconds), rng_(seed), gaussian_(0.0, noise.sigma) {
+  if (!(tick_seconds > 0) || !std::isfinite(tick_seconds))
+    throw std::invalid_argument("tracking executor: the tick (step_duration) must be positive");
+}
 
 Vec3 TrackingExecutor::tracking_error() {
   const double clip = noise_.clip_sigmas * noise_.sigma;
@@ -50,6 +56,7 @@ ExecutedStep TrackingExecutor::execute(DispatchedPlan& plan, const std::vector<V
     step.departed.push_back(plan.empty() ? positions[robot] : plan.current_waypoint(robot));
     step.commanded.push_back(plan.empty() ? positions[robot] : plan.next_waypoint(robot));
     step.executed.push_back(step.commanded.back() + tracking_error());
+    step.velocities.push_back((step.commanded.back() - step.departed.back()) / tick_seconds_);
   }
   plan.advance();
   return step;

@@ -36,21 +36,25 @@ struct TrackingNoise {
   bool vertical = true;    // z noise too (off in planar workspaces)
 };
 
-// One tick of execution: where the robots were told to go and where they ended up, and the
-// waypoint each set out from (its own position when it holds one without a plan): commanded -
-// departed is the plan's motion over the tick, which the tracking noise does not touch. An
-// executor that models the robots' velocities (filtered_executor.hpp) gives them, at the end of
-// the move; without them the plan's motion over the tick stands for the velocity.
+// One tick of execution: where the robots were told to go and where they ended up, the waypoint
+// each set out from (its own position when it holds one without a plan), and their velocities at
+// the end of the move, by which the ground truth judges a contact's fault. An executor that
+// models them (filtered_executor.hpp) gives its own; the kinematic one gives the plan's motion
+// over the tick, (commanded - departed) / tick, which the tracking noise does not touch: the
+// difference of its positions would move a resting robot at sqrt(2) sigma per tick, noise drawn
+// afresh each tick, far above any at-fault threshold.
 struct ExecutedStep {
   std::vector<planner::Vec3> commanded;
   std::vector<planner::Vec3> executed;
   std::vector<planner::Vec3> departed;
-  std::vector<planner::Vec3> velocities;  // empty for the kinematic executor
+  std::vector<planner::Vec3> velocities;
 };
 
 class TrackingExecutor {
  public:
-  TrackingExecutor(const TrackingNoise& noise, std::uint64_t seed);
+  // `tick_seconds`: one plan step (Instance::step_duration); throws std::invalid_argument unless
+  // it is positive and finite.
+  TrackingExecutor(const TrackingNoise& noise, double tick_seconds, std::uint64_t seed);
 
   // Each robot is commanded to its next waypoint (to hold its position without a plan) and
   // misses it by the noise; advances the plan by one step.
@@ -60,6 +64,7 @@ class TrackingExecutor {
   planner::Vec3 tracking_error();
 
   TrackingNoise noise_;
+  double tick_seconds_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> gaussian_;
 };

@@ -4,7 +4,7 @@
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(lf_sim STATIC ${sim_sources})
 target_include_directories(lf_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_sim PUBLIC lf_fleet_messages lf_planner lf_api_messages
+target_link_libraries(lf_sim PUBLIC lf_fleet_messages lf_planner lf_validator lf_api_messages
                       nlohmann_json::nlohmann_json)
 
 # lf-sim and lf-play-plan (DDS): tools/CMakeLists.txt.

@@ -6,6 +6,8 @@
 #include <utility>
 #include <variant>
 
+#include "planner/geometry.hpp"
+#include "planner/validator/obstacle_distance.hpp"
 #include "sim_fleet/primitive_distance.hpp"
 
 namespace lf::sim {
@@ -51,6 +53,34 @@ double approach_speed(const Eigen::Vector3d& centre, const Eigen::Vector3d& velo
   return speed * (behind - ahead) / (2 * kDifferenceStep);
 }
 
+// Robots a and b: their centre distance at the instant, or their closest approach over
+// synchronous straight moves from `from` to `to`.
+double pair_distance(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to,
+                     std::size_t a, std::size_t b) {
+  if (from.empty()) return (to[a] - to[b]).norm();
+  return std::sqrt(planner::swept_squared_distance(from[a], to[a], from[b], to[b]));
+}
+
+// Centre to a static obstacle's surface: signed at an instant, the closest over a move (0 inside).
+double distance_to_obstacle(std::span<const Eigen::Vector3d> from,
+                            std::span<const Eigen::Vector3d> to, std::size_t robot,
+                            const planner::Obstacle& obstacle) {
+  if (from.empty()) return signed_distance(to[robot], obstacle);
+  return planner::validation::segment_distance(obstacle, from[robot], to[robot]);
+}
+
+// `from` and `commanded` are given (or not) together with moves.
+void check_counts(const RobotMoves& moves, bool with_moves, std::size_t robots, std::size_t moving,
+                  std::size_t moving_observed) {
+  const std::size_t from = with_moves ? robots : 0;
+  const bool commanded_ok =
+      moves.commanded.empty() || (with_moves && moves.commanded.size() == robots);
+  if (moves.to.size() != robots || moves.velocities.size() != robots || moves.from.size() != from ||
+      !commanded_ok || moving_observed != moving) {
+    throw std::invalid_argument("collision monitor: observed counts differ from the configured");
+  }
+}
+
 }  // namespace
 
 const char* to_string(CollisionKind kind) {
@@ -89,14 +119,23 @@ CollisionMonitor::CollisionMonitor(std::vector<MonitoredRobot> robots,
 void CollisionMonitor::observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
                                std::span<const Eigen::Vector3d> robot_velocities,
                                std::span<const MovingShape> moving_obstacles) {
-  if (robot_positions.size() != robots_.size() || robot_velocities.size() != robots_.size() ||
-      moving_obstacles.size() != moving_ids_.size()) {
-    throw std::invalid_argument("collision monitor: observed counts differ from the configured");
-  }
-  observe_robot_pairs(now, robot_positions);
-  observe_obstacles(now, robot_positions);
-  observe_moving(now, robot_positions, robot_velocities, moving_obstacles);
-  previous_positions_.assign(robot_positions.begin(), robot_positions.end());
+  const RobotMoves at_instant{{}, robot_positions, robot_velocities, {}};
+  check_counts(at_instant, false, robots_.size(), moving_ids_.size(), moving_obstacles.size());
+  observe_all(now, at_instant, moving_obstacles);
+}
+
+void CollisionMonitor::observe_moves(fleet::TimeNs now, const RobotMoves& moves,
+                                     std::span<const MovingShape> moving_obstacles) {
+  check_counts(moves, true, robots_.size(), moving_ids_.size(), moving_obstacles.size());
+  observe_all(now, moves, moving_obstacles);
+}
+
+void CollisionMonitor::observe_all(fleet::TimeNs now, const RobotMoves& moves,
+                                   std::span<const MovingShape> moving) {
+  observe_robot_pairs(now, moves);
+  observe_obstacles(now, moves);
+  observe_moving(now, moves, moving);
+  previous_positions_.assign(moves.to.begin(), moves.to.end());
   previous_time_ = now;
 }
 
@@ -113,44 +152,48 @@ void CollisionMonitor::observe(fleet::TimeNs now, std::span<const Eigen::Vector3
   observe(now, robot_positions, differenced_velocities_, moving_obstacles);
 }
 
-void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now,
-                                           std::span<const Eigen::Vector3d> positions) {
+void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now, const RobotMoves& moves) {
   const std::size_t n = robots_.size();
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
-      const double distance = (positions[a] - positions[b]).norm();
+      const double distance = pair_distance(moves.from, moves.to, a, b);
       const double radii = robots_[a].radius + robots_[b].radius;
       summary_.min_robot_distance = std::min(summary_.min_robot_distance, distance);
       summary_.min_robot_gap = std::min(summary_.min_robot_gap, distance - radii);
       track_breach(breached_pairs_, a * n + b, distance - radii, summary_.robot_robot_breaches);
-      track(open_pairs_, a * n + b, now,
-            {CollisionKind::robot_robot, a, &robots_[b].id, distance,
-             radii - thresholds_.robot_robot_slack});
+      const bool began = track(open_pairs_, a * n + b, now,
+                               {CollisionKind::robot_robot, a, &robots_[b].id, distance,
+                                radii - thresholds_.robot_robot_slack});
+      if (began && !moves.commanded.empty())
+        events_.back().commanded_distance = pair_distance(moves.from, moves.commanded, a, b);
     }
   }
 }
 
-void CollisionMonitor::observe_obstacles(fleet::TimeNs now,
-                                         std::span<const Eigen::Vector3d> positions) {
+void CollisionMonitor::observe_obstacles(fleet::TimeNs now, const RobotMoves& moves) {
   const std::size_t m = obstacles_.size();
   for (std::size_t robot = 0; robot < robots_.size(); ++robot) {
     const double radius = robots_[robot].radius;
     for (std::size_t k = 0; k < m; ++k) {
-      const double distance = signed_distance(positions[robot], obstacles_[k]);
+      const double distance = distance_to_obstacle(moves.from, moves.to, robot, obstacles_[k]);
       summary_.min_obstacle_distance = std::min(summary_.min_obstacle_distance, distance);
       summary_.min_obstacle_gap = std::min(summary_.min_obstacle_gap, distance - radius);
       track_breach(breached_obstacles_, robot * m + k, distance - radius,
                    summary_.robot_obstacle_breaches);
-      track(open_obstacles_, robot * m + k, now,
-            {CollisionKind::robot_obstacle, robot, &obstacle_names_[k], distance,
-             radius - thresholds_.obstacle_slack});
+      const bool began = track(open_obstacles_, robot * m + k, now,
+                               {CollisionKind::robot_obstacle, robot, &obstacle_names_[k], distance,
+                                radius - thresholds_.obstacle_slack});
+      if (began && !moves.commanded.empty()) {
+        events_.back().commanded_distance =
+            distance_to_obstacle(moves.from, moves.commanded, robot, obstacles_[k]);
+      }
     }
   }
 }
 
-void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions,
-                                      std::span<const Eigen::Vector3d> velocities,
+void CollisionMonitor::observe_moving(fleet::TimeNs now, const RobotMoves& moves,
                                       std::span<const MovingShape> moving) {
+  const std::span<const Eigen::Vector3d> positions = moves.to;
   const std::size_t m = moving.size();
   for (std::size_t robot = 0; robot < robots_.size(); ++robot) {
     const double radius = robots_[robot].radius;
@@ -161,8 +204,8 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
       // The envelope breach is the contact: begun below a gap of 0, ended above release_margin.
       int& contact = open_contacts_[robot * m + k];
       if (contact == kNoEvent && distance - radius < 0) {
-        contact = begin_contact(now, robot, k,
-                                approach_speed(positions[robot], velocities[robot], moving[k]));
+        contact = begin_contact(
+            now, robot, k, approach_speed(positions[robot], moves.velocities[robot], moving[k]));
       } else if (contact != kNoEvent && distance - radius > thresholds_.release_margin) {
         contacts_[static_cast<std::size_t>(contact)].end = now;
         contact = kNoEvent;
@@ -171,23 +214,26 @@ void CollisionMonitor::observe_moving(fleet::TimeNs now, std::span<const Eigen::
       if (distance - radius < approach.min_gap) {
         approach = {distance - radius, robots_[robot].id, now};
       }
-      track(open_moving_, robot * m + k, now,
-            {CollisionKind::robot_moving_obstacle, robot, &moving_ids_[k], distance,
-             radius - thresholds_.moving_obstacle_slack});
+      const bool began = track(open_moving_, robot * m + k, now,
+                               {CollisionKind::robot_moving_obstacle, robot, &moving_ids_[k],
+                                distance, radius - thresholds_.moving_obstacle_slack});
+      if (began && !moves.commanded.empty())
+        events_.back().commanded_distance = signed_distance_to(moves.commanded[robot], moving[k]);
     }
   }
 }
 
-void CollisionMonitor::track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
+bool CollisionMonitor::track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
                              const Proximity& proximity) {
   int& open = open_events[key];
   if (open == kNoEvent) {
-    if (proximity.distance >= proximity.threshold) return;
+    if (proximity.distance >= proximity.threshold) return false;
     open = static_cast<int>(events_.size());
     events_.push_back({proximity.kind, robots_[proximity.robot].id, *proximity.other, now,
-                       std::nullopt, proximity.distance, proximity.distance, proximity.threshold});
+                       std::nullopt, proximity.distance, proximity.distance, proximity.threshold,
+                       std::nullopt});
     ++count_of(proximity.kind);
-    return;
+    return true;
   }
   CollisionEvent& event = events_[static_cast<std::size_t>(open)];
   event.min_distance = std::min(event.min_distance, proximity.distance);
@@ -195,6 +241,7 @@ void CollisionMonitor::track(std::vector<int>& open_events, std::size_t key, fle
     event.end = now;
     open = kNoEvent;
   }
+  return false;
 }
 
 // A breach is counted when the gap goes below 0 and ends above release_margin, like a collision.

@@ -2,7 +2,8 @@
 // robots to static and moving obstacles, one collision event per onset, the envelope breaches
 // beside them (robots' spheres touching each other or an obstacle, collision or not), and the
 // robot-person contacts classified by fault (ISO 3691-4's passive safety: a robot touching a
-// person must be stopped).
+// person must be stopped). lf-sim observes true states at instants; an executor that jumps its
+// robots from position to position (the loop benchmark's) observes the straight moves between.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +47,10 @@ struct CollisionEvent {
   double distance_at_onset = 0;
   double min_distance = 0;  // the smallest over the collision
   double threshold = 0;     // the distance below which it counts
+  // The same distance at the onset for the move the robot was commanded (RobotMoves::commanded;
+  // empty otherwise): at or above the plan's own clearance (threshold + the slack), the tracking
+  // error alone made the collision; below it, the robot was sent there.
+  std::optional<double> commanded_distance;
 };
 
 // A robot's centre within its radius of a moving obstacle's (a person's) surface: the same episode
@@ -101,6 +106,17 @@ struct MonitoredRobot {
   double radius = 0;
 };
 
+// The robots' straight, synchronous moves since the previous observation, for an executor whose
+// robots jump between positions (each span in the monitor's robot order).
+struct RobotMoves {
+  std::span<const Eigen::Vector3d> from;
+  std::span<const Eigen::Vector3d> to;
+  std::span<const Eigen::Vector3d> velocities;  // at `to`, for the contacts' fault
+  // Optional (empty: none): where the robots were told to go from `from`, without tracking error;
+  // each new collision then records its distance on that move (CollisionEvent::commanded_distance).
+  std::span<const Eigen::Vector3d> commanded;
+};
+
 class CollisionMonitor {
  public:
   CollisionMonitor(std::vector<MonitoredRobot> robots, std::vector<planner::Obstacle> obstacles,
@@ -116,6 +132,13 @@ class CollisionMonitor {
   // over the time between (zero at the first), for callers that have positions only.
   void observe(fleet::TimeNs now, std::span<const Eigen::Vector3d> robot_positions,
                std::span<const MovingShape> moving_obstacles);
+  // The option for executors that move robots in jumps (the loop benchmark's): robot pairs are
+  // judged on their closest approach over the moves (the planner's swept distance, as the problem
+  // definition judges plans), static obstacles on each move's segment (the validator's exact
+  // distance, 0 inside), moving obstacles at `to` as observe() does. Throws
+  // std::invalid_argument for counts that differ from the constructor's.
+  void observe_moves(fleet::TimeNs now, const RobotMoves& moves,
+                     std::span<const MovingShape> moving_obstacles);
 
   const std::vector<CollisionEvent>& events() const { return events_; }
   const std::vector<ContactEvent>& contacts() const { return contacts_; }
@@ -133,14 +156,16 @@ class CollisionMonitor {
     double distance;
     double threshold;
   };
-  void track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
+  // True when a collision begins with this observation.
+  bool track(std::vector<int>& open_events, std::size_t key, fleet::TimeNs now,
              const Proximity& proximity);
   void track_breach(std::vector<char>& inside, std::size_t key, double gap, int& count) const;
   int begin_contact(fleet::TimeNs now, std::size_t robot, std::size_t person, double approach);
-  void observe_robot_pairs(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
-  void observe_obstacles(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions);
-  void observe_moving(fleet::TimeNs now, std::span<const Eigen::Vector3d> positions,
-                      std::span<const Eigen::Vector3d> velocities,
+  // `moves.from` empty: the robots are observed at `moves.to` only.
+  void observe_all(fleet::TimeNs now, const RobotMoves& moves, std::span<const MovingShape> moving);
+  void observe_robot_pairs(fleet::TimeNs now, const RobotMoves& moves);
+  void observe_obstacles(fleet::TimeNs now, const RobotMoves& moves);
+  void observe_moving(fleet::TimeNs now, const RobotMoves& moves,
                       std::span<const MovingShape> moving);
   int& count_of(CollisionKind kind);
 

@@ -15,8 +15,7 @@ foreach(source ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The loop benchmark's ground truth and executors are in no library every test links.
-target_link_libraries(bench_collision_monitor_test PRIVATE lf_bench_loop_truth)
+# The loop benchmark's executors are in no library every test links.
 target_link_libraries(bench_filtered_executor_test PRIVATE lf_bench_loop_executors)
 # The benchmarks' flag values are in their support library.
 target_link_libraries(bench_flag_values_test PRIVATE lf_bench_support)

@@ -1,17 +1,21 @@
-// lf-bench-loop's filtered executor: double integrators that track their plans through the
-// control agents' safety filter. Two robots sent head-on through each other keep 2r apart, and a
-// person walking into a robot holding its place finds it stepping aside in the open, and pressed
-// against a wall, not moving into them (no contact at fault).
+// lf-bench-loop's executors, judged by lf-sim's ground truth on their moves. The filtered one:
+// double integrators that track their plans through the control agents' safety filter. Two
+// robots sent head-on through each other keep 2r apart, and a person walking into a robot holding
+// its place finds it backing away in the open, and pressed against a wall, not moving into them
+// (no contact at fault). The kinematic one gives the plan's motion as the robots' velocity, so
+// that its tracking noise does not make a resting robot look as if it moved into a person.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
-#include "bench/collision_monitor.hpp"
+#include "base/fleet_time.hpp"
 #include "bench/filtered_executor.hpp"
-#include "bench/pedestrian_crowd.hpp"
 #include "bench/tracking_executor.hpp"
+#include "sim_fleet/collision_monitor.hpp"
+#include "sim_fleet/scripted_obstacle.hpp"
 
 namespace lf::bench {
 namespace {
@@ -44,19 +48,41 @@ Path straight(const Vec3& from, const Vec3& to, double step) {
   return path;
 }
 
+std::vector<sim::MonitoredRobot> robots(const std::vector<std::string>& ids) {
+  std::vector<sim::MonitoredRobot> monitored;
+  for (const std::string& id : ids) monitored.push_back({id, kRadius});
+  return monitored;
+}
+
+std::vector<std::string> ids_of(const std::vector<sim::ScriptedObstacle>& people) {
+  std::vector<std::string> ids;
+  for (const auto& person : people) ids.push_back(person.spec().id);
+  return ids;
+}
+
+// One moves observation as the loop makes it: the sub-step's moves, the people at its end.
+void observe(sim::CollisionMonitor& monitor, double elapsed, const std::vector<Vec3>& before,
+             const ExecutedStep& step, const std::vector<sim::ScriptedObstacle>& people) {
+  std::vector<sim::MovingShape> shapes;
+  for (const auto& person : people) shapes.push_back(person.shape_at(elapsed));
+  monitor.observe_moves(base::nanoseconds(elapsed),
+                        {before, step.executed, step.velocities, step.commanded}, shapes);
+}
+
 // Runs `ticks` ticks of the executor with its people, returning the ground truth.
-CollisionTally run_ticks(FilteredExecutor& executor, DispatchedPlan& plan, PedestrianCrowd& crowd,
-                         CollisionMonitor& monitor, int ticks) {
+sim::MonitorSummary run_ticks(FilteredExecutor& executor, DispatchedPlan& plan,
+                              const std::vector<sim::ScriptedObstacle>& people,
+                              sim::CollisionMonitor& monitor, int ticks) {
   for (int tick = 1; tick <= ticks; ++tick) {
     executor.begin_tick(plan);
     for (int substep = 0; substep < executor.substeps_per_tick(); ++substep) {
       const std::vector<Vec3> before = executor.positions();
-      const ExecutedStep step = executor.substep(crowd);
-      crowd.advance(executor.substep_seconds(), tick, step.executed);
-      monitor.check_move(tick, before, step, crowd);
+      const double start = (tick - 1) * kTick + substep * executor.substep_seconds();
+      const ExecutedStep step = executor.substep(people, start);
+      observe(monitor, start + executor.substep_seconds(), before, step, people);
     }
   }
-  return monitor.tally();
+  return monitor.summary();
 }
 
 TEST(BenchFilteredExecutor, SubStepsAtTheAgentsRate) {
@@ -81,14 +107,13 @@ TEST(BenchFilteredExecutor, RobotsSentHeadOnThroughEachOtherKeepTwoRadiiApart) {
     FilteredExecutor executor(arena, {"a", "b"}, {a, b}, still, 1);
     DispatchedPlan plan;
     plan.dispatch({straight(a, b, 0.2), straight(b, a, 0.2)});
-    PedestrianCrowd nobody(arena.workspace, PedestrianSpec{}, 0, 1, {a, b}, kRadius);
-    CollisionMonitor monitor(arena, {"a", "b"});
-    const CollisionTally tally = run_ticks(executor, plan, nobody, monitor, 120);
+    sim::CollisionMonitor monitor(robots({"a", "b"}), arena.obstacles, {});
+    const sim::MonitorSummary truth = run_ticks(executor, plan, {}, monitor, 120);
     // The filter lets centres within its tolerance of 2r (plans are flown that close).
     const double tolerance = executor.safety_options().robot_tolerance;
-    EXPECT_GE(tally.min_robot_distance, 2 * kRadius - tolerance - kDiscretisation) << offset;
-    EXPECT_LT(tally.min_robot_distance, 2 * kRadius + 0.1) << offset;  // they did meet
-    EXPECT_EQ(tally.robot_robot, 0) << offset;
+    EXPECT_GE(truth.min_robot_distance, 2 * kRadius - tolerance - kDiscretisation) << offset;
+    EXPECT_LT(truth.min_robot_distance, 2 * kRadius + 0.1) << offset;  // they did meet
+    EXPECT_EQ(truth.robot_robot_collisions, 0) << offset;
     EXPECT_GT(
         executor.activity().adjusted + executor.activity().own_motion + executor.activity().braking,
         0)
@@ -96,38 +121,86 @@ TEST(BenchFilteredExecutor, RobotsSentHeadOnThroughEachOtherKeepTwoRadiiApart) {
   }
 }
 
-// A robot holding the point `metres_to_exit` short of where one pedestrian leaves the arena,
-// on its walk, until it has left: the person walks into it.
-CollisionTally person_walks_into_held_robot(double metres_to_exit) {
+// A person walking at 0.8 m/s along y = 3 from x = 0.5 to the wall at x = 6 (its surface
+// touches the wall there), into a robot holding (hold_x, 3, 1), for `seconds`.
+sim::MonitorSummary person_walks_into_held_robot(double hold_x, double seconds) {
   const planner::Instance arena = open_arena(Vec3(6, 6, 2));
-  const std::vector<Vec3> far{Vec3(-10, -10, 1)};
-  PedestrianCrowd crowd(arena.workspace, PedestrianSpec{}, 1, 7, far, kRadius);
-  const Pedestrian person = crowd.pedestrians()[0];
-  const planner::Vec2 along = person.velocity.normalized();
-  const double inside = person.remaining - crowd.spec().radius - crowd.spec().spawn_gap;
-  planner::Vec2 hold2 = person.position + along * (inside - metres_to_exit);
-  hold2 = hold2.cwiseMax(planner::Vec2::Constant(kRadius + 0.02))
-              .cwiseMin(planner::Vec2::Constant(6 - kRadius - 0.02));
-  const Vec3 hold(hold2.x(), hold2.y(), 1.0);
+  sim::ScriptedObstacleSpec walker;
+  walker.id = "p0";
+  walker.radius = 0.25;
+  walker.z_min = 0;
+  walker.z_max = 1.8;
+  walker.waypoints = {Vec3(0.5, 3, 0), Vec3(6 - walker.radius, 3, 0)};
+  walker.speed = 0.8;
+  const std::vector<sim::ScriptedObstacle> people{sim::ScriptedObstacle(walker)};
+  const Vec3 hold(hold_x, 3, 1);
   FilteredExecutor executor(arena, {"r0"}, {hold}, TrackingNoise{}, 3);
   DispatchedPlan plan;
   plan.dispatch({Path{hold}});
-  CollisionMonitor monitor(arena, {"r0"});
-  const int ticks = static_cast<int>(person.remaining / person.velocity.norm() / kTick) - 1;
-  return run_ticks(executor, plan, crowd, monitor, ticks);
+  sim::CollisionMonitor monitor(robots({"r0"}), arena.obstacles, ids_of(people));
+  return run_ticks(executor, plan, people, monitor, static_cast<int>(seconds / kTick));
 }
 
+// Until the person is 1.75 m from the wall (4.7 s): the robot backs away ahead of them.
 TEST(BenchFilteredExecutor, PersonWalkingIntoAHeldRobotInTheOpenIsAvoided) {
-  const CollisionTally tally = person_walks_into_held_robot(3.0);
-  EXPECT_EQ(tally.robot_pedestrian_contacts, 0);
-  EXPECT_GE(tally.min_pedestrian_clearance, kRadius);
-  EXPECT_LT(tally.min_pedestrian_clearance, kRadius + 0.1);  // it stepped aside only just
+  const sim::MonitorSummary truth = person_walks_into_held_robot(3.0, 4.7);
+  EXPECT_EQ(truth.robot_moving_contacts, 0);
+  EXPECT_GE(truth.min_moving_distance, kRadius);
+  EXPECT_LT(truth.min_moving_distance, kRadius + 0.1);  // it kept away only just
 }
 
+// Held against the wall, the robot cannot back away: the person reaches it, not its fault.
 TEST(BenchFilteredExecutor, PersonPressingAHeldRobotAgainstAWallIsNotItsFault) {
-  const CollisionTally tally = person_walks_into_held_robot(0.25);
-  EXPECT_EQ(tally.robot_pedestrian_contacts, 1);
-  EXPECT_EQ(tally.robot_pedestrian_at_fault_contacts, 0);
+  const sim::MonitorSummary truth = person_walks_into_held_robot(6 - kRadius - 0.02, 6.8);
+  EXPECT_EQ(truth.robot_moving_contacts, 1);
+  EXPECT_EQ(truth.robot_moving_at_fault_contacts, 0);
+}
+
+// The kinematic executor's velocities are the plan's motion over the tick, whatever its noise.
+TEST(BenchKinematicExecutor, VelocityIsThePlansMotionNotTheTrackingNoise) {
+  const Vec3 start(1, 1, 1);
+  TrackingExecutor executor(TrackingNoise{}, kTick, 5);
+  DispatchedPlan plan;
+  plan.dispatch({straight(start, Vec3(3, 1, 1), 0.2)});
+  std::vector<Vec3> positions{start};
+  for (int tick = 1; tick <= 3; ++tick) {
+    const ExecutedStep step = executor.execute(plan, positions);
+    ASSERT_EQ(step.velocities.size(), 1u);
+    EXPECT_NEAR((step.velocities[0] - Vec3(0.2 / kTick, 0, 0)).norm(), 0, 1e-9) << tick;
+    EXPECT_GT((step.executed[0] - step.commanded[0]).norm(), 0) << tick;  // it had noise
+    positions = step.executed;
+  }
+  // Holding its place without a plan, a robot is at rest however its noise jumps.
+  DispatchedPlan none;
+  const ExecutedStep held = executor.execute(none, positions);
+  EXPECT_EQ(held.velocities[0], Vec3::Zero());
+  EXPECT_THROW(TrackingExecutor(TrackingNoise{}, 0, 1), std::invalid_argument);
+}
+
+// A person walking into a robot that holds its point under the kinematic executor's noise is the
+// person's doing: the plan does not move the robot, though its executed positions jump 2 cm.
+TEST(BenchKinematicExecutor, PersonWalkingIntoARestingNoisyRobotIsNotItsFault) {
+  const planner::Instance arena = open_arena(Vec3(6, 6, 2));
+  sim::ScriptedObstacleSpec walker;
+  walker.id = "p0";
+  walker.waypoints = {Vec3(0.5, 3, 0), Vec3(5.5, 3, 0)};
+  walker.speed = 0.8;
+  const std::vector<sim::ScriptedObstacle> people{sim::ScriptedObstacle(walker)};
+  const Vec3 hold(3, 3, 1);
+  TrackingExecutor executor(TrackingNoise{}, kTick, 9);
+  DispatchedPlan plan;
+  plan.dispatch({Path{hold}});
+  sim::CollisionMonitor monitor(robots({"r0"}), arena.obstacles, ids_of(people));
+  std::vector<Vec3> positions{hold};
+  for (int tick = 1; tick <= 60; ++tick) {  // 3 s: the person reaches the robot after 2.5 s
+    const ExecutedStep step = executor.execute(plan, positions);
+    observe(monitor, tick * kTick, positions, step, people);
+    positions = step.executed;
+  }
+  EXPECT_EQ(monitor.summary().robot_moving_contacts, 1);
+  EXPECT_EQ(monitor.summary().robot_moving_at_fault_contacts, 0);
+  ASSERT_FALSE(monitor.events().empty());  // a collision too, its commanded distance recorded
+  EXPECT_TRUE(monitor.events().front().commanded_distance.has_value());
 }
 
 }  // namespace

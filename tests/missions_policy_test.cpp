@@ -142,6 +142,29 @@ TEST(GoalSampler, AvoidsGoalsNextToTheRobotAndGivesUpWhenNothingFits) {
   EXPECT_FALSE(tight.sample(std::nullopt, {Vec3(1.1, 1.1, 1)}));
 }
 
+// Walls around the corner x, y > 4.5 close off a pocket that no robot outside can reach: the
+// benchmarks' option keeps goals out of it, lf-missiond's default does not look.
+TEST(GoalSampler, ReachableFromKeepsGoalsOutOfPocketsCutOffFromThePoint) {
+  planner::Instance fleet = arena();
+  fleet.obstacles.push_back(planner::BoxObstacle{Vec3(4.3, 4.3, 0), Vec3(4.5, 6, 2)});
+  fleet.obstacles.push_back(planner::BoxObstacle{Vec3(4.3, 4.3, 0), Vec3(6, 4.5, 2)});
+  const auto in_pocket = [](const Vec3& p) { return p.x() > 4.5 && p.y() > 4.5; };
+  SamplerOptions reachable;
+  reachable.reachable_from = Vec3(1, 1, 1);
+  GoalSampler checked(fleet, default_region(fleet), 5, reachable);
+  GoalSampler unchecked(fleet, default_region(fleet), 5);
+  int unchecked_in_pocket = 0;
+  for (int i = 0; i < 400; ++i) {
+    const auto goal = checked.sample(std::nullopt, {});
+    ASSERT_TRUE(goal);
+    EXPECT_FALSE(in_pocket(*goal)) << goal->transpose();
+    unchecked_in_pocket += in_pocket(*unchecked.sample(std::nullopt, {}));
+  }
+  EXPECT_GT(checked.unreachable_candidates(), 0);
+  EXPECT_GT(unchecked_in_pocket, 0);
+  EXPECT_EQ(unchecked.unreachable_candidates(), 0);
+}
+
 // --- asynchronous missions ---
 
 TEST(AsyncMission, GivesEveryRobotAGoalAndANewOneOnlyWhenItArrives) {

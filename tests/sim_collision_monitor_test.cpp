@@ -371,6 +371,81 @@ TEST(CollisionMonitor, MismatchedCountsAreRejected) {
   EXPECT_THROW(monitor.observe(0, one, two, {}), std::invalid_argument);  // velocities
 }
 
+// --- moves (the loop benchmark's option) ------------------------------------------------------
+
+// Robot pairs are judged on the moves between observations (the planner's swept distance), not
+// only at their ends: two robots that swap places in one move collide although both ends are 1 m
+// apart; the commanded move, when given, is measured at the onset too.
+TEST(CollisionMonitorMoves, PairsAreJudgedOnTheMoveBetweenObservations) {
+  CollisionMonitor monitor({{"a", 0.2}, {"b", 0.2}}, {}, {});
+  const std::vector<V3> from{{2, 2, 1}, {3, 2, 1}}, swapped{{3, 2, 1}, {2, 2, 1}};
+  const std::vector<V3> at_rest(2, V3::Zero());
+  monitor.observe_moves(kTick, {from, swapped, at_rest, swapped}, {});
+  EXPECT_EQ(monitor.summary().robot_robot_collisions, 1);
+  EXPECT_NEAR(monitor.summary().min_robot_distance, 0.0, 1e-12);
+  ASSERT_EQ(monitor.events().size(), 1u);
+  ASSERT_TRUE(monitor.events()[0].commanded_distance);  // the plan swapped them too
+  EXPECT_NEAR(*monitor.events()[0].commanded_distance, 0.0, 1e-12);
+
+  // Side by side and parallel, the pair keeps its 1 m throughout; without a commanded move,
+  // nothing is measured for it.
+  CollisionMonitor parallel({{"a", 0.2}, {"b", 0.2}}, {}, {});
+  const std::vector<V3> lifted{{2, 2.5, 1}, {3, 2.5, 1}};
+  parallel.observe_moves(kTick, {from, lifted, at_rest, {}}, {});
+  EXPECT_EQ(parallel.summary().robot_robot_collisions, 0);
+  EXPECT_NEAR(parallel.summary().min_robot_distance, 1.0, 1e-12);
+
+  // Observed at the ends alone, the swap is never seen.
+  CollisionMonitor instants({{"a", 0.2}, {"b", 0.2}}, {}, {});
+  instants.observe(kTick, from, {});
+  instants.observe(2 * kTick, swapped, {});
+  EXPECT_EQ(instants.summary().robot_robot_collisions, 0);
+}
+
+// A move through a pole collides although both its ends keep clear of it.
+TEST(CollisionMonitorMoves, StaticObstaclesAreJudgedOnTheWholeMove) {
+  const std::vector<planner::Obstacle> pole{CylinderObstacle{{3, 3}, 0.2, 0, 2}};
+  const std::vector<V3> from{{2.5, 3, 1}}, to{{3.5, 3, 1}}, still{V3::Zero()};
+  const std::vector<V3> around{{2.5, 4, 1}};  // 0.3 m from the pole throughout
+  CollisionMonitor monitor({{"a", 0.2}}, pole, {});
+  monitor.observe_moves(kTick, {from, to, still, around}, {});
+  EXPECT_EQ(monitor.summary().robot_obstacle_collisions, 1);
+  EXPECT_EQ(monitor.summary().robot_obstacle_breaches, 1);
+  EXPECT_NEAR(monitor.summary().min_obstacle_distance, 0.0, 1e-12);
+  ASSERT_EQ(monitor.events().size(), 1u);
+  ASSERT_TRUE(monitor.events()[0].commanded_distance);  // the commanded move went round it
+  EXPECT_GT(*monitor.events()[0].commanded_distance, 0.2);
+
+  CollisionMonitor instants({{"a", 0.2}}, pole, {});
+  instants.observe(kTick, from, {});
+  instants.observe(2 * kTick, to, {});
+  EXPECT_EQ(instants.summary().robot_obstacle_collisions, 0);
+  EXPECT_NEAR(instants.summary().min_obstacle_distance, 0.3, 1e-12);
+}
+
+// A person is judged at the move's end, the contact's fault by the velocities given.
+TEST(CollisionMonitorMoves, PeopleAreJudgedAtTheEndByTheGivenVelocities) {
+  const std::vector<MovingShape> person{CylinderObstacle{{3, 3}, 0.25, 0, 1.8}};
+  const std::vector<V3> from{{2.3, 3, 1}}, to{{2.6, 3, 1}};
+  for (const double speed : {0.5, 0.0}) {
+    CollisionMonitor monitor({{"a", 0.2}}, {}, {"p"});
+    const std::vector<V3> velocity{{speed, 0, 0}};
+    monitor.observe_moves(kTick, {from, to, velocity, {}}, person);
+    EXPECT_NEAR(monitor.summary().min_moving_distance, 0.15, 1e-12) << speed;
+    EXPECT_EQ(monitor.summary().robot_moving_contacts, 1) << speed;
+    EXPECT_EQ(monitor.summary().robot_moving_at_fault_contacts, speed > 0.1 ? 1 : 0) << speed;
+  }
+}
+
+TEST(CollisionMonitorMoves, MismatchedCountsAreRejected) {
+  CollisionMonitor monitor({{"a", 0.2}}, {}, {});
+  const std::vector<V3> one{{0, 0, 0}}, two{{0, 0, 0}, {1, 0, 0}};
+  EXPECT_THROW(monitor.observe_moves(0, {two, one, one, {}}, {}), std::invalid_argument);
+  EXPECT_THROW(monitor.observe_moves(0, {{}, one, one, {}}, {}), std::invalid_argument);
+  EXPECT_THROW(monitor.observe_moves(0, {one, one, one, two}, {}), std::invalid_argument);
+  EXPECT_NO_THROW(monitor.observe_moves(0, {one, one, one, one}, {}));
+}
+
 // --- scripted obstacles -------------------------------------------------------------------------
 
 TEST(ScriptedObstacle, WalksTheLoopAtConstantSpeed) {

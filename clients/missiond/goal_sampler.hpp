@@ -1,8 +1,10 @@
 // Random goals as in the LF paper's experiments: uniform in a region, clear of static obstacles
 // and of other robots' goals (the planner refuses goals closer than 2r); seeded, reproducible.
+// lf-missiond's, and the closed-loop and API benchmarks' (which also ask for reachable goals).
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
@@ -21,6 +23,11 @@ struct SamplerOptions {
   // the first half of the attempts); negative: 2r.
   double min_travel = -1;
   int attempts = 2000;  // draws before sample() gives up
+  // When set, a goal must also connect to this point of free space through the planner's roadmap
+  // (CostToGo::reachable_from, the test plan() makes between a start and its goal): random
+  // obstacles can wall off pockets that no robot could ever reach (the benchmarks' random poles).
+  // Unset (lf-missiond): not checked.
+  std::optional<Vec3> reachable_from;
 };
 
 class GoalSampler {
@@ -38,10 +45,15 @@ class GoalSampler {
   double spacing() const { return spacing_; }
   double clearance() const { return clearance_; }
   const Region& region() const { return region_; }
+  // Draws rejected only because they were cut off from SamplerOptions::reachable_from.
+  int unreachable_candidates() const { return unreachable_candidates_; }
 
  private:
+  struct Reachability;
+
   double uniform(double low, double high);  // portable: the same numbers on every platform
   Vec3 draw();
+  bool reachable(const Vec3& p);
 
   Region region_;
   planner::ObstacleDistance obstacles_;
@@ -50,6 +62,9 @@ class GoalSampler {
   double min_travel_;
   int attempts_;
   std::mt19937_64 random_;
+  // Empty unless options.reachable_from; shared by copies, being a cache of the roadmap's answers.
+  std::shared_ptr<Reachability> reachability_;
+  int unreachable_candidates_ = 0;
 };
 
 }  // namespace lf::missions
