@@ -19,9 +19,12 @@
 #include "bench/arena_instances.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
-#include "bench/goal_sampler.hpp"
 #include "bench/kinematic_fleet.hpp"
+#include "bench/roadmap_reachability.hpp"
 #include "clients/line_client.hpp"
+#include "clients/missiond/goal_sampler.hpp"
+#include "clients/missiond/mission_region.hpp"
+#include "planner/io/instance_scenario.hpp"
 #include "planner/step_dynamics.hpp"
 #include "server/fleet_server.hpp"
 
@@ -88,15 +91,26 @@ struct ClientResult {
   std::string first_error;
 };
 
-// Goals per robot, drawn round by round so that one round's goals keep apart.
+// Every point but robot i's.
+std::vector<planner::Vec3> all_but(const std::vector<planner::Vec3>& points, std::size_t i) {
+  std::vector<planner::Vec3> others = points;
+  others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+  return others;
+}
+
+// Goals per robot, drawn round by round so that one round's goals keep apart: lf-missiond's
+// sampler, asked for goals reachable from the first start (random poles can wall off pockets).
 std::vector<std::vector<planner::Vec3>> goal_pool(const planner::Instance& instance, int rounds) {
-  GoalSampler sampler(instance, instance.agents.front().start, GoalRules{}, 7);
+  missions::SamplerOptions options;
+  options.reachable = roadmap_reachable_from(instance, instance.agents.front().start);
+  const scenario::Scenario fleet = planner::to_scenario(instance);
+  missions::GoalSampler sampler(fleet, missions::default_region(fleet), 7, options);
   std::vector<planner::Vec3> goals;
   for (const auto& agent : instance.agents) goals.push_back(agent.start);
   std::vector<std::vector<planner::Vec3>> pool(instance.agents.size());
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t i = 0; i < goals.size(); ++i) {
-      if (auto goal = sampler.sample(goals, i)) goals[i] = *goal;
+      if (auto goal = sampler.sample(goals[i], all_but(goals, i))) goals[i] = *goal;
       pool[i].push_back(goals[i]);
     }
   }

@@ -5,21 +5,13 @@
 #include <algorithm>
 
 #include "planner/instance.hpp"
+#include "world/swept_distance.hpp"
 
 namespace lf::planner {
 
-// Minimum over alpha in [0, 1] of the distance between two agents that move linearly and
-// synchronously from a0 to a1 and from b0 to b1. Their offset is linear in alpha, so the minimum
-// of the quadratic is at the clamped vertex.
-inline double swept_squared_distance(const Vec3& a0, const Vec3& a1, const Vec3& b0,
-                                     const Vec3& b1) {
-  const Vec3 offset = a0 - b0;
-  const Vec3 drift = (a1 - a0) - (b1 - b0);
-  const double drift2 = drift.squaredNorm();
-  double alpha = 0;
-  if (drift2 > 0) alpha = std::clamp(-offset.dot(drift) / drift2, 0.0, 1.0);
-  return (offset + alpha * drift).squaredNorm();
-}
+// The closest approach of two agents moving linearly and synchronously (world/, shared with the
+// simulator's ground truth).
+using world::swept_squared_distance;
 
 // Whether two points moving linearly and synchronously (a0 -> a1, b0 -> b1, alpha in [0, 1]) stay
 // at least `reach` apart, where the reach itself changes linearly from reach0 to reach1 (a

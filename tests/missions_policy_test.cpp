@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include "bench/roadmap_reachability.hpp"
 #include "clients/missiond/async_mission.hpp"
 #include "clients/missiond/follow_mission.hpp"
 #include "clients/missiond/goal_sampler.hpp"
@@ -14,6 +15,7 @@
 #include "clients/missiond/mission_statistics.hpp"
 #include "clients/missiond/slot_assignment.hpp"
 #include "clients/missiond/sync_mission.hpp"
+#include "planner/io/instance_scenario.hpp"
 
 namespace lf::missions {
 namespace {
@@ -140,6 +142,30 @@ TEST(GoalSampler, AvoidsGoalsNextToTheRobotAndGivesUpWhenNothingFits) {
   const scenario::Scenario fleet = arena();
   GoalSampler tight(fleet, {Vec3(1, 1, 1), Vec3(1.2, 1.2, 1)}, 1);
   EXPECT_FALSE(tight.sample(std::nullopt, {Vec3(1.1, 1.1, 1)}));
+}
+
+// Walls around the corner x, y > 4.5 close off a pocket that no robot outside can reach: the
+// benchmarks' reachability test (the planner's roadmap) keeps goals out of it, lf-missiond's
+// default does not look.
+TEST(GoalSampler, ReachableFromKeepsGoalsOutOfPocketsCutOffFromThePoint) {
+  scenario::Scenario fleet = arena();
+  fleet.obstacles.push_back(world::BoxObstacle{Vec3(4.3, 4.3, 0), Vec3(4.5, 6, 2)});
+  fleet.obstacles.push_back(world::BoxObstacle{Vec3(4.3, 4.3, 0), Vec3(6, 4.5, 2)});
+  const auto in_pocket = [](const Vec3& p) { return p.x() > 4.5 && p.y() > 4.5; };
+  SamplerOptions reachable;
+  reachable.reachable = bench::roadmap_reachable_from(planner::to_instance(fleet), Vec3(1, 1, 1));
+  GoalSampler checked(fleet, default_region(fleet), 5, reachable);
+  GoalSampler unchecked(fleet, default_region(fleet), 5);
+  int unchecked_in_pocket = 0;
+  for (int i = 0; i < 400; ++i) {
+    const auto goal = checked.sample(std::nullopt, {});
+    ASSERT_TRUE(goal);
+    EXPECT_FALSE(in_pocket(*goal)) << goal->transpose();
+    unchecked_in_pocket += in_pocket(*unchecked.sample(std::nullopt, {}));
+  }
+  EXPECT_GT(checked.unreachable_candidates(), 0);
+  EXPECT_GT(unchecked_in_pocket, 0);
+  EXPECT_EQ(unchecked.unreachable_candidates(), 0);
 }
 
 // --- asynchronous missions ---

@@ -13,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "planner/validator/obstacle_distance.hpp"
+#include "world/segment_distance.hpp"
 
 namespace lf::planner {
 namespace {
@@ -394,7 +394,7 @@ TEST(StaticGeometry, OctoMapClearanceMatchesTheEquivalentBoxToASubMicrometre) {
   for (int i = 0; i < 500; ++i) {
     const Vec3 a(2.05 + 0.5 * unit(random), 1 + 0.8 * unit(random), 1 + 0.8 * unit(random));
     const Vec3 b = i % 4 == 0 ? a : Vec3(a + 0.5 * Vec3(unit(random), unit(random), unit(random)));
-    const double distance = validation::segment_distance(wall, a, b);
+    const double distance = world::validation::segment_distance(wall, a, b);
     if (distance < 0.05) continue;
     // Clear exactly when distance >= radius - 1e-6.
     EXPECT_TRUE(geometry.segment_clear(a, b, distance + 1e-6 - 1e-7)) << i;

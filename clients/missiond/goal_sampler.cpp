@@ -1,6 +1,7 @@
 #include "clients/missiond/goal_sampler.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace lf::missions {
 
@@ -14,7 +15,8 @@ GoalSampler::GoalSampler(const scenario::Scenario& fleet, const Region& region, 
       clearance_(fleet.agent_radius + options.clearance_margin),
       min_travel_(options.min_travel < 0 ? 2 * fleet.agent_radius : options.min_travel),
       attempts_(std::max(1, options.attempts)),
-      random_(seed) {}
+      random_(seed),
+      reachable_(std::move(options.reachable)) {}
 
 bool GoalSampler::goal_valid(const Vec3& p, const std::vector<Vec3>& occupied) const {
   if (!region_.contains(p)) return false;
@@ -29,9 +31,15 @@ std::optional<Vec3> GoalSampler::sample(const std::optional<Vec3>& from,
   for (int attempt = 0; attempt < attempts_; ++attempt) {
     const Vec3 p = draw();
     const bool too_near = from && attempt < attempts_ / 2 && (p - *from).norm() < min_travel_;
-    if (!too_near && goal_valid(p, occupied)) return p;
+    if (!too_near && goal_valid(p, occupied) && reachable(p)) return p;
   }
   return std::nullopt;
+}
+
+bool GoalSampler::reachable(const Vec3& p) {
+  if (!reachable_ || reachable_(p)) return true;
+  ++unreachable_candidates_;
+  return false;
 }
 
 double GoalSampler::uniform(double low, double high) {

@@ -1,8 +1,10 @@
 // Random goals as in the LF paper's experiments: uniform in a region, clear of static obstacles
 // and of other robots' goals (the planner refuses goals closer than 2r); seeded, reproducible.
+// lf-missiond's, and the closed-loop and API benchmarks' (which also ask for reachable goals).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <random>
 #include <vector>
@@ -21,6 +23,11 @@ struct SamplerOptions {
   // the first half of the attempts); negative: 2r.
   double min_travel = -1;
   int attempts = 2000;  // draws before sample() gives up
+  // When set, a goal must also pass this test: the benchmarks pass the planner's roadmap
+  // connectivity to a point of free space (bench/roadmap_reachability.hpp), since random obstacles
+  // can wall off pockets that no robot could ever reach (their random poles). Unset
+  // (lf-missiond): not checked. Copies of the sampler share the callable's state.
+  std::function<bool(const Vec3&)> reachable;
 };
 
 class GoalSampler {
@@ -38,10 +45,13 @@ class GoalSampler {
   double spacing() const { return spacing_; }
   double clearance() const { return clearance_; }
   const Region& region() const { return region_; }
+  // Draws rejected only because SamplerOptions::reachable refused them.
+  int unreachable_candidates() const { return unreachable_candidates_; }
 
  private:
   double uniform(double low, double high);  // portable: the same numbers on every platform
   Vec3 draw();
+  bool reachable(const Vec3& p);
 
   Region region_;
   world::ObstacleDistance obstacles_;
@@ -50,6 +60,8 @@ class GoalSampler {
   double min_travel_;
   int attempts_;
   std::mt19937_64 random_;
+  std::function<bool(const Vec3&)> reachable_;  // empty unless options.reachable
+  int unreachable_candidates_ = 0;
 };
 
 }  // namespace lf::missions

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <optional>
 
-#include "planner/validator/obstacle_distance.hpp"
 #include "planner/validator/tolerances.hpp"
 #include "planner/validator/validator.hpp"
+#include "world/segment_distance.hpp"
 
 namespace lf::planner {
 namespace {
@@ -78,7 +78,7 @@ class MapCollider {
       const Vec3 center(leaf.getX(), leaf.getY(), leaf.getZ());
       const Vec3 half_size = Vec3::Constant(leaf.getSize() / 2);
       const Obstacle cube = BoxObstacle{center - half_size, center + half_size};
-      if (validation::segment_distance(cube, a, b) < radius) return true;
+      if (world::validation::segment_distance(cube, a, b) < radius) return true;
     }
     return false;
   }
@@ -97,8 +97,9 @@ struct StaticGeometry::Impl {
 
   bool primitives_clear(const Vec3& a, const Vec3& b, double radius) const {
     for (const Obstacle& obstacle : obstacles) {
-      if (validation::bounds_separated(obstacle, a, b, radius)) continue;
-      if (validation::segment_distance(obstacle, a, b) < radius - validation::kClearanceTolerance)
+      if (world::validation::bounds_separated(obstacle, a, b, radius)) continue;
+      if (world::validation::segment_distance(obstacle, a, b) <
+          radius - validation::kClearanceTolerance)
         return false;
     }
     return true;

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "planner/validator/dynamics_checks.hpp"
-#include "planner/validator/obstacle_distance.hpp"
 #include "planner/validator/tolerances.hpp"
+#include "world/segment_distance.hpp"
 
 namespace lf::planner {
 namespace {
@@ -104,7 +104,7 @@ std::string shape_problem(const BoxObstacle& box) {
 
 std::string obstacle_name(const Instance& instance, std::size_t index) {
   return "obstacles[" + std::to_string(index) + "] (" +
-         validation::kind_name(instance.obstacles[index]) + ")";
+         world::validation::kind_name(instance.obstacles[index]) + ")";
 }
 
 void check_obstacle_shapes(const Instance& instance, Violations& out) {
@@ -156,7 +156,7 @@ std::string obstacle_contact(const Instance& instance, const Vec3& a, const Vec3
   std::optional<std::size_t> nearest;
   double nearest_distance = 0;
   for (std::size_t i = 0; i < instance.obstacles.size(); ++i) {
-    const double distance = validation::segment_distance(instance.obstacles[i], a, b);
+    const double distance = world::validation::segment_distance(instance.obstacles[i], a, b);
     if (!nearest || distance < nearest_distance) {
       nearest = i;
       nearest_distance = distance;

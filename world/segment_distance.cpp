@@ -1,13 +1,13 @@
 // Exact distances from points and straight segments to the analytic obstacle primitives.
 // Segments: the distance to a convex solid is convex along a segment, so a golden-section search
 // on the segment parameter finds its minimum; spheres have a closed form.
-#include "planner/validator/obstacle_distance.hpp"
+#include "world/segment_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-namespace lf::planner::validation {
+namespace lf::world::validation {
 namespace {
 
 template <class... Ts>
@@ -127,4 +127,4 @@ std::string kind_name(const Obstacle& obstacle) {
                     obstacle);
 }
 
-}  // namespace lf::planner::validation
+}  // namespace lf::world::validation

@@ -1,12 +1,14 @@
 // Exact distances from points and straight segments to the analytic obstacle primitives
-// (sphere, vertical cylinder, box); the validator's own geometry, independent of the planner's.
+// (sphere, vertical cylinder, box): the validator's own geometry, independent of the planner's
+// (ObstacleDistance, world/obstacle_distance.hpp), and the simulator's ground truth for a robot
+// moving in a jump (sim_fleet/collision_monitor.hpp, observe_moves).
 #pragma once
 
 #include <string>
 
-#include "planner/instance.hpp"
+#include "world/shapes.hpp"
 
-namespace lf::planner::validation {
+namespace lf::world::validation {
 
 // Euclidean distance from p to the solid obstacle; 0 inside it.
 double point_distance(const Obstacle& obstacle, const Vec3& p);
@@ -21,4 +23,4 @@ bool bounds_separated(const Obstacle& obstacle, const Vec3& a, const Vec3& b, do
 // "sphere", "cylinder" or "box", for messages.
 std::string kind_name(const Obstacle& obstacle);
 
-}  // namespace lf::planner::validation
+}  // namespace lf::world::validation
