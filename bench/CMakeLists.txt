@@ -79,9 +79,10 @@ add_executable(
   fleet_history.cpp
   fleet_report.cpp
   fleet_plot.cpp
-  fleet_combine.cpp)
+  fleet_combine.cpp
+  follow_metrics.cpp)
 target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_clients lf_storage
-                                             lf_base lf_planner_io)
+                                             lf_base lf_planner_io lf_missions)
 target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # It runs these from its build tree, so they are built with it.
 add_dependencies(lf-bench-fleet lf-server lf-agent lf-sim lf-missiond lfctl)

@@ -1,5 +1,6 @@
 // lf-bench-fleet --combine: finished runs' report.json files into one results table (Markdown
-// and JSON) and the wait-against-distance scatter of every run with per-goal records.
+// and JSON), the wait-against-distance scatter of every run with per-goal records, and the
+// tracking error distributions of every run.
 #include "bench/fleet_combine.hpp"
 
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <stdexcept>
 
 #include "bench/fleet_plot.hpp"
+#include "bench/follow_metrics.hpp"
+#include "bench/json_cells.hpp"
 #include "bench/markdown_table.hpp"
 #include "planner/io/instance_json.hpp"
 
@@ -42,6 +45,26 @@ std::string processes_table(const std::vector<std::pair<std::string, json>>& rep
   return out.str();
 }
 
+// The tracking error distribution of each run that has one (lf-sim's quantiles), in cm.
+std::string tracking_table(const std::vector<std::pair<std::string, json>>& reports) {
+  using Row = std::pair<std::string, json>;
+  std::vector<Row> rows;
+  for (const Row& report : reports)
+    if (report.second["tracking"].contains("quantiles_m")) rows.push_back(report);
+  if (rows.empty()) return "";
+  const auto field = [](const char* key) {
+    return [key](const Row& r) { return cell(r.second["tracking"].value(key, json()), 1, 100); };
+  };
+  const std::vector<TableColumn<Row>> columns = {
+      {"run", [](const Row& r) { return r.first; }, true},
+      {"samples", [](const Row& r) { return cell(r.second["tracking"]["samples"], 0); }},
+      {"tracking p50 cm", field("p50_m")},
+      {"p95 cm", field("p95_m")},
+      {"p99 cm", field("p99_m")},
+      {"max cm", field("max_m")}};
+  return render_markdown_table(columns, rows);
+}
+
 }  // namespace
 
 void combine_fleet_reports(const FleetBenchOptions& options, const FleetProvenance& provenance) {
@@ -51,8 +74,12 @@ void combine_fleet_reports(const FleetBenchOptions& options, const FleetProvenan
     std::ostringstream md;
     md << "Machine: " << provenance.machine << " | Date (UTC): " << provenance.date_utc
        << " | Commit: " << provenance.commit << " | Command: `" << provenance.command << "`\n\n"
-       << fleet_runs_table(reports) << "\n"
-       << processes_table(reports) << "\nEach run's own command, machine and date are in its "
+       << fleet_runs_table(reports) << "\n";
+    if (const std::string tracking = tracking_table(reports); !tracking.empty())
+      md << "Tracking error distribution (lf-sim, every robot and sample):\n\n" << tracking << "\n";
+    if (const std::string follow = follow_table(reports); !follow.empty())
+      md << "Target following (lf-sim's recording, after the settling time):\n\n" << follow << "\n";
+    md << processes_table(reports) << "\nEach run's own command, machine and date are in its "
        << "report (the JSON's `runs[i].provenance`).\n";
     planner::write_text_file(options.out_md, md.str());
   }
@@ -80,6 +107,14 @@ void combine_fleet_reports(const FleetBenchOptions& options, const FleetProvenan
     planner::write_text_file(
         options.out_svg,
         wait_distance_scatter_svg(series, "lf-bench-fleet: sync against async goals"));
+  }
+  if (!options.out_tracking_svg.empty()) {
+    std::vector<DistributionSeries> series;
+    for (const auto& [name, report] : reports)
+      series.push_back(tracking_distribution(name, report));
+    planner::write_text_file(
+        options.out_tracking_svg,
+        tracking_distribution_svg(series, "lf-bench-fleet: tracking error distributions"));
   }
 }
 

@@ -11,6 +11,32 @@
 namespace lf::bench {
 namespace {
 
+// --FLAG=VALUE, split; anything else is refused naming the flag it came with.
+std::pair<std::string, std::string> flag_and_value(const base::FlagValue& v) {
+  const auto equals = v.text.find('=');
+  if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
+    v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
+  return {v.text.substr(0, equals), v.text.substr(equals + 1)};
+}
+
+void add_follow_flags(base::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--pedestrian-file", [&](const base::FlagValue& v) {
+    if (!std::filesystem::is_regular_file(v.text))
+      v.fail(std::string("no file '").append(v.text).append("'"));
+    options.pedestrian_file = v.text;
+  });
+  cli.value("--target", [&](const base::FlagValue& v) {
+    if (v.text.empty()) v.fail("expected an obstacle id, got ''");
+    options.target = v.text;
+  });
+  cli.value("--follow-radius",
+            [&](const base::FlagValue& v) { options.follow_radius = v.positive(); });
+  cli.value("--follow-settle-s", [&](const base::FlagValue& v) {
+    options.follow_settle_s = v.non_negative();
+    if (options.follow_settle_s > 1e6) v.fail("at most 1e6 s");
+  });
+}
+
 void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--fleet", [&](const base::FlagValue& v) { options.fleet_file = v.text; });
   cli.value("--robots", [&](const base::FlagValue& v) {
@@ -24,9 +50,10 @@ void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
     if (options.pedestrian_accel > 20) v.fail("expected 0 to 20 m/s^2");
   });
   cli.value("--mode", [&](const base::FlagValue& v) {
-    if (v.text != "async" && v.text != "sync")
-      v.fail(std::string("expected async or sync, got '").append(v.text).append("'"));
+    if (v.text != "async" && v.text != "sync" && v.text != "follow")
+      v.fail(std::string("expected async, sync or follow, got '").append(v.text).append("'"));
     options.synchronous = v.text == "sync";
+    options.follow = v.text == "follow";
   });
   cli.value("--rate-hz", [&](const base::FlagValue& v) {
     options.rate_hz = v.positive();
@@ -60,12 +87,12 @@ void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
     if (!(*options.commit_ahead_s >= 0 && *options.commit_ahead_s <= 2))
       v.fail("expected 0 to 2 s");
   });
-  cli.value("--server-flag", [&](const base::FlagValue& v) {
-    const auto equals = v.text.find('=');
-    if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
-      v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
-    options.server_flags.emplace_back(v.text.substr(0, equals), v.text.substr(equals + 1));
-  });
+  cli.value("--server-flag",
+            [&](const base::FlagValue& v) { options.server_flags.push_back(flag_and_value(v)); });
+  cli.value("--sim-flag",
+            [&](const base::FlagValue& v) { options.sim_flags.push_back(flag_and_value(v)); });
+  cli.value("--missiond-flag",
+            [&](const base::FlagValue& v) { options.missiond_flags.push_back(flag_and_value(v)); });
   cli.value("--agent-flag", [&](const base::FlagValue& v) {
     if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)
       v.fail(std::string("expected --FLAG or --FLAG=VALUE, got '").append(v.text).append("'"));
@@ -85,11 +112,31 @@ void add_combine_flags(base::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
   cli.value("--out-json", [&](const base::FlagValue& v) { options.out_json = v.text; });
   cli.value("--out-svg", [&](const base::FlagValue& v) { options.out_svg = v.text; });
+  cli.value("--out-tracking-svg",
+            [&](const base::FlagValue& v) { options.out_tracking_svg = v.text; });
+}
+
+bool any_combine_output(const FleetBenchOptions& options) {
+  return !options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty() ||
+         !options.out_tracking_svg.empty();
+}
+
+// The follow flags belong together: a target only in follow mode and from a pedestrian file.
+void check_follow(const FleetBenchOptions& options) {
+  if (!options.follow) {
+    if (!options.target.empty()) throw base::UsageError("--target: only with --mode follow");
+    if (options.follow_radius) throw base::UsageError("--follow-radius: only with --mode follow");
+    return;
+  }
+  if (!options.target.empty() && options.pedestrian_file.empty())
+    throw base::UsageError("--target: give the --pedestrian-file that moves it");
 }
 
 void check_run(FleetBenchOptions& options) {
-  if (!options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty())
-    throw base::UsageError("--out-md, --out-json, --out-svg: only with --combine");
+  if (any_combine_output(options))
+    throw base::UsageError(
+        "--out-md, --out-json, --out-svg, --out-tracking-svg: only with --combine");
+  check_follow(options);
   if (options.robots && !options.fleet_file.empty())
     throw base::UsageError("--robots: give --fleet or --robots, not both");
   if (!options.robots && options.fleet_file.empty()) {
@@ -107,8 +154,9 @@ void check_run(FleetBenchOptions& options) {
 }
 
 void check_combine(const FleetBenchOptions& options) {
-  if (options.out_md.empty() && options.out_json.empty() && options.out_svg.empty())
-    throw base::UsageError("--combine: give at least one of --out-md, --out-json, --out-svg");
+  if (!any_combine_output(options))
+    throw base::UsageError(
+        "--combine: give at least one of --out-md, --out-json, --out-svg, --out-tracking-svg");
   for (const auto& [name, dir] : options.combine)
     if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / "report.json"))
       throw base::UsageError(std::string("--combine: no report.json in '").append(dir).append("'"));
@@ -121,6 +169,7 @@ std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char*
   options.arguments.assign(argv, argv + argc);
   base::CommandLine cli(kFleetBenchUsage);
   add_run_flags(cli, options);
+  add_follow_flags(cli, options);
   add_sim_fault_flags(cli, options.sim_faults);
   add_combine_flags(cli, options);
   if (!cli.parse(argc, argv)) return std::nullopt;

@@ -16,12 +16,15 @@ namespace lf::bench {
 inline constexpr const char* kFleetBenchUsage =
     "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--pedestrian-accel A]\n"
     "                      [--pedestrian-speed V] [--pose-latency-ms MS] [--pose-loss F]\n"
-    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...] [--mode async|sync]\n"
+    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...]\n"
+    "                      [--mode async|sync|follow] [--pedestrian-file FILE] [--target ID]\n"
+    "                      [--follow-radius R] [--follow-settle-s S]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
     "                      [--out DIR] [--db FILE] [--live] [--quiet] [--record-problems]\n"
     "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
+    "                      [--sim-flag FLAG=VALUE ...] [--missiond-flag FLAG=VALUE ...]\n"
     "       lf-bench-fleet --combine NAME=DIR [--combine NAME=DIR ...] [--out-md FILE]\n"
-    "                      [--out-json FILE] [--out-svg FILE]\n"
+    "                      [--out-json FILE] [--out-svg FILE] [--out-tracking-svg FILE]\n"
     "  runs lf-server, lf-agent, lf-sim (real time) and lf-missiond together and measures the "
     "loop\n"
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
@@ -36,8 +39,15 @@ inline constexpr const char* kFleetBenchUsage =
     "FROM_S\n"
     "                 to UNTIL_S (or the end), seconds since lf-sim started, which is before\n"
     "                 the measuring window opens (report.json: sim_started_before_window_s)\n"
-    "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds); default "
-    "async\n"
+    "  --mode         lifelong goals: async (each robot on its own) or sync (in rounds), or\n"
+    "                 follow (a formation round a moving target); default async\n"
+    "  --pedestrian-file FILE  scripted people or moving obstacles (lf-sim --pedestrians FILE,\n"
+    "                 docs/fleet-sim.md), reported to the server as the random ones are\n"
+    "  --target ID    follow: the obstacle of --pedestrian-file the robots follow (lf-missiond\n"
+    "                 --target); the report measures each robot against its slot round it\n"
+    "  --follow-radius R  follow: the formation's radius (lf-missiond's default 1.0 m)\n"
+    "  --follow-settle-s S  follow: seconds after the window opens before the slots are\n"
+    "                 measured (default 10): the time to get into formation\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
     "  --duration-s   measured run time after the robots appear (default 600; 0: until Ctrl-C)\n"
     "  --seed         seeds lf-missiond, lf-sim and a generated arena (default 1)\n"
@@ -53,11 +63,14 @@ inline constexpr const char* kFleetBenchUsage =
     "                 after the planner's deadline\n"
     "  --server-flag FLAG=VALUE  passes FLAG VALUE on to lf-server (repeatable), e.g.\n"
     "                 --server-flag --moving-margin=0.1 (lf-server --help lists its flags)\n"
+    "  --sim-flag FLAG=VALUE, --missiond-flag FLAG=VALUE  the same for lf-sim and lf-missiond,\n"
+    "                 e.g. --missiond-flag --goal-disc=3,3,1,2\n"
     "  --record-problems  the server writes each replan that does not end solved to\n"
     "                 DIR/problems/problem-<plan id>.json (lf-server --record-problems)\n"
     "  --combine      a finished run's DIR/report.json under NAME: one row each in --out-md\n"
     "                 and --out-json, and the sync/async scatter of time waited against distance\n"
-    "                 of every run with per-goal records in --out-svg\n"
+    "                 of every run with per-goal records in --out-svg, and the tracking error\n"
+    "                 distributions of every run in --out-tracking-svg\n"
     "exit: 0 run completed (targets missed or not), 2 bad usage, 3 a process failed";
 
 struct FleetBenchOptions {
@@ -67,6 +80,11 @@ struct FleetBenchOptions {
   double pedestrian_accel = 1.5;  // m/s^2, lf-sim --pedestrian-accel
   SimFaults sim_faults;           // what lf-sim injects besides (none by default)
   bool synchronous = false;
+  bool follow = false;                  // --mode follow (the server's goals stay asynchronous)
+  std::string pedestrian_file;          // lf-sim --pedestrians; empty: none
+  std::string target;                   // follow: the obstacle followed and measured against
+  std::optional<double> follow_radius;  // none: lf-missiond's default
+  double follow_settle_s = 10;
   double rate_hz = 10;
   double duration_s = 600;  // 0: until SIGINT/SIGTERM
   std::uint64_t seed = 1;
@@ -83,13 +101,15 @@ struct FleetBenchOptions {
   std::vector<std::pair<std::string, std::string>> server_flags;
   // More lf-agent arguments, in order: each --FLAG, and its VALUE after it when it has one.
   std::vector<std::string> agent_flags;
+  // More lf-sim and lf-missiond flags with their values, in order (each process checks them).
+  std::vector<std::pair<std::string, std::string>> sim_flags, missiond_flags;
   std::vector<std::string> arguments;  // the command line, for the report
 
   // Combine mode: (name, run directory) pairs and the outputs.
   std::vector<std::pair<std::string, std::string>> combine;
-  std::string out_md, out_json, out_svg;
+  std::string out_md, out_json, out_svg, out_tracking_svg;
 
-  const char* mode_name() const { return synchronous ? "sync" : "async"; }
+  const char* mode_name() const { return follow ? "follow" : synchronous ? "sync" : "async"; }
 };
 
 // Nothing for --help; throws base::UsageError naming the flag for bad input.

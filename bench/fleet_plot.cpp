@@ -131,4 +131,46 @@ std::string wait_distance_scatter_svg(const std::vector<ScatterSeries>& series,
   return svg.finish();
 }
 
+DistributionSeries tracking_distribution(const std::string& name, const nlohmann::json& report) {
+  DistributionSeries series{name, {}, 0};
+  const nlohmann::json tracking = report.value("tracking", nlohmann::json::object());
+  for (const nlohmann::json& pair : tracking.value("quantiles_m", nlohmann::json::array()))
+    if (pair.is_array() && pair.size() == 2 && pair[1].is_number())
+      series.quantiles.emplace_back(pair[0].get<double>(), pair[1].get<double>());
+  const nlohmann::json max = tracking.value("max_m", nlohmann::json());
+  if (max.is_number()) series.max_m = max.get<double>();
+  return series;
+}
+
+std::string tracking_distribution_svg(const std::vector<DistributionSeries>& series,
+                                      const std::string& title) {
+  double max_cm = 1;
+  for (const DistributionSeries& s : series) max_cm = std::max(max_cm, 100 * s.max_m);
+  SvgChartDocument svg(kWidth, 560, title,
+                       "tracking error from lf-sim (true position against the plan's reference, "
+                       "every robot and sample): the share of samples at or below each error; "
+                       "a diamond marks each run's max");
+  const ChartArea area{kLeft, 90, kPanelWidth, 380, nice_axis(0, max_cm, 8), nice_axis(0, 1, 5)};
+  svg.axes(area, "tracking error distribution", "tracking error (cm)", "share of samples");
+  std::vector<ChartLegendEntry> legend;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const DistributionSeries& s = series[i];
+    if (s.quantiles.empty()) continue;
+    const Stroke stroke{kColors[i % 5], 1.8, i >= 5 ? "5 3" : "", 1};
+    ChartPoints curve{{0, 0}};
+    for (const auto& [share, error] : s.quantiles) curve.emplace_back(100 * error, share);
+    curve.emplace_back(100 * s.max_m, 1);
+    svg.polyline(area, curve, stroke);
+    svg.polyline(area, diamond(area, 100 * s.max_m, 1, 6), stroke);
+    const auto p95 = std::find_if(s.quantiles.begin(), s.quantiles.end(),
+                                  [](const auto& q) { return q.first >= 0.95 - 1e-9; });
+    std::string label = s.name;
+    if (p95 != s.quantiles.end())
+      label.append(" (p95 ").append(fixed_decimals(100 * p95->second, 1)).append(" cm)");
+    legend.push_back({label, stroke});
+  }
+  svg.legend(area, legend);
+  return svg.finish();
+}
+
 }  // namespace lf::bench

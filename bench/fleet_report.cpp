@@ -10,6 +10,8 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/fleet_faults.hpp"
+#include "bench/follow_metrics.hpp"
+#include "bench/json_cells.hpp"
 #include "bench/markdown_table.hpp"
 
 namespace lf::bench {
@@ -46,6 +48,7 @@ ordered_json config_json(const FleetRunSetup& setup, const FleetRunResult& resul
           {"pedestrians", o.pedestrians},
           {"pedestrian_accel_mps2", o.pedestrian_accel},
           {"sim_faults", sim_faults_json(o.sim_faults)},
+          {"pedestrian_file", o.pedestrian_file},
           {"mode", o.mode_name()},
           {"rate_hz", o.rate_hz},
           {"duration_s", o.duration_s},
@@ -135,6 +138,7 @@ ordered_json tracking_json(const FleetRunResult& result) {
           {"p50_m", optional_number(number_at(sim, "/tracking/p50_m"))},
           {"p95_m", optional_number(number_at(sim, "/tracking/p95_m"))},
           {"p99_m", optional_number(number_at(sim, "/tracking/p99_m"))},
+          {"quantiles_m", at(sim, "/tracking/quantiles_m")},
           {"samples", optional_number(number_at(sim, "/tracking/samples"))}};
 }
 
@@ -226,17 +230,6 @@ ordered_json targets_json(const Json& report) {
   return targets;
 }
 
-std::string cell(const json& value, int decimals) {
-  return value.is_number() ? fixed_decimals(value.get<double>(), decimals) : std::string("-");
-}
-
-std::string pair_cell(const json& a, const json& b, int decimals, double scale = 1) {
-  const auto scaled = [&](const json& v) {
-    return v.is_number() ? json(v.get<double>() * scale) : json();
-  };
-  return cell(scaled(a), decimals).append(" / ").append(cell(scaled(b), decimals));
-}
-
 // "robot-robot / robot-obstacle / robot-pedestrian" envelope breaches; "-" before lf-sim counted
 // them.
 std::string breaches_cell(const json& safety) {
@@ -261,6 +254,16 @@ std::string centimetres(const json& metres) {
 
 std::string yes_no(const json& value) {
   return value.is_boolean() ? (value.get<bool>() ? "yes" : "**no**") : "-";
+}
+
+// The formation against its target after the settling time (--mode follow --target).
+ordered_json follow_json(const FleetRunSetup& setup, const FleetRunResult& result) {
+  FollowSpec spec;
+  spec.target = setup.options.target;
+  const auto radius = number_at(result.missiond_summary, "/settings/follow_radius");
+  spec.radius = radius.value_or(setup.options.follow_radius.value_or(spec.radius));
+  spec.from_sim_s = result.sim_started_before_window_s + setup.options.follow_settle_s;
+  return follow_metrics_json((setup.out_dir / "recording.json").string(), spec);
 }
 
 }  // namespace
@@ -294,6 +297,8 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
                           {{"requested", setup.options.pedestrians},
                            {"seen_on_server_max", result.pedestrians_seen_max}}},
                          {"processes", processes_json(result)}};
+  if (setup.options.follow && !setup.options.target.empty())
+    report["follow"] = follow_json(setup, result);
   report["targets"] = targets_json(report);
   report["files"] = {
       {"report_md", "report.md"},
@@ -389,6 +394,8 @@ std::string fleet_report_markdown(const json& report) {
       << " | Commit: " << p["commit"].get<std::string>() << " | Command: `"
       << p["command"].get<std::string>() << "`\n\n";
   out << fleet_runs_table({{"run", report}}) << "\n" << fleet_process_table(report) << "\n";
+  if (const std::string follow = follow_table({{"run", report}}); !follow.empty())
+    out << follow << "\n";
   const json& t = report["targets"];
   out << "Targets: no robot-robot or robot-static collision "
       << yes_no(t["no_robot_or_static_collision"]) << ", no contact at the robot's fault "

@@ -176,11 +176,15 @@ void FleetRunner::start_fleet() {
                                   out("sim-summary.json").string(),
                                   "--quiet"};
   if (options_.pedestrians > 0)
-    sim.insert(sim.end(),
-               {"--random-pedestrians", std::to_string(options_.pedestrians), "--pedestrian-accel",
-                std::to_string(options_.pedestrian_accel), "--report-obstacles", address()});
+    sim.insert(sim.end(), {"--random-pedestrians", std::to_string(options_.pedestrians),
+                           "--pedestrian-accel", std::to_string(options_.pedestrian_accel)});
+  if (!options_.pedestrian_file.empty())
+    sim.insert(sim.end(), {"--pedestrians", fs::absolute(options_.pedestrian_file).string()});
+  if (options_.pedestrians > 0 || !options_.pedestrian_file.empty())
+    sim.insert(sim.end(), {"--report-obstacles", address()});
   const std::vector<std::string> faults = sim_fault_arguments(options_.sim_faults);
   sim.insert(sim.end(), faults.begin(), faults.end());
+  for (const auto& [flag, value] : options_.sim_flags) sim.insert(sim.end(), {flag, value});
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);
   sim_started_ = Clock::now();
@@ -188,12 +192,24 @@ void FleetRunner::start_fleet() {
 
 void FleetRunner::start_missions() {
   result_.goal_source = "lf-missiond";
-  start("lf-missiond",
-        {setup_.binaries.missiond.string(), "--server", address(), "--fleet",
-         setup_.fleet_file.string(), "--mode", options_.mode_name(), "--seed",
-         std::to_string(options_.seed), "--summary-out", out("missiond-summary.json").string(),
-         "--quiet"},
-        10s);
+  std::vector<std::string> missiond = {setup_.binaries.missiond.string(),
+                                       "--server",
+                                       address(),
+                                       "--fleet",
+                                       setup_.fleet_file.string(),
+                                       "--mode",
+                                       options_.mode_name(),
+                                       "--seed",
+                                       std::to_string(options_.seed),
+                                       "--summary-out",
+                                       out("missiond-summary.json").string(),
+                                       "--quiet"};
+  if (!options_.target.empty()) missiond.insert(missiond.end(), {"--target", options_.target});
+  if (options_.follow_radius)
+    missiond.insert(missiond.end(), {"--follow-radius", std::to_string(*options_.follow_radius)});
+  for (const auto& [flag, value] : options_.missiond_flags)
+    missiond.insert(missiond.end(), {flag, value});
+  start("lf-missiond", missiond, 10s);
 }
 
 bool FleetRunner::wait_for_robots() {

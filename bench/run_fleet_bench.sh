@@ -19,9 +19,14 @@
 #   l: the LF paper's real-robot setting: 15 multirotors (examples/arena15.json, arena16 without
 #      cf16), 1 pedestrian, async, 10 Hz, 600 s
 #   m: as f without pedestrians (ground robots' tracking without people, issue 27), 300 s
+#   n: target following (the LF paper's ground-robot demonstration): 4 ground robots
+#      (examples/follow4.json) in a circle of 1 m round a robot lf-sim drives on a figure-eight at
+#      0.3 m/s (examples/follow4_target.json, reported to the server as a moving obstacle),
+#      lf-missiond --mode follow --target leader, 10 Hz, 300 s; its follow table (slot error after
+#      10 s of settling, radius error, closest approach to the target) goes into fleet.md too
 # Measured time at DURATION_SCALE=1 with the default 3 seeds: 3 x (600 + 300 x 7 + 600) s for the
-# 9 rows with people plus 4 x 300 s without: 11100 s = 3 h 5 min in 31 runs, and a few minutes
-# more to start and stop them. One seed: 4500 s = 1 h 15 min in 13 runs.
+# 9 rows with people plus 5 x 300 s without: 11400 s = 3 h 10 min in 32 runs, and a few minutes
+# more to start and stop them. One seed: 4800 s = 1 h 20 min in 14 runs.
 # Writes bench/results/fleet.{md,json} (every row), fleet_<row>.svg (tracking error and solve time
 # over the first seed's run; fleet_<row>_s<seed>.svg for the other seeds) and fleet_sync_async.svg
 # (time waited against distance, c against d); every run's full output (report, recording, logs,
@@ -29,7 +34,7 @@
 # Environment: BUILD_DIR (default build), BUILD_TYPE (Release), DURATION_SCALE (default 1; e.g.
 # 0.1 for a quick try), SEEDS (default "1 2 3"), WORK_DIR (default out/fleet-bench),
 # LF_BENCH_DOMAIN (DDS domain, default 199), LF_BENCH_PORT (the server's TCP port, default 7799),
-# RESULTS_DIR (default bench/results), RUNS (default every row, "a b c d e f g h i j k l m": the
+# RESULTS_DIR (default bench/results), RUNS (default every row, "a b c d e f g h i j k l m n": the
 # rows to do; the table takes the others from the reports an earlier run left in WORK_DIR, e.g.
 # RUNS="h i" after a change that only the faults see).
 # Extra arguments go to every run (not --seed: SEEDS gives it).
@@ -41,7 +46,7 @@ build="${BUILD_DIR:-build}"
 work="${WORK_DIR:-out/fleet-bench}"
 scale="${DURATION_SCALE:-1}"
 seeds="${SEEDS:-1 2 3}"
-all_rows="a b c d e f g h i j k l m"
+all_rows="a b c d e f g h i j k l m n"
 selected="${RUNS:-$all_rows}"
 domain="${LF_BENCH_DOMAIN:-199}"
 port="${LF_BENCH_PORT:-7799}"
@@ -139,6 +144,8 @@ over_seeds k-16-peds4-pose-loss10 300 "${arena16[@]}" --pose-loss 0.1
 over_seeds l-15-peds1-async-10hz 600 --fleet examples/arena15.json --pedestrians 1 --mode async \
   --rate-hz 10
 once m-planar8-async-10hz 300 --fleet examples/planar8.json --pedestrians 0 --mode async --rate-hz 10
+once n-follow4-10hz 300 --fleet examples/follow4.json --pedestrians 0 \
+  --pedestrian-file examples/follow4_target.json --mode follow --target leader --rate-hz 10
 
 mkdir -p "$results"
 if [[ ${#runs[@]} -gt 0 ]]; then

@@ -23,9 +23,10 @@ constexpr detail::NameTable<HistoryKind, 4> kHistoryKindNames{{
     {HistoryKind::telemetry, "telemetry"},
 }};
 
-constexpr detail::NameTable<PlannerTrigger, 2> kTriggerNames{{
+constexpr detail::NameTable<PlannerTrigger, 3> kTriggerNames{{
     {PlannerTrigger::periodic, "periodic"},
     {PlannerTrigger::event, "event"},
+    {PlannerTrigger::one_shot, "one_shot"},
 }};
 
 constexpr detail::NameTable<GoalMode, 2> kGoalModeNames{{

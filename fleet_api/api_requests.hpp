@@ -127,7 +127,9 @@ struct GetHistoryRequest {
   bool operator==(const GetHistoryRequest&) const = default;
 };
 
-enum class PlannerTrigger { periodic, event };
+// one_shot: a goal set is planned once and not replanned while the robots fly it (the LF paper's
+// "one-shot" baseline, docs/server.md).
+enum class PlannerTrigger { periodic, event, one_shot };
 enum class GoalMode { synchronous, asynchronous };
 
 // Changes the named settings only; at least one is given.

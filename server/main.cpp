@@ -37,6 +37,9 @@ constexpr const char* kUsage =
     "  --heartbeat-ms  longest time between two heartbeats on lf/heartbeat (the live obstacles;\n"
     "             agents take a server silent for 0.5 s as gone): 10 to 100, default 100\n"
     "  --rate-hz  replanning rate, default 10 (from 0.1 to 50, as set_planner)\n"
+    "  --trigger  periodic (default: a replan every 1/rate), event (on goal, obstacle and\n"
+    "             tracking changes, at most at the rate) or one_shot (each goal set planned\n"
+    "             once and flown without replanning: the LF paper's one-shot baseline)\n"
     "  --goal-mode  asynchronous (default: a new goal becomes active at once) or synchronous\n"
     "             (new goals wait until every active goal is reached, then start together)\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
@@ -81,6 +84,7 @@ constexpr const char* kUsage =
 struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
                      record_problems;
+  lf::server::PlanTrigger trigger = lf::server::LoopSettings{}.trigger;
   int domain = 0;
   double rate_hz = lf::server::LoopSettings{}.rate_hz;
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
@@ -185,6 +189,11 @@ std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
       bool on = false;
       if (auto problem = set_switch(flag, value, on)) return problem;
       args.step_aside = on;
+    } else if (flag == "--trigger") {
+      const auto trigger = lf::api::parse_planner_trigger(value);
+      if (!trigger)
+        return "--trigger: expected " + lf::api::planner_trigger_names() + ", got '" + value + "'";
+      args.trigger = *trigger;
     } else if (flag == "--goal-mode") {
       if (value != "asynchronous" && value != "synchronous")
         return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
@@ -253,6 +262,7 @@ int main(int argc, char** argv) {
     options.dds_domain = args.domain;
     options.heartbeat.period = std::chrono::milliseconds(std::llround(args.heartbeat_ms));
     options.planner.rate_hz = args.rate_hz;
+    options.planner.trigger = args.trigger;
     options.record_problems_dir = args.record_problems;
     options.planner.robot_margin = args.robot_margin;
     options.planner.commit_ahead_s = args.commit_ahead_given

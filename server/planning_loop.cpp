@@ -186,7 +186,8 @@ TimeMs PlanningLoop::now_ms() {
 
 // Periodic: a replan every period; events wait for the next tick. Event-triggered: a replan on
 // each event, but never sooner than a period after the last one (a burst of events is one
-// replan), and at least every kEventKeepAlive.
+// replan), and at least every kEventKeepAlive. One-shot: ticks as periodic, but replans only for
+// a goal set not yet solved.
 void PlanningLoop::run(std::stop_token stop) {
   auto next = Clock::now();
   auto last_start = Clock::time_point::min();
@@ -200,7 +201,7 @@ void PlanningLoop::run(std::stop_token stop) {
         std::chrono::duration<double>(1.0 / settings.rate_hz));
     const auto now = Clock::now();
     if (event && now < next) {
-      if (settings.trigger == PlanTrigger::periodic) continue;
+      if (settings.trigger != PlanTrigger::event) continue;
       if (last_start != Clock::time_point::min() && now < last_start + period) {
         next = std::min(next, last_start + period);
         continue;
@@ -212,9 +213,9 @@ void PlanningLoop::run(std::stop_token stop) {
     }
     last_start = now;
     lock.unlock();
-    replan_once();
+    if (settings.trigger != PlanTrigger::one_shot || !goal_set_planned()) replan_once();
     lock.lock();
-    next = now + (settings.trigger == PlanTrigger::periodic
+    next = now + (settings.trigger != PlanTrigger::event
                       ? period
                       : std::chrono::duration_cast<Clock::duration>(kEventKeepAlive));
   }
@@ -329,10 +330,31 @@ FleetPlan PlanningLoop::replan_once() {
   plan.reused = result.reused;
   plan.hedges_dropped = result.hedges_dropped;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
+  if (status == PlanStatus::solved) note_goal_set(snapshot);
   publish(plan);
   record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                    .count());
   return plan;
+}
+
+bool PlanningLoop::goal_set_planned() {
+  const TimeMs now = now_ms();
+  fleet_.update_goals(now);  // synchronous goals start together here, as before a replan
+  const PlanningSnapshot snapshot = fleet_.snapshot(now);
+  std::lock_guard lock(mutex_);
+  if (!goal_set_solved_) return false;
+  return std::all_of(snapshot.robots.begin(), snapshot.robots.end(), [&](const auto& robot) {
+    return !robot.goal_id || std::find(planned_goals_.begin(), planned_goals_.end(),
+                                       *robot.goal_id) != planned_goals_.end();
+  });
+}
+
+void PlanningLoop::note_goal_set(const PlanningSnapshot& snapshot) {
+  std::lock_guard lock(mutex_);
+  planned_goals_.clear();
+  for (const auto& robot : snapshot.robots)
+    if (robot.goal_id) planned_goals_.push_back(*robot.goal_id);
+  goal_set_solved_ = true;
 }
 
 void PlanningLoop::record_problems(std::filesystem::path dir, std::size_t limit) {

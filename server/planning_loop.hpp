@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "fleet_api/api_requests.hpp"
 #include "planner/replan.hpp"
 #include "server/fleet_model.hpp"
 #include "server/fleet_plan.hpp"
@@ -22,7 +23,9 @@
 
 namespace lf::server {
 
-enum class PlanTrigger { periodic, event };
+// periodic: every period; event: on goal, obstacle and tracking changes, at most at the rate;
+// one_shot: once per goal set, not while the robots fly it (docs/server.md, "One-shot").
+using PlanTrigger = api::PlannerTrigger;
 
 struct LoopSettings {
   double rate_hz = 10;
@@ -99,6 +102,9 @@ class PlanningLoop {
 
   // One replan now, on the caller's thread (the loop's body; public for tests).
   FleetPlan replan_once();
+  // One-shot: whether the goals active now were all in the last solved plan (then the loop does
+  // not replan). False until a plan was solved.
+  bool goal_set_planned();
 
   // For post-mortems: every replan that does not end solved writes the problem it was given
   // (instance JSON, starts and moving obstacles as planned from) to DIR/problem-<plan id>.json,
@@ -114,7 +120,8 @@ class PlanningLoop {
   FleetPlan dispatched(const planner::ReplanResult& result, const planner::ReplanRequest& request,
                        const PlanningSnapshot& snapshot,
                        const std::optional<Commitment>& committed) const;
-  void publish(FleetPlan& plan);  // gives it its plan id
+  void publish(FleetPlan& plan);                         // gives it its plan id
+  void note_goal_set(const PlanningSnapshot& snapshot);  // one-shot: its goals are planned
   void record(const FleetPlan& plan, double elapsed_ms);
   void write_problem(const planner::Instance& problem, std::uint64_t plan_id);
   static TimeMs now_ms();
@@ -133,6 +140,9 @@ class PlanningLoop {
   std::uint64_t next_plan_id_ = 1;
   LoopStatistics stats_;
   std::vector<TimeMs> recent_starts_;
+  // The active goals of the last solved plan (one-shot), and whether one was solved.
+  std::vector<std::int64_t> planned_goals_;
+  bool goal_set_solved_ = false;
   std::filesystem::path problems_dir_;  // empty: none recorded
   std::size_t problems_left_ = 0;
   std::jthread thread_;

@@ -68,7 +68,7 @@ ordered_json planner_json(FleetServer& server) {
   return {{"state", planner_state(server)},
           {"health", stats.degraded() ? "degraded" : "ok"},
           {"rate_hz", settings.rate_hz},
-          {"trigger", settings.trigger == PlanTrigger::periodic ? "periodic" : "event"},
+          {"trigger", std::string(api::to_string(settings.trigger))},
           {"goal_mode",
            server.fleet().goal_mode() == GoalMode::synchronous ? "synchronous" : "asynchronous"},
           {"time_limit_ms", settings.time_limit.count()},
@@ -285,9 +285,7 @@ class Handler {
   Reply operator()(const api::SetPlannerRequest& request) {
     LoopSettings settings = server_.loop().settings();
     if (request.rate_hz) settings.rate_hz = *request.rate_hz;
-    if (request.trigger)
-      settings.trigger = *request.trigger == api::PlannerTrigger::periodic ? PlanTrigger::periodic
-                                                                           : PlanTrigger::event;
+    if (request.trigger) settings.trigger = *request.trigger;
     if (request.time_limit_ms)
       settings.time_limit = std::chrono::milliseconds(*request.time_limit_ms);
     if (auto error = time_limit_beyond_period(request, settings)) return *error;

@@ -368,6 +368,60 @@ TEST(FollowMission, SlotsCircleTheTargetAndAreResentWhenItMoves) {
   EXPECT_EQ(mission.statistics().counts().superseded, 4);
 }
 
+// The paper's box-wearing robot: the target is a reported obstacle, and the slots go round where
+// it will be `lead_s` ahead; nothing is sent before it is seen, other obstacles do not count.
+TEST(FollowMission, AnObservedTargetIsFollowedWhereItWillBe) {
+  const planner::Instance fleet = arena();
+  FollowSettings follow;
+  follow.radius = 0.8;
+  follow.resend_distance = 0.25;
+  follow.target = "leader";
+  follow.lead_s = 0.5;
+  const Region region{Vec3(3.6, 0.2, 0.2), Vec3(5.8, 5.8, 1.8)};
+  FollowMission mission(kRobots, {}, GoalSampler(fleet, region, 1), follow);
+  FakeServer server;
+  mission.observe_fleet(robots_at_starts(), 0);
+  mission.start(0);
+  EXPECT_TRUE(mission.orders(0).empty());  // the target has not been reported
+  mission.observe_obstacle("someone", Vec3(4.7, 3, 0), Vec3::Zero());
+  EXPECT_TRUE(mission.orders(0.1).empty());
+  mission.observe_obstacle("leader", Vec3(4.7, 3, 0), Vec3(0, 0.4, 0));
+  const auto first = mission.orders(0.2);
+  ASSERT_EQ(first.size(), 4u);
+  const Vec3 led(4.7, 3.2, region.centre().z());  // 0.5 s ahead at 0.4 m/s, at the region's z
+  for (const GoalOrder& order : first) EXPECT_NEAR((order.position - led).norm(), 0.8, 1e-9);
+  mission.accepted(server.accept(first), 0.2);
+  mission.observe_obstacle("leader", Vec3(4.7, 3.1, 0), Vec3(0, 0.4, 0));
+  EXPECT_TRUE(mission.orders(0.5).empty());  // moved 0.1 m: not yet
+  mission.observe_obstacle("leader", Vec3(4.7, 3.3, 0), Vec3(0, 0.4, 0));
+  EXPECT_EQ(mission.orders(1.0).size(), 4u);
+}
+
+// The navigation study's goals: uniform in a disc (its bounding square, the rest refused).
+TEST(MissionRegion, AGoalDiscKeepsGoalsInsideItUniformly) {
+  const planner::Instance fleet = arena();
+  const auto region = disc_region({1.5, 4.5, 1.2}, 1.0, fleet);
+  ASSERT_TRUE(region);
+  EXPECT_TRUE(region->min.isApprox(Vec3(0.3, 3.3, 1)));
+  EXPECT_TRUE(region->max.isApprox(Vec3(2.7, 5.7, 1)));
+  EXPECT_FALSE(region->contains(Vec3(0.4, 3.4, 1)));  // a corner of the square
+  EXPECT_TRUE(region->contains(Vec3(1.5, 4.5, 1)));
+  EXPECT_FALSE(disc_region({1.5, 4.5, 1.4}, 1.0, fleet));  // 0.1 m past the shrunk workspace
+  GoalSampler goals(fleet, *region, 3);
+  int inner = 0;
+  constexpr int kGoals = 2000;
+  for (int i = 0; i < kGoals; ++i) {
+    const auto goal = goals.sample(std::nullopt, {});
+    ASSERT_TRUE(goal);
+    const double r = std::hypot(goal->x() - 1.5, goal->y() - 4.5);
+    EXPECT_LE(r, 1.2 + 1e-9);
+    EXPECT_DOUBLE_EQ(goal->z(), 1);
+    inner += r <= 1.2 / std::sqrt(2.0);
+  }
+  // Uniform over the area: half the goals within R / sqrt(2) (uniform in the radius: 0.71).
+  EXPECT_NEAR(static_cast<double>(inner) / kGoals, 0.5, 0.05);
+}
+
 // --- statistics ---
 
 TEST(MissionStatistics, GoalsPerMinuteWindowAndMedians) {

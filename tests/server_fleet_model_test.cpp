@@ -703,6 +703,38 @@ TEST(PlanningLoop, EventTriggeredReplansOnEventsButNeverFasterThanTheRate) {
   EXPECT_LE(during, 2u);  // at 4 Hz, 0.4 s holds at most two replans
 }
 
+// One-shot (the LF paper's baseline): a goal set is planned once and flown without replanning,
+// whatever happens meanwhile; the next goal set is planned once again.
+TEST(PlanningLoop, OneShotPlansEachGoalSetOnceAndNotWhileItIsFlown) {
+  LoopFixture f;
+  const auto report_for = [&](std::chrono::milliseconds span) {
+    const auto until = std::chrono::steady_clock::now() + span;
+    while (std::chrono::steady_clock::now() < until) {
+      f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), wall_now_ms());
+      f.loop.notify();  // events (tracking errors, obstacles) do not replan a one-shot loop
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  };
+  f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), wall_now_ms());
+  f.loop.set_settings(settings_at(10, server::PlanTrigger::one_shot));
+  EXPECT_FALSE(f.loop.goal_set_planned());  // nothing solved yet
+  f.loop.start();
+  report_for(std::chrono::milliseconds(500));
+  EXPECT_EQ(f.loop.statistics().replans, 1u);  // the robot holding, planned once
+  f.fleet.set_goals({{"a00", Vec3(4, 4, 1)}}, wall_now_ms());
+  report_for(std::chrono::milliseconds(600));
+  EXPECT_EQ(f.loop.statistics().replans, 2u);  // the goal set, once, at 10 Hz for 0.6 s
+  EXPECT_TRUE(f.loop.goal_set_planned());
+  f.fleet.set_goals({{"a00", Vec3(2, 4, 1)}}, wall_now_ms());  // supersedes: a new goal set
+  EXPECT_FALSE(f.loop.goal_set_planned());
+  report_for(std::chrono::milliseconds(600));
+  f.loop.stop();
+  EXPECT_EQ(f.loop.statistics().replans, 3u);
+  const server::FleetPlan last = f.loop.current_plan();
+  ASSERT_EQ(last.paths.size(), 1u);
+  EXPECT_NEAR((last.paths[0].back() - Vec3(2, 4, 1)).norm(), 0, 1e-6);
+}
+
 TEST(PlanningLoop, EmergencyStopHoldsOrLandsAndPauses) {
   LoopFixture f;
   f.fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1.5)), 0);

@@ -202,7 +202,7 @@ void parse_planner(Words& words, Command& command) {
     if (option == "--rate-hz")
       command.request["rate_hz"] = to_number(words.take("R"), option);
     else if (option == "--trigger")
-      command.request["trigger"] = take_choice(words, option, {"periodic", "event"});
+      command.request["trigger"] = take_choice(words, option, {"periodic", "event", "one_shot"});
     else if (option == "--goal-mode")
       command.request["goal_mode"] = take_choice(words, option, {"synchronous", "asynchronous"});
     else if (option == "--commit-ahead")

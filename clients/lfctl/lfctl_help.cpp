@@ -94,7 +94,7 @@ constexpr std::array<CommandHelp, 9> kCommands = {{
      "  lfctl history events --db out/demo.db\n"},
     {"planner", "show or change the planner's settings",
      "usage: lfctl [OPTIONS] planner [show]\n"
-     "       lfctl [OPTIONS] planner set [--rate-hz R] [--trigger periodic|event]\n"
+     "       lfctl [OPTIONS] planner set [--rate-hz R] [--trigger periodic|event|one_shot]\n"
      "                                   [--goal-mode synchronous|asynchronous] [--time-limit-ms "
      "T]\n"
      "                                   [--commit-ahead S] [--robot-margin M]\n"
@@ -104,7 +104,8 @@ constexpr std::array<CommandHelp, 9> kCommands = {{
      "\n"
      "options:\n"
      "  --rate-hz R                           replans per second, 0.1 to 50\n"
-     "  --trigger periodic|event              replan every 1/R s, or on changes (at most R Hz)\n"
+     "  --trigger periodic|event|one_shot     replan every 1/R s, on changes (at most R Hz), or\n"
+     "                                        once per goal set (no replans while it is flown)\n"
      "  --goal-mode synchronous|asynchronous  new goals start together when all are reached,\n"
      "                                        or each at once\n"
      "  --time-limit-ms T                     planner time per replan, 0: automatic\n"

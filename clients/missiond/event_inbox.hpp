@@ -1,5 +1,5 @@
 // What FleetClient's reader thread hands to lf-missiond's loop (goal transitions, positions,
-// connection changes, dropped events), queued under a mutex and taken all at once.
+// obstacles, connection changes, dropped events), queued under a mutex and taken all at once.
 #pragma once
 
 #include <deque>
@@ -18,6 +18,13 @@ struct PositionUpdate {
   bool lost = false;
 };
 
+// An obstacle_changes upsert: the obstacle's centre (a cylinder's at z 0) and velocity.
+struct ObstacleSeen {
+  std::string id;
+  Vec3 centre = Vec3::Zero();
+  Vec3 velocity = Vec3::Zero();
+};
+
 struct ConnectionChange {
   bool up = false;
 };
@@ -25,7 +32,8 @@ struct ConnectionChange {
 // The server discarded stream events (a "dropped" line): the fleet must be read again.
 struct EventsDropped {};
 
-using InboxItem = std::variant<GoalTransition, PositionUpdate, ConnectionChange, EventsDropped>;
+using InboxItem =
+    std::variant<GoalTransition, PositionUpdate, ObstacleSeen, ConnectionChange, EventsDropped>;
 
 class EventInbox {
  public:

@@ -17,6 +17,20 @@ std::vector<Vec3> FollowMission::slots_around(const Vec3& target) const {
   return circle_slots(target, follow_.radius, static_cast<int>(book_.mission_robots().size()));
 }
 
+void FollowMission::observe_obstacle(const std::string& id, const Vec3& centre,
+                                     const Vec3& velocity) {
+  if (follow_.target.empty() || id != follow_.target) return;
+  // A cylinder's centre has no height: the slots stay at the region's (a planar fleet's plane).
+  observed_ = Vec3(centre.x(), centre.y(), sampler_.region().centre().z());
+  observed_velocity_ = Vec3(velocity.x(), velocity.y(), 0);
+}
+
+std::optional<Vec3> FollowMission::target_now(Seconds now) const {
+  if (follow_.target.empty()) return path_.at(book_.statistics().elapsed(now));
+  if (!observed_) return std::nullopt;
+  return *observed_ + follow_.lead_s * *observed_velocity_;
+}
+
 bool FollowMission::due(const Vec3& target, Seconds now) const {
   if (!last_target_ || (target - *last_target_).norm() > follow_.resend_distance) return true;
   // A robot that appeared late, or whose goal failed, joins at once.
@@ -28,7 +42,9 @@ bool FollowMission::due(const Vec3& target, Seconds now) const {
 }
 
 std::vector<GoalOrder> FollowMission::choose(Seconds now, std::vector<GoalOrder> chosen) {
-  const Vec3 target = path_.at(book_.statistics().elapsed(now));
+  const std::optional<Vec3> seen = target_now(now);
+  if (!seen) return chosen;  // the followed obstacle has not been reported yet
+  const Vec3 target = *seen;
   if (!due(target, now)) return chosen;
   last_target_ = target;
   const std::vector<Vec3> slots = slots_around(target);

@@ -35,6 +35,9 @@ class Mission {
   void observe_transition(const GoalTransition& transition, Seconds now) {
     book_.observe_transition(transition, now);
   }
+  // A reported obstacle's centre and velocity (obstacle_changes); for policies that follow one.
+  virtual void observe_obstacle(const std::string& /*id*/, const Vec3& /*centre*/,
+                                const Vec3& /*velocity*/) {}
 
   // The goals to send now, in one set_goals: first the goals a server restart lost, then the
   // policy's. They count as requested until accepted() or refused() reports the answer.

@@ -21,6 +21,8 @@ std::unique_ptr<Mission> make_mission(const MissiondOptions& options) {
       follow.radius = options.follow_radius;
       follow.speed = options.target_speed;
       follow.resend_distance = std::clamp(options.follow_radius / 4, 0.1, 0.5);
+      follow.target = options.target;
+      follow.lead_s = options.target_lead_s;
       return std::make_unique<FollowMission>(options.robots, settings, std::move(sampler), follow);
     }
     case MissionMode::async:

@@ -18,4 +18,15 @@ std::optional<Region> clip_region(const Region& wanted, const planner::Instance&
   return clipped;
 }
 
+std::optional<Region> disc_region(const Disc& disc, double z, const planner::Instance& fleet) {
+  const Region allowed = default_region(fleet);
+  const Vec3 half(disc.radius, disc.radius, 0);
+  Region region{Vec3(disc.x, disc.y, z) - half, Vec3(disc.x, disc.y, z) + half, disc};
+  if (fleet.workspace.planar()) region.min.z() = region.max.z() = allowed.min.z();
+  if ((region.min.array() < allowed.min.array()).any() ||
+      (region.max.array() > allowed.max.array()).any())
+    return std::nullopt;
+  return region;
+}
+
 }  // namespace lf::missions

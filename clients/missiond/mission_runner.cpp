@@ -31,6 +31,20 @@ RobotObservation observation(const clients::RobotSnapshot& robot) {
 }
 
 // Refusals that a retry cannot fix: the server does not know the robots or does not let us in.
+// The centre and velocity of an upserted obstacle; nullopt for removals and other shapes.
+std::optional<ObstacleSeen> obstacle_seen(const clients::ObstacleChange& change) {
+  if (change.change != "upserted" || !change.obstacle.is_object()) return std::nullopt;
+  const nlohmann::json& centre = change.obstacle["shape"].value("center", nlohmann::json());
+  if (!centre.is_array() || centre.size() < 2) return std::nullopt;
+  ObstacleSeen seen{change.id, Vec3(centre[0].get<double>(), centre[1].get<double>(),
+                                    centre.size() > 2 ? centre[2].get<double>() : 0.0)};
+  const nlohmann::json velocity = change.obstacle.value("velocity", nlohmann::json());
+  if (velocity.is_array() && velocity.size() == 3)
+    seen.velocity =
+        Vec3(velocity[0].get<double>(), velocity[1].get<double>(), velocity[2].get<double>());
+  return seen;
+}
+
 bool hopeless(const clients::ApiFailure& failure) {
   return failure.code() == "unauthorized" || failure.code() == "forbidden" ||
          failure.code() == "unknown_robot";
@@ -147,6 +161,10 @@ void MissionRunner::subscribe() {
           inbox_.push(PositionUpdate{state.robot, state.position, state.lost});
         },
         kPositionRateHz);
+    if (!options_.target.empty())
+      client_->on_obstacle_change([this](const clients::ObstacleChange& change) {
+        if (auto seen = obstacle_seen(change)) inbox_.push(std::move(*seen));
+      });
   };
   try {
     subscribe_all();
@@ -161,6 +179,8 @@ void MissionRunner::drain_inbox(Seconds t) {
       mission_.observe_transition(*transition, t);
     } else if (auto* position = std::get_if<PositionUpdate>(&item)) {
       mission_.observe_position(position->robot, position->position, position->lost);
+    } else if (auto* obstacle = std::get_if<ObstacleSeen>(&item)) {
+      mission_.observe_obstacle(obstacle->id, obstacle->centre, obstacle->velocity);
     } else if (auto* change = std::get_if<ConnectionChange>(&item)) {
       if (change->up) {
         resync_due_ = true;

@@ -15,6 +15,7 @@ namespace {
 // What the flags say before the fleet file is read (the region and robots are checked against it).
 struct Flags {
   std::optional<Region> region;
+  std::optional<Vec3> disc_centre;  // --goal-disc's x, y, z (its radius is in options)
   bool server_given = false;
 };
 
@@ -46,6 +47,16 @@ Region parse_region(const base::FlagValue& v) {
       v.fail(
           std::string("max must not be less than min (axis ").append(1, "xyz"[axis]).append(")"));
   return region;
+}
+
+void parse_goal_disc(const base::FlagValue& v, MissiondOptions& options, Flags& flags) {
+  const std::vector<std::string> items = v.list();
+  if (items.size() != 4) v.fail(std::string("expected X,Y,Z,R, got '").append(v.text).append("'"));
+  double numbers[4];
+  for (int i = 0; i < 4; ++i) numbers[i] = base::FlagValue{v.flag, items[i]}.number();
+  if (!(numbers[3] > 0)) v.fail("the radius R must be positive");
+  options.goal_disc = Disc{numbers[0], numbers[1], numbers[3]};
+  flags.disc_centre = Vec3(numbers[0], numbers[1], numbers[2]);
 }
 
 void add_connection_flags(base::CommandLine& cli, MissiondOptions& options, Flags& flags) {
@@ -81,6 +92,15 @@ void add_mission_flags(base::CommandLine& cli, MissiondOptions& options, Flags& 
   });
   cli.value("--follow-radius",
             [&](const base::FlagValue& v) { options.follow_radius = v.positive(); });
+  cli.value("--target", [&](const base::FlagValue& v) {
+    if (v.text.empty()) v.fail("expected an obstacle id, got ''");
+    options.target = v.text;
+  });
+  cli.value("--target-lead-s", [&](const base::FlagValue& v) {
+    options.target_lead_s = v.non_negative();
+    if (options.target_lead_s > 10) v.fail("at most 10 s");
+  });
+  cli.value("--goal-disc", [&](const base::FlagValue& v) { parse_goal_disc(v, options, flags); });
 }
 
 void add_run_flags(base::CommandLine& cli, MissiondOptions& options) {
@@ -127,6 +147,18 @@ void check_robots(MissiondOptions& options) {
 }
 
 void check_region(MissiondOptions& options, const Flags& flags) {
+  if (options.goal_disc) {
+    if (flags.region) throw base::UsageError("--goal-disc: give --region or --goal-disc, not both");
+    if (options.mode == MissionMode::follow)
+      throw base::UsageError("--goal-disc: not with --mode follow (its goals are the slots)");
+    const auto region = disc_region(*options.goal_disc, flags.disc_centre->z(), options.fleet);
+    if (!region)
+      throw base::UsageError(
+          "--goal-disc: the disc does not lie inside the fleet's workspace shrunk by the robot "
+          "radius (the only goals the server accepts)");
+    options.region = *region;
+    return;
+  }
   if (!flags.region) {
     options.region = default_region(options.fleet);
     return;
@@ -141,7 +173,10 @@ void check_region(MissiondOptions& options, const Flags& flags) {
 
 // The formation must fit: its slots 2r + margin apart, the circle inside the region.
 void check_follow(const MissiondOptions& options) {
-  if (options.mode != MissionMode::follow) return;
+  if (options.mode != MissionMode::follow) {
+    if (!options.target.empty()) throw base::UsageError("--target: only with --mode follow");
+    return;
+  }
   const double count = static_cast<double>(options.robots.size());
   const double spacing = 2 * options.fleet.agent_radius + 0.1;
   if (count > 1 && 2 * options.follow_radius * std::sin(std::numbers::pi / count) < spacing)

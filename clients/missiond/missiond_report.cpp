@@ -49,9 +49,14 @@ ordered_json settings_json(const MissiondOptions& options) {
       {"seed", options.seed},
       {"duration_s", options.duration_s ? ordered_json(*options.duration_s) : ordered_json()},
       {"goals", options.goals ? ordered_json(*options.goals) : ordered_json()}};
+  if (options.goal_disc)
+    settings["goal_disc"] = {{"centre", point_json(options.region.centre())},
+                             {"radius", options.goal_disc->radius}};
   if (options.mode == MissionMode::follow) {
     settings["target_speed"] = options.target_speed;
     settings["follow_radius"] = options.follow_radius;
+    settings["target"] = options.target.empty() ? ordered_json() : ordered_json(options.target);
+    if (!options.target.empty()) settings["target_lead_s"] = options.target_lead_s;
   }
   return settings;
 }

@@ -112,7 +112,11 @@ nlohmann::json TrackingMonitor::to_json() const {
                       {"final_error_m", rounded(robot.last_error)}});
   }
   nlohmann::json t = nlohmann::json::array(), rms = nlohmann::json::array(),
-                 max = nlohmann::json::array();
+                 max = nlohmann::json::array(), cdf = nlohmann::json::array();
+  // The distribution as [share, error] pairs, for plots of it (bench/run_navigation_bench.sh).
+  for (int percent = 5; percent <= 95; percent += 5)
+    cdf.push_back({percent / 100.0, rounded(quantiles_.quantile(percent / 100.0))});
+  cdf.push_back({0.99, rounded(quantiles_.quantile(0.99))});
   for (const TrackingSample& sample : series_) {
     t.push_back(rounded(fleet::seconds(sample.t - start_)));
     rms.push_back(rounded(sample.rms));
@@ -126,6 +130,7 @@ nlohmann::json TrackingMonitor::to_json() const {
           {"p50_m", rounded(quantiles_.quantile(0.5))},
           {"p95_m", rounded(quantiles_.quantile(0.95))},
           {"p99_m", rounded(quantiles_.quantile(0.99))},
+          {"quantiles_m", cdf},
           {"robots", robots},
           {"series",
            {{"period_ms", fleet::seconds(series_period_) * 1e3},
