@@ -61,6 +61,10 @@ add_executable(lf-bench-tracking tracking_bench.cpp tracking_case.cpp tracking_r
 target_link_libraries(lf-bench-tracking PRIVATE lf_bench_support lf_planner_io)
 target_compile_definitions(lf-bench-tracking PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Target following measured from lf-sim's recording (the slots of lf-missiond's follow mode).
+add_library(lf_bench_follow STATIC follow_metrics.cpp)
+target_link_libraries(lf_bench_follow PUBLIC lf_bench_support lf_missions)
+
 # The whole loop under load: lf-server, lf-agent, lf-sim and lf-missiond as real processes, with
 # CPU and memory per process, the server's planner statistics and history, and the simulator's
 # ground truth (bench/README.md, "Fleet load test").
@@ -79,10 +83,9 @@ add_executable(
   fleet_history.cpp
   fleet_report.cpp
   fleet_plot.cpp
-  fleet_combine.cpp
-  follow_metrics.cpp)
-target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_clients lf_storage
-                                             lf_base lf_planner_io lf_missions)
+  fleet_combine.cpp)
+target_link_libraries(lf-bench-fleet PRIVATE lf_bench_gen lf_bench_support lf_bench_follow
+                                             lf_clients lf_storage lf_base lf_planner_io)
 target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # It runs these from its build tree, so they are built with it.
 add_dependencies(lf-bench-fleet lf-server lf-agent lf-sim lf-missiond lfctl)

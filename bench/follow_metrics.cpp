@@ -32,8 +32,10 @@ ordered_json spread_json(const std::vector<double>& values) {
           {"max", metres(percentile(values, 1.0))}};
 }
 
+// Into `recording` itself (value() would return a copy that dies with the loop).
 const json* target_of(const json& recording, const std::string& id) {
-  for (const json& obstacle : recording.value("scripted_obstacles", json::array()))
+  if (!recording.contains("scripted_obstacles")) return nullptr;
+  for (const json& obstacle : recording["scripted_obstacles"])
     if (obstacle.value("id", "") == id) return &obstacle;
   return nullptr;
 }

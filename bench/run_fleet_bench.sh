@@ -22,8 +22,10 @@
 #   n: target following (the LF paper's ground-robot demonstration): 4 ground robots
 #      (examples/follow4.json) in a circle of 1 m round a robot lf-sim drives on a figure-eight at
 #      0.3 m/s (examples/follow4_target.json, reported to the server as a moving obstacle),
-#      lf-missiond --mode follow --target leader, 10 Hz, 300 s; its follow table (slot error after
-#      10 s of settling, radius error, closest approach to the target) goes into fleet.md too
+#      lf-missiond --mode follow --target leader, 10 Hz, the target predicted 1 s ahead
+#      (--prediction-horizon 1: a robot driven at 0.3 m/s, not a person), 300 s; its follow table
+#      (slot error after 10 s of settling, radius error, closest approach to the target) goes into
+#      fleet.md too
 # Measured time at DURATION_SCALE=1 with the default 3 seeds: 3 x (600 + 300 x 7 + 600) s for the
 # 9 rows with people plus 5 x 300 s without: 11400 s = 3 h 10 min in 32 runs, and a few minutes
 # more to start and stop them. One seed: 4800 s = 1 h 20 min in 14 runs.
@@ -145,7 +147,8 @@ over_seeds l-15-peds1-async-10hz 600 --fleet examples/arena15.json --pedestrians
   --rate-hz 10
 once m-planar8-async-10hz 300 --fleet examples/planar8.json --pedestrians 0 --mode async --rate-hz 10
 once n-follow4-10hz 300 --fleet examples/follow4.json --pedestrians 0 \
-  --pedestrian-file examples/follow4_target.json --mode follow --target leader --rate-hz 10
+  --pedestrian-file examples/follow4_target.json --mode follow --target leader --rate-hz 10 \
+  --server-flag --prediction-horizon=1
 
 mkdir -p "$results"
 if [[ ${#runs[@]} -gt 0 ]]; then

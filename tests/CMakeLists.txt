@@ -18,6 +18,7 @@ endforeach()
 # The loop benchmark's ground truth and executors are in no library every test links.
 target_link_libraries(bench_collision_monitor_test PRIVATE lf_bench_loop_truth)
 target_link_libraries(bench_filtered_executor_test PRIVATE lf_bench_loop_executors)
+target_link_libraries(bench_follow_metrics_test PRIVATE lf_bench_follow)
 # The benchmarks' flag values are in their support library.
 target_link_libraries(bench_flag_values_test PRIVATE lf_bench_support)
 

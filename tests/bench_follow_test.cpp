@@ -23,8 +23,8 @@ using nlohmann::json;
 
 // The followers' slot error after settling, at p95 over every robot and sample and for the worst
 // robot: the target moves 0.3 m/s and the slots are re-sent every 0.25 m (bench/README.md,
-// "Target following", has the measured numbers).
-constexpr double kSlotToleranceM = 0.35;
+// "Target following", has the measured numbers and why the server predicts it only 1 s ahead).
+constexpr double kSlotToleranceM = 0.4;
 
 json read_json(const fs::path& file) {
   std::ifstream stream(file);

@@ -17,7 +17,7 @@ struct FollowSettings {
   double speed = 0.3;             // of the target, m/s
   double resend_distance = 0.25;  // re-send the slots once the target moved this far, m
   std::string target;             // a reported obstacle's id; empty: the virtual target
-  double lead_s = 0.5;            // an observed target: slots round where it will be this ahead
+  double lead_s = 1.2;            // an observed target: slots round where it will be this ahead
 };
 
 class FollowMission : public Mission {

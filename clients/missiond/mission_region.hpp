@@ -19,6 +19,10 @@ struct Disc {
 };
 
 struct Region {
+  Region() = default;
+  Region(const Vec3& min_corner, const Vec3& max_corner, std::optional<Disc> in_disc = {})
+      : min(min_corner), max(max_corner), disc(in_disc) {}
+
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();
   std::optional<Disc> disc;  // none: the whole box; else the box is the disc's bounding square

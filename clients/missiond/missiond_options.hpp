@@ -34,7 +34,7 @@ struct MissiondOptions {
   // follow: the id of a reported obstacle to follow (a robot or person lf-sim reports); empty: a
   // virtual target on a figure-eight. Slots go round where it will be target_lead_s ahead.
   std::string target;
-  double target_lead_s = 0.5;
+  double target_lead_s = 1.2;
   std::optional<Disc> goal_disc;  // async, sync: goals uniform in this disc (region is its square)
   double patience_s = 30;         // the server may be unreachable this long before exit 3
   bool quiet = false;
@@ -47,7 +47,7 @@ inline constexpr const char* kMissiondUsage =
     "                   [--duration-s S] [--goals N] [--report-every-s 5] [--summary-out "
     "FILE.json]\n"
     "                   [--target-speed 0.3] [--follow-radius 1.0] [--target ID]\n"
-    "                   [--target-lead-s 0.5] [--goal-disc X,Y,Z,R] [--patience-s 30] [--quiet]\n"
+    "                   [--target-lead-s 1.2] [--goal-disc X,Y,Z,R] [--patience-s 30] [--quiet]\n"
     "  Keeps the fleet busy with random goals (async: a robot's next goal when it arrives; sync:\n"
     "  the team's next goals when all have arrived; follow: a formation circling a moving target)\n"
     "  until SIGINT/SIGTERM, --duration-s or --goals reached, then prints a summary.\n"
