@@ -23,7 +23,8 @@
 #      (examples/follow4.json) in a circle of 1 m round a robot lf-sim drives on a figure-eight at
 #      0.3 m/s (examples/follow4_target.json, reported to the server as a moving obstacle),
 #      lf-missiond --mode follow --target leader, 10 Hz, the target predicted 1 s ahead
-#      (--prediction-horizon 1: a robot driven at 0.3 m/s, not a person), 300 s; its follow table
+#      (--prediction-horizon 1: a robot driven at 0.3 m/s, not a person) and new plans taking
+#      over 0.2 s after the deadline (--commit-ahead 0.2, not the planar 0.5), 300 s; its follow table
 #      (slot error after 10 s of settling, radius error, closest approach to the target) goes into
 #      fleet.md too
 # Measured time at DURATION_SCALE=1 with the default 3 seeds: 3 x (600 + 300 x 7 + 600) s for the
@@ -148,7 +149,7 @@ over_seeds l-15-peds1-async-10hz 600 --fleet examples/arena15.json --pedestrians
 once m-planar8-async-10hz 300 --fleet examples/planar8.json --pedestrians 0 --mode async --rate-hz 10
 once n-follow4-10hz 300 --fleet examples/follow4.json --pedestrians 0 \
   --pedestrian-file examples/follow4_target.json --mode follow --target leader --rate-hz 10 \
-  --server-flag --prediction-horizon=1
+  --commit-ahead 0.2 --server-flag --prediction-horizon=1
 
 mkdir -p "$results"
 if [[ ${#runs[@]} -gt 0 ]]; then
