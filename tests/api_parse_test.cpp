@@ -172,6 +172,9 @@ TEST(ApiParse, SetPlannerTakesAnySubset) {
   EXPECT_EQ(loop.commit_ahead_s, 0.5);
   EXPECT_EQ(loop.robot_margin, 0.0);
   EXPECT_FALSE(loop.rate_hz);
+  const auto one_shot =
+      parsed_as<SetPlannerRequest>(R"({"type": "set_planner", "id": 1, "trigger": "one_shot"})");
+  EXPECT_EQ(one_shot.trigger, PlannerTrigger::one_shot);
 }
 
 TEST(ApiParse, PauseResumeAndEmergencyStop) {
@@ -519,7 +522,7 @@ const Malformed kStructureCases[] = {
     {"negative robot margin", R"({"type": "set_planner", "id": 7, "robot_margin": -0.1})", kInvalid,
      "robot_margin", "robot_margin: must be in [0.0, 1.0], got -0.1", 7},
     {"unknown trigger", R"({"type": "set_planner", "id": 7, "trigger": "sometimes"})", kInvalid,
-     "trigger", R"(trigger: expected periodic or event, got string "sometimes")", 7},
+     "trigger", R"(trigger: expected periodic, event or one_shot, got string "sometimes")", 7},
     {"fields on pause", R"({"type": "pause", "id": 7, "mode": "hold"})", kInvalid, "mode",
      "mode: unknown field (expected type, id, token)", 7},
     {"unknown stop mode", R"({"type": "emergency_stop", "id": 7, "mode": "crash"})", kInvalid,

@@ -96,6 +96,20 @@ TEST_F(ServerCli, ASwitchTakesOnOrOffAndNamesItselfOtherwise) {
     EXPECT_NE(help.out.find("  " + flag), std::string::npos) << flag;
 }
 
+// The loop's trigger, by set_planner's names; one_shot is the LF paper's one-shot baseline.
+TEST_F(ServerCli, TheTriggerTakesTheNamesOfSetPlanner) {
+  const CliRun bad = run({"--fleet", missing_fleet(), "--trigger", "sometimes"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.first_error_line,
+            "lf-server: --trigger: expected periodic, event or one_shot, got 'sometimes'");
+  for (const std::string trigger : {"periodic", "event", "one_shot"}) {
+    const CliRun result = run({"--fleet", missing_fleet(), "--trigger", trigger});
+    EXPECT_EQ(result.exit_code, 2);  // the fleet file, not the flag, is what is wrong
+    EXPECT_NE(result.first_error_line.find("missing.json"), std::string::npos) << trigger;
+  }
+  EXPECT_NE(run({"--help"}).out.find("  --trigger"), std::string::npos);
+}
+
 TEST_F(ServerCli, AnUnknownFlagOrAMissingValueIsNamed) {
   CliRun result = run({"--fleet", missing_fleet(), "--moving-margn", "0.1"});
   EXPECT_EQ(result.exit_code, 2);
