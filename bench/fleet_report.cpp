@@ -447,6 +447,18 @@ std::string fleet_summary_text(const json& report) {
   out << "tracking: p50 " << centimetres(tracking["p50_m"]) << " cm, p95 "
       << centimetres(tracking["p95_m"]) << " cm, RMS " << centimetres(tracking["rms_m"])
       << " cm, max " << centimetres(tracking["max_m"]) << " cm\n";
+  if (report.contains("follow")) {
+    const json& follow = report["follow"];
+    const json slot = follow.value("slot_error_m", json::object());
+    const json radius = follow.value("radius_error_m", json::object());
+    if (follow.value("error", std::string()).empty())
+      out << "follow: slot error p50 " << cell(slot.value("p50", json()), 1, 100) << " cm, p95 "
+          << cell(slot.value("p95", json()), 1, 100) << " cm, radius error p95 "
+          << cell(radius.value("p95", json()), 1, 100) << " cm, min gap to the target "
+          << cell(follow.value("min_target_gap_m", json()), 3) << " m\n";
+    else
+      out << "follow: not measured: " << follow["error"].get<std::string>() << "\n";
+  }
   out << "targets held: " << (report["targets"]["held"] == true ? "yes" : "no") << "\n";
   if (!report["failure"].get<std::string>().empty())
     out << "failure: " << report["failure"].get<std::string>() << "\n";
