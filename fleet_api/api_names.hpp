@@ -20,17 +20,7 @@ constexpr std::string_view name_in(const NameTable<Enum, N>& table, Enum value) 
   return fleet::name_in(table, value, "?");
 }
 
+using fleet::names_of;  // "a, b or c"
 using fleet::value_in;
-
-// "a, b or c".
-template <class Enum, std::size_t N>
-std::string names_of(const NameTable<Enum, N>& table) {
-  std::string text;
-  for (std::size_t i = 0; i < N; ++i) {
-    if (i > 0) text.append(i + 1 == N ? " or " : ", ");
-    text.append(table[i].second);
-  }
-  return text;
-}
 
 }  // namespace lf::api::detail

@@ -29,10 +29,8 @@ void parse_server(const base::FlagValue& v, MissiondOptions& options) {
 }
 
 MissionMode parse_mode(const base::FlagValue& v) {
-  if (v.text == "async") return MissionMode::async;
-  if (v.text == "sync") return MissionMode::sync;
-  if (v.text == "follow") return MissionMode::follow;
-  v.fail(std::string("expected async, sync or follow, got '").append(v.text).append("'"));
+  if (const std::optional<MissionMode> mode = parse_mission_mode(v.text)) return *mode;
+  v.fail(bad_mission_mode(v.text));
 }
 
 Region parse_region(const base::FlagValue& v) {
@@ -194,18 +192,6 @@ void check_writable(const std::optional<std::string>& file) {
 }
 
 }  // namespace
-
-const char* to_string(MissionMode mode) {
-  switch (mode) {
-    case MissionMode::async:
-      return "async";
-    case MissionMode::sync:
-      return "sync";
-    case MissionMode::follow:
-      return "follow";
-  }
-  return "async";
-}
 
 std::optional<MissiondOptions> parse_missiond_options(int argc, const char* const* argv) {
   MissiondOptions options;

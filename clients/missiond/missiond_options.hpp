@@ -7,13 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "clients/missiond/mission_mode.hpp"
 #include "clients/missiond/mission_region.hpp"
 #include "planner/instance.hpp"
 
 namespace lf::missions {
-
-enum class MissionMode { async, sync, follow };
-const char* to_string(MissionMode mode);
 
 struct MissiondOptions {
   std::string host;
