@@ -50,7 +50,7 @@ void write_outputs(const FleetRunSetup& setup, const FleetRunResult& result,
                      std::string("lf-bench-fleet: ")
                          .append(std::to_string(setup.launch.fleet.agents.size()))
                          .append(" robots, ")
-                         .append(setup.launch.options.mode)
+                         .append(lf::missions::to_string(setup.launch.options.mode))
                          .append(", ")
                          .append(shortest_number(setup.launch.options.rate_hz))
                          .append(" Hz")));

@@ -1,6 +1,6 @@
 // One run of the fleet load test over the launcher: the benchmark's fleet (a file, or a generated
-// arena for --robots), its lf-sim faults and recording and its lf-server flags as the launch's
-// arguments; the launcher starts, shows and stops the processes.
+// arena for --robots), its lf-sim faults and recording, its lf-server flags and its lf-missiond
+// target as the launch's arguments; the launcher starts, shows and stops the processes.
 #include "bench/fleet_bench_run.hpp"
 
 #include <filesystem>
@@ -30,8 +30,15 @@ planner::Instance generated_fleet(int robots, std::uint64_t seed) {
   return fleet;
 }
 
-// The benchmark's flags as the programs' arguments: lf-server's margins (before any
-// --server-flag, which may repeat them) and problems, lf-sim's recording and faults.
+// Inserts `arguments` before the ones given on the command line (--server-flag, --sim-flag,
+// --missiond-flag), which come last and so may repeat them.
+void put_first(std::vector<std::string>& launch_arguments,
+               const std::vector<std::string>& arguments) {
+  launch_arguments.insert(launch_arguments.begin(), arguments.begin(), arguments.end());
+}
+
+// The benchmark's flags as the programs' arguments: lf-server's margins and problems, lf-sim's
+// recording and faults, lf-missiond's target and formation radius.
 launcher::LaunchOptions launch_options(const FleetBenchOptions& options, const fs::path& out_dir) {
   launcher::LaunchOptions launch = options.launch;
   std::vector<std::string> server;
@@ -39,14 +46,19 @@ launcher::LaunchOptions launch_options(const FleetBenchOptions& options, const f
     server.insert(server.end(), {"--robot-margin", std::to_string(*options.robot_margin)});
   if (options.commit_ahead_s)
     server.insert(server.end(), {"--commit-ahead", std::to_string(*options.commit_ahead_s)});
-  launch.server_arguments.insert(launch.server_arguments.begin(), server.begin(), server.end());
+  put_first(launch.server_arguments, server);
   if (options.record_problems)
     launch.server_arguments.insert(launch.server_arguments.end(),
                                    {"--record-problems", (out_dir / "problems").string()});
-  launch.sim_arguments.insert(launch.sim_arguments.end(),
-                              {"--record", (out_dir / "recording.json").string()});
+  std::vector<std::string> sim = {"--record", (out_dir / "recording.json").string()};
   const std::vector<std::string> faults = sim_fault_arguments(options.sim_faults);
-  launch.sim_arguments.insert(launch.sim_arguments.end(), faults.begin(), faults.end());
+  sim.insert(sim.end(), faults.begin(), faults.end());
+  put_first(launch.sim_arguments, sim);
+  std::vector<std::string> missiond;
+  if (!options.target.empty()) missiond.insert(missiond.end(), {"--target", options.target});
+  if (options.follow_radius)
+    missiond.insert(missiond.end(), {"--follow-radius", std::to_string(*options.follow_radius)});
+  put_first(launch.missiond_arguments, missiond);
   return launch;
 }
 

@@ -1,6 +1,6 @@
 // One run of the fleet load test over the launcher: the benchmark's fleet (a file, or a generated
-// arena for --robots), its lf-sim faults and recording and its lf-server flags as the launch's
-// arguments; the launcher starts, shows and stops the processes.
+// arena for --robots), its lf-sim faults and recording, its lf-server flags and its lf-missiond
+// target as the launch's arguments; the launcher starts, shows and stops the processes.
 #pragma once
 
 #include <iosfwd>

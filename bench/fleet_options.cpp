@@ -10,6 +10,20 @@
 namespace lf::bench {
 namespace {
 
+// The follow mode's flags: the target lf-missiond follows and the report measures against.
+void add_follow_flags(base::CommandLine& cli, FleetBenchOptions& options) {
+  cli.value("--target", [&](const base::FlagValue& v) {
+    if (v.text.empty()) v.fail("expected an obstacle id, got ''");
+    options.target = v.text;
+  });
+  cli.value("--follow-radius",
+            [&](const base::FlagValue& v) { options.follow_radius = v.positive(); });
+  cli.value("--follow-settle-s", [&](const base::FlagValue& v) {
+    options.follow_settle_s = v.non_negative();
+    if (options.follow_settle_s > 1e6) v.fail("at most 1e6 s");
+  });
+}
+
 // The benchmark's own run flags; the launch's are the launcher's (add_launch_flags).
 void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--robots", [&](const base::FlagValue& v) {
@@ -37,11 +51,31 @@ void add_combine_flags(base::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--out-md", [&](const base::FlagValue& v) { options.out_md = v.text; });
   cli.value("--out-json", [&](const base::FlagValue& v) { options.out_json = v.text; });
   cli.value("--out-svg", [&](const base::FlagValue& v) { options.out_svg = v.text; });
+  cli.value("--out-tracking-svg",
+            [&](const base::FlagValue& v) { options.out_tracking_svg = v.text; });
+}
+
+bool any_combine_output(const FleetBenchOptions& options) {
+  return !options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty() ||
+         !options.out_tracking_svg.empty();
+}
+
+// The follow flags belong together: a target only in follow mode and from a pedestrian file.
+void check_follow(const FleetBenchOptions& options) {
+  if (options.launch.mode != missions::MissionMode::follow) {
+    if (!options.target.empty()) throw base::UsageError("--target: only with --mode follow");
+    if (options.follow_radius) throw base::UsageError("--follow-radius: only with --mode follow");
+    return;
+  }
+  if (!options.target.empty() && options.launch.pedestrian_file.empty())
+    throw base::UsageError("--target: give the --pedestrian-file that moves it");
 }
 
 void check_run(FleetBenchOptions& options) {
-  if (!options.out_md.empty() || !options.out_json.empty() || !options.out_svg.empty())
-    throw base::UsageError("--out-md, --out-json, --out-svg: only with --combine");
+  if (any_combine_output(options))
+    throw base::UsageError(
+        "--out-md, --out-json, --out-svg, --out-tracking-svg: only with --combine");
+  check_follow(options);
   launcher::LaunchOptions& launch = options.launch;
   if (options.robots && !launch.fleet_file.empty())
     throw base::UsageError("--robots: give --fleet or --robots, not both");
@@ -52,8 +86,9 @@ void check_run(FleetBenchOptions& options) {
 }
 
 void check_combine(const FleetBenchOptions& options) {
-  if (options.out_md.empty() && options.out_json.empty() && options.out_svg.empty())
-    throw base::UsageError("--combine: give at least one of --out-md, --out-json, --out-svg");
+  if (!any_combine_output(options))
+    throw base::UsageError(
+        "--combine: give at least one of --out-md, --out-json, --out-svg, --out-tracking-svg");
   for (const auto& [name, dir] : options.combine)
     if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / "report.json"))
       throw base::UsageError(std::string("--combine: no report.json in '").append(dir).append("'"));
@@ -70,6 +105,7 @@ std::optional<FleetBenchOptions> parse_fleet_bench_options(int argc, const char*
   base::CommandLine cli(kFleetBenchUsage);
   launcher::add_launch_flags(cli, options.launch);
   add_run_flags(cli, options);
+  add_follow_flags(cli, options);
   add_sim_fault_flags(cli, options.sim_faults);
   add_combine_flags(cli, options);
   if (!cli.parse(argc, argv)) return std::nullopt;

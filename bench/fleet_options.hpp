@@ -17,15 +17,17 @@ namespace lf::bench {
 inline constexpr const char* kFleetBenchUsage =
     "usage: lf-bench-fleet [--fleet FILE | --robots N] [--pedestrians P] [--pedestrian-accel A]\n"
     "                      [--pedestrian-speed V] [--pose-latency-ms MS] [--pose-loss F]\n"
-    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...] [--mode "
-    "async|sync|follow]\n"
+    "                      [--lose-tracking ROBOT:FROM_S[:UNTIL_S] ...]\n"
+    "                      [--mode async|sync|follow] [--pedestrian-file FILE] [--target ID]\n"
+    "                      [--follow-radius R] [--follow-settle-s S]\n"
     "                      [--rate-hz R] [--duration-s S] [--seed N] [--domain D] [--port P]\n"
     "                      [--out DIR] [--db FILE] [--live] [--quiet] [--logs] "
     "[--record-problems]\n"
     "                      [--robot-margin M] [--commit-ahead S] [--server-flag FLAG=VALUE ...]\n"
-    "                      [--agent-flag FLAG[=VALUE] ...]\n"
+    "                      [--agent-flag FLAG[=VALUE] ...] [--sim-flag FLAG=VALUE ...]\n"
+    "                      [--missiond-flag FLAG=VALUE ...]\n"
     "       lf-bench-fleet --combine NAME=DIR [--combine NAME=DIR ...] [--out-md FILE]\n"
-    "                      [--out-json FILE] [--out-svg FILE]\n"
+    "                      [--out-json FILE] [--out-svg FILE] [--out-tracking-svg FILE]\n"
     "  launches lf-server, lf-agent, lf-sim (real time) and lf-missiond as lf-fleet does and "
     "measures\n  the loop\n"
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
@@ -42,6 +44,13 @@ inline constexpr const char* kFleetBenchUsage =
     "                 the measuring window opens (report.json: sim_started_before_window_s)\n"
     "  --mode         lifelong goals: async (each robot on its own), sync (in rounds) or follow\n"
     "                 (a formation around a moving target); default async\n"
+    "  --pedestrian-file FILE  scripted people or moving obstacles (lf-sim --pedestrians FILE,\n"
+    "                 docs/fleet-sim.md), reported to the server as the random ones are\n"
+    "  --target ID    follow: the obstacle of --pedestrian-file the robots follow (lf-missiond\n"
+    "                 --target); the report measures each robot against its slot round it\n"
+    "  --follow-radius R  follow: the formation's radius (lf-missiond's default 1.0 m)\n"
+    "  --follow-settle-s S  follow: seconds after the window opens before the slots are\n"
+    "                 measured (default 10): the time to get into formation\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
     "  --duration-s   measured run time after the robots appear (default 600; 0: until Ctrl-C)\n"
     "  --seed         seeds lf-missiond, lf-sim and a generated arena (default 1)\n"
@@ -59,11 +68,14 @@ inline constexpr const char* kFleetBenchUsage =
     "  --server-flag FLAG=VALUE  passes FLAG VALUE on to lf-server (repeatable), e.g.\n"
     "                 --server-flag --moving-margin=0.1 (lf-server --help lists its flags)\n"
     "  --agent-flag FLAG[=VALUE]  passes FLAG (and VALUE) on to lf-agent (repeatable)\n"
+    "  --sim-flag FLAG=VALUE, --missiond-flag FLAG=VALUE  the same for lf-sim and lf-missiond,\n"
+    "                 e.g. --missiond-flag --goal-disc=3,3,1,2\n"
     "  --record-problems  the server writes each replan that does not end solved to\n"
     "                 DIR/problems/problem-<plan id>.json (lf-server --record-problems)\n"
     "  --combine      a finished run's DIR/report.json under NAME: one row each in --out-md\n"
     "                 and --out-json, and the sync/async scatter of time waited against distance\n"
-    "                 of every run with per-goal records in --out-svg\n"
+    "                 of every run with per-goal records in --out-svg, and the tracking error\n"
+    "                 distributions of every run in --out-tracking-svg\n"
     "exit: 0 run completed (targets missed or not), 2 bad usage, 3 a process failed";
 
 struct FleetBenchOptions {
@@ -75,11 +87,16 @@ struct FleetBenchOptions {
   bool record_problems = false;
   std::optional<double> robot_margin;    // none: the server's default
   std::optional<double> commit_ahead_s;  // none: the server's default
-  std::vector<std::string> arguments;    // the command line, for the report
+  // Follow mode: the obstacle followed and measured against (lf-missiond --target; empty:
+  // none), the formation's radius (none: lf-missiond's default) and the time to get into it.
+  std::string target;
+  std::optional<double> follow_radius;
+  double follow_settle_s = 10;
+  std::vector<std::string> arguments;  // the command line, for the report
 
   // Combine mode: (name, run directory) pairs and the outputs.
   std::vector<std::pair<std::string, std::string>> combine;
-  std::string out_md, out_json, out_svg;
+  std::string out_md, out_json, out_svg, out_tracking_svg;
 };
 
 // Nothing for --help; throws base::UsageError naming the flag for bad input.

@@ -10,6 +10,8 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/fleet_faults.hpp"
+#include "bench/follow_metrics.hpp"
+#include "bench/json_cells.hpp"
 #include "bench/markdown_table.hpp"
 
 namespace lf::bench {
@@ -49,7 +51,8 @@ ordered_json config_json(const FleetRunSetup& setup, const FleetRunResult& resul
           {"pedestrians", o.pedestrians},
           {"pedestrian_accel_mps2", o.pedestrian_accel},
           {"sim_faults", sim_faults_json(setup.options.sim_faults)},
-          {"mode", o.mode},
+          {"pedestrian_file", o.pedestrian_file},
+          {"mode", missions::to_string(o.mode)},
           {"rate_hz", o.rate_hz},
           {"duration_s", o.duration_s},
           {"seed", o.seed},
@@ -138,6 +141,7 @@ ordered_json tracking_json(const FleetRunResult& result) {
           {"p50_m", optional_number(number_at(sim, "/tracking/p50_m"))},
           {"p95_m", optional_number(number_at(sim, "/tracking/p95_m"))},
           {"p99_m", optional_number(number_at(sim, "/tracking/p99_m"))},
+          {"quantiles_m", at(sim, "/tracking/quantiles_m")},
           {"samples", optional_number(number_at(sim, "/tracking/samples"))}};
 }
 
@@ -229,17 +233,6 @@ ordered_json targets_json(const Json& report) {
   return targets;
 }
 
-std::string cell(const json& value, int decimals) {
-  return value.is_number() ? fixed_decimals(value.get<double>(), decimals) : std::string("-");
-}
-
-std::string pair_cell(const json& a, const json& b, int decimals, double scale = 1) {
-  const auto scaled = [&](const json& v) {
-    return v.is_number() ? json(v.get<double>() * scale) : json();
-  };
-  return cell(scaled(a), decimals).append(" / ").append(cell(scaled(b), decimals));
-}
-
 // "robot-robot / robot-obstacle / robot-pedestrian" envelope breaches; "-" before lf-sim counted
 // them.
 std::string breaches_cell(const json& safety) {
@@ -264,6 +257,16 @@ std::string centimetres(const json& metres) {
 
 std::string yes_no(const json& value) {
   return value.is_boolean() ? (value.get<bool>() ? "yes" : "**no**") : "-";
+}
+
+// The formation against its target after the settling time (--mode follow --target).
+ordered_json follow_json(const FleetRunSetup& setup, const FleetRunResult& result) {
+  FollowSpec spec;
+  spec.target = setup.options.target;
+  const auto radius = number_at(result.missiond_summary, "/settings/follow_radius");
+  spec.radius = radius.value_or(setup.options.follow_radius.value_or(spec.radius));
+  spec.from_sim_s = result.sim_started_before_window_s + setup.options.follow_settle_s;
+  return follow_metrics_json((setup.launch.out_dir / "recording.json").string(), spec);
 }
 
 }  // namespace
@@ -297,6 +300,8 @@ ordered_json fleet_report_json(const FleetRunSetup& setup, const FleetRunResult&
                           {{"requested", setup.launch.options.pedestrians},
                            {"seen_on_server_max", result.pedestrians_seen_max}}},
                          {"processes", processes_json(result)}};
+  if (setup.launch.options.mode == missions::MissionMode::follow && !setup.options.target.empty())
+    report["follow"] = follow_json(setup, result);
   report["targets"] = targets_json(report);
   report["files"] = {
       {"report_md", "report.md"},
@@ -392,6 +397,8 @@ std::string fleet_report_markdown(const json& report) {
       << " | Commit: " << p["commit"].get<std::string>() << " | Command: `"
       << p["command"].get<std::string>() << "`\n\n";
   out << fleet_runs_table({{"run", report}}) << "\n" << fleet_process_table(report) << "\n";
+  if (const std::string follow = follow_table({{"run", report}}); !follow.empty())
+    out << follow << "\n";
   const json& t = report["targets"];
   out << "Targets: no robot-robot or robot-static collision "
       << yes_no(t["no_robot_or_static_collision"]) << ", no contact at the robot's fault "
@@ -443,6 +450,18 @@ std::string fleet_summary_text(const json& report) {
   out << "tracking: p50 " << centimetres(tracking["p50_m"]) << " cm, p95 "
       << centimetres(tracking["p95_m"]) << " cm, RMS " << centimetres(tracking["rms_m"])
       << " cm, max " << centimetres(tracking["max_m"]) << " cm\n";
+  if (report.contains("follow")) {
+    const json& follow = report["follow"];
+    const json slot = follow.value("slot_error_m", json::object());
+    const json radius = follow.value("radius_error_m", json::object());
+    if (follow.value("error", std::string()).empty())
+      out << "follow: slot error p50 " << cell(slot.value("p50", json()), 1, 100) << " cm, p95 "
+          << cell(slot.value("p95", json()), 1, 100) << " cm, radius error p95 "
+          << cell(radius.value("p95", json()), 1, 100) << " cm, min gap to the target "
+          << cell(follow.value("min_target_gap_m", json()), 3) << " m\n";
+    else
+      out << "follow: not measured: " << follow["error"].get<std::string>() << "\n";
+  }
   out << "targets held: " << (report["targets"]["held"] == true ? "yes" : "no") << "\n";
   if (!report["failure"].get<std::string>().empty())
     out << "failure: " << report["failure"].get<std::string>() << "\n";

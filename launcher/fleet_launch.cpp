@@ -153,9 +153,12 @@ void FleetRunner::start_fleet() {
                                   // The log gets the summary's table; the file keeps the JSON.
                                   "--summary-format", "markdown", "--quiet"};
   if (options_.pedestrians > 0)
-    sim.insert(sim.end(),
-               {"--random-pedestrians", std::to_string(options_.pedestrians), "--pedestrian-accel",
-                std::to_string(options_.pedestrian_accel), "--report-obstacles", address()});
+    sim.insert(sim.end(), {"--random-pedestrians", std::to_string(options_.pedestrians),
+                           "--pedestrian-accel", std::to_string(options_.pedestrian_accel)});
+  if (!options_.pedestrian_file.empty())
+    sim.insert(sim.end(), {"--pedestrians", fs::absolute(options_.pedestrian_file).string()});
+  if (options_.pedestrians > 0 || !options_.pedestrian_file.empty())
+    sim.insert(sim.end(), {"--report-obstacles", address()});
   sim.insert(sim.end(), options_.sim_arguments.begin(), options_.sim_arguments.end());
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);
@@ -164,12 +167,21 @@ void FleetRunner::start_fleet() {
 
 void FleetRunner::start_missions() {
   result_.goal_source = "lf-missiond";
-  start("lf-missiond",
-        {launch_.binaries.missiond.string(), "--server", address(), "--fleet",
-         launch_.fleet_file.string(), "--mode", options_.mode, "--seed",
-         std::to_string(options_.seed), "--summary-out", out("missiond-summary.json").string(),
-         "--quiet"},
-        10s);
+  std::vector<std::string> missiond = {launch_.binaries.missiond.string(),
+                                       "--server",
+                                       address(),
+                                       "--fleet",
+                                       launch_.fleet_file.string(),
+                                       "--mode",
+                                       missions::to_string(options_.mode),
+                                       "--seed",
+                                       std::to_string(options_.seed),
+                                       "--summary-out",
+                                       out("missiond-summary.json").string(),
+                                       "--quiet"};
+  missiond.insert(missiond.end(), options_.missiond_arguments.begin(),
+                  options_.missiond_arguments.end());
+  start("lf-missiond", missiond, 10s);
 }
 
 bool FleetRunner::wait_for_robots() {
@@ -219,7 +231,7 @@ void FleetRunner::show(double elapsed_s) {
   const LiveStatus& status = monitor_->status();
   if (options_.live) {
     BoardContext context{
-        options_.mode,
+        missions::to_string(options_.mode),
         options_.rate_hz,
         options_.duration_s,
         std::string("Ctrl-C stops the fleet; logs in ").append(launch_.out_dir.string()),

@@ -3,6 +3,8 @@
 // lf-fleet's and lf-bench-fleet's alike, so they are read here, once, for both.
 #include "launcher/launch_options.hpp"
 
+#include <optional>
+
 #include "fleet_api/api_limits.hpp"
 
 namespace lf::launcher {
@@ -17,10 +19,15 @@ void add_fleet_flags(base::CommandLine& cli, LaunchOptions& options) {
     options.pedestrian_accel = v.non_negative();
     if (options.pedestrian_accel > 20) v.fail("expected 0 to 20 m/s^2");
   });
+  cli.value("--pedestrian-file", [&](const base::FlagValue& v) {
+    if (!std::filesystem::is_regular_file(v.text))
+      v.fail(std::string("no file '").append(v.text).append("'"));
+    options.pedestrian_file = v.text;
+  });
   cli.value("--mode", [&](const base::FlagValue& v) {
-    if (v.text != "async" && v.text != "sync" && v.text != "follow")
-      v.fail(std::string("expected async, sync or follow, got '").append(v.text).append("'"));
-    options.mode = v.text;
+    const std::optional<missions::MissionMode> mode = missions::parse_mission_mode(v.text);
+    if (!mode) v.fail(missions::bad_mission_mode(v.text));
+    options.mode = *mode;
   });
   cli.value("--rate-hz", [&](const base::FlagValue& v) {
     options.rate_hz = v.positive();
@@ -50,13 +57,23 @@ void add_output_flags(base::CommandLine& cli, LaunchOptions& options) {
   cli.on_switch("--logs", [&] { options.logs = true; });
 }
 
+// --FLAG=VALUE as the two arguments FLAG VALUE; anything else is refused naming the flag it
+// came with.
+void append_flag_and_value(const base::FlagValue& v, std::vector<std::string>& arguments) {
+  const auto equals = v.text.find('=');
+  if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
+    v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
+  arguments.push_back(v.text.substr(0, equals));
+  arguments.push_back(v.text.substr(equals + 1));
+}
+
 void add_passed_on_flags(base::CommandLine& cli, LaunchOptions& options) {
-  cli.value("--server-flag", [&](const base::FlagValue& v) {
-    const auto equals = v.text.find('=');
-    if (v.text.rfind("--", 0) != 0 || equals == std::string::npos || equals == 2)
-      v.fail(std::string("expected --FLAG=VALUE, got '").append(v.text).append("'"));
-    options.server_arguments.push_back(v.text.substr(0, equals));
-    options.server_arguments.push_back(v.text.substr(equals + 1));
+  cli.value("--server-flag",
+            [&](const base::FlagValue& v) { append_flag_and_value(v, options.server_arguments); });
+  cli.value("--sim-flag",
+            [&](const base::FlagValue& v) { append_flag_and_value(v, options.sim_arguments); });
+  cli.value("--missiond-flag", [&](const base::FlagValue& v) {
+    append_flag_and_value(v, options.missiond_arguments);
   });
   cli.value("--agent-flag", [&](const base::FlagValue& v) {
     if (v.text.rfind("--", 0) != 0 || v.text.size() < 3)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "base/command_line.hpp"
+#include "clients/missiond/mission_mode.hpp"
 
 namespace lf::launcher {
 
@@ -16,7 +17,8 @@ struct LaunchOptions {
   std::string fleet_file;  // empty: default_fleet_file()
   int pedestrians = 0;
   double pedestrian_accel = 1.5;  // m/s^2, lf-sim --pedestrian-accel
-  std::string mode = "async";     // lf-missiond --mode: async, sync or follow
+  std::string pedestrian_file;    // scripted people or obstacles, lf-sim --pedestrians; empty: none
+  missions::MissionMode mode = missions::MissionMode::async;  // lf-missiond --mode
   double rate_hz = 10;
   double duration_s = 0;  // 0: until SIGINT/SIGTERM
   std::uint64_t seed = 1;
@@ -28,14 +30,17 @@ struct LaunchOptions {
   bool quiet = false;   // neither, only errors and the summary
   bool logs = false;    // the processes' logs followed (and their last lines on stop)
   // More arguments of each program, in order, after the launcher's own.
-  std::vector<std::string> server_arguments, agent_arguments, sim_arguments;
+  std::vector<std::string> server_arguments, agent_arguments, sim_arguments, missiond_arguments;
 
   // lf-server --goal-mode: synchronous for sync goals, asynchronous for async and follow.
-  const char* server_goal_mode() const { return mode == "sync" ? "synchronous" : "asynchronous"; }
+  const char* server_goal_mode() const {
+    return mode == missions::MissionMode::sync ? "synchronous" : "asynchronous";
+  }
 };
 
-// The flags above (and --server-flag FLAG=VALUE, --agent-flag FLAG[=VALUE], which append to the
-// extra arguments); a bad value throws base::UsageError naming the flag.
+// The flags above (--pedestrian-file FILE for pedestrian_file, and --server-flag FLAG=VALUE,
+// --agent-flag FLAG[=VALUE], --sim-flag FLAG=VALUE, --missiond-flag FLAG=VALUE, which append to
+// the extra arguments); a bad value throws base::UsageError naming the flag.
 void add_launch_flags(base::CommandLine& cli, LaunchOptions& options);
 
 // The shipped arena, examples/arena16.json, from the working directory or else `source_dir`.

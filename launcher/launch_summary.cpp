@@ -63,7 +63,8 @@ std::string launch_summary_text(const FleetLaunch& launch, const LaunchResult& r
   std::ostringstream out;
   const LiveStatus& live = result.live;
   out << "ran " << clock_text(result.measured_s) << " with " << launch.fleet.agents.size()
-      << " robots (" << launch.options.mode << " goals), stopped by " << result.stopped_by << "\n";
+      << " robots (" << missions::to_string(launch.options.mode) << " goals), stopped by "
+      << result.stopped_by << "\n";
   out << "goals: " << live.goals_reached << " reached (" << std::fixed << std::setprecision(1)
       << live.goals_per_minute() << " per minute), " << live.goals_failed << " failed\n";
   out << "planner: " << result.planner.replans << " replans, " << result.planner.deadline_misses

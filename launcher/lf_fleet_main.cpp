@@ -18,15 +18,19 @@ constexpr const char* kTool = "lf-fleet";
 
 constexpr const char* kUsage =
     "usage: lf-fleet [--fleet FILE] [--pedestrians P] [--pedestrian-accel A]\n"
-    "                [--mode async|sync|follow] [--rate-hz R] [--duration-s S] [--seed N]\n"
-    "                [--domain D] [--port P] [--out DIR] [--db FILE] [--live] [--quiet] [--logs]\n"
-    "                [--server-flag FLAG=VALUE ...] [--agent-flag FLAG[=VALUE] ...]\n"
+    "                [--pedestrian-file FILE] [--mode async|sync|follow] [--rate-hz R]\n"
+    "                [--duration-s S] [--seed N] [--domain D] [--port P] [--out DIR] [--db FILE]\n"
+    "                [--live] [--quiet] [--logs] [--server-flag FLAG=VALUE ...]\n"
+    "                [--agent-flag FLAG[=VALUE] ...] [--sim-flag FLAG=VALUE ...]\n"
+    "                [--missiond-flag FLAG=VALUE ...]\n"
     "  starts lf-server, lf-agent, lf-sim (real time) and lf-missiond and runs the fleet until\n"
     "  Ctrl-C (or --duration-s), then stops them in order: lf-missiond, lf-sim, lf-agent, "
     "lf-server\n"
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
     "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 0)\n"
     "  --pedestrian-accel A  m/s^2 they slow down to turn and speed up at (default 1.5)\n"
+    "  --pedestrian-file FILE  scripted people or moving obstacles (lf-sim --pedestrians FILE,\n"
+    "                 docs/fleet-sim.md), reported to the server as the random ones are\n"
     "  --mode         lf-missiond's lifelong goals: async (each robot on its own), sync (in\n"
     "                 rounds) or follow (a formation around a moving target); default async\n"
     "  --rate-hz      the server's replanning rate (default 10)\n"
@@ -41,6 +45,8 @@ constexpr const char* kUsage =
     "                 lines on stop\n"
     "  --server-flag FLAG=VALUE  passes FLAG VALUE on to lf-server (repeatable)\n"
     "  --agent-flag FLAG[=VALUE]  passes FLAG (and VALUE) on to lf-agent (repeatable)\n"
+    "  --sim-flag FLAG=VALUE, --missiond-flag FLAG=VALUE  the same for lf-sim and lf-missiond,\n"
+    "                 e.g. --missiond-flag --target=walker (lf-missiond --help)\n"
     "exit: 0 every process stopped cleanly, 2 bad usage, 3 a process failed or did not stop "
     "cleanly";
 

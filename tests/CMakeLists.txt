@@ -17,6 +17,7 @@ endforeach()
 
 # The loop benchmark's executors are in no library every test links.
 target_link_libraries(bench_filtered_executor_test PRIVATE lf_bench_loop_executors)
+target_link_libraries(bench_follow_metrics_test PRIVATE lf_bench_follow)
 # The goal sampler's reachability test is the benchmarks' (the planner's roadmap).
 target_link_libraries(missions_policy_test PRIVATE lf_bench_reachability)
 # The benchmarks' flag values are in their support library.

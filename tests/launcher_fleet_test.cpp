@@ -175,7 +175,11 @@ TEST_F(LfFleet, BadFlagsExitTwoNamingTheFlag) {
       {{"--domain", "300"}, "--domain"},
       {{"--live", "--quiet"}, "--live"},
       {{"--server-flag", "moving-margin"}, "--server-flag"},
-      {{"--robots", "4"}, "--robots"},  // lf-bench-fleet's, not lf-fleet's
+      {{"--sim-flag", "--record"}, "--sim-flag"},
+      {{"--missiond-flag", "target=walker"}, "--missiond-flag"},
+      {{"--pedestrian-file", (dir_ / "missing.json").string()}, "--pedestrian-file"},
+      {{"--robots", "4"}, "--robots"},       // lf-bench-fleet's, not lf-fleet's
+      {{"--target", "walker"}, "--target"},  // lf-bench-fleet's too
       {{"--frobnicate"}, "--frobnicate"}};
   for (const auto& [flags, named] : cases) {
     const CliRun run = run_cli(LF_FLEET_BINARY, flags, dir_, 30);
@@ -188,6 +192,8 @@ TEST_F(LfFleet, BadFlagsExitTwoNamingTheFlag) {
   const CliRun help = run_cli(LF_FLEET_BINARY, {"--help"}, dir_, 30);
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("usage: lf-fleet"), std::string::npos);
+  for (const char* flag : {"--pedestrian-file", "--sim-flag", "--missiond-flag"})
+    EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
 }
 
 TEST(LogFollower, GivesCompleteNewLinesOnceAndTheLastLines) {
