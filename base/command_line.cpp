@@ -108,7 +108,7 @@ bool CommandLine::parse(int argc, const char* const* argv) const {
     if (argument == "-h" || argument == "--help") return false;
   }
   for (std::size_t i = 0; i < arguments.size(); ++i) {
-    if (arguments[i].rfind("--", 0) == 0) {
+    if (is_flag(arguments[i])) {
       parse_flag(arguments, i);
     } else if (positional_) {
       positional_({std::string("argument ").append(quoted(arguments[i])), arguments[i]});
@@ -117,6 +117,13 @@ bool CommandLine::parse(int argc, const char* const* argv) const {
     }
   }
   return true;
+}
+
+bool CommandLine::is_flag(const std::string& argument) const {
+  // A short flag ("-o") only when the tool has it: other dash words (a negative number, "-")
+  // stay arguments.
+  return argument.rfind("--", 0) == 0 || values_.count(argument) > 0 ||
+         switches_.count(argument) > 0;
 }
 
 void CommandLine::parse_flag(const std::vector<std::string>& arguments, std::size_t& i) const {

@@ -70,9 +70,11 @@ class CommandLine {
   // `usage` is printed for --help.
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
 
+  // `flag` is "--name", or a short "-n" (taken as a flag only when given exactly like that).
   void value(const std::string& flag, ValueHandler handler);
   void on_switch(const std::string& flag, SwitchHandler handler);
-  // Arguments that do not start with "--", in order; without a handler they are errors.
+  // Arguments that are not flags (not "--..." nor a short flag the tool has), in order; without a
+  // handler they are errors.
   void positional(ValueHandler handler) { positional_ = std::move(handler); }
 
   // Runs the handlers in argument order. False when -h or --help was given (nothing else is
@@ -82,6 +84,7 @@ class CommandLine {
   const std::string& usage() const { return usage_; }
 
  private:
+  bool is_flag(const std::string& argument) const;
   void parse_flag(const std::vector<std::string>& arguments, std::size_t& i) const;
 
   std::string usage_;

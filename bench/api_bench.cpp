@@ -9,13 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <thread>
 
-#include "base/tool_report.hpp"
+#include "base/command_line.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/instance_generator.hpp"
@@ -46,38 +47,30 @@ constexpr const char* kUsage =
     "usage: lf-bench-api [--robots N] [--clients C] [--duration-s T] [--client-rate-hz R]\n"
     "                    [--planner-hz H] [--domain D] [--out-md FILE]\n"
     "  Half the clients send get_state, half set_goals (lifelong random goals), each paced at\n"
-    "  R requests per second, for T seconds, while the server replans N robots at H Hz.\n";
+    "  R requests per second, for T seconds, while the server replans N robots at H Hz.";
 
-std::optional<std::string> parse(int argc, char** argv, Settings& s) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help") return "";
-    if (i + 1 >= argc) return flag + ": needs a value";
-    const std::string value = argv[++i];
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    if (flag == "--out-md") {
-      s.out_md = value;
-      continue;
-    }
-    if (*end != '\0' || !(number > 0))
-      return flag + ": expected a positive number, got '" + value + "'";
-    if (flag == "--robots")
-      s.robots = static_cast<int>(number);
-    else if (flag == "--clients")
-      s.clients = static_cast<int>(number);
-    else if (flag == "--duration-s")
-      s.duration_s = number;
-    else if (flag == "--client-rate-hz")
-      s.requests_per_client_hz = number;
-    else if (flag == "--planner-hz")
-      s.planner_hz = number;
-    else if (flag == "--domain")
-      s.domain = static_cast<int>(number);
-    else
-      return "unknown flag '" + flag + "'";
-  }
-  return std::nullopt;
+// Nothing for --help; throws base::UsageError naming the flag.
+std::optional<Settings> parse(int argc, const char* const* argv) {
+  Settings s;
+  base::CommandLine cli(kUsage);
+  constexpr std::int64_t kMaxCount = std::numeric_limits<int>::max();
+  const auto count = [&](const char* flag, int& into) {
+    cli.value(flag, [&into](const base::FlagValue& v) {
+      into = static_cast<int>(v.integer(1, kMaxCount));
+    });
+  };
+  const auto rate = [&](const char* flag, double& into) {
+    cli.value(flag, [&into](const base::FlagValue& v) { into = v.positive(); });
+  };
+  count("--robots", s.robots);
+  count("--clients", s.clients);
+  count("--domain", s.domain);
+  rate("--duration-s", s.duration_s);
+  rate("--client-rate-hz", s.requests_per_client_hz);
+  rate("--planner-hz", s.planner_hz);
+  cli.value("--out-md", [&s](const base::FlagValue& v) { s.out_md = v.text; });
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  return s;
 }
 
 using clients::LineClient;
@@ -294,13 +287,8 @@ int run(const Settings& settings, int argc, char** argv) {
 }  // namespace lf::bench
 
 int main(int argc, char** argv) {
-  lf::bench::Settings settings;
-  if (const auto problem = lf::bench::parse(argc, argv, settings)) {
-    if (problem->empty()) {
-      std::cout << lf::bench::kUsage;
-      return 0;
-    }
-    return lf::base::report_usage_error("lf-bench-api", *problem);
-  }
-  return lf::bench::run(settings, argc, argv);
+  auto parsed = lf::base::options_or_exit<lf::bench::Settings>(
+      "lf-bench-api", lf::bench::kUsage, [&] { return lf::bench::parse(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  return lf::bench::run(std::get<lf::bench::Settings>(parsed), argc, argv);
 }

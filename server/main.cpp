@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/command_line.hpp"
 #include "base/tool_report.hpp"
 #include "fleet_api/api_limits.hpp"
 #include "planner/io/instance_json.hpp"
@@ -79,7 +80,7 @@ constexpr const char* kUsage =
     "             those out of their way first and those towards them last; off: by the way to\n"
     "             the goal. Default: on for a planar fleet (ground robots), off for multirotors\n"
     "  --record-problems  write the problem of every replan that does not end solved to\n"
-    "             DIR/problem-<plan id>.json (the first 10000), for post-mortems\n";
+    "             DIR/problem-<plan id>.json (the first 10000), for post-mortems";
 
 struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
@@ -104,7 +105,8 @@ struct NumericFlag {
   double low, high;
   const char* unit;
   double* value;
-  bool whole = false;  // a count: fractions are refused
+  bool whole = false;     // a count: fractions are refused
+  bool* given = nullptr;  // set when the flag is given, for defaults that depend on the fleet
 };
 
 std::vector<NumericFlag> numeric_flags(Arguments& args) {
@@ -112,7 +114,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--rate-hz", lf::api::kMinPlannerRateHz, lf::api::kMaxPlannerRateHz, "Hz", &args.rate_hz},
       {"--token-pause", 0.1, 3600, "seconds", &args.token_pause_s},
       {"--robot-margin", 0, 1, "metres", &args.robot_margin},
-      {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s},
+      {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s, false, &args.commit_ahead_given},
       {"--moving-margin", 0, 1, "metres", &args.moving.margin},
       {"--moving-growth", 0, 2, "m/s", &args.moving.radius_growth},
       {"--hold-seconds", 0, 10, "seconds", &args.moving.hold_seconds},
@@ -132,84 +134,76 @@ std::optional<double> number_between(const std::string& value, double low, doubl
   return number;
 }
 
-std::optional<NumericFlag> numeric_flag(const std::string& flag, Arguments& args) {
-  for (const NumericFlag& numeric : numeric_flags(args))
-    if (flag == numeric.flag) return numeric;
-  return std::nullopt;
-}
-
-// Sets the flag's value, or says what is wrong with it (the flag and its range).
-std::optional<std::string> set_number(const NumericFlag& numeric, const std::string& value) {
-  const auto number = number_between(value, numeric.low, numeric.high);
+// Sets the flag's value, or throws naming the flag and its range.
+void set_number(const NumericFlag& numeric, const lf::base::FlagValue& value) {
+  const auto number = number_between(value.text, numeric.low, numeric.high);
   if (!number || (numeric.whole && std::floor(*number) != *number)) {
     std::ostringstream message;
-    message << numeric.flag << ": expected " << numeric.unit << " from " << numeric.low << " to "
-            << numeric.high << ", got '" << value << "'";
-    return message.str();
+    message << "expected " << numeric.unit << " from " << numeric.low << " to " << numeric.high
+            << ", got '" << value.text << "'";
+    value.fail(message.str());
   }
   *numeric.value = *number;
-  return std::nullopt;
+  if (numeric.given) *numeric.given = true;
 }
 
-// Sets an on/off flag, or says what is wrong with its value.
-std::optional<std::string> set_switch(const std::string& flag, const std::string& value, bool& on) {
-  if (value != "on" && value != "off") return flag + ": expected on or off, got '" + value + "'";
-  on = value == "on";
-  return std::nullopt;
+// An on/off flag's value.
+bool on_off(const lf::base::FlagValue& value) {
+  if (value.text != "on" && value.text != "off")
+    value.fail("expected on or off, got '" + value.text + "'");
+  return value.text == "on";
 }
 
-std::optional<std::string> parse(int argc, char** argv, Arguments& args) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") return "";
-    if (i + 1 >= argc) return flag + ": needs a value";
-    const std::string value = argv[++i];
-    if (const auto numeric = numeric_flag(flag, args)) {
-      if (auto problem = set_number(*numeric, value)) return problem;
-      if (flag == "--commit-ahead") args.commit_ahead_given = true;
-      continue;
-    }
-    if (flag == "--fleet") {
-      args.fleet = value;
-    } else if (flag == "--listen") {
-      args.listen = value;
-    } else if (flag == "--db") {
-      args.db = value;
-    } else if (flag == "--record-problems") {
-      args.record_problems = value;
-    } else if (flag == "--tokens") {
-      args.tokens = value;
-    } else if (flag == "--stop-at-sides") {
-      if (auto problem = set_switch(flag, value, args.moving.stop_at_sides)) return problem;
-    } else if (flag == "--refuges") {
-      if (auto problem = set_switch(flag, value, args.refuge.move_goals)) return problem;
-    } else if (flag == "--walk-back-from-sides") {
-      if (auto problem = set_switch(flag, value, args.refuge.walk_back_from_sides)) return problem;
-    } else if (flag == "--step-aside") {
-      bool on = false;
-      if (auto problem = set_switch(flag, value, on)) return problem;
-      args.step_aside = on;
-    } else if (flag == "--trigger") {
-      const auto trigger = lf::api::parse_planner_trigger(value);
-      if (!trigger)
-        return "--trigger: expected " + lf::api::planner_trigger_names() + ", got '" + value + "'";
-      args.trigger = *trigger;
-    } else if (flag == "--goal-mode") {
-      if (value != "asynchronous" && value != "synchronous")
-        return "--goal-mode: expected asynchronous or synchronous, got '" + value + "'";
-      args.goal_mode = value;
-    } else if (flag == "--domain") {
-      const auto [end, error] =
-          std::from_chars(value.data(), value.data() + value.size(), args.domain);
-      if (error != std::errc() || end != value.data() + value.size() || args.domain < 0 ||
-          args.domain > 232)
-        return "--domain: expected an integer from 0 to 232, got '" + value + "'";
-    } else {
-      return "unknown flag '" + flag + "'";
-    }
+void add_text_flags(lf::base::CommandLine& cli, Arguments& args) {
+  const auto text = [&cli](const char* flag, std::string& into) {
+    cli.value(flag, [&into](const lf::base::FlagValue& v) { into = v.text; });
+  };
+  text("--fleet", args.fleet);
+  text("--listen", args.listen);
+  text("--db", args.db);
+  text("--record-problems", args.record_problems);
+  text("--tokens", args.tokens);
+}
+
+void add_choice_flags(lf::base::CommandLine& cli, Arguments& args) {
+  const auto on_off_flag = [&cli](const char* flag, bool& into) {
+    cli.value(flag, [&into](const lf::base::FlagValue& v) { into = on_off(v); });
+  };
+  on_off_flag("--stop-at-sides", args.moving.stop_at_sides);
+  on_off_flag("--refuges", args.refuge.move_goals);
+  on_off_flag("--walk-back-from-sides", args.refuge.walk_back_from_sides);
+  cli.value("--step-aside", [&args](const lf::base::FlagValue& v) { args.step_aside = on_off(v); });
+  cli.value("--trigger", [&args](const lf::base::FlagValue& v) {
+    const auto trigger = lf::api::parse_planner_trigger(v.text);
+    if (!trigger) v.fail("expected " + lf::api::planner_trigger_names() + ", got '" + v.text + "'");
+    args.trigger = *trigger;
+  });
+  cli.value("--goal-mode", [&args](const lf::base::FlagValue& v) {
+    if (v.text != "asynchronous" && v.text != "synchronous")
+      v.fail("expected asynchronous or synchronous, got '" + v.text + "'");
+    args.goal_mode = v.text;
+  });
+  cli.value("--domain", [&args](const lf::base::FlagValue& v) {
+    const auto [end, error] =
+        std::from_chars(v.text.data(), v.text.data() + v.text.size(), args.domain);
+    if (error != std::errc() || end != v.text.data() + v.text.size() || args.domain < 0 ||
+        args.domain > 232)
+      v.fail("expected an integer from 0 to 232, got '" + v.text + "'");
+  });
+}
+
+// Nothing for --help; throws lf::base::UsageError naming the flag.
+std::optional<Arguments> parse(int argc, const char* const* argv) {
+  Arguments args;
+  lf::base::CommandLine cli(kUsage);
+  for (const NumericFlag& numeric : numeric_flags(args)) {
+    cli.value(numeric.flag, [numeric](const lf::base::FlagValue& v) { set_number(numeric, v); });
   }
-  if (args.fleet.empty()) return "--fleet: required";
-  return std::nullopt;
+  add_text_flags(cli, args);
+  add_choice_flags(cli, args);
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (args.fleet.empty()) throw lf::base::UsageError("--fleet: required");
+  return args;
 }
 
 std::optional<std::pair<std::string, unsigned short>> split_listen(const std::string& listen) {
@@ -234,14 +228,10 @@ std::string read_file(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Arguments args;
-  if (const auto problem = parse(argc, argv, args)) {
-    if (problem->empty()) {
-      std::cout << kUsage;
-      return 0;
-    }
-    return lf::base::report_usage_error("lf-server", *problem);
-  }
+  auto parsed =
+      lf::base::options_or_exit<Arguments>("lf-server", kUsage, [&] { return parse(argc, argv); });
+  if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+  const Arguments& args = std::get<Arguments>(parsed);
   const auto listen = split_listen(args.listen);
   if (!listen) {
     return lf::base::report_usage_error(

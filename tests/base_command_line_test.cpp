@@ -125,6 +125,22 @@ TEST(CommandLine, TakesValuesSwitchesAndPositionalArgumentsInOrder) {
   EXPECT_EQ(cli.usage(), "usage: tool [--rate HZ] [--quiet] FILE...");
 }
 
+// lf-plan's "-o FILE": a short flag is one only when the tool has it, so "-1" and "-" stay
+// arguments.
+TEST(CommandLine, AShortFlagIsAFlagOnlyWhenTheToolHasIt) {
+  Parsed parsed;
+  CommandLine cli = parser_into(parsed);
+  std::string output;
+  cli.value("-o", [&](const FlagValue& v) { output = v.text; });
+  const Arguments arguments{"-o", "out.json", "-", "-1"};
+  EXPECT_TRUE(cli.parse(arguments.argc(), arguments.argv()));
+  EXPECT_EQ(output, "out.json");
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"-", "-1"}));
+  const Arguments missing{"a.json", "-o"};
+  EXPECT_EQ(usage_error_of([&] { cli.parse(missing.argc(), missing.argv()); }),
+            "-o: needs a value");
+}
+
 TEST(CommandLine, HelpAnywhereChecksNothingElse) {
   for (const char* help : {"-h", "--help"}) {
     Parsed parsed;

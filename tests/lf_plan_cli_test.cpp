@@ -171,12 +171,12 @@ void expect_usage_error(const CliRun& result, const std::string& problem) {
 
 TEST_F(LfPlanCli, BadFlags) {
   const std::string file = write_instance(base_instance()).string();
-  expect_usage_error(run_lf_plan({file, "--frobnicate"}), "unknown option '--frobnicate'");
+  expect_usage_error(run_lf_plan({file, "--frobnicate"}), "unknown flag '--frobnicate'");
   expect_usage_error(run_lf_plan({file, "--time-limit-ms", "-5"}), "--time-limit-ms");
   expect_usage_error(run_lf_plan({file, "--time-limit-ms", "fast"}), "--time-limit-ms");
   expect_usage_error(run_lf_plan({file, "--time-limit-ms=12ms"}), "--time-limit-ms");
   expect_usage_error(run_lf_plan({file, "--seed", "-1"}), "--seed");
-  expect_usage_error(run_lf_plan({file, "-o"}), "-o needs a value");
+  expect_usage_error(run_lf_plan({file, "-o"}), "-o: needs a value");
   expect_usage_error(run_lf_plan({}), "no instance file");
   expect_usage_error(run_lf_plan({file, file}), "more than one instance file");
 }
@@ -245,7 +245,7 @@ TEST_F(LfPlanCli, ReplanPlansARecordedProblemAsTheServerDoes) {
   EXPECT_LE((solution.paths[1].back() - Vec3(0.5, 3.5, 1.0)).norm(), 0.1);
   const CliRun flag_value = run_lf_plan({file.string(), "--replan=yes"});
   EXPECT_EQ(flag_value.exit_code, 2);
-  EXPECT_NE(flag_value.err.find("--replan takes no value"), std::string::npos) << flag_value.err;
+  EXPECT_NE(flag_value.err.find("--replan: takes no value"), std::string::npos) << flag_value.err;
 }
 
 TEST_F(LfPlanCli, WritesFilesAndSummary) {

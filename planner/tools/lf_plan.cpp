@@ -9,9 +9,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "base/command_line.hpp"
 #include "base/tool_report.hpp"
 #include "planner/io/instance_json.hpp"
 #include "planner/io/svg.hpp"
@@ -26,7 +26,7 @@ using namespace lf::planner;
 
 enum ExitCode : int { kSolved = 0, kUnsolved = 1, kBadInput = 2, kInternalError = 3 };
 
-constexpr std::string_view kUsage =
+constexpr const char* kUsage =
     "usage: lf-plan INSTANCE.json [--time-limit-ms N] [--seed S] [-o SOLUTION.json] "
     "[--svg FILE] [--summary] [--anytime] [--replan] [--step-aside]";
 // About 31 years: large enough for any use, small enough that now + limit cannot overflow.
@@ -46,101 +46,58 @@ struct CliOptions {
 // lf-server's bound on start repair (server/planning_loop.cpp).
 constexpr double kServerMaxRepair = 0.75;
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // Every message is one stderr line, as every LF tool writes them.
 void report(const std::string& message) {
   lf::base::report_line("lf-plan", message);
 }
 
-std::optional<std::uint64_t> parse_unsigned(std::string_view text) {
-  std::uint64_t value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size()) return {};
-  return value;
-}
-
-// Takes the value of a flag given as "--flag VALUE" or "--flag=VALUE".
-class ArgumentCursor {
- public:
-  ArgumentCursor(int argc, char** argv) : arguments_(argv + 1, argv + argc) {}
-  bool done() const { return next_ >= arguments_.size(); }
-  std::string take() { return arguments_[next_++]; }
-  std::string value_of(const std::string& flag, const std::optional<std::string>& inline_value) {
-    if (inline_value) return *inline_value;
-    if (done()) throw UsageError(flag + " needs a value");
-    return take();
-  }
-
- private:
-  std::vector<std::string> arguments_;
-  std::size_t next_ = 0;
-};
-
-std::uint64_t unsigned_flag(const std::string& flag, const std::string& value, std::uint64_t max,
+std::uint64_t unsigned_flag(const lf::base::FlagValue& value, std::uint64_t max,
                             const std::string& what) {
-  const auto number = parse_unsigned(value);
-  if (!number || *number > max) {
-    throw UsageError(flag + ": expected " + what + ", got '" + value + "'");
+  std::uint64_t number = 0;
+  const char* end = value.text.data() + value.text.size();
+  const auto [stop, error] = std::from_chars(value.text.data(), end, number);
+  if (value.text.empty() || error != std::errc() || stop != end || number > max) {
+    value.fail("expected " + what + ", got '" + value.text + "'");
   }
-  return *number;
+  return number;
 }
 
-CliOptions parse_arguments(int argc, char** argv) {
+void add_flags(lf::base::CommandLine& cli, CliOptions& options) {
+  cli.value("--time-limit-ms", [&options](const lf::base::FlagValue& v) {
+    options.planner.time_limit = std::chrono::milliseconds(
+        unsigned_flag(v, kMaxTimeLimitMs, "a non-negative whole number of milliseconds"));
+  });
+  cli.value("--seed", [&options](const lf::base::FlagValue& v) {
+    options.planner.seed = unsigned_flag(v, UINT64_MAX, "a non-negative integer");
+  });
+  for (const char* flag : {"-o", "--output"}) {
+    cli.value(flag, [&options](const lf::base::FlagValue& v) { options.output_file = v.text; });
+  }
+  cli.value("--svg", [&options](const lf::base::FlagValue& v) { options.svg_file = v.text; });
+  cli.on_switch("--summary", [&options] { options.summary = true; });
+  cli.on_switch("--replan", [&options] { options.replan = true; });
+  cli.on_switch("--anytime", [&options] { options.planner.anytime = true; });
+  cli.on_switch("--step-aside", [&options] { options.planner.step_aside_first = true; });
+}
+
+// Nothing for --help; throws lf::base::UsageError naming the flag.
+std::optional<CliOptions> parse_arguments(int argc, const char* const* argv) {
   CliOptions options;
-  ArgumentCursor cursor(argc, argv);
-  while (!cursor.done()) {
-    std::string flag = cursor.take();
-    std::optional<std::string> inline_value;
-    if (const auto equals = flag.find('='); flag.starts_with("--") && equals != flag.npos) {
-      inline_value = flag.substr(equals + 1);
-      flag.erase(equals);
+  lf::base::CommandLine cli(kUsage);
+  add_flags(cli, options);
+  cli.positional([&options](const lf::base::FlagValue& v) {
+    // "-" alone is a file name; any other dash word is a flag lf-plan does not have.
+    if (v.text.starts_with("-") && v.text != "-")
+      throw lf::base::UsageError("unknown flag '" + v.text + "'");
+    if (!options.instance_file.empty()) {
+      throw lf::base::UsageError("more than one instance file ('" + options.instance_file + "', '" +
+                                 v.text + "')");
     }
-    if (flag == "--time-limit-ms") {
-      const auto ms = unsigned_flag(flag, cursor.value_of(flag, inline_value), kMaxTimeLimitMs,
-                                    "a non-negative whole number of milliseconds");
-      options.planner.time_limit = std::chrono::milliseconds(ms);
-    } else if (flag == "--seed") {
-      options.planner.seed = unsigned_flag(flag, cursor.value_of(flag, inline_value), UINT64_MAX,
-                                           "a non-negative integer");
-    } else if (flag == "-o" || flag == "--output") {
-      options.output_file = cursor.value_of(flag, inline_value);
-    } else if (flag == "--svg") {
-      options.svg_file = cursor.value_of(flag, inline_value);
-    } else if (flag == "--summary") {
-      if (inline_value) throw UsageError("--summary takes no value");
-      options.summary = true;
-    } else if (flag == "--replan") {
-      if (inline_value) throw UsageError("--replan takes no value");
-      options.replan = true;
-    } else if (flag == "--anytime") {
-      if (inline_value) throw UsageError("--anytime takes no value");
-      options.planner.anytime = true;
-    } else if (flag == "--step-aside") {
-      if (inline_value) throw UsageError("--step-aside takes no value");
-      options.planner.step_aside_first = true;
-    } else if (flag.starts_with("-") && flag != "-") {
-      throw UsageError("unknown option '" + flag + "'");
-    } else if (options.instance_file.empty()) {
-      options.instance_file = flag;
-    } else {
-      throw UsageError("more than one instance file ('" + options.instance_file + "', '" + flag +
-                       "')");
-    }
-  }
-  if (options.instance_file.empty()) throw UsageError("no instance file given");
+    options.instance_file = v.text;
+  });
+  if (!cli.parse(argc, argv)) return std::nullopt;
+  if (options.instance_file.empty()) throw lf::base::UsageError("no instance file given");
   return options;
-}
-
-bool wants_help(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view argument = argv[i];
-    if (argument == "-h" || argument == "--help") return true;
-  }
-  return false;
 }
 
 // Violations name the agent in `agent`; make sure the printed sentence does too.
@@ -301,17 +258,10 @@ int run(const CliOptions& options) {
 
 int main(int argc, char** argv) {
   try {
-    if (wants_help(argc, argv)) {
-      std::cout << kUsage << '\n';
-      return kSolved;
-    }
-    CliOptions options;
-    try {
-      options = parse_arguments(argc, argv);
-    } catch (const UsageError& error) {
-      return lf::base::report_usage_error("lf-plan", error.what());
-    }
-    return run(options);
+    auto parsed = lf::base::options_or_exit<CliOptions>(
+        "lf-plan", kUsage, [&] { return parse_arguments(argc, argv); });
+    if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
+    return run(std::get<CliOptions>(parsed));
   } catch (const std::exception& error) {
     report(std::string("internal error: ") + error.what());
   } catch (...) {
