@@ -103,9 +103,12 @@ void CommandLine::on_switch(const std::string& flag, SwitchHandler handler) {
 }
 
 bool CommandLine::parse(int argc, const char* const* argv) const {
-  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  return parse(std::vector<std::string>(argv + 1, argv + argc));
+}
+
+bool CommandLine::parse(const std::vector<std::string>& arguments) const {
   for (const std::string& argument : arguments) {
-    if (argument == "-h" || argument == "--help") return false;
+    if (is_help(argument)) return false;
   }
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     if (is_flag(arguments[i])) {
@@ -117,6 +120,20 @@ bool CommandLine::parse(int argc, const char* const* argv) const {
     }
   }
   return true;
+}
+
+std::optional<std::size_t> CommandLine::parse_leading(
+    const std::vector<std::string>& arguments) const {
+  std::size_t i = 0;
+  for (; i < arguments.size() && (is_help(arguments[i]) || is_flag(arguments[i])); ++i) {
+    if (is_help(arguments[i])) return std::nullopt;
+    parse_flag(arguments, i);
+  }
+  return i;
+}
+
+bool CommandLine::is_help(const std::string& argument) {
+  return argument == "-h" || argument == "--help";
 }
 
 bool CommandLine::is_flag(const std::string& argument) const {

@@ -80,10 +80,17 @@ class CommandLine {
   // Runs the handlers in argument order. False when -h or --help was given (nothing else is
   // checked then); throws UsageError for an unknown flag, a missing value or a bad one.
   bool parse(int argc, const char* const* argv) const;
+  // The same for arguments without the program name (a subcommand's words, as lfctl's).
+  bool parse(const std::vector<std::string>& arguments) const;
+  // Only the flags before the first argument that is not one (lfctl's options before its
+  // command): the index of that argument (the size when there is none), or nothing when -h or
+  // --help is among those flags. Positional arguments are not taken.
+  std::optional<std::size_t> parse_leading(const std::vector<std::string>& arguments) const;
 
   const std::string& usage() const { return usage_; }
 
  private:
+  static bool is_help(const std::string& argument);
   bool is_flag(const std::string& argument) const;
   void parse_flag(const std::vector<std::string>& arguments, std::size_t& i) const;
 

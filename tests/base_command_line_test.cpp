@@ -141,6 +141,27 @@ TEST(CommandLine, AShortFlagIsAFlagOnlyWhenTheToolHasIt) {
             "-o: needs a value");
 }
 
+// lfctl's options before its command: parsing stops at the command word, whose own flags (and
+// --help) are the command's.
+TEST(CommandLine, LeadingFlagsStopAtTheFirstArgument) {
+  Parsed parsed;
+  const CommandLine cli = parser_into(parsed);
+  EXPECT_EQ(cli.parse_leading({"--rate", "20", "--quiet", "status", "--rate", "fast", "--help"}),
+            std::optional<std::size_t>(3));
+  EXPECT_DOUBLE_EQ(parsed.rate, 20);
+  EXPECT_TRUE(parsed.quiet);
+  EXPECT_TRUE(parsed.files.empty());
+  EXPECT_EQ(cli.parse_leading({"--quiet"}), std::optional<std::size_t>(1));
+  EXPECT_EQ(cli.parse_leading({"--quiet", "-h", "status"}), std::nullopt);
+  EXPECT_EQ(usage_error_of([&] {
+              cli.parse_leading({"--frobnicate", "status"});
+            }),
+            "unknown flag '--frobnicate'");
+  EXPECT_TRUE(cli.parse(std::vector<std::string>{"a.json", "--rate=5"}));
+  EXPECT_DOUBLE_EQ(parsed.rate, 5);
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"a.json"}));
+}
+
 TEST(CommandLine, HelpAnywhereChecksNothingElse) {
   for (const char* help : {"-h", "--help"}) {
     Parsed parsed;

@@ -163,7 +163,7 @@ TEST_F(LfctlTest, CommandsAgainstARealServer) {
   EXPECT_EQ(shown.out.find("evasion"), std::string::npos) << shown.out;  // gone (issue 26)
   const Outcome reflex = lfctl(dir_, {"planner", "set", "--evasion", "off"});
   EXPECT_EQ(reflex.code, 2);
-  EXPECT_NE(reflex.err.find("got '--evasion'"), std::string::npos) << reflex.err;
+  EXPECT_NE(reflex.err.find("unknown flag '--evasion'"), std::string::npos) << reflex.err;
   const Outcome wrong = lfctl(dir_, {"planner", "set", "--robot-margin", "2"});
   EXPECT_NE(wrong.code, 0);
   EXPECT_NE(wrong.err.find("robot_margin"), std::string::npos) << wrong.err;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "clients/lfctl/lfctl_help.hpp"
 
@@ -24,6 +25,13 @@ class Words {
   std::string take(const std::string& what) {
     if (done()) throw UsageError(std::string("missing ").append(what));
     return words_[next_++];
+  }
+  // The words not taken yet, for a CommandLine of the command's flags.
+  std::vector<std::string> rest() {
+    const std::vector<std::string> words(words_.begin() + static_cast<std::ptrdiff_t>(next_),
+                                         words_.end());
+    next_ = words_.size();
+    return words;
   }
 
  private:
@@ -55,14 +63,24 @@ json take_point(Words& words, const std::string& what, int size) {
   return point;
 }
 
-std::string take_choice(Words& words, const std::string& what,
-                        const std::vector<std::string>& choices) {
-  const std::string value = words.take(what);
+// `value` if it is one of `choices`, else a UsageError naming `what` and the choices.
+std::string one_of(const std::string& value, const std::string& what,
+                   const std::vector<std::string>& choices) {
   for (const auto& choice : choices)
     if (value == choice) return value;
   std::string expected;
   for (const auto& choice : choices) expected.append(expected.empty() ? "" : ", ").append(choice);
   throw UsageError(what + ": expected one of " + expected + ", got '" + value + "'");
+}
+
+std::string take_choice(Words& words, const std::string& what,
+                        const std::vector<std::string>& choices) {
+  return one_of(words.take(what), what, choices);
+}
+
+// The command's flags (and arguments) in the rest of its words; --help was seen before.
+void parse_flags(const base::CommandLine& cli, Words& words) {
+  cli.parse(words.rest());
 }
 
 void expect_done(const Words& words) {
@@ -83,15 +101,18 @@ void parse_goal(Words& words, Command& command) {
     command.view = View::goals_set;
     return;
   }
-  const bool by_id = !words.done() && words.peek() == "--id";
-  if (by_id) words.take("--id");
+  bool by_id = false;
+  std::vector<std::string> targets;
+  base::CommandLine cli("");
+  cli.on_switch("--id", [&by_id] { by_id = true; });
+  cli.positional([&targets](const base::FlagValue& v) { targets.push_back(v.text); });
+  parse_flags(cli, words);
   json list = json::array();
-  while (!words.done()) {
-    const std::string word = words.take(by_id ? "N" : "ROBOT");
+  for (const std::string& target : targets) {
     if (by_id)
-      list.push_back(to_integer(word, "--id"));
+      list.push_back(to_integer(target, "--id"));
     else
-      list.push_back(word);
+      list.push_back(target);
   }
   if (list.empty()) throw UsageError("goal cancel: give robots or --id N...");
   command.request = {{"type", "cancel_goals"}, {by_id ? "goal_ids" : "robots", list}};
@@ -154,31 +175,35 @@ std::string field_name(const std::string& option) {
   return name;
 }
 
+void add_history_flags(base::CommandLine& cli, Command& command) {
+  cli.value("--db", [&command](const base::FlagValue& v) {
+    if (v.text.empty()) v.fail("expected a file, got ''");
+    command.db = v.text;
+  });
+  cli.value("--robot",
+            [&command](const base::FlagValue& v) { command.request["robots"].push_back(v.text); });
+  cli.value("--cursor",
+            [&command](const base::FlagValue& v) { command.request["cursor"] = v.text; });
+  for (const char* flag : {"--from-ms", "--to-ms", "--limit"}) {
+    cli.value(flag, [&command](const base::FlagValue& v) {
+      command.request[field_name(v.flag)] = to_integer(v.text, v.flag);
+    });
+  }
+}
+
 void parse_history(Words& words, Command& command) {
-  // --db may come before the kind too: `lfctl history --db FILE goals`.
-  if (!words.done() && words.peek() == "--db") {
-    words.take("--db");
-    command.db = words.take("--db value");
-    if (command.db.empty()) throw UsageError("--db: expected a file, got ''");
-  }
-  command.request = {
-      {"type", "get_history"},
-      {"kind", take_choice(words, "history kind", {"goals", "plans", "events", "telemetry"})}};
-  while (!words.done()) {
-    const std::string option = take_choice(
-        words, "option", {"--robot", "--from-ms", "--to-ms", "--limit", "--cursor", "--db"});
-    if (option == "--db" && !words.done() && words.peek().empty())
-      throw UsageError("--db: expected a file, got ''");
-    const std::string value = words.take(option + " value");
-    if (option == "--db")
-      command.db = value;
-    else if (option == "--robot")
-      command.request["robots"].push_back(value);
-    else if (option == "--cursor")
-      command.request["cursor"] = value;
-    else
-      command.request[field_name(option)] = to_integer(value, option);
-  }
+  command.request = {{"type", "get_history"}};
+  base::CommandLine cli("");
+  add_history_flags(cli, command);
+  // The kind, wherever it comes: `lfctl history --db FILE goals` too.
+  cli.positional([&command](const base::FlagValue& v) {
+    if (command.request.contains("kind"))
+      throw UsageError(std::string("unexpected argument '").append(v.text) + "'");
+    command.request["kind"] =
+        one_of(v.text, "history kind", {"goals", "plans", "events", "telemetry"});
+  });
+  parse_flags(cli, words);
+  if (!command.request.contains("kind")) throw UsageError("missing history kind");
   // A database file that is not there is a mistake in the command line, not an unreachable source.
   if (!command.db.empty() && !std::filesystem::is_regular_file(command.db))
     throw UsageError(std::string("--db: no file '").append(command.db).append("'"));
@@ -195,35 +220,37 @@ void parse_planner(Words& words, Command& command) {
   }
   take_choice(words, "planner action", {"show", "set"});
   command.request = {{"type", "set_planner"}};
-  while (!words.done()) {
-    const std::string option = take_choice(words, "option",
-                                           {"--rate-hz", "--trigger", "--goal-mode",
-                                            "--time-limit-ms", "--commit-ahead", "--robot-margin"});
-    if (option == "--rate-hz")
-      command.request["rate_hz"] = to_number(words.take("R"), option);
-    else if (option == "--trigger")
-      command.request["trigger"] = take_choice(words, option, {"periodic", "event", "one_shot"});
-    else if (option == "--goal-mode")
-      command.request["goal_mode"] = take_choice(words, option, {"synchronous", "asynchronous"});
-    else if (option == "--commit-ahead")
-      command.request["commit_ahead_s"] = to_number(words.take("S"), option);
-    else if (option == "--robot-margin")
-      command.request["robot_margin"] = to_number(words.take("M"), option);
-    else
-      command.request["time_limit_ms"] = to_integer(words.take("T"), option);
-  }
+  base::CommandLine cli("");
+  const auto number = [&cli, &command](const char* flag, const char* field) {
+    cli.value(flag,
+              [&command, field](const base::FlagValue& v) { command.request[field] = v.number(); });
+  };
+  const auto choice = [&cli, &command](const char* flag, const char* field,
+                                       std::vector<std::string> choices) {
+    cli.value(flag, [&command, field, choices](const base::FlagValue& v) {
+      command.request[field] = one_of(v.text, v.flag, choices);
+    });
+  };
+  number("--rate-hz", "rate_hz");
+  number("--commit-ahead", "commit_ahead_s");
+  number("--robot-margin", "robot_margin");
+  choice("--trigger", "trigger", {"periodic", "event", "one_shot"});
+  choice("--goal-mode", "goal_mode", {"synchronous", "asynchronous"});
+  cli.value("--time-limit-ms", [&command](const base::FlagValue& v) {
+    command.request["time_limit_ms"] = to_integer(v.text, v.flag);
+  });
+  parse_flags(cli, words);
   if (command.request.size() == 1) throw UsageError("planner set: give at least one option");
   command.view = View::planner_set;
 }
 
 void parse_watch(Words& words, Command& command) {
-  while (!words.done()) {
-    const std::string option = take_choice(words, "option", {"--interval-s", "--count"});
-    if (option == "--count")
-      command.count = to_integer(words.take("N"), option);
-    else
-      command.interval_s = to_number(words.take("S"), option);
-  }
+  base::CommandLine cli("");
+  cli.value("--count",
+            [&command](const base::FlagValue& v) { command.count = to_integer(v.text, v.flag); });
+  cli.value("--interval-s",
+            [&command](const base::FlagValue& v) { command.interval_s = v.number(); });
+  parse_flags(cli, words);
   if (command.count < 0 || command.interval_s < 0)
     throw UsageError("watch: --count and --interval-s must not be negative");
   command.watch = true;
@@ -233,8 +260,10 @@ void parse_watch(Words& words, Command& command) {
 
 void parse_simple(const std::string& name, Words& words, Command& command) {
   if (name == "estop") {
-    const bool land = !words.done() && words.peek() == "--land";
-    if (land) words.take("--land");
+    bool land = false;
+    base::CommandLine cli("");
+    cli.on_switch("--land", [&land] { land = true; });
+    parse_flags(cli, words);
     command.request = {{"type", "emergency_stop"}, {"mode", land ? "land" : "hold"}};
     command.view = View::estop;
   } else if (name == "status") {
@@ -264,59 +293,44 @@ void parse_action(const std::string& name, Words& words, Command& command) {
     throw UsageError(std::string("unknown command '").append(name) + "'");
 }
 
-void set_server(const std::string& value, Command& command) {
-  const auto colon = value.rfind(':');
+void set_server(const base::FlagValue& value, Command& command) {
+  const auto colon = value.text.rfind(':');
   if (colon == std::string::npos || colon == 0)
-    throw UsageError(std::string("--server: expected HOST:PORT, got '").append(value) + "'");
-  const long long port = to_integer(value.substr(colon + 1), "--server port");
-  if (port < 1 || port > 65535) throw UsageError("--server: port must be in [1, 65535]");
-  command.host = value.substr(0, colon);
+    value.fail(std::string("expected HOST:PORT, got '").append(value.text) + "'");
+  const long long port = to_integer(value.text.substr(colon + 1), "--server port");
+  if (port < 1 || port > 65535) value.fail("port must be in [1, 65535]");
+  command.host = value.text.substr(0, colon);
   command.port = static_cast<unsigned short>(port);
 }
 
-void set_timeout(const std::string& value, Command& command) {
-  const double seconds = to_number(value, "--timeout");
-  if (seconds <= 0 || seconds > 3600) throw UsageError("--timeout: seconds must be in (0, 3600]");
+void set_timeout(const base::FlagValue& value, Command& command) {
+  const double seconds = value.number();
+  if (seconds <= 0 || seconds > 3600) value.fail("seconds must be in (0, 3600]");
   command.connect_timeout = std::max(std::chrono::milliseconds(1),
                                      std::chrono::milliseconds(std::llround(seconds * 1000)));
   command.reply_timeout = command.connect_timeout;
 }
 
-bool is_help_flag(const std::string& word) {
-  return word == "--help" || word == "-h";
-}
-
 bool wants_help(const std::vector<std::string>& args, std::size_t from) {
   for (std::size_t i = from; i < args.size(); ++i)
-    if (is_help_flag(args[i])) return true;
+    if (args[i] == "--help" || args[i] == "-h") return true;
   return false;
 }
 
 // The options before the command; returns the index of the command word.
 std::size_t parse_global_options(const std::vector<std::string>& args, Command& command) {
-  std::size_t i = 0;
-  for (; i < args.size() && args[i].rfind('-', 0) == 0; ++i) {
-    const std::string& flag = args[i];
-    if (is_help_flag(flag)) {
-      command.help = true;
-      return i;
-    }
-    if (flag == "--json") {
-      command.json = true;
-      continue;
-    }
-    if (flag != "--server" && flag != "--token" && flag != "--timeout")
-      throw UsageError(std::string("unknown option '").append(flag) + "'");
-    if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
-    const std::string& value = args[++i];
-    if (flag == "--server")
-      set_server(value, command);
-    else if (flag == "--timeout")
-      set_timeout(value, command);
-    else
-      command.token = value;
+  base::CommandLine cli("");
+  cli.on_switch("--json", [&command] { command.json = true; });
+  cli.value("--server", [&command](const base::FlagValue& v) { set_server(v, command); });
+  cli.value("--timeout", [&command](const base::FlagValue& v) { set_timeout(v, command); });
+  cli.value("--token", [&command](const base::FlagValue& v) { command.token = v.text; });
+  try {
+    const std::optional<std::size_t> first = cli.parse_leading(args);
+    if (!first) command.help = true;
+    return first.value_or(args.size());
+  } catch (const base::UsageError& error) {
+    throw UsageError(error.what());  // lfctl's overview is the help to point to
   }
-  return i;
 }
 
 // Help for `topic` (empty: the overview); an unknown command is an error, not the overview.
@@ -341,9 +355,10 @@ Command parse_command(const std::vector<std::string>& args) {
   Words words(args, i + 1);
   try {
     parse_action(name, words, command);
-  } catch (UsageError& error) {
+  } catch (const base::UsageError& problem) {
+    UsageError error(problem.what());
     if (is_command(name)) error.command = name;  // show that command's usage, not all of them
-    throw;
+    throw error;
   }
   return command;
 }

@@ -4,15 +4,16 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "base/command_line.hpp"
 
 namespace lf::lfctl {
 
 // A command line lfctl cannot run: what() says what to do.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : base::UsageError {
+  using base::UsageError::UsageError;
   std::string command;  // the command whose usage to show; empty: lfctl's overview
 };
 
