@@ -98,6 +98,10 @@ void CommandLine::value(const std::string& flag, ValueHandler handler) {
   values_[flag] = std::move(handler);
 }
 
+void CommandLine::values(const std::string& flag, std::size_t count, ValuesHandler handler) {
+  lists_[flag] = {count, std::move(handler)};
+}
+
 void CommandLine::on_switch(const std::string& flag, SwitchHandler handler) {
   switches_[flag] = std::move(handler);
 }
@@ -140,7 +144,7 @@ bool CommandLine::is_flag(const std::string& argument) const {
   // A short flag ("-o") only when the tool has it: other dash words (a negative number, "-")
   // stay arguments.
   return argument.rfind("--", 0) == 0 || values_.count(argument) > 0 ||
-         switches_.count(argument) > 0;
+         switches_.count(argument) > 0 || lists_.count(argument) > 0;
 }
 
 void CommandLine::parse_flag(const std::vector<std::string>& arguments, std::size_t& i) const {
@@ -153,6 +157,19 @@ void CommandLine::parse_flag(const std::vector<std::string>& arguments, std::siz
   if (const auto found = switches_.find(flag); found != switches_.end()) {
     if (inline_value) throw UsageError(std::string(flag).append(": takes no value"));
     found->second();
+    return;
+  }
+  if (const auto found = lists_.find(flag); found != lists_.end()) {
+    const auto& [count, handler] = found->second;
+    if (inline_value || i + count >= arguments.size()) {
+      throw UsageError(std::string(flag)
+                           .append(": needs ")
+                           .append(std::to_string(count))
+                           .append(" values after it"));
+    }
+    std::vector<FlagValue> values;
+    for (std::size_t k = 0; k < count; ++k) values.push_back({flag, arguments[++i]});
+    handler(values);
     return;
   }
   const auto found = values_.find(flag);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -66,6 +67,7 @@ class CommandLine {
  public:
   using ValueHandler = std::function<void(const FlagValue&)>;
   using SwitchHandler = std::function<void()>;
+  using ValuesHandler = std::function<void(const std::vector<FlagValue>&)>;
 
   // `usage` is printed for --help.
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
@@ -73,6 +75,9 @@ class CommandLine {
   // `flag` is "--name", or a short "-n" (taken as a flag only when given exactly like that).
   void value(const std::string& flag, ValueHandler handler);
   void on_switch(const std::string& flag, SwitchHandler handler);
+  // A flag followed by `count` values, each taken as it is ("-0.5" too): lfctl's
+  // "--velocity VX VY VZ".
+  void values(const std::string& flag, std::size_t count, ValuesHandler handler);
   // Arguments that are not flags (not "--..." nor a short flag the tool has), in order; without a
   // handler they are errors.
   void positional(ValueHandler handler) { positional_ = std::move(handler); }
@@ -97,6 +102,7 @@ class CommandLine {
   std::string usage_;
   std::map<std::string, ValueHandler> values_;
   std::map<std::string, SwitchHandler> switches_;
+  std::map<std::string, std::pair<std::size_t, ValuesHandler>> lists_;
   ValueHandler positional_;
 };
 

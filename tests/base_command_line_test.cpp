@@ -162,6 +162,29 @@ TEST(CommandLine, LeadingFlagsStopAtTheFirstArgument) {
   EXPECT_EQ(parsed.files, (std::vector<std::string>{"a.json"}));
 }
 
+// lfctl's "--velocity VX VY VZ": the values are taken as they are, negative numbers too.
+TEST(CommandLine, AFlagCanTakeSeveralValues) {
+  Parsed parsed;
+  CommandLine cli = parser_into(parsed);
+  std::vector<double> velocity;
+  cli.values("--velocity", 3, [&](const std::vector<FlagValue>& values) {
+    for (const FlagValue& v : values) velocity.push_back(v.number());
+  });
+  const Arguments arguments{"a.json", "--velocity", "0.5", "-1", "0", "--quiet"};
+  EXPECT_TRUE(cli.parse(arguments.argc(), arguments.argv()));
+  EXPECT_EQ(velocity, (std::vector<double>{0.5, -1, 0}));
+  EXPECT_TRUE(parsed.quiet);
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"a.json"}));
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--velocity", "1", "2"},
+                                              std::vector<std::string>{"--velocity=1,2,3"}}) {
+    EXPECT_EQ(usage_error_of([&] { cli.parse(bad); }), "--velocity: needs 3 values after it");
+  }
+  EXPECT_EQ(usage_error_of([&] {
+              cli.parse(std::vector<std::string>{"--velocity", "1", "x", "3"});
+            }),
+            "--velocity: expected a number, got 'x'");
+}
+
 TEST(CommandLine, HelpAnywhereChecksNothingElse) {
   for (const char* help : {"-h", "--help"}) {
     Parsed parsed;

@@ -140,13 +140,15 @@ json take_shape(Words& words) {
 void parse_obstacle_add(Words& words, Command& command) {
   json obstacle = {{"id", words.take("obstacle ID")}};
   obstacle["shape"] = take_shape(words);
-  while (!words.done()) {
-    const std::string option = take_choice(words, "option", {"--velocity", "--ttl-ms"});
-    if (option == "--velocity")
-      obstacle["velocity"] = take_point(words, "--velocity", 3);
-    else
-      obstacle["ttl_ms"] = to_integer(words.take("--ttl-ms T"), "--ttl-ms");
-  }
+  base::CommandLine cli("");
+  cli.values("--velocity", 3, [&obstacle](const std::vector<base::FlagValue>& values) {
+    obstacle["velocity"] = json::array();
+    for (const base::FlagValue& v : values) obstacle["velocity"].push_back(v.number());
+  });
+  cli.value("--ttl-ms", [&obstacle](const base::FlagValue& v) {
+    obstacle["ttl_ms"] = to_integer(v.text, v.flag);
+  });
+  parse_flags(cli, words);
   command.request = {{"type", "report_obstacles"}, {"obstacles", json::array({obstacle})}};
   command.view = View::obstacles_added;
 }
