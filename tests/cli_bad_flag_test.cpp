@@ -1,6 +1,7 @@
 // Every executable the project builds answers a bad flag the same way: exit 2, at most two stderr
 // lines, the first "TOOL: ..." naming the flag, a second (if any) pointing to --help, nothing on
-// stdout. Each tool is run as a real process, once with a bad value and once with an unknown flag.
+// stdout. Each tool is run as a real process, once with a bad value and once with an unknown flag;
+// the tools that moved onto base::CommandLine in issue 28 with every kind of mistake.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -96,6 +97,58 @@ std::vector<BadFlagCase> unknown_flags() {
   return cases;
 }
 
+// The tools that parsed their flags by hand until issue 28: a missing value, a bad number and an
+// out-of-range one too.
+std::vector<BadFlagCase> more_bad_usage() {
+  return {
+      {"lf_server_missing_value",
+       "lf-server",
+       LF_SERVER_BINARY,
+       {"--fleet", "f.json", "--rate-hz"},
+       "--rate-hz"},
+      {"lf_server_out_of_range",
+       "lf-server",
+       LF_SERVER_BINARY,
+       {"--fleet", "f.json", "--heartbeat-ms", "500"},
+       "--heartbeat-ms"},
+      {"lf_plan_missing_value", "lf-plan", LF_PLAN_BINARY, {"i.json", "-o"}, "-o"},
+      {"lf_plan_bad_number", "lf-plan", LF_PLAN_BINARY, {"i.json", "--seed", "x"}, "--seed"},
+      {"lf_plan_out_of_range",
+       "lf-plan",
+       LF_PLAN_BINARY,
+       {"i.json", "--time-limit-ms", "1000000000001"},
+       "--time-limit-ms"},
+      {"lf_bench_api_missing_value",
+       "lf-bench-api",
+       LF_BENCH_API_BINARY,
+       {"--clients"},
+       "--clients"},
+      {"lf_bench_api_out_of_range",
+       "lf-bench-api",
+       LF_BENCH_API_BINARY,
+       {"--planner-hz", "0"},
+       "--planner-hz"},
+      {"lfctl_missing_value", "lfctl", LFCTL_BINARY, {"--timeout"}, "--timeout"},
+      {"lfctl_bad_number", "lfctl", LFCTL_BINARY, {"--timeout", "soon", "status"}, "--timeout"},
+      {"lfctl_out_of_range", "lfctl", LFCTL_BINARY, {"--timeout", "7200", "status"}, "--timeout"},
+      {"lfctl_command_missing_value",
+       "lfctl",
+       LFCTL_BINARY,
+       {"planner", "set", "--rate-hz"},
+       "--rate-hz"},
+      {"lfctl_command_bad_number",
+       "lfctl",
+       LFCTL_BINARY,
+       {"watch", "--interval-s", "soon"},
+       "--interval-s"},
+      {"lfctl_command_unknown_flag",
+       "lfctl",
+       LFCTL_BINARY,
+       {"planner", "set", "--frobnicate", "1"},
+       "--frobnicate"},
+  };
+}
+
 class BadFlag : public ::testing::TestWithParam<BadFlagCase> {
  protected:
   ScratchDir scratch_;
@@ -123,6 +176,7 @@ std::string label(const ::testing::TestParamInfo<BadFlagCase>& info) {
 INSTANTIATE_TEST_SUITE_P(EveryTool, BadFlag, ::testing::ValuesIn(bad_values()), label);
 INSTANTIATE_TEST_SUITE_P(EveryToolUnknownFlag, BadFlag, ::testing::ValuesIn(unknown_flags()),
                          label);
+INSTANTIATE_TEST_SUITE_P(FormerlyHandParsed, BadFlag, ::testing::ValuesIn(more_bad_usage()), label);
 
 }  // namespace
 }  // namespace lf::test
