@@ -1,6 +1,7 @@
-// The one command-line parser of the LF tools (lf-agent, lf-sim, lf-play-plan, lf-missiond, the
-// client example and the benchmarks): "--flag value", "--flag=value", bare switches and positional
-// arguments, each checked where it is parsed, and the tools' shared main and exit codes.
+// The one command-line parser of the LF tools (lf-server, lf-plan, lf-agent, lf-sim, lf-play-plan,
+// lf-missiond, lf-fleet, lfctl, the client example and the benchmarks): "--flag value",
+// "--flag=value", bare switches and positional arguments, each checked where it is parsed, and the
+// tools' shared main and exit codes.
 #pragma once
 
 #include <Eigen/Core>
