@@ -1,6 +1,7 @@
-// The one command-line parser of the LF tools (lf-agent, lf-sim, lf-play-plan, lf-missiond, the
-// client example and the benchmarks): "--flag value", "--flag=value", bare switches and positional
-// arguments, each checked where it is parsed, and the tools' shared main and exit codes.
+// The one command-line parser of the LF tools (lf-server, lf-plan, lf-agent, lf-sim, lf-play-plan,
+// lf-missiond, lf-fleet, lfctl, the client example and the benchmarks): "--flag value",
+// "--flag=value", bare switches and positional arguments, each checked where it is parsed, and the
+// tools' shared main and exit codes.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -66,27 +68,42 @@ class CommandLine {
  public:
   using ValueHandler = std::function<void(const FlagValue&)>;
   using SwitchHandler = std::function<void()>;
+  using ValuesHandler = std::function<void(const std::vector<FlagValue>&)>;
 
   // `usage` is printed for --help.
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
 
+  // `flag` is "--name", or a short "-n" (taken as a flag only when given exactly like that).
   void value(const std::string& flag, ValueHandler handler);
   void on_switch(const std::string& flag, SwitchHandler handler);
-  // Arguments that do not start with "--", in order; without a handler they are errors.
+  // A flag followed by `count` values, each taken as it is ("-0.5" too): lfctl's
+  // "--velocity VX VY VZ".
+  void values(const std::string& flag, std::size_t count, ValuesHandler handler);
+  // Arguments that are not flags (not "--..." nor a short flag the tool has), in order; without a
+  // handler they are errors.
   void positional(ValueHandler handler) { positional_ = std::move(handler); }
 
   // Runs the handlers in argument order. False when -h or --help was given (nothing else is
   // checked then); throws UsageError for an unknown flag, a missing value or a bad one.
   bool parse(int argc, const char* const* argv) const;
+  // The same for arguments without the program name (a subcommand's words, as lfctl's).
+  bool parse(const std::vector<std::string>& arguments) const;
+  // Only the flags before the first argument that is not one (lfctl's options before its
+  // command): the index of that argument (the size when there is none), or nothing when -h or
+  // --help is among those flags. Positional arguments are not taken.
+  std::optional<std::size_t> parse_leading(const std::vector<std::string>& arguments) const;
 
   const std::string& usage() const { return usage_; }
 
  private:
+  static bool is_help(const std::string& argument);
+  bool is_flag(const std::string& argument) const;
   void parse_flag(const std::vector<std::string>& arguments, std::size_t& i) const;
 
   std::string usage_;
   std::map<std::string, ValueHandler> values_;
   std::map<std::string, SwitchHandler> switches_;
+  std::map<std::string, std::pair<std::size_t, ValuesHandler>> lists_;
   ValueHandler positional_;
 };
 

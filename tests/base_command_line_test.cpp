@@ -125,6 +125,66 @@ TEST(CommandLine, TakesValuesSwitchesAndPositionalArgumentsInOrder) {
   EXPECT_EQ(cli.usage(), "usage: tool [--rate HZ] [--quiet] FILE...");
 }
 
+// lf-plan's "-o FILE": a short flag is one only when the tool has it, so "-1" and "-" stay
+// arguments.
+TEST(CommandLine, AShortFlagIsAFlagOnlyWhenTheToolHasIt) {
+  Parsed parsed;
+  CommandLine cli = parser_into(parsed);
+  std::string output;
+  cli.value("-o", [&](const FlagValue& v) { output = v.text; });
+  const Arguments arguments{"-o", "out.json", "-", "-1"};
+  EXPECT_TRUE(cli.parse(arguments.argc(), arguments.argv()));
+  EXPECT_EQ(output, "out.json");
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"-", "-1"}));
+  const Arguments missing{"a.json", "-o"};
+  EXPECT_EQ(usage_error_of([&] { cli.parse(missing.argc(), missing.argv()); }),
+            "-o: needs a value");
+}
+
+// lfctl's options before its command: parsing stops at the command word, whose own flags (and
+// --help) are the command's.
+TEST(CommandLine, LeadingFlagsStopAtTheFirstArgument) {
+  Parsed parsed;
+  const CommandLine cli = parser_into(parsed);
+  EXPECT_EQ(cli.parse_leading({"--rate", "20", "--quiet", "status", "--rate", "fast", "--help"}),
+            std::optional<std::size_t>(3));
+  EXPECT_DOUBLE_EQ(parsed.rate, 20);
+  EXPECT_TRUE(parsed.quiet);
+  EXPECT_TRUE(parsed.files.empty());
+  EXPECT_EQ(cli.parse_leading({"--quiet"}), std::optional<std::size_t>(1));
+  EXPECT_EQ(cli.parse_leading({"--quiet", "-h", "status"}), std::nullopt);
+  EXPECT_EQ(usage_error_of([&] {
+              cli.parse_leading({"--frobnicate", "status"});
+            }),
+            "unknown flag '--frobnicate'");
+  EXPECT_TRUE(cli.parse(std::vector<std::string>{"a.json", "--rate=5"}));
+  EXPECT_DOUBLE_EQ(parsed.rate, 5);
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"a.json"}));
+}
+
+// lfctl's "--velocity VX VY VZ": the values are taken as they are, negative numbers too.
+TEST(CommandLine, AFlagCanTakeSeveralValues) {
+  Parsed parsed;
+  CommandLine cli = parser_into(parsed);
+  std::vector<double> velocity;
+  cli.values("--velocity", 3, [&](const std::vector<FlagValue>& values) {
+    for (const FlagValue& v : values) velocity.push_back(v.number());
+  });
+  const Arguments arguments{"a.json", "--velocity", "0.5", "-1", "0", "--quiet"};
+  EXPECT_TRUE(cli.parse(arguments.argc(), arguments.argv()));
+  EXPECT_EQ(velocity, (std::vector<double>{0.5, -1, 0}));
+  EXPECT_TRUE(parsed.quiet);
+  EXPECT_EQ(parsed.files, (std::vector<std::string>{"a.json"}));
+  for (const std::vector<std::string>& bad : {std::vector<std::string>{"--velocity", "1", "2"},
+                                              std::vector<std::string>{"--velocity=1,2,3"}}) {
+    EXPECT_EQ(usage_error_of([&] { cli.parse(bad); }), "--velocity: needs 3 values after it");
+  }
+  EXPECT_EQ(usage_error_of([&] {
+              cli.parse(std::vector<std::string>{"--velocity", "1", "x", "3"});
+            }),
+            "--velocity: expected a number, got 'x'");
+}
+
 TEST(CommandLine, HelpAnywhereChecksNothingElse) {
   for (const char* help : {"-h", "--help"}) {
     Parsed parsed;
