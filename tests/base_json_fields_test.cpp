@@ -57,7 +57,8 @@ TEST(JsonFields, LongStringsAreCutOnACharacterBoundary) {
   const std::string shown = describe(json(text));
   EXPECT_TRUE(shown.starts_with("string \"")) << shown;
   EXPECT_TRUE(shown.ends_with("\"...")) << shown;
-  EXPECT_NO_THROW((void)json::parse(shown.substr(7, shown.size() - 10)));  // valid UTF-8
+  json parsed;
+  EXPECT_NO_THROW(parsed = json::parse(shown.substr(7, shown.size() - 10)));  // valid UTF-8
 }
 
 TEST(JsonFields, TheApiAndTheFilesSayTheSame) {
