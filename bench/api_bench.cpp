@@ -84,27 +84,27 @@ struct ClientResult {
   std::string first_error;
 };
 
-// Every point but robot i's.
-std::vector<planner::Vec3> all_but(const std::vector<planner::Vec3>& points, std::size_t i) {
-  std::vector<planner::Vec3> others = points;
-  others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
-  return others;
-}
-
-// Goals per robot, drawn round by round so that one round's goals keep apart: lf-missiond's
-// sampler, asked for goals reachable from the first start (random poles can wall off pockets).
+// Goals per robot that keep clear of every other robot's goals in every round, and of their
+// starts: the clients advance the robots' rounds independently, so any goal of one robot may meet
+// any goal of another at the server, which refuses goals closer than 2r. lf-missiond's sampler,
+// asked for goals reachable from the first start (random poles can wall off pockets).
 std::vector<std::vector<planner::Vec3>> goal_pool(const planner::Instance& instance, int rounds) {
   missions::SamplerOptions options;
   options.reachable = roadmap_reachable_from(instance, instance.agents.front().start);
   const scenario::Scenario fleet = planner::to_scenario(instance);
   missions::GoalSampler sampler(fleet, missions::default_region(fleet), 7, options);
-  std::vector<planner::Vec3> goals;
-  for (const auto& agent : instance.agents) goals.push_back(agent.start);
-  std::vector<std::vector<planner::Vec3>> pool(instance.agents.size());
+  const std::size_t n = instance.agents.size();
+  std::vector<std::vector<planner::Vec3>> pool(n);
   for (int round = 0; round < rounds; ++round) {
-    for (std::size_t i = 0; i < goals.size(); ++i) {
-      if (auto goal = sampler.sample(goals[i], all_but(goals, i))) goals[i] = *goal;
-      pool[i].push_back(goals[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<planner::Vec3> others;
+      for (std::size_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        others.push_back(instance.agents[j].start);
+        others.insert(others.end(), pool[j].begin(), pool[j].end());
+      }
+      const planner::Vec3 last = pool[i].empty() ? instance.agents[i].start : pool[i].back();
+      pool[i].push_back(sampler.sample(last, others).value_or(last));
     }
   }
   return pool;
@@ -175,7 +175,7 @@ int run(const Settings& settings, int argc, char** argv) {
   planner::Instance instance = *generated.instance;
   // A fleet file's default: plans its robots can fly (docs/instance-format.md).
   instance.max_acceleration = planner::default_max_acceleration(instance.workspace.planar());
-  const auto pool = goal_pool(instance, 40);
+  const auto pool = goal_pool(instance, 8);
 
   // The fleet runs in a child started before this process has any thread.
   const pid_t fleet = ::fork();

@@ -74,8 +74,9 @@ std::string git_commit(const std::string& source_dir) {
   const std::string commit = first_output_line(git + " rev-parse --short HEAD 2>/dev/null");
   if (commit.empty()) return "unknown";
   // Benchmarks are often run on uncommitted work; say so rather than imply the commit alone.
-  const std::string changes =
-      first_output_line(git + " status --porcelain --untracked-files=no 2>/dev/null");
+  // Other tables just written (bench/results) are outputs, not the code that was measured.
+  const std::string changes = first_output_line(
+      git + " status --porcelain --untracked-files=no -- . ':(exclude)bench/results' 2>/dev/null");
   return changes.empty() ? commit : commit + "+dirty";
 }
 

@@ -8,7 +8,8 @@
 #   api         lf-bench-api                   api.md
 #   fleet       bench/run_fleet_bench.sh       fleet.{md,json}, fleet_*.svg
 #   navigation  bench/run_navigation_bench.sh  navigation.{md,json}, navigation*.svg
-# Refuses a tree with uncommitted changes to tracked files (the tables would say "+dirty").
+# Refuses a tree with uncommitted changes to tracked files outside bench/results (the tables would
+# say "+dirty"); tables already written there are outputs, not code.
 # Environment: ONLY (default every benchmark above, in that order: the ones to run),
 # DURATION_SCALE (passed to the fleet and navigation benchmarks, default 1), SEEDS (the fleet
 # benchmark's, default "1 2 3"). The machine should be otherwise idle: the planner's deadlines are
@@ -24,7 +25,7 @@ for name in $only; do
     *) echo "ONLY: unknown benchmark '$name' (expected some of: $every)" >&2; exit 2 ;;
   esac
 done
-if [[ -n "$(git status --porcelain --untracked-files=no)" ]]; then
+if [[ -n "$(git status --porcelain --untracked-files=no -- . ':(exclude)bench/results')" ]]; then
   echo "run_every_bench: the tree has uncommitted changes; commit them first so that every table" \
     "names one clean commit" >&2
   exit 2
