@@ -61,22 +61,11 @@ for seed in $seeds; do
   fi
 done
 [[ -n "${seeds// /}" ]] || { echo "run_fleet_bench: SEEDS: no seed given" >&2; exit 2; }
-for row in $selected; do
-  if [[ " $all_rows " != *" $row "* ]]; then
-    echo "run_fleet_bench: RUNS: unknown row '$row' (the rows are $all_rows)" >&2
-    exit 2
-  fi
-done
-if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
-fi
-cmake --build "$build" --parallel 2 --target lf-bench-fleet
-bench="$build/bench/lf-bench-fleet"
-
-# seconds S: S times DURATION_SCALE, rounded, at least 10.
-seconds() {
-  awk -v s="$1" -v k="$scale" 'BEGIN { d = int(s * k + 0.5); if (d < 10) d = 10; print d }'
-}
+script=run_fleet_bench
+# shellcheck source=bench/fleet_bench_common.sh
+source bench/fleet_bench_common.sh
+check_rows
+build_bench_fleet
 
 status=0
 runs=()   # --combine NAME=DIR for the table

@@ -37,22 +37,11 @@ if [[ ! "$seed" =~ ^[0-9]+$ ]]; then
   echo "run_navigation_bench: SEED: expected 0, 1, 2, ..., got '$seed'" >&2
   exit 2
 fi
-for row in $selected; do
-  if [[ " $all_rows " != *" $row "* ]]; then
-    echo "run_navigation_bench: RUNS: unknown row '$row' (the rows are $all_rows)" >&2
-    exit 2
-  fi
-done
-if [[ ! -f "$build/CMakeCache.txt" ]]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" >/dev/null
-fi
-cmake --build "$build" --parallel 2 --target lf-bench-fleet
-bench="$build/bench/lf-bench-fleet"
-
-# seconds S: S times DURATION_SCALE, rounded, at least 10.
-seconds() {
-  awk -v s="$1" -v k="$scale" 'BEGIN { d = int(s * k + 0.5); if (d < 10) d = 10; print d }'
-}
+script=run_navigation_bench
+# shellcheck source=bench/fleet_bench_common.sh
+source bench/fleet_bench_common.sh
+check_rows
+build_bench_fleet
 
 status=0
 ten=()   # --combine NAME=DIR of the 10-robot rows
