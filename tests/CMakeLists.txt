@@ -12,7 +12,13 @@ foreach(source ${test_sources})
   if(TARGET lf_missions)  # the mission policies of lf-missiond (clients/missiond/)
     target_link_libraries(${name} PRIVATE lf_missions)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The following test measures how well a real-time formation holds its slots, which another
+  # test's CPU load beside it degrades past its tolerance: it runs alone.
+  set(serial "")
+  if(name STREQUAL "bench_follow_test")
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${serial})
 endforeach()
 
 # The loop benchmark's executors are in no library every test links.
