@@ -330,7 +330,9 @@ FleetPlan PlanningLoop::replan_once() {
   plan.reused = result.reused;
   plan.hedges_dropped = result.hedges_dropped;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
-  if (status == PlanStatus::solved) note_goal_set(snapshot);
+  // A plan that parks a robot at a refuge has not planned its goal: one-shot tries again, as
+  // after a partial plan, until the goal set is planned to its goals.
+  if (status == PlanStatus::solved && plan.refuges.empty()) note_goal_set(snapshot);
   publish(plan);
   record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                    .count());
