@@ -21,6 +21,7 @@ namespace lf::test {
 namespace {
 
 using server::FleetModel;
+using server::GoalState;
 
 // The loop's clock: plans are timed in wall-clock milliseconds.
 server::TimeMs wall_now_ms() {

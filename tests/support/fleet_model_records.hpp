@@ -27,5 +27,4 @@ inline fleet::RobotState state_at(const std::string& robot, Vec3 position) {
   return state;
 }
 
-
 }  // namespace lf::test
