@@ -234,6 +234,9 @@ planner::ReplanRequest PlanningLoop::request_for(const planner::Instance& proble
   request.options.time_limit = settings.deadline();
   request.max_repair = kMaxRepair;
   request.refuge = settings.refuge;
+  // One-shot plans each goal set to its goals, once: a refuge would be where a robot waits for
+  // good, since nothing replans it.
+  if (settings.trigger == PlanTrigger::one_shot) request.refuge.move_goals = false;
   request.options.step_aside_first = settings.step_aside_first;
   if (committed) {
     const TimeMs takeover = takeover_time(*committed, base_.step_duration);
@@ -330,9 +333,7 @@ FleetPlan PlanningLoop::replan_once() {
   plan.reused = result.reused;
   plan.hedges_dropped = result.hedges_dropped;
   plan.sum_of_costs = plan.paths.empty() ? 0 : planner::sum_of_costs(plan.paths);
-  // A plan that parks a robot at a refuge has not planned its goal: one-shot tries again, as
-  // after a partial plan, until the goal set is planned to its goals.
-  if (status == PlanStatus::solved && plan.refuges.empty()) note_goal_set(snapshot);
+  if (status == PlanStatus::solved) note_goal_set(snapshot);
   publish(plan);
   record(plan, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
                    .count());

@@ -102,8 +102,8 @@ class PlanningLoop {
 
   // One replan now, on the caller's thread (the loop's body; public for tests).
   FleetPlan replan_once();
-  // One-shot: whether the goals active now were all in the last solved plan that sent no robot
-  // to a refuge (then the loop does not replan). False until such a plan was solved.
+  // One-shot: whether the goals active now were all in the last solved plan (then the loop does
+  // not replan). False until a plan was solved.
   bool goal_set_planned();
 
   // For post-mortems: every replan that does not end solved writes the problem it was given

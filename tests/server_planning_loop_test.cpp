@@ -360,9 +360,10 @@ TEST(PlanningLoop, OneShotPlansEachGoalSetOnceAndNotWhileItIsFlown) {
   EXPECT_NEAR((last.paths[0].back() - Vec3(2, 4, 1)).norm(), 0, 1e-6);
 }
 
-// A one-shot plan that parks a robot at a refuge (a person will cross its goal) has not planned
-// that goal: the goal set is planned again, until a plan takes every robot to its goal.
-TEST(PlanningLoop, OneShotPlansAGoalSetAgainWhileItParksARobotAtARefuge) {
+// One-shot plans to the goals themselves: a goal a person will cross gets no refuge, where the
+// robot would wait for good since nothing replans it. The plan ends at the goal, and the goal set
+// counts as planned; the agents' safety filter keeps the robot clear of the person meanwhile.
+TEST(PlanningLoop, OneShotPlansTheGoalsThemselvesEvenWhereAPersonWillCross) {
   LoopFixture f;
   f.loop.set_settings(settings_at(10, server::PlanTrigger::one_shot));
   const auto now = wall_now_ms();
@@ -373,17 +374,15 @@ TEST(PlanningLoop, OneShotPlansAGoalSetAgainWhileItParksARobotAtARefuge) {
   person.shape = planner::CylinderObstacle{planner::Vec2(1, 3), 0.25, 0, 1.8};
   person.velocity = Vec3(0.8, 0, 0);
   f.fleet.upsert_obstacles({person}, now);
-  const server::FleetPlan parked = f.loop.replan_once();
-  ASSERT_EQ(parked.origin, "solved") << parked.message;
-  ASSERT_EQ(parked.refuges, (std::vector<std::string>{"a00"}));
-  EXPECT_FALSE(f.loop.goal_set_planned());
-
-  f.fleet.remove_obstacles({"person"});  // gone: the goal is clear to rest at
-  const server::FleetPlan to_goal = f.loop.replan_once();
-  ASSERT_EQ(to_goal.origin, "solved") << to_goal.message;
-  EXPECT_TRUE(to_goal.refuges.empty());
-  EXPECT_LE((to_goal.paths[0].back() - Vec3(3, 3, 1)).norm(), f.base.target_radius);
+  const server::FleetPlan plan = f.loop.replan_once();
+  ASSERT_EQ(plan.origin, "solved") << plan.message;
+  EXPECT_TRUE(plan.refuges.empty());
+  EXPECT_LE((plan.paths[0].back() - Vec3(3, 3, 1)).norm(), f.base.target_radius);
   EXPECT_TRUE(f.loop.goal_set_planned());
+
+  // Periodic replanning sends it to a refuge instead (ARobotWhoseGoalAPersonWillCross...).
+  f.loop.set_settings(settings_at(10));
+  EXPECT_EQ(f.loop.replan_once().refuges, (std::vector<std::string>{"a00"}));
 }
 
 TEST(PlanningLoop, EmergencyStopHoldsOrLandsAndPauses) {
