@@ -1,5 +1,6 @@
 #include "base/json_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -74,6 +75,20 @@ json parse_json_text(std::string_view text) {
 
 void require_object(const json& value, const std::string& where) {
   if (!value.is_object()) fail(where, "expected an object, got " + describe(value));
+}
+
+void require_known_fields(const json& object, const std::string& where,
+                          const std::vector<std::string_view>& known) {
+  require_object(object, where);
+  for (const auto& [key, unused] : object.items()) {
+    if (std::find(known.begin(), known.end(), std::string_view(key)) != known.end()) continue;
+    std::string expected;
+    for (std::string_view name : known) {
+      if (!expected.empty()) expected += ", ";
+      expected += name;
+    }
+    fail(member(where, key), "unknown field (expected " + expected + ")");
+  }
 }
 
 const json& require_array(const json& value, const std::string& where) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lf::base::fields {
 
@@ -40,6 +41,10 @@ std::string describe(const json& value);
 json parse_json_text(std::string_view text);
 
 void require_object(const json& value, const std::string& where);
+// An object whose members are all among `known`; otherwise "where.key: unknown field (expected
+// a, b, c)" for the first other one.
+void require_known_fields(const json& object, const std::string& where,
+                          const std::vector<std::string_view>& known);
 const json& require_array(const json& value, const std::string& where);
 // The member `key` of object `value` at path `where`; missing (or null) is an error.
 const json& required(const json& object, std::string_view key, const std::string& where);

@@ -199,7 +199,7 @@ int run(const Settings& settings, int argc, char** argv) {
   options.fleet = instance;
   options.port = 0;
   options.database = directory / "missions.db";
-  options.dds_domain = settings.domain;
+  options.dds.domain_id = static_cast<dds_domainid_t>(settings.domain);
   options.planner.rate_hz = settings.planner_hz;
   auto server = std::make_unique<server::FleetServer>(std::move(options));
   std::thread server_thread([&] { server->run(); });

@@ -19,11 +19,13 @@ idlc_generate(TARGET lf_fleet_idl FILES lf_fleet.idl BASE_DIR ${PROJECT_SOURCE_D
 add_library(lf_dds STATIC
   dds_error.cpp
   domain_config.cpp
+  domain_flags.cpp
   domain.cpp
   endpoints.cpp
   entity.cpp
   loaned_samples.cpp
   matching.cpp
+  network_file.cpp
   participant.cpp
   qos.cpp
   topic_qos.cpp
@@ -34,7 +36,7 @@ add_library(lf_dds STATIC
   wire_validation.cpp)
 target_link_libraries(lf_dds
   PUBLIC lf_fleet_messages CycloneDDS::ddsc
-  PRIVATE lf_fleet_idl)
+  PRIVATE lf_fleet_idl lf_json)
 target_include_directories(lf_dds PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 
 # lf_api_messages: the TCP API's JSON messages (parsing, validation, replies, roles, framing);

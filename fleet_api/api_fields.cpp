@@ -9,15 +9,6 @@
 namespace lf::api::detail {
 namespace {
 
-std::string known_list(const std::vector<std::string_view>& known) {
-  std::string text;
-  for (std::size_t i = 0; i < known.size(); ++i) {
-    if (i > 0) text.append(", ");
-    text.append(known[i]);
-  }
-  return text;
-}
-
 bool is_id_character(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
          c == '.' || c == '-';
@@ -67,15 +58,7 @@ ObjectFields::ObjectFields(const json& value, std::string path,
 ObjectFields::ObjectFields(const json& value, std::string path,
                            const std::vector<std::string_view>& known)
     : object_(value), path_(std::move(path)) {
-  if (!value.is_object()) {
-    fail(path_, std::string("expected an object, got ").append(describe(value)));
-  }
-  for (const auto& [key, unused] : value.items()) {
-    if (std::ranges::find(known, std::string_view(key)) == known.end()) {
-      fail(member(path_, key),
-           std::string("unknown field (expected ").append(known_list(known)).append(")"));
-    }
-  }
+  base::fields::require_known_fields(value, path_, known);
 }
 
 const json& ObjectFields::required(std::string_view key) const {

@@ -1,4 +1,4 @@
-// One DDS domain of this process, created explicitly with the loopback configuration.
+// One DDS domain of this process, created explicitly with its network configuration (loopback by default).
 // Domain owns the domain entity: deleting it deletes every participant created in it.
 #pragma once
 

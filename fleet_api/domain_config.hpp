@@ -1,10 +1,14 @@
-// Settings of a DDS domain on this machine: loopback only, unicast discovery, no multicast.
-// DomainConfig and loopback_config_xml(), the Cyclone DDS XML that dds_create_domain takes.
+// Settings of a DDS domain: its id and the network it runs on. The default is loopback only
+// (interface "lo", unicast discovery of 127.0.0.1, no multicast); a NetworkConfig names other
+// interfaces and peers for a fleet spread over hosts (docs/deployment.md). domain_config_xml()
+// gives the Cyclone DDS configuration that dds_create_domain takes.
 #pragma once
 
 #include <dds/dds.h>
 
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace lf::dds {
 
@@ -13,19 +17,42 @@ inline constexpr dds_domainid_t kMaxDomainId = 232;
 // Participant indices past this collide with the next domain's ports.
 inline constexpr int kMaxParticipantIndexLimit = 119;
 
-struct DomainConfig {
-  // Processes (or tests) on different domain ids never see each other's samples.
-  dds_domainid_t domain_id = 0;
-  // Discovery probes participant indices 0..max_participant_index on 127.0.0.1, so at most
+// Where a participant's traffic goes. Cyclone DDS discovers other participants by sending to
+// every peer the ports of participant indices 0..max_participant_index (unicast), and by multicast
+// when that is on.
+struct NetworkConfig {
+  // Network interfaces, by name ("eth0") or address ("10.0.0.5"); Cyclone uses each of them.
+  std::vector<std::string> interfaces{"lo"};
+  // Hosts to discover participants on, by address or name, optionally ":port".
+  std::vector<std::string> peers{"127.0.0.1"};
+  bool multicast = false;
+  // Empty: the first free index ("auto"). A fixed index must be at most max_participant_index.
+  std::optional<int> participant_index;
+  // Discovery probes indices 0..max_participant_index on every peer, so at most
   // max_participant_index + 1 participants fit per host and domain.
   int max_participant_index = 20;
 };
 
-// Throws std::invalid_argument naming the field when the domain id or index is out of range.
+struct DomainConfig {
+  // Processes (or tests) on different domain ids never see each other's samples.
+  dds_domainid_t domain_id = 0;
+  NetworkConfig network;
+  // Non-empty: a Cyclone DDS configuration as CYCLONEDDS_URI holds it (XML, or file:// URIs, comma
+  // separated), used instead of `network`.
+  std::string cyclone_uri;
+};
+
+// Throws std::invalid_argument naming the field when the domain id, an index, an interface or a
+// peer is out of range or not a plain name or address.
 void validate(const DomainConfig& config);
 
-// <CycloneDDS><Domain id="any">: interface "lo", multicast off, unicast peer 127.0.0.1 with
-// automatic participant indices up to config.max_participant_index.
-std::string loopback_config_xml(const DomainConfig& config);
+// The configuration string for dds_create_domain: `cyclone_uri` when set, else
+// <CycloneDDS><Domain id="any"> with the interfaces, multicast, the peers and the participant
+// index of `network`. Validates first.
+std::string domain_config_xml(const DomainConfig& config);
+
+// One line for a tool's start-up message: "loopback", "interfaces lf0, peers 10.77.0.1 (+3),
+// multicast off" or "CYCLONEDDS_URI".
+std::string describe_network(const DomainConfig& config);
 
 }  // namespace lf::dds

@@ -13,7 +13,7 @@ add_library(
   fleet_launch.cpp
   launch_summary.cpp)
 target_include_directories(lf_launcher PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_launcher PUBLIC lf_clients lf_base lf_planner_io lf_storage lf_api_messages
+target_link_libraries(lf_launcher PUBLIC lf_clients lf_base lf_dds lf_planner_io lf_storage lf_api_messages
                                          nlohmann_json::nlohmann_json)
 
 add_executable(lf-fleet lf_fleet_main.cpp)

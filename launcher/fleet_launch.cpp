@@ -76,6 +76,8 @@ class FleetRunner {
   }
   void start(const std::string& name, const std::vector<std::string>& arguments,
              std::chrono::seconds grace);
+  // Appends --dds-network FILE when the launch has one.
+  void add_network(std::vector<std::string>& arguments) const;
   void start_server();
   void start_fleet();
   void start_missions();
@@ -122,6 +124,10 @@ void FleetRunner::start(const std::string& name, const std::vector<std::string>&
           .append(")"));
 }
 
+void FleetRunner::add_network(std::vector<std::string>& arguments) const {
+  if (!options_.dds_network.empty()) arguments.insert(arguments.end(), {"--dds-network", options_.dds_network});
+}
+
 void FleetRunner::start_server() {
   std::vector<std::string> server{launch_.binaries.server.string(),
                                   "--fleet",
@@ -136,6 +142,7 @@ void FleetRunner::start_server() {
                                   std::to_string(options_.rate_hz),
                                   "--goal-mode",
                                   options_.server_goal_mode()};
+  add_network(server);
   server.insert(server.end(), options_.server_arguments.begin(), options_.server_arguments.end());
   start("lf-server", server, 15s);
 }
@@ -144,6 +151,7 @@ void FleetRunner::start_fleet() {
   std::vector<std::string> agent = {launch_.binaries.agent.string(), "--fleet",
                                     launch_.fleet_file.string(),     "--domain",
                                     std::to_string(options_.domain), "--quiet"};
+  add_network(agent);
   agent.insert(agent.end(), options_.agent_arguments.begin(), options_.agent_arguments.end());
   start("lf-agent", agent, 10s);
   std::vector<std::string> sim = {launch_.binaries.sim.string(), launch_.fleet_file.string(),
@@ -159,6 +167,7 @@ void FleetRunner::start_fleet() {
     sim.insert(sim.end(), {"--pedestrians", fs::absolute(options_.pedestrian_file).string()});
   if (options_.pedestrians > 0 || !options_.pedestrian_file.empty())
     sim.insert(sim.end(), {"--report-obstacles", address()});
+  add_network(sim);
   sim.insert(sim.end(), options_.sim_arguments.begin(), options_.sim_arguments.end());
   // Writing the recording of a long run takes a while after SIGINT.
   start("lf-sim", sim, 60s);

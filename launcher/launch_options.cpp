@@ -3,9 +3,11 @@
 // lf-fleet's and lf-bench-fleet's alike, so they are read here, once, for both.
 #include "launcher/launch_options.hpp"
 
+#include <filesystem>
 #include <optional>
 
 #include "fleet_api/api_limits.hpp"
+#include "fleet_api/network_file.hpp"
 
 namespace lf::launcher {
 namespace {
@@ -46,6 +48,14 @@ void add_fleet_flags(base::CommandLine& cli, LaunchOptions& options) {
 void add_output_flags(base::CommandLine& cli, LaunchOptions& options) {
   cli.value("--domain", [&](const base::FlagValue& v) {
     options.domain = static_cast<int>(v.integer(0, 232));
+  });
+  cli.value("--dds-network", [&](const base::FlagValue& v) {
+    try {
+      static_cast<void>(dds::read_network_file(v.text));
+    } catch (const dds::NetworkFileError& error) {
+      v.fail(error.what());
+    }
+    options.dds_network = std::filesystem::absolute(v.text).string();
   });
   cli.value("--port", [&](const base::FlagValue& v) {
     options.port = static_cast<int>(v.integer(1, 65535));

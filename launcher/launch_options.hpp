@@ -23,6 +23,9 @@ struct LaunchOptions {
   double duration_s = 0;  // 0: until SIGINT/SIGTERM
   std::uint64_t seed = 1;
   int domain = 42;
+  // The DDS network file every process gets (--dds-network, fleet_api/network_file.hpp); empty:
+  // theirs by default (CYCLONEDDS_URI when set, which they inherit, else loopback).
+  std::string dds_network;
   int port = 7742;
   std::string out_dir = "out/fleet";
   std::string db_file;  // empty: out_dir/missions.db, replaced each run

@@ -19,7 +19,8 @@ constexpr const char* kTool = "lf-fleet";
 constexpr const char* kUsage =
     "usage: lf-fleet [--fleet FILE] [--pedestrians P] [--pedestrian-accel A]\n"
     "                [--pedestrian-file FILE] [--mode async|sync|follow] [--rate-hz R]\n"
-    "                [--duration-s S] [--seed N] [--domain D] [--port P] [--out DIR] [--db FILE]\n"
+    "                [--duration-s S] [--seed N] [--domain D] [--dds-network FILE] [--port P]\n"
+    "                [--out DIR] [--db FILE]\n"
     "                [--live] [--quiet] [--logs] [--server-flag FLAG=VALUE ...]\n"
     "                [--agent-flag FLAG[=VALUE] ...] [--sim-flag FLAG=VALUE ...]\n"
     "                [--missiond-flag FLAG=VALUE ...]\n"
@@ -37,6 +38,8 @@ constexpr const char* kUsage =
     "  --duration-s   how long to run once every robot is up (default 0: until Ctrl-C)\n"
     "  --seed         seeds lf-missiond and lf-sim (default 1)\n"
     "  --domain       DDS domain id (default 42); --port: the server's TCP port (default 7742)\n"
+    "  --dds-network FILE  the DDS network every process gets (docs/deployment.md); default\n"
+    "                 CYCLONEDDS_URI when set, else loopback\n"
     "  --out          the processes' logs and summaries (default out/fleet)\n"
     "  --db           the server's SQLite history (default DIR/missions.db, replaced each run)\n"
     "  --live         a status board redrawn in place; default a progress line every 10 s\n"

@@ -54,7 +54,7 @@ FleetServer::FleetServer(ServerOptions options)
   if (auto last = store_.restore(storage::unix_ms_now()).last_plan_id)
     loop_->continue_plan_ids_after(*last);
   dds_ = std::make_unique<DdsBridge>(
-      dds::DomainConfig{.domain_id = static_cast<dds_domainid_t>(options_.dds_domain)}, fleet_,
+      options_.dds, fleet_,
       [this](const fleet::RobotState& state) { on_robot_state(state); }, options_.heartbeat);
   store_.save_event({0, storage::unix_ms_now(), storage::EventKind::server_started, "", "",
                      "lf-server listening on " + options_.listen_address + ":" +

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "fleet_api/api_access.hpp"
+#include "fleet_api/domain_config.hpp"
 #include "planner/instance.hpp"
 #include "server/api_listener.hpp"
 #include "server/asio.hpp"
@@ -27,7 +28,7 @@ struct ServerOptions {
   planner::Instance fleet;  // workspace, static obstacles, map, r, r_t, d; agents are the robots
   std::string listen_address = "127.0.0.1";
   unsigned short port = 7700;
-  int dds_domain = 0;
+  dds::DomainConfig dds;  // the fleet's DDS domain and its network (loopback by default)
   std::filesystem::path database = "lf-missions.db";
   LoopSettings planner;
   FleetModelOptions model;

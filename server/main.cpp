@@ -17,6 +17,7 @@
 #include "base/command_line.hpp"
 #include "base/tool_report.hpp"
 #include "fleet_api/api_limits.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
 
@@ -24,6 +25,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
+    "                 [--dds-network FILE] [--max-participant-index N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
@@ -35,6 +37,8 @@ constexpr const char* kUsage =
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
+    "  --dds-network  the DDS network (docs/deployment.md): interfaces, peers, multicast,\n"
+    "             participant indices; default CYCLONEDDS_URI when set, else loopback\n"
     "  --heartbeat-ms  longest time between two heartbeats on lf/heartbeat (the live obstacles;\n"
     "             agents take a server silent for 0.5 s as gone): 10 to 100, default 100\n"
     "  --rate-hz  replanning rate, default 10 (from 0.1 to 50, as set_planner)\n"
@@ -86,7 +90,7 @@ struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
                      record_problems;
   lf::server::PlanTrigger trigger = lf::server::LoopSettings{}.trigger;
-  int domain = 0;
+  lf::dds::DomainConfig dds;
   double rate_hz = lf::server::LoopSettings{}.rate_hz;
   double robot_margin = lf::server::LoopSettings{}.robot_margin;
   double commit_ahead_s = lf::server::LoopSettings{}.commit_ahead_s;
@@ -183,19 +187,18 @@ void add_choice_flags(lf::base::CommandLine& cli, Arguments& args) {
       v.fail("expected asynchronous or synchronous, got '" + v.text + "'");
     args.goal_mode = v.text;
   });
-  cli.value("--domain", [&args](const lf::base::FlagValue& v) {
-    const auto [end, error] =
-        std::from_chars(v.text.data(), v.text.data() + v.text.size(), args.domain);
-    if (error != std::errc() || end != v.text.data() + v.text.size() || args.domain < 0 ||
-        args.domain > 232)
-      v.fail("expected an integer from 0 to 232, got '" + v.text + "'");
-  });
+}
+
+// 127.0.0.0/8, ::1 and localhost: only this host reaches the API.
+bool is_loopback(const std::string& address) {
+  return address.rfind("127.", 0) == 0 || address == "::1" || address == "localhost";
 }
 
 // Nothing for --help; throws lf::base::UsageError naming the flag.
 std::optional<Arguments> parse(int argc, const char* const* argv) {
   Arguments args;
   lf::base::CommandLine cli(kUsage);
+  lf::dds::add_domain_flags(cli, args.dds);
   for (const NumericFlag& numeric : numeric_flags(args)) {
     cli.value(numeric.flag, [numeric](const lf::base::FlagValue& v) { set_number(numeric, v); });
   }
@@ -249,7 +252,7 @@ int main(int argc, char** argv) {
     options.listen_address = listen->first;
     options.port = listen->second;
     options.database = args.db;
-    options.dds_domain = args.domain;
+    options.dds = args.dds;
     options.heartbeat.period = std::chrono::milliseconds(std::llround(args.heartbeat_ms));
     options.planner.rate_hz = args.rate_hz;
     options.planner.trigger = args.trigger;
@@ -270,8 +273,12 @@ int main(int argc, char** argv) {
       options.access = lf::api::AccessControl(lf::api::parse_token_config(read_file(args.tokens)));
     lf::server::FleetServer server(std::move(options));
     std::cerr << "lf-server: " << args.fleet << ", listening on " << listen->first << ":"
-              << server.port() << ", DDS domain " << args.domain << ", history in " << args.db
+              << server.port() << ", DDS domain " << args.dds.domain_id << " ("
+              << lf::dds::describe_network(args.dds) << "), history in " << args.db
               << "\n";
+    if (args.tokens.empty() && !is_loopback(listen->first))
+      std::cerr << "lf-server: warning: the API listens on " << listen->first
+                << " with open access (no --tokens): anyone who reaches it can command the fleet\n";
     std::thread watcher([&] {
       int signal = 0;
       sigwait(&signals, &signal);

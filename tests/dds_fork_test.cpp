@@ -17,7 +17,7 @@ namespace {
 using namespace std::chrono_literals;
 
 constexpr auto kTimeout = 10s;
-constexpr dds::DomainConfig kDomain{.domain_id = 170, .max_participant_index = 20};
+const dds::DomainConfig kDomain{.domain_id = 170};
 
 fleet::PlanMessage sample_plan() {
   fleet::PlanMessage plan;

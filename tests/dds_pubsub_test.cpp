@@ -21,7 +21,7 @@ constexpr auto kTimeout = 10s;        // discovery and delivery on loopback take
 constexpr auto kQuietPeriod = 300ms;  // how long "nothing arrives" is watched
 
 dds::DomainConfig domain(dds_domainid_t id) {
-  return {.domain_id = id, .max_participant_index = 20};
+  return {.domain_id = id};
 }
 
 fleet::PlanMessage plan_for(const std::string& robot, std::uint64_t plan_id) {

@@ -25,7 +25,7 @@ server::ServerOptions options_for(const std::filesystem::path& database, int dom
   options.fleet = random_arena(4, 5);
   options.port = 0;
   options.database = database;
-  options.dds_domain = domain;
+  options.dds.domain_id = static_cast<dds_domainid_t>(domain);
   return options;
 }
 

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "base/command_line.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "scenario/scenario_file.hpp"
 
 namespace lf::control {
@@ -55,13 +56,7 @@ struct Settings {
 };
 
 void add_flags(base::CommandLine& cli, AgentNodeOptions& options, Settings& settings) {
-  cli.value("--domain", [&](const base::FlagValue& v) {
-    options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
-  });
-  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
-    options.domain.max_participant_index =
-        static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
-  });
+  dds::add_domain_flags(cli, options.domain);
   cli.value("--robots", [&](const base::FlagValue& v) { settings.ids = v.list(); });
   cli.value("--kind", [&](const base::FlagValue& v) { settings.kind = kind_named(v); });
   cli.value("--fleet", [&](const base::FlagValue& v) { settings.fleet = read_fleet(v); });

@@ -32,11 +32,11 @@ struct AgentNodeOptions {
 inline constexpr const char* kAgentUsage =
     "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json "
     "[--robots ID[,ID...]]) "
-    "[--domain N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
+    "[--domain N] [--dds-network FILE] [--max-participant-index N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
     "[--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
     "[--state-rate-hz HZ] [--radius M] [--no-safety-filter] [--person-acceleration A] "
     "[--people-turn-gradually] "
-    "[--server-timeout-s S] [--land-after-s S] [--max-participant-index N] [--quiet]";
+    "[--server-timeout-s S] [--land-after-s S] [--quiet]";
 
 // Empty when --help was asked for; throws base::UsageError naming the flag (also for an unreadable
 // or invalid --fleet instance).

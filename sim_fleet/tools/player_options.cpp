@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "base/command_line.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "base/fleet_clock.hpp"
 #include "scenario/scenario_file.hpp"
 
@@ -25,13 +26,7 @@ void add_flags(base::CommandLine& cli, PlayerOptions& options, Settings& setting
     if (settings.files.size() == 2) v.fail("expected only INSTANCE.json and SOLUTION.json");
     settings.files.push_back(v.text);
   });
-  cli.value("--domain", [&](const base::FlagValue& v) {
-    options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
-  });
-  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
-    options.domain.max_participant_index =
-        static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
-  });
+  dds::add_domain_flags(cli, options.domain);
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
   cli.value("--t0-s", [&](const base::FlagValue& v) {
     settings.t0_s = v.non_negative();

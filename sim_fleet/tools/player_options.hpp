@@ -25,8 +25,8 @@ struct PlayerOptions {
 };
 
 inline constexpr const char* kPlayerUsage =
-    "usage: lf-play-plan INSTANCE.json SOLUTION.json [--domain N] [--lockstep] [--t0-s T] "
-    "[--start-delay-s S] [--dt S] [--plan-id N] [--duration-s S] [--max-participant-index N] "
+    "usage: lf-play-plan INSTANCE.json SOLUTION.json [--domain N] [--dds-network FILE] [--max-participant-index N] [--lockstep] [--t0-s T] "
+    "[--start-delay-s S] [--dt S] [--plan-id N] [--duration-s S] "
     "[--quiet]";
 
 // Empty when --help was asked for; throws base::UsageError naming the flag or file. t0: with

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "base/command_line.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "fleet_api/api_limits.hpp"
 #include "scenario/pedestrian_file.hpp"
 #include "scenario/scenario_file.hpp"
@@ -69,13 +70,7 @@ void add_disturbance_flags(base::CommandLine& cli, SimNodeOptions& options) {
 }
 
 void add_run_flags(base::CommandLine& cli, SimNodeOptions& options) {
-  cli.value("--domain", [&](const base::FlagValue& v) {
-    options.domain.domain_id = static_cast<dds_domainid_t>(v.integer(0, dds::kMaxDomainId));
-  });
-  cli.value("--max-participant-index", [&](const base::FlagValue& v) {
-    options.domain.max_participant_index =
-        static_cast<int>(v.integer(0, dds::kMaxParticipantIndexLimit));
-  });
+  dds::add_domain_flags(cli, options.domain);
   cli.on_switch("--lockstep", [&] { options.lockstep = true; });
   cli.value("--duration-s", [&](const base::FlagValue& v) {
     options.duration_s = v.positive();

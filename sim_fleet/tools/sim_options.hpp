@@ -54,7 +54,7 @@ struct SimNodeOptions {
 };
 
 inline constexpr const char* kSimUsage =
-    "usage: lf-sim INSTANCE.json [--domain N] [--lockstep] [--duration-s S] [--end-after-plans-s "
+    "usage: lf-sim INSTANCE.json [--domain N] [--dds-network FILE] [--max-participant-index N] [--lockstep] [--duration-s S] [--end-after-plans-s "
     "S] "
     "[--pose-rate-hz HZ] "
     "[--pose-noise-m M] [--orientation-noise-rad R] [--latency-ms MS] [--wind X,Y,Z] "
@@ -66,7 +66,7 @@ inline constexpr const char* kSimUsage =
     "[--report-token T] [--report-rate-hz HZ] [--report-ttl-ms MS] [--report-position-noise-m M] "
     "[--wait-for-plans] [--step-timeout-ms MS] "
     "[--startup-timeout-s S] [--settle-s S] [--summary-format json|markdown] "
-    "[--summary-out FILE] [--max-participant-index N] [--quiet]";
+    "[--summary-out FILE] [--quiet]";
 
 // Empty when --help was asked for; throws base::UsageError naming the flag, or the instance
 // file for an unreadable or malformed instance, or the flag, file and field for a bad pedestrian
