@@ -123,6 +123,7 @@ bool CommandLine::parse(const std::vector<std::string>& arguments) const {
       throw UsageError(std::string("unexpected argument ").append(quoted(arguments[i])));
     }
   }
+  for (const FinalCheck& check : final_checks_) check();
   return true;
 }
 
@@ -133,6 +134,7 @@ std::optional<std::size_t> CommandLine::parse_leading(
     if (is_help(arguments[i])) return std::nullopt;
     parse_flag(arguments, i);
   }
+  for (const FinalCheck& check : final_checks_) check();
   return i;
 }
 

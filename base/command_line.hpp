@@ -69,6 +69,7 @@ class CommandLine {
   using ValueHandler = std::function<void(const FlagValue&)>;
   using SwitchHandler = std::function<void()>;
   using ValuesHandler = std::function<void(const std::vector<FlagValue>&)>;
+  using FinalCheck = std::function<void()>;
 
   // `usage` is printed for --help.
   explicit CommandLine(std::string usage) : usage_(std::move(usage)) {}
@@ -82,6 +83,10 @@ class CommandLine {
   // Arguments that are not flags (not "--..." nor a short flag the tool has), in order; without a
   // handler they are errors.
   void positional(ValueHandler handler) { positional_ = std::move(handler); }
+  // Runs after every argument was handled, in the order added: for what depends on several flags
+  // whatever their order (a flag that overrides part of a file another flag names). Throws
+  // UsageError like a handler.
+  void after_parse(FinalCheck check) { final_checks_.push_back(std::move(check)); }
 
   // Runs the handlers in argument order. False when -h or --help was given (nothing else is
   // checked then); throws UsageError for an unknown flag, a missing value or a bad one.
@@ -105,6 +110,7 @@ class CommandLine {
   std::map<std::string, SwitchHandler> switches_;
   std::map<std::string, std::pair<std::size_t, ValuesHandler>> lists_;
   ValueHandler positional_;
+  std::vector<FinalCheck> final_checks_;
 };
 
 }  // namespace lf::base

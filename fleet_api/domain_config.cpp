@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <utility>
 
 namespace lf::dds {
 namespace {
@@ -31,6 +32,39 @@ void validate_names(const std::vector<std::string>& names, const std::string& fi
   }
 }
 
+// File paths go into the XML as file: URIs: nothing that could end the element.
+void validate_security(const SecurityFiles& files) {
+  const std::pair<const char*, const std::string*> named[] = {
+      {"identity_ca", &files.identity_ca},       {"certificate", &files.certificate},
+      {"private_key", &files.private_key},       {"permissions_ca", &files.permissions_ca},
+      {"governance", &files.governance},         {"permissions", &files.permissions},
+      {"plugin_directory", &files.plugin_directory}};
+  for (const auto& [name, path] : named) {
+    if (path->empty() || path->find_first_of("<>&\"'") != std::string::npos) {
+      throw std::invalid_argument(std::string("DomainConfig.network.security.") + name + ": '" +
+                                  path->substr(0, 60) + "' is not a file path (empty, or with < > & \" ')");
+    }
+  }
+}
+
+std::string security_xml(const SecurityFiles& files) {
+  const auto library = [&](const char* name, const char* init, const char* finalize) {
+    return "<Library path=\"" + files.plugin_directory + "/lib" + name + ".so\" initFunction=\"" +
+           init + "\" finalizeFunction=\"" + finalize + "\"/>";
+  };
+  return "<Security><Authentication>" +
+         library("dds_security_auth", "init_authentication", "finalize_authentication") +
+         "<IdentityCA>file:" + files.identity_ca + "</IdentityCA><IdentityCertificate>file:" +
+         files.certificate + "</IdentityCertificate><PrivateKey>file:" + files.private_key +
+         "</PrivateKey></Authentication><AccessControl>" +
+         library("dds_security_ac", "init_access_control", "finalize_access_control") +
+         "<PermissionsCA>file:" + files.permissions_ca + "</PermissionsCA><Governance>file:" +
+         files.governance + "</Governance><Permissions>file:" + files.permissions +
+         "</Permissions></AccessControl><Cryptographic>" +
+         library("dds_security_crypto", "init_crypto", "finalize_crypto") +
+         "</Cryptographic></Security>";
+}
+
 void validate_network(const NetworkConfig& network) {
   if (network.max_participant_index < 0 ||
       network.max_participant_index > kMaxParticipantIndexLimit) {
@@ -45,6 +79,7 @@ void validate_network(const NetworkConfig& network) {
         " is outside 0.." + std::to_string(network.max_participant_index) +
         " (max_participant_index)");
   }
+  if (network.security) validate_security(*network.security);
   validate_names(network.interfaces, "interfaces", false);
   // Without peers and without multicast a participant would never find another one.
   validate_names(network.peers, "peers", network.multicast);
@@ -82,7 +117,9 @@ std::string domain_config_xml(const DomainConfig& config) {
          "</ParticipantIndex><MaxAutoParticipantIndex>" +
          std::to_string(network.max_participant_index) + "</MaxAutoParticipantIndex><Peers>";
   for (const std::string& peer : network.peers) xml += "<Peer address=\"" + peer + "\"/>";
-  return xml + "</Peers></Discovery></Domain></CycloneDDS>";
+  xml += "</Peers></Discovery>";
+  if (network.security) xml += security_xml(*network.security);
+  return xml + "</Domain></CycloneDDS>";
 }
 
 std::string describe_network(const DomainConfig& config) {
@@ -90,11 +127,12 @@ std::string describe_network(const DomainConfig& config) {
   const NetworkConfig& network = config.network;
   const NetworkConfig loopback;
   if (network.interfaces == loopback.interfaces && network.peers == loopback.peers &&
-      !network.multicast) {
+      !network.multicast && !network.security) {
     return "loopback";
   }
   return "interfaces " + joined_head(network.interfaces) + ", peers " + joined_head(network.peers) +
-         ", multicast " + (network.multicast ? "on" : "off");
+         ", multicast " + (network.multicast ? "on" : "off") +
+         (network.security ? ", secure as " + network.security->certificate : "");
 }
 
 }  // namespace lf::dds

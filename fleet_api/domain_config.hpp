@@ -20,6 +20,18 @@ inline constexpr int kMaxParticipantIndexLimit = 119;
 // Where a participant's traffic goes. Cyclone DDS discovers other participants by sending to
 // every peer the ports of participant indices 0..max_participant_index (unicast), and by multicast
 // when that is on.
+// DDS Security (the OMG specification's builtin plugins, which Debian's Cyclone DDS ships): the
+// participant's identity and permissions, as scripts/make_dds_certs.sh lays them out.
+struct SecurityFiles {
+  std::string identity_ca;     // PEM: the CA that signed every participant's certificate
+  std::string certificate;     // PEM: this participant's identity
+  std::string private_key;     // PEM: its key
+  std::string permissions_ca;  // PEM: the CA that signed the governance and permissions
+  std::string governance;      // S/MIME-signed XML: how the domain is protected
+  std::string permissions;     // S/MIME-signed XML: what this participant may publish and read
+  std::string plugin_directory = "/usr/lib/x86_64-linux-gnu/libddsc0debian";
+};
+
 struct NetworkConfig {
   // Network interfaces, by name ("eth0") or address ("10.0.0.5"); Cyclone uses each of them.
   std::vector<std::string> interfaces{"lo"};
@@ -31,6 +43,9 @@ struct NetworkConfig {
   // Discovery probes indices 0..max_participant_index on every peer, so at most
   // max_participant_index + 1 participants fit per host and domain.
   int max_participant_index = 20;
+  // Set: the domain is secure; a participant without a valid certificate and permissions can
+  // neither read nor write its topics.
+  std::optional<SecurityFiles> security;
 };
 
 struct DomainConfig {

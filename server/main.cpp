@@ -25,7 +25,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
-    "                 [--dds-network FILE] [--max-participant-index N]\n"
+    "                 [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
     "                 [--moving-margin M] [--moving-growth V] [--hold-seconds S]\n"
@@ -38,7 +38,8 @@ constexpr const char* kUsage =
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
     "  --dds-network  the DDS network (docs/deployment.md): interfaces, peers, multicast,\n"
-    "             participant indices; default CYCLONEDDS_URI when set, else loopback\n"
+    "             participant indices, security; default CYCLONEDDS_URI when set, else\n"
+    "             loopback. --dds-identity: this participant's certificate in a secure one\n"
     "  --heartbeat-ms  longest time between two heartbeats on lf/heartbeat (the live obstacles;\n"
     "             agents take a server silent for 0.5 s as gone): 10 to 100, default 100\n"
     "  --rate-hz  replanning rate, default 10 (from 0.1 to 50, as set_planner)\n"
