@@ -35,14 +35,18 @@ void validate_names(const std::vector<std::string>& names, const std::string& fi
 // File paths go into the XML as file: URIs: nothing that could end the element.
 void validate_security(const SecurityFiles& files) {
   const std::pair<const char*, const std::string*> named[] = {
-      {"identity_ca", &files.identity_ca},       {"certificate", &files.certificate},
-      {"private_key", &files.private_key},       {"permissions_ca", &files.permissions_ca},
-      {"governance", &files.governance},         {"permissions", &files.permissions},
+      {"identity_ca", &files.identity_ca},
+      {"certificate", &files.certificate},
+      {"private_key", &files.private_key},
+      {"permissions_ca", &files.permissions_ca},
+      {"governance", &files.governance},
+      {"permissions", &files.permissions},
       {"plugin_directory", &files.plugin_directory}};
   for (const auto& [name, path] : named) {
     if (path->empty() || path->find_first_of("<>&\"'") != std::string::npos) {
       throw std::invalid_argument(std::string("DomainConfig.network.security.") + name + ": '" +
-                                  path->substr(0, 60) + "' is not a file path (empty, or with < > & \" ')");
+                                  path->substr(0, 60) +
+                                  "' is not a file path (empty, or with < > & \" ')");
     }
   }
 }
@@ -54,12 +58,14 @@ std::string security_xml(const SecurityFiles& files) {
   };
   return "<Security><Authentication>" +
          library("dds_security_auth", "init_authentication", "finalize_authentication") +
-         "<IdentityCA>file:" + files.identity_ca + "</IdentityCA><IdentityCertificate>file:" +
-         files.certificate + "</IdentityCertificate><PrivateKey>file:" + files.private_key +
+         "<IdentityCA>file:" + files.identity_ca +
+         "</IdentityCA><IdentityCertificate>file:" + files.certificate +
+         "</IdentityCertificate><PrivateKey>file:" + files.private_key +
          "</PrivateKey></Authentication><AccessControl>" +
          library("dds_security_ac", "init_access_control", "finalize_access_control") +
-         "<PermissionsCA>file:" + files.permissions_ca + "</PermissionsCA><Governance>file:" +
-         files.governance + "</Governance><Permissions>file:" + files.permissions +
+         "<PermissionsCA>file:" + files.permissions_ca +
+         "</PermissionsCA><Governance>file:" + files.governance +
+         "</Governance><Permissions>file:" + files.permissions +
          "</Permissions></AccessControl><Cryptographic>" +
          library("dds_security_crypto", "init_crypto", "finalize_crypto") +
          "</Cryptographic></Security>";

@@ -39,22 +39,22 @@ struct NetworkConfig {
   std::vector<std::string> peers{"127.0.0.1"};
   bool multicast = false;
   // Empty: the first free index ("auto"). A fixed index must be at most max_participant_index.
-  std::optional<int> participant_index;
+  std::optional<int> participant_index{};
   // Discovery probes indices 0..max_participant_index on every peer, so at most
   // max_participant_index + 1 participants fit per host and domain.
   int max_participant_index = 20;
   // Set: the domain is secure; a participant without a valid certificate and permissions can
   // neither read nor write its topics.
-  std::optional<SecurityFiles> security;
+  std::optional<SecurityFiles> security{};
 };
 
 struct DomainConfig {
   // Processes (or tests) on different domain ids never see each other's samples.
   dds_domainid_t domain_id = 0;
-  NetworkConfig network;
+  NetworkConfig network{};
   // Non-empty: a Cyclone DDS configuration as CYCLONEDDS_URI holds it (XML, or file:// URIs, comma
   // separated), used instead of `network`.
-  std::string cyclone_uri;
+  std::string cyclone_uri{};
 };
 
 // Throws std::invalid_argument naming the field when the domain id, an index, an interface or a

@@ -65,7 +65,8 @@ void add_domain_flags(base::CommandLine& cli, DomainConfig& config) {
   });
   cli.value("--dds-network", [given](const base::FlagValue& v) { given->network_file = v.text; });
   cli.value("--dds-identity", [given](const base::FlagValue& v) {
-    if (!is_identity_name(v.text)) v.fail("expected 1 to 64 of A-Z a-z 0-9 _ . -, got '" + v.text + "'");
+    if (!is_identity_name(v.text))
+      v.fail("expected 1 to 64 of A-Z a-z 0-9 _ . -, got '" + v.text + "'");
     given->identity = v.text;
   });
   cli.after_parse([given, &config] { resolve(*given, config); });

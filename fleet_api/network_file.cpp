@@ -49,12 +49,9 @@ SecurityFiles files_in(const fs::path& directory, const std::string& identity,
   const fs::path dir = fs::absolute(directory).lexically_normal();
   SecurityFiles files;
   const std::pair<std::string*, std::string> named[] = {
-      {&files.identity_ca, "identity_ca.pem"},
-      {&files.permissions_ca, "permissions_ca.pem"},
-      {&files.governance, "governance.p7s"},
-      {&files.certificate, identity + ".pem"},
-      {&files.private_key, identity + ".key"},
-      {&files.permissions, identity + "_permissions.p7s"}};
+      {&files.identity_ca, "identity_ca.pem"}, {&files.permissions_ca, "permissions_ca.pem"},
+      {&files.governance, "governance.p7s"},   {&files.certificate, identity + ".pem"},
+      {&files.private_key, identity + ".key"}, {&files.permissions, identity + "_permissions.p7s"}};
   for (const auto& [field, name] : named) {
     require_readable(dir / name, where);
     *field = (dir / name).string();
@@ -64,16 +61,16 @@ SecurityFiles files_in(const fs::path& directory, const std::string& identity,
 
 SecurityFiles security_of(const json& value, const fs::path& base_dir) {
   fields::require_known_fields(value, "security", {"directory", "identity", "plugin_directory"});
-  const std::string directory =
-      fields::non_empty_string(fields::required(value, "directory", "security"),
-                               "security.directory");
-  const std::string identity =
-      fields::non_empty_string(fields::required(value, "identity", "security"), "security.identity");
+  const std::string directory = fields::non_empty_string(
+      fields::required(value, "directory", "security"), "security.directory");
+  const std::string identity = fields::non_empty_string(
+      fields::required(value, "identity", "security"), "security.identity");
   if (!is_identity_name(identity)) {
     fields::fail("security.identity",
                  "expected 1 to 64 of A-Z a-z 0-9 _ . -, got " + fields::quoted(identity));
   }
-  const fs::path dir = fs::path(directory).is_absolute() ? fs::path(directory) : base_dir / directory;
+  const fs::path dir =
+      fs::path(directory).is_absolute() ? fs::path(directory) : base_dir / directory;
   SecurityFiles files = files_in(dir, identity, "security");
   if (const json* plugins = fields::optional(value, "plugin_directory")) {
     files.plugin_directory = fields::non_empty_string(*plugins, "security.plugin_directory");
@@ -99,13 +96,13 @@ NetworkConfig network_of(const json& document, const fs::path& base_dir) {
     network.multicast = value->get<bool>();
   }
   if (const json* value = fields::optional(document, "max_participant_index")) {
-    network.max_participant_index = static_cast<int>(fields::integer_in_range(
-        *value, "max_participant_index", 0, kMaxParticipantIndexLimit));
+    network.max_participant_index = static_cast<int>(
+        fields::integer_in_range(*value, "max_participant_index", 0, kMaxParticipantIndexLimit));
   }
   if (const json* value = fields::optional(document, "participant_index")) {
     if (!(value->is_string() && value->get<std::string>() == "auto")) {
-      network.participant_index = static_cast<int>(fields::integer_in_range(
-          *value, "participant_index", 0, network.max_participant_index));
+      network.participant_index = static_cast<int>(
+          fields::integer_in_range(*value, "participant_index", 0, network.max_participant_index));
     }
   }
   if (const json* value = fields::optional(document, "security")) {

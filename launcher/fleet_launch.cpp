@@ -125,7 +125,8 @@ void FleetRunner::start(const std::string& name, const std::vector<std::string>&
 }
 
 void FleetRunner::add_network(std::vector<std::string>& arguments) const {
-  if (!options_.dds_network.empty()) arguments.insert(arguments.end(), {"--dds-network", options_.dds_network});
+  if (!options_.dds_network.empty())
+    arguments.insert(arguments.end(), {"--dds-network", options_.dds_network});
 }
 
 void FleetRunner::start_server() {

@@ -275,8 +275,7 @@ int main(int argc, char** argv) {
     lf::server::FleetServer server(std::move(options));
     std::cerr << "lf-server: " << args.fleet << ", listening on " << listen->first << ":"
               << server.port() << ", DDS domain " << args.dds.domain_id << " ("
-              << lf::dds::describe_network(args.dds) << "), history in " << args.db
-              << "\n";
+              << lf::dds::describe_network(args.dds) << "), history in " << args.db << "\n";
     if (args.tokens.empty() && !is_loopback(listen->first))
       std::cerr << "lf-server: warning: the API listens on " << listen->first
                 << " with open access (no --tokens): anyone who reaches it can command the fleet\n";

@@ -99,13 +99,15 @@ TEST(DdsNetworkConfig, ALanNetworkListsItsInterfacesAndPeers) {
 TEST(DdsNetworkConfig, NamesThatWouldBreakTheXmlAreRefusedByField) {
   dds::DomainConfig config;
   config.network.peers = {"10.0.0.1", "10.0.0.2\"/><Peer address=\"evil"};
-  EXPECT_EQ(error_of<std::invalid_argument>([&] { dds::validate(config); })
-                .rfind("DomainConfig.network.peers[1]: ", 0),
+  EXPECT_EQ(error_of<std::invalid_argument>([&] {
+              dds::validate(config);
+            }).rfind("DomainConfig.network.peers[1]: ", 0),
             0u);
   config.network.peers = {"10.0.0.1"};
   config.network.interfaces = {"eth0<"};
-  EXPECT_EQ(error_of<std::invalid_argument>([&] { dds::validate(config); })
-                .rfind("DomainConfig.network.interfaces[0]: ", 0),
+  EXPECT_EQ(error_of<std::invalid_argument>([&] {
+              dds::validate(config);
+            }).rfind("DomainConfig.network.interfaces[0]: ", 0),
             0u);
   config.network.interfaces = {};
   EXPECT_EQ(error_of<std::invalid_argument>([&] { dds::validate(config); }),
@@ -146,8 +148,9 @@ TEST(DdsNetworkFile, ErrorsNameTheFieldAndTheFile) {
   };
   EXPECT_EQ(error(R"({"peer": ["10.0.0.1"]})"),
             "peer: unknown field (expected interfaces, peers, multicast, participant_index, "
-            "max_participant_index)");
-  EXPECT_EQ(error(R"({"multicast": "yes"})"), "multicast: expected true or false, got string \"yes\"");
+            "max_participant_index, security)");
+  EXPECT_EQ(error(R"({"multicast": "yes"})"),
+            "multicast: expected true or false, got string \"yes\"");
   EXPECT_EQ(error(R"({"peers": ["10.0.0.1", 7]})").rfind("peers[1]: ", 0), 0u);
   EXPECT_EQ(error(R"({"peers": ["10.0.0.0/24"]})").rfind("peers[0]: '10.0.0.0/24' is not", 0), 0u);
   EXPECT_EQ(error(R"({"participant_index": 30})").rfind("participant_index: ", 0), 0u);
@@ -156,8 +159,9 @@ TEST(DdsNetworkFile, ErrorsNameTheFieldAndTheFile) {
   const auto file = write_file("network_bad.json", R"({"peers": []})");
   EXPECT_EQ(error_of<dds::NetworkFileError>([&] { dds::read_network_file(file); }),
             file.string() + ": peers: at least one is needed");
-  EXPECT_EQ(error_of<dds::NetworkFileError>([&] { dds::read_network_file("/no/such/net.json"); })
-                .rfind("cannot read '/no/such/net.json'", 0),
+  EXPECT_EQ(error_of<dds::NetworkFileError>([&] {
+              dds::read_network_file("/no/such/net.json");
+            }).rfind("cannot read '/no/such/net.json'", 0),
             0u);
 }
 
@@ -170,7 +174,8 @@ dds::DomainConfig parsed(const std::vector<std::string>& arguments) {
 }
 
 TEST(DdsDomainFlags, CycloneDdsUriIsTheNetworkUnlessAFileIsGiven) {
-  const auto file = write_file("network_lan.json", R"({"interfaces": ["lf0"], "peers": ["10.77.0.1"]})");
+  const auto file =
+      write_file("network_lan.json", R"({"interfaces": ["lf0"], "peers": ["10.77.0.1"]})");
   {
     const ScopedCycloneUri unset(nullptr);
     const dds::DomainConfig config = parsed({"--domain", "7"});
@@ -192,13 +197,84 @@ TEST(DdsDomainFlags, BadFlagsNameTheFlag) {
   const auto file = write_file("network_ok.json", R"({"max_participant_index": 5})");
   EXPECT_EQ(usage_error({"--dds-network", "/no/such.json"}).rfind("--dds-network: cannot read", 0),
             0u);
-  EXPECT_EQ(usage_error({"--max-participant-index", "3", "--dds-network", file.string()})
-                .rfind("--dds-network: give either --dds-network or --max-participant-index", 0),
+  for (const auto& order :
+       {std::vector<std::string>{"--max-participant-index", "3", "--dds-network", file.string()},
+        std::vector<std::string>{"--dds-network", file.string(), "--max-participant-index", "3"}}) {
+    EXPECT_EQ(usage_error(order),
+              "--max-participant-index: give it in the --dds-network file (max_participant_index)");
+  }
+  EXPECT_EQ(usage_error({"--dds-identity", "agents1", "--dds-network", file.string()})
+                .rfind("--dds-identity: the DDS network is not secure", 0),
             0u);
-  EXPECT_EQ(usage_error({"--dds-network", file.string(), "--max-participant-index", "3"})
-                .rfind("--max-participant-index: give either", 0),
+  EXPECT_EQ(usage_error({"--dds-identity", "a/b"}).rfind("--dds-identity: expected 1 to 64", 0),
             0u);
   EXPECT_EQ(usage_error({"--domain", "233"}).rfind("--domain: expected an integer in [0, 232]", 0),
+            0u);
+}
+
+// The files of a secure network as scripts/make_dds_certs.sh names them (empty here: the XML and
+// the paths are what is tested; tests/netns_fleet_integration_test.cpp runs real ones).
+std::filesystem::path fake_certificates(const std::string& name,
+                                        const std::vector<std::string>& identities) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::create_directories(dir);
+  for (const char* file : {"identity_ca.pem", "permissions_ca.pem", "governance.p7s"})
+    std::ofstream(dir / file) << "x";
+  for (const std::string& identity : identities)
+    for (const char* suffix : {".pem", ".key", "_permissions.p7s"})
+      std::ofstream(dir / (identity + suffix)) << "x";
+  return dir;
+}
+
+TEST(DdsNetworkFile, ASecureNetworkNamesItsFilesFromTheDirectoryAndTheIdentity) {
+  const auto dir = fake_certificates("certs_ok", {"server", "agents1"});
+  const auto file = write_file("certs_ok_network.json",
+                               R"({"security": {"directory": "certs_ok", "identity": "server"}})");
+  const dds::NetworkConfig network = dds::read_network_file(file);
+  ASSERT_TRUE(network.security);
+  EXPECT_EQ(network.security->certificate, (dir / "server.pem").lexically_normal().string());
+  EXPECT_EQ(network.security->permissions,
+            (dir / "server_permissions.p7s").lexically_normal().string());
+  EXPECT_EQ(network.security->governance, (dir / "governance.p7s").lexically_normal().string());
+
+  const std::string xml = dds::domain_config_xml({.network = network});
+  EXPECT_NE(xml.find("<Security><Authentication><Library path=\"/usr/lib/x86_64-linux-gnu/"
+                     "libddsc0debian/libdds_security_auth.so\""),
+            std::string::npos)
+      << xml;
+  EXPECT_NE(xml.find("<IdentityCertificate>file:" + network.security->certificate),
+            std::string::npos);
+  EXPECT_NE(xml.find("<Permissions>file:" + network.security->permissions), std::string::npos);
+
+  const dds::SecurityFiles agent = dds::with_identity(*network.security, "agents1");
+  EXPECT_EQ(agent.private_key, (dir / "agents1.key").lexically_normal().string());
+  EXPECT_EQ(agent.identity_ca, network.security->identity_ca);
+  EXPECT_THROW(dds::with_identity(*network.security, "agents9"), dds::NetworkFileError);
+
+  // The flag names the identity for a shared file.
+  const dds::DomainConfig flagged =
+      parsed({"--dds-network", file.string(), "--dds-identity", "agents1"});
+  EXPECT_EQ(flagged.network.security->certificate,
+            (dir / "agents1.pem").lexically_normal().string());
+}
+
+TEST(DdsNetworkFile, ASecureNetworkWithoutItsFilesNamesTheMissingOne) {
+  fake_certificates("certs_partial", {});
+  const auto file =
+      write_file("certs_partial_network.json",
+                 R"({"security": {"directory": "certs_partial", "identity": "cf01"}})");
+  const std::string error = error_of<dds::NetworkFileError>([&] { dds::read_network_file(file); });
+  EXPECT_EQ(error.rfind(file.string() + ": security: cannot read '", 0), 0u) << error;
+  EXPECT_NE(error.find("cf01.pem'"), std::string::npos) << error;
+  EXPECT_EQ(error_of<dds::NetworkFileError>([&] {
+              dds::parse_network_config(R"({"security": {"directory": "d", "identity": "../x"}})");
+            }).rfind("security.identity: expected 1 to 64", 0),
+            0u);
+  dds::DomainConfig config;
+  config.network.security = dds::SecurityFiles{"ca.pem", "a<b>.pem", "k", "p", "g", "q"};
+  EXPECT_EQ(error_of<std::invalid_argument>([&] {
+              dds::validate(config);
+            }).rfind("DomainConfig.network.security.certificate: ", 0),
             0u);
 }
 

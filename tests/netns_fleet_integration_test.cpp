@@ -4,7 +4,6 @@
 // (unicast peers, no multicast), except lf-sim, which takes the same network from CYCLONEDDS_URI.
 // Where namespaces cannot be made (not root, no iproute2) the tests are skipped with the reason.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
@@ -35,8 +34,8 @@ constexpr int kPort = 7700;
 constexpr int kAgentHosts = 4;
 constexpr int kRobotsPerHost = 4;
 // The hosts that join the DDS domain; the operator's host reaches the server over TCP only.
-const std::vector<std::string> kDdsHosts{"server", "mocap", "agents1", "agents2", "agents3",
-                                         "agents4"};
+const std::vector<std::string> kDdsHosts{"server",  "mocap",   "agents1",
+                                         "agents2", "agents3", "agents4"};
 
 // arena16's robots are cf01..cf16; agent host k flies cf(4k-3)..cf(4k).
 std::string robot_name(int number) {
@@ -56,29 +55,14 @@ class FleetAcrossHosts : public ::testing::Test {
  protected:
   void SetUp() override {
     if (const auto why = lan_.unavailable()) GTEST_SKIP() << "skipped: " << *why;
-    for (const std::string host : {"server", "mocap", "agents1", "agents2", "agents3", "agents4",
-                                   "operator"}) {
+    for (const std::string host :
+         {"server", "mocap", "agents1", "agents2", "agents3", "agents4", "operator"}) {
       ASSERT_FALSE(lan_.add_host(host).empty()) << lan_.error();
     }
     nlohmann::json peers = nlohmann::json::array();
-    for (const std::string host : kDdsHosts) peers.push_back(lan_.address(host));
+    for (const std::string& host : kDdsHosts) peers.push_back(lan_.address(host));
     network_ = {{"interfaces", {"lf0"}}, {"peers", peers}, {"multicast", false}};
     std::ofstream(dir_ / "network.json") << network_.dump(2);
-  }
-
-  // The robots' own links (on board, or a base station's radio): a second network between the
-  // simulator, which stands in for the robots, and the agent hosts, so that an agent host cut off
-  // the LAN still commands its robots. The agents and lf-sim get both networks; the server only
-  // the LAN.
-  void add_robot_links() {
-    const std::vector<std::string> hosts{"mocap", "agents1", "agents2", "agents3", "agents4"};
-    const std::vector<std::string> radio = lan_.add_network("radio", "10.78.0", hosts, "radio0");
-    ASSERT_EQ(radio.size(), hosts.size()) << lan_.error();
-    nlohmann::json both = network_;
-    both["interfaces"] = {"lf0", "radio0"};
-    for (const std::string& address : radio) both["peers"].push_back(address);
-    std::ofstream(dir_ / "network_robots.json") << both.dump(2);
-    robot_network_ = dir_ / "network_robots.json";
   }
 
   std::string server_address() const {
@@ -96,13 +80,8 @@ class FleetAcrossHosts : public ::testing::Test {
     return xml + "</Peers></Discovery></Domain></CycloneDDS>";
   }
 
-  // The server's DDS flags, and the agents' and lf-sim's (the robot links too, when made).
   std::vector<std::string> dds_flags() const {
     return {"--domain", std::to_string(kDomain), "--dds-network", (dir_ / "network.json").string()};
-  }
-  std::vector<std::string> robot_dds_flags() const {
-    if (robot_network_.empty()) return dds_flags();
-    return {"--domain", std::to_string(kDomain), "--dds-network", robot_network_.string()};
   }
 
   std::unique_ptr<ChildProcess> start(const std::string& host, std::vector<std::string> program,
@@ -113,8 +92,12 @@ class FleetAcrossHosts : public ::testing::Test {
   }
 
   void start_server() {
-    std::vector<std::string> server{LF_SERVER_BINARY, "--fleet",  fleet_,
-                                    "--listen",       server_address(), "--db",
+    std::vector<std::string> server{LF_SERVER_BINARY,
+                                    "--fleet",
+                                    fleet_,
+                                    "--listen",
+                                    server_address(),
+                                    "--db",
                                     (dir_ / "missions.db").string()};
     for (const std::string& flag : dds_flags()) server.push_back(flag);
     server_ = start("server", server, "server" + std::to_string(++servers_started_) + ".log");
@@ -126,20 +109,16 @@ class FleetAcrossHosts : public ::testing::Test {
       // Not quiet: the log says when the agent stops its robots and when the server is back.
       std::vector<std::string> agent{LF_AGENT_BINARY, "--fleet", fleet_, "--robots",
                                      robot_list(host)};
-      for (const std::string& flag : robot_dds_flags()) agent.push_back(flag);
-      agents_.push_back(start("agents" + std::to_string(host), agent,
-                              "agents" + std::to_string(host) + ".log"));
+      for (const std::string& flag : dds_flags()) agent.push_back(flag);
+      agents_.push_back(
+          start("agents" + std::to_string(host), agent, "agents" + std::to_string(host) + ".log"));
     }
-    std::vector<std::string> sim{LF_SIM_BINARY, fleet_, "--summary-out",
-                                 (dir_ / "sim.json").string(), "--quiet"};
-    if (robot_network_.empty()) {
-      // Without robot links lf-sim takes the LAN from CYCLONEDDS_URI instead of a network file.
-      sim.insert(sim.begin(), {"/usr/bin/env", "CYCLONEDDS_URI=" + network_xml()});
-      sim.insert(sim.end(), {"--domain", std::to_string(kDomain)});
-    } else {
-      for (const std::string& flag : robot_dds_flags()) sim.push_back(flag);
-    }
-    sim_ = start("mocap", sim, "sim.log");
+    // lf-sim takes the same network from CYCLONEDDS_URI instead of a network file.
+    sim_ =
+        start("mocap",
+              {"/usr/bin/env", "CYCLONEDDS_URI=" + network_xml(), LF_SIM_BINARY, fleet_, "--domain",
+               std::to_string(kDomain), "--summary-out", (dir_ / "sim.json").string(), "--quiet"},
+              "sim.log");
   }
 
   // lf-missiond on the operator's host: lifelong goals until `goals` are reached or `seconds`.
@@ -173,7 +152,6 @@ class FleetAcrossHosts : public ::testing::Test {
   const fs::path dir_ = scratch_.path();
   const std::string fleet_ = std::string(LF_SOURCE_DIR) + "/examples/arena16.json";
   nlohmann::json network_;
-  fs::path robot_network_;  // empty: no robot links
   int servers_started_ = 0;
   std::unique_ptr<ChildProcess> server_, sim_;
   std::vector<std::unique_ptr<ChildProcess>> agents_;
@@ -182,8 +160,9 @@ class FleetAcrossHosts : public ::testing::Test {
 TEST_F(FleetAcrossHosts, SixteenRobotsOnFourAgentHostsReachLifelongGoals) {
   start_fleet();
   const auto missions = start_missions(32, 150);
-  ASSERT_EQ(missions->wait_exit(200s), std::optional<int>(0))
-      << missions->log() << "\nserver:\n" << server_->log() << "\nsim:\n" << sim_->log();
+  ASSERT_EQ(missions->wait_exit(200s), std::optional<int>(0)) << missions->log() << "\nserver:\n"
+                                                              << server_->log() << "\nsim:\n"
+                                                              << sim_->log();
   const nlohmann::json summary = nlohmann::json::parse(read_file(dir_ / "missiond.json"));
   EXPECT_EQ(summary["ended_by"], "goals") << summary.dump(2);
   EXPECT_GE(summary["counts"]["reached"].get<int>(), 32) << summary.dump(2);
@@ -209,11 +188,12 @@ std::int64_t unix_ms() {
       .count();
 }
 
-// Fault (a): agents2's LAN link goes down for 3 s. Its agents hear no heartbeat and stop their
-// robots over the robots' own links; the server hears no states and marks them lost; when the
-// link is back they rejoin, and they reach goals again. No goal is lost and nobody collides.
-TEST_F(FleetAcrossHosts, AnAgentHostCutOffForThreeSecondsStopsItsRobotsAndRejoins) {
-  add_robot_links();
+// Fault (a): the path between agents2 and the server's host goes down for 3 s, while agents2
+// still reaches motion capture and its robots (lf-sim stands in for both, and on board or at a base
+// station they do not go through the server's link). Its agents hear no heartbeat and stop their
+// robots; the server hears no states and marks them lost; when the path is back they rejoin and
+// reach goals again. No goal is lost and nobody collides.
+TEST_F(FleetAcrossHosts, AnAgentHostCutOffFromTheServerForThreeSecondsStopsItsRobotsAndRejoins) {
   start_fleet();
   const auto missions = start_missions(100000, 75);
   // Flying: a few goals reached first.
@@ -222,9 +202,9 @@ TEST_F(FleetAcrossHosts, AnAgentHostCutOffForThreeSecondsStopsItsRobotsAndRejoin
          std::chrono::steady_clock::now() < flying_by)
     std::this_thread::sleep_for(200ms);
   const std::int64_t cut_at = unix_ms();
-  ASSERT_TRUE(lan_.set_link("agents2", "lf0", false));
+  ASSERT_TRUE(lan_.set_path("agents2", "server", false));
   std::this_thread::sleep_for(3s);
-  ASSERT_TRUE(lan_.set_link("agents2", "lf0", true));
+  ASSERT_TRUE(lan_.set_path("agents2", "server", true));
   const std::int64_t back_at = unix_ms();
 
   ASSERT_EQ(missions->wait_exit(120s), std::optional<int>(0)) << missions->log();
@@ -239,8 +219,8 @@ TEST_F(FleetAcrossHosts, AnAgentHostCutOffForThreeSecondsStopsItsRobotsAndRejoin
                     {cut_at, back_at + 1000}),
               1)
         << robot;
-    EXPECT_GE(count("SELECT COUNT(*) FROM events WHERE kind = 'robot_found' AND robot = '" +
-                        robot + "' AND time_ms >= ?1",
+    EXPECT_GE(count("SELECT COUNT(*) FROM events WHERE kind = 'robot_found' AND robot = '" + robot +
+                        "' AND time_ms >= ?1",
                     {back_at - 500}),
               1)
         << robot;
@@ -271,8 +251,7 @@ TEST_F(FleetAcrossHosts, AServerHostKilledAndRestartedTakesTheFleetOnAgain) {
 
   ASSERT_EQ(missions->wait_exit(120s), std::optional<int>(0)) << missions->log();
   for (const auto& agent : agents_) {
-    EXPECT_NE(agent->log().find("every robot stops (failsafe)"), std::string::npos)
-        << agent->log();
+    EXPECT_NE(agent->log().find("every robot stops (failsafe)"), std::string::npos) << agent->log();
     EXPECT_NE(agent->log().find("the server's heartbeat is back"), std::string::npos)
         << agent->log();
   }

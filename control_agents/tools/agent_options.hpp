@@ -32,7 +32,8 @@ struct AgentNodeOptions {
 inline constexpr const char* kAgentUsage =
     "usage: lf-agent (--robots ID[,ID...] [--kind multirotor|ground] | --fleet INSTANCE.json "
     "[--robots ID[,ID...]]) "
-    "[--domain N] [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N] [--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
+    "[--domain N] [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N] "
+    "[--rate-hz HZ] [--lockstep] [--duration-s S] [--mass KG] "
     "[--position-weight Q] [--height-weight Q] [--observer-bandwidth W] "
     "[--state-rate-hz HZ] [--radius M] [--no-safety-filter] [--person-acceleration A] "
     "[--people-turn-gradually] "

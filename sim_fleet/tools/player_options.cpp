@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "base/command_line.hpp"
-#include "fleet_api/domain_flags.hpp"
 #include "base/fleet_clock.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "scenario/scenario_file.hpp"
 
 namespace lf::sim {

@@ -25,7 +25,8 @@ struct PlayerOptions {
 };
 
 inline constexpr const char* kPlayerUsage =
-    "usage: lf-play-plan INSTANCE.json SOLUTION.json [--domain N] [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N] [--lockstep] [--t0-s T] "
+    "usage: lf-play-plan INSTANCE.json SOLUTION.json [--domain N] [--dds-network FILE] "
+    "[--dds-identity NAME] [--max-participant-index N] [--lockstep] [--t0-s T] "
     "[--start-delay-s S] [--dt S] [--plan-id N] [--duration-s S] "
     "[--quiet]";
 

@@ -8,8 +8,8 @@
 #include <set>
 
 #include "base/command_line.hpp"
-#include "fleet_api/domain_flags.hpp"
 #include "fleet_api/api_limits.hpp"
+#include "fleet_api/domain_flags.hpp"
 #include "scenario/pedestrian_file.hpp"
 #include "scenario/scenario_file.hpp"
 

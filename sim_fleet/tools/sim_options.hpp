@@ -54,7 +54,8 @@ struct SimNodeOptions {
 };
 
 inline constexpr const char* kSimUsage =
-    "usage: lf-sim INSTANCE.json [--domain N] [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N] [--lockstep] [--duration-s S] [--end-after-plans-s "
+    "usage: lf-sim INSTANCE.json [--domain N] [--dds-network FILE] [--dds-identity NAME] "
+    "[--max-participant-index N] [--lockstep] [--duration-s S] [--end-after-plans-s "
     "S] "
     "[--pose-rate-hz HZ] "
     "[--pose-noise-m M] [--orientation-noise-rad R] [--latency-ms MS] [--wind X,Y,Z] "

@@ -2,8 +2,7 @@
 // each host is a namespace with one interface "lf0" (a veth pair), whose other end is a port of a
 // bridge in a namespace of its own (the switch), so the machine's own network is never touched.
 // Needs root (CAP_NET_ADMIN) and `ip`; `LanOrSkip` says why when they are not there. The
-// destructor kills what runs in the hosts and deletes the namespaces. Further networks (a radio
-// link between agents and their robots) are switches of their own.
+// destructor kills what runs in the hosts and deletes the namespaces.
 #pragma once
 
 #include <sys/wait.h>
@@ -75,22 +74,6 @@ class NetnsLan {
     return attach(host, "lan", "lf0");
   }
 
-  // A second network of its own (a radio link, a field bus) between hosts already added: switch
-  // `name` on subnet `subnet`.0/24, each host on it through interface `interface`, with the same
-  // host number as on the LAN. The hosts' addresses there, or empty with error() set.
-  std::vector<std::string> add_network(const std::string& name, const std::string& subnet,
-                                       const std::vector<std::string>& hosts,
-                                       const std::string& interface) {
-    std::vector<std::string> addresses;
-    if (!add_switch(name, subnet)) return {};
-    for (const std::string& host : hosts) {
-      const std::string address = attach(host, name, interface);
-      if (address.empty()) return {};
-      addresses.push_back(address);
-    }
-    return addresses;
-  }
-
   const std::string& error() const { return error_; }
   // The host's address on the fleet LAN.
   std::string address(const std::string& host) const {
@@ -98,6 +81,17 @@ class NetnsLan {
   }
   std::string address(const std::string& host, const std::string& network) const {
     return switches_.at(network) + "." + std::to_string(number(host));
+  }
+
+  // Cuts the path between two hosts both ways (blackhole routes on each), or restores it: a link
+  // between them down while each still reaches every other host.
+  bool set_path(const std::string& a, const std::string& b, bool up) const {
+    const auto route = [&](const std::string& from, const std::string& to) {
+      return run_shell("ip -n " + ns(from) + " route " + (up ? "del" : "add") + " blackhole " +
+                       address(to) + "/32")
+                 .status == 0;
+    };
+    return route(a, b) && route(b, a);
   }
 
   // The arguments that run `program` on `host`: "ip netns exec NS program ...".
