@@ -68,12 +68,13 @@ std::filesystem::path write_file(const std::string& name, const std::string& tex
 }
 
 TEST(DdsNetworkConfig, TheDefaultIsLoopbackWithUnicastDiscovery) {
-  const std::string xml = dds::domain_config_xml({});
-  EXPECT_NE(xml.find("<NetworkInterface name=\"lo\"/>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<ParticipantIndex>auto</ParticipantIndex>"), std::string::npos) << xml;
-  EXPECT_NE(xml.find("<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>"), std::string::npos);
-  EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos) << xml;
+  // Exactly the configuration every process used before networks were configurable.
+  EXPECT_EQ(dds::domain_config_xml({}),
+            "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/>"
+            "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
+            "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20"
+            "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+            "</Domain></CycloneDDS>");
   EXPECT_EQ(dds::describe_network({}), "loopback");
 }
 

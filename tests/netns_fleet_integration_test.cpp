@@ -69,7 +69,9 @@ class FleetAcrossHosts : public ::testing::Test {
     return lan_.address("server") + ":" + std::to_string(kPort);
   }
 
-  // The same network as Cyclone DDS XML, for CYCLONEDDS_URI.
+  // The same network as Cyclone DDS XML, for CYCLONEDDS_URI; with loss_per_mille_, every packet
+  // a participant sends is dropped with that chance (Cyclone's test setting: this kernel has no
+  // netem).
   std::string network_xml() const {
     std::string xml =
         "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lf0\"/>"
@@ -77,11 +79,25 @@ class FleetAcrossHosts : public ::testing::Test {
         "<ParticipantIndex>auto</ParticipantIndex><Peers>";
     for (const auto& peer : network_["peers"])
       xml += "<Peer address=\"" + peer.get<std::string>() + "\"/>";
-    return xml + "</Peers></Discovery></Domain></CycloneDDS>";
+    xml += "</Peers></Discovery>";
+    if (loss_per_mille_ > 0) {
+      xml += "<Internal><Test><XmitLossiness>" + std::to_string(loss_per_mille_) +
+             "</XmitLossiness></Test></Internal>";
+    }
+    return xml + "</Domain></CycloneDDS>";
   }
 
-  std::vector<std::string> dds_flags() const {
-    return {"--domain", std::to_string(kDomain), "--dds-network", (dir_ / "network.json").string()};
+  // `program` on the fleet's DDS network: from the network file, or from CYCLONEDDS_URI (always
+  // for lf-sim, so that both ways are used; for every process when packets are lost).
+  std::vector<std::string> on_dds(std::vector<std::string> program, bool from_environment) const {
+    if (from_environment || loss_per_mille_ > 0) {
+      program.insert(program.begin(), {"/usr/bin/env", "CYCLONEDDS_URI=" + network_xml()});
+      program.insert(program.end(), {"--domain", std::to_string(kDomain)});
+    } else {
+      program.insert(program.end(), {"--domain", std::to_string(kDomain), "--dds-network",
+                                     (dir_ / "network.json").string()});
+    }
+    return program;
   }
 
   std::unique_ptr<ChildProcess> start(const std::string& host, std::vector<std::string> program,
@@ -92,33 +108,27 @@ class FleetAcrossHosts : public ::testing::Test {
   }
 
   void start_server() {
-    std::vector<std::string> server{LF_SERVER_BINARY,
-                                    "--fleet",
-                                    fleet_,
-                                    "--listen",
-                                    server_address(),
-                                    "--db",
-                                    (dir_ / "missions.db").string()};
-    for (const std::string& flag : dds_flags()) server.push_back(flag);
-    server_ = start("server", server, "server" + std::to_string(++servers_started_) + ".log");
+    server_ = start("server",
+                    on_dds({LF_SERVER_BINARY, "--fleet", fleet_, "--listen", server_address(),
+                            "--db", (dir_ / "missions.db").string()},
+                           false),
+                    "server" + std::to_string(++servers_started_) + ".log");
   }
 
   void start_fleet() {
     start_server();
     for (int host = 1; host <= kAgentHosts; ++host) {
       // Not quiet: the log says when the agent stops its robots and when the server is back.
-      std::vector<std::string> agent{LF_AGENT_BINARY, "--fleet", fleet_, "--robots",
-                                     robot_list(host)};
-      for (const std::string& flag : dds_flags()) agent.push_back(flag);
-      agents_.push_back(
-          start("agents" + std::to_string(host), agent, "agents" + std::to_string(host) + ".log"));
+      const std::string name = "agents" + std::to_string(host);
+      agents_.push_back(start(
+          name, on_dds({LF_AGENT_BINARY, "--fleet", fleet_, "--robots", robot_list(host)}, false),
+          name + ".log"));
     }
-    // lf-sim takes the same network from CYCLONEDDS_URI instead of a network file.
-    sim_ =
-        start("mocap",
-              {"/usr/bin/env", "CYCLONEDDS_URI=" + network_xml(), LF_SIM_BINARY, fleet_, "--domain",
-               std::to_string(kDomain), "--summary-out", (dir_ / "sim.json").string(), "--quiet"},
-              "sim.log");
+    sim_ = start(
+        "mocap",
+        on_dds({LF_SIM_BINARY, fleet_, "--summary-out", (dir_ / "sim.json").string(), "--quiet"},
+               true),
+        "sim.log");
   }
 
   // lf-missiond on the operator's host: lifelong goals until `goals` are reached or `seconds`.
@@ -153,6 +163,7 @@ class FleetAcrossHosts : public ::testing::Test {
   const std::string fleet_ = std::string(LF_SOURCE_DIR) + "/examples/arena16.json";
   nlohmann::json network_;
   int servers_started_ = 0;
+  int loss_per_mille_ = 0;
   std::unique_ptr<ChildProcess> server_, sim_;
   std::vector<std::unique_ptr<ChildProcess>> agents_;
 };
@@ -261,6 +272,27 @@ TEST_F(FleetAcrossHosts, AServerHostKilledAndRestartedTakesTheFleetOnAgain) {
     for (int i = 1; i <= kRobotsPerHost; ++i)
       reached += reached_by(robot_name((host - 1) * kRobotsPerHost + i), restarted_at);
     EXPECT_GE(reached, 1) << "agents" << host << ": no goal reached after the restart";
+  }
+  const nlohmann::json ground_truth = stop_sim();
+  EXPECT_EQ(ground_truth["collision_events"], 0) << ground_truth["collisions"].dump();
+}
+
+// Fault (b): every participant loses 10 % of the packets it sends. Reliable topics (plans, states,
+// heartbeats) are repaired, best-effort ones (poses, commands) superseded by the next sample: the
+// mission goes on, every agent host's robots reach goals and nobody collides. The goals per minute
+// against a run without loss are the network benchmark's to measure.
+TEST_F(FleetAcrossHosts, TenPercentOfPacketsLostTheMissionGoesOn) {
+  loss_per_mille_ = 100;
+  start_fleet();
+  const auto missions = start_missions(32, 150);
+  ASSERT_EQ(missions->wait_exit(200s), std::optional<int>(0)) << missions->log();
+  const nlohmann::json summary = nlohmann::json::parse(read_file(dir_ / "missiond.json"));
+  EXPECT_EQ(summary["ended_by"], "goals") << summary.dump(2);
+  for (int host = 1; host <= kAgentHosts; ++host) {
+    long long reached = 0;
+    for (int i = 1; i <= kRobotsPerHost; ++i)
+      reached += reached_by(robot_name((host - 1) * kRobotsPerHost + i), 0);
+    EXPECT_GE(reached, 1) << "agents" << host << ": no goal reached";
   }
   const nlohmann::json ground_truth = stop_sim();
   EXPECT_EQ(ground_truth["collision_events"], 0) << ground_truth["collisions"].dump();
