@@ -16,7 +16,7 @@ TimeMs unix_ms_now() {
 }  // namespace
 
 DdsBridge::DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
-                     std::function<void(const fleet::RobotState&)> on_state,
+                     std::function<void(const fleet::RobotState&, FleetModel::Arrival)> on_state,
                      HeartbeatSettings heartbeat)
     : fleet_(fleet),
       on_state_(std::move(on_state)),
@@ -53,8 +53,8 @@ void DdsBridge::listen(std::stop_token stop) {
   while (!stop.stop_requested()) {
     if (!states_.wait_for_data(std::chrono::milliseconds(100))) continue;
     for (const fleet::RobotState& state : states_.take()) {
-      fleet_.on_robot_state(state, unix_ms_now());
-      if (on_state_) on_state_(state);
+      const FleetModel::Arrival arrival = fleet_.on_robot_state(state, unix_ms_now());
+      if (on_state_) on_state_(state, arrival);
     }
     for (const std::string& rejected : states_.take_rejections())
       std::cerr << "lf-server: robot state rejected: " << rejected << "\n";

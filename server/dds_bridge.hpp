@@ -19,7 +19,8 @@ class DdsBridge {
   // `on_state` runs on the bridge's thread after the model took each state (for telemetry and
   // subscribers); it must not block. Heartbeats start at once.
   DdsBridge(const dds::DomainConfig& domain, FleetModel& fleet,
-            std::function<void(const fleet::RobotState&)> on_state, HeartbeatSettings heartbeat);
+            std::function<void(const fleet::RobotState&, FleetModel::Arrival)> on_state,
+            HeartbeatSettings heartbeat);
   ~DdsBridge();
   DdsBridge(const DdsBridge&) = delete;
   DdsBridge& operator=(const DdsBridge&) = delete;
@@ -31,7 +32,7 @@ class DdsBridge {
   void listen(std::stop_token stop);
 
   FleetModel& fleet_;
-  std::function<void(const fleet::RobotState&)> on_state_;
+  std::function<void(const fleet::RobotState&, FleetModel::Arrival)> on_state_;
   dds::Participant participant_;
   dds::PlanWriter plans_;
   dds::Reader<fleet::RobotState> states_;

@@ -27,16 +27,18 @@ std::vector<std::string> FleetModel::robot_ids() const {
   return ids;
 }
 
-bool FleetModel::on_robot_state(const fleet::RobotState& state, TimeMs now) {
+FleetModel::Arrival FleetModel::on_robot_state(const fleet::RobotState& state, TimeMs now) {
   std::lock_guard lock(mutex_);
   RobotRecord* robot = find_robot(state.robot);
-  if (robot == nullptr) return false;
-  const bool appeared = !robot->state.has_value() || robot->lost;
+  if (robot == nullptr) return Arrival::unknown_robot;
+  const Arrival arrival = !robot->state.has_value() ? Arrival::first_seen
+                          : robot->lost             ? Arrival::found_again
+                                                    : Arrival::heard;
   robot->state = state;
   robot->last_heard_ms = now;
   robot->lost = false;
-  if (appeared) ++version_;
-  return appeared;
+  if (arrival != Arrival::heard) ++version_;
+  return arrival;
 }
 
 std::vector<std::string> FleetModel::mark_lost(TimeMs now) {

@@ -101,8 +101,10 @@ class FleetModel {
   bool knows(const std::string& robot) const;
   std::vector<std::string> robot_ids() const;
 
-  // A robot's agent reported; true when the robot (re)appeared with it.
-  bool on_robot_state(const fleet::RobotState& state, TimeMs now);
+  // A robot's agent reported: whether the robot was known and heard, appeared for the first
+  // time, or is back after it was lost.
+  enum class Arrival { heard, first_seen, found_again, unknown_robot };
+  Arrival on_robot_state(const fleet::RobotState& state, TimeMs now);
   // Robots silent past lost_after_ms, now marked lost (each once).
   std::vector<std::string> mark_lost(TimeMs now);
 

@@ -55,7 +55,10 @@ FleetServer::FleetServer(ServerOptions options)
     loop_->continue_plan_ids_after(*last);
   dds_ = std::make_unique<DdsBridge>(
       options_.dds, fleet_,
-      [this](const fleet::RobotState& state) { on_robot_state(state); }, options_.heartbeat);
+      [this](const fleet::RobotState& state, FleetModel::Arrival arrival) {
+        on_robot_state(state, arrival);
+      },
+      options_.heartbeat);
   store_.save_event({0, storage::unix_ms_now(), storage::EventKind::server_started, "", "",
                      "lf-server listening on " + options_.listen_address + ":" +
                          std::to_string(listener_->port()),
@@ -129,7 +132,11 @@ void FleetServer::on_plan(const FleetPlan& plan) {
   pump_goal_transitions();
 }
 
-void FleetServer::on_robot_state(const fleet::RobotState& state) {
+void FleetServer::on_robot_state(const fleet::RobotState& state, FleetModel::Arrival arrival) {
+  if (arrival == FleetModel::Arrival::found_again) {
+    server_event("robot_found", "its state arrived again: it is planned for once more",
+                 state.robot);
+  }
   if (state.tracking_error > options_.replan_tracking_error) loop_->notify();
   record("telemetry", [&] {
     return store_.save_telemetry(storage::TelemetryRecord::from_state(state)) !=

@@ -76,7 +76,7 @@ class FleetServer {
                               const std::string& message, nlohmann::ordered_json detail);
   bool record(const char* what, const std::function<bool()>& save);
   void on_plan(const FleetPlan& plan);
-  void on_robot_state(const fleet::RobotState& state);
+  void on_robot_state(const fleet::RobotState& state, FleetModel::Arrival arrival);
   void restore();
   void housekeeping(std::stop_token stop);
   void report_planner_health();

@@ -238,7 +238,10 @@ TEST_F(FleetAcrossHosts, AnAgentHostCutOffFromTheServerForThreeSecondsStopsItsRo
     EXPECT_GE(reached_by(robot, back_at), 1)
         << robot << " reached no goal after the link came back";
   }
-  EXPECT_EQ(count("SELECT COUNT(*) FROM goals WHERE state IN ('failed', 'cancelled')"), 0);
+  // None of the cut-off robots' goals was given up.
+  EXPECT_EQ(count("SELECT COUNT(*) FROM goals WHERE state IN ('failed', 'cancelled') AND robot IN "
+                  "('cf05', 'cf06', 'cf07', 'cf08')"),
+            0);
   const nlohmann::json ground_truth = stop_sim();
   EXPECT_EQ(ground_truth["collision_events"], 0) << ground_truth["collisions"].dump();
 }

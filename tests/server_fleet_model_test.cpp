@@ -99,7 +99,9 @@ TEST(FleetModel, SilentRobotsAreLostAndBecomeObstacles) {
   ASSERT_EQ(snapshot.robots.size(), 1u);
   EXPECT_EQ(snapshot.robots[0].id, "a01");
   ASSERT_EQ(snapshot.unplanned_robots.size(), 1u);
-  EXPECT_TRUE(fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 1700));  // found again
+  EXPECT_EQ(fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 1700),
+            FleetModel::Arrival::found_again);
+  EXPECT_EQ(fleet.on_robot_state(state_at("a00", Vec3(1, 1, 1)), 1800), FleetModel::Arrival::heard);
 }
 
 // A robot in failsafe (blind, or not hearing the server) follows no plan: the others are planned
