@@ -15,7 +15,7 @@
 # Writes DIR/identity_ca.{pem,key}, DIR/permissions_ca.{pem,key}, DIR/governance.{xml,p7s} and
 # DIR/NAME.{pem,key}, DIR/NAME_permissions.{xml,p7s}; an existing CA in DIR is reused, so that
 # participants can be added later. Environment: LF_DDS_DOMAINS (the domain ids the documents
-# allow, "MIN-MAX", default 0-232), LF_DDS_DAYS (validity, default 3650).
+# allow, "MIN-MAX", default 0-230: Cyclone DDS refuses a governance document with ids above 230), LF_DDS_DAYS (validity, default 3650).
 # Exit 2 for bad usage (one line naming the argument), 3 when openssl fails.
 set -euo pipefail
 
@@ -27,13 +27,13 @@ usage() {
 [[ $# -ge 2 ]] || usage "expected a directory and at least one NAME:ROLE"
 dir="$1"
 shift
-domains="${LF_DDS_DOMAINS:-0-232}"
+domains="${LF_DDS_DOMAINS:-0-230}"
 days="${LF_DDS_DAYS:-3650}"
 [[ "$domains" =~ ^([0-9]+)-([0-9]+)$ ]] || usage "LF_DDS_DOMAINS: expected MIN-MAX, got '$domains'"
 domain_min="${BASH_REMATCH[1]}"
 domain_max="${BASH_REMATCH[2]}"
-(( domain_min <= domain_max && domain_max <= 232 )) ||
-  usage "LF_DDS_DOMAINS: expected 0 <= MIN <= MAX <= 232, got '$domains'"
+(( domain_min <= domain_max && domain_max <= 230 )) ||
+  usage "LF_DDS_DOMAINS: expected 0 <= MIN <= MAX <= 230 (Cyclone DDS's limit for these documents), got '$domains'"
 [[ "$days" =~ ^[1-9][0-9]*$ ]] || usage "LF_DDS_DAYS: expected a positive number of days, got '$days'"
 for entry in "$@"; do
   [[ "$entry" =~ ^[A-Za-z0-9_.-]{1,64}:(server|agent|sim|player)$ ]] ||
@@ -69,8 +69,7 @@ domains_xml="<domains><id_range><min>$domain_min</min><max>$domain_max</max></id
 governance() {
   cat >"$dir/governance.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
   <domain_access_rules>
     <domain_rule>
       $domains_xml
@@ -126,8 +125,7 @@ participant() {
   not_after=$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)
   cat >"$dir/${name}_permissions.xml" <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
-<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd">
   <permissions>
     <grant name="$name">
       <subject_name>CN=$name,O=LF fleet</subject_name>

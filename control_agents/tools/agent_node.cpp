@@ -42,7 +42,8 @@ void AgentNode::log(const std::string& line) const {
 
 AgentRunStats AgentNode::run(base::StopSignals& stop) {
   std::ostringstream mode;
-  mode << team_.size() << " robots on domain " << options_.domain.domain_id << ", "
+  mode << team_.size() << " robots on domain " << options_.domain.domain_id << " ("
+       << dds::describe_network(options_.domain) << "), "
        << (options_.lockstep ? "lock-step on pose stamps" : "real time") << ", loop "
        << options_.rate_hz << " Hz";
   log(mode.str());

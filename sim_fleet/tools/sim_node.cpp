@@ -71,7 +71,8 @@ void SimNode::log(const std::string& line) const {
 void SimNode::run(base::StopSignals& stop) {
   std::ostringstream start;
   start << simulator_.config().robots.size() << " robots of " << options_.instance_file
-        << " on domain " << options_.domain.domain_id << ", "
+        << " on domain " << options_.domain.domain_id << " ("
+        << dds::describe_network(options_.domain) << "), "
         << (options_.lockstep ? "lock-step" : "real time") << ", poses at "
         << options_.motion_capture.rate_hz << " Hz";
   if (options_.pose_loss > 0) start << ", " << options_.pose_loss * 100 << " % of them lost";
