@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
   libboost-dev libeigen3-dev liboctomap-dev libfcl-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libgtest-dev
-  nlohmann-json3-dev libnanoflann-dev)
+  nlohmann-json3-dev libnanoflann-dev
+  openssl iproute2)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

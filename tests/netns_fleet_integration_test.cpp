@@ -144,6 +144,14 @@ class FleetAcrossHosts : public ::testing::Test {
     return sqlite_count(dir_ / "missions.db", sql, parameters);
   }
 
+  // The fleet is flying: 16 goals reached (at most a minute), before a fault is made.
+  void wait_until_flying() const {
+    const auto by = std::chrono::steady_clock::now() + 60s;
+    while (count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached'") < 16 &&
+           std::chrono::steady_clock::now() < by)
+      std::this_thread::sleep_for(200ms);
+  }
+
   // Goals `robot` reached after `since_ms` (unix ms), in the server's history.
   long long reached_by(const std::string& robot, std::int64_t since_ms) const {
     return count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached' AND robot = '" +
@@ -207,11 +215,7 @@ std::int64_t unix_ms() {
 TEST_F(FleetAcrossHosts, AnAgentHostCutOffFromTheServerForThreeSecondsStopsItsRobotsAndRejoins) {
   start_fleet();
   const auto missions = start_missions(100000, 75);
-  // Flying: a few goals reached first.
-  const auto flying_by = std::chrono::steady_clock::now() + 60s;
-  while (count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached'") < 16 &&
-         std::chrono::steady_clock::now() < flying_by)
-    std::this_thread::sleep_for(200ms);
+  wait_until_flying();
   const std::int64_t cut_at = unix_ms();
   ASSERT_TRUE(lan_.set_path("agents2", "server", false));
   std::this_thread::sleep_for(3s);
@@ -252,10 +256,7 @@ TEST_F(FleetAcrossHosts, AnAgentHostCutOffFromTheServerForThreeSecondsStopsItsRo
 TEST_F(FleetAcrossHosts, AServerHostKilledAndRestartedTakesTheFleetOnAgain) {
   start_fleet();
   const auto missions = start_missions(100000, 75);
-  const auto flying_by = std::chrono::steady_clock::now() + 60s;
-  while (count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached'") < 16 &&
-         std::chrono::steady_clock::now() < flying_by)
-    std::this_thread::sleep_for(200ms);
+  wait_until_flying();
   server_->kill_now();
   ASSERT_TRUE(lan_.set_link("server", "lf0", false));
   std::this_thread::sleep_for(5s);

@@ -220,17 +220,22 @@ TEST(PlanningLoop, PlansTheRobotsThatAppearedTowardsTheirGoalsAndHoldsTheRest) {
   EXPECT_GT(f.loop.current_plan().plan_id, 0u);
 }
 
+// A person walking along y = 3 towards a00 at (3, 3), 2 m away.
+server::ReportedObstacle person_towards_a00() {
+  server::ReportedObstacle person;
+  person.id = "person";
+  person.shape = planner::CylinderObstacle{planner::Vec2(1, 3), 0.25, 0, 1.8};
+  person.velocity = Vec3(0.8, 0, 0);
+  return person;
+}
+
 TEST(PlanningLoop, ARobotWhoseGoalAPersonWillCrossWaitsClearOfThemAndTheStatusSaysSo) {
   LoopFixture f;
   const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(3, 3, 1)), now);
   f.fleet.on_robot_state(state_at("a01", Vec3(1, 5, 1)), now);
   f.fleet.set_goals({{"a00", Vec3(3, 3, 1)}, {"a01", Vec3(2, 5, 1)}}, now);
-  server::ReportedObstacle person;  // along y = 3 towards a00, 2 m away
-  person.id = "person";
-  person.shape = planner::CylinderObstacle{planner::Vec2(1, 3), 0.25, 0, 1.8};
-  person.velocity = Vec3(0.8, 0, 0);
-  f.fleet.upsert_obstacles({person}, now);
+  f.fleet.upsert_obstacles({person_towards_a00()}, now);
   const server::FleetPlan plan = f.loop.replan_once();
   ASSERT_EQ(plan.origin, "solved") << plan.message;
   EXPECT_EQ(plan.refuges, (std::vector<std::string>{"a00"}));
@@ -369,11 +374,7 @@ TEST(PlanningLoop, OneShotPlansTheGoalsThemselvesEvenWhereAPersonWillCross) {
   const auto now = wall_now_ms();
   f.fleet.on_robot_state(state_at("a00", Vec3(3, 3, 1)), now);
   f.fleet.set_goals({{"a00", Vec3(3, 3, 1)}}, now);
-  server::ReportedObstacle person;  // along y = 3 towards a00, 2 m away
-  person.id = "person";
-  person.shape = planner::CylinderObstacle{planner::Vec2(1, 3), 0.25, 0, 1.8};
-  person.velocity = Vec3(0.8, 0, 0);
-  f.fleet.upsert_obstacles({person}, now);
+  f.fleet.upsert_obstacles({person_towards_a00()}, now);
   const server::FleetPlan plan = f.loop.replan_once();
   ASSERT_EQ(plan.origin, "solved") << plan.message;
   EXPECT_TRUE(plan.refuges.empty());
