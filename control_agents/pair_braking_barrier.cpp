@@ -264,7 +264,11 @@ HalfSpace box_braking_barrier(const BrakingBody& robot, const Eigen::AlignedBox3
 
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
                                const PairBarrierOptions& options) {
-  const PairBraking pair = pair_braking(robot, other, options.clearance);
+  return pair_braking_barrier(pair_braking(robot, other, options.clearance), robot, other, options);
+}
+
+HalfSpace pair_braking_barrier(const PairBraking& pair, const BrakingBody& robot,
+                               const BrakingBody& other, const PairBarrierOptions& options) {
   const LaggedBraking theirs(other);
   return share_of(pair, LaggedBraking(robot), pair.by_other_command.dot(theirs.braking_now()),
                   options, robot.braking);

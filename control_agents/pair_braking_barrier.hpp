@@ -73,6 +73,10 @@ struct PairBarrierOptions {
 // a bounded rate.
 HalfSpace pair_braking_barrier(const BrakingBody& robot, const BrakingBody& other,
                                const PairBarrierOptions& options);
+// The same from the pair's braking already found (pair_braking with options.clearance), for a
+// caller that asks for more than one share of one pair.
+HalfSpace pair_braking_barrier(const PairBraking& pair, const BrakingBody& robot,
+                               const BrakingBody& other, const PairBarrierOptions& options);
 
 // The box's barrier, all of it the robot's (the share is ignored).
 HalfSpace box_braking_barrier(const BrakingBody& robot, const Eigen::AlignedBox3d& box,

@@ -171,9 +171,13 @@ void SafetyFilter::add_robot(const BarrierGeometry& g, const SafetyObject& objec
   const BrakingBody seen{g.point, g.point_velocity, other, o.response_lag};
   PairBarrierOptions pair{g.clearance + o.robot_margin - o.robot_tolerance,
                           o.braking / (o.braking + other), o.braking_gain, false};
-  barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::robot_share};
+  // Both stages' half-spaces come from one closest approach of the two braking motions.
+  const PairBraking braking = pair_braking(self, seen, pair.clearance);
+  barriers_[barrier_count_++] = {pair_braking_barrier(braking, self, seen, pair),
+                                 BarrierRole::robot_share};
   pair.at_most_braking = true;
-  barriers_[barrier_count_++] = {pair_braking_barrier(self, seen, pair), BarrierRole::always};
+  barriers_[barrier_count_++] = {pair_braking_barrier(braking, self, seen, pair),
+                                 BarrierRole::always};
 }
 
 void SafetyFilter::add_surface(const BarrierGeometry& g, const SafetyObject& object) {
