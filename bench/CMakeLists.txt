@@ -83,3 +83,19 @@ target_link_libraries(lf-bench-fleet PRIVATE lf_launcher lf_bench_gen lf_bench_s
 target_compile_definitions(lf-bench-fleet PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # It runs these from its build tree, so they are built with it.
 add_dependencies(lf-bench-fleet lf-server lf-agent lf-sim lf-missiond lfctl)
+
+# The fleet across hosts on a LAN of network namespaces (needs root): discovery, bytes per topic
+# and per link, plan sizes, the planner's rate per fleet size, the participant limit
+# (bench/README.md, "Across hosts"). It builds the LAN with the tests' helper.
+add_executable(lf-bench-hosts hosts_bench.cpp hosts_run.cpp hosts_json.cpp hosts_participants.cpp
+                              hosts_report.cpp topic_monitor.cpp fleet_history.cpp)
+target_link_libraries(lf-bench-hosts PRIVATE lf_bench_gen lf_bench_support lf_clients lf_dds
+                                             lf_storage lf_base lf_planner_io)
+target_include_directories(lf-bench-hosts PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(
+  lf-bench-hosts PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                         LF_SERVER_BINARY="$<TARGET_FILE:lf-server>"
+                         LF_AGENT_BINARY="$<TARGET_FILE:lf-agent>"
+                         LF_SIM_BINARY="$<TARGET_FILE:lf-sim>"
+                         LF_MISSIOND_BINARY="$<TARGET_FILE:lf-missiond>")
+add_dependencies(lf-bench-hosts lf-server lf-agent lf-sim lf-missiond)

@@ -1,8 +1,11 @@
 #include "bench/arena_instances.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "planner/io/instance_scenario.hpp"
+#include "planner/step_dynamics.hpp"
 #include "planner/validator/validator.hpp"
 
 namespace lf::bench {
@@ -15,6 +18,19 @@ GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed) {
   if (const auto report = planner::validate_instance(instance); !report.ok())
     return {std::nullopt, "generated instance fails validate_instance: " + report.summary()};
   return {std::move(instance), {}};
+}
+
+planner::Instance generate_fleet_arena(const ArenaSpec& spec, std::uint64_t seed) {
+  const GeneratedInstance generated = generate_arena(spec, seed);
+  if (!generated.ok())
+    throw std::runtime_error(std::string("--robots: cannot generate an arena of ")
+                                 .append(std::to_string(spec.agents))
+                                 .append(" robots: ")
+                                 .append(generated.error));
+  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
+  planner::Instance fleet = *generated.instance;
+  fleet.max_acceleration = planner::default_max_acceleration(fleet.workspace.planar());
+  return fleet;
 }
 
 }  // namespace lf::bench

@@ -25,4 +25,10 @@ struct GeneratedInstance {
 // Deterministic for a given (spec, seed) on one platform, as scenario::sample_arena is.
 GeneratedInstance generate_arena(const ArenaSpec& spec, std::uint64_t seed);
 
+// The fleet benchmarks' generated fleet (--robots): the arena of `spec` (by default the paper's
+// 6x6x2 m one) with spec.agents robots and the acceleration limit a fleet file has by default, so
+// that its plans can be flown. Throws std::runtime_error, naming --robots, when no such arena can
+// be generated.
+planner::Instance generate_fleet_arena(const ArenaSpec& spec, std::uint64_t seed);
+
 }  // namespace lf::bench

@@ -8,27 +8,11 @@
 
 #include "bench/arena_instances.hpp"
 #include "planner/io/instance_json.hpp"
-#include "planner/step_dynamics.hpp"
 
 namespace lf::bench {
 namespace {
 
 namespace fs = std::filesystem;
-
-planner::Instance generated_fleet(int robots, std::uint64_t seed) {
-  ArenaSpec spec;
-  spec.agents = robots;
-  const GeneratedInstance generated = generate_arena(spec, seed);
-  if (!generated.ok())
-    throw std::runtime_error(std::string("--robots: cannot generate an arena of ")
-                                 .append(std::to_string(robots))
-                                 .append(" robots: ")
-                                 .append(generated.error));
-  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
-  planner::Instance fleet = *generated.instance;
-  fleet.max_acceleration = planner::default_max_acceleration(fleet.workspace.planar());
-  return fleet;
-}
 
 // Inserts `arguments` before the ones given on the command line (--server-flag, --sim-flag,
 // --missiond-flag), which come last and so may repeat them.
@@ -72,7 +56,9 @@ FleetRunSetup prepare_fleet_run(const FleetBenchOptions& options) {
   launcher::LaunchOptions launch = launch_options(options, out_dir);
   if (options.robots) {
     launch.fleet_file = (out_dir / "fleet.json").string();
-    planner::write_instance_file(generated_fleet(*options.robots, launch.seed), launch.fleet_file);
+    ArenaSpec arena;
+    arena.agents = *options.robots;
+    planner::write_instance_file(generate_fleet_arena(arena, launch.seed), launch.fleet_file);
   }
   fs::remove(out_dir / "recording.json");
   setup.launch = launcher::prepare_fleet_launch(launch, "lf-bench-fleet");

@@ -2,7 +2,8 @@
 // each host is a namespace with one interface "lf0" (a veth pair), whose other end is a port of a
 // bridge in a namespace of its own (the switch), so the machine's own network is never touched.
 // Needs root (CAP_NET_ADMIN) and `ip`; `LanOrSkip` says why when they are not there. The
-// destructor kills what runs in the hosts and deletes the namespaces.
+// destructor kills what runs in the hosts and deletes the namespaces. The tests across hosts and
+// the benchmark across hosts (bench/hosts_bench.cpp) share it.
 #pragma once
 
 #include <sys/wait.h>
@@ -11,11 +12,17 @@
 #include <array>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace lf::test {
+
+// What an interface has sent and received since it was made (the kernel's counters).
+struct LinkCounters {
+  long long tx_bytes = 0, rx_bytes = 0, tx_packets = 0, rx_packets = 0;
+};
 
 // Runs a shell command; its exit status and its output (stdout and stderr).
 struct ShellResult {
@@ -99,6 +106,21 @@ class NetnsLan {
     std::vector<std::string> arguments{ip_binary(), "netns", "exec", ns(host)};
     arguments.insert(arguments.end(), program.begin(), program.end());
     return arguments;
+  }
+
+  // The host's namespace, as `ip netns` names it (for setns(2) through /run/netns/NAME).
+  std::string namespace_of(const std::string& host) const { return ns(host); }
+
+  // The interface's counters, or nothing when `ip -s -j link show` cannot tell them.
+  std::optional<LinkCounters> counters(const std::string& host,
+                                       const std::string& interface) const {
+    const ShellResult shown = run_shell("ip -n " + ns(host) + " -s -j link show " + interface);
+    if (shown.status != 0) return std::nullopt;
+    const nlohmann::json links = nlohmann::json::parse(shown.output, nullptr, false);
+    if (!links.is_array() || links.empty() || !links[0].contains("stats64")) return std::nullopt;
+    const nlohmann::json& stats = links[0]["stats64"];
+    return LinkCounters{stats["tx"].value("bytes", 0LL), stats["rx"].value("bytes", 0LL),
+                        stats["tx"].value("packets", 0LL), stats["rx"].value("packets", 0LL)};
   }
 
   // Takes a host's interface down (or up again): its cable pulled out of the switch.
