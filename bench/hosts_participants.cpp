@@ -1,6 +1,7 @@
 // How many LF processes fit on one host and domain (see the header).
 #include "bench/hosts_participants.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <memory>

@@ -1,5 +1,5 @@
-// One DDS domain of this process, created explicitly with its network configuration (loopback by default).
-// Domain owns the domain entity: deleting it deletes every participant created in it.
+// One DDS domain of this process, created explicitly with its network configuration (loopback by
+// default). Domain owns the domain entity: deleting it deletes every participant created in it.
 #pragma once
 
 #include <dds/dds.h>

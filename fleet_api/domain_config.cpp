@@ -110,7 +110,12 @@ void validate(const DomainConfig& config) {
 
 std::string domain_config_xml(const DomainConfig& config) {
   validate(config);
-  if (!config.cyclone_uri.empty()) return config.cyclone_uri;
+  // Cyclone merges the configurations of a comma-separated list, later ones over earlier ones.
+  const std::string batching =
+      "<CycloneDDS><Domain id=\"any\"><Internal><WriteBatch>true</WriteBatch></Internal></Domain>"
+      "</CycloneDDS>";
+  if (!config.cyclone_uri.empty())
+    return config.write_batching ? config.cyclone_uri + "," + batching : config.cyclone_uri;
   const NetworkConfig& network = config.network;
   std::string xml = "<CycloneDDS><Domain id=\"any\"><General><Interfaces>";
   for (const std::string& name : network.interfaces) {
@@ -124,6 +129,7 @@ std::string domain_config_xml(const DomainConfig& config) {
          std::to_string(network.max_participant_index) + "</MaxAutoParticipantIndex><Peers>";
   for (const std::string& peer : network.peers) xml += "<Peer address=\"" + peer + "\"/>";
   xml += "</Peers></Discovery>";
+  if (config.write_batching) xml += "<Internal><WriteBatch>true</WriteBatch></Internal>";
   if (network.security) xml += security_xml(*network.security);
   return xml + "</Domain></CycloneDDS>";
 }

@@ -55,6 +55,11 @@ struct DomainConfig {
   // Non-empty: a Cyclone DDS configuration as CYCLONEDDS_URI holds it (XML, or file:// URIs, comma
   // separated), used instead of `network`.
   std::string cyclone_uri{};
+  // Cyclone's Internal/WriteBatch, for a process that writes many small samples per tick (lf-sim's
+  // poses of the whole fleet, lf-agent's commands and states of its robots): its writers keep what
+  // they write until Writer::flush (or a full packet), so that one tick's samples to one host go
+  // in a few packets rather than one each. Every writer of such a process flushes once per tick.
+  bool write_batching = false;
 };
 
 // Throws std::invalid_argument naming the field when the domain id, an index, an interface or a

@@ -34,6 +34,9 @@ class Writer {
     if (result < 0) check(result, std::string("write ") + Traits::name);
   }
 
+  // Sends what write batching held back (DomainConfig::write_batching); without it, nothing waits.
+  void flush() const { dds_write_flush(writer_.get()); }
+
   // Samples written before a reader matched are lost to it unless the topic is transient-local.
   bool wait_for_readers(std::size_t count, std::chrono::nanoseconds timeout) const {
     return dds::wait_for_readers(writer_.get(), count, timeout);

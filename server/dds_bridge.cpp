@@ -47,6 +47,7 @@ void DdsBridge::dispatch(const FleetPlan& plan) {
                 << "\n";
     }
   }
+  plans_.flush();  // the fleet's plans go out together when lf-server batches its writes
 }
 
 void DdsBridge::listen(std::stop_token stop) {

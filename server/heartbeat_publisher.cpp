@@ -86,6 +86,7 @@ void HeartbeatPublisher::report_overflow(const HeartbeatObstacles& obstacles) {
 void HeartbeatPublisher::write(const fleet::ServerHeartbeat& heartbeat) {
   try {
     writer_.write(heartbeat);
+    writer_.flush();  // at once, even when lf-server batches its writes: agents judge by it
     if (failing_) std::cerr << "lf-server: heartbeat: sent again\n";
     failing_ = false;
   } catch (const std::exception& error) {

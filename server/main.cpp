@@ -254,6 +254,8 @@ int main(int argc, char** argv) {
     options.port = listen->second;
     options.database = args.db;
     options.dds = args.dds;
+    // A replan's plans go out together (DdsBridge and the heartbeat flush after their writes).
+    options.dds.write_batching = true;
     options.heartbeat.period = std::chrono::milliseconds(std::llround(args.heartbeat_ms));
     options.planner.rate_hz = args.rate_hz;
     options.planner.trigger = args.trigger;

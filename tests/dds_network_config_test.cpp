@@ -97,6 +97,20 @@ TEST(DdsNetworkConfig, ALanNetworkListsItsInterfacesAndPeers) {
             "interfaces lf0 (+1), peers 10.77.0.1 (+1), multicast on");
 }
 
+TEST(DdsNetworkConfig, WriteBatchingIsCyclonesWriteBatchOnAnyNetwork) {
+  dds::DomainConfig config;
+  EXPECT_EQ(config.write_batching, false);
+  config.write_batching = true;
+  const std::string xml = dds::domain_config_xml(config);
+  EXPECT_NE(xml.find("<Internal><WriteBatch>true</WriteBatch></Internal>"), std::string::npos)
+      << xml;
+  // A CYCLONEDDS_URI is kept as it is, with the setting merged after it.
+  config.cyclone_uri = "file:///etc/lf/cyclone.xml";
+  EXPECT_EQ(dds::domain_config_xml(config),
+            "file:///etc/lf/cyclone.xml,<CycloneDDS><Domain id=\"any\"><Internal><WriteBatch>"
+            "true</WriteBatch></Internal></Domain></CycloneDDS>");
+}
+
 TEST(DdsNetworkConfig, NamesThatWouldBreakTheXmlAreRefusedByField) {
   dds::DomainConfig config;
   config.network.peers = {"10.0.0.1", "10.0.0.2\"/><Peer address=\"evil"};

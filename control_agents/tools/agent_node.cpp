@@ -117,6 +117,9 @@ void AgentNode::take_surroundings(fleet::TimeNs now) {
 void AgentNode::publish() {
   for (const fleet::Command& command : out_.commands) commands_.write(command);
   for (const fleet::RobotState& state : out_.states) states_.write(state);
+  // One control tick's commands and states, sent together when lf-agent batches its writes.
+  commands_.flush();
+  states_.flush();
   for (const std::string& note : out_.notes) log(note);
   stats_.steps += out_.commands.size();
   for (const std::string& rejection : poses_.take_rejections()) {

@@ -18,7 +18,9 @@ int run(int argc, char** argv) {
       "lf-agent", lf::control::kAgentUsage,
       [&] { return lf::control::parse_agent_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
-  const auto& options = std::get<lf::control::AgentNodeOptions>(parsed);
+  auto options = std::get<lf::control::AgentNodeOptions>(parsed);
+  // A control tick's commands and states go out together (AgentNode flushes once per tick).
+  options.domain.write_batching = true;
   lf::control::AgentNode node(options);
   const lf::control::AgentRunStats stats = node.run(stop);
   if (!options.quiet) {

@@ -32,7 +32,9 @@ int run(int argc, char** argv) {
   auto parsed = lf::base::options_or_exit<lf::sim::SimNodeOptions>(
       "lf-sim", lf::sim::kSimUsage, [&] { return lf::sim::parse_sim_options(argc, argv); });
   if (const int* exit = std::get_if<int>(&parsed)) return *exit;
-  const auto& options = std::get<lf::sim::SimNodeOptions>(parsed);
+  auto options = std::get<lf::sim::SimNodeOptions>(parsed);
+  // A frame's poses of every robot go out together (SimNode flushes once per frame).
+  options.domain.write_batching = true;
   lf::sim::SimNode node(options);
   node.run(stop);
   write_outputs(node, options);

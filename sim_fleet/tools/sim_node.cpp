@@ -289,6 +289,7 @@ void SimNode::apply(const fleet::Command& command) {
 
 void SimNode::publish(const std::vector<fleet::Pose>& poses) {
   for (const fleet::Pose& pose : poses) poses_.write(pose);
+  poses_.flush();  // one motion-capture frame, sent together when lf-sim batches its writes
 }
 
 void SimNode::observe_if_due() {

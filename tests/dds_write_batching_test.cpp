@@ -1,0 +1,96 @@
+// Write batching (DomainConfig::write_batching) across a process boundary: a forked child's
+// batching writer holds a pose back until it flushes, and the parent receives it then, over
+// loopback UDP (within one process Cyclone would deliver at once, locally). Domain id 171; the only
+// test in this binary, so the fork happens before this process has any DDS state.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "fleet_api/fleet_dds.hpp"
+
+namespace lf::test {
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kTimeout = 10s;
+// How long the child holds the pose back before it flushes.
+constexpr auto kHeldBack = 1500ms;
+
+dds::DomainConfig domain(bool batching) {
+  dds::DomainConfig config{.domain_id = 171};
+  config.write_batching = batching;
+  return config;
+}
+
+// Blocks until the other end of the pipe is closed (or the timeout passes).
+void wait_until_closed(int read_end) {
+  pollfd watched{.fd = read_end, .events = POLLIN, .revents = 0};
+  static_cast<void>(poll(&watched, 1, std::chrono::milliseconds(kTimeout).count()));
+}
+
+// The child: writes one pose as soon as the parent's reader matches, flushes kHeldBack later and
+// keeps its participant until the parent is done.
+int write_pose_then_flush(int parent_done) {
+  try {
+    dds::Participant participant(domain(true));
+    dds::PoseWriter writer(participant);
+    if (!writer.wait_for_readers(1, kTimeout)) return 1;
+    fleet::Pose pose;
+    pose.robot = "cf01";
+    pose.stamp = 1;
+    pose.position = {1, 2, 3};
+    writer.write(pose);
+    std::this_thread::sleep_for(kHeldBack);
+    writer.flush();
+    wait_until_closed(parent_done);
+    return 0;
+  } catch (...) {
+    return 2;
+  }
+}
+
+int exit_status(pid_t child) {
+  int status = 0;
+  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+TEST(DdsWriteBatching, APoseIsHeldBackUntilTheWriterFlushes) {
+  int done_pipe[2];
+  ASSERT_EQ(pipe(done_pipe), 0);
+  const pid_t child = fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    close(done_pipe[1]);
+    _exit(write_pose_then_flush(done_pipe[0]));
+  }
+  close(done_pipe[0]);
+
+  std::vector<fleet::Pose> poses;
+  Clock::duration waited{};
+  {
+    dds::Participant participant(domain(false));
+    dds::PoseReader reader(participant);
+    const bool matched = reader.wait_for_writers(1, kTimeout);
+    const auto matched_at = Clock::now();
+    if (matched && reader.wait_for_data(kTimeout)) poses = reader.take();
+    waited = Clock::now() - matched_at;
+  }
+  close(done_pipe[1]);
+  EXPECT_EQ(exit_status(child), 0);
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_EQ(poses[0].robot, "cf01");
+  // Written as soon as both ends matched, it arrives only with the flush: discovery on loopback
+  // matches both ends within a few milliseconds of each other, far less than the margin here.
+  EXPECT_GT(waited, kHeldBack - 500ms);
+}
+
+}  // namespace
+}  // namespace lf::test
