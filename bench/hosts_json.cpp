@@ -21,6 +21,8 @@ nlohmann::json to_json(const HostsRunResult& result) {
           {"window_s", result.window_s},
           {"replans", result.replans},
           {"deadline_misses", result.deadline_misses},
+          {"recorded", result.recorded},
+          {"solved", result.solved},
           {"solve_p50_ms", result.solve_p50_ms},
           {"solve_p99_ms", result.solve_p99_ms},
           {"goals_reached", result.goals_reached},
@@ -42,6 +44,8 @@ HostsRunResult hosts_run_from_json(const nlohmann::json& json) {
   result.window_s = json.at("window_s").get<double>();
   result.replans = json.at("replans").get<long long>();
   result.deadline_misses = json.at("deadline_misses").get<long long>();
+  result.recorded = json.value("recorded", 0LL);
+  result.solved = json.value("solved", 0LL);
   result.solve_p50_ms = json.at("solve_p50_ms").get<double>();
   result.solve_p99_ms = json.at("solve_p99_ms").get<double>();
   result.goals_reached = json.at("goals_reached").get<long long>();

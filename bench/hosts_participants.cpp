@@ -31,8 +31,16 @@ bool became_ready(test::ChildProcess& holder) {
   return false;
 }
 
+// The first line of a log, without Cyclone's "<time> [<domain>] <thread>: " prefix.
 std::string first_line(const std::string& text) {
-  return text.substr(0, text.find('\n'));
+  std::string line = text.substr(0, text.find('\n'));
+  const auto bracket = line.find("] ");
+  if (!line.empty() && std::isdigit(static_cast<unsigned char>(line.front())) &&
+      bracket != std::string::npos) {
+    const auto colon = line.find(": ", bracket);
+    line = line.substr(colon == std::string::npos ? bracket + 2 : colon + 2);
+  }
+  return line;
 }
 
 }  // namespace

@@ -18,9 +18,11 @@ struct SizeGroup {
   std::vector<const HostsRunResult*> runs;
 };
 
+// The runs that went to the end, by fleet size; the others are listed under the tables.
 std::vector<SizeGroup> by_size(const std::vector<HostsRunResult>& runs) {
   std::map<int, SizeGroup> groups;
   for (const HostsRunResult& run : runs) {
+    if (!run.error.empty()) continue;
     SizeGroup& group = groups[run.robots];
     group.robots = run.robots;
     group.agent_hosts = run.agent_hosts;
@@ -95,6 +97,16 @@ std::vector<TableColumn<SizeGroup>> fleet_columns(double rate_hz) {
       {"replans/s", [](const SizeGroup& g) { return fixed(median_of(g, replans_per_s), 2); }},
       {"deadline misses %",
        [](const SizeGroup& g) { return fixed(median_of(g, miss_percent), 1); }},
+      {"solved in full %",
+       [](const SizeGroup& g) {
+         return fixed(median_of(g,
+                                [](R r) {
+                                  return r.recorded > 0
+                                             ? 100.0 * static_cast<double>(r.solved) / r.recorded
+                                             : 0.0;
+                                }),
+                      1);
+       }},
       {"solve p50 / p99 ms",
        [](const SizeGroup& g) {
          return two(

@@ -122,6 +122,8 @@ class AcrossHosts {
       if (lan_.add_host(host).empty()) throw std::runtime_error(lan_.error());
       peers.push_back(lan_.address(host));
     }
+    // A previous run's files (a history with its write-ahead log) would be taken for this one's.
+    fs::remove_all(options_.out_dir);
     fs::create_directories(options_.out_dir);
     std::ofstream(network_file()) << nlohmann::json{
         {"interfaces", {"lf0"}},
@@ -130,7 +132,6 @@ class AcrossHosts {
     const planner::Instance fleet = generate_fleet_arena(arena_for(options_.robots), options_.seed);
     for (const auto& agent : fleet.agents) robots_.push_back(agent.id);
     planner::write_instance_file(fleet, fleet_file().string());
-    fs::remove(options_.out_dir / "missions.db");
   }
 
   fs::path network_file() const { return options_.out_dir / "network.json"; }
@@ -274,10 +275,14 @@ class AcrossHosts {
     const FleetHistory history =
         read_fleet_history(options_.out_dir / "missions.db", first.unix_ms, last.unix_ms);
     std::vector<double> solve_ms;
-    for (const PlanTiming& plan : history.plans) solve_ms.push_back(plan.solve_ms);
+    for (const PlanTiming& plan : history.plans) {
+      solve_ms.push_back(plan.solve_ms);
+      result_.solved += plan.status == "solved" ? 1 : 0;
+    }
     result_.solve_p50_ms = median(solve_ms).value_or(0);
     result_.solve_p99_ms = percentile(solve_ms, 0.99).value_or(0);
     result_.goals_reached = history.goals_reached;
+    result_.recorded = static_cast<long long>(history.plans.size());
   }
 
   void count_topics() {

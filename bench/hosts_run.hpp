@@ -56,6 +56,9 @@ struct HostsRunResult {
   std::vector<double> discovery_s;
   double window_s = 0;
   long long replans = 0, deadline_misses = 0;
+  // The replans the history holds for the window, and those of them solved in full (the others
+  // are partial: a clear prefix on timeout, or kept or held).
+  long long recorded = 0, solved = 0;
   double solve_p50_ms = 0, solve_p99_ms = 0;
   long long goals_reached = 0;
   // How long ago the server heard each robot's newest state, at each poll of the window (every

@@ -8,6 +8,8 @@
 #   api         lf-bench-api                   api.md
 #   fleet       bench/run_fleet_bench.sh       fleet.{md,json}, fleet_*.svg
 #   navigation  bench/run_navigation_bench.sh  navigation.{md,json}, navigation*.svg
+#   loss        bench/run_loss_bench.sh        loss.{md,json}
+#   hosts       bench/run_hosts_bench.sh       hosts.{md,json} (needs root: network namespaces)
 # Refuses a tree with uncommitted changes to tracked files outside bench/results (the tables would
 # say "+dirty"); tables already written there are outputs, not code.
 # Environment: ONLY (default every benchmark above, in that order: the ones to run),
@@ -17,7 +19,7 @@
 # with the highest status of any benchmark (0 when every one met its targets).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-every="planner loop tracking controller api fleet navigation"
+every="planner loop tracking controller api fleet navigation loss hosts"
 only="${ONLY:-$every}"
 for name in $only; do
   case " $every " in
@@ -41,6 +43,8 @@ run_one() {
     api) ./build/bench/lf-bench-api --duration-s 20 --out-md bench/results/api.md ;;
     fleet) bash bench/run_fleet_bench.sh ;;
     navigation) bash bench/run_navigation_bench.sh ;;
+    loss) bash bench/run_loss_bench.sh ;;
+    hosts) bash bench/run_hosts_bench.sh ;;
   esac
 }
 worst=0

@@ -40,8 +40,8 @@ struct NetworkConfig {
   bool multicast = false;
   // Empty: the first free index ("auto"). A fixed index must be at most max_participant_index.
   std::optional<int> participant_index{};
-  // Discovery probes indices 0..max_participant_index on every peer, so at most
-  // max_participant_index + 1 participants fit per host and domain.
+  // The highest index "auto" takes; discovery probes the indices' ports on every peer. With "auto",
+  // max_participant_index participants fit per host and domain (bench/results/hosts.md).
   int max_participant_index = 20;
   // Set: the domain is secure; a participant without a valid certificate and permissions can
   // neither read nor write its topics.

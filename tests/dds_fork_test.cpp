@@ -2,14 +2,13 @@
 // in-process shortcut) and the parent receives it. Domain id 170; the only test in this binary,
 // so the fork happens before this process has any DDS state.
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <vector>
 
 #include "fleet_api/fleet_dds.hpp"
+#include "tests/support/fork_pipe.hpp"
 
 namespace lf::test {
 namespace {
@@ -29,12 +28,6 @@ fleet::PlanMessage sample_plan() {
   return plan;
 }
 
-// Blocks until the other end of the pipe is closed (or the timeout passes).
-void wait_until_closed(int read_end) {
-  pollfd watched{.fd = read_end, .events = POLLIN, .revents = 0};
-  static_cast<void>(poll(&watched, 1, std::chrono::milliseconds(kTimeout).count()));
-}
-
 // The child: writes the plan and keeps its writer (which holds the transient-local plan) alive
 // until the parent closes `parent_done`. Acknowledgements are no proof here: a reader that has
 // not answered a heartbeat yet does not count for them.
@@ -44,17 +37,11 @@ int write_plan_until_parent_is_done(int parent_done) {
     dds::PlanWriter writer(participant);
     writer.write(sample_plan());
     const bool matched = writer.wait_for_readers(1, kTimeout);
-    wait_until_closed(parent_done);
+    wait_until_closed(parent_done, kTimeout);
     return matched ? 0 : 1;
   } catch (...) {
     return 2;
   }
-}
-
-int exit_status(pid_t child) {
-  int status = 0;
-  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
 }
 
 TEST(DdsAcrossProcesses, PlanFromAChildProcessArrives) {

@@ -3,8 +3,6 @@
 // loopback UDP (within one process Cyclone would deliver at once, locally). Domain id 171; the only
 // test in this binary, so the fork happens before this process has any DDS state.
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +10,7 @@
 #include <vector>
 
 #include "fleet_api/fleet_dds.hpp"
+#include "tests/support/fork_pipe.hpp"
 
 namespace lf::test {
 namespace {
@@ -29,12 +28,6 @@ dds::DomainConfig domain(bool batching) {
   return config;
 }
 
-// Blocks until the other end of the pipe is closed (or the timeout passes).
-void wait_until_closed(int read_end) {
-  pollfd watched{.fd = read_end, .events = POLLIN, .revents = 0};
-  static_cast<void>(poll(&watched, 1, std::chrono::milliseconds(kTimeout).count()));
-}
-
 // The child: writes one pose as soon as the parent's reader matches, flushes kHeldBack later and
 // keeps its participant until the parent is done.
 int write_pose_then_flush(int parent_done) {
@@ -49,17 +42,11 @@ int write_pose_then_flush(int parent_done) {
     writer.write(pose);
     std::this_thread::sleep_for(kHeldBack);
     writer.flush();
-    wait_until_closed(parent_done);
+    wait_until_closed(parent_done, kTimeout);
     return 0;
   } catch (...) {
     return 2;
   }
-}
-
-int exit_status(pid_t child) {
-  int status = 0;
-  if (waitpid(child, &status, 0) != child || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
 }
 
 TEST(DdsWriteBatching, APoseIsHeldBackUntilTheWriterFlushes) {
