@@ -5,7 +5,8 @@ packages=(build-essential cmake ninja-build pkg-config
   libboost-dev libeigen3-dev liboctomap-dev libfcl-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libgtest-dev
   nlohmann-json3-dev libnanoflann-dev
-  openssl iproute2)
+  openssl iproute2
+  chromium chromium-driver python3-selenium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -7,3 +7,7 @@ target_link_libraries(lf_server PUBLIC lf_planner lf_planner_io lf_validator lf_
 
 add_executable(lf-server main.cpp)
 target_link_libraries(lf-server PRIVATE lf_server lf_planner_io lf_base)
+# The web view's page: served from the source tree until installed beside the binary.
+target_compile_definitions(lf-server PRIVATE LF_SOURCE_WEB_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/web")
+install(TARGETS lf-server RUNTIME DESTINATION bin)
+install(DIRECTORY web/ DESTINATION share/lf/web)

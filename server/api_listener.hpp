@@ -1,14 +1,12 @@
 // The TCP side of the API: accepts clients on the configured address (loopback by default) and
-// fans stream events out to every connection that subscribed.
+// adds each to the server's ConnectionRegistry, which fans stream events out.
 #pragma once
 
-#include <memory>
-#include <mutex>
 #include <string>
-#include <vector>
 
 #include "server/asio.hpp"
 #include "server/client_connection.hpp"
+#include "server/connection_registry.hpp"
 
 namespace lf::server {
 
@@ -16,22 +14,22 @@ class ApiListener {
  public:
   // Throws std::runtime_error naming the address when it cannot listen there.
   ApiListener(boost::asio::io_context& io, const std::string& address, unsigned short port,
-              RequestHandler handler, ConnectionLimits limits = {});
+              RequestHandler handler, ConnectionRegistry& registry, ConnectionLimits limits = {});
   unsigned short port() const;  // the bound port (useful with port 0)
-  // Thread-safe.
-  void broadcast(api::Stream stream, const std::optional<std::string>& robot,
-                 const nlohmann::ordered_json& data);
-  std::size_t connections();
-  void stop();
+  void stop();                  // no new clients
 
  private:
   void accept();
 
   boost::asio::ip::tcp::acceptor acceptor_;
   RequestHandler handler_;
+  ConnectionRegistry& registry_;
   ConnectionLimits limits_;
-  std::mutex mutex_;
-  std::vector<std::weak_ptr<ClientConnection>> connections_;
 };
+
+// An acceptor listening on address:port; throws std::runtime_error naming `what` and the address.
+boost::asio::ip::tcp::acceptor listening_acceptor(boost::asio::io_context& io,
+                                                  const std::string& address, unsigned short port,
+                                                  const std::string& what);
 
 }  // namespace lf::server

@@ -9,18 +9,18 @@ namespace lf::server {
 namespace asio = boost::asio;
 using asio::ip::tcp;
 
-ClientConnection::ClientConnection(tcp::socket socket, RequestHandler handler,
+ClientConnection::ClientConnection(std::unique_ptr<LineTransport> transport, RequestHandler handler,
                                    ConnectionLimits limits)
-    : socket_(std::move(socket)),
-      strand_(asio::make_strand(socket_.get_executor())),
+    : transport_(std::move(transport)),
+      strand_(transport_->strand()),
       handler_(std::move(handler)),
       limits_(limits),
       tokens_(limits.request_burst),
       refilled_(std::chrono::steady_clock::now()) {
-  boost::system::error_code error;
-  const auto endpoint = socket_.remote_endpoint(error);
-  address_ = error ? "unknown" : endpoint.address().to_string();
-  peer_ = error ? address_ : address_ + ":" + std::to_string(endpoint.port());
+  const tcp::endpoint endpoint = transport_->remote_endpoint();
+  const bool known = endpoint.port() != 0;
+  address_ = known ? endpoint.address().to_string() : "unknown";
+  peer_ = known ? address_ + ":" + std::to_string(endpoint.port()) : address_;
 }
 
 void ClientConnection::start() {
@@ -31,28 +31,31 @@ void ClientConnection::close() {
   asio::post(strand_, [self = shared_from_this()] {
     if (self->closed_) return;
     self->closed_ = true;
-    boost::system::error_code ignored;
-    self->socket_.shutdown(tcp::socket::shutdown_both, ignored);
-    self->socket_.close(ignored);
+    self->transport_->close();
   });
 }
 
 void ClientConnection::read() {
-  socket_.async_read_some(
-      asio::buffer(buffer_),
-      asio::bind_executor(
-          strand_, [self = shared_from_this()](boost::system::error_code error, std::size_t bytes) {
-            if (error) {
-              self->closed_ = true;
-              return;
-            }
-            self->handle_bytes(std::string_view(self->buffer_.data(), bytes));
-            if (!self->closed_) self->read();
-          }));
+  transport_->read(
+      [self = shared_from_this()](boost::system::error_code error, std::string_view text) {
+        if (error) {
+          self->closed_ = true;
+          return;
+        }
+        self->handle_text(text);
+        if (!self->closed_) self->read();
+      });
 }
 
-void ClientConnection::handle_bytes(std::string_view bytes) {
-  for (auto& frame : splitter_.feed(bytes)) {
+// Bytes of a TCP stream, or one WebSocket message, which is one line as if it ended in '\n'.
+void ClientConnection::handle_text(std::string_view text) {
+  auto frames = splitter_.feed(text);
+  if (transport_->frames_messages()) {
+    auto last = splitter_.feed("\n");
+    frames.insert(frames.end(), std::make_move_iterator(last.begin()),
+                  std::make_move_iterator(last.end()));
+  }
+  for (auto& frame : frames) {
     if (const auto* error = std::get_if<api::ApiError>(&frame)) {
       enqueue(api::error_reply(*error));
     } else {
@@ -94,13 +97,12 @@ void ClientConnection::handle_line(const std::string& line) {
 
 void ClientConnection::enqueue(std::string line) {
   if (closed_) return;
-  line.push_back('\n');
+  if (!transport_->frames_messages()) line.push_back('\n');
   outgoing_bytes_ += line.size();
   outgoing_.push_back(std::move(line));
   if (outgoing_bytes_ > limits_.reply_queue_bytes) {  // it reads nothing: let it go
     closed_ = true;
-    boost::system::error_code ignored;
-    socket_.close(ignored);
+    transport_->close();
     return;
   }
   if (!writing_) write();
@@ -112,9 +114,8 @@ void ClientConnection::write() {
     return;
   }
   writing_ = true;
-  asio::async_write(socket_, asio::buffer(outgoing_.front()),
-                    asio::bind_executor(strand_, [self = shared_from_this()](
-                                                     boost::system::error_code error, std::size_t) {
+  transport_->write(outgoing_.front(),
+                    [self = shared_from_this()](boost::system::error_code error) {
                       if (error) {
                         self->closed_ = true;
                         return;
@@ -122,7 +123,7 @@ void ClientConnection::write() {
                       self->outgoing_bytes_ -= self->outgoing_.front().size();
                       self->outgoing_.pop_front();
                       self->write();
-                    }));
+                    });
 }
 
 void ClientConnection::subscribe(const api::StreamSubscription& subscription) {

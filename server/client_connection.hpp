@@ -1,5 +1,6 @@
-// One TCP client of the API: reads request lines, answers each, and streams the events it
-// subscribed to without ever letting a slow reader stall the server (bounded, coalesced queue).
+// One client of the API, over TCP or a WebSocket (server/line_transport.hpp): reads request lines,
+// answers each, and streams the events it subscribed to without ever letting a slow reader stall
+// the server (bounded, coalesced queue). Limits, roles and errors are the same on both.
 #pragma once
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include "fleet_api/api_parse.hpp"
 #include "fleet_api/api_requests.hpp"
 #include "server/asio.hpp"
+#include "server/line_transport.hpp"
 #include "server/token_attempt_limiter.hpp"
 
 namespace lf::server {
@@ -35,7 +37,7 @@ struct ConnectionLimits {
 
 class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
  public:
-  ClientConnection(boost::asio::ip::tcp::socket socket, RequestHandler handler,
+  ClientConnection(std::unique_ptr<LineTransport> transport, RequestHandler handler,
                    ConnectionLimits limits);
   void start();
   // Thread-safe: queues the event for this client if it subscribed to the stream (and robot).
@@ -66,7 +68,7 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   };
 
   void read();
-  void handle_bytes(std::string_view bytes);
+  void handle_text(std::string_view text);
   void handle_line(const std::string& line);
   bool take_request_token();
   void enqueue(std::string line);
@@ -74,12 +76,11 @@ class ClientConnection : public std::enable_shared_from_this<ClientConnection> {
   void queue_event(api::Stream stream, const std::optional<std::string>& robot,
                    const nlohmann::ordered_json& data);
 
-  boost::asio::ip::tcp::socket socket_;
-  boost::asio::strand<boost::asio::any_io_executor> strand_;
+  std::unique_ptr<LineTransport> transport_;
+  boost::asio::strand<boost::asio::any_io_executor> strand_;  // the transport's
   RequestHandler handler_;
   ConnectionLimits limits_;
   api::LineSplitter splitter_;
-  std::array<char, 64 * 1024> buffer_{};
   std::deque<std::string> outgoing_;
   std::size_t outgoing_bytes_ = 0;
   bool writing_ = false;

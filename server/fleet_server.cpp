@@ -46,7 +46,16 @@ FleetServer::FleetServer(ServerOptions options)
       io_, options_.listen_address, options_.port,
       [this](const api::ParsedRequest& request, ClientConnection& connection) {
         return handle_request(*this, request, connection);
-      });
+      },
+      connections_);
+  if (options_.http) {
+    http_ = std::make_unique<HttpListener>(
+        io_, *options_.http,
+        [this](const api::ParsedRequest& request, ClientConnection& connection) {
+          return handle_request(*this, request, connection);
+        },
+        connections_);
+  }
   loop_ = std::make_unique<PlanningLoop>(
       options_.fleet, fleet_, [this](const FleetPlan& plan) { on_plan(plan); }, options_.planner);
   if (!options_.record_problems_dir.empty())
@@ -109,6 +118,8 @@ void FleetServer::stop() {
     housekeeper_.join();
   }
   if (listener_) listener_->stop();
+  if (http_) http_->stop();
+  connections_.close_all();
   io_.stop();
 }
 
@@ -128,7 +139,7 @@ bool FleetServer::record(const char* what, const std::function<bool()>& save) {
 void FleetServer::on_plan(const FleetPlan& plan) {
   if (dds_) dds_->dispatch(plan);
   record("plan", [&] { return store_.save_plan(to_record(plan, storage::unix_ms_now())); });
-  listener_->broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
+  connections_.broadcast(api::Stream::plans, std::nullopt, plan_json(plan, {}));
   pump_goal_transitions();
 }
 
@@ -142,14 +153,14 @@ void FleetServer::on_robot_state(const fleet::RobotState& state, FleetModel::Arr
     return store_.save_telemetry(storage::TelemetryRecord::from_state(state)) !=
            storage::TelemetryOutcome::dropped;
   });
-  listener_->broadcast(api::Stream::robot_states, state.robot, robot_state_json(state));
+  connections_.broadcast(api::Stream::robot_states, state.robot, robot_state_json(state));
 }
 
 void FleetServer::pump_goal_transitions() {
   for (const GoalTransition& transition : fleet_.take_transitions()) {
     record("goal", [&] { return store_.save_goal(to_record(transition.goal)); });
-    listener_->broadcast(api::Stream::goal_events, transition.goal.robot,
-                         goal_event_json(transition));
+    connections_.broadcast(api::Stream::goal_events, transition.goal.robot,
+                           goal_event_json(transition));
   }
 }
 
@@ -157,13 +168,13 @@ void FleetServer::broadcast_server_event(storage::TimeMs now, const std::string&
                                          const std::string& robot, const std::string& subject,
                                          const std::string& message,
                                          nlohmann::ordered_json detail) {
-  listener_->broadcast(api::Stream::server_events, std::nullopt,
-                       {{"time_ms", now},
-                        {"kind", kind},
-                        {"robot", robot},
-                        {"subject", subject},
-                        {"message", message},
-                        {"detail", std::move(detail)}});
+  connections_.broadcast(api::Stream::server_events, std::nullopt,
+                         {{"time_ms", now},
+                          {"kind", kind},
+                          {"robot", robot},
+                          {"subject", subject},
+                          {"message", message},
+                          {"detail", std::move(detail)}});
 }
 
 void FleetServer::server_event(const std::string& kind, const std::string& message,
@@ -195,7 +206,7 @@ void FleetServer::obstacle_event(const std::string& change, const ReportedObstac
   });
   nlohmann::ordered_json data = {{"time_ms", now}, {"change", change}, {"id", id}};
   data["obstacle"] = obstacle ? obstacle_json(*obstacle) : nlohmann::ordered_json();
-  listener_->broadcast(api::Stream::obstacle_changes, std::nullopt, data);
+  connections_.broadcast(api::Stream::obstacle_changes, std::nullopt, data);
 }
 
 // Lost robots and expired obstacles are noticed here as well as by the planning loop, so that

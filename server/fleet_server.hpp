@@ -15,9 +15,11 @@
 #include "planner/instance.hpp"
 #include "server/api_listener.hpp"
 #include "server/asio.hpp"
+#include "server/connection_registry.hpp"
 #include "server/dds_bridge.hpp"
 #include "server/fleet_model.hpp"
 #include "server/goal_feasibility.hpp"
+#include "server/http_listener.hpp"
 #include "server/planning_loop.hpp"
 #include "server/token_attempt_limiter.hpp"
 #include "storage/mission_store.hpp"
@@ -36,6 +38,7 @@ struct ServerOptions {
   HeartbeatSettings heartbeat;  // lf/heartbeat: the server's id and period
   // A robot this far off its reference (metres) is an event: the loop replans for it.
   double replan_tracking_error = 0.3;
+  std::optional<HttpOptions> http;           // set: the web view (page and WebSocket API)
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)
   TokenAttemptLimits token_attempts;         // failed tokens before token checks pause
   // Not empty: problems of replans that do not end solved are written there (post-mortems).
@@ -50,6 +53,10 @@ class FleetServer {
   FleetServer& operator=(const FleetServer&) = delete;
 
   unsigned short port() const { return listener_->port(); }
+  // The web view's port, when it has one.
+  std::optional<unsigned short> http_port() const {
+    return http_ ? std::optional<unsigned short>(http_->port()) : std::nullopt;
+  }
   // Runs until stop() (from any thread, e.g. a signal watcher).
   void run();
   void stop();
@@ -88,7 +95,9 @@ class FleetServer {
   FleetModel fleet_;
   storage::MissionStore store_;
   boost::asio::io_context io_;
+  ConnectionRegistry connections_;  // TCP and WebSocket clients alike
   std::unique_ptr<ApiListener> listener_;
+  std::unique_ptr<HttpListener> http_;
   std::unique_ptr<DdsBridge> dds_;
   std::unique_ptr<PlanningLoop> loop_;
   bool planner_degraded_ = false;  // as last reported (housekeeping thread only)

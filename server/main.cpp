@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -24,7 +25,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--db FILE] [--domain N]\n"
+    "usage: lf-server --fleet FILE [--listen ADDR:PORT] [--http ADDR:PORT] [--web-root DIR]\n"
+    "                 [--db FILE] [--domain N]\n"
     "                 [--dds-network FILE] [--dds-identity NAME] [--max-participant-index N]\n"
     "                 [--rate-hz R] [--goal-mode asynchronous|synchronous] [--tokens FILE]\n"
     "                 [--record-problems DIR] [--robot-margin M] [--commit-ahead S]\n"
@@ -35,6 +37,9 @@ constexpr const char* kUsage =
     "                 [--refuges on|off] [--token-pause S] [--heartbeat-ms MS]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
+    "  --http     the web view's address (docs/web.md): its page over HTTP and the API's\n"
+    "             JSON lines over a WebSocket at /api; none by default\n"
+    "  --web-root the web view's files, default those installed with lf-server\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
     "  --dds-network  the DDS network (docs/deployment.md): interfaces, peers, multicast,\n"
@@ -89,7 +94,7 @@ constexpr const char* kUsage =
 
 struct Arguments {
   std::string fleet, listen = "127.0.0.1:7700", db = "lf-missions.db", tokens, goal_mode,
-                     record_problems;
+                     record_problems, http, web_root;
   lf::server::PlanTrigger trigger = lf::server::LoopSettings{}.trigger;
   lf::dds::DomainConfig dds;
   double rate_hz = lf::server::LoopSettings{}.rate_hz;
@@ -168,6 +173,8 @@ void add_text_flags(lf::base::CommandLine& cli, Arguments& args) {
   text("--db", args.db);
   text("--record-problems", args.record_problems);
   text("--tokens", args.tokens);
+  text("--http", args.http);
+  text("--web-root", args.web_root);
 }
 
 void add_choice_flags(lf::base::CommandLine& cli, Arguments& args) {
@@ -221,6 +228,17 @@ std::optional<std::pair<std::string, unsigned short>> split_listen(const std::st
   return std::make_pair(listen.substr(0, colon), port);
 }
 
+// The web view's files: --web-root, else those installed beside lf-server (../share/lf/web),
+// else the source tree's (a build that was never installed).
+std::filesystem::path web_root(const Arguments& args) {
+  if (!args.web_root.empty()) return args.web_root;
+  std::error_code error;
+  const auto installed =
+      std::filesystem::canonical("/proc/self/exe", error).parent_path() / "../share/lf/web";
+  if (!error && std::filesystem::exists(installed / "index.html", error)) return installed;
+  return LF_SOURCE_WEB_ROOT;
+}
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot be read");
@@ -241,6 +259,13 @@ int main(int argc, char** argv) {
     return lf::base::report_usage_error(
         "lf-server", "--listen: expected ADDRESS:PORT, got '" + args.listen + "'");
   }
+  const auto http = split_listen(args.http);
+  if (!args.http.empty() && !http) {
+    return lf::base::report_usage_error("lf-server",
+                                        "--http: expected ADDRESS:PORT, got '" + args.http + "'");
+  }
+  if (!args.web_root.empty() && args.http.empty())
+    return lf::base::report_usage_error("lf-server", "--web-root: only with --http");
   // Signals are taken by a watcher thread with sigwait, not by a handler.
   sigset_t signals;
   sigemptyset(&signals);
@@ -253,6 +278,7 @@ int main(int argc, char** argv) {
     options.listen_address = listen->first;
     options.port = listen->second;
     options.database = args.db;
+    if (http) options.http = lf::server::HttpOptions{http->first, http->second, web_root(args)};
     options.dds = args.dds;
     // A replan's plans go out together (DdsBridge and the heartbeat flush after their writes).
     options.dds.write_batching = true;
@@ -278,6 +304,8 @@ int main(int argc, char** argv) {
     std::cerr << "lf-server: " << args.fleet << ", listening on " << listen->first << ":"
               << server.port() << ", DDS domain " << args.dds.domain_id << " ("
               << lf::dds::describe_network(args.dds) << "), history in " << args.db << "\n";
+    if (const auto port = server.http_port())
+      std::cerr << "lf-server: web view on http://" << http->first << ":" << *port << "/\n";
     if (args.tokens.empty() && !is_loopback(listen->first))
       std::cerr << "lf-server: warning: the API listens on " << listen->first
                 << " with open access (no --tokens): anyone who reaches it can command the fleet\n";

@@ -8,6 +8,7 @@
 #include "fleet_api/api_limits.hpp"
 #include "fleet_api/api_reply.hpp"
 #include "fleet_api/api_roles.hpp"
+#include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
 #include "server/record_conversions.hpp"
 
@@ -62,6 +63,16 @@ ordered_json fleet_summary(FleetServer& server) {
       {"planner", planner_state(server)}};
 }
 
+// The static world of the fleet file, as the instance format writes it (docs/instance-format.md):
+// what a client draws the fleet in (the web view).
+ordered_json world_json(FleetServer& server) {
+  const auto instance = ordered_json::parse(planner::instance_to_json(server.options().fleet));
+  ordered_json world = ordered_json::object();
+  for (const char* key : {"workspace", "agent_radius", "obstacles"})
+    if (instance.contains(key)) world[key] = instance[key];
+  return world;
+}
+
 ordered_json planner_json(FleetServer& server) {
   const LoopSettings settings = server.loop().settings();
   const LoopStatistics stats = server.loop().statistics();
@@ -109,7 +120,8 @@ class Handler {
                       {"protocol", kProtocol},
                       {"role", std::string(api::to_string(auth_.role))},
                       {"time_ms", now_ms()},
-                      {"fleet", fleet_summary(server_)}});
+                      {"fleet", fleet_summary(server_)},
+                      {"world", world_json(server_)}});
   }
 
   Reply operator()(const api::SetGoalsRequest& request) {

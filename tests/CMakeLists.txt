@@ -87,3 +87,18 @@ set_tests_properties(include_rooms_detects_a_violation PROPERTIES
                      PASS_REGULAR_EXPRESSION "breaks_room.cpp: includes \"planner/instance.hpp\"")
 # scenario/'s test compares the arenas with the benchmarks' validated instances.
 target_link_libraries(scenario_file_test PRIVATE lf_bench_gen)
+
+# The web view in a real browser (headless Chromium through Selenium, tests/web/): reported as
+# skipped, naming what is missing, where Chromium, chromedriver or python3-selenium are not
+# installed (scripts/setup.sh installs them); a failure keeps screenshots in web-failures/.
+# Debian's python3, the one its python3-selenium is for (not another python3 earlier on PATH).
+find_program(LF_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(LF_PYTHON3 python3)
+if(LF_PYTHON3)
+  add_test(NAME web_view_browser
+           COMMAND ${LF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/web_view_browser_test.py
+                   --server $<TARGET_FILE:lf-server> --agent $<TARGET_FILE:lf-agent>
+                   --sim $<TARGET_FILE:lf-sim> --source ${PROJECT_SOURCE_DIR}
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/web-failures)
+  set_tests_properties(web_view_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

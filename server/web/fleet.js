@@ -1,0 +1,304 @@
+// The LF fleet's live web view (docs/web.md). It speaks the API of docs/api.md over the WebSocket
+// at /api, one JSON line per message: hello (with the token, never in a URL), the streams of
+// robot states, plans, goals, obstacles and server events, and get_state twice a second for what
+// the streams do not carry (goals, lost robots, the planner's statistics).
+"use strict";
+
+const STATUS_COLOURS = {
+  idle: "#9e9e9e", tracking: "#2e7d32", holding: "#1565c0", failsafe: "#c62828", unseen: "#bdbdbd",
+};
+const POLL_MS = 500;
+const PREDICTION_S = 2;  // how far ahead a moving obstacle's motion is drawn
+
+const view = {
+  world: null, robots: new Map(), plans: new Map(), obstacles: [], planner: null,
+  solveTimes: [], selected: null, frames: 0,
+};
+let socket = null;
+let nextId = 1;
+const pending = new Map();
+
+function $(id) { return document.getElementById(id); }
+
+function showError(text) {
+  const box = $("error");
+  box.textContent = text;
+  box.hidden = !text;
+}
+
+function log(text) {
+  const item = document.createElement("li");
+  item.textContent = new Date().toLocaleTimeString() + " " + text;
+  const list = $("events");
+  list.prepend(item);
+  while (list.children.length > 200) list.lastChild.remove();
+}
+
+// One request; resolves with the reply, whose `ok` says whether it succeeded.
+function request(type, fields = {}) {
+  return new Promise((resolve) => {
+    if (!socket || socket.readyState !== WebSocket.OPEN) {
+      resolve({ ok: false, error: { code: "unavailable", message: "not connected" } });
+      return;
+    }
+    const id = nextId++;
+    pending.set(id, resolve);
+    socket.send(JSON.stringify({ type, id, ...fields }));
+  });
+}
+
+// A failed reply on the page, as "code: message".
+function check(reply, what) {
+  if (reply.ok) return true;
+  showError(what + ": " + reply.error.code + ": " + reply.error.message);
+  return false;
+}
+
+function onEvent(line) {
+  const data = line.data;
+  if (line.stream === "robot_states") {
+    view.robots.set(data.robot, { ...(view.robots.get(data.robot) || {}), ...data });
+  } else if (line.stream === "plans") {
+    for (const path of data.robots) view.plans.set(path.robot, path.waypoints);
+  } else if (line.stream === "goal_events") {
+    log("goal " + data.goal_id + " of " + data.robot + ": " + (data.from || "new") + " -> " + data.to);
+  } else if (line.stream === "server_events") {
+    log(data.kind + (data.robot ? " " + data.robot : "") + ": " + data.message);
+  } else if (line.stream === "obstacle_changes") {
+    log("obstacle " + data.id + " " + data.change);
+  }
+}
+
+function onLine(message) {
+  const line = JSON.parse(message.data);
+  if (line.type === "event") return onEvent(line);
+  if (line.type === "dropped") return log(line.count + " " + line.stream + " events dropped");
+  const resolve = pending.get(line.id);
+  pending.delete(line.id);
+  if (resolve) resolve(line);
+}
+
+async function start(token) {
+  const hello = await request("hello", { protocol: 1, client: "lf-web 0.1.0", ...(token ? { token } : {}) });
+  if (!check(hello, "hello")) return;
+  view.world = hello.result.world;
+  $("role").textContent = "role: " + hello.result.role;
+  for (const button of ["pause", "resume", "estop"]) $(button).disabled = false;
+  const streams = [{ stream: "robot_states", rate_hz: 10 }, { stream: "plans" }, { stream: "goal_events" },
+    { stream: "server_events" }, { stream: "obstacle_changes" }];
+  check(await request("subscribe", { streams }), "subscribe");
+  poll();
+}
+
+async function poll() {
+  if (!socket || socket.readyState !== WebSocket.OPEN) return;
+  const reply = await request("get_state");
+  if (reply.ok) {
+    for (const robot of reply.result.robots)
+      view.robots.set(robot.robot, { ...(view.robots.get(robot.robot) || {}), ...robot });
+    view.obstacles = reply.result.obstacles;
+    view.planner = reply.result.planner;
+    const last = view.planner.statistics.last_solve_ms;
+    if (last !== undefined) view.solveTimes.push(last);
+    if (view.solveTimes.length > 60) view.solveTimes.shift();
+    showPanels();
+  }
+  setTimeout(poll, POLL_MS);
+}
+
+function connect(token) {
+  if (socket) socket.close();
+  socket = new WebSocket((location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/api");
+  $("connection").textContent = "connecting";
+  socket.onopen = () => { $("connection").textContent = "connected"; showError(""); start(token); };
+  socket.onmessage = onLine;
+  socket.onclose = () => {
+    $("connection").textContent = "disconnected";
+    for (const resolve of pending.values())
+      resolve({ ok: false, error: { code: "unavailable", message: "connection closed" } });
+    pending.clear();
+  };
+}
+
+function showPanels() {
+  const p = view.planner, s = p.statistics;
+  const rows = [["state", p.state], ["health", p.health], ["rate", s.achieved_rate_hz.toFixed(1) + " of " + p.rate_hz + " Hz"],
+    ["replans", s.replans], ["deadline misses", s.deadline_misses], ["last solve", s.last_solve_ms.toFixed(1) + " ms"],
+    ["last status", s.last_status + (s.last_message ? " (" + s.last_message + ")" : "")]];
+  $("planner").innerHTML = "";
+  for (const [name, value] of rows) {
+    const term = document.createElement("dt"), detail = document.createElement("dd");
+    term.textContent = name;
+    detail.textContent = value;
+    $("planner").append(term, detail);
+  }
+  showRobotRows();
+}
+
+// One row per robot, made once and updated in place, so that a click on a row is never lost to a
+// refresh.
+function showRobotRows() {
+  const body = $("robots").tBodies[0];
+  for (const [id, robot] of [...view.robots].sort()) {
+    let row = body.querySelector(`tr[data-robot="${CSS.escape(id)}"]`);
+    if (!row) {
+      row = body.insertRow();
+      row.dataset.robot = id;
+      for (let i = 0; i < 4; i++) row.insertCell();
+      row.onclick = () => { view.selected = id; showSelection(); };
+    }
+    row.className = id === view.selected ? "selected" : "";
+    const goal = robot.goal ? robot.goal.position.map((v) => v.toFixed(1)).join(", ") : "-";
+    const cells = [id, robot.lost ? "lost" : robot.status, ((robot.tracking_error || 0) * 100).toFixed(1), goal];
+    cells.forEach((text, i) => { row.cells[i].textContent = text; });
+  }
+}
+
+function showSelection() {
+  $("selection").textContent = view.selected ? "Selected " + view.selected + ": click a point to send it there."
+    : "Click a robot, then a point, to send it there.";
+}
+
+// Workspace to canvas: the top view maps x right and y up, the side view x right and z up.
+function transform(canvas, uAxis, vAxis) {
+  const min = view.world.workspace.min, max = view.world.workspace.max;
+  const width = max[uAxis] - min[uAxis], height = Math.max(max[vAxis] - min[vAxis], 0.5);
+  const scale = Math.min((canvas.width - 20) / width, (canvas.height - 20) / height);
+  return {
+    scale,
+    at: (p) => [10 + (p[uAxis] - min[uAxis]) * scale, canvas.height - 10 - ((p[vAxis] ?? 0) - min[vAxis]) * scale],
+    back: (x, y) => [min[uAxis] + (x - 10) / scale, min[vAxis] + (canvas.height - 10 - y) / scale],
+  };
+}
+
+function drawShape(ctx, t, shape, side, fill) {
+  ctx.fillStyle = fill;
+  if (shape.type === "box") {
+    const [x0, y0] = t.at(side ? [shape.min[0], 0, shape.min[2]] : shape.min);
+    const [x1, y1] = t.at(side ? [shape.max[0], 0, shape.max[2]] : shape.max);
+    ctx.fillRect(Math.min(x0, x1), Math.min(y0, y1), Math.abs(x1 - x0), Math.abs(y1 - y0));
+  } else if (shape.type === "cylinder" && side) {
+    const [x0, y0] = t.at([shape.center[0] - shape.radius, 0, shape.z[0]]);
+    const [x1, y1] = t.at([shape.center[0] + shape.radius, 0, shape.z[1]]);
+    ctx.fillRect(x0, y1, x1 - x0, y0 - y1);
+  } else {
+    const c = side ? [shape.center[0], 0, shape.center[2] ?? 0] : shape.center;
+    const [x, y] = t.at(c);
+    ctx.beginPath();
+    ctx.arc(x, y, shape.radius * t.scale, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+}
+
+function drawRobot(ctx, t, id, robot, side) {
+  if (!robot.position) return;
+  const r = view.world.agent_radius;
+  const path = view.plans.get(id);
+  if (path && path.length > 1) {
+    ctx.strokeStyle = "#90a4ae";
+    ctx.beginPath();
+    path.forEach((p, i) => (i ? ctx.lineTo(...t.at(p)) : ctx.moveTo(...t.at(p))));
+    ctx.stroke();
+  }
+  if (robot.goal) {
+    const [gx, gy] = t.at(robot.goal.position);
+    ctx.strokeStyle = "#6a1b9a";
+    ctx.beginPath();
+    ctx.moveTo(gx - 5, gy - 5); ctx.lineTo(gx + 5, gy + 5); ctx.moveTo(gx + 5, gy - 5); ctx.lineTo(gx - 5, gy + 5);
+    ctx.stroke();
+  }
+  const [x, y] = t.at(robot.position);
+  ctx.beginPath();
+  ctx.arc(x, y, r * t.scale, 0, 2 * Math.PI);
+  ctx.fillStyle = robot.lost ? "#ffffff" : STATUS_COLOURS[robot.status] || STATUS_COLOURS.unseen;
+  ctx.fill();
+  ctx.strokeStyle = id === view.selected ? "#ff6f00" : "#263238";
+  ctx.lineWidth = id === view.selected ? 3 : 1;
+  ctx.stroke();
+  ctx.lineWidth = 1;
+  if (!side) {
+    ctx.beginPath();
+    ctx.moveTo(x, y);
+    ctx.lineTo(x + Math.cos(robot.yaw || 0) * r * t.scale, y - Math.sin(robot.yaw || 0) * r * t.scale);
+    ctx.stroke();
+    ctx.fillStyle = "#000";
+    ctx.fillText(id + (robot.lost ? " (lost)" : ""), x + r * t.scale + 2, y - 2);
+  }
+}
+
+function drawView(canvas, side) {
+  const ctx = canvas.getContext("2d");
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  if (!view.world) return;
+  const t = transform(canvas, 0, side ? 2 : 1);
+  const [x0, y0] = t.at(view.world.workspace.min), [x1, y1] = t.at(view.world.workspace.max);
+  ctx.strokeStyle = "#263238";
+  ctx.strokeRect(x0, y1, x1 - x0, y0 - y1);
+  for (const obstacle of view.world.obstacles || []) drawShape(ctx, t, obstacle, side, "#78909c");
+  for (const obstacle of view.obstacles) {
+    drawShape(ctx, t, obstacle.shape, side, "rgba(255, 143, 0, 0.6)");
+    if (obstacle.velocity && obstacle.shape.center) {  // where a person is heading
+      const c = obstacle.shape.center, v = obstacle.velocity;
+      const ahead = [c[0] + v[0] * PREDICTION_S, c[1] + v[1] * PREDICTION_S, (c[2] ?? 0) + v[2] * PREDICTION_S];
+      ctx.setLineDash([4, 3]);
+      ctx.strokeStyle = "#ef6c00";
+      ctx.beginPath();
+      ctx.moveTo(...t.at(side ? [c[0], 0, c[2] ?? 0] : c));
+      ctx.lineTo(...t.at(side ? [ahead[0], 0, ahead[2]] : ahead));
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+  }
+  for (const [id, robot] of view.robots) drawRobot(ctx, t, id, robot, side);
+}
+
+function drawSparkline() {
+  const canvas = $("sparkline"), ctx = canvas.getContext("2d");
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  if (view.solveTimes.length < 2 || !view.planner) return;
+  const top = Math.max(1000 / view.planner.rate_hz, ...view.solveTimes);
+  ctx.strokeStyle = "#1565c0";
+  ctx.beginPath();
+  view.solveTimes.forEach((ms, i) => {
+    const x = (i / 59) * canvas.width, y = canvas.height - (ms / top) * canvas.height;
+    i ? ctx.lineTo(x, y) : ctx.moveTo(x, y);
+  });
+  ctx.stroke();
+}
+
+function frame() {
+  drawView($("top"), false);
+  drawView($("side"), true);
+  drawSparkline();
+  view.frames++;
+  requestAnimationFrame(frame);
+}
+
+// A click on a robot selects it; a click elsewhere sends the selected robot there (at its height).
+async function onTopClick(event) {
+  if (!view.world) return;
+  const canvas = $("top"), box = canvas.getBoundingClientRect();
+  const t = transform(canvas, 0, 1);
+  const [x, y] = t.back(event.clientX - box.left, event.clientY - box.top);
+  for (const [id, robot] of view.robots) {
+    if (robot.position && Math.hypot(robot.position[0] - x, robot.position[1] - y) < 1.5 * view.world.agent_radius) {
+      view.selected = id;
+      showSelection();
+      return;
+    }
+  }
+  const robot = view.robots.get(view.selected);
+  if (!robot || !robot.position) return;
+  const reply = await request("set_goals", { goals: [{ robot: view.selected, position: [x, y, robot.position[2]] }] });
+  if (check(reply, "set_goals " + view.selected)) log("goal sent to " + view.selected);
+}
+
+window.addEventListener("load", () => {
+  $("connect").onsubmit = (event) => { event.preventDefault(); connect($("token").value); };
+  $("top").onclick = onTopClick;
+  $("pause").onclick = async () => check(await request("pause"), "pause");
+  $("resume").onclick = async () => check(await request("resume"), "resume");
+  $("estop").onclick = async () => check(await request("emergency_stop", { mode: "hold" }), "emergency_stop");
+  requestAnimationFrame(frame);
+  connect("");
+});
