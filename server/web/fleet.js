@@ -1,7 +1,6 @@
-// The LF fleet's live web view (docs/web.md). It speaks the API of docs/api.md over the WebSocket
-// at /api, one JSON line per message: hello (with the token, never in a URL), the streams of
-// robot states, plans, goals, obstacles and server events, and get_state twice a second for what
-// the streams do not carry (goals, lost robots, the planner's statistics).
+// The LF fleet's live web view (docs/web.md), over api.js: the streams of robot states, plans,
+// goals, obstacles and server events, and get_state twice a second for what the streams do not
+// carry (goals, lost robots, the planner's statistics).
 "use strict";
 
 const STATUS_COLOURS = {
@@ -14,17 +13,6 @@ const view = {
   world: null, robots: new Map(), plans: new Map(), obstacles: [], planner: null,
   solveTimes: [], selected: null, frames: 0,
 };
-let socket = null;
-let nextId = 1;
-const pending = new Map();
-
-function $(id) { return document.getElementById(id); }
-
-function showError(text) {
-  const box = $("error");
-  box.textContent = text;
-  box.hidden = !text;
-}
 
 function log(text) {
   const item = document.createElement("li");
@@ -34,27 +22,8 @@ function log(text) {
   while (list.children.length > 200) list.lastChild.remove();
 }
 
-// One request; resolves with the reply, whose `ok` says whether it succeeded.
-function request(type, fields = {}) {
-  return new Promise((resolve) => {
-    if (!socket || socket.readyState !== WebSocket.OPEN) {
-      resolve({ ok: false, error: { code: "unavailable", message: "not connected" } });
-      return;
-    }
-    const id = nextId++;
-    pending.set(id, resolve);
-    socket.send(JSON.stringify({ type, id, ...fields }));
-  });
-}
-
-// A failed reply on the page, as "code: message".
-function check(reply, what) {
-  if (reply.ok) return true;
-  showError(what + ": " + reply.error.code + ": " + reply.error.message);
-  return false;
-}
-
 function onEvent(line) {
+  if (line.type === "dropped") return log(line.count + " " + line.stream + " events dropped");
   const data = line.data;
   if (line.stream === "robot_states") {
     view.robots.set(data.robot, { ...(view.robots.get(data.robot) || {}), ...data });
@@ -69,30 +38,21 @@ function onEvent(line) {
   }
 }
 
-function onLine(message) {
-  const line = JSON.parse(message.data);
-  if (line.type === "event") return onEvent(line);
-  if (line.type === "dropped") return log(line.count + " " + line.stream + " events dropped");
-  const resolve = pending.get(line.id);
-  pending.delete(line.id);
-  if (resolve) resolve(line);
-}
-
-async function start(token) {
-  const hello = await request("hello", { protocol: 1, client: "lf-web 0.1.0", ...(token ? { token } : {}) });
+function start(hello) {
   if (!check(hello, "hello")) return;
+  $("connection").textContent = "connected";
   view.world = hello.result.world;
   $("role").textContent = "role: " + hello.result.role;
   for (const button of ["pause", "resume", "estop"]) $(button).disabled = false;
   const streams = [{ stream: "robot_states", rate_hz: 10 }, { stream: "plans" }, { stream: "goal_events" },
     { stream: "server_events" }, { stream: "obstacle_changes" }];
-  check(await request("subscribe", { streams }), "subscribe");
+  api.request("subscribe", { streams }).then((reply) => check(reply, "subscribe"));
   poll();
 }
 
 async function poll() {
-  if (!socket || socket.readyState !== WebSocket.OPEN) return;
-  const reply = await request("get_state");
+  if (!api.connected()) return;
+  const reply = await api.request("get_state");
   if (reply.ok) {
     for (const robot of reply.result.robots)
       view.robots.set(robot.robot, { ...(view.robots.get(robot.robot) || {}), ...robot });
@@ -107,17 +67,10 @@ async function poll() {
 }
 
 function connect(token) {
-  if (socket) socket.close();
-  socket = new WebSocket((location.protocol === "https:" ? "wss://" : "ws://") + location.host + "/api");
   $("connection").textContent = "connecting";
-  socket.onopen = () => { $("connection").textContent = "connected"; showError(""); start(token); };
-  socket.onmessage = onLine;
-  socket.onclose = () => {
-    $("connection").textContent = "disconnected";
-    for (const resolve of pending.values())
-      resolve({ ok: false, error: { code: "unavailable", message: "connection closed" } });
-    pending.clear();
-  };
+  showError("");
+  api.onEvent = onEvent;
+  api.connect(token, "lf-web 0.1.0", start, () => { $("connection").textContent = "disconnected"; });
 }
 
 function showPanels() {
@@ -289,16 +242,16 @@ async function onTopClick(event) {
   }
   const robot = view.robots.get(view.selected);
   if (!robot || !robot.position) return;
-  const reply = await request("set_goals", { goals: [{ robot: view.selected, position: [x, y, robot.position[2]] }] });
+  const reply = await api.request("set_goals", { goals: [{ robot: view.selected, position: [x, y, robot.position[2]] }] });
   if (check(reply, "set_goals " + view.selected)) log("goal sent to " + view.selected);
 }
 
 window.addEventListener("load", () => {
   $("connect").onsubmit = (event) => { event.preventDefault(); connect($("token").value); };
   $("top").onclick = onTopClick;
-  $("pause").onclick = async () => check(await request("pause"), "pause");
-  $("resume").onclick = async () => check(await request("resume"), "resume");
-  $("estop").onclick = async () => check(await request("emergency_stop", { mode: "hold" }), "emergency_stop");
+  $("pause").onclick = async () => check(await api.request("pause"), "pause");
+  $("resume").onclick = async () => check(await api.request("resume"), "resume");
+  $("estop").onclick = async () => check(await api.request("emergency_stop", { mode: "hold" }), "emergency_stop");
   requestAnimationFrame(frame);
   connect("");
 });

@@ -37,10 +37,11 @@ class ApiClient:
             hello["token"] = token
         assert self.request("hello", **hello)["ok"]
 
-    def request(self, kind, **fields):
+    def request(self, request_type, **fields):
         request_id = self.next_id
         self.next_id += 1
-        self.sock.sendall((json.dumps({"type": kind, "id": request_id, **fields}) + "\n").encode())
+        line = json.dumps({"type": request_type, "id": request_id, **fields}) + "\n"
+        self.sock.sendall(line.encode())
         while True:
             line = json.loads(self.reader.readline())
             if line.get("id") == request_id:
@@ -248,6 +249,27 @@ class OpenAccess(WebViewTest):
             self.assertIn(" 400 ", self.raw_http(f"GET {target} HTTP/1.1\r\nHost: x\r\n\r\n"), target)
         self.assertIn(" 404 ", self.raw_http("GET /no-such-file.js HTTP/1.1\r\nHost: x\r\n\r\n"))
         self.assertIn(" 405 ", self.raw_http("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n"))
+
+
+    def test_5_the_history_page_draws_its_plots_from_the_database(self):
+        # After the emergency stop the planner records no more plans: the page must show them all.
+        plans, cursor = 0, None
+        while True:
+            page = self.api.request("get_history", kind="plans", limit=1000,
+                                    **({"cursor": cursor} if cursor else {}))["result"]
+            plans += len(page["items"])
+            cursor = page["next_cursor"]
+            if not cursor:
+                break
+        self.driver.get(f"http://127.0.0.1:{self.fleet.http_port}/history.html")
+        drawn = wait_until("the four plots drawn", lambda: self.driver.execute_script(
+            "return Object.keys(drawn).length === 4 ? drawn : null;"), 20)
+        self.assert_no_error_shown()
+        self.assertEqual(drawn["replan-times"]["points"], plans)
+        self.assertGreater(drawn["tracking-error"]["points"], 10)
+        self.assertGreaterEqual(drawn["goals-per-minute"]["max"], 1)  # cf01's goal, at least
+        self.assertGreaterEqual(drawn["goal-durations"]["points"], 1)
+        self.driver.save_screenshot(os.path.join(ARGS.out, "history.png"))
 
 
 class ViewerToken(WebViewTest):
