@@ -9,6 +9,7 @@
 #include "base/command_line.hpp"
 #include "base/stop_signals.hpp"
 #include "bench/bench_env.hpp"
+#include "bench/arena_instances.hpp"
 #include "bench/fleet_combine.hpp"
 #include "bench/fleet_history.hpp"
 #include "bench/fleet_options.hpp"
@@ -71,6 +72,13 @@ int run(int argc, char** argv) {
                                    git_commit(LF_BENCH_SOURCE_DIR), shell_command(argc, argv)};
   if (!options.combine.empty()) {
     combine_fleet_reports(options, provenance);
+    return lf::base::kToolDone;
+  }
+  if (!options.write_fleet.empty()) {
+    ArenaSpec arena;
+    arena.agents = *options.robots;
+    lf::planner::write_instance_file(generate_fleet_arena(arena, options.launch.seed),
+                                     options.write_fleet);
     return lf::base::kToolDone;
   }
   FleetRunSetup setup;

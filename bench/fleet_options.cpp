@@ -29,6 +29,7 @@ void add_run_flags(base::CommandLine& cli, FleetBenchOptions& options) {
   cli.value("--robots", [&](const base::FlagValue& v) {
     options.robots = static_cast<int>(v.integer(1, 200));
   });
+  cli.value("--write-fleet", [&](const base::FlagValue& v) { options.write_fleet = v.text; });
   cli.on_switch("--record-problems", [&] { options.record_problems = true; });
   cli.value("--robot-margin", [&](const base::FlagValue& v) {
     options.robot_margin = v.number();
@@ -72,6 +73,8 @@ void check_follow(const FleetBenchOptions& options) {
 }
 
 void check_run(FleetBenchOptions& options) {
+  if (!options.write_fleet.empty() && !options.robots)
+    throw base::UsageError("--write-fleet: give --robots N");
   if (any_combine_output(options))
     throw base::UsageError(
         "--out-md, --out-json, --out-svg, --out-tracking-svg: only with --combine");

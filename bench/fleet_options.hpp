@@ -32,6 +32,7 @@ inline constexpr const char* kFleetBenchUsage =
     "measures\n  the loop\n"
     "  --fleet        instance file of the fleet (default examples/arena16.json)\n"
     "  --robots       instead: a generated arena (6 x 6 x 2 m, 5 poles) with N multirotors\n"
+    "  --write-fleet FILE  only write the --robots arena (for --seed) to FILE, as a fleet file\n"
     "  --pedestrians  people lf-sim walks through the arena and reports to the server (default 4)\n"
     "  --pedestrian-accel A  m/s^2 they slow down to turn and speed up at (default 1.5; 0: they\n"
     "                 turn back at full speed at once, which people cannot)\n"
@@ -83,6 +84,7 @@ struct FleetBenchOptions {
   // 600 s, out/bench-fleet).
   launcher::LaunchOptions launch;
   std::optional<int> robots;  // generate an arena of this many multirotors (no --fleet then)
+  std::string write_fleet;    // set: write the --robots arena to this file and run nothing
   SimFaults sim_faults;       // what lf-sim injects besides (none by default)
   bool record_problems = false;
   std::optional<double> robot_margin;    // none: the server's default

@@ -10,6 +10,7 @@
 #   navigation  bench/run_navigation_bench.sh  navigation.{md,json}, navigation*.svg
 #   loss        bench/run_loss_bench.sh        loss.{md,json}
 #   hosts       bench/run_hosts_bench.sh       hosts.{md,json} (needs root: network namespaces)
+#   web         bench/web_fps_bench.py         web.md (headless Chromium: scripts/setup.sh)
 # Refuses a tree with uncommitted changes to tracked files outside bench/results (the tables would
 # say "+dirty"); tables already written there are outputs, not code.
 # Environment: ONLY (default every benchmark above, in that order: the ones to run),
@@ -19,7 +20,7 @@
 # with the highest status of any benchmark (0 when every one met its targets).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-every="planner loop tracking controller api fleet navigation loss hosts"
+every="planner loop tracking controller api fleet navigation loss hosts web"
 only="${ONLY:-$every}"
 for name in $only; do
   case " $every " in
@@ -45,6 +46,7 @@ run_one() {
     navigation) bash bench/run_navigation_bench.sh ;;
     loss) bash bench/run_loss_bench.sh ;;
     hosts) bash bench/run_hosts_bench.sh ;;
+    web) /usr/bin/python3 bench/web_fps_bench.py --out-md bench/results/web.md ;;
   esac
 }
 worst=0
