@@ -45,15 +45,8 @@ int write_plan_until_parent_is_done(int parent_done) {
 }
 
 TEST(DdsAcrossProcesses, PlanFromAChildProcessArrives) {
-  int done_pipe[2];
-  ASSERT_EQ(pipe(done_pipe), 0);
-  const pid_t child = fork();
-  ASSERT_NE(child, -1);
-  if (child == 0) {
-    close(done_pipe[1]);
-    _exit(write_plan_until_parent_is_done(done_pipe[0]));
-  }
-  close(done_pipe[0]);
+  const ForkedChild child = fork_child(write_plan_until_parent_is_done);
+  ASSERT_NE(child.pid, -1);
 
   std::vector<fleet::PlanMessage> plans;
   {
@@ -61,8 +54,8 @@ TEST(DdsAcrossProcesses, PlanFromAChildProcessArrives) {
     dds::PlanReader reader(participant);
     if (reader.wait_for_data(kTimeout)) plans = reader.take();
   }
-  close(done_pipe[1]);
-  EXPECT_EQ(exit_status(child), 0);
+  close(child.done_write_end);
+  EXPECT_EQ(exit_status(child.pid), 0);
   ASSERT_EQ(plans.size(), 1u);
   const fleet::PlanMessage sent = sample_plan();
   EXPECT_EQ(plans[0].robot, sent.robot);

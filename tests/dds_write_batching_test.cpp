@@ -50,15 +50,8 @@ int write_pose_then_flush(int parent_done) {
 }
 
 TEST(DdsWriteBatching, APoseIsHeldBackUntilTheWriterFlushes) {
-  int done_pipe[2];
-  ASSERT_EQ(pipe(done_pipe), 0);
-  const pid_t child = fork();
-  ASSERT_NE(child, -1);
-  if (child == 0) {
-    close(done_pipe[1]);
-    _exit(write_pose_then_flush(done_pipe[0]));
-  }
-  close(done_pipe[0]);
+  const ForkedChild child = fork_child(write_pose_then_flush);
+  ASSERT_NE(child.pid, -1);
 
   std::vector<fleet::Pose> poses;
   Clock::duration waited{};
@@ -70,8 +63,8 @@ TEST(DdsWriteBatching, APoseIsHeldBackUntilTheWriterFlushes) {
     if (matched && reader.wait_for_data(kTimeout)) poses = reader.take();
     waited = Clock::now() - matched_at;
   }
-  close(done_pipe[1]);
-  EXPECT_EQ(exit_status(child), 0);
+  close(child.done_write_end);
+  EXPECT_EQ(exit_status(child.pid), 0);
   ASSERT_EQ(poses.size(), 1u);
   EXPECT_EQ(poses[0].robot, "cf01");
   // Written as soon as both ends matched, it arrives only with the flush: discovery on loopback

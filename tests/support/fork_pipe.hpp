@@ -16,6 +16,26 @@ inline void wait_until_closed(int read_end, std::chrono::milliseconds timeout) {
   static_cast<void>(poll(&watched, 1, static_cast<int>(timeout.count())));
 }
 
+// A forked child running `body(read_end)` until it returns its exit code; the parent closes
+// `done_write_end` when it is done, which the child sees through wait_until_closed.
+struct ForkedChild {
+  pid_t pid = -1;  // -1: fork or pipe failed
+  int done_write_end = -1;
+};
+
+template <class Body>
+ForkedChild fork_child(Body body) {
+  int done_pipe[2];
+  if (pipe(done_pipe) != 0) return {};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(done_pipe[1]);
+    _exit(body(done_pipe[0]));
+  }
+  close(done_pipe[0]);
+  return {pid, done_pipe[1]};
+}
+
 // The child's exit code, or -1 when a signal ended it.
 inline int exit_status(pid_t child) {
   int status = 0;
