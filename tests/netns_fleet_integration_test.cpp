@@ -186,7 +186,12 @@ TEST_F(FleetAcrossHosts, SixteenRobotsOnFourAgentHostsReachLifelongGoals) {
   EXPECT_EQ(summary["ended_by"], "goals") << summary.dump(2);
   EXPECT_GE(summary["counts"]["reached"].get<int>(), 32) << summary.dump(2);
 
-  // The history on the server's host holds them, and every agent host's robots are seen.
+  // The history on the server's host holds them (the store writes behind the goal events that
+  // lf-missiond counts, so it may trail them briefly), and every agent host's robots are seen.
+  const auto by = std::chrono::steady_clock::now() + 10s;
+  while (count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached'") < 32 &&
+         std::chrono::steady_clock::now() < by)
+    std::this_thread::sleep_for(100ms);
   EXPECT_GE(count("SELECT COUNT(*) FROM goal_transitions WHERE to_state = 'reached'"), 32);
   ChildProcess status(
       lan_.on("operator", {LFCTL_BINARY, "--server", server_address(), "--json", "status"}),
