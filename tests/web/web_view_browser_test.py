@@ -251,8 +251,8 @@ class OpenAccess(WebViewTest):
         self.assertIn(" 405 ", self.raw_http("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\n\r\n"))
 
 
-    def test_5_the_history_page_draws_its_plots_from_the_database(self):
-        # After the emergency stop the planner records no more plans: the page must show them all.
+    def recorded_plans(self):
+        """How many replans the server's history holds, over TCP."""
         plans, cursor = 0, None
         while True:
             page = self.api.request("get_history", kind="plans", limit=1000,
@@ -260,12 +260,17 @@ class OpenAccess(WebViewTest):
             plans += len(page["items"])
             cursor = page["next_cursor"]
             if not cursor:
-                break
+                return plans
+
+    def test_5_the_history_page_draws_its_plots_from_the_database(self):
+        # The store writes behind the loop, so the page's count lies between two counts over TCP.
+        before = self.recorded_plans()
         self.driver.get(f"http://127.0.0.1:{self.fleet.http_port}/history.html")
         drawn = wait_until("the four plots drawn", lambda: self.driver.execute_script(
             "return Object.keys(drawn).length === 4 ? drawn : null;"), 20)
         self.assert_no_error_shown()
-        self.assertEqual(drawn["replan-times"]["points"], plans)
+        self.assertGreaterEqual(drawn["replan-times"]["points"], before)
+        self.assertLessEqual(drawn["replan-times"]["points"], self.recorded_plans())
         self.assertGreater(drawn["tracking-error"]["points"], 10)
         self.assertGreaterEqual(drawn["goals-per-minute"]["max"], 1)  # cf01's goal, at least
         self.assertGreaterEqual(drawn["goal-durations"]["points"], 1)
