@@ -39,10 +39,10 @@ void set_security_headers(http::response<http::string_body>& response) {
 // One HTTP connection: requests for files, until one asks to become the API's WebSocket.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, const HttpOptions& options, RequestHandler handler,
+  HttpSession(tcp::socket socket, std::filesystem::path web_root, RequestHandler handler,
               ConnectionRegistry& registry, ConnectionLimits limits)
       : stream_(std::move(socket)),
-        options_(options),
+        web_root_(std::move(web_root)),
         handler_(std::move(handler)),
         registry_(registry),
         limits_(limits) {}
@@ -61,8 +61,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  private:
   void on_request(http::request<http::string_body> request) {
     if (websocket::is_upgrade(request)) return upgrade(std::move(request));
-    const StaticResponse file = static_file(options_.web_root, std::string(request.method_string()),
-                                            std::string(request.target()));
+    const StaticResponse file =
+        static_file(web_root_, std::string(request.method_string()), std::string(request.target()));
     auto response = std::make_shared<http::response<http::string_body>>(
         static_cast<http::status>(file.status), request.version());
     set_security_headers(*response);
@@ -115,7 +115,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   }
 
   beast::tcp_stream stream_;
-  const HttpOptions& options_;
+  const std::filesystem::path web_root_;  // a copy: a session may outlive its listener
   RequestHandler handler_;
   ConnectionRegistry& registry_;
   ConnectionLimits limits_;
@@ -146,18 +146,19 @@ unsigned short HttpListener::port() const {
 }
 
 void HttpListener::accept() {
-  acceptor_.async_accept(
-      asio::make_strand(io_), [this](beast::error_code error, tcp::socket socket) {
-        if (error) {
-          if (error != asio::error::operation_aborted) accept();
-          return;
-        }
-        beast::error_code ignored;
-        socket.set_option(tcp::no_delay(true), ignored);
-        std::make_shared<HttpSession>(std::move(socket), options_, handler_, registry_, limits_)
-            ->read();
-        accept();
-      });
+  acceptor_.async_accept(asio::make_strand(io_),
+                         [this](beast::error_code error, tcp::socket socket) {
+                           if (error) {
+                             if (error != asio::error::operation_aborted) accept();
+                             return;
+                           }
+                           beast::error_code ignored;
+                           socket.set_option(tcp::no_delay(true), ignored);
+                           std::make_shared<HttpSession>(std::move(socket), options_.web_root,
+                                                         handler_, registry_, limits_)
+                               ->read();
+                           accept();
+                         });
 }
 
 void HttpListener::stop() {

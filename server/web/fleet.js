@@ -11,7 +11,7 @@ const PREDICTION_S = 2;  // how far ahead a moving obstacle's motion is drawn
 
 const view = {
   world: null, robots: new Map(), plans: new Map(), obstacles: [], planner: null,
-  solveTimes: [], selected: null, frames: 0,
+  solveTimes: [], selected: null,
 };
 
 function log(text) {
@@ -223,7 +223,6 @@ function frame() {
   drawView($("top"), false);
   drawView($("side"), true);
   drawSparkline();
-  view.frames++;
   requestAnimationFrame(frame);
 }
 
