@@ -21,7 +21,7 @@ target_link_libraries(lf-allocator-example PRIVATE lf_clients lf_base)
 # `lfctl history KIND --db FILE` reads a mission database offline with lf_storage.
 add_executable(lfctl lfctl/lfctl_main.cpp lfctl/lfctl_command.cpp lfctl/lfctl_help.cpp
                lfctl/lfctl_format.cpp lfctl/lfctl_table.cpp lfctl/lfctl_history_store.cpp)
-target_link_libraries(lfctl PRIVATE lf_clients lf_storage lf_base nlohmann_json::nlohmann_json)
+target_link_libraries(lfctl PRIVATE lf_clients lf_history_api lf_storage lf_base nlohmann_json::nlohmann_json)
 
 # lf-missiond, the lifelong mission daemon (clients/missiond/).
 add_subdirectory(missiond)

@@ -46,6 +46,12 @@ add_library(lf_api_messages STATIC ${lf_api_sources})
 target_include_directories(lf_api_messages PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(lf_api_messages PUBLIC lf_json nlohmann_json::nlohmann_json Eigen3::Eigen lf_fleet_messages)
 
+# lf_history_api: get_history's pages read from a mission history (lf_storage), for lf-server,
+# lf-history-server and lfctl's offline history alike.
+add_library(lf_history_api STATIC history_page.cpp)
+target_include_directories(lf_history_api PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(lf_history_api PUBLIC lf_api_messages lf_storage)
+
 # lf_plan_path: what a PlanMessage means, the curve a robot flies (plan_path.hpp), for the agents
 # and the simulator's tracking monitor alike.
 add_library(lf_plan_path STATIC plan_path.cpp)

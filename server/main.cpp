@@ -2,12 +2,10 @@
 // the robots as agents), then plans, dispatches over DDS and serves the TCP/JSON API until SIGINT.
 #include <signal.h>
 
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -16,11 +14,13 @@
 #include <vector>
 
 #include "base/command_line.hpp"
+#include "base/text_file.hpp"
 #include "base/tool_report.hpp"
 #include "fleet_api/api_limits.hpp"
 #include "fleet_api/domain_flags.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
+#include "server/server_flags.hpp"
 
 namespace {
 
@@ -197,11 +197,6 @@ void add_choice_flags(lf::base::CommandLine& cli, Arguments& args) {
   });
 }
 
-// 127.0.0.0/8, ::1 and localhost: only this host reaches the API.
-bool is_loopback(const std::string& address) {
-  return address.rfind("127.", 0) == 0 || address == "::1" || address == "localhost";
-}
-
 // Nothing for --help; throws lf::base::UsageError naming the flag.
 std::optional<Arguments> parse(int argc, const char* const* argv) {
   Arguments args;
@@ -217,34 +212,9 @@ std::optional<Arguments> parse(int argc, const char* const* argv) {
   return args;
 }
 
-std::optional<std::pair<std::string, unsigned short>> split_listen(const std::string& listen) {
-  const auto colon = listen.rfind(':');
-  if (colon == std::string::npos) return std::nullopt;
-  unsigned short port = 0;
-  const char* begin = listen.data() + colon + 1;
-  const char* end = listen.data() + listen.size();
-  const auto [at, error] = std::from_chars(begin, end, port);
-  if (error != std::errc() || at != end) return std::nullopt;
-  return std::make_pair(listen.substr(0, colon), port);
-}
-
-// The web view's files: --web-root, else those installed beside lf-server (../share/lf/web),
-// else the source tree's (a build that was never installed).
 std::filesystem::path web_root(const Arguments& args) {
-  if (!args.web_root.empty()) return args.web_root;
-  std::error_code error;
-  const auto installed =
-      std::filesystem::canonical("/proc/self/exe", error).parent_path() / "../share/lf/web";
-  if (!error && std::filesystem::exists(installed / "index.html", error)) return installed;
-  return LF_SOURCE_WEB_ROOT;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return args.web_root.empty() ? lf::server::default_web_root()
+                               : std::filesystem::path(args.web_root);
 }
 
 }  // namespace
@@ -254,12 +224,12 @@ int main(int argc, char** argv) {
       lf::base::options_or_exit<Arguments>("lf-server", kUsage, [&] { return parse(argc, argv); });
   if (const int* exit_code = std::get_if<int>(&parsed)) return *exit_code;
   const Arguments& args = std::get<Arguments>(parsed);
-  const auto listen = split_listen(args.listen);
+  const auto listen = lf::server::split_address_port(args.listen);
   if (!listen) {
     return lf::base::report_usage_error(
         "lf-server", "--listen: expected ADDRESS:PORT, got '" + args.listen + "'");
   }
-  const auto http = split_listen(args.http);
+  const auto http = lf::server::split_address_port(args.http);
   if (!args.http.empty() && !http) {
     return lf::base::report_usage_error("lf-server",
                                         "--http: expected ADDRESS:PORT, got '" + args.http + "'");
@@ -299,14 +269,15 @@ int main(int argc, char** argv) {
     options.token_attempts.pause =
         std::chrono::milliseconds(std::llround(args.token_pause_s * 1000));
     if (!args.tokens.empty())
-      options.access = lf::api::AccessControl(lf::api::parse_token_config(read_file(args.tokens)));
+      options.access = lf::api::AccessControl(
+          lf::api::parse_token_config(lf::base::read_text_file(args.tokens, args.tokens)));
     lf::server::FleetServer server(std::move(options));
     std::cerr << "lf-server: " << args.fleet << ", listening on " << listen->first << ":"
               << server.port() << ", DDS domain " << args.dds.domain_id << " ("
               << lf::dds::describe_network(args.dds) << "), history in " << args.db << "\n";
     if (const auto port = server.http_port())
       std::cerr << "lf-server: web view on http://" << http->first << ":" << *port << "/\n";
-    if (args.tokens.empty() && !is_loopback(listen->first))
+    if (args.tokens.empty() && !lf::server::is_loopback(listen->first))
       std::cerr << "lf-server: warning: the API listens on " << listen->first
                 << " with open access (no --tokens): anyone who reaches it can command the fleet\n";
     std::thread watcher([&] {

@@ -8,17 +8,17 @@
 #include "fleet_api/api_limits.hpp"
 #include "fleet_api/api_reply.hpp"
 #include "fleet_api/api_roles.hpp"
+#include "fleet_api/history_page.hpp"
 #include "planner/io/instance_json.hpp"
 #include "server/fleet_server.hpp"
 #include "server/record_conversions.hpp"
+#include "server/request_authorization.hpp"
 
 namespace lf::server {
 
 namespace {
 
 using nlohmann::ordered_json;
-
-constexpr int kProtocol = 1;
 
 TimeMs now_ms() {
   return storage::unix_ms_now();
@@ -109,19 +109,11 @@ class Handler {
       : server_(server), connection_(connection), request_(request), auth_(authorization) {}
 
   Reply operator()(const api::HelloRequest& hello) {
-    if (hello.protocol != kProtocol)
-      return Reply::error(api::ErrorCode::invalid_argument,
-                          "protocol: unsupported version " + std::to_string(hello.protocol) +
-                              " (this server speaks " + std::to_string(kProtocol) + ")",
-                          "protocol");
-    if (request_.token) connection_.set_session_token(request_.token);
-    return Reply::ok({{"server", "lf-server"},
-                      {"version", "0.1.0"},
-                      {"protocol", kProtocol},
-                      {"role", std::string(api::to_string(auth_.role))},
-                      {"time_ms", now_ms()},
-                      {"fleet", fleet_summary(server_)},
-                      {"world", world_json(server_)}});
+    if (auto error = protocol_error(hello)) return {std::move(*error)};
+    ordered_json result = open_session("lf-server", request_, auth_, connection_);
+    result["fleet"] = fleet_summary(server_);
+    result["world"] = world_json(server_);
+    return Reply::ok(std::move(result));
   }
 
   Reply operator()(const api::SetGoalsRequest& request) {
@@ -355,109 +347,19 @@ class Handler {
   const api::Authorization& auth_;
 };
 
-template <class Record, class ToJson>
-ordered_json page_json(const char* kind, const storage::Page<Record>& page, ToJson&& to_json) {
-  ordered_json items = ordered_json::array();
-  for (const auto& item : page.items) items.push_back(to_json(item));
-  return {
-      {"kind", kind},
-      {"items", std::move(items)},
-      {"next_cursor", page.next_cursor.empty() ? ordered_json() : ordered_json(page.next_cursor)}};
-}
-
 Reply Handler::operator()(const api::GetHistoryRequest& request) {
   if (auto error = unknown_robot(server_, request.robots, "robots")) return *error;
-  storage::HistoryFilter filter;
-  filter.robots = request.robots;
-  filter.from_ms = request.from_ms;
-  filter.to_ms = request.to_ms;
-  if (request.limit > 0) filter.limit = static_cast<int>(request.limit);
-  filter.cursor = request.cursor.value_or("");
-  auto& store = server_.store();
-  try {
-    switch (request.kind) {
-      case api::HistoryKind::goals:
-        return Reply::ok(page_json("goals", store.goals(filter), [](const storage::GoalRecord& g) {
-          return ordered_json{{"goal_id", std::stoll(g.goal_id)},
-                              {"robot", g.robot},
-                              {"position", vector_json(g.position)},
-                              {"state", fleet::to_string(g.state)},
-                              {"created_ms", g.created_ms},
-                              {"updated_ms", g.updated_ms},
-                              {"reason", g.reason}};
-        }));
-      case api::HistoryKind::plans:
-        return Reply::ok(page_json("plans", store.plans(filter), [](const storage::PlanRecord& p) {
-          return ordered_json{{"plan_id", p.plan_id},
-                              {"time_ms", p.time_ms},
-                              {"status", storage::to_string(p.status)},
-                              {"solve_ms", p.solve_time_ms},
-                              {"cost", p.cost ? ordered_json(*p.cost) : ordered_json()},
-                              {"robots", p.robots},
-                              {"reused", p.reused},
-                              {"message", p.message}};
-        }));
-      case api::HistoryKind::events:
-        return Reply::ok(
-            page_json("events", store.events(filter), [](const storage::EventRecord& e) {
-              return ordered_json{
-                  {"time_ms", e.time_ms}, {"kind", storage::to_string(e.kind)},
-                  {"robot", e.robot},     {"subject", e.subject},
-                  {"message", e.message}, {"detail", ordered_json::parse(e.detail.dump())}};
-            }));
-      case api::HistoryKind::telemetry:
-        return Reply::ok(
-            page_json("telemetry", store.telemetry(filter), [](const storage::TelemetryRecord& t) {
-              return ordered_json{{"robot", t.robot},
-                                  {"time_ms", t.time_ms},
-                                  {"position", vector_json(t.position)},
-                                  {"velocity", vector_json(t.velocity)},
-                                  {"status", fleet::to_string(t.status)},
-                                  {"tracking_error", t.tracking_error},
-                                  {"plan_id", t.plan_id}};
-            }));
-    }
-  } catch (const std::invalid_argument& error) {  // a cursor that is not one of ours
-    return Reply::error(api::ErrorCode::not_found, std::string("cursor: ") + error.what(),
-                        "cursor");
-  }
-  return Reply::error(api::ErrorCode::internal, "get_history: unknown kind");
-}
-
-// authorize(), with token guessing bounded: a request's own token, unless it is the one the
-// connection's hello proved, is a guess that counts when wrong and waits out a pause.
-std::variant<api::Authorization, api::ApiError> authorize(FleetServer& server,
-                                                          const api::ParsedRequest& request,
-                                                          ClientConnection& connection) {
-  const bool guess = server.access().requires_tokens() && request.token &&
-                     request.token != connection.session_token();
-  if (!guess) return server.access().authorize(request, connection.session_token());
-  TokenAttemptLimiter& limiter = server.token_attempts();
-  const auto refused = limiter.refused_for(connection.address(), connection.token_attempts());
-  if (refused.count() > 0) {
-    const auto seconds = (refused.count() + 999) / 1000;
-    return api::ApiError{api::ErrorCode::rate_limited,
-                         "token: too many failed token attempts on this connection or from " +
-                             connection.address() + "; token checks resume in " +
-                             std::to_string(seconds) + " s",
-                         request.id, "token"};
-  }
-  auto authorized = server.access().authorize(request, connection.session_token());
-  const auto* error = std::get_if<api::ApiError>(&authorized);
-  const bool unknown = error != nullptr && error->code == api::ErrorCode::unauthorized;
-  if (unknown && limiter.failed(connection.address(), connection.token_attempts())) {
-    std::cerr << "lf-server: token checks for " << connection.peer() << " paused for "
-              << std::chrono::duration<double>(limiter.limits().pause).count()
-              << " s after too many unknown tokens\n";
-  }
-  return authorized;
+  auto reply = api::history_page(server_.store().history(), request);
+  if (auto* error = std::get_if<api::ApiError>(&reply)) return {std::move(*error)};
+  return Reply::ok(std::move(std::get<ordered_json>(reply)));
 }
 
 }  // namespace
 
 std::string handle_request(FleetServer& server, const api::ParsedRequest& request,
                            ClientConnection& connection) {
-  const auto authorized = authorize(server, request, connection);
+  const auto authorized =
+      authorize(server.access(), server.token_attempts(), request, connection, "lf-server");
   if (const auto* error = std::get_if<api::ApiError>(&authorized)) return api::error_reply(*error);
   Handler handler(server, connection, request, std::get<api::Authorization>(authorized));
   Reply reply = std::visit(handler, request.request);

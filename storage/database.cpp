@@ -17,8 +17,10 @@ bool is_not_a_database(int code) {
 Database::Database(const std::filesystem::path& path, const ConnectionOptions& options)
     : path_(path) {
   sqlite3* raw = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | (options.create ? SQLITE_OPEN_CREATE : 0) |
-                    SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
+  const int access = options.read_only_file
+                         ? SQLITE_OPEN_READONLY
+                         : SQLITE_OPEN_READWRITE | (options.create ? SQLITE_OPEN_CREATE : 0);
+  const int flags = access | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_EXRESCODE;
   const int code = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
   db_.reset(raw);
   if (!db_)
@@ -32,7 +34,7 @@ void Database::configure(const ConnectionOptions& options) {
   // Reading the schema touches the file header first: a non-database fails here, not later.
   pragma_int("schema_version");
   execute("PRAGMA foreign_keys = ON");
-  if (options.query_only) {
+  if (options.query_only || options.read_only_file) {
     execute("PRAGMA query_only = ON");
     return;
   }

@@ -21,6 +21,9 @@ struct ConnectionOptions {
   bool query_only = false;
   // Create the file when it does not exist.
   bool create = true;
+  // Open the file itself read-only (SQLITE_OPEN_READONLY, implies query_only): a history that no
+  // one writes, which may be a file this user may not write.
+  bool read_only_file = false;
 };
 
 class Database {

@@ -20,6 +20,7 @@ struct Table {
 };
 
 constexpr Table kGoals{"goals", kGoalColumns, "created_ms", "seq", "robot", "state"};
+constexpr Table kGoalHistory{"goals", kGoalHistoryColumns, "created_ms", "seq", "robot", "state"};
 constexpr Table kGoalTransitions{
     "goal_transitions", kGoalTransitionColumns, "time_ms", "seq", "robot", "to_state"};
 constexpr Table kPlans{"plans", kPlanColumns, "time_ms", "plan_id", nullptr, nullptr};
@@ -213,6 +214,11 @@ std::vector<std::string> names(std::span<const Enum> values) {
 Page<GoalRecord> query_goals(Database& db, const HistoryFilter& filter,
                              std::span<const GoalState> states) {
   return run_page<GoalRecord>(db, kGoals, filter, names(states), read_goal);
+}
+
+Page<GoalHistoryItem> query_goal_history(Database& db, const HistoryFilter& filter,
+                                         std::span<const GoalState> states) {
+  return run_page<GoalHistoryItem>(db, kGoalHistory, filter, names(states), read_goal_history);
 }
 
 Page<GoalTransition> query_goal_transitions(Database& db, const HistoryFilter& filter,

@@ -34,6 +34,9 @@ struct Page {
 // Goals by creation time (from/to apply to created_ms), optionally only in the given states.
 Page<GoalRecord> query_goals(Database& db, const HistoryFilter& filter,
                              std::span<const GoalState> states = {});
+// As query_goals, each with the time it first became active (the cursors are the same).
+Page<GoalHistoryItem> query_goal_history(Database& db, const HistoryFilter& filter,
+                                         std::span<const GoalState> states = {});
 // Every state change by time, optionally only changes into the given states.
 Page<GoalTransition> query_goal_transitions(Database& db, const HistoryFilter& filter,
                                             std::span<const GoalState> to_states = {});

@@ -14,16 +14,12 @@ Database open_for_writing(const MissionStoreOptions& options) {
   return db;
 }
 
-ConnectionOptions read_side(const MissionStoreOptions& options) {
-  return {.busy_timeout = options.busy_timeout, .query_only = true, .create = false};
-}
-
 }  // namespace
 
 MissionStore::MissionStore(const MissionStoreOptions& options)
     : path_(options.path),
       writer_(open_for_writing(options), options.writer),
-      reader_(options.path, read_side(options)),
+      reader_(options.path, options.busy_timeout, HistoryReader::Mode::beside_writer),
       downsampler_(options.telemetry_period.count()) {}
 
 template <typename Record>
@@ -77,39 +73,6 @@ WriterStats MissionStore::writer_stats() const {
 std::uint64_t MissionStore::telemetry_downsampled() const {
   const std::lock_guard lock(telemetry_mutex_);
   return downsampled_;
-}
-
-RestoredState MissionStore::restore(TimeMs now_ms) {
-  const std::lock_guard lock(reader_mutex_);
-  return storage::restore(reader_, now_ms);
-}
-
-Page<GoalRecord> MissionStore::goals(const HistoryFilter& filter,
-                                     std::span<const GoalState> states) {
-  const std::lock_guard lock(reader_mutex_);
-  return query_goals(reader_, filter, states);
-}
-
-Page<GoalTransition> MissionStore::goal_transitions(const HistoryFilter& filter,
-                                                    std::span<const GoalState> to_states) {
-  const std::lock_guard lock(reader_mutex_);
-  return query_goal_transitions(reader_, filter, to_states);
-}
-
-Page<PlanRecord> MissionStore::plans(const HistoryFilter& filter) {
-  const std::lock_guard lock(reader_mutex_);
-  return query_plans(reader_, filter);
-}
-
-Page<EventRecord> MissionStore::events(const HistoryFilter& filter,
-                                       std::span<const EventKind> kinds) {
-  const std::lock_guard lock(reader_mutex_);
-  return query_events(reader_, filter, kinds);
-}
-
-Page<TelemetryRecord> MissionStore::telemetry(const HistoryFilter& filter) {
-  const std::lock_guard lock(reader_mutex_);
-  return query_telemetry(reader_, filter);
 }
 
 }  // namespace lf::storage

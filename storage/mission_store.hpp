@@ -11,6 +11,7 @@
 #include "storage/batch_writer.hpp"
 #include "storage/database.hpp"
 #include "storage/history_queries.hpp"
+#include "storage/history_reader.hpp"
 #include "storage/records.hpp"
 #include "storage/restore.hpp"
 #include "storage/telemetry_downsampler.hpp"
@@ -56,15 +57,21 @@ class MissionStore {
   WriterStats writer_stats() const;
   std::uint64_t telemetry_downsampled() const;
 
-  // Reads see what the writer has committed (not what is still queued). Thread-safe: callers take
-  // turns on the read connection.
-  RestoredState restore(TimeMs now_ms);
-  Page<GoalRecord> goals(const HistoryFilter& filter, std::span<const GoalState> states = {});
+  // Reads see what the writer has committed (not what is still queued). Thread-safe.
+  HistoryReader& history() { return reader_; }
+  RestoredState restore(TimeMs now_ms) { return reader_.restore(now_ms); }
+  Page<GoalRecord> goals(const HistoryFilter& filter, std::span<const GoalState> states = {}) {
+    return reader_.goals(filter, states);
+  }
   Page<GoalTransition> goal_transitions(const HistoryFilter& filter,
-                                        std::span<const GoalState> to_states = {});
-  Page<PlanRecord> plans(const HistoryFilter& filter);
-  Page<EventRecord> events(const HistoryFilter& filter, std::span<const EventKind> kinds = {});
-  Page<TelemetryRecord> telemetry(const HistoryFilter& filter);
+                                        std::span<const GoalState> to_states = {}) {
+    return reader_.goal_transitions(filter, to_states);
+  }
+  Page<PlanRecord> plans(const HistoryFilter& filter) { return reader_.plans(filter); }
+  Page<EventRecord> events(const HistoryFilter& filter, std::span<const EventKind> kinds = {}) {
+    return reader_.events(filter, kinds);
+  }
+  Page<TelemetryRecord> telemetry(const HistoryFilter& filter) { return reader_.telemetry(filter); }
 
   const std::filesystem::path& path() const { return path_; }
 
@@ -74,8 +81,7 @@ class MissionStore {
 
   std::filesystem::path path_;
   BatchWriter writer_;  // before reader_: its connection migrates the file first
-  std::mutex reader_mutex_;
-  Database reader_;
+  HistoryReader reader_;
   mutable std::mutex telemetry_mutex_;
   TelemetryDownsampler downsampler_;
   std::uint64_t downsampled_ = 0;

@@ -39,6 +39,10 @@ GoalRecord read_goal(const Statement& row) {
           .reason = row.text(8)};
 }
 
+GoalHistoryItem read_goal_history(const Statement& row) {
+  return {.goal = read_goal(row), .started_ms = row.optional_int64(9)};
+}
+
 GoalTransition read_goal_transition(const Statement& row) {
   GoalTransition transition{
       .seq = row.int64(0),

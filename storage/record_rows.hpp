@@ -9,6 +9,12 @@ namespace lf::storage {
 
 inline constexpr const char* kGoalColumns =
     "goal_id, robot, x, y, z, state, created_ms, updated_ms, reason";
+// kGoalColumns, then when the goal first became active (NULL if it never did), from its
+// transitions: how long it waited in the queue.
+inline constexpr const char* kGoalHistoryColumns =
+    "goal_id, robot, x, y, z, state, created_ms, updated_ms, reason, "
+    "(SELECT MIN(t.time_ms) FROM goal_transitions t "
+    "WHERE t.goal_id = goals.goal_id AND t.to_state = 'active')";
 inline constexpr const char* kGoalTransitionColumns =
     "seq, goal_id, robot, from_state, to_state, time_ms, reason";
 inline constexpr const char* kPlanColumns =
@@ -22,6 +28,7 @@ inline constexpr const char* kTelemetryColumns =
 
 // Each reads the columns above from column 0 of the current row.
 GoalRecord read_goal(const Statement& row);
+GoalHistoryItem read_goal_history(const Statement& row);
 GoalTransition read_goal_transition(const Statement& row);
 PlanRecord read_plan(const Statement& row);
 EventRecord read_event(const Statement& row);

@@ -40,6 +40,13 @@ struct GoalRecord {
   std::string reason{};  // why it was cancelled or failed (e.g. "unreachable"), or empty
 };
 
+// A goal as the history reports it: the record and when it first became active (empty if it never
+// did), so that a reader sees how long it waited and how long it took.
+struct GoalHistoryItem {
+  GoalRecord goal{};
+  std::optional<TimeMs> started_ms{};
+};
+
 struct GoalTransition {
   std::int64_t seq = 0;  // database order of the transitions
   std::string goal_id{};

@@ -157,6 +157,20 @@ int schema_version(Database& db) {
   return static_cast<int>(db.pragma_int("user_version"));
 }
 
+void require_schema(Database& db, int latest) {
+  const int found = schema_version(db);
+  if (found > latest) refuse_newer(db, found, latest);
+  if (found == latest) return;
+  throw StorageError(std::string("storage: ")
+                         .append(db.path().string())
+                         .append(found == 0 ? ": not a mission history (no schema)"
+                                            : ": schema version " + std::to_string(found) +
+                                                  " is older than this build's (" +
+                                                  std::to_string(latest) +
+                                                  "); lf-server migrates it when it opens it, "
+                                                  "and this reader does not write"));
+}
+
 int apply_migrations(Database& db, std::span<const Migration> migrations) {
   check_order(migrations);
   const int supported = static_cast<int>(migrations.size());

@@ -22,6 +22,11 @@ int latest_schema_version();
 // The version stored in the file (PRAGMA user_version; 0 for a new file).
 int schema_version(Database& db);
 
+// For a reader that must not write: throws SchemaTooNew when the file's version is above
+// `version` (this build's by default), StorageError naming the file and both versions when it is
+// below, or the file has no schema at all.
+void require_schema(Database& db, int version = latest_schema_version());
+
 // Brings the schema up to the last of `migrations`, all in one IMMEDIATE transaction (a failure
 // leaves the file as it was), and returns the version now stored. Throws SchemaTooNew when the
 // file's version is above the last migration's, std::logic_error for a list out of order.

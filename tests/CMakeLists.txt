@@ -61,7 +61,7 @@ endfunction()
 # join when present.
 # The command-line contract (cli_*_test) runs every executable the project builds, and the loop
 # benchmark's tests (bench_loop_*_test) run lf-bench-loop. lf-plan's macro is set above.
-set(lf_e2e_tools lf-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-fleet lf-bench-fleet
+set(lf_e2e_tools lf-server lf-history-server lfctl lf-agent lf-sim lf-play-plan lf-missiond lf-fleet lf-bench-fleet
                  lf-allocator-example)
 set(lf_all_tools ${lf_e2e_tools} lf-bench-planner lf-bench-loop lf-bench-controller lf-bench-api
                  lf-bench-tracking)
@@ -97,7 +97,8 @@ find_program(LF_PYTHON3 python3)
 if(LF_PYTHON3)
   add_test(NAME web_view_browser
            COMMAND ${LF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/web/web_view_browser_test.py
-                   --server $<TARGET_FILE:lf-server> --agent $<TARGET_FILE:lf-agent>
+                   --server $<TARGET_FILE:lf-server>
+                   --history-server $<TARGET_FILE:lf-history-server> --agent $<TARGET_FILE:lf-agent>
                    --sim $<TARGET_FILE:lf-sim> --source ${PROJECT_SOURCE_DIR}
                    --out ${CMAKE_CURRENT_BINARY_DIR}/web-failures)
   set_tests_properties(web_view_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -51,6 +51,16 @@ std::vector<BadFlagCase> bad_values() {
        LFCTL_BINARY,
        {"history", "goals", "--db", "/nonexistent/lf-missions.db"},
        "--db"},
+      {"lf_history_server_missing_db",
+       "lf-history-server",
+       LF_HISTORY_SERVER_BINARY,
+       {"--db", "/nonexistent/lf-missions.db", "--http", "127.0.0.1:0"},
+       "--db"},
+      {"lf_history_server",
+       "lf-history-server",
+       LF_HISTORY_SERVER_BINARY,
+       {"--db", "m.db", "--http", "port-8080"},
+       "--http"},
       {"lf_allocator_example",
        "lf-allocator-example",
        LF_ALLOCATOR_EXAMPLE_BINARY,
@@ -87,7 +97,7 @@ std::vector<BadFlagCase> bad_values() {
 std::vector<BadFlagCase> unknown_flags() {
   std::vector<BadFlagCase> cases;
   for (BadFlagCase c : bad_values()) {
-    if (c.label == "lfctl_missing_db") continue;
+    if (c.label == "lfctl_missing_db" || c.label == "lf_history_server_missing_db") continue;
     c.label += "_unknown_flag";
     c.arguments = c.tool == "lfctl" ? std::vector<std::string>{"status", "--frobnicate", "1"}
                                     : std::vector<std::string>{"--frobnicate", "1"};

@@ -42,22 +42,45 @@ function plot(id, points, fromMs, toMs) {
   drawn[id] = { points: points.length, max: points.reduce((most, p) => Math.max(most, p[1]), 0) };
 }
 
+// Goals reached per minute, in minutes counted from the window's start. A last bin shorter than a
+// minute is scaled to a rate and drawn lighter; one under 15 s is left out as too short to tell,
+// unless it is all there is.
 function perMinute(goals, fromMs, toMs) {
-  const counts = new Map();
+  const starts = [];
+  for (let start = fromMs; start < toMs; start += 60000)
+    if (toMs - start >= 15000 || start === fromMs) starts.push(start);
+  const counts = new Array(starts.length).fill(0);
   for (const goal of goals) {
-    if (goal.state !== "reached") continue;
-    const minute = Math.floor(goal.updated_ms / 60000) * 60000;
-    counts.set(minute, (counts.get(minute) || 0) + 1);
+    if (goal.state !== "reached" || goal.updated_ms < fromMs) continue;
+    const bin = Math.floor((goal.updated_ms - fromMs) / 60000);
+    if (bin < counts.length) counts[bin]++;
   }
-  const points = [];
-  for (let minute = Math.floor(fromMs / 60000) * 60000; minute < toMs; minute += 60000)
-    points.push([Math.max(minute, fromMs), counts.get(minute) || 0, "#2e7d32"]);
-  return points;
+  return starts.map((start, i) => {
+    const length = Math.min(60000, toMs - start);
+    return [start, (counts[i] * 60000) / length, length < 60000 ? "#81c784" : "#2e7d32"];
+  });
 }
 
-async function load(token, minutes) {
+// How long each ended goal waited in the queue (created to active) and took (active to its end),
+// by when it was created; a goal that never became active waited all its life.
+function goalTimes(goals) {
+  const waited = [], took = [];
+  for (const g of goals) {
+    if (g.state === "queued" || g.state === "active") continue;
+    const started = g.started_ms ?? g.updated_ms;
+    waited.push([g.created_ms, (started - g.created_ms) / 1000, "#6a1b9a"]);
+    if (g.started_ms !== null && g.started_ms !== undefined)
+      took.push([g.created_ms, (g.updated_ms - g.started_ms) / 1000, g.state === "reached" ? "#2e7d32" : "#c62828"]);
+  }
+  return { waited, took };
+}
+
+// The window: the last N minutes up to now, or, for a recorded history served read-only
+// (lf-history-server), up to its newest row.
+async function load(minutes, history) {
   showError("");
-  const toMs = Date.now(), windowFromMs = toMs - minutes * 60000;
+  const toMs = history && history.last_ms !== null ? history.last_ms + 1 : Date.now();
+  const windowFromMs = toMs - minutes * 60000;
   const [goals, plans, telemetry] = [await readAll("goals", windowFromMs),
     await readAll("plans", windowFromMs), await readAll("telemetry", windowFromMs)];
   // Time starts at the oldest row in the window, so that a short history fills the plots.
@@ -69,16 +92,17 @@ async function load(token, minutes) {
   plot("goals-per-minute", perMinute(goals, fromMs, toMs), fromMs, toMs);
   plot("replan-times", plans.map((p) => [p.time_ms, p.solve_ms, p.status === "solved" ? "#1565c0" : "#ef6c00"]), fromMs, toMs);
   plot("tracking-error", telemetry.map((t) => [t.time_ms, 100 * t.tracking_error]), fromMs, toMs);
-  const ended = goals.filter((g) => g.state !== "queued" && g.state !== "active");
-  plot("goal-durations", ended.map((g) => [g.created_ms, (g.updated_ms - g.created_ms) / 1000,
-    g.state === "reached" ? "#2e7d32" : "#c62828"]), fromMs, toMs);
-  $("progress").textContent = goals.length + " goals, " + plans.length + " replans, " + telemetry.length + " states";
+  const times = goalTimes(goals);
+  plot("goal-waits", times.waited, fromMs, toMs);
+  plot("goal-durations", times.took, fromMs, toMs);
+  $("progress").textContent = goals.length + " goals, " + plans.length + " replans, " + telemetry.length + " states" +
+    (history ? " (recorded history, read-only: up to " + new Date(toMs).toLocaleString() + ")" : "");
 }
 
 function connectAndLoad() {
   const token = $("token").value, minutes = Number($("minutes").value) || 60;
   api.connect(token, "lf-web-history 0.1.0", (hello) => {
-    if (check(hello, "hello")) load(token, minutes);
+    if (check(hello, "hello")) load(minutes, hello.result.history);
   }, () => {});
 }
 

@@ -6,14 +6,16 @@ Run by CTest (tests/CMakeLists.txt) with the binaries' paths. Exits 77, which CT
 skipped, naming what is missing, when Chromium, chromedriver or python3-selenium are not there;
 scripts/setup.sh installs them. A failing test keeps a screenshot, the page and the logs in --out,
 where a passing run leaves web-view.png, the picture of docs/web-view.png.
-DDS domains 140 and 141, TCP ports 17140/17141 and HTTP ports 18140/18141.
+DDS domains 140 and 141, TCP ports 17140-17142 and HTTP ports 18140-18142.
 """
 import argparse
+import hashlib
 import json
 import math
 import os
 import shutil
 import socket
+import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -52,6 +54,18 @@ class ApiClient:
 
     def close(self):
         self.sock.close()
+
+
+def try_connect(port, token=None):
+    try:
+        return ApiClient(port, token)
+    except OSError:
+        return None
+
+
+def file_digest(path):
+    with open(path, "rb") as data:
+        return hashlib.sha256(data.read()).hexdigest()
 
 
 def wait_until(what, condition, timeout_s, period_s=0.1):
@@ -93,10 +107,7 @@ class Fleet:
         return wait_until("the TCP API answers", lambda: self.try_api(token), 20, 0.2)
 
     def try_api(self, token):
-        try:
-            return ApiClient(self.tcp_port, token)
-        except OSError:
-            return None
+        return try_connect(self.tcp_port, token)
 
     def stop(self):
         for process in self.processes:
@@ -266,15 +277,51 @@ class OpenAccess(WebViewTest):
         # The store writes behind the loop, so the page's count lies between two counts over TCP.
         before = self.recorded_plans()
         self.driver.get(f"http://127.0.0.1:{self.fleet.http_port}/history.html")
-        drawn = wait_until("the four plots drawn", lambda: self.driver.execute_script(
-            "return Object.keys(drawn).length === 4 ? drawn : null;"), 20)
+        drawn = self.history_plots()
         self.assert_no_error_shown()
         self.assertGreaterEqual(drawn["replan-times"]["points"], before)
         self.assertLessEqual(drawn["replan-times"]["points"], self.recorded_plans())
         self.assertGreater(drawn["tracking-error"]["points"], 10)
         self.assertGreaterEqual(drawn["goals-per-minute"]["max"], 1)  # cf01's goal, at least
+        self.assertGreaterEqual(drawn["goal-waits"]["points"], 1)
         self.assertGreaterEqual(drawn["goal-durations"]["points"], 1)
         self.driver.save_screenshot(os.path.join(ARGS.out, "history.png"))
+
+    def history_plots(self):
+        return wait_until("the five plots drawn", lambda: self.driver.execute_script(
+            "return Object.keys(drawn).length === 5 ? drawn : null;"), 20)
+
+    def test_6_the_history_page_reads_an_old_database_read_only(self):
+        """A copy of the live history, served by lf-history-server: the page plots exactly what
+        the file holds, and the file is not changed by it."""
+        copy = os.path.join(self.fleet.dir, "old.db")
+        with sqlite3.connect(os.path.join(self.fleet.dir, "m.db")) as live, \
+                sqlite3.connect(copy) as old:
+            live.backup(old)
+        with sqlite3.connect(copy) as old:
+            plans, reached = (old.execute(sql).fetchone()[0] for sql in (
+                "SELECT COUNT(*) FROM plans", "SELECT COUNT(*) FROM goals WHERE state = 'reached'"))
+            old.execute("PRAGMA wal_checkpoint(TRUNCATE)")
+        before = file_digest(copy)
+        http, tcp = 18142, 17142
+        log = open(os.path.join(self.fleet.dir, "history-server.log"), "w")
+        server = subprocess.Popen([ARGS.history_server, "--db", copy, "--http", f"127.0.0.1:{http}",
+                                   "--listen", f"127.0.0.1:{tcp}"], stdout=log, stderr=subprocess.STDOUT)
+        try:
+            api = wait_until("lf-history-server answers", lambda: try_connect(tcp), 10, 0.2)
+            refused = api.request("set_goals", goals=[{"robot": "cf01", "position": CENTRE}])
+            self.assertEqual(refused["error"]["code"], "conflict", refused)
+            api.close()
+            self.driver.get(f"http://127.0.0.1:{http}/history.html")
+            drawn = self.history_plots()
+            self.assert_no_error_shown()
+            self.assertEqual(drawn["replan-times"]["points"], plans)
+            self.assertGreaterEqual(drawn["goal-durations"]["points"], reached)
+            self.assertIn("read-only", self.driver.find_element(By.ID, "progress").text)
+        finally:
+            server.terminate()
+            server.wait(timeout=10)
+        self.assertEqual(file_digest(copy), before, "lf-history-server changed the database")
 
 
 class ViewerToken(WebViewTest):
@@ -302,7 +349,7 @@ class ViewerToken(WebViewTest):
 def main():
     global ARGS, webdriver, ChromeService, By, ActionChains
     parser = argparse.ArgumentParser()
-    for flag in ("--server", "--agent", "--sim", "--source", "--out"):
+    for flag in ("--server", "--history-server", "--agent", "--sim", "--source", "--out"):
         parser.add_argument(flag, required=True)
     parser.add_argument("--chromium", default=shutil.which("chromium") or "")
     parser.add_argument("--chromedriver", default=shutil.which("chromedriver") or "")
