@@ -30,6 +30,10 @@ inline constexpr std::size_t kMinConfiguredTokenLength = 16;
 inline constexpr std::size_t kMaxClientNameLength = 64;
 inline constexpr std::size_t kMaxCursorLength = 256;
 
+// get_map_slice: at most this many cells in a reply (about 0.4 MB of JSON), the rest left out
+// and the reply marked truncated.
+inline constexpr std::size_t kMaxMapSliceCells = 20000;
+
 // get_history page size.
 inline constexpr std::int64_t kDefaultHistoryLimit = 100;
 inline constexpr std::int64_t kMaxHistoryLimit = 1000;

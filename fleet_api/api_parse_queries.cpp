@@ -1,4 +1,4 @@
-// Parsers of get_state, get_plan and get_history.
+// Parsers of get_state, get_plan, get_map_slice and get_history.
 #include "fleet_api/api_limits.hpp"
 #include "fleet_api/api_request_parsers.hpp"
 
@@ -24,6 +24,11 @@ GetStateRequest parse_get_state(const json& request) {
 
 GetPlanRequest parse_get_plan(const json& request) {
   return GetPlanRequest{optional_robots(request_fields(request, {"robots"}))};
+}
+
+GetMapSliceRequest parse_get_map_slice(const json& request) {
+  const ObjectFields fields = request_fields(request, {"z"});
+  return GetMapSliceRequest{finite_number(fields.required("z"), fields.path_of("z"))};
 }
 
 GetHistoryRequest parse_get_history(const json& request) {

@@ -72,6 +72,7 @@ struct FieldWriter {
   void operator()(const RemoveObstaclesRequest& remove) const { fields["ids"] = list(remove.ids); }
   void operator()(const GetStateRequest& state) const { add_robots(fields, state.robots); }
   void operator()(const GetPlanRequest& plan) const { add_robots(fields, plan.robots); }
+  void operator()(const GetMapSliceRequest& slice) const { fields["z"] = slice.z; }
   void operator()(const SubscribeRequest& subscribe) const {
     ordered_json& streams = fields["streams"] = ordered_json::array();
     for (const StreamSubscription& entry : subscribe.streams) {

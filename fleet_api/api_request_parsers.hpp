@@ -29,6 +29,7 @@ RemoveObstaclesRequest parse_remove_obstacles(const json& request);
 // api_parse_queries.cpp
 GetStateRequest parse_get_state(const json& request);
 GetPlanRequest parse_get_plan(const json& request);
+GetMapSliceRequest parse_get_map_slice(const json& request);
 GetHistoryRequest parse_get_history(const json& request);
 
 // api_parse_control.cpp

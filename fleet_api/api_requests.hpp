@@ -89,6 +89,14 @@ struct GetPlanRequest {
   bool operator==(const GetPlanRequest&) const = default;
 };
 
+// The fleet map's occupied cells that a horizontal plane cuts (the web view's map layer).
+struct GetMapSliceRequest {
+  static constexpr std::string_view kType = "get_map_slice";
+  double z = 0;  // metres: the plane's height
+
+  bool operator==(const GetMapSliceRequest&) const = default;
+};
+
 struct StreamSubscription {
   Stream stream = Stream::server_events;
   std::vector<std::string> robots;  // plans, robot_states, goal_events; empty: every robot
@@ -166,9 +174,9 @@ struct EmergencyStopRequest {
 
 using Request =
     std::variant<HelloRequest, SetGoalsRequest, CancelGoalsRequest, ReportObstaclesRequest,
-                 RemoveObstaclesRequest, GetStateRequest, GetPlanRequest, SubscribeRequest,
-                 UnsubscribeRequest, GetHistoryRequest, SetPlannerRequest, PauseRequest,
-                 ResumeRequest, EmergencyStopRequest>;
+                 RemoveObstaclesRequest, GetStateRequest, GetPlanRequest, GetMapSliceRequest,
+                 SubscribeRequest, UnsubscribeRequest, GetHistoryRequest, SetPlannerRequest,
+                 PauseRequest, ResumeRequest, EmergencyStopRequest>;
 
 // A request with its envelope: the id to echo and the token, if the line carried one. (The
 // envelope's "type" is the alternative held by `request`.)

@@ -16,6 +16,7 @@ struct RequiredRole {
   Role operator()(const HelloRequest&) const { return Role::viewer; }
   Role operator()(const GetStateRequest&) const { return Role::viewer; }
   Role operator()(const GetPlanRequest&) const { return Role::viewer; }
+  Role operator()(const GetMapSliceRequest&) const { return Role::viewer; }
   Role operator()(const GetHistoryRequest&) const { return Role::viewer; }
   Role operator()(const SubscribeRequest&) const { return Role::viewer; }
   Role operator()(const UnsubscribeRequest&) const { return Role::viewer; }

@@ -11,7 +11,7 @@ namespace lf::api {
 
 // Ordered: each role may do everything the roles before it may.
 enum class Role {
-  viewer,     // hello, get_state, get_plan, get_history, subscribe, unsubscribe
+  viewer,     // hello, get_state, get_plan, get_map_slice, get_history, subscribe, unsubscribe
   allocator,  // + set_goals, cancel_goals, report_obstacles, remove_obstacles
   operator_,  // + set_planner, pause, resume, emergency_stop ("operator" on the wire)
 };

@@ -9,7 +9,11 @@
 namespace lf::planner {
 
 double prediction_end(const Instance& instance, const MovingObstacle& moving) {
-  return std::max(0.0, std::min(instance.prediction_horizon, moving.horizon));
+  return prediction_end(instance.prediction_horizon, moving);
+}
+
+double prediction_end(double horizon, const MovingObstacle& moving) {
+  return std::max(0.0, std::min(horizon, moving.horizon));
 }
 
 PredictedMotion predicted_motion(const MovingObstacle& moving) {

@@ -26,8 +26,10 @@ struct PredictedMotion {
   Vec3 centre_at(double t) const { return start + velocity * std::min(t, stop); }
 };
 PredictedMotion predicted_motion(const MovingObstacle& moving);
-// Seconds ahead at which its prediction ends: its own horizon within the instance's.
+// Seconds ahead at which its prediction ends: its own horizon within the instance's (or within
+// `horizon` seconds).
 double prediction_end(const Instance& instance, const MovingObstacle& moving);
+double prediction_end(double horizon, const MovingObstacle& moving);
 
 // An agent of radius `agent_radius` moving linearly from p to q during [t0, t1] (seconds ahead)
 // keeps clear of `moving` with the agent's `deficit` applied. Exact while both the distance and

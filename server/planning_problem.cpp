@@ -83,10 +83,44 @@ double spread_growth(const planner::MovingObstacle& moving, double spread) {
 
 }  // namespace
 
+std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
+                                              const MovingPrediction& prediction,
+                                              const planner::Workspace& workspace, double horizon) {
+  std::vector<PredictedGuess> guesses;
+  auto moving = as_moving(reported, prediction.at_top_speed);
+  if (!moving) return guesses;
+  moving->radius_growth = std::max(0.0, prediction.radius_growth);
+  std::visit([&](auto& shape) { shape.radius += std::max(0.0, prediction.margin); }, moving->shape);
+  if (prediction.hold_seconds > 0 && moving->velocity.squaredNorm() > 0) {
+    planner::MovingObstacle held = *moving;
+    held.id += " (held)";
+    held.velocity = Vec3::Zero();
+    held.horizon = prediction.hold_seconds;
+    held.hedge = true;
+    held.radius_growth = spread_growth(*moving, prediction.hold_spread);
+    guesses.push_back({PredictedGuess::Kind::held, std::move(held)});
+  }
+  const double to_a_side = seconds_to_a_side(*moving, workspace);
+  const double turn_back_s = prediction.turn_back_seconds;
+  if (turn_back_s > 0 && moving->velocity.squaredNorm() > 0 && to_a_side < horizon) {
+    planner::MovingObstacle turning = *moving;
+    turning.id += " (turning back)";
+    turning.velocity = -moving->velocity;
+    turning.horizon = turn_back_s;
+    turning.hedge = true;
+    turning.radius_growth = spread_growth(*moving, prediction.turn_back_spread);
+    if (prediction.stop_at_sides) turning.stops_after = seconds_to_a_side(turning, workspace);
+    guesses.push_back({PredictedGuess::Kind::turning_back, std::move(turning)});
+  }
+  if (prediction.stop_at_sides) moving->stops_after = to_a_side;
+  guesses.push_back({PredictedGuess::Kind::ahead, std::move(*moving)});
+  return guesses;
+}
+
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
                                    const MovingPrediction& prediction) {
   planner::Instance instance = base;
-  if (prediction.horizon_s > 0) instance.prediction_horizon = prediction.horizon_s;
+  instance.prediction_horizon = prediction_horizon(prediction, base);
   instance.agents.clear();
   // A robot without a goal holds where it is, giving way to other robots' goals (hold_points.hpp).
   for (const auto& robot : snapshot.robots)
@@ -100,36 +134,9 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
       instance.obstacles.push_back(reported.shape);
       continue;
     }
-    auto moving = as_moving(reported, prediction.at_top_speed);
-    if (!moving) continue;
-    moving->radius_growth = std::max(0.0, prediction.radius_growth);
-    std::visit([&](auto& shape) { shape.radius += std::max(0.0, prediction.margin); },
-               moving->shape);
-    if (prediction.hold_seconds > 0 && moving->velocity.squaredNorm() > 0) {
-      planner::MovingObstacle held = *moving;
-      held.id += " (held)";
-      held.velocity = Vec3::Zero();
-      held.horizon = prediction.hold_seconds;
-      held.hedge = true;
-      held.radius_growth = spread_growth(*moving, prediction.hold_spread);
-      instance.moving_obstacles.push_back(std::move(held));
-    }
-    const double to_a_side = seconds_to_a_side(*moving, instance.workspace);
-    const double turn_back_s = prediction.turn_back_seconds;
-    if (turn_back_s > 0 && moving->velocity.squaredNorm() > 0 &&
-        to_a_side < instance.prediction_horizon) {
-      planner::MovingObstacle turning = *moving;
-      turning.id += " (turning back)";
-      turning.velocity = -moving->velocity;
-      turning.horizon = turn_back_s;
-      turning.hedge = true;
-      turning.radius_growth = spread_growth(*moving, prediction.turn_back_spread);
-      if (prediction.stop_at_sides)
-        turning.stops_after = seconds_to_a_side(turning, instance.workspace);
-      instance.moving_obstacles.push_back(std::move(turning));
-    }
-    if (prediction.stop_at_sides) moving->stops_after = to_a_side;
-    instance.moving_obstacles.push_back(std::move(*moving));
+    for (PredictedGuess& guess :
+         predicted_guesses(reported, prediction, instance.workspace, instance.prediction_horizon))
+      instance.moving_obstacles.push_back(std::move(guess.obstacle));
   }
   return instance;
 }

@@ -45,6 +45,28 @@ struct MovingPrediction {
   bool stop_at_sides = true;
 };
 
+// One guess at where a reported moving obstacle goes, as the planner is told it.
+struct PredictedGuess {
+  enum class Kind {
+    ahead,         // on at its velocity (stopping at a side of the workspace)
+    held,          // still where it is now, in case it stops
+    turning_back,  // walking back the way it came, in case it turns at a side
+  };
+  Kind kind = Kind::ahead;
+  planner::MovingObstacle obstacle;
+};
+// Seconds ahead the planner predicts moving obstacles: the prediction's horizon, else the fleet's.
+inline double prediction_horizon(const MovingPrediction& prediction,
+                                 const planner::Instance& base) {
+  return prediction.horizon_s > 0 ? prediction.horizon_s : base.prediction_horizon;
+}
+
+// Every guess for a moving obstacle (none for a static one): hedges first, `ahead` last.
+// `horizon` is the planner's prediction horizon, in seconds.
+std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
+                                              const MovingPrediction& prediction,
+                                              const planner::Workspace& workspace, double horizon);
+
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
 // are ignored. Agents follow snapshot.robots in order.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,

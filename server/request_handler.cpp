@@ -1,6 +1,9 @@
 #include "server/request_handler.hpp"
 
+#include <octomap/OcTree.h>
+
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -10,9 +13,12 @@
 #include "fleet_api/api_roles.hpp"
 #include "fleet_api/history_page.hpp"
 #include "planner/io/instance_json.hpp"
+#include "planner/moving_obstacles.hpp"
 #include "server/fleet_server.hpp"
+#include "server/planning_problem.hpp"
 #include "server/record_conversions.hpp"
 #include "server/request_authorization.hpp"
+#include "world/octomap_slice.hpp"
 
 namespace lf::server {
 
@@ -63,14 +69,72 @@ ordered_json fleet_summary(FleetServer& server) {
       {"planner", planner_state(server)}};
 }
 
+// Metres to the millimetre: what a drawing needs, in a third of the bytes.
+double millimetres(double metres) {
+  return std::round(metres * 1000) / 1000;
+}
+
 // The static world of the fleet file, as the instance format writes it (docs/instance-format.md):
-// what a client draws the fleet in (the web view).
+// what a client draws the fleet in (the web view). With a map, its resolution and extent, so that
+// a client knows which heights get_map_slice can cut.
 ordered_json world_json(FleetServer& server) {
-  const auto instance = ordered_json::parse(planner::instance_to_json(server.options().fleet));
+  const planner::Instance& fleet = server.options().fleet;
+  // Only the static world is written: the map is described below (a map built in memory has no
+  // file for the writer to name), the agents are the robots of get_state.
+  planner::Instance static_world = fleet;
+  static_world.octomap.reset();
+  static_world.agents.clear();
+  const auto instance = ordered_json::parse(planner::instance_to_json(static_world));
   ordered_json world = ordered_json::object();
   for (const char* key : {"workspace", "agent_radius", "obstacles"})
     if (instance.contains(key)) world[key] = instance[key];
+  if (fleet.octomap) {
+    double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+    fleet.octomap->getMetricMin(x0, y0, z0);
+    fleet.octomap->getMetricMax(x1, y1, z1);
+    world["map"] = {{"resolution", fleet.octomap->getResolution()},
+                    {"min", {millimetres(x0), millimetres(y0), millimetres(z0)}},
+                    {"max", {millimetres(x1), millimetres(y1), millimetres(z1)}}};
+  }
   return world;
+}
+
+const char* guess_name(PredictedGuess::Kind kind) {
+  switch (kind) {
+    case PredictedGuess::Kind::ahead:
+      return "ahead";
+    case PredictedGuess::Kind::held:
+      return "held";
+    case PredictedGuess::Kind::turning_back:
+      return "turning_back";
+  }
+  return "ahead";
+}
+
+// Where the planner predicts a moving obstacle, as it is told it this replan: each guess sampled
+// every quarter second to its horizon as [t, x, y, z, radius] (the centre's z is 0 for a
+// cylinder), so that a client draws what robots keep clear of.
+ordered_json prediction_json(FleetServer& server, const ReportedObstacle& obstacle) {
+  constexpr double kSamplePeriod = 0.25;
+  const MovingPrediction settings = server.loop().settings().moving;
+  const planner::Instance& fleet = server.options().fleet;
+  const double horizon = prediction_horizon(settings, fleet);
+  ordered_json guesses = ordered_json::array();
+  for (const PredictedGuess& guess :
+       predicted_guesses(obstacle, settings, fleet.workspace, horizon)) {
+    const planner::PredictedMotion motion = planner::predicted_motion(guess.obstacle);
+    const double end = planner::prediction_end(horizon, guess.obstacle);
+    ordered_json path = ordered_json::array();
+    for (int k = 0;; ++k) {
+      const double t = std::min(k * kSamplePeriod, end);
+      const Vec3 centre = motion.centre_at(t);
+      path.push_back({t, millimetres(centre.x()), millimetres(centre.y()), millimetres(centre.z()),
+                      millimetres(guess.obstacle.predicted_radius(motion.radius, t))});
+      if (t >= end) break;
+    }
+    guesses.push_back({{"guess", guess_name(guess.kind)}, {"path", std::move(path)}});
+  }
+  return guesses;
 }
 
 ordered_json planner_json(FleetServer& server) {
@@ -229,12 +293,35 @@ class Handler {
       robots.push_back(std::move(entry));
     }
     ordered_json obstacles = ordered_json::array();
-    for (const auto& obstacle : server_.fleet().obstacles())
-      obstacles.push_back(obstacle_json(obstacle));
+    for (const auto& obstacle : server_.fleet().obstacles()) {
+      ordered_json entry = obstacle_json(obstacle);
+      if (obstacle.moving()) entry["prediction"] = prediction_json(server_, obstacle);
+      obstacles.push_back(std::move(entry));
+    }
     return Reply::ok({{"time_ms", now},
                       {"robots", std::move(robots)},
                       {"obstacles", std::move(obstacles)},
                       {"planner", planner_json(server_)}});
+  }
+
+  Reply operator()(const api::GetMapSliceRequest& request) {
+    const planner::Instance& fleet = server_.options().fleet;
+    ordered_json cells = ordered_json::array();
+    bool truncated = false;
+    if (fleet.octomap) {
+      const world::MapSlice slice =
+          world::occupied_slice(*fleet.octomap, request.z, fleet.workspace.min.head<2>(),
+                                fleet.workspace.max.head<2>(), api::kMaxMapSliceCells);
+      for (const world::SliceCell& cell : slice.cells)
+        cells.push_back(
+            {millimetres(cell.center.x()), millimetres(cell.center.y()), millimetres(cell.size)});
+      truncated = slice.truncated;
+    }
+    return Reply::ok(
+        {{"z", request.z},
+         {"resolution", fleet.octomap ? ordered_json(fleet.octomap->getResolution()) : nullptr},
+         {"cells", std::move(cells)},
+         {"truncated", truncated}});
   }
 
   Reply operator()(const api::GetPlanRequest& request) {

@@ -119,6 +119,18 @@ TEST(ApiParse, GetStateAndGetPlanWithAndWithoutRobots) {
       std::vector<std::string>{"cf01"});
 }
 
+TEST(ApiParse, GetMapSliceNeedsAFiniteHeight) {
+  EXPECT_EQ(parsed_as<GetMapSliceRequest>(R"({"type": "get_map_slice", "id": 1, "z": -0.5})").z,
+            -0.5);
+  for (const char* line :
+       {R"({"type": "get_map_slice", "id": 1})", R"({"type": "get_map_slice", "id": 1, "z": "1"})",
+        R"({"type": "get_map_slice", "id": 1, "z": 1, "y": 2})"}) {
+    const ParseResult result = parse_request(line);
+    ASSERT_TRUE(std::holds_alternative<ApiError>(result)) << line;
+    EXPECT_EQ(std::get<ApiError>(result).code, ErrorCode::invalid_argument) << line;
+  }
+}
+
 TEST(ApiParse, SubscribeFillsTheDefaultStateRate) {
   const auto request = parsed_as<SubscribeRequest>(R"({"type": "subscribe", "id": 1, "streams": [
           {"stream": "robot_states"}, {"stream": "plans", "robots": ["cf01"]},
@@ -227,6 +239,7 @@ TEST(ApiParse, EveryRequestTypeSurvivesARoundTrip) {
       R"({"type": "remove_obstacles", "id": 5, "ids": ["s", "c"]})",
       R"({"type": "get_state", "id": 6, "robots": ["a"]})",
       R"({"type": "get_plan", "id": 7})",
+      R"({"type": "get_map_slice", "id": 7, "z": 1.25})",
       R"({"type": "subscribe", "id": 8, "streams": [{"stream": "robot_states", "rate_hz": 0.1, "robots": ["a"]}, {"stream": "goal_events", "robots": ["a"]}, {"stream": "obstacle_changes"}]})",
       R"({"type": "unsubscribe", "id": 9, "streams": ["robot_states"]})",
       R"({"type": "get_history", "id": 10, "kind": "plans", "from_ms": 0, "to_ms": 5, "limit": 3, "cursor": "x"})",
@@ -337,7 +350,8 @@ const Malformed kEnvelopeCases[] = {
      "id: expected ...", nullptr},
     {"missing type", R"({"id": "abc"})", kInvalid, "type",
      "type: missing required field (expected one of hello, set_goals, cancel_goals, "
-     "report_obstacles, remove_obstacles, get_state, get_plan, subscribe, unsubscribe, "
+     "report_obstacles, remove_obstacles, get_state, get_plan, get_map_slice, subscribe, "
+     "unsubscribe, "
      "get_history, set_planner, pause, resume, emergency_stop)",
      "abc"},
     {"unknown type", R"({"type": "fly", "id": 3})", kInvalid, "type",

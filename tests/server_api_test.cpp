@@ -182,6 +182,31 @@ TEST(ServerApi, GoalsAndObstaclesSurviveARestartFromTheDatabase) {
 // A goal the planner could never take is refused when it is set, naming the field: within r of a
 // static obstacle (the fleet file's or a reported one) or within 2r of another goal pursued
 // alongside it; moving that other goal in the same request makes room.
+TEST(ServerApi, TheMapIsSlicedAtTheAskedHeight) {
+  const ScratchDir scratch;
+  auto options = options_for(scratch.file("missions.db"), kFirstDomain + 6);
+  options.fleet.octomap = wall_with_door_map(2.5, 3.5);
+  RunningServer running(std::move(options));
+  LineClient client("127.0.0.1", running.port());
+  const json hello = client.request(json{{"type", "hello"}, {"protocol", 1}});
+  ASSERT_TRUE(hello["ok"]) << hello;
+  EXPECT_EQ(hello["result"]["world"]["map"]["resolution"], 0.1) << hello;
+  // The wall at x = 3.0-3.1, y 0-6 but the door (2.5, 3.5): 60 cells less 10.
+  const json slice = client.request(json{{"type", "get_map_slice"}, {"z", 1.03}});
+  ASSERT_TRUE(slice["ok"]) << slice;
+  EXPECT_EQ(slice["result"]["cells"].size(), 50u);
+  EXPECT_EQ(slice["result"]["truncated"], false);
+  for (const json& cell : slice["result"]["cells"]) {
+    EXPECT_DOUBLE_EQ(cell[0].get<double>(), 3.05);
+    EXPECT_DOUBLE_EQ(cell[2].get<double>(), 0.1);
+    EXPECT_FALSE(cell[1].get<double>() > 2.5 && cell[1].get<double>() < 3.5) << cell;
+  }
+  EXPECT_TRUE(client.request(json{{"type", "get_map_slice"}, {"z", 7}})["result"]["cells"].empty());
+  const json bad = client.request(json{{"type", "get_map_slice"}, {"z", "high"}});
+  EXPECT_EQ(bad["error"]["field"], "z") << bad;
+  EXPECT_EQ(error_code(client.request(json{{"type", "get_map_slice"}})), "invalid_argument");
+}
+
 TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
   const ScratchDir scratch;
   auto options = options_for(scratch.file("missions.db"), kFirstDomain + 5);

@@ -7,11 +7,11 @@ const STATUS_COLOURS = {
   idle: "#9e9e9e", tracking: "#2e7d32", holding: "#1565c0", failsafe: "#c62828", unseen: "#bdbdbd",
 };
 const POLL_MS = 500;
-const PREDICTION_S = 2;  // how far ahead a moving obstacle's motion is drawn
 
 const view = {
   world: null, robots: new Map(), plans: new Map(), obstacles: [], planner: null,
   solveTimes: [], selected: null,
+  mapCells: [],  // the map's occupied cells at the slider's height: [x, y, size]
 };
 
 function log(text) {
@@ -44,10 +44,36 @@ function start(hello) {
   view.world = hello.result.world;
   $("role").textContent = "role: " + hello.result.role;
   for (const button of ["pause", "resume", "estop"]) $(button).disabled = false;
+  setUpSlice(view.world.map);
   const streams = [{ stream: "robot_states", rate_hz: 10 }, { stream: "plans" }, { stream: "goal_events" },
     { stream: "server_events" }, { stream: "obstacle_changes" }];
   api.request("subscribe", { streams }).then((reply) => check(reply, "subscribe"));
   poll();
+}
+
+// The slider over the map's heights (within the workspace's), and the slice at the chosen one.
+function setUpSlice(map) {
+  $("slice").hidden = !map;
+  view.mapCells = [];
+  if (!map) return;
+  const ws = view.world.workspace;
+  const low = Math.max(map.min[2], ws.min[2]), high = Math.min(map.max[2], ws.max[2]);
+  const slider = $("slice-z");
+  slider.min = low;
+  slider.max = Math.max(low, high);
+  slider.step = map.resolution / 2;
+  // A planar fleet's workspace is one height: a little above it, not the floor itself.
+  slider.value = high > low ? (low + high) / 2 : low + map.resolution / 2;
+  slider.oninput = () => loadSlice(Number(slider.value));
+  loadSlice(Number(slider.value));
+}
+
+async function loadSlice(z) {
+  $("slice-z-value").textContent = z.toFixed(2);
+  const reply = await api.request("get_map_slice", { z });
+  if (!check(reply, "get_map_slice") || Number($("slice-z").value) !== z) return;
+  view.mapCells = reply.result.cells;
+  $("slice-cells").textContent = "(" + view.mapCells.length + " cells" + (reply.result.truncated ? ", truncated" : "") + ")";
 }
 
 async function poll() {
@@ -179,6 +205,35 @@ function drawRobot(ctx, t, id, robot, side) {
   }
 }
 
+const GUESS_STYLES = {  // how each of the planner's guesses is drawn: colour and dashes
+  ahead: ["rgba(239, 108, 0, 0.9)", []], held: ["rgba(106, 27, 154, 0.7)", [2, 3]],
+  turning_back: ["rgba(106, 27, 154, 0.7)", [6, 3]],
+};
+
+// What the planner predicts of a moving obstacle (get_state's prediction): for each guess, its
+// centre's way and its grown footprint each second and at the horizon. A vertical cylinder (a
+// person) spans its height, so the side view draws only spheres' guesses.
+function drawPrediction(ctx, t, obstacle, side) {
+  if (side && obstacle.shape.type === "cylinder") return;
+  const at = (sample) => t.at(side ? [sample[1], 0, sample[3]] : [sample[1], sample[2]]);
+  for (const guess of obstacle.prediction) {
+    const [colour, dashes] = GUESS_STYLES[guess.guess] || GUESS_STYLES.ahead;
+    ctx.strokeStyle = colour;
+    ctx.setLineDash(dashes);
+    ctx.beginPath();
+    guess.path.forEach((sample, i) => (i ? ctx.lineTo(...at(sample)) : ctx.moveTo(...at(sample))));
+    ctx.stroke();
+    guess.path.forEach((sample, i) => {
+      const last = i === guess.path.length - 1;
+      if (i === 0 || (!last && Math.abs(sample[0] - Math.round(sample[0])) > 1e-6)) return;
+      ctx.beginPath();
+      ctx.arc(...at(sample), sample[4] * t.scale, 0, 2 * Math.PI);
+      ctx.stroke();
+    });
+    ctx.setLineDash([]);
+  }
+}
+
 function drawView(canvas, side) {
   const ctx = canvas.getContext("2d");
   ctx.clearRect(0, 0, canvas.width, canvas.height);
@@ -187,20 +242,17 @@ function drawView(canvas, side) {
   const [x0, y0] = t.at(view.world.workspace.min), [x1, y1] = t.at(view.world.workspace.max);
   ctx.strokeStyle = "#263238";
   ctx.strokeRect(x0, y1, x1 - x0, y0 - y1);
+  if (!side) {
+    ctx.fillStyle = "#455a64";
+    for (const [x, y, size] of view.mapCells) {
+      const [cx, cy] = t.at([x - size / 2, y + size / 2]);
+      ctx.fillRect(cx, cy, size * t.scale, size * t.scale);
+    }
+  }
   for (const obstacle of view.world.obstacles || []) drawShape(ctx, t, obstacle, side, "#78909c");
   for (const obstacle of view.obstacles) {
     drawShape(ctx, t, obstacle.shape, side, "rgba(255, 143, 0, 0.6)");
-    if (obstacle.velocity && obstacle.shape.center) {  // where a person is heading
-      const c = obstacle.shape.center, v = obstacle.velocity;
-      const ahead = [c[0] + v[0] * PREDICTION_S, c[1] + v[1] * PREDICTION_S, (c[2] ?? 0) + v[2] * PREDICTION_S];
-      ctx.setLineDash([4, 3]);
-      ctx.strokeStyle = "#ef6c00";
-      ctx.beginPath();
-      ctx.moveTo(...t.at(side ? [c[0], 0, c[2] ?? 0] : c));
-      ctx.lineTo(...t.at(side ? [ahead[0], 0, ahead[2]] : ahead));
-      ctx.stroke();
-      ctx.setLineDash([]);
-    }
+    if (obstacle.prediction) drawPrediction(ctx, t, obstacle, side);
   }
   for (const [id, robot] of view.robots) drawRobot(ctx, t, id, robot, side);
 }

@@ -6,7 +6,7 @@ Run by CTest (tests/CMakeLists.txt) with the binaries' paths. Exits 77, which CT
 skipped, naming what is missing, when Chromium, chromedriver or python3-selenium are not there;
 scripts/setup.sh installs them. A failing test keeps a screenshot, the page and the logs in --out,
 where a passing run leaves web-view.png, the picture of docs/web-view.png.
-DDS domains 140 and 141, TCP ports 17140-17142 and HTTP ports 18140-18142.
+DDS domains 140, 141 and 143, TCP ports 17140-17143 and HTTP ports 18140-18143.
 """
 import argparse
 import hashlib
@@ -81,10 +81,10 @@ def wait_until(what, condition, timeout_s, period_s=0.1):
 class Fleet:
     """lf-server (TCP and HTTP), lf-agent and lf-sim on one DDS domain, logs in a scratch dir."""
 
-    def __init__(self, domain, tokens=None):
+    def __init__(self, domain, tokens=None, fleet_file="nav5.json"):
         self.dir = tempfile.mkdtemp(prefix=f"lf-web-{domain}-")
         self.tcp_port, self.http_port = 17000 + domain, 18000 + domain
-        fleet = os.path.join(ARGS.source, "examples", "nav5.json")
+        fleet = os.path.join(ARGS.source, "examples", fleet_file)
         server = [ARGS.server, "--fleet", fleet, "--listen", f"127.0.0.1:{self.tcp_port}",
                   "--http", f"127.0.0.1:{self.http_port}", "--db", os.path.join(self.dir, "m.db"),
                   "--domain", str(domain)]
@@ -131,10 +131,11 @@ def browser():
 class WebViewTest(unittest.TestCase):
     TOKENS = None
     DOMAIN = 140
+    FLEET = "nav5.json"
 
     @classmethod
     def setUpClass(cls):
-        cls.fleet = Fleet(cls.DOMAIN, cls.TOKENS)
+        cls.fleet = Fleet(cls.DOMAIN, cls.TOKENS, cls.FLEET)
         cls.driver = browser()
 
     @classmethod
@@ -322,6 +323,86 @@ class OpenAccess(WebViewTest):
             server.terminate()
             server.wait(timeout=10)
         self.assertEqual(file_digest(copy), before, "lf-history-server changed the database")
+
+
+def canvas_pixel(driver, canvas, point):
+    """The top view's RGBA at world point `point` (metres), and its 5x5 neighbourhood's."""
+    return driver.execute_script("""
+        const canvas = document.getElementById(arguments[0]);
+        const [x, y] = transform(canvas, 0, 1).at(arguments[1]);
+        return Array.from(canvas.getContext('2d').getImageData(Math.round(x) - 2, Math.round(y) - 2, 5, 5).data);
+        """, canvas, point)
+
+
+class MapAndPeople(WebViewTest):
+    """examples/arena_map.json: its OctoMap sliced at a chosen height, and a person's prediction."""
+    DOMAIN = 143
+    FLEET = "arena_map.json"
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.api = cls.fleet.api()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.api.close()
+        super().tearDownClass()
+
+    def page_cells(self):
+        return self.driver.execute_script("return view.mapCells;")
+
+    def test_the_map_is_drawn_as_a_slice_at_the_chosen_height(self):
+        self.open_page()
+        wait_until("the slider shown", lambda: self.driver.find_element(By.ID, "slice").is_displayed(), 5)
+        z = float(self.driver.find_element(By.ID, "slice-z").get_attribute("value"))
+        expected = self.api.request("get_map_slice", z=z)["result"]["cells"]
+        self.assertGreater(len(expected), 10)
+        wait_until("the slice on the page", lambda: sorted(map(tuple, self.page_cells() or [])) ==
+                   sorted(map(tuple, expected)), 5)
+        # A cell is drawn in the map's colour (#455a64) where nothing else is drawn over it.
+        robots = [r["position"] for r in self.api.robots().values() if r["position"]]
+        free = [c for c in expected if all(math.dist(c[:2], p[:2]) > 0.5 for p in robots)]
+        pixels = canvas_pixel(self.driver, "top", free[0][:2])
+        self.assertIn((0x45, 0x5a, 0x64), [tuple(pixels[i:i + 3]) for i in range(0, len(pixels), 4)])
+        # Another height: the page asks again and draws what the server cuts there.
+        slider = self.driver.find_element(By.ID, "slice-z")
+        low = float(slider.get_attribute("min"))
+        self.driver.execute_script("arguments[0].value = arguments[1];"
+                                   "arguments[0].dispatchEvent(new Event('input'));", slider, low)
+        z = float(slider.get_attribute("value"))
+        expected = self.api.request("get_map_slice", z=z)["result"]["cells"]
+        wait_until("the new slice on the page", lambda: sorted(map(tuple, self.page_cells() or [])) ==
+                   sorted(map(tuple, expected)), 5)
+        self.assertIn(f"{z:.2f}", self.driver.find_element(By.ID, "slice-z-value").text)
+        self.assert_no_error_shown()
+
+    def test_a_walking_person_is_drawn_with_the_planners_prediction(self):
+        person = {"id": "walker", "shape": {"type": "cylinder", "center": [3.0, 0.8], "radius": 0.25,
+                                            "z": [0, 2]}, "velocity": [0.5, 0.0, 0.0], "ttl_ms": 60000}
+        self.assertTrue(self.api.request("report_obstacles", obstacles=[person])["ok"])
+        self.open_page()
+        prediction = wait_until("the prediction on the page", lambda: self.driver.execute_script(
+            "const o = view.obstacles.find((o) => o.id === 'walker'); return o && o.prediction;"), 5)
+        served = {g["guess"]: g["path"] for g in [
+            o for o in self.api.request("get_state")["result"]["obstacles"] if o["id"] == "walker"][0]["prediction"]}
+        self.assertEqual({g["guess"] for g in prediction}, set(served))
+        ahead = served["ahead"]
+        # It walks on at its speed (the planner's guess grows its radius with time) until the
+        # horizon or the wall at x = 6 less its radius.
+        self.assertEqual(ahead[0][0], 0)
+        self.assertAlmostEqual(ahead[0][1], 3.0, delta=0.01)
+        t, x, r = ahead[-1][0], ahead[-1][1], ahead[-1][4]
+        self.assertGreater(t, 1.0)
+        self.assertAlmostEqual(x, min(3.0 + 0.5 * t, 6 - 0.3), delta=0.05)
+        self.assertGreater(r, ahead[0][4])
+        self.assertIn("held", served)  # the hedge: still, in case they stop
+        # The way ahead is drawn in the prediction's orange, a second along.
+        one_second = [s for s in ahead if abs(s[0] - 1.0) < 1e-6][0]
+        pixels = canvas_pixel(self.driver, "top", one_second[1:3])
+        self.assertTrue(any(pixels[i] > 150 and pixels[i] > pixels[i + 2] + 60 for i in range(0, len(pixels), 4)),
+                        pixels)
+        self.assertTrue(self.api.request("remove_obstacles", ids=["walker"])["ok"])
 
 
 class ViewerToken(WebViewTest):
