@@ -219,8 +219,8 @@ class OpenAccess(WebViewTest):
         self.assertTrue(reply["ok"], reply)
         wait_until("the page shows them moving", lambda: all(
             math.dist(self.page_position(r), before[r]) > 0.3 for r in ROBOTS[1:]), 20, 0.2)
-        os.makedirs(ARGS.out, exist_ok=True)  # the README's picture (docs/web-view.png)
-        self.driver.save_screenshot(os.path.join(ARGS.out, "web-view.png"))
+        os.makedirs(ARGS.out, exist_ok=True)
+        self.driver.save_screenshot(os.path.join(ARGS.out, "web-view-nav5.png"))
 
     def test_2_a_click_sets_a_goal_that_the_robot_reaches(self):
         self.open_page()
@@ -378,7 +378,7 @@ class MapAndPeople(WebViewTest):
         self.assert_no_error_shown()
 
     def test_a_walking_person_is_drawn_with_the_planners_prediction(self):
-        person = {"id": "walker", "shape": {"type": "cylinder", "center": [3.0, 0.8], "radius": 0.25,
+        person = {"id": "walker", "shape": {"type": "cylinder", "center": [3.6, 0.6], "radius": 0.25,
                                             "z": [0, 2]}, "velocity": [0.5, 0.0, 0.0], "ttl_ms": 60000}
         self.assertTrue(self.api.request("report_obstacles", obstacles=[person])["ok"])
         self.open_page()
@@ -391,10 +391,10 @@ class MapAndPeople(WebViewTest):
         # It walks on at its speed (the planner's guess grows its radius with time) until the
         # horizon or the wall at x = 6 less its radius.
         self.assertEqual(ahead[0][0], 0)
-        self.assertAlmostEqual(ahead[0][1], 3.0, delta=0.01)
+        self.assertAlmostEqual(ahead[0][1], 3.6, delta=0.01)
         t, x, r = ahead[-1][0], ahead[-1][1], ahead[-1][4]
         self.assertGreater(t, 1.0)
-        self.assertAlmostEqual(x, min(3.0 + 0.5 * t, 6 - 0.3), delta=0.05)
+        self.assertAlmostEqual(x, min(3.6 + 0.5 * t, 6 - 0.3), delta=0.05)
         self.assertGreater(r, ahead[0][4])
         self.assertIn("held", served)  # the hedge: still, in case they stop
         # The way ahead is drawn in the prediction's orange, a second along.
@@ -402,6 +402,15 @@ class MapAndPeople(WebViewTest):
         pixels = canvas_pixel(self.driver, "top", one_second[1:3])
         self.assertTrue(any(pixels[i] > 150 and pixels[i] > pixels[i + 2] + 60 for i in range(0, len(pixels), 4)),
                         pixels)
+        # The README's picture (docs/web-view.png): the robots under way to the fleet file's goals.
+        with open(os.path.join(ARGS.source, "examples", self.FLEET)) as fleet:
+            goals = [{"robot": a["id"], "position": a["goal"]} for a in json.load(fleet)["agents"]]
+        self.assertTrue(self.api.request("set_goals", goals=goals)["ok"])
+        wait_until("every plan on the page", lambda: self.driver.execute_script(
+            "return [...view.plans.values()].filter((p) => p.length > 1).length;") == len(goals), 10)
+        time.sleep(1.0)
+        os.makedirs(ARGS.out, exist_ok=True)
+        self.driver.save_screenshot(os.path.join(ARGS.out, "web-view.png"))
         self.assertTrue(self.api.request("remove_obstacles", ids=["walker"])["ok"])
 
 
