@@ -201,7 +201,9 @@ function drawRobot(ctx, t, id, robot, side) {
     ctx.lineTo(x + Math.cos(robot.yaw || 0) * r * t.scale, y - Math.sin(robot.yaw || 0) * r * t.scale);
     ctx.stroke();
     ctx.fillStyle = "#000";
-    ctx.fillText(id + (robot.lost ? " (lost)" : ""), x + r * t.scale + 2, y - 2);
+    // Its id, and how far it is off its plan's reference (the agent's tracking error).
+    const error = robot.tracking_error ? " " + (100 * robot.tracking_error).toFixed(0) + " cm" : "";
+    ctx.fillText(id + (robot.lost ? " (lost)" : error), x + r * t.scale + 2, y - 2);
   }
 }
 
