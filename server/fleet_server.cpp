@@ -224,7 +224,15 @@ void FleetServer::housekeeping(std::stop_token stop) {
     fleet_.update_goals(now);
     pump_goal_transitions();
     report_planner_health();
+    apply_retention(now);
   }
+}
+
+void FleetServer::apply_retention(storage::TimeMs now) {
+  if (options_.telemetry_retention.count() <= 0 || now < next_retention_ms_) return;
+  next_retention_ms_ = now + options_.retention_period.count();
+  record("telemetry retention",
+         [&] { return store_.prune_telemetry(now - options_.telemetry_retention.count()); });
 }
 
 // Replans failing one after another leave robots safe but goals unpursued: say so once when it

@@ -35,6 +35,10 @@ struct ServerOptions {
   LoopSettings planner;
   FleetModelOptions model;
   std::chrono::milliseconds telemetry_period{500};
+  // Telemetry older than this is deleted, checked every retention_period (0: kept for ever). The
+  // other kinds of history are small beside it (docs/server.md, "History").
+  std::chrono::milliseconds telemetry_retention{std::chrono::hours(24 * 7)};
+  std::chrono::milliseconds retention_period{std::chrono::minutes(1)};
   HeartbeatSettings heartbeat;  // lf/heartbeat: the server's id and period
   // A robot this far off its reference (metres) is an event: the loop replans for it.
   double replan_tracking_error = 0.3;
@@ -87,6 +91,7 @@ class FleetServer {
   void restore();
   void housekeeping(std::stop_token stop);
   void report_planner_health();
+  void apply_retention(storage::TimeMs now);
 
   ServerOptions options_;
   GoalFeasibility goal_feasibility_;
@@ -100,7 +105,8 @@ class FleetServer {
   std::unique_ptr<HttpListener> http_;
   std::unique_ptr<DdsBridge> dds_;
   std::unique_ptr<PlanningLoop> loop_;
-  bool planner_degraded_ = false;  // as last reported (housekeeping thread only)
+  bool planner_degraded_ = false;          // as last reported (housekeeping thread only)
+  storage::TimeMs next_retention_ms_ = 0;  // housekeeping thread only
   std::atomic<bool> emergency_stopped_{false};
   std::jthread housekeeper_;
 };

@@ -35,12 +35,16 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
     "                 [--walk-back-from-sides on|off] [--step-aside on|off]\n"
     "                 [--refuges on|off] [--token-pause S] [--heartbeat-ms MS]\n"
+    "                 [--telemetry-retention-h H]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --http     the web view's address (docs/web.md): its page over HTTP and the API's\n"
     "             JSON lines over a WebSocket at /api; none by default\n"
     "  --web-root the web view's files, default those installed with lf-server\n"
     "  --db       SQLite mission history, default lf-missions.db (restored at start)\n"
+    "  --telemetry-retention-h  hours of telemetry (robots' recorded states) the history keeps:\n"
+    "             older ones are deleted every minute; default 168 (a week), from 0 to 87600\n"
+    "             (0: kept for ever)\n"
     "  --domain   DDS domain id of the fleet, default 0\n"
     "  --dds-network  the DDS network (docs/deployment.md): interfaces, peers, multicast,\n"
     "             participant indices, security; default CYCLONEDDS_URI when set, else\n"
@@ -103,6 +107,7 @@ struct Arguments {
   lf::server::MovingPrediction moving = lf::server::LoopSettings{}.moving;
   lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
   double heartbeat_ms = static_cast<double>(lf::server::HeartbeatSettings{}.period.count());
+  double telemetry_retention_h = 24 * 7;
   double token_pause_s =
       std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
@@ -123,6 +128,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
   return {
       {"--rate-hz", lf::api::kMinPlannerRateHz, lf::api::kMaxPlannerRateHz, "Hz", &args.rate_hz},
       {"--token-pause", 0.1, 3600, "seconds", &args.token_pause_s},
+      {"--telemetry-retention-h", 0, 87600, "hours", &args.telemetry_retention_h},
       {"--robot-margin", 0, 1, "metres", &args.robot_margin},
       {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s, false, &args.commit_ahead_given},
       {"--moving-margin", 0, 1, "metres", &args.moving.margin},
@@ -248,6 +254,8 @@ int main(int argc, char** argv) {
     options.listen_address = listen->first;
     options.port = listen->second;
     options.database = args.db;
+    options.telemetry_retention =
+        std::chrono::milliseconds(std::llround(args.telemetry_retention_h * 3600 * 1000));
     if (http) options.http = lf::server::HttpOptions{http->first, http->second, web_root(args)};
     options.dds = args.dds;
     // A replan's plans go out together (DdsBridge and the heartbeat flush after their writes).

@@ -207,6 +207,36 @@ TEST(ServerApi, TheMapIsSlicedAtTheAskedHeight) {
   EXPECT_EQ(error_code(client.request(json{{"type", "get_map_slice"}})), "invalid_argument");
 }
 
+TEST(ServerApi, TelemetryOlderThanTheRetentionIsDeletedOnSchedule) {
+  const ScratchDir scratch;
+  const auto now = storage::unix_ms_now();
+  {
+    storage::MissionStore store(
+        {.path = scratch.file("missions.db"), .telemetry_period = std::chrono::milliseconds(0)});
+    for (const storage::TimeMs age : {3'600'000, 120'000, 1'000})
+      store.save_telemetry({.robot = "a00",
+                            .time_ms = now - age,
+                            .position = {1, 1, 1},
+                            .velocity = {0, 0, 0},
+                            .tracking_error = 0,
+                            .status = fleet::AgentStatus::holding,
+                            .plan_id = 0});
+  }
+  auto options = options_for(scratch.file("missions.db"), kFirstDomain + 7);
+  options.telemetry_retention = std::chrono::minutes(1);
+  options.retention_period = std::chrono::milliseconds(200);
+  RunningServer running(std::move(options));
+  LineClient client("127.0.0.1", running.port());
+  const auto remaining = [&] {
+    return client.request(json{{"type", "get_history"}, {"kind", "telemetry"}})["result"]["items"];
+  };
+  for (int i = 0; i < 50 && remaining().size() != 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const json items = remaining();
+  ASSERT_EQ(items.size(), 1u) << items;
+  EXPECT_EQ(items[0]["time_ms"], now - 1'000);
+}
+
 TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
   const ScratchDir scratch;
   auto options = options_for(scratch.file("missions.db"), kFirstDomain + 5);
