@@ -11,6 +11,14 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# Sanitizers (scripts/sanitize.sh): "address,undefined" or "thread", for the whole tree. Every
+# finding stops the test that makes it: UBSan does not recover.
+set(LF_SANITIZE "" CACHE STRING "GCC sanitizers to build with: address,undefined or thread")
+if(LF_SANITIZE)
+  add_compile_options(-fsanitize=${LF_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${LF_SANITIZE})
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
