@@ -50,7 +50,7 @@ target_link_libraries(lf-bench-controller PRIVATE lf_control lf_bench_support)
 target_compile_definitions(lf-bench-controller PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The TCP/JSON API under load, with the server replanning a fleet that follows its plans.
-add_executable(lf-bench-api api_bench.cpp kinematic_fleet.cpp)
+add_executable(lf-bench-api api_bench.cpp api_capacity.cpp kinematic_fleet.cpp)
 target_link_libraries(lf-bench-api PRIVATE lf_server lf_clients lf_missions lf_bench_reachability
                                            lf_bench_gen lf_bench_support lf_planner_io)
 target_compile_definitions(lf-bench-api PRIVATE LF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "base/command_line.hpp"
+#include "bench/api_capacity.hpp"
 #include "bench/arena_instances.hpp"
 #include "bench/bench_env.hpp"
 #include "bench/bench_report.hpp"
@@ -42,14 +43,18 @@ struct Settings {
   double requests_per_client_hz = 40;
   double planner_hz = 10;
   int domain = 151;
+  bool capacity = false;
   std::string out_md;
 };
 
 constexpr const char* kUsage =
     "usage: lf-bench-api [--robots N] [--clients C] [--duration-s T] [--client-rate-hz R]\n"
-    "                    [--planner-hz H] [--domain D] [--out-md FILE]\n"
+    "                    [--planner-hz H] [--domain D] [--capacity] [--out-md FILE]\n"
     "  Half the clients send get_state, half set_goals (lifelong random goals), each paced at\n"
-    "  R requests per second, for T seconds, while the server replans N robots at H Hz.";
+    "  R requests per second, for T seconds, while the server replans N robots at H Hz.\n"
+    "  --capacity: instead, phases of T seconds: get_state and set_goals from 1, 50 and 500\n"
+    "  closed-loop clients, 10000 connections opened and closed, and 50 paced clients alone\n"
+    "  and beside 20 slow (subscribed, never reading) and 200 silent ones.";
 
 // Nothing for --help; throws base::UsageError naming the flag.
 std::optional<Settings> parse(int argc, const char* const* argv) {
@@ -71,6 +76,7 @@ std::optional<Settings> parse(int argc, const char* const* argv) {
   rate("--client-rate-hz", s.requests_per_client_hz);
   rate("--planner-hz", s.planner_hz);
   cli.value("--out-md", [&s](const base::FlagValue& v) { s.out_md = v.text; });
+  cli.on_switch("--capacity", [&s] { s.capacity = true; });
   if (!cli.parse(argc, argv)) return std::nullopt;
   return s;
 }
@@ -164,6 +170,39 @@ std::string fixed(double value, int decimals = 1) {
   return text;
 }
 
+// The capacity phases (bench/api_capacity.hpp) against the running server, and their table.
+int run_capacity_phases(const Settings& settings, const planner::Instance& instance,
+                        const std::vector<std::vector<planner::Vec3>>& pool, unsigned short port,
+                        LineClient& probe, int argc, char** argv) {
+  std::mutex probe_mutex;
+  CapacityFleet fleet{
+      port, &instance, &pool,
+      [&] {
+        const std::lock_guard lock(probe_mutex);
+        const json state = probe.request({{"type", "get_state"}});
+        const auto& stats = state["result"]["planner"]["statistics"];
+        return std::pair{stats["replans"].get<double>(), stats["deadline_misses"].get<double>()};
+      },
+      settings.duration_s};
+  const std::vector<CapacityPhase> phases = run_capacity(fleet);
+  std::ostringstream text;
+  text << "# LF API at capacity\n\nMachine: " << machine_description()
+       << " | Date (UTC): " << utc_timestamp() << " | Commit: " << git_commit(LF_BENCH_SOURCE_DIR)
+       << " | Command: `" << shell_command(argc, argv) << "`\n\n"
+       << "The server replans " << settings.robots << " robots (the arena, 5 poles) at "
+       << settings.planner_hz
+       << " Hz while the robots follow their plans over DDS (a child process) and report at 50 Hz. "
+          "Closed-loop clients send their next request as soon as the reply is in; all of them "
+          "run in this process beside the server, on the same cores. Each phase lasts "
+       << settings.duration_s << " s (the connection churn as long as it takes).\n\n"
+       << capacity_table(phases);
+  std::cout << text.str();
+  if (!settings.out_md.empty()) std::ofstream(settings.out_md) << text.str();
+  int errors = 0;
+  for (const CapacityPhase& phase : phases) errors += phase.errors;
+  return errors > 0 ? 3 : 0;
+}
+
 int run(const Settings& settings, int argc, char** argv) {
   ArenaSpec spec;
   spec.agents = settings.robots;
@@ -216,6 +255,19 @@ int run(const Settings& settings, int argc, char** argv) {
   }
   const json before = probe.request({{"type", "get_state"}});
 
+  const auto shut_down = [&] {
+    server->stop();
+    server_thread.join();
+    server.reset();
+    ::kill(fleet, SIGKILL);
+    ::waitpid(fleet, nullptr, 0);
+    std::filesystem::remove_all(directory);
+  };
+  if (settings.capacity) {
+    const int status = run_capacity_phases(settings, instance, pool, port, probe, argc, argv);
+    shut_down();
+    return status;
+  }
   std::cerr << "lf-bench-api: " << settings.clients << " clients for " << settings.duration_s
             << " s against " << settings.robots << " robots at " << settings.planner_hz << " Hz\n";
   const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -228,13 +280,7 @@ int run(const Settings& settings, int argc, char** argv) {
   }
   for (auto& client : clients) client.join();
   const json after = probe.request({{"type", "get_state"}});
-
-  server->stop();
-  server_thread.join();
-  server.reset();
-  ::kill(fleet, SIGKILL);
-  ::waitpid(fleet, nullptr, 0);
-  std::filesystem::remove_all(directory);
+  shut_down();
 
   std::vector<double> get_state, set_goals;
   int errors = 0;

@@ -10,6 +10,13 @@ std::string ok_reply(const RequestId& id, const ordered_json& result) {
   return dump_line(ordered_json{{"id", to_json(id)}, {"ok", true}, {"result", result}});
 }
 
+std::string ok_reply_text(const RequestId& id, std::string_view result_json) {
+  std::string line = "{\"id\":";
+  line.append(dump_line(to_json(id))).append(",\"ok\":true,\"result\":");
+  line.append(result_json).append("}");
+  return line;
+}
+
 std::string error_reply(const ApiError& error) {
   ordered_json details{{"code", to_string(error.code)}, {"message", error.message}};
   if (!error.field.empty()) details["field"] = error.field;

@@ -14,6 +14,9 @@ namespace lf::api {
 
 // {"id": id, "ok": true, "result": result}
 std::string ok_reply(const RequestId& id, const nlohmann::ordered_json& result);
+// The same with the result already serialized (compact JSON, as dump_line writes it): for a
+// result shared by many replies.
+std::string ok_reply_text(const RequestId& id, std::string_view result_json);
 // {"id": error.id or null, "ok": false, "error": {"code", "message", "field" (when known)}}
 std::string error_reply(const ApiError& error);
 // The same with the id of the request it answers (for errors found after parsing).

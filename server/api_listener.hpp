@@ -2,6 +2,7 @@
 // adds each to the server's ConnectionRegistry, which fans stream events out.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "server/asio.hpp"
@@ -22,10 +23,20 @@ class ApiListener {
   void accept();
 
   boost::asio::ip::tcp::acceptor acceptor_;
+  boost::asio::steady_timer retry_;  // after a failed accept
   RequestHandler handler_;
   ConnectionRegistry& registry_;
   ConnectionLimits limits_;
 };
+
+// After a failed accept (out of file descriptors, say): `accept_again` 100 ms later rather than at
+// once, which would spin; nothing when the acceptor was closed. Logged on stderr.
+void retry_accept(boost::asio::steady_timer& timer, const boost::system::error_code& error,
+                  std::function<void()> accept_again);
+
+// The clients the registry holds have reached limits.max_clients: the refusal, as one line.
+bool at_client_limit(ConnectionRegistry& registry, const ConnectionLimits& limits);
+std::string client_limit_message(const ConnectionLimits& limits);
 
 // An acceptor listening on address:port; throws std::runtime_error naming `what` and the address.
 boost::asio::ip::tcp::acceptor listening_acceptor(boost::asio::io_context& io,

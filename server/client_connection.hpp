@@ -33,6 +33,9 @@ struct ConnectionLimits {
   double request_burst = 400;               // token bucket size
   std::size_t event_queue_bytes = 1 << 20;  // stream events beyond this are dropped (counted)
   std::size_t reply_queue_bytes = 8 << 20;  // a client that reads nothing is disconnected
+  // Clients at once, TCP and WebSocket together: one more is told so and closed, so that a
+  // flood of connections cannot use up the server's file descriptors.
+  std::size_t max_clients = 1000;
 };
 
 class ClientConnection : public std::enable_shared_from_this<ClientConnection> {

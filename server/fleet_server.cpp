@@ -47,14 +47,14 @@ FleetServer::FleetServer(ServerOptions options)
       [this](const api::ParsedRequest& request, ClientConnection& connection) {
         return handle_request(*this, request, connection);
       },
-      connections_);
+      connections_, options_.connection_limits);
   if (options_.http) {
     http_ = std::make_unique<HttpListener>(
         io_, *options_.http,
         [this](const api::ParsedRequest& request, ClientConnection& connection) {
           return handle_request(*this, request, connection);
         },
-        connections_);
+        connections_, options_.connection_limits);
   }
   loop_ = std::make_unique<PlanningLoop>(
       options_.fleet, fleet_, [this](const FleetPlan& plan) { on_plan(plan); }, options_.planner);

@@ -21,6 +21,7 @@
 #include "server/goal_feasibility.hpp"
 #include "server/http_listener.hpp"
 #include "server/planning_loop.hpp"
+#include "server/state_snapshots.hpp"
 #include "server/token_attempt_limiter.hpp"
 #include "storage/mission_store.hpp"
 
@@ -44,6 +45,7 @@ struct ServerOptions {
   double replan_tracking_error = 0.3;
   std::optional<HttpOptions> http;           // set: the web view (page and WebSocket API)
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)
+  ConnectionLimits connection_limits;        // per client, and how many at once
   TokenAttemptLimits token_attempts;         // failed tokens before token checks pause
   // Not empty: problems of replans that do not end solved are written there (post-mortems).
   std::filesystem::path record_problems_dir;
@@ -73,6 +75,7 @@ class FleetServer {
   const api::AccessControl& access() const { return access_; }
   const GoalFeasibility& goal_feasibility() const { return goal_feasibility_; }
   TokenAttemptLimiter& token_attempts() { return token_attempts_; }
+  StateSnapshots& state_snapshots() { return state_snapshots_; }
   bool emergency_stopped() const { return emergency_stopped_; }
   void set_emergency_stopped(bool stopped) { emergency_stopped_ = stopped; }
   void server_event(const std::string& kind, const std::string& message,
@@ -97,6 +100,7 @@ class FleetServer {
   GoalFeasibility goal_feasibility_;
   api::AccessControl access_;
   TokenAttemptLimiter token_attempts_;
+  StateSnapshots state_snapshots_{std::chrono::milliseconds(10)};
   FleetModel fleet_;
   storage::MissionStore store_;
   boost::asio::io_context io_;

@@ -102,6 +102,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (!same_origin({origin.data(), origin.size()}, {host.data(), host.size()}))
       return refuse(http::status::forbidden, "a page of another origin may not use the API",
                     request.version());
+    if (at_client_limit(registry_, limits_))
+      return refuse(http::status::service_unavailable, client_limit_message(limits_),
+                    request.version());
     auto socket = std::make_shared<WebSocketStream>(std::move(stream_));
     socket->set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     socket->async_accept(request, [socket, handler = handler_, &registry = registry_,
@@ -135,6 +138,7 @@ HttpListener::HttpListener(asio::io_context& io, HttpOptions options, RequestHan
     : io_(io),
       options_(std::move(options)),
       acceptor_(listening_acceptor(io, options_.address, options_.port, "--http")),
+      retry_(io),
       handler_(std::move(handler)),
       registry_(registry),
       limits_(limits) {
@@ -148,10 +152,7 @@ unsigned short HttpListener::port() const {
 void HttpListener::accept() {
   acceptor_.async_accept(asio::make_strand(io_),
                          [this](beast::error_code error, tcp::socket socket) {
-                           if (error) {
-                             if (error != asio::error::operation_aborted) accept();
-                             return;
-                           }
+                           if (error) return retry_accept(retry_, error, [this] { accept(); });
                            beast::error_code ignored;
                            socket.set_option(tcp::no_delay(true), ignored);
                            std::make_shared<HttpSession>(std::move(socket), options_.web_root,

@@ -34,6 +34,7 @@ class HttpListener {
   boost::asio::io_context& io_;
   HttpOptions options_;
   boost::asio::ip::tcp::acceptor acceptor_;
+  boost::asio::steady_timer retry_;  // after a failed accept
   RequestHandler handler_;
   ConnectionRegistry& registry_;
   ConnectionLimits limits_;

@@ -35,7 +35,7 @@ constexpr const char* kUsage =
     "                 [--turn-back-spread F] [--stop-at-sides on|off]\n"
     "                 [--walk-back-from-sides on|off] [--step-aside on|off]\n"
     "                 [--refuges on|off] [--token-pause S] [--heartbeat-ms MS]\n"
-    "                 [--telemetry-retention-h H]\n"
+    "                 [--telemetry-retention-h H] [--max-clients N]\n"
     "  --fleet    instance file (docs/instance-format.md): its agents are the robots\n"
     "  --listen   API address, default 127.0.0.1:7700 (loopback)\n"
     "  --http     the web view's address (docs/web.md): its page over HTTP and the API's\n"
@@ -59,6 +59,8 @@ constexpr const char* kUsage =
     "             (new goals wait until every active goal is reached, then start together)\n"
     "  --tokens   token file ({\"tokens\": [{\"name\", \"token\", \"role\"}]}); none: open "
     "access\n"
+    "  --max-clients  API clients at once, TCP and WebSocket together (docs/api.md, Limits):\n"
+    "             one more is refused with rate_limited; default 1000, from 1 to 100000\n"
     "  --token-pause  seconds token checks are refused after too many wrong tokens on a\n"
     "             connection or from an address (docs/api.md, Limits); default 30, from 0.1\n"
     "             to 3600\n"
@@ -108,6 +110,7 @@ struct Arguments {
   lf::planner::RefugeSettings refuge = lf::server::LoopSettings{}.refuge;
   double heartbeat_ms = static_cast<double>(lf::server::HeartbeatSettings{}.period.count());
   double telemetry_retention_h = 24 * 7;
+  double max_clients = static_cast<double>(lf::server::ConnectionLimits{}.max_clients);
   double token_pause_s =
       std::chrono::duration<double>(lf::server::TokenAttemptLimits{}.pause).count();
   bool commit_ahead_given = false;  // else default_commit_ahead of the fleet
@@ -129,6 +132,7 @@ std::vector<NumericFlag> numeric_flags(Arguments& args) {
       {"--rate-hz", lf::api::kMinPlannerRateHz, lf::api::kMaxPlannerRateHz, "Hz", &args.rate_hz},
       {"--token-pause", 0.1, 3600, "seconds", &args.token_pause_s},
       {"--telemetry-retention-h", 0, 87600, "hours", &args.telemetry_retention_h},
+      {"--max-clients", 1, 100000, "a whole number of clients", &args.max_clients, true},
       {"--robot-margin", 0, 1, "metres", &args.robot_margin},
       {"--commit-ahead", 0, 2, "seconds", &args.commit_ahead_s, false, &args.commit_ahead_given},
       {"--moving-margin", 0, 1, "metres", &args.moving.margin},
@@ -254,6 +258,7 @@ int main(int argc, char** argv) {
     options.listen_address = listen->first;
     options.port = listen->second;
     options.database = args.db;
+    options.connection_limits.max_clients = static_cast<std::size_t>(args.max_clients);
     options.telemetry_retention =
         std::chrono::milliseconds(std::llround(args.telemetry_retention_h * 3600 * 1000));
     if (http) options.http = lf::server::HttpOptions{http->first, http->second, web_root(args)};

@@ -237,6 +237,31 @@ TEST(ServerApi, TelemetryOlderThanTheRetentionIsDeletedOnSchedule) {
   EXPECT_EQ(items[0]["time_ms"], now - 1'000);
 }
 
+TEST(ServerApi, ClientsBeyondTheLimitAreToldSoAndClosed) {
+  const ScratchDir scratch;
+  auto options = options_for(scratch.file("missions.db"), kFirstDomain + 8);
+  options.connection_limits.max_clients = 3;
+  RunningServer running(std::move(options));
+  std::vector<std::unique_ptr<LineClient>> clients;
+  for (int i = 0; i < 3; ++i) {
+    clients.push_back(std::make_unique<LineClient>("127.0.0.1", running.port()));
+    ASSERT_TRUE(clients.back()->request(json{{"type", "hello"}, {"protocol", 1}})["ok"]);
+  }
+  LineClient extra("127.0.0.1", running.port());
+  const auto refusal = extra.read_line();
+  ASSERT_TRUE(refusal.has_value());
+  const json refused = json::parse(*refusal);
+  EXPECT_EQ(refused["error"]["code"], "rate_limited") << refused;
+  EXPECT_EQ(refused["error"]["field"], "connection") << refused;
+  EXPECT_FALSE(extra.read_line().has_value()) << "the refused connection stays open";
+  // The clients it has go on; one gone, a new one is taken.
+  EXPECT_TRUE(clients[0]->request(json{{"type", "get_state"}})["ok"]);
+  clients.pop_back();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  LineClient next("127.0.0.1", running.port());
+  EXPECT_TRUE(next.request(json{{"type", "hello"}, {"protocol", 1}})["ok"]);
+}
+
 TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
   const ScratchDir scratch;
   auto options = options_for(scratch.file("missions.db"), kFirstDomain + 5);
