@@ -44,17 +44,21 @@ struct Settings {
   double planner_hz = 10;
   int domain = 151;
   bool capacity = false;
+  double state_snapshot_ms = 10;
   std::string out_md;
 };
 
 constexpr const char* kUsage =
     "usage: lf-bench-api [--robots N] [--clients C] [--duration-s T] [--client-rate-hz R]\n"
-    "                    [--planner-hz H] [--domain D] [--capacity] [--out-md FILE]\n"
+    "                    [--planner-hz H] [--domain D] [--capacity] [--state-snapshot-ms M]\n"
+    "                    [--out-md FILE]\n"
     "  Half the clients send get_state, half set_goals (lifelong random goals), each paced at\n"
     "  R requests per second, for T seconds, while the server replans N robots at H Hz.\n"
     "  --capacity: instead, phases of T seconds: get_state and set_goals from 1, 50 and 500\n"
     "  closed-loop clients, 10000 connections opened and closed, and 50 paced clients alone\n"
-    "  and beside 20 slow (subscribed, never reading) and 200 silent ones.";
+    "  and beside 20 slow (subscribed, never reading) and 200 silent ones.\n"
+    "  --state-snapshot-ms: the server's get_state snapshot period (default 10; 0: none, every\n"
+    "  request builds its own), for comparing the two.";
 
 // Nothing for --help; throws base::UsageError naming the flag.
 std::optional<Settings> parse(int argc, const char* const* argv) {
@@ -77,6 +81,9 @@ std::optional<Settings> parse(int argc, const char* const* argv) {
   rate("--planner-hz", s.planner_hz);
   cli.value("--out-md", [&s](const base::FlagValue& v) { s.out_md = v.text; });
   cli.on_switch("--capacity", [&s] { s.capacity = true; });
+  cli.value("--state-snapshot-ms", [&s](const base::FlagValue& v) {
+    s.state_snapshot_ms = static_cast<double>(v.integer(0, 1000));
+  });
   if (!cli.parse(argc, argv)) return std::nullopt;
   return s;
 }
@@ -240,6 +247,8 @@ int run(const Settings& settings, int argc, char** argv) {
   options.database = directory / "missions.db";
   options.dds.domain_id = static_cast<dds_domainid_t>(settings.domain);
   options.planner.rate_hz = settings.planner_hz;
+  options.state_snapshot_period =
+      std::chrono::milliseconds(static_cast<long>(settings.state_snapshot_ms));
   auto server = std::make_unique<server::FleetServer>(std::move(options));
   std::thread server_thread([&] { server->run(); });
   const unsigned short port = server->port();

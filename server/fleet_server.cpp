@@ -38,6 +38,7 @@ FleetServer::FleetServer(ServerOptions options)
       goal_feasibility_(options_.fleet),
       access_(options_.access ? *options_.access : api::AccessControl::open_access()),
       token_attempts_(options_.token_attempts),
+      state_snapshots_(options_.state_snapshot_period),
       fleet_(robots_of(options_.fleet), model_options(options_)),
       store_(storage::MissionStoreOptions{.path = options_.database,
                                           .telemetry_period = options_.telemetry_period}) {

@@ -46,7 +46,10 @@ struct ServerOptions {
   std::optional<HttpOptions> http;           // set: the web view (page and WebSocket API)
   std::optional<api::AccessControl> access;  // none: open access (loopback setups)
   ConnectionLimits connection_limits;        // per client, and how many at once
-  TokenAttemptLimits token_attempts;         // failed tokens before token checks pause
+  // How old get_state's shared snapshot of the whole fleet may grow (state_snapshots.hpp); 0:
+  // every request builds its own.
+  std::chrono::milliseconds state_snapshot_period{10};
+  TokenAttemptLimits token_attempts;  // failed tokens before token checks pause
   // Not empty: problems of replans that do not end solved are written there (post-mortems).
   std::filesystem::path record_problems_dir;
 };
@@ -100,7 +103,7 @@ class FleetServer {
   GoalFeasibility goal_feasibility_;
   api::AccessControl access_;
   TokenAttemptLimiter token_attempts_;
-  StateSnapshots state_snapshots_{std::chrono::milliseconds(10)};
+  StateSnapshots state_snapshots_;
   FleetModel fleet_;
   storage::MissionStore store_;
   boost::asio::io_context io_;
