@@ -55,10 +55,14 @@ void DdsBridge::listen(std::stop_token stop) {
     if (!states_.wait_for_data(std::chrono::milliseconds(100))) continue;
     for (const fleet::RobotState& state : states_.take()) {
       const FleetModel::Arrival arrival = fleet_.on_robot_state(state, unix_ms_now());
+      if (arrival == FleetModel::Arrival::implausible)
+        refused_.write("robot " + state.robot + ": " +
+                       fleet_.implausible_because(state).value_or("implausible"));
+      else if (arrival == FleetModel::Arrival::unknown_robot)
+        refused_.write("robot " + state.robot + ": not one of the fleet's");
       if (on_state_) on_state_(state, arrival);
     }
-    for (const std::string& rejected : states_.take_rejections())
-      std::cerr << "lf-server: robot state rejected: " << rejected << "\n";
+    for (const std::string& rejected : states_.take_rejections()) refused_.write(rejected);
   }
 }
 

@@ -11,6 +11,7 @@
 #include "server/fleet_model.hpp"
 #include "server/heartbeat_publisher.hpp"
 #include "server/planning_loop.hpp"
+#include "server/rate_limited_log.hpp"
 
 namespace lf::server {
 
@@ -37,6 +38,7 @@ class DdsBridge {
   dds::PlanWriter plans_;
   dds::Reader<fleet::RobotState> states_;
   HeartbeatPublisher heartbeat_;
+  RateLimitedLog refused_{"lf-server: robot state refused"};  // the listener's only
   std::jthread listener_;
 };
 

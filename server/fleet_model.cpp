@@ -1,7 +1,10 @@
 #include "server/fleet_model.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
+
+#include "server/state_plausibility.hpp"
 
 namespace lf::server {
 
@@ -31,6 +34,7 @@ FleetModel::Arrival FleetModel::on_robot_state(const fleet::RobotState& state, T
   std::lock_guard lock(mutex_);
   RobotRecord* robot = find_robot(state.robot);
   if (robot == nullptr) return Arrival::unknown_robot;
+  if (implausible_because(state)) return Arrival::implausible;
   const Arrival arrival = !robot->state.has_value() ? Arrival::first_seen
                           : robot->lost             ? Arrival::found_again
                                                     : Arrival::heard;
@@ -39,6 +43,13 @@ FleetModel::Arrival FleetModel::on_robot_state(const fleet::RobotState& state, T
   robot->lost = false;
   if (arrival != Arrival::heard) ++version_;
   return arrival;
+}
+
+std::optional<std::string> FleetModel::implausible_because(const fleet::RobotState& state) const {
+  // The workspace never changes: no lock.
+  constexpr double kEverywhere = std::numeric_limits<double>::infinity();
+  return implausible(state, options_.workspace.value_or(planner::Workspace{
+                                Vec3::Constant(-kEverywhere), Vec3::Constant(kEverywhere)}));
 }
 
 std::vector<std::string> FleetModel::mark_lost(TimeMs now) {

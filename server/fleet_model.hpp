@@ -92,6 +92,9 @@ struct FleetModelOptions {
   TimeMs settle_ms = 300;       // a goal is reached after this long within the target radius
   double target_radius = 0.1;
   GoalMode goal_mode = GoalMode::asynchronous;
+  // States outside it (give or take PlausibleState's slack) are refused: state_plausibility.hpp.
+  // None: positions are not bounded (the other limits still hold).
+  std::optional<planner::Workspace> workspace{};
 };
 
 class FleetModel {
@@ -102,9 +105,12 @@ class FleetModel {
   std::vector<std::string> robot_ids() const;
 
   // A robot's agent reported: whether the robot was known and heard, appeared for the first
-  // time, or is back after it was lost.
-  enum class Arrival { heard, first_seen, found_again, unknown_robot };
+  // time, or is back after it was lost; or the state was refused, the robot not being one of the
+  // fleet's or the state no robot's (state_plausibility.hpp: implausible() says why).
+  enum class Arrival { heard, first_seen, found_again, unknown_robot, implausible };
   Arrival on_robot_state(const fleet::RobotState& state, TimeMs now);
+  // Why on_robot_state() refuses `state` as implausible, or nothing.
+  std::optional<std::string> implausible_because(const fleet::RobotState& state) const;
   // Robots silent past lost_after_ms, now marked lost (each once).
   std::vector<std::string> mark_lost(TimeMs now);
 

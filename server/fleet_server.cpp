@@ -28,6 +28,7 @@ std::vector<RobotRecord> robots_of(const planner::Instance& fleet) {
 FleetModelOptions model_options(const ServerOptions& options) {
   FleetModelOptions model = options.model;
   model.target_radius = options.fleet.target_radius;
+  model.workspace = options.fleet.workspace;
   return model;
 }
 
@@ -145,6 +146,9 @@ void FleetServer::on_plan(const FleetPlan& plan) {
 }
 
 void FleetServer::on_robot_state(const fleet::RobotState& state, FleetModel::Arrival arrival) {
+  // A refused state is no robot's: neither history nor subscribers get it.
+  if (arrival == FleetModel::Arrival::unknown_robot || arrival == FleetModel::Arrival::implausible)
+    return;
   if (arrival == FleetModel::Arrival::found_again) {
     server_event("robot_found", "its state arrived again: it is planned for once more",
                  state.robot);
