@@ -34,6 +34,13 @@ bool finite_pose(const fleet::Pose& pose) {
          pose.orientation.coeffs().norm() > 1e-6;
 }
 
+// No fleet spans 100 km: a coordinate beyond it is garbage, whatever sent it.
+constexpr double kMaxCoordinate = 1e5;
+// How far ahead of the agent's own clock (its last step) a pose may be stamped: motion capture
+// stamps what it saw, which is never in the future. One such pose would otherwise become the
+// estimator's newest and make every real pose after it too late.
+constexpr fleet::TimeNs kMaxPoseLead = 1'000'000'000;
+
 }  // namespace
 
 ControlAgent::ControlAgent(std::string robot, const AgentParameters& parameters)
@@ -55,6 +62,8 @@ void ControlAgent::note_time(fleet::TimeNs t) {
 
 bool ControlAgent::on_pose(const fleet::Pose& pose) {
   if (pose.robot != robot_ || !finite_pose(pose)) return false;
+  if (pose.position.cwiseAbs().maxCoeff() > kMaxCoordinate) return false;
+  if (last_step_ && pose.stamp > *last_step_ + kMaxPoseLead) return false;
   const std::optional<fleet::TimeNs> newest = estimator_.newest_stamp();
   const PoseUse use =
       estimator_.add_pose(pose.stamp, pose.position, yaw_from_quaternion(pose.orientation));

@@ -4,7 +4,7 @@
 #include <limits>
 #include <utility>
 
-#include "server/state_plausibility.hpp"
+#include "fleet_api/state_plausibility.hpp"
 
 namespace lf::server {
 
@@ -47,9 +47,8 @@ FleetModel::Arrival FleetModel::on_robot_state(const fleet::RobotState& state, T
 
 std::optional<std::string> FleetModel::implausible_because(const fleet::RobotState& state) const {
   // The workspace never changes: no lock.
-  constexpr double kEverywhere = std::numeric_limits<double>::infinity();
-  return implausible(state, options_.workspace.value_or(planner::Workspace{
-                                Vec3::Constant(-kEverywhere), Vec3::Constant(kEverywhere)}));
+  if (!options_.workspace) return fleet::implausible(state);
+  return fleet::implausible(state, options_.workspace->min, options_.workspace->max);
 }
 
 std::vector<std::string> FleetModel::mark_lost(TimeMs now) {

@@ -92,8 +92,8 @@ struct FleetModelOptions {
   TimeMs settle_ms = 300;       // a goal is reached after this long within the target radius
   double target_radius = 0.1;
   GoalMode goal_mode = GoalMode::asynchronous;
-  // States outside it (give or take PlausibleState's slack) are refused: state_plausibility.hpp.
-  // None: positions are not bounded (the other limits still hold).
+  // States outside it (give or take a metre) are refused: fleet_api/state_plausibility.hpp.
+  // None: positions are bounded by its box of 100 km only (the other limits still hold).
   std::optional<planner::Workspace> workspace{};
 };
 
@@ -106,7 +106,7 @@ class FleetModel {
 
   // A robot's agent reported: whether the robot was known and heard, appeared for the first
   // time, or is back after it was lost; or the state was refused, the robot not being one of the
-  // fleet's or the state no robot's (state_plausibility.hpp: implausible() says why).
+  // fleet's or the state no robot's (fleet_api/state_plausibility.hpp).
   enum class Arrival { heard, first_seen, found_again, unknown_robot, implausible };
   Arrival on_robot_state(const fleet::RobotState& state, TimeMs now);
   // Why on_robot_state() refuses `state` as implausible, or nothing.

@@ -109,7 +109,7 @@ void AgentNode::take_plans(fleet::TimeNs now) {
 }
 
 void AgentNode::take_surroundings(fleet::TimeNs now) {
-  team_.on_robot_states(others_.take());
+  team_.on_robot_states(others_.take(), now);
   team_.on_heartbeats(heartbeats_.take(), now);
   team_.check_server(now, out_);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "fleet_api/state_plausibility.hpp"
+
 namespace lf::control {
 namespace {
 
@@ -53,9 +55,12 @@ void AgentTeam::set_static_world(const scenario::Scenario& world) {
                                                         world.octomap.get(), range);
 }
 
-void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states) {
+void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states, fleet::TimeNs now) {
+  constexpr fleet::TimeNs kMaxStateLead = 1'000'000'000;
   for (const fleet::RobotState& state : states) {
     if (find(state.robot) != nullptr) continue;
+    if (fleet::implausible(state)) continue;
+    if (now > 0 && state.stamp > now + kMaxStateLead) continue;
     auto [at, added] = world_.remote_index.emplace(state.robot, world_.remote.size());
     if (added) world_.remote.emplace_back();
     NeighbourState& n = world_.remote[at->second];

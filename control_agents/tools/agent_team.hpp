@@ -60,8 +60,11 @@ class AgentTeam {
   void set_static_world(const scenario::Scenario& world);
 
   // The newest states of robots of other teams (the team's own are ignored): the safety filters
-  // keep clear of them.
-  void on_robot_states(const std::vector<fleet::RobotState>& states);
+  // keep clear of them. States that cannot be a robot's (fleet_api/state_plausibility.hpp), and
+  // states stamped more than a second after `now` (the team's clock, 0 when not known yet), are
+  // refused: a future stamp would make every real state after it look older and be dropped,
+  // freezing the neighbour where the stamp put it.
+  void on_robot_states(const std::vector<fleet::RobotState>& states, fleet::TimeNs now);
   // Heartbeats of the server, taken at `now`: their obstacles replace the previous ones.
   void on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now);
   // Once a heartbeat was heard: past server_timeout without one, every robot goes to its

@@ -1,25 +1,27 @@
-// Which robot states the fleet model refuses as no robot's (server/state_plausibility.hpp): each
-// limit names its field, states just inside pass, and a planar workspace bounds z as tightly.
+// Which robot states the readers of lf/robot_state refuse as no robot's
+// (fleet_api/state_plausibility.hpp): each limit names its field, states just inside pass, and a
+// planar workspace bounds z as tightly.
 #include <gtest/gtest.h>
 
-#include "server/state_plausibility.hpp"
+#include "fleet_api/state_plausibility.hpp"
+#include "planner/instance.hpp"
 
-namespace lf::server {
+namespace lf::fleet {
 namespace {
 
 planner::Workspace arena() {
   return {planner::Vec3(0, 0, 0), planner::Vec3(6, 6, 2)};
 }
 
-fleet::RobotState at(const planner::Vec3& position) {
-  fleet::RobotState state;
+RobotState at(const planner::Vec3& position) {
+  RobotState state;
   state.robot = "cf01";
   state.position = position;
   return state;
 }
 
-std::string why(const fleet::RobotState& state, const planner::Workspace& workspace = arena()) {
-  return implausible(state, workspace).value_or("");
+std::string why(const RobotState& state, const planner::Workspace& workspace = arena()) {
+  return implausible(state, workspace.min, workspace.max).value_or("");
 }
 
 TEST(StatePlausibility, EachLimitNamesItsField) {
@@ -46,6 +48,11 @@ TEST(StatePlausibility, EachLimitNamesItsField) {
   EXPECT_EQ(why(lost).rfind("RobotState.position_uncertainty: ", 0), 0u);
 }
 
+TEST(StatePlausibility, WithoutBoundsOnlyTheHundredKilometreBox) {
+  EXPECT_EQ(implausible(at({-5e4, 3, 1e4})), std::nullopt);
+  EXPECT_NE(implausible(at({3, 1e300, 1})), std::nullopt);
+}
+
 TEST(StatePlausibility, APlanarWorkspaceBoundsHeightToo) {
   const planner::Workspace floor{planner::Vec3(0, 0, 0), planner::Vec3(6, 6, 0)};
   EXPECT_EQ(why(at({3, 3, 0.5}), floor), "");
@@ -54,4 +61,4 @@ TEST(StatePlausibility, APlanarWorkspaceBoundsHeightToo) {
 }
 
 }  // namespace
-}  // namespace lf::server
+}  // namespace lf::fleet
