@@ -183,6 +183,49 @@ TEST(AgentTeam, WithoutAServerEverHeardNoRobotWaitsForOne) {
   EXPECT_EQ(statuses["cf01"].back(), fleet::AgentStatus::idle);
 }
 
+// cf01 hovering at (1, 1, 1) with its commands, while a neighbour of another process reports:
+// `first` once, then every 10 ms a state far away at (5, 5, 1).
+std::vector<fleet::Command> hover_beside(const std::optional<fleet::RobotState>& first) {
+  AgentTeam team = team_of({"cf01"});
+  std::vector<fleet::Command> commands;
+  for (fleet::TimeNs t = 10 * kMs; t <= 1500 * kMs; t += 10 * kMs) {
+    std::vector<fleet::RobotState> states;
+    if (t == 100 * kMs && first) states.push_back(*first);
+    fleet::RobotState far;
+    far.robot = "x9";
+    far.stamp = t;
+    far.position = {5, 5, 1};
+    if (t > 100 * kMs) states.push_back(far);
+    team.on_robot_states(states, team.clock().value_or(0));
+    TeamOutput out;
+    team.on_poses_lockstep({pose_of("cf01", t)}, out);
+    if (auto command = command_for(out, "cf01")) commands.push_back(*command);
+  }
+  return commands;
+}
+
+// A neighbour's state stamped an hour ahead, or moving at 1e300 m/s, right beside cf01, is
+// refused: it neither pushes cf01 away nor freezes the neighbour there, so cf01 hovers exactly as
+// beside a neighbour that was always far away.
+TEST(AgentTeam, ANeighboursFutureOrImplausibleStateIsRefused) {
+  const std::vector<fleet::Command> clean = hover_beside(std::nullopt);
+  fleet::RobotState close;
+  close.robot = "x9";
+  close.stamp = 100 * kMs + 3'600'000 * kMs;
+  close.position = {1.25, 1, 1};
+  fleet::RobotState fast = close;
+  fast.stamp = 100 * kMs;
+  fast.velocity = {1e300, 0, 0};
+  for (const fleet::RobotState& hostile : {close, fast}) {
+    const std::vector<fleet::Command> commands = hover_beside(hostile);
+    ASSERT_EQ(commands.size(), clean.size());
+    for (std::size_t k = 0; k < clean.size(); ++k) {
+      EXPECT_EQ(commands[k].attitude.roll, clean[k].attitude.roll) << "step " << k;
+      EXPECT_EQ(commands[k].attitude.pitch, clean[k].attitude.pitch) << "step " << k;
+    }
+  }
+}
+
 TEST(AgentTeam, RepeatedIdsAreRejected) {
   EXPECT_THROW(team_of({"cf01", "cf01"}), std::invalid_argument);
 }
