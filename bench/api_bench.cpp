@@ -228,7 +228,12 @@ int run(const Settings& settings, int argc, char** argv) {
   if (fleet == 0) {
     std::atomic<bool> stop{false};
     std::thread timer([&] {
-      std::this_thread::sleep_for(std::chrono::duration<double>(settings.duration_s + 10));
+      // The capacity run's phases (bench/api_capacity.hpp) each take the duration and a few
+      // seconds to set up; the fleet outlives them all (the parent kills it at the end).
+      const double lifetime_s = settings.capacity
+                                    ? kCapacityPhases * (settings.duration_s + 5) + 120
+                                    : settings.duration_s + 10;
+      std::this_thread::sleep_for(std::chrono::duration<double>(lifetime_s));
       stop = true;
     });
     KinematicFleet robots(

@@ -23,6 +23,7 @@ using nlohmann::json;
 // One client's share of a phase.
 struct Share {
   std::vector<double> latencies_ms;
+  int answered = 0;
   int errors = 0;
   int rate_limited = 0;
   std::string first_error;
@@ -83,7 +84,9 @@ void run_client(const CapacityFleet& fleet, bool setter, int index, Clock::durat
       break;
     }
     const std::string ok = "{\"id\":" + std::to_string(id) + ",\"ok\":true";
-    if (reply->compare(0, ok.size(), ok) != 0) {
+    if (reply->compare(0, ok.size(), ok) == 0) {
+      ++share.answered;
+    } else {
       const bool limited = reply->find("\"rate_limited\"") != std::string::npos;
       (limited ? share.rate_limited : share.errors) += 1;
       if (!limited && share.first_error.empty()) share.first_error = reply->substr(0, 300);
@@ -99,7 +102,7 @@ void run_client(const CapacityFleet& fleet, bool setter, int index, Clock::durat
 CapacityPhase run_phase(const CapacityFleet& fleet, const std::string& name, int clients,
                         bool setters, Clock::duration period = {}) {
   std::cerr << "lf-bench-api: " << name << ", " << clients << " clients\n";
-  CapacityPhase phase{name, clients, fleet.phase_seconds, {}, 0, {}, 0, 0, {}};
+  CapacityPhase phase{.name = name, .clients = clients, .seconds = fleet.phase_seconds};
   std::vector<Share> shares(static_cast<std::size_t>(clients));
   const auto start =
       Clock::now() + std::chrono::seconds(2) + std::chrono::milliseconds(4 * clients);
@@ -119,6 +122,7 @@ CapacityPhase run_phase(const CapacityFleet& fleet, const std::string& name, int
     phase.latencies_ms.insert(phase.latencies_ms.end(), share.latencies_ms.begin(),
                               share.latencies_ms.end());
     phase.errors += share.errors;
+    phase.answered += share.answered;
     limited += share.rate_limited;
     if (phase.first_error.empty()) phase.first_error = share.first_error;
   }
@@ -142,7 +146,7 @@ std::size_t open_descriptors() {
 CapacityPhase churn_connections(const CapacityFleet& fleet) {
   constexpr int kConnections = 10000, kThreads = 8;
   std::cerr << "lf-bench-api: " << kConnections << " connections opened and closed\n";
-  CapacityPhase phase{"connect, hello, close", kThreads, 0, {}, 0, {}, 0, 0, {}};
+  CapacityPhase phase{.name = "connect, hello, close", .clients = kThreads};
   const std::size_t descriptors_before = open_descriptors();
   const auto before = fleet.planner_counts();
   std::vector<Share> shares(kThreads);
@@ -159,7 +163,7 @@ CapacityPhase churn_connections(const CapacityFleet& fleet) {
                         client.read_line().value_or("").rfind("{\"id\":1,\"ok\":true", 0) == 0;
         share.latencies_ms.push_back(
             std::chrono::duration<double, std::milli>(Clock::now() - opened).count());
-        if (!ok) ++share.errors;
+        (ok ? share.answered : share.errors) += 1;
       }
     });
   for (auto& thread : threads) thread.join();
@@ -169,6 +173,7 @@ CapacityPhase churn_connections(const CapacityFleet& fleet) {
     phase.latencies_ms.insert(phase.latencies_ms.end(), share.latencies_ms.begin(),
                               share.latencies_ms.end());
     phase.errors += share.errors;
+    phase.answered += share.answered;
   }
   phase.planner_hz = (after.first - before.first) / phase.seconds;
   phase.deadline_misses = after.second - before.second;
@@ -216,6 +221,10 @@ std::vector<CapacityPhase> run_capacity(const CapacityFleet& fleet) {
       phases.push_back(run_phase(
           fleet, setters ? "set_goals, closed loop" : "get_state, closed loop", clients, setters));
   phases.push_back(churn_connections(fleet));
+  // The target's load: 20000 get_state/s offered by 125 clients at 160/s each (under the
+  // per-connection limit of 200/s), its latency measured.
+  phases.push_back(run_phase(fleet, "get_state at 160/s each (20000/s offered)", 125, false,
+                             std::chrono::microseconds(6250)));
   const auto paced = std::chrono::milliseconds(25);
   phases.push_back(run_phase(fleet, "get_state at 40/s each, alone", 50, false, paced));
   {
@@ -231,12 +240,12 @@ std::vector<CapacityPhase> run_capacity(const CapacityFleet& fleet) {
 
 std::string capacity_table(const std::vector<CapacityPhase>& phases) {
   std::ostringstream table;
-  table
-      << "| phase | clients | replies | replies/s | p50 ms | p99 ms | max ms | errors | planner Hz "
-         "| deadline misses | note |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  table << "| phase | clients | replies | answered/s | p50 ms | p99 ms | max ms | errors | planner "
+           "Hz "
+           "| deadline misses | note |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const CapacityPhase& p : phases) {
     table << "| " << p.name << " | " << p.clients << " | " << p.latencies_ms.size() << " | "
-          << fixed(p.latencies_ms.size() / p.seconds, 0) << " | "
+          << fixed(p.answered / p.seconds, 0) << " | "
           << fixed(percentile(p.latencies_ms, 0.5).value_or(0), 2) << " | "
           << fixed(percentile(p.latencies_ms, 0.99).value_or(0), 2) << " | "
           << fixed(percentile(p.latencies_ms, 1).value_or(0), 2) << " | " << p.errors << " | "

@@ -18,12 +18,13 @@ struct CapacityPhase {
   std::string name;
   int clients = 0;
   double seconds = 0;
-  std::vector<double> latencies_ms;  // one per reply
+  std::vector<double> latencies_ms{};  // one per reply
+  int answered = 0;                    // replies that were ok (not refused as rate_limited)
   int errors = 0;
-  std::string first_error;
+  std::string first_error{};
   double planner_hz = 0;
   double deadline_misses = 0;
-  std::string note;  // what else the phase measured
+  std::string note{};  // what else the phase measured
 };
 
 struct CapacityFleet {
@@ -34,6 +35,9 @@ struct CapacityFleet {
   std::function<std::pair<double, double>()> planner_counts;
   double phase_seconds = 10;
 };
+
+// How many phases run_capacity() runs.
+inline constexpr int kCapacityPhases = 10;
 
 // Every phase in turn, each reporting its progress on stderr.
 std::vector<CapacityPhase> run_capacity(const CapacityFleet& fleet);

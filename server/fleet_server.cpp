@@ -196,6 +196,23 @@ void FleetServer::server_event(const std::string& kind, const std::string& messa
   broadcast_server_event(now, kind, robot, "", message, std::move(detail));
 }
 
+// An obstacle's first report, its removal and its expiry are always recorded; its updates at most
+// once a second (the obstacles table keeps its newest state, and subscribers get every one).
+bool FleetServer::obstacle_event_due(const std::string& change, const std::string& id,
+                                     storage::TimeMs now) {
+  constexpr storage::TimeMs kUpdateEventPeriodMs = 1000;
+  const std::lock_guard lock(obstacle_events_mutex_);
+  if (change != "upserted") {
+    obstacle_recorded_ms_.erase(id);
+    return true;
+  }
+  const auto [last, first] = obstacle_recorded_ms_.try_emplace(id, now);
+  if (first) return true;
+  if (now - last->second < kUpdateEventPeriodMs) return false;
+  last->second = now;
+  return true;
+}
+
 void FleetServer::obstacle_event(const std::string& change, const ReportedObstacle* obstacle,
                                  const std::string& id) {
   const auto now = storage::unix_ms_now();
@@ -206,9 +223,10 @@ void FleetServer::obstacle_event(const std::string& change, const ReportedObstac
   }
   const auto kind =
       obstacle ? storage::EventKind::obstacle_changed : storage::EventKind::obstacle_removed;
-  record("event", [&] {
-    return store_.save_event({0, now, kind, "", id, "obstacle " + change, nullptr});
-  });
+  if (obstacle_event_due(change, id, now))
+    record("event", [&] {
+      return store_.save_event({0, now, kind, "", id, "obstacle " + change, nullptr});
+    });
   nlohmann::ordered_json data = {{"time_ms", now}, {"change", change}, {"id", id}};
   data["obstacle"] = obstacle ? obstacle_json(*obstacle) : nlohmann::ordered_json();
   connections_.broadcast(api::Stream::obstacle_changes, std::nullopt, data);

@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -98,6 +100,7 @@ class FleetServer {
   void housekeeping(std::stop_token stop);
   void report_planner_health();
   void apply_retention(storage::TimeMs now);
+  bool obstacle_event_due(const std::string& change, const std::string& id, storage::TimeMs now);
 
   ServerOptions options_;
   GoalFeasibility goal_feasibility_;
@@ -114,6 +117,10 @@ class FleetServer {
   std::unique_ptr<PlanningLoop> loop_;
   bool planner_degraded_ = false;          // as last reported (housekeeping thread only)
   storage::TimeMs next_retention_ms_ = 0;  // housekeeping thread only
+  // When each reported obstacle's change was last recorded as an event: a tracked person is
+  // re-reported at 10 Hz, and its history needs no more than one event a second.
+  std::mutex obstacle_events_mutex_;
+  std::map<std::string, storage::TimeMs> obstacle_recorded_ms_;
   std::atomic<bool> emergency_stopped_{false};
   std::jthread housekeeper_;
 };

@@ -262,6 +262,29 @@ TEST(ServerApi, ClientsBeyondTheLimitAreToldSoAndClosed) {
   EXPECT_TRUE(next.request(json{{"type", "hello"}, {"protocol", 1}})["ok"]);
 }
 
+TEST(ServerApi, AnObstacleReReportedIsRecordedOnceASecond) {
+  const ScratchDir scratch;
+  RunningServer running(options_for(scratch.file("missions.db"), kFirstDomain + 9));
+  LineClient client("127.0.0.1", running.port());
+  const auto report = [&](double x) {
+    const json person = {{"id", "walker"},
+                         {"shape", {{"type", "sphere"}, {"center", {x, 3, 1}}, {"radius", 0.3}}},
+                         {"velocity", {0.5, 0, 0}}};
+    return client.request(json{{"type", "report_obstacles"}, {"obstacles", {person}}});
+  };
+  for (int i = 0; i < 20; ++i) ASSERT_TRUE(report(1 + 0.01 * i)["ok"]);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  ASSERT_TRUE(report(1.5)["ok"]);
+  ASSERT_TRUE(client.request(json{{"type", "remove_obstacles"}, {"ids", {"walker"}}})["ok"]);
+  running.server().store().flush();
+  std::map<std::string, int> kinds;
+  const json events = client.request(json{{"type", "get_history"}, {"kind", "events"}});
+  for (const json& event : events["result"]["items"])
+    if (event["subject"] == "walker") ++kinds[event["kind"].get<std::string>()];
+  EXPECT_EQ(kinds["obstacle_changed"], 2);  // the first report, and the one a second later
+  EXPECT_EQ(kinds["obstacle_removed"], 1);
+}
+
 TEST(ServerApi, GoalsThePlannerCouldNotTakeAreRefusedWhenSet) {
   const ScratchDir scratch;
   auto options = options_for(scratch.file("missions.db"), kFirstDomain + 5);
