@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -70,9 +72,20 @@ lf_dds_RobotKind to_wire_kind(fleet::RobotKind kind, std::string_view field) {
   return static_cast<lf_dds_RobotKind>(kind);
 }
 
-fleet::RobotKind from_wire_kind(lf_dds_RobotKind kind, std::string_view field) {
-  require_enum_value(static_cast<long long>(kind), lf_dds_GROUND, field);
-  return static_cast<fleet::RobotKind>(kind);
+// A wire enum's value as its bytes hold it: another implementation may send any, and loading a
+// value outside the enum's range as the enum is undefined behaviour (UBSan: "not a valid value").
+template <class WireEnum>
+long long raw_enum(const WireEnum& field) {
+  std::underlying_type_t<WireEnum> value{};
+  static_assert(sizeof value == sizeof field);
+  std::memcpy(&value, &field, sizeof value);
+  return static_cast<long long>(value);
+}
+
+fleet::RobotKind from_wire_kind(const lf_dds_RobotKind& kind, std::string_view field) {
+  const long long value = raw_enum(kind);
+  require_enum_value(value, lf_dds_GROUND, field);
+  return static_cast<fleet::RobotKind>(value);
 }
 
 lf_dds_AgentStatus to_wire_status(fleet::AgentStatus status, std::string_view field) {
@@ -80,9 +93,10 @@ lf_dds_AgentStatus to_wire_status(fleet::AgentStatus status, std::string_view fi
   return static_cast<lf_dds_AgentStatus>(status);
 }
 
-fleet::AgentStatus from_wire_status(lf_dds_AgentStatus status, std::string_view field) {
-  require_enum_value(static_cast<long long>(status), lf_dds_FAILSAFE, field);
-  return static_cast<fleet::AgentStatus>(status);
+fleet::AgentStatus from_wire_status(const lf_dds_AgentStatus& status, std::string_view field) {
+  const long long value = raw_enum(status);
+  require_enum_value(value, lf_dds_FAILSAFE, field);
+  return static_cast<fleet::AgentStatus>(value);
 }
 
 double positive_step(double dt, std::string_view field) {
@@ -116,9 +130,10 @@ lf_dds_ObstacleShape to_wire_shape(fleet::ObstacleShape shape, std::string_view 
   return static_cast<lf_dds_ObstacleShape>(shape);
 }
 
-fleet::ObstacleShape from_wire_shape(lf_dds_ObstacleShape shape, std::string_view field) {
-  require_enum_value(static_cast<long long>(shape), lf_dds_BOX, field);
-  return static_cast<fleet::ObstacleShape>(shape);
+fleet::ObstacleShape from_wire_shape(const lf_dds_ObstacleShape& shape, std::string_view field) {
+  const long long value = raw_enum(shape);
+  require_enum_value(value, lf_dds_BOX, field);
+  return static_cast<fleet::ObstacleShape>(value);
 }
 
 // The shortest text that reads back as `value` (1e+300, -0.3), for messages.
