@@ -6,6 +6,7 @@
 #   tracking    bench/run_tracking_bench.sh    tracking.{md,json,svg}
 #   controller  lf-bench-controller            controller.md
 #   api         lf-bench-api                   api.md
+#   capacity    lf-bench-api --capacity        api_capacity.md
 #   fleet       bench/run_fleet_bench.sh       fleet.{md,json}, fleet_*.svg
 #   navigation  bench/run_navigation_bench.sh  navigation.{md,json}, navigation*.svg
 #   loss        bench/run_loss_bench.sh        loss.{md,json}
@@ -20,7 +21,7 @@
 # with the highest status of any benchmark (0 when every one met its targets).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-every="planner loop tracking controller api fleet navigation loss hosts web"
+every="planner loop tracking controller api capacity fleet navigation loss hosts web"
 only="${ONLY:-$every}"
 for name in $only; do
   case " $every " in
@@ -42,6 +43,8 @@ run_one() {
     tracking) bash bench/run_tracking_bench.sh ;;
     controller) ./build/bench/lf-bench-controller --out-md bench/results/controller.md ;;
     api) ./build/bench/lf-bench-api --duration-s 20 --out-md bench/results/api.md ;;
+    capacity)
+      ./build/bench/lf-bench-api --capacity --duration-s 10 --out-md bench/results/api_capacity.md ;;
     fleet) bash bench/run_fleet_bench.sh ;;
     navigation) bash bench/run_navigation_bench.sh ;;
     loss) bash bench/run_loss_bench.sh ;;
