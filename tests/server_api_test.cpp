@@ -257,9 +257,14 @@ TEST(ServerApi, ClientsBeyondTheLimitAreToldSoAndClosed) {
   // The clients it has go on; one gone, a new one is taken.
   EXPECT_TRUE(clients[0]->request(json{{"type", "get_state"}})["ok"]);
   clients.pop_back();
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  LineClient next("127.0.0.1", running.port());
-  EXPECT_TRUE(next.request(json{{"type", "hello"}, {"protocol", 1}})["ok"]);
+  bool taken = false;  // once the server has seen the close, which may take a moment under load
+  for (int tries = 0; tries < 50 && !taken; ++tries) {
+    LineClient next("127.0.0.1", running.port());
+    const json reply = next.request(json{{"type", "hello"}, {"protocol", 1}});
+    taken = reply.is_object() && reply.value("ok", false);
+    if (!taken) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_TRUE(taken);
 }
 
 TEST(ServerApi, AnObstacleReReportedIsRecordedOnceASecond) {
