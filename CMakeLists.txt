@@ -19,6 +19,18 @@ if(LF_SANITIZE)
   add_link_options(-fsanitize=${LF_SANITIZE})
 endif()
 
+# Fuzzing (scripts/fuzz.sh, clang only): the libraries are built with libFuzzer's coverage plus
+# ASan and UBSan, and tests/fuzz/ adds one libFuzzer executable per input format.
+option(LF_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(LF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LF_FUZZ needs clang (e.g. CXX=clang++-16), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
@@ -42,4 +54,7 @@ add_subdirectory(launcher)
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(LF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -30,7 +30,15 @@ void fail(const std::string& where, const std::string& problem) {
 }
 
 std::string member(const std::string& parent, std::string_view key) {
-  return parent.empty() ? std::string(key) : std::string(parent).append(".").append(key);
+  // A key with control characters or quotes, or a long one, is shown quoted and escaped, so
+  // that the error stays one readable line.
+  constexpr std::size_t kMaxPlainKey = 64;
+  const bool plain =
+      key.size() <= kMaxPlainKey && std::all_of(key.begin(), key.end(), [](char c) {
+        return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f && c != '"' && c != '\\';
+      });
+  const std::string shown = plain ? std::string(key) : quoted(std::string(key));
+  return parent.empty() ? shown : std::string(parent).append(".").append(shown);
 }
 
 std::string element(const std::string& parent, std::size_t index) {
@@ -39,8 +47,9 @@ std::string element(const std::string& parent, std::size_t index) {
 
 std::string quoted(const std::string& text) {
   constexpr std::size_t kMaxShown = 40;  // keeps the error on one readable line
-  if (text.size() <= kMaxShown) return json(text).dump();
-  return json(utf8_prefix(text, kMaxShown)).dump().append("...");
+  constexpr auto kInvalidUtf8 = json::error_handler_t::replace;  // shown as U+FFFD
+  if (text.size() <= kMaxShown) return json(text).dump(-1, ' ', false, kInvalidUtf8);
+  return json(utf8_prefix(text, kMaxShown)).dump(-1, ' ', false, kInvalidUtf8).append("...");
 }
 
 std::string describe(const json& value) {

@@ -80,7 +80,7 @@ PlanDecision ControlAgent::on_plan(const fleet::PlanMessage& plan) {
   }
   const std::optional<std::uint64_t> current =
       plan_ ? std::optional<std::uint64_t>(plan_->id) : std::nullopt;
-  if (std::string rejection = plan_rejection(plan, robot_, current); !rejection.empty()) {
+  if (std::string rejection = plan_rejection(plan, robot_, current, latest_time_); !rejection.empty()) {
     last_plan_rejection_ = rejection;
     return {false, std::move(rejection)};
   }

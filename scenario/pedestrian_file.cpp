@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/json_fields.hpp"
 #include "fleet_api/api_limits.hpp"
 
 namespace lf::scenario {
@@ -37,7 +38,7 @@ std::string got(const json& value) {
 
 const json& required(const json& object, const std::string& where, const char* key) {
   const auto found = object.find(key);
-  if (found == object.end()) fail(std::string(where).append(".").append(key), "missing");
+  if (found == object.end()) fail(base::fields::member(where, key), "missing");
   return *found;
 }
 
@@ -141,7 +142,7 @@ void check_fields(const json& entry, const std::string& where) {
                                                        "speed", "waypoints", "max_acceleration"};
   for (const auto& [key, value] : entry.items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      fail(std::string(where).append(".").append(key),
+      fail(base::fields::member(where, key),
            std::string("unknown field (expected ").append(kFields).append(")"));
     }
   }
@@ -193,7 +194,8 @@ std::vector<ScriptedObstacleSpec> parse_pedestrians(const json& document,
     throw std::invalid_argument(std::string("expected {\"pedestrians\": [...]}") + got(document));
   }
   for (const auto& [key, value] : document.items()) {
-    if (key != "pedestrians") fail(key, "unknown field (expected pedestrians)");
+    if (key != "pedestrians")
+      fail(base::fields::member("", key), "unknown field (expected pedestrians)");
   }
   if (!document.contains("pedestrians")) fail("pedestrians", "missing");
   const json& list = document["pedestrians"];

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <charconv>
 
+#include "base/overloaded.hpp"
+
 namespace lf::server {
 
 namespace {
 
-template <class... Visitors>
-struct Overloaded : Visitors... {
-  using Visitors::operator()...;
-};
+using base::Overloaded;
 
 storage::PlanStatus to_record(planner::PlanStatus status) {
   switch (status) {

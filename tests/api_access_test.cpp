@@ -131,6 +131,10 @@ TEST(ApiTokens, RejectsBadTokenFiles) {
       R"({"tokens": [{"name": "a", "token": "0123456789abcdef", "role": "viewer", "x": 1}]})",
       "tokens[0].x: unknown field (expected name, token, role)");
   expect_config_error(R"({"tokens": )", "line is not valid JSON: ...");
+  // A key with a newline in it (found by fuzzing) is shown escaped: the error stays one line.
+  expect_config_error(
+      R"({"tokens": [{"name": "a", "token": "0123456789abcdef", "role": "viewer", "to\nken": 1}]})",
+      R"(tokens[0]."to\nken": unknown field (expected name, token, role))");
 }
 
 // A token file's errors go to lf-server's stderr and logs: they must not quote a token.

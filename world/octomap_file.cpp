@@ -152,9 +152,15 @@ std::shared_ptr<const octomap::OcTree> read_octomap_file(const std::filesystem::
   } catch (const base::FileReadError& error) {
     throw MapFileError(error.what());
   }
+  return parse_octomap(std::move(contents),
+                       extension == ".bt" ? MapFormat::binary : MapFormat::full, shown_name);
+}
+
+std::shared_ptr<const octomap::OcTree> parse_octomap(std::string contents, MapFormat format,
+                                                     const std::string& shown_name) {
   const MapFile map_file(std::move(contents), shown_name);
   try {
-    return read_tree(map_file, extension == ".bt");
+    return read_tree(map_file, format == MapFormat::binary);
   } catch (const MapFileError&) {
     throw;
   } catch (const std::exception& error) {  // e.g. bad_alloc

@@ -24,4 +24,11 @@ class MapFileError : public std::runtime_error {
 std::shared_ptr<const octomap::OcTree> read_octomap_file(const std::filesystem::path& file,
                                                          const std::string& shown_name);
 
+// Which of OctoMap's two file formats a map's bytes are in.
+enum class MapFormat { binary, full };  // .bt, .ot
+
+// The same from a file's contents already in memory (what read_octomap_file does after reading).
+std::shared_ptr<const octomap::OcTree> parse_octomap(std::string contents, MapFormat format,
+                                                     const std::string& shown_name);
+
 }  // namespace lf::world

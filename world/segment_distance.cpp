@@ -7,13 +7,12 @@
 #include <cmath>
 #include <utility>
 
+#include "base/overloaded.hpp"
+
 namespace lf::world::validation {
 namespace {
 
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
+using base::Overloaded;
 
 double distance_to(const SphereObstacle& sphere, const Vec3& p) {
   return std::max((p - sphere.center).norm() - sphere.radius, 0.0);

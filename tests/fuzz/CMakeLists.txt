@@ -1,0 +1,20 @@
+# One libFuzzer executable per input format an attacker or a careless user can hand LF
+# (each file says what it promises); scripts/fuzz.sh builds, seeds and runs them.
+set(lf_fuzz_targets api_lines token_file instance_file fleet_file pedestrian_file wire_plan
+    octomap_file)
+foreach(name ${lf_fuzz_targets})
+  add_executable(fuzz_${name} ${name}_fuzz.cpp)
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
+target_link_libraries(fuzz_api_lines PRIVATE lf_api_messages)
+target_link_libraries(fuzz_token_file PRIVATE lf_api_messages)
+target_link_libraries(fuzz_instance_file PRIVATE lf_planner_io)
+target_link_libraries(fuzz_fleet_file PRIVATE lf_scenario)
+target_link_libraries(fuzz_pedestrian_file PRIVATE lf_scenario)
+target_link_libraries(fuzz_wire_plan PRIVATE lf_dds lf_control)
+target_link_libraries(fuzz_octomap_file PRIVATE lf_world)
+add_custom_target(lf_fuzz_targets)
+foreach(name ${lf_fuzz_targets})
+  add_dependencies(lf_fuzz_targets fuzz_${name})
+endforeach()
