@@ -210,94 +210,74 @@ int run_capacity_phases(const Settings& settings, const planner::Instance& insta
   return errors > 0 ? 3 : 0;
 }
 
-int run(const Settings& settings, int argc, char** argv) {
-  ArenaSpec spec;
-  spec.agents = settings.robots;
-  const GeneratedInstance generated = generate_arena(spec, 11);
-  if (!generated.instance) {
-    std::cerr << "lf-bench-api: " << generated.error << "\n";
-    return 2;
-  }
-  planner::Instance instance = *generated.instance;
-  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
-  instance.max_acceleration = planner::default_max_acceleration(instance.workspace.planar());
-  const auto pool = goal_pool(instance, 8);
-
-  // The fleet runs in a child started before this process has any thread.
+// Forks the fleet's robots (before this process has any thread): they follow their plans over
+// DDS and report at 50 Hz for the run's length and a margin; the parent kills them at the end.
+pid_t start_fleet(const Settings& settings, const planner::Instance& instance) {
   const pid_t fleet = ::fork();
-  if (fleet == 0) {
-    std::atomic<bool> stop{false};
-    std::thread timer([&] {
-      // The capacity run's phases (bench/api_capacity.hpp) each take the duration and a few
-      // seconds to set up; the fleet outlives them all (the parent kills it at the end).
-      const double lifetime_s = settings.capacity
-                                    ? kCapacityPhases * (settings.duration_s + 5) + 120
-                                    : settings.duration_s + 10;
-      std::this_thread::sleep_for(std::chrono::duration<double>(lifetime_s));
-      stop = true;
-    });
-    KinematicFleet robots(
-        dds::DomainConfig{.domain_id = static_cast<dds_domainid_t>(settings.domain)}, instance);
-    robots.run(50, stop);
-    timer.join();
-    std::_Exit(0);
+  if (fleet != 0) return fleet;
+  std::atomic<bool> stop{false};
+  std::thread timer([&] {
+    // The capacity run's phases (bench/api_capacity.hpp) each take the duration and a few
+    // seconds to set up; the fleet outlives them all.
+    const double lifetime_s = settings.capacity ? kCapacityPhases * (settings.duration_s + 5) + 120
+                                                : settings.duration_s + 10;
+    std::this_thread::sleep_for(std::chrono::duration<double>(lifetime_s));
+    stop = true;
+  });
+  KinematicFleet robots(
+      dds::DomainConfig{.domain_id = static_cast<dds_domainid_t>(settings.domain)}, instance);
+  robots.run(50, stop);
+  timer.join();
+  std::_Exit(0);
+}
+
+// lf-server in this process, on its own thread, with its database in a temporary folder.
+class BenchServer {
+ public:
+  BenchServer(const Settings& settings, const planner::Instance& instance)
+      : directory_(std::filesystem::temp_directory_path() /
+                   ("lf_bench_api_" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(directory_);
+    server::ServerOptions options;
+    options.fleet = instance;
+    options.port = 0;
+    options.database = directory_ / "missions.db";
+    options.dds.domain_id = static_cast<dds_domainid_t>(settings.domain);
+    options.planner.rate_hz = settings.planner_hz;
+    options.state_snapshot_period =
+        std::chrono::milliseconds(static_cast<long>(settings.state_snapshot_ms));
+    server_ = std::make_unique<server::FleetServer>(std::move(options));
+    thread_ = std::thread([this] { server_->run(); });
   }
+  ~BenchServer() {
+    server_->stop();
+    thread_.join();
+    server_.reset();
+    std::filesystem::remove_all(directory_);
+  }
+  unsigned short port() const { return server_->port(); }
 
-  const auto directory =
-      std::filesystem::temp_directory_path() / ("lf_bench_api_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(directory);
-  server::ServerOptions options;
-  options.fleet = instance;
-  options.port = 0;
-  options.database = directory / "missions.db";
-  options.dds.domain_id = static_cast<dds_domainid_t>(settings.domain);
-  options.planner.rate_hz = settings.planner_hz;
-  options.state_snapshot_period =
-      std::chrono::milliseconds(static_cast<long>(settings.state_snapshot_ms));
-  auto server = std::make_unique<server::FleetServer>(std::move(options));
-  std::thread server_thread([&] { server->run(); });
-  const unsigned short port = server->port();
+ private:
+  std::filesystem::path directory_;
+  std::unique_ptr<server::FleetServer> server_;
+  std::thread thread_;
+};
 
-  // Until every robot has reported.
-  LineClient probe("127.0.0.1", port);
+// Waits (at most 10 s) until every robot has reported.
+void wait_for_robots(LineClient& probe, int robots) {
   for (int tries = 0; tries < 100; ++tries) {
     const json state = probe.request({{"type", "get_state"}});
     int seen = 0;
     for (const auto& robot : state["result"]["robots"]) seen += !robot["position"].is_null();
-    if (seen == settings.robots) break;
+    if (seen == robots) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  const json before = probe.request({{"type", "get_state"}});
+}
 
-  const auto shut_down = [&] {
-    server->stop();
-    server_thread.join();
-    server.reset();
-    ::kill(fleet, SIGKILL);
-    ::waitpid(fleet, nullptr, 0);
-    std::filesystem::remove_all(directory);
-  };
-  if (settings.capacity) {
-    const int status = run_capacity_phases(settings, instance, pool, port, probe, argc, argv);
-    shut_down();
-    return status;
-  }
-  std::cerr << "lf-bench-api: " << settings.clients << " clients for " << settings.duration_s
-            << " s against " << settings.robots << " robots at " << settings.planner_hz << " Hz\n";
-  const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(settings.duration_s));
-  std::vector<ClientResult> results(settings.clients);
-  std::vector<std::thread> clients;
-  for (int c = 0; c < settings.clients; ++c) {
-    clients.emplace_back(
-        [&, c] { results[c] = run_client(port, c % 2 == 1, c, settings, instance, pool, end); });
-  }
-  for (auto& client : clients) client.join();
-  const json after = probe.request({{"type", "get_state"}});
-  shut_down();
-
+// The paced run's table from its clients' results and the planner's statistics around it.
+std::string paced_table(const Settings& settings, const std::vector<ClientResult>& results,
+                        const json& before, const json& after, int argc, char** argv, int& errors) {
   std::vector<double> get_state, set_goals;
-  int errors = 0;
   std::map<std::string, int> codes;
   for (int c = 0; c < settings.clients; ++c) {
     auto& into = c % 2 == 1 ? set_goals : get_state;
@@ -341,9 +321,58 @@ int run(const Settings& settings, int argc, char** argv) {
         << stats_after["last_status"].get<std::string>() << ".\n\nErrors: " << errors;
   for (const auto& [code, count] : codes) table << " (" << code << ": " << count << ")";
   table << "\n";
-  std::cout << table.str();
-  if (!settings.out_md.empty()) std::ofstream(settings.out_md) << table.str();
+  return table.str();
+}
+
+// The paced clients (half get_state, half set_goals) against the running server.
+int run_paced(const Settings& settings, const planner::Instance& instance,
+              const std::vector<std::vector<planner::Vec3>>& pool, unsigned short port,
+              LineClient& probe, int argc, char** argv) {
+  std::cerr << "lf-bench-api: " << settings.clients << " clients for " << settings.duration_s
+            << " s against " << settings.robots << " robots at " << settings.planner_hz << " Hz\n";
+  const json before = probe.request({{"type", "get_state"}});
+  const auto end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(settings.duration_s));
+  std::vector<ClientResult> results(settings.clients);
+  std::vector<std::thread> clients;
+  for (int c = 0; c < settings.clients; ++c) {
+    clients.emplace_back(
+        [&, c] { results[c] = run_client(port, c % 2 == 1, c, settings, instance, pool, end); });
+  }
+  for (auto& client : clients) client.join();
+  const json after = probe.request({{"type", "get_state"}});
+  int errors = 0;
+  const std::string table = paced_table(settings, results, before, after, argc, argv, errors);
+  std::cout << table;
+  if (!settings.out_md.empty()) std::ofstream(settings.out_md) << table;
   return errors > 0 ? 3 : 0;
+}
+
+int run(const Settings& settings, int argc, char** argv) {
+  ArenaSpec spec;
+  spec.agents = settings.robots;
+  const GeneratedInstance generated = generate_arena(spec, 11);
+  if (!generated.instance) {
+    std::cerr << "lf-bench-api: " << generated.error << "\n";
+    return 2;
+  }
+  planner::Instance instance = *generated.instance;
+  // A fleet file's default: plans its robots can fly (docs/instance-format.md).
+  instance.max_acceleration = planner::default_max_acceleration(instance.workspace.planar());
+  const auto pool = goal_pool(instance, 8);
+  const pid_t fleet = start_fleet(settings, instance);
+  int status = 0;
+  {
+    BenchServer server(settings, instance);
+    LineClient probe("127.0.0.1", server.port());
+    wait_for_robots(probe, settings.robots);
+    status = settings.capacity
+                 ? run_capacity_phases(settings, instance, pool, server.port(), probe, argc, argv)
+                 : run_paced(settings, instance, pool, server.port(), probe, argc, argv);
+  }
+  ::kill(fleet, SIGKILL);
+  ::waitpid(fleet, nullptr, 0);
+  return status;
 }
 
 }  // namespace

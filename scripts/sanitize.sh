@@ -29,36 +29,34 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp"
 
-# build DIR SANITIZERS TARGET...: configures and builds (RelWithDebInfo: optimized, with lines).
+# build DIR SANITIZERS TARGET...: configures and builds, at -O1 with line tables: what the
+# sanitizers' authors advise, and half the compile time of -O2 -g. In CI, UBSan leaves out its
+# vptr check (dynamic types of polymorphic objects, which LF barely has): a third of the compile.
 build() {
-  local dir="$1" sanitizers="$2"
+  local dir="$1" sanitizers="$2" extra=""
   shift 2
+  [[ -n "$ci" && "$sanitizers" == *undefined* ]] && extra="-fno-sanitize=vptr"
+  [[ "$sanitizers" == thread ]] && extra="-Wno-tsan"  # GCC: Asio's fences, which TSan ignores
   cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLF_SANITIZE="$sanitizers" \
-    >/dev/null
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG $extra" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" >/dev/null
   echo "sanitize: building $dir ($sanitizers)"
   cmake --build "$dir" -j"$(nproc)" ${1:+--target "$@"}
 }
 
-# run DIR EXECUTABLE...: each test executable in turn (ctest for a full tree).
+# run DIR [EXECUTABLE...]: the tests of those executables (every test without), with CTest in
+# parallel as CI runs them; a finding fails the test that makes it.
 run() {
   local dir="$1"
   shift
-  if [[ $# -eq 0 ]]; then
-    ctest --test-dir "$dir" --output-on-failure -j"$(nproc)"
-    return
+  local labels=()
+  if [[ $# -gt 0 ]]; then
+    local joined
+    joined="$(IFS='|'; echo "$*")"
+    labels=(-L "^(${joined})\$")
   fi
-  local failed=()
-  for test in "$@"; do
-    echo "sanitize: $dir/tests/$test"
-    if ! (cd "$dir/tests" && "./$test" --gtest_brief=1 >"$test.log" 2>&1); then
-      failed+=("$test")
-      tail -n 60 "$dir/tests/$test.log"
-    fi
-  done
-  if [[ ${#failed[@]} -gt 0 ]]; then
-    echo "sanitize: failed under $dir: ${failed[*]} (logs in $dir/tests/*.log)" >&2
-    return 1
-  fi
+  echo "sanitize: testing $dir${1:+ ($# executables)}"
+  ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" "${labels[@]}"
 }
 
 status=0

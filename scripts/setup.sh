@@ -5,6 +5,7 @@ packages=(build-essential cmake ninja-build pkg-config
   libboost-dev libeigen3-dev liboctomap-dev libfcl-dev
   cyclonedds-dev cyclonedds-tools libsqlite3-dev libgtest-dev
   nlohmann-json3-dev libnanoflann-dev
+  clang-16 libfuzzer-16-dev
   openssl iproute2
   chromium chromium-driver python3-selenium)
 missing=()

@@ -18,7 +18,8 @@ foreach(source ${test_sources})
   if(name STREQUAL "bench_follow_test")
     set(serial RUN_SERIAL TRUE)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ${serial})
+  # Labelled with its executable, so that scripts/sanitize.sh can run chosen executables' tests.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 LABELS ${name} ${serial})
 endforeach()
 
 # The loop benchmark's executors are in no library every test links.

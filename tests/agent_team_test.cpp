@@ -176,6 +176,22 @@ TEST(AgentTeam, ASilentServersPeopleAreDroppedAndItsStillObstaclesKept) {
   EXPECT_EQ(team.server_obstacles().size(), 2u);
 }
 
+// A rogue heartbeat stamped an hour ahead, without the person, beside the server's real one:
+// the real one's obstacles are kept (the newest by stamp would otherwise be the rogue's).
+TEST(AgentTeam, AHeartbeatStampedAheadIsRefused) {
+  AgentTeam team = team_of({"cf01"});
+  fleet::ObstacleState person;
+  person.id = "ped1";
+  person.shape = fleet::ObstacleShape::cylinder;
+  person.center = Eigen::Vector3d(3, 1, 0);
+  constexpr fleet::TimeNs kNow = 500 * kMs, kHour = 3'600'000 * kMs;
+  team.on_heartbeats({{"lf-server", kNow, 1, {person}}, {"rogue", kNow + kHour, 9, {}}}, kNow);
+  ASSERT_EQ(team.server_obstacles().size(), 1u);
+  EXPECT_EQ(team.server_obstacles()[0].id, "ped1");
+  team.on_heartbeats({{"rogue", kNow + kHour, 10, {}}}, kNow + 10 * kMs);
+  EXPECT_EQ(team.server_obstacles().size(), 1u) << "a rogue beat alone changes nothing";
+}
+
 TEST(AgentTeam, WithoutAServerEverHeardNoRobotWaitsForOne) {
   AgentTeam team = team_of({"cf01"});
   auto statuses = fly(team, {"cf01"}, 0, 2000 * kMs, [](fleet::TimeNs) { return false; });

@@ -110,7 +110,8 @@ void AgentNode::take_plans(fleet::TimeNs now) {
 
 void AgentNode::take_surroundings(fleet::TimeNs now) {
   team_.on_robot_states(others_.take(), now);
-  team_.on_heartbeats(heartbeats_.take(), now);
+  // The server stamps its heartbeats on the fleet clock in real time, also beside lock-step.
+  team_.on_heartbeats(heartbeats_.take(), now, base::fleet_clock_now());
   team_.check_server(now, out_);
 }
 

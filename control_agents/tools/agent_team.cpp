@@ -8,6 +8,13 @@
 namespace lf::control {
 namespace {
 
+// A sample stamped more than a second after the team's clock (`now`, 0 while unknown) is refused:
+// a future stamp would outrank every real sample after it.
+bool stamped_ahead(fleet::TimeNs stamp, fleet::TimeNs now) {
+  constexpr fleet::TimeNs kMaxStampLead = 1'000'000'000;
+  return now > 0 && stamp > now + kMaxStampLead;
+}
+
 // A step is due once the loop period has (nearly) passed: pose stamps are quantised to the
 // simulator's physics step, so an exact comparison would skip steps by a nanosecond.
 bool step_due(std::optional<fleet::TimeNs> last_step, fleet::TimeNs now, fleet::TimeNs period) {
@@ -56,11 +63,10 @@ void AgentTeam::set_static_world(const scenario::Scenario& world) {
 }
 
 void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states, fleet::TimeNs now) {
-  constexpr fleet::TimeNs kMaxStateLead = 1'000'000'000;
   for (const fleet::RobotState& state : states) {
     if (find(state.robot) != nullptr) continue;
     if (fleet::implausible(state)) continue;
-    if (now > 0 && state.stamp > now + kMaxStateLead) continue;
+    if (stamped_ahead(state.stamp, now)) continue;
     auto [at, added] = world_.remote_index.emplace(state.robot, world_.remote.size());
     if (added) world_.remote.emplace_back();
     NeighbourState& n = world_.remote[at->second];
@@ -79,11 +85,14 @@ void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states, fl
   }
 }
 
-void AgentTeam::on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now) {
-  if (beats.empty()) return;
-  const fleet::ServerHeartbeat* newest = &beats.front();
+void AgentTeam::on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now,
+                              std::optional<fleet::TimeNs> wall_now) {
+  const fleet::TimeNs stamp_clock = wall_now.value_or(now);
+  const fleet::ServerHeartbeat* newest = nullptr;
   for (const fleet::ServerHeartbeat& beat : beats)
-    if (beat.stamp > newest->stamp) newest = &beat;
+    if (!stamped_ahead(beat.stamp, stamp_clock) && (!newest || beat.stamp > newest->stamp))
+      newest = &beat;
+  if (!newest) return;
   world_.obstacles = newest->obstacles;
   last_heartbeat_ = now;
 }

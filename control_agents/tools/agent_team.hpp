@@ -65,8 +65,12 @@ class AgentTeam {
   // refused: a future stamp would make every real state after it look older and be dropped,
   // freezing the neighbour where the stamp put it.
   void on_robot_states(const std::vector<fleet::RobotState>& states, fleet::TimeNs now);
-  // Heartbeats of the server, taken at `now`: their obstacles replace the previous ones.
-  void on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now);
+  // Heartbeats of the server, taken at `now`: the newest one's obstacles replace the previous
+  // ones. A beat stamped more than a second after `wall_now` (the clock the server stamps them
+  // on; `now` when not given, as in real time) is refused: it would outrank the real ones, and a
+  // rogue beat without the people would take them from the safety filters.
+  void on_heartbeats(const std::vector<fleet::ServerHeartbeat>& beats, fleet::TimeNs now,
+                     std::optional<fleet::TimeNs> wall_now = std::nullopt);
   // Once a heartbeat was heard: past server_timeout without one, every robot goes to its
   // failsafe; with the next one, back. Notes go to `out`.
   void check_server(fleet::TimeNs now, TeamOutput& out);
