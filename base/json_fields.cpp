@@ -29,16 +29,24 @@ void fail(const std::string& where, const std::string& problem) {
   throw FieldError(where, problem);
 }
 
-std::string member(const std::string& parent, std::string_view key) {
-  // A key with control characters or quotes, or a long one, is shown quoted and escaped, so
+std::string shown_name(std::string_view name) {
+  // A name with control characters or quotes, or a long one, is shown quoted and escaped, so
   // that the error stays one readable line.
-  constexpr std::size_t kMaxPlainKey = 64;
+  constexpr std::size_t kMaxPlainName = 64;
   const bool plain =
-      key.size() <= kMaxPlainKey && std::all_of(key.begin(), key.end(), [](char c) {
+      name.size() <= kMaxPlainName && std::all_of(name.begin(), name.end(), [](char c) {
         return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f && c != '"' && c != '\\';
       });
-  const std::string shown = plain ? std::string(key) : quoted(std::string(key));
+  return plain ? std::string(name) : quoted(std::string(name));
+}
+
+std::string member(const std::string& parent, std::string_view key) {
+  const std::string shown = shown_name(key);
   return parent.empty() ? shown : std::string(parent).append(".").append(shown);
+}
+
+std::string labelled(const std::string& where, std::string_view name) {
+  return std::string(where).append(" (").append(shown_name(name)).append(")");
 }
 
 std::string element(const std::string& parent, std::size_t index) {

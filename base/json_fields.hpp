@@ -30,6 +30,11 @@ class FieldError : public std::runtime_error {
 
 // Field paths: member("goals[3]", "position") is "goals[3].position"; a root member has no dot.
 std::string member(const std::string& parent, std::string_view key);
+// An entry with its name, for errors: labelled("agents[1]", "cf02") is "agents[1] (cf02)".
+std::string labelled(const std::string& where, std::string_view name);
+// A name or key as errors show it: itself, or quoted and escaped when it has control
+// characters or quotes or is long (so the error stays one line).
+std::string shown_name(std::string_view name);
 std::string element(const std::string& parent, std::size_t index);
 
 // A string as a JSON literal, cut to 40 bytes (on a UTF-8 boundary, then "...").

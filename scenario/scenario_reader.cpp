@@ -110,7 +110,7 @@ std::vector<Scenario::MovingObstacle::Deficit> parse_deficits(const json& value,
 Scenario::MovingObstacle parse_moving_obstacle(const json& value, const std::string& where) {
   Scenario::MovingObstacle moving;
   moving.id = non_empty_string(required(value, "id", where), member(where, "id"));
-  const std::string labelled = where + " (" + moving.id + ")";
+  const std::string labelled = base::fields::labelled(where, moving.id);
   const Obstacle shape = parse_obstacle(value, labelled);
   if (const auto* sphere = std::get_if<SphereObstacle>(&shape)) {
     moving.shape = *sphere;
@@ -174,7 +174,7 @@ Scenario::Agent parse_agent(const json& value, const std::string& where) {
   Scenario::Agent agent;
   agent.id = non_empty_string(required(value, "id", where), member(where, "id"));
   // The id joins the path so messages stay clear in files with hundreds of agents.
-  const std::string labelled = where + " (" + agent.id + ")";
+  const std::string labelled = base::fields::labelled(where, agent.id);
   agent.start = fixed_vector<3>(required(value, "start", labelled), member(labelled, "start"));
   agent.goal = fixed_vector<3>(required(value, "goal", labelled), member(labelled, "goal"));
   agent.hold = optional_flag(value, "hold", labelled);

@@ -241,6 +241,14 @@ TEST(InstanceJsonErrors, NanStringAndNullAreNotNumbers) {
             "obstacles[1].radius: expected a finite number, got true");
 }
 
+// An id with newlines (found by fuzzing) is shown escaped, so the error stays one line.
+TEST(InstanceJsonErrors, AnIdWithNewlinesIsShownEscaped) {
+  std::string text = edited("[0.5, 1.5, 1.0]", "[0.5, 1.5, \"nan\"]");
+  text.replace(text.find("\"cf02\""), 6, R"("c\nf02")");
+  EXPECT_EQ(instance_error(text),
+            R"(agents[1] ("c\nf02").start[2]: expected a finite number, got string "nan")");
+}
+
 TEST(InstanceJsonErrors, NegativeOrZeroRadius) {
   EXPECT_EQ(instance_error(edited("\"agent_radius\": 0.2", "\"agent_radius\": -0.2")),
             "agent_radius: must be positive, got -0.2");

@@ -70,7 +70,7 @@ void parse_solution_paths(const json& value, Solution& solution) {
     scenario::detail::require_object(array[i], where);
     const std::string id =
         scenario::detail::non_empty_string(required(array[i], "id", where), member(where, "id"));
-    const std::string labelled = where + " (" + id + ")";
+    const std::string labelled = base::fields::labelled(where, id);
     const json& points = scenario::detail::require_array(required(array[i], "path", labelled),
                                                          member(labelled, "path"));
     Path path;
