@@ -80,7 +80,8 @@ Obstacle parse_obstacle(const json& value, const std::string& where) {
   if (type == "sphere") return parse_sphere(value, where);
   if (type == "cylinder") return parse_cylinder(value, where);
   if (type == "box") return parse_box(value, where);
-  fail(type_path, "unknown obstacle type '" + type + "' (expected sphere, cylinder or box)");
+  fail(type_path, "unknown obstacle type '" + base::fields::shown_name(type) +
+                      "' (expected sphere, cylinder or box)");
 }
 
 std::vector<Obstacle> parse_obstacles(const json* value) {
