@@ -145,15 +145,21 @@ TEST(AgentTeam, EveryRobotStopsWhenTheServerFallsSilentAndResumesWhenItIsBack) {
   EXPECT_EQ(back["cf01"].back(), fleet::AgentStatus::idle);
 }
 
-// A silent server's people are dropped at once, since only guesses of where they went remain;
-// its still obstacles are kept. The next heartbeat brings its obstacles back.
-TEST(AgentTeam, ASilentServersPeopleAreDroppedAndItsStillObstaclesKept) {
-  AgentTeam team = team_of({"cf01"});
+// A person the server reports: a cylinder at (3, 1) walking at `velocity`.
+fleet::ObstacleState person_at(const Eigen::Vector3d& velocity) {
   fleet::ObstacleState person;
   person.id = "ped1";
   person.shape = fleet::ObstacleShape::cylinder;
   person.center = Eigen::Vector3d(3, 1, 0);
-  person.velocity = Eigen::Vector3d(-0.8, 0, 0);
+  person.velocity = velocity;
+  return person;
+}
+
+// A silent server's people are dropped at once, since only guesses of where they went remain;
+// its still obstacles are kept. The next heartbeat brings its obstacles back.
+TEST(AgentTeam, ASilentServersPeopleAreDroppedAndItsStillObstaclesKept) {
+  AgentTeam team = team_of({"cf01"});
+  const fleet::ObstacleState person = person_at({-0.8, 0, 0});
   fleet::ObstacleState standing = person;
   standing.id = "ped2";
   standing.velocity.setZero();
@@ -180,10 +186,7 @@ TEST(AgentTeam, ASilentServersPeopleAreDroppedAndItsStillObstaclesKept) {
 // the real one's obstacles are kept (the newest by stamp would otherwise be the rogue's).
 TEST(AgentTeam, AHeartbeatStampedAheadIsRefused) {
   AgentTeam team = team_of({"cf01"});
-  fleet::ObstacleState person;
-  person.id = "ped1";
-  person.shape = fleet::ObstacleShape::cylinder;
-  person.center = Eigen::Vector3d(3, 1, 0);
+  const fleet::ObstacleState person = person_at(Eigen::Vector3d::Zero());
   constexpr fleet::TimeNs kNow = 500 * kMs, kHour = 3'600'000 * kMs;
   team.on_heartbeats({{"lf-server", kNow, 1, {person}}, {"rogue", kNow + kHour, 9, {}}}, kNow);
   ASSERT_EQ(team.server_obstacles().size(), 1u);
