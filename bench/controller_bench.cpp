@@ -276,7 +276,7 @@ std::vector<fleet::RobotKind> selected_kinds(const std::string& kind) {
 }
 
 std::string kind_name(fleet::RobotKind kind) {
-  return kind == fleet::RobotKind::ground ? "ground" : "multirotor";
+  return world::to_string(kind);
 }
 
 std::string render_table(const std::vector<Row>& rows) {

@@ -2,7 +2,7 @@
 # base is base/fleet_time.hpp).
 add_library(lf_fleet_messages INTERFACE)
 target_include_directories(lf_fleet_messages INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(lf_fleet_messages INTERFACE lf_base Eigen3::Eigen)
+target_link_libraries(lf_fleet_messages INTERFACE lf_base lf_world Eigen3::Eigen)
 
 # lf_dds: the DDS wire types generated from lf_fleet.idl (C, by idlc) and the lf::dds C++ wrapper.
 find_package(CycloneDDS REQUIRED)

@@ -10,6 +10,7 @@
 
 #include "base/fleet_time.hpp"
 #include "fleet_api/agent_status.hpp"
+#include "world/robot_body.hpp"
 
 namespace lf::fleet {
 
@@ -20,7 +21,8 @@ using base::nanoseconds;
 using base::seconds;
 using base::TimeNs;
 
-enum class RobotKind : std::uint8_t { multirotor = 0, ground = 1 };
+// The kinds of robot are world/'s (robot_body.hpp), shared with the planner and the simulator.
+using world::RobotKind;
 
 // World frame: ENU, z up, metres; gravity is -9.81 m/s^2 along z.
 inline constexpr double kGravity = 9.81;

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "world/robot_body.hpp"
 #include "world/shapes.hpp"
 
 namespace octomap {
@@ -21,6 +23,8 @@ namespace lf::planner {
 
 // The static world's shapes are world/'s; the planner names them as its own.
 using world::BoxObstacle;
+using world::RobotBody;
+using world::RobotKind;
 using world::CylinderObstacle;
 using world::Obstacle;
 using world::SphereObstacle;
@@ -78,6 +82,13 @@ struct AgentTask {
   bool hold = false;
   // m/s at the start: a robot already moving cannot stop at once (with Instance::max_acceleration).
   Vec3 velocity = Vec3::Zero();
+  // A mixed fleet's robots differ: each may have its own body and speed. Unset, the instance's
+  // defaults apply (agent_radius, travel_distance, the workspace's kind); Instance's accessors
+  // below resolve them.
+  std::optional<double> radius;     // m
+  std::optional<double> max_speed;  // m/s: its step is max_speed * step_duration
+  std::optional<RobotKind> kind;
+  std::optional<double> height;  // m, a ground robot's top (unset: its start's z plus its radius)
 };
 
 struct Instance {
@@ -98,6 +109,49 @@ struct Instance {
   // m/s^2: the most each plan step may change a robot's velocity by, over the step duration
   // (step_dynamics.hpp). 0: kinematic steps, which may turn or stop at once.
   double max_acceleration = 0;
+  // m/s^2 for each kind in a mixed fleet, in place of max_acceleration for agents of that kind.
+  // Unset: max_acceleration for the workspace's kind, that kind's default for the other one
+  // (step_dynamics.hpp).
+  std::optional<double> multirotor_max_acceleration;
+  std::optional<double> ground_max_acceleration;
+
+  // The kind of robot an agent is unless it says: a planar workspace holds ground robots.
+  RobotKind default_kind() const {
+    return workspace.planar() ? RobotKind::ground : RobotKind::multirotor;
+  }
+  double radius_of(std::size_t agent) const {
+    return agents[agent].radius.value_or(agent_radius);
+  }
+  // d_i: the longest move of one step for this agent.
+  double step_of(std::size_t agent) const {
+    const auto& speed = agents[agent].max_speed;
+    return speed ? *speed * step_duration : travel_distance;
+  }
+  RobotKind kind_of(std::size_t agent) const {
+    return agents[agent].kind.value_or(default_kind());
+  }
+  RobotBody body_of(std::size_t agent) const {
+    const double radius = radius_of(agent);
+    return {kind_of(agent), radius, agents[agent].height.value_or(agents[agent].start.z() + radius)};
+  }
+  double max_radius() const {
+    double largest = agent_radius;
+    for (std::size_t i = 0; i < agents.size(); ++i) largest = std::max(largest, radius_of(i));
+    return largest;
+  }
+  double max_step() const {
+    double largest = travel_distance;
+    for (std::size_t i = 0; i < agents.size(); ++i) largest = std::max(largest, step_of(i));
+    return largest;
+  }
+  // Some agent has its own radius, speed or kind: the fleet is mixed.
+  bool mixed() const {
+    for (std::size_t i = 0; i < agents.size(); ++i)
+      if (radius_of(i) != agent_radius || step_of(i) != travel_distance ||
+          kind_of(i) != default_kind())
+        return true;
+    return false;
+  }
 };
 
 }  // namespace lf::planner

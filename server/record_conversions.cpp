@@ -173,7 +173,7 @@ nlohmann::ordered_json obstacle_json(const ReportedObstacle& obstacle) {
 
 nlohmann::ordered_json robot_state_json(const fleet::RobotState& state) {
   return {{"robot", state.robot},
-          {"kind", state.kind == fleet::RobotKind::ground ? "ground" : "multirotor"},
+          {"kind", world::to_string(state.kind)},
           {"status", fleet::to_string(state.status)},
           {"time_ms", storage::unix_ms(state.stamp)},
           {"position", vector_json(state.position)},

@@ -137,7 +137,7 @@ ordered_json state_json(FleetServer& server, const std::vector<std::string>& rob
       continue;
     ordered_json entry = {
         {"robot", robot.id},
-        {"kind", robot.kind == fleet::RobotKind::ground ? "ground" : "multirotor"},
+        {"kind", world::to_string(robot.kind)},
         {"status", robot.state ? fleet::to_string(robot.state->status) : "unseen"},
         {"lost", robot.lost}};
     entry["position"] = robot.state ? vector_json(robot.state->position) : ordered_json();

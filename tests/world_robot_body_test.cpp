@@ -1,0 +1,105 @@
+// The bodies of a mixed fleet: the exact swept and piece checks against dense sampling in time.
+#include "world/robot_body.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace lf::world {
+namespace {
+
+RobotBody flyer(double radius) { return {RobotKind::multirotor, radius, 0}; }
+RobotBody rover(double radius, double height) { return {RobotKind::ground, radius, height}; }
+
+TEST(RobotBody, KindsReadAndSpellTheSame) {
+  for (RobotKind kind : {RobotKind::multirotor, RobotKind::ground})
+    EXPECT_EQ(robot_kind_named(to_string(kind)), kind);
+  EXPECT_FALSE(robot_kind_named("boat").has_value());
+}
+
+TEST(RobotBody, AMultirotorClearsAGroundRobotAboveItsHeightPlusItsRadius) {
+  const RobotBody small = flyer(0.1), rover_body = rover(0.3, 0.5);
+  const Vec3 ground_at(0, 0, 0.25);
+  EXPECT_TRUE(bodies_apart(small, Vec3(0, 0, 0.6), rover_body, ground_at));
+  EXPECT_FALSE(bodies_apart(small, Vec3(0, 0, 0.59), rover_body, ground_at));
+  EXPECT_TRUE(bodies_apart(small, Vec3(0.4, 0, 0.3), rover_body, ground_at));   // beside it
+  EXPECT_FALSE(bodies_apart(small, Vec3(0.39, 0, 0.3), rover_body, ground_at));
+  EXPECT_TRUE(bodies_apart(rover_body, ground_at, small, Vec3(0, 0, 0.6)));    // either order
+  // Two ground robots keep apart in the plane, whatever their z.
+  EXPECT_FALSE(bodies_apart(rover(0.2, 0.4), Vec3(0, 0, 0), rover(0.2, 0.4), Vec3(0.3, 0, 1)));
+  // Two multirotors keep the sum of their radii.
+  EXPECT_TRUE(bodies_apart(flyer(0.3), Vec3(0, 0, 1), flyer(0.1), Vec3(0.4, 0, 1)));
+  EXPECT_FALSE(bodies_apart(flyer(0.3), Vec3(0, 0, 1), flyer(0.1), Vec3(0.39, 0, 1)));
+}
+
+Vec3 random_point(std::mt19937_64& rng, double z_lo, double z_hi) {
+  std::uniform_real_distribution<double> xy(-1, 1), z(z_lo, z_hi);
+  return {xy(rng), xy(rng), z(rng)};
+}
+
+RobotBody random_body(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> radius(0.05, 0.4), height(0.1, 0.8);
+  return std::uniform_int_distribution<int>(0, 1)(rng) ? rover(radius(rng), height(rng))
+                                                        : flyer(radius(rng));
+}
+
+// Straight moves: the exact check agrees with 4000 samples in time (a margin of 2 mm either way
+// keeps sampling's misses of a graze out of the comparison).
+TEST(RobotBody, SweptCheckAgreesWithSampling) {
+  std::mt19937_64 rng(7);
+  int disagreements = 0, collisions = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const RobotBody a = random_body(rng), b = random_body(rng);
+    const auto z_of = [&](const RobotBody& body) {
+      return body.kind == RobotKind::ground ? std::pair{0.1, 0.1} : std::pair{0.0, 1.5};
+    };
+    const Vec3 a0 = random_point(rng, z_of(a).first, z_of(a).second);
+    const Vec3 a1 = random_point(rng, z_of(a).first, z_of(a).second);
+    const Vec3 b0 = random_point(rng, z_of(b).first, z_of(b).second);
+    const Vec3 b1 = random_point(rng, z_of(b).first, z_of(b).second);
+    const auto sampled = [&](double margin) {
+      for (int k = 0; k <= 4000; ++k) {
+        const double alpha = k / 4000.0;
+        if (!bodies_apart(a, a0 + alpha * (a1 - a0), b, b0 + alpha * (b1 - b0), margin))
+          return false;
+      }
+      return true;
+    };
+    const bool exact = bodies_swept_apart(a, a0, a1, b, b0, b1);
+    collisions += !exact;
+    if (exact && !sampled(-2e-3)) ++disagreements;  // exact says apart, samples touch
+    if (!exact && sampled(2e-3)) ++disagreements;   // exact says touch, samples keep apart
+  }
+  EXPECT_EQ(disagreements, 0);
+  EXPECT_GT(collisions, 400);  // the trials test both answers
+}
+
+// Flown pieces: never apart where sampling touches (exact or conservative), and exact for pairs
+// of one kind.
+TEST(RobotBody, PieceCheckIsNeverOptimistic) {
+  std::mt19937_64 rng(11);
+  int optimistic = 0, pessimistic_same_kind = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const RobotBody a = random_body(rng), b = random_body(rng);
+    const auto point = [&](const RobotBody& body) {
+      return body.kind == RobotKind::ground ? random_point(rng, 0.1, 0.1)
+                                            : random_point(rng, 0.0, 1.5);
+    };
+    const ReferencePiece pa{point(a), point(a), point(a)}, pb{point(b), point(b), point(b)};
+    const auto sampled = [&](double margin) {
+      for (int k = 0; k <= 4000; ++k) {
+        const double u = k / 4000.0;
+        if (!bodies_apart(a, pa.position(u), b, pb.position(u), margin)) return false;
+      }
+      return true;
+    };
+    const bool apart = bodies_pieces_apart(a, pa, b, pb);
+    if (apart && !sampled(-2e-3)) ++optimistic;
+    if (!apart && a.kind == b.kind && sampled(2e-3)) ++pessimistic_same_kind;
+  }
+  EXPECT_EQ(optimistic, 0);
+  EXPECT_EQ(pessimistic_same_kind, 0);
+}
+
+}  // namespace
+}  // namespace lf::world
