@@ -13,6 +13,33 @@ StepDynamics StepDynamics::of(const Instance& instance) {
   return dynamics;
 }
 
+double max_acceleration_of(const Instance& instance, RobotKind kind) {
+  const auto& own = kind == RobotKind::ground ? instance.ground_max_acceleration
+                                               : instance.multirotor_max_acceleration;
+  if (own) return *own;
+  if (kind == instance.default_kind() || instance.max_acceleration <= 0)
+    return instance.max_acceleration;
+  return default_max_acceleration(kind == RobotKind::ground);
+}
+
+StepDynamics StepDynamics::of(const Instance& instance, std::size_t agent) {
+  StepDynamics dynamics;
+  dynamics.step_length = instance.step_of(agent);
+  const auto limited = [&](RobotKind kind) {
+    return max_acceleration_of(instance, kind) > 0 && instance.step_duration > 0;
+  };
+  bool fleet_limited = false;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    fleet_limited = fleet_limited || limited(instance.kind_of(i));
+  const RobotKind kind = instance.kind_of(agent);
+  if (limited(kind))
+    dynamics.max_change =
+        max_acceleration_of(instance, kind) * instance.step_duration * instance.step_duration;
+  else if (fleet_limited)
+    dynamics.max_change = 2 * dynamics.step_length;
+  return dynamics;
+}
+
 Vec3 StepDynamics::steer(const Vec3& previous, const Vec3& here, const Vec3& toward) const {
   const Vec3 coast = 2 * here - previous;
   if (!limited()) return toward;

@@ -20,6 +20,11 @@ constexpr double default_max_acceleration(bool ground) {
   return ground ? kGroundMaxAcceleration : kMultirotorMaxAcceleration;
 }
 
+// m/s^2 a plan may ask of agents of `kind`: the instance's limit for that kind when it gives one,
+// else max_acceleration for the workspace's kind; for the other kind its default, or 0 when the
+// instance is kinematic (max_acceleration 0), so that a kinematic instance stays kinematic.
+double max_acceleration_of(const Instance& instance, RobotKind kind);
+
 struct StepDynamics {
   double step_length = 0;  // d, metres per step
   // a_max dt^2 in metres: the most a step may differ from coasting on. Infinite: kinematic steps,
@@ -28,6 +33,10 @@ struct StepDynamics {
 
   // From the instance's travel distance, step duration and acceleration limit.
   static StepDynamics of(const Instance& instance);
+  // Agent `agent`'s: its own step d_i and its kind's limit. In a fleet where some agent's
+  // acceleration is limited, a kinematic agent's changes are bounded by 2 d_i, which no step of
+  // at most d_i after one of at most d_i exceeds: limited in form, kinematic in effect.
+  static StepDynamics of(const Instance& instance, std::size_t agent);
   bool limited() const { return std::isfinite(max_change); }
 
   // The step after `here` that comes closest to `toward` within the acceleration bound: coasting
