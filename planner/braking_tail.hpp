@@ -9,6 +9,7 @@
 
 #include "planner/step_dynamics.hpp"
 #include "world/plan_reference.hpp"
+#include "world/robot_body.hpp"
 
 namespace lf::planner {
 
@@ -41,18 +42,20 @@ class BrakingMotion {
   int count_ = 0;
 };
 
-// Both agents move and then brake, synchronously: every flown piece from the move on keeps them
-// at least sqrt(min_distance2) apart, until both rest. At the plan's first step (`first`) only the
-// later half of the first piece is ahead: the earlier one was flown before the plan begins.
-inline bool braking_motions_clear(const BrakingMotion& a, const BrakingMotion& b,
-                                  double min_distance2, bool first = false) {
+// Both agents move and then brake, synchronously: every flown piece from the move on keeps their
+// bodies apart by `margin`, until both rest. At the plan's first step (`first`) only the later
+// half of the first piece is ahead: the earlier one was flown before the plan begins.
+inline bool braking_motions_clear(const world::RobotBody& a_body, const BrakingMotion& a,
+                                  const world::RobotBody& b_body, const BrakingMotion& b,
+                                  double margin, bool first = false) {
   const int last = std::max(a.count(), b.count());
   for (int k = 1; k < last; ++k) {
     const ReferencePiece mine{a.at(k - 1), a.at(k), a.at(k + 1)};
     const ReferencePiece theirs{b.at(k - 1), b.at(k), b.at(k + 1)};
     const bool clear = first && k == 1
-                           ? pieces_clear(mine.later_half(), theirs.later_half(), min_distance2)
-                           : pieces_clear(mine, theirs, min_distance2);
+                           ? world::bodies_pieces_apart(a_body, mine.later_half(), b_body,
+                                                        theirs.later_half(), margin)
+                           : world::bodies_pieces_apart(a_body, mine, b_body, theirs, margin);
     if (!clear) return false;
   }
   return true;

@@ -85,12 +85,11 @@ double holding_cut(double holding, double recovery_speed, double t1) {
 
 std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
-    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid, Backing backing,
-    Dip dip) {
+    const std::function<bool(int agent, const Vec3&, const Vec3&)>& static_motion_valid,
+    Backing backing, Dip dip) {
   std::vector<ShrunkObstacle> shrunk;
   const double step_end = step_zero_end(instance);
   if (step_end <= 0) return shrunk;  // nothing is predicted
-  const double r = instance.agent_radius;
   for (MovingObstacle& moving : instance.moving_obstacles) {
     if (!(moving.horizon > 0)) continue;  // predicted for no time at all
     const double t1 = std::min(step_end, moving.horizon);
@@ -104,7 +103,9 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     recovering.deficits.clear();
     recovering.deficit_recovery = recovery_speed;
     const PredictedMotion motion = predicted_motion(moving);
-    for (const AgentTask& agent : instance.agents) {
+    for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+      const AgentTask& agent = instance.agents[i];
+      const double r = instance.radius_of(i);
       const Vec3& p = agent.start;
       const double resting_room = closest_approach(sweep, p, p, r) - r - kMargin;
       if (reach <= resting_room) continue;  // clear even holding still
@@ -113,10 +114,12 @@ std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
       const double cut =
           inside < dip.max_cut ? std::min(inside + std::max(0.0, dip.metres), dip.max_cut) : inside;
       const auto backs_away = [&](const Vec3& q) {
-        return static_motion_valid(p, q) && clear_during(recovering, motion, r, cut, p, q, 0, t1);
+        return static_motion_valid(static_cast<int>(i), p, q) &&
+               clear_during(recovering, motion, r, cut, p, q, 0, t1);
       };
       const auto steps =
-          escape_steps(sweep, p, instance.travel_distance, instance.workspace.planar());
+          escape_steps(sweep, p, instance.step_of(i),
+                       instance.workspace.planar() || instance.kind_of(i) == RobotKind::ground);
       if (backing == Backing::where_possible &&
           std::any_of(steps.begin(), steps.end(), backs_away)) {
         if (cut == 0) continue;  // outside the clearance and free to leave: no cut needed
@@ -140,7 +143,6 @@ std::vector<ShrunkObstacle> let_agents_hold(Instance& instance, double recovery_
   std::vector<ShrunkObstacle> shrunk;
   const double step_end = step_zero_end(instance);
   if (step_end <= 0 || agents.empty()) return shrunk;
-  const double r = instance.agent_radius;
   for (MovingObstacle& moving : instance.moving_obstacles) {
     if (!(moving.horizon > 0)) continue;
     const double t1 = std::min(step_end, moving.horizon);
@@ -148,6 +150,7 @@ std::vector<ShrunkObstacle> let_agents_hold(Instance& instance, double recovery_
     const double reach = moving.predicted_radius(sweep.radius, t1);
     for (const int index : agents) {
       const AgentTask& agent = instance.agents.at(static_cast<std::size_t>(index));
+      const double r = instance.radius_of(static_cast<std::size_t>(index));
       const double resting_room =
           closest_approach(sweep, agent.start, agent.start, r) - r - kMargin;
       if (reach <= resting_room) continue;

@@ -23,7 +23,7 @@ struct ShrunkObstacle {
 // time. So the cut makes the distance it has now its clearance at time 0 and recovers at
 // recovery_speed (m/s) from then on: the robot must back away at once and win clearance back
 // during step 0 itself, the only part of a plan sure to be flown before the next replan. A robot
-// that cannot (no step of length d or d/2 that `static_motion_valid` accepts and that does)
+// that cannot (no step of length d_i or d_i/2 that `static_motion_valid` accepts and that does)
 // may hold still through step 0 instead (every robot may, with `backing` false: for when the
 // others' robots leave no way out). Other robots see the whole radius. Writes the cuts into
 // `instance` (MovingObstacle::deficits, replacing those there) and returns them.
@@ -38,7 +38,7 @@ struct Dip {
 };
 std::vector<ShrunkObstacle> fit_moving_obstacles_to_starts(
     Instance& instance, double recovery_speed,
-    const std::function<bool(const Vec3&, const Vec3&)>& static_motion_valid,
+    const std::function<bool(int agent, const Vec3&, const Vec3&)>& static_motion_valid,
     Backing backing = Backing::where_possible, Dip dip = {});
 
 // Lets each of `agents` (indices into instance.agents) hold still through step 0 against every

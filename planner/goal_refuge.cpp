@@ -19,9 +19,9 @@ int earliest_step(const Vec3& start, const Vec3& p, double d) {
 
 class RefugeSearch {
  public:
-  RefugeSearch(const Instance& instance, const ClearanceField& field,
+  RefugeSearch(const Instance& instance, const AgentClasses& classes,
                const RefugeSettings& settings)
-      : instance_(instance), field_(field), moving_(instance) {
+      : instance_(instance), classes_(classes), moving_(instance) {
     if (!settings.walk_back_from_sides) return;
     std::vector<MovingObstacle> ways_back = walking_back_from_sides(instance.moving_obstacles);
     if (ways_back.empty()) return;
@@ -58,12 +58,12 @@ class RefugeSearch {
 
  private:
   int earliest(int agent, const Vec3& p) const {
-    return earliest_step(instance_.agents[agent].start, p, instance_.travel_distance);
+    return earliest_step(instance_.agents[agent].start, p, instance_.step_of(agent));
   }
 
   std::optional<Vec3> refuge(int agent, bool direct, bool ways_back) const {
     const AgentTask& task = instance_.agents[agent];
-    const RingSearch rings{.spacing = instance_.travel_distance / 2};  // out to 10 d
+    const RingSearch rings{.spacing = instance_.step_of(agent) / 2};  // out to 10 d_i
     return nearest_on_rings(task.goal, task.start, rings, [&](const Vec3& p) {
       return usable(agent, p, ways_back) && (!direct || straight_move_clear(agent, p));
     });
@@ -73,7 +73,7 @@ class RefugeSearch {
   bool straight_move_clear(int agent, const Vec3& p) const {
     const Vec3& start = instance_.agents[agent].start;
     const double length = (p - start).norm();
-    const double d = instance_.travel_distance;
+    const double d = instance_.step_of(agent);
     if (!(d > 0)) return true;
     const int steps = static_cast<int>(std::ceil(length / d));
     Vec3 from = start;
@@ -87,17 +87,18 @@ class RefugeSearch {
 
   bool usable(int agent, const Vec3& p, bool ways_back) const {
     // In sight of the goal, and clear of static obstacles by the margin of any stop.
-    if (!field_.motion_valid(instance_.agents[agent].goal, p)) return false;
-    const double separation = 2 * instance_.agent_radius + 1e-3;
+    if (!classes_.field(agent).motion_valid(instance_.agents[agent].goal, p)) return false;
     for (std::size_t j = 0; j < instance_.agents.size(); ++j) {
-      if (static_cast<int>(j) != agent && (instance_.agents[j].goal - p).norm() < separation)
+      if (static_cast<int>(j) != agent &&
+          !world::bodies_apart(classes_.body(agent), p, classes_.body(j), instance_.agents[j].goal,
+                               1e-3))
         return false;
     }
     return clear_to_rest(agent, p, ways_back);
   }
 
   const Instance& instance_;
-  const ClearanceField& field_;
+  const AgentClasses& classes_;
   MovingObstacles moving_;
   std::optional<MovingObstacles> waiting_;  // with the ways back, when judged and there are any
 };
@@ -123,13 +124,13 @@ std::vector<MovingObstacle> walking_back_from_sides(const std::vector<MovingObst
   return ways_back;
 }
 
-std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const ClearanceField& field,
+std::vector<GoalRefuge> move_goals_out_of_the_way(Instance& instance, const AgentClasses& classes,
                                                   const RefugeSettings& settings,
                                                   std::chrono::steady_clock::time_point deadline) {
   std::vector<GoalRefuge> moved;
   if (!settings.move_goals) return moved;
   // Reads instance's goals as they are replaced.
-  const RefugeSearch search(instance, field, settings);
+  const RefugeSearch search(instance, classes, settings);
   if (search.empty()) return moved;
   for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
     if (std::chrono::steady_clock::now() >= deadline) break;

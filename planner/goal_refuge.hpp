@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/clearance_field.hpp"
+#include "planner/agent_classes.hpp"
 #include "planner/instance.hpp"
 
 namespace lf::planner {
@@ -34,17 +34,17 @@ struct GoalRefuge {
 // goal that a person will cross in four seconds leaves the search nothing to finish at: it runs
 // out of time and the robot waits on the person's line, or flees along it. Each such goal (not
 // clear from the earliest step its robot could reach it) is replaced in `instance` by the point
-// of rings around it (steps of d/2, out to 10 d) that is clear from the earliest step its robot
-// could reach that point, valid for the field, in sight of the goal and 2 r from every other
-// goal; a point the robot reaches by a straight move at full speed clear of the moving obstacles
-// comes first (the nearest clear spot is often in a person's wake, across their line), then the
-// ring nearest the goal, then the point nearest the robot. With settings.walk_back_from_sides, a
-// goal in the way back of someone heading for a side is moved too, and points clear of those ways
-// back come before the others. A goal with no such point is kept, and so is every goal not yet
-// looked at when `deadline` passes. Returns the replacements; later replans restore the goal once
-// it is clear.
+// of rings around it (steps of d_i/2, out to 10 d_i) that is clear from the earliest step its
+// robot could reach that point, valid for its field, in sight of the goal and clear of every
+// other goal by the bodies; a point the robot reaches by a straight move at full speed clear of the
+// moving obstacles comes first (the nearest clear spot is often in a person's wake, across their
+// line), then the ring nearest the goal, then the point nearest the robot. With
+// settings.walk_back_from_sides, a goal in the way back of someone heading for a side is moved too,
+// and points clear of those ways back come before the others. A goal with no such point is kept,
+// and so is every goal not yet looked at when `deadline` passes. Returns the replacements; later
+// replans restore the goal once it is clear.
 std::vector<GoalRefuge> move_goals_out_of_the_way(
-    Instance& instance, const ClearanceField& field, const RefugeSettings& settings = {},
+    Instance& instance, const AgentClasses& classes, const RefugeSettings& settings = {},
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 // Each moving obstacle that stops at a side walking back from there: its mirror image in the

@@ -8,18 +8,18 @@
 
 #include <vector>
 
-#include "planner/clearance_field.hpp"
+#include "planner/agent_classes.hpp"
 #include "planner/instance.hpp"
 #include "planner/start_repair.hpp"
 
 namespace lf::planner {
 
-// Moves the goal of each holding agent (AgentTask::hold) that is not valid for `field`, or lies
-// closer than 2r to the goal of an agent with a task or of a holding agent placed before it, to
-// the nearest point of horizontal rings around it (steps of d/2, out to 10 d; points nearer the
-// agent's start first on a ring) that is valid, in sight of it (when it is valid itself), and 2r
-// from all those goals. A hold point with no such point is kept (the planner then names it).
-// Returns the moves.
-std::vector<Displacement> place_hold_points(Instance& instance, const ClearanceField& field);
+// Moves the goal of each holding agent (AgentTask::hold) that is not valid for its field, or whose
+// body at it overlaps the body of an agent with a task or of a holding agent placed before it at
+// that one's goal, to the nearest point of horizontal rings around it (steps of d_i/2, out to
+// 10 d_i; points nearer the agent's start first on a ring) that is valid, in sight of it (when it
+// is valid itself), and clear of all those goals. A hold point with no such point is kept (the
+// planner then names it). Returns the moves.
+std::vector<Displacement> place_hold_points(Instance& instance, const AgentClasses& classes);
 
 }  // namespace lf::planner

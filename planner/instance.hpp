@@ -23,10 +23,10 @@ namespace lf::planner {
 
 // The static world's shapes are world/'s; the planner names them as its own.
 using world::BoxObstacle;
-using world::RobotBody;
-using world::RobotKind;
 using world::CylinderObstacle;
 using world::Obstacle;
+using world::RobotBody;
+using world::RobotKind;
 using world::SphereObstacle;
 using world::Vec2;
 using world::Vec3;
@@ -85,10 +85,10 @@ struct AgentTask {
   // A mixed fleet's robots differ: each may have its own body and speed. Unset, the instance's
   // defaults apply (agent_radius, travel_distance, the workspace's kind); Instance's accessors
   // below resolve them.
-  std::optional<double> radius;     // m
-  std::optional<double> max_speed;  // m/s: its step is max_speed * step_duration
-  std::optional<RobotKind> kind;
-  std::optional<double> height;  // m, a ground robot's top (unset: its start's z plus its radius)
+  std::optional<double> radius{};     // m
+  std::optional<double> max_speed{};  // m/s: its step is max_speed * step_duration
+  std::optional<RobotKind> kind{};
+  std::optional<double> height{};  // m, a ground robot's top (unset: its start's z plus its radius)
 };
 
 struct Instance {
@@ -119,20 +119,17 @@ struct Instance {
   RobotKind default_kind() const {
     return workspace.planar() ? RobotKind::ground : RobotKind::multirotor;
   }
-  double radius_of(std::size_t agent) const {
-    return agents[agent].radius.value_or(agent_radius);
-  }
+  double radius_of(std::size_t agent) const { return agents[agent].radius.value_or(agent_radius); }
   // d_i: the longest move of one step for this agent.
   double step_of(std::size_t agent) const {
     const auto& speed = agents[agent].max_speed;
     return speed ? *speed * step_duration : travel_distance;
   }
-  RobotKind kind_of(std::size_t agent) const {
-    return agents[agent].kind.value_or(default_kind());
-  }
+  RobotKind kind_of(std::size_t agent) const { return agents[agent].kind.value_or(default_kind()); }
   RobotBody body_of(std::size_t agent) const {
     const double radius = radius_of(agent);
-    return {kind_of(agent), radius, agents[agent].height.value_or(agents[agent].start.z() + radius)};
+    return {kind_of(agent), radius,
+            agents[agent].height.value_or(agents[agent].start.z() + radius)};
   }
   double max_radius() const {
     double largest = agent_radius;

@@ -34,39 +34,37 @@ Lacam::Lacam(const Instance& instance, SuccessorCache& successors, std::uint64_t
       duplicate_cell_(duplicate_cell),
       agents_(static_cast<int>(instance.agents.size())),
       moving_(instance),
-      pibt_(instance.workspace, instance.agent_radius, instance.travel_distance, agents_, moving_,
-            options.step_aside_first, successors.dynamics()),
+      pibt_(instance.workspace, successors.classes(), moving_, options.step_aside_first),
       prefix_depth_cap_(std::max(kMinPrefixSteps, moving_.horizon_steps())) {
-  for (const AgentTask& agent : instance.agents)
+  for (int i = 0; i < agents_; ++i) {
+    const AgentTask& agent = instance.agents[i];
     root_previous_.push_back(
-        successors.dynamics().previous_of(agent.start, agent.velocity, instance.step_duration));
+        successors.dynamics(i).previous_of(agent.start, agent.velocity, instance.step_duration));
+  }
 }
 
 ConfigKey Lacam::key_of(const std::vector<Vec3>& config, const std::vector<Vec3>& previous,
                         int depth) const {
-  if (!successors_.dynamics().limited())
-    return make_config_key(config, duplicate_cell_, time_key(depth));
+  if (!successors_.limited()) return make_config_key(config, duplicate_cell_, time_key(depth));
   std::vector<Vec3> both(config);
   both.insert(both.end(), previous.begin(), previous.end());
   return make_config_key(both, duplicate_cell_, time_key(depth));
 }
 
 bool Lacam::all_stoppable(const HNode& node) const {
-  const StepDynamics& dynamics = successors_.dynamics();
-  if (!dynamics.limited()) return true;
+  if (!successors_.limited()) return true;
   const std::vector<Vec3>& previous = previous_of(node);
   for (int i = 0; i < agents_; ++i)
-    if (!dynamics.stoppable(previous[i], node.config[i])) return false;
+    if (!successors_.dynamics(i).stoppable(previous[i], node.config[i])) return false;
   return true;
 }
 
 bool Lacam::can_rest(const HNode& node) const {
-  const StepDynamics& dynamics = successors_.dynamics();
-  if (!dynamics.limited()) return true;
+  if (!successors_.limited()) return true;
   if (!all_stoppable(node)) return false;
   const std::vector<Vec3>& previous = previous_of(node);
-  const double min_distance2 = std::pow(2 * instance_.agent_radius + 1e-7, 2);
-  const double near = 2 * instance_.agent_radius + 2 * dynamics.step_length;
+  const AgentClasses& classes = successors_.classes();
+  const double near = classes.contact_reach() + 2 * classes.max_step();
   const auto piece = [&](int i) {
     const ReferencePiece whole{previous[i], node.config[i], node.config[i]};
     return node.parent ? whole : whole.later_half();  // the root's earlier half is flown
@@ -75,7 +73,7 @@ bool Lacam::can_rest(const HNode& node) const {
     const ReferencePiece mine = piece(i);
     for (int j = 0; j < i; ++j) {
       if ((node.config[i] - node.config[j]).norm() > near) continue;
-      if (!pieces_clear(mine, piece(j), min_distance2)) return false;
+      if (!pieces_apart(classes.body(i), mine, classes.body(j), piece(j))) return false;
     }
   }
   return true;
@@ -205,12 +203,12 @@ int Lacam::step_cost(const std::vector<Vec3>& from, const std::vector<Vec3>& to)
   return cost;
 }
 
-// Straight-line steps of length d to within r_t of each goal: no path arrives sooner.
+// Straight-line steps of length d_i to within r_t of each goal: no path arrives sooner.
 int Lacam::cost_lower_bound(const std::vector<Vec3>& config) const {
   int bound = 0;
   for (int i = 0; i < agents_; ++i) {
     const double gap = (config[i] - instance_.agents[i].goal).norm() - instance_.target_radius;
-    if (gap > 0) bound += static_cast<int>(std::ceil(gap / instance_.travel_distance - 1e-9));
+    if (gap > 0) bound += static_cast<int>(std::ceil(gap / instance_.step_of(i) - 1e-9));
   }
   return bound;
 }
@@ -252,7 +250,7 @@ std::vector<std::vector<Vec3>> Lacam::best_prefix() const {
   std::vector<std::vector<Vec3>> configs;
   for (const HNode* n = best_prefix_; n; n = n->parent) configs.push_back(n->config);
   std::reverse(configs.begin(), configs.end());
-  if (!successors_.dynamics().limited() || configs.empty()) return configs;
+  if (!successors_.limited() || configs.empty()) return configs;
   // With inertia the robots cannot stop where the prefix ends: it goes on with every robot
   // braking to rest (PIBT's braking motions checked those pair by pair on the way there). Ends
   // whose braking runs into a moving obstacle are cut back until one does not.
@@ -264,18 +262,18 @@ std::vector<std::vector<Vec3>> Lacam::best_prefix() const {
 }
 
 bool Lacam::append_braking(std::vector<std::vector<Vec3>>& configs) const {
-  const StepDynamics& dynamics = successors_.dynamics();
   std::vector<Vec3> previous = configs.size() > 1 ? configs[configs.size() - 2] : root_previous_;
   bool clear = true;
   for (int step = 0; step < BrakingMotion::kMaxPoints; ++step) {
     const std::vector<Vec3>& last = configs.back();
     bool stopped = true;
-    for (int i = 0; i < agents_; ++i) stopped = stopped && dynamics.stoppable(previous[i], last[i]);
+    for (int i = 0; i < agents_; ++i)
+      stopped = stopped && successors_.dynamics(i).stoppable(previous[i], last[i]);
     if (stopped) break;
     std::vector<Vec3> next(agents_);
     const int depth = static_cast<int>(configs.size()) - 1;
     for (int i = 0; i < agents_; ++i) {
-      next[i] = dynamics.brake(previous[i], last[i]);
+      next[i] = successors_.dynamics(i).brake(previous[i], last[i]);
       if (!moving_.empty() && !moving_.move_clear(i, last[i], next[i], depth)) clear = false;
     }
     previous = last;

@@ -30,14 +30,15 @@ int makespan(const std::vector<Path>& paths) {
   return longest;
 }
 
-int cost_lower_bound(const AgentTask& agent, const Instance& instance) {
-  const double gap = (agent.goal - agent.start).norm() - instance.target_radius;
-  return gap > 0 ? static_cast<int>(std::ceil(gap / instance.travel_distance - 1e-9)) : 0;
+int cost_lower_bound(const Instance& instance, std::size_t agent) {
+  const AgentTask& task = instance.agents[agent];
+  const double gap = (task.goal - task.start).norm() - instance.target_radius;
+  return gap > 0 ? static_cast<int>(std::ceil(gap / instance.step_of(agent) - 1e-9)) : 0;
 }
 
 int sum_of_costs_lower_bound(const Instance& instance) {
   int total = 0;
-  for (const auto& agent : instance.agents) total += cost_lower_bound(agent, instance);
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) total += cost_lower_bound(instance, i);
   return total;
 }
 

@@ -1,5 +1,5 @@
 // Solution metrics: sum of costs, makespan and the sum-of-costs lower bound used by benchmarks.
-// Costs count steps of length at most travel_distance, as in LF's problem definition.
+// Costs count steps of length at most each agent's d_i, as in LF's problem definition.
 #pragma once
 
 #include <vector>
@@ -14,8 +14,8 @@ int sum_of_costs(const std::vector<Path>& paths);
 // Pads every path to the longest by repeating its last point (agents rest once arrived).
 std::vector<Path> padded_to_common_length(std::vector<Path> paths);
 int makespan(const std::vector<Path>& paths);
-// ceil((|start - goal| - r_t) / d), never negative: no path of steps <= d arrives sooner.
-int cost_lower_bound(const AgentTask& agent, const Instance& instance);
+// ceil((|start - goal| - r_t) / d_i), never negative: no path of steps <= d_i arrives sooner.
+int cost_lower_bound(const Instance& instance, std::size_t agent);
 // Its sum over agents.
 int sum_of_costs_lower_bound(const Instance& instance);
 

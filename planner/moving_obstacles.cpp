@@ -85,12 +85,13 @@ bool clear_during(const MovingObstacle& moving, const PredictedMotion& motion, d
 }
 
 MovingObstacles::MovingObstacles(const Instance& instance)
-    : agent_radius_(instance.agent_radius),
+    : default_radius_(instance.agent_radius),
       step_duration_(instance.step_duration),
       horizon_steps_(instance.step_duration > 0
                          ? static_cast<int>(std::ceil(std::max(0.0, instance.prediction_horizon) /
                                                       instance.step_duration))
                          : 0) {
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) radii_.push_back(instance.radius_of(i));
   for (const auto& moving : instance.moving_obstacles) {
     Predicted predicted{predicted_motion(moving), moving, {}, prediction_end(instance, moving)};
     if (!moving.deficits.empty()) {
@@ -106,10 +107,10 @@ bool MovingObstacles::clear_of(const Predicted& obstacle, int agent, const Vec3&
   if (t0 >= obstacle.until) return true;
   const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
   if (t1 <= obstacle.until)
-    return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, q, t0, t1);
+    return clear_during(obstacle.model, obstacle.motion, radius_of(agent), deficit, p, q, t0, t1);
   // Only the part of the motion before the prediction ends.
   const Vec3 at_end = p + (q - p) * ((obstacle.until - t0) / (t1 - t0));
-  return clear_during(obstacle.model, obstacle.motion, agent_radius_, deficit, p, at_end, t0,
+  return clear_during(obstacle.model, obstacle.motion, radius_of(agent), deficit, p, at_end, t0,
                       obstacle.until);
 }
 
@@ -127,9 +128,10 @@ bool MovingObstacles::position_clear(int agent, const Vec3& p) const {
     if (obstacle.until <= 0) continue;
     const double deficit = obstacle.deficit.empty() ? 0.0 : obstacle.deficit[agent];
     const PredictedMotion& motion = obstacle.motion;
-    const double reach = agent_radius_ + obstacle.model.predicted_radius(motion.radius, 0, deficit);
+    const double radius = radius_of(agent);
+    const double reach = radius + obstacle.model.predicted_radius(motion.radius, 0, deficit);
     if (motion.vertical_cylinder) {
-      if (p.z() < motion.z_min - agent_radius_ || p.z() > motion.z_max + agent_radius_) continue;
+      if (p.z() < motion.z_min - radius || p.z() > motion.z_max + radius) continue;
       if ((p - motion.start).head<2>().norm() < reach) return false;
     } else if ((p - motion.start).norm() < reach) {
       return false;

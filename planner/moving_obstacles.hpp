@@ -91,7 +91,12 @@ class MovingObstacles {
                 double t1) const;
 
   std::vector<Predicted> obstacles_;
-  double agent_radius_;
+  // The agent's radius; an index beyond the instance's agents (a probe) has the default one.
+  double radius_of(int agent) const {
+    return agent >= 0 && agent < static_cast<int>(radii_.size()) ? radii_[agent] : default_radius_;
+  }
+  std::vector<double> radii_;  // per agent
+  double default_radius_ = 0;
   double step_duration_;
   int horizon_steps_;
 };

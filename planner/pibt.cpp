@@ -10,20 +10,32 @@
 
 namespace lf::planner {
 
-Pibt::Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-           const MovingObstacles& moving, bool step_aside_first, StepDynamics dynamics)
-    : min_distance2_(std::pow(2 * agent_radius + 1e-7, 2)),
-      // Two agents can only collide during a step (and the braking after it) if they start within
-      // 2r + 2 (d + braking distance).
-      grid_(workspace, 2 * agent_radius + 2 * travel_distance +
-                           2 * dynamics.stopping_distance(travel_distance)),
-      agents_(agents),
+namespace {
+
+// Two agents can only collide during a step (and the braking after it) if they start within
+// the bodies' contact reach + (d_i + braking distance) + (d_j + braking distance).
+double reach_of_a_step(const AgentClasses& classes) {
+  double reach = 0;
+  for (std::size_t i = 0; i < classes.agent_count(); ++i) {
+    const StepDynamics& dynamics = classes.dynamics(i);
+    reach =
+        std::max(reach, dynamics.step_length + dynamics.stopping_distance(dynamics.step_length));
+  }
+  return classes.contact_reach() + 2 * reach;
+}
+
+}  // namespace
+
+Pibt::Pibt(const Workspace& workspace, const AgentClasses& classes, const MovingObstacles& moving,
+           bool step_aside_first)
+    : classes_(classes),
+      grid_(workspace, reach_of_a_step(classes)),
+      agents_(static_cast<int>(classes.agent_count())),
       moving_(moving),
       look_ahead_(moving.look_ahead_steps(kLookAheadSteps, kLookAheadSeconds)),
-      step_length_(travel_distance),
       step_aside_first_(step_aside_first),
-      dynamics_(dynamics),
-      decided_(agents, false) {}
+      limited_(classes.limited()),
+      decided_(agents_, false) {}
 
 template <class Visit>
 void Pibt::for_each_near(int agent, Visit&& visit) const {
@@ -36,18 +48,22 @@ bool Pibt::moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to,
                        std::optional<BrakingMotion>& a_braking) const {
   const Vec3& a_from = (*from_)[a];
   const Vec3& b_from = (*from_)[b];
-  if (swept_squared_distance(a_from, a_to, b_from, b_to) < min_distance2_) return false;
+  const RobotBody& a_body = classes_.body(a);
+  const RobotBody& b_body = classes_.body(b);
+  if (!moves_apart(a_body, a_from, a_to, b_body, b_from, b_to)) return false;
   if (previous_ == nullptr) return true;
-  if (!a_braking) a_braking.emplace(dynamics_, (*previous_)[a], a_from, a_to);
-  return braking_motions_clear(*a_braking, BrakingMotion(dynamics_, (*previous_)[b], b_from, b_to),
-                               min_distance2_, step_ == 0);
+  if (!a_braking) a_braking.emplace(classes_.dynamics(a), (*previous_)[a], a_from, a_to);
+  return braking_motions_clear(a_body, *a_braking, b_body,
+                               BrakingMotion(classes_.dynamics(b), (*previous_)[b], b_from, b_to),
+                               kPairMargin, step_ == 0);
 }
 
 // Kinematic: resting at `target` from the next step. With inertia: braking to rest from the
 // move to `target`, then resting there, as far as `until`.
 bool Pibt::stops_clear(int agent, const Vec3& target, int until) const {
   if (previous_ == nullptr) return moving_.rest_clear(agent, target, step_ + 1, until);
-  const BrakingMotion braking(dynamics_, (*previous_)[agent], (*from_)[agent], target);
+  const BrakingMotion braking(classes_.dynamics(agent), (*previous_)[agent], (*from_)[agent],
+                              target);
   int step = step_ + 1;
   for (int k = 2; k + 1 < braking.count() && step < until; ++k, ++step)
     if (!moving_.move_clear(agent, braking.at(k), braking.at(k + 1), step)) return false;
@@ -56,7 +72,7 @@ bool Pibt::stops_clear(int agent, const Vec3& target, int until) const {
 
 Vec3 Pibt::idle_target(int agent) const {
   if (previous_ == nullptr) return (*from_)[agent];
-  return dynamics_.brake((*previous_)[agent], (*from_)[agent]);
+  return classes_.dynamics(agent).brake((*previous_)[agent], (*from_)[agent]);
 }
 
 bool Pibt::conflicts_with_decided(int agent, const Vec3& target) const {
@@ -162,8 +178,8 @@ bool Pibt::plan_agent(int agent) {
     auto approach = MovingObstacles::Approach::unaffected;
     if (step_aside_first_) {
       if (!walkers) walkers = moving_.walking_at(agent, here, step_, until);
-      approach =
-          moving_.approach(*walkers, here, candidate.position, step_, kSidewaysGain * step_length_);
+      approach = moving_.approach(*walkers, here, candidate.position, step_,
+                                  kSidewaysGain * classes_.dynamics(agent).step_length);
     }
     later[static_cast<std::size_t>(approach)].push_back(&candidate);
     return false;
@@ -184,7 +200,7 @@ bool Pibt::generate(const std::vector<Vec3>& from, const CandidateSource& candid
                     std::mt19937_64* perturbation, const CandidateSource* escapes,
                     const std::vector<Vec3>* previous) {
   perturbation_ = perturbation;
-  previous_ = dynamics_.limited() ? previous : nullptr;
+  previous_ = limited_ ? previous : nullptr;
   escapes_ = escapes;
   from_ = &from;
   step_ = step;

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/agent_classes.hpp"
 #include "planner/braking_tail.hpp"
 #include "planner/motion_primitives.hpp"
 #include "planner/moving_obstacles.hpp"
@@ -28,12 +29,13 @@ class Pibt {
     Vec3 position;
   };
 
-  // `moving` (may be empty) is checked for every move at the step given to generate().
-  // step_aside_first: PlannerOptions::step_aside_first. With limited `dynamics`, pairs are also
+  // `moving` (may be empty) is checked for every move at the step given to generate(); the
+  // agents' bodies and dynamics are the classes' (which must outlive this).
+  // step_aside_first: PlannerOptions::step_aside_first. With limited dynamics, pairs are also
   // checked along the curves they fly (world/plan_reference.hpp), and an agent left to itself
   // brakes rather than stays.
-  Pibt(const Workspace& workspace, double agent_radius, double travel_distance, int agents,
-       const MovingObstacles& moving, bool step_aside_first = false, StepDynamics dynamics = {});
+  Pibt(const Workspace& workspace, const AgentClasses& classes, const MovingObstacles& moving,
+       bool step_aside_first = false);
 
   // Fills `to` with a configuration reachable from `from` in one synchronous step without
   // agent-agent collisions, honouring the constraints. Agents are served in `order`. `previous`
@@ -57,8 +59,9 @@ class Pibt {
   bool try_candidate(int agent, const Vec3& target);
   bool make_room_for(int agent);
   bool conflicts_with_decided(int agent, const Vec3& target) const;
-  // The agents' moves (to their targets) keep 2r apart, along the flown curves too. `a_braking`
-  // is a's braking motion, built on first need and kept by the caller for a's other neighbours.
+  // The agents' moves (to their targets) keep their bodies apart, along the flown curves too.
+  // `a_braking` is a's braking motion, built on first need and kept by the caller for a's other
+  // neighbours.
   bool moves_clear(int a, const Vec3& a_to, int b, const Vec3& b_to,
                    std::optional<BrakingMotion>& a_braking) const;
   // Where an undecided agent goes if nothing moves it: it stays, or brakes.
@@ -76,14 +79,13 @@ class Pibt {
   static constexpr double kLookAheadSeconds = 3.0;
   // A step counts as out of a moving obstacle's way when it leaves its line by this share of d.
   static constexpr double kSidewaysGain = 0.5;
-  const double min_distance2_;  // (2r)^2, slightly widened against rounding
-  SpatialGrid grid_;            // of the current positions
+  const AgentClasses& classes_;
+  SpatialGrid grid_;  // of the current positions
   int agents_;
   const MovingObstacles& moving_;
-  const int look_ahead_;      // steps
-  const double step_length_;  // d
+  const int look_ahead_;  // steps
   const bool step_aside_first_;
-  const StepDynamics dynamics_;
+  const bool limited_;
   int step_ = 0;
 
   // Per-call state; reused across calls to avoid allocations.

@@ -47,6 +47,40 @@ bool finite_positive(double value) {
   return std::isfinite(value) && value > 0;
 }
 
+// What two agents' bodies need between them, said as the rule that applies.
+std::string separation_text(const AgentClasses& classes, std::size_t i, std::size_t j) {
+  const RobotBody& a = classes.body(i);
+  const RobotBody& b = classes.body(j);
+  std::ostringstream out;
+  out << a.radius + b.radius << " m";
+  if (a.kind != b.kind) out << " horizontally, and the multirotor below the ground robot's top";
+  return out.str();
+}
+
+// An agent's own body and speed: named by agent and field.
+std::optional<std::string> check_agent_parameters(const Instance& instance, std::size_t i) {
+  const AgentTask& agent = instance.agents[i];
+  const std::string who = "agent " + agent.id + ": ";
+  if (!agent.velocity.allFinite()) return who + "velocity must be finite";
+  if (agent.radius && !finite_positive(*agent.radius))
+    return who + "radius must be positive and finite";
+  if (agent.max_speed && !finite_positive(*agent.max_speed))
+    return who + "max_speed must be positive and finite";
+  if (agent.height && !std::isfinite(*agent.height)) return who + "height must be finite";
+  const bool ground = instance.kind_of(i) == RobotKind::ground;
+  if (!ground && instance.workspace.planar())
+    return who + "kind: a planar workspace holds ground robots only";
+  if (ground && agent.goal.z() != agent.start.z())
+    return who + "a ground robot's goal must lie in the plane of its start (z " +
+           std::to_string(agent.start.z()) + ")";
+  const Vec3 extent = instance.workspace.max - instance.workspace.min;
+  const double width = 2 * instance.radius_of(i);
+  if (width > extent.x() || width > extent.y() ||
+      (!ground && !instance.workspace.planar() && width > extent.z()))
+    return who + "radius " + std::to_string(instance.radius_of(i)) + " does not fit the workspace";
+  return std::nullopt;
+}
+
 }  // namespace
 
 // Problems the search cannot get past, named by agent; the validator checks the same rules
@@ -60,34 +94,39 @@ std::optional<std::string> check_parameters(const Instance& instance) {
     return "max_acceleration must be finite and not negative";
   if (instance.max_acceleration > 0 && !finite_positive(instance.step_duration))
     return "step_duration must be positive and finite with max_acceleration";
-  for (const AgentTask& agent : instance.agents)
-    if (!agent.velocity.allFinite()) return "agent " + agent.id + ": velocity must be finite";
+  for (const auto* own : {&instance.multirotor_max_acceleration, &instance.ground_max_acceleration})
+    if (*own && (!std::isfinite(**own) || **own < 0))
+      return "max_acceleration of a kind must be finite and not negative";
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    if (auto problem = check_agent_parameters(instance, i)) return problem;
   if (!instance.workspace.min.allFinite() || !instance.workspace.max.allFinite() ||
       (instance.workspace.min.array() > instance.workspace.max.array()).any())
     return "workspace: min must not exceed max";
   return std::nullopt;
 }
 
-std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field) {
-  const double separation = 2 * instance.agent_radius;
+std::optional<std::string> check_positions(const Instance& instance, const AgentClasses& classes) {
   const MovingObstacles moving(instance);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const auto& agent = instance.agents[i];
+    const ClearanceField& field = classes.field(i);
     if (!field.position_valid(agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
-             " is outside the workspace or within agent_radius of an obstacle";
+             " is outside the workspace or within its radius of an obstacle";
     if (!moving.position_clear(static_cast<int>(i), agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
-             " is within agent_radius of a moving obstacle";
+             " is within its radius of a moving obstacle";
     if (!field.position_valid(agent.goal))
       return "agent " + agent.id + ": goal " + describe(agent.goal) +
-             " is outside the workspace or within agent_radius of an obstacle";
+             " is outside the workspace or within its radius of an obstacle";
     for (std::size_t j = 0; j < i; ++j) {
       const auto& other = instance.agents[j];
-      if ((agent.start - other.start).norm() < separation)
-        return "agents " + other.id + " and " + agent.id + ": starts closer than 2 * agent_radius";
-      if ((agent.goal - other.goal).norm() < separation)
-        return "agents " + other.id + " and " + agent.id + ": goals closer than 2 * agent_radius";
+      if (!world::bodies_apart(classes.body(i), agent.start, classes.body(j), other.start))
+        return "agents " + other.id + " and " + agent.id + ": starts overlap (closer than " +
+               separation_text(classes, i, j) + ")";
+      if (!world::bodies_apart(classes.body(i), agent.goal, classes.body(j), other.goal))
+        return "agents " + other.id + " and " + agent.id + ": goals overlap (closer than " +
+               separation_text(classes, i, j) + ")";
     }
   }
   return std::nullopt;
@@ -95,12 +134,8 @@ std::optional<std::string> check_positions(const Instance& instance, const Clear
 
 PlanningContext::PlanningContext(const Instance& problem, const PlannerOptions& options)
     : instance(problem),
-      spacing(options.roadmap_spacing > 0 ? options.roadmap_spacing
-                                          : default_roadmap_spacing(problem)),
       // Lines of sight from candidates to roadmap vertices span the neighbourhood radius.
-      field(problem, kNeighbourhoodSteps * spacing),
-      roadmap(field, problem.workspace, spacing),
-      primitives(roadmap, field, problem.travel_distance) {}
+      classes(problem, options.roadmap_spacing, kNeighbourhoodSteps) {}
 
 std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point deadline) {
   // A second call (the starts changed, the goals did not) keeps the tables and their cache.
@@ -117,12 +152,12 @@ std::optional<std::string> PlanningContext::prepare_agents(Clock::time_point dea
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const AgentTask& agent = instance.agents[i];
     if (Clock::now() >= deadline) return "deadline passed while preparing cost-to-go tables";
-    if (!same_goals) costs_to_go.emplace_back(roadmap, field, agent.goal);
-    if (!costs_to_go[i].reachable_from(agent.start, field))
+    if (!same_goals) costs_to_go.emplace_back(classes.roadmap(i), classes.field(i), agent.goal);
+    if (!costs_to_go[i].reachable_from(agent.start, classes.field(i)))
       return "agent " + agent.id + ": goal " + describe(agent.goal) +
              " cannot be reached from its start through free space";
   }
-  if (!same_goals) successors.emplace(primitives, costs_to_go, StepDynamics::of(instance), &field);
+  if (!same_goals) successors.emplace(classes, costs_to_go);
   return std::nullopt;
 }
 
@@ -136,7 +171,7 @@ void refine_in_parallel(PlanningContext& context, const PlannerOptions& options,
   const int workers = options.pool->size() + 1;
   std::vector<std::vector<CostToGo>> tables(workers, context.costs_to_go);
   std::vector<SuccessorCache> caches;
-  for (auto& table : tables) caches.emplace_back(context.primitives, table);
+  for (auto& table : tables) caches.emplace_back(context.classes, table);
   for (int epoch = 0; Clock::now() < deadline; ++epoch) {
     const auto remaining = deadline - Clock::now();
     const auto epoch_end =
@@ -146,7 +181,7 @@ void refine_in_parallel(PlanningContext& context, const PlannerOptions& options,
     std::vector<std::function<void()>> tasks;
     for (int w = 0; w < workers; ++w) {
       tasks.emplace_back([&, w] {
-        Refiner refiner(context.instance, context.field, caches[w],
+        Refiner refiner(context.instance, caches[w],
                         options.seed + 7919 * (epoch * workers + w + 1));
         outcomes[w] = refiner.refine(result.paths, std::min(epoch_end, deadline), 0, [](int) {});
         iterations[w] = refiner.stats().iterations;
@@ -164,8 +199,8 @@ void refine_in_parallel(PlanningContext& context, const PlannerOptions& options,
   }
 }
 
-double duplicate_cell_of(const Instance& instance) {
-  return std::min(instance.travel_distance, instance.target_radius) / 2;
+double duplicate_cell_of(const PlanningContext& context) {
+  return std::min(context.classes.min_step(), context.instance.target_radius) / 2;
 }
 
 // Branch and bound over LaCAM: searches again from the starts with Monte-Carlo successors, each
@@ -179,7 +214,7 @@ void improve_by_search(PlanningContext& context, const PlannerOptions& options,
                                .cost_bound = incumbent,
                                .step_aside_first = options.step_aside_first};
     Lacam search(instance, *context.successors, options.seed + 7919 * restart,
-                 duplicate_cell_of(instance), bounded);
+                 duplicate_cell_of(context), bounded);
     const auto configs = search.solve(until);
     result.high_level_nodes += search.stats().high_level_nodes;
     result.low_level_nodes += search.stats().low_level_nodes;
@@ -212,7 +247,7 @@ void refine_until_deadline(PlanningContext& context, const PlannerOptions& optio
   if (options.pool != nullptr && options.pool->size() > 0) {
     return refine_in_parallel(context, options, start, deadline, result);
   }
-  Refiner refiner(context.instance, context.field, *context.successors, options.seed);
+  Refiner refiner(context.instance, *context.successors, options.seed);
   result.paths = refiner.refine(std::move(result.paths), deadline, options.max_refine_iterations,
                                 [&](int cost) {
                                   result.cost_trace.push_back({milliseconds_since(start), cost});
@@ -224,7 +259,7 @@ bool search_and_refine(PlanningContext& context, const PlannerOptions& options,
                        Clock::time_point start, Clock::time_point deadline, PlanResult& result,
                        Clock::time_point stalled, Clock::time_point search_until) {
   const Instance& instance = context.instance;
-  Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(instance),
+  Lacam search(instance, *context.successors, options.seed, duplicate_cell_of(context),
                {.step_aside_first = options.step_aside_first});
   if (auto configs = search.solve(std::min(deadline, search_until), stalled)) {
     result.status = PlanStatus::solved;
@@ -261,7 +296,7 @@ PlanResult plan(const Instance& instance, const PlannerOptions& options) {
     return result;
   }
   PlanningContext context(instance, options);
-  if (auto problem = check_positions(instance, context.field)) return invalid(*problem, start);
+  if (auto problem = check_positions(instance, context.classes)) return invalid(*problem, start);
   PlanResult result;
   if (auto problem = context.prepare_agents(deadline)) {
     if (Clock::now() < deadline) return invalid(*problem, start);

@@ -1,5 +1,5 @@
-// What one planner run builds before it searches: the clearance field, the roadmap, the motion
-// primitives and each agent's cost-to-go. Shared by plan() and replan().
+// What one planner run builds before it searches: per class of agents the clearance field and the
+// roadmap, per agent the motion primitives and the cost-to-go. Shared by plan() and replan().
 #pragma once
 
 #include <chrono>
@@ -7,11 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/clearance_field.hpp"
+#include "planner/agent_classes.hpp"
 #include "planner/cost_to_go.hpp"
-#include "planner/motion_primitives.hpp"
 #include "planner/planner.hpp"
-#include "planner/roadmap.hpp"
 #include "planner/successor_cache.hpp"
 
 namespace lf::planner {
@@ -33,10 +31,7 @@ struct PlanningContext {
   std::optional<std::string> prepare_agents(Clock::time_point deadline);
 
   const Instance& instance;
-  double spacing;
-  ClearanceField field;
-  Roadmap roadmap;
-  MotionPrimitives primitives;
+  AgentClasses classes;
   std::vector<CostToGo> costs_to_go;
   std::optional<SuccessorCache> successors;  // once the agents are prepared
 };
@@ -44,7 +39,7 @@ struct PlanningContext {
 // Problems the search cannot get past, named by field or agent (the validator checks files the
 // same way, independently; library callers such as the server rely on these).
 std::optional<std::string> check_parameters(const Instance& instance);
-std::optional<std::string> check_positions(const Instance& instance, const ClearanceField& field);
+std::optional<std::string> check_positions(const Instance& instance, const AgentClasses& classes);
 
 // LaCAM from the instance's starts, then refinement when options.anytime; fills `result`. Gives
 // up at `stalled` if the search has found no configuration beyond the starts by then (returns

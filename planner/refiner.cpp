@@ -38,11 +38,10 @@ constexpr double kSkipProbability = 0.3;
 
 }  // namespace
 
-Refiner::Refiner(const Instance& instance, const ClearanceField& field, SuccessorCache& successors,
-                 std::uint64_t seed)
-    : instance_(instance), field_(field), successors_(successors), rng_(seed) {
-  for (const auto& agent : instance.agents)
-    lower_bounds_.push_back(cost_lower_bound(agent, instance));
+Refiner::Refiner(const Instance& instance, SuccessorCache& successors, std::uint64_t seed)
+    : instance_(instance), successors_(successors), rng_(seed) {
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    lower_bounds_.push_back(cost_lower_bound(instance, i));
 }
 
 std::vector<Path> Refiner::refine(std::vector<Path> paths, Clock::time_point deadline,
@@ -51,7 +50,7 @@ std::vector<Path> Refiner::refine(std::vector<Path> paths, Clock::time_point dea
   const std::size_t n = paths.size();
   if (n == 0) return paths;
   for (auto& path : paths) path = trimmed(path);
-  TrajectoryTable table(instance_, std::move(paths));
+  TrajectoryTable table(instance_, successors_.classes(), std::move(paths));
   std::vector<int> everyone(n);
   std::iota(everyone.begin(), everyone.end(), 0);
   int best = cost_of(table, everyone);
@@ -160,7 +159,7 @@ bool Refiner::replan_neighbourhood(TrajectoryTable& table, const std::vector<int
   return false;
 }
 
-std::optional<Path> Refiner::smoothed(const Path& path) {
+std::optional<Path> Refiner::smoothed(const Path& path, double d) {
   // Keep the ends, drop inner points with a small probability, then walk the polyline in steps
   // of d: shortcuts across zigzags, and waits vanish where they were not needed.
   const std::size_t last = path.size() - 1;
@@ -172,7 +171,6 @@ std::optional<Path> Refiner::smoothed(const Path& path) {
   }
   if (path[last] != kept.back()) kept.push_back(path[last]);
   Path result{kept.front()};
-  const double d = instance_.travel_distance;
   double carried = 0;  // distance walked along the current polyline piece toward the next sample
   for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
     const Vec3 piece = kept[k + 1] - kept[k];
@@ -187,19 +185,20 @@ std::optional<Path> Refiner::smoothed(const Path& path) {
 
 bool Refiner::smooth_agent(TrajectoryTable& table, int agent) {
   const Path before = table.path(agent);
-  const auto candidate = smoothed(before);
+  const StepDynamics& dynamics = successors_.dynamics(agent);
+  const ClearanceField& field = successors_.classes().field(agent);
+  const auto candidate = smoothed(before, dynamics.step_length);
   if (!candidate || path_cost(*candidate) > path_cost(before)) return false;
   const Path& path = *candidate;
-  const StepDynamics& dynamics = successors_.dynamics();
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const bool last = k + 2 == path.size();
     const Vec3& previous = table.previous_on(agent, path, static_cast<int>(k));
-    if ((path[k + 1] - path[k]).norm() > instance_.travel_distance + 1e-12 ||
-        !field_.motion_valid(path[k], path[k + 1], last))
+    if ((path[k + 1] - path[k]).norm() > dynamics.step_length + 1e-12 ||
+        !field.motion_valid(path[k], path[k + 1], last))
       return false;
     if (dynamics.limited() &&
         (!dynamics.feasible(previous, path[k], path[k + 1]) ||
-         !steered_step_clear(previous, path[k], path[k + 1], dynamics, field_)))
+         !steered_step_clear(previous, path[k], path[k + 1], dynamics, field)))
       return false;
   }
   const int end = static_cast<int>(path.size()) - 1;

@@ -21,8 +21,8 @@ struct RefineStats {
 
 class Refiner {
  public:
-  Refiner(const Instance& instance, const ClearanceField& field, SuccessorCache& successors,
-          std::uint64_t seed);
+  // Each agent's field and dynamics are its class's, from the successors' classes.
+  Refiner(const Instance& instance, SuccessorCache& successors, std::uint64_t seed);
 
   // Returns paths at least as good (sum of costs) as the given ones, all of one length, after the
   // deadline or max_iterations (if positive); calls on_improvement(sum_of_costs) on each gain.
@@ -36,10 +36,10 @@ class Refiner {
   bool replan_neighbourhood(TrajectoryTable& table, const std::vector<int>& agents,
                             std::chrono::steady_clock::time_point deadline);
   bool smooth_agent(TrajectoryTable& table, int agent);
-  std::optional<Path> smoothed(const Path& path);
+  // The path resampled in steps of d after dropping some inner points.
+  std::optional<Path> smoothed(const Path& path, double d);
 
   const Instance& instance_;
-  const ClearanceField& field_;
   SuccessorCache& successors_;
   std::mt19937_64 rng_;
   std::vector<int> lower_bounds_;

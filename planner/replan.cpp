@@ -43,12 +43,12 @@ ReuseChoice closest_step(const std::vector<Path>& previous, const Instance& inst
 // is no longer the one `given` had.
 std::vector<Displacement> settle_hold_points(Instance& instance, const Instance& given,
                                              const std::vector<Displacement>& repaired,
-                                             const ClearanceField& field) {
+                                             const AgentClasses& classes) {
   for (const Displacement& displacement : repaired) {
     AgentTask& agent = instance.agents[displacement.agent];
     if (agent.hold) agent.goal = agent.start;
   }
-  place_hold_points(instance, field);
+  place_hold_points(instance, classes);
   std::vector<Displacement> moved;
   for (int i = 0; i < static_cast<int>(instance.agents.size()); ++i) {
     const AgentTask& agent = instance.agents[i];
@@ -82,11 +82,12 @@ bool still_fits(const Path& path, const AgentTask& agent, const Instance& instan
 // Kept paths of agents that do not fit, or that conflict with another kept path (a previous plan
 // from a caller is not trusted blindly), are marked for replanning.
 std::vector<int> agents_to_replan(const std::vector<Path>& seed, const Instance& instance,
-                                  const ClearanceField& field) {
+                                  const AgentClasses& classes) {
   const int n = static_cast<int>(seed.size());
   std::vector<char> replan(n, 0);
-  for (int i = 0; i < n; ++i) replan[i] = !still_fits(seed[i], instance.agents[i], instance, field);
-  TrajectoryTable table(instance, seed);
+  for (int i = 0; i < n; ++i)
+    replan[i] = !still_fits(seed[i], instance.agents[i], instance, classes.field(i));
+  TrajectoryTable table(instance, classes, seed);
   for (int i = 0; i < n; ++i) {
     if (replan[i]) table.remove(i);
   }
@@ -119,12 +120,11 @@ std::optional<std::vector<Path>> reuse(PlanningContext& context, std::vector<Pat
                                        const std::vector<int>& replanned,
                                        Clock::time_point deadline) {
   const Instance& instance = context.instance;
-  TrajectoryTable table(instance, seed);
+  TrajectoryTable table(instance, context.classes, seed);
   for (int agent : replanned) table.remove(agent);
   for (int agent : replanned) {
     SpaceTimeLimits limits;
-    limits.max_steps =
-        table.horizon() + 2 * cost_lower_bound(instance.agents[agent], instance) + 32;
+    limits.max_steps = table.horizon() + 2 * cost_lower_bound(instance, agent) + 32;
     limits.max_expansions = 8000;
     limits.deadline = deadline;
     auto path = find_space_time_path(agent, table.before_start(agent), instance.agents[agent].start,
@@ -172,6 +172,11 @@ class ReplanPass {
                   Clock::now() < deadline_ ? PlanStatus::invalid : PlanStatus::timeout);
   }
   void fit_moving_obstacles(Backing backing);
+  // m/s: the slowest agent's top speed. Cuts recover at a share of it, which every robot of a
+  // mixed fleet can then win back.
+  double slowest_top_speed() const {
+    return context_->classes.min_step() / instance_.step_duration;
+  }
   // Once the starts are final and the agents prepared: robots the search would find trapped at
   // its root (no step of theirs clear of every moving obstacle) hold still through step 0.
   void release_trapped_agents();
@@ -207,11 +212,11 @@ ReplanResult ReplanPass::refuse(std::string message, PlanStatus status) {
 void ReplanPass::fit_moving_obstacles(Backing backing) {
   instance_.moving_obstacles = request_.instance.moving_obstacles;
   if (instance_.step_duration > 0) {
-    const double top_speed = instance_.travel_distance / instance_.step_duration;
     result_.shrunk_obstacles = fit_moving_obstacles_to_starts(
-        instance_, request_.deficit_recovery_fraction * top_speed,
-        [&](const Vec3& p, const Vec3& q) {
-          return context_->field.position_valid(q) && context_->field.motion_valid(p, q);
+        instance_, request_.deficit_recovery_fraction * slowest_top_speed(),
+        [&](int agent, const Vec3& p, const Vec3& q) {
+          const ClearanceField& field = context_->classes.field(agent);
+          return field.position_valid(q) && field.motion_valid(p, q);
         },
         backing, Dip{request_.deficit_dip, request_.deficit_dip_max_cut});
   }
@@ -229,9 +234,8 @@ void ReplanPass::release_trapped_agents() {
             i, from, [&](const Candidate& c) { return moving.move_clear(i, from, c.position, 0); }))
       trapped.push_back(i);
   }
-  const double top_speed = instance_.travel_distance / instance_.step_duration;
-  for (ShrunkObstacle& cut :
-       let_agents_hold(instance_, request_.deficit_recovery_fraction * top_speed, trapped))
+  for (ShrunkObstacle& cut : let_agents_hold(
+           instance_, request_.deficit_recovery_fraction * slowest_top_speed(), trapped))
     result_.shrunk_obstacles.push_back(std::move(cut));
   result_.moving_obstacles = instance_.moving_obstacles;
 }
@@ -259,19 +263,20 @@ std::vector<Path> ReplanPass::seed_from_previous() {
 
 bool ReplanPass::repair() {
   const RepairOutcome repair =
-      repair_starts(instance_, context_->field, request_.max_repair, request_.options.seed);
+      repair_starts(instance_, context_->classes, request_.max_repair, request_.options.seed);
   result_.repairs = repair.moved;
   if (!repair.feasible) {
     refuse(repair.message);
     return false;
   }
-  result_.held = settle_hold_points(instance_, request_.instance, result_.repairs, context_->field);
+  result_.held =
+      settle_hold_points(instance_, request_.instance, result_.repairs, context_->classes);
   return true;
 }
 
 std::optional<std::string> ReplanPass::prepare() {
   result_.refuges =
-      move_goals_out_of_the_way(instance_, context_->field, request_.refuge, deadline_);
+      move_goals_out_of_the_way(instance_, context_->classes, request_.refuge, deadline_);
   auto unprepared = context_->prepare_agents(deadline_);
   if (unprepared && !result_.refuges.empty() && Clock::now() < deadline_) {
     // A refuge the roadmap does not reach: plan to the goals themselves.
@@ -283,7 +288,7 @@ std::optional<std::string> ReplanPass::prepare() {
 }
 
 bool ReplanPass::solved_from_seed(std::vector<Path> seed) {
-  result_.replanned = agents_to_replan(seed, instance_, context_->field);
+  result_.replanned = agents_to_replan(seed, instance_, context_->classes);
   // Single-agent searches one after another pay off for a few agents; for many, or when they
   // take long, the full search from the robots' positions is the better use of the time.
   const std::size_t most = std::max<std::size_t>(4, instance_.agents.size() / 4);
@@ -341,8 +346,8 @@ ReplanResult ReplanPass::run() {
   if (!result_.reused && !repair()) return result_;
   if (result_.reused)
     result_.held =
-        settle_hold_points(instance_, request_.instance, result_.repairs, context_->field);
-  if (auto problem = check_positions(instance_, context_->field)) {
+        settle_hold_points(instance_, request_.instance, result_.repairs, context_->classes);
+  if (auto problem = check_positions(instance_, context_->classes)) {
     if (!result_.reused) return refuse(*problem);
     return afresh();
   }

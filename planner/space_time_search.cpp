@@ -54,16 +54,16 @@ std::optional<Path> find_space_time_path(int agent, const Vec3& before_start, co
                                          const Instance& instance, SuccessorCache& successors,
                                          TrajectoryTable& others, const SpaceTimeLimits& limits) {
   const Vec3& goal = instance.agents[agent].goal;
-  const double step_length = instance.travel_distance;
-  const double cell = std::min(instance.travel_distance, instance.target_radius) / 2;
+  const double step_length = instance.step_of(agent);
+  const double cell = std::min(step_length, instance.target_radius) / 2;
   // From a distance estimate (a candidate carries its own: no successors computed for it yet).
   auto steps_to_go = [&](double estimate) {
     const double remaining = estimate - instance.target_radius;
     return remaining > 0 ? std::ceil(remaining / step_length) : 0.0;
   };
-  const StepDynamics& dynamics = successors.dynamics();
+  const StepDynamics& dynamics = successors.dynamics(agent);
   auto key_of = [&](const Vec3& previous, const Vec3& p, int step) {
-    const Vec3 v = dynamics.limited() ? Vec3(p - previous) : Vec3::Zero();
+    const Vec3 v = successors.limited() ? Vec3(p - previous) : Vec3::Zero();
     return StateKey{std::llround(p.x() / cell),
                     std::llround(p.y() / cell),
                     std::llround(p.z() / cell),

@@ -1,14 +1,14 @@
 // Makes a slightly infeasible configuration feasible before planning: tracking error can leave
-// robots closer than 2r or inside an obstacle's clearance. LF's section "Feedback Loop
-// Integration" adds small geometric noise until the configuration is feasible; this does so with
-// seeded displacements, smallest first, within a bound per robot.
+// robots closer than their bodies allow or inside an obstacle's clearance. LF's section "Feedback
+// Loop Integration" adds small geometric noise until the configuration is feasible; this does so
+// with seeded displacements, smallest first, within a bound per robot.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "planner/clearance_field.hpp"
+#include "planner/agent_classes.hpp"
 
 namespace lf::planner {
 
@@ -25,10 +25,10 @@ struct RepairOutcome {
   std::string message;  // names the agent that could not be repaired
 };
 
-// Moves infeasible starts (modifying `instance`) until every start is valid, 2r from the others and
-// clear of the moving obstacles, moving no agent farther than `max_displacement` from the nearest
-// point inside the workspace (a start outside is brought in first, however far out).
-RepairOutcome repair_starts(Instance& instance, const ClearanceField& field,
+// Moves infeasible starts (modifying `instance`) until every start is valid, clear of the others'
+// bodies and clear of the moving obstacles, moving no agent farther than `max_displacement` from
+// the nearest point inside the workspace (a start outside is brought in first, however far out).
+RepairOutcome repair_starts(Instance& instance, const AgentClasses& classes,
                             double max_displacement, std::uint64_t seed);
 
 }  // namespace lf::planner

@@ -15,7 +15,7 @@ StepDynamics StepDynamics::of(const Instance& instance) {
 
 double max_acceleration_of(const Instance& instance, RobotKind kind) {
   const auto& own = kind == RobotKind::ground ? instance.ground_max_acceleration
-                                               : instance.multirotor_max_acceleration;
+                                              : instance.multirotor_max_acceleration;
   if (own) return *own;
   if (kind == instance.default_kind() || instance.max_acceleration <= 0)
     return instance.max_acceleration;

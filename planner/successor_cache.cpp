@@ -25,19 +25,21 @@ const std::vector<Candidate>& SuccessorCache::steered(SteeredMap& cache,
   auto found = cache.find(key);
   if (found != cache.end()) return found->second;
   const SteeringInput input{previous, here, goal(agent), estimate(agent, here)};
-  return cache.emplace(key, steer_candidates(aims, input, dynamics_, *field_)).first->second;
+  return cache
+      .emplace(key, steer_candidates(aims, input, classes_.dynamics(agent), classes_.field(agent)))
+      .first->second;
 }
 
 const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& previous,
                                                          const Vec3& here) {
-  if (!dynamics_.limited()) return successors(agent, here);
+  if (!limited()) return successors(agent, here);
   const Motion key{previous, here};
   auto found = steered_[agent].find(key);
   if (found != steered_[agent].end()) return found->second;
   // A step of a_max dt^2 from rest gains little on a neighbour unless it points nearly away from
   // it: the primitives' few directions are joined by the fan of escapes.
   std::vector<Candidate> aims = successors(agent, here);
-  if ((here - previous).norm() <= 2 * dynamics_.max_change) {  // slow: where it heads is open
+  if ((here - previous).norm() <= 2 * dynamics(agent).max_change) {  // slow: where it heads is open
     const auto& fan = escapes(agent, here);
     aims.insert(aims.end(), fan.begin(), fan.end());
   }
@@ -49,7 +51,7 @@ const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& 
 
 const std::vector<Candidate>& SuccessorCache::escapes(int agent, const Vec3& previous,
                                                       const Vec3& here) {
-  if (!dynamics_.limited()) return escapes(agent, here);
+  if (!limited()) return escapes(agent, here);
   const auto& aims = escapes(agent, here);
   return steered(steered_escapes_[agent], aims, agent, previous, here);
 }
@@ -58,14 +60,15 @@ const std::vector<Candidate>& SuccessorCache::successors(int agent, const Vec3& 
   auto& cache = cache_[agent];
   auto found = cache.find(p);
   if (found != cache.end()) return found->second;
-  return cache.emplace(p, primitives_.successors(costs_to_go_[agent], p)).first->second;
+  return cache.emplace(p, classes_.primitives(agent).successors(costs_to_go_[agent], p))
+      .first->second;
 }
 
 const std::vector<Candidate>& SuccessorCache::escapes(int agent, const Vec3& p) {
   auto& cache = escapes_[agent];
   auto found = cache.find(p);
   if (found != cache.end()) return found->second;
-  return cache.emplace(p, primitives_.escapes(costs_to_go_[agent], p)).first->second;
+  return cache.emplace(p, classes_.primitives(agent).escapes(costs_to_go_[agent], p)).first->second;
 }
 
 double SuccessorCache::estimate(int agent, const Vec3& p) {
@@ -73,7 +76,7 @@ double SuccessorCache::estimate(int agent, const Vec3& p) {
   for (const auto& candidate : successors(agent, p)) {
     if (candidate.position == p) return candidate.cost_to_go;
   }
-  return primitives_.estimate(costs_to_go_[agent], p);
+  return classes_.primitives(agent).estimate(costs_to_go_[agent], p);
 }
 
 }  // namespace lf::planner

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planner/agent_classes.hpp"
 #include "planner/motion_primitives.hpp"
 #include "planner/steered_successors.hpp"
 
@@ -13,26 +14,26 @@ namespace lf::planner {
 
 class SuccessorCache {
  public:
-  // With limited `dynamics`, `field` (which must outlive the cache) checks the steered steps.
-  SuccessorCache(const MotionPrimitives& primitives, std::vector<CostToGo>& costs_to_go,
-                 StepDynamics dynamics = {}, const ClearanceField* field = nullptr)
-      : primitives_(primitives),
+  // Each agent's primitives, dynamics and field are its class's (`classes` must outlive this).
+  SuccessorCache(const AgentClasses& classes, std::vector<CostToGo>& costs_to_go)
+      : classes_(classes),
         costs_to_go_(costs_to_go),
-        dynamics_(dynamics),
-        field_(field),
         cache_(costs_to_go.size()),
         escapes_(costs_to_go.size()),
         steered_(costs_to_go.size()),
         steered_escapes_(costs_to_go.size()) {}
 
-  const StepDynamics& dynamics() const { return dynamics_; }
+  const StepDynamics& dynamics(int agent) const { return classes_.dynamics(agent); }
+  // Some agent's acceleration is limited: plans carry the step before in their states.
+  bool limited() const { return classes_.limited(); }
+  const AgentClasses& classes() const { return classes_; }
   // Successors of `here` for an agent that arrived from `previous`, within the acceleration bound
   // (steered_successors.hpp), best first: the kinematic ones when the dynamics are unlimited.
   const std::vector<Candidate>& successors(int agent, const Vec3& previous, const Vec3& here);
   const std::vector<Candidate>& escapes(int agent, const Vec3& previous, const Vec3& here);
   template <typename Predicate>
   bool any_step(int agent, const Vec3& previous, const Vec3& here, const Predicate& ok) {
-    if (!dynamics_.limited()) return any_step(agent, here, ok);
+    if (!limited()) return any_step(agent, here, ok);
     const auto& own = successors(agent, previous, here);
     if (std::any_of(own.begin(), own.end(), ok)) return true;
     const auto& ways_out = escapes(agent, previous, here);
@@ -72,10 +73,8 @@ class SuccessorCache {
   const std::vector<Candidate>& steered(SteeredMap& cache, const std::vector<Candidate>& aims,
                                         int agent, const Vec3& previous, const Vec3& here);
 
-  const MotionPrimitives& primitives_;
+  const AgentClasses& classes_;
   std::vector<CostToGo>& costs_to_go_;
-  StepDynamics dynamics_;
-  const ClearanceField* field_;
   std::vector<std::unordered_map<Vec3, std::vector<Candidate>, PositionHash>> cache_;
   std::vector<std::unordered_map<Vec3, std::vector<Candidate>, PositionHash>> escapes_;
   std::vector<SteeredMap> steered_;

@@ -11,18 +11,21 @@ namespace lf::planner {
 using world::pieces_clear;
 using world::ReferencePiece;
 
-TrajectoryTable::TrajectoryTable(const Instance& instance, std::vector<Path> paths)
+TrajectoryTable::TrajectoryTable(const Instance& instance, const AgentClasses& classes,
+                                 std::vector<Path> paths)
     : instance_(instance),
+      classes_(classes),
       moving_(instance),
-      min_distance2_(std::pow(2 * instance.agent_radius + 1e-7, 2)),
-      dynamics_(StepDynamics::of(instance)),
-      // A step of either agent is at most d, so colliding pairs start within 2r + 2d.
-      cell_size_(2 * instance.agent_radius + 2 * instance.travel_distance),
+      // A step of an agent is at most its d_i, so colliding pairs start within the bodies'
+      // contact reach + d_i + d_j.
+      cell_size_(classes.contact_reach() + 2 * classes.max_step()),
       paths_(std::move(paths)),
       present_(paths_.size(), 1) {
-  for (const AgentTask& agent : instance.agents)
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const AgentTask& agent = instance.agents[i];
     before_start_.push_back(
-        dynamics_.previous_of(agent.start, agent.velocity, instance.step_duration));
+        classes.dynamics(i).previous_of(agent.start, agent.velocity, instance.step_duration));
+  }
   update_horizon();
 }
 
@@ -68,11 +71,11 @@ void TrajectoryTable::rebuild() {
 bool TrajectoryTable::move_free(int agent, const Vec3& previous, const Vec3& from, const Vec3& to,
                                 int t) {
   if (!moving_.empty() && !moving_.move_clear(agent, from, to, t)) return false;
-  return clear_of_agents(previous, from, to, t);
+  return clear_of_agents(agent, previous, from, to, t);
 }
 
-bool TrajectoryTable::clear_of_agents(const Vec3& previous, const Vec3& from, const Vec3& to,
-                                      int t) {
+bool TrajectoryTable::clear_of_agents(int agent, const Vec3& previous, const Vec3& from,
+                                      const Vec3& to, int t) {
   if (stale_) rebuild();
   const int step = std::min(t, horizon_);  // beyond the horizon everyone rests
   bool free = true;
@@ -81,12 +84,14 @@ bool TrajectoryTable::clear_of_agents(const Vec3& previous, const Vec3& from, co
     const int j = static_cast<int>(other);
     const Vec3& there = position(j, t);
     const Vec3& next = position(j, t + 1);
-    free = swept_squared_distance(from, to, there, next) >= min_distance2_;
-    if (free && dynamics_.limited()) {
-      const ReferencePiece mine{previous, from, to};
-      const ReferencePiece theirs{previous_position(j, t), there, next};
-      free = t == 0 ? pieces_clear(mine.later_half(), theirs.later_half(), min_distance2_)
-                    : pieces_clear(mine, theirs, min_distance2_);
+    const RobotBody& mine = classes_.body(agent);
+    const RobotBody& theirs = classes_.body(j);
+    free = moves_apart(mine, from, to, theirs, there, next);
+    if (free && classes_.limited()) {
+      const ReferencePiece my_piece{previous, from, to};
+      const ReferencePiece their_piece{previous_position(j, t), there, next};
+      free = t == 0 ? pieces_apart(mine, my_piece.later_half(), theirs, their_piece.later_half())
+                    : pieces_apart(mine, my_piece, theirs, their_piece);
     }
   });
   return free;
@@ -96,7 +101,7 @@ bool TrajectoryTable::rest_free(int agent, const Vec3& previous, const Vec3& p, 
   if (!moving_.empty() && !moving_.rest_clear(agent, p, t)) return false;
   // At least one check: past the horizon everyone rests, and resting must still keep apart.
   for (int step = t;; ++step) {
-    if (!clear_of_agents(step == t ? previous : p, p, p, step)) return false;
+    if (!clear_of_agents(agent, step == t ? previous : p, p, p, step)) return false;
     if (step >= horizon_) return true;
   }
 }

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "planner/agent_classes.hpp"
 #include "planner/instance.hpp"
 #include "planner/moving_obstacles.hpp"
 #include "planner/spatial_grid.hpp"
@@ -14,7 +15,8 @@ namespace lf::planner {
 
 class TrajectoryTable {
  public:
-  TrajectoryTable(const Instance& instance, std::vector<Path> paths);
+  // The agents' bodies and dynamics are the classes' (which must outlive this).
+  TrajectoryTable(const Instance& instance, const AgentClasses& classes, std::vector<Path> paths);
 
   // Take an agent's trajectory out of (or back into) the table.
   void remove(int agent);
@@ -23,11 +25,11 @@ class TrajectoryTable {
   // Steps after which every agent in the table rests.
   int horizon() const { return horizon_; }
 
-  // The move from `from` at step t to `to` at step t + 1 keeps 2r from every agent in the table
+  // The move from `from` at step t to `to` at step t + 1 keeps apart from every agent in the table
   // and clear of the moving obstacles. With limited dynamics, along the flown curve from
   // `previous` (the position at step t - 1) too (world/plan_reference.hpp).
   bool move_free(int agent, const Vec3& previous, const Vec3& from, const Vec3& to, int t);
-  // Resting at p from step t on never comes within 2r of an agent in the table, nor meets a
+  // Resting at p from step t on never comes near an agent in the table, nor meets a
   // moving obstacle; `previous` as for move_free.
   bool rest_free(int agent, const Vec3& previous, const Vec3& p, int t);
   // The position before the agent's first (from its start velocity).
@@ -39,7 +41,7 @@ class TrajectoryTable {
 
  private:
   const Vec3& position(int agent, int t) const;
-  bool clear_of_agents(const Vec3& previous, const Vec3& from, const Vec3& to, int t);
+  bool clear_of_agents(int agent, const Vec3& previous, const Vec3& from, const Vec3& to, int t);
   const Vec3& previous_position(int agent, int t) const {
     return previous_on(agent, paths_[agent], t);
   }
@@ -47,9 +49,8 @@ class TrajectoryTable {
   void update_horizon();
 
   const Instance& instance_;
+  const AgentClasses& classes_;
   MovingObstacles moving_;
-  double min_distance2_;
-  StepDynamics dynamics_;
   std::vector<Vec3> before_start_;
   double cell_size_;
   std::vector<Path> paths_;

@@ -40,8 +40,8 @@ double distance_to_line(const Vec3& p) {
 
 TEST(GoalRefuge, AGoalOnAPersonsLineMovesToTheNearestClearSpotAndOthersKeepTheirs) {
   Instance instance = crossing_instance();
-  const planner::ClearanceField field(instance);
-  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  const planner::AgentClasses classes(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, classes);
   ASSERT_EQ(refuges.size(), 1u);
   EXPECT_EQ(refuges[0].agent, "waiting");
   EXPECT_EQ(refuges[0].goal, Vec3(3, 3, 1));
@@ -67,8 +67,8 @@ TEST(GoalRefuge, ARefugeInThePersonsWakeBeyondTheirLineGivesWayToOneOnTheRobotsS
   MovingObstacle walker = walker_along_y3();
   walker.shape = CylinderObstacle{Vec2(2.6, 3), 0.3, 0, 1.8};
   instance.moving_obstacles.push_back(walker);
-  const planner::ClearanceField field(instance);
-  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  const planner::AgentClasses classes(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, classes);
   ASSERT_EQ(refuges.size(), 1u);
   const Vec3 refuge = refuges[0].refuge;
   EXPECT_GE(refuge.y() - 3, 0.5 - 1e-9);  // north of the line by the walker's reach
@@ -121,12 +121,12 @@ TEST(GoalRefuge, APersonStoppingAtASideWalksBackAsTheirMirrorImageInIt) {
 
 TEST(GoalRefuge, AGoalInTheWayBackOfAPersonAtASideMovesOnlyWhenWaysBackAreJudged) {
   Instance kept = strip_instance();
-  const planner::ClearanceField field(kept);
+  const planner::AgentClasses classes(kept);
   EXPECT_TRUE(
-      planner::move_goals_out_of_the_way(kept, field, {.walk_back_from_sides = false}).empty());
+      planner::move_goals_out_of_the_way(kept, classes, {.walk_back_from_sides = false}).empty());
 
   Instance instance = strip_instance();
-  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, classes);
   ASSERT_EQ(refuges.size(), 1u);
   Instance with_way_back = strip_instance();
   for (const auto& back : planner::walking_back_from_sides(with_way_back.moving_obstacles))
@@ -138,9 +138,9 @@ TEST(GoalRefuge, AGoalInTheWayBackOfAPersonAtASideMovesOnlyWhenWaysBackAreJudged
 
 TEST(GoalRefuge, APassedDeadlineKeepsEveryGoal) {
   Instance instance = crossing_instance();
-  const planner::ClearanceField field(instance);
+  const planner::AgentClasses classes(instance);
   const auto passed = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
-  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field, {}, passed).empty());
+  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, classes, {}, passed).empty());
   EXPECT_EQ(instance.agents[0].goal, Vec3(3, 3, 1));
 }
 
@@ -151,8 +151,8 @@ TEST(GoalRefuge, AGoalThePersonHasPassedBeforeTheRobotCanArriveIsKept) {
   MovingObstacle moving = walker_along_y3();
   moving.shape = CylinderObstacle{Vec2(0.5, 3), 0.3, 0, 1.8};
   instance.moving_obstacles.push_back(moving);
-  const planner::ClearanceField field(instance);
-  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, field).empty());
+  const planner::AgentClasses classes(instance);
+  EXPECT_TRUE(planner::move_goals_out_of_the_way(instance, classes).empty());
   EXPECT_EQ(instance.agents[0].goal, Vec3(2, 3, 1));
 }
 
@@ -161,8 +161,8 @@ TEST(GoalRefuge, ARefugeKeepsTwoRadiiFromEveryOtherGoal) {
   // Another robot's goal where the nearest refuge on the robot's side would be.
   instance.agents.push_back({"neighbour", Vec3(1, 5.5, 1), Vec3(3, 3.6, 1)});
   instance.agents[0].start = Vec3(3, 3.05, 1);
-  const planner::ClearanceField field(instance);
-  const auto refuges = planner::move_goals_out_of_the_way(instance, field);
+  const planner::AgentClasses classes(instance);
+  const auto refuges = planner::move_goals_out_of_the_way(instance, classes);
   ASSERT_FALSE(refuges.empty());
   for (const auto& refuge : refuges) {
     for (const auto& agent : instance.agents) {

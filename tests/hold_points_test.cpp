@@ -36,14 +36,14 @@ TEST(HoldPoints, AnIdleRobotNextToAnotherRobotsGoalGivesWayAndThatGoalStays) {
   const Vec3 idle(1.0, 3.2, 1.0), goal(0.63, 3.2, 1.0);  // 0.37 m apart, 2r = 0.4
   instance.agents.push_back({"idle", idle, idle, true});
   instance.agents.push_back({"busy", Vec3(5, 5, 1), goal});
-  const ClearanceField field(instance);
-  const auto moved = planner::place_hold_points(instance, field);
+  const planner::AgentClasses classes(instance);
+  const auto moved = planner::place_hold_points(instance, classes);
   ASSERT_EQ(moved.size(), 1u);
   EXPECT_EQ(moved[0].agent, 0);
   EXPECT_EQ(instance.agents[1].goal, goal);
   EXPECT_GE(nearest_other_goal(instance, 0), 0.4);
   EXPECT_LE(moved[0].distance(), 0.1 + 1e-9);  // the nearest ring suffices
-  EXPECT_TRUE(field.position_valid(instance.agents[0].goal));
+  EXPECT_TRUE(classes.field(0).position_valid(instance.agents[0].goal));
 }
 
 TEST(HoldPoints, HoldPointsThatFitStayAndOfTwoTouchingOnlyOneMoves) {
@@ -52,8 +52,8 @@ TEST(HoldPoints, HoldPointsThatFitStayAndOfTwoTouchingOnlyOneMoves) {
   instance.agents.push_back({"a", a, a, true});
   instance.agents.push_back({"b", b, b, true});
   instance.agents.push_back({"far", far, far, true});
-  const ClearanceField field(instance);
-  const auto moved = planner::place_hold_points(instance, field);
+  const planner::AgentClasses classes(instance);
+  const auto moved = planner::place_hold_points(instance, classes);
   ASSERT_EQ(moved.size(), 1u);
   EXPECT_EQ(moved[0].agent, 1);
   EXPECT_EQ(instance.agents[0].goal, a);
@@ -65,10 +65,10 @@ TEST(HoldPoints, AHoldPointWithinTheRadiusOfAnObstacleMovesOutOfIt) {
   Instance instance = arena();
   const Vec3 sunk(3.3, 3.0, 1.0);  // 0.1 m from the pole's surface, r = 0.2
   instance.agents.push_back({"sunk", sunk, sunk, true});
-  const ClearanceField field(instance);
-  ASSERT_FALSE(field.position_valid(sunk));
-  planner::place_hold_points(instance, field);
-  EXPECT_TRUE(field.position_valid(instance.agents[0].goal));
+  const planner::AgentClasses classes(instance);
+  ASSERT_FALSE(classes.field(0).position_valid(sunk));
+  planner::place_hold_points(instance, classes);
+  EXPECT_TRUE(classes.field(0).position_valid(instance.agents[0].goal));
   EXPECT_GT(instance.agents[0].goal.x(), 3.3);  // outwards, in sight of where it was
 }
 
@@ -77,7 +77,7 @@ TEST(HoldPoints, GoalsOfRobotsWithATaskNeverMove) {
   instance.agents.push_back({"a", Vec3(1, 1, 1), Vec3(2.0, 2.0, 1)});
   instance.agents.push_back({"b", Vec3(1, 2, 1), Vec3(2.3, 2.0, 1)});  // too close, but not ours
   const Instance before = instance;
-  EXPECT_TRUE(planner::place_hold_points(instance, ClearanceField(instance)).empty());
+  EXPECT_TRUE(planner::place_hold_points(instance, planner::AgentClasses(instance)).empty());
   EXPECT_EQ(instance.agents[0].goal, before.agents[0].goal);
   EXPECT_EQ(instance.agents[1].goal, before.agents[1].goal);
 }

@@ -307,7 +307,7 @@ TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeR
   instance.agents.push_back({"clear", Vec3(4.5, 3, 1), Vec3(1, 5, 1)});
   instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, 0.5, 0)));
   Instance walled = instance;
-  const auto nowhere = [](const Vec3&, const Vec3&) { return false; };
+  const auto nowhere = [](int, const Vec3&, const Vec3&) { return false; };
   const auto cornered = planner::fit_moving_obstacles_to_starts(walled, 1.0, nowhere);
   ASSERT_EQ(cornered.size(), 1u);
   EXPECT_TRUE(cornered[0].may_rest);
@@ -317,7 +317,7 @@ TEST(ClearanceDeficit, ARobotThatCannotBackAwayMayHoldStillAndOthersSeeTheWholeR
   EXPECT_FALSE(holding.move_clear(1, Vec3(3, 3.3, 1), Vec3(3, 3.3, 1), 0));  // not another robot
 
   Instance open = instance;
-  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const auto anywhere = [](int, const Vec3&, const Vec3&) { return true; };
   const auto backing = planner::fit_moving_obstacles_to_starts(open, 0.2, anywhere);
   ASSERT_EQ(backing.size(), 1u);
   EXPECT_FALSE(backing[0].may_rest);
@@ -375,7 +375,7 @@ TEST(ClearanceDeficit, ADipLetsARobotStepAsideFromAPersonWalkingAtItButNotToward
   const Vec3 start(3, 3.44, 1);
   instance.agents.push_back({"ahead", start, Vec3(5, 5, 1)});
   instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3(0, 0.8, 0)));
-  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const auto anywhere = [](int, const Vec3&, const Vec3&) { return true; };
   const Vec3 aside = start + 0.2 * Vec3(1, 1, 0).normalized();
   const Vec3 towards(3, 3.34, 1);
 
@@ -433,7 +433,7 @@ TEST(ClearanceDeficit, ACutRecoversFromTimeZeroSoKeepingTodaysDistanceIsNotEnoug
   Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 2));
   instance.agents.push_back({"bumped", Vec3(3, 3.4, 1), Vec3(5, 5, 1)});
   instance.moving_obstacles.push_back(walker(Vec2(3, 3), Vec3::Zero()));
-  const auto anywhere = [](const Vec3&, const Vec3&) { return true; };
+  const auto anywhere = [](int, const Vec3&, const Vec3&) { return true; };
   const auto cuts = planner::fit_moving_obstacles_to_starts(instance, 0.2, anywhere);
   ASSERT_EQ(cuts.size(), 1u);
   EXPECT_FALSE(cuts[0].may_rest);

@@ -1,15 +1,19 @@
 // The bodies of a mixed fleet: the exact swept and piece checks against dense sampling in time.
-#include "world/robot_body.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "world/robot_body.hpp"
+
 namespace lf::world {
 namespace {
 
-RobotBody flyer(double radius) { return {RobotKind::multirotor, radius, 0}; }
-RobotBody rover(double radius, double height) { return {RobotKind::ground, radius, height}; }
+RobotBody flyer(double radius) {
+  return {RobotKind::multirotor, radius, 0};
+}
+RobotBody rover(double radius, double height) {
+  return {RobotKind::ground, radius, height};
+}
 
 TEST(RobotBody, KindsReadAndSpellTheSame) {
   for (RobotKind kind : {RobotKind::multirotor, RobotKind::ground})
@@ -22,9 +26,9 @@ TEST(RobotBody, AMultirotorClearsAGroundRobotAboveItsHeightPlusItsRadius) {
   const Vec3 ground_at(0, 0, 0.25);
   EXPECT_TRUE(bodies_apart(small, Vec3(0, 0, 0.6), rover_body, ground_at));
   EXPECT_FALSE(bodies_apart(small, Vec3(0, 0, 0.59), rover_body, ground_at));
-  EXPECT_TRUE(bodies_apart(small, Vec3(0.4, 0, 0.3), rover_body, ground_at));   // beside it
+  EXPECT_TRUE(bodies_apart(small, Vec3(0.4, 0, 0.3), rover_body, ground_at));  // beside it
   EXPECT_FALSE(bodies_apart(small, Vec3(0.39, 0, 0.3), rover_body, ground_at));
-  EXPECT_TRUE(bodies_apart(rover_body, ground_at, small, Vec3(0, 0, 0.6)));    // either order
+  EXPECT_TRUE(bodies_apart(rover_body, ground_at, small, Vec3(0, 0, 0.6)));  // either order
   // Two ground robots keep apart in the plane, whatever their z.
   EXPECT_FALSE(bodies_apart(rover(0.2, 0.4), Vec3(0, 0, 0), rover(0.2, 0.4), Vec3(0.3, 0, 1)));
   // Two multirotors keep the sum of their radii.
@@ -40,7 +44,7 @@ Vec3 random_point(std::mt19937_64& rng, double z_lo, double z_hi) {
 RobotBody random_body(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> radius(0.05, 0.4), height(0.1, 0.8);
   return std::uniform_int_distribution<int>(0, 1)(rng) ? rover(radius(rng), height(rng))
-                                                        : flyer(radius(rng));
+                                                       : flyer(radius(rng));
 }
 
 // Straight moves: the exact check agrees with 4000 samples in time (a margin of 2 mm either way

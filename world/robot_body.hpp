@@ -38,7 +38,9 @@ struct RobotBody {
 
 namespace body_detail {
 
-inline Vec3 horizontal(const Vec3& v) { return {v.x(), v.y(), 0}; }
+inline Vec3 horizontal(const Vec3& v) {
+  return {v.x(), v.y(), 0};
+}
 
 // Of a multirotor `flyer` and a ground robot `rover`: the z the flyer's centre must keep above.
 inline double overflight_z(const RobotBody& flyer, const RobotBody& rover, double margin) {
