@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "world/robot_body.hpp"
 #include "world/shapes.hpp"
 
 namespace octomap {
@@ -29,6 +30,12 @@ struct Scenario {
     Vec3 goal = Vec3::Zero();
     bool hold = false;             // the goal is a hold point
     Vec3 velocity = Vec3::Zero();  // m/s at the start
+    // A mixed fleet's own body and speed (the planner's AgentTask); unset, the file's defaults
+    // apply: agent_radius, travel_distance, the workspace's kind.
+    std::optional<double> radius{};     // m
+    std::optional<double> max_speed{};  // m/s
+    std::optional<world::RobotKind> kind{};
+    std::optional<double> height{};  // m, a ground robot's top
   };
   // An entry of "moving_obstacles": a shape now, moving at a constant velocity.
   struct MovingObstacle {
@@ -61,6 +68,10 @@ struct Scenario {
   // m/s^2 for the workspace's kind of robot; absent: that kind's default, which is the planner's
   // (planner/step_dynamics.hpp).
   std::optional<double> max_acceleration;
+  // m/s^2 per kind, from the object form {"multirotor": a, "ground": a}: what the file gives for
+  // each kind (the workspace's kind's entry is max_acceleration too).
+  std::optional<double> multirotor_max_acceleration;
+  std::optional<double> ground_max_acceleration;
 };
 
 }  // namespace lf::scenario

@@ -1,7 +1,9 @@
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -18,6 +20,7 @@ using namespace detail;
 using world::BoxObstacle;
 using world::CylinderObstacle;
 using world::Obstacle;
+using world::RobotKind;
 using world::SphereObstacle;
 using world::Vec2;
 using world::Workspace;
@@ -153,24 +156,111 @@ std::vector<Scenario::MovingObstacle> parse_moving_obstacles(const json* value) 
   return obstacles;
 }
 
-// A number (m/s^2), or one per kind of robot: {"multirotor": 3, "ground": 1.5}, of which the
-// workspace's kind applies (a planar workspace holds ground robots); a kind left out takes its
-// default (step_dynamics.hpp).
-std::optional<double> parse_acceleration_limit(const json& value, bool planar) {
-  if (!value.is_object()) return non_negative_number(value, "max_acceleration");
+// A number (m/s^2) for the workspace's kind of robot (a planar workspace holds ground robots),
+// or one per kind: {"multirotor": 3, "ground": 1.5}; a kind left out takes its default
+// (step_dynamics.hpp).
+void parse_acceleration_limits(const json& value, Scenario& scenario) {
+  if (!value.is_object()) {
+    scenario.max_acceleration = non_negative_number(value, "max_acceleration");
+    return;
+  }
   for (const auto& [key, entry] : value.items()) {
     if (key != "multirotor" && key != "ground") {
-      fail("max_acceleration." + key, "unknown robot kind (expected multirotor or ground)");
+      fail(member("max_acceleration", key), "unknown robot kind (expected multirotor or ground)");
     }
   }
-  const char* kind = planar ? "ground" : "multirotor";
-  if (const json* limit = optional(value, kind)) {
-    return non_negative_number(*limit, std::string("max_acceleration.") + kind);
+  if (const json* limit = optional(value, "multirotor")) {
+    scenario.multirotor_max_acceleration =
+        non_negative_number(*limit, "max_acceleration.multirotor");
   }
-  return std::nullopt;
+  if (const json* limit = optional(value, "ground")) {
+    scenario.ground_max_acceleration = non_negative_number(*limit, "max_acceleration.ground");
+  }
+  scenario.max_acceleration = scenario.workspace.planar() ? scenario.ground_max_acceleration
+                                                          : scenario.multirotor_max_acceleration;
 }
 
-Scenario::Agent parse_agent(const json& value, const std::string& where) {
+// A number as messages show it: short, since it is derived (a difference of corners).
+std::string metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+// A body of `radius` fits the workspace: 2 radius across x and y, and z for one that flies.
+void require_fits(double radius, const Workspace& workspace, bool flies, const std::string& where) {
+  constexpr std::string_view kAxes = "xyz";
+  for (int axis = 0; axis < (flies ? 3 : 2); ++axis) {
+    const double extent = workspace.max[axis] - workspace.min[axis];
+    if (2 * radius > extent) {
+      fail(where, "2 * " + metres(radius) + " m is wider than the workspace in " + kAxes[axis] +
+                      " (" + metres(extent) + " m)");
+    }
+  }
+}
+
+RobotKind parse_kind(const json& value, const std::string& where) {
+  if (!value.is_string()) fail(where, "expected a string, got " + describe(value));
+  const std::string& name = value.get_ref<const std::string&>();
+  if (const auto kind = world::robot_kind_named(name)) return *kind;
+  fail(where, "unknown robot kind '" + base::fields::shown_name(name) +
+                  "' (expected multirotor or ground)");
+}
+
+// A mixed fleet's per-agent fields; absent, the file's defaults apply.
+void parse_body(const json& value, const std::string& labelled, Scenario::Agent& agent) {
+  if (const json* radius = optional(value, "radius"))
+    agent.radius = positive_number(*radius, member(labelled, "radius"));
+  if (const json* speed = optional(value, "max_speed"))
+    agent.max_speed = positive_number(*speed, member(labelled, "max_speed"));
+  if (const json* kind = optional(value, "kind"))
+    agent.kind = parse_kind(*kind, member(labelled, "kind"));
+  if (const json* height = optional(value, "height"))
+    agent.height = finite_number(*height, member(labelled, "height"));
+}
+
+// A ground robot moves in the plane of its start: its goal and velocity keep to that plane, and
+// its top is not below it.
+void check_ground_robot(const Scenario::Agent& agent, bool planar, const std::string& labelled) {
+  const double z = agent.start.z();
+  if (!planar && agent.goal.z() != z) {
+    fail(element(member(labelled, "goal"), 2),
+         "a ground robot stays in the plane of its start (z " + metres(z) + "), got " +
+             metres(agent.goal.z()));
+  }
+  if (!planar && agent.velocity.z() != 0) {
+    fail(element(member(labelled, "velocity"), 2),
+         "a ground robot stays in the plane of its start (z velocity 0), got " +
+             metres(agent.velocity.z()));
+  }
+  if (agent.height && *agent.height < z) {
+    fail(member(labelled, "height"),
+         "must not be below the start's z " + metres(z) + ", got " + metres(*agent.height));
+  }
+}
+
+// The body an agent's fields describe is one the workspace can hold.
+void check_body(const Scenario::Agent& agent, const Workspace& workspace, double agent_radius,
+                const std::string& labelled) {
+  const bool planar = workspace.planar();
+  const RobotKind kind = agent.kind.value_or(planar ? RobotKind::ground : RobotKind::multirotor);
+  if (planar && kind == RobotKind::multirotor) {
+    fail(member(labelled, "kind"), "a planar workspace holds ground robots only");
+  }
+  if (agent.height && kind != RobotKind::ground) {
+    fail(member(labelled, "height"), "only a ground robot has a height (this one is a multirotor)");
+  }
+  const bool flies = kind == RobotKind::multirotor;
+  if (agent.radius) {
+    require_fits(*agent.radius, workspace, flies, member(labelled, "radius"));
+  } else if (flies) {
+    require_fits(agent_radius, workspace, true, "agent_radius");  // x and y checked already
+  }
+  if (kind == RobotKind::ground) check_ground_robot(agent, planar, labelled);
+}
+
+Scenario::Agent parse_agent(const json& value, const std::string& where, const Workspace& workspace,
+                            double agent_radius) {
   require_object(value, where);
   Scenario::Agent agent;
   agent.id = non_empty_string(required(value, "id", where), member(where, "id"));
@@ -182,15 +272,18 @@ Scenario::Agent parse_agent(const json& value, const std::string& where) {
   if (const json* velocity = optional(value, "velocity")) {
     agent.velocity = fixed_vector<3>(*velocity, member(labelled, "velocity"));
   }
+  parse_body(value, labelled, agent);
+  check_body(agent, workspace, agent_radius, labelled);
   return agent;
 }
 
-std::vector<Scenario::Agent> parse_agents(const json& value) {
+std::vector<Scenario::Agent> parse_agents(const json& value, const Workspace& workspace,
+                                          double agent_radius) {
   const json& array = require_array(value, "agents");
   std::vector<Scenario::Agent> agents;
   agents.reserve(array.size());
   for (std::size_t i = 0; i < array.size(); ++i) {
-    agents.push_back(parse_agent(array[i], element("agents", i)));
+    agents.push_back(parse_agent(array[i], element("agents", i), workspace, agent_radius));
   }
   return agents;
 }
@@ -212,11 +305,13 @@ Scenario parse_document(const json& document, const std::filesystem::path& base_
   scenario.workspace = parse_workspace(required(document, "workspace", ""), "workspace");
   scenario.obstacles = parse_obstacles(optional(document, "obstacles"));
   scenario.agent_radius = positive_number(required(document, "agent_radius", ""), "agent_radius");
+  require_fits(scenario.agent_radius, scenario.workspace, false, "agent_radius");
   scenario.target_radius =
       positive_number(required(document, "target_radius", ""), "target_radius");
   scenario.travel_distance =
       positive_number(required(document, "travel_distance", ""), "travel_distance");
-  scenario.agents = parse_agents(required(document, "agents", ""));
+  scenario.agents =
+      parse_agents(required(document, "agents", ""), scenario.workspace, scenario.agent_radius);
   scenario.moving_obstacles = parse_moving_obstacles(optional(document, "moving_obstacles"));
   if (const json* step = optional(document, "step_duration")) {
     scenario.step_duration = positive_number(*step, "step_duration");
@@ -226,7 +321,7 @@ Scenario parse_document(const json& document, const std::filesystem::path& base_
   }
   // Absent: plans a robot can fly, by its kind's default (0 in the file: kinematic steps).
   if (const json* limit = optional(document, "max_acceleration")) {
-    scenario.max_acceleration = parse_acceleration_limit(*limit, scenario.workspace.planar());
+    parse_acceleration_limits(*limit, scenario);
   }
   // Last: the map is the expensive part, so cheap mistakes are reported first.
   if (const json* octomap = optional(document, "octomap")) {

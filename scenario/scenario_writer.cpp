@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <variant>
 
 #include "base/json_format.hpp"
@@ -65,7 +67,39 @@ ordered_json agent_to_json(const Scenario::Agent& agent) {
       {"id", agent.id}, {"start", to_json(agent.start)}, {"goal", to_json(agent.goal)}};
   if (agent.hold) entry["hold"] = true;
   if (agent.velocity != Vec3::Zero()) entry["velocity"] = to_json(agent.velocity);
+  if (agent.kind) entry["kind"] = world::to_string(*agent.kind);
+  if (agent.radius) entry["radius"] = *agent.radius;
+  if (agent.max_speed) entry["max_speed"] = *agent.max_speed;
+  if (agent.height) entry["height"] = *agent.height;
   return entry;
+}
+
+// The object form when a kind has its own limit, so that it reads back equal: each kind's own
+// entry, else the workspace's kind's max_acceleration.
+std::optional<ordered_json> acceleration_to_json(const Scenario& scenario) {
+  if (!scenario.multirotor_max_acceleration && !scenario.ground_max_acceleration) {
+    if (!scenario.max_acceleration) return std::nullopt;
+    return ordered_json(*scenario.max_acceleration);  // 0 too: the default is not 0
+  }
+  const bool planar = scenario.workspace.planar();
+  ordered_json limits = ordered_json::object();
+  const auto add = [&](const char* kind, std::optional<double> own, bool workspace_kind) {
+    if (!own && workspace_kind) own = scenario.max_acceleration;
+    if (own) limits[kind] = *own;
+  };
+  add("multirotor", scenario.multirotor_max_acceleration, !planar);
+  add("ground", scenario.ground_max_acceleration, planar);
+  return limits;
+}
+
+// step_duration matters to moving obstacles, acceleration limits and per-agent speeds.
+bool step_duration_matters(const Scenario& scenario) {
+  const auto limited = [](const std::optional<double>& limit) { return limit.value_or(0) > 0; };
+  if (!scenario.moving_obstacles.empty() || limited(scenario.max_acceleration) ||
+      limited(scenario.multirotor_max_acceleration) || limited(scenario.ground_max_acceleration))
+    return true;
+  return std::any_of(scenario.agents.begin(), scenario.agents.end(),
+                     [](const Scenario::Agent& agent) { return agent.max_speed.has_value(); });
 }
 
 }  // namespace
@@ -97,12 +131,8 @@ std::string scenario_to_json(const Scenario& scenario, const ScenarioWriteOption
     }
     document["prediction_horizon"] = scenario.prediction_horizon;
   }
-  if (!scenario.moving_obstacles.empty() || scenario.max_acceleration.value_or(0) > 0) {
-    document["step_duration"] = scenario.step_duration;
-  }
-  if (scenario.max_acceleration) {
-    document["max_acceleration"] = *scenario.max_acceleration;  // 0 too: the default is not 0
-  }
+  if (step_duration_matters(scenario)) document["step_duration"] = scenario.step_duration;
+  if (auto limits = acceleration_to_json(scenario)) document["max_acceleration"] = *limits;
   return base::format_json(document);
 }
 

@@ -100,7 +100,15 @@ void expect_equal(const Instance& a, const Instance& b) {
     EXPECT_EQ(a.agents[i].id, b.agents[i].id);
     EXPECT_EQ(a.agents[i].start, b.agents[i].start);
     EXPECT_EQ(a.agents[i].goal, b.agents[i].goal);
+    EXPECT_EQ(a.agents[i].radius, b.agents[i].radius);
+    EXPECT_EQ(a.agents[i].max_speed, b.agents[i].max_speed);
+    EXPECT_EQ(a.agents[i].kind, b.agents[i].kind);
+    EXPECT_EQ(a.agents[i].height, b.agents[i].height);
   }
+  EXPECT_EQ(a.max_acceleration, b.max_acceleration);
+  EXPECT_EQ(a.multirotor_max_acceleration, b.multirotor_max_acceleration);
+  EXPECT_EQ(a.ground_max_acceleration, b.ground_max_acceleration);
+  EXPECT_EQ(a.step_duration, b.step_duration);
 }
 
 // A map with two occupied voxels, written in OctoMap's binary format.
@@ -164,8 +172,33 @@ TEST(InstanceJson, RoundTripIsExact) {
   expect_equal(instance, again);
 }
 
+// A mixed fleet's own bodies, speeds and per-kind limits are written only when set, and read back.
+TEST(InstanceJson, MixedFleetRoundTrip) {
+  Instance instance = parse_instance(kInstanceText);
+  instance.agents[0].radius = 0.1;
+  instance.agents[0].max_speed = 1.0 / 3.0;
+  instance.agents[1].kind = RobotKind::ground;
+  instance.agents[1].radius = 0.25;
+  instance.agents[1].height = 1.4;
+  instance.agents[1].goal.z() = instance.agents[1].start.z();
+  instance.step_duration = 0.15;
+  instance.max_acceleration = 2;
+  instance.multirotor_max_acceleration = 2;  // the workspace's kind's entry is max_acceleration
+  instance.ground_max_acceleration = 0.75;
+  const std::string json = instance_to_json(instance);
+  EXPECT_NE(json.find(R"("max_acceleration": {"multirotor": 2.0, "ground": 0.75})"),
+            std::string::npos)
+      << json;
+  const Instance again = parse_instance(json);
+  expect_equal(instance, again);
+  EXPECT_EQ(again.body_of(1), (RobotBody{RobotKind::ground, 0.25, 1.4}));
+  EXPECT_DOUBLE_EQ(again.step_of(0), 0.05);
+  EXPECT_EQ(instance_to_json(again), json);
+}
+
 TEST(InstanceJson, ExamplesParseAndRoundTrip) {
-  for (const char* name : {"arena16.json", "arena15.json", "planar8.json", "arena_map.json"}) {
+  for (const char* name :
+       {"arena16.json", "arena15.json", "planar8.json", "arena_map.json", "mixed_arena.json"}) {
     SCOPED_TRACE(name);
     const Instance instance = read_instance_file(fs::path(LF_SOURCE_DIR) / "examples" / name);
     EXPECT_FALSE(instance.agents.empty());
@@ -197,6 +230,12 @@ TEST(InstanceJson, ExampleSizesMatchTheirDocumentation) {
     EXPECT_EQ(agent.goal.z(), 0) << agent.id;
   }
   EXPECT_NE(read_instance_file(examples / "arena_map.json").octomap, nullptr);
+  const Instance mixed = read_instance_file(examples / "mixed_arena.json");
+  ASSERT_EQ(mixed.agents.size(), 6u);
+  EXPECT_TRUE(mixed.mixed());
+  EXPECT_EQ(mixed.workspace.max, Vec3(8, 8, 3));
+  EXPECT_EQ(mixed.body_of(4), (RobotBody{RobotKind::ground, 0.25, 0.4}));
+  EXPECT_DOUBLE_EQ(mixed.step_of(2), 1.2 * 0.2);
 }
 
 TEST(InstanceJson, WritingAMapNeedsItsFileName) {
@@ -496,6 +535,22 @@ TEST(Svg, DrawsEveryPart) {
   EXPECT_NE(svg.find(">a&lt;&amp;&gt;b</text>"), std::string::npos);
   // Top-down with y up: cf01 starts at x = 0.5, y = 0.5 of a 6 m square drawn 752 px wide.
   EXPECT_NE(svg.find("<circle cx=\"86.67\" cy=\"713.33\" r=\"25.07\""), std::string::npos) << svg;
+}
+
+// Each robot at its own radius; ground robots as squares, with a legend line for the two shapes.
+TEST(Svg, DrawsAMixedFleetsBodiesAtTheirSize) {
+  const Instance instance =
+      read_instance_file(fs::path(LF_SOURCE_DIR) / "examples" / "mixed_arena.json");
+  const std::string svg = render_svg(instance);
+  EXPECT_EQ(count(svg, "class=\"start\""), 4u);
+  EXPECT_EQ(count(svg, "class=\"start ground\""), 2u);
+  EXPECT_EQ(count(svg, "class=\"legend\""), 1u);
+  // 752 px for 8 m: the small multirotor sm1 (r 0.1) at x = 1, y = 4; ground robot ug1's square.
+  EXPECT_NE(svg.find("<circle cx=\"118.00\" cy=\"400.00\" r=\"9.40\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("<rect x=\"94.50\" y=\"141.50\" width=\"47.00\" height=\"47.00\""),
+            std::string::npos)
+      << svg;
+  EXPECT_EQ(count(render_svg(parse_instance(kInstanceText)), "legend\">"), 0u);  // one kind
 }
 
 TEST(Svg, DrawsOccupiedMapLeavesOnceEach) {

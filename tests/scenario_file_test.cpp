@@ -12,6 +12,7 @@
 #include "planner/io/instance_scenario.hpp"
 #include "planner/step_dynamics.hpp"
 #include "scenario/arena_generator.hpp"
+#include "world/robot_body.hpp"
 
 namespace lf::scenario {
 namespace {
@@ -97,6 +98,163 @@ TEST(ScenarioFile, ErrorsAreThePlannersLines) {
     EXPECT_EQ(std::string(error.what()),
               "cannot read '" + (kExamples / "no_such_fleet.json").string() + "' (no such file)");
   }
+}
+
+// ---- Mixed fleets ----
+
+constexpr const char* kMixedText = R"({
+  "workspace": {"min": [0, 0, 0], "max": [6, 6, 2]},
+  "agent_radius": 0.2, "target_radius": 0.1, "travel_distance": 0.2, "step_duration": 0.25,
+  "max_acceleration": {"multirotor": 2.5, "ground": 1},
+  "agents": [{"id": "cf01", "start": [0.5, 0.5, 1.0], "goal": [5.5, 5.5, 1.0],
+              "radius": 0.1, "max_speed": 1.5, "kind": "multirotor"},
+             {"id": "ugv1", "kind": "ground", "start": [0.5, 3, 0.2], "goal": [5.5, 3, 0.2],
+              "radius": 0.3, "height": 0.5, "velocity": [0.1, 0, 0]}]
+})";
+
+// kMixedText with the first occurrence of `from` replaced by `to`.
+std::string mixed(const std::string& from, const std::string& to) {
+  std::string text = kMixedText;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+void expect_same_agents(const Scenario& a, const Scenario& b) {
+  ASSERT_EQ(a.agents.size(), b.agents.size());
+  for (std::size_t i = 0; i < a.agents.size(); ++i) {
+    SCOPED_TRACE(a.agents[i].id);
+    EXPECT_EQ(a.agents[i].id, b.agents[i].id);
+    EXPECT_EQ(a.agents[i].start, b.agents[i].start);
+    EXPECT_EQ(a.agents[i].goal, b.agents[i].goal);
+    EXPECT_EQ(a.agents[i].velocity, b.agents[i].velocity);
+    EXPECT_EQ(a.agents[i].radius, b.agents[i].radius);
+    EXPECT_EQ(a.agents[i].max_speed, b.agents[i].max_speed);
+    EXPECT_EQ(a.agents[i].kind, b.agents[i].kind);
+    EXPECT_EQ(a.agents[i].height, b.agents[i].height);
+  }
+  EXPECT_EQ(a.max_acceleration, b.max_acceleration);
+  EXPECT_EQ(a.multirotor_max_acceleration, b.multirotor_max_acceleration);
+  EXPECT_EQ(a.ground_max_acceleration, b.ground_max_acceleration);
+  EXPECT_EQ(a.step_duration, b.step_duration);
+}
+
+TEST(ScenarioMixedFleet, ReadsEachAgentsBodyAndWritesItBack) {
+  const Scenario fleet = parse_scenario(kMixedText);
+  ASSERT_EQ(fleet.agents.size(), 2u);
+  const Scenario::Agent& flyer = fleet.agents[0];
+  const Scenario::Agent& rover = fleet.agents[1];
+  EXPECT_EQ(flyer.radius, 0.1);
+  EXPECT_EQ(flyer.max_speed, 1.5);
+  EXPECT_EQ(flyer.kind, world::RobotKind::multirotor);
+  EXPECT_FALSE(flyer.height);
+  EXPECT_EQ(rover.kind, world::RobotKind::ground);
+  EXPECT_EQ(rover.height, 0.5);
+  EXPECT_FALSE(rover.max_speed);
+  EXPECT_EQ(fleet.max_acceleration, 2.5);  // the workspace's kind's
+  EXPECT_EQ(fleet.multirotor_max_acceleration, 2.5);
+  EXPECT_EQ(fleet.ground_max_acceleration, 1.0);
+
+  const std::string json = scenario_to_json(fleet);
+  const Scenario again = parse_scenario(json);
+  expect_same_agents(fleet, again);
+  EXPECT_EQ(scenario_to_json(again), json);
+  // Through the planner's instance and back: the same fields.
+  expect_same_agents(fleet, planner::to_scenario(planner::to_instance(fleet)));
+
+  const Scenario uniform = parse_scenario(kFleetText);
+  EXPECT_EQ(scenario_to_json(uniform).find("kind"), std::string::npos);  // written only when set
+}
+
+TEST(ScenarioMixedFleet, TheInstanceResolvesEachAgentsBody) {
+  const planner::Instance instance = planner::to_instance(parse_scenario(kMixedText));
+  EXPECT_TRUE(instance.mixed());
+  EXPECT_DOUBLE_EQ(instance.step_of(0), 1.5 * 0.25);
+  EXPECT_DOUBLE_EQ(instance.step_of(1), 0.2);
+  EXPECT_EQ(instance.body_of(1), (world::RobotBody{world::RobotKind::ground, 0.3, 0.5}));
+  EXPECT_EQ(planner::max_acceleration_of(instance, world::RobotKind::ground), 1.0);
+  EXPECT_EQ(planner::max_acceleration_of(instance, world::RobotKind::multirotor), 2.5);
+}
+
+TEST(ScenarioMixedFleet, AnUnknownKindIsNamed) {
+  EXPECT_EQ(scenario_error(mixed(R"("kind": "ground")", R"("kind": "boat")")),
+            "agents[1] (ugv1).kind: unknown robot kind 'boat' (expected multirotor or ground)");
+  EXPECT_EQ(scenario_error(mixed(R"("kind": "ground")", R"("kind": 1)")),
+            "agents[1] (ugv1).kind: expected a string, got 1");
+  // A hostile kind is shown escaped, so the error stays one line.
+  EXPECT_EQ(
+      scenario_error(mixed(R"("kind": "ground")", R"("kind": "bo\nat")")),
+      R"(agents[1] (ugv1).kind: unknown robot kind '"bo\nat"' (expected multirotor or ground))");
+}
+
+TEST(ScenarioMixedFleet, APlanarWorkspaceHoldsGroundRobotsOnly) {
+  std::string planar = kFleetText;
+  planar.replace(planar.find("[6, 6, 2]"), 9, "[6, 6, 0]");
+  const std::string flyer =
+      std::string(planar).insert(planar.find("\"hold\""), R"("kind": "multirotor", )");
+  EXPECT_EQ(scenario_error(flyer),
+            "agents[0] (cf01).kind: a planar workspace holds ground robots only");
+  const std::string rover = std::string(planar).insert(planar.find("\"hold\""), R"("height": 1, )");
+  EXPECT_EQ(parse_scenario(rover).agents[0].height, 1.0);  // a planar fleet's robots are ground
+}
+
+TEST(ScenarioMixedFleet, ARadiusIsPositive) {
+  EXPECT_EQ(scenario_error(mixed(R"("radius": 0.1)", R"("radius": 0)")),
+            "agents[0] (cf01).radius: must be positive, got 0");
+  EXPECT_EQ(scenario_error(mixed(R"("radius": 0.1)", R"("radius": "big")")),
+            "agents[0] (cf01).radius: expected a finite number, got string \"big\"");
+}
+
+TEST(ScenarioMixedFleet, ARadiusFitsTheWorkspace) {
+  EXPECT_EQ(scenario_error(mixed(R"("radius": 0.3)", R"("radius": 4)")),
+            "agents[1] (ugv1).radius: 2 * 4 m is wider than the workspace in x (6 m)");
+  // A multirotor needs the height too; a ground robot does not.
+  EXPECT_EQ(scenario_error(mixed(R"("radius": 0.1)", R"("radius": 1.5)")),
+            "agents[0] (cf01).radius: 2 * 1.5 m is wider than the workspace in z (2 m)");
+  EXPECT_EQ(parse_scenario(mixed(R"("radius": 0.3)", R"("radius": 1.5)")).agents[1].radius, 1.5);
+}
+
+TEST(ScenarioMixedFleet, TheFleetsRadiusFitsTheWorkspace) {
+  EXPECT_EQ(scenario_error(mixed(R"("agent_radius": 0.2)", R"("agent_radius": 3.5)")),
+            "agent_radius: 2 * 3.5 m is wider than the workspace in x (6 m)");
+  // In z only when a multirotor takes it.
+  const std::string tall = mixed(R"("agent_radius": 0.2)", R"("agent_radius": 1.5)");
+  EXPECT_NO_THROW(parse_scenario(tall));
+  std::string taken = mixed(R"("radius": 0.1, )", "");  // cf01 takes the fleet's radius
+  taken.replace(taken.find(R"("agent_radius": 0.2)"), 19, R"("agent_radius": 1.5)");
+  EXPECT_EQ(scenario_error(taken),
+            "agent_radius: 2 * 1.5 m is wider than the workspace in z (2 m)");
+}
+
+TEST(ScenarioMixedFleet, AMaxSpeedIsPositive) {
+  EXPECT_EQ(scenario_error(mixed(R"("max_speed": 1.5)", R"("max_speed": -1)")),
+            "agents[0] (cf01).max_speed: must be positive, got -1");
+}
+
+TEST(ScenarioMixedFleet, OnlyAGroundRobotHasAHeight) {
+  EXPECT_EQ(scenario_error(mixed(R"("max_speed": 1.5)", R"("max_speed": 1.5, "height": 1)")),
+            "agents[0] (cf01).height: only a ground robot has a height (this one is a multirotor)");
+  EXPECT_EQ(scenario_error(mixed(R"("height": 0.5)", R"("height": [0.5])")),
+            "agents[1] (ugv1).height: expected a finite number, got an array");
+}
+
+TEST(ScenarioMixedFleet, AGroundRobotsTopIsNotBelowItsStart) {
+  EXPECT_EQ(scenario_error(mixed(R"("height": 0.5)", R"("height": 0.1)")),
+            "agents[1] (ugv1).height: must not be below the start's z 0.2, got 0.1");
+}
+
+TEST(ScenarioMixedFleet, AGroundRobotStaysInThePlaneOfItsStart) {
+  EXPECT_EQ(scenario_error(mixed("[5.5, 3, 0.2]", "[5.5, 3, 1]")),
+            "agents[1] (ugv1).goal[2]: a ground robot stays in the plane of its start (z 0.2), "
+            "got 1");
+  EXPECT_EQ(scenario_error(mixed("[0.1, 0, 0]", "[0.1, 0, 0.5]")),
+            "agents[1] (ugv1).velocity[2]: a ground robot stays in the plane of its start (z "
+            "velocity 0), got 0.5");
+}
+
+TEST(ScenarioMixedFleet, AnUnknownKindOfAccelerationIsNamed) {
+  EXPECT_EQ(scenario_error(mixed(R"("ground": 1})", R"("boat": 1})")),
+            "max_acceleration.boat: unknown robot kind (expected multirotor or ground)");
 }
 
 TEST(ScenarioArena, TheSameSeedGivesTheSameArena) {

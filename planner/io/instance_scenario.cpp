@@ -21,7 +21,8 @@ To copy_moving_obstacle(const From& from) {
   return to;
 }
 
-// The fields both have under the same names, either way round: all but max_acceleration.
+// The fields both have under the same names, either way round: all but max_acceleration, which
+// the instance always has.
 template <class To, class From>
 To copy_common_fields(const From& from) {
   To to;
@@ -31,14 +32,18 @@ To copy_common_fields(const From& from) {
   to.agent_radius = from.agent_radius;
   to.target_radius = from.target_radius;
   to.travel_distance = from.travel_distance;
-  for (const auto& agent : from.agents)
-    to.agents.push_back({agent.id, agent.start, agent.goal, agent.hold, agent.velocity});
+  for (const auto& agent : from.agents) {
+    to.agents.push_back({agent.id, agent.start, agent.goal, agent.hold, agent.velocity,
+                         agent.radius, agent.max_speed, agent.kind, agent.height});
+  }
   for (const auto& moving : from.moving_obstacles) {
     to.moving_obstacles.push_back(
         copy_moving_obstacle<typename decltype(to.moving_obstacles)::value_type>(moving));
   }
   to.step_duration = from.step_duration;
   to.prediction_horizon = from.prediction_horizon;
+  to.multirotor_max_acceleration = from.multirotor_max_acceleration;
+  to.ground_max_acceleration = from.ground_max_acceleration;
   return to;
 }
 

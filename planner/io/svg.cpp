@@ -107,7 +107,7 @@ void draw_obstacle(std::ostringstream& svg, const TopDownView& view, const Obsta
 void draw_octomap(std::ostringstream& svg, const TopDownView& view, const Instance& instance) {
   const octomap::OcTree& tree = *instance.octomap;
   const Workspace& workspace = instance.workspace;
-  const double reach = instance.agent_radius;
+  const double reach = instance.max_radius();
   std::set<std::tuple<long, long, long>> drawn;
   svg << "<g class=\"octomap\">\n";
   for (auto leaf = tree.begin_leafs(), end = tree.end_leafs(); leaf != end; ++leaf) {
@@ -146,19 +146,43 @@ void draw_goal(std::ostringstream& svg, const TopDownView& view, const Instance&
       << number(view.length(instance.target_radius)) << "\"/></g>\n";
 }
 
+// A multirotor is drawn as its circle, a ground robot as the square around its disc, each at its
+// own radius, so a mixed fleet's kinds and sizes read at a glance.
+void draw_body(std::ostringstream& svg, const TopDownView& view, const Instance& instance,
+               std::size_t index, const std::string& colour) {
+  const Vec2 center = instance.agents[index].start.head<2>();
+  const double radius = instance.radius_of(index);
+  if (instance.kind_of(index) == RobotKind::ground) {
+    rect(svg, view, center - Vec2::Constant(radius), center + Vec2::Constant(radius),
+         "class=\"start ground\" stroke=\"" + colour + "\"");
+  } else {
+    circle(svg, view, center, radius, "class=\"start\" stroke=\"" + colour + "\"");
+  }
+}
+
 void draw_agent(std::ostringstream& svg, const TopDownView& view, const Instance& instance,
                 std::size_t index, const SvgOptions& options) {
   const AgentTask& agent = instance.agents[index];
   const std::string colour = agent_colour(index);
-  circle(svg, view, agent.start.head<2>(), instance.agent_radius,
-         "class=\"start\" stroke=\"" + colour + "\"");
+  draw_body(svg, view, instance, index, colour);
   draw_goal(svg, view, instance, agent, colour);
   if (!options.agent_ids) return;
-  // Centred above the start circle, where neighbouring starts' labels do not collide.
-  const double above = view.length(instance.agent_radius) + 3;
+  // Centred above the start, where neighbouring starts' labels do not collide.
+  const double above = view.length(instance.radius_of(index)) + 3;
   svg << "<text x=\"" << number(view.x(agent.start.x())) << "\" y=\""
       << number(view.y(agent.start.y()) - above) << "\" fill=\"" << colour << "\">"
       << escape_xml(agent.id) << "</text>\n";
+}
+
+// In a fleet of both kinds, one line in the bottom margin says which shape is which.
+void draw_legend(std::ostringstream& svg, const TopDownView& view, const Instance& instance) {
+  bool ground = false, multirotor = false;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    (instance.kind_of(i) == RobotKind::ground ? ground : multirotor) = true;
+  if (!ground || !multirotor) return;
+  svg << "<text class=\"legend\" x=\"" << number(kMarginPx) << "\" y=\""
+      << number(view.height_px() - kMarginPx / 3)
+      << "\">circles: multirotors, squares: ground robots (at their radius)</text>\n";
 }
 
 constexpr const char* kStyle =
@@ -170,6 +194,7 @@ constexpr const char* kStyle =
     ".start{fill:none;stroke-width:1.5}"
     ".goal{fill:none;stroke-width:1.2}"
     "text{font:10px sans-serif;text-anchor:middle}"
+    ".legend{text-anchor:start}"
     "</style>\n";
 
 }  // namespace
@@ -215,6 +240,7 @@ std::string render_svg(const Instance& instance, const std::vector<Path>& paths,
   for (std::size_t i = 0; i < paths.size(); ++i) draw_path(svg, view, paths[i], agent_colour(i));
   for (std::size_t i = 0; i < instance.agents.size(); ++i)
     draw_agent(svg, view, instance, i, options);
+  draw_legend(svg, view, instance);
   svg << "</svg>\n";
   return svg.str();
 }

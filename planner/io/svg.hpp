@@ -14,8 +14,9 @@ struct SvgOptions {
   bool agent_ids = true;  // label each start with the agent's id
 };
 
-// Workspace, obstacles (OctoMap occupied leaves as grey squares), starts as hollow circles of
-// radius r, goals as crosses inside r_t circles, and `paths` (may be empty) one colour per agent.
+// Workspace, obstacles (OctoMap occupied leaves as grey squares), starts at each agent's radius
+// (multirotors as hollow circles, ground robots as hollow squares, with a legend when the fleet
+// has both), goals as crosses inside r_t circles, and `paths` (may be empty) one colour per agent.
 // Text safe inside SVG/XML elements and attributes.
 std::string escape_xml(const std::string& text);
 
