@@ -11,6 +11,7 @@
 
 #include "planner/io/instance_json.hpp"
 #include "planner/io/svg.hpp"
+#include "tests/support/fleet_equality.hpp"
 #include "tests/support/scratch_dir.hpp"
 #include "world/octomap_file.hpp"
 
@@ -95,20 +96,7 @@ void expect_equal(const Instance& a, const Instance& b) {
                 std::get<BoxObstacle>(b.obstacles[i]).max);
     }
   }
-  ASSERT_EQ(a.agents.size(), b.agents.size());
-  for (std::size_t i = 0; i < a.agents.size(); ++i) {
-    EXPECT_EQ(a.agents[i].id, b.agents[i].id);
-    EXPECT_EQ(a.agents[i].start, b.agents[i].start);
-    EXPECT_EQ(a.agents[i].goal, b.agents[i].goal);
-    EXPECT_EQ(a.agents[i].radius, b.agents[i].radius);
-    EXPECT_EQ(a.agents[i].max_speed, b.agents[i].max_speed);
-    EXPECT_EQ(a.agents[i].kind, b.agents[i].kind);
-    EXPECT_EQ(a.agents[i].height, b.agents[i].height);
-  }
-  EXPECT_EQ(a.max_acceleration, b.max_acceleration);
-  EXPECT_EQ(a.multirotor_max_acceleration, b.multirotor_max_acceleration);
-  EXPECT_EQ(a.ground_max_acceleration, b.ground_max_acceleration);
-  EXPECT_EQ(a.step_duration, b.step_duration);
+  test::expect_same_agents_and_limits(a, b);
 }
 
 // A map with two occupied voxels, written in OctoMap's binary format.

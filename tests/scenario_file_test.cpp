@@ -12,6 +12,7 @@
 #include "planner/io/instance_scenario.hpp"
 #include "planner/step_dynamics.hpp"
 #include "scenario/arena_generator.hpp"
+#include "tests/support/fleet_equality.hpp"
 #include "world/robot_body.hpp"
 
 namespace lf::scenario {
@@ -120,25 +121,6 @@ std::string mixed(const std::string& from, const std::string& to) {
   return at == std::string::npos ? text : text.replace(at, from.size(), to);
 }
 
-void expect_same_agents(const Scenario& a, const Scenario& b) {
-  ASSERT_EQ(a.agents.size(), b.agents.size());
-  for (std::size_t i = 0; i < a.agents.size(); ++i) {
-    SCOPED_TRACE(a.agents[i].id);
-    EXPECT_EQ(a.agents[i].id, b.agents[i].id);
-    EXPECT_EQ(a.agents[i].start, b.agents[i].start);
-    EXPECT_EQ(a.agents[i].goal, b.agents[i].goal);
-    EXPECT_EQ(a.agents[i].velocity, b.agents[i].velocity);
-    EXPECT_EQ(a.agents[i].radius, b.agents[i].radius);
-    EXPECT_EQ(a.agents[i].max_speed, b.agents[i].max_speed);
-    EXPECT_EQ(a.agents[i].kind, b.agents[i].kind);
-    EXPECT_EQ(a.agents[i].height, b.agents[i].height);
-  }
-  EXPECT_EQ(a.max_acceleration, b.max_acceleration);
-  EXPECT_EQ(a.multirotor_max_acceleration, b.multirotor_max_acceleration);
-  EXPECT_EQ(a.ground_max_acceleration, b.ground_max_acceleration);
-  EXPECT_EQ(a.step_duration, b.step_duration);
-}
-
 TEST(ScenarioMixedFleet, ReadsEachAgentsBodyAndWritesItBack) {
   const Scenario fleet = parse_scenario(kMixedText);
   ASSERT_EQ(fleet.agents.size(), 2u);
@@ -157,10 +139,10 @@ TEST(ScenarioMixedFleet, ReadsEachAgentsBodyAndWritesItBack) {
 
   const std::string json = scenario_to_json(fleet);
   const Scenario again = parse_scenario(json);
-  expect_same_agents(fleet, again);
+  test::expect_same_agents_and_limits(fleet, again);
   EXPECT_EQ(scenario_to_json(again), json);
   // Through the planner's instance and back: the same fields.
-  expect_same_agents(fleet, planner::to_scenario(planner::to_instance(fleet)));
+  test::expect_same_agents_and_limits(fleet, planner::to_scenario(planner::to_instance(fleet)));
 
   const Scenario uniform = parse_scenario(kFleetText);
   EXPECT_EQ(scenario_to_json(uniform).find("kind"), std::string::npos);  // written only when set
