@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -180,10 +181,14 @@ void parse_acceleration_limits(const json& value, Scenario& scenario) {
                                                           : scenario.multirotor_max_acceleration;
 }
 
-// A number as messages show it: short, since it is derived (a difference of corners).
+// A number as messages show it: short when that reads back as the same number, else in full, so
+// that two numbers shown alike are alike.
 std::string metres(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
+  for (const int digits : {6, 15, 17}) {
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    if (std::strtod(text, nullptr) == value) break;
+  }
   return text;
 }
 

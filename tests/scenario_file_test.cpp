@@ -232,6 +232,10 @@ TEST(ScenarioMixedFleet, AGroundRobotStaysInThePlaneOfItsStart) {
   EXPECT_EQ(scenario_error(mixed("[0.1, 0, 0]", "[0.1, 0, 0.5]")),
             "agents[1] (ugv1).velocity[2]: a ground robot stays in the plane of its start (z "
             "velocity 0), got 0.5");
+  // Numbers that differ are shown differing.
+  EXPECT_EQ(scenario_error(mixed("[5.5, 3, 0.2]", "[5.5, 3, 0.2000001]")),
+            "agents[1] (ugv1).goal[2]: a ground robot stays in the plane of its start (z 0.2), "
+            "got 0.2000001");
 }
 
 TEST(ScenarioMixedFleet, AnUnknownKindOfAccelerationIsNamed) {
