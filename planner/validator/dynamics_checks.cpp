@@ -3,19 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+#include <optional>
 #include <string>
 
+#include "planner/step_dynamics.hpp"
+#include "planner/validator/agent_pairs.hpp"
 #include "planner/validator/tolerances.hpp"
+#include "planner/validator/wording.hpp"
 
 namespace lf::planner::validation {
 namespace {
-
-std::string text(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 // Control points of an agent's curve: the waypoints with the one before the start (from the
 // start velocity) and one more rest at the end.
@@ -62,27 +59,41 @@ double least_norm(const Offset& offset, double bend, double lo, double hi, doubl
                   least_norm(offset, bend, mid, hi, threshold, depth - 1));
 }
 
+// Some agent's kind has a positive acceleration limit: the whole fleet's plans are flown as curves.
+bool fleet_limited(const Instance& instance) {
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    if (max_acceleration_of(instance, instance.kind_of(i)) > 0) return true;
+  return false;
+}
+
 constexpr int kDepth = 24;
 
+// The agent's kind's bound on each change of velocity; none for a kinematic kind (limit 0).
 void check_accelerations(const Instance& instance, std::size_t agent, const std::vector<Vec3>& c,
-                         const std::string& name, std::vector<Violation>& out) {
+                         std::vector<Violation>& out) {
   const double dt = instance.step_duration;
-  const double bound = instance.max_acceleration * dt * dt;
+  const RobotKind kind = instance.kind_of(agent);
+  const double limit = max_acceleration_of(instance, kind);
+  if (!(limit > 0)) return;
+  const double bound = limit * dt * dt;
+  const std::string limit_name = limit == instance.max_acceleration
+                                     ? std::string("max_acceleration")
+                                     : std::string("max_acceleration.") + world::to_string(kind);
   for (std::size_t k = 0; k + 2 < c.size(); ++k) {
     const double change = second_difference(c, k).norm();
     if (change <= bound * (1 + 1e-6) + kExactTolerance) continue;
     out.push_back({instance.agents[agent].id, static_cast<int>(k),
-                   name + ": at waypoint " + std::to_string(k) + " the velocity changes by " +
-                       text(change / dt) + " m/s in one step, more than max_acceleration * " +
-                       "step_duration = " + text(bound / dt)});
+                   agent_name(instance, agent) + ": at waypoint " + std::to_string(k) +
+                       " the velocity changes by " + format(change / dt) +
+                       " m/s in one step, more than " + limit_name +
+                       " * step_duration = " + format(bound / dt)});
     return;  // one per agent: the rest usually follow from it
   }
 }
 
 void check_static(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
-                  const std::vector<Vec3>& c, const std::string& name,
-                  std::vector<Violation>& out) {
-  const double r = instance.agent_radius;
+                  const std::vector<Vec3>& c, std::vector<Violation>& out) {
+  const double r = instance.radius_of(agent);
   for (std::size_t k = 0; k + 2 < c.size(); ++k) {
     const double bend = second_difference(c, k).norm();
     if (bend <= 0) continue;  // straight: the waypoints' own segments were checked
@@ -100,9 +111,62 @@ void check_static(const Instance& instance, const StaticGeometry& geometry, std:
                                          r - kClearanceTolerance);
       if (!touching) continue;
       out.push_back({instance.agents[agent].id, static_cast<int>(k),
-                     name + ": the flown curve through waypoint " + std::to_string(k) +
-                         " comes within agent_radius of an obstacle"});
+                     agent_name(instance, agent) + ": the flown curve through waypoint " +
+                         std::to_string(k) + " comes within " + radius_label(instance, agent) +
+                         " of an obstacle"});
       return;
+    }
+  }
+}
+
+// The pair's flown pieces around waypoint k (from the waypoint's time on for k = 0) keep their
+// bodies apart; else the message saying how close they come.
+std::optional<std::string> pieces_problem(const Instance& instance, std::size_t i, std::size_t j,
+                                          const std::vector<Vec3>& p, const std::vector<Vec3>& q,
+                                          std::size_t k) {
+  const auto piece = [k](const std::vector<Vec3>& c) {
+    const world::ReferencePiece whole{c[k], c[k + 1], c[k + 2]};
+    return k == 0 ? whole.later_half() : whole;
+  };
+  if (world::bodies_pieces_apart(instance.body_of(i), piece(p), instance.body_of(j), piece(q),
+                                 -1e-6))
+    return std::nullopt;
+  const bool level = measured_flat(instance, i, j);
+  const auto at = [level](const Vec3& v) { return level ? Vec3(v.x(), v.y(), 0) : v; };
+  const auto offset = [&](double u) -> Vec3 { return at(curve_at(p, k, u) - curve_at(q, k, u)); };
+  const double bend = at(second_difference(p, k) - second_difference(q, k)).norm();
+  const double reach = instance.radius_of(i) + instance.radius_of(j);
+  const double least =
+      least_norm(offset, bend, k == 0 ? 0.5 : 0.0, 1, reach - kExactTolerance, kDepth);
+  return agent_name(instance, i) + " and " + agent_name(instance, j) + " come " +
+         apart_words(instance, i, j, least) + " on their flown curves around waypoint " +
+         std::to_string(k) + ", " + limit_words(instance, i, j);
+}
+
+// Flown curves of every pair over the intervals they share; pieces that stay farther apart than
+// their bodies reach (by a bound on how far a piece strays from its middle control point, measured
+// horizontally unless both fly) are skipped.
+void check_curve_pairs(const Instance& instance, const std::vector<std::vector<Vec3>>& curves,
+                       const std::vector<std::size_t>& usable, std::vector<Violation>& out) {
+  for (std::size_t a = 0; a < usable.size(); ++a) {
+    for (std::size_t b = a + 1; b < usable.size(); ++b) {
+      const std::size_t i = usable[a], j = usable[b];
+      const auto& p = curves[i];
+      const auto& q = curves[j];
+      const double gap = instance.radius_of(i) + instance.radius_of(j);
+      const bool level = measured_flat(instance, i, j);
+      const std::size_t pieces = std::min(p.size(), q.size()) - 2;
+      for (std::size_t k = 0; k < pieces; ++k) {
+        const double reach = (p[k] - p[k + 1]).norm() + (p[k + 2] - p[k + 1]).norm() +
+                             (q[k] - q[k + 1]).norm() + (q[k + 2] - q[k + 1]).norm();
+        Vec3 middle = p[k + 1] - q[k + 1];
+        if (level) middle.z() = 0;
+        if (middle.norm() - reach >= gap) continue;
+        const auto problem = pieces_problem(instance, i, j, p, q, k);
+        if (!problem) continue;
+        out.push_back({instance.agents[i].id, static_cast<int>(k), *problem});
+        break;
+      }
     }
   }
 }
@@ -110,66 +174,51 @@ void check_static(const Instance& instance, const StaticGeometry& geometry, std:
 }  // namespace
 
 void check_dynamics_parameters(const Instance& instance, std::vector<Violation>& out) {
-  if (!std::isfinite(instance.max_acceleration) || instance.max_acceleration < 0) {
-    out.push_back({"", -1,
-                   "max_acceleration must be finite and not negative (got " +
-                       text(instance.max_acceleration) + ")"});
-    return;
+  const auto valid = [&](const std::string& field, double value) {
+    if (std::isfinite(value) && value >= 0) return true;
+    out.push_back({"", -1, field + " must be finite and not negative (got " + format(value) + ")"});
+    return false;
+  };
+  bool limits_valid = valid("max_acceleration", instance.max_acceleration);
+  for (const RobotKind kind : {RobotKind::multirotor, RobotKind::ground}) {
+    const auto& own = kind == RobotKind::ground ? instance.ground_max_acceleration
+                                                : instance.multirotor_max_acceleration;
+    if (own)
+      limits_valid =
+          valid(std::string("max_acceleration.") + world::to_string(kind), *own) && limits_valid;
   }
-  if (instance.max_acceleration > 0 &&
+  if (!limits_valid) return;
+  if ((instance.max_acceleration > 0 || fleet_limited(instance)) &&
       !(std::isfinite(instance.step_duration) && instance.step_duration > 0))
     out.push_back({"", -1, "step_duration must be positive with max_acceleration"});
-  const double top_speed = instance.step_duration > 0
-                               ? instance.travel_distance / instance.step_duration
-                               : std::numeric_limits<double>::infinity();
-  for (const AgentTask& agent : instance.agents) {
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const AgentTask& agent = instance.agents[i];
+    const double step = instance.step_of(i);
+    const double top_speed = instance.step_duration > 0 ? step / instance.step_duration
+                                                        : std::numeric_limits<double>::infinity();
+    const std::string top_name =
+        step == instance.travel_distance ? "travel_distance / step_duration" : "its max_speed";
     if (!agent.velocity.allFinite()) {
-      out.push_back({agent.id, -1, "agent " + agent.id + ": velocity must be finite"});
+      out.push_back({agent.id, -1, agent_name(instance, i) + ": velocity must be finite"});
     } else if (agent.velocity.norm() > top_speed * (1 + 1e-9)) {
-      out.push_back(
-          {agent.id, -1,
-           "agent " + agent.id + ": velocity " + text(agent.velocity.norm()) +
-               " m/s is faster than travel_distance / step_duration = " + text(top_speed)});
+      out.push_back({agent.id, -1,
+                     agent_name(instance, i) + ": velocity " + format(agent.velocity.norm()) +
+                         " m/s is faster than " + top_name + " = " + format(top_speed)});
     }
   }
 }
 
 void check_dynamics(const Instance& instance, const StaticGeometry& geometry,
                     const std::vector<Path>& paths, const std::vector<std::size_t>& usable,
-                    const std::vector<std::string>& names, std::vector<Violation>& out) {
-  if (!(instance.max_acceleration > 0) || usable.empty()) return;
+                    std::vector<Violation>& out) {
+  if (!fleet_limited(instance) || usable.empty()) return;
   std::vector<std::vector<Vec3>> curves(paths.size());
   for (const std::size_t i : usable) {
     curves[i] = control_points(instance, instance.agents[i], paths[i]);
-    check_accelerations(instance, i, curves[i], names[i], out);
-    check_static(instance, geometry, i, curves[i], names[i], out);
+    check_accelerations(instance, i, curves[i], out);
+    check_static(instance, geometry, i, curves[i], out);
   }
-  const double min_gap = 2 * instance.agent_radius;
-  // Pieces of two agents over the same interval; pairs that stay far apart are skipped by a
-  // bound on how far a piece reaches from its middle control point.
-  for (std::size_t a = 0; a < usable.size(); ++a) {
-    for (std::size_t b = a + 1; b < usable.size(); ++b) {
-      const auto& p = curves[usable[a]];
-      const auto& q = curves[usable[b]];
-      const std::size_t pieces = std::min(p.size(), q.size()) - 2;
-      for (std::size_t k = 0; k < pieces; ++k) {
-        const double reach = (p[k] - p[k + 1]).norm() + (p[k + 2] - p[k + 1]).norm() +
-                             (q[k] - q[k + 1]).norm() + (q[k + 2] - q[k + 1]).norm();
-        if ((p[k + 1] - q[k + 1]).norm() - reach >= min_gap) continue;
-        const auto offset = [&](double u) -> Vec3 { return curve_at(p, k, u) - curve_at(q, k, u); };
-        const double bend = (second_difference(p, k) - second_difference(q, k)).norm();
-        // The plan is judged from its first waypoint's time on: half a step into piece 0.
-        const double from = k == 0 ? 0.5 : 0.0;
-        const double least = least_norm(offset, bend, from, 1, min_gap - kExactTolerance, kDepth);
-        if (least >= min_gap - 1e-6) continue;
-        out.push_back({instance.agents[usable[a]].id, static_cast<int>(k),
-                       names[usable[a]] + " and " + names[usable[b]] + " come " + text(least) +
-                           " m apart on their flown curves around waypoint " + std::to_string(k) +
-                           ", closer than 2 * agent_radius = " + text(min_gap)});
-        break;
-      }
-    }
-  }
+  check_curve_pairs(instance, curves, usable, out);
 }
 
 }  // namespace lf::planner::validation

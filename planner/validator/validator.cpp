@@ -11,8 +11,10 @@
 #include <utility>
 #include <vector>
 
+#include "planner/validator/agent_pairs.hpp"
 #include "planner/validator/dynamics_checks.hpp"
 #include "planner/validator/tolerances.hpp"
+#include "planner/validator/wording.hpp"
 #include "world/segment_distance.hpp"
 
 namespace lf::planner {
@@ -24,23 +26,11 @@ using Violations = std::vector<Violation>;
 
 constexpr const char* kAxisNames[] = {"x", "y", "z"};
 
-std::string format(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
-std::string format(const Vec3& p) {
-  std::ostringstream out;
-  out << '(' << p.x() << ", " << p.y() << ", " << p.z() << ')';
-  return out.str();
-}
-
-// How messages refer to an agent: its id, or its index when the id is empty.
-std::string agent_name(const Instance& instance, std::size_t index) {
-  const std::string& id = instance.agents[index].id;
-  return id.empty() ? "agents[" + std::to_string(index) + "]" : "agent " + id;
-}
+using validation::agent_name;
+using validation::format;
+using validation::radius_label;
+using validation::radius_words;
+using validation::step_name;
 
 void add(Violations& out, std::string agent, int step, std::string what) {
   out.push_back({std::move(agent), step, std::move(what)});
@@ -68,6 +58,26 @@ void check_workspace(const Workspace& workspace, Violations& out) {
   }
 }
 
+// A mixed fleet's own fields of one agent, each checked where the agent gives it.
+void check_agent_fields(const Instance& instance, std::size_t agent, Violations& out) {
+  const AgentTask& task = instance.agents[agent];
+  const std::string name = agent_name(instance, agent);
+  for (const auto& [field, value] :
+       {std::pair{"radius", task.radius}, std::pair{"max_speed", task.max_speed}})
+    if (value && !(std::isfinite(*value) && *value > 0))
+      add(out, task.id, -1,
+          name + ": " + field + " must be a positive finite number (got " + format(*value) + ")");
+  const RobotKind kind = instance.kind_of(agent);
+  if (kind == RobotKind::multirotor && instance.workspace.planar())
+    add(out, task.id, -1,
+        name + ": kind multirotor is not allowed in a planar workspace, which holds ground robots");
+  if (kind == RobotKind::ground && task.height && task.start.allFinite() &&
+      !(std::isfinite(*task.height) && *task.height > task.start.z()))
+    add(out, task.id, -1,
+        name + ": height " + format(*task.height) +
+            " must be above its start's z = " + format(task.start.z()));
+}
+
 // The numbers every other check depends on.
 Violations parameter_violations(const Instance& instance) {
   Violations out;
@@ -75,6 +85,7 @@ Violations parameter_violations(const Instance& instance) {
   check_positive_finite("target_radius", instance.target_radius, out);
   check_positive_finite("travel_distance", instance.travel_distance, out);
   check_workspace(instance.workspace, out);
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) check_agent_fields(instance, i, out);
   validation::check_dynamics_parameters(instance, out);
   return out;
 }
@@ -133,26 +144,61 @@ void check_agent_ids(const Instance& instance, Violations& out) {
 
 // ---- Positions -------------------------------------------------------------------------------
 
-// Why the agent's sphere at p is not inside the workspace, or nothing when it is.
-std::optional<std::string> workspace_problem(const Workspace& workspace, double radius,
+// The axes the workspace bounds an agent's body in: x and y for ground robots (which all of a
+// planar workspace's robots are), all three for multirotors.
+int bounded_axes(const Instance& instance, std::size_t agent) {
+  return instance.kind_of(agent) == RobotKind::ground ? 2 : 3;
+}
+
+// Why the agent's body at p is not inside the workspace, or nothing when it is.
+std::optional<std::string> workspace_problem(const Instance& instance, std::size_t agent,
                                              const Vec3& p) {
+  const Workspace& workspace = instance.workspace;
   if (workspace.planar() && std::abs(p.z() - workspace.min.z()) > kExactTolerance)
     return "z = " + format(p.z()) + " is off the workspace plane z = " + format(workspace.min.z());
-  const int axes = workspace.planar() ? 2 : 3;  // a planar workspace bounds x and y only
-  for (int axis = 0; axis < axes; ++axis) {
+  const double plane = instance.agents[agent].start.z();
+  const bool ground = instance.kind_of(agent) == RobotKind::ground;
+  if (ground && !workspace.planar() && std::abs(p.z() - plane) > kExactTolerance)
+    return "z = " + format(p.z()) + " is off its start's plane z = " + format(plane) +
+           ", where a ground robot stays";
+  const double radius = instance.radius_of(agent);
+  for (int axis = 0; axis < bounded_axes(instance, agent); ++axis) {
     const double low = workspace.min[axis] + radius;
     const double high = workspace.max[axis] - radius;
     if (!(p[axis] >= low - kExactTolerance && p[axis] <= high + kExactTolerance))
       return std::string(kAxisNames[axis]) + " = " + format(p[axis]) + " is outside [" +
-             format(low) + ", " + format(high) + "], the workspace shrunk by agent_radius";
+             format(low) + ", " + format(high) + "], the workspace shrunk by " +
+             radius_label(instance, agent);
   }
+  if (ground && !(p.z() >= workspace.min.z() - kExactTolerance &&
+                  p.z() <= workspace.max.z() + kExactTolerance))
+    return "z = " + format(p.z()) + " is outside the workspace's z range [" +
+           format(workspace.min.z()) + ", " + format(workspace.max.z()) + "]";
   return std::nullopt;
+}
+
+// An agent's own radius too large for the workspace: no start or goal of it can be inside.
+bool radius_fits(const Instance& instance, std::size_t agent, Violations& out) {
+  const double radius = instance.radius_of(agent);
+  if (radius == instance.agent_radius) return true;  // a uniform fleet's starts tell
+  const Workspace& workspace = instance.workspace;
+  for (int axis = 0; axis < bounded_axes(instance, agent); ++axis) {
+    const double extent = workspace.max[axis] - workspace.min[axis];
+    if (2 * radius <= extent + kExactTolerance) continue;
+    add(out, instance.agents[agent].id, -1,
+        agent_name(instance, agent) + ": radius " + format(radius) +
+            " does not fit the workspace: 2 * radius = " + format(2 * radius) +
+            " is more than its " + kAxisNames[axis] + " extent " + format(extent));
+    return false;
+  }
+  return true;
 }
 
 // Completes "<something> ..." for a point or segment that StaticGeometry found too close to an
 // obstacle: names the nearest primitive when it is the culprit, else the OctoMap.
-std::string obstacle_contact(const Instance& instance, const Vec3& a, const Vec3& b) {
-  const double radius = instance.agent_radius;
+std::string obstacle_contact(const Instance& instance, std::size_t agent, const Vec3& a,
+                             const Vec3& b) {
+  const double radius = instance.radius_of(agent);
   std::optional<std::size_t> nearest;
   double nearest_distance = 0;
   for (std::size_t i = 0; i < instance.obstacles.size(); ++i) {
@@ -164,50 +210,28 @@ std::string obstacle_contact(const Instance& instance, const Vec3& a, const Vec3
   }
   if (nearest && nearest_distance < radius - kClearanceTolerance)
     return "is " + format(nearest_distance) + " m from " + obstacle_name(instance, *nearest) +
-           ", closer than agent_radius " + format(radius);
-  return "is closer than agent_radius " + format(radius) + " to an occupied OctoMap voxel";
+           ", closer than " + radius_words(instance, agent);
+  return "is closer than " + radius_words(instance, agent) + " to an occupied OctoMap voxel";
 }
 
 // ---- Instance --------------------------------------------------------------------------------
 
+// `fits`: the agent's radius fits the workspace, else its position there is not judged again.
 void check_endpoint(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
-                    const char* which, const Vec3& p, Violations& out) {
+                    const char* which, const Vec3& p, bool fits, Violations& out) {
   const std::string& id = instance.agents[agent].id;
   const std::string subject = agent_name(instance, agent) + ": " + which + " " + format(p);
   if (!p.allFinite()) {
     add(out, id, -1, subject + " is not finite");
     return;
   }
-  if (const auto problem = workspace_problem(instance.workspace, instance.agent_radius, p))
-    add(out, id, -1, subject + " is outside the workspace: " + *problem);
-  if (!geometry.point_clear(p, instance.agent_radius))
-    add(out, id, -1, subject + " " + obstacle_contact(instance, p, p));
-}
-
-// Two starts (or two goals) closer than 2r: the agents would overlap there.
-void check_spacing(const Instance& instance, const char* which, Vec3 AgentTask::*position,
-                   Violations& out) {
-  const double min_gap = 2 * instance.agent_radius;
-  const auto& agents = instance.agents;
-  for (std::size_t i = 0; i < agents.size(); ++i) {
-    for (std::size_t j = i + 1; j < agents.size(); ++j) {
-      const Vec3& p = agents[i].*position;
-      const Vec3& q = agents[j].*position;
-      if (!p.allFinite() || !q.allFinite()) continue;  // reported on its own
-      const double distance = (p - q).norm();
-      if (distance < min_gap - kExactTolerance)
-        add(out, agents[i].id, -1,
-            agent_name(instance, i) + " and " + agent_name(instance, j) + ": " + which + " are " +
-                format(distance) + " m apart, closer than 2 * agent_radius = " + format(min_gap));
-    }
-  }
+  const auto problem = fits ? workspace_problem(instance, agent, p) : std::nullopt;
+  if (problem) add(out, id, -1, subject + " is outside the workspace: " + *problem);
+  if (!geometry.point_clear(p, instance.radius_of(agent)))
+    add(out, id, -1, subject + " " + obstacle_contact(instance, agent, p, p));
 }
 
 // ---- Solution --------------------------------------------------------------------------------
-
-std::string step_name(std::size_t k) {
-  return "step " + std::to_string(k) + " -> " + std::to_string(k + 1);
-}
 
 void check_path_ends(const Instance& instance, std::size_t agent, const Path& path,
                      SolutionScope scope, Violations& out) {
@@ -229,7 +253,7 @@ void check_path_points(const Instance& instance, std::size_t agent, const Path& 
   const std::string& id = instance.agents[agent].id;
   for (std::size_t k = 0; k < path.size(); ++k) {
     // The workspace is convex: endpoints inside keep the whole segment inside.
-    if (const auto problem = workspace_problem(instance.workspace, instance.agent_radius, path[k]))
+    if (const auto problem = workspace_problem(instance, agent, path[k]))
       add(out, id, static_cast<int>(k),
           agent_name(instance, agent) + ": point " + std::to_string(k) + " " + format(path[k]) +
               " leaves the workspace: " + *problem);
@@ -240,19 +264,23 @@ void check_path_segments(const Instance& instance, const StaticGeometry& geometr
                          std::size_t agent, const Path& path, Violations& out) {
   const std::string& id = instance.agents[agent].id;
   const std::string name = agent_name(instance, agent);
-  if (path.size() == 1 && !geometry.point_clear(path[0], instance.agent_radius))
-    add(out, id, 0, name + ": point 0 " + obstacle_contact(instance, path[0], path[0]));
+  const double radius = instance.radius_of(agent);
+  const double step = instance.step_of(agent);
+  const std::string longest = step == instance.travel_distance
+                                  ? "travel_distance " + format(step)
+                                  : "its max_speed * step_duration = " + format(step);
+  if (path.size() == 1 && !geometry.point_clear(path[0], radius))
+    add(out, id, 0, name + ": point 0 " + obstacle_contact(instance, agent, path[0], path[0]));
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Vec3& a = path[k];
     const Vec3& b = path[k + 1];
     const double length = (b - a).norm();
-    if (length > instance.travel_distance + kExactTolerance)
+    if (length > step + kExactTolerance)
       add(out, id, static_cast<int>(k),
-          name + ": " + step_name(k) + " is " + format(length) +
-              " m long, longer than travel_distance " + format(instance.travel_distance));
-    if (!geometry.segment_clear(a, b, instance.agent_radius))
+          name + ": " + step_name(k) + " is " + format(length) + " m long, longer than " + longest);
+    if (!geometry.segment_clear(a, b, radius))
       add(out, id, static_cast<int>(k),
-          name + ": segment of " + step_name(k) + " " + obstacle_contact(instance, a, b));
+          name + ": segment of " + step_name(k) + " " + obstacle_contact(instance, agent, a, b));
   }
 }
 
@@ -283,17 +311,6 @@ bool check_path(const Instance& instance, const StaticGeometry& geometry, std::s
   check_path_points(instance, agent, path, out);
   check_path_segments(instance, geometry, agent, path, out);
   return true;
-}
-
-// Closest approach of two agents moving synchronously from p0, q0 to p1, q1: their offset is
-// linear in the shared parameter, so its squared length is a quadratic minimised in closed form.
-double synchronous_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) {
-  const Vec3 offset = p0 - q0;
-  const Vec3 drift = (p1 - q1) - offset;
-  const double drift_squared = drift.squaredNorm();
-  const double alpha =
-      drift_squared > 0 ? std::clamp(-offset.dot(drift) / drift_squared, 0.0, 1.0) : 0.0;
-  return (offset + alpha * drift).norm();
 }
 
 // A moving obstacle as the problem defines it: constant velocity for prediction_horizon seconds
@@ -353,9 +370,9 @@ double least_gap(const MovingObstacle& moving, const MovingCentre& obstacle, dou
 }
 
 // True when the agent's step p0 -> p1 (step k) keeps clear of the moving obstacle.
-bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std::size_t k,
-                     double deficit, const Vec3& p0, const Vec3& p1) {
-  const double r = instance.agent_radius;
+bool clear_of_moving(const Instance& instance, const MovingObstacle& moving, std::size_t agent,
+                     std::size_t k, double deficit, const Vec3& p0, const Vec3& p1) {
+  const double r = instance.radius_of(agent);
   if (const auto* cylinder = std::get_if<CylinderObstacle>(&moving.shape)) {
     if (std::max(p0.z(), p1.z()) < cylinder->z_min - r ||
         std::min(p0.z(), p1.z()) > cylinder->z_max + r)
@@ -388,76 +405,13 @@ void check_moving_obstacles(const Instance& instance, const std::vector<Path>& p
       for (std::size_t k = 0; k < steps; ++k) {
         const Vec3& p0 = path[std::min(k, path.size() - 1)];
         const Vec3& p1 = path[std::min(k + 1, path.size() - 1)];
-        if (clear_of_moving(instance, moving, k, deficit, p0, p1)) continue;
+        if (clear_of_moving(instance, moving, agent, k, deficit, p0, p1)) continue;
         add(out, instance.agents[agent].id, static_cast<int>(k),
-            agent_name(instance, agent) + ": " + step_name(k) +
-                " comes within agent_radius of moving obstacle '" + moving.id + "'");
+            agent_name(instance, agent) + ": " + step_name(k) + " comes within " +
+                radius_label(instance, agent) + " of moving obstacle '" + moving.id + "'");
         break;
       }
     }
-  }
-}
-
-struct PairContact {
-  std::size_t first_step = 0;
-  double first_distance = 0;
-  std::size_t steps = 0;
-};
-using PairContacts = std::map<std::pair<std::size_t, std::size_t>, PairContact>;
-
-// One synchronous step for all usable agents: a sweep over x-extents skips far-apart pairs.
-void find_step_contacts(const std::vector<Path>& paths, const std::vector<std::size_t>& agents,
-                        std::size_t from, std::size_t to, double min_gap, PairContacts& contacts) {
-  struct Extent {
-    double low_x;
-    double high_x;
-    std::size_t agent;
-  };
-  std::vector<Extent> extents;
-  extents.reserve(agents.size());
-  for (const std::size_t agent : agents) {
-    const double x0 = paths[agent][from].x();
-    const double x1 = paths[agent][to].x();
-    extents.push_back({std::min(x0, x1), std::max(x0, x1), agent});
-  }
-  std::sort(extents.begin(), extents.end(),
-            [](const Extent& l, const Extent& r) { return l.low_x < r.low_x; });
-  for (std::size_t i = 0; i < extents.size(); ++i) {
-    for (std::size_t j = i + 1;
-         j < extents.size() && extents[j].low_x < extents[i].high_x + min_gap; ++j) {
-      const Path& p = paths[extents[i].agent];
-      const Path& q = paths[extents[j].agent];
-      const double distance = synchronous_distance(p[from], p[to], q[from], q[to]);
-      if (distance >= min_gap - kExactTolerance) continue;
-      const auto key = std::minmax(extents[i].agent, extents[j].agent);
-      PairContact& contact = contacts[key];
-      if (contact.steps++ == 0) {
-        contact.first_step = from;
-        contact.first_distance = distance;
-      }
-    }
-  }
-}
-
-void check_agent_pairs(const Instance& instance, const std::vector<Path>& paths,
-                       const std::vector<std::size_t>& usable, Violations& out) {
-  if (usable.size() < 2) return;
-  // Unequal lengths are reported per path; pairs are judged over the steps all paths share.
-  std::size_t length = paths[usable.front()].size();
-  for (const std::size_t agent : usable) length = std::min(length, paths[agent].size());
-  const double min_gap = 2 * instance.agent_radius;
-  PairContacts contacts;
-  const std::size_t steps = std::max<std::size_t>(length - 1, 1);  // one point: a static check
-  for (std::size_t k = 0; k < steps; ++k)
-    find_step_contacts(paths, usable, k, std::min(k + 1, length - 1), min_gap, contacts);
-  for (const auto& [pair, contact] : contacts) {
-    std::string what =
-        agent_name(instance, pair.first) + " and " + agent_name(instance, pair.second) + " come " +
-        format(contact.first_distance) + " m apart during " + step_name(contact.first_step) +
-        ", closer than 2 * agent_radius = " + format(min_gap);
-    if (contact.steps > 1)
-      what += " (and during " + std::to_string(contact.steps - 1) + " more steps)";
-    add(out, instance.agents[pair.first].id, static_cast<int>(contact.first_step), std::move(what));
   }
 }
 
@@ -486,11 +440,12 @@ ValidationReport validate_instance(const Instance& instance) {
   if (!geometry_checkable) return report;
   const StaticGeometry geometry(instance);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
-    check_endpoint(instance, geometry, i, "start", instance.agents[i].start, out);
-    check_endpoint(instance, geometry, i, "goal", instance.agents[i].goal, out);
+    const bool fits = radius_fits(instance, i, out);
+    check_endpoint(instance, geometry, i, "start", instance.agents[i].start, fits, out);
+    check_endpoint(instance, geometry, i, "goal", instance.agents[i].goal, fits, out);
   }
-  check_spacing(instance, "starts", &AgentTask::start, out);
-  check_spacing(instance, "goals", &AgentTask::goal, out);
+  validation::check_spacing(instance, "starts", &AgentTask::start, out);
+  validation::check_spacing(instance, "goals", &AgentTask::goal, out);
   return report;
 }
 
@@ -511,11 +466,9 @@ ValidationReport validate_solution(const Instance& instance, const std::vector<P
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (check_path(instance, geometry, i, paths, scope, out)) usable.push_back(i);
   }
-  check_agent_pairs(instance, paths, usable, out);
+  validation::check_agent_pairs(instance, paths, usable, out);
   check_moving_obstacles(instance, paths, usable, scope, out);
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < instance.agents.size(); ++i) names.push_back(agent_name(instance, i));
-  validation::check_dynamics(instance, geometry, paths, usable, names, out);
+  validation::check_dynamics(instance, geometry, paths, usable, out);
   return report;
 }
 

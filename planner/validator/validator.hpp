@@ -41,14 +41,19 @@ class StaticGeometry {
   std::unique_ptr<Impl> impl_;
 };
 
-// Instance problems that make it unsolvable as given: non-finite or non-positive parameters,
-// starts/goals outside the workspace or within r of an obstacle, two starts or two goals closer
-// than 2r, duplicate ids. Each violation names the agent or field.
+// Instance problems that make it unsolvable as given: non-finite or non-positive parameters (an
+// agent's own radius and max_speed too), a multirotor in a planar workspace, a ground robot's
+// height below its start, a radius too large for the workspace, starts/goals outside the workspace
+// shrunk by the agent's radius r_i or within r_i of an obstacle, a ground robot's goal off its
+// start's plane, two starts or two goals whose bodies overlap (world::bodies_apart), duplicate
+// ids. Each violation names the agent or field.
 ValidationReport validate_instance(const Instance& instance);
 
 // Checks paths exactly: one per agent in order, equal lengths, p^0 = start, |p^T - goal| <= r_t,
-// steps <= d, swept clearance >= r from obstacles, sphere inside W (x, y only when planar, where z
-// must equal the plane), and the continuous pairwise distance >= 2r over every synchronous step.
+// steps <= d_i (Instance::step_of), swept clearance >= r_i from obstacles, the body inside W (x, y
+// only for ground robots, whose z must stay the plane's, or in 3-D their start's), and every pair
+// apart over every synchronous step (world::bodies_swept_apart); with acceleration limits, the
+// same along the flown curves (dynamics_checks.hpp).
 // A prefix (PlanStatus::partial) is judged by the same rules except that its paths need not end
 // at the goals.
 enum class SolutionScope { complete, prefix };
