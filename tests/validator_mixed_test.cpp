@@ -7,6 +7,7 @@
 #include <string>
 
 #include "planner/validator/validator.hpp"
+#include "tests/support/straight_paths.hpp"
 
 namespace lf::planner {
 namespace {
@@ -45,18 +46,7 @@ AgentTask rover(const std::string& id, const Vec3& start, const Vec3& goal) {
   return agent;
 }
 
-Path straight_path(const Vec3& from, const Vec3& to, int steps) {
-  Path path;
-  for (int k = 0; k <= steps; ++k) path.push_back(from + (to - from) * (double(k) / steps));
-  return path;
-}
-
-std::vector<Path> straight_solution(const Instance& instance, int steps) {
-  std::vector<Path> paths;
-  for (const AgentTask& agent : instance.agents)
-    paths.push_back(straight_path(agent.start, agent.goal, steps));
-  return paths;
-}
+using test::straight_solution;
 
 // True when some violation is about `agent` and its sentence contains every fragment.
 bool has_violation(const ValidationReport& report, const std::string& agent,
@@ -171,6 +161,24 @@ TEST(ValidateMixed, EachAgentKeepsItsOwnRadiusFromObstacles) {
   EXPECT_TRUE(has_violation(start, "big", {"agent big: start", "closer than its radius 0.3"}))
       << start.summary();
   EXPECT_EQ(start.violations.size(), 1u) << start.summary();
+}
+
+TEST(ValidateMixedSolution, EachAgentKeepsItsOwnRadiusFromPeople) {
+  Instance instance = mixed_instance();
+  MovingObstacle person;
+  person.id = "p1";
+  person.shape = CylinderObstacle{Vec2(5, 5), 0.25, 0, 2};  // standing still
+  instance.moving_obstacles = {person};
+  // Both pass 0.5 m from the person's axis, 0.25 m from its side.
+  instance.agents = {multirotor("big", Vec3(4, 5.5, 1), Vec3(6, 5.5, 1), 0.3),
+                     multirotor("small", Vec3(4, 4.5, 1), Vec3(6, 4.5, 1), 0.1)};
+  const ValidationReport report = validate_solution(instance, straight_solution(instance, 4));
+  EXPECT_TRUE(has_violation(report, "big",
+                            {"agent big: step 1 -> 2",
+                             "comes within its radius 0.3 of moving "
+                             "obstacle 'p1'"}))
+      << report.summary();
+  EXPECT_EQ(report.violations.size(), 1u) << report.summary();
 }
 
 TEST(ValidateMixed, GroundRobotKeepsItsStartsHeight) {

@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "tests/support/straight_paths.hpp"
 #include "world/segment_distance.hpp"
 
 namespace lf::planner {
@@ -32,19 +33,8 @@ Instance two_agent_instance() {
   return instance;
 }
 
-// Straight line from start to goal in `steps` equal steps.
-Path straight_path(const Vec3& from, const Vec3& to, int steps) {
-  Path path;
-  for (int k = 0; k <= steps; ++k) path.push_back(from + (to - from) * (double(k) / steps));
-  return path;
-}
-
-std::vector<Path> straight_solution(const Instance& instance, int steps) {
-  std::vector<Path> paths;
-  for (const AgentTask& agent : instance.agents)
-    paths.push_back(straight_path(agent.start, agent.goal, steps));
-  return paths;
-}
+using test::straight_path;
+using test::straight_solution;
 
 bool mentions(const Violation& violation, const std::string& text) {
   return violation.what.find(text) != std::string::npos;
