@@ -109,11 +109,12 @@ TEST(ValidateMixedSolution, MultirotorFliesOverAGroundRobotAboveItsHeightAndRadi
   EXPECT_TRUE(validate_instance(high).ok());
   const Instance low = overflight(0.45);
   const ValidationReport into = validate_solution(low, straight_solution(low, 4));
-  EXPECT_TRUE(has_violation(into, "flyer",
-                            {"agent flyer and agent rover come 0 m apart horizontally during step "
-                             "1 -> 2",
-                             "closer than their radii 0.1 + 0.25 = 0.35",
-                             "agent flyer below agent rover's height 0.4 + its radius 0.1 = 0.5"}))
+  EXPECT_TRUE(has_violation(
+      into, "flyer",
+      {"agent flyer and agent rover come 0 m apart horizontally during step "
+       "1 -> 2",
+       "closer than their radii 0.1 + 0.25 = 0.35",
+       "with agent flyer below z = 0.5, agent rover's height 0.4 + agent flyer's radius 0.1"}))
       << into.summary();
   EXPECT_EQ(into.violations.size(), 1u) << into.summary();
 }

@@ -118,9 +118,9 @@ std::string limit_words(const Instance& instance, std::size_t i, std::size_t j) 
   const std::size_t flyer = i_flies ? i : j, rover = i_flies ? j : i;
   const double height = instance.body_of(rover).height;
   const double radius = instance.radius_of(flyer);
-  return words + ", with " + agent_name(instance, flyer) + " below " + agent_name(instance, rover) +
-         "'s height " + format(height) + " + its radius " + format(radius) + " = " +
-         format(height + radius);
+  return words + ", with " + agent_name(instance, flyer) + " below z = " + format(height + radius) +
+         ", " + agent_name(instance, rover) + "'s height " + format(height) + " + " +
+         agent_name(instance, flyer) + "'s radius " + format(radius);
 }
 
 void check_spacing(const Instance& instance, const char* which, Vec3 AgentTask::*position,
