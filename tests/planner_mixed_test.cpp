@@ -43,8 +43,9 @@ double judge(const Instance& instance, const PlanResult& result) {
     for (int k = 0; k + 1 < steps; ++k) {
       EXPECT_LE((path[k + 1] - path[k]).norm(), instance.step_of(i) + 1e-9)
           << instance.agents[i].id << " step " << k;
-      if (instance.kind_of(i) == planner::RobotKind::ground)
+      if (instance.kind_of(i) == planner::RobotKind::ground) {
         EXPECT_EQ(path[k].z(), instance.agents[i].start.z()) << instance.agents[i].id;
+      }
     }
   }
   for (int k = 0; k + 1 < steps; ++k) {
