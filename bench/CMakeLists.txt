@@ -13,7 +13,7 @@ add_library(lf_bench_support STATIC bench_report.cpp bench_plot.cpp bench_env.cp
                                     bench_flag_values.cpp svg_chart.cpp)
 target_link_libraries(lf_bench_support PUBLIC lf_planner_io lf_base)
 
-add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp)
+add_executable(lf-bench-planner planner_bench.cpp feasibility_report.cpp mixed_report.cpp)
 target_link_libraries(lf-bench-planner PRIVATE lf_bench_gen lf_bench_support lf_planner_io)
 
 # The closed loop's executors: kinematic, and double integrators behind the agents' safety filter

@@ -8,8 +8,8 @@
 
 #include "base/command_line.hpp"
 #include "base/stop_signals.hpp"
-#include "bench/bench_env.hpp"
 #include "bench/arena_instances.hpp"
+#include "bench/bench_env.hpp"
 #include "bench/fleet_combine.hpp"
 #include "bench/fleet_history.hpp"
 #include "bench/fleet_options.hpp"

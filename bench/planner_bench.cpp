@@ -25,6 +25,7 @@
 #include "bench/bench_plot.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/feasibility_report.hpp"
+#include "bench/mixed_report.hpp"
 #include "planner/metrics.hpp"
 #include "planner/planner.hpp"
 #include "planner/step_dynamics.hpp"
@@ -65,7 +66,9 @@ struct PlannerBenchOptions {
 
 constexpr const char* kUsage =
     "usage: lf-bench-planner [--suite arena|small|large|anytime|arena-flyable|planar|\n"
-    "                        planar-flyable|flyable|all] [--instances K]\n"
+    "                        planar-flyable|flyable|mixed|mixed-uniform|mixed-flyable|\n"
+    "                        mixed-uniform-flyable|all]\n"
+    "                        [--instances K]\n"
     "                        [--n N1,N2,...] [--limit-ms T] [--large-limit-ms T] [--out-md FILE]\n"
     "                        [--out-svg FILE] [--out-anytime-svg FILE] [--out-json FILE]\n"
     "                        [--search-share F] [--mc-samples K]\n"
@@ -77,8 +80,24 @@ constexpr const char* kUsage =
 // The paper's target for anytime refinement, shown in the table heading and on the plot.
 constexpr AnytimeTarget kAnytimeTarget{32, 200, 1.15};
 
+// Issue 32's mixed fleet in the paper's arena: 8 large multirotors (r 0.3 m, 0.7 m/s), 24 small
+// ones (r 0.1 m, 1.2 m/s) and 8 ground robots (r 0.25 m, 0.5 m/s, 0.4 m tall) below them.
+ArenaSpec mixed_arena(ArenaSpec arena) {
+  using world::RobotKind;
+  arena.agents = 40;
+  arena.groups = {{.count = 8, .radius = 0.3, .max_speed = 0.7},
+                  {.count = 8,
+                   .radius = 0.25,
+                   .max_speed = 0.5,
+                   .kind = RobotKind::ground,
+                   .height = 0.4,
+                   .z = 0.2},
+                  {.count = 24, .radius = 0.1, .max_speed = 1.2}};
+  return arena;
+}
+
 // The paper's suites: the 6x6x2 m arena with 5 poles at two agent sizes, a 14x14x2 m one, and the
-// arena's instances again with anytime refinement.
+// arena's instances again with anytime refinement; then the mixed fleet beside a uniform one.
 std::vector<SuiteConfig> default_suites() {
   ArenaSpec arena;  // defaults: 6x6x2, 5 poles of radius 0.2, r=0.2, r_t=0.1, d=0.2
   ArenaSpec small = arena;
@@ -116,12 +135,29 @@ std::vector<SuiteConfig> default_suites() {
            .instances = 100,
            .limit_ms = 200,
            .seeds_of = "planar",
-           .max_acceleration = planner::kGroundMaxAcceleration}};
+           .max_acceleration = planner::kGroundMaxAcceleration},
+          {"mixed", mixed_arena(arena), {40}, 100, 200},
+          {"mixed-uniform", arena, {40}, 100, 200},
+          {.name = "mixed-uniform-flyable",
+           .arena = arena,
+           .agent_counts = {40},
+           .instances = 100,
+           .limit_ms = 200,
+           .seeds_of = "mixed-uniform",
+           .max_acceleration = planner::kMultirotorMaxAcceleration},
+          {.name = "mixed-flyable",
+           .arena = mixed_arena(arena),
+           .agent_counts = {40},
+           .instances = 100,
+           .limit_ms = 200,
+           .seeds_of = "mixed",
+           .max_acceleration = planner::kMultirotorMaxAcceleration}};
 }
 
 // "flyable" runs the flyable suites with the kinematic ones of the same instances.
 bool in_selection(const std::string& selection, const std::string& suite) {
   if (selection == "all" || selection == suite) return true;
+  if (selection == "mixed") return suite.rfind("mixed", 0) == 0;
   return selection == "flyable" && (suite == "arena" || suite == "arena-flyable" ||
                                     suite == "planar" || suite == "planar-flyable");
 }
@@ -436,6 +472,14 @@ std::string feasibility_heading() {
          "limit.\n\n";
 }
 
+std::string mixed_heading() {
+  return "Mixed fleet (issue 32): 8 large multirotors (r 0.3 m, 0.7 m/s), 24 small ones (r 0.1 m, "
+         "1.2 m/s) and 8 ground robots (r 0.25 m, 0.5 m/s, 0.4 m tall, on the floor) in the "
+         "arena, planned together; the uniform fleet of the same count (r 0.2 m, 1 m/s) in the "
+         "same arena is the baseline. The flyable suites: the same instances with each kind's "
+         "acceleration limit (3 m/s^2 multirotors, 1.5 m/s^2 ground robots).\n\n";
+}
+
 // The tables as printed, then any bugs, loudly.
 std::string markdown_report(const std::vector<SuiteSummary>& summaries,
                             const std::vector<InstanceRecord>& records,
@@ -446,6 +490,10 @@ std::string markdown_report(const std::vector<SuiteSummary>& summaries,
   const std::string feasibility = feasibility_markdown_table(records, kFeasibilityPairs);
   if (feasibility.find("\n|", feasibility.find("|---")) != std::string::npos)
     report += "\n" + feasibility_heading() + feasibility;
+  if (const std::string mixed = mixed_markdown_table(
+          summaries, {{"mixed", "mixed-uniform"}, {"mixed-flyable", "mixed-uniform-flyable"}});
+      !mixed.empty())
+    report += "\n" + mixed_heading() + mixed;
   if (!problems.empty()) report += "\n**BUGS FOUND:**\n\n" + problems;
   return report;
 }

@@ -10,11 +10,12 @@ namespace lf::planner {
 
 namespace {
 
-// Fine enough that most motions are settled by one lookup, coarse enough to build in about a
-// millisecond: half the smaller of r and d, and never more than about 4 million nodes.
+// Fine enough that a passable gap (wider than 2r) spans 4 grid steps, coarse enough to build in
+// about a millisecond: half of r, and never more than about 4 million nodes. Not finer for short
+// steps: the slow, large robots of a mixed fleet then cost as much as their size, not 5 times.
 double field_spacing(const Instance& instance) {
   const Vec3 extent = instance.workspace.max - instance.workspace.min;
-  double spacing = std::max(0.02, std::min(instance.agent_radius, instance.travel_distance) / 2);
+  double spacing = std::max(0.02, instance.agent_radius / 2);
   const double volume = extent.x() * extent.y() * std::max(extent.z(), spacing);
   constexpr double max_nodes = 4e6;
   return std::max(spacing, std::cbrt(volume / max_nodes));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <utility>
 #include <vector>
@@ -58,11 +59,6 @@ bool clear_of_poles(const Vec3& point, const std::vector<CylinderObstacle>& pole
   return std::all_of(poles.begin(), poles.end(), [&](const CylinderObstacle& pole) {
     return distance_to_cylinder(point, pole) >= clearance;
   });
-}
-
-bool clear_of_points(const Vec3& point, const std::vector<Vec3>& others, double separation) {
-  return std::all_of(others.begin(), others.end(),
-                     [&](const Vec3& other) { return (point - other).norm() >= separation; });
 }
 
 // Where an agent's centre can travel, projected on xy: the poles span the full height, so two
@@ -193,24 +189,36 @@ std::vector<CylinderObstacle> sample_poles(std::mt19937_64& rng, const ArenaSpec
   return poles;
 }
 
-// Draws spec.agents points in `box`, each clear of the poles, `separation` away from the points
-// drawn before it and, given free_space, in its main region; empty when one of them exhausts
-// the try budget.
-std::optional<std::vector<Vec3>> sample_separated_points(std::mt19937_64& rng,
-                                                         const ArenaSpec& spec, const Box& box,
-                                                         const std::vector<CylinderObstacle>& poles,
-                                                         const FreeSpaceGrid* free_space,
-                                                         double separation) {
-  const double pole_clearance = spec.agent_radius + kClearanceMargin;
+// One robot to place: its body, where its centre may be, and its region of free space.
+struct Placement {
+  world::RobotBody body;
+  Box box;
+  const FreeSpaceGrid* free_space = nullptr;  // null: any region
+};
+
+// Draws one point per robot in its box, each clear of the poles by its radius, of the points
+// drawn before it by their bodies and, given its free space, in its main region; empty when one
+// of them exhausts the try budget.
+std::optional<std::vector<Vec3>> sample_separated_points(
+    std::mt19937_64& rng, const ArenaSpec& spec, const std::vector<Placement>& robots,
+    const std::vector<CylinderObstacle>& poles) {
   std::vector<Vec3> points;
-  points.reserve(spec.agents);
-  for (int i = 0; i < spec.agents; ++i) {
+  points.reserve(robots.size());
+  const auto clear_of_placed = [&](std::size_t i, const Vec3& candidate) {
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (!world::bodies_apart(robots[i].body, candidate, robots[j].body, points[j],
+                               kClearanceMargin))
+        return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const Placement& robot = robots[i];
     bool placed = false;
     for (int attempt = 0; attempt < spec.max_tries_per_point && !placed; ++attempt) {
-      const Vec3 candidate = uniform_point(rng, box);
-      if (clear_of_poles(candidate, poles, pole_clearance) &&
-          clear_of_points(candidate, points, separation) &&
-          (free_space == nullptr || free_space->in_main_component(candidate))) {
+      const Vec3 candidate = uniform_point(rng, robot.box);
+      if (clear_of_poles(candidate, poles, robot.body.radius + kClearanceMargin) &&
+          clear_of_placed(i, candidate) &&
+          (robot.free_space == nullptr || robot.free_space->in_main_component(candidate))) {
         points.push_back(candidate);
         placed = true;
       }
@@ -220,12 +228,35 @@ std::optional<std::vector<Vec3>> sample_separated_points(std::mt19937_64& rng,
   return points;
 }
 
-// The region where an agent's centre keeps its whole sphere inside the workspace.
-Box agent_center_box(const ArenaSpec& spec) {
-  const Vec3 inset = Vec3::Constant(spec.agent_radius);
+// The region where a robot's centre keeps its whole body inside the workspace: a ground robot's
+// in its plane.
+Box center_box(const ArenaSpec& spec, double radius, std::optional<double> plane = {}) {
+  const Vec3 inset = Vec3::Constant(radius);
   Box box{inset, spec.size - inset};
   if (spec.size.z() == 0) box.min.z() = box.max.z() = 0;  // planar: only x and y are inset
+  if (plane) box.min.z() = box.max.z() = *plane;
   return box;
+}
+Box agent_center_box(const ArenaSpec& spec) {
+  return center_box(spec, spec.agent_radius);
+}
+
+std::string check_groups(const ArenaSpec& spec) {
+  if (spec.groups.empty()) return {};
+  int total = 0;
+  for (const RobotGroup& group : spec.groups) {
+    total += group.count;
+    const bool ground = group.kind == world::RobotKind::ground;
+    if (group.count < 0) return "negative robot count in a group";
+    if (!(group.radius > 0) || !(group.max_speed >= 0)) return "a group's radius must be positive";
+    if (!ground && spec.size.z() == 0) return "a planar arena holds ground robots only";
+    if (ground && (group.z < 0 || group.z > spec.size.z() || group.height < group.z))
+      return "a ground group's plane must lie in the arena, below its height";
+    const Box box = center_box(spec, group.radius, ground ? std::optional(group.z) : std::nullopt);
+    if (!(box.min.array() <= box.max.array()).all()) return "workspace is smaller than one robot";
+  }
+  if (total != spec.agents) return "the groups' robots do not add up to the agent count";
+  return {};
 }
 
 std::string check_spec(const ArenaSpec& spec) {
@@ -237,7 +268,7 @@ std::string check_spec(const ArenaSpec& spec) {
   if (spec.poles > 0 &&
       (spec.size.x() < 2 * spec.pole_radius || spec.size.y() < 2 * spec.pole_radius))
     return "workspace is narrower than one pole";
-  return {};
+  return check_groups(spec);
 }
 
 Scenario assemble_scenario(const ArenaSpec& spec, const std::vector<CylinderObstacle>& poles,
@@ -252,6 +283,16 @@ Scenario assemble_scenario(const ArenaSpec& spec, const std::vector<CylinderObst
   instance.agents.reserve(spec.agents);
   for (int i = 0; i < spec.agents; ++i)
     instance.agents.push_back({agent_id(i), starts[i], goals[i]});
+  std::size_t i = 0;
+  for (const RobotGroup& group : spec.groups) {
+    for (int k = 0; k < group.count; ++k, ++i) {
+      Scenario::Agent& agent = instance.agents[i];
+      agent.radius = group.radius;
+      if (group.max_speed > 0) agent.max_speed = group.max_speed;
+      agent.kind = group.kind;
+      if (group.kind == world::RobotKind::ground) agent.height = group.height;
+    }
+  }
   instance.max_acceleration = 0;  // kinematic steps, as the planner benchmark's arenas have
   return instance;
 }
@@ -263,14 +304,31 @@ GeneratedArena sample_arena(const ArenaSpec& spec, std::uint64_t seed) {
 
   std::mt19937_64 rng(seed);
   const std::vector<CylinderObstacle> poles = sample_poles(rng, spec);
-  const Box box = agent_center_box(spec);
-  std::optional<FreeSpaceGrid> free_space;
-  if (spec.require_connected) free_space.emplace(box, poles, spec.agent_radius);
-  const FreeSpaceGrid* region = free_space ? &*free_space : nullptr;
-  const double separation = 2 * spec.agent_radius + kClearanceMargin;
-  const auto starts = sample_separated_points(rng, spec, box, poles, region, separation);
+  // One region of free space per radius: where a robot of that size can go.
+  std::map<double, FreeSpaceGrid> free_spaces;
+  const auto region_for = [&](double radius) -> const FreeSpaceGrid* {
+    if (!spec.require_connected) return nullptr;
+    auto found = free_spaces.find(radius);
+    if (found == free_spaces.end())
+      found = free_spaces.try_emplace(radius, center_box(spec, radius), poles, radius).first;
+    return &found->second;
+  };
+  std::vector<Placement> robots;
+  if (spec.groups.empty()) {
+    const auto kind = spec.size.z() == 0 ? world::RobotKind::ground : world::RobotKind::multirotor;
+    robots.assign(
+        spec.agents,
+        {{kind, spec.agent_radius, 0}, agent_center_box(spec), region_for(spec.agent_radius)});
+  }
+  for (const RobotGroup& group : spec.groups) {
+    const bool ground = group.kind == world::RobotKind::ground;
+    const Box box = center_box(spec, group.radius, ground ? std::optional(group.z) : std::nullopt);
+    robots.insert(robots.end(), group.count,
+                  {{group.kind, group.radius, group.height}, box, region_for(group.radius)});
+  }
+  const auto starts = sample_separated_points(rng, spec, robots, poles);
   if (!starts) return {std::nullopt, "could not place all starts clear of poles and each other"};
-  const auto goals = sample_separated_points(rng, spec, box, poles, region, separation);
+  const auto goals = sample_separated_points(rng, spec, robots, poles);
   if (!goals) return {std::nullopt, "could not place all goals clear of poles and each other"};
 
   return {assemble_scenario(spec, poles, *starts, *goals), {}};

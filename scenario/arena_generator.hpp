@@ -7,10 +7,22 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "scenario/scenario.hpp"
+#include "world/robot_body.hpp"
 
 namespace lf::scenario {
+
+// Robots of one kind, size and speed in a mixed arena.
+struct RobotGroup {
+  int count = 0;
+  double radius = 0.2;
+  double max_speed = 0;  // m/s; 0: the arena's travel_distance per step
+  world::RobotKind kind = world::RobotKind::multirotor;
+  double height = 0;  // m, a ground robot's top
+  double z = 0;       // m, the plane a ground robot drives in
+};
 
 // Everything that defines one family of arena instances except the seed.
 struct ArenaSpec {
@@ -28,6 +40,9 @@ struct ArenaSpec {
   // which would make a success target meaningless. The check is conservative (it may reject a
   // point behind a passage barely wider than 2r), never lenient.
   bool require_connected = true;
+  // A mixed fleet: these groups, in order, instead of `agents` robots of agent_radius (their
+  // counts must add up to `agents`). Empty: a uniform fleet.
+  std::vector<RobotGroup> groups{};
 };
 
 // Either an arena or the reason there is none. Its max_acceleration is 0 (kinematic steps).

@@ -271,5 +271,41 @@ TEST(ScenarioArena, TheBenchmarksInstanceIsTheArenaValidated) {
   EXPECT_FALSE(bench::generate_arena(spec, 7).ok());
 }
 
+// A mixed arena: each group's robots with their own radius, speed and kind, ground robots in
+// their plane, every pair of bodies apart, and the instance validated.
+TEST(ScenarioArena, AMixedArenaPlacesEachGroupsBodiesApart) {
+  ArenaSpec spec;
+  spec.agents = 12;
+  spec.groups = {{.count = 3, .radius = 0.3, .max_speed = 0.7},
+                 {.count = 3,
+                  .radius = 0.25,
+                  .max_speed = 0.5,
+                  .kind = world::RobotKind::ground,
+                  .height = 0.4,
+                  .z = 0.2},
+                 {.count = 6, .radius = 0.1, .max_speed = 1.2}};
+  const bench::GeneratedInstance generated = bench::generate_arena(spec, 3);
+  ASSERT_TRUE(generated.ok()) << generated.error;
+  const planner::Instance& instance = *generated.instance;
+  EXPECT_TRUE(instance.mixed());
+  for (std::size_t i = 0; i < 12; ++i) {
+    const auto& agent = instance.agents[i];
+    EXPECT_EQ(instance.radius_of(i), i < 3 ? 0.3 : i < 6 ? 0.25 : 0.1);
+    if (i >= 3 && i < 6) {
+      EXPECT_EQ(instance.kind_of(i), world::RobotKind::ground);
+      EXPECT_EQ(agent.start.z(), 0.2);
+      EXPECT_EQ(agent.goal.z(), 0.2);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      EXPECT_TRUE(world::bodies_apart(instance.body_of(i), agent.start, instance.body_of(j),
+                                      instance.agents[j].start));
+      EXPECT_TRUE(world::bodies_apart(instance.body_of(i), agent.goal, instance.body_of(j),
+                                      instance.agents[j].goal));
+    }
+  }
+  spec.agents = 13;  // the groups hold 12
+  EXPECT_EQ(sample_arena(spec, 3).error, "the groups' robots do not add up to the agent count");
+}
+
 }  // namespace
 }  // namespace lf::scenario
