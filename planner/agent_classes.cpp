@@ -8,7 +8,8 @@ namespace lf::planner {
 
 namespace {
 
-// Ground robots in a 3-D workspace see the world in the plane of their start.
+// Ground robots in a 3-D workspace see the world in the plane of their goal (a measured start may
+// be a little off it; start repair projects it onto the plane).
 bool own_plane(const Instance& instance, std::size_t agent) {
   return instance.kind_of(agent) == RobotKind::ground && !instance.workspace.planar();
 }
@@ -16,7 +17,7 @@ bool own_plane(const Instance& instance, std::size_t agent) {
 bool same_class(const Instance& instance, std::size_t a, std::size_t b) {
   if (instance.radius_of(a) != instance.radius_of(b)) return false;
   if (instance.kind_of(a) != instance.kind_of(b)) return false;
-  return !own_plane(instance, a) || instance.agents[a].start.z() == instance.agents[b].start.z();
+  return !own_plane(instance, a) || instance.agents[a].goal.z() == instance.agents[b].goal.z();
 }
 
 }  // namespace
@@ -55,7 +56,7 @@ AgentClasses::AgentClasses(const Instance& instance, double spacing, double sigh
       if (class_of_[i] == c)
         view.travel_distance = std::min(view.travel_distance, instance.step_of(i));
     if (own_plane(instance, first))
-      view.workspace.min.z() = view.workspace.max.z() = instance.agents[first].start.z();
+      view.workspace.min.z() = view.workspace.max.z() = instance.agents[first].goal.z();
     classes_.push_back(std::make_unique<Class>(std::move(view), spacing, sight_steps));
   }
   min_step_ = n == 0 ? instance.travel_distance : std::numeric_limits<double>::infinity();

@@ -70,9 +70,6 @@ std::optional<std::string> check_agent_parameters(const Instance& instance, std:
   const bool ground = instance.kind_of(i) == RobotKind::ground;
   if (!ground && instance.workspace.planar())
     return who + "kind: a planar workspace holds ground robots only";
-  if (ground && agent.goal.z() != agent.start.z())
-    return who + "a ground robot's goal must lie in the plane of its start (z " +
-           std::to_string(agent.start.z()) + ")";
   const Vec3 extent = instance.workspace.max - instance.workspace.min;
   const double width = 2 * instance.radius_of(i);
   if (width > extent.x() || width > extent.y() ||
@@ -110,6 +107,12 @@ std::optional<std::string> check_positions(const Instance& instance, const Agent
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const auto& agent = instance.agents[i];
     const ClearanceField& field = classes.field(i);
+    // A measured start may be off the plane; replan() projects it there first (start repair).
+    if (instance.kind_of(i) == RobotKind::ground && !instance.workspace.planar() &&
+        agent.start.z() != agent.goal.z())
+      return "agent " + agent.id +
+             ": a ground robot's start must lie in the plane of its goal (z " +
+             std::to_string(agent.goal.z()) + ")";
     if (!field.position_valid(agent.start))
       return "agent " + agent.id + ": start " + describe(agent.start) +
              " is outside the workspace or within its radius of an obstacle";

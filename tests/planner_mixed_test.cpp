@@ -5,6 +5,7 @@
 
 #include "planner/io/instance_json.hpp"
 #include "planner/planner.hpp"
+#include "planner/replan.hpp"
 #include "planner/step_dynamics.hpp"
 #include "tests/support/instances.hpp"
 #include "world/plan_reference.hpp"
@@ -135,6 +136,27 @@ TEST(MixedFleet, AnAgentThatCannotFitOrIsOfTheWrongKindIsNamed) {
   instance.agents[0].kind.reset();
   instance.agents[0].radius = 3.5;
   EXPECT_NE(planner::plan(instance, {}).message.find("agent cf01: radius 3.5"), std::string::npos);
+}
+
+// Ground robots' measured starts are a little off their plane (motion capture): still planned,
+// in a planar workspace as in a 3-D one (where replan() projects them onto the goal's plane).
+TEST(MixedFleet, AGroundRobotMeasuredOffItsPlaneIsStillPlanned) {
+  Instance planar = empty_instance(Vec3(0, 0, 0), Vec3(6, 6, 0), 0.2, 0.2);
+  planar.agents = {{"ugv1", Vec3(1, 1, 0.003), Vec3(5, 5, 0)}};
+  Instance room = overflight(1.0, 0.1);
+  room.agents[1].start.z() = 0.203;
+  for (const Instance& instance : {planar, room}) {
+    planner::ReplanRequest request;
+    request.instance = instance;
+    request.options.time_limit = std::chrono::seconds(2);
+    const planner::ReplanResult replanned = planner::replan(request);
+    ASSERT_EQ(replanned.plan.status, PlanStatus::solved) << replanned.plan.message;
+    const std::size_t rover = instance.agents.size() - 1;
+    EXPECT_EQ(replanned.plan.paths[rover].front().z(), instance.agents[rover].goal.z());
+  }
+  EXPECT_NE(planner::plan(room, {}).message.find("ugv1: a ground robot's start must lie in the "
+                                                 "plane of its goal"),
+            std::string::npos);
 }
 
 }  // namespace
