@@ -43,6 +43,28 @@ void row(std::ostringstream& out, const SuiteSummary& summary, const SuiteSummar
 
 }  // namespace
 
+scenario::ArenaSpec mixed_arena(scenario::ArenaSpec arena) {
+  using world::RobotKind;
+  arena.agents = 40;
+  arena.groups = {{.count = 8, .radius = 0.3, .max_speed = 0.7},
+                  {.count = 8,
+                   .radius = 0.25,
+                   .max_speed = 0.5,
+                   .kind = RobotKind::ground,
+                   .height = 0.4,
+                   .z = 0.2},
+                  {.count = 24, .radius = 0.1, .max_speed = 1.2}};
+  return arena;
+}
+
+std::string mixed_heading() {
+  return "Mixed fleet (issue 32): 8 large multirotors (r 0.3 m, 0.7 m/s), 24 small ones (r 0.1 m, "
+         "1.2 m/s) and 8 ground robots (r 0.25 m, 0.5 m/s, 0.4 m tall, on the floor) in the "
+         "arena, planned together; the uniform fleet of the same count (r 0.2 m, 1 m/s) in the "
+         "same arena is the baseline. The flyable suites: the same instances with each kind's "
+         "acceleration limit (3 m/s^2 multirotors, 1.5 m/s^2 ground robots).\n\n";
+}
+
 std::string mixed_markdown_table(const std::vector<SuiteSummary>& summaries,
                                  const std::vector<MixedTarget>& targets) {
   std::ostringstream out;

@@ -80,22 +80,6 @@ constexpr const char* kUsage =
 // The paper's target for anytime refinement, shown in the table heading and on the plot.
 constexpr AnytimeTarget kAnytimeTarget{32, 200, 1.15};
 
-// Issue 32's mixed fleet in the paper's arena: 8 large multirotors (r 0.3 m, 0.7 m/s), 24 small
-// ones (r 0.1 m, 1.2 m/s) and 8 ground robots (r 0.25 m, 0.5 m/s, 0.4 m tall) below them.
-ArenaSpec mixed_arena(ArenaSpec arena) {
-  using world::RobotKind;
-  arena.agents = 40;
-  arena.groups = {{.count = 8, .radius = 0.3, .max_speed = 0.7},
-                  {.count = 8,
-                   .radius = 0.25,
-                   .max_speed = 0.5,
-                   .kind = RobotKind::ground,
-                   .height = 0.4,
-                   .z = 0.2},
-                  {.count = 24, .radius = 0.1, .max_speed = 1.2}};
-  return arena;
-}
-
 // The paper's suites: the 6x6x2 m arena with 5 poles at two agent sizes, a 14x14x2 m one, and the
 // arena's instances again with anytime refinement; then the mixed fleet beside a uniform one.
 std::vector<SuiteConfig> default_suites() {
@@ -470,14 +454,6 @@ std::string feasibility_heading() {
          "steps. Makespan ratio: median over instances both solved. Target (issue 27): success "
          "unchanged, makespan at most 10 % longer on arena n = 32, first solutions within the "
          "limit.\n\n";
-}
-
-std::string mixed_heading() {
-  return "Mixed fleet (issue 32): 8 large multirotors (r 0.3 m, 0.7 m/s), 24 small ones (r 0.1 m, "
-         "1.2 m/s) and 8 ground robots (r 0.25 m, 0.5 m/s, 0.4 m tall, on the floor) in the "
-         "arena, planned together; the uniform fleet of the same count (r 0.2 m, 1 m/s) in the "
-         "same arena is the baseline. The flyable suites: the same instances with each kind's "
-         "acceleration limit (3 m/s^2 multirotors, 1.5 m/s^2 ground robots).\n\n";
 }
 
 // The tables as printed, then any bugs, loudly.
