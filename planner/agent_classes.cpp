@@ -50,11 +50,11 @@ AgentClasses::AgentClasses(const Instance& instance, double spacing, double sigh
     view.agents.clear();
     view.moving_obstacles.clear();
     view.agent_radius = instance.radius_of(first);
-    // The field resolves the class's smallest step.
-    view.travel_distance = std::numeric_limits<double>::infinity();
+    // The field's exact distances reach as far as the class's longest step asks.
+    view.travel_distance = 0;
     for (std::size_t i = 0; i < n; ++i)
       if (class_of_[i] == c)
-        view.travel_distance = std::min(view.travel_distance, instance.step_of(i));
+        view.travel_distance = std::max(view.travel_distance, instance.step_of(i));
     if (own_plane(instance, first))
       view.workspace.min.z() = view.workspace.max.z() = instance.agents[first].goal.z();
     classes_.push_back(std::make_unique<Class>(std::move(view), spacing, sight_steps));
