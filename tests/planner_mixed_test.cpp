@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include "planner/io/instance_json.hpp"
+#include "planner/metrics.hpp"
 #include "planner/planner.hpp"
 #include "planner/replan.hpp"
 #include "planner/step_dynamics.hpp"
+#include "planner/validator/validator.hpp"
 #include "tests/support/instances.hpp"
 #include "world/plan_reference.hpp"
 
@@ -149,6 +151,7 @@ TEST(MixedFleet, AGroundRobotMeasuredOffItsPlaneIsStillPlanned) {
     planner::ReplanRequest request;
     request.instance = instance;
     request.options.time_limit = std::chrono::seconds(2);
+    request.options.anytime = false;
     const planner::ReplanResult replanned = planner::replan(request);
     ASSERT_EQ(replanned.plan.status, PlanStatus::solved) << replanned.plan.message;
     const std::size_t rover = instance.agents.size() - 1;
@@ -157,6 +160,73 @@ TEST(MixedFleet, AGroundRobotMeasuredOffItsPlaneIsStillPlanned) {
   EXPECT_NE(planner::plan(room, {}).message.find("ugv1: a ground robot's start must lie in the "
                                                  "plane of its goal"),
             std::string::npos);
+}
+
+Instance example_arena() {
+  return planner::read_instance_file(std::string(LF_SOURCE_DIR) + "/examples/mixed_arena.json");
+}
+
+// Judged twice: by sampling the bodies here and by the independent validator.
+void expect_sound(const Instance& instance, const std::vector<planner::Path>& paths,
+                  const std::string& what) {
+  PlanResult result;
+  result.paths = paths;
+  EXPECT_GE(judge(instance, result), -1e-6) << what;
+  const auto report = planner::validate_solution(instance, paths);
+  EXPECT_TRUE(report.ok()) << what << ": " << report.summary();
+}
+
+// Anytime refinement (large neighbourhood search, smoothing) keeps each robot's own limits.
+TEST(MixedFleet, AnytimeRefinementImprovesAndKeepsEveryBodyApart) {
+  const Instance instance = example_arena();
+  planner::PlannerOptions options;
+  options.anytime = true;
+  options.max_refine_iterations = 400;
+  const PlanResult result = planner::plan(instance, options);
+  ASSERT_EQ(result.status, PlanStatus::solved) << result.message;
+  EXPECT_LE(planner::sum_of_costs(result.paths), result.initial_sum_of_costs);
+  expect_sound(instance, result.paths, "refined");
+}
+
+// The feedback loop on a mixed fleet: a large and a small robot drifted to 0.35 m apart (their
+// bodies need 0.4) are repaired apart, a person walks through, and the next replan reuses the
+// plan; every plan keeps each body's own clearance from the person too.
+TEST(MixedFleet, ReplansRepairReuseAndKeepClearOfAPersonAtEachRobotsOwnRadius) {
+  Instance instance = example_arena();
+  instance.agents[2].start = instance.agents[0].start + Vec3(0.35, 0, 0);  // sm1 beside mr1
+  instance.agents[2].start.z() = instance.agents[0].start.z();
+  planner::MovingObstacle person;
+  person.id = "person1";
+  person.shape = planner::CylinderObstacle{planner::Vec2(4, 6), 0.25, 0, 1.8};
+  person.velocity = Vec3(0, -0.6, 0);
+  instance.moving_obstacles.push_back(person);
+  instance.step_duration = 0.2;
+  planner::ReplanRequest request;
+  request.instance = instance;
+  request.options.time_limit = std::chrono::milliseconds(500);
+  const planner::ReplanResult first = planner::replan(request);
+  ASSERT_EQ(first.plan.status, PlanStatus::solved) << first.plan.message;
+  EXPECT_FALSE(first.repairs.empty());
+  const Instance planned = planner::planned_instance(request, first);
+  EXPECT_TRUE(world::bodies_apart(planned.body_of(0), planned.agents[0].start, planned.body_of(2),
+                                  planned.agents[2].start));
+  expect_sound(planned, first.plan.paths, "first replan");
+
+  // A step later, the robots where the plan took them: the plan is reused.
+  request.previous = first.plan.paths;
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    request.instance.agents[i].start = first.plan.paths[i][1];
+    request.instance.agents[i].velocity = Vec3::Zero();
+  }
+  request.instance.moving_obstacles[0].shape =
+      planner::CylinderObstacle{planner::Vec2(4, 6 - 0.6 * 0.2), 0.25, 0, 1.8};
+  request.instance.max_acceleration = 0;  // the velocities are not carried here
+  request.instance.multirotor_max_acceleration.reset();
+  request.instance.ground_max_acceleration.reset();
+  const planner::ReplanResult second = planner::replan(request);
+  ASSERT_EQ(second.plan.status, PlanStatus::solved) << second.plan.message;
+  EXPECT_TRUE(second.reused);
+  expect_sound(planner::planned_instance(request, second), second.plan.paths, "second replan");
 }
 
 }  // namespace
