@@ -9,7 +9,8 @@ namespace lf::planner {
 namespace {
 
 // Ground robots in a 3-D workspace see the world in the plane of their goal (a measured start may
-// be a little off it; start repair projects it onto the plane).
+// be a little off it; start repair projects it onto the plane), as their bodies meet it from the
+// floor up to their height: robots of one plane and height share a class.
 bool own_plane(const Instance& instance, std::size_t agent) {
   return instance.kind_of(agent) == RobotKind::ground && !instance.workspace.planar();
 }
@@ -17,7 +18,8 @@ bool own_plane(const Instance& instance, std::size_t agent) {
 bool same_class(const Instance& instance, std::size_t a, std::size_t b) {
   if (instance.radius_of(a) != instance.radius_of(b)) return false;
   if (instance.kind_of(a) != instance.kind_of(b)) return false;
-  return !own_plane(instance, a) || instance.agents[a].goal.z() == instance.agents[b].goal.z();
+  return !own_plane(instance, a) || (instance.agents[a].goal.z() == instance.agents[b].goal.z() &&
+                                     instance.body_of(a).height == instance.body_of(b).height);
 }
 
 }  // namespace
@@ -55,8 +57,13 @@ AgentClasses::AgentClasses(const Instance& instance, double spacing, double sigh
     for (std::size_t i = 0; i < n; ++i)
       if (class_of_[i] == c)
         view.travel_distance = std::max(view.travel_distance, instance.step_of(i));
-    if (own_plane(instance, first))
-      view.workspace.min.z() = view.workspace.max.z() = instance.agents[first].goal.z();
+    if (own_plane(instance, first)) {
+      // Its body from the floor to its top keeps clear of what reaches into that height.
+      const double plane = instance.agents[first].goal.z();
+      view.obstacles = world::ground_footprints(instance.obstacles, instance.workspace.min.z(),
+                                                std::max(plane, instance.body_of(first).height));
+      view.workspace.min.z() = view.workspace.max.z() = plane;
+    }
     classes_.push_back(std::make_unique<Class>(std::move(view), spacing, sight_steps));
   }
   min_step_ = n == 0 ? instance.travel_distance : std::numeric_limits<double>::infinity();

@@ -128,8 +128,8 @@ struct Instance {
   RobotKind kind_of(std::size_t agent) const { return agents[agent].kind.value_or(default_kind()); }
   RobotBody body_of(std::size_t agent) const {
     const double radius = radius_of(agent);
-    return {kind_of(agent), radius,
-            agents[agent].height.value_or(agents[agent].start.z() + radius)};
+    // The goal's z: a measured start may be a little off the robot's plane.
+    return {kind_of(agent), radius, agents[agent].height.value_or(agents[agent].goal.z() + radius)};
   }
   double max_radius() const {
     double largest = agent_radius;

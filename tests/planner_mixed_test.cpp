@@ -162,6 +162,34 @@ TEST(MixedFleet, AGroundRobotMeasuredOffItsPlaneIsStillPlanned) {
             std::string::npos);
 }
 
+// A table top (a slab from 0.45 to 0.6 m with no legs) across the middle of the room, with gaps
+// at both ends: a ground robot 0.5 m tall must drive round it, one 0.3 m tall may pass under.
+TEST(MixedFleet, AGroundRobotsWholeBodyKeepsClearOfATableTopItWouldDriveUnder) {
+  for (const double height : {0.5, 0.3}) {
+    Instance instance = empty_instance(Vec3(0, 0, 0), Vec3(6, 4, 2), 0.2, 0.2);
+    instance.max_acceleration = 0;
+    instance.obstacles.push_back(planner::BoxObstacle{Vec3(2.5, 0.8, 0.45), Vec3(3.5, 3.2, 0.6)});
+    AgentTask rover{"ugv1", Vec3(1, 2, 0.2), Vec3(5, 2, 0.2)};
+    rover.kind = planner::RobotKind::ground;
+    rover.height = height;
+    instance.agents = {rover};
+    ASSERT_TRUE(planner::validate_instance(instance).ok());
+    const PlanResult result = planner::plan(instance, {});
+    ASSERT_EQ(result.status, PlanStatus::solved) << "height " << height << ": " << result.message;
+    EXPECT_TRUE(planner::validate_solution(instance, result.paths).ok()) << "height " << height;
+    bool under = false;  // some point of the path within the table's footprint widened by r
+    for (const Vec3& p : result.paths[0])
+      under = under || (p.x() > 2.3 && p.x() < 3.7 && p.y() > 0.6 && p.y() < 3.4);
+    EXPECT_EQ(under, height < 0.45) << "height " << height;
+    // The straight line under the table, judged by the validator: refused for the tall robot.
+    std::vector<planner::Path> straight{{}};
+    for (double x = 1; x < 5; x += 0.2) straight[0].push_back(Vec3(x, 2, 0.2));
+    straight[0].push_back(Vec3(5, 2, 0.2));
+    EXPECT_EQ(planner::validate_solution(instance, straight).ok(), height < 0.45)
+        << "height " << height;
+  }
+}
+
 Instance example_arena() {
   return planner::read_instance_file(std::string(LF_SOURCE_DIR) + "/examples/mixed_arena.json");
 }

@@ -36,6 +36,23 @@ TEST(RobotBody, AMultirotorClearsAGroundRobotAboveItsHeightPlusItsRadius) {
   EXPECT_FALSE(bodies_apart(flyer(0.3), Vec3(0, 0, 1), flyer(0.1), Vec3(0.39, 0, 1)));
 }
 
+TEST(RobotBody, AGroundRobotMeetsWhatReachesIntoItsHeightAsUprightPrisms) {
+  const std::vector<Obstacle> obstacles{
+      SphereObstacle{Vec3(1, 1, 0.8), 0.5},        // reaches down to 0.3: a disc of 0.4 at z 0.5
+      SphereObstacle{Vec3(2, 2, 1.2), 0.5},        // bottom at 0.7: above the robot
+      CylinderObstacle{Vec2(3, 3), 0.2, 0.45, 2},  // a lamp hanging to 0.45
+      BoxObstacle{Vec3(4, 4, 0.6), Vec3(5, 5, 0.7)}};  // above
+  const auto footprints = ground_footprints(obstacles, 0, 0.5);
+  ASSERT_EQ(footprints.size(), 2u);
+  const auto& disc = std::get<CylinderObstacle>(footprints[0]);
+  EXPECT_NEAR(disc.radius, 0.4, 1e-12);
+  EXPECT_EQ(disc.z_min, 0);
+  EXPECT_EQ(disc.z_max, 0.5);
+  const auto& lamp = std::get<CylinderObstacle>(footprints[1]);
+  EXPECT_EQ(lamp.center, Vec2(3, 3));
+  EXPECT_EQ(lamp.z_min, 0);
+}
+
 Vec3 random_point(std::mt19937_64& rng, double z_lo, double z_hi) {
   std::uniform_real_distribution<double> xy(-1, 1), z(z_lo, z_hi);
   return {xy(rng), xy(rng), z(rng)};

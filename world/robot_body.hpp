@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "world/plan_reference.hpp"
 #include "world/shapes.hpp"
@@ -147,6 +148,35 @@ inline bool bodies_pieces_apart(const RobotBody& a, const ReferencePiece& pa, co
     if (u > 0 && u < 1) lowest = std::min(lowest, flown.position(u).z());
   }
   return lowest >= z;
+}
+
+// The static obstacles as a ground robot's body, standing on `floor` up to `top`, meets them: each
+// one reaching into that height becomes the upright prism of its widest cross-section there,
+// spanning the whole height (a sphere's widest disc: conservative; boxes and cylinders exactly),
+// and the rest are dropped. A robot in a plane of that height then keeps its radius from these
+// exactly when its whole body keeps it from the obstacles (a table top it would drive under too).
+inline std::vector<Obstacle> ground_footprints(const std::vector<Obstacle>& obstacles, double floor,
+                                               double top) {
+  std::vector<Obstacle> footprints;
+  const auto reaches = [&](double z_min, double z_max) { return z_min <= top && z_max >= floor; };
+  for (const Obstacle& obstacle : obstacles) {
+    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+      if (!reaches(box->min.z(), box->max.z())) continue;
+      BoxObstacle prism = *box;
+      prism.min.z() = floor;
+      prism.max.z() = top;
+      footprints.emplace_back(prism);
+    } else if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
+      if (!reaches(cylinder->z_min, cylinder->z_max)) continue;
+      footprints.emplace_back(CylinderObstacle{cylinder->center, cylinder->radius, floor, top});
+    } else if (const auto* sphere = std::get_if<SphereObstacle>(&obstacle)) {
+      const double dz = sphere->center.z() - std::clamp(sphere->center.z(), floor, top);
+      if (std::abs(dz) >= sphere->radius) continue;
+      const double widest = std::sqrt(sphere->radius * sphere->radius - dz * dz);
+      footprints.emplace_back(CylinderObstacle{sphere->center.head<2>(), widest, floor, top});
+    }
+  }
+  return footprints;
 }
 
 }  // namespace lf::world

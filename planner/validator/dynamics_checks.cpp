@@ -91,7 +91,7 @@ void check_accelerations(const Instance& instance, std::size_t agent, const std:
   }
 }
 
-void check_static(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
+void check_static(const Instance& instance, const AgentGeometry& geometry, std::size_t agent,
                   const std::vector<Vec3>& c, std::vector<Violation>& out) {
   const double r = instance.radius_of(agent);
   for (std::size_t k = 0; k + 2 < c.size(); ++k) {
@@ -101,14 +101,14 @@ void check_static(const Instance& instance, const StaticGeometry& geometry, std:
     for (int i = k == 0 ? kChords / 2 : 0; i < kChords; ++i) {  // from the first waypoint on
       const double lo = static_cast<double>(i) / kChords, hi = lo + 1.0 / kChords;
       const double straying = bend * (hi - lo) * (hi - lo) / 8;
-      if (geometry.segment_clear(curve_at(c, k, lo), curve_at(c, k, hi),
-                                 r + straying - kClearanceTolerance))
+      if (geometry.of(agent).segment_clear(curve_at(c, k, lo), curve_at(c, k, hi),
+                                           r + straying - kClearanceTolerance))
         continue;
       // A chord grazes: settle it on points of the curve itself.
       bool touching = false;
       for (int j = 0; j <= 64 && !touching; ++j)
-        touching = !geometry.point_clear(curve_at(c, k, lo + (hi - lo) * j / 64.0),
-                                         r - kClearanceTolerance);
+        touching = !geometry.of(agent).point_clear(curve_at(c, k, lo + (hi - lo) * j / 64.0),
+                                                   r - kClearanceTolerance);
       if (!touching) continue;
       out.push_back({instance.agents[agent].id, static_cast<int>(k),
                      agent_name(instance, agent) + ": the flown curve through waypoint " +
@@ -208,7 +208,7 @@ void check_dynamics_parameters(const Instance& instance, std::vector<Violation>&
   }
 }
 
-void check_dynamics(const Instance& instance, const StaticGeometry& geometry,
+void check_dynamics(const Instance& instance, const AgentGeometry& geometry,
                     const std::vector<Path>& paths, const std::vector<std::size_t>& usable,
                     std::vector<Violation>& out) {
   if (!fleet_limited(instance) || usable.empty()) return;

@@ -25,7 +25,7 @@ void check_dynamics_parameters(const Instance& instance, std::vector<Violation>&
 // last waypoint); every agent's flown curve keeps its own radius from the static obstacles, and
 // each pair's curves keep their bodies apart (world::bodies_pieces_apart). `usable` are the agents
 // whose paths passed the shape checks (all of one length).
-void check_dynamics(const Instance& instance, const StaticGeometry& geometry,
+void check_dynamics(const Instance& instance, const AgentGeometry& geometry,
                     const std::vector<Path>& paths, const std::vector<std::size_t>& usable,
                     std::vector<Violation>& out);
 

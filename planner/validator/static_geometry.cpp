@@ -7,7 +7,9 @@
 #include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "planner/validator/tolerances.hpp"
@@ -115,6 +117,26 @@ struct StaticGeometry::Impl {
 StaticGeometry::StaticGeometry(const Instance& instance) : impl_(std::make_unique<Impl>()) {
   impl_->obstacles = instance.obstacles;
   if (instance.octomap) impl_->map.emplace(instance.octomap);
+}
+
+AgentGeometry::AgentGeometry(const Instance& instance) {
+  geometries_.emplace_back(instance);
+  std::vector<double> tops{std::numeric_limits<double>::quiet_NaN()};  // per geometry
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    if (instance.kind_of(i) != RobotKind::ground || instance.workspace.planar()) {
+      index_.push_back(0);
+      continue;
+    }
+    const double top = std::max(instance.agents[i].goal.z(), instance.body_of(i).height);
+    const auto found = std::find(tops.begin(), tops.end(), top);
+    index_.push_back(static_cast<std::size_t>(found - tops.begin()));
+    if (found != tops.end()) continue;
+    Instance footprints = instance;
+    footprints.obstacles =
+        world::ground_footprints(instance.obstacles, instance.workspace.min.z(), top);
+    geometries_.emplace_back(footprints);
+    tops.push_back(top);
+  }
 }
 
 StaticGeometry::~StaticGeometry() = default;

@@ -217,7 +217,7 @@ std::string obstacle_contact(const Instance& instance, std::size_t agent, const 
 // ---- Instance --------------------------------------------------------------------------------
 
 // `fits`: the agent's radius fits the workspace, else its position there is not judged again.
-void check_endpoint(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
+void check_endpoint(const Instance& instance, const AgentGeometry& geometry, std::size_t agent,
                     const char* which, const Vec3& p, bool fits, Violations& out) {
   const std::string& id = instance.agents[agent].id;
   const std::string subject = agent_name(instance, agent) + ": " + which + " " + format(p);
@@ -227,7 +227,7 @@ void check_endpoint(const Instance& instance, const StaticGeometry& geometry, st
   }
   const auto problem = fits ? workspace_problem(instance, agent, p) : std::nullopt;
   if (problem) add(out, id, -1, subject + " is outside the workspace: " + *problem);
-  if (!geometry.point_clear(p, instance.radius_of(agent)))
+  if (!geometry.of(agent).point_clear(p, instance.radius_of(agent)))
     add(out, id, -1, subject + " " + obstacle_contact(instance, agent, p, p));
 }
 
@@ -260,8 +260,8 @@ void check_path_points(const Instance& instance, std::size_t agent, const Path& 
   }
 }
 
-void check_path_segments(const Instance& instance, const StaticGeometry& geometry,
-                         std::size_t agent, const Path& path, Violations& out) {
+void check_path_segments(const Instance& instance, const AgentGeometry& geometry, std::size_t agent,
+                         const Path& path, Violations& out) {
   const std::string& id = instance.agents[agent].id;
   const std::string name = agent_name(instance, agent);
   const double radius = instance.radius_of(agent);
@@ -269,7 +269,7 @@ void check_path_segments(const Instance& instance, const StaticGeometry& geometr
   const std::string longest = step == instance.travel_distance
                                   ? "travel_distance " + format(step)
                                   : "its max_speed * step_duration = " + format(step);
-  if (path.size() == 1 && !geometry.point_clear(path[0], radius))
+  if (path.size() == 1 && !geometry.of(agent).point_clear(path[0], radius))
     add(out, id, 0, name + ": point 0 " + obstacle_contact(instance, agent, path[0], path[0]));
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Vec3& a = path[k];
@@ -278,14 +278,14 @@ void check_path_segments(const Instance& instance, const StaticGeometry& geometr
     if (length > step + kExactTolerance)
       add(out, id, static_cast<int>(k),
           name + ": " + step_name(k) + " is " + format(length) + " m long, longer than " + longest);
-    if (!geometry.segment_clear(a, b, radius))
+    if (!geometry.of(agent).segment_clear(a, b, radius))
       add(out, id, static_cast<int>(k),
           name + ": segment of " + step_name(k) + " " + obstacle_contact(instance, agent, a, b));
   }
 }
 
 // Checks one agent's path on its own; false when it is unusable for the pairwise check.
-bool check_path(const Instance& instance, const StaticGeometry& geometry, std::size_t agent,
+bool check_path(const Instance& instance, const AgentGeometry& geometry, std::size_t agent,
                 const std::vector<Path>& paths, SolutionScope scope, Violations& out) {
   const Path& path = paths[agent];
   const std::string& id = instance.agents[agent].id;
@@ -438,7 +438,7 @@ ValidationReport validate_instance(const Instance& instance) {
   const bool geometry_checkable = out.empty();  // distances mean nothing with bad numbers
   check_agent_ids(instance, out);
   if (!geometry_checkable) return report;
-  const StaticGeometry geometry(instance);
+  const AgentGeometry geometry(instance);
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     const bool fits = radius_fits(instance, i, out);
     check_endpoint(instance, geometry, i, "start", instance.agents[i].start, fits, out);
@@ -461,7 +461,7 @@ ValidationReport validate_solution(const Instance& instance, const std::vector<P
             std::to_string(instance.agents.size()) + " agents");
     return report;
   }
-  const StaticGeometry geometry(instance);
+  const AgentGeometry geometry(instance);
   std::vector<std::size_t> usable;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     if (check_path(instance, geometry, i, paths, scope, out)) usable.push_back(i);

@@ -41,6 +41,19 @@ class StaticGeometry {
   std::unique_ptr<Impl> impl_;
 };
 
+// The static world as each agent's body meets it: the obstacles for multirotors and for the ground
+// robots of a planar workspace; for a ground robot in a 3-D workspace their footprints over its
+// height (world::ground_footprints), the map's leaves as they are.
+class AgentGeometry {
+ public:
+  explicit AgentGeometry(const Instance& instance);
+  const StaticGeometry& of(std::size_t agent) const { return geometries_[index_[agent]]; }
+
+ private:
+  std::vector<StaticGeometry> geometries_;  // the world's first
+  std::vector<std::size_t> index_;          // per agent
+};
+
 // Instance problems that make it unsolvable as given: non-finite or non-positive parameters (an
 // agent's own radius and max_speed too), a multirotor in a planar workspace, a ground robot's
 // height below its start, a radius too large for the workspace, starts/goals outside the workspace
