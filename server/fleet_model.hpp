@@ -61,6 +61,7 @@ inline constexpr TimeMs kTopSpeedWindowMs = 3000;
 struct RobotRecord {
   std::string id;
   fleet::RobotKind kind = fleet::RobotKind::multirotor;
+  double radius = 0;  // m, its own (a mixed fleet's robots differ); 0: not told
   std::optional<fleet::RobotState> state;  // the newest from its agent, none before it appears
   TimeMs last_heard_ms = 0;
   bool lost = false;

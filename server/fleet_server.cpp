@@ -12,14 +12,14 @@ namespace {
 // Enough for a long run's failures; bounded so that a stuck fleet cannot fill the disk.
 constexpr std::size_t kRecordedProblems = 10000;
 
+// Each robot of the fleet file with its own kind and radius (docs/instance-format.md).
 std::vector<RobotRecord> robots_of(const planner::Instance& fleet) {
   std::vector<RobotRecord> robots;
-  const auto kind =
-      fleet.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
-  for (const auto& agent : fleet.agents) {
+  for (std::size_t i = 0; i < fleet.agents.size(); ++i) {
     RobotRecord robot;
-    robot.id = agent.id;
-    robot.kind = kind;
+    robot.id = fleet.agents[i].id;
+    robot.kind = fleet.kind_of(i);
+    robot.radius = fleet.radius_of(i);
     robots.push_back(std::move(robot));
   }
   return robots;

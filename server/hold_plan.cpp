@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "server/planning_problem.hpp"
+
 namespace lf::server {
 
 using planner::Path;
@@ -27,25 +29,32 @@ FleetPlan hold_plan(const planner::Instance& base, const PlanningSnapshot& snaps
   plan.dt = base.step_duration;
   plan.origin = land ? "land" : "hold";
   plan.status = planner::PlanStatus::timeout;
-  const double floor_z = base.workspace.min.z() + base.agent_radius;
-  const planner::StepDynamics dynamics = planner::StepDynamics::of(base);
-  for (const auto& robot : snapshot.robots) {
+  // Each robot brakes and lands as its own body, speed and kind allow (a mixed fleet's differ).
+  planner::Instance robots = base;
+  robots.agents.clear();
+  for (const auto& robot : snapshot.robots)
+    robots.agents.push_back(robot_task(base, robot.id, robot.position, robot.position));
+  for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
+    const auto& robot = snapshot.robots[i];
+    const planner::StepDynamics dynamics = planner::StepDynamics::of(robots, i);
+    const double step = robots.step_of(i);
     plan.robots.push_back(robot.id);
     // A moving robot cannot stop at once: it brakes, then holds (or lands) there.
     Vec3 velocity = dynamics.limited() ? robot.velocity : Vec3::Zero();
     if (base.workspace.planar()) velocity.z() = 0;
     Path path{robot.position};
     if (dynamics.limited()) {
-      const double top_speed = base.travel_distance / base.step_duration;
-      const auto braking_steps = static_cast<std::size_t>(std::ceil(top_speed * base.step_duration /
-                                                                    dynamics.max_change)) +
-                                 1;
+      const auto braking_steps =
+          static_cast<std::size_t>(std::ceil(step / dynamics.max_change)) + 1;
       path = braking_path(dynamics, robot.position, velocity, plan.dt, braking_steps);
     }
     plan.start_velocities.push_back(velocity);
-    while (land && !base.workspace.planar() && path.back().z() > floor_z + 1e-9) {
+    // Ground robots are down already.
+    const bool flies = robots.kind_of(i) == planner::RobotKind::multirotor;
+    const double floor_z = base.workspace.min.z() + robots.radius_of(i);
+    while (land && flies && !base.workspace.planar() && path.back().z() > floor_z + 1e-9) {
       Vec3 next = path.back();
-      next.z() = std::max(floor_z, next.z() - base.travel_distance);
+      next.z() = std::max(floor_z, next.z() - step);
       path.push_back(next);
     }
     plan.paths.push_back(std::move(path));

@@ -254,8 +254,9 @@ planner::ReplanRequest PlanningLoop::request_for(const planner::Instance& proble
   }
   request.previous = remainder_of(current, snapshot);
   if (planner::StepDynamics::of(base_).limited()) {
-    const double top_speed = base_.travel_distance / base_.step_duration;
     for (std::size_t i = 0; i < request.instance.agents.size(); ++i) {
+      // Each robot's own top speed: a mixed fleet's robots differ.
+      const double top_speed = request.instance.step_of(i) / base_.step_duration;
       Vec3 velocity = snapshot.robots[i].velocity;
       if (base_.workspace.planar()) velocity.z() = 0;
       if (velocity.norm() > top_speed) velocity *= top_speed / velocity.norm();

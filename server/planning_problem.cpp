@@ -29,22 +29,48 @@ std::optional<planner::MovingObstacle> as_moving(const ReportedObstacle& reporte
   return moving;
 }
 
-// The margin every goal allows: goals the API accepted (r from obstacles and 2r from each other)
-// stay valid, so a goal near a pole shrinks this replan's margin rather than failing. Hold points
-// do not shrink it: the planner moves them to where the margin fits (hold_points.hpp).
+// The most two goals' bodies allow their radii to grow by, each, and stay apart (robot_body.hpp):
+// half the gap between centres (horizontally for a ground robot), or for a multirotor over a
+// ground robot, as much as it flies above the overflight height.
+double pair_margin(const world::RobotBody& a, const Vec3& pa, const world::RobotBody& b,
+                   const Vec3& pb) {
+  using world::RobotKind;
+  const double reach = a.radius + b.radius;
+  if (a.kind == RobotKind::multirotor && b.kind == RobotKind::multirotor)
+    return ((pa - pb).norm() - reach) / 2;
+  const Vec3 flat(pa.x() - pb.x(), pa.y() - pb.y(), 0);
+  const double beside = (flat.norm() - reach) / 2;
+  if (a.kind == RobotKind::ground && b.kind == RobotKind::ground) return beside;
+  const bool a_flies = a.kind == RobotKind::multirotor;
+  const world::RobotBody& flyer = a_flies ? a : b;
+  const world::RobotBody& rover = a_flies ? b : a;
+  return std::max(beside, (a_flies ? pa : pb).z() - rover.height - flyer.radius);
+}
+
+// The margin every goal allows: goals the API accepted (r_i from obstacles, bodies apart) stay
+// valid, so a goal near a pole shrinks this replan's margin rather than failing. Hold points do
+// not shrink it: the planner moves them to where the margin fits (hold_points.hpp).
 double usable_margin(const planner::Instance& instance, double margin) {
   if (!(margin > 0) || instance.agents.empty()) return 0;
   constexpr double kSlack = 1e-6;
-  const double r = instance.agent_radius;
+  const double largest = instance.max_radius();
   const world::ObstacleDistance distance(instance.workspace, instance.obstacles,
-                                         instance.octomap.get(), r + margin + 0.01);
+                                         instance.octomap.get(), largest + margin + 0.01);
+  const auto goal_body = [&](std::size_t i) {
+    world::RobotBody body = instance.body_of(i);
+    if (!instance.agents[i].height) body.height = instance.agents[i].goal.z() + body.radius;
+    return body;
+  };
   for (std::size_t i = 0; i < instance.agents.size(); ++i) {
     if (instance.agents[i].hold) continue;
     const Vec3& goal = instance.agents[i].goal;
+    const double r = instance.radius_of(i);
     margin = std::min(margin, distance(goal, r + margin + 2 * kSlack) - r - kSlack);
     for (std::size_t j = 0; j < i; ++j)
       if (!instance.agents[j].hold)
-        margin = std::min(margin, (goal - instance.agents[j].goal).norm() / 2 - r - kSlack);
+        margin = std::min(
+            margin,
+            pair_margin(goal_body(i), goal, goal_body(j), instance.agents[j].goal) - kSlack);
   }
   return std::max(0.0, margin);
 }
@@ -117,6 +143,20 @@ std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
   return guesses;
 }
 
+planner::AgentTask robot_task(const planner::Instance& base, const std::string& id,
+                              const Vec3& start, const Vec3& goal, bool hold) {
+  planner::AgentTask task{id, start, goal, hold};
+  const auto in_file =
+      std::find_if(base.agents.begin(), base.agents.end(),
+                   [&](const planner::AgentTask& agent) { return agent.id == id; });
+  if (in_file == base.agents.end()) return task;
+  task.radius = in_file->radius;
+  task.max_speed = in_file->max_speed;
+  task.kind = in_file->kind;
+  task.height = in_file->height;
+  return task;
+}
+
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
                                    const MovingPrediction& prediction) {
   planner::Instance instance = base;
@@ -124,11 +164,12 @@ planner::Instance planning_problem(const planner::Instance& base, const Planning
   instance.agents.clear();
   // A robot without a goal holds where it is, giving way to other robots' goals (hold_points.hpp).
   for (const auto& robot : snapshot.robots)
-    instance.agents.push_back({robot.id, robot.position, robot.goal, !robot.goal_id.has_value()});
+    instance.agents.push_back(
+        robot_task(base, robot.id, robot.position, robot.goal, !robot.goal_id.has_value()));
   // A robot not planned (lost, or in failsafe) is still there, or may be: others keep clear of
-  // where it was last heard of.
+  // where it was last heard of, as large as the fleet's largest robot (the snapshot has no ids).
   for (const Vec3& position : snapshot.unplanned_robots)
-    instance.obstacles.push_back(planner::SphereObstacle{position, base.agent_radius});
+    instance.obstacles.push_back(planner::SphereObstacle{position, base.max_radius()});
   for (const auto& reported : snapshot.obstacles) {
     if (!reported.moving()) {
       instance.obstacles.push_back(reported.shape);
@@ -150,6 +191,8 @@ double add_usable_margin(planner::Instance& instance, double margin) {
 void add_robot_margin(planner::Instance& instance, double margin) {
   if (!(margin > 0)) return;
   instance.agent_radius += margin;
+  for (planner::AgentTask& agent : instance.agents)
+    if (agent.radius) *agent.radius += margin;
   for (int axis = 0; axis < 3; ++axis) {
     if (instance.workspace.min[axis] == instance.workspace.max[axis]) continue;  // planar
     instance.workspace.min[axis] -= margin;

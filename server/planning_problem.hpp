@@ -67,17 +67,24 @@ std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
                                               const MovingPrediction& prediction,
                                               const planner::Workspace& workspace, double horizon);
 
+// Agent `id` of the fleet file's `base` with its own body and speed (mixed fleets), at `start`
+// towards `goal`; a robot the file does not name keeps the fleet's defaults.
+planner::AgentTask robot_task(const planner::Instance& base, const std::string& id,
+                              const Vec3& start, const Vec3& goal, bool hold = false);
+
 // `base` carries the workspace, static obstacles, map and the planner's parameters; its agents
-// are ignored. Agents follow snapshot.robots in order.
+// give each robot's own radius, speed, kind and height (robot_task). Agents follow
+// snapshot.robots in order.
 planner::Instance planning_problem(const planner::Instance& base, const PlanningSnapshot& snapshot,
                                    const MovingPrediction& prediction);
 
 // Robots planned `margin` (m) larger: room for tracking error around obstacles and each other.
 // The workspace grows by as much, so walls bind where they did.
 void add_robot_margin(planner::Instance& instance, double margin);
-// As add_robot_margin with the margin the instance's goals allow (goals are valid at radius r:
-// one closer than r + margin to an obstacle, or two closer than 2 (r + margin), shrink it), once
-// the goals are final. Returns the margin added.
+// As add_robot_margin with the margin the instance's goals allow (goals are valid at each robot's
+// radius r_i: one closer than r_i + margin to an obstacle, or two whose bodies would not keep
+// apart with their radii grown by the margin, shrink it), once the goals are final. Returns the
+// margin added.
 double add_usable_margin(planner::Instance& instance, double margin);
 
 }  // namespace lf::server

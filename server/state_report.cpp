@@ -138,6 +138,7 @@ ordered_json state_json(FleetServer& server, const std::vector<std::string>& rob
     ordered_json entry = {
         {"robot", robot.id},
         {"kind", world::to_string(robot.kind)},
+        {"radius", robot.radius},
         {"status", robot.state ? fleet::to_string(robot.state->status) : "unseen"},
         {"lost", robot.lost}};
     entry["position"] = robot.state ? vector_json(robot.state->position) : ordered_json();
