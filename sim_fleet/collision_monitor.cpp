@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <variant>
@@ -53,12 +54,50 @@ double approach_speed(const Eigen::Vector3d& centre, const Eigen::Vector3d& velo
   return speed * (behind - ahead) / (2 * kDifferenceStep);
 }
 
-// Robots a and b: their centre distance at the instant, or their closest approach over
-// synchronous straight moves from `from` to `to`.
-double pair_distance(std::span<const Eigen::Vector3d> from, std::span<const Eigen::Vector3d> to,
-                     std::size_t a, std::size_t b) {
-  if (from.empty()) return (to[a] - to[b]).norm();
-  return std::sqrt(world::swept_squared_distance(from[a], to[a], from[b], to[b]));
+Eigen::Vector3d flat(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), 0};
+}
+
+// The distance between two robots' bodies that compares against r_a + r_b (world/robot_body.hpp):
+// their centres' for two multirotors, horizontal with a ground robot; a multirotor above a ground
+// robot's top plus its own radius is apart by as much as it is above that.
+double body_distance(const MonitoredRobot& a, const Eigen::Vector3d& pa, const MonitoredRobot& b,
+                     const Eigen::Vector3d& pb) {
+  using fleet::RobotKind;
+  if (a.kind == RobotKind::multirotor && b.kind == RobotKind::multirotor) return (pa - pb).norm();
+  const double beside = flat(pa - pb).norm();
+  if (a.kind == RobotKind::ground && b.kind == RobotKind::ground) return beside;
+  const bool a_flies = a.kind == RobotKind::multirotor;
+  const MonitoredRobot& flyer = a_flies ? a : b;
+  const MonitoredRobot& rover = a_flies ? b : a;
+  const double above = (a_flies ? pa : pb).z() - rover.height - flyer.radius;
+  return std::max(beside, a.radius + b.radius + above);
+}
+
+// Samples of a move between a multirotor and a ground robot: the monitor's step is short beside
+// the bodies, so a sixteenth of it misses no overlap that matters.
+constexpr int kMixedMoveSamples = 16;
+
+// Robots a and b: their bodies' distance at the instant, or their closest approach over
+// synchronous straight moves from `from` to `to` (exact but for a multirotor and a ground robot).
+double pair_distance(std::span<const MonitoredRobot> robots, std::span<const Eigen::Vector3d> from,
+                     std::span<const Eigen::Vector3d> to, std::size_t a, std::size_t b) {
+  using fleet::RobotKind;
+  const MonitoredRobot& ra = robots[a];
+  const MonitoredRobot& rb = robots[b];
+  if (from.empty()) return body_distance(ra, to[a], rb, to[b]);
+  if (ra.kind == RobotKind::multirotor && rb.kind == RobotKind::multirotor)
+    return std::sqrt(world::swept_squared_distance(from[a], to[a], from[b], to[b]));
+  if (ra.kind == RobotKind::ground && rb.kind == RobotKind::ground)
+    return std::sqrt(
+        world::swept_squared_distance(flat(from[a]), flat(to[a]), flat(from[b]), flat(to[b])));
+  double closest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= kMixedMoveSamples; ++k) {
+    const double alpha = static_cast<double>(k) / kMixedMoveSamples;
+    closest = std::min(closest, body_distance(ra, from[a] + alpha * (to[a] - from[a]), rb,
+                                              from[b] + alpha * (to[b] - from[b])));
+  }
+  return closest;
 }
 
 // Centre to a static obstacle's surface: signed at an instant, the closest over a move (0 inside).
@@ -156,7 +195,7 @@ void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now, const RobotMoves& 
   const std::size_t n = robots_.size();
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
-      const double distance = pair_distance(moves.from, moves.to, a, b);
+      const double distance = pair_distance(robots_, moves.from, moves.to, a, b);
       const double radii = robots_[a].radius + robots_[b].radius;
       summary_.min_robot_distance = std::min(summary_.min_robot_distance, distance);
       summary_.min_robot_gap = std::min(summary_.min_robot_gap, distance - radii);
@@ -165,7 +204,8 @@ void CollisionMonitor::observe_robot_pairs(fleet::TimeNs now, const RobotMoves& 
                                {CollisionKind::robot_robot, a, &robots_[b].id, distance,
                                 radii - thresholds_.robot_robot_slack});
       if (began && !moves.commanded.empty())
-        events_.back().commanded_distance = pair_distance(moves.from, moves.commanded, a, b);
+        events_.back().commanded_distance =
+            pair_distance(robots_, moves.from, moves.commanded, a, b);
     }
   }
 }

@@ -20,7 +20,9 @@
 namespace lf::sim {
 
 // An approach closer than these is a collision. The slack below the plan's own clearances (r_a +
-// r_b between robots, r to obstacles) absorbs tracking error that no plan can know about.
+// r_b between robots, r to obstacles) absorbs tracking error that no plan can know about. Between
+// a multirotor and a ground robot, or two ground robots, "centres" are their bodies' distance
+// (CollisionMonitor): horizontal, or apart when the multirotor is above the ground robot's top.
 struct CollisionThresholds {
   double robot_robot_slack = 0.1;       // centres closer than r_a + r_b - this
   double obstacle_slack = 0.05;         // centre closer than r - this to a static surface
@@ -101,9 +103,13 @@ struct MovingApproach {
   fleet::TimeNs at = 0;                    // when
 };
 
+// A robot's body (world/robot_body.hpp): a multirotor's sphere, or a ground robot's cylinder up
+// to `height`, which a multirotor clears by flying its own radius above it.
 struct MonitoredRobot {
   std::string id;
   double radius = 0;
+  fleet::RobotKind kind = fleet::RobotKind::multirotor;
+  double height = 0;  // m, the z of a ground robot's top
 };
 
 // The robots' straight, synchronous moves since the previous observation, for an executor whose

@@ -31,8 +31,9 @@ FleetConfig fleet_config_for(const scenario::Scenario& instance) {
   for (const scenario::Scenario::Agent& agent : instance.agents) {
     RobotSpec robot;
     robot.id = agent.id;
-    robot.kind = kind;
-    robot.radius = instance.agent_radius;
+    robot.kind = agent.kind.value_or(kind);
+    robot.radius = agent.radius.value_or(instance.agent_radius);
+    robot.height = agent.height.value_or(0);
     robot.start = agent.start;
     config.robots.push_back(robot);
   }

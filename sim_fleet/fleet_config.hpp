@@ -22,7 +22,11 @@ namespace lf::sim {
 struct RobotSpec {
   std::string id;
   fleet::RobotKind kind = fleet::RobotKind::multirotor;
-  double radius = 0.1;  // m, the robot's bounding sphere for the monitor
+  double radius =
+      0.1;  // m, the robot's bounding sphere (a ground robot's cylinder) for the monitor
+  // m, the z of a ground robot's top, for the monitor's multirotor-over-ground check; 0: its
+  // start's z plus its radius.
+  double height = 0;
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   double start_yaw = 0;         // rad
   double nominal_mass = 0.034;  // kg, what the controllers assume (multirotors)
@@ -53,8 +57,9 @@ struct FleetConfig {
   std::uint64_t seed = 0;
 };
 
-// One robot per agent of the instance at its start, with the instance's agent radius; ground
-// robots when the workspace is planar, else multirotors. The instance is the environment.
+// One robot per agent of the instance at its start, with its own radius, kind and height (a
+// mixed fleet's, docs/instance-format.md), else the instance's agent radius and the workspace's
+// kind: ground robots when it is planar, else multirotors. The instance is the environment.
 FleetConfig fleet_config_for(const scenario::Scenario& instance);
 
 // Throws std::invalid_argument naming the first problem: empty or repeated ids, non-positive

@@ -11,7 +11,10 @@ namespace {
 
 std::vector<MonitoredRobot> monitored_robots(const FleetConfig& config) {
   std::vector<MonitoredRobot> robots;
-  for (const RobotSpec& spec : config.robots) robots.push_back({spec.id, spec.radius});
+  for (const RobotSpec& spec : config.robots) {
+    const double height = spec.height > 0 ? spec.height : spec.start.z() + spec.radius;
+    robots.push_back({spec.id, spec.radius, spec.kind, height});
+  }
   return robots;
 }
 

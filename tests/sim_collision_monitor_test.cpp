@@ -112,6 +112,65 @@ TEST(CollisionMonitor, RobotPairsUseEachRobotsRadius) {
   EXPECT_EQ(monitor.events()[0].onset, kTick);
 }
 
+// Each pair's envelope is its own r_a + r_b: 0.35 m breaches a large and a small robot's (0.4),
+// not two small ones' (0.2).
+TEST(CollisionMonitor, EnvelopesBetweenRobotsAreEachPairsOwnRadii) {
+  CollisionMonitor mixed({{"small", 0.1}, {"large", 0.3}}, {}, {});
+  CollisionMonitor smalls({{"small", 0.1}, {"other", 0.1}}, {}, {});
+  const std::vector<V3> robots{{0, 0, 1}, {0.35, 0, 1}};
+  mixed.observe(0, robots, {});
+  smalls.observe(0, robots, {});
+  EXPECT_EQ(mixed.summary().robot_robot_breaches, 1);
+  EXPECT_NEAR(mixed.summary().min_robot_gap, -0.05, 1e-12);
+  EXPECT_EQ(smalls.summary().robot_robot_breaches, 0);
+  EXPECT_NEAR(smalls.summary().min_robot_gap, 0.15, 1e-12);
+}
+
+// A multirotor over a ground robot (top at 0.4 m) is clear only above that plus its own radius;
+// two ground robots are judged horizontally, whatever their centres' heights.
+TEST(CollisionMonitor, AMultirotorOverAGroundRobotKeepsAboveItsTopPlusItsRadius) {
+  const MonitoredRobot rover{"rover", 0.25, fleet::RobotKind::ground, 0.4};
+  const MonitoredRobot flyer{"flyer", 0.1, fleet::RobotKind::multirotor, 0};
+  CollisionMonitor monitor({rover, flyer}, {}, {});
+  std::vector<V3> robots{{1, 1, 0.2}, {1, 1, 0.55}};
+  monitor.observe(0, robots, {});  // 0.05 m above 0.4 + 0.1
+  EXPECT_EQ(monitor.summary().robot_robot_breaches, 0);
+  EXPECT_NEAR(monitor.summary().min_robot_gap, 0.05, 1e-12);
+  robots[1].z() = 0.45;  // 0.05 m into the envelope: a breach, within the slack
+  monitor.observe(kTick, robots, {});
+  EXPECT_EQ(monitor.summary().robot_robot_breaches, 1);
+  EXPECT_TRUE(monitor.events().empty());
+  robots[1].z() = 0.3;  // 0.2 m in: a collision
+  monitor.observe(2 * kTick, robots, {});
+  ASSERT_EQ(monitor.events().size(), 1u);
+  EXPECT_EQ(monitor.events()[0].other, "flyer");
+  robots[1] = V3(1.5, 1, 0.3);  // beside it, 0.5 m off: apart however low
+  monitor.observe(3 * kTick, robots, {});
+  EXPECT_TRUE(monitor.events()[0].end.has_value());
+
+  CollisionMonitor rovers({rover, {"tall", 0.25, fleet::RobotKind::ground, 1.0}}, {}, {});
+  rovers.observe(0, std::vector<V3>{{1, 1, 0.2}, {1.45, 1, 0.5}}, {});
+  EXPECT_EQ(rovers.summary().robot_robot_breaches, 1);
+  EXPECT_NEAR(rovers.summary().min_robot_distance, 0.45, 1e-12);
+}
+
+// Moves in jumps: a multirotor crossing low over a ground robot between two observations where it
+// is beside it is a collision all the same.
+TEST(CollisionMonitorMoves, AMultirotorCrossingLowOverAGroundRobotIsCaught) {
+  CollisionMonitor monitor({{"rover", 0.25, fleet::RobotKind::ground, 0.4}, {"flyer", 0.1}}, {},
+                           {});
+  const std::vector<V3> from{{1, 1, 0.2}, {0, 1, 0.3}};
+  const std::vector<V3> to{{1, 1, 0.2}, {2, 1, 0.3}};
+  const std::vector<V3> still(2, V3::Zero());
+  monitor.observe_moves(0, {from, to, still, {}}, {});
+  EXPECT_EQ(monitor.summary().robot_robot_collisions, 1);
+  const std::vector<V3> high_from{{1, 1, 0.2}, {0, 1, 0.6}};
+  const std::vector<V3> high_to{{1, 1, 0.2}, {2, 1, 0.6}};
+  CollisionMonitor over({{"rover", 0.25, fleet::RobotKind::ground, 0.4}, {"flyer", 0.1}}, {}, {});
+  over.observe_moves(0, {high_from, high_to, still, {}}, {});
+  EXPECT_EQ(over.summary().robot_robot_breaches, 0);
+}
+
 struct ObstacleCase {
   const char* name;
   const char* event_name;  // how events name it

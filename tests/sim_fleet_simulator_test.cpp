@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/io/instance_json.hpp"
+#include "scenario/scenario_file.hpp"
 #include "sim_fleet/fleet_simulator.hpp"
 
 namespace lf::sim {
@@ -304,6 +305,30 @@ TEST(FleetSimulator, ConfigFromAnInstanceAndValidation) {
   FleetConfig weightless = mixed_fleet(1);
   weightless.robots[0].mass_mismatch = -1.0;
   EXPECT_THROW(FleetSimulator{weightless}, std::invalid_argument);
+}
+
+// A mixed fleet file's robots are simulated each as its own body and kind: ground robots as
+// ground robots, which stay on their plane.
+TEST(FleetSimulator, AMixedFleetsRobotsAreEachTheirOwnKindAndSize) {
+  const FleetConfig config =
+      fleet_config_for(scenario::read_scenario_file(LF_SOURCE_DIR "/examples/mixed_arena.json"));
+  std::map<std::string, RobotSpec> by_id;
+  for (const RobotSpec& robot : config.robots) by_id[robot.id] = robot;
+  ASSERT_EQ(by_id.size(), 6u);
+  EXPECT_EQ(by_id["mr1"].kind, fleet::RobotKind::multirotor);
+  EXPECT_DOUBLE_EQ(by_id["mr1"].radius, 0.3);
+  EXPECT_DOUBLE_EQ(by_id["sm1"].radius, 0.1);
+  EXPECT_EQ(by_id["ug1"].kind, fleet::RobotKind::ground);
+  EXPECT_DOUBLE_EQ(by_id["ug1"].radius, 0.25);
+  EXPECT_DOUBLE_EQ(by_id["ug1"].height, 0.4);
+  FleetSimulator simulator(config);
+  simulator.advance(1'000'000'000);
+  for (const TrueState& state : simulator.true_states()) {
+    EXPECT_EQ(state.kind, by_id[state.id].kind) << state.id;
+    if (state.kind == fleet::RobotKind::ground)
+      EXPECT_NEAR(state.position.z(), 0.2, 1e-9) << state.id;
+  }
+  EXPECT_EQ(simulator.summary().breaches(), 0);
 }
 
 }  // namespace
