@@ -315,5 +315,32 @@ TEST(StaticSurroundings, OnePointPerConeOfDirections) {
   }));
 }
 
+// lf-agent --fleet on a mixed fleet: each robot runs as its own kind, with its own radius and a
+// top speed a little above its own max_speed (1.25 times), not the fleet's travel distance.
+TEST(AgentOptions, AMixedFleetsRobotsEachGetTheirOwnKindRadiusAndTopSpeed) {
+  const std::string fleet = LF_SOURCE_DIR "/examples/mixed_arena.json";
+  const char* argv[] = {"lf-agent", "--fleet", fleet.c_str()};
+  const std::optional<AgentNodeOptions> options = parse_agent_options(3, argv);
+  ASSERT_TRUE(options);
+  std::map<std::string, TeamRobot> robots;
+  for (const TeamRobot& robot : options->robots) robots[robot.id] = robot;
+  ASSERT_EQ(robots.size(), 6u);
+  EXPECT_EQ(robots["ug1"].kind, fleet::RobotKind::ground);
+  EXPECT_EQ(robots["sm1"].kind, fleet::RobotKind::multirotor);
+  AgentTeam team(options->robots, options->multirotor, options->ground, options->team);
+  team.set_static_world(*options->world);
+  const auto expect = [&](const char* id, fleet::RobotKind kind, double radius, double speed) {
+    const AgentParameters* parameters = team.parameters_of(id);
+    ASSERT_NE(parameters, nullptr) << id;
+    EXPECT_EQ(parameters->kind, kind) << id;
+    EXPECT_DOUBLE_EQ(parameters->radius, radius) << id;
+    EXPECT_NEAR(parameters->safety.max_speed, 1.25 * speed, 1e-12) << id;
+  };
+  expect("mr1", fleet::RobotKind::multirotor, 0.3, 0.7);
+  expect("sm2", fleet::RobotKind::multirotor, 0.1, 1.2);
+  expect("ug2", fleet::RobotKind::ground, 0.25, 0.5);
+  EXPECT_EQ(team.parameters_of("nobody"), nullptr);
+}
+
 }  // namespace
 }  // namespace lf::control

@@ -31,12 +31,23 @@ std::shared_ptr<const scenario::Scenario> read_fleet(const base::FlagValue& valu
   return instance;
 }
 
-// The instance's agents: ground robots when its workspace is planar, else multirotors.
+// The instance's agents, each of its own kind, radius and top speed (a mixed fleet's differ):
+// unset, ground robots when its workspace is planar, else multirotors, of its agent_radius and
+// travel_distance per step. The top speed is a little above the plans', so that a robot can make
+// up a small lag but never races far beyond what the planner flies.
 std::vector<TeamRobot> robots_of_instance(const scenario::Scenario& instance) {
   const fleet::RobotKind kind =
       instance.workspace.planar() ? fleet::RobotKind::ground : fleet::RobotKind::multirotor;
   std::vector<TeamRobot> robots;
-  for (const scenario::Scenario::Agent& agent : instance.agents) robots.push_back({agent.id, kind});
+  for (const scenario::Scenario::Agent& agent : instance.agents) {
+    TeamRobot robot{agent.id, agent.kind.value_or(kind)};
+    robot.radius = agent.radius.value_or(instance.agent_radius);
+    if (agent.max_speed)
+      robot.max_speed = kCatchUpSpeedFactor * *agent.max_speed;
+    else if (instance.step_duration > 0)
+      robot.max_speed = kCatchUpSpeedFactor * instance.travel_distance / instance.step_duration;
+    robots.push_back(std::move(robot));
+  }
   return robots;
 }
 
@@ -133,15 +144,8 @@ void apply(const Settings& settings, AgentParameters& parameters, double rate_hz
   if (settings.position_weight) parameters.q(0, 0) = parameters.q(1, 1) = *settings.position_weight;
   if (settings.height_weight) parameters.q(2, 2) = *settings.height_weight;
   if (settings.observer_bandwidth) parameters.disturbance.bandwidth = *settings.observer_bandwidth;
-  if (settings.fleet) {
-    parameters.radius = settings.fleet->agent_radius;
-    // A little above the plans' top speed, so that a robot can make up a small lag but never
-    // races far beyond what the planner flies.
-    const scenario::Scenario& fleet = *settings.fleet;
-    if (fleet.step_duration > 0)
-      parameters.safety.max_speed =
-          kCatchUpSpeedFactor * fleet.travel_distance / fleet.step_duration;
-  }
+  // With --fleet, each robot's own radius and top speed are its TeamRobot's (robots_of_instance).
+  if (settings.fleet) parameters.radius = settings.fleet->agent_radius;
   if (settings.radius) parameters.radius = *settings.radius;
   if (settings.person_acceleration)
     parameters.safety.person_acceleration = *settings.person_acceleration;

@@ -47,11 +47,17 @@ AgentTeam::AgentTeam(const std::vector<TeamRobot>& robots, AgentParameters multi
     if (!index_.emplace(robot.id, members_.size()).second) {
       throw std::invalid_argument(std::string("robot id '").append(robot.id).append("' repeats"));
     }
-    const AgentParameters& parameters =
-        robot.kind == fleet::RobotKind::multirotor ? multirotor : ground;
+    AgentParameters parameters = robot.kind == fleet::RobotKind::multirotor ? multirotor : ground;
+    if (robot.radius) parameters.radius = *robot.radius;
+    if (robot.max_speed) parameters.safety.max_speed = *robot.max_speed;
     members_.emplace_back(ControlAgent(robot.id, parameters), period_of(parameters.loop_rate_hz));
   }
   world_.scene = SafetyScene({.person_acceleration = multirotor.safety.person_acceleration});
+}
+
+const AgentParameters* AgentTeam::parameters_of(const std::string& robot) const {
+  const auto found = index_.find(robot);
+  return found == index_.end() ? nullptr : &members_[found->second].agent.parameters();
 }
 
 void AgentTeam::set_static_world(const scenario::Scenario& world) {
@@ -60,6 +66,8 @@ void AgentTeam::set_static_world(const scenario::Scenario& world) {
     range = std::max(range, member.agent.parameters().safety.range);
   world_.statics = std::make_unique<StaticSurroundings>(world.workspace, world.obstacles,
                                                         world.octomap.get(), range);
+  for (const scenario::Scenario::Agent& agent : world.agents)
+    world_.radii[agent.id] = agent.radius.value_or(world.agent_radius);
 }
 
 void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states, fleet::TimeNs now) {
@@ -71,14 +79,16 @@ void AgentTeam::on_robot_states(const std::vector<fleet::RobotState>& states, fl
     if (added) world_.remote.emplace_back();
     NeighbourState& n = world_.remote[at->second];
     if (!added && state.stamp < n.stamp) continue;  // an older state, reordered
-    // A robot of another team is taken to be like ours (issue 32 brings per-robot sizes).
+    // A robot of another team is taken to be like ours, of its own radius when the fleet file
+    // gives it.
     const AgentParameters& like =
         members_.empty() ? AgentParameters{} : members_[0].agent.parameters();
+    const auto known = world_.radii.find(state.robot);
     n = {state.robot,
          state.stamp,
          state.position,
          state.velocity,
-         like.radius,
+         known == world_.radii.end() ? like.radius : known->second,
          like.safety.braking,
          like.safety.horizontal_limit,
          state.position_uncertainty};

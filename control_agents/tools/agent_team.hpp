@@ -22,6 +22,10 @@ namespace lf::control {
 struct TeamRobot {
   std::string id;
   fleet::RobotKind kind = fleet::RobotKind::multirotor;
+  // A mixed fleet's own body and speed limit, in place of its kind's parameters' radius and
+  // safety.max_speed (m, m/s); unset, those apply.
+  std::optional<double> radius{};
+  std::optional<double> max_speed{};
 };
 
 struct TeamOptions {
@@ -56,8 +60,12 @@ class AgentTeam {
             AgentParameters ground, const TeamOptions& options);
 
   // The static world the safety filters keep clear of: the fleet file's workspace, obstacles and
-  // map. Without one, only robots and the server's obstacles are kept clear of.
+  // map (and its robots' own radii, for robots of other teams). Without one, only robots and the
+  // server's obstacles are kept clear of.
   void set_static_world(const scenario::Scenario& world);
+  // The controller parameters robot `robot` runs with (its own radius and top speed in a mixed
+  // fleet), or null when it is not one of the team's.
+  const AgentParameters* parameters_of(const std::string& robot) const;
 
   // The newest states of robots of other teams (the team's own are ignored): the safety filters
   // keep clear of them. States that cannot be a robot's (fleet_api/state_plausibility.hpp), and
@@ -136,6 +144,8 @@ class AgentTeam {
     std::vector<NeighbourState> neighbours;       // remote ones and team-mates now
     std::vector<fleet::ObstacleState> obstacles;  // the newest heartbeat's
     std::vector<SafetyObject> static_objects;     // near the robot being stepped
+    // The fleet file's robots' own radii, for robots of other teams (set_static_world).
+    std::unordered_map<std::string, double> radii;
     SafetyScene scene;
   };
 
