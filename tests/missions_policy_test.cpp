@@ -123,6 +123,49 @@ TEST(GoalSampler, GoalsStayInTheRegionClearOfObstaclesAndOfOccupiedPoints) {
   EXPECT_FALSE(goals.goal_valid(Vec3(0.5, 0.5, 1), {}));  // outside the region
 }
 
+// A mixed fleet: a large multirotor (0.4 m), the small default ones (0.2 m) and a ground robot
+// (0.25 m, top at 0.5 m, on the plane z = 0.25).
+scenario::Scenario mixed_arena() {
+  scenario::Scenario fleet = arena();
+  fleet.agents[0].radius = 0.4;
+  fleet.agents[3].kind = world::RobotKind::ground;
+  fleet.agents[3].radius = 0.25;
+  fleet.agents[3].height = 0.5;
+  fleet.agents[3].start = fleet.agents[3].goal = Vec3(3.5, 0.5, 0.25);
+  return fleet;
+}
+
+TEST(GoalSampler, EachRobotOfAMixedFleetGetsGoalsForItsOwnBody) {
+  const scenario::Scenario fleet = mixed_arena();
+  GoalSampler goals(fleet, default_region(fleet), 7);
+  // 0.3 m from the pole: room for a small robot (0.2 + 0.05), not the large one (0.4 + 0.05).
+  EXPECT_TRUE(goals.goal_valid("cf02", Vec3(3, 3.8, 1), {}));
+  EXPECT_FALSE(goals.goal_valid("cf01", Vec3(3, 3.8, 1), {}));
+  EXPECT_FALSE(goals.goal_valid("cf01", Vec3(0.3, 3, 1), {}));  // the wall within its radius
+  // Spaced by bodies: large and small need 0.6 + 0.1 m, two small ones 0.4 + 0.1 m.
+  const std::vector<Occupant> small_at = {{"cf02", Vec3(2, 2, 1)}};
+  EXPECT_FALSE(goals.goal_valid("cf01", Vec3(2.65, 2, 1), small_at));
+  EXPECT_TRUE(goals.goal_valid("cf03", Vec3(2.65, 2, 1), small_at));
+  // Over the ground robot: clear above its top plus the flyer's radius and the margin only.
+  const std::vector<Occupant> rover_at = {{"cf04", Vec3(2, 4.5, 0.25)}};
+  EXPECT_FALSE(goals.goal_valid("cf02", Vec3(2, 4.5, 0.75), rover_at));
+  EXPECT_TRUE(goals.goal_valid("cf02", Vec3(2, 4.5, 0.85), rover_at));
+  // The ground robot's goals are on its plane, below the multirotors' region.
+  EXPECT_FALSE(goals.goal_valid("cf04", Vec3(2, 2, 1), {}));
+  std::vector<Occupant> occupied = small_at;
+  for (int i = 0; i < 200; ++i) {
+    const auto large = goals.sample("cf01", std::nullopt, occupied);
+    ASSERT_TRUE(large);
+    EXPECT_GE(clearance_to_pole(*large), 0.4 + 0.05) << large->transpose();
+    EXPECT_GE((*large - Vec3(2, 2, 1)).norm(), 0.4 + 0.2 + 0.1) << large->transpose();
+    EXPECT_GE(large->z(), 0.4);
+    const auto rover = goals.sample("cf04", std::nullopt, occupied);
+    ASSERT_TRUE(rover);
+    EXPECT_DOUBLE_EQ(rover->z(), 0.25);
+    EXPECT_GE(clearance_to_pole(*rover), 0.25 + 0.05) << rover->transpose();
+  }
+}
+
 TEST(GoalSampler, TheSameSeedGivesTheSameGoalsAndAnotherSeedOthers) {
   GoalSampler a = sampler(42), b = sampler(42), c = sampler(43);
   bool differs = false;

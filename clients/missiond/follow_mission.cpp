@@ -67,7 +67,7 @@ std::vector<GoalOrder> FollowMission::choose(Seconds now, std::vector<GoalOrder>
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const Vec3& slot = slots[static_cast<std::size_t>(slot_of[i])];
     // The slots are spaced by construction; only the others and the obstacles can block one.
-    if (sampler_.goal_valid(slot, book_.occupied(ids[i], {}, in_mission))) {
+    if (sampler_.goal_valid(ids[i], slot, book_.occupants(ids[i], {}, in_mission))) {
       chosen.push_back({ids[i], slot});
     } else {
       ++book_.statistics().counts().unplaceable;

@@ -190,17 +190,26 @@ void GoalBook::postpone(const std::string& robot, Seconds until) {
 std::vector<Vec3> GoalBook::occupied(const std::string& robot, const std::vector<GoalOrder>& chosen,
                                      const std::function<bool(const std::string&)>& skip) const {
   std::vector<Vec3> points;
+  for (const Occupant& occupant : occupants(robot, chosen, skip))
+    points.push_back(occupant.position);
+  return points;
+}
+
+std::vector<Occupant> GoalBook::occupants(
+    const std::string& robot, const std::vector<GoalOrder>& chosen,
+    const std::function<bool(const std::string&)>& skip) const {
+  std::vector<Occupant> points;
   for (const GoalOrder& order : chosen)
-    if (order.robot != robot) points.push_back(order.position);
+    if (order.robot != robot) points.push_back({order.robot, order.position});
   for (const auto& [id, entry] : robots_) {
     if (id == robot || (skip && skip(id))) continue;
     if (std::any_of(chosen.begin(), chosen.end(),
                     [&](const GoalOrder& order) { return order.robot == id; }))
       continue;
     if (entry.holds_goal() && entry.goal) {
-      points.push_back(*entry.goal);
+      points.push_back({id, *entry.goal});
     } else if (entry.seen && entry.position) {
-      points.push_back(*entry.position);
+      points.push_back({id, *entry.position});
     }
   }
   return points;

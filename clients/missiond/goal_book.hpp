@@ -83,6 +83,9 @@ class GoalBook {
   // which `skip` is true are left out (they are about to get goals of their own).
   std::vector<Vec3> occupied(const std::string& robot, const std::vector<GoalOrder>& chosen,
                              const std::function<bool(const std::string&)>& skip = {}) const;
+  // The same with the robot that occupies each point, for spacing goals by the robots' bodies.
+  std::vector<Occupant> occupants(const std::string& robot, const std::vector<GoalOrder>& chosen,
+                                  const std::function<bool(const std::string&)>& skip = {}) const;
   // Mission robots whose goal is requested or active.
   int in_flight() const;
   // Mission robots whose agent has not reported yet.

@@ -13,6 +13,7 @@
 #include "clients/missiond/mission_types.hpp"
 #include "scenario/scenario.hpp"
 #include "world/obstacle_distance.hpp"
+#include "world/robot_body.hpp"
 
 namespace lf::missions {
 
@@ -41,6 +42,15 @@ class GoalSampler {
   // A valid goal for a robot at `from` (if known), given the points other robots hold (their
   // goals, or where they stand without one); nullopt after options.attempts draws.
   std::optional<Vec3> sample(const std::optional<Vec3>& from, const std::vector<Vec3>& occupied);
+  // The same for robot `robot` of a mixed fleet (docs/instance-format.md): inside the region and
+  // the workspace shrunk by its own radius (a ground robot on its start's plane), its own radius
+  // + the clearance margin from obstacles, and its body the spacing margin apart from each
+  // occupant's body (world/robot_body.hpp). A robot the fleet file does not name is of its
+  // defaults.
+  bool goal_valid(const std::string& robot, const Vec3& p,
+                  const std::vector<Occupant>& occupied) const;
+  std::optional<Vec3> sample(const std::string& robot, const std::optional<Vec3>& from,
+                             const std::vector<Occupant>& occupied);
 
   double spacing() const { return spacing_; }
   double clearance() const { return clearance_; }
@@ -52,7 +62,13 @@ class GoalSampler {
   double uniform(double low, double high);  // portable: the same numbers on every platform
   Vec3 draw();
   bool reachable(const Vec3& p);
+  world::RobotBody body_at(const std::string& robot, const Vec3& p) const;
+  // Robot `robot`'s goal plane when it is a ground robot of the fleet file.
+  std::optional<double> plane_of(const std::string& robot) const;
 
+  scenario::Scenario fleet_;  // the workspace, defaults and each robot's own body
+  double spacing_margin_;
+  double clearance_margin_;
   Region region_;
   world::ObstacleDistance obstacles_;
   double spacing_;

@@ -34,7 +34,7 @@ std::optional<GoalOrder> Mission::sample_for(const std::string& robot,
                                              const std::vector<GoalOrder>& chosen, Seconds now,
                                              const std::function<bool(const std::string&)>& skip) {
   const RobotRecord& record = *book_.find(robot);
-  const auto goal = sampler_.sample(record.position, book_.occupied(robot, chosen, skip));
+  const auto goal = sampler_.sample(robot, record.position, book_.occupants(robot, chosen, skip));
   if (goal) return GoalOrder{robot, *goal};
   ++book_.statistics().counts().unplaceable;
   book_.postpone(robot, now + settings_.retry_pause_s);

@@ -1,10 +1,16 @@
 #include "clients/missiond/mission_region.hpp"
 
+#include <algorithm>
+
 namespace lf::missions {
 
 Region default_region(const scenario::Scenario& fleet) {
   const world::Workspace& workspace = fleet.workspace;
-  const Vec3 inset = Vec3::Constant(fleet.agent_radius);
+  // A mixed fleet's smallest robot may go furthest; the sampler keeps each robot to its own.
+  double smallest = fleet.agent_radius;
+  for (const scenario::Scenario::Agent& agent : fleet.agents)
+    smallest = std::min(smallest, agent.radius.value_or(fleet.agent_radius));
+  const Vec3 inset = Vec3::Constant(smallest);
   Region region{workspace.min + inset, workspace.max - inset};
   if (workspace.planar()) region.min.z() = region.max.z() = workspace.min.z();
   return region;

@@ -35,7 +35,8 @@ struct Region {
   Vec3 extent() const { return max - min; }
 };
 
-// The workspace shrunk by agent_radius on every side; a planar workspace keeps its one z.
+// The workspace shrunk by agent_radius (a mixed fleet's smallest radius) on every side; a planar
+// workspace keeps its one z.
 Region default_region(const scenario::Scenario& fleet);
 
 // The disc's bounding square at height z, with the disc; nullopt when the disc does not lie

@@ -39,6 +39,12 @@ struct GoalOrder {
   Vec3 position = Vec3::Zero();
 };
 
+// A point another robot holds (its goal, or where it stands without one), and which robot.
+struct Occupant {
+  std::string robot;
+  Vec3 position = Vec3::Zero();
+};
+
 // The server's answer to one GoalOrder: the goal id it created.
 struct GoalAccepted {
   std::string robot;
