@@ -171,7 +171,8 @@ function drawShape(ctx, t, shape, side, fill) {
 
 function drawRobot(ctx, t, id, robot, side) {
   if (!robot.position) return;
-  const r = view.world.agent_radius;
+  // Each robot at its own radius (a mixed fleet's differ), the fleet's from an older server.
+  const r = robot.radius ?? view.world.agent_radius;
   const path = view.plans.get(id);
   if (path && path.length > 1) {
     ctx.strokeStyle = "#90a4ae";
@@ -287,7 +288,7 @@ async function onTopClick(event) {
   const t = transform(canvas, 0, 1);
   const [x, y] = t.back(event.clientX - box.left, event.clientY - box.top);
   for (const [id, robot] of view.robots) {
-    if (robot.position && Math.hypot(robot.position[0] - x, robot.position[1] - y) < 1.5 * view.world.agent_radius) {
+    if (robot.position && Math.hypot(robot.position[0] - x, robot.position[1] - y) < 1.5 * (robot.radius ?? view.world.agent_radius)) {
       view.selected = id;
       showSelection();
       return;
