@@ -40,8 +40,9 @@ FleetPlan hold_plan(const planner::Instance& base, const PlanningSnapshot& snaps
     const double step = robots.step_of(i);
     plan.robots.push_back(robot.id);
     // A moving robot cannot stop at once: it brakes, then holds (or lands) there.
+    const bool flies = robots.kind_of(i) == planner::RobotKind::multirotor;
     Vec3 velocity = dynamics.limited() ? robot.velocity : Vec3::Zero();
-    if (base.workspace.planar()) velocity.z() = 0;
+    if (!flies) velocity.z() = 0;  // ground robots stay on their plane
     Path path{robot.position};
     if (dynamics.limited()) {
       const auto braking_steps =
@@ -50,7 +51,6 @@ FleetPlan hold_plan(const planner::Instance& base, const PlanningSnapshot& snaps
     }
     plan.start_velocities.push_back(velocity);
     // Ground robots are down already.
-    const bool flies = robots.kind_of(i) == planner::RobotKind::multirotor;
     const double floor_z = base.workspace.min.z() + robots.radius_of(i);
     while (land && flies && !base.workspace.planar() && path.back().z() > floor_z + 1e-9) {
       Vec3 next = path.back();

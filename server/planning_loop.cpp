@@ -258,7 +258,7 @@ planner::ReplanRequest PlanningLoop::request_for(const planner::Instance& proble
       // Each robot's own top speed: a mixed fleet's robots differ.
       const double top_speed = request.instance.step_of(i) / base_.step_duration;
       Vec3 velocity = snapshot.robots[i].velocity;
-      if (base_.workspace.planar()) velocity.z() = 0;
+      if (request.instance.kind_of(i) == planner::RobotKind::ground) velocity.z() = 0;
       if (velocity.norm() > top_speed) velocity *= top_speed / velocity.norm();
       request.instance.agents[i].velocity = velocity;
     }
