@@ -1,6 +1,7 @@
 #include "server/goal_feasibility.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <variant>
 
@@ -41,6 +42,8 @@ std::optional<GoalProblem> GoalFeasibility::check(
     const world::RobotBody body = body_at(goals[i].robot, p);
     if (auto problem = outside_workspace(p, body))
       return GoalProblem{field_of(i), field_of(i) + *problem};
+    if (auto problem = off_plane(goals[i].robot, p))
+      return GoalProblem{field_of(i), field_of(i) + *problem};
     if (auto problem = in_static_world(p, body.radius, reported))
       return GoalProblem{field_of(i), field_of(i) + ": " + *problem};
     for (std::size_t j = 0; j < i; ++j) {
@@ -58,6 +61,17 @@ std::optional<GoalProblem> GoalFeasibility::check(
     }
   }
   return std::nullopt;
+}
+
+// A ground robot's goal off the plane it stays in, as "goals[i].position[2]: ...".
+std::optional<std::string> GoalFeasibility::off_plane(const std::string& robot,
+                                                      const Vec3& p) const {
+  const auto plane = ground_plane(fleet_, robot);
+  if (!plane || std::abs(p.z() - *plane) <= kTolerance) return std::nullopt;
+  std::ostringstream message;
+  message << "[2]: " << p.z() << " is off the plane z = " << *plane << " of " << robot
+          << ", a ground robot, which stays in its start's plane";
+  return message.str();
 }
 
 // Why the robot's body at `p` and `other`'s at `q` would not keep apart, or nothing.

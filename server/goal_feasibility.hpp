@@ -34,6 +34,7 @@ class GoalFeasibility {
   // The robot's body with its centre at `p` (a ground robot's default top: p.z + r_i).
   world::RobotBody body_at(const std::string& robot, const Vec3& p) const;
   std::optional<std::string> outside_workspace(const Vec3& p, const world::RobotBody& body) const;
+  std::optional<std::string> off_plane(const std::string& robot, const Vec3& p) const;
   std::optional<std::string> in_static_world(const Vec3& p, double radius,
                                              const std::vector<ReportedObstacle>& reported) const;
   std::optional<std::string> too_close(const Vec3& p, const world::RobotBody& body,

@@ -143,17 +143,33 @@ std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
   return guesses;
 }
 
+namespace {
+
+const planner::AgentTask* in_file(const planner::Instance& base, const std::string& id) {
+  const auto found = std::find_if(base.agents.begin(), base.agents.end(),
+                                  [&](const planner::AgentTask& agent) { return agent.id == id; });
+  return found == base.agents.end() ? nullptr : &*found;
+}
+
+}  // namespace
+
+std::optional<double> ground_plane(const planner::Instance& base, const std::string& id) {
+  const planner::AgentTask* agent = in_file(base, id);
+  if (agent == nullptr || agent->kind.value_or(base.default_kind()) != planner::RobotKind::ground)
+    return std::nullopt;
+  return agent->start.z();
+}
+
 planner::AgentTask robot_task(const planner::Instance& base, const std::string& id,
                               const Vec3& start, const Vec3& goal, bool hold) {
   planner::AgentTask task{id, start, goal, hold};
-  const auto in_file =
-      std::find_if(base.agents.begin(), base.agents.end(),
-                   [&](const planner::AgentTask& agent) { return agent.id == id; });
-  if (in_file == base.agents.end()) return task;
-  task.radius = in_file->radius;
-  task.max_speed = in_file->max_speed;
-  task.kind = in_file->kind;
-  task.height = in_file->height;
+  const planner::AgentTask* agent = in_file(base, id);
+  if (agent == nullptr) return task;
+  task.radius = agent->radius;
+  task.max_speed = agent->max_speed;
+  task.kind = agent->kind;
+  task.height = agent->height;
+  if (const auto plane = ground_plane(base, id)) task.start.z() = task.goal.z() = *plane;
   return task;
 }
 

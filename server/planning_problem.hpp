@@ -67,8 +67,14 @@ std::vector<PredictedGuess> predicted_guesses(const ReportedObstacle& reported,
                                               const MovingPrediction& prediction,
                                               const planner::Workspace& workspace, double horizon);
 
+// The z of the plane ground robot `id` of the fleet file stays in (its start's), or none for a
+// multirotor or a robot the file does not name.
+std::optional<double> ground_plane(const planner::Instance& base, const std::string& id);
+
 // Agent `id` of the fleet file's `base` with its own body and speed (mixed fleets), at `start`
-// towards `goal`; a robot the file does not name keeps the fleet's defaults.
+// towards `goal`; a robot the file does not name keeps the fleet's defaults. A ground robot's
+// start and goal are put on its plane: the planner takes it there exactly, while its reported z
+// carries a little tracking error.
 planner::AgentTask robot_task(const planner::Instance& base, const std::string& id,
                               const Vec3& start, const Vec3& goal, bool hold = false);
 

@@ -42,8 +42,9 @@ server::PlanningSnapshot snapshot_of(const std::vector<std::pair<std::string, Ve
 
 TEST(MixedFleetServer, ThePlanningProblemCarriesEachRobotsOwnBody) {
   const planner::Instance fleet = mixed_fleet();
-  // In the snapshot's order, not the file's; "stranger" is not in the file.
-  const auto snapshot = snapshot_of({{"rover", Vec3(4, 2, 0.2)},
+  // In the snapshot's order, not the file's; "stranger" is not in the file. The rover reports a
+  // little off its plane (tracking error): it is planned on it.
+  const auto snapshot = snapshot_of({{"rover", Vec3(4, 2, 0.203)},
                                      {"stranger", Vec3(5, 5, 1)},
                                      {"large", Vec3(1, 2, 1.5)},
                                      {"small", Vec3(2, 2, 1.5)}});
@@ -51,6 +52,8 @@ TEST(MixedFleetServer, ThePlanningProblemCarriesEachRobotsOwnBody) {
   ASSERT_EQ(problem.agents.size(), 4u);
   EXPECT_EQ(problem.agents[0].id, "rover");
   EXPECT_EQ(problem.kind_of(0), RobotKind::ground);
+  EXPECT_EQ(problem.agents[0].start, Vec3(4, 2, 0.2));
+  EXPECT_EQ(problem.agents[0].goal, Vec3(4, 2, 0.2));
   EXPECT_DOUBLE_EQ(problem.radius_of(0), 0.25);
   EXPECT_DOUBLE_EQ(problem.body_of(0).height, 0.4);
   EXPECT_NEAR(problem.step_of(0), 0.5 * 0.2, 1e-12);
@@ -113,8 +116,12 @@ TEST(MixedFleetServer, AGoalIsJudgedByItsOwnRobotsBody) {
   EXPECT_EQ(under->field, "goals[1].position");
   EXPECT_NE(under->message.find("rover"), std::string::npos) << under->message;
   EXPECT_FALSE(check({{"rover", Vec3(4, 1, 0.2)}, {"small", Vec3(4, 1, 0.55)}}));
-  // A ground robot's z is its plane's, not shrunk by its radius.
+  // A ground robot's z is its plane's, not shrunk by its radius, and no other.
   EXPECT_FALSE(check({{"rover", Vec3(4, 1, 0.2)}}));
+  const auto lifted = check({{"rover", Vec3(4, 1, 0.5)}});
+  ASSERT_TRUE(lifted);
+  EXPECT_NE(lifted->message.find("position[2]"), std::string::npos) << lifted->message;
+  EXPECT_NE(lifted->message.find("rover"), std::string::npos) << lifted->message;
   // Beside a goal already pursued: the message names that robot's goal.
   const server::Goal pursued{7, "large", Vec3(1, 3, 1.5)};
   const auto beside = feasibility.check({{"small", Vec3(1.3, 3, 1.5)}}, {pursued}, {});
