@@ -151,8 +151,11 @@ std::span<const SafetyObject> AgentTeam::surroundings(Member& member, fleet::Tim
     if (&other != &member && other.newest_pose) world_.neighbours.push_back(seen_at(other, now));
   const double radius = agent.parameters().radius;
   world_.static_objects.clear();
+  // A ground robot stands on the floor (its centre within its radius of it in a 3-D workspace):
+  // only a multirotor in flight keeps clear of it.
+  const bool flies = agent.parameters().kind == fleet::RobotKind::multirotor;
   if (world_.statics)
-    world_.statics->near(position, radius, !agent.landing(), world_.static_objects);
+    world_.statics->near(position, radius, flies && !agent.landing(), world_.static_objects);
   return world_.scene.build(agent.robot(), position, radius, now, world_.neighbours,
                             world_.obstacles, world_.static_objects);
 }
