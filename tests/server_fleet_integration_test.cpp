@@ -10,6 +10,7 @@
 #include "storage/mission_store.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/fleet_files.hpp"
+#include "tests/support/fleet_waits.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
@@ -54,21 +55,6 @@ bool all_seen(const json& state) {
   for (const auto& robot : state["result"]["robots"])
     if (robot["position"].is_null()) return false;
   return true;
-}
-
-// Polls get_state until no goal is active or `patience` runs out; checks `each` on every state.
-bool wait_until_goals_done(LineClient& client, Clock::duration patience,
-                           const std::function<void(const json&)>& each = {}) {
-  const auto deadline = Clock::now() + patience;
-  while (Clock::now() < deadline) {
-    const json state = client.request({{"type", "get_state"}});
-    if (each) each(state);
-    bool active = false;
-    for (const auto& robot : state["result"]["robots"]) active |= !robot["goal"].is_null();
-    if (!active) return true;
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
 }
 
 json goals_to(const double corners[4][2]) {

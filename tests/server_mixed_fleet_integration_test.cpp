@@ -14,6 +14,7 @@
 #include "clients/line_client.hpp"
 #include "scenario/scenario_file.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/fleet_waits.hpp"
 #include "tests/support/scratch_dir.hpp"
 
 namespace lf::test {
@@ -21,31 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
 constexpr int kDomain = 196;
 constexpr int kPort = 17196;
-
-bool all_seen(const json& state) {
-  if (!state.is_object() || state.value("ok", false) != true) return false;
-  for (const auto& robot : state["result"]["robots"])
-    if (robot["position"].is_null()) return false;
-  return true;
-}
-
-// Polls get_state until no goal is active or `patience` runs out.
-bool wait_until_goals_done(clients::LineClient& client, Clock::duration patience) {
-  const auto deadline = Clock::now() + patience;
-  while (Clock::now() < deadline) {
-    const json state = client.request({{"type", "get_state"}});
-    bool active = false;
-    for (const auto& robot : state["result"]["robots"]) active |= !robot["goal"].is_null();
-    if (!active) return true;
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
-}
 
 TEST(MixedFleetIntegration, EveryRobotReachesItsGoalWithNoCollision) {
   const ScratchDir scratch;
@@ -67,11 +47,8 @@ TEST(MixedFleetIntegration, EveryRobotReachesItsGoalWithNoCollision) {
   ASSERT_TRUE(server.started() && agent.started() && sim.started());
   clients::LineClient client("127.0.0.1", kPort, 10s);
   ASSERT_TRUE(client.connected()) << server.log();
-  const auto appear_by = Clock::now() + 15s;
-  while (!all_seen(client.request({{"type", "get_state"}})) && Clock::now() < appear_by)
-    std::this_thread::sleep_for(100ms);
+  ASSERT_TRUE(wait_until_seen(client, 15s)) << server.log();
   const json first = client.request({{"type", "get_state"}});
-  ASSERT_TRUE(all_seen(first)) << server.log();
   std::map<std::string, json> reported;
   for (const auto& robot : first["result"]["robots"]) reported[robot["robot"]] = robot;
   EXPECT_EQ(reported["ug1"]["kind"], "ground");
