@@ -55,10 +55,13 @@ std::vector<std::string> ids_of(const Instance& instance) {
   return ids;
 }
 
-// Every robot is a sphere of the arena's agent radius for the ground truth.
+// Every robot is its own body for the ground truth (a mixed fleet's differ).
 std::vector<sim::MonitoredRobot> monitored_robots(const Instance& instance) {
   std::vector<sim::MonitoredRobot> robots;
-  for (const auto& agent : instance.agents) robots.push_back({agent.id, instance.agent_radius});
+  for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+    const world::RobotBody body = instance.body_of(i);
+    robots.push_back({instance.agents[i].id, body.radius, body.kind, body.height});
+  }
   return robots;
 }
 
