@@ -99,6 +99,7 @@ TEST_F(LfctlTest, CommandsAgainstARealServer) {
   EXPECT_NE(status.out.find("cf01"), std::string::npos) << status.out;
   EXPECT_NE(status.out.find("cf02"), std::string::npos) << status.out;
   EXPECT_NE(status.out.find("planner:"), std::string::npos) << status.out;
+  EXPECT_NE(status.out.find("radius"), std::string::npos) << status.out;  // each robot's own
 
   const Outcome json_status = lfctl(dir_, {"--json", "status"});
   EXPECT_EQ(json_status.code, 0);

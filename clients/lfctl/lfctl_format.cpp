@@ -75,13 +75,14 @@ std::string planner_line(const json& planner) {
 }
 
 std::string format_status(const json& state) {
-  Table table(
-      {"robot", "kind", "status", "lost", "position", "goal", "tracking error", "plan age"});
+  // Each robot's own radius beside its kind: a mixed fleet's differ.
+  Table table({"robot", "kind", "radius", "status", "lost", "position", "goal", "tracking error",
+               "plan age"});
   for (const json& robot : field(state, "robots"))
     table.add_row({cell(field(robot, "robot")), cell(field(robot, "kind")),
-                   cell(field(robot, "status")), cell(field(robot, "lost")),
-                   cell(field(robot, "position")), goal_cell(field(robot, "goal")),
-                   with_unit(field(robot, "tracking_error"), " m"),
+                   with_unit(field(robot, "radius"), " m"), cell(field(robot, "status")),
+                   cell(field(robot, "lost")), cell(field(robot, "position")),
+                   goal_cell(field(robot, "goal")), with_unit(field(robot, "tracking_error"), " m"),
                    with_unit(field(robot, "plan_age_ms"), " ms")});
   return table.render() + planner_line(field(state, "planner")) +
          "obstacles: " + std::to_string(field(state, "obstacles").size()) + "\n";
