@@ -75,9 +75,12 @@ class LoopDrawer {
   }
 
   bool clear_of_robot_starts(const Eigen::Vector2d& point) const {
-    const double gap = params_.radius + environment_.agent_radius + params_.start_gap;
+    // Each robot's own radius: a mixed fleet's differ.
     return std::all_of(environment_.agents.begin(), environment_.agents.end(),
                        [&](const scenario::Scenario::Agent& agent) {
+                         const double gap = params_.radius +
+                                            agent.radius.value_or(environment_.agent_radius) +
+                                            params_.start_gap;
                          return (agent.start.head<2>() - point).norm() >= gap;
                        });
   }

@@ -24,8 +24,8 @@ struct RandomPedestrianParams {
       scenario::kPedestrianHeight;  // m, cylinders from the workspace's floor (min z) up
   double margin = 0.1;              // m: segments keep radius + this from static obstacles
   double band_depth = 1.0;          // m: how far in from its side a waypoint may lie (at most)
-  // m: where a pedestrian starts keeps radius + agent_radius + this from every robot's start (in
-  // x, y), so that nobody starts in contact and the fleet has a moment to react.
+  // m: where a pedestrian starts keeps radius + the robot's radius + this from every robot's start
+  // (in x, y), so that nobody starts in contact and the fleet has a moment to react.
   double start_gap = 0.5;
   std::uint64_t seed = 0;
   std::string id_prefix = "ped";  // ids ped1, ped2, ...
