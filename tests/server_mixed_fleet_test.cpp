@@ -123,7 +123,10 @@ TEST(MixedFleetServer, AGoalIsJudgedByItsOwnRobotsBody) {
   EXPECT_NE(lifted->message.find("position[2]"), std::string::npos) << lifted->message;
   EXPECT_NE(lifted->message.find("rover"), std::string::npos) << lifted->message;
   // Beside a goal already pursued: the message names that robot's goal.
-  const server::Goal pursued{7, "large", Vec3(1, 3, 1.5)};
+  server::Goal pursued;
+  pursued.id = 7;
+  pursued.robot = "large";
+  pursued.position = Vec3(1, 3, 1.5);
   const auto beside = feasibility.check({{"small", Vec3(1.3, 3, 1.5)}}, {pursued}, {});
   ASSERT_TRUE(beside);
   EXPECT_NE(beside->message.find("large's goal 7"), std::string::npos) << beside->message;

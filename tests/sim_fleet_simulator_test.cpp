@@ -325,8 +325,9 @@ TEST(FleetSimulator, AMixedFleetsRobotsAreEachTheirOwnKindAndSize) {
   simulator.advance(1'000'000'000);
   for (const TrueState& state : simulator.true_states()) {
     EXPECT_EQ(state.kind, by_id[state.id].kind) << state.id;
-    if (state.kind == fleet::RobotKind::ground)
+    if (state.kind == fleet::RobotKind::ground) {
       EXPECT_NEAR(state.position.z(), 0.2, 1e-9) << state.id;
+    }
   }
   EXPECT_EQ(simulator.summary().breaches(), 0);
 }
