@@ -68,14 +68,19 @@ AgentClasses::AgentClasses(const Instance& instance, double spacing, double sigh
   }
   min_step_ = n == 0 ? instance.travel_distance : std::numeric_limits<double>::infinity();
   max_radius_ = instance.max_radius();
+  // Only a multirotor meets a ground robot's body away from its centre's height.
+  bool flies = false;
   double tallest = 0;  // the furthest a ground robot's body reaches above or below its centre
   for (std::size_t i = 0; i < n; ++i) {
-    if (instance.kind_of(i) != RobotKind::ground) continue;
-    const double z = instance.agents[i].start.z();
+    if (instance.kind_of(i) != RobotKind::ground) {
+      flies = true;
+      continue;
+    }
+    const double z = instance.agents[i].goal.z();
     tallest = std::max({tallest, instance.body_of(i).height - z, z - instance.workspace.min.z()});
   }
-  contact_reach_ = std::hypot(2 * max_radius_, tallest + max_radius_);
-  if (tallest == 0) contact_reach_ = 2 * max_radius_;
+  contact_reach_ =
+      flies && tallest > 0 ? std::hypot(2 * max_radius_, tallest + max_radius_) : 2 * max_radius_;
   max_step_ = instance.max_step();
   primitives_.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
