@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "sim_fleet/primitive_distance.hpp"
+#include "world/robot_body.hpp"
 #include "world/segment_distance.hpp"
 #include "world/swept_distance.hpp"
 
@@ -54,50 +55,19 @@ double approach_speed(const Eigen::Vector3d& centre, const Eigen::Vector3d& velo
   return speed * (behind - ahead) / (2 * kDifferenceStep);
 }
 
-Eigen::Vector3d flat(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), 0};
+world::RobotBody body_of(const MonitoredRobot& robot) {
+  return {robot.kind, robot.radius, robot.height};
 }
 
-// The distance between two robots' bodies that compares against r_a + r_b (world/robot_body.hpp):
-// their centres' for two multirotors, horizontal with a ground robot; a multirotor above a ground
-// robot's top plus its own radius is apart by as much as it is above that.
-double body_distance(const MonitoredRobot& a, const Eigen::Vector3d& pa, const MonitoredRobot& b,
-                     const Eigen::Vector3d& pb) {
-  using fleet::RobotKind;
-  if (a.kind == RobotKind::multirotor && b.kind == RobotKind::multirotor) return (pa - pb).norm();
-  const double beside = flat(pa - pb).norm();
-  if (a.kind == RobotKind::ground && b.kind == RobotKind::ground) return beside;
-  const bool a_flies = a.kind == RobotKind::multirotor;
-  const MonitoredRobot& flyer = a_flies ? a : b;
-  const MonitoredRobot& rover = a_flies ? b : a;
-  const double above = (a_flies ? pa : pb).z() - rover.height - flyer.radius;
-  return std::max(beside, a.radius + b.radius + above);
-}
-
-// Samples of a move between a multirotor and a ground robot: the monitor's step is short beside
-// the bodies, so a sixteenth of it misses no overlap that matters.
-constexpr int kMixedMoveSamples = 16;
-
-// Robots a and b: their bodies' distance at the instant, or their closest approach over
-// synchronous straight moves from `from` to `to` (exact but for a multirotor and a ground robot).
+// Robots a and b: the distance between their bodies that compares against r_a + r_b
+// (world/robot_body.hpp) at the instant, or its least over synchronous straight moves from `from`
+// to `to`.
 double pair_distance(std::span<const MonitoredRobot> robots, std::span<const Eigen::Vector3d> from,
                      std::span<const Eigen::Vector3d> to, std::size_t a, std::size_t b) {
-  using fleet::RobotKind;
-  const MonitoredRobot& ra = robots[a];
-  const MonitoredRobot& rb = robots[b];
-  if (from.empty()) return body_distance(ra, to[a], rb, to[b]);
-  if (ra.kind == RobotKind::multirotor && rb.kind == RobotKind::multirotor)
-    return std::sqrt(world::swept_squared_distance(from[a], to[a], from[b], to[b]));
-  if (ra.kind == RobotKind::ground && rb.kind == RobotKind::ground)
-    return std::sqrt(
-        world::swept_squared_distance(flat(from[a]), flat(to[a]), flat(from[b]), flat(to[b])));
-  double closest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= kMixedMoveSamples; ++k) {
-    const double alpha = static_cast<double>(k) / kMixedMoveSamples;
-    closest = std::min(closest, body_distance(ra, from[a] + alpha * (to[a] - from[a]), rb,
-                                              from[b] + alpha * (to[b] - from[b])));
-  }
-  return closest;
+  const world::RobotBody body_a = body_of(robots[a]), body_b = body_of(robots[b]);
+  const double radii = body_a.radius + body_b.radius;
+  if (from.empty()) return radii + world::body_gap(body_a, to[a], body_b, to[b]);
+  return radii + world::swept_body_gap(body_a, from[a], to[a], body_b, from[b], to[b]);
 }
 
 // Centre to a static obstacle's surface: signed at an instant, the closest over a move (0 inside).

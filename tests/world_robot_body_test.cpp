@@ -1,6 +1,7 @@
 // The bodies of a mixed fleet: the exact swept and piece checks against dense sampling in time.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "world/robot_body.hpp"
@@ -93,6 +94,28 @@ TEST(RobotBody, SweptCheckAgreesWithSampling) {
   }
   EXPECT_EQ(disagreements, 0);
   EXPECT_GT(collisions, 400);  // the trials test both answers
+}
+
+// The gap over straight moves is the least of the gaps at 4000 instants (to their spacing), and
+// bodies_apart holds exactly for margins up to the gap at an instant.
+TEST(RobotBody, SweptGapIsTheLeastGapAlongTheMoves) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const RobotBody a = random_body(rng), b = random_body(rng);
+    const Vec3 a0 = random_point(rng, 0, 1.5), a1 = random_point(rng, 0, 1.5);
+    const Vec3 b0 = random_point(rng, 0, 1.5), b1 = random_point(rng, 0, 1.5);
+    double sampled = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 4000; ++k) {
+      const double alpha = k / 4000.0;
+      sampled = std::min(sampled, body_gap(a, a0 + alpha * (a1 - a0), b, b0 + alpha * (b1 - b0)));
+    }
+    const double swept = swept_body_gap(a, a0, a1, b, b0, b1);
+    EXPECT_LE(swept, sampled + 1e-9);
+    EXPECT_GE(swept, sampled - 2e-3);
+    const double at_start = body_gap(a, a0, b, b0);
+    EXPECT_TRUE(bodies_apart(a, a0, b, b0, at_start - 1e-9));
+    EXPECT_FALSE(bodies_apart(a, a0, b, b0, at_start + 1e-9));
+  }
 }
 
 // Flown pieces: never apart where sampling touches (exact or conservative), and exact for pairs

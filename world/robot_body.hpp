@@ -150,6 +150,54 @@ inline bool bodies_pieces_apart(const RobotBody& a, const ReferencePiece& pa, co
   return lowest >= z;
 }
 
+// How far apart two bodies are beyond touching (negative: overlapping by that much): the largest
+// margin for which bodies_apart holds. A multirotor above a ground robot counts the larger of its
+// horizontal room and its height above the robot's top plus its own radius.
+inline double body_gap(const RobotBody& a, const Vec3& pa, const RobotBody& b, const Vec3& pb) {
+  using body_detail::horizontal;
+  const double radii = a.radius + b.radius;
+  if (a.kind == RobotKind::multirotor && b.kind == RobotKind::multirotor)
+    return (pa - pb).norm() - radii;
+  const double beside = horizontal(pa - pb).norm() - radii;
+  if (a.kind == RobotKind::ground && b.kind == RobotKind::ground) return beside;
+  const bool a_flies = a.kind == RobotKind::multirotor;
+  const double above =
+      (a_flies ? pa : pb).z() - body_detail::overflight_z(a_flies ? a : b, a_flies ? b : a, 0);
+  return std::max(beside, above);
+}
+
+// The least body_gap along synchronous straight moves a0 -> a1 and b0 -> b1. The gap is a convex
+// function of the moves' fraction (a distance to a moving point, or the larger of one and a linear
+// height), so a golden-section search finds its minimum; closed form between bodies of one kind.
+inline double swept_body_gap(const RobotBody& a, const Vec3& a0, const Vec3& a1, const RobotBody& b,
+                             const Vec3& b0, const Vec3& b1) {
+  using body_detail::horizontal;
+  const auto closest = [](const Vec3& offset, const Vec3& drift) {
+    const double d2 = drift.squaredNorm();
+    const double alpha = d2 > 0 ? std::clamp(-offset.dot(drift) / d2, 0.0, 1.0) : 0.0;
+    return (offset + alpha * drift).norm();
+  };
+  const Vec3 offset = a0 - b0, drift = (a1 - a0) - (b1 - b0);
+  const double radii = a.radius + b.radius;
+  if (a.kind == RobotKind::multirotor && b.kind == RobotKind::multirotor)
+    return closest(offset, drift) - radii;
+  if (a.kind == RobotKind::ground && b.kind == RobotKind::ground)
+    return closest(horizontal(offset), horizontal(drift)) - radii;
+  const auto gap_at = [&](double alpha) {
+    return body_gap(a, a0 + alpha * (a1 - a0), b, b0 + alpha * (b1 - b0));
+  };
+  constexpr double kInverseGolden = 0.6180339887498949;
+  double lo = 0, hi = 1;
+  for (int iteration = 0; iteration < 60 && hi - lo > 1e-12; ++iteration) {
+    const double left = hi - kInverseGolden * (hi - lo), right = lo + kInverseGolden * (hi - lo);
+    if (gap_at(left) < gap_at(right))
+      hi = right;
+    else
+      lo = left;
+  }
+  return std::min({gap_at(0), gap_at(1), gap_at(0.5 * (lo + hi))});
+}
+
 // The static obstacles as a ground robot's body, standing on `floor` up to `top`, meets them: each
 // one reaching into that height becomes the upright prism of its widest cross-section there,
 // spanning the whole height (a sphere's widest disc: conservative; boxes and cylinders exactly),
