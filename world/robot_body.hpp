@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "world/convex_minimum.hpp"
 #include "world/plan_reference.hpp"
 #include "world/shapes.hpp"
 
@@ -186,16 +187,7 @@ inline double swept_body_gap(const RobotBody& a, const Vec3& a0, const Vec3& a1,
   const auto gap_at = [&](double alpha) {
     return body_gap(a, a0 + alpha * (a1 - a0), b, b0 + alpha * (b1 - b0));
   };
-  constexpr double kInverseGolden = 0.6180339887498949;
-  double lo = 0, hi = 1;
-  for (int iteration = 0; iteration < 60 && hi - lo > 1e-12; ++iteration) {
-    const double left = hi - kInverseGolden * (hi - lo), right = lo + kInverseGolden * (hi - lo);
-    if (gap_at(left) < gap_at(right))
-      hi = right;
-    else
-      lo = left;
-  }
-  return std::min({gap_at(0), gap_at(1), gap_at(0.5 * (lo + hi))});
+  return convex_minimum(gap_at, 0, 1);
 }
 
 // The static obstacles as a ground robot's body, standing on `floor` up to `top`, meets them: each

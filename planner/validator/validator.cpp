@@ -15,6 +15,7 @@
 #include "planner/validator/dynamics_checks.hpp"
 #include "planner/validator/tolerances.hpp"
 #include "planner/validator/wording.hpp"
+#include "world/convex_minimum.hpp"
 #include "world/segment_distance.hpp"
 
 namespace lf::planner {
@@ -346,17 +347,7 @@ double least_gap(const MovingObstacle& moving, const MovingCentre& obstacle, dou
     if (obstacle.cylinder) offset.z() = 0;
     return offset.norm() - agent_radius - moving.predicted_radius(obstacle.radius, t, deficit);
   };
-  const auto piece_minimum = [&](double a, double b) {
-    constexpr double kInvPhi = 0.6180339887498949;
-    for (int i = 0; i < 60 && b - a > 1e-12; ++i) {
-      const double c = b - kInvPhi * (b - a), d = a + kInvPhi * (b - a);
-      if (gap(c) < gap(d))
-        b = d;
-      else
-        a = c;
-    }
-    return std::min({gap(a), gap(b), gap(0.5 * (a + b))});
-  };
+  const auto piece_minimum = [&](double a, double b) { return world::convex_minimum(gap, a, b); };
   const double recovery = std::max(0.0, moving.deficit_recovery);
   const double kink = deficit > 0 && recovery > 0 ? deficit / recovery : t0;
   std::vector<double> breaks{t0, t1};
